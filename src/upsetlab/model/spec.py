@@ -1,0 +1,646 @@
+"""The aircraft specification: validated data, a human-readable file.
+
+An :class:`AircraftSpec` says what an aircraft is: identity, mass and inertia, geometry,
+control effectors and their state (nominal, stuck, degraded), engines, aerodynamics,
+atmosphere and gravity. It is pure data: nothing in a spec file is ever evaluated as code.
+
+Files are YAML (a superset of JSON) with the schema name ``upsetlab.aircraft/1``. A file may
+declare SI units and angles in degrees (``units: {system: SI, angles: deg}``); values are
+converted to the internal units (ft, slug, lbf, s, rad) on load, and :meth:`AircraftSpec.save`
+writes the internal units, so a saved file loads back to an identical spec.
+
+Conventions: body axes x forward, y right wing, z down; positions are body-axis coordinates
+from any fixed origin of the aircraft (the same origin for cg, moment reference and engines);
+products of inertia are ``Ixz = integral(x z dm)`` so that the inertia tensor is
+``[[Ixx, -Ixy, -Ixz], [-Ixy, Iyy, -Iyz], [-Ixz, -Iyz, Izz]]``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from upsetlab.errors import ModelDefinitionError, SpecFileError
+from upsetlab.model.aero import COMPONENT_KINDS, Component, TableComponent
+from upsetlab.model.units import factor
+
+SCHEMA_NAME = "upsetlab.aircraft/1"
+
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+Vec3 = Annotated[list[FiniteFloat], Field(min_length=3, max_length=3)]
+Identifier = Annotated[str, Field(pattern=r"^[A-Za-z][A-Za-z0-9_]{0,39}$")]
+
+#: Aerodynamic inputs every model provides (effector names are inputs too).
+FLIGHT_INPUTS: dict[str, str] = {
+    "alpha": "angle",
+    "beta": "angle",
+    "p_hat": "none",
+    "q_hat": "none",
+    "r_hat": "none",
+    "mach": "none",
+    "altitude": "length",
+    "airspeed": "velocity",
+}
+
+COEFFICIENTS: dict[str, tuple[str, ...]] = {
+    "body": ("CX", "CY", "CZ", "Cl", "Cm", "Cn"),
+    "stability": ("CD", "CY", "CL", "Cl", "Cm", "Cn"),
+    "wind": ("CD", "CC", "CL", "Cl", "Cm", "Cn"),
+}
+
+RESERVED_NAMES = set(FLIGHT_INPUTS) | {
+    "V",
+    "gamma",
+    "phi",
+    "theta",
+    "psi",
+    "p",
+    "q",
+    "r",
+    "u",
+    "v",
+    "w",
+    "h",
+    "x_N",
+    "y_E",
+    "thrust_total",
+    "mass",
+    "g",
+}
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+
+class Units(_Strict):
+    """Units the numbers of the file are written in."""
+
+    system: Literal["US", "SI"] = "US"
+    angles: Literal["rad", "deg"] = "rad"
+
+
+class Inertia(_Strict):
+    """Inertia tensor about the centre of gravity, body axes (slug ft^2)."""
+
+    Ixx: Positive
+    Iyy: Positive
+    Izz: Positive
+    Ixy: FiniteFloat = 0.0
+    Ixz: FiniteFloat = 0.0
+    Iyz: FiniteFloat = 0.0
+
+    def tensor(self) -> np.ndarray:
+        return np.array(
+            [
+                [self.Ixx, -self.Ixy, -self.Ixz],
+                [-self.Ixy, self.Iyy, -self.Iyz],
+                [-self.Ixz, -self.Iyz, self.Izz],
+            ]
+        )
+
+    @model_validator(mode="after")
+    def _physical(self) -> Inertia:
+        eig = np.linalg.eigvalsh(self.tensor())
+        if eig[0] <= 0:
+            raise ValueError(
+                f"inertia: tensor is not positive definite (principal moments {eig.round(6).tolist()}); "
+                "check the signs of the products of inertia"
+            )
+        a, b, c = eig
+        if a + b < c * (1 - 1e-9):
+            raise ValueError(
+                f"inertia: principal moments {eig.round(6).tolist()} violate the triangle inequality "
+                f"({a:.6g} + {b:.6g} < {c:.6g}); no rigid body has them"
+            )
+        return self
+
+
+class MassProperties(_Strict):
+    """Mass (slug), inertia about the cg, and cg position (ft, body axes)."""
+
+    mass: Positive
+    inertia: Inertia
+    cg: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+
+class Geometry(_Strict):
+    """Reference geometry and the aerodynamic moment reference point."""
+
+    S: Positive = Field(description="reference wing area, ft^2")
+    b: Positive = Field(description="reference span, ft")
+    cbar: Positive = Field(description="mean aerodynamic chord, ft")
+    moment_reference: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    mac_leading_edge_x: FiniteFloat | None = Field(
+        default=None,
+        description="x of the leading edge of the MAC (for cg given as a fraction of cbar)",
+    )
+
+
+class Nominal(_Strict):
+    mode: Literal["nominal"] = "nominal"
+
+
+class Stuck(_Strict):
+    mode: Literal["stuck"] = "stuck"
+    position: FiniteFloat
+
+
+class Degraded(_Strict):
+    mode: Literal["degraded"] = "degraded"
+    effectiveness: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
+
+
+EffectorState = Annotated[Nominal | Stuck | Degraded, Field(discriminator="mode")]
+
+
+class Effector(_Strict):
+    """A control effector: a surface (angle), a throttle (none) or a direct thrust (force).
+
+    ``state`` says whether it works (``nominal``), is stuck at a position, or produces only a
+    fraction of its effect (``degraded``: the aerodynamics see ``effectiveness * deflection``).
+    """
+
+    name: Identifier
+    unit: Literal["angle", "none", "force"] = "angle"
+    min: FiniteFloat
+    max: FiniteFloat
+    rate_limit: Positive | None = None
+    time_constant: Positive | None = Field(
+        default=None, description="first-order actuator lag in simulation, s"
+    )
+    sign_convention: str = ""
+    state: EffectorState = Field(default_factory=Nominal)
+
+    @model_validator(mode="after")
+    def _limits(self) -> Effector:
+        if not self.min < self.max:
+            raise ValueError(f"limits [{self.min}, {self.max}] are empty (expected min < max)")
+        if isinstance(self.state, Stuck) and not self.min <= self.state.position <= self.max:
+            raise ValueError(
+                f"state.position: stuck at {self.state.position} outside the limits "
+                f"[{self.min}, {self.max}]"
+            )
+        return self
+
+
+class DirectThrust(_Strict):
+    """Thrust commanded directly: ``thrust = fraction * control`` (control in lbf)."""
+
+    kind: Literal["direct"] = "direct"
+    control: Identifier
+    fraction: Annotated[float, Field(gt=0, le=1, allow_inf_nan=False)] = 1.0
+
+
+class FirstOrderLag(_Strict):
+    kind: Literal["first-order"] = "first-order"
+    time_constant: Positive
+
+
+class StevensLewisLag(_Strict):
+    """The F-16 power-level dynamics of Stevens & Lewis (afterburner logic, variable rate)."""
+
+    kind: Literal["stevens-lewis"] = "stevens-lewis"
+
+
+class TableThrust(_Strict):
+    """Throttle -> power -> thrust(power, altitude, Mach) by tables.
+
+    ``power_map`` is piecewise linear ``throttle -> power``; ``thrust`` is a 3-D table with
+    axes (power, altitude, mach), interpolated linearly and clamped. With a ``lag``, power
+    follows the commanded power dynamically in simulation; steady analyses take it at its
+    commanded value.
+    """
+
+    kind: Literal["table"] = "table"
+    control: Identifier
+    power_map: Annotated[list[list[FiniteFloat]], Field(min_length=2, max_length=2)] | None = None
+    power: Annotated[list[FiniteFloat], Field(min_length=2)]
+    altitude: Annotated[list[FiniteFloat], Field(min_length=2)]
+    mach: Annotated[list[FiniteFloat], Field(min_length=2)]
+    thrust: Any
+    lag: Annotated[FirstOrderLag | StevensLewisLag, Field(discriminator="kind")] | None = None
+
+    @model_validator(mode="after")
+    def _check(self) -> TableThrust:
+        for name in ("power", "altitude", "mach"):
+            b = getattr(self, name)
+            if any(y <= x for x, y in zip(b, b[1:], strict=False)):
+                raise ValueError(f"{name}: breakpoints {b} are not strictly increasing")
+        if self.power_map is not None:
+            t, pw = self.power_map
+            if len(t) != len(pw) or len(t) < 2:
+                raise ValueError(
+                    "power_map: expected [[throttle...], [power...]] of equal length >= 2"
+                )
+            if any(y <= x for x, y in zip(t, t[1:], strict=False)):
+                raise ValueError(f"power_map: throttle breakpoints {t} are not strictly increasing")
+        TableComponent(
+            inputs=["power", "altitude", "mach"],
+            breakpoints=[self.power, self.altitude, self.mach],
+            values=self.thrust,
+        )
+        return self
+
+    def thrust_table(self) -> TableComponent:
+        return TableComponent(
+            name="thrust",
+            inputs=["power", "altitude", "mach"],
+            breakpoints=[self.power, self.altitude, self.mach],
+            values=self.thrust,
+        )
+
+
+class Engine(_Strict):
+    """An engine: position, thrust-line orientation, thrust model, angular momentum.
+
+    ``orientation`` is [roll, pitch, yaw] of the thrust line relative to body axes (thrust acts
+    along ``[cos(pitch) cos(yaw), cos(pitch) sin(yaw), -sin(pitch)]``); ``angular_momentum`` is
+    that of the rotor about the thrust line (slug ft^2/s). ``state: out`` removes its thrust.
+    """
+
+    name: Identifier
+    position: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    orientation: Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+    thrust: Annotated[DirectThrust | TableThrust, Field(discriminator="kind")]
+    angular_momentum: FiniteFloat = 0.0
+    time_constant: Positive | None = Field(
+        default=None, description="first-order thrust lag of a direct-thrust engine, s"
+    )
+    state: Literal["nominal", "out"] = "nominal"
+
+
+class Aerodynamics(_Strict):
+    """Six coefficients, each a sum of components.
+
+    ``axes`` names the force coefficients: ``body`` (CX, CY, CZ), ``stability`` (CD, CY, CL)
+    or ``wind`` (CD, CC, CL); moments (Cl, Cm, Cn) are about the moment reference point in
+    ``moment_axes``. ``min_airspeed`` bounds the airspeed below which the non-dimensional rates
+    ``p_hat = p b / (2 V)`` are computed with ``V = min_airspeed`` (V -> 0 at a drop start).
+    """
+
+    axes: Literal["body", "stability", "wind"] = "body"
+    moment_axes: Literal["body", "stability"] = "body"
+    coefficients: dict[str, list[Component]] = Field(default_factory=dict)
+    min_airspeed: Positive = 1.0
+
+    @model_validator(mode="after")
+    def _names(self) -> Aerodynamics:
+        allowed = COEFFICIENTS[self.axes]
+        for name in self.coefficients:
+            if name not in allowed:
+                raise ValueError(
+                    f"coefficients.{name}: unknown coefficient for axes={self.axes!r} "
+                    f"(expected one of {', '.join(allowed)})"
+                )
+        return self
+
+
+class ConstantGravity(_Strict):
+    model: Literal["constant"] = "constant"
+    g: Positive = 32.174
+
+
+class EquatorialGravity(_Strict):
+    """Effective gravity at the equator of a rotating Earth with J2.
+
+    ``g(h) = mu/r^2 (1 + 1.5 J2 (R/r)^2) - omega^2 r`` with ``r = R + h``: the radial gravity of
+    an oblate Earth at zero latitude less the centrifugal term, which is what a flat-Earth model
+    needs to follow a body co-rotating with the Earth (NESC check cases 1-3).
+    """
+
+    model: Literal["equatorial-j2"] = "equatorial-j2"
+    mu: Positive = 1.40764438e16  # ft^3/s^2 (WGS-84 3.986004418e14 m^3/s^2)
+    radius: Positive = 20925646.33  # ft (WGS-84 6378137 m)
+    j2: FiniteFloat = 1.082626684e-3
+    omega: NonNegative = 7.292115e-5  # rad/s
+
+
+class Atmosphere(_Strict):
+    """``us1976``: US Standard Atmosphere 1976 (0-47 km); ``stevens-lewis``: the book's model."""
+
+    model: Literal["us1976", "stevens-lewis"] = "us1976"
+
+
+class AircraftSpec(_Strict):
+    """A complete, validated aircraft definition (see the module docstring)."""
+
+    schema_: Literal["upsetlab.aircraft/1"] = Field(default=SCHEMA_NAME, alias="schema")
+    name: Identifier
+    description: str = ""
+    provenance: str = ""
+    units: Units = Field(default_factory=Units)
+    mass: MassProperties
+    geometry: Geometry
+    effectors: list[Effector] = Field(default_factory=list)
+    engines: list[Engine] = Field(default_factory=list)
+    aerodynamics: Aerodynamics = Field(default_factory=Aerodynamics)
+    gravity: Annotated[ConstantGravity | EquatorialGravity, Field(discriminator="model")] = Field(
+        default_factory=ConstantGravity
+    )
+    atmosphere: Atmosphere = Field(default_factory=Atmosphere)
+
+    model_config = ConfigDict(extra="forbid", strict=True, populate_by_name=True)
+
+    # -- validation ---------------------------------------------------------------------------
+    @field_validator("effectors")
+    @classmethod
+    def _unique_effectors(cls, v: list[Effector]) -> list[Effector]:
+        names = [e.name for e in v]
+        for i, n in enumerate(names):
+            if n in names[:i]:
+                raise ValueError(f"effectors[{i}].name: {n!r} is used twice")
+            if n in RESERVED_NAMES:
+                raise ValueError(
+                    f"effectors[{i}].name: {n!r} is reserved for a flight variable (choose another)"
+                )
+        return v
+
+    @model_validator(mode="after")
+    def _consistency(self) -> AircraftSpec:
+        eff = {e.name: e for e in self.effectors}
+        seen = set()
+        for i, eng in enumerate(self.engines):
+            if eng.name in seen:
+                raise ValueError(f"engines[{i}].name: {eng.name!r} is used twice")
+            seen.add(eng.name)
+            c = eng.thrust.control
+            if c not in eff:
+                raise ValueError(
+                    f"engines[{i}].thrust.control: {c!r} is not an effector "
+                    f"(effectors: {', '.join(eff) or 'none'})"
+                )
+            want = "force" if isinstance(eng.thrust, DirectThrust) else "none"
+            if eff[c].unit != want:
+                raise ValueError(
+                    f"engines[{i}].thrust.control: effector {c!r} has unit {eff[c].unit!r}, "
+                    f"a {eng.thrust.kind} thrust model needs unit {want!r}"
+                )
+        known = set(FLIGHT_INPUTS) | set(eff)
+        for coef, comps in self.aerodynamics.coefficients.items():
+            for j, comp in enumerate(comps):
+                bad = sorted(comp.input_names() - known)
+                if bad:
+                    raise ValueError(
+                        f"aerodynamics.coefficients.{coef}[{j}]: unknown input {bad[0]!r} "
+                        f"(expected a flight input {sorted(FLIGHT_INPUTS)} or an effector "
+                        f"{sorted(eff)})"
+                    )
+        return self
+
+    # -- derived ------------------------------------------------------------------------------
+    def effector(self, name: str) -> Effector:
+        for e in self.effectors:
+            if e.name == name:
+                return e
+        raise ModelDefinitionError(
+            f"effector {name!r} is not in model {self.name!r} "
+            f"(effectors: {', '.join(e.name for e in self.effectors)})"
+        )
+
+    def input_dimensions(self) -> dict[str, str]:
+        """Dimension of every aerodynamic input (flight inputs and effectors)."""
+        dims = dict(FLIGHT_INPUTS)
+        dims.update({e.name: e.unit for e in self.effectors})
+        return dims
+
+    def xcg_fraction(self) -> float | None:
+        """cg position as a fraction of cbar aft of the MAC leading edge (None if undefined)."""
+        le = self.geometry.mac_leading_edge_x
+        if le is None:
+            return None
+        return (le - self.mass.cg[0]) / self.geometry.cbar
+
+    def with_xcg_fraction(self, fraction: float) -> AircraftSpec:
+        """Copy with the cg moved to ``fraction`` of cbar aft of the MAC leading edge."""
+        le = self.geometry.mac_leading_edge_x
+        if le is None:
+            raise ModelDefinitionError(
+                f"xcg: model {self.name!r} has no geometry.mac_leading_edge_x, so a cg given as a "
+                "fraction of cbar cannot be placed (give mass.cg instead)"
+            )
+        cg = list(self.mass.cg)
+        cg[0] = le - fraction * self.geometry.cbar
+        return self.model_copy(update={"mass": self.mass.model_copy(update={"cg": cg})})
+
+    def with_effector_state(self, name: str, state: Nominal | Stuck | Degraded) -> AircraftSpec:
+        """Copy with one effector's state replaced (validated)."""
+        effs = []
+        for e in self.effectors:
+            if e.name == name:
+                e = Effector.model_validate({**e.model_dump(), "state": state.model_dump()})
+            effs.append(e)
+        self.effector(name)
+        return self.model_copy(update={"effectors": effs})
+
+    # -- files --------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data in internal units (what :meth:`save` writes)."""
+        return self.model_dump(mode="json", by_alias=True, exclude_none=True)
+
+    def to_yaml(self, header: str = "") -> str:
+        text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
+        if header:
+            text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
+        return text
+
+    def save(self, path: str | Path, header: str = "") -> Path:
+        """Write the spec as YAML (``.yaml``/``.yml``) or JSON (``.json``)."""
+        path = Path(path)
+        if path.suffix == ".json":
+            path.write_text(json.dumps(self.to_dict(), indent=1))
+        else:
+            path.write_text(self.to_yaml(header))
+        return path
+
+    @classmethod
+    def from_dict(cls, data: Any, *, source: str = "spec") -> AircraftSpec:
+        """Validate plain data (converting declared units) into a spec.
+
+        Raises
+        ------
+        ModelDefinitionError
+            One line naming the field, the value and what was expected.
+        """
+        if not isinstance(data, dict):
+            raise SpecFileError(
+                f"{source}: top level is {type(data).__name__}, expected a mapping with "
+                f"'schema: {SCHEMA_NAME}'"
+            )
+        schema = data.get("schema")
+        if schema != SCHEMA_NAME:
+            raise SpecFileError(f"{source}: field 'schema' is {schema!r}, expected {SCHEMA_NAME!r}")
+        try:
+            data = _to_internal_units(data)
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            raise ModelDefinitionError(f"{source}: {format_validation_error(exc)}") from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> AircraftSpec:
+        """Read a YAML or JSON spec file (safe loader: tags that build objects are refused)."""
+        path = Path(path)
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise SpecFileError(f"{path}: cannot read spec file ({exc})") from None
+        try:
+            data = yaml.safe_load(text)
+        except yaml.YAMLError as exc:
+            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+            raise SpecFileError(f"{path}: not a YAML/JSON spec file ({first})") from None
+        return cls.from_dict(data, source=str(path))
+
+    @classmethod
+    def json_schema(cls) -> dict[str, Any]:
+        """JSON Schema of the file format (internal or declared units alike)."""
+        schema = cls.model_json_schema(by_alias=True)
+        schema["$id"] = "https://upsetlab.invalid/schema/upsetlab.aircraft-1.json"
+        schema["title"] = "upsetlab aircraft specification (upsetlab.aircraft/1)"
+        return schema
+
+
+def format_validation_error(exc: ValidationError) -> str:
+    """One line: the first error's field path, its value and what was expected."""
+    errors = exc.errors(include_url=False)
+    e = errors[0]
+    loc = ".".join(_loc_part(p) for p in e["loc"]).replace(".[", "[")
+    msg = e["msg"]
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    value = e.get("input")
+    shown = "" if isinstance(value, dict | list) else f" (got {value!r})"
+    more = f" [+{len(errors) - 1} more error(s)]" if len(errors) > 1 else ""
+    where = f"field '{loc}': " if loc else ""
+    return f"{where}{msg}{shown}{more}"
+
+
+def _loc_part(p: Any) -> str:
+    return f"[{p}]" if isinstance(p, int) else str(p)
+
+
+# -- unit conversion on load --------------------------------------------------------------------
+_NUMBER = (int, float)
+
+
+def _scaled(value: Any, k: float) -> Any:
+    if k == 1.0:
+        return value
+    if isinstance(value, bool):
+        return value
+    if isinstance(value, _NUMBER):
+        return value * k
+    if isinstance(value, list):
+        return [_scaled(v, k) for v in value]
+    return value  # leave wrong types for the validator to report
+
+
+def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
+    """Convert a raw spec mapping from its declared units to internal units (US, rad)."""
+    units = data.get("units") or {}
+    if not isinstance(units, dict):
+        return data
+    system, angles = units.get("system", "US"), units.get("angles", "rad")
+    if system not in ("US", "SI") or angles not in ("rad", "deg"):
+        return data  # the validator names the bad field
+    if system == "US" and angles == "rad":
+        return data
+
+    def k(dim: str) -> float:
+        return factor(dim, system, angles)  # type: ignore[arg-type]
+
+    d = json.loads(json.dumps(data)) if _is_plain(data) else dict(data)
+    d["units"] = {"system": "US", "angles": "rad"}
+    mass = d.get("mass")
+    if isinstance(mass, dict):
+        mass["mass"] = _scaled(mass.get("mass"), k("mass"))
+        if isinstance(mass.get("inertia"), dict):
+            mass["inertia"] = {n: _scaled(v, k("inertia")) for n, v in mass["inertia"].items()}
+        if "cg" in mass:
+            mass["cg"] = _scaled(mass["cg"], k("length"))
+    geo = d.get("geometry")
+    if isinstance(geo, dict):
+        for n in ("S",):
+            if n in geo:
+                geo[n] = _scaled(geo[n], k("area"))
+        for n in ("b", "cbar", "moment_reference", "mac_leading_edge_x"):
+            if n in geo:
+                geo[n] = _scaled(geo[n], k("length"))
+    eff_units: dict[str, str] = {}
+    for e in d.get("effectors") or []:
+        if not isinstance(e, dict):
+            continue
+        unit = e.get("unit", "angle")
+        eff_units[str(e.get("name"))] = unit
+        ke = k(unit if unit in ("angle", "force") else "none")
+        for n in ("min", "max"):
+            if n in e:
+                e[n] = _scaled(e[n], ke)
+        if e.get("rate_limit") is not None:
+            e["rate_limit"] = _scaled(e["rate_limit"], ke)
+        st = e.get("state")
+        if isinstance(st, dict) and "position" in st:
+            st["position"] = _scaled(st["position"], ke)
+    for eng in d.get("engines") or []:
+        if not isinstance(eng, dict):
+            continue
+        if "position" in eng:
+            eng["position"] = _scaled(eng["position"], k("length"))
+        if "orientation" in eng:
+            eng["orientation"] = _scaled(eng["orientation"], k("angle"))
+        if "angular_momentum" in eng:
+            eng["angular_momentum"] = _scaled(eng["angular_momentum"], k("angular_momentum"))
+        th = eng.get("thrust")
+        if isinstance(th, dict) and th.get("kind") == "table":
+            th["altitude"] = _scaled(th.get("altitude"), k("length"))
+            th["thrust"] = _scaled(th.get("thrust"), k("force"))
+    grav = d.get("gravity")
+    if isinstance(grav, dict):
+        if "g" in grav:
+            grav["g"] = _scaled(grav["g"], k("acceleration"))
+        if "radius" in grav:
+            grav["radius"] = _scaled(grav["radius"], k("length"))
+        if "mu" in grav:
+            grav["mu"] = _scaled(grav["mu"], k("length") ** 3)
+    aero = d.get("aerodynamics")
+    if isinstance(aero, dict):
+        if "min_airspeed" in aero:
+            aero["min_airspeed"] = _scaled(aero["min_airspeed"], k("velocity"))
+        dims = dict(FLIGHT_INPUTS)
+        dims.update(eff_units)
+        kin = {n: k(dim) for n, dim in dims.items()}
+        coefs = aero.get("coefficients")
+        if isinstance(coefs, dict):
+            for name, comps in coefs.items():
+                if not isinstance(comps, list):
+                    continue
+                coefs[name] = [_convert_component(c, kin) for c in comps]
+    return d
+
+
+def _convert_component(raw: Any, kin: dict[str, float]) -> Any:
+    if not isinstance(raw, dict):
+        return raw
+    cls = COMPONENT_KINDS.get(raw.get("kind"))
+    if cls is None:
+        return raw
+    try:
+        comp = cls.model_validate(raw)
+    except ValidationError:
+        return raw  # reported with its full path by the outer validation
+    return comp.converted(kin).model_dump(mode="json", exclude_none=True)
+
+
+def _is_plain(data: Any) -> bool:
+    try:
+        json.dumps(data, allow_nan=True)
+        return True
+    except (TypeError, ValueError):
+        return False
