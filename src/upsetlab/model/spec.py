@@ -109,15 +109,16 @@ class Inertia(_Strict):
     @model_validator(mode="after")
     def _physical(self) -> Inertia:
         eig = np.linalg.eigvalsh(self.tensor())
+        shown = eig.round(6).tolist()
         if eig[0] <= 0:
             raise ValueError(
-                f"inertia: tensor is not positive definite (principal moments {eig.round(6).tolist()}); "
+                f"inertia: tensor is not positive definite (principal moments {shown}); "
                 "check the signs of the products of inertia"
             )
         a, b, c = eig
         if a + b < c * (1 - 1e-9):
             raise ValueError(
-                f"inertia: principal moments {eig.round(6).tolist()} violate the triangle inequality "
+                f"inertia: principal moments {shown} violate the triangle inequality "
                 f"({a:.6g} + {b:.6g} < {c:.6g}); no rigid body has them"
             )
         return self
@@ -432,12 +433,17 @@ class AircraftSpec(_Strict):
 
     def with_effector_state(self, name: str, state: Nominal | Stuck | Degraded) -> AircraftSpec:
         """Copy with one effector's state replaced (validated)."""
+        self.effector(name)
         effs = []
         for e in self.effectors:
             if e.name == name:
-                e = Effector.model_validate({**e.model_dump(), "state": state.model_dump()})
+                try:
+                    e = Effector.model_validate({**e.model_dump(), "state": state.model_dump()})
+                except ValidationError as exc:
+                    raise ModelDefinitionError(
+                        f"effector {name!r}: {format_validation_error(exc)}"
+                    ) from None
             effs.append(e)
-        self.effector(name)
         return self.model_copy(update={"effectors": effs})
 
     # -- files --------------------------------------------------------------------------------

@@ -1,0 +1,325 @@
+"""Compiled numeric models: CasADi functions of the equations, with exact derivatives.
+
+:func:`compile_model` turns an :class:`~upsetlab.model.spec.AircraftSpec` into a
+:class:`CompiledModel` holding two :class:`System` objects built from the one definition in
+:mod:`upsetlab.model.equations`:
+
+* ``model.steady`` - the nine-state steady-motion system (altitude is a parameter);
+* ``model.sim`` - the simulation system (12 rigid-body states plus engine and actuator states).
+
+Each system evaluates ``f(x, u, p)``, the outputs, the Jacobians ``A = df/dx``, ``B = df/du``,
+``df/dp``, output Jacobians, directional derivatives of any order, and batches of points.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from upsetlab.errors import InputError
+from upsetlab.model.backend import CASADI, NUMPY
+from upsetlab.model.equations import (
+    OUTPUTS,
+    STATES_SIM,
+    STATES_STEADY,
+    AircraftEquations,
+    ParameterInfo,
+)
+from upsetlab.model.spec import AircraftSpec
+
+
+def _names_index(names: Sequence[str]) -> dict[str, int]:
+    return {n: i for i, n in enumerate(names)}
+
+
+@dataclass
+class System:
+    """A compiled system ``xdot = f(x, u, p)``, ``y = g(x, u, p)``.
+
+    Attributes
+    ----------
+    states, controls, params, outputs
+        Names, in vector order.
+    nominal
+        Nominal parameter vector (from the spec).
+    """
+
+    states: tuple[str, ...]
+    controls: tuple[str, ...]
+    params: tuple[str, ...]
+    outputs: tuple[str, ...]
+    nominal: np.ndarray
+    param_info: tuple[ParameterInfo, ...]
+    x_sym: ca.SX
+    u_sym: ca.SX
+    p_sym: ca.SX
+    f_expr: ca.SX
+    y_expr: ca.SX
+    steady: bool
+    _fun: dict[str, ca.Function] = field(default_factory=dict, repr=False)
+    _maps: dict[tuple[str, int], ca.Function] = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        x, u, p, f, y = self.x_sym, self.u_sym, self.p_sym, self.f_expr, self.y_expr
+        self._fun["f"] = ca.Function("f", [x, u, p], [f], ["x", "u", "p"], ["xdot"])
+        self._fun["y"] = ca.Function("y", [x, u, p], [y], ["x", "u", "p"], ["y"])
+        self._fun["fy"] = ca.Function("fy", [x, u, p], [f, y])
+        self._fun["fjac"] = ca.Function(
+            "fjac",
+            [x, u, p],
+            [f, ca.jacobian(f, x), ca.jacobian(f, u)],
+            ["x", "u", "p"],
+            ["f", "A", "B"],
+        )
+        self._fun["dfdp"] = ca.Function("dfdp", [x, u, p], [ca.jacobian(f, p)])
+        self._fun["yjac"] = ca.Function(
+            "yjac", [x, u, p], [y, ca.jacobian(y, x), ca.jacobian(y, u)]
+        )
+        self.index_x = _names_index(self.states)
+        self.index_u = _names_index(self.controls)
+        self.index_p = _names_index(self.params)
+        self.index_y = _names_index(self.outputs)
+
+    # -- vectors ---------------------------------------------------------------------------------
+    @property
+    def nx(self) -> int:
+        return len(self.states)
+
+    @property
+    def nu(self) -> int:
+        return len(self.controls)
+
+    @property
+    def n_p(self) -> int:
+        return len(self.params)
+
+    def param_vector(self, overrides: Mapping[str, float] | None = None, **kw: float) -> np.ndarray:
+        """Nominal parameters with some replaced by name.
+
+        Raises
+        ------
+        InputError
+            For an unknown parameter name (the message lists the known ones).
+        """
+        p = self.nominal.copy()
+        for name, value in {**(overrides or {}), **kw}.items():
+            if name not in self.index_p:
+                raise InputError(
+                    f"parameter {name!r} is not a parameter of this model "
+                    f"(parameters: {', '.join(self.params)})"
+                )
+            p[self.index_p[name]] = float(value)
+        return p
+
+    def vector(self, kind: str, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:
+        """A state (``kind='x'``) or control (``'u'``) vector from a mapping of names."""
+        names = {"x": self.states, "u": self.controls}[kind]
+        unknown = set(values) - set(names)
+        if unknown:
+            what = "state" if kind == "x" else "control"
+            raise InputError(
+                f"{what} {sorted(unknown)[0]!r} is not in this model ({what}s: {', '.join(names)})"
+            )
+        return np.array([float(values.get(n, default)) for n in names])
+
+    def _p(self, p) -> np.ndarray:
+        return self.nominal if p is None else np.asarray(p, dtype=float)
+
+    # -- evaluation ------------------------------------------------------------------------------
+    def f(self, x, u, p=None) -> np.ndarray:
+        """State derivative ``f(x, u, p)`` (1-D array)."""
+        return np.asarray(self._fun["f"](x, u, self._p(p))).ravel()
+
+    def output_vector(self, x, u, p=None) -> np.ndarray:
+        return np.asarray(self._fun["y"](x, u, self._p(p))).ravel()
+
+    def outputs_of(self, x, u, p=None) -> dict[str, float]:
+        """Outputs by name (angles in rad)."""
+        return dict(zip(self.outputs, self.output_vector(x, u, p).tolist(), strict=True))
+
+    def jacobians(self, x, u, p=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(f, A, B)``: derivative and exact Jacobians w.r.t. states and controls."""
+        f, A, B = self._fun["fjac"](x, u, self._p(p))
+        return np.asarray(f).ravel(), np.asarray(A), np.asarray(B)
+
+    def dfdp(self, x, u, p=None) -> np.ndarray:
+        """Exact Jacobian of ``f`` w.r.t. the parameters (nx x np)."""
+        return np.asarray(self._fun["dfdp"](x, u, self._p(p)))
+
+    def output_jacobians(self, x, u, p=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(y, C, D)`` for all outputs."""
+        y, C, D = self._fun["yjac"](x, u, self._p(p))
+        return np.asarray(y).ravel(), np.asarray(C), np.asarray(D)
+
+    def directional(self, x, u, p, dx, du=None, dp=None, order: int = 1) -> np.ndarray:
+        """``d^k/dt^k f(x + t dx, u + t du, p + t dp)`` at ``t = 0`` (exact, any order)."""
+        key = f"dir{order}"
+        if key not in self._fun:
+            t = ca.SX.sym("t")
+            vx = ca.SX.sym("vx", self.nx)
+            vu = ca.SX.sym("vu", self.nu)
+            vp = ca.SX.sym("vp", self.n_p)
+            fx = ca.substitute(
+                self.f_expr,
+                ca.vertcat(self.x_sym, self.u_sym, self.p_sym),
+                ca.vertcat(self.x_sym + t * vx, self.u_sym + t * vu, self.p_sym + t * vp),
+            )
+            d = fx
+            for _ in range(order):
+                d = ca.jacobian(d, t)
+            d = ca.substitute(d, t, 0.0)
+            self._fun[key] = ca.Function(key, [self.x_sym, self.u_sym, self.p_sym, vx, vu, vp], [d])
+        du = np.zeros(self.nu) if du is None else du
+        dp = np.zeros(self.n_p) if dp is None else dp
+        return np.asarray(self._fun[key](x, u, self._p(p), dx, du, dp)).ravel()
+
+    # -- batches ---------------------------------------------------------------------------------
+    def _mapped(self, which: str, n: int) -> ca.Function:
+        key = (which, n)
+        if key not in self._maps:
+            self._maps[key] = self._fun[which].map(n, "thread", 2)
+        return self._maps[key]
+
+    def batch_f(self, X, U, P=None) -> np.ndarray:
+        """``f`` at many points: rows of ``X`` (N x nx), ``U`` (N x nu), ``P`` (N x np or one)."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        U = np.atleast_2d(np.asarray(U, dtype=float))
+        n = X.shape[0]
+        P = self.nominal if P is None else np.asarray(P, dtype=float)
+        P = np.broadcast_to(P, (n, self.n_p)) if P.ndim == 1 else P
+        U = np.broadcast_to(U, (n, self.nu))
+        out = self._mapped("f", n)(X.T, U.T, P.T)
+        return np.asarray(out).T
+
+    def batch_outputs(self, X, U, P=None) -> np.ndarray:
+        """Outputs at many points (N x ny)."""
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        n = X.shape[0]
+        U = np.broadcast_to(np.atleast_2d(np.asarray(U, dtype=float)), (n, self.nu))
+        P = self.nominal if P is None else np.asarray(P, dtype=float)
+        P = np.broadcast_to(P, (n, self.n_p)) if P.ndim == 1 else P
+        return np.asarray(self._mapped("y", n)(X.T, U.T, P.T)).T
+
+
+class CompiledModel:
+    """An aircraft specification compiled into numeric functions.
+
+    Use :func:`compile_model`. Attributes ``steady`` and ``sim`` are :class:`System` objects;
+    ``equations`` evaluates the same definition over NumPy (:meth:`evaluate_numpy`) or SymPy
+    (:meth:`equations_latex`).
+    """
+
+    def __init__(self, spec: AircraftSpec) -> None:
+        t0 = time.perf_counter()
+        self.spec = spec
+        self.equations = AircraftEquations(spec)
+        self.steady = self._build(steady=True)
+        self.sim = self._build(steady=False)
+        self.compile_seconds = time.perf_counter() - t0
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def controls(self) -> tuple[str, ...]:
+        return tuple(self.equations.controls)
+
+    def _build(self, *, steady: bool) -> System:
+        eq = self.equations
+        states = STATES_STEADY if steady else STATES_SIM + tuple(eq.aux_states)
+        pinfo = eq.params_steady if steady else eq.params_sim
+        x = ca.SX.sym("x", len(states))
+        u = ca.SX.sym("u", len(eq.controls))
+        p = ca.SX.sym("p", len(pinfo))
+        xd = {n: x[i] for i, n in enumerate(states)}
+        ud = {n: u[i] for i, n in enumerate(eq.controls)}
+        pd = {q.name: p[i] for i, q in enumerate(pinfo)}
+        aux = {n: xd[n] for n in eq.aux_states} if not steady else None
+        der, out = eq.evaluate(CASADI, xd, ud, pd, steady=steady, aux=aux)
+        f = ca.vertcat(*[der[n] for n in states])
+        y = ca.vertcat(*[out[n] for n in OUTPUTS])
+        return System(
+            states=tuple(states),
+            controls=tuple(eq.controls),
+            params=tuple(q.name for q in pinfo),
+            outputs=OUTPUTS,
+            nominal=np.array([q.nominal for q in pinfo], dtype=float),
+            param_info=tuple(pinfo),
+            x_sym=x,
+            u_sym=u,
+            p_sym=p,
+            f_expr=f,
+            y_expr=y,
+            steady=steady,
+        )
+
+    # -- other backends ------------------------------------------------------------------------
+    def evaluate_numpy(
+        self,
+        x: Mapping[str, Any],
+        u: Mapping[str, Any],
+        p: Mapping[str, Any] | None = None,
+        *,
+        steady: bool = True,
+    ) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
+        """The same equations over NumPy: arrays in ``x``/``u``/``p`` broadcast (vectorized)."""
+        sysm = self.steady if steady else self.sim
+        prm = dict(zip(sysm.params, sysm.nominal.tolist(), strict=True))
+        prm.update(p or {})
+        aux = {n: x[n] for n in self.equations.aux_states} if not steady else None
+        return self.equations.evaluate(NUMPY, x, u, prm, steady=steady, aux=aux)
+
+    def equations_latex(self, *, steady: bool = True) -> str:
+        """LaTeX of the state equations (tables appear as named functions of their inputs)."""
+        return equations_latex(self, steady=steady)
+
+    def describe(self) -> dict[str, Any]:
+        """Names and sizes of the systems (for ``models show``)."""
+        return {
+            "name": self.spec.name,
+            "steady_states": list(self.steady.states),
+            "sim_states": list(self.sim.states),
+            "controls": list(self.controls),
+            "parameters": {q.name: q.nominal for q in self.steady.param_info},
+            "outputs": list(OUTPUTS),
+        }
+
+
+def compile_model(spec: AircraftSpec) -> CompiledModel:
+    """Compile a specification into a :class:`CompiledModel`."""
+    return CompiledModel(spec)
+
+
+def equations_latex(model: CompiledModel, *, steady: bool = True) -> str:
+    """LaTeX of the equations of motion of ``model`` (SymPy backend, same definition)."""
+    import sympy as sp
+
+    from upsetlab.model.backend import SYMPY
+
+    eq = model.equations
+    sysm = model.steady if steady else model.sim
+    sym = {n: sp.Symbol(_latex_name(n)) for n in (*sysm.states, *sysm.controls, *sysm.params)}
+    xd = {n: sym[n] for n in sysm.states}
+    ud = {n: sym[n] for n in sysm.controls}
+    # numeric nominal values for the parameters keep the expressions readable but exact in form
+    pd = {n: sym[n] for n in sysm.params}
+    aux = {n: xd[n] for n in eq.aux_states} if not steady else None
+    der, _ = eq.evaluate(SYMPY, xd, ud, pd, steady=steady, aux=aux)
+    lines = []
+    for n in sysm.states:
+        lhs = sp.latex(sp.Symbol(r"\dot{" + _latex_name(n) + "}"))
+        lines.append(f"{lhs} &= {sp.latex(der[n])}")
+    return "\\begin{aligned}\n" + " \\\\\n".join(lines) + "\n\\end{aligned}"
+
+
+def _latex_name(n: str) -> str:
+    greek = {"phi", "theta", "psi", "alpha", "beta", "gamma"}
+    if n in greek:
+        return "\\" + n
+    return n.replace(".", "_")

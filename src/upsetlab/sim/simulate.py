@@ -1,0 +1,418 @@
+"""Open-loop simulation of a compiled aircraft model.
+
+Two integrators share one front function, :func:`simulate`:
+
+* ``method="rk4"`` - fixed-step classical Runge-Kutta, compiled: the RK4 step is a CasADi
+  function and whole chunks of steps run in one call (``mapaccum``), without Python in the loop;
+* ``method="RK45" | "DOP853" | "LSODA" | "Radau" | "BDF"`` - adaptive, by
+  :func:`scipy.integrate.solve_ivp` on the compiled right-hand side (exact Jacobian given to the
+  implicit methods), with events located by root finding.
+
+Effector commands are constants, functions of time, or tables ``(times, values)`` (linear,
+held at the ends). Engine and actuator states start in equilibrium with the initial commands
+unless given. A run stops at the end time, at ground contact (``h <= 0``) or at a user event.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from upsetlab.errors import InputError
+from upsetlab.model.compiled import CompiledModel, System
+
+ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
+ADAPTIVE = ("RK45", "RK23", "DOP853", "LSODA", "Radau", "BDF")
+
+
+@dataclass
+class SimulationResult:
+    """A simulated trajectory with named channels.
+
+    Attributes
+    ----------
+    time
+        Sample times, s.
+    channels
+        Name -> array: every state, every output (``V``, ``alpha``, ``beta``, ``gamma``, ...)
+        and every effector command.
+    stop_reason
+        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+    """
+
+    time: np.ndarray
+    channels: dict[str, np.ndarray]
+    stop_reason: str
+    method: str
+    model: str
+    wall_seconds: float = 0.0
+    events: list[dict[str, Any]] = field(default_factory=list)
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.channels[name]
+
+    def final(self) -> dict[str, float]:
+        """Last sample of every channel."""
+        return {k: float(v[-1]) for k, v in self.channels.items()}
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "model": self.model,
+            "method": self.method,
+            "stop_reason": self.stop_reason,
+            "events": self.events,
+            "time": self.time.tolist(),
+            "channels": {k: v.tolist() for k, v in self.channels.items()},
+        }
+
+    def to_dataframe(self):
+        """Channels as a pandas DataFrame indexed by time."""
+        import pandas as pd
+
+        df = pd.DataFrame(self.channels, index=pd.Index(self.time, name="time"))
+        return df
+
+    def to_csv(self, path) -> None:
+        self.to_dataframe().to_csv(path)
+
+    def summary(self) -> dict[str, Any]:
+        """Initial and final values of the main channels, and extremes."""
+        keys = [k for k in ("V", "alpha", "beta", "theta", "phi", "psi", "h", "q", "n_z")
+                if k in self.channels]  # fmt: skip
+        return {
+            "duration": float(self.time[-1] - self.time[0]),
+            "samples": int(self.time.size),
+            "stop_reason": self.stop_reason,
+            "initial": {k: float(self.channels[k][0]) for k in keys},
+            "final": {k: float(self.channels[k][-1]) for k in keys},
+            "min": {k: float(np.min(self.channels[k])) for k in keys},
+            "max": {k: float(np.max(self.channels[k])) for k in keys},
+        }
+
+
+def initial_state(model: CompiledModel, values: Mapping[str, float],
+                  controls: Mapping[str, float] | None = None) -> np.ndarray:  # fmt: skip
+    """Simulation state vector from named values.
+
+    Velocity may be given as body components ``u, v, w`` or as ``V`` with ``alpha`` and
+    ``beta``; ``h`` (or ``altitude``) is altitude in ft. Engine and actuator states not given
+    are set in equilibrium with ``controls``.
+
+    Raises
+    ------
+    InputError
+        For an unknown name, or velocity given both ways.
+    """
+    sysm = model.sim
+    vals = dict(values)
+    if "altitude" in vals:
+        vals["h"] = vals.pop("altitude")
+    wind = {k: vals.pop(k) for k in ("V", "alpha", "beta") if k in vals}
+    if wind:
+        if any(k in vals for k in ("u", "v", "w")):
+            raise InputError("initial: give the velocity as V/alpha/beta or as u/v/w, not both")
+        if "V" not in wind:
+            raise InputError("initial: alpha/beta given without V (airspeed, ft/s)")
+        V, a, b = wind["V"], wind.get("alpha", 0.0), wind.get("beta", 0.0)
+        vals["u"] = V * math.cos(a) * math.cos(b)
+        vals["v"] = V * math.sin(b)
+        vals["w"] = V * math.sin(a) * math.cos(b)
+    if controls is not None:
+        for k, v in model.equations.equilibrium_aux(_complete_controls(model, controls)).items():
+            vals.setdefault(k, v)
+    return sysm.vector("x", vals)
+
+
+def _complete_controls(model: CompiledModel, controls: Mapping[str, Any]) -> dict[str, float]:
+    out = {}
+    for n in model.controls:
+        c = controls.get(n, 0.0)
+        out[n] = float(_control_sampler(n, c)(np.array([0.0]))[0])
+    return out
+
+
+def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.ndarray]:
+    if isinstance(spec, int | float) and not isinstance(spec, bool):
+        value = float(spec)
+        return lambda t: np.full(np.shape(t), value)
+    if isinstance(spec, tuple) and len(spec) == 2:
+        ts, vs = np.asarray(spec[0], dtype=float), np.asarray(spec[1], dtype=float)
+        if ts.ndim != 1 or ts.shape != vs.shape or ts.size < 1 or np.any(np.diff(ts) <= 0):
+            raise InputError(
+                f"controls.{name}: a table must be (times, values) of equal length with "
+                "strictly increasing times"
+            )
+        return lambda t: np.interp(t, ts, vs)
+    if callable(spec):
+
+        def sample(t: np.ndarray) -> np.ndarray:
+            try:
+                out = np.asarray(spec(t), dtype=float)
+                if out.shape == np.shape(t):
+                    return out
+            except Exception:  # noqa: BLE001 - fall back to point-by-point calls
+                pass
+            return np.array([float(spec(float(ti))) for ti in np.ravel(t)]).reshape(np.shape(t))
+
+        return sample
+    raise InputError(
+        f"controls.{name}: {spec!r} is not a number, a function of time or a (times, values) table"
+    )
+
+
+def _rk4_step(sysm: System) -> ca.Function:
+    x, p = sysm.x_sym, sysm.p_sym
+    u0 = ca.SX.sym("u0", sysm.nu)
+    uh = ca.SX.sym("uh", sysm.nu)
+    u1 = ca.SX.sym("u1", sysm.nu)
+    h = ca.SX.sym("h")
+    f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
+    k1 = f(x, u0, p)
+    k2 = f(x + 0.5 * h * k1, uh, p)
+    k3 = f(x + 0.5 * h * k2, uh, p)
+    k4 = f(x + h * k3, u1, p)
+    xn = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return ca.Function("rk4", [x, u0, uh, u1, p, h], [xn])
+
+
+class _Stepper:
+    """Cached compiled RK4 chunks for one system."""
+
+    def __init__(self, sysm: System) -> None:
+        self.step = _rk4_step(sysm)
+        self.chunks: dict[int, ca.Function] = {}
+
+    def chunk(self, n: int) -> ca.Function:
+        if n not in self.chunks:
+            self.chunks[n] = self.step.mapaccum("rk4_chunk", n)
+        return self.chunks[n]
+
+
+def _stepper(model: CompiledModel) -> _Stepper:
+    st = getattr(model.sim, "_rk4_stepper", None)
+    if st is None:
+        st = _Stepper(model.sim)
+        model.sim._rk4_stepper = st  # type: ignore[attr-defined]
+    return st
+
+
+def simulate(
+    model: CompiledModel,
+    initial: Mapping[str, float] | np.ndarray,
+    controls: Mapping[str, ControlSpec] | None = None,
+    duration: float = 10.0,
+    *,
+    dt: float = 0.01,
+    method: str = "rk4",
+    params: Mapping[str, float] | None = None,
+    events: Sequence[Callable[[float, np.ndarray], float]] = (),
+    stop_at_ground: bool = True,
+    rtol: float = 1e-8,
+    atol: float = 1e-8,
+    progress: Callable[[float], None] | None = None,
+    chunk_steps: int = 500,
+) -> SimulationResult:
+    """Simulate the model open loop.
+
+    Parameters
+    ----------
+    model
+        A compiled model.
+    initial
+        Initial simulation state: a full vector, or named values (see :func:`initial_state`).
+    controls
+        Effector commands by name: constant, ``f(t)`` or ``(times, values)``; missing ones are 0.
+    duration
+        Simulated time, s.
+    dt
+        Step (``rk4``) or output interval (adaptive methods), s.
+    method
+        ``"rk4"`` or one of the :func:`scipy.integrate.solve_ivp` methods.
+    params
+        Parameter overrides by name (mass, x_cg, ``elevator.stuck``, ...).
+    events
+        Functions ``g(t, x)``; the run stops where one changes sign.
+    stop_at_ground
+        Stop at ``h = 0`` (ground contact), located between samples.
+    progress
+        Called with the fraction done after each chunk (for progress bars).
+
+    Returns
+    -------
+    SimulationResult
+    """
+    import time as _time
+
+    if not (isinstance(duration, int | float) and math.isfinite(duration) and duration > 0):
+        raise InputError(f"duration: {duration!r} is not a positive number of seconds")
+    if not (isinstance(dt, int | float) and math.isfinite(dt) and 0 < dt <= duration):
+        raise InputError(f"dt: {dt!r} must be a positive step no larger than the duration")
+    controls = dict(controls or {})
+    unknown = set(controls) - set(model.controls)
+    if unknown:
+        raise InputError(
+            f"controls: {sorted(unknown)[0]!r} is not an effector of {model.name!r} "
+            f"(effectors: {', '.join(model.controls)})"
+        )
+    samplers = [_control_sampler(n, controls.get(n, 0.0)) for n in model.controls]
+    sysm = model.sim
+    if isinstance(initial, Mapping):
+        x0 = initial_state(model, initial, controls)
+    else:
+        x0 = np.asarray(initial, dtype=float).ravel()
+        if x0.size != sysm.nx:
+            raise InputError(f"initial: {x0.size} values given, the model has {sysm.nx} states")
+    if not np.all(np.isfinite(x0)):
+        raise InputError("initial: state has non-finite values")
+    p = sysm.param_vector(params)
+
+    def u_at(t: np.ndarray) -> np.ndarray:
+        return np.stack([s(t) for s in samplers], axis=0) if samplers else np.zeros((0, t.size))
+
+    wall0 = _time.perf_counter()
+    ih = sysm.index_x["h"]
+    if method == "rk4":
+        t, X, reason, evlog = _run_rk4(model, x0, u_at, p, duration, dt, events,
+                                       stop_at_ground, ih, progress, chunk_steps)  # fmt: skip
+    elif method in ADAPTIVE:
+        t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
+                                            stop_at_ground, ih, method, rtol, atol)  # fmt: skip
+    else:
+        raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
+    U = u_at(t)
+    Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
+    channels: dict[str, np.ndarray] = {}
+    for i, n in enumerate(sysm.outputs):
+        channels[n] = Y[:, i]
+    for i, n in enumerate(sysm.states):
+        channels[n] = X[:, i]
+    for i, n in enumerate(model.controls):
+        channels[f"{n}_cmd"] = U[i]
+    return SimulationResult(
+        time=t, channels=channels, stop_reason=reason, method=method, model=model.name,
+        wall_seconds=_time.perf_counter() - wall0, events=evlog,
+    )  # fmt: skip
+
+
+def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk):
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
+        n_steps = int(math.ceil(duration / dt))
+    stepper = _stepper(model)
+    times = [np.array([0.0])]
+    states = [x0[None, :]]
+    x = x0
+    done = 0
+    reason = "end time reached"
+    evlog: list[dict[str, Any]] = []
+    prev_g = [float(e(0.0, x0)) for e in events]
+    while done < n_steps:
+        n = min(chunk, n_steps - done)
+        tk = (done + np.arange(n)) * dt
+        U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        P = np.repeat(p[:, None], n, axis=1)
+        Xc = np.asarray(stepper.chunk(n)(x, U0, Uh, U1, P, dt)).T  # n x nx
+        tc = tk + dt
+        stop = None
+        bad = ~np.all(np.isfinite(Xc), axis=1)
+        if bad.any():
+            k = int(np.argmax(bad))
+            Xc, tc = Xc[:k], tc[:k]
+            reason = f"non-finite state at t={float(tk[k] + dt):.6g} s (model left its domain)"
+            stop = "nan"
+        if stop_at_ground and stop is None:
+            below = Xc[:, ih] <= 0.0
+            if below.any() and x0[ih] > 0.0:
+                k = int(np.argmax(below))
+                xa = x if k == 0 else Xc[k - 1]
+                ta = tc[k] - dt
+                xb = Xc[k]
+                s = xa[ih] / (xa[ih] - xb[ih])
+                xc = xa + s * (xb - xa)
+                Xc = np.vstack([Xc[:k], xc[None, :]])
+                tc = np.append(tc[:k], ta + s * dt)
+                reason = f"ground contact at t={tc[-1]:.6g} s"
+                stop = "ground"
+        if events and stop is None:
+            for k in range(Xc.shape[0]):
+                for j, e in enumerate(events):
+                    g = float(e(float(tc[k]), Xc[k]))
+                    if np.sign(g) != np.sign(prev_g[j]) and prev_g[j] != 0.0:
+                        xa = x if k == 0 else Xc[k - 1]
+                        s = prev_g[j] / (prev_g[j] - g)
+                        xe = xa + s * (Xc[k] - xa)
+                        te = tc[k] - dt + s * dt
+                        evlog.append({"event": j, "time": te})
+                        Xc = np.vstack([Xc[:k], xe[None, :]])
+                        tc = np.append(tc[:k], te)
+                        reason = f"event {j} at t={te:.6g} s"
+                        stop = "event"
+                        break
+                    prev_g[j] = g
+                if stop:
+                    break
+        times.append(tc)
+        states.append(Xc)
+        if Xc.shape[0]:
+            x = Xc[-1]
+        done += n
+        if progress is not None:
+            progress(min(1.0, done / n_steps))
+        if stop:
+            break
+    return np.concatenate(times), np.vstack(states), reason, evlog
+
+
+def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, method, rtol,
+                  atol):  # fmt: skip
+    from scipy.integrate import solve_ivp
+
+    sysm = model.sim
+
+    def rhs(t, x):
+        return sysm.f(x, u_at(np.array([t]))[:, 0], p)
+
+    def jac(t, x):
+        return sysm.jacobians(x, u_at(np.array([t]))[:, 0], p)[1]
+
+    evs = []
+    if stop_at_ground and x0[ih] > 0.0:
+
+        def ground(t, x):
+            return x[ih]
+
+        ground.terminal = True  # type: ignore[attr-defined]
+        ground.direction = -1  # type: ignore[attr-defined]
+        evs.append(ground)
+    for e in events:
+
+        def ev(t, x, e=e):
+            return float(e(t, x))
+
+        ev.terminal = True  # type: ignore[attr-defined]
+        evs.append(ev)
+    t_eval = np.arange(0.0, duration + 0.5 * dt, dt)
+    t_eval = t_eval[t_eval <= duration]
+    kw = {"jac": jac} if method in ("Radau", "BDF", "LSODA") else {}
+    sol = solve_ivp(rhs, (0.0, duration), x0, method=method, t_eval=t_eval, events=evs or None,
+                    rtol=rtol, atol=atol, **kw)  # fmt: skip
+    t, X = sol.t, sol.y.T
+    reason = "end time reached" if sol.status == 0 else sol.message
+    evlog: list[dict[str, Any]] = []
+    if sol.status == 1 and sol.t_events is not None:
+        for j, te in enumerate(sol.t_events):
+            if len(te):
+                name = "ground" if (stop_at_ground and x0[ih] > 0.0 and j == 0) else "event"
+                evlog.append({"event": name, "time": float(te[0])})
+                t = np.append(t, te[0])
+                X = np.vstack([X, sol.y_events[j][0][None, :]])
+                reason = (f"ground contact at t={te[0]:.6g} s" if name == "ground"
+                          else f"event at t={te[0]:.6g} s")  # fmt: skip
+    elif sol.status < 0:
+        reason = f"integration failed: {sol.message}"
+    return t, X, reason, evlog
