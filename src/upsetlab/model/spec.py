@@ -318,8 +318,8 @@ class EquatorialGravity(_Strict):
     """
 
     model: Literal["equatorial-j2"] = "equatorial-j2"
-    mu: Positive = 1.40764438e16  # ft^3/s^2 (WGS-84 3.986004418e14 m^3/s^2)
-    radius: Positive = 20925646.33  # ft (WGS-84 6378137 m)
+    mu: Positive = 1.4076441757205108e16  # ft^3/s^2 (WGS-84 3.986004418e14 m^3/s^2)
+    radius: Positive = 20925646.325459316  # ft (WGS-84 6378137 m)
     j2: FiniteFloat = 1.082626684e-3
     omega: NonNegative = 7.292115e-5  # rad/s
 
