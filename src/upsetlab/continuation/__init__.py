@@ -1,1 +1,33 @@
-"""upsetlab.continuation."""
+"""Generic continuation and bifurcation engine for F(y, mu) = 0.
+
+Front functions
+---------------
+continuation(fun, y0, mu0, mu_range, *, method="arclength", direction=1, options=None, args=())
+    One-parameter branch with folds, Hopf points, branch points and events located.
+switch_branch(branch, point, *, direction=1, mu_range=None, options=None)
+    The other branch through a located branch point.
+continuation2(fun, point, mu_range, mu2_range, *, args, mu2_index, ...)
+    Fold or Hopf curve in two parameters, with cusp and Bogdanov-Takens points.
+
+See docs/continuation.md.
+"""
+
+from __future__ import annotations
+
+from .api import METHODS, continuation, switch_branch
+from .branch import Branch, SpecialPoint
+from .options import ContinuationOptions
+from .problem import ContinuationProblem, FiniteDifferenceWarning
+from .twopar import continuation2
+
+__all__ = [
+    "METHODS",
+    "Branch",
+    "ContinuationOptions",
+    "ContinuationProblem",
+    "FiniteDifferenceWarning",
+    "SpecialPoint",
+    "continuation",
+    "continuation2",
+    "switch_branch",
+]

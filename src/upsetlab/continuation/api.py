@@ -1,0 +1,253 @@
+"""Front functions: :func:`continuation` and :func:`switch_branch`."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from .branch import Branch, SpecialPoint
+from .core import Tracker, hopf_test_sign, make_weights, null_tangent, start_point, tangent
+from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
+from .options import ContinuationOptions
+from .problem import ContinuationProblem
+
+__all__ = ["continuation", "switch_branch", "METHODS"]
+
+METHODS = ("natural", "nrs", "kwatny-chang", "arclength")
+
+
+def _check_range(mu_range: Any) -> tuple[float, float]:
+    try:
+        lo, hi = (float(v) for v in mu_range)
+    except Exception as exc:  # noqa: BLE001
+        raise InputError(f"mu_range={mu_range!r}: expected a pair (mu_min, mu_max)") from exc
+    if not (math.isfinite(lo) and math.isfinite(hi)) or lo >= hi:
+        raise InputError(f"mu_range={mu_range!r}: expected finite mu_min < mu_max")
+    return lo, hi
+
+
+def _prepare_options(
+    options: ContinuationOptions | Mapping[str, Any] | None, mu_range: tuple[float, float]
+) -> ContinuationOptions:
+    opts = ContinuationOptions.from_any(options)
+    opts.validate()
+    if opts.dmu is None:
+        opts.dmu = (mu_range[1] - mu_range[0]) / 50.0
+    if opts.dmu_min is None:
+        opts.dmu_min = opts.dmu * 1e-3
+    if opts.dmu_min > opts.dmu:
+        raise InputError(
+            f"options.dmu_min={opts.dmu_min!r}: expected dmu_min <= dmu ({opts.dmu})"
+        )
+    return opts
+
+
+def _problem(fun: Any, n: int, args: Sequence[Any], stability: Any) -> ContinuationProblem:
+    if isinstance(fun, ContinuationProblem):
+        return fun
+    return ContinuationProblem(fun, n, args=args, stability=stability)
+
+
+def continuation(
+    fun: Any,
+    y0: Any,
+    mu0: float,
+    mu_range: tuple[float, float],
+    *,
+    method: str = "arclength",
+    direction: int = 1,
+    options: ContinuationOptions | Mapping[str, Any] | None = None,
+    args: Sequence[Any] = (),
+    stability: Any = None,
+) -> Branch:
+    """Continue the solutions of F(y, mu) = 0 in mu and locate its special points.
+
+    Parameters
+    ----------
+    fun : callable, casadi.Function, (expr, y, mu) triple or ContinuationProblem
+        ``fun(y, mu, *args)`` returning the n residuals, written with NumPy-style operations
+        (it is traced with CasADi symbols for exact derivatives; if that fails a
+        :class:`~upsetlab.continuation.problem.FiniteDifferenceWarning` is issued and finite
+        differences are used).
+    y0 : array_like, shape (n,)
+        Starting guess; it is corrected by Newton at ``mu0`` first.
+    mu0 : float
+        Starting parameter value (inside ``mu_range``).
+    mu_range : (float, float)
+        The run stops when the branch leaves this interval.
+    method : {"arclength", "kwatny-chang", "nrs", "natural"}
+        ``"arclength"``: Keller pseudo-arclength with AUTO-like step control (default).
+        ``"kwatny-chang"``: the method of the paper (cubic approximation, NRS near folds).
+        ``"nrs"``: natural parameter with Newton-Raphson-Seydel passage of folds.
+        ``"natural"``: Newton in mu; stops at the first fold.
+    direction : {1, -1}
+        Initial direction of the parameter.
+    options : ContinuationOptions or dict, optional
+        Step sizes, tolerances, limits, detection flags, events (see ContinuationOptions).
+    args : tuple
+        Extra arguments of ``fun``.
+    stability : None, int or callable
+        Stability matrix: dF/dy (None), its leading ``k x k`` block, or ``stability(y, mu,
+        *args)`` returning A (control systems).
+
+    Returns
+    -------
+    Branch
+        Points, stability, special points (folds, Hopf and branch points, events, endpoints)
+        and ``stop_reason``.  Never raises on a failing computation (singular start, NaN,
+        Newton failure): the reason is in ``stop_reason`` and the points found are kept.
+
+    Raises
+    ------
+    InputError
+        On malformed arguments (unknown method, bad range, wrong shapes).
+    """
+    if method not in METHODS:
+        raise InputError(f"method={method!r}: expected one of {METHODS}")
+    if direction not in (1, -1):
+        raise InputError(f"direction={direction!r}: expected 1 or -1")
+    lo, hi = _check_range(mu_range)
+    y0 = np.atleast_1d(np.asarray(y0, dtype=float)).ravel()
+    if not np.all(np.isfinite(y0)):
+        raise InputError(f"y0={y0!r}: expected finite values")
+    mu0 = float(mu0)
+    opts = _prepare_options(options, (lo, hi))
+    problem = _problem(fun, y0.size, args, stability)
+    if problem.n != y0.size:
+        raise InputError(f"y0 has {y0.size} values, the problem has n={problem.n} unknowns")
+    z_guess = np.concatenate([y0, [mu0]])
+    wz = make_weights(problem, z_guess, opts)
+    tracker = Tracker(
+        problem, opts, wz, method,
+        detect_folds=opts.detect_folds and method == "arclength",
+    )
+    slack = 1e-12 * max(1.0, abs(lo), abs(hi))
+    if not lo - slack <= mu0 <= hi + slack:
+        return tracker.result(
+            f"parameter out of range: mu0={mu0:.10g} not in mu_range [{lo:.10g}, {hi:.10g}]"
+        )
+    z0, msg, nit = start_point(problem, y0, mu0, opts)
+    if z0 is None:
+        return tracker.result(msg)
+    if not lo - slack <= z0[problem.n] <= hi + slack:
+        return tracker.result(
+            f"parameter out of range: start corrected to mu={z0[problem.n]:.10g} outside "
+            f"mu_range"
+        )
+    wz = make_weights(problem, z0, opts)
+    tracker.wz = wz
+    _, J0 = problem.FJ(z0)
+    n = problem.n
+    sv = np.linalg.svd(J0 * wz[None, :], compute_uv=False)
+    if not np.all(np.isfinite(sv)) or sv[-1] <= 1e-12 * max(sv[0], 1e-300):
+        return tracker.result(
+            f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z0[n]:.10g} "
+            "(a branch point or a degenerate start)"
+        )
+    t0 = null_tangent(J0, wz)
+    if t0[n] * direction < 0 or (t0[n] == 0 and direction < 0):
+        t0 = -t0
+    t0, det0 = tangent(J0, t0, wz)
+    tracker.add(z0, J0, t0, det0, 0.0, nit)
+    br = _run(method, problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    br.extra["mu_range"] = (lo, hi)
+    return br
+
+
+def _run(
+    method: str,
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    t0: np.ndarray,
+    J0: np.ndarray,
+    opts: ContinuationOptions,
+    wz: np.ndarray,
+    mu_range: tuple[float, float],
+    tracker: Tracker,
+    direction: int,
+) -> Branch:
+    try:
+        if method == "arclength":
+            return run_arclength(problem, z0, t0, J0, opts, wz, mu_range, tracker)
+        if method == "natural":
+            return run_natural(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
+        if method == "nrs":
+            return run_nrs(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
+        return run_kwatny_chang(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
+    except (np.linalg.LinAlgError, FloatingPointError, ValueError, ZeroDivisionError) as exc:
+        n = problem.n
+        last = f" after mu={tracker.Z[-1][n]:.10g}" if tracker.Z else ""
+        return tracker.result(f"numerical failure{last}: {type(exc).__name__}: {exc}")
+
+
+def switch_branch(
+    branch: Branch,
+    point: SpecialPoint | int,
+    *,
+    direction: int = 1,
+    mu_range: tuple[float, float] | None = None,
+    options: ContinuationOptions | Mapping[str, Any] | None = None,
+) -> Branch:
+    """Continue (by pseudo-arclength) the other branch through a located branch point.
+
+    Parameters
+    ----------
+    branch : Branch
+        The branch on which the branch point was found.
+    point : SpecialPoint or int
+        The branch point, or its index in ``branch.special_points``.
+    direction : {1, -1}
+        Which way along the new branch's tangent to go first.
+    mu_range : (float, float), optional
+        Defaults to the range of the original branch's points widened by its extent.
+    options : optional
+        Defaults to the original branch's options.
+    """
+    sp = branch.special_points[point] if isinstance(point, int) else point
+    if sp.kind != "branch-point":
+        raise InputError(f"point kind={sp.kind!r}: expected a 'branch-point'")
+    if "tangent_other" not in sp.data:
+        raise InputError("this branch point has no second tangent (branching equation failed)")
+    problem: ContinuationProblem = branch.problem
+    if mu_range is None:
+        if branch.options is not None and "mu_range" in branch.extra:
+            mu_range = tuple(branch.extra["mu_range"])  # type: ignore[assignment]
+        else:
+            w = float(np.ptp(branch.mu)) or 1.0
+            mu_range = (float(np.min(branch.mu)) - w, float(np.max(branch.mu)) + w)
+    lo, hi = _check_range(mu_range)
+    opts = _prepare_options(options if options is not None else branch.options, (lo, hi))
+    n = problem.n
+    z0 = np.concatenate([sp.y, [sp.mu]])
+    wz = make_weights(problem, z0, opts)
+    t0 = np.asarray(sp.data["tangent_other"], dtype=float) * direction
+    t0 = t0 / np.linalg.norm(t0 / wz)
+    tracker = Tracker(problem, opts, wz, "arclength", detect_folds=opts.detect_folds)
+    _, J0 = problem.FJ(z0)
+    tracker.Z.append(z0.copy())
+    tracker.T.append(t0.copy())
+    A_eigs = tracker._eigs(z0, J0)
+    tracker.eig.append(A_eigs)
+    tracker.nunst.append(int(np.sum(A_eigs.real > 0)))
+    tracker.nhopf.append(hopf_test_sign(A_eigs))
+    # the determinant is zero at the branch point itself: take the sign just off it
+    zoff = z0 + 1e-6 * t0
+    _, Joff = problem.FJ(zoff)
+    try:
+        _, det = tangent(Joff, t0, wz)
+    except np.linalg.LinAlgError:
+        det = 1.0
+    tracker.det.append(det)
+    tracker.ev.append(tracker._event_values(z0))
+    tracker.ds.append(0.0)
+    tracker.nit.append(0)
+    tracker.special.append(
+        SpecialPoint("branch-point", sp.mu, sp.y.copy(), 0, None, True, dict(sp.data))
+    )
+    out = _run("arclength", problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    _ = n
+    return out

@@ -1,0 +1,240 @@
+"""Result objects: :class:`Branch` and :class:`SpecialPoint`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Branch", "SpecialPoint"]
+
+
+def _jsonable(x: Any) -> Any:
+    """Convert arrays, NumPy scalars and complex numbers to JSON-serialisable values."""
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _jsonable(x.tolist())
+    if isinstance(x, (complex, np.complexfloating)):
+        return [float(x.real), float(x.imag)]
+    if isinstance(x, (np.floating, float)):
+        return float(x)
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (np.bool_,)):
+        return bool(x)
+    return x
+
+
+@dataclass
+class SpecialPoint:
+    """A located special point of a branch.
+
+    Attributes
+    ----------
+    kind : str
+        ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"event"``, ``"endpoint"`` and, on
+        two-parameter curves, ``"cusp"`` and ``"bogdanov-takens"``.
+    mu : float
+        Parameter value.
+    y : ndarray
+        Unknowns at the point.
+    index : int
+        Index of the branch point just before this special point (or the point itself).
+    mu2 : float or None
+        Second parameter (two-parameter curves).
+    converged : bool
+        Whether the Newton solve of the defining system converged.
+    data : dict
+        The numbers of the point: ``omega`` and ``l1`` (first Lyapunov coefficient, Kuznetsov
+        normalisation) of a Hopf point; ``a`` (fold quadratic coefficient 1/2 <p, F_yy(q,q)>
+        with <q,q> = <p,q> = 1), ``b`` = <p, F_mu>, null vectors ``q`` and ``p`` of a fold;
+        tangents of a branch point; eigenvalues; residual norm; name of an event.
+    """
+
+    kind: str
+    mu: float
+    y: np.ndarray
+    index: int = -1
+    mu2: float | None = None
+    converged: bool = True
+    data: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-serialisable dictionary."""
+        return _jsonable(
+            {
+                "kind": self.kind,
+                "mu": self.mu,
+                "mu2": self.mu2,
+                "y": self.y,
+                "index": self.index,
+                "converged": self.converged,
+                "data": self.data,
+            }
+        )
+
+    def __repr__(self) -> str:
+        extra = ""
+        if "omega" in self.data:
+            extra += f", omega={self.data['omega']:.10g}"
+        if self.data.get("l1") is not None:
+            extra += f", l1={self.data['l1']:.6g}"
+        if "a" in self.data and self.data["a"] is not None:
+            extra += f", a={self.data['a']:.6g}"
+        mu2 = "" if self.mu2 is None else f", mu2={self.mu2:.15g}"
+        return f"SpecialPoint({self.kind!r}, mu={self.mu:.15g}{mu2}{extra})"
+
+
+@dataclass
+class Branch:
+    """A computed branch (curve) of solutions of F(y, mu) = 0.
+
+    Attributes
+    ----------
+    mu : ndarray, shape (N,)
+        Parameter at each point.
+    y : ndarray, shape (N, n)
+        Unknowns at each point.
+    mu2 : ndarray or None
+        Second parameter along a two-parameter curve.
+    eigenvalues : ndarray, shape (N, ns), complex
+        Eigenvalues of the stability matrix at each point (sorted by real part, descending).
+    n_unstable : ndarray of int
+        Number of eigenvalues with positive real part at each point.
+    ds : ndarray
+        Step taken to reach each point (scaled arclength, or parameter increment).
+    newton_iters : ndarray of int
+        Corrector iterations at each point.
+    special_points : list of SpecialPoint
+    stop_reason : str
+        Why the run stopped.
+    method : str
+    counts : dict
+        Evaluation counts: ``nfev``, ``njev``, ``nd2ev``, ``nd3ev``.
+    time : float
+        Wall time in seconds.
+    extra : dict
+        Method-specific arrays (e.g. ``omega`` along a Hopf curve).
+    """
+
+    mu: np.ndarray
+    y: np.ndarray
+    eigenvalues: np.ndarray
+    n_unstable: np.ndarray
+    ds: np.ndarray
+    newton_iters: np.ndarray
+    special_points: list[SpecialPoint]
+    stop_reason: str
+    method: str
+    counts: dict[str, int]
+    time: float
+    mu2: np.ndarray | None = None
+    extra: dict[str, Any] = field(default_factory=dict)
+    problem: Any = field(default=None, repr=False, compare=False)
+    options: Any = field(default=None, repr=False, compare=False)
+
+    @property
+    def stable(self) -> np.ndarray:
+        """Boolean array: all eigenvalues have negative real part."""
+        return self.n_unstable == 0
+
+    @property
+    def success(self) -> bool:
+        """True when the run ended at the end of the parameter range or after max_steps."""
+        r = self.stop_reason
+        return r.startswith(("reached", "max_steps", "stopped at", "closed branch"))
+
+    def points(self, kind: str | None = None) -> list[SpecialPoint]:
+        """Special points, optionally of one kind."""
+        return [p for p in self.special_points if kind is None or p.kind == kind]
+
+    def __len__(self) -> int:
+        return int(self.mu.shape[0])
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-serialisable dictionary of all arrays, special points and counts."""
+        return _jsonable(
+            {
+                "method": self.method,
+                "stop_reason": self.stop_reason,
+                "mu": self.mu,
+                "mu2": self.mu2,
+                "y": self.y,
+                "eigenvalues": self.eigenvalues,
+                "n_unstable": self.n_unstable,
+                "ds": self.ds,
+                "newton_iters": self.newton_iters,
+                "special_points": [p.to_dict() for p in self.special_points],
+                "counts": self.counts,
+                "time": self.time,
+                "extra": self.extra,
+            }
+        )
+
+    def to_dataframe(self) -> Any:
+        """One row per point: mu (, mu2), y0..y{n-1}, n_unstable, stable, ds, newton_iters."""
+        import pandas as pd
+
+        cols: dict[str, Any] = {"mu": self.mu}
+        if self.mu2 is not None:
+            cols["mu2"] = self.mu2
+        for i in range(self.y.shape[1] if self.y.ndim == 2 else 0):
+            cols[f"y{i}"] = self.y[:, i]
+        cols["n_unstable"] = self.n_unstable
+        cols["stable"] = self.stable
+        cols["ds"] = self.ds
+        cols["newton_iters"] = self.newton_iters
+        return pd.DataFrame(cols)
+
+    def special_points_dataframe(self) -> Any:
+        """One row per special point: kind, mu, mu2, index, and scalar data."""
+        import pandas as pd
+
+        rows = []
+        for p in self.special_points:
+            row: dict[str, Any] = {"kind": p.kind, "mu": p.mu, "mu2": p.mu2, "index": p.index}
+            for k, v in p.data.items():
+                if isinstance(v, (int, float, str, np.floating)) or v is None:
+                    row[k] = v
+            rows.append(row)
+        return pd.DataFrame(rows)
+
+    def plot(self, var: int = 0, ax: Any = None, *, x: str = "mu", **kwargs: Any) -> Any:
+        """Plot y[var] (or mu2 when ``var="mu2"``) against mu; stable parts solid.
+
+        Parameters
+        ----------
+        var : int or "mu2"
+            Which unknown to plot.
+        ax : matplotlib Axes, optional
+        x : str
+            ``"mu"`` (default) or ``"mu2"`` for the abscissa.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        import matplotlib.pyplot as plt
+
+        if ax is None:
+            _, ax = plt.subplots()
+        xs = self.mu if x == "mu" else self.mu2
+        ys = self.mu2 if var == "mu2" else self.y[:, int(var)]
+        st = self.stable
+        color = kwargs.pop("color", "C0")
+        for mask, style in ((st, "-"), (~st, "--")):
+            yy = np.where(mask, ys, np.nan)
+            ax.plot(xs, yy, style, color=color, **kwargs)
+        markers = {"fold": "o", "hopf": "s", "branch-point": "^", "event": "x", "endpoint": "."}
+        for p in self.special_points:
+            px = p.mu if x == "mu" else p.mu2
+            py = p.mu2 if var == "mu2" else p.y[int(var)]
+            ax.plot([px], [py], markers.get(p.kind, "*"), color="k")
+            ax.annotate(p.kind, (px, py), fontsize=7)
+        ax.set_xlabel(x)
+        ax.set_ylabel("mu2" if var == "mu2" else f"y[{var}]")
+        return ax

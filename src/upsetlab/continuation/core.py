@@ -1,0 +1,406 @@
+"""Shared machinery of the one-parameter methods: start, tangents, point bookkeeping, and the
+detection and location of special points between consecutive points."""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from .branch import Branch, SpecialPoint
+from .newton import newton
+from .options import ContinuationOptions
+from .problem import ContinuationProblem
+from .special import locate_bp, locate_fold, locate_hopf, locate_on_curve
+
+__all__ = ["Tracker", "tangent", "null_tangent", "start_point", "make_weights"]
+
+
+def make_weights(
+    problem: ContinuationProblem, z0: np.ndarray, opts: ContinuationOptions
+) -> np.ndarray:
+    """Scales of z = (y, p): y scale from options (auto: max(|y0|, 1)), p scale / theta."""
+    n = problem.n
+    if isinstance(opts.scale, str) or opts.scale is None:
+        sy = np.maximum(np.abs(z0[:n]), 1.0)
+    else:
+        sy = np.broadcast_to(np.asarray(opts.scale, dtype=float), (n,)).copy()
+        if np.any(~np.isfinite(sy)) or np.any(sy <= 0):
+            from ..errors import InputError
+
+            raise InputError(f"options.scale={opts.scale!r}: expected positive scales")
+    mus = opts.mu_scale
+    ps = np.maximum(np.abs(z0[n:]), 1.0) if mus is None else np.full(problem.m, float(mus))
+    return np.concatenate([sy, ps / opts.theta])
+
+
+def tangent(J: np.ndarray, t_prev: np.ndarray, wz: np.ndarray) -> tuple[np.ndarray, float]:
+    """Tangent of the curve, oriented like t_prev; returns (t, sign of the bordered det)."""
+    M = np.vstack([J, (t_prev / wz**2)[None, :]])
+    rhs = np.zeros(M.shape[0])
+    rhs[-1] = 1.0
+    t = np.linalg.solve(M, rhs)
+    t = t / np.linalg.norm(t / wz)
+    sign, _ = np.linalg.slogdet(M)
+    return t, float(sign)
+
+
+def null_tangent(J: np.ndarray, wz: np.ndarray) -> np.ndarray:
+    """Null vector of J (scaled SVD), unit in the scaled norm."""
+    _, _, Vt = np.linalg.svd(J * wz[None, :])
+    t = Vt[-1] * wz
+    return t / np.linalg.norm(t / wz)
+
+
+def start_point(
+    problem: ContinuationProblem,
+    y0: np.ndarray,
+    mu0: float,
+    opts: ContinuationOptions,
+) -> tuple[np.ndarray | None, str, int]:
+    """Correct (y0, mu0) onto the curve: Newton at fixed mu, else minimum-norm Gauss-Newton.
+
+    Returns (z or None, message, iterations).
+    """
+    n = problem.n
+    z = np.concatenate([np.asarray(y0, dtype=float), [float(mu0)], problem_extra(problem)])
+    wz = make_weights(problem, z, opts)
+
+    def fixed(y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        zz = z.copy()
+        zz[:n] = y
+        f, J = problem.FJ(zz)
+        return f, J[:, :n]
+
+    res = newton(
+        fixed, z[:n], scale=wz[:n], tol=opts.tol, ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if res.converged:
+        z[:n] = res.x
+        return z, "converged", res.nit
+    if res.message == "NaN in F":
+        return None, f"NaN in F at start (mu={mu0:.10g})", res.nit
+    first = res.message
+
+    # singular or non-converging: minimum-norm Newton with y and mu free (lands on the curve
+    # near the start even at a fold)
+    def free(zz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        full = z.copy()
+        full[: n + 1] = zz
+        f, J = problem.FJ(full)
+        return f, J[:, : n + 1]
+
+    z_start = z.copy()
+    z_start[:n] = y0
+    res2 = newton(
+        free, z_start[: n + 1], scale=wz[: n + 1], tol=opts.tol, ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if res2.converged:
+        z[: n + 1] = res2.x
+        _, J = problem.FJ(z)
+        sv = np.linalg.svd(J[:, : n + 1] * wz[None, : n + 1], compute_uv=False)
+        if sv[-1] > 1e-10 * sv[0]:
+            return z, f"converged (mu moved: fixed-mu Newton {first})", res.nit + res2.nit
+        return None, (
+            f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z[n]:.10g} "
+            f"(fixed-mu Newton: {first})"
+        ), res.nit + res2.nit
+    if first == "singular Jacobian":
+        return None, f"singular start: dF/dy singular at mu={mu0:.10g}", res.nit + res2.nit
+    return None, f"start Newton failed to converge at mu={mu0:.10g} ({first})", res.nit + res2.nit
+
+
+def problem_extra(problem: ContinuationProblem) -> np.ndarray:
+    """Default values of the extra free parameters (two-parameter problems)."""
+    if problem.m == 1:
+        return np.zeros(0)
+    return np.array([float(problem.args[problem.mu2_index])])
+
+
+def hopf_test_sign(w: np.ndarray, tiny: float = 1e-10) -> int:
+    """Sign (+1/-1, 0 if undefined) of the bialternate-product test function.
+
+    psi = prod_{i<j} (lambda_i + lambda_j) vanishes at Hopf points (lambda + conj(lambda) = 0)
+    and at neutral saddles (real lambda_i + lambda_j = 0); its sign is the product of the
+    signs of the real factors only (complex factors come in conjugate pairs), so it is
+    computed without overflow for any size.  Neutral saddles are rejected later by the Hopf
+    Newton solve (no real omega).
+    """
+    if w.size == 0 or not np.all(np.isfinite(w)):
+        return 0
+    isreal = np.abs(w.imag) <= tiny * np.maximum(1.0, np.abs(w))
+    r = w.real[isreal]
+    c = w[~isreal]
+    c = c[c.imag > 0]
+    neg = int(np.sum(c.real < 0))
+    if r.size >= 2:
+        S = r[:, None] + r[None, :]
+        iu = np.triu_indices(r.size, 1)
+        neg += int(np.sum(S[iu] < 0))
+    return -1 if neg % 2 else 1
+
+
+class Tracker:
+    """Collects the points of a one-parameter branch and locates special points on the way."""
+
+    def __init__(
+        self,
+        problem: ContinuationProblem,
+        opts: ContinuationOptions,
+        wz: np.ndarray,
+        method: str,
+        *,
+        detect_folds: bool | None = None,
+    ) -> None:
+        self.problem = problem
+        self.opts = opts
+        self.wz = wz
+        self.method = method
+        self.detect_folds = opts.detect_folds if detect_folds is None else detect_folds
+        self.events = opts.event_list()
+        self.Z: list[np.ndarray] = []
+        self.T: list[np.ndarray] = []
+        self.eig: list[np.ndarray] = []
+        self.nunst: list[int] = []
+        self.nhopf: list[int] = []
+        self.det: list[float] = []
+        self.ev: list[np.ndarray] = []
+        self.ds: list[float] = []
+        self.nit: list[int] = []
+        self.special: list[SpecialPoint] = []
+        self.t0 = time.perf_counter()
+        self.counts0 = dict(problem.counts())
+        self.stop_requested: str | None = None
+
+    # ------------------------------------------------------------------
+    def _eigs(self, z: np.ndarray, J: np.ndarray) -> np.ndarray:
+        if not (self.opts.compute_stability or self.opts.detect_hopf):
+            return np.zeros(0, dtype=complex)
+        A = self.problem.A(z, J)
+        if not np.all(np.isfinite(A)):
+            return np.full(self.problem.ns, np.nan, dtype=complex)
+        w = np.linalg.eigvals(A)
+        return w[np.argsort(-w.real, kind="stable")]
+
+    def _event_values(self, z: np.ndarray) -> np.ndarray:
+        n = self.problem.n
+        out = np.empty(len(self.events))
+        for i, (_, g) in enumerate(self.events):
+            try:
+                with np.errstate(all="ignore"):
+                    out[i] = float(g(z[:n], z[n]))
+            except Exception:  # noqa: BLE001 - a failing event is just not evaluated
+                out[i] = np.nan
+        return out
+
+    def add(
+        self, z: np.ndarray, J: np.ndarray, t: np.ndarray, det: float, ds: float, nit: int
+    ) -> None:
+        """Append a point and locate the special points between it and the previous one."""
+        w = self._eigs(z, J)
+        tiny = 1e-10
+        re = w.real
+        nunst = int(np.sum(re > 0))
+        nh = hopf_test_sign(w, tiny)
+        self.Z.append(z.copy())
+        self.T.append(t.copy())
+        self.eig.append(w)
+        self.nunst.append(nunst)
+        self.nhopf.append(nh)
+        self.det.append(det)
+        self.ev.append(self._event_values(z))
+        self.ds.append(ds)
+        self.nit.append(nit)
+        if len(self.Z) >= 2:
+            self._detect(len(self.Z) - 2)
+        if len(self.Z) > 10 and self.stop_requested is None:
+            # closed branch: the last step passes (almost) through the start point
+            z0, za = self.Z[0] / self.wz, self.Z[-2] / self.wz
+            zb = z / self.wz
+            seg = zb - za
+            L2 = float(seg @ seg)
+            if L2 > 0:
+                tt = float(np.clip((z0 - za) @ seg / L2, 0.0, 1.0))
+                dist = float(np.linalg.norm(za + tt * seg - z0))
+                if dist < 0.05 * np.sqrt(L2) + 1e-9 and tt > 0:
+                    self.stop_requested = (
+                        f"closed branch: returned to the start point after {len(self.Z)} points"
+                    )
+
+    def add_special(self, sp: SpecialPoint) -> None:
+        """Record a special point unless the same kind was already found at the same place."""
+        for q in self.special:
+            if q.kind == sp.kind and (sp.kind != "event" or q.data.get("name") == sp.data.get(
+                "name"
+            )):
+                dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / self.wz[: self.problem.n + 1]
+                if np.max(np.abs(dz)) < 1e-7:
+                    return
+            if {q.kind, sp.kind} == {"fold", "branch-point"}:
+                dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / self.wz[: self.problem.n + 1]
+                if np.max(np.abs(dz)) < 1e-6:
+                    if sp.kind == "branch-point" and not q.converged:
+                        pass
+                    else:
+                        return
+        self.special.append(sp)
+        if sp.kind in self.opts.stop_at:
+            self.stop_requested = f"stopped at {sp.kind} (mu={sp.mu:.12g})"
+
+    def _between(self, i: int, z: np.ndarray) -> bool:
+        za, zb = self.Z[i], self.Z[i + 1]
+        ta = self.T[i] / self.wz**2
+        den = float(ta @ (zb - za))
+        if den == 0:
+            return False
+        frac = float(ta @ (z - za)) / den
+        return -0.25 <= frac <= 1.25
+
+    def _detect(self, i: int) -> None:
+        p = self.problem
+        n = p.n
+        za, zb = self.Z[i], self.Z[i + 1]
+        ta, tb = self.T[i], self.T[i + 1]
+        opts = self.opts
+        found: list[SpecialPoint] = []
+        # folds: the mu component of the tangent changes sign
+        if self.detect_folds and ta[n] * tb[n] < 0:
+            fr = ta[n] / (ta[n] - tb[n])
+            z0 = za + fr * (zb - za)
+            v0 = ta[:n] if abs(ta[n]) < abs(tb[n]) else tb[:n]
+            sp = locate_fold(p, z0, v0, self.wz, opts, i)
+            if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
+                sp = SpecialPoint(
+                    "fold", float(z0[n]), z0[:n].copy(), i, None, False,
+                    {"message": "fold bracketed but its Newton solve did not converge"},
+                )
+            found.append(sp)
+        # branch points: sign change of the bordered determinant
+        if opts.detect_bp and self.det[i] * self.det[i + 1] < 0:
+            z0 = 0.5 * (za + zb)
+            sp = locate_bp(p, z0, self.wz, opts, ta, i)
+            if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
+                sp = SpecialPoint(
+                    "branch-point", float(z0[n]), z0[:n].copy(), i, None, False,
+                    {"message": "branch point bracketed but its Newton solve did not converge"},
+                )
+            found.append(sp)
+        # Hopf: number of unstable complex eigenvalues changes
+        if opts.detect_hopf and self.nhopf[i] * self.nhopf[i + 1] < 0:
+            wa, wb = self.eig[i], self.eig[i + 1]
+            sp = self._hopf(i, za, zb, wa, wb)
+            if sp is not None:
+                found.append(sp)
+        # events
+        for k, (name, _g) in enumerate(self.events):
+            ga, gb = self.ev[i][k], self.ev[i + 1][k]
+            if np.isfinite(ga) and np.isfinite(gb) and ga * gb < 0:
+                g = self.events[k][1]
+
+                def test(Z: np.ndarray, dg: np.ndarray, g: Any = g) -> float:
+                    return float(g(Z[:n], Z[n]))
+
+                Zs, ok = locate_on_curve(p.FJ, za, ta, zb, ga, gb, test, self.wz, opts)
+                found.append(
+                    SpecialPoint(
+                        "event", float(Zs[n]), Zs[:n].copy(), i, None, ok,
+                        {"name": name, "value": test(Zs, None)},
+                    )
+                )
+        # order by position along the step
+        tw = ta / self.wz**2
+        found.sort(key=lambda s: float(tw @ (np.concatenate([s.y, [s.mu]]) - za)))
+        for sp in found:
+            if "eigenvalues" not in sp.data:
+                z = np.concatenate([sp.y, [sp.mu]])
+                try:
+                    _, J = p.FJ(z)
+                    sp.data["eigenvalues"] = self._eigs(z, J)
+                except Exception:  # noqa: BLE001
+                    pass
+            self.add_special(sp)
+
+    def _hopf(
+        self, i: int, za: np.ndarray, zb: np.ndarray, wa: np.ndarray, wb: np.ndarray
+    ) -> SpecialPoint | None:
+        p = self.problem
+        n = p.n
+
+        def closest(w: np.ndarray) -> int:
+            cand = np.where(w.imag > 1e-10 * np.maximum(1.0, np.abs(w)))[0]
+            if cand.size == 0:
+                return -1
+            return int(cand[np.argmin(np.abs(w.real[cand]))])
+
+        ka, kb = closest(wa), closest(wb)
+        if ka < 0 and kb < 0:
+            return None
+        if ka >= 0 and kb >= 0:
+            ra, rb = wa[ka].real, wb[kb].real
+            fr = ra / (ra - rb) if ra != rb else 0.5
+            fr = float(np.clip(fr, 0.0, 1.0))
+        else:
+            fr = 0.0 if ka >= 0 else 1.0
+        z0 = za + fr * (zb - za)
+        _, J = p.FJ(z0)
+        A = p.A(z0, J)
+        w, V = np.linalg.eig(A)
+        cand = np.where(w.imag > 0)[0]
+        if cand.size == 0:
+            return None
+        k = int(cand[np.argmin(np.abs(w.real[cand]))])
+        sp = locate_hopf(p, z0, float(w[k].imag), V[:, k], self.wz, self.opts, i)
+        if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
+            # a complex pair may appear/disappear by collision (not a Hopf point)
+            if sp is None and ka >= 0 and kb >= 0:
+                return SpecialPoint(
+                    "hopf", float(z0[n]), z0[:n].copy(), i, None, False,
+                    {"message": "Hopf bracketed but its Newton solve did not converge"},
+                )
+            return None
+        return sp
+
+    # ------------------------------------------------------------------
+    def result(self, stop_reason: str, extra: dict[str, Any] | None = None) -> Branch:
+        """Build the Branch (adds endpoint special points)."""
+        p = self.problem
+        n = p.n
+        if self.Z:
+            for idx in (0, len(self.Z) - 1):
+                z = self.Z[idx]
+                if idx == 0 or len(self.Z) > 1:
+                    self.special.append(
+                        SpecialPoint("endpoint", float(z[n]), z[:n].copy(), idx, None, True,
+                                     {"eigenvalues": self.eig[idx]})
+                    )
+        Z = np.array(self.Z) if self.Z else np.zeros((0, p.nz))
+        ns = p.ns
+        eig = (
+            np.array(self.eig)
+            if self.eig and all(e.shape == self.eig[0].shape for e in self.eig)
+            else np.zeros((len(self.Z), 0 if not self.eig else ns), dtype=complex)
+        )
+        c1 = p.counts()
+        counts = {k: c1[k] - self.counts0.get(k, 0) for k in c1}
+        # order special points along the branch
+        self.special.sort(key=lambda s: (s.index, s.kind == "endpoint"))
+        return Branch(
+            mu=Z[:, n].copy(),
+            y=Z[:, :n].copy(),
+            eigenvalues=eig,
+            n_unstable=np.array(self.nunst, dtype=int),
+            ds=np.array(self.ds, dtype=float),
+            newton_iters=np.array(self.nit, dtype=int),
+            special_points=self.special,
+            stop_reason=stop_reason,
+            method=self.method,
+            counts=counts,
+            time=time.perf_counter() - self.t0,
+            mu2=None if p.m == 1 else Z[:, n + 1].copy(),
+            extra=extra or {},
+            problem=p,
+            options=self.opts,
+        )

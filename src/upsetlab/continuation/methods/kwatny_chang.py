@@ -1,0 +1,315 @@
+"""The continuation method of the paper (section II.B, steps 1-5 and Remark 2.4).
+
+Step 1: at (mu_i, x_i) build the cubic parametric approximation
+``z(s) = z_i + s t + s^2/2 z_2 + s^3/6 z_3`` of the curve, z = (x, mu): t is the unit null
+vector of DF = [F_x F_mu] (oriented along the previous tangent), and z_2, z_3 solve the
+bordered systems ``[DF; t^T] z_2 = [-D^2F(t,t); 0]`` and
+``[DF; t^T] z_3 = [-3 D^2F(t,z_2) - D^3F(t,t,t); 0]`` with exact CasADi derivatives.
+Step 2: solve ``mu(s) = mu_i + d dmu`` (a cubic) and take its smallest real root s > 0;
+set ``mu_{i+1} = mu_i + d dmu`` and correct x by Newton at fixed mu from ``x(s)``; if there is
+no such root (or the correction fails) halve dmu, down to dmu_min, then go to step 3.
+Step 3: solve ``dmu/ds = 0`` for s* > 0; (a) if ``|mu(s*) - mu_i| < dmu_min`` go to step 4;
+(b) else take s_hat with ``mu(s_hat) = mu_i + d dmu_min``, the eigenvalue of least magnitude
+lambda_0 of F_x at z(s_hat) and its eigenvector, solve the NRS system (7)
+``F = 0, F_x v = lambda_0 v, |v| = 1``, accept the point, rebuild the cubic, repeat step 3.
+Step 4: solve (7) with lambda_0 = 0 from the last (x, mu, v): the fold, to full accuracy.
+Step 5: reverse d; with the cubic from before the fold solve ``mu(s) = mu_i + d dmu_min``
+(root beyond s*), take lambda_0, v_0 at z(s_hat), solve (7): a point on the other side of
+the fold; return to step 1.
+
+Choices where the paper is not explicit (documented in docs/continuation.md):
+
+* orthogonality ``t^T z_k = 0`` and ``|t| = 1`` are taken in the scaled variables, so s is
+  (to second order) the scaled arclength;
+* the sign of s: t is oriented like the previous tangent, so "the same sign as the previous
+  step" is s > 0;
+* the Newton correction of step 2 starts from the cubic's ``x(s_min)`` (the paper only says
+  "apply NR to f(x_{i+1}, mu_{i+1}) = 0"); a correction that fails, or lands farther than
+  ``0.2 s`` from the prediction, counts like "no root" (halve dmu);
+* a root s larger than ``ds_max`` is treated as "no root" (the cubic is only local);
+* after a successful step dmu doubles, up to dmu_max (the paper only halves);
+* (7) in step 3(b) and 5 starts from ``z(s_hat)`` (where lambda_0 was computed) instead of
+  the paper's ``x_i, mu_i``, falling back to ``x_i, mu_i``; lambda_0 is the *real* eigenvalue
+  of least magnitude (a complex one cannot satisfy (7) with real v); when dF/dx has no real
+  eigenvalue there, the point is corrected by Newton at fixed mu(s_hat) from x(s_hat);
+* if step 5 finds no root with the cubic from before the fold, the cubic built at the fold
+  itself is used;
+* if in step 3 the cubic has no extremum (Remark 2.4 then fails because the Newton
+  corrections, not the roots, failed), one pseudo-arclength step is taken instead;
+* step 3 is repeated at most 60 times, then step 4 is tried anyway.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..branch import Branch, SpecialPoint
+from ..core import Tracker, tangent
+from ..normal_forms import fold_coefficients
+from ..options import ContinuationOptions
+from ..problem import ContinuationProblem
+from ..special import locate_fold, locate_nrs
+from ._common import correct_fixed_mu
+from .nrs import least_real_eigen
+
+__all__ = ["run_kwatny_chang", "cubic_approximation"]
+
+
+def cubic_approximation(
+    problem: ContinuationProblem,
+    z: np.ndarray,
+    J: np.ndarray,
+    t_prev: np.ndarray,
+    wz: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """Tangent t and the second and third order terms z2, z3 of the curve at z (step 1)."""
+    t, det = tangent(J, t_prev, wz)
+    M = np.vstack([J, (t / wz**2)[None, :]])
+    r2 = np.concatenate([-problem.D2(z, t, t), [0.0]])
+    z2 = np.linalg.solve(M, r2)
+    r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - problem.D3(z, t, t, t), [0.0]])
+    z3 = np.linalg.solve(M, r3)
+    return t, z2, z3, det
+
+
+class _Cubic:
+    def __init__(self, z: np.ndarray, t: np.ndarray, z2: np.ndarray, z3: np.ndarray, n: int):
+        self.z, self.t, self.z2, self.z3, self.n = z, t, z2, z3, n
+        # mu(s) - mu_i = a1 s + a2 s^2 + a3 s^3
+        self.a1, self.a2, self.a3 = t[n], z2[n] / 2.0, z3[n] / 6.0
+
+    def at(self, s: float) -> np.ndarray:
+        return self.z + s * self.t + (s * s / 2.0) * self.z2 + (s**3 / 6.0) * self.z3
+
+    def dmu(self, s: float) -> float:
+        return float(self.a1 * s + self.a2 * s * s + self.a3 * s**3)
+
+    def roots(self, target: float, s_above: float = 0.0) -> list[float]:
+        """Real roots s > s_above of mu(s) - mu_i = target, ascending."""
+        r = np.roots([self.a3, self.a2, self.a1, -target])
+        return _real_positive(r, s_above)
+
+    def extrema(self) -> list[float]:
+        """Real roots s > 0 of dmu/ds = 0, ascending."""
+        r = np.roots([3 * self.a3, 2 * self.a2, self.a1])
+        return _real_positive(r, 0.0)
+
+
+def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
+    out = []
+    for x in np.atleast_1d(r):
+        if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > s_above * (1 + 1e-12) + 1e-300:
+            out.append(float(x.real))
+    return sorted(out)
+
+
+def _arclength_step(
+    problem: ContinuationProblem, cub: _Cubic, wz: np.ndarray, opts: ContinuationOptions
+) -> np.ndarray | None:
+    """One pseudo-arclength step from the cubic's base point (safeguard)."""
+    from ..newton import newton
+
+    ds = float(opts.ds)
+    tw = cub.t / wz**2
+    while ds >= opts.ds_min:
+        Zp = cub.at(ds)
+
+        def aug(X: np.ndarray, Zp: np.ndarray = Zp) -> tuple[np.ndarray, np.ndarray]:
+            g, dg = problem.FJ(X)
+            return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
+
+        res = newton(aug, Zp, scale=wz, tol=opts.tol, ftol=opts.ftol,
+                     maxiter=opts.max_newton_iter, max_step=10 * ds)
+        if res.converged:
+            return res.x
+        ds /= 2
+    return None
+
+
+def run_kwatny_chang(
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    t0: np.ndarray,
+    J0: np.ndarray,
+    opts: ContinuationOptions,
+    wz: np.ndarray,
+    mu_range: tuple[float, float],
+    tracker: Tracker,
+    direction: int,
+) -> Branch:
+    """Steps 1-5 of the paper."""
+    n = problem.n
+    lo, hi = mu_range
+    dmu_max = float(opts.dmu)
+    dmu_min = float(opts.dmu_min)
+    d = 1 if direction >= 0 else -1
+    z, J = z0.copy(), J0
+    t_prev = t0.copy() if t0[n] * d >= 0 else -t0
+    dmu = dmu_max
+    npts = 0
+
+    def add(
+        zn: np.ndarray, t_ref: np.ndarray, ds: float, nit: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        _, Jn = problem.FJ(zn)
+        tn, det = tangent(Jn, t_ref, wz)
+        tracker.add(zn, Jn, tn, det, ds, nit)
+        return Jn, tn
+
+    def nrs_point(
+        cub: _Cubic, target: float, s_above: float
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        roots = cub.roots(target, s_above)
+        if not roots:
+            return None
+        s_hat = roots[0]
+        zh = cub.at(s_hat)
+        _, Jh = problem.FJ(zh)
+        le = least_real_eigen(Jh[:, :n])
+        if le is None:
+            # no real eigenvalue: (7) has no real solution; correct at fixed mu instead
+            res = correct_fixed_mu(problem, zh, wz, opts.tol, opts.ftol, opts.max_newton_iter)
+            if res.converged and float(np.max(np.abs((res.x - zh) / wz))) <= 0.2 * s_hat + 1e-8:
+                return res.x, np.zeros(n)
+            return None
+        lam0, v0 = le
+        sol = locate_nrs(problem, zh, v0, lam0, wz, opts)
+        if sol is None:
+            sol = locate_nrs(problem, cub.z, v0, lam0, wz, opts)
+        return sol
+
+    while npts < int(opts.max_steps):
+        if tracker.stop_requested:
+            return tracker.result(tracker.stop_requested)
+        # Step 1
+        if not (lo - 1e-12 * max(1, abs(lo)) <= z[n] <= hi + 1e-12 * max(1, abs(hi))):
+            return tracker.result(f"parameter left mu_range (mu={z[n]:.10g})")
+        end = hi if d > 0 else lo
+        if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
+            return tracker.result(f"reached mu_range end (mu={end:.10g})")
+        try:
+            t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+        except np.linalg.LinAlgError:
+            return tracker.result(f"singular bordered Jacobian at mu={z[n]:.10g} (step 1)")
+        if not (np.all(np.isfinite(z2)) and np.all(np.isfinite(z3))):
+            return tracker.result(f"NaN in the cubic approximation at mu={z[n]:.10g}")
+        cub = _Cubic(z, t, z2, z3, n)
+        # Step 2
+        accepted = False
+        while dmu >= dmu_min:
+            step = min(dmu, abs(end - z[n]))
+            roots = cub.roots(d * step)
+            if roots and roots[0] <= opts.ds_max:
+                s = roots[0]
+                guess = cub.at(s)
+                guess[n] = z[n] + d * step
+                res = correct_fixed_mu(problem, guess, wz, opts.tol, opts.ftol,
+                                       opts.max_newton_iter)
+                if res.converged:
+                    dev = float(np.max(np.abs((res.x - guess) / wz)))
+                    if dev <= 0.2 * s + 10 * opts.tol:
+                        J, t_prev = add(res.x, t, s, res.nit)
+                        z = res.x
+                        npts += 1
+                        accepted = True
+                        dmu = min(2 * dmu, dmu_max)
+                        break
+            dmu /= 2
+        if accepted:
+            continue
+        # Step 3
+        for _rep in range(60):
+            ext = cub.extrema()
+            if not ext:
+                break
+            s_star = ext[0]
+            if abs(cub.dmu(s_star)) < dmu_min:
+                break
+            sol = nrs_point(cub, d * dmu_min, 0.0)
+            if sol is None:
+                return tracker.result(
+                    f"kwatny-chang: NRS system (7) did not converge near mu={z[n]:.10g}"
+                )
+            zn, _v = sol
+            J, t_prev = add(zn, cub.t, float(np.linalg.norm((zn - z) / wz)), 0)
+            z = zn
+            npts += 1
+            try:
+                t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+            except np.linalg.LinAlgError:
+                return tracker.result(f"singular bordered Jacobian at mu={z[n]:.10g} (step 3)")
+            cub = _Cubic(z, t, z2, z3, n)
+        ext = cub.extrema()
+        if not ext:
+            # safeguard (not in the paper): the local cubic has no extremum although no
+            # parameter step succeeded; take one pseudo-arclength step and go on
+            zn = _arclength_step(problem, cub, wz, opts)
+            if zn is None:
+                return tracker.result(
+                    f"kwatny-chang: no root of mu(s) = mu_i + dmu and no extremum of mu(s) "
+                    f"at mu={z[n]:.10g} (Newton failed with dmu < dmu_min={dmu_min:g})"
+                )
+            J, t_prev = add(zn, cub.t, float(np.linalg.norm((zn - z) / wz)), 0)
+            z = zn
+            npts += 1
+            d = 1 if t_prev[n] > 0 else -1
+            dmu = 2 * dmu_min
+            continue
+        # Step 4: fold by (7) with lambda_0 = 0 from the last (x, mu, v)
+        s_star = ext[0]
+        zs = cub.at(s_star)
+        v_guess = cub.t[:n] + s_star * cub.z2[:n] + 0.5 * s_star**2 * cub.z3[:n]
+        fold = None
+        sol = locate_nrs(problem, zs, v_guess, 0.0, wz, opts)
+        if sol is not None:
+            zf, vf = sol
+            if float(np.max(np.abs((zf - zs) / wz))) <= max(10 * s_star, 1e-6):
+                fold = (zf, vf)
+        if fold is None:
+            sp = locate_fold(problem, zs, v_guess, wz, opts)
+            if sp is not None:
+                fold = (np.concatenate([sp.y, [sp.mu]]), sp.data["q"])
+        if fold is None:
+            return tracker.result(
+                f"kwatny-chang: fold location (eq. 7 with lambda_0 = 0) did not converge near "
+                f"mu={z[n]:.10g}"
+            )
+        zf, vf = fold
+        _, Jf = problem.FJ(zf)
+        coef = fold_coefficients(problem, zf, vf, Jf)
+        tf, detf = tangent(Jf, cub.t, wz)
+        tracker.add(zf, Jf, tf, detf, float(np.linalg.norm((zf - z) / wz)), 0)
+        tracker.add_special(
+            SpecialPoint(
+                "fold", float(zf[n]), zf[:n].copy(), len(tracker.Z) - 1, None, True,
+                {"a": coef["a"], "b": coef["b"], "q": coef["q"], "p": coef["p"],
+                 "residual": float(np.max(np.abs(problem.F(zf)))),
+                 "located_by": "kwatny-chang step 4"},
+            )
+        )
+        npts += 1
+        # Step 5: reverse and jump to the other side with the cubic from before the fold
+        d = -d
+        sol = nrs_point(cub, d * dmu_min, s_star)
+        if sol is None:
+            # fallback: the same construction with the cubic built at the fold itself
+            try:
+                tq, q2, q3, _ = cubic_approximation(problem, zf, Jf, cub.t, wz)
+                cf = _Cubic(zf, tq, q2, q3, n)
+                sol = nrs_point(cf, d * dmu_min, 0.0)
+            except np.linalg.LinAlgError:
+                sol = None
+        if sol is None:
+            return tracker.result(
+                f"kwatny-chang: could not continue past the fold at mu={zf[n]:.10g} (step 5)"
+            )
+        zn, _v = sol
+        if float(tf[n]) != 0.0 and np.sign(zn[n] - zf[n]) != d:
+            return tracker.result(
+                f"kwatny-chang: step 5 landed on the wrong side of the fold at mu={zf[n]:.10g}"
+            )
+        J, t_prev = add(zn, tf, float(np.linalg.norm((zn - zf) / wz)), 0)
+        z = zn
+        npts += 1
+        dmu = 2 * dmu_min
+    return tracker.result(f"max_steps reached ({opts.max_steps})")

@@ -1,0 +1,138 @@
+"""Options of the continuation methods, with documented defaults."""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+
+__all__ = ["ContinuationOptions"]
+
+
+@dataclass
+class ContinuationOptions:
+    """Step sizes, tolerances and limits of a continuation run.
+
+    Lengths are measured in *scaled* variables: each unknown ``y_i`` is divided by
+    ``scale[i]`` and the parameter by ``mu_scale``, so that the default step sizes suit
+    problems whose unknowns have very different magnitudes (ft/s ~ 100 beside rad ~ 0.1).
+
+    Attributes
+    ----------
+    ds : float
+        Initial pseudo-arclength step ("arclength"), in scaled units.  Default 0.02.
+    ds_min : float
+        Smallest arclength step; when the corrector fails at this step the run stops.
+        Default 1e-6.
+    ds_max : float
+        Largest arclength step; also the largest value of the cubic's parameter s
+        ("kwatny-chang").  Default 0.2.
+    dmu : float or None
+        Parameter increment of "natural", "nrs" and "kwatny-chang" (the paper's
+        Delta mu_max, the starting increment).  ``None``: 1/50 of the width of ``mu_range``.
+    dmu_min : float or None
+        Smallest parameter increment (the paper's Delta mu_min).  ``None``: ``dmu * 1e-3``.
+    tol : float
+        Newton convergence: scaled step infinity norm below ``tol``.  Default 1e-10.
+    ftol : float
+        Newton convergence also needs the residual, divided by the row scale of the
+        Jacobian (sum_j |J_ij| scale_j), below ``ftol``.  Default 1e-8.
+    max_newton_iter : int
+        Corrector iterations per step.  Default 8.
+    max_newton_iter_locate : int
+        Iterations of the Newton solves locating special points and the start.  Default 40.
+    max_steps : int
+        Maximum number of continuation steps (points after the first).  Default 2000.
+    detect_folds, detect_hopf, detect_bp : bool
+        Detect and locate folds, Hopf points, branch points.  Default True.
+    events : sequence or mapping
+        User events: callables ``g(y, mu)`` (or a mapping name -> callable); a sign change of
+        g along the branch is located (F = 0, g = 0) and reported as kind ``"event"``.
+    stop_at : sequence of str
+        Kinds of special point at which the run stops (e.g. ``("hopf",)``).  Default none.
+    scale : None, "auto" or array
+        Scales of the unknowns.  ``"auto"`` (default): ``max(|y_start_i|, 1)``.
+    mu_scale : float or None
+        Scale of the parameter.  ``None``: ``max(|mu_start|, 1)``.
+    theta : float
+        Extra weight of the parameter in the arclength norm (AUTO's THETA).  Default 1.
+    compute_stability : bool
+        Eigenvalues of the stability matrix at every point.  Default True.
+    locate_tol : float
+        Tolerance of the secant location of events, cusps and Bogdanov-Takens points
+        (relative, in arclength).  Default 1e-12.
+    """
+
+    ds: float = 0.02
+    ds_min: float = 1e-6
+    ds_max: float = 0.2
+    dmu: float | None = None
+    dmu_min: float | None = None
+    tol: float = 1e-10
+    ftol: float = 1e-8
+    max_newton_iter: int = 8
+    max_newton_iter_locate: int = 40
+    max_steps: int = 2000
+    detect_folds: bool = True
+    detect_hopf: bool = True
+    detect_bp: bool = True
+    events: Sequence[Callable[..., Any]] | Mapping[str, Callable[..., Any]] = ()
+    stop_at: Sequence[str] = ()
+    scale: Any = "auto"
+    mu_scale: float | None = None
+    theta: float = 1.0
+    compute_stability: bool = True
+    locate_tol: float = 1e-12
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_any(
+        cls, options: ContinuationOptions | Mapping[str, Any] | None
+    ) -> ContinuationOptions:
+        """Build options from ``None``, a mapping of field names, or an options object."""
+        if options is None:
+            return cls()
+        if isinstance(options, ContinuationOptions):
+            return dataclasses.replace(options)
+        if isinstance(options, Mapping):
+            names = {f.name for f in dataclasses.fields(cls)}
+            bad = [k for k in options if k not in names]
+            if bad:
+                raise InputError(
+                    f"options: unknown field(s) {bad}; expected some of {sorted(names)}"
+                )
+            return cls(**dict(options))
+        raise InputError(f"options={options!r}: expected None, a dict or ContinuationOptions")
+
+    def validate(self) -> None:
+        """Raise InputError on non-positive or inconsistent step sizes and limits."""
+        for name in ("ds", "ds_min", "ds_max", "tol", "ftol", "theta", "locate_tol"):
+            val = getattr(self, name)
+            if not (np.isfinite(val) and val > 0):
+                raise InputError(f"options.{name}={val!r}: expected a positive finite number")
+        if not self.ds_min <= self.ds <= self.ds_max:
+            raise InputError(
+                f"options.ds={self.ds!r}: expected ds_min ({self.ds_min}) <= ds <= ds_max "
+                f"({self.ds_max})"
+            )
+        for name in ("dmu", "dmu_min"):
+            val = getattr(self, name)
+            if val is not None and not (np.isfinite(val) and val > 0):
+                raise InputError(f"options.{name}={val!r}: expected a positive number or None")
+        for name in ("max_newton_iter", "max_newton_iter_locate", "max_steps"):
+            val = getattr(self, name)
+            if int(val) < 1:
+                raise InputError(f"options.{name}={val!r}: expected a positive integer")
+
+    def event_list(self) -> list[tuple[str, Callable[..., Any]]]:
+        """Events as (name, function) pairs."""
+        if isinstance(self.events, Mapping):
+            return [(str(k), v) for k, v in self.events.items()]
+        if callable(self.events):
+            return [("event0", self.events)]
+        return [(f"event{i}", g) for i, g in enumerate(self.events)]

@@ -1,0 +1,385 @@
+"""The continuation problem: F(y, p) = 0 with exact derivatives from CasADi.
+
+A :class:`ContinuationProblem` wraps the user's function once and compiles every numeric
+function the methods need (F, the Jacobian [F_y F_p], second and third directional
+derivatives, the stability matrix and the extended systems of the special points) as CasADi
+Functions, so the inner loops only make fast numeric calls.
+
+Accepted forms of ``fun``
+-------------------------
+* a plain Python function ``fun(y, mu, *args)`` written with NumPy-style operations
+  (``np.exp``, ``np.sin``, arithmetic, ``y[0]``, unpacking ``a, b = y``), returning an array,
+  list or tuple of length ``n``.  It is traced once with CasADi SX symbols; the traced
+  expression gives exact first, second and third derivatives.  When the call with symbols
+  fails (branching on values, ``scipy`` calls, in-place float arrays...), a
+  :class:`FiniteDifferenceWarning` is issued and the function is wrapped in a CasADi callback
+  whose derivatives are central finite differences (much less accurate: about 1e-6 for the
+  Jacobian, worse for the higher derivatives).
+* a ``casadi.Function`` with inputs ``(y, mu, *args)``.
+* a triple ``(expr, y_sym, mu_sym)`` of CasADi expressions (SX or MX).
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from ..errors import InputError
+from ._casadi_tools import FastFunction, TraceError, trace_function
+
+__all__ = ["ContinuationProblem", "FiniteDifferenceWarning"]
+
+
+class FiniteDifferenceWarning(UserWarning):
+    """The user function could not be traced with CasADi; finite differences are used."""
+
+
+class _FDCallback(ca.Callback):
+    """CasADi callback evaluating a NumPy function of the stacked vector z = (y, p)."""
+
+    def __init__(self, f: Callable[[np.ndarray], np.ndarray], nz: int, n: int) -> None:
+        ca.Callback.__init__(self)
+        self._f = f
+        self._nz = nz
+        self._n = n
+        self.construct("user_fd", {"enable_fd": True, "fd_method": "central"})
+
+    def get_n_in(self) -> int:  # noqa: D102
+        return 1
+
+    def get_n_out(self) -> int:  # noqa: D102
+        return 1
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:  # noqa: D102
+        return ca.Sparsity.dense(self._nz, 1)
+
+    def get_sparsity_out(self, i: int) -> ca.Sparsity:  # noqa: D102
+        return ca.Sparsity.dense(self._n, 1)
+
+    def eval(self, arg: list[Any]) -> list[Any]:  # noqa: D102
+        z = np.array(arg[0], dtype=float).ravel()
+        with np.errstate(all="ignore"):
+            out = np.asarray(self._f(z), dtype=float).ravel()
+        return [out]
+
+
+class ContinuationProblem:
+    """F(y, p) = 0 for y in R^n and m free parameters p (m = 1 or 2).
+
+    Parameters
+    ----------
+    fun : callable, casadi.Function or tuple
+        The equations, see the module docstring for the accepted forms.
+    n : int
+        Number of unknowns y.
+    args : sequence, optional
+        Extra arguments passed to ``fun`` after ``mu``.
+    mu2_index : int, optional
+        When given, ``args[mu2_index]`` is a second free parameter (two-parameter
+        continuation); its value in ``args`` is only the default.
+    stability : None, int or callable, optional
+        What the stability of a point is measured by.  ``None``: eigenvalues of dF/dy.
+        An ``int`` ``k`` (or a 1-tuple ``(k,)``): the leading block dF/dy[:k, :k] (control
+        systems whose first k equations are the state equations).  A callable
+        ``stability(y, mu, *args)`` returning the state matrix A (traced like ``fun``).
+    """
+
+    def __init__(
+        self,
+        fun: Any,
+        n: int,
+        *,
+        args: Sequence[Any] = (),
+        mu2_index: int | None = None,
+        stability: Any = None,
+    ) -> None:
+        if int(n) < 1:
+            raise InputError(f"n={n!r}: expected a positive number of unknowns")
+        self.n = int(n)
+        self.args = tuple(args)
+        self.mu2_index = mu2_index
+        if mu2_index is not None and not 0 <= mu2_index < len(self.args):
+            raise InputError(
+                f"mu2_index={mu2_index!r}: expected an index into args (len {len(self.args)})"
+            )
+        self.m = 1 if mu2_index is None else 2
+        self.nz = self.n + self.m
+        self.traced = True
+        self.nfev = 0
+        self.njev = 0
+        self.nd2ev = 0
+        self.nd3ev = 0
+        self._keep: list[Any] = []
+        self._user_fun = fun
+        self._build(fun, stability)
+
+    # ------------------------------------------------------------------ building
+    def _call_args(self, p: Sequence[Any]) -> tuple[Any, list[Any]]:
+        """Return (mu, args) with the free parameters substituted from p."""
+        args = list(self.args)
+        if self.m == 2:
+            args[self.mu2_index] = p[1]
+        return p[0], args
+
+    def _build(self, fun: Any, stability: Any) -> None:
+        n, m = self.n, self.m
+        sym_type: type = ca.SX
+        if isinstance(fun, tuple) and len(fun) == 3:
+            expr, ys, mus = fun
+            if m != 1 or self.args:
+                raise InputError("fun given as (expr, y, mu): args and mu2_index are not supported")
+            fun = ca.Function("user", [ys, mus], [expr])
+        if isinstance(fun, ca.Function):
+            cfun = fun
+            if not cfun.is_a("SXFunction"):
+                sym_type = ca.MX
+
+            def pyfun(y: Any, mu: Any, *a: Any) -> Any:
+                return cfun(y if not isinstance(y, np.ndarray) else sym_type(y.tolist()), mu, *a)
+
+        elif callable(fun):
+            pyfun = fun
+        else:
+            raise InputError(
+                f"fun={fun!r}: expected a callable fun(y, mu, *args), a casadi.Function or "
+                "a (expr, y_sym, mu_sym) triple"
+            )
+        y = sym_type.sym("y", n)
+        p = sym_type.sym("p", m)
+        try:
+            mu, args = self._call_args([p[i] for i in range(m)])
+            F = trace_function(pyfun, y, [mu, *args], sym_type)
+            if not ca.depends_on(F, y) or "nan" in str(F):
+                raise TraceError(
+                    "the traced expression is constant in y or contains NaN (float() or math "
+                    "functions applied to a symbol)"
+                )
+            if F.shape[0] != n:
+                raise InputError(
+                    f"fun returned {F.shape[0]} equations for n={n} unknowns: expected a "
+                    "square system"
+                )
+        except TraceError as exc:
+            warnings.warn(
+                f"upsetlab.continuation: could not trace fun with CasADi symbols ({exc}); "
+                "using finite differences for all derivatives (Jacobian about 1e-6 accurate, "
+                "higher derivatives worse). Write fun with NumPy ufuncs and arithmetic only "
+                "to get exact derivatives.",
+                FiniteDifferenceWarning,
+                stacklevel=4,
+            )
+            self.traced = False
+            sym_type = ca.MX
+            y = ca.MX.sym("y", n)
+            p = ca.MX.sym("p", m)
+
+            def fz(zv: np.ndarray) -> np.ndarray:
+                mu_, a_ = self._call_args(list(zv[n:]))
+                return np.asarray(pyfun(zv[:n], mu_, *a_), dtype=float).ravel()
+
+            cb = _FDCallback(fz, n + m, n)
+            self._keep.append(cb)
+            F = cb(ca.vertcat(y, p))
+        self._sym_type = sym_type
+        z = ca.vertcat(y, p)
+        self._y, self._p, self._z, self._F = y, p, z, F
+        J = ca.jacobian(F, z)
+        self._J = J
+        u = sym_type.sym("u", n + m)
+        v = sym_type.sym("v", n + m)
+        w = sym_type.sym("w", n + m)
+        d2 = ca.jtimes(ca.mtimes(J, u), z, v)
+        d3 = ca.jtimes(d2, z, w)
+        self._f_F = FastFunction(ca.Function("F", [z], [F]))
+        self._f_FJ = FastFunction(ca.Function("FJ", [z], [F, J]))
+        self._f_D2 = FastFunction(ca.Function("D2", [z, u, v], [d2]))
+        self._f_D3 = FastFunction(ca.Function("D3", [z, u, v, w], [d3]))
+        # stability matrix
+        self.stability_kind = "jacobian"
+        if stability is None:
+            self.ns = n
+            A = J[:, :n]
+        elif isinstance(stability, (int, np.integer)) or (
+            isinstance(stability, tuple) and len(stability) == 1
+        ):
+            k = int(stability if not isinstance(stability, tuple) else stability[0])
+            if not 1 <= k <= n:
+                raise InputError(f"stability={stability!r}: expected 1 <= n_states <= {n}")
+            self.ns = k
+            A = J[:k, :k]
+            self.stability_kind = "block"
+        elif callable(stability):
+            mu, args = self._call_args([p[i] for i in range(m)])
+            try:
+                Acol = trace_function(stability, y, [mu, *args], sym_type)
+            except TraceError as exc:
+                raise InputError(
+                    f"stability callable could not be traced with CasADi symbols ({exc}); "
+                    "write it with NumPy ufuncs and arithmetic"
+                ) from exc
+            k = int(round(np.sqrt(Acol.shape[0])))
+            if k * k != Acol.shape[0]:
+                raise InputError("stability(y, mu) must return a square matrix")
+            self.ns = k
+            # trace_function flattens row-major (numpy ravel), rebuild row-major
+            A = ca.reshape(Acol, k, k).T
+            self.stability_kind = "callable"
+        else:
+            raise InputError(
+                f"stability={stability!r}: expected None, an int n_states or a callable"
+            )
+        self._A = A
+        self._f_A = FastFunction(ca.Function("A", [z], [A]))
+        self._systems: dict[str, Any] = {}
+
+    # ------------------------------------------------------------------ numeric calls
+    def F(self, z: np.ndarray) -> np.ndarray:
+        """Residual F at z = (y, p)."""
+        self.nfev += 1
+        return self._f_F(z)[0].ravel()
+
+    def FJ(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Residual and Jacobian [F_y F_p] (n x (n+m)) at z."""
+        self.nfev += 1
+        self.njev += 1
+        f, j = self._f_FJ(z)
+        return f.ravel(), j
+
+    def D2(self, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Second directional derivative D^2F(z)[u, v] (u, v of length n+m)."""
+        self.nd2ev += 1
+        return self._f_D2(z, u, v)[0].ravel()
+
+    def D3(self, z: np.ndarray, u: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """Third directional derivative D^3F(z)[u, v, w]."""
+        self.nd3ev += 1
+        return self._f_D3(z, u, v, w)[0].ravel()
+
+    def A(self, z: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
+        """Stability matrix at z (dF/dy, a leading block of it, or the user's A)."""
+        if J is not None and self.stability_kind != "callable":
+            return J[: self.ns, : self.ns]
+        return self._f_A(z)[0]
+
+    def B(self, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """F_yy(u, v) for complex or real u, v of length n (parameter directions zero)."""
+        u = np.asarray(u)
+        v = np.asarray(v)
+        pad = np.zeros(self.m)
+
+        def d(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+            return self.D2(z, np.concatenate([a, pad]), np.concatenate([b, pad]))
+
+        if np.iscomplexobj(u) or np.iscomplexobj(v):
+            ur, ui = u.real, u.imag
+            vr, vi = v.real, v.imag
+            return d(ur, vr) - d(ui, vi) + 1j * (d(ur, vi) + d(ui, vr))
+        return d(u, v)
+
+    def C(self, z: np.ndarray, u: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """F_yyy(u, v, w) for complex or real directions of length n."""
+        pad = np.zeros(self.m)
+
+        def d(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+            return self.D3(
+                z, np.concatenate([a, pad]), np.concatenate([b, pad]), np.concatenate([c, pad])
+            )
+
+        parts = []
+        for x in (u, v, w):
+            x = np.asarray(x, dtype=complex)
+            parts.append((x.real, x.imag))
+        out = np.zeros(self.n, dtype=complex)
+        # expand the trilinear form over real/imaginary parts
+        for a_i, a_f in ((0, 1.0), (1, 1j)):
+            for b_i, b_f in ((0, 1.0), (1, 1j)):
+                for c_i, c_f in ((0, 1.0), (1, 1j)):
+                    a, b, c = parts[0][a_i], parts[1][b_i], parts[2][c_i]
+                    if not (np.any(a) and np.any(b) and np.any(c)):
+                        continue
+                    out = out + a_f * b_f * c_f * d(a, b, c)
+        return out
+
+    # ------------------------------------------------------------------ extended systems
+    def system(self, name: str) -> FastFunction:
+        """Compiled extended system ``name`` returning (G, dG/dZ).
+
+        Systems (Z is the unknown vector, c the normalisation data):
+
+        * ``"fold"``: Z = (y, p, v); G = (F, F_y v, c.v - 1).
+        * ``"nrs"``: Z = (y, p, v), param lam; G = (F, F_y v - lam v, v.v - 1) (paper eq. 7).
+        * ``"hopf"``: Z = (y, p, q_r, q_i, omega); G = (F, A q_r + omega q_i,
+          A q_i - omega q_r, c.q_r - 1, c.q_i) with A the stability matrix.
+        * ``"hopf2"``: Z = (y, p, v, kappa); G = (F, (A^2 + kappa I) v, c1.v - 1, c2.v),
+          regular through Bogdanov-Takens points (kappa = omega^2 crosses zero).
+        * ``"bp"``: Z = (y, p, phi, beta); G = (F + beta phi, J^T phi, c.phi - 1).
+        * ``"event"``: Z = (y, p); G = F only (the event is appended numerically).
+        """
+        if name in self._systems:
+            return self._systems[name]
+        S = self._sym_type
+        n, _m, ns = self.n, self.m, self.ns
+        y, p, F, J, A = self._y, self._p, self._F, self._J, self._A
+        Fy = J[:, :n]
+        if name == "fold":
+            v = S.sym("v", n)
+            c = S.sym("c", n)
+            Z = ca.vertcat(y, p, v)
+            G = ca.vertcat(F, ca.mtimes(Fy, v), ca.dot(c, v) - 1)
+            ins = [Z, c]
+        elif name == "nrs":
+            v = S.sym("v", n)
+            lam = S.sym("lam")
+            Z = ca.vertcat(y, p, v)
+            G = ca.vertcat(F, ca.mtimes(Fy, v) - lam * v, ca.dot(v, v) - 1)
+            ins = [Z, lam]
+        elif name == "hopf":
+            qr = S.sym("qr", ns)
+            qi = S.sym("qi", ns)
+            om = S.sym("om")
+            c = S.sym("c", ns)
+            Z = ca.vertcat(y, p, qr, qi, om)
+            G = ca.vertcat(
+                F,
+                ca.mtimes(A, qr) + om * qi,
+                ca.mtimes(A, qi) - om * qr,
+                ca.dot(c, qr) - 1,
+                ca.dot(c, qi),
+            )
+            ins = [Z, c]
+        elif name == "hopf2":
+            v = S.sym("v", ns)
+            ka = S.sym("ka")
+            c1 = S.sym("c1", ns)
+            c2 = S.sym("c2", ns)
+            Z = ca.vertcat(y, p, v, ka)
+            Av = ca.mtimes(A, v)
+            G = ca.vertcat(F, ca.mtimes(A, Av) + ka * v, ca.dot(c1, v) - 1, ca.dot(c2, v))
+            ins = [Z, c1, c2]
+        elif name == "bp":
+            phi = S.sym("phi", n)
+            beta = S.sym("beta")
+            c = S.sym("c", n)
+            Z = ca.vertcat(y, p, phi, beta)
+            G = ca.vertcat(F + beta * phi, ca.mtimes(J.T, phi), ca.dot(c, phi) - 1)
+            ins = [Z, c]
+        else:
+            raise InputError(f"system={name!r}: unknown extended system")
+        fn = FastFunction(ca.Function(name, ins, [G, ca.jacobian(G, Z)]))
+        self._systems[name] = fn
+        return fn
+
+    def sys_eval(self, name: str, Z: np.ndarray, *par: Any) -> tuple[np.ndarray, np.ndarray]:
+        """Evaluate extended system ``name`` at Z; returns (G, dG/dZ) and counts one F and J."""
+        self.nfev += 1
+        self.njev += 1
+        g, dg = self.system(name)(Z, *par)
+        return g.ravel(), dg
+
+    def counts(self) -> dict[str, int]:
+        """Evaluation counters (F, Jacobian, second and third directional derivatives)."""
+        return {"nfev": self.nfev, "njev": self.njev, "nd2ev": self.nd2ev, "nd3ev": self.nd3ev}

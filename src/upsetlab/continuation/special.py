@@ -1,0 +1,302 @@
+"""Location of special points by Newton on their defining systems.
+
+* fold: (F, F_y v, c.v - 1) = 0 for (y, mu, v)  (standard extended system);
+* Hopf: (F, A q_r + w q_i, A q_i - w q_r, c.q_r - 1, c.q_i) = 0 for (y, mu, q_r, q_i, w);
+* branch point: (F + beta phi, [F_y F_mu]^T phi, c.phi - 1) = 0 for (y, mu, phi, beta)
+  (the branch point is regular for this square system, beta = 0 at the solution);
+* events and other test functions: a root of g along the curve by the Illinois secant
+  method, each evaluation a converged pseudo-arclength corrector.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from .branch import SpecialPoint
+from .newton import newton
+from .normal_forms import fold_coefficients, hopf_lyapunov
+from .problem import ContinuationProblem
+
+__all__ = [
+    "locate_fold",
+    "locate_hopf",
+    "locate_bp",
+    "locate_on_curve",
+    "bp_tangents",
+    "orient_complex",
+]
+
+
+def orient_complex(q: np.ndarray) -> np.ndarray:
+    """Rotate the phase of complex q so that Re q is orthogonal to Im q and |Re q| >= |Im q|."""
+    s = np.sum(q * q)
+    if abs(s) > 0:
+        q = q * np.exp(-0.5j * np.angle(s))
+    return q
+
+
+def locate_fold(
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    v0: np.ndarray,
+    wz: np.ndarray,
+    opts: Any,
+    index: int = -1,
+) -> SpecialPoint | None:
+    """Newton on the fold extended system from (z0, v0); None when it does not converge."""
+    n = problem.n
+    v0 = np.asarray(v0, dtype=float)
+    nv = np.linalg.norm(v0)
+    if not np.isfinite(nv) or nv == 0:
+        return None
+    v0 = v0 / nv
+    c = v0.copy()
+    Z0 = np.concatenate([z0, v0])
+    scale = np.concatenate([wz, np.ones(n)])
+    res = newton(
+        lambda Z: problem.sys_eval("fold", Z, c),
+        Z0,
+        scale=scale,
+        tol=opts.tol,
+        ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if not res.converged:
+        return None
+    z = res.x[: problem.nz]
+    v = res.x[problem.nz :]
+    f, J = problem.FJ(z)
+    coef = fold_coefficients(problem, z, v, J)
+    data: dict[str, Any] = {
+        "a": coef["a"],
+        "b": coef["b"],
+        "q": coef["q"],
+        "p": coef["p"],
+        "residual": float(np.max(np.abs(f))),
+        "newton_iters": res.nit,
+    }
+    if problem.m == 1:
+        return SpecialPoint("fold", float(z[n]), z[:n].copy(), index, None, True, data)
+    return SpecialPoint("fold", float(z[n]), z[:n].copy(), index, float(z[n + 1]), True, data)
+
+
+def locate_nrs(
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    v0: np.ndarray,
+    lam: float,
+    wz: np.ndarray,
+    opts: Any,
+) -> tuple[np.ndarray, np.ndarray] | None:
+    """Solve the Newton-Raphson-Seydel system (paper eq. 7) for (z, v) at eigenvalue lam."""
+    n = problem.n
+    v0 = np.asarray(v0, dtype=float)
+    v0 = v0 / np.linalg.norm(v0)
+    Z0 = np.concatenate([z0, v0])
+    scale = np.concatenate([wz, np.ones(n)])
+    res = newton(
+        lambda Z: problem.sys_eval("nrs", Z, lam),
+        Z0,
+        scale=scale,
+        tol=opts.tol,
+        ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if not res.converged:
+        return None
+    return res.x[: problem.nz], res.x[problem.nz :]
+
+
+def locate_hopf(
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    omega0: float,
+    q0: np.ndarray,
+    wz: np.ndarray,
+    opts: Any,
+    index: int = -1,
+) -> SpecialPoint | None:
+    """Newton on the Hopf extended system; None when it fails or omega -> 0."""
+    n, ns = problem.n, problem.ns
+    q0 = orient_complex(np.asarray(q0, dtype=complex) / np.linalg.norm(q0))
+    c = q0.real / float(q0.real @ q0.real)
+    Z0 = np.concatenate([z0, q0.real, q0.imag, [omega0]])
+    qs = float(np.max(np.abs(q0)))
+    scale = np.concatenate([wz, np.full(2 * ns, qs), [max(abs(omega0), 1e-12)]])
+    res = newton(
+        lambda Z: problem.sys_eval("hopf", Z, c),
+        Z0,
+        scale=scale,
+        tol=opts.tol,
+        ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if not res.converged:
+        return None
+    nz = problem.nz
+    z = res.x[:nz]
+    qr = res.x[nz : nz + ns]
+    qi = res.x[nz + ns : nz + 2 * ns]
+    om = float(res.x[-1])
+    if abs(om) < 1e-8 * max(1.0, abs(omega0)):
+        return None
+    q = qr + 1j * qi
+    if om < 0:
+        om = -om
+        q = np.conj(q)
+    try:
+        l1 = hopf_lyapunov(problem, z, om, q)
+    except np.linalg.LinAlgError:
+        l1 = None
+    f = problem.F(z)
+    data: dict[str, Any] = {
+        "omega": om,
+        "period": 2 * np.pi / om,
+        "l1": l1,
+        "q": q / np.linalg.norm(q),
+        "residual": float(np.max(np.abs(f))),
+        "newton_iters": res.nit,
+        "criticality": None if l1 is None else ("subcritical" if l1 > 0 else "supercritical"),
+    }
+    mu2 = None if problem.m == 1 else float(z[n + 1])
+    return SpecialPoint("hopf", float(z[n]), z[:n].copy(), index, mu2, True, data)
+
+
+def bp_tangents(
+    problem: ContinuationProblem, z: np.ndarray, wz: np.ndarray
+) -> tuple[list[np.ndarray], np.ndarray]:
+    """Tangents of the two branches through a simple branch point (algebraic branching eq.).
+
+    Returns the tangents (unscaled, unit in the scaled norm) and the left null vector phi.
+    Empty list when the branching equation has no real root (isolated point).
+    """
+    _, J = problem.FJ(z)
+    Js = J * wz[None, :]
+    U, _, Vt = np.linalg.svd(Js)
+    phi = U[:, -1]
+    e1 = Vt[-1] * wz
+    e2 = Vt[-2] * wz
+    c11 = float(phi @ problem.D2(z, e1, e1))
+    c12 = float(phi @ problem.D2(z, e1, e2))
+    c22 = float(phi @ problem.D2(z, e2, e2))
+    R = np.hypot(0.5 * (c11 - c22), c12)
+    out: list[np.ndarray] = []
+    if R > 0:
+        rhs = -0.5 * (c11 + c22) / R
+        if abs(rhs) <= 1 + 1e-12:
+            delta = np.arctan2(c12, 0.5 * (c11 - c22))
+            ac = np.arccos(np.clip(rhs, -1, 1))
+            for sgn in (1, -1):
+                th = 0.5 * (delta + sgn * ac)
+                t = np.cos(th) * e1 + np.sin(th) * e2
+                out.append(t / np.linalg.norm(t / wz))
+    return out, phi
+
+
+def locate_bp(
+    problem: ContinuationProblem,
+    z0: np.ndarray,
+    wz: np.ndarray,
+    opts: Any,
+    t_branch: np.ndarray,
+    index: int = -1,
+) -> SpecialPoint | None:
+    """Newton on the branch-point system from z0; also the tangent of the other branch."""
+    n = problem.n
+    _, J = problem.FJ(z0)
+    U, _, _ = np.linalg.svd(J * wz[None, :])
+    phi0 = U[:, -1]
+    c = phi0.copy()
+    Z0 = np.concatenate([z0, phi0, [0.0]])
+    scale = np.concatenate([wz, np.ones(n), [1.0]])
+    res = newton(
+        lambda Z: problem.sys_eval("bp", Z, c),
+        Z0,
+        scale=scale,
+        tol=opts.tol,
+        ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
+    if not res.converged:
+        return None
+    nz = problem.nz
+    z = res.x[:nz]
+    beta = float(res.x[-1])
+    tangents, phi = bp_tangents(problem, z, wz)
+    data: dict[str, Any] = {"phi": phi, "beta": beta, "newton_iters": res.nit}
+    if len(tangents) == 2:
+        tb = t_branch / np.linalg.norm(t_branch / wz)
+        cos = [abs(float((t / wz) @ (tb / wz))) for t in tangents]
+        k = int(np.argmax(cos))
+        data["tangent_branch"] = tangents[k]
+        data["tangent_other"] = tangents[1 - k]
+    data["residual"] = float(np.max(np.abs(problem.F(z))))
+    return SpecialPoint("branch-point", float(z[n]), z[:n].copy(), index, None, True, data)
+
+
+def locate_on_curve(
+    G: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
+    Za: np.ndarray,
+    ta: np.ndarray,
+    Zb: np.ndarray,
+    ga: float,
+    gb: float,
+    test: Callable[[np.ndarray, np.ndarray], float],
+    wz: np.ndarray,
+    opts: Any,
+) -> tuple[np.ndarray, bool]:
+    """Root of a test function between two curve points by the Illinois method.
+
+    Each trial point is the solution of G(Z) = 0 with the pseudo-arclength condition
+    ``(ta/wz^2).(Z - Za) = sigma``; ``test(Z, dG)`` gives the test function value.
+    Returns (Z, converged).
+    """
+    tw = ta / wz**2
+    sb = float(tw @ (Zb - Za))
+    sa = 0.0
+    fa, fb = ga, gb
+    Zs = Za.copy()
+    side = 0
+    ok = False
+    s_prev = np.inf
+    for _ in range(60):
+        if fb == fa:
+            break
+        s = sb - fb * (sb - sa) / (fb - fa)
+        if not (min(sa, sb) <= s <= max(sa, sb)):
+            s = 0.5 * (sa + sb)
+        Zp = Za + (s / sb) * (Zb - Za) if sb != 0 else Za.copy()
+
+        def aug(Z: np.ndarray, s: float = s) -> tuple[np.ndarray, np.ndarray]:
+            g, dg = G(Z)
+            return np.concatenate([g, [tw @ (Z - Za) - s]]), np.vstack([dg, tw[None, :]])
+
+        res = newton(aug, Zp, scale=wz, tol=opts.tol, ftol=opts.ftol, maxiter=12)
+        if not res.converged:
+            break
+        Zs = res.x
+        _, dg = G(Zs)
+        fs = test(Zs, dg)
+        if not np.isfinite(fs):
+            break
+        if fs == 0 or abs(s - s_prev) < opts.locate_tol * max(1.0, abs(s)):
+            ok = True
+            break
+        s_prev = s
+        if np.sign(fs) == np.sign(fb):
+            sb, fb = s, fs
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            sa, fa = s, fs
+            if side == 1:
+                fb *= 0.5
+            side = 1
+        if abs(sb - sa) < opts.locate_tol * max(1.0, abs(float(tw @ (Zb - Za)))):
+            ok = True
+            break
+    return Zs, ok
