@@ -84,8 +84,8 @@ def smooth():
 
 def invariants(model, x, p):
     """Rotational kinetic energy, |I w + h| and inertial angular momentum vector."""
-    from upsetlab.model.equations import body_to_ned
     from upsetlab.model.backend import NUMPY
+    from upsetlab.model.equations import body_to_ned
 
     sysm = model.sim
     i = sysm.index_x

@@ -15,6 +15,7 @@ from typing import Annotated, Any
 import typer
 
 from upsetlab.errors import InputError, UpsetlabError
+from upsetlab.modifications import apply_modifications, parse_assignments
 
 app = typer.Typer(
     name="upsetlab",
@@ -44,41 +45,6 @@ def _json_default(o: Any) -> Any:
     if isinstance(o, np.floating | np.integer):
         return o.item()
     raise TypeError(f"not JSON serialisable: {type(o).__name__}")
-
-
-def parse_assignments(text: str | None, field: str) -> dict[str, float]:
-    """Parse ``"V=502,alpha=2deg"`` into internal values (no evaluation: numbers and units only)."""
-    from upsetlab.model.units import parse_quantity
-
-    out: dict[str, float] = {}
-    if not text:
-        return out
-    for item in text.split(","):
-        item = item.strip()
-        if not item:
-            continue
-        if "=" not in item:
-            raise InputError(f"{field}: {item!r} is not NAME=VALUE (e.g. V=502,alpha=2deg)")
-        name, value = (s.strip() for s in item.split("=", 1))
-        if not name.replace("_", "").replace(".", "").isalnum():
-            raise InputError(f"{field}: {name!r} is not a valid name")
-        out[name], _ = parse_quantity(value, field=f"{field} {name}")
-    return out
-
-
-def apply_modifications(spec, stuck: str | None, sets: str | None):
-    """Apply ``--stuck name=pos`` and ``--set xcg=0.3,weight=...``; returns (spec, params)."""
-    from upsetlab.model.spec import Stuck
-
-    for name, pos in parse_assignments(stuck, "--stuck").items():
-        spec = spec.with_effector_state(name, Stuck(position=pos))
-    params = parse_assignments(sets, "--set")
-    if "xcg" in params:
-        spec = spec.with_xcg_fraction(params.pop("xcg"))
-    if "weight" in params:
-        g = getattr(spec.gravity, "g", 32.174)
-        params["mass"] = params.pop("weight") / g
-    return spec, params
 
 
 @models_app.command("list")
@@ -259,6 +225,23 @@ def demo(
     typer.echo("F-16 (Stevens & Lewis tables), published trim: V=502 ft/s, h=0, xcg=0.35 cbar,")
     typer.echo("alpha=theta=0.03691 rad, throttle=0.1385, elevator=-0.7588 deg; 60 s open loop")
     _print_summary(res)
+
+
+def _register_optional_commands() -> None:
+    """Commands of the analysis layers (each module adds its own to ``app``)."""
+    import importlib
+
+    for mod in ("upsetlab.cli_analysis", "upsetlab.cli_ident", "upsetlab.cli_bifurcation"):
+        try:
+            module = importlib.import_module(mod)
+        except ModuleNotFoundError as exc:
+            if exc.name != mod:
+                raise
+            continue
+        module.register(app)
+
+
+_register_optional_commands()
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -16,7 +16,6 @@ backends differ in kind: CasADi calls a compiled linear interpolant, NumPy inter
 from __future__ import annotations
 
 import itertools
-import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -32,7 +31,15 @@ class Backend:
         return value
 
 
-class _CasadiBackend(Backend):
+class CasadiBackend(Backend):
+    """CasADi SX backend.
+
+    Tables become calls of compiled linear interpolants. Tables registered with
+    :meth:`group_tables` that share inputs and breakpoints are evaluated by *one* interpolant
+    with several outputs, called once per distinct set of input expressions: a model with ten
+    alpha-tables does one lookup in alpha, not ten.
+    """
+
     name = "casadi"
 
     def __init__(self) -> None:
@@ -40,6 +47,29 @@ class _CasadiBackend(Backend):
 
         self.ca = ca
         self._interpolants: dict[tuple, Any] = {}
+        self._members: dict[int, tuple[int, int]] = {}  # id(values) -> (group, output index)
+        self._groups: list[Any] = []
+        self._keep: list[Any] = []
+        self._calls: dict[tuple, Any] = {}
+
+    def group_tables(self, grids: Sequence[tuple[Sequence[np.ndarray], np.ndarray]]) -> None:
+        """Register tables ``(breakpoints, values)`` so that equal grids share one lookup."""
+        by_grid: dict[tuple, list[np.ndarray]] = {}
+        for bps, vals in grids:
+            key = tuple(tuple(float(v) for v in b) for b in bps)
+            members = by_grid.setdefault(key, [])
+            if all(m is not vals for m in members):
+                members.append(vals)
+        for key, members in by_grid.items():
+            gi = len(self._groups)
+            stacked = np.stack([m.ravel(order="F") for m in members], axis=0)
+            f = self.ca.interpolant(
+                f"tables_{gi}", "linear", [list(b) for b in key], stacked.ravel(order="F").tolist()
+            )
+            self._groups.append((f, key))
+            for j, m in enumerate(members):
+                self._members[id(m)] = (gi, j)
+                self._keep.append(m)
 
     def const(self, value: float) -> Any:
         return float(value)
@@ -88,20 +118,45 @@ class _CasadiBackend(Backend):
 
     def table(self, key: str, breakpoints: Sequence[np.ndarray], values: np.ndarray, xs):
         """Multilinear interpolation on a grid, clamped at the edges."""
+        member = self._members.get(id(values))
+        if member is not None:
+            gi, j = member
+            call_key = (gi, tuple(id(x) for x in xs))
+            res = self._calls.get(call_key)
+            if res is None:
+                f, grid = self._groups[gi]
+                args = [self.clamp(x, g[0], g[-1]) for x, g in zip(xs, grid, strict=True)]
+                res = (f(self.ca.vertcat(*args)), list(xs))  # keep xs alive: ids stay unique
+                self._calls[call_key] = res
+            return res[0][j]
+        if len(breakpoints) == 1 and len(breakpoints[0]) <= 8:
+            return self._piecewise_linear(np.asarray(breakpoints[0], float), values, xs[0])
         cache_key = (key, id(values))
-        f = self._interpolants.get(cache_key)
-        if f is None:
+        entry = self._interpolants.get(cache_key)
+        if entry is None:
             grid = [np.asarray(b, dtype=float) for b in breakpoints]
             f = self.ca.interpolant(
                 _safe_name(key), "linear", [list(g) for g in grid], values.ravel(order="F").tolist()
             )
-            self._interpolants[cache_key] = (f, values)  # keep values alive: id() stays unique
-        else:
-            f = f[0]
+            entry = (f, values)  # keep values alive: id() stays unique
+            self._interpolants[cache_key] = entry
+        f = entry[0]
         args = [
             self.clamp(x, float(b[0]), float(b[-1])) for x, b in zip(xs, breakpoints, strict=True)
         ]
         return f(self.ca.vertcat(*args))
+
+
+    def _piecewise_linear(self, b: np.ndarray, y: np.ndarray, x):
+        """Short 1-D table in closed form: ``y0 + sum_i (s_i - s_{i-1}) max(0, x - b_i)``."""
+        xc = self.clamp(x, float(b[0]), float(b[-1]))
+        slopes = np.diff(y) / np.diff(b)
+        out = float(y[0]) + float(slopes[0]) * (xc - float(b[0]))
+        for i in range(1, len(slopes)):
+            ds = float(slopes[i] - slopes[i - 1])
+            if ds != 0.0:
+                out = out + ds * self.ca.fmax(xc - float(b[i]), 0.0)
+        return out
 
 
 class _NumpyBackend(Backend):
@@ -229,8 +284,8 @@ def interpolate_grid(breakpoints: Sequence[np.ndarray], values: np.ndarray, xs) 
     return out
 
 
-CASADI = _CasadiBackend()
+CASADI = CasadiBackend()
 NUMPY = _NumpyBackend()
 SYMPY = _SympyBackend()
 
-__all__ = ["CASADI", "NUMPY", "SYMPY", "Backend", "interpolate_grid", "math"]
+__all__ = ["CASADI", "NUMPY", "SYMPY", "Backend", "CasadiBackend", "interpolate_grid"]

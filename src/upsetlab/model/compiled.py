@@ -22,7 +22,7 @@ import casadi as ca
 import numpy as np
 
 from upsetlab.errors import InputError
-from upsetlab.model.backend import CASADI, NUMPY
+from upsetlab.model.backend import NUMPY, CasadiBackend
 from upsetlab.model.equations import (
     OUTPUTS,
     STATES_SIM,
@@ -35,6 +35,35 @@ from upsetlab.model.spec import AircraftSpec
 
 def _names_index(names: Sequence[str]) -> dict[str, int]:
     return {n: i for i, n in enumerate(names)}
+
+
+class FastCall:
+    """Low-overhead calls of a CasADi function with dense inputs and outputs.
+
+    CasADi's ordinary call converts every argument (about 20-40 us here); a function buffer
+    with preallocated arrays costs well under a microsecond. Outputs are returned as copies
+    (vectors 1-D, matrices 2-D).
+    """
+
+    def __init__(self, fn: ca.Function) -> None:
+        self.fn = fn
+        self.buf, self.ev = fn.buffer()
+        self.args = [np.zeros(fn.nnz_in(i)) for i in range(fn.n_in())]
+        self.res = [np.zeros(fn.nnz_out(i)) for i in range(fn.n_out())]
+        self.shapes = [(fn.size1_out(i), fn.size2_out(i)) for i in range(fn.n_out())]
+        for i, a in enumerate(self.args):
+            self.buf.set_arg(i, memoryview(a))
+        for i, r in enumerate(self.res):
+            self.buf.set_res(i, memoryview(r))
+
+    def __call__(self, *inputs) -> list[np.ndarray]:
+        for a, v in zip(self.args, inputs, strict=True):
+            a[:] = np.ravel(v)
+        self.ev()
+        out = []
+        for r, (n1, n2) in zip(self.res, self.shapes, strict=True):
+            out.append(r.copy() if n2 == 1 else r.reshape((n1, n2), order="F").copy())
+        return out
 
 
 @dataclass
@@ -61,25 +90,27 @@ class System:
     f_expr: ca.SX
     y_expr: ca.SX
     steady: bool
+    numpy_equations: Any = field(default=None, repr=False)
     _fun: dict[str, ca.Function] = field(default_factory=dict, repr=False)
     _maps: dict[tuple[str, int], ca.Function] = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:
         x, u, p, f, y = self.x_sym, self.u_sym, self.p_sym, self.f_expr, self.y_expr
+        dense = ca.densify
         self._fun["f"] = ca.Function("f", [x, u, p], [f], ["x", "u", "p"], ["xdot"])
         self._fun["y"] = ca.Function("y", [x, u, p], [y], ["x", "u", "p"], ["y"])
-        self._fun["fy"] = ca.Function("fy", [x, u, p], [f, y])
         self._fun["fjac"] = ca.Function(
             "fjac",
             [x, u, p],
-            [f, ca.jacobian(f, x), ca.jacobian(f, u)],
+            [f, dense(ca.jacobian(f, x)), dense(ca.jacobian(f, u))],
             ["x", "u", "p"],
             ["f", "A", "B"],
         )
-        self._fun["dfdp"] = ca.Function("dfdp", [x, u, p], [ca.jacobian(f, p)])
+        self._fun["dfdp"] = ca.Function("dfdp", [x, u, p], [dense(ca.jacobian(f, p))])
         self._fun["yjac"] = ca.Function(
-            "yjac", [x, u, p], [y, ca.jacobian(y, x), ca.jacobian(y, u)]
+            "yjac", [x, u, p], [y, dense(ca.jacobian(y, x)), dense(ca.jacobian(y, u))]
         )
+        self._fast = {k: FastCall(fn) for k, fn in self._fun.items()}
         self.index_x = _names_index(self.states)
         self.index_u = _names_index(self.controls)
         self.index_p = _names_index(self.params)
@@ -133,10 +164,11 @@ class System:
     # -- evaluation ------------------------------------------------------------------------------
     def f(self, x, u, p=None) -> np.ndarray:
         """State derivative ``f(x, u, p)`` (1-D array)."""
-        return np.asarray(self._fun["f"](x, u, self._p(p))).ravel()
+        return self._fast["f"](x, u, self._p(p))[0]
 
     def output_vector(self, x, u, p=None) -> np.ndarray:
-        return np.asarray(self._fun["y"](x, u, self._p(p))).ravel()
+        """All outputs as a vector in :attr:`outputs` order."""
+        return self._fast["y"](x, u, self._p(p))[0]
 
     def outputs_of(self, x, u, p=None) -> dict[str, float]:
         """Outputs by name (angles in rad)."""
@@ -144,17 +176,17 @@ class System:
 
     def jacobians(self, x, u, p=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(f, A, B)``: derivative and exact Jacobians w.r.t. states and controls."""
-        f, A, B = self._fun["fjac"](x, u, self._p(p))
-        return np.asarray(f).ravel(), np.asarray(A), np.asarray(B)
+        f, A, B = self._fast["fjac"](x, u, self._p(p))
+        return f, A, B
 
     def dfdp(self, x, u, p=None) -> np.ndarray:
         """Exact Jacobian of ``f`` w.r.t. the parameters (nx x np)."""
-        return np.asarray(self._fun["dfdp"](x, u, self._p(p)))
+        return self._fast["dfdp"](x, u, self._p(p))[0]
 
     def output_jacobians(self, x, u, p=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(y, C, D)`` for all outputs."""
-        y, C, D = self._fun["yjac"](x, u, self._p(p))
-        return np.asarray(y).ravel(), np.asarray(C), np.asarray(D)
+        y, C, D = self._fast["yjac"](x, u, self._p(p))
+        return y, C, D
 
     def directional(self, x, u, p, dx, du=None, dp=None, order: int = 1) -> np.ndarray:
         """``d^k/dt^k f(x + t dx, u + t du, p + t dp)`` at ``t = 0`` (exact, any order)."""
@@ -179,31 +211,56 @@ class System:
         return np.asarray(self._fun[key](x, u, self._p(p), dx, du, dp)).ravel()
 
     # -- batches ---------------------------------------------------------------------------------
-    def _mapped(self, which: str, n: int) -> ca.Function:
-        key = (which, n)
-        if key not in self._maps:
-            self._maps[key] = self._fun[which].map(n, "thread", 2)
-        return self._maps[key]
-
-    def batch_f(self, X, U, P=None) -> np.ndarray:
-        """``f`` at many points: rows of ``X`` (N x nx), ``U`` (N x nu), ``P`` (N x np or one)."""
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        U = np.atleast_2d(np.asarray(U, dtype=float))
-        n = X.shape[0]
-        P = self.nominal if P is None else np.asarray(P, dtype=float)
-        P = np.broadcast_to(P, (n, self.n_p)) if P.ndim == 1 else P
-        U = np.broadcast_to(U, (n, self.nu))
-        out = self._mapped("f", n)(X.T, U.T, P.T)
-        return np.asarray(out).T
-
-    def batch_outputs(self, X, U, P=None) -> np.ndarray:
-        """Outputs at many points (N x ny)."""
+    def _batch_inputs(self, X, U, P):
         X = np.atleast_2d(np.asarray(X, dtype=float))
         n = X.shape[0]
         U = np.broadcast_to(np.atleast_2d(np.asarray(U, dtype=float)), (n, self.nu))
         P = self.nominal if P is None else np.asarray(P, dtype=float)
+        return X, U, P
+
+    def batch(self, X, U, P=None) -> tuple[np.ndarray, np.ndarray]:
+        """``f`` and outputs at many points, vectorized with the NumPy backend.
+
+        Parameters
+        ----------
+        X, U
+            Points as rows: ``N x nx`` and ``N x nu`` (or one row of controls for all).
+        P
+            One parameter vector for all points, or ``N x np``.
+
+        Returns
+        -------
+        (F, Y)
+            ``N x nx`` derivatives and ``N x ny`` outputs.
+        """
+        X, U, P = self._batch_inputs(X, U, P)
+        xd = {n: X[:, i] for i, n in enumerate(self.states)}
+        ud = {n: U[:, i] for i, n in enumerate(self.controls)}
+        pd = {n: (P[i] if P.ndim == 1 else P[:, i]) for i, n in enumerate(self.params)}
+        with np.errstate(divide="ignore", invalid="ignore"):  # e.g. load factors at g = 0
+            der, out = self.numpy_equations(xd, ud, pd)
+        n = X.shape[0]
+        F = np.column_stack([np.broadcast_to(der[k], (n,)) for k in self.states])
+        Y = np.column_stack([np.broadcast_to(out[k], (n,)) for k in self.outputs])
+        return F, Y
+
+    def batch_f(self, X, U, P=None) -> np.ndarray:
+        """``f`` at many points (rows), vectorized; see :meth:`batch`."""
+        return self.batch(X, U, P)[0]
+
+    def batch_outputs(self, X, U, P=None) -> np.ndarray:
+        """Outputs at many points (rows), vectorized; see :meth:`batch`."""
+        return self.batch(X, U, P)[1]
+
+    def batch_f_casadi(self, X, U, P=None) -> np.ndarray:
+        """``f`` at many points through a CasADi ``map`` of the compiled function."""
+        X, U, P = self._batch_inputs(X, U, P)
+        n = X.shape[0]
         P = np.broadcast_to(P, (n, self.n_p)) if P.ndim == 1 else P
-        return np.asarray(self._mapped("y", n)(X.T, U.T, P.T)).T
+        key = ("f", n)
+        if key not in self._maps:
+            self._maps[key] = self._fun["f"].map(n, "serial")
+        return np.asarray(self._maps[key](X.T, U.T, P.T)).T
 
 
 class CompiledModel:
@@ -241,7 +298,9 @@ class CompiledModel:
         ud = {n: u[i] for i, n in enumerate(eq.controls)}
         pd = {q.name: p[i] for i, q in enumerate(pinfo)}
         aux = {n: xd[n] for n in eq.aux_states} if not steady else None
-        der, out = eq.evaluate(CASADI, xd, ud, pd, steady=steady, aux=aux)
+        ops = CasadiBackend()
+        ops.group_tables(eq.table_grids())
+        der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux)
         f = ca.vertcat(*[der[n] for n in states])
         y = ca.vertcat(*[out[n] for n in OUTPUTS])
         return System(
@@ -257,7 +316,11 @@ class CompiledModel:
             f_expr=f,
             y_expr=y,
             steady=steady,
-        )
+            numpy_equations=lambda xd, ud, pd: eq.evaluate(
+                NUMPY, xd, ud, pd, steady=steady,
+                aux=None if steady else {n: xd[n] for n in eq.aux_states},
+            ),
+        )  # fmt: skip
 
     # -- other backends ------------------------------------------------------------------------
     def evaluate_numpy(

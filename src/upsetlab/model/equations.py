@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from upsetlab.model.aero import TableComponent
 from upsetlab.model.atmosphere import air_data
 from upsetlab.model.spec import (
     COEFFICIENTS,
@@ -249,6 +250,15 @@ class AircraftEquations:
         self.params_sim = parameters_of(spec, steady=False)
         self.params_steady = parameters_of(spec, steady=True)
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
+
+    def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray]]:
+        """``(breakpoints, values)`` of every aerodynamic table (for grouped lookups)."""
+        grids = []
+        for comps in self.spec.aerodynamics.coefficients.values():
+            for comp in comps:
+                if isinstance(comp, TableComponent):
+                    grids.append(comp.grid)
+        return grids
 
     # -- pieces ---------------------------------------------------------------------------------
     def effective_deflections(self, ops, positions: Mapping[str, Any], prm: Mapping[str, Any]):

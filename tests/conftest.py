@@ -1,0 +1,33 @@
+"""Shared fixtures: reference data (skip, or fail under UPSETLAB_REQUIRE_REFDATA=1), models."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from upsetlab.reference import require_refdata
+
+
+@pytest.fixture
+def refdata() -> Path:
+    """The reference-data folder; skips if absent (fails if UPSETLAB_REQUIRE_REFDATA=1)."""
+    return require_refdata()
+
+
+@pytest.fixture(scope="session")
+def f16_tables():
+    """Compiled Stevens & Lewis F-16 (``f16-tables``)."""
+    require_refdata()
+    from upsetlab.catalog import load_model
+
+    return load_model("f16-tables")
+
+
+@pytest.fixture(scope="session")
+def gtm_tables():
+    """Compiled GTM DesignSim table model (``gtm-tables``)."""
+    require_refdata()
+    from upsetlab.catalog import load_model
+
+    return load_model("gtm-tables")
