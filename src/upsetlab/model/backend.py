@@ -146,7 +146,6 @@ class CasadiBackend(Backend):
         ]
         return f(self.ca.vertcat(*args))
 
-
     def _piecewise_linear(self, b: np.ndarray, y: np.ndarray, x):
         """Short 1-D table in closed form: ``y0 + sum_i (s_i - s_{i-1}) max(0, x - b_i)``."""
         xc = self.clamp(x, float(b[0]), float(b[-1]))

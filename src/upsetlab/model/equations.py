@@ -119,19 +119,37 @@ def body_to_ned(ops, phi, theta, psi, vb):
     return n, e, d
 
 
-def rigid_body(ops, phi, theta, vb, omega, force, moment, mass, inertia, h_rotor, g):
+def ned_to_body(ops, phi, theta, psi, vn):
+    """Rotate a north-east-down vector into body axes (Euler 3-2-1)."""
+    sf, cf = ops.sin(phi), ops.cos(phi)
+    st, ct = ops.sin(theta), ops.cos(theta)
+    sp, cp = ops.sin(psi), ops.cos(psi)
+    n, e, d = vn
+    x = ct * cp * n + ct * sp * e - st * d
+    y = (sf * st * cp - cf * sp) * n + (sf * st * sp + cf * cp) * e + sf * ct * d
+    z = (cf * st * cp + sf * sp) * n + (cf * st * sp - sf * cp) * e + cf * ct * d
+    return [x, y, z]
+
+
+def rigid_body(ops, phi, theta, vb, omega, force, moment, mass, inertia, h_rotor, g,
+               omega_earth=None):  # fmt: skip
     """Translational and rotational accelerations in body axes.
 
     ``force`` excludes gravity; ``moment`` is about the cg; ``h_rotor`` is the angular momentum
-    of spinning engine parts in body axes.
+    of spinning engine parts in body axes. ``vb`` is the velocity relative to the (flat) Earth
+    and ``omega`` the inertial body rate; ``omega_earth`` (body axes) adds the Coriolis term
+    of a rotating Earth: ``vdot = F/m + g - (omega + omega_earth) x v``.
     """
     p, q, r = omega
+    if omega_earth is not None:
+        p, q, r = p + omega_earth[0], q + omega_earth[1], r + omega_earth[2]
     u, v, w = vb
     st, ct = ops.sin(theta), ops.cos(theta)
     sf, cf = ops.sin(phi), ops.cos(phi)
     udot = r * v - q * w - g * st + force[0] / mass
     vdot = p * w - r * u + g * sf * ct + force[1] / mass
     wdot = q * u - p * v + g * cf * ct + force[2] / mass
+    p, q, r = omega
     h_total = [a + b for a, b in zip(matvec(inertia, omega), h_rotor, strict=True)]
     rhs = [mi - ci for mi, ci in zip(moment, cross(omega, h_total), strict=True)]
     omega_dot = matvec(inverse3(inertia), rhs)
@@ -376,6 +394,15 @@ class AircraftEquations:
         u_, v_, w_ = x["u"], x["v"], x["w"]
         p_, q_, r_ = x["p"], x["q"], x["r"]
         h = prm["altitude"] if steady else x["h"]
+        # rates relative to the air mass (the Earth) for kinematics and aerodynamics
+        omega_earth = None
+        p_rel, q_rel, r_rel = p_, q_, r_
+        rot = spec.earth_rotation
+        if rot is not None and rot.rate != 0.0:
+            lat = rot.latitude
+            wn = [rot.rate * float(np.cos(lat)), 0.0, -rot.rate * float(np.sin(lat))]
+            omega_earth = ned_to_body(ops, phi, theta, psi, wn)
+            p_rel, q_rel, r_rel = p_ - omega_earth[0], q_ - omega_earth[1], r_ - omega_earth[2]
 
         # actuators: in simulation the surfaces follow their lagged states; commands are clamped
         positions, aux_dot = {}, {}
@@ -403,9 +430,9 @@ class AircraftEquations:
         env = {
             "alpha": alpha,
             "beta": beta,
-            "p_hat": p_ * geo.b / (2.0 * v_rates),
-            "q_hat": q_ * geo.cbar / (2.0 * v_rates),
-            "r_hat": r_ * geo.b / (2.0 * v_rates),
+            "p_hat": p_rel * geo.b / (2.0 * v_rates),
+            "q_hat": q_rel * geo.cbar / (2.0 * v_rates),
+            "r_hat": r_rel * geo.b / (2.0 * v_rates),
             "mach": mach,
             "altitude": h,
             "airspeed": V,
@@ -445,9 +472,9 @@ class AircraftEquations:
         g = self.gravity(ops, h, prm)
         vdot, omega_dot = rigid_body(
             ops, phi, theta, [u_, v_, w_], [p_, q_, r_], force, moment,
-            prm["mass"], inertia, h_rotor, g,
+            prm["mass"], inertia, h_rotor, g, omega_earth,
         )  # fmt: skip
-        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_, q_, r_)
+        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_rel, q_rel, r_rel)
         n_dot, e_dot, d_dot = body_to_ned(ops, phi, theta, psi, [u_, v_, w_])
 
         der = {

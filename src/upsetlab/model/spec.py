@@ -18,6 +18,7 @@ products of inertia are ``Ixz = integral(x z dm)`` so that the inertia tensor is
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -330,6 +331,19 @@ class Atmosphere(_Strict):
     model: Literal["us1976", "stevens-lewis"] = "us1976"
 
 
+class EarthRotation(_Strict):
+    """Rotation of the Earth under a flat-Earth NED frame at a fixed latitude.
+
+    With it, the NED frame turns at ``rate`` about the Earth's axis: body rates ``p, q, r``
+    stay inertial, Euler angles and the aerodynamic rates are relative to the (rotating) air
+    mass, and the translational equations carry the Coriolis term. Without it (the default)
+    the NED frame is inertial, the usual flight-dynamics approximation.
+    """
+
+    rate: NonNegative = 7.292115e-5  # rad/s
+    latitude: Annotated[float, Field(ge=-math.pi / 2, le=math.pi / 2, allow_inf_nan=False)] = 0.0
+
+
 class AircraftSpec(_Strict):
     """A complete, validated aircraft definition (see the module docstring)."""
 
@@ -347,6 +361,7 @@ class AircraftSpec(_Strict):
         default_factory=ConstantGravity
     )
     atmosphere: Atmosphere = Field(default_factory=Atmosphere)
+    earth_rotation: EarthRotation | None = None
 
     model_config = ConfigDict(extra="forbid", strict=True, populate_by_name=True)
 
@@ -607,6 +622,9 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
         if isinstance(th, dict) and th.get("kind") == "table":
             th["altitude"] = _scaled(th.get("altitude"), k("length"))
             th["thrust"] = _scaled(th.get("thrust"), k("force"))
+    rot = d.get("earth_rotation")
+    if isinstance(rot, dict) and "latitude" in rot:
+        rot["latitude"] = _scaled(rot["latitude"], k("angle"))
     grav = d.get("gravity")
     if isinstance(grav, dict):
         if "g" in grav:

@@ -90,6 +90,8 @@ def _common() -> dict[str, Any]:
         "engines": [],
         "gravity": {"model": "equatorial-j2"},
         "atmosphere": {"model": "us1976"},
+        # the check cases start at latitude 0 on a rotating Earth; the NED frame turns with it
+        "earth_rotation": {"rate": 7.292115e-5, "latitude": 0.0},
     }
 
 

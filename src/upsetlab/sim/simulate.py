@@ -181,16 +181,23 @@ def _rk4_step(sysm: System) -> ca.Function:
 
 
 class _Stepper:
-    """Cached compiled RK4 chunks for one system."""
+    """Compiled RK4 chunks of one system (cached on it), optionally JIT-compiled to C."""
 
     def __init__(self, sysm: System) -> None:
         self.step = _rk4_step(sysm)
-        self.chunks: dict[int, ca.Function] = {}
+        self.chunks: dict[tuple[int, bool], ca.Function] = {}
 
-    def chunk(self, n: int) -> ca.Function:
-        if n not in self.chunks:
-            self.chunks[n] = self.step.mapaccum("rk4_chunk", n)
-        return self.chunks[n]
+    def chunk(self, n: int, jit: bool = False) -> ca.Function:
+        key = (n, jit)
+        if key not in self.chunks:
+            fn = self.step.mapaccum("rk4_chunk", n)
+            if jit:
+                ins = fn.mx_in()
+                opts = {"jit": True, "compiler": "shell",
+                        "jit_options": {"flags": ["-O2"], "verbose": False}}  # fmt: skip
+                fn = ca.Function("rk4_chunk_jit", ins, fn.call(ins), opts)
+            self.chunks[key] = fn
+        return self.chunks[key]
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
@@ -216,6 +223,7 @@ def simulate(
     atol: float = 1e-8,
     progress: Callable[[float], None] | None = None,
     chunk_steps: int = 500,
+    jit: bool = False,
 ) -> SimulationResult:
     """Simulate the model open loop.
 
@@ -241,6 +249,11 @@ def simulate(
         Stop at ``h = 0`` (ground contact), located between samples.
     progress
         Called with the fraction done after each chunk (for progress bars).
+    chunk_steps
+        RK4 steps per compiled call; events and ground contact are checked between chunks.
+    jit
+        Compile the RK4 chunk to C with the system compiler (about 1 s once per model, then
+        2-3x faster steps). Needs a C compiler on the PATH.
 
     Returns
     -------
@@ -278,7 +291,7 @@ def simulate(
     ih = sysm.index_x["h"]
     if method == "rk4":
         t, X, reason, evlog = _run_rk4(model, x0, u_at, p, duration, dt, events,
-                                       stop_at_ground, ih, progress, chunk_steps)  # fmt: skip
+                                       stop_at_ground, ih, progress, chunk_steps, jit)  # fmt: skip
     elif method in ADAPTIVE:
         t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
                                             stop_at_ground, ih, method, rtol, atol)  # fmt: skip
@@ -299,11 +312,14 @@ def simulate(
     )  # fmt: skip
 
 
-def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk):
+def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk,
+             jit):  # fmt: skip
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         n_steps = int(math.ceil(duration / dt))
     stepper = _stepper(model)
+    size = min(chunk, n_steps)  # one compiled chunk size; a short last chunk is padded
+    fn = stepper.chunk(size, jit)
     times = [np.array([0.0])]
     states = [x0[None, :]]
     x = x0
@@ -312,11 +328,12 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     evlog: list[dict[str, Any]] = []
     prev_g = [float(e(0.0, x0)) for e in events]
     while done < n_steps:
-        n = min(chunk, n_steps - done)
-        tk = (done + np.arange(n)) * dt
+        n = min(size, n_steps - done)
+        tk = (done + np.arange(size)) * dt
         U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
-        P = np.repeat(p[:, None], n, axis=1)
-        Xc = np.asarray(stepper.chunk(n)(x, U0, Uh, U1, P, dt)).T  # n x nx
+        P = np.repeat(p[:, None], size, axis=1)
+        Xc = np.asarray(fn(x, U0, Uh, U1, P, dt)).T[:n]  # n x nx
+        tk = tk[:n]
         tc = tk + dt
         stop = None
         bad = ~np.all(np.isfinite(Xc), axis=1)

@@ -9,13 +9,17 @@ from typing import Annotated
 
 from pydantic import Field
 
+from upsetlab.model.aero.blended import BlendedPolynomialComponent
 from upsetlab.model.aero.components import Monomial, PolynomialComponent, TableComponent
 
-Component = Annotated[PolynomialComponent | TableComponent, Field(discriminator="kind")]
+Component = Annotated[
+    PolynomialComponent | TableComponent | BlendedPolynomialComponent, Field(discriminator="kind")
+]
 
 COMPONENT_KINDS: dict[str, type] = {
     "polynomial": PolynomialComponent,
     "table": TableComponent,
+    "blended": BlendedPolynomialComponent,
 }
 
 __all__ = ["COMPONENT_KINDS", "Component", "Monomial", "PolynomialComponent", "TableComponent"]
