@@ -69,7 +69,9 @@ def euler_errors(res, ref, transform=None):
             continue
         e = (phi[k], th[k], psi[k]) if transform is None else transform(phi[k], th[k], psi[k], t[k])
         refe = [ref[f"eulerAngle_deg_{c}"].iloc[k] for c in ("Roll", "Pitch", "Yaw")]
-        worst = max(worst, *(abs(wrap_deg(math.degrees(a) - b)) for a, b in zip(e, refe, strict=True)))
+        worst = max(
+            worst, *(abs(wrap_deg(math.degrees(a) - b)) for a, b in zip(e, refe, strict=True))
+        )
     return worst
 
 
