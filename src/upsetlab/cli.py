@@ -249,7 +249,7 @@ def main(argv: list[str] | None = None) -> None:
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args
     try:
-        app(args=args, standalone_mode=False)
+        rc = app(args=args, standalone_mode=False)
     except UpsetlabError as exc:
         if debug:
             raise
@@ -271,6 +271,8 @@ def main(argv: list[str] | None = None) -> None:
         typer.echo(f"internal error: {type(exc).__name__}: {exc} (run with --debug for details)",
                    err=True)  # fmt: skip
         raise SystemExit(1) from None
+    if isinstance(rc, int) and rc:  # typer.Exit(code) is returned, not raised, here
+        raise SystemExit(rc)
 
 
 if __name__ == "__main__":  # pragma: no cover
