@@ -205,28 +205,6 @@ def schema(debug: DebugOpt = False) -> None:
     _echo_json(AircraftSpec.json_schema())
 
 
-@app.command()
-def demo(
-    json_out: JsonOpt = False,
-    debug: DebugOpt = False,
-) -> None:
-    """The main job on the default aircraft: the F-16 flown open loop from its published trim."""
-    from upsetlab.catalog import load_model
-    from upsetlab.sim import simulate as run
-
-    cm = load_model("f16-tables")
-    a = 0.03691
-    x0 = {"V": 502.0, "alpha": a, "theta": a, "h": 0.0}
-    u = {"throttle": 0.1385, "elevator": math.radians(-0.7588)}
-    res = run(cm, x0, u, 60.0, dt=0.01)
-    if json_out:
-        _echo_json({"initial": x0, "controls": u, "summary": res.summary()})
-        return
-    typer.echo("F-16 (Stevens & Lewis tables), published trim: V=502 ft/s, h=0, xcg=0.35 cbar,")
-    typer.echo("alpha=theta=0.03691 rad, throttle=0.1385, elevator=-0.7588 deg; 60 s open loop")
-    _print_summary(res)
-
-
 def _register_optional_commands() -> None:
     """Commands of the analysis layers (each module adds its own to ``app``)."""
     import importlib

@@ -148,6 +148,7 @@ def diagnose(
     A,
     B,
     C,
+    D=None,
     *,
     state_names: Sequence[str] | None = None,
     control_names: Sequence[str] | None = None,
@@ -161,8 +162,11 @@ def diagnose(
 
     Parameters
     ----------
-    A, B, C
-        Linearization at the point (``n x n``, ``n x p``, ``r x n``; ``p = r``).
+    A, B, C, D
+        Linearization at the point (``n x n``, ``n x p``, ``r x n``, ``r x p``; ``p = r``).
+        ``D`` (default 0) enters ``J = [[A, B], [C, D]]`` when regulated variables depend on
+        the controls directly; the control and output rank tests then use ``[B; D]`` and
+        ``[C, D]``.
     state_names, control_names, output_names
         Names used in the null vectors and the explanation.
     state_scale, control_scale, output_scale
@@ -180,6 +184,7 @@ def diagnose(
     B = np.asarray(B, dtype=float).reshape(A.shape[0], -1)
     C = np.asarray(C, dtype=float).reshape(-1, A.shape[0])
     n, p, r = A.shape[0], B.shape[1], C.shape[0]
+    D = np.zeros((r, p)) if D is None else np.asarray(D, dtype=float).reshape(r, p)
     if A.shape != (n, n):
         raise InputError(f"A: shape {A.shape} is not square")
     if p != r:
@@ -197,7 +202,8 @@ def diagnose(
     As = A * sx[None, :] / sx[:, None]
     Bs = B * su[None, :] / sx[:, None]
     Cs = C * sx[None, :] / sz[:, None]
-    J = np.block([[As, Bs], [Cs, np.zeros((r, p))]])
+    Ds = D * su[None, :] / sz[:, None]
+    J = np.block([[As, Bs], [Cs, Ds]])
     U, s, Vt = np.linalg.svd(J)
     norm = max(float(s[0]), 1e-300)
     singular = bool(s[-1] <= tol * norm)
@@ -212,8 +218,8 @@ def diagnose(
 
     tests = {
         "J": float(s[-1] / norm),
-        "rank_B": rel_min(Bs, p),
-        "rank_C": rel_min(Cs, r),
+        "rank_B": rel_min(np.vstack([Bs, Ds]), p),
+        "rank_C": rel_min(np.hstack([Cs, Ds]), r),
         "pbh_controllability": rel_min(np.hstack([As, Bs]), n),
         "pbh_observability": rel_min(np.vstack([As, Cs]), n),
         "A": rel_min(As, n),
@@ -243,10 +249,10 @@ def diagnose(
         for kind in kinds:
             text = _WORDS[kind]
             if kind == "insufficient-independent-controls":
-                _, _, vb = np.linalg.svd(Bs)
+                _, _, vb = np.linalg.svd(np.vstack([Bs, Ds]))
                 text += f" [controls involved: {_fmt(_named(vb[-1] * su, cn))}]"
             elif kind == "redundant-regulated-variables":
-                ub, _, _ = np.linalg.svd(Cs)
+                ub, _, _ = np.linalg.svd(np.hstack([Cs, Ds]))
                 text += f" [regulated variables involved: {_fmt(_named(ub[:, -1] / sz, on))}]"
             elif kind == "uncontrollable-zero-mode":
                 text += f" [mode (left vector): {_fmt(left['states'])}]"

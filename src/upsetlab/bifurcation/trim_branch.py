@@ -1,0 +1,509 @@
+"""Continuation of trims: the equilibrium surface of an aircraft in one parameter.
+
+:func:`continue_trim` follows ``F(x, u, mu) = [f; h - z*] = 0`` (paper eq. 2) of a steady
+motion of a normal or impaired aircraft as ``mu`` varies: a set point (``V``, ``gamma``,
+``phi``, ``psi_dot``, ``beta``), a physical parameter (``mass``, ``x_cg``, ``scale_Cm``, ...),
+a stuck-effector position (``aileron.position``) or a held effector. It uses the generic
+engine of :mod:`upsetlab.continuation` on the equilibrium function of
+:mod:`upsetlab.analysis.equilibrium`, and adds what the aircraft needs:
+
+* open-loop stability of every point from the eigenvalues of ``A`` (the eight states without
+  the ignorable heading), Hopf points located on them;
+* every crossing of an effector limit located (kind ``"actuator-limit"``) and every point
+  beyond a limit flagged, so the usable part of the curve is visible;
+* at every fold and branch point (singular ``J = [[A, B], [C, D]]``) the control-bifurcation
+  diagnosis of Theorem 2.3 (:func:`upsetlab.bifurcation.classify.diagnose`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from upsetlab.analysis.equilibrium import UNKNOWN_STATES, equilibrium_function
+from upsetlab.analysis.motions import SteadyMotion
+from upsetlab.analysis.variables import canonical
+from upsetlab.bifurcation.classify import diagnose
+from upsetlab.errors import InputError
+from upsetlab.model.compiled import CompiledModel
+
+#: Outputs recorded along a branch (besides states and controls).
+BRANCH_OUTPUTS = ("V", "alpha", "beta", "gamma", "psi_dot", "n_z", "thrust", "mach", "qbar")
+
+_ANGLE_STATES = {"phi", "theta", "psi"}
+
+
+@dataclass
+class TrimSpecialPoint:
+    """A located special point of a trim branch.
+
+    ``kind`` is ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"actuator-limit"``,
+    ``"event"`` or ``"endpoint"``; ``info`` holds its numbers (Hopf frequency; which effector
+    reached which limit; the fold coefficient); ``diagnosis`` the control-bifurcation
+    diagnosis at folds and branch points.
+    """
+
+    kind: str
+    mu: float
+    state: dict[str, float]
+    controls: dict[str, float]
+    outputs: dict[str, float]
+    stable: bool | None
+    info: dict[str, Any] = field(default_factory=dict)
+    diagnosis: dict[str, Any] | None = None
+    converged: bool = True
+
+    def label(self) -> str:
+        if self.kind == "actuator-limit":
+            return f"{self.info.get('effector')} {self.info.get('bound')}"
+        if self.kind == "hopf":
+            return "Hopf"
+        if self.kind in ("fold", "branch-point"):
+            prim = (self.diagnosis or {}).get("primary")
+            return self.kind + (f" ({prim})" if prim else "")
+        return self.kind
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "kind": self.kind,
+            "mu": float(self.mu),
+            "state": self.state,
+            "controls": self.controls,
+            "outputs": self.outputs,
+            "stable": self.stable,
+            "info": _plain(self.info),
+            "diagnosis": self.diagnosis,
+            "converged": bool(self.converged),
+        }
+
+
+@dataclass
+class TrimBranch:
+    """A branch of trims of one motion as one parameter varies.
+
+    Attributes
+    ----------
+    parameter
+        Name of the continuation parameter.
+    mu
+        Parameter value at each point (N).
+    states, controls, outputs
+        Name -> array (N) of the nine states, every effector, and :data:`BRANCH_OUTPUTS`.
+    eigenvalues
+        Open-loop eigenvalues of ``A`` (eight states, heading dropped) at each point (N x 8).
+    stable
+        All eigenvalues in the open left half-plane (a small tolerance admits the neutral
+        modes a steady motion has).
+    within_limits
+        Every effector within its limits.
+    special_points
+        Located folds, Hopf points, branch points, actuator-limit crossings, endpoints.
+    stop_reason
+        Why the continuation stopped.
+    """
+
+    model: str
+    parameter: str
+    motion: dict[str, Any]
+    method: str
+    mu: np.ndarray
+    states: dict[str, np.ndarray]
+    controls: dict[str, np.ndarray]
+    outputs: dict[str, np.ndarray]
+    eigenvalues: np.ndarray
+    stable: np.ndarray
+    within_limits: np.ndarray
+    special_points: list[TrimSpecialPoint]
+    stop_reason: str
+    free: tuple[str, ...]
+    regulated: tuple[str, ...]
+    limits: dict[str, tuple[float, float]]
+    time: float = 0.0
+    counts: dict[str, int] = field(default_factory=dict)
+    branch: Any = field(default=None, repr=False)
+
+    def __len__(self) -> int:
+        return int(self.mu.size)
+
+    def variable(self, name: str) -> np.ndarray:
+        """Any recorded variable by name (state, control or output)."""
+        for d in (self.controls, self.states, self.outputs):
+            if name in d:
+                return d[name]
+        if name == self.parameter:
+            return self.mu
+        raise InputError(
+            f"variable: {name!r} is not recorded on this branch (states: "
+            f"{', '.join(self.states)}; controls: {', '.join(self.controls)}; outputs: "
+            f"{', '.join(self.outputs)})"
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-serialisable: the CLI's ``--json`` shape (angles in radians)."""
+        points = []
+        for i in range(len(self)):
+            points.append(
+                {
+                    "mu": float(self.mu[i]),
+                    "state": {k: float(v[i]) for k, v in self.states.items()},
+                    "controls": {k: float(v[i]) for k, v in self.controls.items()},
+                    "outputs": {k: float(v[i]) for k, v in self.outputs.items()},
+                    "stable": bool(self.stable[i]),
+                    "within_limits": bool(self.within_limits[i]),
+                    "eigenvalues": [[float(e.real), float(e.imag)] for e in self.eigenvalues[i]],
+                }
+            )
+        return {
+            "model": self.model,
+            "parameter": self.parameter,
+            "motion": self.motion,
+            "method": self.method,
+            "free": list(self.free),
+            "regulated": list(self.regulated),
+            "limits": {k: list(v) for k, v in self.limits.items()},
+            "points": points,
+            "special_points": [sp.to_dict() for sp in self.special_points],
+            "stop_reason": self.stop_reason,
+            "time": self.time,
+            "counts": dict(self.counts),
+        }
+
+    def to_dataframe(self):
+        """One row per point: parameter, states, controls, outputs, stability, limits."""
+        import pandas as pd
+
+        cols: dict[str, Any] = {self.parameter + " (mu)": self.mu}
+        cols.update(self.states)
+        cols.update(self.controls)
+        cols.update({k: v for k, v in self.outputs.items() if k not in cols})
+        cols["stable"] = self.stable
+        cols["within_limits"] = self.within_limits
+        return pd.DataFrame(cols)
+
+    def special_points_table(self) -> list[dict[str, Any]]:
+        return [
+            {
+                "kind": sp.kind,
+                "mu": sp.mu,
+                "label": sp.label(),
+                "summary": (sp.diagnosis or {}).get("summary", ""),
+            }
+            for sp in self.special_points
+        ]
+
+    def plot(self, variables: Sequence[str] = ("alpha", "elevator"), **kw):
+        """Each variable against the parameter (see :func:`upsetlab.viz.plots.plot_branch`)."""
+        from upsetlab.viz.plots import plot_branch
+
+        return plot_branch(self, variables, **kw)
+
+
+def _plain(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _plain(v) for k, v in x.items()}
+    if isinstance(x, list | tuple):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _plain(x.tolist())
+    if isinstance(x, complex | np.complexfloating):
+        return [float(x.real), float(x.imag)]
+    if isinstance(x, np.floating | np.integer):
+        return x.item()
+    return x
+
+
+class _Mapper:
+    """From continuation unknowns ``(y, mu)`` to the model's ``(x, u, p)``."""
+
+    def __init__(self, model: CompiledModel, eq, parameter: str | None, kind: str) -> None:
+        self.model = model
+        self.eq = eq
+        self.parameter = parameter
+        self.kind = kind
+        s = model.steady
+        self.ipsi = s.index_x["psi"]
+        self.keep = [s.index_x[n] for n in UNKNOWN_STATES]
+        self.free_idx = [s.index_u[n] for n in eq.free]
+        self.reg_idx = [s.index_y[k] for k in eq.regulated]
+
+    def xup(self, y: np.ndarray, mu: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        s = self.model.steady
+        eq = self.eq
+        uc = eq.u_given.copy()
+        p = eq.p.copy()
+        if self.kind == "held":
+            uc[s.index_u[self.parameter]] = mu
+        elif self.kind == "param":
+            p[s.index_p[self.parameter]] = mu
+        x, u = eq.unpack(y, uc)
+        return x, u, p
+
+    def linear(self, y, mu):
+        """``A`` (8 x 8), ``B`` (8 x free), ``C`` (regulated x 8), ``D`` of the trim equations."""
+        s = self.model.steady
+        x, u, p = self.xup(y, mu)
+        _, A, B = s.jacobians(x, u, p)
+        _, C, D = s.output_jacobians(x, u, p)
+        k = self.keep
+        return (
+            A[np.ix_(k, k)],
+            B[np.ix_(k, self.free_idx)],
+            C[np.ix_(self.reg_idx, k)],
+            D[np.ix_(self.reg_idx, self.free_idx)],
+        )
+
+    def stability_matrix(self, y, mu) -> np.ndarray:
+        s = self.model.steady
+        x, u, p = self.xup(y, mu)
+        A = s.jacobians(x, u, p)[1]
+        return A[np.ix_(self.keep, self.keep)]
+
+
+def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: str) -> tuple:
+    """(kind, start value) of the continuation parameter."""
+    s = model.steady
+    try:
+        key = canonical(parameter)
+    except InputError:
+        key = parameter
+    if key in eq.regulated:
+        return "setpoint", key, float(motion.regulate[key])
+    if parameter in motion.fixed:
+        return "held", parameter, float(motion.fixed[parameter])
+    if parameter in s.index_p:
+        if parameter == "altitude":
+            return "param", parameter, float(motion.altitude)
+        return "param", parameter, float(eq.p[s.index_p[parameter]])
+    raise InputError(
+        f"parameter: {parameter!r} is neither a regulated variable of the motion "
+        f"({', '.join(eq.regulated)}), an effector held by the motion, nor a model parameter "
+        f"({', '.join(s.params)})"
+    )
+
+
+def continue_trim(
+    model: CompiledModel,
+    motion: SteadyMotion,
+    parameter: str,
+    mu_range: tuple[float, float],
+    *,
+    method: str = "arclength",
+    direction: int | None = None,
+    start: float | None = None,
+    stuck: Mapping[str, float] | None = None,
+    params: Mapping[str, float] | None = None,
+    free: Sequence[str] | None = None,
+    options: Mapping[str, Any] | None = None,
+    initial_guess: Any = None,
+) -> TrimBranch:
+    """Continue the trims of ``motion`` in ``parameter`` over ``mu_range``.
+
+    Parameters
+    ----------
+    model
+        Compiled model (a smooth polynomial model is best: table models have kinks).
+    motion
+        Steady motion (:func:`upsetlab.analysis.motions.level`, ``turn``, ...).
+    parameter
+        What varies: a regulated variable (set point), a model parameter, ``altitude``,
+        ``<effector>.position`` of a stuck effector, or an effector held by the motion.
+    mu_range
+        ``(low, high)`` bounds of the parameter.
+    method
+        ``"arclength"`` (robust standard), ``"kwatny-chang"`` (the paper's), ``"nrs"`` or
+        ``"natural"`` (see :func:`upsetlab.continuation.continuation`).
+    direction
+        +1 or -1: which way the parameter moves first (default: towards the farther end).
+    start
+        Parameter value at which to trim first (default: its value in the motion/model).
+    stuck, params, free
+        Impairments and overrides, as for :func:`upsetlab.analysis.trim.trim`.
+    options
+        Overrides of :class:`upsetlab.continuation.ContinuationOptions` fields.
+    initial_guess
+        First guess of the starting trim.
+
+    Returns
+    -------
+    TrimBranch
+    """
+    import time
+
+    from upsetlab.analysis.trim import trim
+    from upsetlab.continuation import ContinuationOptions, continuation
+
+    t0 = time.perf_counter()
+    lo, hi = (float(v) for v in mu_range)
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"mu_range: {mu_range!r} is not an interval (low < high)")
+    stuck = dict(stuck or {})
+    F, y_names, eq = equilibrium_function(
+        model, motion, free, parameter, params=params, stuck=stuck
+    )
+    kind, key, mu0 = _parameter_kind(model, motion, eq, parameter)
+    if start is not None:
+        mu0 = float(start)
+    if not lo <= mu0 <= hi:
+        raise InputError(f"start: {parameter} = {mu0:.6g} is outside mu_range [{lo}, {hi}]")
+    # the starting trim, at mu0
+    m0, p0, s0 = motion, dict(params or {}), dict(stuck)
+    if kind == "setpoint":
+        m0 = motion.with_setpoint(key, mu0)
+    elif kind == "held":
+        m0 = motion.replace(fixed={**motion.fixed, parameter: mu0})
+    elif parameter == "altitude":
+        m0 = motion.replace(altitude=mu0)
+    elif parameter.endswith(".position") and parameter[: -len(".position")] in s0:
+        s0[parameter[: -len(".position")]] = mu0
+    else:
+        p0[parameter] = mu0
+    tr = trim(model, m0, params=p0, stuck=s0, initial_guess=initial_guess)
+    if not tr.converged:
+        raise InputError(
+            f"start: no trim of {motion!r} at {parameter} = {mu0:.6g} ({tr.message}); "
+            "choose another start or motion"
+        )
+    y0 = eq.pack(tr.x, tr.u)
+    mapper = _Mapper(model, eq, parameter, kind)
+    if direction is None:
+        direction = 1 if (hi - mu0) >= (mu0 - lo) else -1
+    # actuator limits as events along the branch
+    events: dict[str, Any] = {}
+    nst = len(UNKNOWN_STATES)
+    limits = {}
+    for j, name in enumerate(eq.free):
+        e = model.spec.effector(name)
+        limits[name] = (e.min, e.max)
+        span = e.max - e.min
+        events[f"{name}:max"] = lambda y, mu, i=nst + j, b=e.max, s=span: (y[i] - b) / s
+        events[f"{name}:min"] = lambda y, mu, i=nst + j, b=e.min, s=span: (y[i] - b) / s
+    mu_scale = max(abs(mu0), 0.1 * (hi - lo), 1e-6)
+    opts = {
+        "events": events,
+        "scale": np.asarray(eq.y_scale, dtype=float),
+        "mu_scale": mu_scale,
+        "max_steps": 600,
+    }
+    opts.update(options or {})
+    copts = ContinuationOptions(**opts)
+    br = continuation(
+        F,
+        y0,
+        mu0,
+        (lo, hi),
+        method=method,
+        direction=int(direction),
+        options=copts,
+        stability=mapper.stability_matrix,
+    )
+    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits)
+    result.time = time.perf_counter() - t0
+    return result
+
+
+def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimBranch:
+    s = model.steady
+    n = len(br.mu)
+    X = np.zeros((n, s.nx))
+    U = np.zeros((n, s.nu))
+    P = np.zeros((n, s.n_p))
+    for i in range(n):
+        X[i], U[i], P[i] = mapper.xup(br.y[i], float(br.mu[i]))
+    Y = s.batch_outputs(X, U, P) if n else np.zeros((0, len(s.outputs)))
+    states = {k: X[:, s.index_x[k]] for k in s.states}
+    controls = {k: U[:, s.index_u[k]] for k in s.controls}
+    outputs = {k: Y[:, s.index_y[k]] for k in BRANCH_OUTPUTS}
+    outputs["theta"] = states["theta"]
+    eig = np.asarray(br.eigenvalues) if br.eigenvalues is not None else np.zeros((n, 0))
+    stable = _stable(eig)
+    within = np.ones(n, dtype=bool)
+    for name, (lo, hi) in limits.items():
+        v = controls[name]
+        within &= (v >= lo - 1e-12) & (v <= hi + 1e-12)
+    specials = []
+    for sp in br.special_points:
+        x, u, p = mapper.xup(sp.y, float(sp.mu))
+        y_out = s.output_vector(x, u, p)
+        st = {k: float(x[s.index_x[k]]) for k in s.states}
+        ct = {k: float(u[s.index_u[k]]) for k in s.controls}
+        out = {k: float(y_out[s.index_y[k]]) for k in BRANCH_OUTPUTS}
+        A = mapper.stability_matrix(sp.y, float(sp.mu))
+        ev = np.linalg.eigvals(A)
+        kind = sp.kind
+        info: dict[str, Any] = {}
+        if kind == "event":
+            name = str(sp.data.get("name", sp.data.get("event", "")))
+            if ":" in name:
+                eff, bound = name.split(":", 1)
+                kind = "actuator-limit"
+                info = {"effector": eff, "bound": bound, "limit": limits[eff][bound == "max"]}
+            else:
+                info = {"event": name}
+        elif kind == "hopf":
+            info = {k: sp.data[k] for k in ("omega", "l1") if k in sp.data}
+        elif kind == "fold":
+            info = {k: sp.data[k] for k in ("a", "b") if k in sp.data}
+        diag = None
+        if kind in ("fold", "branch-point"):
+            Am, Bm, Cm, Dm = mapper.linear(sp.y, float(sp.mu))
+            xs = np.asarray(eq.y_scale[: len(UNKNOWN_STATES)], dtype=float)
+            us = np.asarray(eq.y_scale[len(UNKNOWN_STATES) :], dtype=float)
+            zs = np.asarray(eq.eq_scale[len(UNKNOWN_STATES) :], dtype=float)
+            d = diagnose(
+                Am,
+                Bm,
+                Cm,
+                Dm,
+                state_names=UNKNOWN_STATES,
+                control_names=eq.free,
+                output_names=eq.regulated,
+                state_scale=xs,
+                control_scale=us,
+                output_scale=zs,
+                tol=1e-6,
+            )
+            diag = d.to_dict()
+        specials.append(
+            TrimSpecialPoint(
+                kind=kind,
+                mu=float(sp.mu),
+                state=st,
+                controls=ct,
+                outputs=out,
+                stable=bool(_stable(ev[None, :])[0]),
+                info=info,
+                diagnosis=diag,
+                converged=bool(sp.converged),
+            )
+        )
+    return TrimBranch(
+        model=model.name,
+        parameter=parameter,
+        motion=motion.to_dict(),
+        method=method,
+        mu=np.asarray(br.mu, dtype=float),
+        states=states,
+        controls=controls,
+        outputs=outputs,
+        eigenvalues=eig,
+        stable=stable,
+        within_limits=within,
+        special_points=specials,
+        stop_reason=br.stop_reason,
+        free=tuple(eq.free),
+        regulated=tuple(eq.regulated),
+        limits=limits,
+        counts=dict(getattr(br, "counts", {}) or {}),
+        branch=br,
+    )
+
+
+def _stable(eig: np.ndarray, tol: float = 1e-6) -> np.ndarray:
+    """Stable if every eigenvalue has real part below ``tol`` (neutral modes admitted)."""
+    if eig.size == 0:
+        return np.zeros(eig.shape[0], dtype=bool)
+    return np.all(eig.real < tol, axis=1)
