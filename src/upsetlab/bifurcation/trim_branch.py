@@ -418,7 +418,12 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimB
     controls = {k: U[:, s.index_u[k]] for k in s.controls}
     outputs = {k: Y[:, s.index_y[k]] for k in BRANCH_OUTPUTS}
     outputs["theta"] = states["theta"]
-    eig = np.asarray(br.eigenvalues) if br.eigenvalues is not None else np.zeros((n, 0))
+    # open-loop eigenvalues of A at every point (the engine's are of its stability callable,
+    # but not always at the start point)
+    eig = np.zeros((n, len(UNKNOWN_STATES)), dtype=complex)
+    for i in range(n):
+        w = np.linalg.eigvals(mapper.stability_matrix(br.y[i], float(br.mu[i])))
+        eig[i] = w[np.argsort(-w.real, kind="stable")]
     stable = _stable(eig)
     within = np.ones(n, dtype=bool)
     for name, (lo, hi) in limits.items():

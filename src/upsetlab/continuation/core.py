@@ -231,7 +231,25 @@ class Tracker:
                     )
 
     def add_special(self, sp: SpecialPoint) -> None:
-        """Record a special point unless the same kind was already found at the same place."""
+        """Record a special point unless the same kind was already found at the same place.
+
+        A branch that keeps producing folds or branch points at (nearly) the same place is
+        oscillating at a point where F is not smooth (a table breakpoint, a clamp): after a
+        few such repeats the run stops with that reason instead of filling the branch.
+        """
+        if sp.kind in ("fold", "branch-point"):
+            for q in self.special[-6:]:
+                if q.kind in ("fold", "branch-point"):
+                    dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]])
+                    if np.max(np.abs(dz / self.wz[: self.problem.n + 1])) < 1e-4:
+                        self._repeats = getattr(self, "_repeats", 0) + 1
+                        if self._repeats >= 3 and self.stop_requested is None:
+                            self.stop_requested = (
+                                f"repeated {sp.kind} detections at mu={sp.mu:.10g}: F is not "
+                                "smooth there (e.g. a table breakpoint); a smooth model is "
+                                "needed to continue through it"
+                            )
+                        break
         for q in self.special:
             if q.kind == sp.kind and (sp.kind != "event" or q.data.get("name") == sp.data.get(
                 "name"
