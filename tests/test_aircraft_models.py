@@ -130,3 +130,13 @@ def test_gtm_coefficients_at_breakpoints_equal_tables(gtm_tables):
         got = [out[c] for c in ("CX", "CY", "CZ", "Cl", "Cm", "Cn")]
         # zero deflections and zero rates: the increments vanish, the base table remains
         np.testing.assert_allclose(got, data[ia, ib, :], rtol=0, atol=1e-12)
+
+
+def test_engine_starts_in_equilibrium_with_a_stuck_throttle(f16_tables):
+    init = {"V": 502.0, "alpha": A_TRIM, "theta": A_TRIM, "h": 1000.0}
+    params = {"throttle.stuck": 1.0, "throttle.position": 0.5}
+    res = simulate(f16_tables, init, U_TRIM, 0.5, dt=0.01, params=params)
+    # the engine sees the stuck position, not the command: tgear(0.5) = 64.94 * 0.5 ... (50/50.0038
+    # at the 0.77 knee: the power map goes through 50 % exactly there)
+    assert res["engine_power"][0] == pytest.approx(0.5 * 50.0 / 0.77, rel=1e-9)
+    assert np.ptp(res["engine_power"]) < 1e-9

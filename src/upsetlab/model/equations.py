@@ -507,11 +507,18 @@ class AircraftEquations:
         ratio = grav.radius / r
         return grav.mu / (r * r) * (1.0 + 1.5 * grav.j2 * ratio * ratio) - grav.omega**2 * r
 
-    def equilibrium_aux(self, u: Mapping[str, float]) -> dict[str, float]:
-        """Engine and actuator states in equilibrium with the commands ``u`` (nominal effectors)."""
+    def equilibrium_aux(
+        self, u: Mapping[str, float], params: Mapping[str, float] | None = None
+    ) -> dict[str, float]:
+        """Engine and actuator states in equilibrium with the commands ``u``.
+
+        ``params`` overrides the nominal parameters (a stuck or degraded throttle changes the
+        power the engine settles at).
+        """
         from upsetlab.model.backend import NUMPY
 
         prm = {p.name: p.nominal for p in self.params_sim}
+        prm.update(params or {})
         positions = {e.name: float(np.clip(u[e.name], e.min, e.max)) for e in self.spec.effectors}
         eff = self.effective_deflections(NUMPY, positions, prm)
         out = {}

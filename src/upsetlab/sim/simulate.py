@@ -95,8 +95,12 @@ class SimulationResult:
         }
 
 
-def initial_state(model: CompiledModel, values: Mapping[str, float],
-                  controls: Mapping[str, float] | None = None) -> np.ndarray:  # fmt: skip
+def initial_state(
+    model: CompiledModel,
+    values: Mapping[str, float],
+    controls: Mapping[str, float] | None = None,
+    params: Mapping[str, float] | None = None,
+) -> np.ndarray:
     """Simulation state vector from named values.
 
     Velocity may be given as body components ``u, v, w`` or as ``V`` with ``alpha`` and
@@ -123,7 +127,8 @@ def initial_state(model: CompiledModel, values: Mapping[str, float],
         vals["v"] = V * math.sin(b)
         vals["w"] = V * math.sin(a) * math.cos(b)
     if controls is not None:
-        for k, v in model.equations.equilibrium_aux(_complete_controls(model, controls)).items():
+        u = _complete_controls(model, controls)
+        for k, v in model.equations.equilibrium_aux(u, params).items():
             vals.setdefault(k, v)
     return sysm.vector("x", vals)
 
@@ -275,7 +280,7 @@ def simulate(
     samplers = [_control_sampler(n, controls.get(n, 0.0)) for n in model.controls]
     sysm = model.sim
     if isinstance(initial, Mapping):
-        x0 = initial_state(model, initial, controls)
+        x0 = initial_state(model, initial, controls, params)
     else:
         x0 = np.asarray(initial, dtype=float).ravel()
         if x0.size != sysm.nx:
