@@ -184,29 +184,24 @@ def test_mof_blended_errors():
 
 def test_in_aircraft_spec_with_degree_units():
     """A spec file in degrees carrying a blended component loads, converted to radians."""
-    from pathlib import Path
-
-    import yaml
-
-    import upsetlab
-    from upsetlab.errors import ModelDefinitionError
     from upsetlab.model.spec import AircraftSpec
 
-    path = Path(upsetlab.__file__).parent / "model" / "builtin" / "gtm.yaml"
-    raw = yaml.safe_load(path.read_text())
-    raw["units"] = {"system": raw["units"]["system"], "angles": "deg"}
+    raw = {
+        "schema": "upsetlab.aircraft/1",
+        "name": "blendtest",
+        "units": {"system": "US", "angles": "deg"},
+        "mass": {"mass": 1.8, "inertia": {"Ixx": 1.2, "Iyy": 4.6, "Izz": 5.6}},
+        "geometry": {"S": 5.9, "b": 6.8, "cbar": 0.92},
+        "aerodynamics": {"coefficients": {"CZ": []}},
+    }
     comp = _component().model_copy(update={"pieces": [p[:1] for p in _component().pieces]})
     dumped = comp.model_dump(mode="json", exclude_none=True)
     for piece in dumped["pieces"]:  # only alpha: the other inputs are named per aircraft
         for t in piece:
             t["powers"] = {k: v for k, v in t["powers"].items() if k == "alpha"}
-    coefs = raw["aerodynamics"]["coefficients"]
-    name = next(iter(coefs))
-    coefs[name] = [*coefs[name], dumped]
-    try:
-        spec = AircraftSpec.from_dict(raw)
-    except ModelDefinitionError as exc:  # pragma: no cover - the rest of the file in degrees
-        pytest.skip(f"the builtin spec does not convert to degrees cleanly: {exc}")
+    name = "CZ"
+    raw["aerodynamics"]["coefficients"][name] = [dumped]
+    spec = AircraftSpec.from_dict(raw)
     loaded = spec.aerodynamics.coefficients[name][-1]
     assert isinstance(loaded, BlendedPolynomialComponent)
     assert loaded.centers[1] == pytest.approx(np.deg2rad(10.0))  # converted to radians
