@@ -107,3 +107,25 @@ def test_casadi_expression_input_and_block_stability():
     assert any(abs(p.mu - 0.1219011608108) < 1e-12 for p in b.points("fold"))
     b2 = continuation(ex.ab, [0, 0], 0.0, (0, 0.25), args=(17.0, 3.0), stability=1)
     assert b2.eigenvalues.shape[1] == 1
+
+
+def test_function_that_raises_stops_with_reason():
+    """A user function that raises (outside its domain) stops the run with the reason."""
+    import math
+
+    import numpy as np
+
+    from upsetlab.continuation import continuation
+
+    def f(y, mu):
+        # math.sqrt cannot be traced (finite differences are used) and raises below mu = 0.5
+        return [y[0] ** 2 - math.sqrt(float(np.ravel(mu)[0]) - 0.5)]
+
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        br = continuation(f, np.array([0.84]), 1.0, (0.0, 2.0), method="natural", direction=-1)
+    assert len(br.mu) >= 2
+    assert br.mu.min() >= 0.5 - 1e-12
+    assert math.isfinite(br.mu[-1]) and br.stop_reason

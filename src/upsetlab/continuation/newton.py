@@ -75,8 +75,12 @@ def newton(
     w = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
     g = dg = None
     for it in range(1, maxiter + 1):
-        with np.errstate(all="ignore"):
-            g, dg = fun(x)
+        try:
+            with np.errstate(all="ignore"):
+                g, dg = fun(x)
+        except Exception as exc:  # noqa: BLE001 - a failing F stops this solve, not the run
+            first = str(exc).strip().splitlines()[-1][:200] if str(exc).strip() else ""
+            return NewtonResult(x, False, it, f"F raised {type(exc).__name__}: {first}", dg, g)
         if not (np.all(np.isfinite(g)) and np.all(np.isfinite(dg))):
             return NewtonResult(x, False, it, "NaN in F", dg, g)
         rows = np.abs(dg) @ w
