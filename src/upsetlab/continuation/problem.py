@@ -62,8 +62,11 @@ class _FDCallback(ca.Callback):
 
     def eval(self, arg: list[Any]) -> list[Any]:  # noqa: D102
         z = np.array(arg[0], dtype=float).ravel()
-        with np.errstate(all="ignore"):
-            out = np.asarray(self._f(z), dtype=float).ravel()
+        try:
+            with np.errstate(all="ignore"):
+                out = np.asarray(self._f(z), dtype=float).ravel()
+        except Exception:  # noqa: BLE001 - F undefined here: NaN, which the solvers report
+            out = np.full(self._n, np.nan)
         return [out]
 
 
