@@ -71,11 +71,19 @@ class Plan:
     blend_centers: list[float]  # rad
     budget_percent: float = 1.8  # rms error allowed per part, % of the coefficient's rms
     static_alpha_order: int = 7  # plain polynomials
+    static_beta_order: int = 4
     piece_alpha_order: int = 3  # blended pieces (in alpha - c_i)
     max_terms: int = 30  # per plain polynomial
     max_piece_terms: int = 12  # per blended piece
-    ridge: float = 1e-6  # joint refit of blended pieces (unit-norm columns)
+    ridge: float = 1e-9  # joint refit of blended pieces (unit-norm columns)
     budgets: dict[str, float] = field(default_factory=dict)  # "CX.aileron": percent override
+    effector_ranges: dict[str, tuple[float, float]] = field(default_factory=dict)  # rad
+    effector_orders: dict[str, int] = field(default_factory=dict)  # max exponent (default 3)
+    part_centers: dict[str, list[float]] = field(default_factory=dict)  # "CX": denser centers
+
+    def erange(self, e) -> tuple[float, float]:
+        """Validity range of a surface effector (default: its limits)."""
+        return self.effector_ranges.get(e.name, (e.min, e.max))
 
 
 PLANS = {
@@ -84,18 +92,29 @@ PLANS = {
         loader="gtm_designsim",
         description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF",
         alpha=(-5 * D, 30 * D),
-        beta=(-20 * D, 20 * D),
-        rates={"p_hat": (-0.1, 0.1), "q_hat": (-0.0075, 0.0075), "r_hat": (-0.1, 0.1)},
-        blend_centers=[d * D for d in (-5, 5, 12, 20, 30)],
+        beta=(-10 * D, 10 * D),
+        rates={"p_hat": (-0.075, 0.075), "q_hat": (-0.005, 0.005), "r_hat": (-0.075, 0.075)},
+        blend_centers=[d * D for d in (-5, 4, 10, 15, 21, 30)],
+        part_centers={"CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30)]},
+        effector_ranges={"elevator": (-20 * D, 10 * D), "aileron": (-10 * D, 10 * D),
+                         "rudder": (-10 * D, 10 * D)},  # fmt: skip
+        effector_orders={"elevator": 4},
+        max_piece_terms=8,
+        # tighter where the level trims are decided (cheap plain polynomials)
+        budgets={"CZ.static": 0.3, "CZ.elevator": 0.5, "Cm.static": 0.4, "Cm.elevator": 0.6,
+                 "CX.elevator": 1.5},  # fmt: skip
     ),
     "f16": Plan(
         name="f16",
         loader="f16_stevens_lewis",
         description="F-16 (Stevens & Lewis data), polynomial aerodynamics identified by MOF",
         alpha=(-10 * D, 45 * D),
-        beta=(-30 * D, 30 * D),
+        beta=(-20 * D, 20 * D),
         rates={"p_hat": (-0.1, 0.1), "q_hat": (-0.05, 0.05), "r_hat": (-0.1, 0.1)},
         blend_centers=[d * D for d in (-10, 5, 20, 32, 45)],
+        part_centers={c: [d * D for d in (-10, 0, 10, 20, 30, 38, 45)] for c in ("Cl", "Cn")},
+        static_beta_order=5,
+        budgets={"CZ.static": 0.3, "CZ.elevator": 0.3, "Cm.static": 0.5, "Cm.elevator": 0.6},
     ),
 }
 
@@ -116,7 +135,8 @@ class TableModel:
     def __call__(self, coef: str, **values) -> np.ndarray:
         n = max(np.size(v) for v in values.values())
         env = {k: np.zeros(n) for k in self.inputs}
-        env.update({k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in values.items()})
+        env.update({k: np.broadcast_to(np.asarray(v, dtype=float), (n,))
+                    for k, v in values.items()})  # fmt: skip
         comps = self.spec.aerodynamics.coefficients.get(coef, [])
         return sum((c.evaluate(NUMPY, env) for c in comps), np.zeros(n))
 
@@ -124,7 +144,8 @@ class TableModel:
         """sum over all terms of |term| (the scale of the rounding errors of the sum)."""
         n = max(np.size(v) for v in values.values())
         env = {k: np.zeros(n) for k in self.inputs}
-        env.update({k: np.broadcast_to(np.asarray(v, dtype=float), (n,)) for k, v in values.items()})
+        env.update({k: np.broadcast_to(np.asarray(v, dtype=float), (n,))
+                    for k, v in values.items()})  # fmt: skip
         return sum((term_magnitude(c, env) for c in self.spec.aerodynamics.coefficients[coef]),
                    np.zeros(n))  # fmt: skip
 
@@ -211,7 +232,8 @@ def _columns(x: dict, keys: list[tuple]) -> np.ndarray:
 
 def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     """Gaussian-blended pieces in alpha, each fitted in alpha - c_i, joint ridge refit."""
-    centers = list(plan.blend_centers)
+    coef = label.split("_")[0]
+    centers = list(plan.part_centers.get(label, plan.part_centers.get(coef, plan.blend_centers)))
     width = 0.5 * (centers[-1] - centers[0]) / (len(centers) - 1)
     a = data["alpha"]
     local = dict(orders)
@@ -285,7 +307,7 @@ def _box_points(plan: Plan, surfaces, rng: np.random.Generator, n: int) -> dict:
     for r, (r0, r1) in plan.rates.items():
         pts[r] = rng.uniform(r0, r1, n)
     for e in surfaces:
-        pts[e.name] = rng.uniform(e.min, e.max, n)
+        pts[e.name] = rng.uniform(*plan.erange(e), n)
     return pts
 
 
@@ -306,20 +328,22 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     ca, cb = rng.uniform(a0, a1, nck), rng.uniform(b0, b1, nck)
     out = [("static", {"alpha": a, "beta": b, "z": tab(c, alpha=a, beta=b)},
             {"alpha": ca, "beta": cb, "z": tab(c, alpha=ca, beta=cb)},
-            ["alpha", "beta"], {"alpha": plan.static_alpha_order, "beta": 4},
+            ["alpha", "beta"], {"alpha": plan.static_alpha_order, "beta": plan.static_beta_order},
             "beta" if lat else None)]  # fmt: skip
     for e in surfaces:
         if e.name not in used:
             continue
-        E = lin(e.min, e.max, 2.0 * D)
+        e0, e1 = plan.erange(e)
+        E = lin(e0, e1, 2.0 * D)
         a, b, d = _grid(Ac, Bc, E)
         z = tab(c, alpha=a, beta=b, **{e.name: d}) - tab(c, alpha=a, beta=b)
         ca, cb = rng.uniform(a0, a1, nck), rng.uniform(b0, b1, nck)
-        cd = rng.uniform(e.min, e.max, nck)
+        cd = rng.uniform(e0, e1, nck)
         cz = tab(c, alpha=ca, beta=cb, **{e.name: cd}) - tab(c, alpha=ca, beta=cb)
         out.append((e.name, {"alpha": a, "beta": b, e.name: d, "z": z},
                     {"alpha": ca, "beta": cb, e.name: cd, "z": cz},
-                    ["alpha", "beta", e.name], {"alpha": 6, "beta": 3, e.name: 3},
+                    ["alpha", "beta", e.name],
+                    {"alpha": 6, "beta": 3, e.name: plan.effector_orders.get(e.name, 3)},
                     e.name))  # fmt: skip
     for r, (r0, r1) in plan.rates.items():
         if r not in used:
@@ -371,7 +395,7 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
         new_coefs[c] = comps
         stats[c] = {"components": detail}
     box = {"alpha": list(plan.alpha), "beta": list(plan.beta), **{k: list(v) for k, v in
-           plan.rates.items()}, **{e.name: [e.min, e.max] for e in surfaces}}  # fmt: skip
+           plan.rates.items()}, **{e.name: list(plan.erange(e)) for e in surfaces}}  # fmt: skip
     data = ref.to_dict()
     data["name"] = plan.name
     data["description"] = plan.description

@@ -42,7 +42,9 @@ class TrimSpecialPoint:
     """A located special point of a trim branch.
 
     ``kind`` is ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"actuator-limit"``,
-    ``"event"`` or ``"endpoint"``; ``info`` holds its numbers (Hopf frequency; which effector
+    ``"validity-limit"`` (the aerodynamic model's identified range), ``"event"`` or
+    ``"endpoint"``; ``info["outside_validity"]`` marks points found where the model
+    extrapolates; ``info`` holds its numbers (Hopf frequency; which effector
     reached which limit; the fold coefficient); ``diagnosis`` the control-bifurcation
     diagnosis at folds and branch points.
     """
@@ -60,6 +62,8 @@ class TrimSpecialPoint:
     def label(self) -> str:
         if self.kind == "actuator-limit":
             return f"{self.info.get('effector')} {self.info.get('bound')}"
+        if self.kind == "validity-limit":
+            return f"model range {self.info.get('variable')} {self.info.get('bound')}"
         if self.kind == "hopf":
             return "Hopf"
         if self.kind in ("fold", "branch-point"):
@@ -100,6 +104,9 @@ class TrimBranch:
         modes a steady motion has).
     within_limits
         Every effector within its limits.
+    within_validity
+        Angle of attack and sideslip inside the validity box of the aerodynamic model (where
+        its polynomials were identified; outside it they extrapolate).
     special_points
         Located folds, Hopf points, branch points, actuator-limit crossings, endpoints.
     stop_reason
@@ -125,6 +132,8 @@ class TrimBranch:
     time: float = 0.0
     counts: dict[str, int] = field(default_factory=dict)
     branch: Any = field(default=None, repr=False)
+    within_validity: np.ndarray | None = None
+    validity: dict[str, tuple[float, float]] = field(default_factory=dict)
 
     def __len__(self) -> int:
         return int(self.mu.size)
@@ -154,6 +163,9 @@ class TrimBranch:
                     "outputs": {k: float(v[i]) for k, v in self.outputs.items()},
                     "stable": bool(self.stable[i]),
                     "within_limits": bool(self.within_limits[i]),
+                    "within_validity": True
+                    if self.within_validity is None
+                    else bool(self.within_validity[i]),
                     "eigenvalues": [[float(e.real), float(e.imag)] for e in self.eigenvalues[i]],
                 }
             )
@@ -165,6 +177,7 @@ class TrimBranch:
             "free": list(self.free),
             "regulated": list(self.regulated),
             "limits": {k: list(v) for k, v in self.limits.items()},
+            "validity": {k: list(v) for k, v in self.validity.items()},
             "points": points,
             "special_points": [sp.to_dict() for sp in self.special_points],
             "stop_reason": self.stop_reason,
@@ -381,6 +394,22 @@ def continue_trim(
         span = e.max - e.min
         events[f"{name}:max"] = lambda y, mu, i=nst + j, b=e.max, s=span: (y[i] - b) / s
         events[f"{name}:min"] = lambda y, mu, i=nst + j, b=e.min, s=span: (y[i] - b) / s
+    # the identified range of the aerodynamic model (polynomials extrapolate outside it)
+    validity = validity_box(model)
+    iu, iv, iw = (UNKNOWN_STATES.index(n) for n in ("u", "v", "w"))
+
+    def _alpha(y, mu):
+        return math.atan2(float(y[iw]), float(y[iu]))
+
+    def _beta(y, mu):
+        return math.atan2(float(y[iv]), math.hypot(float(y[iu]), float(y[iw])))
+
+    for name, fn in (("alpha", _alpha), ("beta", _beta)):
+        if name in validity:
+            a, b = validity[name]
+            span = b - a
+            events[f"validity:{name}:max"] = lambda y, mu, f=fn, b=b, s=span: (f(y, mu) - b) / s
+            events[f"validity:{name}:min"] = lambda y, mu, f=fn, a=a, s=span: (f(y, mu) - a) / s
     mu_scale = max(abs(mu0), 0.1 * (hi - lo), 1e-6)
     opts = {
         "events": events,
@@ -400,12 +429,27 @@ def continue_trim(
         options=copts,
         stability=mapper.stability_matrix,
     )
-    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits)
+    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
     result.time = time.perf_counter() - t0
     return result
 
 
-def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimBranch:
+def validity_box(model: CompiledModel) -> dict[str, tuple[float, float]]:
+    """Intersection of the validity boxes of the model's aerodynamic components.
+
+    Only polynomial-like components declare one (tables are clamped instead); inputs that no
+    component bounds are absent.
+    """
+    box: dict[str, tuple[float, float]] = {}
+    for comps in model.spec.aerodynamics.coefficients.values():
+        for comp in comps:
+            for name, (a, b) in (getattr(comp, "validity", None) or {}).items():
+                lo, hi = box.get(name, (-math.inf, math.inf))
+                box[name] = (max(lo, a), min(hi, b))
+    return box
+
+
+def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity) -> TrimBranch:
     s = model.steady
     n = len(br.mu)
     X = np.zeros((n, s.nx))
@@ -429,6 +473,11 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimB
     for name, (lo, hi) in limits.items():
         v = controls[name]
         within &= (v >= lo - 1e-12) & (v <= hi + 1e-12)
+    valid = np.ones(n, dtype=bool)
+    for name in ("alpha", "beta"):
+        if name in validity:
+            lo, hi = validity[name]
+            valid &= (outputs[name] >= lo - 1e-9) & (outputs[name] <= hi + 1e-9)
     specials = []
     for sp in br.special_points:
         x, u, p = mapper.xup(sp.y, float(sp.mu))
@@ -442,7 +491,11 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimB
         info: dict[str, Any] = {}
         if kind == "event":
             name = str(sp.data.get("name", sp.data.get("event", "")))
-            if ":" in name:
+            if name.startswith("validity:"):
+                _, var, bound = name.split(":")
+                kind = "validity-limit"
+                info = {"variable": var, "bound": bound, "limit": validity[var][bound == "max"]}
+            elif ":" in name:
                 eff, bound = name.split(":", 1)
                 kind = "actuator-limit"
                 info = {"effector": eff, "bound": bound, "limit": limits[eff][bound == "max"]}
@@ -472,6 +525,13 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimB
                 tol=1e-6,
             )
             diag = d.to_dict()
+        inside = all(
+            validity[v][0] - 1e-9 <= out[v] <= validity[v][1] + 1e-9
+            for v in ("alpha", "beta")
+            if v in validity
+        )
+        if not inside:
+            info["outside_validity"] = True
         specials.append(
             TrimSpecialPoint(
                 kind=kind,
@@ -504,6 +564,8 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits) -> TrimB
         limits=limits,
         counts=dict(getattr(br, "counts", {}) or {}),
         branch=br,
+        within_validity=valid,
+        validity=validity,
     )
 
 

@@ -17,6 +17,7 @@ _MARKERS = {
     "branch-point": ("s", "tab:purple"),
     "hopf": ("D", "tab:orange"),
     "actuator-limit": ("v", "tab:brown"),
+    "validity-limit": ("|", "tab:gray"),
     "event": ("x", "tab:gray"),
     "endpoint": (".", "black"),
 }
