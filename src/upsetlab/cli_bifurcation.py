@@ -108,10 +108,17 @@ def print_branch(branch, console=None) -> None:
         details = ""
         if sp.kind == "actuator-limit":
             details = f"{sp.info['effector']} reaches its {sp.info['bound']} limit"
+        elif sp.kind == "validity-limit":
+            details = (
+                f"{sp.info['variable']} leaves the aerodynamic model's identified range "
+                f"({math.degrees(sp.info['limit']):.1f} deg): beyond it the model extrapolates"
+            )
         elif sp.kind == "hopf":
             details = f"omega {sp.info.get('omega', float('nan')):.4g} rad/s"
         elif sp.diagnosis:
             details = sp.diagnosis["summary"]
+        if sp.info.get("outside_validity") and sp.kind != "validity-limit":
+            details = "[outside the model's identified range] " + details
         t.add_row(
             sp.kind,
             f"{sp.mu:.6g}",
