@@ -98,6 +98,7 @@ def run_continuation(
 def print_branch(branch, console=None) -> None:
     """Special points, limits reached and the stop reason, as tables."""
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
 
     console = console or Console()
@@ -118,7 +119,8 @@ def print_branch(branch, console=None) -> None:
         elif sp.diagnosis:
             details = sp.diagnosis["summary"]
         if sp.info.get("outside_validity") and sp.kind != "validity-limit":
-            details = "[outside the model's identified range] " + details
+            details = "(outside the model's identified range) " + details
+        details = escape(details)  # diagnosis text has [brackets]: not rich markup
         t.add_row(
             sp.kind,
             f"{sp.mu:.6g}",

@@ -35,10 +35,13 @@ def run_demo(
     cm = load_model(model)
     motion = level(v_start, 0.0)
     tr = trim(cm, motion)
-    arc = continue_trim(cm, motion, "V", v_range, method="arclength", direction=-1)
+    opts = {"ds_max": 0.05}  # about a hundred points: smooth curves in the plots
+    arc = continue_trim(cm, motion, "V", v_range, method="arclength", direction=-1, options=opts)
     kc = None
     try:
-        kc = continue_trim(cm, motion, "V", v_range, method="kwatny-chang", direction=-1)
+        kc = continue_trim(
+            cm, motion, "V", v_range, method="kwatny-chang", direction=-1, options=opts
+        )
     except Exception as exc:  # noqa: BLE001 - the demo reports, it does not crash
         console.print(f"[yellow]kwatny-chang run failed: {exc}[/yellow]")
     out = Path(out)
@@ -120,7 +123,8 @@ def run_demo(
         console.print(
             "paper's method vs pseudo-arclength: "
             + "; ".join(
-                f"{k} at V = {v['arclength']:.10g} / {v['kwatny-chang']:.10g} (diff {v['diff']:.1e})"
+                f"{k} at V = {v['arclength']:.10g} / {v['kwatny-chang']:.10g} "
+                f"(diff {v['diff']:.1e})"
                 for k, v in agreement.items()
             )
         )
