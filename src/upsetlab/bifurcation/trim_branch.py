@@ -416,6 +416,8 @@ def continue_trim(
         "scale": np.asarray(eq.y_scale, dtype=float),
         "mu_scale": mu_scale,
         "max_steps": 600,
+        # aircraft trim surfaces fold tightly near the stall: long steps can jump sheets
+        "ds_max": 0.05,
     }
     opts.update(options or {})
     copts = ContinuationOptions(**opts)

@@ -1,0 +1,144 @@
+"""Command ``upsetlab envelope``: the maneuverability envelope from the command line.
+
+``upsetlab envelope MODEL --x V --y gamma --x-range 60,110 --y-range -0.1,0.1
+[--stuck aileron=5deg] [--set ...] [--grid 21x15] [--plot env.png] [--json]`` prints where
+the boundaries lie and how the continuation boundary agrees with the grid sweep (a progress bar
+on stderr while it runs).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from upsetlab.bifurcation.envelope import Envelope, _start_value, envelope
+from upsetlab.cli_analysis import DebugOpt, JsonOpt, SetOpt, Stuck
+from upsetlab.errors import InputError
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``upsetlab envelope`` to the command-line app."""
+
+    @app.command("envelope")
+    def envelope_cmd(
+        model: Annotated[str, typer.Argument(help="Model name or spec file (smooth model).")],
+        x: Annotated[str, typer.Option("--x", help="Set point on the x axis (V, gamma, ...).")] = (
+            "V"
+        ),
+        y: Annotated[str, typer.Option("--y", help="Set point on the y axis.")] = "gamma",
+        x_range: Annotated[str, typer.Option("--x-range", help="low,high (units allowed).")] = (
+            "60,110"
+        ),
+        y_range: Annotated[str, typer.Option("--y-range", help="low,high.")] = "-0.1,0.1",
+        stuck: Stuck = "",
+        set_: SetOpt = "",
+        speed: Annotated[
+            str | None, typer.Option("--speed", help="V when it is not an axis.")
+        ] = None,
+        regulate: Annotated[
+            str, typer.Option("--regulate", help="Regulated set, e.g. V,gamma,psi_dot.")
+        ] = "",
+        grid: Annotated[str, typer.Option("--grid", help="Nodes, NXxNY.")] = "21x15",
+        method: Annotated[str, typer.Option("--method", help="both, grid, continuation.")] = (
+            "both"
+        ),
+        stability: Annotated[
+            str, typer.Option("--stability", help="stabilizable, open-loop, ignore.")
+        ] = "stabilizable",
+        plot: Annotated[Path | None, typer.Option("--plot", help="Write a plot (PNG).")] = None,
+        json_out: JsonOpt = False,
+        debug: DebugOpt = False,
+    ) -> None:
+        """Maneuverability envelope in a plane of two set points: where trims exist, lie within
+        effector limits and are stabilizable; boundaries by two-parameter continuation."""
+        from upsetlab.cli_analysis import _model_and_params, _q, build_motion
+
+        xr = _pair(x_range, "--x-range", _q)
+        yr = _pair(y_range, "--y-range", _q)
+        try:
+            nxg, nyg = (int(v) for v in grid.lower().split("x"))
+        except ValueError:
+            raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
+        cm, params = _model_and_params(model, stuck, set_)
+        motion = None
+        if regulate.strip() or speed is not None:
+            motion = build_motion(
+                speed or repr(_start_value("V", xr)), "0", None, None, None, None,
+                regulate, "beta",
+            )  # fmt: skip
+        from rich.console import Console
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+        err = Console(stderr=True)
+        with Progress(
+            TextColumn("[progress.description]{task.description}"),
+            BarColumn(),
+            TimeElapsedColumn(),
+            console=err,
+            transient=True,
+            disable=json_out and not err.is_terminal,
+        ) as bar:
+            task = bar.add_task("envelope", total=1.0)
+            env = envelope(
+                cm, x, y, xr, yr, motion=motion, params=params, grid=(nxg, nyg),
+                method=method, stability=stability,
+                progress=lambda f, s: bar.update(task, completed=f, description=s),
+            )  # fmt: skip
+        if plot is not None:
+            import matplotlib.pyplot as plt
+
+            fig = env.plot(path=str(plot))
+            plt.close(fig)
+        if json_out:
+            import json
+
+            typer.echo(json.dumps(env.to_dict(), allow_nan=False))
+            return
+        _print(env, plot)
+
+
+def _pair(text: str, field_: str, q: Callable[[str, str], float | None]) -> tuple[float, float]:
+    parts = [p.strip() for p in text.split(",")]
+    if len(parts) != 2 or not all(parts):
+        raise InputError(f"{field_}: {text!r} is not low,high")
+    lo, hi = (q(p, field_) for p in parts)
+    assert lo is not None and hi is not None
+    return lo, hi
+
+
+def _print(env: Envelope, plot: Any) -> None:
+    from rich.console import Console
+    from rich.table import Table
+
+    con = Console()
+    t = Table(title=f"{env.model}: envelope in ({env.x}, {env.y}), free {', '.join(env.free)}")
+    for col in ("boundary", f"{env.x} range", f"{env.y} range", "active points"):
+        t.add_column(col)
+    for row in env.summary():
+        xr = row.get(f"{env.x}_range")
+        yr = row.get(f"{env.y}_range")
+        t.add_row(
+            row["label"],
+            "-" if xr is None else f"{xr[0]:.4g} .. {xr[1]:.4g}",
+            "-" if yr is None else f"{yr[0]:.4g} .. {yr[1]:.4g}",
+            str(row["active_points"]),
+        )
+    con.print(t)
+    reasons: dict[str, int] = {}
+    for r in env.grid["reason"]:
+        reasons[r] = reasons.get(r, 0) + 1
+    con.print("grid: " + ", ".join(f"{k} {v}" for k, v in sorted(reasons.items())))
+    if env.agreement:
+        a = env.agreement
+        con.print(
+            f"agreement: {a['nodes_far_agree']}/{a['nodes_far']} nodes away from the curves "
+            f"classified alike; {a['curve_points_between']}/{a['curve_points']} active curve "
+            f"points between feasible and infeasible nodes; {a['edges_covered']}/"
+            f"{a['edges_changed']} boundary edges near a curve"
+        )
+    if plot is not None:
+        con.print(f"plot written to {plot}")
+    con.print(f"done in {env.time:.1f} s")

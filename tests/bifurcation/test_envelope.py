@@ -1,0 +1,151 @@
+"""Maneuverability envelopes of the smooth GTM: grid sweep against two-parameter continuation."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from upsetlab.analysis.motions import SteadyMotion
+from upsetlab.bifurcation.envelope import envelope
+from upsetlab.bifurcation.trim_branch import continue_trim
+from upsetlab.errors import InputError
+
+STUCK = {"aileron": math.radians(5.0)}
+PLANES = {
+    "V-gamma": ("V", "gamma", (50.0, 110.0), (-0.2, 0.2)),
+    "V-psi_dot": ("V", "psi_dot", (50.0, 110.0), (-0.5, 0.5)),
+}
+CASES = [(p, s) for p in PLANES for s in (False, True)]
+
+
+@pytest.fixture(scope="module")
+def gtm():
+    from upsetlab.catalog import load_model
+
+    return load_model("gtm")
+
+
+@pytest.fixture(scope="module")
+def envelopes(gtm):
+    out = {}
+    for plane, stuck in CASES:
+        x, y, xr, yr = PLANES[plane]
+        out[plane, stuck] = envelope(gtm, x, y, xr, yr, stuck=STUCK if stuck else None,
+                                     grid=(21, 15))  # fmt: skip
+    return out
+
+
+def _labels(env):
+    return {c["label"] for c in env.curves if any(c["active"])}
+
+
+@pytest.mark.parametrize(("plane", "stuck"), CASES)
+def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
+    env = envelopes[plane, stuck]
+    a = env.agreement
+    # every node farther than one grid spacing from all curves is on the side the curves say
+    # (exact: a node that far from a boundary has no reason to be misclassified)
+    assert a["nodes_far"] > 0.6 * a["nodes"]
+    assert a["disagreeing_far_nodes"] == []
+    # every active curve point lies between feasible and infeasible nodes (within one spacing)
+    assert a["curve_points"] > 20
+    assert a["curve_points_between"] == a["curve_points"]
+    # every grid edge where the feasibility changes has a boundary curve within one spacing
+    assert a["edges_covered"] == a["edges_changed"] > 0
+    # the region is neither empty nor the whole box
+    reasons = set(env.grid["reason"])
+    assert "ok" in reasons and "no trim" in reasons
+    assert env.polygons and env.polygons[0]["source"] == "continuation"
+
+
+def test_boundaries_of_the_four_envelopes(envelopes):
+    assert _labels(envelopes["V-gamma", False]) == {"fold", "thrust max", "thrust min"}
+    assert _labels(envelopes["V-gamma", True]) == {"fold", "thrust min"}
+    assert _labels(envelopes["V-psi_dot", False]) == {"fold", "thrust max"}
+    assert _labels(envelopes["V-psi_dot", True]) == {"fold"}
+    # the stuck aileron moves the fold (loss of lateral balance) well above the stall
+    for plane in PLANES:
+        v_nom = min(p[0] for c in envelopes[plane, False].curves if c["kind"] == "fold"
+                    for p, act in zip(c["points"], c["active"], strict=True) if act)  # fmt: skip
+        v_stk = min(p[0] for c in envelopes[plane, True].curves if c["kind"] == "fold"
+                    for p, act in zip(c["points"], c["active"], strict=True) if act)  # fmt: skip
+        assert v_stk > v_nom + 8.0
+
+
+def _fold_speed_at(env, yv):
+    """V where the active fold curve crosses y = yv (linear interpolation)."""
+    for c in env.curves:
+        if c["kind"] != "fold":
+            continue
+        p = np.asarray(c["points"])
+        for k in range(len(p) - 1):
+            (x0, y0), (x1, y1) = p[k], p[k + 1]
+            if (y0 - yv) * (y1 - yv) <= 0 and y0 != y1 and c["active"][k]:
+                return x0 + (yv - y0) / (y1 - y0) * (x1 - x0)
+    return None
+
+
+@pytest.mark.parametrize("stuck", [False, True])
+def test_fold_curve_matches_one_parameter_fold(gtm, envelopes, stuck):
+    env = envelopes["V-gamma", stuck]
+    reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0}
+    if not stuck:
+        reg["beta"] = 0.0
+    br = continue_trim(gtm, SteadyMotion(regulate=reg), "V", (70.0, 110.0), direction=-1,
+                       stuck=STUCK if stuck else None)  # fmt: skip
+    folds = [sp.mu for sp in br.special_points if sp.kind == "fold"]
+    v = _fold_speed_at(env, 0.0)
+    assert folds and v is not None
+    # the curve is a polyline of converged fold points ~0.5 ft/s apart: chord error << 0.05
+    assert v == pytest.approx(folds[0], abs=0.05)
+
+
+def test_to_dict_is_json_and_plot_writes(envelopes, tmp_path):
+    env = envelopes["V-gamma", True]
+    d = env.to_dict()
+    text = json.dumps(d, allow_nan=False)
+    assert '"curves"' in text and d["free"] == ["thrust", "elevator", "rudder"]
+    assert len(d["grid"]["feasible"]) == 21 * 15
+    assert all(
+        r in ("ok", "no trim", "unstable") or r.startswith("limit:") for r in d["grid"]["reason"]
+    )
+    import matplotlib.pyplot as plt
+
+    fig = env.plot(path=str(tmp_path / "env.png"))
+    plt.close(fig)
+    assert (tmp_path / "env.png").stat().st_size > 1000
+
+
+def test_grid_only_and_bad_input(gtm):
+    env = envelope(gtm, "V", "gamma", (80.0, 110.0), (-0.05, 0.05), grid=(5, 4), method="grid")
+    assert env.curves == [] and env.agreement is None and env.polygons
+    with pytest.raises(InputError, match="interval"):
+        envelope(gtm, "V", "gamma", (110.0, 80.0), (-0.1, 0.1))
+    with pytest.raises(InputError, match="method"):
+        envelope(gtm, "V", "gamma", (80.0, 110.0), (-0.1, 0.1), method="magic")
+    with pytest.raises(InputError, match="not regulated"):
+        envelope(
+            gtm,
+            "V",
+            "phi",
+            (80.0, 110.0),
+            (-0.1, 0.1),
+            motion=SteadyMotion(regulate={"V": 90, "gamma": 0, "psi_dot": 0, "beta": 0}),
+        )
+
+
+def test_cli_envelope_json(capsys, tmp_path):
+    from upsetlab.cli import main
+
+    main(["envelope", "gtm", "--x", "V", "--y", "gamma", "--x-range", "70,110", "--y-range",
+          "-0.1,0.1", "--stuck", "aileron=5deg", "--grid", "9x7", "--plot",
+          str(tmp_path / "e.png"), "--json"])  # fmt: skip
+    d = json.loads(capsys.readouterr().out)
+    assert d["stuck"] == {} and d["free"] == ["thrust", "elevator", "rudder"]
+    assert (tmp_path / "e.png").exists()
+    with pytest.raises(SystemExit) as exc:
+        main(["envelope", "gtm", "--x-range", "70"])
+    assert exc.value.code == 2
