@@ -96,13 +96,21 @@ PLANS = {
         rates={"p_hat": (-0.075, 0.075), "q_hat": (-0.005, 0.005), "r_hat": (-0.075, 0.075)},
         blend_centers=[d * D for d in (-5, 4, 10, 15, 21, 30)],
         part_centers={"CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30)]},
-        effector_ranges={"elevator": (-20 * D, 10 * D), "aileron": (-10 * D, 10 * D),
-                         "rudder": (-10 * D, 10 * D)},  # fmt: skip
+        effector_ranges={
+            "elevator": (-20 * D, 10 * D),
+            "aileron": (-10 * D, 10 * D),
+            "rudder": (-10 * D, 10 * D),
+        },  # fmt: skip
         effector_orders={"elevator": 4},
         max_piece_terms=8,
         # tighter where the level trims are decided (cheap plain polynomials)
-        budgets={"CZ.static": 0.3, "CZ.elevator": 0.5, "Cm.static": 0.4, "Cm.elevator": 0.6,
-                 "CX.elevator": 1.5},  # fmt: skip
+        budgets={
+            "CZ.static": 0.3,
+            "CZ.elevator": 0.5,
+            "Cm.static": 0.4,
+            "Cm.elevator": 0.6,
+            "CX.elevator": 1.5,
+        },  # fmt: skip
     ),
     "f16": Plan(
         name="f16",
@@ -276,8 +284,10 @@ def _blended_component(centers, width, pieces, label) -> BlendedPolynomialCompon
         blend_input="alpha",
         centers=[float(c) for c in centers],
         width=float(width),
-        pieces=[[Monomial(coefficient=v, powers=dict(k)) for k, v in p.items() if v != 0.0]
-                for p in pieces],  # fmt: skip
+        pieces=[
+            [Monomial(coefficient=v, powers=dict(k)) for k, v in p.items() if v != 0.0]
+            for p in pieces
+        ],  # fmt: skip
     )
 
 
@@ -406,8 +416,9 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
         out = []
         for comp in comps:
             validity = {k: box[k] for k in sorted(comp.input_names()) if k in box}
-            d = comp.model_copy(update={"validity": validity}).model_dump(mode="json",
-                                                                          exclude_none=True)
+            d = comp.model_copy(update={"validity": validity}).model_dump(
+                mode="json", exclude_none=True
+            )
             out.append(d)
         aero["coefficients"][c] = out
     data["provenance"] = (

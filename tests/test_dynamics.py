@@ -24,8 +24,12 @@ def bare_body(Ixx, Iyy, Izz, Ixz, h_rotor=0.0):
             "geometry": {"S": 1.0, "b": 1.0, "cbar": 1.0},
             "effectors": [{"name": "thrust", "unit": "force", "min": 0.0, "max": 1.0}],
             "engines": [
-                {"name": "e1", "thrust": {"kind": "direct", "control": "thrust"},
-                 "orientation": [0.0, 0.1, 0.2], "angular_momentum": h_rotor}
+                {
+                    "name": "e1",
+                    "thrust": {"kind": "direct", "control": "thrust"},
+                    "orientation": [0.0, 0.1, 0.2],
+                    "angular_momentum": h_rotor,
+                }
             ],
         }  # fmt: skip
     )
@@ -40,10 +44,17 @@ def smooth_aircraft():
         {
             "schema": SCHEMA_NAME,
             "name": "smooth",
-            "mass": {"mass": 1.8, "inertia": {"Ixx": 1.2, "Iyy": 4.6, "Izz": 5.6, "Ixz": 0.27,
-                                              "Ixy": 0.006}, "cg": [-4.75, -0.01, -0.98]},
-            "geometry": {"S": 5.9, "b": 6.85, "cbar": 0.915,
-                         "moment_reference": [-4.77, 0.0, -0.94]},
+            "mass": {
+                "mass": 1.8,
+                "inertia": {"Ixx": 1.2, "Iyy": 4.6, "Izz": 5.6, "Ixz": 0.27, "Ixy": 0.006},
+                "cg": [-4.75, -0.01, -0.98],
+            },
+            "geometry": {
+                "S": 5.9,
+                "b": 6.85,
+                "cbar": 0.915,
+                "moment_reference": [-4.77, 0.0, -0.94],
+            },
             "effectors": [
                 {"name": "elevator", "min": -0.5, "max": 0.35},
                 {"name": "aileron", "min": -0.35, "max": 0.35},
@@ -51,28 +62,63 @@ def smooth_aircraft():
                 {"name": "thrust", "unit": "force", "min": 0.0, "max": 30.0},
             ],
             "engines": [
-                {"name": "l", "position": [-4.3, -1.2, -0.6], "orientation": [0, 0.035, 0.039],
-                 "thrust": {"kind": "direct", "control": "thrust", "fraction": 0.5},
-                 "angular_momentum": 0.05},
-                {"name": "r", "position": [-4.3, 1.2, -0.6], "orientation": [0, 0.034, -0.02],
-                 "thrust": {"kind": "direct", "control": "thrust", "fraction": 0.5},
-                 "angular_momentum": 0.05},
+                {
+                    "name": "l",
+                    "position": [-4.3, -1.2, -0.6],
+                    "orientation": [0, 0.035, 0.039],
+                    "thrust": {"kind": "direct", "control": "thrust", "fraction": 0.5},
+                    "angular_momentum": 0.05,
+                },
+                {
+                    "name": "r",
+                    "position": [-4.3, 1.2, -0.6],
+                    "orientation": [0, 0.034, -0.02],
+                    "thrust": {"kind": "direct", "control": "thrust", "fraction": 0.5},
+                    "angular_momentum": 0.05,
+                },
             ],
-            "aerodynamics": {"coefficients": {
-                "CX": poly((-0.03, {}), (0.2, {"alpha": 1}), (1.5, {"alpha": 2}),
-                           (-0.1, {"elevator": 2}), (0.3, {"q_hat": 1})),
-                "CY": poly((-0.8, {"beta": 1}), (0.15, {"rudder": 1}), (0.2, {"r_hat": 1})),
-                "CZ": poly((-0.1, {}), (-5.0, {"alpha": 1}), (3.0, {"alpha": 3}),
-                           (-0.4, {"elevator": 1}), (-8.0, {"q_hat": 1}),
-                           (0.5, {"beta": 2})),
-                "Cl": poly((-0.1, {"beta": 1}), (-0.08, {"aileron": 1}), (-0.4, {"p_hat": 1}),
-                           (0.1, {"r_hat": 1}), (0.2, {"alpha": 1, "beta": 1})),
-                "Cm": poly((0.02, {}), (-1.0, {"alpha": 1}), (0.8, {"alpha": 2}),
-                           (-1.5, {"elevator": 1}), (-20.0, {"q_hat": 1}),
-                           (0.3, {"alpha": 1, "elevator": 1})),
-                "Cn": poly((0.1, {"beta": 1}), (-0.07, {"rudder": 1}), (-0.15, {"r_hat": 1}),
-                           (-0.02, {"p_hat": 1}), (0.01, {"aileron": 1, "alpha": 1})),
-            }},
+            "aerodynamics": {
+                "coefficients": {
+                    "CX": poly(
+                        (-0.03, {}),
+                        (0.2, {"alpha": 1}),
+                        (1.5, {"alpha": 2}),
+                        (-0.1, {"elevator": 2}),
+                        (0.3, {"q_hat": 1}),
+                    ),
+                    "CY": poly((-0.8, {"beta": 1}), (0.15, {"rudder": 1}), (0.2, {"r_hat": 1})),
+                    "CZ": poly(
+                        (-0.1, {}),
+                        (-5.0, {"alpha": 1}),
+                        (3.0, {"alpha": 3}),
+                        (-0.4, {"elevator": 1}),
+                        (-8.0, {"q_hat": 1}),
+                        (0.5, {"beta": 2}),
+                    ),
+                    "Cl": poly(
+                        (-0.1, {"beta": 1}),
+                        (-0.08, {"aileron": 1}),
+                        (-0.4, {"p_hat": 1}),
+                        (0.1, {"r_hat": 1}),
+                        (0.2, {"alpha": 1, "beta": 1}),
+                    ),
+                    "Cm": poly(
+                        (0.02, {}),
+                        (-1.0, {"alpha": 1}),
+                        (0.8, {"alpha": 2}),
+                        (-1.5, {"elevator": 1}),
+                        (-20.0, {"q_hat": 1}),
+                        (0.3, {"alpha": 1, "elevator": 1}),
+                    ),
+                    "Cn": poly(
+                        (0.1, {"beta": 1}),
+                        (-0.07, {"rudder": 1}),
+                        (-0.15, {"r_hat": 1}),
+                        (-0.02, {"p_hat": 1}),
+                        (0.01, {"aileron": 1, "alpha": 1}),
+                    ),
+                }
+            },
         }  # fmt: skip
     )
 
@@ -102,9 +148,9 @@ def invariants(model, x, p):
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
-    principal=st.tuples(
-        st.floats(1.0, 100.0), st.floats(1.0, 100.0), st.floats(1.0, 100.0)
-    ).filter(lambda m: max(m) < sum(m) - max(m) - 1e-3),
+    principal=st.tuples(st.floats(1.0, 100.0), st.floats(1.0, 100.0), st.floats(1.0, 100.0)).filter(
+        lambda m: max(m) < sum(m) - max(m) - 1e-3
+    ),
     ixz_frac=st.floats(-0.3, 0.3),
     rates=st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)),
     h_rotor=st.floats(0.0, 5.0),
@@ -144,9 +190,15 @@ def test_inertial_angular_momentum_vector_conserved():
 
 
 STATE_POINTS = st.tuples(
-    st.floats(-0.6, 0.6), st.floats(-0.4, 0.4), st.floats(-3.0, 3.0),  # phi, theta, psi
-    st.floats(-0.5, 0.5), st.floats(-0.3, 0.3), st.floats(-0.3, 0.3),  # p, q, r
-    st.floats(60.0, 150.0), st.floats(-15.0, 15.0), st.floats(-10.0, 25.0),  # u, v, w
+    st.floats(-0.6, 0.6),
+    st.floats(-0.4, 0.4),
+    st.floats(-3.0, 3.0),  # phi, theta, psi
+    st.floats(-0.5, 0.5),
+    st.floats(-0.3, 0.3),
+    st.floats(-0.3, 0.3),  # p, q, r
+    st.floats(60.0, 150.0),
+    st.floats(-15.0, 15.0),
+    st.floats(-10.0, 25.0),  # u, v, w
 )
 
 

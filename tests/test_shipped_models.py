@@ -88,8 +88,11 @@ def test_loads_and_is_polynomial(name):
     for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "elevator", "aileron", "rudder"):
         assert k in box
     for coef in ("elevator", "aileron", "rudder", "p_hat", "q_hat", "r_hat"):
-        assert any(coef in c.input_names()
-                   for comps in spec.aerodynamics.coefficients.values() for c in comps)
+        assert any(
+            coef in c.input_names()
+            for comps in spec.aerodynamics.coefficients.values()
+            for c in comps
+        )
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -167,15 +170,19 @@ def test_smooth_jacobians(name):
         for k in range(nx):
             dx = np.zeros(nx)
             dx[k] = h * max(1.0, abs(x[k]))
-            num = (np.asarray(model.steady.jacobians(x + dx, u)[0]) -
-                   np.asarray(model.steady.jacobians(x - dx, u)[0])) / (2 * dx[k])
+            num = (
+                np.asarray(model.steady.jacobians(x + dx, u)[0])
+                - np.asarray(model.steady.jacobians(x - dx, u)[0])
+            ) / (2 * dx[k])
             scale = max(np.max(np.abs(ja)), 1e-12)
             assert np.max(np.abs(num - np.asarray(ja)[:, k])) <= 1e-6 * scale, names_x[k]
         for k in range(nu):
             du = np.zeros(nu)
             du[k] = h * max(1.0, abs(u[k]))
-            num = (np.asarray(model.steady.jacobians(x, u + du)[0]) -
-                   np.asarray(model.steady.jacobians(x, u - du)[0])) / (2 * du[k])
+            num = (
+                np.asarray(model.steady.jacobians(x, u + du)[0])
+                - np.asarray(model.steady.jacobians(x, u - du)[0])
+            ) / (2 * du[k])
             scale = max(np.max(np.abs(jb)), 1e-12)
             assert np.max(np.abs(num - np.asarray(jb)[:, k])) <= 1e-6 * scale, names_u[k]
         assert fx is not None
@@ -217,8 +224,9 @@ def test_f16_level_trim_matches_tables():
     # f16-tables at xcg 0.35: alpha 0.037026, throttle 0.13856, elevator -0.7582 deg
     assert ours.outputs["alpha"] == pytest.approx(0.037026, abs=F16_TOL["alpha"])
     assert ours.controls["throttle"] == pytest.approx(0.13856, abs=F16_TOL["throttle"])
-    assert math.degrees(ours.controls["elevator"]) == pytest.approx(-0.7582,
-                                                                   abs=F16_TOL["elevator_deg"])
+    assert math.degrees(ours.controls["elevator"]) == pytest.approx(
+        -0.7582, abs=F16_TOL["elevator_deg"]
+    )
 
 
 F16_TOL = {"alpha": 0.001, "throttle": 0.004, "elevator_deg": 0.15}

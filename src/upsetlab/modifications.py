@@ -45,5 +45,3 @@ def apply_modifications(
         g = getattr(spec.gravity, "g", 32.174)
         params["mass"] = params.pop("weight") / g
     return spec, params
-
-

@@ -125,11 +125,16 @@ def test_impaired_gtm_stuck_aileron_in_speed_and_position(gtm):
         assert sp.diagnosis and sp.diagnosis["kinds"]
     # continuation in the stuck position from +5 deg towards the aileron limits
     lim = gtm.spec.effector("aileron").max
-    brp = continue_trim(gtm, impaired_motion(), "aileron.position", (-lim, lim), stuck=stuck,
-                        start=math.radians(5.0))
+    brp = continue_trim(
+        gtm,
+        impaired_motion(),
+        "aileron.position",
+        (-lim, lim),
+        stuck=stuck,
+        start=math.radians(5.0),
+    )
     assert len(brp) > 10
-    assert residual_on_branch(gtm, impaired_motion(), brp, "aileron.position",
-                              stuck=stuck) < 1e-8
+    assert residual_on_branch(gtm, impaired_motion(), brp, "aileron.position", stuck=stuck) < 1e-8
     # rudder deflection grows with the stuck aileron: the lateral trim is driven by it
     i0 = int(np.argmin(np.abs(brp.mu - math.radians(5.0))))
     i1 = int(np.argmax(np.abs(brp.mu)))
@@ -154,8 +159,15 @@ def test_f16_elevator_continuation_at_fixed_throttle(f16):
     fixed = {"throttle": t0.controls["throttle"], "elevator": t0.controls["elevator"]}
     motion = SteadyMotion(regulate={"beta": 0.0, "phi": 0.0}, fixed=fixed, altitude=0.0)
     # relaxed static stability (xcg 0.35): raising alpha takes trailing-edge-DOWN elevator
-    br = continue_trim(f16, motion, "elevator", (math.radians(-25.0), math.radians(25.0)),
-                       start=fixed["elevator"], direction=1, initial_guess=t0)
+    br = continue_trim(
+        f16,
+        motion,
+        "elevator",
+        (math.radians(-25.0), math.radians(25.0)),
+        start=fixed["elevator"],
+        direction=1,
+        initial_guess=t0,
+    )
     # the branch runs through the stall region (alpha above 20 deg, the flight path steepens)
     assert br.outputs["alpha"].max() > math.radians(20.0)
     assert residual_on_branch(f16, motion, br, "elevator") < 1e-8

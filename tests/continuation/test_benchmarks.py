@@ -90,16 +90,23 @@ def test_lorenz_bp_and_hopf():
 
 @pytest.mark.parametrize("method", BOTH)
 def test_bratu_fd_fold(method):
-    b = continuation(ex.bratu_fd, np.zeros(49), 0.0, (0, 4.0), method=method,
-                     options={"max_steps": 120})
+    b = continuation(
+        ex.bratu_fd, np.zeros(49), 0.0, (0, 4.0), method=method, options={"max_steps": 120}
+    )
     # lambda_c^h = 3.513099390884 quoted to 13 digits
     assert_found(mus(b, "fold"), [R["bratu51"]["fold"]], rel=1e-11)
 
 
 @pytest.mark.parametrize("method", BOTH)
 def test_enz(method):
-    b = continuation(ex.enz, [0, 0], 0.0, (0, 40.0), method=method,
-                     options={"ds_max": 1.0} if method == "arclength" else None)
+    b = continuation(
+        ex.enz,
+        [0, 0],
+        0.0,
+        (0, 40.0),
+        method=method,
+        options={"ds_max": 1.0} if method == "arclength" else None,
+    )
     assert_found(mus(b, "fold"), R["enz"]["fold_sym"])
     assert_found(mus(b, "branch-point"), R["enz"]["bp_sym"])
 
@@ -126,8 +133,15 @@ def test_pp2():
 @pytest.mark.parametrize("method", BOTH)
 def test_brusselator3_turning_points(method):
     y0 = [1.446, 2.744, 3.11, 2.54, 1.446, 2.744]
-    b = continuation(ex.brusselator3, y0, 1.435, (0.0, 2.0), method=method, direction=-1,
-                     options={"max_steps": 400})
+    b = continuation(
+        ex.brusselator3,
+        y0,
+        1.435,
+        (0.0, 2.0),
+        method=method,
+        direction=-1,
+        options={"max_steps": 400},
+    )
     assert_found(mus(b, "fold"), R["brusselator3"]["fold"])
 
 

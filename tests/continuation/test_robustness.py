@@ -26,16 +26,22 @@ def test_singular_start():
 
 def test_nan_in_f():
     # log(0.5 - mu) is NaN for mu > 0.5 and the branch runs off to -inf before it
-    b = continuation(lambda y, mu: [y[0] - np.log(0.5 - mu)], [0.0], 0.0, (0, 1),
-                     options={"max_steps": 400})
+    b = continuation(
+        lambda y, mu: [y[0] - np.log(0.5 - mu)], [0.0], 0.0, (0, 1), options={"max_steps": 400}
+    )
     assert not b.stop_reason.startswith("reached mu_range end")
     assert "NaN" in b.stop_reason
     assert len(b) > 3 and np.all(b.mu <= 0.5 + 1e-12)
 
 
 def test_start_newton_does_not_converge():
-    b = continuation(lambda y, mu: [np.arctan(y[0]) - mu], [30.0], 0.0, (-1, 1),
-                     options={"max_newton_iter_locate": 10})
+    b = continuation(
+        lambda y, mu: [np.arctan(y[0]) - mu],
+        [30.0],
+        0.0,
+        (-1, 1),
+        options={"max_newton_iter_locate": 10},
+    )
     assert "start" in b.stop_reason
     assert len(b) == 0
 
@@ -48,8 +54,13 @@ def test_parameter_out_of_range():
 def test_newton_failure_keeps_points():
     # exp blows up: y = exp(mu y) -> the branch folds and goes to infinity; with max_steps
     # and a ds_max, the run ends with a reason, never hangs
-    b = continuation(lambda y, mu: [y[0] - np.exp(10 * mu * y[0])], [1.0], 0.0, (-1, 1),
-                     options={"max_steps": 300})
+    b = continuation(
+        lambda y, mu: [y[0] - np.exp(10 * mu * y[0])],
+        [1.0],
+        0.0,
+        (-1, 1),
+        options={"max_steps": 300},
+    )
     assert b.stop_reason
     assert len(b) > 5
     assert b.points("fold")
@@ -85,8 +96,14 @@ def test_untraceable_function_uses_finite_differences():
 
 
 def test_results_serialise():
-    b = continuation(ex.ab, [0, 0], 0.0, (0, 0.25), args=(17.0, 3.0), options={"events": {
-        "u1_half": lambda y, mu: y[0] - 0.5}})
+    b = continuation(
+        ex.ab,
+        [0, 0],
+        0.0,
+        (0, 0.25),
+        args=(17.0, 3.0),
+        options={"events": {"u1_half": lambda y, mu: y[0] - 0.5}},
+    )
     d = b.to_dict()
     json.dumps(d)
     df = b.to_dataframe()

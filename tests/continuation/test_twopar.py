@@ -25,18 +25,17 @@ def test_ab_fold_and_hopf_curves_reach_cusp_and_bt():
     b = continuation(ex.ab, [0, 0], 0.0, (0, 0.25), args=(17.0, 3.0))
     lp = max(b.points("fold"), key=lambda p: p.mu)
     hb = min(b.points("hopf"), key=lambda p: p.mu)
-    down = continuation2(ex.ab, lp, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0,
-                         direction=-1)
-    up = continuation2(ex.ab, lp, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0,
-                       direction=1)
+    down = continuation2(ex.ab, lp, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0, direction=-1)
+    up = continuation2(ex.ab, lp, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0, direction=1)
     cp = down.points("cusp")[0]
     p2c, p1c = R["ab_cusp"]
     assert abs(cp.mu2 - p2c) <= 1e-9 * p2c and abs(cp.mu - p1c) <= 1e-9 * p1c
     bt = up.points("bogdanov-takens")[0]
     p2b, p1b = R["ab_bt"]
     assert abs(bt.mu2 - p2b) <= 1e-9 * p2b and abs(bt.mu - p1b) <= 1e-9 * p1b
-    hcurve = continuation2(ex.ab, hb, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0,
-                           direction=1)
+    hcurve = continuation2(
+        ex.ab, hb, (0, 0.3), (10, 25), args=(17.0, 3.0), mu2_index=0, direction=1
+    )
     bt2 = hcurve.points("bogdanov-takens")[0]
     assert abs(bt2.mu2 - p2b) <= 1e-9 * p2b and abs(bt2.mu - p1b) <= 1e-9 * p1b
     assert abs(bt2.data["kappa"]) < 1e-10  # omega^2 -> 0 at BT

@@ -40,9 +40,7 @@ def _prepare_options(
     if opts.dmu_min is None:
         opts.dmu_min = opts.dmu * 1e-3
     if opts.dmu_min > opts.dmu:
-        raise InputError(
-            f"options.dmu_min={opts.dmu_min!r}: expected dmu_min <= dmu ({opts.dmu})"
-        )
+        raise InputError(f"options.dmu_min={opts.dmu_min!r}: expected dmu_min <= dmu ({opts.dmu})")
     return opts
 
 
@@ -122,7 +120,10 @@ def continuation(
     z_guess = np.concatenate([y0, [mu0]])
     wz = make_weights(problem, z_guess, opts)
     tracker = Tracker(
-        problem, opts, wz, method,
+        problem,
+        opts,
+        wz,
+        method,
         detect_folds=opts.detect_folds and method == "arclength",
     )
     slack = 1e-12 * max(1.0, abs(lo), abs(hi))
@@ -135,8 +136,7 @@ def continuation(
         return tracker.result(msg)
     if not lo - slack <= z0[problem.n] <= hi + slack:
         return tracker.result(
-            f"parameter out of range: start corrected to mu={z0[problem.n]:.10g} outside "
-            f"mu_range"
+            f"parameter out of range: start corrected to mu={z0[problem.n]:.10g} outside mu_range"
         )
     wz = make_weights(problem, z0, opts)
     tracker.wz = wz

@@ -74,7 +74,11 @@ def start_point(
         return f, J[:, :n]
 
     res = newton(
-        fixed, z[:n], scale=wz[:n], tol=opts.tol, ftol=opts.ftol,
+        fixed,
+        z[:n],
+        scale=wz[:n],
+        tol=opts.tol,
+        ftol=opts.ftol,
         maxiter=opts.max_newton_iter_locate,
     )
     if res.converged:
@@ -95,7 +99,11 @@ def start_point(
     z_start = z.copy()
     z_start[:n] = y0
     res2 = newton(
-        free, z_start[: n + 1], scale=wz[: n + 1], tol=opts.tol, ftol=opts.ftol,
+        free,
+        z_start[: n + 1],
+        scale=wz[: n + 1],
+        tol=opts.tol,
+        ftol=opts.ftol,
         maxiter=opts.max_newton_iter_locate,
     )
     if res2.converged:
@@ -104,10 +112,14 @@ def start_point(
         sv = np.linalg.svd(J[:, : n + 1] * wz[None, : n + 1], compute_uv=False)
         if sv[-1] > 1e-10 * sv[0]:
             return z, f"converged (mu moved: fixed-mu Newton {first})", res.nit + res2.nit
-        return None, (
-            f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z[n]:.10g} "
-            f"(fixed-mu Newton: {first})"
-        ), res.nit + res2.nit
+        return (
+            None,
+            (
+                f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z[n]:.10g} "
+                f"(fixed-mu Newton: {first})"
+            ),
+            res.nit + res2.nit,
+        )
     if first == "singular Jacobian":
         return None, f"singular start: dF/dy singular at mu={mu0:.10g}", res.nit + res2.nit
     return None, f"start Newton failed to converge at mu={mu0:.10g} ({first})", res.nit + res2.nit
@@ -251,9 +263,9 @@ class Tracker:
                             )
                         break
         for q in self.special:
-            if q.kind == sp.kind and (sp.kind != "event" or q.data.get("name") == sp.data.get(
-                "name"
-            )):
+            if q.kind == sp.kind and (
+                sp.kind != "event" or q.data.get("name") == sp.data.get("name")
+            ):
                 dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / self.wz[: self.problem.n + 1]
                 if np.max(np.abs(dz)) < 1e-7:
                     return
@@ -292,7 +304,12 @@ class Tracker:
             sp = locate_fold(p, z0, v0, self.wz, opts, i)
             if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
                 sp = SpecialPoint(
-                    "fold", float(z0[n]), z0[:n].copy(), i, None, False,
+                    "fold",
+                    float(z0[n]),
+                    z0[:n].copy(),
+                    i,
+                    None,
+                    False,
                     {"message": "fold bracketed but its Newton solve did not converge"},
                 )
             found.append(sp)
@@ -302,7 +319,12 @@ class Tracker:
             sp = locate_bp(p, z0, self.wz, opts, ta, i)
             if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
                 sp = SpecialPoint(
-                    "branch-point", float(z0[n]), z0[:n].copy(), i, None, False,
+                    "branch-point",
+                    float(z0[n]),
+                    z0[:n].copy(),
+                    i,
+                    None,
+                    False,
                     {"message": "branch point bracketed but its Newton solve did not converge"},
                 )
             found.append(sp)
@@ -324,7 +346,12 @@ class Tracker:
                 Zs, ok = locate_on_curve(p.FJ, za, ta, zb, ga, gb, test, self.wz, opts)
                 found.append(
                     SpecialPoint(
-                        "event", float(Zs[n]), Zs[:n].copy(), i, None, ok,
+                        "event",
+                        float(Zs[n]),
+                        Zs[:n].copy(),
+                        i,
+                        None,
+                        ok,
                         {"name": name, "value": test(Zs, None)},
                     )
                 )
@@ -375,7 +402,12 @@ class Tracker:
             # a complex pair may appear/disappear by collision (not a Hopf point)
             if sp is None and ka >= 0 and kb >= 0:
                 return SpecialPoint(
-                    "hopf", float(z0[n]), z0[:n].copy(), i, None, False,
+                    "hopf",
+                    float(z0[n]),
+                    z0[:n].copy(),
+                    i,
+                    None,
+                    False,
                     {"message": "Hopf bracketed but its Newton solve did not converge"},
                 )
             return None
@@ -391,8 +423,15 @@ class Tracker:
                 z = self.Z[idx]
                 if idx == 0 or len(self.Z) > 1:
                     self.special.append(
-                        SpecialPoint("endpoint", float(z[n]), z[:n].copy(), idx, None, True,
-                                     {"eigenvalues": self.eig[idx]})
+                        SpecialPoint(
+                            "endpoint",
+                            float(z[n]),
+                            z[:n].copy(),
+                            idx,
+                            None,
+                            True,
+                            {"eigenvalues": self.eig[idx]},
+                        )
                     )
         Z = np.array(self.Z) if self.Z else np.zeros((0, p.nz))
         ns = p.ns

@@ -79,8 +79,9 @@ def continuation2(
     opts.validate()
     lo, hi = (float(v) for v in mu_range)
     lo2, hi2 = (float(v) for v in mu2_range)
-    problem = ContinuationProblem(fun, len(point.y), args=args, mu2_index=mu2_index,
-                                  stability=stability)
+    problem = ContinuationProblem(
+        fun, len(point.y), args=args, mu2_index=mu2_index, stability=stability
+    )
     n, ns = problem.n, problem.ns
     mu2_0 = float(args[mu2_index])
     z0 = np.concatenate([point.y, [point.mu, mu2_0]])
@@ -107,8 +108,14 @@ def continuation2(
     def G(Z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return problem.sys_eval(name, Z, *c)
 
-    res = newton(lambda Z: _square(G, Z, Z0, n + 1), Z0, scale=wZ, tol=opts.tol, ftol=opts.ftol,
-                 maxiter=opts.max_newton_iter_locate)
+    res = newton(
+        lambda Z: _square(G, Z, Z0, n + 1),
+        Z0,
+        scale=wZ,
+        tol=opts.tol,
+        ftol=opts.ftol,
+        maxiter=opts.max_newton_iter_locate,
+    )
     special: list[SpecialPoint] = []
     pts: list[np.ndarray] = []
     tests: list[np.ndarray] = []
@@ -176,9 +183,7 @@ def continuation2(
                 if a * b < 0:
                     saved = list(pprev)
 
-                    def tf(
-                        X: np.ndarray, dg: np.ndarray, k: int = k, saved: list = saved
-                    ) -> float:
+                    def tf(X: np.ndarray, dg: np.ndarray, k: int = k, saved: list = saved) -> float:
                         pprev[:] = saved[:-1]
                         return float(test_values(X, dg)[k])
 
@@ -188,17 +193,22 @@ def continuation2(
                     if kind == "hopf":
                         data["kappa"] = float(Zs[-1])
                     special.append(
-                        SpecialPoint(lab, float(Zs[n]), Zs[:n].copy(), len(pts) - 2,
-                                     float(Zs[n + 1]), ok, data)
+                        SpecialPoint(
+                            lab,
+                            float(Zs[n]),
+                            Zs[:n].copy(),
+                            len(pts) - 2,
+                            float(Zs[n + 1]),
+                            ok,
+                            data,
+                        )
                     )
         return None
 
     def out_of_range(Zp, tp, Z):  # noqa: ANN001, ANN202
         if lo <= Z[n] <= hi and lo2 <= Z[n + 1] <= hi2:
             return None
-        return (
-            f"reached the parameter box boundary (mu={Z[n]:.10g}, mu2={Z[n + 1]:.10g})"
-        )
+        return f"reached the parameter box boundary (mu={Z[n]:.10g}, mu2={Z[n + 1]:.10g})"
 
     accept(Z0, dG, t0, 1.0, 0.0, res.nit, Z0, t0)
     reason = arclength_core(G, Z0, t0, dG, opts, wZ, accept, out_of_range)

@@ -29,8 +29,7 @@ def correct_fixed_mu(
         fixed.J = J  # type: ignore[attr-defined]
         return f, J[:, :n]
 
-    res = newton(fixed, z[:n], scale=wz[:n], tol=tol, ftol=ftol, maxiter=maxiter,
-                 max_step=max_step)
+    res = newton(fixed, z[:n], scale=wz[:n], tol=tol, ftol=ftol, maxiter=maxiter, max_step=max_step)
     z[:n] = res.x
     res.x = z
     res.jac = getattr(fixed, "J", None)

@@ -53,8 +53,13 @@ def arclength_core(
                 return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
 
             res = newton(
-                aug, Zp, scale=wz, tol=opts.tol, ftol=opts.ftol,
-                maxiter=opts.max_newton_iter, max_step=max(10.0 * ds, 1e-8),
+                aug,
+                Zp,
+                scale=wz,
+                tol=opts.tol,
+                ftol=opts.ftol,
+                maxiter=opts.max_newton_iter,
+                max_step=max(10.0 * ds, 1e-8),
             )
             ok = res.converged and np.all(np.isfinite(res.x))
             if ok:
@@ -76,10 +81,7 @@ def arclength_core(
             if ds <= opts.ds_min * (1 + 1e-12):
                 if "NaN" in last_msg:
                     return f"NaN in F near the last point (corrector: {last_msg} at ds_min)"
-                return (
-                    f"Newton failed to converge at step size ds_min={opts.ds_min:g} "
-                    f"({last_msg})"
-                )
+                return f"Newton failed to converge at step size ds_min={opts.ds_min:g} ({last_msg})"
             ds = max(ds / 2, opts.ds_min)
         Znew = res.x
         stop = out_of_range(Z, t, Znew)  # type: ignore[operator]

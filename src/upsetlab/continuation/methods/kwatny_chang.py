@@ -118,8 +118,15 @@ def _arclength_step(
             g, dg = problem.FJ(X)
             return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
 
-        res = newton(aug, Zp, scale=wz, tol=opts.tol, ftol=opts.ftol,
-                     maxiter=opts.max_newton_iter, max_step=10 * ds)
+        res = newton(
+            aug,
+            Zp,
+            scale=wz,
+            tol=opts.tol,
+            ftol=opts.ftol,
+            maxiter=opts.max_newton_iter,
+            max_step=10 * ds,
+        )
         if res.converged:
             return res.x
         ds /= 2
@@ -203,8 +210,9 @@ def run_kwatny_chang(
                 s = roots[0]
                 guess = cub.at(s)
                 guess[n] = z[n] + d * step
-                res = correct_fixed_mu(problem, guess, wz, opts.tol, opts.ftol,
-                                       opts.max_newton_iter)
+                res = correct_fixed_mu(
+                    problem, guess, wz, opts.tol, opts.ftol, opts.max_newton_iter
+                )
                 if res.converged:
                     dev = float(np.max(np.abs((res.x - guess) / wz)))
                     if dev <= 0.2 * s + 10 * opts.tol:
@@ -281,10 +289,20 @@ def run_kwatny_chang(
         tracker.add(zf, Jf, tf, detf, float(np.linalg.norm((zf - z) / wz)), 0)
         tracker.add_special(
             SpecialPoint(
-                "fold", float(zf[n]), zf[:n].copy(), len(tracker.Z) - 1, None, True,
-                {"a": coef["a"], "b": coef["b"], "q": coef["q"], "p": coef["p"],
-                 "residual": float(np.max(np.abs(problem.F(zf)))),
-                 "located_by": "kwatny-chang step 4"},
+                "fold",
+                float(zf[n]),
+                zf[:n].copy(),
+                len(tracker.Z) - 1,
+                None,
+                True,
+                {
+                    "a": coef["a"],
+                    "b": coef["b"],
+                    "q": coef["q"],
+                    "p": coef["p"],
+                    "residual": float(np.max(np.abs(problem.F(zf)))),
+                    "located_by": "kwatny-chang step 4",
+                },
             )
         )
         npts += 1

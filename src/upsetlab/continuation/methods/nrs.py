@@ -67,9 +67,20 @@ def pass_fold_nrs(
             coef = fold_coefficients(problem, zn, v, Jn)
             tracker.add_special(
                 SpecialPoint(
-                    "fold", float(zn[n]), zn[:n].copy(), len(tracker.Z) - 1, None, True,
-                    {"a": coef["a"], "b": coef["b"], "q": coef["q"], "p": coef["p"],
-                     "residual": float(np.max(np.abs(problem.F(zn)))), "located_by": "NRS"},
+                    "fold",
+                    float(zn[n]),
+                    zn[:n].copy(),
+                    len(tracker.Z) - 1,
+                    None,
+                    True,
+                    {
+                        "a": coef["a"],
+                        "b": coef["b"],
+                        "q": coef["q"],
+                        "p": coef["p"],
+                        "residual": float(np.max(np.abs(problem.F(zn)))),
+                        "located_by": "NRS",
+                    },
                 )
             )
         zc, tc = zn, tn
