@@ -34,7 +34,7 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=20)
     args = ap.parse_args()
     rows = []
-    for name, V in (("f16-tables", 502.0), ("gtm-tables", 100.0)):
+    for name, V in (("f16", 502.0), ("gtm", 100.0), ("f16-tables", 502.0), ("gtm-tables", 100.0)):
         model = load_model(name)
         motions = {
             "level": level(V),
@@ -71,7 +71,7 @@ def main() -> None:
         "(trf, 2-point finite differences) on the same scaled residual and first guess."
     )
     print(
-        f"target <= 20 ms per trim on the polynomial models; table models measured here "
+        f"target <= 20 ms per trim on the polynomial models (f16, gtm) "
         f"(mean trim {1e3 * np.mean([r[2] for r in rows]):.2f} ms)."
     )
 
