@@ -136,6 +136,9 @@ def simulate(
     stuck: Annotated[str, typer.Option(help="Stuck effectors, e.g. 'aileron=5deg'.")] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
+    jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
+        False
+    ),
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:
@@ -163,7 +166,9 @@ def simulate(
             bar.update(task, completed=frac)
 
     try:
-        res = run(cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress)
+        res = run(
+            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jit
+        )
     finally:
         if progress is not None:
             bar.stop()

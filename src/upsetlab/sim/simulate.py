@@ -40,18 +40,28 @@ class SimulationResult:
         Sample times, s.
     channels
         Name -> array: every state, every output (``V``, ``alpha``, ``beta``, ``gamma``, ...)
-        and every effector command.
+        and every effector command. The outputs are computed from the states on first use
+        (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
         Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
     """
 
     time: np.ndarray
-    channels: dict[str, np.ndarray]
+    states: dict[str, np.ndarray]
     stop_reason: str
     method: str
     model: str
     wall_seconds: float = 0.0
     events: list[dict[str, Any]] = field(default_factory=list)
+    outputs_fn: Any = field(default=None, repr=False)
+    _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
+
+    @property
+    def channels(self) -> dict[str, np.ndarray]:
+        if self._channels is None:
+            out = self.outputs_fn() if self.outputs_fn is not None else {}
+            self._channels = {**out, **self.states}
+        return self._channels
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.channels[name]
@@ -303,17 +313,19 @@ def simulate(
     else:
         raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
     U = u_at(t)
-    Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
-    channels: dict[str, np.ndarray] = {}
-    for i, n in enumerate(sysm.outputs):
-        channels[n] = Y[:, i]
+    states: dict[str, np.ndarray] = {}
     for i, n in enumerate(sysm.states):
-        channels[n] = X[:, i]
+        states[n] = X[:, i]
     for i, n in enumerate(model.controls):
-        channels[f"{n}_cmd"] = U[i]
+        states[f"{n}_cmd"] = U[i]
+
+    def outputs() -> dict[str, np.ndarray]:
+        Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
+        return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
+
     return SimulationResult(
-        time=t, channels=channels, stop_reason=reason, method=method, model=model.name,
-        wall_seconds=_time.perf_counter() - wall0, events=evlog,
+        time=t, states=states, stop_reason=reason, method=method, model=model.name,
+        wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
     )  # fmt: skip
 
 
