@@ -1,12 +1,34 @@
 """Continuation benchmark: special points, location error, evaluations and time per method.
 
-Run: ``python benchmarks/continuation.py``.  Peers (AUTO-07p, xpplab) are benchmark-only and
-reported as skipped with a note when absent.
+Run: ``python benchmarks/continuation.py``.
+
+Peers, run in the same process on the same problems (cusp, ab p2=17/18, lorenz, enz, pp2):
+
+* AUTO-07p (Debian package ``auto-07p`` + gfortran).  The model files (``<name>.f90`` and
+  ``c.<name>``) are our own transcriptions of the public AUTO demo problems; they are written
+  into a temporary directory at run time.  Measured per branch: the end-to-end time through
+  AUTO's Python CLUI (``auto-07p run.auto``) in a fresh directory (includes the Fortran compile
+  and link), the same with the executable already built, the executable alone as a subprocess
+  (constants on stdin), and AUTO's own "Total Time" (compute only).  Special points come from
+  fort.7 (11 significant digits).
+* xpplab (pip package; XPPAUT's AUTO as a shared library).  Used from this interpreter if
+  importable, else from the interpreter in ``$XPPLAB_PYTHON`` or ``/tmp/xppvenv/bin/python``,
+  through a small driver in a subprocess.
+
+A missing peer (or one that fails) is reported as skipped with a note; it never fails the
+benchmark.  Nothing here is a dependency of the package.
 """
 
 from __future__ import annotations
 
+import glob
+import json
+import os
+import re
 import shutil
+import subprocess
+import sys
+import tempfile
 import time
 
 import numpy as np
@@ -80,14 +102,420 @@ PROBLEMS = [
 ]
 
 
-def err(found: list[float], ref: list[float]) -> tuple[int, float]:
+def err(found: list[float], ref: list[float], tol: float = 1e-6) -> tuple[int, float]:
     n, worst = 0, 0.0
     for r in ref:
         d = min((abs(f - r) / abs(r) for f in found), default=np.inf)
-        if d < 1e-6:
+        if d < tol:
             n += 1
             worst = max(worst, d)
     return n, worst
+
+
+# --------------------------------------------------------------------------------------------
+# Peers: AUTO-07p and xpplab on the same problems
+# --------------------------------------------------------------------------------------------
+
+PEER_TOL = 1e-4  # peers locate special points to about EPSS=1e-5, so match more loosely
+PEER_REPS = 5  # best of this many runs of the executable / of the in-process xpplab call
+CLUI_REPS = 3  # best of this many warm runs through AUTO's Python CLUI
+
+# AUTO-07p equation file: our transcription of the public demo problems (same equations as
+# upsetlab.continuation.examples).  {func} and {stpnt} are filled in per model.
+F90 = """\
+SUBROUTINE FUNC(NDIM,U,ICP,PAR,IJAC,F,DFDU,DFDP)
+  IMPLICIT NONE
+  INTEGER, INTENT(IN) :: NDIM, ICP(*), IJAC
+  DOUBLE PRECISION, INTENT(IN) :: U(NDIM), PAR(*)
+  DOUBLE PRECISION, INTENT(OUT) :: F(NDIM)
+  DOUBLE PRECISION, INTENT(INOUT) :: DFDU(NDIM,NDIM), DFDP(NDIM,*)
+{func}
+END SUBROUTINE FUNC
+
+SUBROUTINE STPNT(NDIM,U,PAR,T)
+  IMPLICIT NONE
+  INTEGER, INTENT(IN) :: NDIM
+  DOUBLE PRECISION, INTENT(INOUT) :: U(NDIM), PAR(*)
+  DOUBLE PRECISION, INTENT(IN) :: T
+  U(1:NDIM) = 0.0D0
+{stpnt}
+END SUBROUTINE STPNT
+
+SUBROUTINE BCND
+END SUBROUTINE BCND
+
+SUBROUTINE ICND
+END SUBROUTINE ICND
+
+SUBROUTINE FOPT
+END SUBROUTINE FOPT
+
+SUBROUTINE PVLS
+END SUBROUTINE PVLS
+"""
+
+# model: (NDIM, FUNC body lines, XPPAUT .ode text)
+MODELS = {
+    "cusp": (
+        1,
+        ["F(1) = PAR(2) + PAR(1)*U(1) - U(1)**3"],
+        "par lam=1, mu=0\nx'=mu+lam*x-x^3\ninit x=0\ndone\n",
+    ),
+    "ab": (
+        2,
+        [
+            "F(1) = -U(1) + PAR(1)*(1-U(1))*EXP(U(2))",
+            "F(2) = -U(2) + PAR(1)*PAR(2)*(1-U(1))*EXP(U(2)) - PAR(3)*U(2)",
+        ],
+        "par p1=0, p2=17, p3=3\n"
+        "u1'=-u1+p1*(1-u1)*exp(u2)\n"
+        "u2'=-u2+p1*p2*(1-u1)*exp(u2)-p3*u2\n"
+        "init u1=0, u2=0\ndone\n",
+    ),
+    "lrz": (
+        3,
+        [
+            "F(1) = PAR(2)*(U(2)-U(1))",
+            "F(2) = PAR(1)*U(1) - U(2) - U(1)*U(3)",
+            "F(3) = U(1)*U(2) - PAR(3)*U(3)",
+        ],
+        "par rho=0.5, sigma=10, beta=2.6666666666666665\n"
+        "x'=sigma*(y-x)\ny'=rho*x-y-x*z\nz'=x*y-beta*z\n"
+        "init x=0, y=0, z=0\ndone\n",
+    ),
+    "enz": (
+        2,
+        [
+            "F(1) = (PAR(1)-U(1)) + (U(2)-U(1)) - PAR(3)*U(1)/(1+U(1)+PAR(4)*U(1)**2)",
+            "F(2) = (PAR(1)+PAR(2)-U(2)) + (U(1)-U(2)) - PAR(3)*U(2)/(1+U(2)+PAR(4)*U(2)**2)",
+        ],
+        "par s0=0, mu=0, rho=100, kappa=1\n"
+        "s1'=(s0-s1)+(s2-s1)-rho*s1/(1+s1+kappa*s1^2)\n"
+        "s2'=(s0+mu-s2)+(s1-s2)-rho*s2/(1+s2+kappa*s2^2)\n"
+        "init s1=0, s2=0\ndone\n",
+    ),
+    "pp2": (
+        2,
+        [
+            "F(1) = PAR(2)*U(1)*(1-U(1)) - U(1)*U(2) - PAR(1)*(1-EXP(-PAR(3)*U(1)))",
+            "F(2) = -U(2) + PAR(4)*U(1)*U(2)",
+        ],
+        "par p1=0, p2=3, p3=5, p4=3\n"
+        "u1'=p2*u1*(1-u1)-u1*u2-p1*(1-exp(-p3*u1))\n"
+        "u2'=-u2+p4*u1*u2\n"
+        "init u1=0, u2=0\ndone\n",
+    ),
+}
+
+# problem (as in PROBLEMS), model, AUTO PAR (ICP=[1] is the free one except for cusp),
+# free-parameter index, UZSTOP values, DSMAX, xpplab parameter name and starting values
+PEER_RUNS = [
+    ("cusp", "cusp", {1: 1.0, 2: 0.0}, 2, [-1.0, 1.0], 0.05, "mu", {"lam": 1.0, "mu": 0.0}),
+    ("ab p2=17", "ab", {1: 0.0, 2: 17.0, 3: 3.0}, 1, [0.25], 0.05, "p1", {"p1": 0.0, "p2": 17.0}),
+    ("ab p2=18", "ab", {1: 0.0, 2: 18.0, 3: 3.0}, 1, [0.25], 0.05, "p1", {"p1": 0.0, "p2": 18.0}),
+    ("lorenz", "lrz", {1: 0.5, 2: 10.0, 3: 8 / 3}, 1, [0.0, 30.0], 0.05, "rho", {"rho": 0.5}),
+    ("enz", "enz", {1: 0.0, 2: 0.0, 3: 100.0, 4: 1.0}, 1, [40.0], 1.0, "s0", {"s0": 0.0}),
+    ("pp2", "pp2", {1: 0.0, 2: 3.0, 3: 5.0, 4: 3.0}, 1, [1.0], 0.05, "p1", {"p1": 0.0}),
+]
+
+AUTO_TYPES = {1: "BP", 2: "LP", 3: "HB", -4: "UZ", 9: "EP", -9: "MX"}
+KINDS = {"BP": "branch-point", "LP": "fold", "HB": "hopf"}
+
+
+def auto_sources(model: str, par: dict[int, float]) -> str:
+    _, func, _ = MODELS[model]
+    stpnt = [f"  PAR({i}) = {float(v)!r}D0" for i, v in sorted(par.items())]
+    return F90.format(func="\n".join("  " + line for line in func), stpnt="\n".join(stpnt))
+
+
+def auto_constants(model: str, par: dict[int, float], icp: int, uz: list[float], dsmax: float):
+    """c.<model> in AUTO-07p's keyword format, with the ab demo's numerical constants."""
+    ndim = MODELS[model][0]
+    return (
+        f"NDIM = {ndim}, IPS = 1, IRS = 0, ILP = 1\n"
+        f"ICP = [{icp}]\n"
+        "NTST = 50, NCOL = 4, IAD = 3, ISP = 1, ISW = 1, IPLT = 0, NBC = 0, NINT = 0\n"
+        "NMX = 2000, NPR = 2000, MXBF = 0, IID = 2, ITMX = 8, ITNW = 5, NWTN = 3, JAC = 0\n"
+        "EPSL = 1e-07, EPSU = 1e-07, EPSS = 1e-05\n"
+        f"DS = 0.01, DSMIN = 0.001, DSMAX = {dsmax!r}, IADS = 1\n"
+        f"NPAR = {max(par)}\n"
+        f"PAR = {{{', '.join(f'{i}: {float(v)!r}' for i, v in sorted(par.items()))}}}\n"
+        f"UZSTOP = {{{icp}: {[float(u) for u in uz]!r}}}\n"
+    )
+
+
+def parse_fort7(path: str) -> tuple[int, list[tuple[str, float]], tuple[str, float] | None]:
+    """Points, special points (type, free parameter) and last point of the first branch."""
+    npts, special, last, branch = 0, [], None, None
+    with open(path) as fh:
+        for line in fh:
+            tok = line.split()
+            if len(tok) < 5 or tok[0] == "0":
+                continue
+            try:
+                br, ity, val = int(tok[0]), int(tok[2]), float(tok[4])
+            except ValueError:
+                continue
+            branch = br if branch is None else branch
+            if br != branch:
+                break
+            npts += 1
+            last = (AUTO_TYPES.get(ity, str(ity)), val)
+            if AUTO_TYPES.get(ity) in KINDS:
+                special.append((AUTO_TYPES[ity], val))
+    return npts, special, last
+
+
+def score(
+    special: list[tuple[str, float]], refs: dict[str, list[float]]
+) -> tuple[int, int, float, int]:
+    """found, number of references, worst relative error, unmatched (extra) points."""
+    nf = nr = extra = 0
+    worst = 0.0
+    for typ, kind in KINDS.items():
+        found = [v for t, v in special if t == typ]
+        ref = refs.get(kind, [])
+        k, w = err(found, ref, PEER_TOL)
+        nf, nr, worst = nf + k, nr + len(ref), max(worst, w)
+        extra += sum(1 for v in found if not any(abs(v - r) <= PEER_TOL * abs(r) for r in ref))
+    return nf, nr, worst, extra
+
+
+def auto_setup() -> tuple[list[str] | None, dict[str, str], str]:
+    """Command that runs an AUTO CLUI script, its environment, and a note."""
+    auto_dir = os.environ.get("AUTO_DIR") or "/usr/lib/auto-07p"
+    clui = os.path.join(auto_dir, "python", "auto", "interactiveBindings.py")
+    if not os.path.isfile(clui) or not glob.glob(os.path.join(auto_dir, "lib", "*.o")):
+        return None, {}, "not installed (apt-get install -y auto-07p gfortran); skipped"
+    if not shutil.which("gfortran"):
+        return None, {}, "installed but gfortran is missing (apt-get install -y gfortran); skipped"
+    entry = shutil.which("auto-07p")
+    python3 = shutil.which("python3") or sys.executable
+    cmd = [entry] if entry else [python3, clui]
+    return cmd, dict(os.environ, AUTO_DIR=auto_dir), f"AUTO_DIR={auto_dir}, CLUI: {cmd[0]}"
+
+
+def run_auto(cmd: list[str], env: dict[str, str], run: tuple, refs: dict) -> dict:
+    problem, model, par, icp, uz, dsmax = run[:6]
+    with tempfile.TemporaryDirectory(prefix=f"upsetlab_auto_{model}_") as d:
+        with open(os.path.join(d, f"{model}.f90"), "w") as fh:
+            fh.write(auto_sources(model, par))
+        cfile = os.path.join(d, f"c.{model}")
+        with open(cfile, "w") as fh:
+            fh.write(auto_constants(model, par, icp, uz, dsmax))
+        with open(os.path.join(d, "run.auto"), "w") as fh:
+            fh.write(f"run(e='{model}', c='{model}')\n")
+
+        def clui() -> float:
+            t = time.perf_counter()
+            p = subprocess.run(
+                cmd + ["run.auto"], cwd=d, env=env, capture_output=True, text=True, timeout=300
+            )
+            dt = time.perf_counter() - t
+            if p.returncode != 0 or "Total Time" not in p.stdout:
+                tail = (p.stdout + p.stderr).strip().splitlines()[-3:]
+                raise RuntimeError(f"CLUI run failed (rc={p.returncode}): {' | '.join(tail)}")
+            return dt
+
+        cold = clui()  # fresh directory: compiles and links <model>.exe, then runs
+        warm = min(clui() for _ in range(CLUI_REPS))  # executable up to date: no compile
+        exe = os.path.join(d, f"{model}.exe")
+        proc, compute = np.inf, np.inf
+        for _ in range(PEER_REPS):
+            with open(cfile) as stdin:
+                t = time.perf_counter()
+                p = subprocess.run(
+                    [exe], cwd=d, env=env, stdin=stdin, capture_output=True, text=True, timeout=300
+                )
+                dt = time.perf_counter() - t
+            m = re.search(r"Total Time\s+([-+0-9.Ee]+)", p.stdout)
+            if p.returncode != 0 or m is None:
+                raise RuntimeError(f"{model}.exe failed (rc={p.returncode})")
+            proc, compute = min(proc, dt), min(compute, float(m.group(1)))
+        npts, special, last = parse_fort7(os.path.join(d, "fort.7"))
+    nf, nr, worst, extra = score(special, refs)
+    note = f"stop {last[0]} at {last[1]:.6g}" if last else "no points"
+    note += f"; compile+link ~{(cold - warm) * 1e3:.0f} ms"
+    if extra:
+        note += f"; {extra} unmatched special point(s)"
+    return dict(
+        found=nf,
+        nref=nr,
+        worst=worst,
+        pts=npts,
+        compute=compute * 1e3,
+        process=proc * 1e3,
+        e2e=warm * 1e3,
+        cold=cold * 1e3,
+        note=note,
+    )
+
+
+XPP_DRIVER = r"""
+import json, sys, time
+t0 = time.perf_counter()
+import xpplab
+spec = json.loads(sys.stdin.read())
+m = xpplab.Model.from_text(spec["ode"], name=spec["name"] + ".ode")
+load = time.perf_counter() - t0
+best, d = float("inf"), None
+for _ in range(spec["reps"]):
+    m.auto.reset()
+    m.set(**spec["values"])
+    t = time.perf_counter()
+    d = m.auto.equilibria(spec["par"], **spec["settings"])
+    best = min(best, time.perf_counter() - t)
+pts = [p for p in d if p.branch == d[0].branch] if len(d) else []
+print("XPPLAB_JSON " + json.dumps({
+    "version": getattr(xpplab, "__version__", "?"), "load_ms": load * 1e3,
+    "best_ms": best * 1e3, "npts": len(pts),
+    "special": [[p.type, float(p.value)] for p in pts if p.type in ("BP", "LP", "HB")],
+    "last": [pts[-1].type or "-", float(pts[-1].value)] if pts else None,
+}))
+"""
+
+
+def xpplab_python() -> tuple[str | None, str]:
+    cands = [sys.executable, os.environ.get("XPPLAB_PYTHON"), "/tmp/xppvenv/bin/python"]
+    for c in cands:
+        if not c or not os.path.exists(c):
+            continue
+        try:
+            p = subprocess.run(
+                [c, "-c", "import xpplab; print(getattr(xpplab, '__version__', '?'))"],
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
+        except (OSError, subprocess.SubprocessError):
+            continue
+        if p.returncode == 0:
+            return c, f"xpplab {p.stdout.strip()} via {c}"
+    return None, (
+        "not installed (pip install xpplab, or set XPPLAB_PYTHON to an interpreter that has "
+        "it); skipped"
+    )
+
+
+def run_xpplab(py: str, run: tuple, refs: dict) -> dict:
+    problem, model, _, _, uz, dsmax, pname, values = run
+    lo, hi = next(p[4] for p in PROBLEMS if p[0] == problem)
+    spec = {
+        "name": model,
+        "ode": MODELS[model][2],
+        "par": pname,
+        "values": values,
+        "settings": dict(
+            ds=0.01,
+            dsmin=0.001,
+            dsmax=dsmax,
+            parmin=lo,
+            parmax=hi,
+            nmax=2000,
+            npr=2000,
+            epsl=1e-7,
+            epsu=1e-7,
+            epss=1e-5,
+            itnw=5,
+            ntst=50,
+            mxbf=0,  # mxbf=0: one branch
+        ),
+    }
+
+    def call(reps: int) -> tuple[float, dict]:
+        t = time.perf_counter()
+        p = subprocess.run(
+            [py, "-c", XPP_DRIVER],
+            input=json.dumps(dict(spec, reps=reps)),
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        dt = time.perf_counter() - t
+        line = next((s for s in p.stdout.splitlines() if s.startswith("XPPLAB_JSON ")), None)
+        if p.returncode != 0 or line is None:
+            tail = (p.stdout + p.stderr).strip().splitlines()[-2:]
+            raise RuntimeError(f"xpplab driver failed (rc={p.returncode}): {' | '.join(tail)}")
+        return dt, json.loads(line[len("XPPLAB_JSON ") :])
+
+    e2e, _ = call(1)  # fresh interpreter: start-up, import, model load, one branch
+    _, out = call(PEER_REPS)
+    nf, nr, worst, extra = score([tuple(s) for s in out["special"]], refs)
+    last = out["last"]
+    note = f"stop {last[0]} at {last[1]:.6g}" if last else "no points"
+    note += f"; model load {out['load_ms']:.0f} ms"
+    if extra:
+        note += f"; {extra} unmatched special point(s)"
+    return dict(
+        found=nf,
+        nref=nr,
+        worst=worst,
+        pts=out["npts"],
+        compute=out["best_ms"],
+        process=None,
+        e2e=e2e * 1e3,
+        cold=None,
+        note=note,
+    )
+
+
+def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
+    refs = {p[0]: p[-1] for p in PROBLEMS}
+    auto_cmd, auto_env, auto_note = auto_setup()
+    xpp_py, xpp_note = xpplab_python()
+    print(
+        f"peers (same problems, same run; a reference point counts as found within "
+        f"{PEER_TOL:.0e} relative for peers, 1e-6 for arclength):"
+    )
+    print(
+        f"{'problem':14s} {'method':13s} {'found/ref':>9s} {'max rel err':>11s} {'pts':>5s} "
+        f"{'compute':>8s} {'process':>8s} {'e2e':>8s} {'cold e2e':>8s}  notes"
+    )
+
+    def fmt(x: float | None) -> str:
+        return f"{x:8.1f}" if x is not None else f"{'-':>8s}"
+
+    failures: dict[str, str] = {}
+    for run in PEER_RUNS:
+        problem = run[0]
+        if problem in ours:
+            nf, nr, w, n, ms = ours[problem]
+            print(
+                f"{problem:14s} {'arclength':13s} {nf:>4d}/{nr:<4d} {w:11.1e} {n:5d} {fmt(ms)} "
+                f"{fmt(None)} {fmt(None)} {fmt(None)}  in-process (table above)"
+            )
+        for peer, ok, fn, arg in (
+            ("AUTO-07p", auto_cmd is not None, run_auto, (auto_cmd, auto_env)),
+            ("xpplab", xpp_py is not None, run_xpplab, (xpp_py,)),
+        ):
+            if not ok or peer in failures:
+                continue
+            try:
+                r = fn(*arg, run, refs[problem])
+            except Exception as e:  # a broken peer is reported, never fatal
+                failures[peer] = f"failed on {problem}: {type(e).__name__}: {e}"[:200]
+                continue
+            print(
+                f"{problem:14s} {peer:13s} {r['found']:>4d}/{r['nref']:<4d} {r['worst']:11.1e} "
+                f"{r['pts']:5d} {fmt(r['compute'])} {fmt(r['process'])} {fmt(r['e2e'])} "
+                f"{fmt(r['cold'])}  {r['note']}"
+            )
+    print(
+        "  ms, best of repeats. compute: the solve alone (arclength: the continuation() call;\n"
+        "    AUTO: its own 'Total Time'; xpplab: the in-process equilibria() call).\n"
+        "  process: AUTO's prebuilt executable as a subprocess (no compile).\n"
+        "  e2e: a fresh subprocess through the user entry point (AUTO: 'auto-07p run.auto'\n"
+        "    with the executable built; xpplab: python start-up, import, model load, one branch).\n"
+        "  cold e2e: AUTO's CLUI in a fresh directory, including the Fortran compile and link."
+    )
+    for peer, note in (("AUTO-07p", auto_note), ("xpplab", xpp_note)):
+        ran = (auto_cmd if peer == "AUTO-07p" else xpp_py) is not None
+        if peer in failures:
+            print(f"  {peer}: {failures[peer]} (remaining problems skipped)")
+        elif ran:
+            print(f"  {peer}: ran ({note})")
+        else:
+            print(f"  {peer}: {note}")
 
 
 def main() -> None:
@@ -95,6 +523,7 @@ def main() -> None:
         f"{'problem':14s} {'method':13s} {'found/ref':>9s} {'max rel err':>11s} "
         f"{'nfev':>6s} {'njev':>6s} {'nd2':>5s} {'nd3':>5s} {'pts':>5s} {'ms':>8s}  stop"
     )
+    ours: dict[str, tuple[int, int, float, int, float]] = {}
     for name, f, y0, mu0, rng, args, d, opts, refs in PROBLEMS:
         for method in ("arclength", "kwatny-chang", "nrs", "natural"):
             best = np.inf
@@ -112,6 +541,8 @@ def main() -> None:
                 nr += len(ref)
                 worst = max(worst, w)
             c = b.counts
+            if method == "arclength":
+                ours[name] = (nf, nr, worst, len(b), best * 1e3)
             print(
                 f"{name:14s} {method:13s} {nf:>4d}/{nr:<4d} {worst:11.1e} {c['nfev']:6d} "
                 f"{c['njev']:6d} {c['nd2ev']:5d} {c['nd3ev']:5d} {len(b):5d} "
@@ -129,20 +560,7 @@ def main() -> None:
         f"{dt * 1e3:8.1f}  hopf after switch"
     )
     print()
-    print("peers:")
-    if shutil.which("auto") or shutil.which("auto-07p"):
-        print(
-            "  AUTO-07p: installed, but the ab run through its Python CLUI is not wired up "
-            "in this script yet (skipped)"
-        )
-    else:
-        print("  AUTO-07p: not installed (apt-get install -y auto-07p gfortran); skipped")
-    try:
-        import xpplab  # noqa: F401
-
-        print("  xpplab: importable, but its AUTO engine is not wired up yet (skipped)")
-    except ImportError:
-        print("  xpplab: not installed in this environment (pip install xpplab); skipped")
+    peers(ours)
 
 
 if __name__ == "__main__":
