@@ -149,3 +149,70 @@ def test_cli_envelope_json(capsys, tmp_path):
     with pytest.raises(SystemExit) as exc:
         main(["envelope", "gtm", "--x-range", "70"])
     assert exc.value.code == 2
+
+
+# -- open-loop stability boundaries ---------------------------------------------------------------
+@pytest.fixture(scope="module")
+def open_loop(gtm):
+    # the nominal GTM is open-loop stable only above ~101 ft/s (spiral-like real root through
+    # zero) and where no lightly damped pair is unstable (Hopf curve, 86-110 ft/s)
+    return envelope(gtm, "V", "gamma", (85.0, 110.0), (-0.2, 0.2), grid=(13, 11),
+                    stability="open-loop")  # fmt: skip
+
+
+def _crossing_at(env, crossing, yv):
+    """x values where the stability curves of one crossing kind cross y = yv."""
+    out = []
+    for c in env.curves:
+        if c["kind"] != "stability" or c["crossing"] != crossing:
+            continue
+        p = np.asarray(c["points"])
+        for k in range(len(p) - 1):
+            (x0, y0), (x1, y1) = p[k], p[k + 1]
+            if (y0 - yv) * (y1 - yv) <= 0 and y0 != y1:
+                out.append(x0 + (yv - y0) / (y1 - y0) * (x1 - x0))
+    return sorted(out)
+
+
+def test_open_loop_stability_curves_agree_with_grid(open_loop):
+    env = open_loop
+    a = env.agreement
+    assert a["nodes_far"] > 0.4 * a["nodes"]
+    assert a["disagreeing_far_nodes"] == []
+    assert a["curve_points"] > 20 and a["curve_points_between"] == a["curve_points"]
+    assert a["edges_covered"] == a["edges_changed"] > 0
+    kinds = {c["crossing"] for c in env.curves if c["kind"] == "stability" and any(c["active"])}
+    assert kinds == {"hopf", "real-eigenvalue"}
+    assert "ok" in set(env.grid["reason"]) and "unstable" in set(env.grid["reason"])
+    d = env.to_dict()
+    json.dumps(d, allow_nan=False)
+    hopf = [c for c in d["curves"] if c["kind"] == "stability" and c["crossing"] == "hopf"]
+    assert all(w > 0.1 for c in hopf for w in c["omega"])
+
+
+def _roots(mu, g):
+    k = np.flatnonzero(np.sign(g[:-1]) != np.sign(g[1:]))
+    return sorted(mu[k] + g[k] / (g[k] - g[k + 1]) * (mu[k + 1] - mu[k]))
+
+
+def test_stability_curves_match_one_parameter_branch(gtm, open_loop):
+    # level flight continued in V with short steps (~0.06 ft/s): where the phugoid-like pair
+    # (0.2 < omega < 1 rad/s) and the real root cross the imaginary axis on the branch
+    reg = {"V": 110.0, "gamma": 0.0, "psi_dot": 0.0, "beta": 0.0}
+    br = continue_trim(gtm, SteadyMotion(regulate=reg), "V", (85.0, 110.0), direction=-1,
+                       options={"ds": 0.002, "ds_max": 0.002})  # fmt: skip
+    ev = br.eigenvalues
+    pair = np.where((ev.imag > 0.2) & (ev.imag < 1.0), ev.real, -np.inf).max(axis=1)
+    hopf_1p = _roots(br.mu, pair)
+    real_1p = _roots(br.mu, np.prod(ev, axis=1).real)
+    hopf_2p = _crossing_at(open_loop, "hopf", 0.0)
+    real_2p = _crossing_at(open_loop, "real-eigenvalue", 0.0)
+    assert len(hopf_1p) == len(hopf_2p) == 2 and len(real_1p) == len(real_2p) == 1
+    assert np.allclose(hopf_1p, hopf_2p, atol=0.05)
+    assert np.allclose(real_1p, real_2p, atol=0.05)
+
+
+def test_default_stability_traces_no_stability_curves(envelopes):
+    for env in envelopes.values():
+        assert env.stability == "stabilizable"
+        assert all(c["kind"] in ("fold", "actuator-limit") for c in env.curves)

@@ -178,3 +178,24 @@ def test_f16_elevator_continuation_at_fixed_throttle(f16):
             # throttle and elevator are held: only beta and phi are regulated, so the
             # longitudinal static instability at a fold is a zero mode they do not see
             assert sp.diagnosis["kinds"]
+
+
+def test_hopf_points_of_the_open_loop_are_located(gtm):
+    """The lightly damped pair crosses the imaginary axis twice on the normal branch."""
+    br = continue_trim(gtm, level(100.0, 0.0), "V", (85.0, 110.0), direction=-1)
+    hopf = sorted(sp.mu for sp in br.special_points if sp.kind == "hopf")
+    assert len(hopf) == 2
+    for mu in hopf:
+        # at each located Hopf point A has a pair on the imaginary axis (to Newton accuracy)
+        sp = next(s for s in br.special_points if s.kind == "hopf" and s.mu == mu)
+        assert sp.converged and sp.info["omega"] > 0.1
+        i = int(np.argmin(np.abs(br.mu - mu)))
+        w = br.eigenvalues[i]
+        pair = w[np.abs(w.imag - sp.info["omega"]) < 0.1]
+        # the point of the branch nearest the Hopf point has that pair nearly neutral
+        assert pair.size and np.min(np.abs(pair.real)) < 0.02
+    # the pair is unstable between the two crossings and stable outside them
+    mid = 0.5 * (hopf[0] + hopf[1])
+    k = int(np.argmin(np.abs(br.mu - mid)))
+    w = br.eigenvalues[k]
+    assert np.any((np.abs(w.imag) > 0.1) & (w.real > 0))

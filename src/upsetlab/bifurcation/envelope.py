@@ -16,8 +16,11 @@ Two independent computations give it:
    ``"unstable"``);
 2. **boundary curves** by continuation in both set points (:mod:`.envelope_curves`): fold
    curves with :func:`upsetlab.continuation.continuation2`, actuator-limit curves with the
-   trim equations augmented by ``u_i = limit``. Each is seeded where the grid classification
-   of its constraint changes, and marked ``active`` where it bounds the usable region.
+   trim equations augmented by ``u_i = limit`` and, with ``stability="open-loop"``, open-loop
+   stability curves (Hopf: a complex pair of ``A`` crosses the imaginary axis; real: an
+   eigenvalue of ``A`` through zero) with the trim equations augmented by the eigenvalue
+   condition on ``A``. Each is seeded where the grid classification of its constraint
+   changes, and marked ``active`` where it bounds the usable region.
 
 The usable region is returned as polygons (from the curves, on a fine raster of the
 classification implied by the curves) and the two are compared (:attr:`Envelope.agreement`).
@@ -37,7 +40,15 @@ from upsetlab.analysis.equilibrium import Equilibrium
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
 from upsetlab.bifurcation import envelope_curves as ec
-from upsetlab.bifurcation.envelope_grid import NS, GridResult, NodeInfo, Plane, sweep
+from upsetlab.bifurcation.envelope_grid import (
+    NS,
+    STABILITY_TOL,
+    GridResult,
+    NodeInfo,
+    Plane,
+    sweep,
+)
+from upsetlab.continuation.core import hopf_test_sign
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
 
@@ -57,9 +68,14 @@ class Envelope:
     x_range, y_range
         The box.
     curves
-        Boundary curves: ``{"kind": "fold" | "actuator-limit", "points": [[x, y], ...],
-        "active": [bool, ...], "effector", "bound", "limit", "stop_reasons"}``; a point is
-        active where the curve bounds the usable region (the other constraints hold there).
+        Boundary curves: ``{"kind": "fold" | "actuator-limit" | "stability", "points": [[x,
+        y], ...], "active": [bool, ...], "effector", "bound", "limit", "stop_reasons"}``; a
+        point is active where the curve bounds the usable region (the other constraints hold
+        there). Stability curves (``stability="open-loop"`` only) have ``"crossing"``:
+        ``"hopf"`` (a complex pair of ``A`` on the imaginary axis; ``"omega"`` per point, rad/s)
+        or ``"real-eigenvalue"`` (a real eigenvalue at zero), and ``"growth_gradient"`` per
+        point: the gradient of the real part of the critical eigenvalue in ``(x, y)`` (the mode
+        is unstable on the side it points to).
     polygons
         The usable region: ``{"kind": "usable", "source": "continuation" | "grid",
         "points": [[x, y], ...], "holes": [...]}``.
@@ -257,7 +273,8 @@ def envelope(
         (the grid is still swept coarsely: it seeds the curves).
     stability
         ``"stabilizable"`` (unstable modes must be controllable by the free effectors),
-        ``"open-loop"`` (every mode stable; decided on the grid only) or ``"ignore"``.
+        ``"open-loop"`` (every mode of the eight-state ``A`` stable: Hopf and real-eigenvalue
+        curves are traced and enter the comparison) or ``"ignore"``.
     start
         ``(x, y)`` of the start trim (default: the motion's set points if in the box, else
         ``V`` at 3/4 of its range and the other axes at 0 or mid-range). The primary trim
@@ -359,6 +376,11 @@ def envelope(
             c["points"] = np.column_stack(pts).tolist() if len(c["ab"]) else []
             c.pop("ab")
             c.pop("y")
+            c.pop("seed_key", None)
+            if "grad" in c:
+                # growth of the critical mode per unit of x and y (unstable side: positive)
+                g = np.asarray(c.pop("grad"), dtype=float).reshape(-1, 2)
+                c["growth_gradient"] = (g / np.array([plane.wx, plane.wy])).tolist()
     report(1.0, "done")
     return Envelope(
         model=model.name,
@@ -468,6 +490,9 @@ def _trace_all(
                     yi = p.y + t * (q.y - p.y)
                     ab = (A[i] + t * (A[k] - A[i]), B[j] + t * (B[m] - B[j]))
                     seeds.setdefault(key, []).append((mid, yi, ab, along))
+    if stability == "open-loop":
+        for key, lst in _stability_seeds(res, A, B).items():
+            seeds[key] = lst
     total = sum(len(v) for v in seeds.values()) or 1
     done = 0
     curves: list[dict[str, Any]] = []
@@ -475,12 +500,40 @@ def _trace_all(
         covered = np.zeros(len(lst), dtype=bool)
         mids = np.array([s[0] for s in lst])
         tries = 0
+        is_stab = key.startswith("stability:")
         for idx, seed in enumerate(lst):
             done += 1
             progress(done / total)
-            if covered[idx] or tries >= 8:
+            if covered[idx] or tries >= (_STABILITY_TRIES if is_stab else 8):
                 continue
             tries += 1
+            if is_stab:
+                crossing = key.split(":", 1)[1]
+                _, src, ab_p, ab_q, along = seed
+                found = ec.locate_stability(plane, src.y, ab_p, ab_q, along, crossing)
+                if found is None or _on_traced(plane, curves, key, found["ab"], nx, ny):
+                    covered[idx] = True
+                    continue
+                curve = ec.trace_stability(plane, found, crossing, along, res.sign)
+                curve["label"] = "Hopf" if crossing == "hopf" else "real eigenvalue"
+                if len(curve["ab"]) < 2:
+                    covered[idx] = True
+                    continue
+                # an edge is covered only when the curve crosses it (curves of stability
+                # changes can run closer together than one grid spacing)
+                g = _grid_units(plane, curve["ab"], nx, ny)
+                ends = np.array([[s[2], s[3]] for s in lst])
+                e0 = _grid_units(plane, ends[:, 0], nx, ny)
+                e1 = _grid_units(plane, ends[:, 1], nx, ny)
+                hit = np.array(
+                    [ec.crossings(p0, p1[None], [g])[0] > 0 for p0, p1 in zip(e0, e1, strict=True)]
+                )
+                covered |= hit
+                covered[idx] = True
+                curve["constraint"] = "stability"
+                curve["seed_key"] = key
+                curves.append(curve)
+                continue
             if key == "fold":
                 _, src, (si, sj), along, d = seed
                 found = ec.locate_fold(plane, src.y, (A[si], B[sj]), along, d)
@@ -509,6 +562,49 @@ def _trace_all(
     return curves
 
 
+#: Curves traced at most per kind of stability crossing.
+_STABILITY_TRIES = 12
+
+
+def _on_traced(
+    plane: Plane, curves: list[dict[str, Any]], key: str, ab: tuple[float, float], nx: int, ny: int
+) -> bool:
+    """Whether a located crossing lies on a curve already traced from the same kind of seed."""
+    lines = [_grid_units(plane, c["ab"], nx, ny) for c in curves if c.get("seed_key") == key]
+    if not lines:
+        return False
+    d = ec.distance_to_polylines(_grid_units(plane, np.array([ab]), nx, ny), lines)
+    return bool(d[0] < 0.02)
+
+
+def _mode_counts(ev: np.ndarray) -> tuple[int, int, float]:
+    """Unstable eigenvalues (all, complex) and the sign of ``det A`` (product of eigenvalues)."""
+    unst = ev.real > STABILITY_TOL
+    cplx = np.abs(ev.imag) > 1e-9 * np.maximum(1.0, np.abs(ev))
+    return int(unst.sum()), int((unst & cplx).sum()), float(np.sign(np.prod(ev).real))
+
+
+def _stability_seeds(res: GridResult, A: np.ndarray, B: np.ndarray) -> dict[str, list[tuple]]:
+    """Grid edges where a real eigenvalue (``det A`` changes sign) or a complex pair (the
+    unstable complex eigenvalues change, more than a real crossing explains) crosses."""
+    nx, ny = res.xs.size, res.ys.size
+    out: dict[str, list[tuple]] = {}
+    for (i, j), (k, m), along in _edges(nx, ny):
+        p, q = res.info[j][i], res.info[m][k]
+        if p is None or q is None:
+            continue
+        (nu0, nc0, d0), (nu1, nc1, d1) = _mode_counts(p.eigenvalues), _mode_counts(q.eigenvalues)
+        mid = np.array([(i + k) / 2, (j + m) / 2])
+        real = d0 != d1
+        seed = (mid, p, (A[i], B[j]), (A[k], B[m]), along)
+        if real:
+            out.setdefault("stability:real-eigenvalue", []).append(seed)
+        flip = hopf_test_sign(p.eigenvalues) != hopf_test_sign(q.eigenvalues)
+        if nc0 != nc1 and (abs(nu1 - nu0) - int(real) >= 1 or flip):
+            out.setdefault("stability:hopf", []).append(seed)
+    return out
+
+
 def _mark_active(plane: Plane, curve: dict[str, Any], stability: str, sign: float) -> None:
     """Active where the other constraints hold (the curve bounds the usable region there)."""
     ab, ys = curve["ab"], curve["y"]
@@ -524,6 +620,10 @@ def _mark_active(plane: Plane, curve: dict[str, Any], stability: str, sign: floa
         ok = all(m >= -1e-7 for k, m in node.margins.items() if k != key)
         if key != "fold":
             ok = ok and node.det_sign == sign
+        if key == "stability":
+            # on the curve the crossing pair (or eigenvalue) is neutral: active where every
+            # other mode is stable
+            ok = ok and node.stable
         if stability == "stabilizable":
             ok = ok and node.stabilizable
         elif stability == "open-loop":
@@ -534,9 +634,20 @@ def _mark_active(plane: Plane, curve: dict[str, Any], stability: str, sign: floa
 
 # -- comparison and polygons ---------------------------------------------------------------------
 def _predict(
-    plane: Plane, res: GridResult, curves: list[dict[str, Any]], pts_ab: np.ndarray
+    plane: Plane,
+    res: GridResult,
+    curves: list[dict[str, Any]],
+    pts_ab: np.ndarray,
+    stability: str = "stabilizable",
 ) -> np.ndarray:
-    """Feasibility implied by the curves: the start's status flipped at each crossing."""
+    """Feasibility implied by the curves: the start's status flipped at each crossing.
+
+    Effector limits and the fold flip at every crossing of their curves (parity). With
+    ``stability="open-loop"`` the number of unstable eigenvalues is the start's changed at each
+    crossing of a stability curve by the eigenvalues it moves (2 at a Hopf curve, 1 at a real
+    one), with the sign of the side entered (the curves carry which side is unstable): plain
+    parity would be wrong where the region of one unstable mode overlaps another's.
+    """
     nx, ny = res.xs.size, res.ys.size
     i0, j0 = res.start
     origin = np.array([i0, j0], dtype=float)
@@ -544,7 +655,18 @@ def _predict(
     start = res.info[j0][i0]
     assert start is not None
     ok = np.ones(len(pts), dtype=bool)
-    keys = {c["constraint"] for c in curves}
+    if stability == "open-loop":
+        stab = [c for c in curves if c["constraint"] == "stability"]
+        lines = [_grid_units(plane, c["ab"], nx, ny) for c in stab]
+        weights = [
+            ec.segment_weights(g, np.asarray(c["grad"]) / np.array([nx - 1, ny - 1]),
+                               ec.CROSSINGS[c["crossing"]])
+            for g, c in zip(lines, stab, strict=True)
+        ]  # fmt: skip
+        n_unstable = _mode_counts(start.eigenvalues)[0]
+        count = n_unstable + ec.signed_crossings(origin, pts, lines, weights)
+        ok &= count <= 0.5
+    keys = {c["constraint"] for c in curves} - {"stability"}
     for key in keys:
         lines = [_grid_units(plane, c["ab"], nx, ny) for c in curves if c["constraint"] == key]
         flips = ec.crossings(origin, pts, lines) % 2 == 1
@@ -570,7 +692,7 @@ def _compare(
     nodes_ab = np.column_stack([aa.ravel(), bb.ravel()])
     lines_all = [_grid_units(plane, c["ab"], nx, ny) for c in curves]
     dist = ec.distance_to_polylines(_grid_units(plane, nodes_ab, nx, ny), lines_all)
-    pred = _predict(plane, res, curves, nodes_ab)
+    pred = _predict(plane, res, curves, nodes_ab, stability)
     far = dist > 1.0
     agree = pred == feasible.ravel()
     # active curve points: between feasible and infeasible nodes (within one spacing)
@@ -620,7 +742,7 @@ def _compare(
             [float(res.xs[k % nx]), float(res.ys[k // nx])] for k in np.flatnonzero(far & ~agree)
         ],
     }
-    polys = _continuation_polygons(plane, res, curves, active_lines)
+    polys = _continuation_polygons(plane, res, curves, active_lines, stability)
     return agreement, polys
 
 
@@ -637,14 +759,14 @@ def _runs(mask: np.ndarray) -> list[slice]:
     return out
 
 
-def _continuation_polygons(plane, res, curves, active_lines, factor: int = 4):
+def _continuation_polygons(plane, res, curves, active_lines, stability, factor: int = 4):
     """Polygons of the region the curves imply, on a raster ``factor`` times the grid."""
     nx, ny = res.xs.size, res.ys.size
     fa = np.linspace(0.0, 1.0, factor * (nx - 1) + 1)
     fb = np.linspace(0.0, 1.0, factor * (ny - 1) + 1)
     aa, bb = np.meshgrid(fa, fb)
     pts = np.column_stack([aa.ravel(), bb.ravel()])
-    ok = _predict(plane, res, curves, pts)
+    ok = _predict(plane, res, curves, pts, stability)
     d = ec.distance_to_polylines(_grid_units(plane, pts, nx, ny), active_lines)
     d = np.where(np.isfinite(d), d, 1.0) + 1e-3
     field_ = np.where(ok, d, -d).reshape(aa.shape)

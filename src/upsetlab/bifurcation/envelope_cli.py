@@ -1,7 +1,8 @@
 """Command ``upsetlab envelope``: the maneuverability envelope from the command line.
 
 ``upsetlab envelope MODEL --x V --y gamma --x-range 60,110 --y-range -0.1,0.1
-[--stuck aileron=5deg] [--set ...] [--grid 21x15] [--plot env.png] [--json]`` prints where
+[--stuck aileron=5deg] [--set ...] [--grid 21x15] [--stability open-loop] [--plot env.png]
+[--json]`` prints where
 the boundaries lie and how the continuation boundary agrees with the grid sweep (a progress bar
 on stderr while it runs).
 """
@@ -46,14 +47,20 @@ def register(app: typer.Typer) -> None:
             "both"
         ),
         stability: Annotated[
-            str, typer.Option("--stability", help="stabilizable, open-loop, ignore.")
+            str,
+            typer.Option(
+                "--stability",
+                help="stabilizable (unstable modes controllable), open-loop (every mode "
+                "stable; Hopf and real-eigenvalue curves traced), ignore.",
+            ),
         ] = "stabilizable",
         plot: Annotated[Path | None, typer.Option("--plot", help="Write a plot (PNG).")] = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Maneuverability envelope in a plane of two set points: where trims exist, lie within
-        effector limits and are stabilizable; boundaries by two-parameter continuation."""
+        effector limits and are stabilizable (or, with --stability open-loop, open-loop
+        stable); boundaries by two-parameter continuation."""
         from upsetlab.cli_analysis import _model_and_params, _q, build_motion
 
         xr = _pair(x_range, "--x-range", _q)

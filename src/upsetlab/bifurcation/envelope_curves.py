@@ -11,6 +11,15 @@ one step length suits both axes.
   one set point an extra unknown, continued in the other with the generic
   :func:`~upsetlab.continuation.continuation` until the curve leaves the box or the trim
   surface (events on the box and on the sign of the Jacobian determinant).
+* **Open-loop stability curves** (``stability="open-loop"``): a Hopf point (a complex pair of
+  the eight-state ``A`` on the imaginary axis) or a real eigenvalue of ``A`` at zero is
+  located on a grid line by one-parameter continuation with ``A`` as the ``stability=``
+  callable, then continued with the trim equations augmented by ``(A^2 + kappa I) v = 0`` or
+  ``A v = 0`` (one set point an extra unknown), by the generic
+  :func:`~upsetlab.continuation.continuation`. ``A`` is a block of the trim Jacobian, not
+  ``dF/dy``, hence this defining system rather than :func:`continuation2`'s. Each point
+  carries the gradient of the critical eigenvalue's real part, which says on which side the
+  mode is unstable (:func:`signed_crossings` counts the unstable eigenvalues with it).
 """
 
 from __future__ import annotations
@@ -244,3 +253,288 @@ def crossings(origin: np.ndarray, points: np.ndarray, lines: Sequence[np.ndarray
             hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
             count[c : c + 2048] += np.sum(hit, axis=1)
     return count
+
+
+# -- open-loop stability boundaries ---------------------------------------------------------------
+#: Crossing kinds of a stability curve and the number of eigenvalues each moves across.
+CROSSINGS = {"hopf": 2, "real-eigenvalue": 1}
+
+
+def _line_stability(plane: Plane, along: str) -> tuple[Any, Any]:
+    """``stability(y, mu, arg)`` returning ``A_s`` for the line functions ``G_ab``/``G_ba``."""
+    A_fun, _ = plane.stability_functions()
+    if along == "b":
+        return plane.G_ba, lambda y, mu, arg: A_fun(y, arg, mu).T
+    return plane.G_ab, lambda y, mu, arg: A_fun(y, mu, arg).T
+
+
+def locate_stability(
+    plane: Plane,
+    y0: np.ndarray,
+    ab0: tuple[float, float],
+    ab1: tuple[float, float],
+    along: str,
+    crossing: str,
+) -> dict[str, Any] | None:
+    """First stability crossing on the grid line from ``ab0`` (solved, ``y0``) to ``ab1``.
+
+    A one-parameter continuation along the line with the open-loop matrix as its
+    ``stability=`` callable locates a Hopf point (``crossing="hopf"``, kind ``"hopf"``) or a
+    root of ``det(A_s)`` (``"real-eigenvalue"``, an event). Returns ``{"y", "ab", "v",
+    "omega"}`` (``v`` the critical eigenvector of ``A_s``) or None when there is none.
+    """
+    from upsetlab.continuation import continuation
+
+    fun, stab = _line_stability(plane, along)
+    k = 1 if along == "b" else 0
+    mu0, mu1, arg = float(ab0[k]), float(ab1[k]), float(ab0[1 - k])
+    lo, hi = min(mu0, mu1), max(mu0, mu1)
+    A_fun, _ = plane.stability_functions()
+    if crossing == "hopf":
+        opts = _opts(plane, stop_at=("hopf",), detect_hopf=True, compute_stability=True,
+                     detect_bp=False, max_steps=200)  # fmt: skip
+    else:
+
+        def det_event(y: np.ndarray, mu: float) -> float:
+            a, b = (arg, mu) if along == "b" else (mu, arg)
+            return float(np.linalg.det(np.asarray(A_fun(y, a, b))))
+
+        opts = _opts(plane, stop_at=("event",), events={"det": det_event}, max_steps=200)
+    br = continuation(
+        fun,
+        y0,
+        mu0,
+        (lo, hi),
+        direction=1 if mu1 > mu0 else -1,
+        args=(arg,),
+        options=opts,
+        stability=stab,
+    )
+    want = "hopf" if crossing == "hopf" else "event"
+    sps = [sp for sp in br.special_points if sp.kind == want and sp.converged]
+    if not sps:
+        return None
+    sp = sps[0]
+    ab = (arg, float(sp.mu)) if along == "b" else (float(sp.mu), arg)
+    As = plane.stability_matrix(sp.y, *ab)
+    if crossing == "hopf":
+        omega = float(sp.data["omega"])
+        v = np.asarray(sp.data["q"], dtype=complex)
+    else:
+        omega = 0.0
+        v = np.linalg.svd(As)[2][-1].astype(complex)
+    return {"y": np.asarray(sp.y, dtype=float), "ab": ab, "v": v, "omega": omega}
+
+
+def _stability_function(plane: Plane, crossing: str, unknown: str) -> ca.Function:
+    """``H(Y, mu)``: trim equations and the eigenvalue condition on ``A_s``.
+
+    ``Y = (y, w, v)`` for a real eigenvalue at zero (``A_s v = 0, v.v = 1``), ``Y = (y, w, v,
+    kappa)`` for a Hopf pair ``+-i sqrt(kappa)`` (``(A_s^2 + kappa I) v = 0, v.v = 1,
+    v.A_s v = 0``); ``w`` is the set point solved for. The normalisations need no reference
+    vector, so they do not degrade as the mode shape turns along the curve: ``v`` is a unit
+    vector of the critical invariant plane on which ``A_s`` moves it orthogonally (four such
+    directions, isolated unless the mode is exactly circular), regular through
+    Bogdanov-Takens points (``kappa`` through zero).
+    """
+    n = plane.n
+    A_fun, _ = plane.stability_functions()
+    extra = NS + (1 if crossing == "hopf" else 0)
+    Y = ca.SX.sym("Y", n + 1 + extra)
+    mu = ca.SX.sym("mu")
+    y, w, v = Y[:n], Y[n], Y[n + 1 : n + 1 + NS]
+    a, b = (mu, w) if unknown == "b" else (w, mu)
+    F = plane.G_ab(y, a, b)
+    As = A_fun(y, a, b)
+    Av = As @ v
+    if crossing == "hopf":
+        kappa = Y[n + 1 + NS]
+        cond = ca.vertcat(As @ Av + kappa * v, ca.dot(v, v) - 1, ca.dot(v, Av))
+    else:
+        cond = ca.vertcat(Av, ca.dot(v, v) - 1)
+    return ca.Function("H_stab", [Y, mu], [ca.vertcat(F, cond)])
+
+
+def _plane_vector(As: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Unit ``v`` in the plane of ``Re q, Im q`` with ``v.A_s v = 0`` (start of a Hopf curve)."""
+    E, _ = np.linalg.qr(np.column_stack([q.real, q.imag]))
+    R = E.T @ As @ E
+    lam, U = np.linalg.eigh(0.5 * (R + R.T))
+    if lam[0] < 0 < lam[1]:
+        x = np.sqrt(lam[1]) * U[:, 0] + np.sqrt(-lam[0]) * U[:, 1]
+    else:
+        x = U[:, 0]
+    v = E @ x
+    return v / np.linalg.norm(v)
+
+
+def trace_stability(
+    plane: Plane,
+    seed: dict[str, Any],
+    crossing: str,
+    unknown: str,
+    sheet_sign: float,
+) -> dict[str, Any]:
+    """The stability curve through ``seed`` (from :func:`locate_stability`), both directions.
+
+    ``unknown`` is the set point solved for (``"b"``: continued in ``a``). The run stops at the
+    box, where the curve leaves the trim surface of the grid (a fold) and, for a Hopf curve,
+    at a Bogdanov-Takens point (``kappa = omega^2`` through zero: beyond it the curve is one of
+    neutral saddles, no stability change).
+    """
+    from upsetlab.continuation import ContinuationProblem, continuation
+
+    n = plane.n
+    q = np.asarray(seed["v"], dtype=complex)
+    a0, b0 = seed["ab"]
+    if crossing == "hopf":
+        v0 = _plane_vector(plane.stability_matrix(seed["y"], a0, b0), q)
+        om = float(seed["omega"])
+        tail = np.concatenate([v0, [om * om]])
+        tail_scale = np.concatenate([np.ones(NS), [max(om * om, 1e-2)]])
+    else:
+        v0 = q.real / np.linalg.norm(q.real)
+        tail, tail_scale = v0, np.ones(NS)
+    H = _stability_function(plane, crossing, unknown)
+    problem = ContinuationProblem(H, n + 1 + len(tail))
+    mu0, w0 = (a0, b0) if unknown == "b" else (b0, a0)
+    eps = 1e-6
+
+    def ab_of(Y: np.ndarray, mu: float) -> tuple[float, float]:
+        return (mu, float(Y[n])) if unknown == "b" else (float(Y[n]), mu)
+
+    def sheet(Y: np.ndarray, mu: float) -> float:
+        return sheet_sign * plane.det_value(Y[:n], *ab_of(Y, mu))
+
+    events: dict[str, Any] = {
+        "box:lo": lambda Y, mu: float(Y[n]) + eps,
+        "box:hi": lambda Y, mu: 1.0 + eps - float(Y[n]),
+        "sheet": sheet,
+    }
+    if crossing == "hopf":
+        events["bogdanov-takens"] = lambda Y, mu: float(Y[-1])
+    # a closed curve: back within 0.005 of the start after having left to 0.02 (the event is
+    # positive until then)
+    away = [False]
+
+    def closed(Y: np.ndarray, mu: float) -> float:
+        r = float(np.hypot(*(np.subtract(ab_of(Y, mu), (a0, b0)))))
+        away[0] = away[0] or r > 0.02
+        return r - 0.005 if away[0] else 1.0
+
+    events["closed"] = closed
+    scale = np.concatenate([plane.y_scale, [1.0], tail_scale])
+    Y0 = np.concatenate([seed["y"], [w0], tail])
+    parts, reasons = [], []
+    for d in (-1, 1):
+        away[0] = False
+        if d == 1 and reasons[-1].endswith("(closed curve)"):
+            parts.append((None, None))
+            reasons.append("closed curve")
+            break
+        br = continuation(
+            problem,
+            Y0,
+            float(mu0),
+            (0.0, 1.0),
+            direction=d,
+            options=_opts(plane, scale=scale, events=events, stop_at=("event",),
+                          detect_folds=False, max_steps=1000),
+        )  # fmt: skip
+        names = [str(sp.data.get("name", "")) for sp in br.special_points if sp.kind == "event"]
+        reasons.append(br.stop_reason + (" (closed curve)" if "closed" in names else ""))
+        if len(br.mu):
+            ab = np.array([ab_of(Y, m) for Y, m in zip(br.y, br.mu, strict=True)])
+            parts.append((ab, np.asarray(br.y)[:, :n]))
+        else:
+            parts.append((None, None))
+    curve = _merge(parts, reasons, kind="stability", crossing=crossing)
+    grads, omegas = [], []
+    for (a, b), yy in zip(curve["ab"], curve["y"], strict=True):
+        g, lam = growth_gradient(plane, yy, float(a), float(b), crossing)
+        grads.append(g)
+        omegas.append(abs(lam.imag))
+    curve["grad"] = np.array(grads).reshape(-1, 2)
+    curve["omega"] = omegas
+    return curve
+
+
+def growth_gradient(
+    plane: Plane, y: np.ndarray, a: float, b: float, crossing: str
+) -> tuple[np.ndarray, complex]:
+    """Gradient in ``(a, b)`` of the real part of the critical eigenvalue along the trims.
+
+    The critical eigenvalue is the one of ``A_s`` nearest the imaginary axis (with positive
+    imaginary part for a Hopf pair); its derivative is ``u^T A_s' v`` (``u``, ``v`` left and
+    right eigenvectors, ``u^T v = 1``), ``A_s'`` by central differences along the trim surface
+    (``dy/dp = -F_y^-1 F_p``). Returns ``(gradient, eigenvalue)``: the mode is unstable on the
+    side the gradient points to.
+    """
+    A_fun, Fp_fun = plane.stability_functions()
+    _, J = plane.fj(y, a, b)
+    dy = np.linalg.lstsq(J, -np.asarray(Fp_fun(y, a, b)), rcond=None)[0]
+    As = np.asarray(A_fun(y, a, b))
+    lam, V = np.linalg.eig(As)
+    if crossing == "hopf":
+        score = np.abs(lam.real) + np.where(lam.imag > 0, 0.0, np.inf)
+    else:
+        score = np.abs(lam) + np.where(np.abs(lam.imag) > 1e-12, 1e3, 0.0)
+    i = int(np.argmin(score))
+    U = np.linalg.inv(V)
+    u, v = U[i], V[:, i]
+    h = 1e-5
+    grad = np.zeros(2)
+    for k in range(2):
+        e = np.zeros(2)
+        e[k] = h
+        Ap = np.asarray(A_fun(y + h * dy[:, k], a + e[0], b + e[1]))
+        Am = np.asarray(A_fun(y - h * dy[:, k], a - e[0], b - e[1]))
+        grad[k] = float(np.real(u @ ((Ap - Am) / (2 * h)) @ v))
+    return grad, complex(lam[i])
+
+
+def segment_weights(line: np.ndarray, grad: np.ndarray, k: int) -> np.ndarray:
+    """Per segment of a stability polyline (grid units): ``+k`` if its left side is unstable.
+
+    ``grad`` is the growth gradient at each vertex (grid units); ``k`` the number of
+    eigenvalues the crossing moves (2 for a Hopf pair, 1 for a real eigenvalue).
+    """
+    line = np.asarray(line, dtype=float)
+    if len(line) < 2:
+        return np.zeros(0)
+    d = line[1:] - line[:-1]
+    left = np.column_stack([-d[:, 1], d[:, 0]])
+    g = 0.5 * (grad[:-1] + grad[1:])
+    return k * np.sign(np.sum(g * left, axis=1))
+
+
+def signed_crossings(
+    origin: np.ndarray,
+    points: np.ndarray,
+    lines: Sequence[np.ndarray],
+    weights: Sequence[np.ndarray],
+) -> np.ndarray:
+    """Sum of the segment weights entered (``+w``) or left (``-w``) on ``origin -> point``.
+
+    A segment's weight counts for its left side: crossing it from right to left adds it.
+    """
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    o = np.asarray(origin, dtype=float)
+    total = np.zeros(len(pts))
+    for line, wts in zip(lines, weights, strict=True):
+        line = np.asarray(line, dtype=float)
+        if len(line) < 2:
+            continue
+        q0, q1 = line[:-1], line[1:]
+        r = pts - o
+        s = q1 - q0
+        for c in range(0, len(pts), 2048):
+            R = r[c : c + 2048, None, :]
+            den = R[..., 0] * s[None, :, 1] - R[..., 1] * s[None, :, 0]
+            qp = q0[None] - o
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = (qp[..., 0] * s[None, :, 1] - qp[..., 1] * s[None, :, 0]) / den
+                u = (qp[..., 0] * R[..., 1] - qp[..., 1] * R[..., 0]) / den
+            hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+            total[c : c + 2048] += np.sum(np.where(hit, -np.sign(den) * wts[None, :], 0), axis=1)
+    return total

@@ -111,6 +111,31 @@ class Plane:
         #: F(y, b, a): continuation in b (args = (a,))
         self.G_ba = ca.Function("G_ba", [eq._y, b, a], [F])
         self._zs = np.asarray(eq.setpoints, dtype=float).copy()
+        self._stab_funs: tuple[ca.Function, ca.Function] | None = None
+
+    # -- open-loop stability matrix ---------------------------------------------------------------
+    def stability_functions(self) -> tuple[ca.Function, ca.Function]:
+        """``(A_s, F_p)``: CasADi functions of ``(y, a, b)`` (built once).
+
+        ``A_s`` is the open-loop matrix of the eight states (heading dropped) in scaled states
+        (``S^-1 A S`` with ``S = diag(y_scale[:8])``: the same eigenvalues as ``A``, vectors of
+        balanced size); ``F_p = dF/d(a, b)`` (n x 2) of the scaled trim equations.
+        """
+        if self._stab_funs is None:
+            y = self.eq._y
+            sx = self.y_scale[:NS]
+            Fx = ca.jacobian(self.F_expr[:NS], y)[:, :NS]
+            As = ca.diag(ca.DM(self.eq_scale[:NS] / sx)) @ Fx @ ca.diag(ca.DM(sx))
+            Fp = ca.jacobian(self.F_expr, ca.vertcat(self.a_sym, self.b_sym))
+            self._stab_funs = (
+                ca.Function("A_ab", [y, self.a_sym, self.b_sym], [ca.densify(As)]),
+                ca.Function("Fp_ab", [y, self.a_sym, self.b_sym], [ca.densify(Fp)]),
+            )
+        return self._stab_funs
+
+    def stability_matrix(self, y: np.ndarray, a: float, b: float) -> np.ndarray:
+        """The scaled open-loop matrix ``A_s`` (8 x 8) at a point."""
+        return np.asarray(self.stability_functions()[0](y, a, b))
 
     # -- parameters ------------------------------------------------------------------------------
     def to_ab(self, xv: float, yv: float) -> tuple[float, float]:

@@ -275,6 +275,42 @@ class _Mapper:
         A = s.jacobians(x, u, p)[1]
         return A[np.ix_(self.keep, self.keep)]
 
+    def traceable_stability(self):
+        """``A(y, mu)`` as a function the continuation engine can trace with CasADi symbols.
+
+        (:meth:`stability_matrix` is numeric: traced with symbols it would give NaN.)
+        """
+        import casadi as ca
+
+        s = self.model.steady
+        eq = self.eq
+        y = ca.SX.sym("y", eq.n_y)
+        mu = ca.SX.sym("mu")
+        uc = ca.SX(ca.DM(eq.u_given))
+        p = ca.SX(ca.DM(eq.p))
+        if self.kind == "held":
+            uc[s.index_u[self.parameter]] = mu
+        elif self.kind == "param":
+            p[s.index_p[self.parameter]] = mu
+        xs = [ca.SX(0.0)] * s.nx
+        for i, n in enumerate(UNKNOWN_STATES):
+            xs[s.index_x[n]] = y[i]
+        xs[s.index_x["psi"]] = ca.SX(eq.motion.heading)
+        us = [uc[i] for i in range(s.nu)]
+        for j, n in enumerate(eq.free):
+            us[s.index_u[n]] = y[len(UNKNOWN_STATES) + j]
+        jac = ca.Function("A_full", [s.x_sym, s.u_sym, s.p_sym], [ca.jacobian(s.f_expr, s.x_sym)])
+        full = jac(ca.vertcat(*xs), ca.vertcat(*us), p)
+        k = len(self.keep)
+        a8 = ca.Function("A8", [y, mu], [full[self.keep, self.keep]])
+
+        def stability(yv, muv):
+            ycol = ca.vertcat(*[yv[i] for i in range(eq.n_y)])
+            m = a8(ycol, muv)
+            return [m[i, :] for i in range(k)]  # rows: the engine rebuilds row-major
+
+        return stability
+
 
 def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: str) -> tuple:
     """(kind, start value) of the continuation parameter."""
@@ -429,7 +465,7 @@ def continue_trim(
         method=method,
         direction=int(direction),
         options=copts,
-        stability=mapper.stability_matrix,
+        stability=mapper.traceable_stability(),
     )
     result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
     result.time = time.perf_counter() - t0
