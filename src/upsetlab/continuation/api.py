@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -142,6 +143,14 @@ def continuation(
     tracker.wz = wz
     _, J0 = problem.FJ(z0)
     n = problem.n
+    if problem.stability_kind == "callable" and not np.all(np.isfinite(problem.A(z0, J0))):
+        warnings.warn(
+            "the stability matrix is not finite at the start point: a stability callable must "
+            "be traceable with CasADi symbols (NumPy ufuncs and arithmetic; no float() or "
+            "numeric model calls); stability and Hopf detection will be unreliable",
+            RuntimeWarning,
+            stacklevel=2,
+        )
     sv = np.linalg.svd(J0 * wz[None, :], compute_uv=False)
     if not np.all(np.isfinite(sv)) or sv[-1] <= 1e-12 * max(sv[0], 1e-300):
         return tracker.result(
