@@ -116,6 +116,8 @@ def print_branch(branch, console=None) -> None:
             )
         elif sp.kind == "hopf":
             details = f"omega {sp.info.get('omega', float('nan')):.4g} rad/s"
+            if not sp.converged:
+                details = "a complex pair changes stability here; not located (Newton failed)"
         elif sp.diagnosis:
             details = sp.diagnosis["summary"]
         if sp.info.get("outside_validity") and sp.kind != "validity-limit":

@@ -540,7 +540,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
             else:
                 info = {"event": name}
         elif kind == "hopf":
-            info = {k: sp.data[k] for k in ("omega", "l1") if k in sp.data}
+            info = {k: sp.data[k] for k in ("omega", "l1", "message") if k in sp.data}
         elif kind == "fold":
             info = {k: sp.data[k] for k in ("a", "b") if k in sp.data}
         diag = None
