@@ -51,6 +51,7 @@ from upsetlab.bifurcation.envelope_grid import (
 from upsetlab.continuation.core import hopf_test_sign
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
+from upsetlab.results import jsonable
 
 METHODS = ("both", "grid", "continuation")
 STABILITY = ("stabilizable", "open-loop", "ignore")
@@ -113,7 +114,7 @@ class Envelope:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable (no NaN; angles in radians)."""
-        return _plain(
+        return jsonable(
             {
                 "model": self.model,
                 "x": self.x,
@@ -157,23 +158,6 @@ class Envelope:
                 row[f"{self.y}_range"] = [float(sel[:, 1].min()), float(sel[:, 1].max())]
             out.append(row)
         return out
-
-
-def _plain(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {str(k): _plain(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_plain(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _plain(x.tolist())
-    if isinstance(x, np.bool_):
-        return bool(x)
-    if isinstance(x, np.integer):
-        return int(x)
-    if isinstance(x, float | np.floating):
-        v = float(x)
-        return v if math.isfinite(v) else None
-    return x
 
 
 # -- motion and start -------------------------------------------------------------------------

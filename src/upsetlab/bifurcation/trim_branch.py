@@ -30,6 +30,7 @@ from upsetlab.analysis.variables import canonical
 from upsetlab.bifurcation.classify import diagnose
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
+from upsetlab.results import jsonable
 
 #: Outputs recorded along a branch (besides states and controls).
 BRANCH_OUTPUTS = ("V", "alpha", "beta", "gamma", "psi_dot", "n_z", "thrust", "mach", "qbar")
@@ -79,7 +80,7 @@ class TrimSpecialPoint:
             "controls": self.controls,
             "outputs": self.outputs,
             "stable": self.stable,
-            "info": _plain(self.info),
+            "info": jsonable(self.info),
             "diagnosis": self.diagnosis,
             "converged": bool(self.converged),
         }
@@ -213,20 +214,6 @@ class TrimBranch:
         from upsetlab.viz.plots import plot_branch
 
         return plot_branch(self, variables, **kw)
-
-
-def _plain(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {str(k): _plain(v) for k, v in x.items()}
-    if isinstance(x, list | tuple):
-        return [_plain(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _plain(x.tolist())
-    if isinstance(x, complex | np.complexfloating):
-        return [float(x.real), float(x.imag)]
-    if isinstance(x, np.floating | np.integer):
-        return x.item()
-    return x
 
 
 class _Mapper:

@@ -7,26 +7,9 @@ from typing import Any
 
 import numpy as np
 
+from ..results import jsonable
+
 __all__ = ["Branch", "SpecialPoint"]
-
-
-def _jsonable(x: Any) -> Any:
-    """Convert arrays, NumPy scalars and complex numbers to JSON-serialisable values."""
-    if isinstance(x, dict):
-        return {str(k): _jsonable(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_jsonable(v) for v in x]
-    if isinstance(x, np.ndarray):
-        return _jsonable(x.tolist())
-    if isinstance(x, (complex, np.complexfloating)):
-        return [float(x.real), float(x.imag)]
-    if isinstance(x, (np.floating, float)):
-        return float(x)
-    if isinstance(x, (np.integer,)):
-        return int(x)
-    if isinstance(x, (np.bool_,)):
-        return bool(x)
-    return x
 
 
 @dataclass
@@ -65,7 +48,7 @@ class SpecialPoint:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable dictionary."""
-        return _jsonable(
+        return jsonable(
             {
                 "kind": self.kind,
                 "mu": self.mu,
@@ -157,7 +140,7 @@ class Branch:
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable dictionary of all arrays, special points and counts."""
-        return _jsonable(
+        return jsonable(
             {
                 "method": self.method,
                 "stop_reason": self.stop_reason,

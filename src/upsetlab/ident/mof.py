@@ -39,6 +39,7 @@ import scipy.linalg as sla
 
 from upsetlab.errors import InputError
 from upsetlab.ident.data import DataLike, load_data, prepare_data
+from upsetlab.results import jsonable
 
 Term = dict[str, int]
 MAX_EXPONENT = 12  # the Monomial limit of upsetlab.model.aero.components
@@ -318,7 +319,7 @@ class MOFResult:
             "mse_curve": [float(v) for v in self.mse_curve],
             "input_ranges": {n: [float(a), float(b)] for n, (a, b) in self.input_ranges.items()},
             "dropped_candidates": [format_term(t) for t in self.dropped_candidates],
-            "settings": _jsonable(self.settings),
+            "settings": jsonable(self.settings, default=str),
         }
 
     def summary(self) -> str:
@@ -366,18 +367,6 @@ class MOFResult:
             axes[1].set_ylabel("residual")
             axes[1].grid(True)
         return axes
-
-
-def _jsonable(v: Any) -> Any:
-    if isinstance(v, Mapping):
-        return {str(k): _jsonable(x) for k, x in v.items()}
-    if isinstance(v, list | tuple):
-        return [_jsonable(x) for x in v]
-    if isinstance(v, np.generic):
-        return v.item()
-    if isinstance(v, float | int | str | bool) or v is None:
-        return v
-    return str(v)
 
 
 def evaluate_terms(
