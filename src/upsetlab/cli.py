@@ -6,7 +6,6 @@ spec) and ``--debug`` for a traceback on error. Bad input prints one line and ex
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from pathlib import Path
@@ -34,17 +33,9 @@ DebugOpt = Annotated[bool, typer.Option("--debug", help="Show a traceback on err
 
 
 def _echo_json(data: Any) -> None:
-    typer.echo(json.dumps(data, indent=1, default=_json_default, allow_nan=False))
+    from upsetlab.results import to_json
 
-
-def _json_default(o: Any) -> Any:
-    import numpy as np
-
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.floating | np.integer):
-        return o.item()
-    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+    typer.echo(to_json(data))
 
 
 @models_app.command("list")

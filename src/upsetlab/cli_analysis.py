@@ -9,7 +9,6 @@ changes a parameter. Values accept units (``5deg``, ``150kt``, ``0.3rad/s``).
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -205,28 +204,6 @@ def register(app: typer.Typer) -> None:
 
 
 def _echo_json(data: Any) -> None:
-    import json
+    from upsetlab.results import to_json
 
-    import numpy as np
-
-    def default(o: Any) -> Any:
-        if isinstance(o, np.ndarray):
-            return o.tolist()
-        if isinstance(o, np.floating | np.integer):
-            return o.item()
-        if isinstance(o, complex):
-            return [o.real, o.imag]
-        raise TypeError(f"not JSON serialisable: {type(o).__name__}")
-
-    typer.echo(json.dumps(_finite(data), indent=1, default=default, allow_nan=False))
-
-
-def _finite(d: Any) -> Any:
-    """Non-finite floats as None (JSON has no inf/nan)."""
-    if isinstance(d, float):
-        return d if math.isfinite(d) else None
-    if isinstance(d, dict):
-        return {k: _finite(v) for k, v in d.items()}
-    if isinstance(d, list | tuple):
-        return [_finite(v) for v in d]
-    return d
+    typer.echo(to_json(data))

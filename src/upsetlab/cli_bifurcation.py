@@ -9,7 +9,6 @@ README's main job: the GTM in level flight from 100 ft/s down through the stall 
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Annotated, Any
@@ -33,22 +32,13 @@ from upsetlab.cli_analysis import (
     build_motion,
 )
 from upsetlab.errors import InputError
+from upsetlab.results import to_json
 
 METHODS = ("arclength", "kwatny-chang", "nrs", "natural")
 
 
 def _echo_json(data: Any) -> None:
-    typer.echo(json.dumps(data, indent=1, allow_nan=False, default=_default))
-
-
-def _default(o: Any) -> Any:
-    import numpy as np
-
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, np.generic):
-        return o.item()
-    raise TypeError(type(o).__name__)
+    typer.echo(to_json(data))
 
 
 def _start_speed(param: str, start: float, speed: str | None) -> str | None:

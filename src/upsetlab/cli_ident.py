@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
-import math
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
 
 from upsetlab.errors import InputError
+from upsetlab.results import to_json
 
 
 def _orders(text: str) -> dict[str, int] | int:
@@ -112,21 +111,11 @@ def register(app: typer.Typer) -> None:
                 yaml.safe_dump(comp.model_dump(mode="json", exclude_none=True), sort_keys=False)
             )
         if json_out:
-            typer.echo(json.dumps(_finite(res.to_dict()), indent=1))
+            typer.echo(to_json(res.to_dict()))
             return
         _print(res, target)
 
     return None
-
-
-def _finite(x: Any) -> Any:
-    if isinstance(x, dict):
-        return {k: _finite(v) for k, v in x.items()}
-    if isinstance(x, list):
-        return [_finite(v) for v in x]
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
 
 
 def _print(res, target: str) -> None:

@@ -14,6 +14,13 @@ from typing import Any
 import numpy as np
 
 
+def to_json(x: Any, indent: int | None = 1) -> str:
+    """JSON text of any result data (:func:`jsonable` first: valid JSON, no NaN)."""
+    import json
+
+    return json.dumps(jsonable(x), indent=indent, allow_nan=False)
+
+
 def jsonable(x: Any, default: Callable[[Any], Any] | None = None) -> Any:
     """``x`` as plain JSON-serialisable data (see the module docstring).
 

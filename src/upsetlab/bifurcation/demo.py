@@ -86,9 +86,9 @@ def run_demo(
         "seconds": time.perf_counter() - t0,
     }
     if json_out:
-        import json
+        from upsetlab.results import to_json
 
-        print(json.dumps(summary, indent=1, default=float))
+        print(to_json(summary))
         return summary
     console.print(f"[bold]upsetlab demo[/bold]: {cm.spec.description or cm.name}")
     t = Table(title=f"level trim at V = {v_start:g} ft/s, sea level ({tr.message})")

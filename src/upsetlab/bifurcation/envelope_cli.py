@@ -18,6 +18,7 @@ import typer
 from upsetlab.bifurcation.envelope import Envelope, _start_value, envelope
 from upsetlab.cli_analysis import DebugOpt, JsonOpt, SetOpt, Stuck
 from upsetlab.errors import InputError
+from upsetlab.results import to_json
 
 
 def register(app: typer.Typer) -> None:
@@ -100,9 +101,7 @@ def register(app: typer.Typer) -> None:
             fig = env.plot(path=str(plot))
             plt.close(fig)
         if json_out:
-            import json
-
-            typer.echo(json.dumps(env.to_dict(), allow_nan=False))
+            typer.echo(to_json(env.to_dict(), indent=None))
             return
         _print(env, plot)
 

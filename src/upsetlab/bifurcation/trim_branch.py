@@ -265,35 +265,27 @@ class _Mapper:
     def traceable_stability(self):
         """``A(y, mu)`` as a function the continuation engine can trace with CasADi symbols.
 
-        (:meth:`stability_matrix` is numeric: traced with symbols it would give NaN.)
+        (:meth:`stability_matrix` is numeric: traced with symbols it would give NaN.) It is
+        the Jacobian of ``f`` at the equilibrium's own symbolic ``x(y), u(y)``, with ``mu``
+        put where :meth:`xup` puts it.
         """
         import casadi as ca
 
         s = self.model.steady
         eq = self.eq
-        y = ca.SX.sym("y", eq.n_y)
-        mu = ca.SX.sym("mu")
-        uc = ca.SX(ca.DM(eq.u_given))
-        p = ca.SX(ca.DM(eq.p))
-        if self.kind == "held":
-            uc[s.index_u[self.parameter]] = mu
-        elif self.kind == "param":
-            p[s.index_p[self.parameter]] = mu
-        xs = [ca.SX(0.0)] * s.nx
-        for i, n in enumerate(UNKNOWN_STATES):
-            xs[s.index_x[n]] = y[i]
-        xs[s.index_x["psi"]] = ca.SX(eq.motion.heading)
-        us = [uc[i] for i in range(s.nu)]
-        for j, n in enumerate(eq.free):
-            us[s.index_u[n]] = y[len(UNKNOWN_STATES) + j]
         jac = ca.Function("A_full", [s.x_sym, s.u_sym, s.p_sym], [ca.jacobian(s.f_expr, s.x_sym)])
-        full = jac(ca.vertcat(*xs), ca.vertcat(*us), p)
+        full = jac(eq._x_of_y, eq._u_of_y, eq._p)
+        a8 = ca.Function("A8", [eq._y, eq._uc, eq._p], [full[self.keep, self.keep]])
         k = len(self.keep)
-        a8 = ca.Function("A8", [y, mu], [full[self.keep, self.keep]])
 
         def stability(yv, muv):
-            ycol = ca.vertcat(*[yv[i] for i in range(eq.n_y)])
-            m = a8(ycol, muv)
+            uc = ca.SX(ca.DM(eq.u_given))
+            p = ca.SX(ca.DM(eq.p))
+            if self.kind == "held":
+                uc[s.index_u[self.parameter]] = muv
+            elif self.kind == "param":
+                p[s.index_p[self.parameter]] = muv
+            m = a8(ca.vertcat(*[yv[i] for i in range(eq.n_y)]), uc, p)
             return [m[i, :] for i in range(k)]  # rows: the engine rebuilds row-major
 
         return stability
