@@ -13,6 +13,7 @@ from upsetlab.errors import (
     ReferenceDataError,
     SpecFileError,
     UpsetlabError,
+    UpsetlabWarning,
 )
 
 __version__ = "0.1.0"
@@ -24,5 +25,6 @@ __all__ = [
     "ReferenceDataError",
     "SpecFileError",
     "UpsetlabError",
+    "UpsetlabWarning",
     "__version__",
 ]

@@ -29,3 +29,14 @@ class ConvergenceError(UpsetlabError, RuntimeError):
 
 class ReferenceDataError(UpsetlabError, FileNotFoundError):
     """Reference data under ../shared/data (or UPSETLAB_REFDATA) is missing or unreadable."""
+
+
+class UpsetlabWarning(UserWarning):
+    """A result is usable but needs the user's attention.
+
+    Raised through :func:`warnings.warn` when a run or branch leaves a model's identified
+    range, a command goes beyond an effector limit, an altitude leaves the atmosphere's
+    range, and the like. The computation goes on; the CLI prints each as one
+    ``warning: ...`` line on stderr, and results that can carry them list them in a
+    ``warnings`` field (and their ``to_dict()``) so JSON output keeps the flag.
+    """
