@@ -76,9 +76,16 @@ def test_dependent_candidates_on_a_coarse_grid():
     bps = {"alpha": [0.0, 10.0, 20.0], "de": np.linspace(-20, 20, 9)}
     a, d = np.meshgrid(bps["alpha"], bps["de"], indexing="ij")
     df = table_to_data(bps, 0.1 * a + 0.02 * d - 1e-3 * a**2, name="CL")
-    with pytest.warns(UserWarning, match=r"linearly dependent .*alpha\^3"):
-        res = mof(df, "CL", ["alpha", "de"], {"alpha": 3, "de": 1}, noise_variance=1e-16)
-    assert {"alpha": 3} in res.dropped_candidates
+    # a small wiggle in de^0 keeps offit.m's generation going past order 2 (it stops once the
+    # fit error is below 1e-6), so both classic variants meet alpha^3
+    z = df["CL"] + 1e-4 * np.sin(df["de"])
+    for method in ("classic", "classic-refit"):
+        with pytest.warns(UserWarning, match=r"linearly dependent .*alpha\^3"):
+            res = mof(df.assign(CL=z), "CL", ["alpha", "de"], {"alpha": 3, "de": 1},
+                      noise_variance=1e-16, method=method)  # fmt: skip
+        assert {"alpha": 3} in res.dropped_candidates, method
+    res = mof(df, "CL", ["alpha", "de"], {"alpha": 3, "de": 1}, noise_variance=1e-16,
+              method="classic-refit")  # fmt: skip
     # exact data: the true coefficients to rounding
     np.testing.assert_allclose(res.predict(df), df["CL"], atol=1e-10)
 

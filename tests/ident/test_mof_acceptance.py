@@ -27,8 +27,8 @@ def test_candidate_count():
     assert len(candidate_terms(INPUTS, MAX_ORDER, MAX_TOTAL)) == 70
 
 
-def test_classic_acceptance(synth):
-    res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic")
+def test_classic_refit_acceptance(synth):
+    res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic-refit")
     assert res.n_candidates == 70
     assert res.n_points == 20_000
     _check_model(res)
@@ -38,11 +38,30 @@ def test_classic_acceptance(synth):
     assert res.r2 > 0.999
 
 
-def test_classic_acceptance_known_noise(synth):
+def test_classic_refit_acceptance_known_noise(synth):
     res = mof(
-        synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, noise_variance=float(synth["_noise_var"][0])
+        synth,
+        "CZ",
+        INPUTS,
+        MAX_ORDER,
+        MAX_TOTAL,
+        method="classic-refit",
+        noise_variance=float(synth["_noise_var"][0]),
     )
     _check_model(res)
+
+
+def test_classic_sidpac_on_the_acceptance_problem(synth):
+    """SIDPAC offit.m as published on the same problem: every true term is found, but the
+    pruned expansion keeps false terms and biased coefficients (the reason classic-refit
+    exists). Measured: 14 functions, 21 terms (5 false), fit error 2.20 %."""
+    res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic")
+    found = {key(t) for t in res.terms}
+    assert not set(TRUE) - found
+    assert res.n_functions == 14  # the same PSE minimum as classic-refit (same functions)
+    assert len(found - set(TRUE)) >= 1  # the documented weakness: cannot pass silently
+    # the expansion is no least-squares fit: error above the 2 % noise level (measured 2.20)
+    assert 2.0 < res.fit_error_percent < 2.3
 
 
 def test_forward_acceptance(synth):
@@ -70,7 +89,7 @@ def test_forward_acceptance_known_noise(synth):
     _check_model(res)
 
 
-@pytest.mark.parametrize("method", ["classic", "forward"])
+@pytest.mark.parametrize("method", ["classic-refit", "forward"])
 def test_basis_orthogonal(synth, method):
     res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method=method)
     p = res.orthogonal_functions

@@ -43,8 +43,10 @@ def test_ranking_by_error_reduction(synth):
 
 
 def test_expansion_is_exact(synth):
-    """Without pruning and refit the ordinary polynomial reproduces the orthogonal model."""
-    res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, refit=False)
+    """classic-refit without pruning and refit: the ordinary polynomial reproduces the
+    orthogonal model exactly."""
+    res = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, method="classic-refit",
+              refit=False)  # fmt: skip
     p = res.orthogonal_functions[:, res.ranking[: res.n_functions]]
     y_orth = p @ res.orthogonal_coefficients[res.ranking[: res.n_functions]]
     # exact conversion scaled -> original inputs: equal to rounding (values are O(1))
@@ -55,12 +57,14 @@ def test_expansion_is_exact(synth):
 
 
 def test_affine_invariance(synth):
-    """Centering or shifting an input changes nothing (exact arithmetic) - SIDPAC's sclx.m
-    (no centering) and the centered scaling give the same orthogonal functions."""
-    base = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, refit=False)
+    """Centering or shifting an input changes nothing (exact arithmetic): the centred scaling
+    of classic-refit and a shifted input give the same orthogonal functions."""
+    base = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, method="classic-refit",
+              refit=False)  # fmt: skip
     shifted = dict(synth)
     shifted["alpha"] = synth["alpha"] + 7.5
-    res = mof(shifted, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, refit=False)
+    res = mof(shifted, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, prune=0.0, method="classic-refit",
+              refit=False)  # fmt: skip
     assert res.n_functions == base.n_functions
     np.testing.assert_array_equal(res.ranking[:20], base.ranking[:20])
     # same model output to rounding amplified by the shifted polynomial's larger coefficients
@@ -103,9 +107,17 @@ def test_seed_odd_in_beta():
         ["alpha", "beta"],
         {"alpha": 3, "beta": 3},
         seed="beta",
+        method="classic-refit",
     )
     assert all(t.get("beta", 0) % 2 == 1 for t in res.terms)
     assert {format_term(t) for t in res.terms} == {"beta", "alpha*beta", "beta^3"}
+    # offit.m: the same three functions; their expansion also leaves two small terms above
+    # the 0.1 % pruning level (alpha^2*beta, alpha*beta^2), every term contains the seed
+    sid = mof({"alpha": a, "beta": b, "CY": cy}, "CY", ["alpha", "beta"],
+              {"alpha": 3, "beta": 3}, seed="beta", method="classic")  # fmt: skip
+    assert sid.n_functions == 3
+    assert all(t.get("beta", 0) >= 1 for t in sid.terms)
+    assert {"beta", "alpha*beta", "beta^3"} <= {format_term(t) for t in sid.terms}
 
 
 def test_max_terms(synth):
@@ -167,3 +179,59 @@ def test_predict_dataframe(synth):
     df = pd.DataFrame({k: synth[k][:100] for k in [*INPUTS, "CZ"]})
     res = mof(df, "CZ", INPUTS, 2)
     assert res.predict(df).shape == (100,)
+
+
+def test_classic_is_offit_functions(synth):
+    """method="classic" (SIDPAC's Gram-Schmidt of x_j * psi_parent against three orders, no
+    centering) and "classic-refit" (Householder QR of the centred monomials) are two
+    independent constructions of the same orthogonal functions: same reductions, PSE curve
+    and PSE minimum."""
+    a = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic")
+    b = mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic-refit")
+    assert a.n_functions == b.n_functions == 14
+    # rounding of two different orthogonalizations: measured 2.5e-9 of the largest reduction
+    np.testing.assert_allclose(a.reductions, b.reductions, atol=1e-7 * b.reductions.max())
+    np.testing.assert_allclose(a.pse_curve, b.pse_curve, rtol=1e-5)
+    assert a.settings["sidpac_offit"] and not a.settings["refit"]
+
+
+def test_classic_single_pass_orthogonality():
+    """offit.m orthogonalizes each new function against the current and two previous orders
+    only. Without binding per-input caps that is exact (three-term recurrence): orthogonal to
+    rounding. With caps it is not, in exact arithmetic: SIDPAC's functions then overlap (its
+    own 'non-orthogonal measure' printout); classic reproduces that, classic-refit does not."""
+    from ident_synth import make_data
+
+    d = make_data(n=4000)
+    for orders, total, bound in (({"alpha": 6, "beta": 6, "de": 6}, 6, 1e-12),
+                                 ({"alpha": 6, "beta": 4, "de": 3}, 6, None)):  # fmt: skip
+        p = mof(d, "CZ", INPUTS, orders, total, method="classic").orthogonal_functions
+        g = p.T @ p
+        nrm = np.sqrt(np.diag(g))
+        rel = np.abs(g) / np.outer(nrm, nrm)
+        np.fill_diagonal(rel, 0.0)
+        if bound is None:
+            assert rel.max() > 1e-3  # de^3 against beta^4*de^2: about 1e-2
+        else:
+            assert rel.max() < bound
+
+
+def test_classic_exact_polynomial():
+    """Noise-free data of a polynomial inside the candidate set: offit's expansion recovers
+    the coefficients (to the rounding of the expansion)."""
+    rng = np.random.default_rng(3)
+    x = {"a": rng.uniform(-2, 3, 3000), "b": rng.uniform(0.5, 1.5, 3000)}
+    z = 1.5 - 2.0 * x["a"] + 0.7 * x["a"] * x["b"] + 0.25 * x["b"] ** 2
+    res = mof(x, z, ["a", "b"], 2, noise_variance=1e-20, method="classic")
+    got = {key(t): c for t, c in zip(res.terms, res.coefficients, strict=True)}
+    want = {(): 1.5, (("a", 1),): -2.0, (("a", 1), ("b", 1)): 0.7, (("b", 2),): 0.25}
+    assert set(got) == set(want)
+    for k, v in want.items():
+        assert got[k] == pytest.approx(v, abs=1e-9)
+
+
+def test_classic_rejects_refit(synth):
+    from upsetlab.errors import InputError
+
+    with pytest.raises(InputError, match="classic-refit"):
+        mof(synth, "CZ", INPUTS, MAX_ORDER, MAX_TOTAL, method="classic", refit=True)

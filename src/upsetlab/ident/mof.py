@@ -48,6 +48,9 @@ MAX_EXPONENT = 12  # the Monomial limit of upsetlab.model.aero.components
 NOISE_FACTOR = 25.0  # sig2max = (5 sigma)^2 when the noise variance is given
 LINEAR_FACTOR = 4.0  # sig2max = (2 sigma_lin)^2 from a linear fit
 PENALTY_FACTOR = 2.0  # PSE = MSFE + 2 sig2max p / N
+ZTOL = 1.0e-6  # offit: stop generating orders once the full-fit rms error is below this
+PFZTOL = 1.0e-8  # offit: components |par * a| at or below this are dropped in the expansion
+METHODS = ("classic", "classic-refit", "forward")
 
 
 # ------------------------------------------------------------------------------------------
@@ -404,7 +407,7 @@ def mof(
     max_order: Mapping[str, int] | int,
     max_total_order: int | None = None,
     seed: str | Sequence[str] | None = None,
-    method: Literal["classic", "forward"] = "classic",
+    method: Literal["classic", "classic-refit", "forward"] = "classic",
     penalty: Literal["functions", "terms"] = "functions",
     noise_variance: float | Literal["linear"] | None = None,
     weights: str | Sequence[float] | np.ndarray | None = None,
@@ -412,8 +415,8 @@ def mof(
     sigma_max2: float | None = None,
     max_terms: int | None = None,
     prune: float = 1e-3,
-    refit: bool = True,
-    backward: bool = True,
+    refit: bool | None = None,
+    backward: bool | None = None,
     dependence_tol: float = 1e-9,
     lookahead: int = 10,
     refine: bool = True,
@@ -438,7 +441,12 @@ def mof(
         Input (or list of inputs) every candidate must contain, e.g. ``"beta"`` for a
         coefficient odd in sideslip (SIDPAC's ``ivar``). There is then no constant candidate.
     method
-        ``"classic"`` (Morelli 1995 / SIDPAC) or ``"forward"`` (greedy orthogonal selection).
+        ``"classic"``: SIDPAC ``offit.m`` as published (Morelli 1995): its scaling, function
+        generation, ranking, PSE, expansion and pruning, no refit. ``"classic-refit"``: the
+        same selection with centred scaling and exact (Householder) orthogonalization, then a
+        least-squares refit of the retained ordinary terms and a PSE backward elimination
+        (not in SIDPAC; unbiased coefficients, see docs/identification.md). ``"forward"``:
+        greedy orthogonal selection with stepwise refinement.
     penalty
         What ``p`` counts in ``PSE = MSE + sigma_max2 * p / N``: ``"functions"`` (orthogonal
         functions retained, SIDPAC) or ``"terms"`` (ordinary terms their expansion involves;
@@ -458,14 +466,16 @@ def mof(
         Classic: ordinary terms whose rms contribution is at most ``prune`` times the rms of
         ``z`` are dropped (SIDPAC: 0.001). 0 keeps every term of the expansion.
     refit
-        Classic: re-estimate the retained ordinary terms by least squares (re-pruning until
-        stable). ``False`` returns SIDPAC's coefficients from the orthogonal expansion (and
-        implies ``backward=False``).
+        ``"classic-refit"`` only (default ``True`` there): re-estimate the retained ordinary
+        terms by least squares (re-pruning until stable). ``False`` keeps the exact expansion
+        coefficients (and implies ``backward=False``). Not allowed with ``"classic"``.
     backward
-        After the (re)fit, remove ordinary terms one at a time while that lowers the PSE of the
-        ordinary model (``p`` = number of ordinary terms): a term goes when the increase of the
-        squared fit error without it, ``t^2 s^2``, is below ``sigma_max2``. Not in SIDPAC; it
-        removes the noise-level terms the expansion leaves (docs/identification.md).
+        ``"classic-refit"`` and ``"forward"`` (default ``True``; not allowed with
+        ``"classic"``). After the (re)fit, remove ordinary terms one at a time while that
+        lowers the PSE of the ordinary model (``p`` = number of ordinary terms): a term goes
+        when the increase of the squared fit error without it, ``t^2 s^2``, is below
+        ``sigma_max2``. Not in SIDPAC; it removes the noise-level terms the expansion leaves
+        (docs/identification.md).
     dependence_tol
         A candidate whose part orthogonal to the earlier ones (classic) or to the selected ones
         (forward) has a norm below ``dependence_tol`` times its own is dropped with a warning
@@ -492,8 +502,19 @@ def mof(
         Unknown names, bad settings, a constant input (cannot be scaled to [-1, 1]), all-NaN
         target, or at least as many candidates as data points.
     """
-    if method not in ("classic", "forward"):
-        raise InputError(f"method: {method!r} (expected 'classic' or 'forward')")
+    if method not in METHODS:
+        raise InputError(f"method: {method!r} (expected one of {', '.join(METHODS)})")
+    if method == "classic":
+        for name, val in (("refit", refit), ("backward", backward)):
+            if val:
+                raise InputError(
+                    f"{name}: {val!r} with method='classic' (SIDPAC offit.m has no {name}; "
+                    "use method='classic-refit')"
+                )
+        refit = backward = False
+    else:
+        refit = True if refit is None else bool(refit)
+        backward = True if backward is None else bool(backward)
     if penalty not in ("functions", "terms"):
         raise InputError(f"penalty: {penalty!r} (expected 'functions' or 'terms')")
     if not 0 <= prune < 1:
@@ -568,6 +589,7 @@ def mof(
         "prune": prune,
         "refit": refit,
         "backward": backward and (refit or method == "forward"),
+        "sidpac_offit": method == "classic",
         "weighted": w is not None,
         "rows_dropped": clean.n_dropped,
     }
@@ -588,6 +610,8 @@ def mof(
         keep_basis=keep_basis,
     )
     if method == "classic":
+        fit = _offit(**common, prune=prune, z_rms=z_rms)
+    elif method == "classic-refit":
         fit = _classic(**common, prune=prune, refit=refit, z_rms=z_rms)
     else:
         fit = _forward(**common, lookahead=lookahead, refine=refine)
@@ -770,6 +794,146 @@ def _classic(
         "scaling": scaling,
         "dropped": dropped,
         "basis": basis,
+    }
+
+
+def _offit(
+    *,
+    inputs,
+    x,
+    z,
+    zw,
+    sw,
+    n,
+    cands,
+    seeds,
+    ranges,
+    s2m,
+    penalty,
+    max_terms,
+    dep_tol,
+    keep_basis,
+    prune,
+    z_rms,
+):
+    """SIDPAC ``offit.m`` (auto mode), step by step (docs/identification.md)."""
+    xs, scaling = _scaled(x, inputs, ranges, seeds, center=False)  # sclx.m: x / max|x|
+    nv = len(inputs)
+    caps = [max((t.get(nm, 0) for t in cands), default=0) for nm in inputs]
+    total = max((sum(t.values()) for t in cands), default=0)
+    cols = [xs[nm] for nm in inputs]
+    kmax = len(cands)
+    psi = np.empty((n, kmax), order="F")
+    start = tuple(1 if nm in seeds else 0 for nm in inputs)
+    first = np.ones(n) if sw is None else sw.copy()
+    for j in range(nv):
+        if start[j]:
+            first = first * cols[j]
+    psi[:, 0] = first
+    gen = [start]
+    seen = {start}
+    p2 = [float(first @ first)]
+    a = [float(zw @ first) / p2[0]]
+    nf = [1]
+    dropped: list[Term] = []
+    resid = zw - first * a[0]
+    rmsd = math.sqrt(float(resid @ resid) / n)
+    while rmsd > ZTOL:  # one order per pass (SIDPAC's loop n = 2 .. maxord + 1)
+        ntf = len(gen)
+        order_n = len(nf) + 1
+        jff = 0 if order_n <= 3 else ntf - nf[-1] - nf[-2]
+        new = 0
+        for ip in range(ntf - nf[-1], ntf):  # parents: the previous order, generation order
+            for j in range(nv):
+                c = list(gen[ip])
+                c[j] += 1
+                ct = tuple(c)
+                if c[j] > caps[j] or sum(c) > total or ct in seen:  # ordchk, maxord, repchk
+                    continue
+                seen.add(ct)
+                v = cols[j] * psi[:, ip]
+                k = len(gen)
+                basis = psi[:, jff:k]
+                ar = (basis.T @ v) / np.asarray(p2[jff:k])  # single pass, current + 2 orders
+                w = v - basis @ ar
+                pw = float(w @ w)
+                if not pw > dep_tol**2 * float(v @ v):
+                    dropped.append({nm: e for nm, e in zip(inputs, ct, strict=True) if e})
+                    continue
+                psi[:, k] = w
+                gen.append(ct)
+                p2.append(pw)
+                a.append(float(zw @ w) / pw)
+                resid -= w * a[-1]
+                new += 1
+        if new == 0:
+            break
+        nf.append(new)
+        rmsd = math.sqrt(float(resid @ resid) / n)
+    if dropped:
+        warnings.warn(
+            f"dropped {len(dropped)} candidate term(s) linearly dependent on earlier ones in "
+            f"these data: {', '.join(format_term(t) for t in dropped[:8])}"
+            f"{' ...' if len(dropped) > 8 else ''} (too few distinct values of an input for its "
+            "max_order?)",
+            UserWarning,
+            stacklevel=3,
+        )
+    kk = len(gen)
+    psi = psi[:, :kk]
+    p2a, aa = np.asarray(p2), np.asarray(a)
+    red = p2a * aa**2
+    rank = np.argsort(-red, kind="stable")  # MATLAB sort(dcost), dcost = -p2 a^2
+    sse = np.empty(kk)
+    r = zw.copy()
+    for j, k in enumerate(rank):  # y = psi(:, 1:j) * a(1:j), directly as offit.m
+        r -= psi[:, k] * aa[k]
+        sse[j] = float(r @ r)
+    mse = sse / n
+    if penalty == "functions":
+        p = np.arange(1, kk + 1)
+    else:  # offit.m's commented-out alternative: max(nterms(1:j))
+        p = np.maximum.accumulate(rank) + 1
+    pse = mse + s2m * p / n
+    nkf = _pse_min(pse, max_terms)
+    sel = rank[:nkf]
+    sig2 = float(sse[nkf - 1]) / max(n - nkf, 1) if nkf else 0.0
+    # expansion of each retained function on its first nterms(k) scaled monomials (lesq):
+    # one QR of the monomial matrix in generation order serves every leading block
+    terms = [{nm: e for nm, e in zip(inputs, t, strict=True) if e} for t in gen]
+    q, rr = sla.qr(_monomial_matrix(xs, terms, n, row_scale=sw), mode="economic",
+                   check_finite=False)  # fmt: skip
+    xrsf = np.array([1.0 / math.prod(scaling[nm][1] ** e for nm, e in t.items())
+                     for t in terms])  # fmt: skip
+    ap = np.zeros(kk)
+    cov = np.zeros((kk, kk))
+    for k in sel:
+        m = k + 1
+        par = sla.solve_triangular(rr[:m, :m], q[:, :m].T @ psi[:, k], check_finite=False)
+        par = par * xrsf[:m]
+        comp = par * aa[k]
+        keep = np.abs(comp) > PFZTOL
+        ap[:m][keep] += comp[keep]
+        pk = np.where(keep, par, 0.0)
+        cov[:m, :m] += np.outer(pk, pk) * (sig2 / p2a[k])
+    del q, rr
+    rms_t = _term_rms(x, terms, sw, n)
+    contrib = np.abs(ap) * rms_t / z_rms if z_rms > 0 else np.abs(ap)
+    idx = np.flatnonzero((contrib > prune) & (ap != 0.0))
+    return {
+        "terms": [dict(terms[i]) for i in idx],
+        "coef": ap[idx],
+        "cov": cov[np.ix_(idx, idx)],
+        "pse": pse,
+        "mse": mse,
+        "nkf": nkf,
+        "oterms": terms,
+        "ocoef": aa,
+        "red": red,
+        "rank": rank,
+        "scaling": scaling,
+        "dropped": dropped,
+        "basis": psi if keep_basis else None,
     }
 
 
