@@ -6,8 +6,12 @@ evaluating anything: values are numbers with an optional unit.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from upsetlab.errors import InputError
-from upsetlab.model.spec import AircraftSpec
+
+if TYPE_CHECKING:
+    from upsetlab.model.spec import AircraftSpec
 
 
 def parse_assignments(text: str | None, field: str) -> dict[str, float]:

@@ -230,9 +230,7 @@ def linearize(
     -------
     LinearModel
     """
-    from upsetlab.analysis.trim import TrimResult
-
-    if isinstance(x, TrimResult):
+    if hasattr(x, "point"):  # a TrimResult (or any result that carries its operating point)
         x, u, p = x.point
     if system not in ("steady", "sim"):
         raise InputError(f"system: {system!r} is not 'steady' or 'sim'")

@@ -108,7 +108,7 @@ def run_demo(
         "paper (NASA polysim model): theta = alpha = 0.149134 rad, T = 3.95663 lbf, "
         "elevator -0.0951322 rad (see docs/bifurcation.md for why ours differs)"
     )
-    from upsetlab.cli_bifurcation import print_branch
+    from upsetlab.viz.report import print_branch
 
     print_branch(arc, console)
     reached = sorted(

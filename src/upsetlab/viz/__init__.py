@@ -1,1 +1,25 @@
-"""upsetlab.viz."""
+"""Pictures and text reports of results: matplotlib figures and rich terminal tables.
+
+Both work on plain result objects (duck-typed), so this layer imports no analysis:
+:func:`plot_branch`, :func:`plot_envelope`, :func:`save_all` (:mod:`.plots`, matplotlib loaded
+on first use) and :func:`print_branch` (:mod:`.report`).
+"""
+
+from importlib import import_module
+
+_LAZY = {
+    "plot_branch": "upsetlab.viz.plots",
+    "plot_envelope": "upsetlab.viz.plots",
+    "save_all": "upsetlab.viz.plots",
+    "print_branch": "upsetlab.viz.report",
+}
+
+
+def __getattr__(name: str):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'upsetlab.viz' has no attribute {name!r}")
+    return getattr(import_module(module), name)
+
+
+__all__ = sorted(_LAZY)

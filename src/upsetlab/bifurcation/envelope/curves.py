@@ -1,6 +1,6 @@
 """Boundary curves of a maneuverability envelope, traced by continuation in two set points.
 
-Both set points are normalised to ``[0, 1]`` over the box (:class:`~.envelope_grid.Plane`), so
+Both set points are normalised to ``[0, 1]`` over the box (:class:`~.grid.Plane`), so
 one step length suits both axes.
 
 * **Fold curves** (the end of the trim surface, e.g. the stall): a fold is located on a
@@ -30,7 +30,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from upsetlab.bifurcation.envelope_grid import NS, Plane
+from upsetlab.bifurcation.envelope.grid import NS, Plane
 
 _CURVE_OPTIONS: dict[str, Any] = {
     "ds": 0.004,

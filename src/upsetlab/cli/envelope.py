@@ -15,10 +15,17 @@ from typing import Annotated, Any
 
 import typer
 
-from upsetlab.bifurcation.envelope import Envelope, _start_value, envelope
-from upsetlab.cli_analysis import DebugOpt, JsonOpt, SetOpt, Stuck
+from upsetlab.cli.common import (
+    DebugOpt,
+    JsonOpt,
+    SetOpt,
+    Stuck,
+    build_motion,
+    echo_json,
+    model_and_params,
+    quantity,
+)
 from upsetlab.errors import InputError
-from upsetlab.results import to_json
 
 
 def register(app: typer.Typer) -> None:
@@ -62,19 +69,19 @@ def register(app: typer.Typer) -> None:
         """Maneuverability envelope in a plane of two set points: where trims exist, lie within
         effector limits and are stabilizable (or, with --stability open-loop, open-loop
         stable); boundaries by two-parameter continuation."""
-        from upsetlab.cli_analysis import _model_and_params, _q, build_motion
+        from upsetlab.bifurcation.envelope import envelope, start_value
 
-        xr = _pair(x_range, "--x-range", _q)
-        yr = _pair(y_range, "--y-range", _q)
+        xr = _pair(x_range, "--x-range", quantity)
+        yr = _pair(y_range, "--y-range", quantity)
         try:
             nxg, nyg = (int(v) for v in grid.lower().split("x"))
         except ValueError:
             raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
-        cm, params = _model_and_params(model, stuck, set_)
+        cm, params = model_and_params(model, stuck, set_)
         motion = None
         if regulate.strip() or speed is not None:
             motion = build_motion(
-                speed or repr(_start_value("V", xr)), "0", None, None, None, None,
+                speed or repr(start_value("V", xr)), "0", None, None, None, None,
                 regulate, "beta",
             )  # fmt: skip
         from rich.console import Console
@@ -101,7 +108,7 @@ def register(app: typer.Typer) -> None:
             fig = env.plot(path=str(plot))
             plt.close(fig)
         if json_out:
-            typer.echo(to_json(env.to_dict(), indent=None))
+            echo_json(env.to_dict(), indent=None)
             return
         _print(env, plot)
 
@@ -115,7 +122,7 @@ def _pair(text: str, field_: str, q: Callable[[str, str], float | None]) -> tupl
     return lo, hi
 
 
-def _print(env: Envelope, plot: Any) -> None:
+def _print(env: Any, plot: Any) -> None:
     from rich.console import Console
     from rich.table import Table
 

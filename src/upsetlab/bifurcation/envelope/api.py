@@ -11,10 +11,10 @@ In a plane of two set points of a steady motion (``V`` and ``gamma``, ``V`` and 
 
 Two independent computations give it:
 
-1. a **grid sweep** (:mod:`.envelope_grid`): every node solved by natural continuation from
+1. a **grid sweep** (:mod:`.grid`): every node solved by natural continuation from
    a solved neighbour and classified (``"ok"``, ``"no trim"``, ``"limit:<effector>"``,
    ``"unstable"``);
-2. **boundary curves** by continuation in both set points (:mod:`.envelope_curves`): fold
+2. **boundary curves** by continuation in both set points (:mod:`.curves`): fold
    curves with :func:`upsetlab.continuation.continuation2`, actuator-limit curves with the
    trim equations augmented by ``u_i = limit`` and, with ``stability="open-loop"``, open-loop
    stability curves (Hopf: a complex pair of ``A`` crosses the imaginary axis; real: an
@@ -36,11 +36,11 @@ from typing import Any
 
 import numpy as np
 
+import upsetlab.bifurcation.envelope.curves as ec
 from upsetlab.analysis.equilibrium import Equilibrium
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
-from upsetlab.bifurcation import envelope_curves as ec
-from upsetlab.bifurcation.envelope_grid import (
+from upsetlab.bifurcation.envelope.grid import (
     NS,
     STABILITY_TOL,
     GridResult,
@@ -178,7 +178,7 @@ def default_motion(
     """
     reg: dict[str, float] = {}
     for name, rng in ((x, x_range), (y, y_range)):
-        reg[name] = _start_value(name, rng)
+        reg[name] = start_value(name, rng)
     if "V" not in reg:
         raise InputError(
             "envelope: V is not an axis; pass a motion (e.g. motions.level(V)) that fixes it"
@@ -198,7 +198,8 @@ def default_motion(
     return SteadyMotion(regulate=reg, altitude=altitude, kind="envelope")
 
 
-def _start_value(name: str, rng: tuple[float, float]) -> float:
+def start_value(name: str, rng: tuple[float, float]) -> float:
+    """Start of a continuation over ``rng``: 3/4 up a speed range, else 0 or the middle."""
     lo, hi = rng
     if name == "V":
         return lo + 0.75 * (hi - lo)
@@ -308,8 +309,8 @@ def envelope(
         sx = motion.regulate[x] if x_range[0] <= motion.regulate[x] <= x_range[1] else None
         sy = motion.regulate[y] if y_range[0] <= motion.regulate[y] <= y_range[1] else None
         start = (
-            _start_value(x, x_range) if sx is None else sx,
-            _start_value(y, y_range) if sy is None else sy,
+            start_value(x, x_range) if sx is None else sx,
+            start_value(y, y_range) if sy is None else sy,
         )
     eq = Equilibrium(model, motion, params=params, stuck=stuck)
     msg = eq.square_message()
@@ -783,12 +784,4 @@ def _polygons_from_field(xs, ys, field_: np.ndarray, source: str) -> list[dict[s
     return out
 
 
-# -- command line ---------------------------------------------------------------------------------
-def register_cli(app: Any) -> None:
-    """Add ``upsetlab envelope`` to the command-line app (see :mod:`.envelope_cli`)."""
-    from upsetlab.bifurcation.envelope_cli import register
-
-    register(app)
-
-
-__all__ = ["Envelope", "default_motion", "envelope", "register_cli"]
+__all__ = ["Envelope", "default_motion", "envelope", "start_value"]

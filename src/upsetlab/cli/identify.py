@@ -7,8 +7,8 @@ from typing import Annotated
 
 import typer
 
+from upsetlab.cli.common import echo_json
 from upsetlab.errors import InputError
-from upsetlab.results import to_json
 
 
 def _orders(text: str) -> dict[str, int] | int:
@@ -111,7 +111,7 @@ def register(app: typer.Typer) -> None:
                 yaml.safe_dump(comp.model_dump(mode="json", exclude_none=True), sort_keys=False)
             )
         if json_out:
-            typer.echo(to_json(res.to_dict()))
+            echo_json(res.to_dict())
             return
         _print(res, target)
 

@@ -1,0 +1,5 @@
+"""``python -m upsetlab``: the command-line interface."""
+
+from upsetlab.cli import main
+
+main()

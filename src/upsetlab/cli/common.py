@@ -1,0 +1,129 @@
+"""What the command groups share: option types, quantities, steady motions, models, JSON.
+
+The analysis commands build a steady motion from the options: ``--speed`` with ``--gamma`` (climb or
+descent), ``--turn-rate`` or ``--bank`` (coordinated turn), ``--sideslip`` (steady-heading
+sideslip), or an explicit ``--regulate V,gamma,psi_dot`` (set points from the other options,
+or inline as ``name=value``). ``--stuck aileron=5deg`` sticks an effector, ``--set xcg=0.30``
+changes a parameter. Values accept units (``5deg``, ``150kt``, ``0.3rad/s``).
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any
+
+import typer
+
+from upsetlab.errors import InputError
+
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON (angles in radians).")]
+DebugOpt = Annotated[bool, typer.Option("--debug", help="Show a traceback on error.")]
+Speed = Annotated[str, typer.Option("--speed", help="Airspeed V, ft/s (or 150kt, 80m/s).")]
+Altitude = Annotated[str, typer.Option("--altitude", help="Altitude, ft (or m).")]
+Gamma = Annotated[str | None, typer.Option("--gamma", help="Flight-path angle, rad (or deg).")]
+TurnRate = Annotated[str | None, typer.Option("--turn-rate", help="Turn rate psi_dot, rad/s.")]
+Bank = Annotated[str | None, typer.Option("--bank", help="Bank angle phi, rad (or deg).")]
+Sideslip = Annotated[str | None, typer.Option("--sideslip", help="Sideslip beta, rad (or deg).")]
+Stuck = Annotated[str, typer.Option("--stuck", help="Stuck effectors, e.g. aileron=5deg.")]
+Regulate = Annotated[
+    str,
+    typer.Option(
+        "--regulate", help="Regulated variables, e.g. V,gamma,psi_dot (or V=502,gamma=0.05)."
+    ),
+]
+SetOpt = Annotated[str, typer.Option("--set", help="Parameters, e.g. xcg=0.30,weight=20500.")]
+Method = Annotated[str, typer.Option("--method", help="newton or ipopt.")]
+Coord = Annotated[str, typer.Option("--coordination", help="Turns: beta (=0) or n_y (=0).")]
+
+
+def quantity(text: str | None, field: str) -> float | None:
+    """A number with an optional unit, in internal units (``None`` stays ``None``)."""
+    from upsetlab.model.units import parse_quantity
+
+    if text is None:
+        return None
+    return parse_quantity(text, field=field)[0]
+
+
+def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination):
+    """The :class:`~upsetlab.analysis.motions.SteadyMotion` of the command-line options."""
+    from upsetlab.analysis import motions as mo
+    from upsetlab.analysis.variables import canonical
+
+    V = quantity(speed, "--speed")
+    h = quantity(altitude, "--altitude") or 0.0
+    g = quantity(gamma, "--gamma")
+    tr = quantity(turn_rate, "--turn-rate")
+    ph = quantity(bank, "--bank")
+    sb = quantity(sideslip, "--sideslip")
+    if regulate.strip():
+        given = {"V": V, "gamma": g, "psi_dot": tr, "phi": ph, "beta": sb}
+        reg: dict[str, float] = {}
+        for item in regulate.split(","):
+            item = item.strip()
+            if not item:
+                continue
+            if "=" in item:
+                name, val = (s.strip() for s in item.split("=", 1))
+                key = canonical(name)
+                reg[key] = quantity(val, f"--regulate {name}")  # type: ignore[assignment]
+                continue
+            key = canonical(item)
+            value = given.get(key)
+            if value is None:
+                if key in ("gamma", "psi_dot", "beta", "phi", "n_y", "p", "q", "r", "phi_dot",
+                           "theta_dot", "climb_rate"):  # fmt: skip
+                    value = 0.0
+                else:
+                    raise InputError(f"--regulate: give a set point for {item!r} "
+                                     f"(e.g. --regulate {item}=VALUE)")  # fmt: skip
+            reg[key] = value
+        return mo.SteadyMotion(regulate=reg, altitude=h, speed_hint=V)
+    if V is None:
+        raise InputError("--speed: the airspeed is required (or give --regulate with V=...)")
+    if tr is not None or ph is not None:
+        if tr is not None and ph is not None:
+            raise InputError("--turn-rate and --bank: give one (the other follows)")
+        return mo.turn(V, tr, bank=ph, gamma=g or 0.0, altitude=h, coordination=coordination)
+    if sb is not None:
+        return mo.sideslip(V, sb, gamma=g or 0.0, altitude=h)
+    if g is not None and g != 0.0:
+        return mo.climb(V, g, altitude=h)
+    return mo.level(V, h)
+
+
+def model_and_params(model: str, stuck: str, set_: str):
+    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values."""
+    from upsetlab.catalog import load_spec
+    from upsetlab.model.compiled import compile_model
+    from upsetlab.modifications import apply_modifications, parse_assignments
+
+    spec = load_spec(model)
+    for name, pos in parse_assignments(stuck, "--stuck").items():
+        e = spec.effector(name)
+        if not e.min <= pos <= e.max:
+            unit = " rad" if e.unit == "angle" else ""
+            raise InputError(
+                f"--stuck {name}: position {pos:.6g}{unit} is beyond the effector's limits "
+                f"[{e.min:.6g}, {e.max:.6g}]{unit}"
+            )
+    spec, params = apply_modifications(spec, stuck, set_)
+    return compile_model(spec), params
+
+
+def echo_json(data: Any, indent: int | None = 1) -> None:
+    """Print result data as JSON (valid JSON: no NaN; see :func:`upsetlab.results.to_json`)."""
+    from upsetlab.results import to_json
+
+    typer.echo(to_json(data, indent=indent))
+
+
+def check_motion(motion: str, gamma, turn_rate, bank, sideslip) -> None:
+    """Refuse a ``--motion`` name without the option that defines it."""
+    if motion not in ("level", "climb", "turn", "sideslip"):
+        raise InputError(f"--motion: {motion!r} is unknown (expected level, climb, turn, sideslip)")
+    if motion == "climb" and gamma is None:
+        raise InputError("--motion climb: give --gamma (flight-path angle)")
+    if motion == "turn" and turn_rate is None and bank is None:
+        raise InputError("--motion turn: give --turn-rate or --bank")
+    if motion == "sideslip" and sideslip is None:
+        raise InputError("--motion sideslip: give --sideslip")

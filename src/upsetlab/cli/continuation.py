@@ -1,0 +1,150 @@
+"""Command ``upsetlab continue``: the trims of a steady motion followed in one parameter.
+
+It takes the options of ``upsetlab trim`` and prints or plots the branch with its special
+points and their diagnosis.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from upsetlab.cli.common import (
+    Altitude,
+    Bank,
+    Coord,
+    DebugOpt,
+    Gamma,
+    JsonOpt,
+    Regulate,
+    SetOpt,
+    Sideslip,
+    Stuck,
+    TurnRate,
+    build_motion,
+    check_motion,
+    echo_json,
+    model_and_params,
+    quantity,
+)
+from upsetlab.errors import InputError
+from upsetlab.viz.report import print_branch
+
+METHODS = ("arclength", "kwatny-chang", "nrs", "natural")
+
+
+def _start_speed(param: str, start: float, speed: str | None) -> str | None:
+    if speed is None and param == "V":
+        return repr(start)
+    return speed
+
+
+def run_continuation(
+    model,
+    param,
+    from_,
+    to,
+    speed,
+    altitude,
+    gamma,
+    turn_rate,
+    bank,
+    sideslip,
+    stuck,
+    regulate,
+    set_,
+    method,
+    coordination,
+):
+    """Build the motion from the options and continue it (shared by the CLI commands)."""
+    from upsetlab.bifurcation.trim_branch import continue_trim
+
+    if method not in METHODS:
+        raise InputError(f"--method: {method!r} is unknown (expected one of {', '.join(METHODS)})")
+    a = quantity(from_, "--from")
+    b = quantity(to, "--to")
+    if a is None or b is None:
+        raise InputError("--from and --to: both ends of the parameter range are required")
+    if a == b:
+        raise InputError(f"--from/--to: the range [{a}, {b}] is empty")
+    cm, params = model_and_params(model, stuck, set_)
+    speed = _start_speed(param, a, speed)
+    motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination)
+    lo, hi = min(a, b), max(a, b)
+    direction = 1 if b > a else -1
+    return continue_trim(
+        cm, motion, param, (lo, hi), method=method, direction=direction, start=a, params=params
+    )
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``continue`` to the main app."""
+
+    @app.command("continue")
+    def continue_cmd(
+        model: Annotated[str, typer.Argument(help="Model name or spec file.")],
+        param: Annotated[
+            str,
+            typer.Option(
+                "--param", help="V, gamma, phi, psi_dot, beta, x_cg, mass, aileron.position, ..."
+            ),
+        ] = "V",
+        from_: Annotated[str, typer.Option("--from", help="Start value (trimmed first).")] = "",
+        to: Annotated[str, typer.Option("--to", help="End value.")] = "",
+        motion: Annotated[
+            str,
+            typer.Option(
+                "--motion", help="level, climb, turn, sideslip (or use --gamma/--turn-rate/...)"
+            ),
+        ] = "level",
+        speed: Annotated[str | None, typer.Option("--speed", help="V when not the param.")] = None,
+        altitude: Altitude = "0",
+        gamma: Gamma = None,
+        turn_rate: TurnRate = None,
+        bank: Bank = None,
+        sideslip: Sideslip = None,
+        stuck: Stuck = "",
+        regulate: Regulate = "",
+        set_: SetOpt = "",
+        method: Annotated[str, typer.Option("--method", help=", ".join(METHODS))] = "arclength",
+        coordination: Coord = "beta",
+        plot: Annotated[Path | None, typer.Option("--plot", help="Write a plot (PNG).")] = None,
+        variables: Annotated[str, typer.Option("--vars", help="Variables to plot.")] = (
+            "alpha,elevator,theta,thrust"
+        ),
+        json_out: JsonOpt = False,
+        debug: DebugOpt = False,
+    ) -> None:
+        """Continue the trims of a steady motion in one parameter (the paper's method or
+        pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
+        check_motion(motion, gamma, turn_rate, bank, sideslip)
+        br = run_continuation(
+            model,
+            param,
+            from_ or None,
+            to or None,
+            speed,
+            altitude,
+            gamma,
+            turn_rate,
+            bank,
+            sideslip,
+            stuck,
+            regulate,
+            set_,
+            method,
+            coordination,
+        )
+        if plot is not None:
+            names = [v.strip() for v in variables.split(",") if v.strip()]
+            for n in names:
+                br.variable(n)
+            br.plot(names, path=str(plot))
+        if json_out:
+            echo_json(br.to_dict())
+            return
+        print_branch(br)
+        if plot is not None:
+            typer.echo(f"plot written to {plot}")

@@ -1,0 +1,52 @@
+"""Text reports of results for a terminal (rich tables): shared by the CLI and the demo."""
+
+from __future__ import annotations
+
+import math
+
+
+def print_branch(branch, console=None) -> None:
+    """Special points, limits reached and the stop reason, as tables."""
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    console = console or Console()
+    t = Table(title=f"special points ({branch.parameter})")
+    for col in ("kind", branch.parameter, "alpha deg", "stable", "details"):
+        t.add_column(col)
+    for sp in branch.special_points:
+        details = ""
+        if sp.kind == "actuator-limit":
+            details = f"{sp.info['effector']} reaches its {sp.info['bound']} limit"
+        elif sp.kind == "validity-limit":
+            details = (
+                f"{sp.info['variable']} leaves the aerodynamic model's identified range "
+                f"({math.degrees(sp.info['limit']):.1f} deg): beyond it the model extrapolates"
+            )
+        elif sp.kind == "hopf":
+            details = f"omega {sp.info.get('omega', float('nan')):.4g} rad/s"
+            if not sp.converged:
+                details = "a complex pair changes stability here; not located (Newton failed)"
+        elif sp.diagnosis:
+            details = sp.diagnosis["summary"]
+        if sp.info.get("outside_validity") and sp.kind != "validity-limit":
+            details = "(outside the model's identified range) " + details
+        details = escape(details)  # diagnosis text has [brackets]: not rich markup
+        t.add_row(
+            sp.kind,
+            f"{sp.mu:.6g}",
+            f"{math.degrees(sp.outputs['alpha']):.3f}",
+            "yes" if sp.stable else "no",
+            details,
+        )
+    console.print(t)
+    n = len(branch)
+    console.print(
+        f"{n} points, {int(branch.stable.sum())} open-loop stable, "
+        f"{int(branch.within_limits.sum())} within effector limits; "
+        f"stop: {branch.stop_reason}; {branch.time * 1e3:.0f} ms"
+    )
+
+
+__all__ = ["print_branch"]
