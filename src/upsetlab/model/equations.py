@@ -204,6 +204,12 @@ def parameters_of(spec: AircraftSpec, *, steady: bool) -> list[ParameterInfo]:
                 "fraction of the effect produced",
             )
         )
+    for case in spec.damage:
+        out.append(
+            ParameterInfo(
+                f"damage.{case.name}", case.fraction, "damage fraction (0 intact .. 1 damaged)"
+            )
+        )
     for eng in spec.engines:
         out.append(
             ParameterInfo(
@@ -247,6 +253,15 @@ def stevens_lewis_power_rate(ops, power, power_cmd):
     return ops.if_else(cmd_hi, ops.if_else(act_hi, hi_hi, hi_lo), ops.if_else(act_hi, lo_hi, lo_lo))
 
 
+def _sum_components(ops, env, comps):
+    """Sum of the components' values (None for no components)."""
+    total = None
+    for comp in comps:
+        val = comp.evaluate(ops, env)
+        total = val if total is None else total + val
+    return total
+
+
 def _interp1(ops, xs, ys, x):
     bps = [np.asarray(xs, dtype=float)]
     return ops.table("power_map", bps, np.asarray(ys, dtype=float), [x])
@@ -272,10 +287,13 @@ class AircraftEquations:
     def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray]]:
         """``(breakpoints, values)`` of every aerodynamic table (for grouped lookups)."""
         grids = []
-        for comps in self.spec.aerodynamics.coefficients.values():
-            for comp in comps:
-                if isinstance(comp, TableComponent):
-                    grids.append(comp.grid)
+        groups = [self.spec.aerodynamics.coefficients]
+        groups += [case.coefficients for case in self.spec.damage]
+        for coefficients in groups:
+            for comps in coefficients.values():
+                for comp in comps:
+                    if isinstance(comp, TableComponent):
+                        grids.append(comp.grid)
         return grids
 
     # -- pieces ---------------------------------------------------------------------------------
@@ -289,14 +307,19 @@ class AircraftEquations:
         return out
 
     def aero_coefficients(self, ops, env: Mapping[str, Any], prm: Mapping[str, Any]):
-        """The six coefficients in the model's axes (scale factors applied)."""
+        """The six coefficients in the model's axes (damage increments and scale factors applied).
+
+        ``C = scale_C * (sum of C's components + sum_k damage.<k> * (sum of case k's
+        components of C))``.
+        """
         coefs = {}
         for c in self.coefficient_names:
-            comps = self.spec.aerodynamics.coefficients.get(c, [])
-            total = None
-            for comp in comps:
-                val = comp.evaluate(ops, env)
-                total = val if total is None else total + val
+            total = _sum_components(ops, env, self.spec.aerodynamics.coefficients.get(c, []))
+            for case in self.spec.damage:
+                inc = _sum_components(ops, env, case.coefficients.get(c, []))
+                if inc is not None:
+                    term = prm[f"damage.{case.name}"] * inc
+                    total = term if total is None else total + term
             if total is None:
                 total = ops.const(0.0)
             coefs[c] = prm[f"scale_{c}"] * total

@@ -305,6 +305,26 @@ class Aerodynamics(_Strict):
         return self
 
 
+DamageName = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,39}$")]
+DamageFraction = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
+
+
+class DamageCase(_Strict):
+    """A structural damage case: aerodynamic increments scaled by a damage fraction.
+
+    The total of coefficient ``C`` is ``base + sum_k fraction_k * (sum of case k's components
+    of C)``: ``fraction`` 0 is the intact aircraft, 1 the fully damaged one (e.g. the DesignSim
+    ``dC6_damage`` increment of "vertical tail off"). The fraction of each case is the parameter
+    ``damage.<name>`` of the compiled systems (nominal value: ``fraction``), so analyses vary it
+    without rebuilding the model. Coefficient names and axes are those of ``aerodynamics``.
+    """
+
+    name: DamageName
+    description: str = ""
+    fraction: DamageFraction = 0.0
+    coefficients: dict[str, list[Component]] = Field(default_factory=dict)
+
+
 class ConstantGravity(_Strict):
     model: Literal["constant"] = "constant"
     g: Positive = 32.174
@@ -362,6 +382,7 @@ class AircraftSpec(_Strict):
     )
     atmosphere: Atmosphere = Field(default_factory=Atmosphere)
     earth_rotation: EarthRotation | None = None
+    damage: list[DamageCase] = Field(default_factory=list)
 
     model_config = ConfigDict(extra="forbid", strict=True, populate_by_name=True)
 
@@ -400,15 +421,32 @@ class AircraftSpec(_Strict):
                     f"a {eng.thrust.kind} thrust model needs unit {want!r}"
                 )
         known = set(FLIGHT_INPUTS) | set(eff)
-        for coef, comps in self.aerodynamics.coefficients.items():
-            for j, comp in enumerate(comps):
-                bad = sorted(comp.input_names() - known)
-                if bad:
+        groups = [("aerodynamics.coefficients", self.aerodynamics.coefficients)]
+        allowed = COEFFICIENTS[self.aerodynamics.axes]
+        names: list[str] = []
+        for i, case in enumerate(self.damage):
+            where = f"damage[{i}]"
+            if case.name in names:
+                raise ValueError(f"{where}.name: {case.name!r} is used twice")
+            names.append(case.name)
+            for coef in case.coefficients:
+                if coef not in allowed:
                     raise ValueError(
-                        f"aerodynamics.coefficients.{coef}[{j}]: unknown input {bad[0]!r} "
-                        f"(expected a flight input {sorted(FLIGHT_INPUTS)} or an effector "
-                        f"{sorted(eff)})"
+                        f"{where}.coefficients.{coef}: unknown coefficient for "
+                        f"aerodynamics.axes={self.aerodynamics.axes!r} "
+                        f"(expected one of {', '.join(allowed)})"
                     )
+            groups.append((f"{where}.coefficients", case.coefficients))
+        for prefix, coefficients in groups:
+            for coef, comps in coefficients.items():
+                for j, comp in enumerate(comps):
+                    bad = sorted(comp.input_names() - known)
+                    if bad:
+                        raise ValueError(
+                            f"{prefix}.{coef}[{j}]: unknown input {bad[0]!r} "
+                            f"(expected a flight input {sorted(FLIGHT_INPUTS)} or an effector "
+                            f"{sorted(eff)})"
+                        )
         return self
 
     # -- derived ------------------------------------------------------------------------------
@@ -461,10 +499,42 @@ class AircraftSpec(_Strict):
             effs.append(e)
         return self.model_copy(update={"effectors": effs})
 
+    def damage_case(self, name: str) -> DamageCase:
+        """The damage case ``name`` (``-`` accepted for ``_``).
+
+        Raises
+        ------
+        ModelDefinitionError
+            When the model has no such case (the message lists its cases).
+        """
+        key = name.replace("-", "_")
+        for case in self.damage:
+            if case.name == key:
+                return case
+        known = ", ".join(c.name for c in self.damage) or "none"
+        raise ModelDefinitionError(
+            f"damage: {name!r} is not a damage case of model {self.name!r} (cases: {known})"
+        )
+
+    def with_damage(self, name: str, fraction: float) -> AircraftSpec:
+        """Copy with the default fraction of damage case ``name`` set (0 intact .. 1 damaged)."""
+        case = self.damage_case(name)
+        f = float(fraction)
+        if not (math.isfinite(f) and 0.0 <= f <= 1.0):
+            raise ModelDefinitionError(
+                f"damage.{case.name}: fraction {fraction!r} is outside [0, 1] "
+                "(0 = intact, 1 = fully damaged)"
+            )
+        cases = [c.model_copy(update={"fraction": f}) if c is case else c for c in self.damage]
+        return self.model_copy(update={"damage": cases})
+
     # -- files --------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         """Plain data in internal units (what :meth:`save` writes)."""
-        return self.model_dump(mode="json", by_alias=True, exclude_none=True)
+        data = self.model_dump(mode="json", by_alias=True, exclude_none=True)
+        if not data.get("damage"):
+            data.pop("damage", None)  # files without damage stay as they were
+        return data
 
     def to_yaml(self, header: str = "") -> str:
         text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
@@ -640,13 +710,25 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
         dims = dict(FLIGHT_INPUTS)
         dims.update(eff_units)
         kin = {n: k(dim) for n, dim in dims.items()}
-        coefs = aero.get("coefficients")
-        if isinstance(coefs, dict):
-            for name, comps in coefs.items():
-                if not isinstance(comps, list):
-                    continue
-                coefs[name] = [_convert_component(c, kin) for c in comps]
+        _convert_coefficients(aero.get("coefficients"), kin)
+    damage = d.get("damage")
+    if isinstance(damage, list):
+        dims = dict(FLIGHT_INPUTS)
+        dims.update(eff_units)
+        kin = {n: k(dim) for n, dim in dims.items()}
+        for case in damage:
+            if isinstance(case, dict):
+                _convert_coefficients(case.get("coefficients"), kin)
     return d
+
+
+def _convert_coefficients(coefs: Any, kin: dict[str, float]) -> None:
+    """Convert, in place, every component of a ``{coefficient: [components]}`` mapping."""
+    if not isinstance(coefs, dict):
+        return
+    for name, comps in coefs.items():
+        if isinstance(comps, list):
+            coefs[name] = [_convert_component(c, kin) for c in comps]
 
 
 def _convert_component(raw: Any, kin: dict[str, float]) -> Any:
