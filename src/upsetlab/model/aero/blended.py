@@ -28,8 +28,12 @@ from pydantic import Field, model_validator
 from upsetlab.model.aero.components import (
     FiniteFloat,
     Monomial,
+    _check_boxes,
+    _convert_box,
     _convert_terms,
     _eval_monomials,
+    _held_env,
+    _memo,
     _Strict,
 )
 
@@ -38,8 +42,9 @@ class BlendedPolynomialComponent(_Strict):
     """Polynomials ``pieces[i]`` blended in ``blend_input`` around ``centers[i]``.
 
     ``width`` is the standard deviation ``s`` of the Gaussian weights, in the units of
-    ``blend_input``. ``validity`` is an optional information box as for
-    :class:`~upsetlab.model.aero.components.PolynomialComponent`.
+    ``blend_input``. ``validity`` is an optional information box and ``saturation`` an
+    optional box the inputs are smoothly held to (the weights and the pieces both see the held
+    inputs), as for :class:`~upsetlab.model.aero.components.PolynomialComponent`.
     """
 
     kind: Literal["blended"] = "blended"
@@ -51,6 +56,9 @@ class BlendedPolynomialComponent(_Strict):
     validity: dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None = (
         None
     )
+    saturation: (
+        dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None
+    ) = None
     scale: FiniteFloat = 1.0
 
     @model_validator(mode="after")
@@ -63,9 +71,7 @@ class BlendedPolynomialComponent(_Strict):
         c = self.centers
         if any(b <= a for a, b in zip(c, c[1:], strict=False)):
             raise ValueError(f"centers: {c} is not strictly increasing")
-        for name, (lo, hi) in (self.validity or {}).items():
-            if not lo < hi:
-                raise ValueError(f"validity.{name}: [{lo}, {hi}] is empty (expected low < high)")
+        _check_boxes(self.validity, self.saturation)
         return self
 
     def input_names(self) -> set[str]:
@@ -73,10 +79,14 @@ class BlendedPolynomialComponent(_Strict):
         for piece in self.pieces:
             for t in piece:
                 names |= set(t.powers)
-        return names | set(self.validity or {})
+        return names | set(self.validity or {}) | set(self.saturation or {})
 
     def weights(self, ops, a) -> list[Any]:
         """The normalized Gaussian weights ``w_i(a)`` over backend ``ops``."""
+        key = ("blend", tuple(self.centers), self.width)
+        return _memo(ops, key, a, lambda: self._weights(ops, a))
+
+    def _weights(self, ops, a) -> list[Any]:
         cbar = 0.5 * (self.centers[0] + self.centers[-1])
         inv = 1.0 / self.width**2
         d = a - ops.const(cbar)
@@ -98,6 +108,7 @@ class BlendedPolynomialComponent(_Strict):
         return [e / total for e in es]
 
     def evaluate(self, ops, env: dict[str, Any]):
+        env = _held_env(ops, env, self.saturation)
         ws = self.weights(ops, env[self.blend_input])
         value = None
         for w, piece in zip(ws, self.pieces, strict=True):
@@ -107,9 +118,7 @@ class BlendedPolynomialComponent(_Strict):
 
     def converted(self, k: dict[str, float]) -> BlendedPolynomialComponent:
         kb = k.get(self.blend_input, 1.0)
-        validity = None
-        if self.validity is not None:
-            validity = {n: [b * k.get(n, 1.0) for b in box] for n, box in self.validity.items()}
+        validity = _convert_box(self.validity, k)
         centers = [c * kb for c in self.centers]
         if kb < 0:  # keep the centers increasing under a sign-reversing conversion
             order = sorted(range(len(centers)), key=lambda i: centers[i])
@@ -122,6 +131,7 @@ class BlendedPolynomialComponent(_Strict):
             width=self.width * abs(kb),
             pieces=[_convert_terms(self.pieces[i], k) for i in order],
             validity=validity,
+            saturation=_convert_box(self.saturation, k),
             scale=self.scale,
         )
 

@@ -24,6 +24,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 MAX_EXPONENT = 12
+SATURATION_MARGIN = 0.05  # held inputs approach the box edge + 5 % of its width
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
@@ -47,21 +48,98 @@ class Monomial(_Strict):
 
 
 def _eval_monomials(ops, env: dict[str, Any], terms: list[Monomial]):
-    cache: dict[tuple[str, int], Any] = {}
+    """Sum of the monomials, evaluated as a nested (multivariate) Horner scheme.
 
-    def power(name: str, e: int):
-        key = (name, e)
-        if key not in cache:
-            cache[key] = env[name] if e == 1 else env[name] ** e
-        return cache[key]
+    Terms are grouped by the exponent of the first input (sorted names), the groups combined
+    by Horner in that input and each group's polynomial in the remaining inputs treated the
+    same way: about one multiplication and one addition per term instead of one
+    multiplication per factor (the operation count decides the cost of the compiled model
+    and its Jacobians).
+    """
+    if not terms:
+        return ops.const(0.0)
+    items = [(tuple(sorted(t.powers.items())), t.coefficient) for t in terms]
+    names = sorted({n for key, _ in items for n, _e in key})
+    table = [(tuple(dict(key).get(n, 0) for n in names), c) for key, c in items]
+    return _horner(ops, [env[n] for n in names], table, 0)
 
-    total = None
-    for t in terms:
-        term = ops.const(t.coefficient)
-        for name, e in sorted(t.powers.items()):
-            term = term * power(name, e)
-        total = term if total is None else total + term
-    return ops.const(0.0) if total is None else total
+
+def _horner(ops, xs: list[Any], table: list[tuple[tuple[int, ...], float]], level: int):
+    if level == len(xs):
+        return ops.const(sum(c for _, c in table))
+    groups: dict[int, list] = {}
+    for exps, c in table:
+        groups.setdefault(exps[level], []).append((exps, c))
+    x = xs[level]
+    out = None
+    prev = None
+    for e in sorted(groups, reverse=True):  # highest power first
+        part = _horner(ops, xs, groups[e], level + 1)
+        if out is None:
+            out = part
+        else:
+            gap = prev - e
+            out = out * _power(ops, x, gap) + part
+        prev = e
+    if prev:
+        out = out * _power(ops, x, prev)
+    return out
+
+
+def _power(ops, x, e: int):
+    return x if e == 1 else _memo(ops, ("pow", e), x, lambda: x**e)
+
+
+def _memo(ops, key: tuple, x, make):
+    """Reuse an expression of ``x`` built once per compiled model (CasADi only).
+
+    Symbolic backends do not merge equal sub-expressions built separately, so the held
+    inputs and the blend weights shared by every component would otherwise be computed (and
+    differentiated) once per component. Numeric backends evaluate directly.
+    """
+    if getattr(ops, "name", "") != "casadi":
+        return make()
+    memo = ops.__dict__.setdefault("_aero_memo", {})
+    full = (id(x), *key)
+    if full not in memo:
+        memo[full] = (x, make())  # keeps x alive, so its id stays unique
+    return memo[full][1]
+
+
+def _smooth_hold(ops, x, lo: float, hi: float):
+    return _memo(ops, ("hold", lo, hi), x, lambda: _smooth_hold_expr(ops, x, lo, hi))
+
+
+def _smooth_hold_expr(ops, x, lo: float, hi: float):
+    """``x`` held smoothly to ``[lo - m, hi + m]``, ``m = SATURATION_MARGIN * (hi - lo)``.
+
+    The identity on ``[lo, hi]``; beyond an edge ``hi + m tanh((x - hi) / m)`` (and the mirror
+    image below ``lo``): continuous with two continuous derivatives, bounded, monotone.
+    ``tanh`` is written with ``exp`` of a non-positive argument (no overflow).
+    """
+    m = SATURATION_MARGIN * (hi - lo)
+    over = ops.fmax(x - ops.const(hi), ops.const(0.0))
+    under = ops.fmin(x - ops.const(lo), ops.const(0.0))
+    eo = ops.exp(over * ops.const(-2.0 / m))
+    eu = ops.exp(under * ops.const(2.0 / m))
+    one = ops.const(1.0)
+    return (
+        x
+        - over
+        - under
+        + ops.const(m) * (one - eo) / (one + eo)
+        - ops.const(m) * (one - eu) / (one + eu)
+    )
+
+
+def _held_env(ops, env: dict[str, Any], saturation) -> dict[str, Any]:
+    if not saturation:
+        return env
+    out = dict(env)
+    for name, (lo, hi) in saturation.items():
+        if name in out:
+            out[name] = _smooth_hold(ops, out[name], lo, hi)
+    return out
 
 
 def _convert_terms(terms: list[Monomial], k: dict[str, float]) -> list[Monomial]:
@@ -79,6 +157,11 @@ class PolynomialComponent(_Strict):
 
     ``validity`` is an optional box ``{input: [low, high]}`` inside which the polynomial was
     fitted; it is information for analyses (they flag points outside it), never a clamp.
+
+    ``saturation`` is an optional box ``{input: [low, high]}`` to which the inputs are held
+    smoothly before the polynomial is evaluated: the identity inside, beyond an edge
+    ``high + m tanh((x - high) / m)`` with ``m = 0.05 (high - low)`` (C2, bounded), so the
+    polynomial never extrapolates more than 5 % of the width of the box and cannot blow up.
     """
 
     kind: Literal["polynomial"] = "polynomial"
@@ -87,30 +170,50 @@ class PolynomialComponent(_Strict):
     validity: dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None = (
         None
     )
+    saturation: (
+        dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None
+    ) = None
     scale: FiniteFloat = 1.0
 
     @model_validator(mode="after")
     def _check(self) -> PolynomialComponent:
-        for name, (lo, hi) in (self.validity or {}).items():
-            if not lo < hi:
-                raise ValueError(f"validity.{name}: [{lo}, {hi}] is empty (expected low < high)")
+        _check_boxes(self.validity, self.saturation)
         return self
 
     def input_names(self) -> set[str]:
         names = {n for t in self.terms for n in t.powers}
-        return names | set(self.validity or {})
+        return names | set(self.validity or {}) | set(self.saturation or {})
 
     def evaluate(self, ops, env: dict[str, Any]):
-        value = _eval_monomials(ops, env, self.terms)
+        value = _eval_monomials(ops, _held_env(ops, env, self.saturation), self.terms)
         return value if self.scale == 1.0 else self.scale * value
 
     def converted(self, k: dict[str, float]) -> PolynomialComponent:
-        validity = None
-        if self.validity is not None:
-            validity = {n: [b * k.get(n, 1.0) for b in box] for n, box in self.validity.items()}
         return PolynomialComponent(
-            name=self.name, terms=_convert_terms(self.terms, k), validity=validity, scale=self.scale
+            name=self.name,
+            terms=_convert_terms(self.terms, k),
+            validity=_convert_box(self.validity, k),
+            saturation=_convert_box(self.saturation, k),
+            scale=self.scale,
         )
+
+
+def _check_boxes(validity, saturation) -> None:
+    for label, box in (("validity", validity), ("saturation", saturation)):
+        for name, (lo, hi) in (box or {}).items():
+            if not lo < hi:
+                raise ValueError(f"{label}.{name}: [{lo}, {hi}] is empty (expected low < high)")
+
+
+def _convert_box(box, k: dict[str, float]):
+    """A box in file units -> internal units (a sign-reversing factor swaps the ends)."""
+    if box is None:
+        return None
+    out = {}
+    for n, (lo, hi) in box.items():
+        a, b = lo * k.get(n, 1.0), hi * k.get(n, 1.0)
+        out[n] = [min(a, b), max(a, b)]
+    return out
 
 
 def _check_numeric_array(values: Any, path: str = "values") -> None:
