@@ -56,7 +56,9 @@ def register(app: typer.Typer) -> None:
         seed: Annotated[
             str | None, typer.Option("--seed", help="Input every term contains.")
         ] = None,
-        method: Annotated[str, typer.Option("--method", help="classic or forward.")] = "classic",
+        method: Annotated[
+            str, typer.Option("--method", help="classic (SIDPAC offit), classic-refit or forward.")
+        ] = "classic",
         penalty: Annotated[
             str, typer.Option("--penalty", help="functions or terms.")
         ] = "functions",
@@ -75,8 +77,10 @@ def register(app: typer.Typer) -> None:
         functions, terms chosen by predicted squared error)."""
         from upsetlab.ident import identify_from_csv
 
-        if method not in ("classic", "forward"):
-            raise InputError(f"--method: {method!r} is unknown (expected classic or forward)")
+        if method not in ("classic", "classic-refit", "forward"):
+            raise InputError(
+                f"--method: {method!r} is unknown (expected classic, classic-refit or forward)"
+            )
         if penalty not in ("functions", "terms"):
             raise InputError(f"--penalty: {penalty!r} is unknown (expected functions or terms)")
         if not data.exists():

@@ -16,6 +16,7 @@ unless given. A run stops at the end time, at ground contact (``h <= 0``) or at 
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,7 +24,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from upsetlab.errors import InputError
+from upsetlab.errors import InputError, UpsetlabWarning
+from upsetlab.model.aero.validity import describe_excursions, range_excursions, validity_box
 from upsetlab.model.compiled import CompiledModel, System
 
 ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
@@ -44,6 +46,13 @@ class SimulationResult:
         (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
         Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+    events
+        Events met during the run: user events, ground contact, and ``validity:<input>:<side>``
+        where an input of an identified aerodynamic model (alpha, beta, the non-dimensional
+        rates, a surface) first leaves the model's identified range.
+    warnings
+        One line per flag (e.g. the run left the identified range); also issued as
+        :class:`~upsetlab.errors.UpsetlabWarning`.
     """
 
     time: np.ndarray
@@ -53,6 +62,7 @@ class SimulationResult:
     model: str
     wall_seconds: float = 0.0
     events: list[dict[str, Any]] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
     outputs_fn: Any = field(default=None, repr=False)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
 
@@ -66,6 +76,11 @@ class SimulationResult:
     def __getitem__(self, name: str) -> np.ndarray:
         return self.channels[name]
 
+    @property
+    def left_identified_range(self) -> bool:
+        """True if the run left the identified range of the aerodynamic model."""
+        return any(str(e.get("event", "")).startswith("validity:") for e in self.events)
+
     def final(self) -> dict[str, float]:
         """Last sample of every channel."""
         return {k: float(v[-1]) for k, v in self.channels.items()}
@@ -76,6 +91,8 @@ class SimulationResult:
             "method": self.method,
             "stop_reason": self.stop_reason,
             "events": self.events,
+            "warnings": list(self.warnings),
+            "left_identified_range": self.left_identified_range,
             "time": self.time.tolist(),
             "channels": {k: v.tolist() for k, v in self.channels.items()},
         }
@@ -323,10 +340,44 @@ def simulate(
         Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
+    flags: list[str] = []
+    box = validity_box(model.spec)
+    if box and t.size:
+        excursions = range_excursions(box, t, _aero_inputs(model, states))
+        if excursions:
+            evlog = sorted(evlog + excursions, key=lambda e: e.get("time", 0.0))
+            flags.append(describe_excursions(model.name, excursions))
+    for msg in flags:
+        warnings.warn(msg, UpsetlabWarning, stacklevel=2)
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
-        wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
+        wall_seconds=_time.perf_counter() - wall0, events=evlog, warnings=flags,
+        outputs_fn=outputs,
     )  # fmt: skip
+
+
+def _aero_inputs(model: CompiledModel, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """alpha, beta, the non-dimensional rates and the surface positions along a run (from the
+    states, as the equations of motion form them without wind)."""
+    u, v, w = states["u"], states["v"], states["w"]
+    V = np.sqrt(u * u + v * v + w * w)
+    vr = np.maximum(V, model.spec.aerodynamics.min_airspeed)
+    geo = model.spec.geometry
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = {
+            "alpha": np.arctan2(w, u),
+            "beta": np.arcsin(np.clip(v / np.where(V > 0, V, 1.0), -1.0, 1.0)),
+            "p_hat": states["p"] * geo.b / (2.0 * vr),
+            "q_hat": states["q"] * geo.cbar / (2.0 * vr),
+            "r_hat": states["r"] * geo.b / (2.0 * vr),
+        }
+    for e in model.spec.effectors:
+        key = f"{e.name}_actuator"
+        if key in states:
+            out[e.name] = states[key]
+        elif f"{e.name}_cmd" in states:
+            out[e.name] = np.clip(states[f"{e.name}_cmd"], e.min, e.max)
+    return out
 
 
 def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk,
