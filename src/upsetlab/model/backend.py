@@ -9,8 +9,18 @@ them). The backend decides what a scalar is:
 * :data:`SYMPY` - ``sympy.Expr``: display, LaTeX, exact symbolic manipulation.
 
 Only the operations below may be used by model code. Gridded tables are the one place where the
-backends differ in kind: CasADi calls a compiled linear interpolant, NumPy interpolates with
-``searchsorted``, SymPy shows an undefined function of the table inputs.
+backends differ in kind: CasADi calls a compiled interpolant, NumPy interpolates with
+``searchsorted`` (linear) or SciPy's tensor-product B-spline (``bspline``), SymPy shows an
+undefined function of the table inputs.
+
+Tables have an ``interpolation`` (``linear``: multilinear; ``bspline``: the cubic tensor-product
+B-spline interpolating the grid values, not-a-knot end conditions, which is CasADi's ``bspline``
+interpolant and SciPy's ``make_interp_spline(k=3)`` on the same knots; an axis with fewer than
+four breakpoints is linear in both) and an ``extrapolation`` beyond the grid (``clamp``: the
+inputs are clamped to the grid, the value is constant and its derivative zero outside;
+``linear``: a linear interpolant continues its edge cells' multilinear formula, as the Stevens &
+Lewis Fortran does; a B-spline continues with its value and gradient at the nearest edge point,
+``f(xc) + grad f(xc) . (x - xc)``, which is C1 across the edge).
 """
 
 from __future__ import annotations
@@ -20,6 +30,20 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+
+INTERPOLATIONS = ("linear", "bspline")
+EXTRAPOLATIONS = ("clamp", "linear")
+
+
+def bspline_degrees(breakpoints: Sequence[Sequence[float]]) -> list[int]:
+    """Degree of the B-spline along each axis: cubic, linear where fewer than 4 breakpoints."""
+    return [3 if len(b) >= 4 else 1 for b in breakpoints]
+
+
+def _grid_entry(item) -> tuple[Sequence[np.ndarray], np.ndarray, str, str]:
+    if len(item) == 2:
+        return item[0], item[1], "linear", "clamp"
+    return item[0], item[1], item[2], item[3]
 
 
 class Backend:
@@ -34,7 +58,7 @@ class Backend:
 class CasadiBackend(Backend):
     """CasADi SX backend.
 
-    Tables become calls of compiled linear interpolants. Tables registered with
+    Tables become calls of compiled interpolants (``linear`` or ``bspline``). Tables registered with
     :meth:`group_tables` that share inputs and breakpoints are evaluated by *one* interpolant
     with several outputs, called once per distinct set of input expressions: a model with ten
     alpha-tables does one lookup in alpha, not ten.
@@ -47,29 +71,61 @@ class CasadiBackend(Backend):
 
         self.ca = ca
         self._interpolants: dict[tuple, Any] = {}
-        self._members: dict[int, tuple[int, int]] = {}  # id(values) -> (group, output index)
+        self._members: dict[tuple, tuple[int, int]] = {}  # (id(values), modes) -> (group, j)
         self._groups: list[Any] = []
         self._keep: list[Any] = []
         self._calls: dict[tuple, Any] = {}
 
-    def group_tables(self, grids: Sequence[tuple[Sequence[np.ndarray], np.ndarray]]) -> None:
-        """Register tables ``(breakpoints, values)`` so that equal grids share one lookup."""
+    def group_tables(self, grids: Sequence[tuple]) -> None:
+        """Register tables so that equal grids share one lookup.
+
+        Each item is ``(breakpoints, values)`` or ``(breakpoints, values, interpolation,
+        extrapolation)``; tables share a lookup when grid, interpolation and extrapolation agree.
+        """
         by_grid: dict[tuple, list[np.ndarray]] = {}
-        for bps, vals in grids:
-            key = tuple(tuple(float(v) for v in b) for b in bps)
+        for item in grids:
+            bps, vals, interp, extrap = _grid_entry(item)
+            key = (tuple(tuple(float(v) for v in b) for b in bps), interp, extrap)
             members = by_grid.setdefault(key, [])
             if all(m is not vals for m in members):
                 members.append(vals)
-        for key, members in by_grid.items():
+        for (grid, interp, extrap), members in by_grid.items():
             gi = len(self._groups)
             stacked = np.stack([m.ravel(order="F") for m in members], axis=0)
-            f = self.ca.interpolant(
-                f"tables_{gi}", "linear", [list(b) for b in key], stacked.ravel(order="F").tolist()
-            )
-            self._groups.append((f, key))
+            f = self._interpolant(f"tables_{gi}", grid, stacked.ravel(order="F"), interp)
+            self._groups.append((f, grid, interp, extrap))
             for j, m in enumerate(members):
-                self._members[id(m)] = (gi, j)
+                self._members[(id(m), interp, extrap)] = (gi, j)
                 self._keep.append(m)
+
+    def _interpolant(self, name: str, grid, flat_values: np.ndarray, interp: str):
+        if interp not in INTERPOLATIONS:
+            raise ValueError(f"interpolation {interp!r} (expected one of {INTERPOLATIONS})")
+        opts = {}
+        if interp == "bspline":
+            opts = {"degree": bspline_degrees(grid)}
+        f = self.ca.interpolant(
+            _safe_name(name), interp, [list(g) for g in grid], flat_values.tolist(), opts
+        )
+        jac = None
+        if interp == "bspline":  # gradient at the edge point, for linear extrapolation
+            z = self.ca.SX.sym("z", len(grid))
+            jac = self.ca.Function(f"{_safe_name(name)}_jac", [z], [self.ca.jacobian(f(z), z)])
+        return f, jac
+
+    def _lookup(self, fj, grid, interp: str, extrap: str, xs):
+        f, jac = fj
+        if extrap not in EXTRAPOLATIONS:
+            raise ValueError(f"extrapolation {extrap!r} (expected one of {EXTRAPOLATIONS})")
+        if interp == "linear" and extrap == "linear":
+            return f(self.ca.vertcat(*xs))  # CasADi's linear interpolant extrapolates linearly
+        xc = [self.clamp(x, float(g[0]), float(g[-1])) for x, g in zip(xs, grid, strict=True)]
+        value = f(self.ca.vertcat(*xc))
+        if extrap == "clamp":
+            return value
+        # B-spline: CasADi returns 0 outside the grid; continue with the edge gradient instead
+        d = self.ca.vertcat(*[x - c for x, c in zip(xs, xc, strict=True)])
+        return value + self.ca.mtimes(jac(self.ca.vertcat(*xc)), d)
 
     def const(self, value: float) -> Any:
         return float(value)
@@ -116,39 +172,44 @@ class CasadiBackend(Backend):
     def clamp(self, x, lo, hi):
         return self.ca.fmin(self.ca.fmax(x, lo), hi)
 
-    def table(self, key: str, breakpoints: Sequence[np.ndarray], values: np.ndarray, xs):
-        """Multilinear interpolation on a grid, clamped at the edges."""
-        member = self._members.get(id(values))
+    def table(
+        self,
+        key: str,
+        breakpoints: Sequence[np.ndarray],
+        values: np.ndarray,
+        xs,
+        interpolation: str = "linear",
+        extrapolation: str = "clamp",
+    ):
+        """Interpolation on a grid (see the module docstring for the two options)."""
+        member = self._members.get((id(values), interpolation, extrapolation))
         if member is not None:
             gi, j = member
             call_key = (gi, tuple(id(x) for x in xs))
             res = self._calls.get(call_key)
             if res is None:
-                f, grid = self._groups[gi]
-                args = [self.clamp(x, g[0], g[-1]) for x, g in zip(xs, grid, strict=True)]
-                res = (f(self.ca.vertcat(*args)), list(xs))  # keep xs alive: ids stay unique
+                f, grid, interp, extrap = self._groups[gi]
+                res = (self._lookup(f, grid, interp, extrap, xs), list(xs))  # keep xs alive
                 self._calls[call_key] = res
             return res[0][j]
-        if len(breakpoints) == 1 and len(breakpoints[0]) <= 8:
-            return self._piecewise_linear(np.asarray(breakpoints[0], float), values, xs[0])
-        cache_key = (key, id(values))
+        if interpolation == "linear" and len(breakpoints) == 1 and len(breakpoints[0]) <= 8:
+            b = np.asarray(breakpoints[0], float)
+            return self._piecewise_linear(b, values, xs[0], extrapolation)
+        cache_key = (key, id(values), interpolation)
         entry = self._interpolants.get(cache_key)
         if entry is None:
             grid = [np.asarray(b, dtype=float) for b in breakpoints]
-            f = self.ca.interpolant(
-                _safe_name(key), "linear", [list(g) for g in grid], values.ravel(order="F").tolist()
-            )
-            entry = (f, values)  # keep values alive: id() stays unique
+            fj = self._interpolant(key, grid, values.ravel(order="F"), interpolation)
+            entry = (fj, grid, values)  # keep values alive: id() stays unique
             self._interpolants[cache_key] = entry
-        f = entry[0]
-        args = [
-            self.clamp(x, float(b[0]), float(b[-1])) for x, b in zip(xs, breakpoints, strict=True)
-        ]
-        return f(self.ca.vertcat(*args))
+        return self._lookup(entry[0], entry[1], interpolation, extrapolation, xs)
 
-    def _piecewise_linear(self, b: np.ndarray, y: np.ndarray, x):
-        """Short 1-D table in closed form: ``y0 + sum_i (s_i - s_{i-1}) max(0, x - b_i)``."""
-        xc = self.clamp(x, float(b[0]), float(b[-1]))
+    def _piecewise_linear(self, b: np.ndarray, y: np.ndarray, x, extrapolation: str = "clamp"):
+        """Short 1-D table in closed form: ``y0 + sum_i (s_i - s_{i-1}) max(0, x - b_i)``.
+
+        Without the clamp the formula continues its end segments: linear extrapolation.
+        """
+        xc = x if extrapolation == "linear" else self.clamp(x, float(b[0]), float(b[-1]))
         slopes = np.diff(y) / np.diff(b)
         out = float(y[0]) + float(slopes[0]) * (xc - float(b[0]))
         for i in range(1, len(slopes)):
@@ -185,8 +246,29 @@ class _NumpyBackend(Backend):
     def clamp(self, x, lo, hi):
         return np.clip(x, lo, hi)
 
-    def table(self, key: str, breakpoints: Sequence[np.ndarray], values: np.ndarray, xs):
-        return interpolate_grid(breakpoints, values, xs)
+    def __init__(self) -> None:
+        self._splines: dict[int, tuple[Any, np.ndarray]] = {}
+
+    def table(
+        self,
+        key: str,
+        breakpoints: Sequence[np.ndarray],
+        values: np.ndarray,
+        xs,
+        interpolation: str = "linear",
+        extrapolation: str = "clamp",
+    ):
+        if extrapolation not in EXTRAPOLATIONS:
+            raise ValueError(f"extrapolation {extrapolation!r} (expected one of {EXTRAPOLATIONS})")
+        if interpolation == "linear":
+            return interpolate_grid(breakpoints, values, xs, extrapolation=extrapolation)
+        if interpolation != "bspline":
+            raise ValueError(f"interpolation {interpolation!r} (expected one of {INTERPOLATIONS})")
+        entry = self._splines.get(id(values))
+        if entry is None:
+            entry = (bspline_of(breakpoints, values), values)  # keep values alive
+            self._splines[id(values)] = entry
+        return evaluate_bspline(entry[0], breakpoints, xs, extrapolation)
 
 
 class _SympyBackend(Backend):
@@ -242,7 +324,15 @@ class _SympyBackend(Backend):
     def clamp(self, x, lo, hi):
         return self.sp.Min(self.sp.Max(x, lo), hi)
 
-    def table(self, key: str, breakpoints: Sequence[np.ndarray], values: np.ndarray, xs):
+    def table(
+        self,
+        key: str,
+        breakpoints: Sequence[np.ndarray],
+        values: np.ndarray,
+        xs,
+        interpolation: str = "linear",
+        extrapolation: str = "clamp",
+    ):
         return self.sp.Function(_safe_name(key))(*xs)
 
 
@@ -251,8 +341,10 @@ def _safe_name(key: str) -> str:
     return out if out and out[0].isalpha() else "T_" + out
 
 
-def interpolate_grid(breakpoints: Sequence[np.ndarray], values: np.ndarray, xs) -> np.ndarray:
-    """Vectorized N-D multilinear interpolation, clamped at the grid edges.
+def interpolate_grid(
+    breakpoints: Sequence[np.ndarray], values: np.ndarray, xs, extrapolation: str = "clamp"
+) -> np.ndarray:
+    """Vectorized N-D multilinear interpolation, clamped or extrapolated at the grid edges.
 
     Parameters
     ----------
@@ -262,12 +354,15 @@ def interpolate_grid(breakpoints: Sequence[np.ndarray], values: np.ndarray, xs) 
         Array of shape ``tuple(len(b) for b in breakpoints)``.
     xs
         One array (or scalar) per axis; they broadcast together.
+    extrapolation
+        ``"clamp"`` (inputs clamped to the grid) or ``"linear"`` (the edge cell's multilinear
+        formula continued, as CasADi's linear interpolant and the Stevens & Lewis Fortran do).
     """
     xs = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in xs])
     idx, wts = [], []
     for x, b in zip(xs, breakpoints, strict=True):
         b = np.asarray(b, dtype=float)
-        xc = np.clip(x, b[0], b[-1])
+        xc = x if extrapolation == "linear" else np.clip(x, b[0], b[-1])
         i = np.clip(np.searchsorted(b, xc, side="right") - 1, 0, len(b) - 2)
         t = (xc - b[i]) / (b[i + 1] - b[i])
         idx.append(i)
@@ -283,8 +378,56 @@ def interpolate_grid(breakpoints: Sequence[np.ndarray], values: np.ndarray, xs) 
     return out
 
 
+def bspline_of(breakpoints: Sequence[np.ndarray], values: np.ndarray):
+    """SciPy ``NdBSpline`` interpolating ``values`` on the grid (CasADi's ``bspline`` knots).
+
+    The coefficients are those of ``make_interp_spline`` (not-a-knot) applied along each axis in
+    turn, which is the unique tensor-product spline on those knots through the grid values.
+    """
+    from scipy.interpolate import NdBSpline, make_interp_spline
+
+    c = np.asarray(values, dtype=float)
+    knots = []
+    degrees = bspline_degrees(breakpoints)
+    for ax, (b, k) in enumerate(zip(breakpoints, degrees, strict=True)):
+        sp = make_interp_spline(np.asarray(b, dtype=float), c, k=k, axis=ax)
+        c = np.moveaxis(sp.c, 0, ax)
+        knots.append(sp.t)
+    return NdBSpline(tuple(knots), c, tuple(degrees))
+
+
+def evaluate_bspline(spline, breakpoints: Sequence[np.ndarray], xs, extrapolation: str):
+    """Value of ``spline`` at ``xs`` (broadcast), clamped or linearly extrapolated outside."""
+    xs = np.broadcast_arrays(*[np.asarray(x, dtype=float) for x in xs])
+    shape = xs[0].shape
+    full = np.stack([x.ravel() for x in xs], axis=-1)
+    lo = np.array([float(b[0]) for b in breakpoints])
+    hi = np.array([float(b[-1]) for b in breakpoints])
+    xc = np.clip(full, lo, hi)
+    out = spline(xc)
+    if extrapolation == "linear":
+        d = full - xc
+        for i in range(full.shape[1]):
+            sel = d[:, i] != 0.0
+            if np.any(sel):
+                nu = tuple(int(j == i) for j in range(full.shape[1]))
+                out[sel] = out[sel] + spline(xc[sel], nu=nu) * d[sel, i]
+    return out.reshape(shape)
+
+
 CASADI = CasadiBackend()
 NUMPY = _NumpyBackend()
 SYMPY = _SympyBackend()
 
-__all__ = ["CASADI", "NUMPY", "SYMPY", "Backend", "CasadiBackend", "interpolate_grid"]
+__all__ = [
+    "CASADI",
+    "EXTRAPOLATIONS",
+    "INTERPOLATIONS",
+    "NUMPY",
+    "SYMPY",
+    "Backend",
+    "CasadiBackend",
+    "bspline_of",
+    "evaluate_bspline",
+    "interpolate_grid",
+]

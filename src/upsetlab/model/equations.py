@@ -284,8 +284,11 @@ class AircraftEquations:
         self.params_steady = parameters_of(spec, steady=True)
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
 
-    def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray]]:
-        """``(breakpoints, values)`` of every aerodynamic table (for grouped lookups)."""
+    def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray, str, str]]:
+        """``(breakpoints, values, interpolation, extrapolation)`` of every aerodynamic table.
+
+        (For grouped lookups: equal grids with equal modes share one interpolant.)
+        """
         grids = []
         groups = [self.spec.aerodynamics.coefficients]
         groups += [case.coefficients for case in self.spec.damage]
@@ -293,7 +296,7 @@ class AircraftEquations:
             for comps in coefficients.values():
                 for comp in comps:
                     if isinstance(comp, TableComponent):
-                        grids.append(comp.grid)
+                        grids.append(comp.lookup)
         return grids
 
     # -- pieces ---------------------------------------------------------------------------------
@@ -374,7 +377,10 @@ class AircraftEquations:
                     power = pcmd
                 tab = th.thrust_table()
                 bps, vals = tab.grid
-                t = ops.table(f"{eng.name}_thrust_table", bps, vals, [power, h, mach])
+                t = ops.table(
+                    f"{eng.name}_thrust_table", bps, vals, [power, h, mach],
+                    "linear", tab.extrapolation,
+                )  # fmt: skip
             thrusts.append(factor * t)
         return thrusts, aux_dot
 

@@ -216,7 +216,9 @@ class TableThrust(_Strict):
     """Throttle -> power -> thrust(power, altitude, Mach) by tables.
 
     ``power_map`` is piecewise linear ``throttle -> power``; ``thrust`` is a 3-D table with
-    axes (power, altitude, mach), interpolated linearly and clamped. With a ``lag``, power
+    axes (power, altitude, mach), interpolated linearly and clamped at its edges
+    (``extrapolation: clamp``, the default) or continued linearly beyond them (``linear``, as
+    the Stevens & Lewis Fortran does in altitude and Mach). With a ``lag``, power
     follows the commanded power dynamically in simulation; steady analyses take it at its
     commanded value.
     """
@@ -229,6 +231,7 @@ class TableThrust(_Strict):
     mach: Annotated[list[FiniteFloat], Field(min_length=2)]
     thrust: Any
     lag: Annotated[FirstOrderLag | StevensLewisLag, Field(discriminator="kind")] | None = None
+    extrapolation: Literal["clamp", "linear"] = "clamp"
 
     @model_validator(mode="after")
     def _check(self) -> TableThrust:
@@ -248,6 +251,7 @@ class TableThrust(_Strict):
             inputs=["power", "altitude", "mach"],
             breakpoints=[self.power, self.altitude, self.mach],
             values=self.thrust,
+            extrapolation=self.extrapolation,
         )
         return self
 
@@ -257,6 +261,7 @@ class TableThrust(_Strict):
             inputs=["power", "altitude", "mach"],
             breakpoints=[self.power, self.altitude, self.mach],
             values=self.thrust,
+            extrapolation=self.extrapolation,
         )
 
 

@@ -63,6 +63,9 @@ def table(
     breakpoints: Sequence[Sequence[float]],
     values: Any,
     multiplier: dict[str, Any] | list[dict[str, Any]] | None = None,
+    *,
+    interpolation: str = "linear",
+    extrapolation: str = "clamp",
 ) -> dict[str, Any]:
     """A table component as plain data (angles as the file declares them)."""
     comp: dict[str, Any] = {
@@ -71,6 +74,8 @@ def table(
         "inputs": list(inputs),
         "breakpoints": [as_list(b) for b in breakpoints],
         "values": as_list(values),
+        "interpolation": interpolation,
+        "extrapolation": extrapolation,
     }
     if multiplier is not None:
         comp["multiplier"] = [multiplier] if isinstance(multiplier, dict) else list(multiplier)

@@ -127,11 +127,18 @@ def _check_numeric_array(values: Any, path: str = "values") -> None:
 
 
 class TableComponent(_Strict):
-    """Gridded table with N-D multilinear interpolation, clamped at the edges.
+    """Gridded N-D table.
 
     ``values`` is a nested list whose shape is ``[len(b) for b in breakpoints]`` (first index
     along the first input). An optional ``multiplier`` polynomial multiplies the table, which
     writes damping terms (``CXq(alpha) * q_hat``) and factors such as ``(1 - beta^2)``.
+
+    ``interpolation`` is ``linear`` (multilinear, the default) or ``bspline`` (the cubic
+    tensor-product B-spline through the grid values, not-a-knot; C2 inside the grid, so
+    continuation meets no breakpoint kinks). ``extrapolation`` beyond the grid is ``clamp``
+    (inputs held at the edge: constant value, zero derivative; the default) or ``linear`` (the
+    edge cells continued linearly, as the Stevens & Lewis Fortran does; a B-spline continues
+    with its edge value and gradient). See :mod:`upsetlab.model.backend`.
     """
 
     kind: Literal["table"] = "table"
@@ -141,6 +148,8 @@ class TableComponent(_Strict):
     values: Any
     multiplier: list[Monomial] | None = None
     scale: FiniteFloat = 1.0
+    interpolation: Literal["linear", "bspline"] = "linear"
+    extrapolation: Literal["clamp", "linear"] = "clamp"
 
     @model_validator(mode="after")
     def _check(self) -> TableComponent:
@@ -170,6 +179,12 @@ class TableComponent(_Strict):
         return self
 
     @cached_property
+    def lookup(self) -> tuple[list[np.ndarray], np.ndarray, str, str]:
+        """Breakpoints, values, interpolation and extrapolation (for grouped lookups)."""
+        bps, vals = self.grid
+        return bps, vals, self.interpolation, self.extrapolation
+
+    @cached_property
     def grid(self) -> tuple[list[np.ndarray], np.ndarray]:
         """Breakpoints and values as arrays."""
         return [np.asarray(b, dtype=float) for b in self.breakpoints], np.asarray(
@@ -185,7 +200,12 @@ class TableComponent(_Strict):
     def evaluate(self, ops, env: dict[str, Any]):
         bps, vals = self.grid
         value = ops.table(
-            self.name or "table_" + "_".join(self.inputs), bps, vals, [env[n] for n in self.inputs]
+            self.name or "table_" + "_".join(self.inputs),
+            bps,
+            vals,
+            [env[n] for n in self.inputs],
+            self.interpolation,
+            self.extrapolation,
         )
         if self.multiplier is not None:
             value = value * _eval_monomials(ops, env, self.multiplier)
@@ -202,6 +222,8 @@ class TableComponent(_Strict):
             values=self.values,
             multiplier=None if self.multiplier is None else _convert_terms(self.multiplier, k),
             scale=self.scale,
+            interpolation=self.interpolation,
+            extrapolation=self.extrapolation,
         )
 
 
