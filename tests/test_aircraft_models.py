@@ -23,12 +23,13 @@ def test_f16_published_trim_is_an_equilibrium(f16_tables):
     s = f16_tables.steady
     x, u = f16_trim_state(f16_tables)
     f = dict(zip(s.states, s.f(x, u), strict=True))
-    assert abs(f["u"]) < 0.05  # ft/s^2 (measured 0.0012)
-    # measured 0.060 ft/s^2: the book's trim is printed to 4 digits (alpha 0.03691 rad); this
-    # residual is an alpha offset of 1.2e-4 rad (dCZ/dalpha qS/m = 508 ft/s^2/rad), within
-    # that rounding and the book's simplex trim tolerance. Our own trim closes it to 1e-10.
-    assert abs(f["w"]) < 0.065
-    assert abs(math.degrees(f["q"])) < 0.01  # deg/s^2 (measured 1.6e-4)
+    assert abs(f["u"]) < 0.005  # ft/s^2 (measured 0.0012)
+    # measured 3.7e-4 ft/s^2 with the book's tables (CZtab(5 deg) = -0.416, corrected data):
+    # our trim is alpha 0.036911 rad, so the printed 0.03691 is 1e-6 rad off, i.e.
+    # dCZ/dalpha qS/m (508 ft/s^2/rad) * 1e-6 = 5e-4 ft/s^2: the print rounding. (The old
+    # transcription, CZtab(5) = -0.415, gave 0.060 here, an alpha offset of 1.2e-4 rad.)
+    assert abs(f["w"]) < 0.002
+    assert abs(math.degrees(f["q"])) < 0.001  # deg/s^2 (measured 1.6e-4)
     assert f["p"] == 0.0 and f["r"] == 0.0 and f["v"] == 0.0  # symmetric flight stays so
     out = s.outputs_of(x, u)
     assert out["V"] == pytest.approx(502.0, rel=1e-14)

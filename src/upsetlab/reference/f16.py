@@ -22,9 +22,9 @@ from upsetlab.reference._common import (
     odd_extension,
     polynomial,
     search,
-    table,
     term,
 )
+from upsetlab.reference._common import table as _table
 from upsetlab.reference._paths import refdata_file
 
 F16_FILE = ("f16_stevens_lewis", "stevens_lewis_f16_tables.txt")
@@ -180,6 +180,11 @@ def f16_tables(path: str | Path | None = None) -> F16Tables:
     return _load_tables(p.resolve(), p.stat().st_mtime)
 
 
+def table(*args: Any, **kw: Any) -> dict[str, Any]:
+    """A table of the book: linear inside, linear extrapolation beyond the edges (its Fortran)."""
+    return _table(*args, extrapolation="linear", **kw)
+
+
 def f16_stevens_lewis(xcg: float = 0.35, *, path: str | Path | None = None) -> AircraftSpec:
     """The Stevens & Lewis F-16 as an :class:`AircraftSpec` named ``f16_tables``.
 
@@ -195,7 +200,10 @@ def f16_stevens_lewis(xcg: float = 0.35, *, path: str | Path | None = None) -> A
     -------
     AircraftSpec
         Body-axis aerodynamics exactly as the book's formulas (without the cg-transfer terms,
-        which the equations of motion apply), with the two known DAMP typos corrected.
+        which the equations of motion apply), with the two known DAMP typos corrected. Every
+        table, the engine's too, interpolates linearly inside and extrapolates linearly beyond
+        its edges, as the book's Fortran does (its index clamping ``K = -1 .. 8`` keeps the edge
+        cell and lets the weight leave [0, 1]): Table 3.6-2 at 130 ft/s has alpha 45.6 deg.
 
     Notes
     -----
@@ -321,8 +329,9 @@ def f16_stevens_lewis(xcg: float = 0.35, *, path: str | Path | None = None) -> A
         "provenance": (
             f"{'/'.join(F16_FILE)} (numbers from stanleybak/AeroBenchVVPython, transcribing "
             "Stevens & Lewis App. A; data from Nguyen et al., NASA TP-1538, 1979). "
-            f"Typos corrected (after Morelli): {fixes}. Tables clamp at their edges where the "
-            "book extrapolates; the book's cg-transfer terms CZ*(xcgr-xcg) and "
+            f"Typos corrected (after Morelli): {fixes}. Tables interpolate linearly and "
+            "extrapolate linearly beyond their edges, as the book's Fortran; the book's "
+            "cg-transfer terms CZ*(xcgr-xcg) and "
             "-CY*(xcgr-xcg)*cbar/b are left to the equations of motion."
         ),
         "units": {"system": "US", "angles": "deg"},
@@ -390,6 +399,7 @@ def f16_stevens_lewis(xcg: float = 0.35, *, path: str | Path | None = None) -> A
                     "mach": as_list(t.mach),
                     "thrust": as_list(thrust),
                     "lag": {"kind": "stevens-lewis"},
+                    "extrapolation": "linear",
                 },
             }
         ],
