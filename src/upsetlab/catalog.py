@@ -32,11 +32,15 @@ def _reference_entries() -> list[ModelEntry]:
 
     return [
         ModelEntry("f16-tables", "reference",
-                   "F-16, Stevens & Lewis tables (NASA TP-1538 subset), alpha -10..45 deg",
+                   "F-16, Stevens & Lewis tables (NASA TP-1538 subset), alpha -10..45 deg, "
+                   "linear beyond (the book's Fortran)",
                    ref.f16_stevens_lewis),
         ModelEntry("gtm-tables", "reference",
-                   "NASA GTM T2 5.5% subscale, DesignSim aerodynamic tables",
+                   "NASA GTM T2 5.5% subscale, DesignSim aerodynamic tables (+6 damage cases)",
                    ref.gtm_designsim),
+        ModelEntry("gtm-tables-smooth", "reference",
+                   "GTM DesignSim tables through cubic B-splines (smooth, for continuation)",
+                   lambda: ref.gtm_designsim(interpolation="bspline")),
         ModelEntry("nesc-brick", "reference", "NESC check case 2 tumbling brick (no damping)",
                    lambda: ref.nesc_brick(damping=False)),
         ModelEntry("nesc-brick-damped", "reference", "NESC check case 3 tumbling brick, damped",

@@ -52,6 +52,28 @@ class GTMTables:
     rates: dict[str, tuple[list[float], list[float], np.ndarray]] = field(default_factory=dict)
     rate_offsets: dict[str, float] = field(default_factory=dict)
     sym_nonzero: int = 0
+    aileron_left: np.ndarray | None = None  # [alpha, beta, ail, 6] the left (mirrored) part
+    damage: GTMDamage | None = None
+
+
+@dataclass
+class GTMDamage:
+    """``dC6_damage`` of the aero database (angles deg; case index last but one).
+
+    ``base[alpha, beta, case, 6]`` increments of the six coefficients; ``scale[alpha, case,
+    rate, 6]`` factors on the oscillatory-rate tables ``dC3_p/q/r`` (rate = p, q, r);
+    ``inc[alpha, case, rate, 6]`` derivative increments (per unit ``p_hat``, ``q_hat``,
+    ``r_hat``).
+    """
+
+    cases: list[str]
+    alpha: list[float]
+    beta: list[float]
+    base: np.ndarray
+    scale_alpha: list[float]
+    scale: np.ndarray
+    inc_alpha: list[float]
+    inc: np.ndarray
 
 
 def _struct(mat: dict[str, Any], name: str, path: Path) -> Any:
@@ -118,6 +140,32 @@ def _load_tables(path: Path, mtime: float) -> GTMTables:
     pos = sign * rdata[:, ib, -2::-1, :]  # value at +r = mirror of value at (-beta, -r)
     rudder = np.concatenate([rdata, pos], axis=2)
 
+    left = sign * right[:, ib, :, :][:, :, ia, :]
+
+    dmg = _struct(mat, "dC6_damage", path)
+    try:
+        damage = GTMDamage(
+            cases=[str(c) for c in np.atleast_1d(dmg.cases)],
+            alpha=_axis(dmg.bas, "alpha"),
+            beta=_axis(dmg.bas, "beta"),
+            base=np.asarray(dmg.bas.data, dtype=float),
+            scale_alpha=_axis(dmg.ddscale, "alpha"),
+            scale=np.asarray(dmg.ddscale.data, dtype=float),
+            inc_alpha=_axis(dmg.ddinc, "alpha"),
+            inc=np.asarray(dmg.ddinc.data, dtype=float),
+        )
+    except AttributeError as exc:
+        raise ReferenceDataError(f"{path}: dC6_damage lacks a field ({exc})") from None
+    n = len(damage.cases)
+    want = {
+        "bas": (damage.base.shape, (len(damage.alpha), len(damage.beta), n, 6)),
+        "ddscale": (damage.scale.shape, (len(damage.scale_alpha), n, 3, 6)),
+        "ddinc": (damage.inc.shape, (len(damage.inc_alpha), n, 3, 6)),
+    }
+    for name, (got, expected) in want.items():
+        if got != expected:
+            raise ReferenceDataError(f"{path}: dC6_damage.{name} shape {got}, expected {expected}")
+
     rates: dict[str, tuple[list[float], list[float], np.ndarray]] = {}
     offsets: dict[str, float] = {}
     for name, rate_axis in (("dC3_p", "phat"), ("dC3_q", "qhat"), ("dC3_r", "rhat")):
@@ -144,6 +192,8 @@ def _load_tables(path: Path, mtime: float) -> GTMTables:
         rates=rates,
         rate_offsets=offsets,
         sym_nonzero=sym_nonzero,
+        aileron_left=left,
+        damage=damage,
     )
 
 
@@ -240,8 +290,125 @@ def gtm_max_total_thrust(params: GTMParameters | None = None) -> float:
     return 2.0 * thrust[-1]
 
 
+#: The DesignSim damage cases (``dC6_damage.cases`` order): our name, the label in the file,
+#: and the surfaces ``DamageModels_T2.m`` switches off (gain 0) with it. Flaps and the
+#: stabilizer are not effectors here (held at 0, where their tables give 0), so losing them
+#: changes nothing; the left elevator is two of the four segments that each give 0.25 of
+#: ``dC3_ele``; the left aileron is the mirrored part of the aileron table.
+DAMAGE_CASES: tuple[tuple[str, str, tuple[str, ...]], ...] = (
+    ("rudder", "Rudder Off", ("rudder",)),
+    ("vertical_tail", "Vertical Tail Off", ("rudder",)),
+    ("left_outboard_flap", "Left Outboard Flap Off", ()),
+    ("left_wingtip", "Left Wingtip(25%) Off", ("left aileron",)),
+    ("left_elevator", "Left Elevator Off", ("left elevator segments",)),
+    ("left_stabilizer", "Left Stabilizer Off", ("left elevator segments",)),
+)
+
+_RATE_HAT = {"p": "p_hat", "q": "q_hat", "r": "r_hat"}
+_RATE_OUTS = {"p": LAT3, "q": LONG3, "r": LAT3}
+
+
+def _interp_clamped(x_new: list[float], x: list[float], y: np.ndarray) -> np.ndarray:
+    """``y(x)`` (first axis) at ``x_new``: linear, clamped at the ends (``np.interp``)."""
+    y2 = y.reshape(len(x), -1)
+    out = np.column_stack([np.interp(x_new, x, y2[:, j]) for j in range(y2.shape[1])])
+    return out.reshape((len(x_new),) + y.shape[1:])
+
+
+def gtm_damage_cases(t: GTMTables, *, interpolation: str = "linear") -> list[dict[str, Any]]:
+    """The six ``dC6_damage`` cases as ``damage`` entries of the spec (plain data, degrees).
+
+    DesignSim (``gtm_design.mdl``, block "Dynamic Derivatives / Damaged Case", as generated to C
+    in the public GTM code) computes, for damage case k,
+
+    * ``dC6_dam = bas(alpha, beta, k, :)``, bilinear, clamped at the grid edges;
+    * the rate terms ``ddscale(alpha, k, p, :) .* dC3_p(alpha, p_hat) + (same for q, r)``, the
+      oscillatory-rate tables scaled coefficient by coefficient (``ddscale`` clamped in alpha),
+      in place of the intact aircraft's rate terms;
+    * ``CY += sum_x ddinc(alpha, k, x, CY) * x_hat`` (x = p, q, r; linear, extrapolated in
+      alpha): only the CY slice of ``ddinc`` is used by that block.
+
+    With the surface gains of ``DamageModels_T2.m`` (rudder, left aileron, two elevator
+    segments off). Here the case's increment over the intact model is ``bas + (ddscale - 1) .*
+    dC3 + ddinc_CY . rates`` minus the lost surfaces' table contributions; the product
+    ``(ddscale - 1) * dC3`` is tabulated on the union of the two alpha grids (exact there, linear
+    between). The mass, cg and inertia changes of ``DamageModels_T2.m`` are not aerodynamic and
+    are not included (see ``docs/reference_data.md``).
+    """
+    dmg = t.damage
+    if dmg is None:
+        raise ReferenceDataError(f"{t.path}: the aero database has no dC6_damage")
+    labels = [c.strip() for c in dmg.cases]
+    out = []
+    for name, label, lost in DAMAGE_CASES:
+        if label not in labels:
+            raise ReferenceDataError(f"{t.path}: dC6_damage has no case {label!r} ({labels})")
+        k = labels.index(label)
+        coefs: dict[str, list[dict[str, Any]]] = {}
+
+        def add(c: str, comp: dict[str, Any], coefs=coefs) -> None:
+            coefs.setdefault(c, []).append(comp)
+
+        for ci, c in enumerate(SIX):
+            v = dmg.base[:, :, k, ci]
+            if np.any(v != 0.0):
+                add(c, table(f"{name}_{c}_bas", ["alpha", "beta"], [dmg.alpha, dmg.beta], v,
+                             interpolation=interpolation))  # fmt: skip
+        for ri, rate in enumerate("pqr"):
+            a_rate, r_axis, vals = t.rates[f"dC3_{rate}"]
+            grid = sorted(set(a_rate) | set(dmg.scale_alpha))
+            for j, c in enumerate(_RATE_OUTS[rate]):
+                s = dmg.scale[:, k, ri, SIX.index(c)]
+                if np.all(s == 1.0):
+                    continue
+                s_u = np.interp(grid, dmg.scale_alpha, s)  # DesignSim clamps ddscale in alpha
+                t_u = _interp_clamped(grid, a_rate, vals[..., j])
+                add(c, table(f"{name}_{c}_{rate}_scale", ["alpha", _RATE_HAT[rate]],
+                             [grid, r_axis], (s_u - 1.0)[:, None] * t_u,
+                             interpolation=interpolation))  # fmt: skip
+            inc = dmg.inc[:, k, ri, SIX.index("CY")]
+            if np.any(inc != 0.0):
+                add("CY", table(f"{name}_CY_{rate}_inc", ["alpha"], [dmg.inc_alpha], inc,
+                                {"coefficient": 1.0, "powers": {_RATE_HAT[rate]: 1}},
+                                interpolation=interpolation, extrapolation="linear"))  # fmt: skip
+        ab = [t.alpha, t.beta]
+        for surface in lost:
+            if surface == "rudder":
+                for ci, c in enumerate(SIX):
+                    add(c, table(f"{name}_{c}_rudder_lost", ["alpha", "beta", "rudder"],
+                                 ab + [t.rud], -t.rudder[..., ci],
+                                 interpolation=interpolation))  # fmt: skip
+            elif surface == "left aileron":
+                for ci, c in enumerate(SIX):
+                    add(c, table(f"{name}_{c}_left_aileron_lost", ["alpha", "beta", "aileron"],
+                                 ab + [t.ail], -t.aileron_left[..., ci],
+                                 interpolation=interpolation))  # fmt: skip
+            else:  # two of the four elevator segments
+                for ci, c in enumerate(LONG3):
+                    add(c, table(f"{name}_{c}_left_elevator_lost", ["alpha", "beta", "elevator"],
+                                 ab + [t.elev], -0.5 * t.elevator[..., ci],
+                                 interpolation=interpolation))  # fmt: skip
+        gone = f"; surfaces lost: {', '.join(lost)}" if lost else ""
+        out.append(
+            {
+                "name": name,
+                "description": (
+                    f"{label} (DesignSim dC6_damage case {k + 1}): bas, ddscale and ddinc "
+                    f"increments{gone}; mass/cg/inertia changes of DamageModels_T2.m not included"
+                ),
+                "fraction": 0.0,
+                "coefficients": coefs,
+            }
+        )
+    return out
+
+
 def gtm_designsim(
-    *, mat_path: str | Path | None = None, params_path: str | Path | None = None
+    *,
+    mat_path: str | Path | None = None,
+    params_path: str | Path | None = None,
+    interpolation: str = "linear",
+    damage: bool = True,
 ) -> AircraftSpec:
     """The GTM T2 of GTM_DesignSim as an :class:`AircraftSpec` named ``gtm_tables``.
 
@@ -250,8 +417,19 @@ def gtm_designsim(
     + aileron table (right ``+aileron`` and left ``-aileron`` by mirror symmetry)
     + rudder table (full range by mirror symmetry)
     + ``dC3_p(alpha, p_hat)``, ``dC3_q(alpha, q_hat)``, ``dC3_r(alpha, r_hat)`` less their
-    zero-rate values. Coning (``dC6_w``), spoilers, flaps, gear, stabilizer trim and damage
-    are omitted (see ``docs/reference_data.md``).
+    zero-rate values. Coning (``dC6_w``), spoilers, flaps, gear and stabilizer trim are omitted
+    (see ``docs/reference_data.md``); the six ``dC6_damage`` cases are ``damage`` entries
+    (fraction 0 by default, parameters ``damage.<name>``; see :func:`gtm_damage_cases`).
+
+    Parameters
+    ----------
+    interpolation
+        ``"linear"`` (DesignSim's lookups, the default, model ``gtm_tables``) or ``"bspline"``
+        (the same data through cubic B-splines, model ``gtm_tables_smooth``: C2 inside the
+        grids, so continuation meets no breakpoint kinks). Both clamp at the grid edges, as
+        DesignSim does.
+    damage
+        Include the damage cases.
 
     Notes
     -----
@@ -276,21 +454,26 @@ def gtm_designsim(
     mref = prm.evaluated_vector("ref_cg_ARS")
     thrust_max = gtm_max_total_thrust(prm)
 
+    if interpolation not in ("linear", "bspline"):
+        raise ReferenceDataError(f"interpolation {interpolation!r} is not 'linear' or 'bspline'")
+    mode = {"interpolation": interpolation}
     coefs: dict[str, list[dict[str, Any]]] = {c: [] for c in SIX}
     ab = [t.alpha, t.beta]
     for k, c in enumerate(SIX):
-        coefs[c].append(table(f"{c}_bas", ["alpha", "beta"], ab, t.base[..., k]))
+        coefs[c].append(table(f"{c}_bas", ["alpha", "beta"], ab, t.base[..., k], **mode))
     for k, c in enumerate(LONG3):
         coefs[c].append(
-            table(f"{c}_ele", ["alpha", "beta", "elevator"], ab + [t.elev], t.elevator[..., k])
-        )
+            table(f"{c}_ele", ["alpha", "beta", "elevator"], ab + [t.elev], t.elevator[..., k],
+                  **mode)
+        )  # fmt: skip
     for k, c in enumerate(SIX):
         coefs[c].append(
-            table(f"{c}_ail", ["alpha", "beta", "aileron"], ab + [t.ail], t.aileron[..., k])
-        )
+            table(f"{c}_ail", ["alpha", "beta", "aileron"], ab + [t.ail], t.aileron[..., k],
+                  **mode)
+        )  # fmt: skip
     for k, c in enumerate(SIX):
         coefs[c].append(
-            table(f"{c}_rud", ["alpha", "beta", "rudder"], ab + [t.rud], t.rudder[..., k])
+            table(f"{c}_rud", ["alpha", "beta", "rudder"], ab + [t.rud], t.rudder[..., k], **mode)
         )
     for name, rate, outs in (
         ("dC3_p", "p_hat", LAT3),
@@ -299,7 +482,7 @@ def gtm_designsim(
     ):
         a, r, v = t.rates[name]
         for k, c in enumerate(outs):
-            coefs[c].append(table(f"{c}_{name[-1]}", ["alpha", rate], [a, r], v[..., k]))
+            coefs[c].append(table(f"{c}_{name[-1]}", ["alpha", rate], [a, r], v[..., k], **mode))
 
     def servo(key: str, name: str, convention: str) -> dict[str, Any]:
         bw, rate, up, lo = prm.actuator(key)
@@ -327,13 +510,15 @@ def gtm_designsim(
         )
 
     offsets = ", ".join(f"{k} {v:.3g}" for k, v in t.rate_offsets.items())
+    smooth = interpolation == "bspline"
     data = {
         "schema": "upsetlab.aircraft/1",
-        "name": "gtm_tables",
+        "name": "gtm_tables_smooth" if smooth else "gtm_tables",
         "description": (
             "NASA GTM T2 (5.5 % subscale Generic Transport Model), GTM_DesignSim aero database "
             "(Polynomial Fit Aero database v0.2): base, elevator, aileron, rudder and "
-            "oscillatory-rate tables."
+            "oscillatory-rate tables"
+            + (", interpolated by cubic B-splines (smooth)." if smooth else ".")
         ),
         "provenance": (
             f"{GTM_DIR}/{GTM_MAT} and {GTM_DIR}/{GTM_PARAMS} (nasa/GTM_DesignSim, NOSA 1.3, "
@@ -342,7 +527,9 @@ def gtm_designsim(
             "mirror symmetry; rate tables less their zero-rate values (max |offset| removed: "
             f"{offsets}); dC3_sym is all zero (base lateral data already antisymmetric in "
             f"beta; {t.sym_nonzero} nonzero flags). Omitted: dC6_w (coning), spoilers, flaps, "
-            "landing gear, stabilizer trim (fixed at 0), damage cases."
+            "landing gear, stabilizer trim (fixed at 0). Damage: the six dC6_damage cases "
+            "(bas + ddscale/ddinc rate terms + lost surfaces), fraction parameters "
+            "damage.<name>."
         ),
         "units": {"system": "US", "angles": "deg"},
         "mass": {
@@ -389,7 +576,18 @@ def gtm_designsim(
         "gravity": {"model": "constant", "g": g},
         "atmosphere": {"model": "us1976"},
     }
+    if damage:
+        data["damage"] = gtm_damage_cases(t, interpolation=interpolation)
     return AircraftSpec.from_dict(data, source=str(prm.path))
 
 
-__all__ = ["GTMTables", "gtm_designsim", "gtm_max_total_thrust", "gtm_parameters", "gtm_tables"]
+__all__ = [
+    "DAMAGE_CASES",
+    "GTMDamage",
+    "GTMTables",
+    "gtm_damage_cases",
+    "gtm_designsim",
+    "gtm_max_total_thrust",
+    "gtm_parameters",
+    "gtm_tables",
+]
