@@ -24,6 +24,9 @@ TurnRate = Annotated[str | None, typer.Option("--turn-rate", help="Turn rate psi
 Bank = Annotated[str | None, typer.Option("--bank", help="Bank angle phi, rad (or deg).")]
 Sideslip = Annotated[str | None, typer.Option("--sideslip", help="Sideslip beta, rad (or deg).")]
 Stuck = Annotated[str, typer.Option("--stuck", help="Stuck effectors, e.g. aileron=5deg.")]
+Damage = Annotated[
+    str, typer.Option("--damage", help="Damage fractions 0..1, e.g. vertical_tail=1.")
+]
 Regulate = Annotated[
     str,
     typer.Option(
@@ -91,8 +94,9 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
     return mo.level(V, h)
 
 
-def model_and_params(model: str, stuck: str, set_: str):
-    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values."""
+def model_and_params(model: str, stuck: str, set_: str, damage: str = ""):
+    """The compiled model with ``--stuck``, ``--damage`` and ``--set`` applied, and the
+    parameter values."""
     from upsetlab.catalog import load_spec
     from upsetlab.model.compiled import compile_model
     from upsetlab.modifications import apply_modifications, parse_assignments
@@ -106,7 +110,7 @@ def model_and_params(model: str, stuck: str, set_: str):
                 f"--stuck {name}: position {pos:.6g}{unit} is beyond the effector's limits "
                 f"[{e.min:.6g}, {e.max:.6g}]{unit}"
             )
-    spec, params = apply_modifications(spec, stuck, set_)
+    spec, params = apply_modifications(spec, stuck, set_, damage)
     return compile_model(spec), params
 
 

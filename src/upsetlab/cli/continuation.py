@@ -15,6 +15,7 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    Damage,
     DebugOpt,
     Gamma,
     JsonOpt,
@@ -57,6 +58,7 @@ def run_continuation(
     set_,
     method,
     coordination,
+    damage="",
 ):
     """Build the motion from the options and continue it (shared by the CLI commands)."""
     from upsetlab.bifurcation.trim_branch import continue_trim
@@ -69,7 +71,7 @@ def run_continuation(
         raise InputError("--from and --to: both ends of the parameter range are required")
     if a == b:
         raise InputError(f"--from/--to: the range [{a}, {b}] is empty")
-    cm, params = model_and_params(model, stuck, set_)
+    cm, params = model_and_params(model, stuck, set_, damage)
     speed = _start_speed(param, a, speed)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination)
     lo, hi = min(a, b), max(a, b)
@@ -106,6 +108,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Annotated[str, typer.Option("--method", help=", ".join(METHODS))] = "arclength",
@@ -136,6 +139,7 @@ def register(app: typer.Typer) -> None:
             set_,
             method,
             coordination,
+            damage,
         )
         if plot is not None:
             names = [v.strip() for v in variables.split(",") if v.strip()]

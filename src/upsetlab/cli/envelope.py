@@ -16,6 +16,7 @@ from typing import Annotated, Any
 import typer
 
 from upsetlab.cli.common import (
+    Damage,
     DebugOpt,
     JsonOpt,
     SetOpt,
@@ -43,6 +44,7 @@ def register(app: typer.Typer) -> None:
         ),
         y_range: Annotated[str, typer.Option("--y-range", help="low,high.")] = "-0.1,0.1",
         stuck: Stuck = "",
+        damage: Damage = "",
         set_: SetOpt = "",
         speed: Annotated[
             str | None, typer.Option("--speed", help="V when it is not an axis.")
@@ -77,7 +79,7 @@ def register(app: typer.Typer) -> None:
             nxg, nyg = (int(v) for v in grid.lower().split("x"))
         except ValueError:
             raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
-        cm, params = model_and_params(model, stuck, set_)
+        cm, params = model_and_params(model, stuck, set_, damage)
         motion = None
         if regulate.strip() or speed is not None:
             motion = build_motion(

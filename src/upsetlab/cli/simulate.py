@@ -29,6 +29,9 @@ def simulate(
     dt: Annotated[float, typer.Option(help="Step (rk4) or output interval, s.")] = 0.01,
     method: Annotated[str, typer.Option(help="rk4, RK45, DOP853, LSODA, Radau, BDF.")] = "rk4",
     stuck: Annotated[str, typer.Option(help="Stuck effectors, e.g. 'aileron=5deg'.")] = "",
+    damage: Annotated[
+        str, typer.Option("--damage", help="Damage fractions 0..1, e.g. 'vertical_tail=1'.")
+    ] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
     jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
@@ -45,7 +48,7 @@ def simulate(
 
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")
-    spec, params = apply_modifications(load_spec(model), stuck, set_)
+    spec, params = apply_modifications(load_spec(model), stuck, set_, damage)
     cm = compile_model(spec)
     x0 = parse_assignments(initial, "--initial")
     u = parse_assignments(controls, "--controls")

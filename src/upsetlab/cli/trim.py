@@ -16,6 +16,7 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    Damage,
     DebugOpt,
     Gamma,
     JsonOpt,
@@ -34,10 +35,10 @@ from upsetlab.errors import InputError
 
 
 def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, regulate, set_,
-              method, coordination):  # fmt: skip
+              method, coordination, damage=""):  # fmt: skip
     from upsetlab.analysis.trim import trim
 
-    cm, params = model_and_params(model, stuck, set_)
+    cm, params = model_and_params(model, stuck, set_, damage)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
                           coordination)  # fmt: skip
     return trim(cm, motion, method=method, params=params)
@@ -56,6 +57,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
@@ -65,7 +67,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Trim a model to a steady motion (level, climb, turn, sideslip or general)."""
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
         if json_out:
             echo_json(res.to_dict())
         else:
@@ -87,6 +89,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
@@ -108,7 +111,7 @@ def register(app: typer.Typer) -> None:
         from upsetlab.analysis.lpv import lpv_family
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
