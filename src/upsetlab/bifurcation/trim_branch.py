@@ -12,7 +12,11 @@ engine of :mod:`upsetlab.continuation` on the equilibrium function of
 * every crossing of an effector limit located (kind ``"actuator-limit"``) and every point
   beyond a limit flagged, so the usable part of the curve is visible;
 * at every fold and branch point (singular ``J = [[A, B], [C, D]]``) the control-bifurcation
-  diagnosis of Theorem 2.3 (:func:`upsetlab.bifurcation.classify.diagnose`).
+  diagnosis of Theorem 2.3 (:func:`upsetlab.bifurcation.classify.diagnose`);
+* honest stops on table models: a branch that leaves the range of the tables in an input
+  (beyond it every clamped table is constant in that input) stops there, at a located
+  ``"table-range"`` point; a branch whose tangent lies in unknowns on which the equations no
+  longer depend (vanishing columns of ``DF``) stops with that reason instead of running on.
 """
 
 from __future__ import annotations
@@ -43,7 +47,8 @@ class TrimSpecialPoint:
     """A located special point of a trim branch.
 
     ``kind`` is ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"actuator-limit"``,
-    ``"validity-limit"`` (the aerodynamic model's identified range), ``"event"`` or
+    ``"validity-limit"`` (the aerodynamic model's identified range), ``"table-range"`` (the
+    branch leaves the range of the clamped tables in an input), ``"event"`` or
     ``"endpoint"``; ``info["outside_validity"]`` marks points found where the model
     extrapolates; ``info`` holds its numbers (Hopf frequency; which effector
     reached which limit; the fold coefficient); ``diagnosis`` the control-bifurcation
@@ -65,6 +70,8 @@ class TrimSpecialPoint:
             return f"{self.info.get('effector')} {self.info.get('bound')}"
         if self.kind == "validity-limit":
             return f"model range {self.info.get('variable')} {self.info.get('bound')}"
+        if self.kind == "table-range":
+            return f"table range {self.info.get('variable')} {self.info.get('bound')}"
         if self.kind == "hopf":
             return "Hopf"
         if self.kind in ("fold", "branch-point"):
@@ -327,6 +334,7 @@ def continue_trim(
     free: Sequence[str] | None = None,
     options: Mapping[str, Any] | None = None,
     initial_guess: Any = None,
+    stop_at_table_edges: bool = True,
 ) -> TrimBranch:
     """Continue the trims of ``motion`` in ``parameter`` over ``mu_range``.
 
@@ -354,6 +362,10 @@ def continue_trim(
         Overrides of :class:`upsetlab.continuation.ContinuationOptions` fields.
     initial_guess
         First guess of the starting trim.
+    stop_at_table_edges
+        Stop where the branch leaves the range of the clamped tables in an input (see
+        :func:`table_ranges`; a located ``"table-range"`` point). Independently, a branch that
+        runs along unknowns the equations do not depend on always stops.
 
     Returns
     -------
@@ -425,6 +437,10 @@ def continue_trim(
             span = b - a
             events[f"validity:{name}:max"] = lambda y, mu, f=fn, b=b, s=span: (f(y, mu) - b) / s
             events[f"validity:{name}:min"] = lambda y, mu, f=fn, a=a, s=span: (f(y, mu) - a) / s
+    # the range of the clamped tables: beyond it the model no longer depends on the input
+    ranges = table_ranges(model) if stop_at_table_edges else {}
+    table_events = _table_events(model, eq, ranges, mapper, kind, parameter)
+    events.update(table_events)
     mu_scale = max(abs(mu0), 0.1 * (hi - lo), 1e-6)
     opts = {
         "events": events,
@@ -433,8 +449,13 @@ def continue_trim(
         "max_steps": 600,
         # aircraft trim surfaces fold tightly near the stall: long steps can jump sheets
         "ds_max": 0.05,
+        "stop_at": tuple(f"event:{name}" for name in table_events),
+        "stop_check": _degenerate_direction_check(model, eq, mapper, mu_scale, parameter),
     }
-    opts.update(options or {})
+    user = dict(options or {})
+    if "stop_at" in user:
+        user["stop_at"] = tuple(user["stop_at"]) + opts["stop_at"]
+    opts.update(user)
     copts = ContinuationOptions(**opts)
     br = continuation(
         F,
@@ -446,9 +467,111 @@ def continue_trim(
         options=copts,
         stability=mapper.traceable_stability(),
     )
-    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
+    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity, ranges)
     result.time = time.perf_counter() - t0
     return result
+
+
+def table_ranges(model: CompiledModel) -> dict[str, tuple[float, float]]:
+    """Inputs on which the model depends only through clamped tables, with the widest range.
+
+    Beyond ``range[input]`` every table of the input (base aerodynamics and damage cases) is
+    constant in it, so the model no longer depends on the input there. Inputs that a
+    polynomial, a table multiplier or a linearly extrapolated table also reads are absent (the
+    model keeps depending on them), as are inputs of no table.
+    """
+    from upsetlab.model.aero import TableComponent
+
+    spec = model.spec
+    groups = [spec.aerodynamics.coefficients] + [c.coefficients for c in spec.damage]
+    box: dict[str, tuple[float, float]] = {}
+    unbounded: set[str] = set()
+    for coefficients in groups:
+        for comps in coefficients.values():
+            for comp in comps:
+                if not isinstance(comp, TableComponent) or comp.extrapolation != "clamp":
+                    unbounded |= comp.input_names()
+                    continue
+                for t in comp.multiplier or []:
+                    unbounded |= set(t.powers)
+                for name, b in zip(comp.inputs, comp.breakpoints, strict=True):
+                    lo, hi = box.get(name, (math.inf, -math.inf))
+                    box[name] = (min(lo, b[0]), max(hi, b[-1]))
+    return {k: v for k, v in box.items() if k not in unbounded}
+
+
+def _table_events(model, eq, ranges, mapper, kind: str, parameter: str) -> dict[str, Any]:
+    """Located events where the branch leaves ``ranges`` in an input it can move."""
+    s = model.steady
+    geo = model.spec.geometry
+    vmin = model.spec.aerodynamics.min_airspeed
+    nst = len(UNKNOWN_STATES)
+    ix = {n: UNKNOWN_STATES.index(n) for n in ("u", "v", "w", "p", "q", "r")}
+
+    def speed(y):
+        return max(math.sqrt(float(y[ix["u"]] ** 2 + y[ix["v"]] ** 2 + y[ix["w"]] ** 2)), vmin)
+
+    value_of: dict[str, Any] = {
+        "alpha": lambda y, mu: math.atan2(float(y[ix["w"]]), float(y[ix["u"]])),
+        "beta": lambda y, mu: math.atan2(
+            float(y[ix["v"]]), math.hypot(float(y[ix["u"]]), float(y[ix["w"]]))
+        ),
+        "p_hat": lambda y, mu: float(y[ix["p"]]) * geo.b / (2.0 * speed(y)),
+        "q_hat": lambda y, mu: float(y[ix["q"]]) * geo.cbar / (2.0 * speed(y)),
+        "r_hat": lambda y, mu: float(y[ix["r"]]) * geo.b / (2.0 * speed(y)),
+    }
+    for j, name in enumerate(eq.free):
+        eff_key = f"{name}.effectiveness"
+        k_eff = float(eq.p[s.index_p[eff_key]])
+        if kind == "param" and parameter == eff_key:
+            value_of[name] = lambda y, mu, i=nst + j: float(mu) * float(y[i])
+        else:
+            value_of[name] = lambda y, mu, i=nst + j, k=k_eff: k * float(y[i])
+    if kind == "held":
+        value_of[parameter] = lambda y, mu: float(mu)
+    events: dict[str, Any] = {}
+    for name, fn in value_of.items():
+        if name not in ranges:
+            continue
+        a, b = ranges[name]
+        span = b - a
+        events[f"table:{name}:max"] = lambda y, mu, f=fn, b=b, s=span: (f(y, mu) - b) / s
+        events[f"table:{name}:min"] = lambda y, mu, f=fn, a=a, s=span: (f(y, mu) - a) / s
+    return events
+
+
+def _degenerate_direction_check(
+    model, eq, mapper, mu_scale: float, parameter: str = "mu", share: float = 0.9
+):
+    """``stop_check`` of the engine: stop when the tangent runs along unknowns that ``F``
+    does not depend on (their scaled columns of ``DF`` vanish), e.g. an effector beyond the
+    range of every table it enters. ``share`` is the part of the scaled tangent's squared norm
+    that must lie in such unknowns."""
+    ys = np.asarray(eq.y_scale, dtype=float)
+    es = np.asarray(eq.eq_scale, dtype=float)
+    names = list(UNKNOWN_STATES) + list(eq.free)
+
+    def check(y, mu, t):
+        A, B, C, D = mapper.linear(y, mu)
+        J = np.block([[A, B], [C, D]]) * ys[None, :] / es[:, None]
+        col = np.linalg.norm(J, axis=0)
+        if not np.all(np.isfinite(col)) or col.max() == 0.0:
+            return None
+        dead = col <= 1e-10 * col.max()
+        if not np.any(dead):
+            return None
+        ts = np.asarray(t[: len(ys)], dtype=float) / ys
+        total = float(ts @ ts) + (float(t[len(ys)]) / mu_scale) ** 2
+        if total == 0.0 or float(ts[dead] @ ts[dead]) < share * total:
+            return None
+        which = ", ".join(n for n, d in zip(names, dead, strict=True) if d)
+        return (
+            f"degenerate direction at {parameter}={mu:.10g}: the branch runs along {which}, "
+            "on which the equations no longer "
+            "depend (their columns of DF vanish, e.g. beyond the range of a clamped table)"
+        )
+
+    return check
 
 
 def validity_box(model: CompiledModel) -> dict[str, tuple[float, float]]:
@@ -466,7 +589,9 @@ def validity_box(model: CompiledModel) -> dict[str, tuple[float, float]]:
     return box
 
 
-def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity) -> TrimBranch:
+def _assemble(
+    model, motion, eq, mapper, parameter, method, br, limits, validity, ranges=None
+) -> TrimBranch:
     s = model.steady
     n = len(br.mu)
     X = np.zeros((n, s.nx))
@@ -512,6 +637,14 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 _, var, bound = name.split(":")
                 kind = "validity-limit"
                 info = {"variable": var, "bound": bound, "limit": validity[var][bound == "max"]}
+            elif name.startswith("table:"):
+                _, var, bound = name.split(":")
+                kind = "table-range"
+                info = {
+                    "variable": var,
+                    "bound": bound,
+                    "limit": (ranges or {})[var][bound == "max"],
+                }
             elif ":" in name:
                 eff, bound = name.split(":", 1)
                 kind = "actuator-limit"
@@ -562,6 +695,23 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 converged=bool(sp.converged),
             )
         )
+    stop_reason = br.stop_reason
+    if stop_reason.startswith("stopped at event"):
+        edge = [i for i, sp in enumerate(specials) if sp.kind == "table-range"]
+        if edge:
+            e = specials[edge[-1]]
+            # points located past the edge in the same last step are artifacts of the clamp
+            specials = specials[: edge[-1] + 1] + [
+                sp for sp in specials[edge[-1] + 1 :] if sp.kind == "endpoint"
+            ]
+            var, lim = e.info["variable"], float(e.info["limit"])
+            dims = model.spec.input_dimensions()
+            shown = f"{math.degrees(lim):.6g} deg" if dims.get(var) == "angle" else f"{lim:.6g}"
+            stop_reason = (
+                f"left the range of the tables in {var} ({e.info['bound']} {shown}) at "
+                f"{parameter}={e.mu:.10g}: beyond it the model does not depend on it "
+                "(clamped tables)"
+            )
     return TrimBranch(
         model=model.name,
         parameter=parameter,
@@ -575,7 +725,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
         stable=stable,
         within_limits=within,
         special_points=specials,
-        stop_reason=br.stop_reason,
+        stop_reason=stop_reason,
         free=tuple(eq.free),
         regulated=tuple(eq.regulated),
         limits=limits,

@@ -228,6 +228,11 @@ class Tracker:
         self.nit.append(nit)
         if len(self.Z) >= 2:
             self._detect(len(self.Z) - 2)
+        if self.opts.stop_check is not None and self.stop_requested is None:
+            n = self.problem.n
+            reason = self.opts.stop_check(z[:n].copy(), float(z[n]), t.copy())
+            if reason:
+                self.stop_requested = str(reason)
         if len(self.Z) > 10 and self.stop_requested is None:
             # closed branch: the last step passes (almost) through the start point
             z0, za = self.Z[0] / self.wz, self.Z[-2] / self.wz
@@ -277,7 +282,8 @@ class Tracker:
                     else:
                         return
         self.special.append(sp)
-        if sp.kind in self.opts.stop_at:
+        named = sp.kind == "event" and f"event:{sp.data.get('name')}" in self.opts.stop_at
+        if sp.kind in self.opts.stop_at or named:
             self.stop_requested = f"stopped at {sp.kind} (mu={sp.mu:.12g})"
 
     def _between(self, i: int, z: np.ndarray) -> bool:

@@ -54,7 +54,12 @@ class ContinuationOptions:
         User events: callables ``g(y, mu)`` (or a mapping name -> callable); a sign change of
         g along the branch is located (F = 0, g = 0) and reported as kind ``"event"``.
     stop_at : sequence of str
-        Kinds of special point at which the run stops (e.g. ``("hopf",)``).  Default none.
+        Kinds of special point at which the run stops (e.g. ``("hopf",)``), or
+        ``"event:<name>"`` for one user event.  Default none.
+    stop_check : callable or None
+        ``stop_check(y, mu, t) -> str | None`` called at every accepted point with the unit
+        tangent ``t`` (unscaled, length n + 1); a returned string stops the run with that
+        reason (e.g. the branch runs along a direction the model does not depend on).
     scale : None, "auto" or array
         Scales of the unknowns.  ``"auto"`` (default): ``max(|y_start_i|, 1)``.
     mu_scale : float or None
@@ -83,6 +88,7 @@ class ContinuationOptions:
     detect_bp: bool = True
     events: Sequence[Callable[..., Any]] | Mapping[str, Callable[..., Any]] = ()
     stop_at: Sequence[str] = ()
+    stop_check: Callable[..., Any] | None = None
     scale: Any = "auto"
     mu_scale: float | None = None
     theta: float = 1.0
