@@ -79,6 +79,33 @@ class Plan:
     budgets: dict[str, float] = field(default_factory=dict)  # "CX.aileron": percent override
     effector_ranges: dict[str, tuple[float, float]] = field(default_factory=dict)  # rad
     effector_orders: dict[str, int] = field(default_factory=dict)  # max exponent (default 3)
+    effector_beta_order: int = 3  # beta exponent in the surface increments
+    effector_beta_orders: dict[str, int] = field(default_factory=dict)  # per surface
+    rate_order: int = 3  # exponent of the rate in the rate increments (1: linear tables)
+    piece_terms: dict[str, int] = field(default_factory=dict)  # "CY.aileron": cap per piece
+    force_blend: tuple[str, ...] = ()  # coefficients whose parts are always blended
+    # trims and small-perturbation dynamics live near beta = 0: weight there (least squares
+    # weight 1 + beta_weight * exp(-(beta / beta_width)^2 / 2))
+    beta_weight: float = 0.0
+    beta_width: float = 5 * D
+    effector_weights: dict[str, tuple[float, float]] = field(default_factory=dict)  # k, width
+    # fit the relative error of a coefficient where it is small (drag at low alpha decides the
+    # thrust of fast trims): weight 1 / (|C_static(alpha, beta)| + floor)^2
+    relative_floor: dict[str, float] = field(default_factory=dict)
+    # surfaces whose increments are blended in alpha AND in the deflection: centres (rad) at
+    # the middle of the table's deflection segments, width = blend2_width * spacing
+    blend2: dict[str, list[float]] = field(default_factory=dict)
+    blend2_width: float = 0.3
+    blend_width: float = 0.5  # alpha blends: Gaussian width as a fraction of the spacing
+    blend2_alpha_centers: list[float] = field(default_factory=list)
+    blend2_piece_terms: int = 6
+    # damage increments: identified where damaged flight is analysed (trims, continuation in
+    # the damage fraction), inputs held to that box beyond it; budget in % of the base
+    # coefficient's rms over the whole box
+    damage_alpha: tuple[float, float] = (-5 * D, 30 * D)
+    damage_beta: tuple[float, float] = (-15 * D, 15 * D)
+    damage_budget_percent: float = 1.5
+    damage_max_terms: int = 10  # plain polynomials (every term costs in f, A, B)
     part_centers: dict[str, list[float]] = field(default_factory=dict)  # "CX": denser centers
 
     def erange(self, e) -> tuple[float, float]:
@@ -91,25 +118,42 @@ PLANS = {
         name="gtm",
         loader="gtm_designsim",
         description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF",
-        alpha=(-5 * D, 30 * D),
-        beta=(-10 * D, 10 * D),
-        rates={"p_hat": (-0.075, 0.075), "q_hat": (-0.005, 0.005), "r_hat": (-0.075, 0.075)},
-        blend_centers=[d * D for d in (-5, 4, 10, 15, 21, 30)],
-        part_centers={"CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30)]},
-        effector_ranges={
-            "elevator": (-20 * D, 10 * D),
-            "aileron": (-10 * D, 10 * D),
-            "rudder": (-10 * D, 10 * D),
-        },  # fmt: skip
-        effector_orders={"elevator": 4},
-        max_piece_terms=8,
-        # tighter where the level trims are decided (cheap plain polynomials)
+        alpha=(-5 * D, 85 * D),
+        beta=(-45 * D, 45 * D),
+        rates={"p_hat": (-0.107, 0.107), "q_hat": (-0.0075, 0.0075), "r_hat": (-0.112, 0.112)},
+        blend_centers=[d * D for d in (-5, 4, 11, 17, 24, 32, 42, 54, 68, 85)],
+        budget_percent=2.5,
+        static_beta_order=6,
+        max_piece_terms=14,
+        effector_beta_order=4,
+        effector_orders={"elevator": 4, "aileron": 4, "rudder": 4},
+        relative_floor={"CX": 0.03},
+        blend2={"elevator": [d * D for d in (-25, -15, -5, 5, 15)]},
+        blend2_width=0.15,
+        blend2_alpha_centers=[d * D for d in (-5, 5, 13, 21, 30, 38, 46, 54, 62, 72, 85)],
+        part_centers={
+            "CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
+        },  # the CX bump at 8-14 deg
+        piece_terms={
+            **{f"{c}.{e}": 6 for c in COEFFICIENTS["body"] for e in ("aileron", "rudder")},
+            **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
+            **{f"{c}.elevator": 20 for c in COEFFICIENTS["body"]},
+        },
+        effector_beta_orders={"elevator": 2},
+        beta_weight=9.0,
         budgets={
+            "CX.static": 0.8,
             "CZ.static": 0.3,
-            "CZ.elevator": 0.5,
-            "Cm.static": 0.4,
-            "Cm.elevator": 0.6,
-            "CX.elevator": 1.5,
+            "Cm.static": 0.25,
+            "CX.elevator": 1.0,
+            "CZ.elevator": 0.4,
+            "Cm.elevator": 0.35,
+            "CY.static": 1.0,
+            "Cl.static": 1.0,
+            "Cn.static": 1.0,
+            "CX.q_hat": 1.0,
+            "CZ.q_hat": 1.0,
+            "Cm.q_hat": 1.0,
         },  # fmt: skip
     ),
     "f16": Plan(
@@ -117,12 +161,33 @@ PLANS = {
         loader="f16_stevens_lewis",
         description="F-16 (Stevens & Lewis data), polynomial aerodynamics identified by MOF",
         alpha=(-10 * D, 45 * D),
-        beta=(-20 * D, 20 * D),
+        beta=(-30 * D, 30 * D),
         rates={"p_hat": (-0.1, 0.1), "q_hat": (-0.05, 0.05), "r_hat": (-0.1, 0.1)},
-        blend_centers=[d * D for d in (-10, 5, 20, 32, 45)],
-        part_centers={c: [d * D for d in (-10, 0, 10, 20, 30, 38, 45)] for c in ("Cl", "Cn")},
-        static_beta_order=5,
-        budgets={"CZ.static": 0.3, "CZ.elevator": 0.3, "Cm.static": 0.5, "Cm.elevator": 0.6},
+        # centres at the middle of the 5-deg table segments: the blend follows each segment's
+        # slope there (the stability derivatives), not a global least-squares compromise
+        blend_centers=[d * D for d in np.arange(-7.5, 45, 5.0)],
+        blend_width=0.25,
+        piece_alpha_order=2,
+        rate_order=1,
+        force_blend=("CX", "CZ", "Cm"),
+        static_beta_order=7,
+        effector_orders={"elevator": 4},
+        piece_terms={"CX.elevator": 20, "Cm.elevator": 16, "Cl.static": 20, "Cn.static": 20},
+        beta_weight=4.0,
+        effector_weights={"elevator": (4.0, 6 * D)},  # trims at speed: small deflections
+        relative_floor={"CX": 0.02},
+        # the CX(alpha, de) table is V-shaped at de = 0 (trims at speed sit at de ~ -1 deg):
+        # sharp deflection blending follows each segment's slope
+        blend2={"elevator": [d * D for d in (-18, -6, 6, 18)]},
+        blend2_width=0.15,
+        budgets={
+            "CX.static": 0.3,
+            "CX.elevator": 0.4,
+            "CZ.static": 0.3,
+            "CZ.elevator": 0.3,
+            "Cm.static": 0.4,
+            "Cm.elevator": 0.5,
+        },  # fmt: skip
     ),
 }
 
@@ -173,9 +238,36 @@ def term_magnitude(comp, env) -> np.ndarray:
     if isinstance(comp, PolynomialComponent):
         return _abs_terms(comp.terms, env)
     if isinstance(comp, BlendedPolynomialComponent):
-        ws = comp.weights(NUMPY, env[comp.blend_input])
+        ws = comp.piece_weights(NUMPY, env)
         return sum(w * _abs_terms(p, env) for w, p in zip(ws, comp.pieces, strict=True))
     raise TypeError(type(comp))
+
+
+def _component_dict(comp, box: dict) -> dict:
+    """A fitted component with its validity box and the inputs it holds to the box."""
+    validity = {k: box[k] for k in sorted(comp.input_names()) if k in box}
+    held = {k: v for k, v in validity.items() if k in _nonlinear_inputs(comp)}
+    return comp.model_copy(update={"validity": validity, "saturation": held}).model_dump(
+        mode="json", exclude_none=True
+    )
+
+
+def _nonlinear_inputs(comp) -> set[str]:
+    """Inputs a component must hold to its box: those it is nonlinear in (and the blend input).
+
+    An input that enters only linearly (a damping term ``C(alpha) * q_hat``) extrapolates
+    like the table it was fitted to and cannot blow up; holding it would cut the damping.
+    """
+    if isinstance(comp, PolynomialComponent):
+        pieces = [comp.terms]
+        out: set[str] = set()
+    else:
+        pieces = comp.pieces
+        out = {comp.blend_input}
+    for terms in pieces:
+        for t in terms:
+            out |= {k for k, e in t.powers.items() if e > 1}
+    return out
 
 
 def _grid(*axes):
@@ -196,12 +288,25 @@ def _rms(x) -> float:
 # ------------------------------------------------------------------------------------------
 # fitting one part
 # ------------------------------------------------------------------------------------------
-def _mof_budget(data, inputs, orders, seed, budget, cap):
+def _weights(data, plan: Plan):
+    w = None
+    if plan.beta_weight > 0 and "beta" in data:
+        w = 1.0 + plan.beta_weight * np.exp(-0.5 * (data["beta"] / plan.beta_width) ** 2)
+    for e, (k, width) in plan.effector_weights.items():
+        if e in data:
+            we = 1.0 + k * np.exp(-0.5 * (data[e] / width) ** 2)
+            w = we if w is None else w * we
+    if "_w" in data:
+        w = data["_w"] if w is None else w * data["_w"]
+    return w
+
+
+def _mof_budget(data, inputs, orders, seed, budget, cap, plan: Plan):
     """MOF forward model with the fewest terms whose training rms error is <= budget."""
     from upsetlab.ident import mof
 
     kw = dict(max_total_order=sum(orders.values()), seed=seed, method="forward",
-              sigma_max2=0.0, keep_basis=False)  # fmt: skip
+              sigma_max2=0.0, keep_basis=False, weights=_weights(data, plan))  # fmt: skip
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         path = mof(data, "z", inputs, orders, max_terms=cap, refine=False, **kw)
@@ -242,7 +347,7 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     """Gaussian-blended pieces in alpha, each fitted in alpha - c_i, joint ridge refit."""
     coef = label.split("_")[0]
     centers = list(plan.part_centers.get(label, plan.part_centers.get(coef, plan.blend_centers)))
-    width = 0.5 * (centers[-1] - centers[0]) / (len(centers) - 1)
+    width = plan.blend_width * (centers[-1] - centers[0]) / (len(centers) - 1)
     a = data["alpha"]
     local = dict(orders)
     local["alpha"] = min(orders["alpha"], plan.piece_alpha_order)
@@ -253,7 +358,8 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
         sel = (a >= lo) & (a <= hi)
         sub = {k: v[sel] for k, v in data.items()}
         sub["alpha"] = sub["alpha"] - c  # centred variable
-        res = _mof_budget(sub, inputs, local, seed, budget, plan.max_piece_terms)
+        cap = plan.piece_terms.get(label.replace("_", ".", 1), plan.max_piece_terms)
+        res = _mof_budget(sub, inputs, local, seed, budget, cap, plan)
         pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
     comp = _blended_component(centers, width, pieces, label)
     # joint refit, regularized towards the local fits
@@ -265,17 +371,93 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
         x0.extend(piece[k] for k in keys)
         index.extend((i, k) for k in keys)
     mat = np.hstack(blocks)
+    wts = _weights(data, plan)
+    zr = data["z"]
+    if wts is not None:
+        sw = np.sqrt(wts / wts.mean())
+        mat *= sw[:, None]
+        zr = zr * sw
     scale = np.linalg.norm(mat, axis=0)
     scale[scale == 0] = 1.0
     mat /= scale
     x0 = np.asarray(x0) * scale
     lam = plan.ridge
     lhs = mat.T @ mat + lam * np.eye(mat.shape[1])
-    rhs = mat.T @ data["z"] + lam * x0
+    rhs = mat.T @ zr + lam * x0
     x = np.linalg.solve(lhs, rhs) / scale
     for (i, k), v in zip(index, x, strict=True):
         pieces[i][k] = float(v)
     return _blended_component(centers, width, pieces, label)
+
+
+def _blended2(data, inputs, orders, seed, budget, plan: Plan, label: str, e2: str):
+    """Blended in alpha and in surface ``e2``: local pieces on overlapping (alpha, e2) boxes,
+    each fitted in ``alpha - c_i`` (and raw ``e2``, so every term keeps the seed), then a
+    joint ridge refit with the product weights."""
+    ca = list(plan.blend2_alpha_centers or plan.blend_centers)
+    ce = list(plan.blend2[e2])
+    wa = plan.blend_width * (ca[-1] - ca[0]) / (len(ca) - 1)
+    we = plan.blend2_width * (ce[-1] - ce[0]) / (len(ce) - 1)
+    a, e = data["alpha"], data[e2]
+    local = dict(orders)
+    local["alpha"] = min(orders["alpha"], plan.piece_alpha_order)
+    local[e2] = min(orders[e2], 2)
+
+    def window(cs, i):
+        lo = -math.inf if i == 0 else cs[i - 1] - 0.25 * (cs[i] - cs[i - 1])
+        hi = math.inf if i == len(cs) - 1 else cs[i + 1] + 0.25 * (cs[i + 1] - cs[i])
+        return lo, hi
+
+    pieces: list[dict[tuple, float]] = []
+    for i, c in enumerate(ca):
+        alo, ahi = window(ca, i)
+        for j in range(len(ce)):
+            elo, ehi = window(ce, j)
+            sel = (a >= alo) & (a <= ahi) & (e >= elo) & (e <= ehi)
+            sub = {k: v[sel] for k, v in data.items()}
+            sub["alpha"] = sub["alpha"] - c
+            try:
+                res = _mof_budget(sub, inputs, local, seed, budget, plan.blend2_piece_terms, plan)
+                pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
+            except Exception:  # noqa: BLE001 - a corner box with too few distinct values
+                pieces.append({})
+    comp = BlendedPolynomialComponent(
+        name=label, blend_input="alpha", centers=[float(x) for x in ca], width=float(wa),
+        blend_input_2=e2, centers_2=[float(x) for x in ce], width_2=float(we),
+        pieces=[[Monomial(coefficient=1.0, powers=dict(k)) for k in p] or
+                [Monomial(coefficient=0.0, powers={e2: 1})] for p in pieces],
+    )  # fmt: skip
+    env = {k: v for k, v in data.items() if k != "z"}
+    ws = comp.piece_weights(NUMPY, env)
+    blocks, x0, index = [], [], []
+    for i, piece in enumerate(pieces):
+        keys = list(piece)
+        if not keys:
+            continue
+        blocks.append(_columns(data, keys) * np.broadcast_to(ws[i], a.shape)[:, None])
+        x0.extend(piece[k] for k in keys)
+        index.extend((i, k) for k in keys)
+    mat = np.hstack(blocks)
+    wts = _weights(data, plan)
+    zr = data["z"]
+    if wts is not None:
+        sw = np.sqrt(wts / wts.mean())
+        mat *= sw[:, None]
+        zr = zr * sw
+    scale = np.linalg.norm(mat, axis=0)
+    scale[scale == 0] = 1.0
+    mat /= scale
+    x0 = np.asarray(x0) * scale
+    lam = plan.ridge
+    x = np.linalg.solve(mat.T @ mat + lam * np.eye(mat.shape[1]), mat.T @ zr + lam * x0) / scale
+    for (i, k), v in zip(index, x, strict=True):
+        pieces[i][k] = float(v)
+    return BlendedPolynomialComponent(
+        name=label, blend_input="alpha", centers=[float(x) for x in ca], width=float(wa),
+        blend_input_2=e2, centers_2=[float(x) for x in ce], width_2=float(we),
+        pieces=[[Monomial(coefficient=v, powers=dict(k)) for k, v in p.items() if v != 0.0]
+                for p in pieces],
+    )  # fmt: skip
 
 
 def _blended_component(centers, width, pieces, label) -> BlendedPolynomialComponent:
@@ -300,10 +482,20 @@ def _error(comp, check) -> float:
 
 def _fit(data, check, inputs, orders, seed, budget, plan: Plan, label: str):
     """Plain MOF polynomial; blended in alpha if the plain one misses the budget."""
-    res = _mof_budget(data, inputs, orders, seed, budget, plan.max_terms)
+    res = _mof_budget(data, inputs, orders, seed, budget, plan.max_terms, plan)
     comp = res.to_component(name=label, validity=None)
     err = _error(comp, check)
     kind = "polynomial"
+    if err <= 0.1 * budget:  # the part is a polynomial (e.g. linear in the deflection)
+        return comp, err, kind
+    if label.split("_")[0] in plan.force_blend:
+        err = math.inf
+    e2 = next((e for e in plan.blend2 if e in inputs and e != "alpha"), None)
+    if e2 is not None:
+        bcomp = _blended2(data, inputs, orders, seed, budget, plan, label, e2)
+        berr = _error(bcomp, check)
+        if berr < err:
+            return bcomp, berr, "blended2"
     if err > budget and "alpha" in inputs and len(plan.blend_centers) > 1:
         bcomp = _blended(data, inputs, orders, seed, budget, plan, label)
         berr = _error(bcomp, check)
@@ -353,7 +545,9 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
         out.append((e.name, {"alpha": a, "beta": b, e.name: d, "z": z},
                     {"alpha": ca, "beta": cb, e.name: cd, "z": cz},
                     ["alpha", "beta", e.name],
-                    {"alpha": 6, "beta": 3, e.name: plan.effector_orders.get(e.name, 3)},
+                    {"alpha": 6,
+                     "beta": plan.effector_beta_orders.get(e.name, plan.effector_beta_order),
+                     e.name: plan.effector_orders.get(e.name, 3)},
                     e.name))  # fmt: skip
     for r, (r0, r1) in plan.rates.items():
         if r not in used:
@@ -364,7 +558,7 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
         ca, cr = rng.uniform(a0, a1, nck), rng.uniform(r0, r1, nck)
         cz = tab(c, alpha=ca, **{r: cr}) - tab(c, alpha=ca)
         out.append((r, {"alpha": a, r: rr, "z": z}, {"alpha": ca, r: cr, "z": cz},
-                    ["alpha", r], {"alpha": 6, r: 3}, r))  # fmt: skip
+                    ["alpha", r], {"alpha": 6, r: plan.rate_order}, r))  # fmt: skip
     return out
 
 
@@ -393,6 +587,10 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
                                  "error_percent": round(100 * share / coef_rms, 3)}  # fmt: skip
                 continue
             t0 = time.perf_counter()
+            if c in plan.relative_floor:
+                ref_static = np.abs(tab(c, alpha=data["alpha"], beta=data.get("beta", 0.0)))
+                wr = 1.0 / (ref_static + plan.relative_floor[c]) ** 2
+                data = {**data, "_w": wr / wr.mean()}
             comp, err, kind = _fit(data, check, inputs, orders, seed, budget, plan,
                                    label=f"{c}_{label}")  # fmt: skip
             comps.append(comp)
@@ -403,24 +601,20 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
                       f"{_n_terms(comp):3d} terms  error {100 * err / coef_rms:5.2f} %  "
                       f"({time.perf_counter() - t0:.1f} s)", flush=True)  # fmt: skip
         new_coefs[c] = comps
-        stats[c] = {"components": detail}
+        stats[c] = {"components": detail, "_rms": coef_rms}
+    damage = _fit_damage(ref, plan, stats, rng, verbose)
     box = {"alpha": list(plan.alpha), "beta": list(plan.beta), **{k: list(v) for k, v in
            plan.rates.items()}, **{e.name: list(plan.erange(e)) for e in surfaces}}  # fmt: skip
     data = ref.to_dict()
+    dbox = {**box, "alpha": list(plan.damage_alpha), "beta": list(plan.damage_beta)}
+    data["damage"] = _damage_dicts(damage, dbox)
     data["name"] = plan.name
     data["description"] = plan.description
     data["units"] = {"system": "US", "angles": "rad"}
     aero = data["aerodynamics"]
     aero["coefficients"] = {}
     for c, comps in new_coefs.items():
-        out = []
-        for comp in comps:
-            validity = {k: box[k] for k in sorted(comp.input_names()) if k in box}
-            d = comp.model_copy(update={"validity": validity}).model_dump(
-                mode="json", exclude_none=True
-            )
-            out.append(d)
-        aero["coefficients"][c] = out
+        aero["coefficients"][c] = [_component_dict(comp, box) for comp in comps]
     data["provenance"] = (
         f"Identified by upsetlab scripts/build_models.py from the reference model "
         f"'{ref.name}' ({ref.provenance.splitlines()[0] if ref.provenance else ''})"
@@ -428,8 +622,124 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
     spec = AircraftSpec.from_dict(data)
     stats_all = evaluate(spec, ref, plan, np.random.default_rng(SEED + 1))
     for c in stats:
+        stats[c].pop("_rms", None)
         stats[c].update(stats_all[c])
-    return spec, {"box": box, "coefficients": stats}
+    n_damage = sum(_n_terms(k) for d in damage for cs in d["coefficients"].values() for k in cs)
+    return spec, {
+        "box": box,
+        "coefficients": stats,
+        "damage_terms": n_damage,
+        "damage": evaluate_damage(spec, ref, plan, np.random.default_rng(SEED + 2)),
+    }
+
+
+# ------------------------------------------------------------------------------------------
+# damage increments
+# ------------------------------------------------------------------------------------------
+def _damage_grid(names, plan: Plan, surfaces, rng, n_check: int = 3000):
+    """Training grid and random check points over the box for the inputs ``names``."""
+    axes, check = [], {}
+    for nm in names:
+        if nm == "alpha":
+            lo, hi, step = *plan.alpha, 1.0 * D
+        elif nm == "beta":
+            lo, hi, step = *plan.beta, 2.0 * D
+        elif nm in plan.rates:
+            lo, hi = plan.rates[nm]
+            step = (hi - lo) / 14
+        else:
+            e = next(e for e in surfaces if e.name == nm)
+            lo, hi, step = *plan.erange(e), 2.0 * D
+        axes.append(np.linspace(lo, hi, int(round((hi - lo) / step)) + 1))
+        check[nm] = rng.uniform(lo, hi, n_check)
+    return dict(zip(names, _grid(*axes), strict=True)), check
+
+
+def _fit_damage(ref: AircraftSpec, plan: Plan, stats: dict, rng, verbose: bool) -> list[dict]:
+    """Each damage case's increments, component by component (MOF, blended in alpha)."""
+    import dataclasses
+
+    surfaces = [e for e in ref.effectors if e.unit == "angle"]
+    dplan = dataclasses.replace(plan, piece_terms={}, max_terms=plan.damage_max_terms,
+                                alpha=plan.damage_alpha, beta=plan.damage_beta,
+                                blend_centers=[0.0], part_centers={}, blend2={},
+                                force_blend=())  # fmt: skip
+    out = []
+    for case in ref.damage:
+        coefs: dict[str, list] = {}
+        for c, comps in case.coefficients.items():
+            coef_rms = stats[c]["_rms"]
+            budget = plan.damage_budget_percent / 100 * coef_rms
+            fitted = []
+            for k, comp in enumerate(comps):
+                names = sorted(comp.input_names(), key=lambda nm: (nm != "alpha", nm))
+                data, check = _damage_grid(names, dplan, surfaces, rng)
+                data["z"] = np.broadcast_to(comp.evaluate(NUMPY, data), data[names[0]].shape)
+                check["z"] = np.broadcast_to(comp.evaluate(NUMPY, check),
+                                             check[names[0]].shape)  # fmt: skip
+                share = _rms(check["z"])
+                if share <= budget:
+                    continue
+                orders = {nm: 6 if nm == "alpha" else (4 if nm == "beta" else plan.rate_order
+                          if nm in plan.rates else 4) for nm in names}  # fmt: skip
+                seed = next((nm for nm in names if nm in plan.rates or nm in
+                             {e.name for e in surfaces}), None)  # fmt: skip
+                label = f"{c}_damage_{case.name}_{k}"
+                if "alpha" in names:
+                    fit, err, kind = _fit(data, check, names, orders, seed, budget, dplan, label)
+                else:
+                    res = _mof_budget(data, names, orders, seed, budget, dplan.max_terms, dplan)
+                    fit, kind = res.to_component(name=label, validity=None), "polynomial"
+                    err = _error(fit, check)
+                fitted.append(fit)
+                if verbose:
+                    print(f"    damage {case.name} {c} [{','.join(names)}] share "
+                          f"{100 * share / coef_rms:5.2f} %  {kind:10s} {_n_terms(fit):3d} terms "
+                          f"error {100 * err / coef_rms:5.2f} %", flush=True)  # fmt: skip
+            if fitted:
+                coefs[c] = fitted
+        out.append({"name": case.name, "description": case.description,
+                    "fraction": case.fraction, "coefficients": coefs})  # fmt: skip
+    return out
+
+
+def _damage_dicts(damage: list[dict], box: dict) -> list[dict]:
+    out = []
+    for case in damage:
+        coefs = {}
+        for c, comps in case["coefficients"].items():
+            coefs[c] = [_component_dict(comp, box) for comp in comps]
+        out.append({**case, "coefficients": coefs})
+    return out
+
+
+def evaluate_damage(spec: AircraftSpec, ref: AircraftSpec, plan: Plan, rng, n: int = 5000):
+    """Rms error of each damage case's total increment over the damage box, % of the base
+    coefficient's rms there."""
+    import dataclasses
+
+    surfaces = [e for e in ref.effectors if e.unit == "angle"]
+    pts = _box_points(dataclasses.replace(plan, alpha=plan.damage_alpha, beta=plan.damage_beta),
+                      surfaces, rng, n)  # fmt: skip
+    env = {k: np.zeros(n) for k in list(FLIGHT_INPUTS) + [e.name for e in ref.effectors]}
+    env.update(pts)
+    tab = TableModel(ref)
+    out = {}
+    for case in ref.damage:
+        mine = next(d for d in spec.damage if d.name == case.name)
+        row = {}
+        for c in COEFFICIENTS[ref.aerodynamics.axes]:
+            rms = _rms(tab(c, **pts))
+
+            def total(cs, c=c):
+                return sum((np.broadcast_to(k.evaluate(NUMPY, env), (n,))
+                            for k in cs.coefficients.get(c, [])), np.zeros(n))  # fmt: skip
+
+            zt, zp = total(case), total(mine)
+            row[c] = {"share_percent": 100 * _rms(zt) / rms,
+                      "error_percent": 100 * _rms(zp - zt) / rms}  # fmt: skip
+        out[case.name] = row
+    return out
 
 
 def evaluate(spec: AircraftSpec, ref: AircraftSpec, plan: Plan, rng, n: int = N_CHECK) -> dict:
@@ -472,12 +782,34 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
                           if v["kind"] != "dropped")  # fmt: skip
         lines.append(f"  {c}: {s['error_percent']:.2f} %, {s['terms']} terms, "
                      f"cond {s['conditioning']:.0f}  ({kinds})")  # fmt: skip
+    dmg = stats.get("damage") or {}
+    if dmg:
+        lines.append(
+            "Damage increments (fraction parameter damage.<name>), rms error of each case's"
+        )
+        lines.append(
+            "total increment over the box, % of the rms coefficient (its share in brackets):"
+        )
+        for name, row in dmg.items():
+            lines.append(
+                f"  {name}: "
+                + ", ".join(
+                    f"{c} {v['error_percent']:.2f} ({v['share_percent']:.1f})"
+                    for c, v in row.items()
+                )
+            )
+        lines.append(f"  ({stats.get('damage_terms', 0)} terms in all damage increments)")
     lines.append(f"Total {total} terms. Mass, geometry, effectors and engines as in the reference")
     lines.append("model; sign conventions and limits as there (see its provenance).")
     return "\n".join(lines)
 
 
 def main(argv: list[str]) -> int:
+    out = OUT
+    if "--out" in argv:
+        i = argv.index("--out")
+        out = Path(argv[i + 1])
+        argv = argv[:i] + argv[i + 2 :]
     names = argv or list(PLANS)
     for name in names:
         plan = PLANS[name]
@@ -485,8 +817,8 @@ def main(argv: list[str]) -> int:
         t = time.perf_counter()
         spec, stats = build(plan, rng)
         dt = time.perf_counter() - t
-        path = spec.save(OUT / f"{name}.yaml", header=header(plan, stats, dt))
-        print(f"{name}: wrote {path} in {dt:.1f} s")
+        path = spec.save(out / f"{name}.yaml", header=header(plan, stats, dt))
+        print(f"{name}: wrote {path} in {dt:.1f} s (build time)")
         for c, s in stats["coefficients"].items():
             print(f"  {c}: {s['error_percent']:.2f} % of rms {s['rms']:.4g}, {s['terms']} terms, "
                   f"conditioning {s['conditioning']:.3g}")  # fmt: skip

@@ -99,7 +99,7 @@ def test_pydantic_round_trip_and_union():
 @pytest.mark.parametrize(
     "change, match",
     [
-        ({"centers": [0.0, 10.0, 20.0]}, "4 polynomials for 3 centers"),
+        ({"centers": [0.0, 10.0, 20.0]}, "4 polynomials for 3 x 1 centers"),
         ({"centers": [0.0, 10.0, 10.0, 30.0]}, "not strictly increasing"),
         ({"width": 0.0}, "greater than 0"),
         ({"width": "2"}, "float"),  # strict: no string coercion

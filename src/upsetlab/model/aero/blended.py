@@ -45,6 +45,13 @@ class BlendedPolynomialComponent(_Strict):
     ``blend_input``. ``validity`` is an optional information box and ``saturation`` an
     optional box the inputs are smoothly held to (the weights and the pieces both see the held
     inputs), as for :class:`~upsetlab.model.aero.components.PolynomialComponent`.
+
+    Optionally a second blend input (``blend_input_2``, ``centers_2``, ``width_2``): the
+    weights are then the products ``w_i(a) v_j(b)`` (again a C-infinity partition of unity)
+    and ``pieces`` has ``len(centers) * len(centers_2)`` polynomials, row-major (piece
+    ``i * len(centers_2) + j`` belongs to ``(centers[i], centers_2[j])``). This follows a
+    table that is piecewise linear in two inputs (a control surface's effectiveness between
+    its breakpoints) with local polynomials instead of one global one.
     """
 
     kind: Literal["blended"] = "blended"
@@ -59,57 +66,56 @@ class BlendedPolynomialComponent(_Strict):
     saturation: (
         dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None
     ) = None
+    blend_input_2: str | None = None
+    centers_2: list[FiniteFloat] | None = None
+    width_2: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = None
     scale: FiniteFloat = 1.0
 
     @model_validator(mode="after")
     def _check(self) -> BlendedPolynomialComponent:
-        if len(self.pieces) != len(self.centers):
+        second = (self.blend_input_2, self.centers_2, self.width_2)
+        if any(v is not None for v in second) and any(v is None for v in second):
             raise ValueError(
-                f"pieces: {len(self.pieces)} polynomials for {len(self.centers)} centers "
-                "(expected one polynomial per center)"
+                "blend_input_2, centers_2, width_2: give all three (a second blend input) or none"
             )
-        c = self.centers
-        if any(b <= a for a, b in zip(c, c[1:], strict=False)):
-            raise ValueError(f"centers: {c} is not strictly increasing")
+        n2 = len(self.centers_2) if self.centers_2 is not None else 1
+        if self.centers_2 is not None and not self.centers_2:
+            raise ValueError("centers_2: empty (expected at least one center)")
+        if len(self.pieces) != len(self.centers) * n2:
+            raise ValueError(
+                f"pieces: {len(self.pieces)} polynomials for {len(self.centers)} x {n2} "
+                "centers (expected one polynomial per center)"
+            )
+        for label, c in (("centers", self.centers), ("centers_2", self.centers_2 or [])):
+            if any(b <= a for a, b in zip(c, c[1:], strict=False)):
+                raise ValueError(f"{label}: {c} is not strictly increasing")
+        if self.blend_input_2 is not None and self.blend_input_2 == self.blend_input:
+            raise ValueError(f"blend_input_2: {self.blend_input_2!r} repeats blend_input")
         _check_boxes(self.validity, self.saturation)
         return self
 
     def input_names(self) -> set[str]:
-        names = {self.blend_input}
+        names = {self.blend_input} | ({self.blend_input_2} if self.blend_input_2 else set())
         for piece in self.pieces:
             for t in piece:
                 names |= set(t.powers)
         return names | set(self.validity or {}) | set(self.saturation or {})
 
     def weights(self, ops, a) -> list[Any]:
-        """The normalized Gaussian weights ``w_i(a)`` over backend ``ops``."""
-        key = ("blend", tuple(self.centers), self.width)
-        return _memo(ops, key, a, lambda: self._weights(ops, a))
+        """The normalized Gaussian weights ``w_i(a)`` of the first blend input."""
+        return gaussian_weights(ops, a, self.centers, self.width)
 
-    def _weights(self, ops, a) -> list[Any]:
-        cbar = 0.5 * (self.centers[0] + self.centers[-1])
-        inv = 1.0 / self.width**2
-        d = a - ops.const(cbar)
-        us = []
-        for c in self.centers:
-            dc = c - cbar
-            us.append(d * ops.const(dc * inv) - ops.const(0.5 * dc * dc * inv))
-        if len(us) == 1:
-            return [ops.const(1.0)]
-        if getattr(ops, "name", "") != "sympy":  # overflow guard (value unchanged)
-            m = us[0]
-            for u in us[1:]:
-                m = ops.fmax(m, u)
-            us = [u - m for u in us]
-        es = [ops.exp(u) for u in us]
-        total = es[0]
-        for e in es[1:]:
-            total = total + e
-        return [e / total for e in es]
+    def piece_weights(self, ops, env: dict[str, Any]) -> list[Any]:
+        """The weight of each piece (products of both inputs' weights if there are two)."""
+        ws = self.weights(ops, env[self.blend_input])
+        if self.blend_input_2 is None:
+            return ws
+        vs = gaussian_weights(ops, env[self.blend_input_2], self.centers_2, self.width_2)
+        return [w * v for w in ws for v in vs]
 
     def evaluate(self, ops, env: dict[str, Any]):
         env = _held_env(ops, env, self.saturation)
-        ws = self.weights(ops, env[self.blend_input])
+        ws = self.piece_weights(ops, env)
         value = None
         for w, piece in zip(ws, self.pieces, strict=True):
             term = w * _eval_monomials(ops, env, piece)
@@ -118,22 +124,56 @@ class BlendedPolynomialComponent(_Strict):
 
     def converted(self, k: dict[str, float]) -> BlendedPolynomialComponent:
         kb = k.get(self.blend_input, 1.0)
-        validity = _convert_box(self.validity, k)
+        n2 = len(self.centers_2) if self.centers_2 is not None else 1
         centers = [c * kb for c in self.centers]
-        if kb < 0:  # keep the centers increasing under a sign-reversing conversion
-            order = sorted(range(len(centers)), key=lambda i: centers[i])
-        else:
-            order = list(range(len(centers)))
+        order = sorted(range(len(centers)), key=lambda i: centers[i])  # kb < 0 reverses
+        extra: dict[str, Any] = {}
+        order2 = list(range(n2))
+        if self.blend_input_2 is not None:
+            k2 = k.get(self.blend_input_2, 1.0)
+            c2 = [c * k2 for c in self.centers_2]
+            order2 = sorted(range(n2), key=lambda j: c2[j])
+            extra = {"blend_input_2": self.blend_input_2, "centers_2": [c2[j] for j in order2],
+                     "width_2": self.width_2 * abs(k2)}  # fmt: skip
         return BlendedPolynomialComponent(
             name=self.name,
             blend_input=self.blend_input,
             centers=[centers[i] for i in order],
             width=self.width * abs(kb),
-            pieces=[_convert_terms(self.pieces[i], k) for i in order],
-            validity=validity,
+            pieces=[_convert_terms(self.pieces[i * n2 + j], k) for i in order for j in order2],
+            validity=_convert_box(self.validity, k),
             saturation=_convert_box(self.saturation, k),
             scale=self.scale,
+            **extra,
         )
 
 
-__all__ = ["BlendedPolynomialComponent"]
+def gaussian_weights(ops, a, centers: list[float], width: float) -> list[Any]:
+    """Normalized Gaussian weights of ``a`` about ``centers`` (shared per CasADi model)."""
+    key = ("blend", tuple(centers), width)
+    return _memo(ops, key, a, lambda: _gaussian_weights(ops, a, centers, width))
+
+
+def _gaussian_weights(ops, a, centers: list[float], width: float) -> list[Any]:
+    cbar = 0.5 * (centers[0] + centers[-1])
+    inv = 1.0 / width**2
+    d = a - ops.const(cbar)
+    us = []
+    for c in centers:
+        dc = c - cbar
+        us.append(d * ops.const(dc * inv) - ops.const(0.5 * dc * dc * inv))
+    if len(us) == 1:
+        return [ops.const(1.0)]
+    if getattr(ops, "name", "") != "sympy":  # overflow guard (value unchanged)
+        m = us[0]
+        for u in us[1:]:
+            m = ops.fmax(m, u)
+        us = [u - m for u in us]
+    es = [ops.exp(u) for u in us]
+    total = es[0]
+    for e in es[1:]:
+        total = total + e
+    return [e / total for e in es]
+
+
+__all__ = ["BlendedPolynomialComponent", "gaussian_weights"]
