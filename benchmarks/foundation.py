@@ -87,6 +87,7 @@ def main() -> int:
     from rich.table import Table
 
     from upsetlab import reference as ref
+    from upsetlab.catalog import load_spec
 
     if not ref.refdata_available():
         print("reference data absent: nothing to benchmark (set UPSETLAB_REFDATA)")
@@ -96,6 +97,13 @@ def main() -> int:
          {"V": 502.0, "alpha": 0.03691, "h": 1000.0},
          {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
         ("GTM (gtm-tables)", ref.gtm_designsim,
+         {"V": 100.0, "alpha": 0.169, "h": 1000.0},
+         {"thrust": 5.9, "elevator": -0.036}),
+        # the shipped identified models (scripts/build_models.py), same points
+        ("F-16 (shipped f16, polynomial)", lambda: load_spec("f16"),
+         {"V": 502.0, "alpha": 0.03691, "h": 1000.0},
+         {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
+        ("GTM (shipped gtm, polynomial)", lambda: load_spec("gtm"),
          {"V": 100.0, "alpha": 0.169, "h": 1000.0},
          {"thrust": 5.9, "elevator": -0.036}),
     ]  # fmt: skip

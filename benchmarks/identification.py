@@ -130,14 +130,32 @@ def main(argv=None) -> list[tuple]:
     ap.add_argument("--n", type=int, default=100_000)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=3, help="MOF timings: best of this many")
+    ap.add_argument(
+        "--build",
+        action="store_true",
+        help="also time scripts/build_models.py (both shipped models, minutes)",
+    )
     args = ap.parse_args(argv)
+    if args.build:
+        build_times()
     global REPEAT
     REPEAT = max(1, args.repeat)
     x, z, true, nv = make_data(args.n, args.seed)
     n_cand = len(candidate_terms(INPUTS, MAX_ORDER, MAX_TOTAL))
     rows = [
-        ("MOF classic (default sigma_max^2)", *run_mof(x, z, true, method="classic")),
-        ("MOF classic (noise variance given)", *run_mof(x, z, true, noise_variance=nv)),
+        (
+            "MOF classic = SIDPAC offit (default sigma_max^2)",
+            *run_mof(x, z, true, method="classic"),
+        ),
+        (
+            "MOF classic = SIDPAC offit (noise variance given)",
+            *run_mof(x, z, true, method="classic", noise_variance=nv),
+        ),
+        ("MOF classic-refit (default sigma_max^2)", *run_mof(x, z, true, method="classic-refit")),
+        (
+            "MOF classic-refit (noise variance given)",
+            *run_mof(x, z, true, method="classic-refit", noise_variance=nv),
+        ),
         ("MOF forward (default sigma_max^2)", *run_mof(x, z, true, method="forward")),
         (
             "MOF forward (noise variance given)",
@@ -157,6 +175,29 @@ def main(argv=None) -> list[tuple]:
     if note:
         print(note)
     return rows
+
+
+def build_times() -> dict[str, float]:
+    """Wall time of scripts/build_models.py for each shipped model (into a temporary folder,
+    the shipped files are not touched), printed as a table."""
+    import subprocess
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "build_models.py"
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in ("gtm", "f16"):
+            t = time.perf_counter()
+            subprocess.run([sys.executable, str(script), name, "--out", tmp], check=True,
+                           capture_output=True)  # fmt: skip
+            out[name] = time.perf_counter() - t
+    print("| shipped model | build time [s] |")
+    print("|---|---|")
+    for name, dt in out.items():
+        print(f"| {name} | {dt:.0f} |")
+    return out
 
 
 if __name__ == "__main__":

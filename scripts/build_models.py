@@ -128,6 +128,9 @@ PLANS = {
         effector_beta_order=4,
         effector_orders={"elevator": 4, "aileron": 4, "rudder": 4},
         relative_floor={"CX": 0.03},
+        # the elevator increments are piecewise linear in the deflection (10-deg breakpoints):
+        # blended in alpha and the deflection (centres mid-segment). (Doing the same for the
+        # aileron and rudder, tried, cost 40 % more terms for no better trims.)
         blend2={"elevator": [d * D for d in (-25, -15, -5, 5, 15)]},
         blend2_width=0.15,
         blend2_alpha_centers=[d * D for d in (-5, 5, 13, 21, 30, 38, 46, 54, 62, 72, 85)],

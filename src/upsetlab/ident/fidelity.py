@@ -90,7 +90,8 @@ class CoefficientErrors:
         ax.bar(x - 0.2, [r["rms_percent"] for r in self.rows], 0.4, label="rms")
         ax.bar(x + 0.2, [r["max_percent"] for r in self.rows], 0.4, label="max")
         ax.set_xticks(x, names)
-        ax.set_yscale("log")
+        if any(r["max_percent"] > 0 for r in self.rows):
+            ax.set_yscale("log")
         ax.set_ylabel("error, % of rms of reference")
         ax.set_title(f"{self.model_a} vs {self.model_b}: coefficients ({self.n_points} points)")
         ax.legend()

@@ -1,0 +1,67 @@
+"""upsetlab.ident.fidelity: eigenvalue pairing, coefficient errors, trims, special points."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from upsetlab.ident.fidelity import (
+    coefficient_errors,
+    eigenvalue_errors,
+    pair_eigenvalues,
+    trim_comparison,
+)
+
+
+def test_pairing_by_assignment():
+    lb = np.array([-1.0 + 2j, -1.0 - 2j, -0.01, 0.1, -5.0])
+    la = np.array([-5.1, 0.11, -1.05 - 2.1j, -0.012, -1.05 + 2.1j])  # shuffled, perturbed
+    pa, pb = pair_eigenvalues(la, lb)
+    np.testing.assert_allclose(pa, [-1.05 + 2.1j, -1.05 - 2.1j, -0.012, 0.11, -5.1])
+    err = eigenvalue_errors(la, lb)
+    # |dl| / (|l| + 0.05) by hand for the real root at 0.1: 0.01 / 0.15
+    assert err[3] == pytest.approx(0.01 / 0.15)
+    with pytest.raises(ValueError, match="cannot be paired"):
+        pair_eigenvalues(la[:3], lb)
+
+
+def test_model_against_itself_is_exact():
+    ce = coefficient_errors("gtm", "gtm", n_points=500)
+    assert all(r["rms_error"] == 0.0 and r["max_error"] == 0.0 for r in ce.rows)
+    assert set(ce.to_dataframe().index) == {"CX", "CY", "CZ", "Cl", "Cm", "Cn"}
+    tc = trim_comparison("gtm", "gtm", [{"kind": "level", "V": 100.0},
+                                        {"kind": "turn", "V": 90.0,
+                                         "bank": math.radians(20)}])  # fmt: skip
+    s = tc.summary()
+    assert s["converged"] == 2 and s["max_d_alpha_deg"] == 0.0 and s["eig_err_max"] == 0.0
+    assert tc.to_dict()["summary"]["cases"] == 2
+
+
+def test_bad_box_and_case():
+    from upsetlab.errors import InputError
+
+    with pytest.raises(InputError, match="box.alpha"):
+        coefficient_errors("gtm", "gtm", box={"alpha": [0.3, 0.1]}, n_points=100)
+    with pytest.raises(InputError, match="kind 'spin'"):
+        trim_comparison("gtm", "gtm", [{"kind": "spin", "V": 100.0}])
+
+
+def test_compare_cli(tmp_path, capsys):
+    import json
+
+    from upsetlab.cli import main
+
+    try:
+        main(["compare", "gtm", "gtm", "--points", "300", "--no-branch", "--json",
+              "--plot", str(tmp_path)])  # fmt: skip
+    except SystemExit as exc:
+        assert exc.code in (0, None)
+    data = json.loads(capsys.readouterr().out)
+    assert data["model_a"] == data["model_b"] == "gtm"
+    assert data["trims"]["summary"]["max_d_alpha_deg"] == 0.0
+    assert len(data["plots"]) == 3 and all((tmp_path / p).exists() for p in data["plots"])
+    with pytest.raises(SystemExit) as exc:
+        main(["compare", "gtm", "no-such-model"])
+    assert exc.value.code == 2
