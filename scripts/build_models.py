@@ -788,11 +788,11 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
     dmg = stats.get("damage") or {}
     if dmg:
         lines.append(
-            "Damage increments (fraction parameter damage.<name>), rms error of each case's"
+            "Damage increments (fraction parameter damage.<name>), identified over alpha "
+            f"{plan.damage_alpha[0] / D:g}..{plan.damage_alpha[1] / D:g} deg, beta "
+            f"+-{plan.damage_beta[1] / D:g} deg (inputs held there); rms error of each"
         )
-        lines.append(
-            "total increment over the box, % of the rms coefficient (its share in brackets):"
-        )
+        lines.append("case's total increment there, % of the rms coefficient (its share):")
         for name, row in dmg.items():
             lines.append(
                 f"  {name}: "

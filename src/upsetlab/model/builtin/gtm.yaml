@@ -1,6 +1,6 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF, alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 172 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 156 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
@@ -15,8 +15,8 @@
 #   Cl: 17.79 %, 254 terms, cond 4324  (static:b79, aileron:p30, rudder:p30, p_hat:b65, r_hat:b50)
 #   Cm: 6.23 %, 675 terms, cond 2025  (static:b153, elevator:b395, aileron:b57, rudder:p30, q_hat:b40)
 #   Cn: 40.92 %, 320 terms, cond 35746  (static:b118, aileron:b60, rudder:p30, p_hat:b52, r_hat:b60)
-# Damage increments (fraction parameter damage.<name>), rms error of each case's
-# total increment over the box, % of the rms coefficient (its share in brackets):
+# Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
+# case's total increment there, % of the rms coefficient (its share):
 #   rudder: CX 6.23 (16.5), CY 8.43 (43.3), CZ 0.98 (1.0), Cl 4.42 (20.4), Cm 3.18 (4.5), Cn 4.30 (80.7)
 #   vertical_tail: CX 7.14 (21.6), CY 6.36 (62.4), CZ 1.38 (1.4), Cl 4.71 (31.8), Cm 4.11 (5.6), Cn 4.56 (119.9)
 #   left_outboard_flap: CX 5.00 (12.8), CY 2.42 (2.4), CZ 1.69 (5.8), Cl 4.15 (35.8), Cm 2.62 (5.8), Cn 3.02 (4.4)
