@@ -40,8 +40,9 @@ def f16():
 @pytest.fixture(scope="module")
 def gtm_level(gtm_smooth):
     return {
-        m: continue_trim(gtm_smooth, level(100.0, 0.0), "V", (40.0, 100.0), method=m,
-                         direction=-1)  # fmt: skip
+        m: continue_trim(
+            gtm_smooth, level(100.0, 0.0), "V", (40.0, 100.0), method=m, direction=-1
+        )  # fmt: skip
         for m in ("arclength", "kwatny-chang")
     }
 
