@@ -131,3 +131,19 @@ def test_simulation_flags_leaving_the_box():
     assert ev and ev[0]["time"] == 0.0 and ev[0]["limit"] == pytest.approx(box["alpha"][0])
     d = res.to_dict()
     assert d["left_identified_range"] and "alpha below" in d["warnings"][0]
+
+
+def test_branch_flags_leaving_the_box():
+    """The F-16 level branch down to 120 ft/s passes alpha 45 deg (the top of the identified
+    box) near 132 ft/s: validity-limit events, flagged points, a warnings line and an
+    UpsetlabWarning."""
+    from upsetlab.analysis.motions import level
+    from upsetlab.bifurcation.trim_branch import continue_trim
+    from upsetlab.catalog import load_model
+    from upsetlab.errors import UpsetlabWarning
+
+    with pytest.warns(UpsetlabWarning, match="branch leaves the identified range"):
+        br = continue_trim(load_model("f16"), level(502.0), "V", (120.0, 502.0), direction=-1)
+    assert any(sp.kind == "validity-limit" for sp in br.special_points)
+    assert br.within_validity is not None and not br.within_validity.all()
+    assert br.to_dict()["warnings"] == br.warnings and len(br.warnings) == 1

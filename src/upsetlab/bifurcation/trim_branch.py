@@ -142,6 +142,7 @@ class TrimBranch:
     branch: Any = field(default=None, repr=False)
     within_validity: np.ndarray | None = None
     validity: dict[str, tuple[float, float]] = field(default_factory=dict)
+    warnings: list[str] = field(default_factory=list)
 
     def __len__(self) -> int:
         return int(self.mu.size)
@@ -189,6 +190,7 @@ class TrimBranch:
             "points": points,
             "special_points": [sp.to_dict() for sp in self.special_points],
             "stop_reason": self.stop_reason,
+            "warnings": list(self.warnings),
             "time": self.time,
             "counts": dict(self.counts),
         }
@@ -712,7 +714,21 @@ def _assemble(
                 f"{parameter}={e.mu:.10g}: beyond it the model does not depend on it "
                 "(clamped tables)"
             )
+    flags = []
+    if validity and n and not np.all(valid):
+        k = int(np.argmin(valid))
+        flags.append(
+            f"{model.name}: the branch leaves the identified range of the aerodynamic model "
+            f"(alpha/beta box) at {parameter}={float(br.mu[k]):.6g}; {int(np.sum(~valid))} of {n}"
+            " points lie outside it, where the model holds its inputs and is not validated"
+        )
+        import warnings as _warnings
+
+        from upsetlab.errors import UpsetlabWarning
+
+        _warnings.warn(flags[-1], UpsetlabWarning, stacklevel=3)
     return TrimBranch(
+        warnings=flags,
         model=model.name,
         parameter=parameter,
         motion=motion.to_dict(),
