@@ -272,7 +272,7 @@ def test_gtm_eigenvalues_vs_tables():
 def test_gtm_level_branch_special_points():
     """The tables' level-flight branch in V: thrust limit ~73.1 ft/s (alpha ~33 deg) and the
     fold ~50.9 ft/s (alpha ~57.6 deg); the model reproduces both within 1.5 ft/s."""
-    from upsetlab.ident.fidelity import branch_comparison
+    from upsetlab.bifurcation.fidelity import branch_comparison
     from upsetlab.reference import require_refdata
 
     require_refdata()

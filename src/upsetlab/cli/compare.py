@@ -2,7 +2,8 @@
 
 Coefficient errors over the identified box of ``MODEL_A``, trims of a family of steady motions
 with their eigenvalues, and the special points of the level-flight continuation in airspeed on
-both models; ``MODEL_B`` is the reference. The work is :mod:`upsetlab.ident.fidelity`.
+both models; ``MODEL_B`` is the reference. The work is :mod:`upsetlab.ident.fidelity` and
+:mod:`upsetlab.bifurcation.fidelity`.
 """
 
 from __future__ import annotations
@@ -46,8 +47,8 @@ def register(app: typer.Typer) -> None:
         from rich.console import Console
         from rich.table import Table
 
+        from upsetlab.bifurcation.fidelity import compare_models
         from upsetlab.errors import InputError
-        from upsetlab.ident.fidelity import compare_models
 
         if points < 100:
             raise InputError(f"--points: {points} (expected at least 100)")
