@@ -73,6 +73,16 @@ def entries() -> list[ModelEntry]:
     return found
 
 
+#: Further sources of model names (name -> spec or None), consulted after the built-in names
+#: and files: plug-ins register here (``upsetlab.store`` adds the models saved in a store).
+SPEC_PROVIDERS: dict[str, Callable[[str], AircraftSpec | None]] = {}
+
+
+def register_spec_provider(key: str, find: Callable[[str], AircraftSpec | None]) -> None:
+    """Add (or replace) a source of model names for :func:`load_spec`."""
+    SPEC_PROVIDERS[key] = find
+
+
 def load_spec(name_or_path: str | Path) -> AircraftSpec:
     """The spec of a named model or of a spec file.
 
@@ -90,6 +100,10 @@ def load_spec(name_or_path: str | Path) -> AircraftSpec:
         if not path.exists():
             raise InputError(f"model: file {text!r} does not exist")
         return AircraftSpec.load(path)
+    for find in list(SPEC_PROVIDERS.values()):
+        spec = find(text)
+        if spec is not None:
+            return spec
     names = [e.name for e in entries()]
     hint = ""
     if text in {e.name for e in _reference_entries()}:

@@ -1,0 +1,208 @@
+"""Exact serialization of result objects: a JSON tree for the structure, one blob for the arrays.
+
+:func:`encode` walks a value (mappings, lists, tuples, scalars, NumPy arrays and scalars,
+complex numbers, pandas DataFrames, and the dataclasses registered in
+:mod:`upsetlab.store.registry`) and returns ``(tree, blob)``:
+
+* ``tree`` is plain JSON data. Every float is written with ``repr`` (which reads back to the
+  same double), non-finite floats as ``{"$f": "nan" | "inf" | "-inf"}``; tuples, NumPy scalars,
+  complex numbers, dicts with non-string keys (or keys starting with ``$``) and registered
+  objects carry a one-key tag (``$t``, ``$np``, ``$c``, ``$d``, ``$obj``) so they come back as
+  the same types.
+* ``blob`` holds every array and table: arrays in NumPy's ``.npy`` format (dtype, byte order,
+  shape and memory order exactly as they were; never pickled), DataFrames as Parquet, all in
+  one compressed ``.npz`` container. The tree points at them (``{"$a": "a3"}``,
+  ``{"$df": "t0"}``). No array is ever written as a JSON list of numbers.
+
+:func:`decode` reverses it: arrays come back bit for bit (NaN payloads, signed zeros and
+dtypes included).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import io
+import json
+import math
+import zipfile
+from typing import Any
+
+import numpy as np
+
+from upsetlab.errors import InputError
+
+#: Format tag of a blob (stored with it, so a future format can be read beside this one).
+BLOB_FORMAT = "npz-1"
+
+
+class _Packer:
+    def __init__(self) -> None:
+        self.arrays: dict[str, np.ndarray] = {}
+
+    def add(self, prefix: str, arr: np.ndarray) -> str:
+        key = f"{prefix}{len(self.arrays)}"
+        self.arrays[key] = arr
+        return key
+
+
+def _is_object_array(a: np.ndarray) -> bool:
+    return a.dtype.hasobject
+
+
+def _encode(x: Any, pk: _Packer, where: str, types: dict[type, Any]) -> Any:
+    if x is None or isinstance(x, bool | str):
+        return x
+    if isinstance(x, np.ndarray):
+        if _is_object_array(x):
+            return {"$oa": list(x.shape),
+                    "v": [_encode(v, pk, f"{where}[]", types) for v in x.ravel().tolist()]}  # fmt: skip
+        return {"$a": pk.add("a", x)}
+    if isinstance(x, np.generic):
+        # NumPy scalar: exact through a 0-d array in the blob (keeps dtype and bits)
+        return {"$np": pk.add("a", np.asarray(x))}
+    if isinstance(x, int):
+        return int(x)
+    if isinstance(x, float):
+        if math.isfinite(x):
+            return float(x)
+        return {"$f": "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")}
+    if isinstance(x, complex):
+        return {"$c": [_encode(x.real, pk, where, types), _encode(x.imag, pk, where, types)]}
+    if isinstance(x, tuple):
+        return {"$t": [_encode(v, pk, f"{where}[{i}]", types) for i, v in enumerate(x)]}
+    if isinstance(x, list):
+        return [_encode(v, pk, f"{where}[{i}]", types) for i, v in enumerate(x)]
+    if isinstance(x, dict):
+        if all(isinstance(k, str) and not k.startswith("$") for k in x):
+            return {k: _encode(v, pk, f"{where}.{k}", types) for k, v in x.items()}
+        return {"$d": [[_encode(k, pk, where, types), _encode(v, pk, f"{where}[{k!r}]", types)]
+                       for k, v in x.items()]}  # fmt: skip
+    if type(x).__name__ == "DataFrame" and type(x).__module__.startswith("pandas"):
+        return {"$df": pk.add("t", _dataframe_bytes(x, where))}
+    entry = types.get(type(x))
+    if entry is not None:
+        fields = entry.encode_fields(x)
+        return {"$obj": entry.name,
+                "f": {k: _encode(v, pk, f"{where}.{k}", types) for k, v in fields.items()}}  # fmt: skip
+    raise InputError(
+        f"store: {where or 'value'} is a {type(x).__module__}.{type(x).__qualname__}, which the "
+        "store cannot save (register its type in upsetlab.store.registry)"
+    )
+
+
+def _decode(t: Any, arrays: Any, types: dict[str, Any]) -> Any:
+    if t is None or isinstance(t, bool | str | int | float):
+        return t
+    if isinstance(t, list):
+        return [_decode(v, arrays, types) for v in t]
+    if len(t) == 1 or "$obj" in t or "$oa" in t:
+        if "$a" in t:
+            return arrays[t["$a"]]
+        if "$np" in t:
+            return arrays[t["$np"]][()]
+        if "$f" in t:
+            return float(t["$f"])
+        if "$c" in t:
+            re, im = (_decode(v, arrays, types) for v in t["$c"])
+            return complex(re, im)
+        if "$t" in t:
+            return tuple(_decode(v, arrays, types) for v in t["$t"])
+        if "$d" in t:
+            return {_decode(k, arrays, types): _decode(v, arrays, types) for k, v in t["$d"]}
+        if "$df" in t:
+            return _dataframe_from(arrays[t["$df"]])
+        if "$oa" in t:
+            out = np.empty(len(t["v"]), dtype=object)
+            out[:] = [_decode(v, arrays, types) for v in t["v"]]
+            return out.reshape(t["$oa"])
+        if "$obj" in t:
+            entry = types.get(t["$obj"])
+            if entry is None:
+                raise InputError(f"store: object type {t['$obj']!r} is not registered here")
+            return entry.decode_fields({k: _decode(v, arrays, types) for k, v in t["f"].items()})
+    return {k: _decode(v, arrays, types) for k, v in t.items()}
+
+
+def _dataframe_bytes(df: Any, where: str) -> np.ndarray:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    try:
+        table = pa.Table.from_pandas(df, preserve_index=True)
+    except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
+        raise InputError(f"store: table {where or 'value'} cannot be written as Parquet: {exc}")
+    buf = io.BytesIO()
+    pq.write_table(table, buf, compression="zstd")
+    return np.frombuffer(buf.getvalue(), dtype=np.uint8)
+
+
+def _dataframe_from(raw: np.ndarray) -> Any:
+    import pyarrow.parquet as pq
+
+    return pq.read_table(io.BytesIO(raw.tobytes())).to_pandas()
+
+
+def encode(value: Any, types: dict[type, Any]) -> tuple[Any, bytes | None]:
+    """``(tree, blob)`` of ``value`` (``blob`` is None when there are no arrays)."""
+    pk = _Packer()
+    tree = _encode(value, pk, "", types)
+    if not pk.arrays:
+        return tree, None
+    buf = io.BytesIO()
+    # np.savez_compressed never pickles numeric/string arrays; object arrays are in the tree
+    np.savez_compressed(buf, allow_pickle=False, **pk.arrays)
+    return tree, buf.getvalue()
+
+
+def decode(tree: Any, blob: bytes | None, types: dict[str, Any]) -> Any:
+    """The value :func:`encode` wrote."""
+    if blob is None:
+        return _decode(tree, {}, types)
+    with np.load(io.BytesIO(blob), allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files}
+    return _decode(tree, arrays, types)
+
+
+def blob_ok(blob: bytes) -> bool:
+    """Whether ``blob`` is a readable container (zip CRCs checked)."""
+    try:
+        with zipfile.ZipFile(io.BytesIO(blob)) as z:
+            return z.testzip() is None
+    except zipfile.BadZipFile:
+        return False
+
+
+def digest(data: bytes) -> str:
+    """Content address of a blob: SHA-256, hex."""
+    return hashlib.sha256(data).hexdigest()
+
+
+def canonical_json(data: Any) -> str:
+    """JSON with sorted keys and no spaces (stable text for hashing)."""
+    return json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def dataclass_fields(obj: Any, drop: tuple[str, ...] = ()) -> dict[str, Any]:
+    """The fields of a dataclass instance (without ``drop``)."""
+    return {f.name: getattr(obj, f.name) for f in dataclasses.fields(obj) if f.name not in drop}
+
+
+def dataclass_from(cls: type, values: dict[str, Any]) -> Any:
+    """An instance of dataclass ``cls`` with exactly these field values.
+
+    The fields are set directly (no ``__init__``: it may validate or normalise, and the stored
+    values are already what the object held); fields not given take their defaults.
+    """
+    obj = cls.__new__(cls)
+    for f in dataclasses.fields(cls):
+        if f.name in values:
+            v = values[f.name]
+        elif f.default is not dataclasses.MISSING:
+            v = f.default
+        elif f.default_factory is not dataclasses.MISSING:
+            v = f.default_factory()
+        else:
+            v = None
+        object.__setattr__(obj, f.name, v)
+    return obj
