@@ -347,7 +347,7 @@ class Store:
         desc = entry.describe(result)
         fields = entry.encode_fields(result)
         tree, blob = codec.encode(fields, registry.TYPES_BY_CLASS)
-        data = codec.canonical_json(tree)
+        data = json.dumps(tree, separators=(",", ":"), allow_nan=False)  # key order kept
         spec = _as_spec(model) if model is not None and not isinstance(model, str) else None
         if spec is None and model is None and hasattr(getattr(result, "model", None), "spec"):
             spec = result.model.spec
@@ -575,8 +575,11 @@ class Store:
 
         out = self._write(run)
         if vacuum and self.backend == "sqlite":
-            with self._engine.connect() as conn:
-                conn.exec_driver_sql("VACUUM")
+            raw = self._engine.raw_connection()  # outside any transaction (driver autocommit)
+            try:
+                raw.driver_connection.execute("VACUUM")
+            finally:
+                raw.close()
         return out
 
     def stats(self) -> dict[str, Any]:
