@@ -163,7 +163,7 @@ def test_cli_linearize(refdata, capsys, tmp_path):
             "502",
             "--outputs",
             "V,gamma,psi_dot,beta",
-            "--save",
+            "--write",
             str(path),
             "--json",
         ],

@@ -9,7 +9,6 @@ from typing import Any
 
 import numpy as np
 
-
 #: Fields of live objects (compiled model, problem, callbacks), not data: they load as None.
 LIVE = {"TrimResult": ("model", "equilibrium"), "Branch": ("problem", "options"),
         "SimulationResult": ("outputs_fn",)}  # fmt: skip

@@ -15,7 +15,6 @@ from upsetlab.store import Store
 from upsetlab.store.registry import KINDS, ensure_builtin
 
 
-
 @pytest.fixture(scope="session")
 def results():
     """One real result of every kind (small runs of the analyses on the shipped GTM)."""
@@ -50,11 +49,13 @@ def results():
         "lpv": lpv_family(cm, [tr, tr2]),
         "branch": tb.branch,
         "trim_branch": tb,
-        "envelope": envelope(cm, "V", "gamma", (80.0, 110.0), (-0.05, 0.05), grid=(5, 4),
-                             method="grid"),  # fmt: skip
+        "envelope": envelope(
+            cm, "V", "gamma", (80.0, 110.0), (-0.05, 0.05), grid=(5, 4), method="grid"
+        ),  # fmt: skip
         "mof": mof(data, "CL", ["alpha", "de"], {"alpha": 3, "de": 1}),
-        "mof_blended": mof_blended(data, "CL", ["alpha", "de"], {"alpha": 2, "de": 1},
-                                   breakpoints=[0.0, 15.0, 30.0]),  # fmt: skip
+        "mof_blended": mof_blended(
+            data, "CL", ["alpha", "de"], {"alpha": 2, "de": 1}, breakpoints=[0.0, 15.0, 30.0]
+        ),  # fmt: skip
         "simulation": sim,
         "table": table,
     }

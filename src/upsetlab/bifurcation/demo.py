@@ -20,8 +20,13 @@ def run_demo(
     json_out: bool = False,
     v_start: float = 100.0,
     v_range: tuple[float, float] = (40.0, 100.0),
+    results: list | None = None,
 ) -> dict:
-    """Run the demo; returns its summary (printed as text, or as JSON with ``json_out``)."""
+    """Run the demo; returns its summary (printed as text, or as JSON with ``json_out``).
+
+    ``results``, when given, receives the result objects (the trim, the arclength branch and,
+    when it ran, the Kwatny-Chang branch), e.g. for saving them in the store.
+    """
     from rich.console import Console
     from rich.table import Table
 
@@ -44,6 +49,8 @@ def run_demo(
         )
     except Exception as exc:  # noqa: BLE001 - the demo reports, it does not crash
         console.print(f"[yellow]kwatny-chang run failed: {exc}[/yellow]")
+    if results is not None:
+        results += [tr, arc] + ([kc] if kc is not None else [])
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     paths = []

@@ -11,6 +11,7 @@ with a ``register(app)``; the library never imports this package. Every command 
 from __future__ import annotations
 
 import importlib
+import os
 import sys
 import warnings
 
@@ -27,7 +28,7 @@ app = typer.Typer(
 )
 
 #: Command-group modules, in the order their commands appear in ``--help``.
-GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo")
+GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo", "db")
 
 for _name in GROUPS:
     importlib.import_module(f"upsetlab.cli.{_name}").register(app)
@@ -47,6 +48,21 @@ def main(argv: list[str] | None = None) -> None:
     """Entry point: run the app, turning upsetlab errors into one line and exit code 2."""
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args
+    db = args[args.index("--db") + 1] if "--db" in args[:-1] else None
+    saved_db = os.environ.get("UPSETLAB_DB")
+    if db is not None:  # --db URL: the store for this command (model names, --save, db ...)
+        os.environ["UPSETLAB_DB"] = db
+    try:
+        _run(args, debug)
+    finally:
+        if db is not None:
+            if saved_db is None:
+                os.environ.pop("UPSETLAB_DB", None)
+            else:
+                os.environ["UPSETLAB_DB"] = saved_db
+
+
+def _run(args: list[str], debug: bool) -> None:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("default", UpsetlabWarning)  # each distinct message once

@@ -97,6 +97,7 @@ def model_and_params(model: str, stuck: str, set_: str):
     from upsetlab.model.compiled import compile_model
     from upsetlab.modifications import apply_modifications, parse_assignments
 
+    store_models()
     spec = load_spec(model)
     for name, pos in parse_assignments(stuck, "--stuck").items():
         e = spec.effector(name)
@@ -127,3 +128,93 @@ def check_motion(motion: str, gamma, turn_rate, bank, sideslip) -> None:
         raise InputError("--motion turn: give --turn-rate or --bank")
     if motion == "sideslip" and sideslip is None:
         raise InputError("--motion sideslip: give --sideslip")
+
+
+# -- the store: --save [--tag T] [--db URL] on every analysis command ----------------------------
+SaveOpt = Annotated[
+    bool, typer.Option("--save", help="Save the result in the store (see `upsetlab db`).")
+]
+TagOpt = Annotated[
+    list[str] | None, typer.Option("--tag", help="Tag of the saved result (repeatable).")
+]
+DbOpt = Annotated[
+    str | None,
+    typer.Option("--db", help="Store: SQLite path or URL (default UPSETLAB_DB, or the user's "
+                 "data folder)."),
+]  # fmt: skip
+
+
+def spec_of(model: str, stuck: str, set_: str):
+    """The aircraft spec a command runs on (``--stuck`` applied; ``--set`` values are
+    parameters, recorded with the command's options)."""
+    from upsetlab.catalog import load_spec
+    from upsetlab.modifications import apply_modifications
+
+    return apply_modifications(load_spec(model), stuck, set_)[0]
+
+
+def _find_in_store(name: str):
+    from upsetlab.store.provider import find_spec
+
+    return find_spec(name)
+
+
+def store_models(db: str | None = None) -> None:
+    """Let model names resolve to the specs saved in the store (``--db`` or the default)."""
+    from upsetlab import catalog
+
+    if db is not None:
+        from upsetlab.store import provider
+
+        provider.url = db
+    catalog.register_spec_provider("store", _find_in_store)
+
+
+def save_results(
+    save: bool,
+    tags: list[str] | None,
+    db: str | None,
+    results: list[Any],
+    *,
+    model: str | None = None,
+    spec: Any = None,
+    inputs: dict[str, Any] | None = None,
+    chain: bool = True,
+) -> list[str]:
+    """With ``--save``, store ``results`` (in order; with ``chain`` each later one records the
+    first as its parent) with the command's options as inputs, and print their ids on stderr.
+
+    ``spec`` is the aircraft the command used; when ``--stuck`` changed it, it is stored as a
+    derived model (``<model>~<hash>``) whose parent is the named model.
+    """
+    if not save:
+        if tags:
+            raise InputError("--tag: give --save too (tags label a saved result)")
+        return []
+    from upsetlab.catalog import load_spec
+    from upsetlab.store import Store, spec_hash
+
+    ids: list[str] = []
+    with Store(db) as st:
+        model_name = None
+        if spec is not None:
+            base = load_spec(model) if model is not None else spec
+            base_rec = st.save_model(base, name=base.name)
+            model_name = base_rec.name
+            h = spec_hash(spec)
+            if h != base_rec.content_hash:
+                derived = st.save_model(
+                    spec, name=f"{base.name}~{h[:8]}", parent=base.name,
+                    provenance={"derived_from": base.name, "options": inputs or {}},
+                )  # fmt: skip
+                model_name = derived.name
+        for r in results:
+            if r is None:
+                continue
+            parents = ids[:1] if chain and ids else []
+            ids.append(st.save(r, tags=tags or (), model=model_name,
+                               inputs={"cli": inputs or {}}, parents=parents))  # fmt: skip
+        url = st.stats()["url"]
+    for rid in ids:
+        typer.echo(f"saved {rid} to {url}", err=True)
+    return ids

@@ -15,19 +15,24 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    DbOpt,
     DebugOpt,
     Gamma,
     JsonOpt,
     Regulate,
+    SaveOpt,
     SetOpt,
     Sideslip,
     Stuck,
+    TagOpt,
     TurnRate,
     build_motion,
     check_motion,
     echo_json,
     model_and_params,
     quantity,
+    save_results,
+    spec_of,
 )
 from upsetlab.errors import InputError
 from upsetlab.viz.report import print_branch
@@ -114,11 +119,16 @@ def register(app: typer.Typer) -> None:
         variables: Annotated[str, typer.Option("--vars", help="Variables to plot.")] = (
             "alpha,elevator,theta,thrust"
         ),
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Continue the trims of a steady motion in one parameter (the paper's method or
         pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug")}  # fmt: skip
         check_motion(motion, gamma, turn_rate, bank, sideslip)
         br = run_continuation(
             model,
@@ -136,6 +146,9 @@ def register(app: typer.Typer) -> None:
             set_,
             method,
             coordination,
+        )
+        save_results(
+            save, tag, db, [br], model=model, spec=spec_of(model, stuck, set_), inputs=opts
         )
         if plot is not None:
             names = [v.strip() for v in variables.split(",") if v.strip()]

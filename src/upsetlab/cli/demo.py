@@ -11,7 +11,15 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    save_results,
+    store_models,
+)
 
 
 def register(app: typer.Typer) -> None:
@@ -25,6 +33,9 @@ def register(app: typer.Typer) -> None:
         model: Annotated[str, typer.Option("--model", help="Model (default: shipped gtm).")] = (
             "gtm"
         ),
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -32,4 +43,12 @@ def register(app: typer.Typer) -> None:
         (the paper's Figures 2 and 3), with special points, diagnosis and limits reached."""
         from upsetlab.bifurcation.demo import run_demo
 
-        run_demo(model=model, out=out, json_out=json_out)
+        store_models(db)
+        results: list = []
+        run_demo(model=model, out=out, json_out=json_out, results=results)
+        if save or tag:
+            from upsetlab.catalog import load_model
+
+            spec = load_model(model).spec
+            save_results(save, tag, db, results, model=model, spec=spec,
+                         inputs={"command": "demo", "model": model})  # fmt: skip

@@ -16,14 +16,18 @@ from typing import Annotated, Any
 import typer
 
 from upsetlab.cli.common import (
+    DbOpt,
     DebugOpt,
     JsonOpt,
+    SaveOpt,
     SetOpt,
     Stuck,
+    TagOpt,
     build_motion,
     echo_json,
     model_and_params,
     quantity,
+    save_results,
 )
 from upsetlab.errors import InputError
 
@@ -63,6 +67,9 @@ def register(app: typer.Typer) -> None:
             ),
         ] = "stabilizable",
         plot: Annotated[Path | None, typer.Option("--plot", help="Write a plot (PNG).")] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -70,6 +77,9 @@ def register(app: typer.Typer) -> None:
         effector limits and are stabilizable (or, with --stability open-loop, open-loop
         stable); boundaries by two-parameter continuation."""
         from upsetlab.bifurcation.envelope import envelope, start_value
+
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug", "envelope", "start_value")}  # fmt: skip
 
         xr = _pair(x_range, "--x-range", quantity)
         yr = _pair(y_range, "--y-range", quantity)
@@ -102,6 +112,7 @@ def register(app: typer.Typer) -> None:
                 method=method, stability=stability,
                 progress=lambda f, s: bar.update(task, completed=f, description=s),
             )  # fmt: skip
+        save_results(save, tag, db, [env], model=model, spec=cm.spec, inputs=opts)
         if plot is not None:
             import matplotlib.pyplot as plt
 

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import echo_json
+from upsetlab.cli.common import DbOpt, SaveOpt, TagOpt, echo_json, save_results
 from upsetlab.errors import InputError
 
 
@@ -68,12 +68,18 @@ def register(app: typer.Typer) -> None:
         component: Annotated[
             Path | None, typer.Option("--component", help="Write the polynomial component (YAML).")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: Annotated[bool, typer.Option("--json", help="Print JSON.")] = False,
         debug: Annotated[bool, typer.Option("--debug", help="Show a traceback on error.")] = False,
     ) -> None:
         """Identify a polynomial model of TARGET from CSV data (Morelli's multivariate orthogonal
         functions, terms chosen by predicted squared error)."""
         from upsetlab.ident import identify_from_csv
+
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug", "identify_from_csv")}  # fmt: skip
 
         if method not in ("classic", "forward"):
             raise InputError(f"--method: {method!r} is unknown (expected classic or forward)")
@@ -96,6 +102,7 @@ def register(app: typer.Typer) -> None:
             noise_variance=noise_variance,
             weights=weights,
         )
+        save_results(save, tag, db, [res], inputs=opts)
         if plot is not None:
             import matplotlib
 

@@ -8,7 +8,16 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    echo_json,
+    save_results,
+    store_models,
+)
 from upsetlab.errors import InputError
 
 
@@ -34,6 +43,9 @@ def simulate(
     jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
         False
     ),
+    save: SaveOpt = False,
+    tag: TagOpt = None,
+    db: DbOpt = None,
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:
@@ -43,6 +55,10 @@ def simulate(
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
 
+    opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+            if k not in ("save", "tag", "db", "debug", "load_spec", "compile_model",
+                         "apply_modifications", "parse_assignments", "run")}  # fmt: skip
+    store_models(db)
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")
     spec, params = apply_modifications(load_spec(model), stuck, set_)
@@ -68,6 +84,7 @@ def simulate(
     finally:
         if progress is not None:
             bar.stop()
+    save_results(save, tag, db, [res], model=model, spec=spec, inputs=opts)
     if csv is not None:
         res.to_csv(csv)
     if json_out:

@@ -16,19 +16,23 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    DbOpt,
     DebugOpt,
     Gamma,
     JsonOpt,
     Method,
     Regulate,
+    SaveOpt,
     SetOpt,
     Sideslip,
     Speed,
     Stuck,
+    TagOpt,
     TurnRate,
     build_motion,
     echo_json,
     model_and_params,
+    save_results,
 )
 from upsetlab.errors import InputError
 
@@ -60,12 +64,17 @@ def register(app: typer.Typer) -> None:
         set_: SetOpt = "",
         method: Method = "newton",
         coordination: Coord = "beta",
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Trim a model to a steady motion (level, climb, turn, sideslip or general)."""
+        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination)  # fmt: skip
+        save_results(save, tag, db, [res], model=model, spec=res.model.spec, inputs=opts)
         if json_out:
             echo_json(res.to_dict())
         else:
@@ -98,14 +107,19 @@ def register(app: typer.Typer) -> None:
                 help="Outputs, e.g. V,alpha,beta,q (default V,alpha,beta,p,q,r,phi,theta,psi).",
             ),
         ] = "",
-        save: Annotated[
-            Path | None, typer.Option("--save", help="Write A, B, C, D to .npz or .mat.")
+        write: Annotated[
+            Path | None, typer.Option("--write", help="Write A, B, C, D to .npz or .mat.")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Trim, then linearize: A, B, C, D, named modes, transmission zeros."""
         from upsetlab.analysis.lpv import lpv_family
+
+        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination)  # fmt: skip
@@ -113,8 +127,17 @@ def register(app: typer.Typer) -> None:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
         lin = res.linearize(outputs=outs)
-        if save is not None:
-            lpv_family(res.model, [res], outputs=outs).save(save)
+        if write is not None:
+            lpv_family(res.model, [res], outputs=outs).save(write)
+        save_results(
+            save,
+            tag,
+            db,
+            [res, lin],
+            model=model,
+            spec=res.model.spec,
+            inputs={k: str(v) if isinstance(v, Path) else v for k, v in opts.items()},
+        )
         if json_out:
             echo_json({"trim": res.to_dict(), "linear": lin.to_dict()})
             return

@@ -240,11 +240,17 @@ class Store:
                 parent_id = prow.id
             mid = conn.execute(
                 S.models.insert().values(
-                    uid=uuid.uuid4().hex, name=name, version=(last.version + 1 if last else 1),
-                    content_hash=h, spec=codec.canonical_json(spec.to_dict()),
+                    uid=uuid.uuid4().hex,
+                    name=name,
+                    version=(last.version + 1 if last else 1),
+                    content_hash=h,
+                    spec=codec.canonical_json(spec.to_dict()),
                     description=description if description is not None else spec.description,
-                    parent_id=parent_id, created_at=_now(), host=_host(),
-                    package_version=package_version(), provenance=_json(provenance or {}),
+                    parent_id=parent_id,
+                    created_at=_now(),
+                    host=_host(),
+                    package_version=package_version(),
+                    provenance=_json(provenance or {}),
                 )  # fmt: skip
             ).inserted_primary_key[0]
         for t in set(tags):
@@ -284,6 +290,7 @@ class Store:
 
     def find_model(self, name: str) -> Any | None:
         """The latest spec of ``name`` or None (the catalog's fallback)."""
+
         def get(conn):
             return conn.execute(
                 sa.select(S.models.c.spec).where(S.models.c.name == name)
@@ -299,13 +306,15 @@ class Store:
 
     def models(self, name: str | None = None, tag: str | None = None) -> list[ModelRecord]:
         """Stored model versions (all, or the history of ``name``), newest first."""
+
         def get(conn):
             q = sa.select(S.models)
             if name is not None:
                 q = q.where(S.models.c.name == name)
             if tag is not None:
                 q = q.where(S.models.c.id.in_(
-                    sa.select(S.model_tags.c.model_id).where(S.model_tags.c.tag == tag)))  # fmt: skip
+                    sa.select(S.model_tags.c.model_id)
+                    .where(S.model_tags.c.tag == tag)))  # fmt: skip
             rows = conn.execute(q.order_by(S.models.c.name, S.models.c.version.desc())).all()
             return [self._model_record(conn, r) for r in rows]
 
@@ -334,8 +343,9 @@ class Store:
             Labels to find it by.
         model
             The aircraft spec (or compiled model) it was computed on: stored with the result
-            (as a model version) and its content hash recorded. By default the result's own
-            compiled model when it carries one (a trim).
+            (as a model version) and its content hash recorded; or the name of a stored model
+            (its latest version). By default the result's own compiled model when it carries
+            one (a trim).
         inputs, options
             Provenance merged over what the kind records itself (model name, motion, method).
         parents
@@ -366,7 +376,15 @@ class Store:
             if spec is not None:
                 rec = self._save_model(conn, spec, model_name, (), None, None, None)
                 mhash = rec.content_hash
-                mid = conn.execute(sa.select(S.models.c.id).where(S.models.c.uid == rec.uid)).scalar()
+                mid = conn.execute(
+                    sa.select(S.models.c.id).where(S.models.c.uid == rec.uid)
+                ).scalar()
+            elif isinstance(model, str):  # a stored model by name: its latest version
+                row = conn.execute(sa.select(S.models.c.id, S.models.c.content_hash)
+                                   .where(S.models.c.name == model)
+                                   .order_by(S.models.c.version.desc())).first()  # fmt: skip
+                if row is not None:
+                    mid, mhash = row
             if blob is not None:
                 conn.execute(self._insert_ignore(S.blobs).values(
                     hash=bhash, format=codec.BLOB_FORMAT, size=len(blob), data=blob,
@@ -511,10 +529,20 @@ class Store:
                     parents[a].append(b)
             return [
                 ResultRecord(
-                    row.id, row.kind, row.model_name, row.model_hash, row.model_version,
-                    row.created_at, row.host, row.package_version, json.loads(row.inputs),
-                    json.loads(row.options), row.label, int(row.size or 0),
-                    sorted(tags[row.id]), sorted(parents[row.id]),
+                    row.id,
+                    row.kind,
+                    row.model_name,
+                    row.model_hash,
+                    row.model_version,
+                    row.created_at,
+                    row.host,
+                    row.package_version,
+                    json.loads(row.inputs),
+                    json.loads(row.options),
+                    row.label,
+                    int(row.size or 0),
+                    sorted(tags[row.id]),
+                    sorted(parents[row.id]),
                 )  # fmt: skip
                 for row in rows
             ]
@@ -547,6 +575,7 @@ class Store:
 
     def remove_model(self, name: str, version: int | None = None) -> int:
         """Delete a model's versions (results keep their model name and hash)."""
+
         def run(conn):
             q = sa.select(S.models.c.id).where(S.models.c.name == name)
             if version is not None:
@@ -565,6 +594,7 @@ class Store:
 
     def gc(self, vacuum: bool = True) -> dict[str, int]:
         """Delete blobs no result points at (and, on SQLite, give the space back)."""
+
         def run(conn):
             used = sa.select(S.results.c.blob_hash).where(S.results.c.blob_hash.is_not(None))
             orphan = sa.select(sa.func.count(), sa.func.coalesce(sa.func.sum(S.blobs.c.size), 0)
@@ -584,6 +614,7 @@ class Store:
 
     def stats(self) -> dict[str, Any]:
         """Counts and sizes (for ``upsetlab db init`` / ``list``)."""
+
         def get(conn):
             c = {t: conn.execute(sa.select(sa.func.count()).select_from(getattr(S, t))).scalar()
                  for t in ("models", "results", "blobs")}  # fmt: skip

@@ -61,7 +61,15 @@ def export_bundle(
         mtags = [dict(r._mapping) for r in conn.execute(sa.select(S.model_tags))
                  if r.model_id in want]  # fmt: skip
         hashes = sorted({r["blob_hash"] for r in results if r["blob_hash"]})
-        return results, tags, parents, [all_models[i] for i in sorted(want)], all_models, mtags, hashes
+        return (
+            results,
+            tags,
+            parents,
+            [all_models[i] for i in sorted(want)],
+            all_models,
+            mtags,
+            hashes,
+        )
 
     results, tags, parents, mods, all_models, mtags, hashes = store._read(get)
     uid_of = {i: m["uid"] for i, m in all_models.items()}

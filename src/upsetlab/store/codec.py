@@ -56,7 +56,8 @@ def _encode(x: Any, pk: _Packer, where: str, types: dict[type, Any]) -> Any:
     if isinstance(x, np.ndarray):
         if _is_object_array(x):
             return {"$oa": list(x.shape),
-                    "v": [_encode(v, pk, f"{where}[]", types) for v in x.ravel().tolist()]}  # fmt: skip
+                    "v": [_encode(v, pk, f"{where}[]", types)
+                          for v in x.ravel().tolist()]}  # fmt: skip
         return {"$a": pk.add("a", x)}
     if isinstance(x, np.generic):
         # NumPy scalar: exact through a 0-d array in the blob (keeps dtype and bits)
@@ -84,7 +85,8 @@ def _encode(x: Any, pk: _Packer, where: str, types: dict[type, Any]) -> Any:
     if entry is not None:
         fields = entry.encode_fields(x)
         return {"$obj": entry.name,
-                "f": {k: _encode(v, pk, f"{where}.{k}", types) for k, v in fields.items()}}  # fmt: skip
+                "f": {k: _encode(v, pk, f"{where}.{k}", types)
+                      for k, v in fields.items()}}  # fmt: skip
     raise InputError(
         f"store: {where or 'value'} is a {type(x).__module__}.{type(x).__qualname__}, which the "
         "store cannot save (register its type in upsetlab.store.registry)"
@@ -131,7 +133,9 @@ def _dataframe_bytes(df: Any, where: str) -> np.ndarray:
     try:
         table = pa.Table.from_pandas(df, preserve_index=True)
     except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
-        raise InputError(f"store: table {where or 'value'} cannot be written as Parquet: {exc}")
+        raise InputError(
+            f"store: table {where or 'value'} cannot be written as Parquet: {exc}"
+        ) from None
     buf = io.BytesIO()
     pq.write_table(table, buf, compression="zstd")
     return np.frombuffer(buf.getvalue(), dtype=np.uint8)

@@ -78,9 +78,12 @@ register_kind(
     TrimBranch,
     describe=lambda r: Description(
         r.model,
-        {"parameter": r.parameter, "motion": _motion(r.motion),
-         "mu_start": float(r.mu[0]) if len(r) else None,
-         "mu_end": float(r.mu[-1]) if len(r) else None},
+        {
+            "parameter": r.parameter,
+            "motion": _motion(r.motion),
+            "mu_start": float(r.mu[0]) if len(r) else None,
+            "mu_end": float(r.mu[-1]) if len(r) else None,
+        },
         {"method": r.method},
     ),  # fmt: skip
 )
@@ -89,8 +92,14 @@ register_kind(
     Envelope,
     describe=lambda r: Description(
         r.model,
-        {"x": r.x, "y": r.y, "x_range": list(r.x_range), "y_range": list(r.y_range),
-         "motion": r.motion, "stuck": dict(r.stuck)},
+        {
+            "x": r.x,
+            "y": r.y,
+            "x_range": list(r.x_range),
+            "y_range": list(r.y_range),
+            "motion": r.motion,
+            "stuck": dict(r.stuck),
+        },
         {"stability": r.stability, "method": r.method},
     ),  # fmt: skip
 )
@@ -108,8 +117,12 @@ register_kind(
     BlendedMOFResult,
     describe=lambda r: Description(
         None,
-        {"target": r.target, "inputs": list(r.inputs), "blend_input": r.blend_input,
-         "n_points": int(r.n_points)},
+        {
+            "target": r.target,
+            "inputs": list(r.inputs),
+            "blend_input": r.blend_input,
+            "n_points": int(r.n_points),
+        },
         {"joint_refit": bool(r.joint_refit)},
     ),  # fmt: skip
 )
@@ -128,9 +141,11 @@ register_kind(
     decode=lambda v: dataclass_from(SimulationResult, v),
     describe=lambda r: Description(
         r.model,
-        {"t_start": float(r.time[0]) if r.time.size else None,
-         "t_end": float(r.time[-1]) if r.time.size else None,
-         "samples": int(r.time.size)},
+        {
+            "t_start": float(r.time[0]) if r.time.size else None,
+            "t_end": float(r.time[-1]) if r.time.size else None,
+            "samples": int(r.time.size),
+        },
         {"method": r.method},
     ),  # fmt: skip
 )

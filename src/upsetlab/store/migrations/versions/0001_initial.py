@@ -79,5 +79,8 @@ def upgrade() -> None:
     )  # fmt: skip
     op.bulk_insert(
         meta,
-        [{"key": "application", "value": "upsetlab.store"}, {"key": "schema_version", "value": "1"}],
+        [
+            {"key": "application", "value": "upsetlab.store"},
+            {"key": "schema_version", "value": "1"},
+        ],
     )
