@@ -74,8 +74,23 @@ def entries() -> list[ModelEntry]:
 
 
 #: Further sources of model names (name -> spec or None), consulted after the built-in names
-#: and files: plug-ins register here (``upsetlab.store`` adds the models saved in a store).
+#: and files: plug-ins register here, or declare an entry point in the group
+#: ``upsetlab.spec_providers`` (``upsetlab.store`` adds the models saved in a store).
 SPEC_PROVIDERS: dict[str, Callable[[str], AircraftSpec | None]] = {}
+_entry_points_loaded = False
+
+
+def _plugin_providers() -> list[Callable[[str], AircraftSpec | None]]:
+    """The providers, with those declared as entry points loaded on the first call."""
+    global _entry_points_loaded
+    if not _entry_points_loaded:
+        _entry_points_loaded = True
+        from importlib.metadata import entry_points
+
+        for ep in entry_points(group="upsetlab.spec_providers"):
+            if ep.name not in SPEC_PROVIDERS:
+                SPEC_PROVIDERS[ep.name] = ep.load()
+    return list(SPEC_PROVIDERS.values())
 
 
 def register_spec_provider(key: str, find: Callable[[str], AircraftSpec | None]) -> None:
@@ -100,7 +115,7 @@ def load_spec(name_or_path: str | Path) -> AircraftSpec:
         if not path.exists():
             raise InputError(f"model: file {text!r} does not exist")
         return AircraftSpec.load(path)
-    for find in list(SPEC_PROVIDERS.values()):
+    for find in _plugin_providers():
         spec = find(text)
         if spec is not None:
             return spec
