@@ -11,7 +11,10 @@ complex numbers, pandas DataFrames, and the dataclasses registered in
   the same types.
 * ``blob`` holds every array and table: arrays in NumPy's ``.npy`` format (dtype, byte order,
   shape and memory order exactly as they were; never pickled), DataFrames as Parquet, all in
-  one compressed ``.npz`` container. The tree points at them (``{"$a": "a3"}``,
+  one ``.npz`` container, compressed with Zstandard (level 3: a few ms per MB, where the
+  deflate of ``np.savez_compressed`` takes ~50x longer for the same size on float data):
+  the blob is ``b"ULZ1"``, the container's length (8 bytes, little-endian) and the zstd frame.
+  A plain ``.npz`` (starts with ``PK``) is read too. The tree points at them (``{"$a": "a3"}``,
   ``{"$df": "t0"}``). No array is ever written as a JSON list of numbers.
 
 :func:`decode` reverses it: arrays come back bit for bit (NaN payloads, signed zeros and
@@ -33,7 +36,9 @@ import numpy as np
 from upsetlab.errors import InputError
 
 #: Format tag of a blob (stored with it, so a future format can be read beside this one).
-BLOB_FORMAT = "npz-1"
+BLOB_FORMAT = "npz+zstd-1"
+_MAGIC = b"ULZ1"
+_LEVEL = 3
 
 
 class _Packer:
@@ -154,16 +159,31 @@ def encode(value: Any, types: dict[type, Any]) -> tuple[Any, bytes | None]:
     if not pk.arrays:
         return tree, None
     buf = io.BytesIO()
-    # np.savez_compressed never pickles numeric/string arrays; object arrays are in the tree
-    np.savez_compressed(buf, allow_pickle=False, **pk.arrays)
-    return tree, buf.getvalue()
+    # np.savez never pickles with allow_pickle=False; object arrays are in the tree instead
+    np.savez(buf, allow_pickle=False, **pk.arrays)
+    raw = buf.getvalue()
+    return tree, _MAGIC + len(raw).to_bytes(8, "little") + _zstd().compress(raw, asbytes=True)
+
+
+def _zstd():
+    import pyarrow as pa
+
+    return pa.Codec("zstd", compression_level=_LEVEL)
+
+
+def container(blob: bytes) -> bytes:
+    """The ``.npz`` bytes inside a blob."""
+    if blob[:4] == _MAGIC:
+        size = int.from_bytes(blob[4:12], "little")
+        return _zstd().decompress(blob[12:], decompressed_size=size, asbytes=True)
+    return blob
 
 
 def decode(tree: Any, blob: bytes | None, types: dict[str, Any]) -> Any:
     """The value :func:`encode` wrote."""
     if blob is None:
         return _decode(tree, {}, types)
-    with np.load(io.BytesIO(blob), allow_pickle=False) as z:
+    with np.load(io.BytesIO(container(blob)), allow_pickle=False) as z:
         arrays = {k: z[k] for k in z.files}
     return _decode(tree, arrays, types)
 
@@ -171,9 +191,9 @@ def decode(tree: Any, blob: bytes | None, types: dict[str, Any]) -> Any:
 def blob_ok(blob: bytes) -> bool:
     """Whether ``blob`` is a readable container (zip CRCs checked)."""
     try:
-        with zipfile.ZipFile(io.BytesIO(blob)) as z:
+        with zipfile.ZipFile(io.BytesIO(container(blob))) as z:
             return z.testzip() is None
-    except zipfile.BadZipFile:
+    except (zipfile.BadZipFile, OSError, ValueError):
         return False
 
 
