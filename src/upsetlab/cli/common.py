@@ -170,6 +170,22 @@ def store_models(db: str | None = None) -> None:
     catalog.register_spec_provider("store", _find_in_store)
 
 
+def open_store(db: str | None, **kw: Any):
+    """The store of ``--db`` (an older schema: offer the upgrade when run from a terminal)."""
+    import sys
+
+    from upsetlab.store import Store, StoreError
+
+    try:
+        return Store(db, **kw)
+    except StoreError as exc:
+        if "older than" not in str(exc) or not sys.stdin.isatty():
+            raise
+        if not typer.confirm(f"{exc}. Upgrade it now?", default=False, err=True):
+            raise
+        return Store(db, upgrade=True, **kw)
+
+
 def save_results(
     save: bool,
     tags: list[str] | None,
@@ -192,10 +208,10 @@ def save_results(
             raise InputError("--tag: give --save too (tags label a saved result)")
         return []
     from upsetlab.catalog import load_spec
-    from upsetlab.store import Store, spec_hash
+    from upsetlab.store import spec_hash
 
     ids: list[str] = []
-    with Store(db) as st:
+    with open_store(db) as st:
         model_name = None
         if spec is not None:
             base = load_spec(model) if model is not None else spec

@@ -28,9 +28,9 @@ def register(app: typer.Typer) -> None:
 
 
 def _open(db: str | None, **kw: Any):
-    from upsetlab.store import Store
+    from upsetlab.cli.common import open_store
 
-    return Store(db, **kw)
+    return open_store(db, **kw)
 
 
 def _time(text: str | None, field: str) -> datetime | None:
