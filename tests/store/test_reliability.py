@@ -36,8 +36,7 @@ def _integrity(url: str) -> None:
 
 
 def test_four_processes_saving_200_each(db_url, tmp_path):
-    Store(db_url).close()  # (first opens racing each other are covered by the SIGKILL test)
-    go = tmp_path / "go"
+    go = tmp_path / "go"  # the database is empty: the four first opens race to initialise it
     procs = [subprocess.Popen([sys.executable, str(WRITER), db_url, str(k), "200"],
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                               env=_env(WRITER_GO=str(go)))

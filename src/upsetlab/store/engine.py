@@ -97,7 +97,9 @@ def check_sqlite_file(path: Path) -> None:
     page_size = struct.unpack(">H", head[16:18])[0]
     page_size = 65536 if page_size == 1 else page_size
     n_pages, counter, valid_for = (struct.unpack(">I", head[o : o + 4])[0] for o in (28, 24, 92))
-    if n_pages and counter == valid_for and size < n_pages * page_size:
+    wal = path.with_name(path.name + "-wal")
+    quiet = not wal.exists() or wal.stat().st_size == 0  # no checkpoint can be extending it
+    if quiet and n_pages and counter == valid_for and size < n_pages * page_size:
         raise StoreError(
             f"database {str(path)!r} is truncated ({size} bytes, its header says "
             f"{n_pages * page_size}): restore it from a copy"
@@ -204,9 +206,14 @@ def upgrade(conn: sa.Connection, target: str = "head") -> None:
     """Run the migrations up to ``target`` on ``conn`` (inside the caller's transaction)."""
     from alembic import command
 
-    if conn.dialect.name == "postgresql":  # one migrator at a time across processes
-        conn.execute(sa.text("SELECT pg_advisory_xact_lock(739120451)"))
+    lock(conn)
     command.upgrade(_alembic_config(conn), target)
+
+
+def lock(conn: sa.Connection) -> None:
+    """One schema changer at a time across processes (SQLite: ``BEGIN IMMEDIATE`` already)."""
+    if conn.dialect.name == "postgresql":
+        conn.execute(sa.text("SELECT pg_advisory_xact_lock(739120451)"))
 
 
 def version_of(rev: str | None) -> str:
@@ -240,6 +247,7 @@ def check_schema(eng: sa.Engine, url: str, *, create: bool, upgrade_ok: bool) ->
 
     def run() -> str:
         with eng.connect().execution_options(upsetlab_write=True) as conn, conn.begin():
+            lock(conn)
             again, ours2 = current_revision(conn)  # another process may have done it
             if not ours2:
                 raise StoreError(f"database {_safe(url)} is not an upsetlab store")
