@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 
-import pytest
 from same import assert_same
 
 from upsetlab.store import Store

@@ -37,7 +37,7 @@ def _make_v1(url: str) -> dict[str, object]:
         mid = conn.execute(sa.text("SELECT id FROM models")).scalar()
         for k, (rid, obj) in enumerate(objs.items()):
             tree, blob = codec.encode(registry.KINDS["branch"].encode_fields(obj),
-                                      registry.TYPES_BY_CLASS)  # fmt: skip
+                                      registry.TYPES)  # fmt: skip
             h = codec.digest(blob)
             conn.execute(sa.text("INSERT INTO blobs VALUES (:h, 'npz-1', :n, :d, :t)"),
                          {"h": h, "n": len(blob), "d": blob, "t": now})  # fmt: skip

@@ -64,6 +64,8 @@ def results():
 def test_every_registered_kind_is_covered(results):
     ensure_builtin()
     assert set(KINDS) == set(results) == set(KIND_NAMES)
+    for name, obj in results.items():  # every registered class path names the real class
+        assert KINDS[name].cls is type(obj), name
 
 
 KIND_NAMES = ["trim", "linear", "lpv", "branch", "trim_branch", "envelope", "mof",

@@ -11,6 +11,7 @@ module-level :func:`save`, :func:`load` and :func:`query` use the default store
 
 from __future__ import annotations
 
+import sys
 from typing import Any
 
 from upsetlab.store.api import ModelRecord, ResultRecord, Store, spec_hash
@@ -56,4 +57,5 @@ def query(*, url: str | None = None, **kw: Any) -> list[ResultRecord]:
         return st.query(**kw)
 
 
-_install_provider()
+if "upsetlab.catalog" in sys.modules:  # else the entry point or the CLI installs it
+    _install_provider()

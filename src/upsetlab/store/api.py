@@ -356,7 +356,7 @@ class Store:
         entry = registry.kind_of(result, kind)
         desc = entry.describe(result)
         fields = entry.encode_fields(result)
-        tree, blob = codec.encode(fields, registry.TYPES_BY_CLASS)
+        tree, blob = codec.encode(fields, registry.TYPES)
         data = json.dumps(tree, separators=(",", ":"), allow_nan=False)  # key order kept
         spec = _as_spec(model) if model is not None and not isinstance(model, str) else None
         if spec is None and model is None and hasattr(getattr(result, "model", None), "spec"):

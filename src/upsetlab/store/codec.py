@@ -55,7 +55,7 @@ def _is_object_array(a: np.ndarray) -> bool:
     return a.dtype.hasobject
 
 
-def _encode(x: Any, pk: _Packer, where: str, types: dict[type, Any]) -> Any:
+def _encode(x: Any, pk: _Packer, where: str, types: Any) -> Any:
     if x is None or isinstance(x, bool | str):
         return x
     if isinstance(x, np.ndarray):
@@ -152,7 +152,7 @@ def _dataframe_from(raw: np.ndarray) -> Any:
     return pq.read_table(io.BytesIO(raw.tobytes())).to_pandas()
 
 
-def encode(value: Any, types: dict[type, Any]) -> tuple[Any, bytes | None]:
+def encode(value: Any, types: Any) -> tuple[Any, bytes | None]:
     """``(tree, blob)`` of ``value`` (``blob`` is None when there are no arrays)."""
     pk = _Packer()
     tree = _encode(value, pk, "", types)

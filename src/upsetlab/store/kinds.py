@@ -23,31 +23,22 @@ from __future__ import annotations
 
 from typing import Any
 
-from upsetlab.analysis.linear import LinearModel
-from upsetlab.analysis.lpv import LPVFamily
-from upsetlab.analysis.motions import SteadyMotion
-from upsetlab.analysis.trim import TrimResult
-from upsetlab.bifurcation.envelope.api import Envelope
-from upsetlab.bifurcation.trim_branch import TrimBranch, TrimSpecialPoint
-from upsetlab.continuation.branch import Branch, SpecialPoint
-from upsetlab.ident.blended import BlendedMOFResult
-from upsetlab.ident.mof import MOFResult
-from upsetlab.sim.simulate import SimulationResult
-from upsetlab.store.codec import dataclass_fields, dataclass_from
+from upsetlab.store.codec import dataclass_fields
 from upsetlab.store.registry import Description, register_kind, register_type
 
-register_type("steady_motion", SteadyMotion)
-register_type("special_point", SpecialPoint)
-register_type("trim_special_point", TrimSpecialPoint)
+# nothing of the analyses is imported here: classes are named by path, imported on first use
+register_type("steady_motion", "upsetlab.analysis.motions:SteadyMotion")
+register_type("special_point", "upsetlab.continuation.branch:SpecialPoint")
+register_type("trim_special_point", "upsetlab.bifurcation.trim_branch:TrimSpecialPoint")
 
 
 def _motion(m: Any) -> dict[str, Any]:
-    return m.to_dict() if isinstance(m, SteadyMotion) else dict(m or {})
+    return m.to_dict() if hasattr(m, "to_dict") else dict(m or {})
 
 
 register_kind(
     "trim",
-    TrimResult,
+    "upsetlab.analysis.trim:TrimResult",
     drop=("model", "equilibrium"),
     describe=lambda r: Description(
         r.model_name, {"motion": _motion(r.motion)}, {"method": r.method}
@@ -55,27 +46,27 @@ register_kind(
 )
 register_kind(
     "linear",
-    LinearModel,
+    "upsetlab.analysis.linear:LinearModel",
     describe=lambda r: Description(
         r.model_name or None, {"outputs": list(r.outputs), "airspeed": float(r.airspeed)}, {}
     ),
 )
 register_kind(
     "lpv",
-    LPVFamily,
+    "upsetlab.analysis.lpv:LPVFamily",
     describe=lambda r: Description(
         r.model_name or None, {"schedule": list(r.schedule), "points": int(len(r))}, {}
     ),
 )
 register_kind(
     "branch",
-    Branch,
+    "upsetlab.continuation.branch:Branch",
     drop=("problem", "options"),
     describe=lambda r: Description(None, {"points": len(r)}, {"method": r.method}),
 )
 register_kind(
     "trim_branch",
-    TrimBranch,
+    "upsetlab.bifurcation.trim_branch:TrimBranch",
     describe=lambda r: Description(
         r.model,
         {
@@ -89,7 +80,7 @@ register_kind(
 )
 register_kind(
     "envelope",
-    Envelope,
+    "upsetlab.bifurcation.envelope.api:Envelope",
     describe=lambda r: Description(
         r.model,
         {
@@ -105,7 +96,7 @@ register_kind(
 )
 register_kind(
     "mof",
-    MOFResult,
+    "upsetlab.ident.mof:MOFResult",
     describe=lambda r: Description(
         None,
         {"target": r.target, "inputs": list(r.inputs), "n_points": int(r.n_points)},
@@ -114,7 +105,7 @@ register_kind(
 )
 register_kind(
     "mof_blended",
-    BlendedMOFResult,
+    "upsetlab.ident.blended:BlendedMOFResult",
     describe=lambda r: Description(
         None,
         {
@@ -128,7 +119,7 @@ register_kind(
 )
 
 
-def _sim_fields(r: SimulationResult) -> dict[str, Any]:
+def _sim_fields(r: Any) -> dict[str, Any]:
     out = dataclass_fields(r, ("outputs_fn", "_channels"))
     out["_channels"] = r.channels  # outputs computed once, stored with the states
     return out
@@ -136,9 +127,8 @@ def _sim_fields(r: SimulationResult) -> dict[str, Any]:
 
 register_kind(
     "simulation",
-    SimulationResult,
+    "upsetlab.sim.simulate:SimulationResult",
     encode=_sim_fields,
-    decode=lambda v: dataclass_from(SimulationResult, v),
     describe=lambda r: Description(
         r.model,
         {
@@ -149,18 +139,10 @@ register_kind(
         {"method": r.method},
     ),  # fmt: skip
 )
-
-
-def _register_table() -> None:
-    import pandas as pd
-
-    register_kind(
-        "table",
-        pd.DataFrame,
-        encode=lambda df: {"table": df},
-        decode=lambda v: v["table"],
-        describe=lambda df: Description(None, {"rows": int(len(df))}, {}),
-    )
-
-
-_register_table()
+register_kind(
+    "table",
+    "pandas:DataFrame",
+    encode=lambda df: {"table": df},
+    decode=lambda v: v["table"],
+    describe=lambda df: Description(None, {"rows": int(len(df))}, {}),
+)

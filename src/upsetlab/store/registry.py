@@ -7,19 +7,20 @@ that may appear inside a result (special points, steady motions, the pieces of a
 model). Live objects a result holds for convenience (the compiled model, the equilibrium
 function, the continuation problem) are not data and are dropped; they come back as ``None``.
 
-Other parts plug in the same way (controllers, scenario runs and sweeps register themselves
-from their own packages, or from here when they land)::
+Classes are named by ``"module:QualName"`` so that a kind is imported only when an object of
+it is saved or loaded (saving a branch does not import CasADi). Other parts plug in the same
+way (controllers, scenario runs and sweeps register themselves from their own packages)::
 
-    from upsetlab.store.registry import register_kind
-    register_kind("controller", Controller, drop=("model",),
+    from upsetlab.store.registry import Description, register_kind
+    register_kind("controller", "upsetlab.control.design:Controller", drop=("model",),
                   describe=lambda c: Description(c.model_name, {...}, {...}))
 
-The registry is filled lazily (:func:`ensure_builtin`) so that importing the store does not
-import every analysis.
+(a class object works as well as its path).
 """
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass, field, is_dataclass
 from typing import Any
@@ -39,86 +40,108 @@ class Description:
 
 @dataclass
 class TypeEntry:
-    """How one class becomes fields and back."""
+    """How one class becomes fields and back (the class is imported on first use)."""
 
     name: str
-    cls: type
-    encode_fields: Callable[[Any], dict[str, Any]]
-    decode_fields: Callable[[dict[str, Any]], Any]
+    path: str
+    drop: tuple[str, ...] = ()
+    encode: Callable[[Any], dict[str, Any]] | None = None
+    decode: Callable[[dict[str, Any]], Any] | None = None
+    describe: Callable[[Any], Description] | None = None
+    is_kind: bool = False
+    _cls: type | None = None
+
+    @property
+    def cls(self) -> type:
+        if self._cls is None:
+            module, _, qual = self.path.partition(":")
+            obj: Any = importlib.import_module(module)
+            for part in qual.split("."):
+                obj = getattr(obj, part)
+            self._cls = obj
+        return self._cls
+
+    def encode_fields(self, obj: Any) -> dict[str, Any]:
+        if self.encode is not None:
+            return self.encode(obj)
+        if not is_dataclass(obj):
+            raise InputError(f"store: {self.path} is not a dataclass; register it with encode=")
+        return dataclass_fields(obj, self.drop)
+
+    def decode_fields(self, values: dict[str, Any]) -> Any:
+        if self.decode is not None:
+            return self.decode(values)
+        return dataclass_from(self.cls, values)
 
 
-@dataclass
-class KindEntry(TypeEntry):
-    """A top-level result kind."""
-
-    describe: Callable[[Any], Description] = field(default=lambda obj: Description())
-
-
-KINDS: dict[str, KindEntry] = {}
-TYPES_BY_CLASS: dict[type, TypeEntry] = {}
+#: kind name -> entry; type name -> entry (kinds are types too); class path -> entry.
+KINDS: dict[str, TypeEntry] = {}
 TYPES_BY_NAME: dict[str, TypeEntry] = {}
+_BY_PATH: dict[str, TypeEntry] = {}
 _loaded = False
 
 
-def _dataclass_codec(cls: type, drop: tuple[str, ...], encode, decode):
-    if encode is None:
-        if not is_dataclass(cls):
-            raise InputError(f"register: {cls.__qualname__} is not a dataclass; give encode")
+def class_path(cls: type) -> str:
+    return f"{cls.__module__}:{cls.__qualname__}"
 
-        def encode(obj, _drop=drop):
-            return dataclass_fields(obj, _drop)
 
-    if decode is None:
-
-        def decode(values, _cls=cls):
-            return dataclass_from(_cls, values)
-
-    return encode, decode
+def _register(name: str, cls: type | str, is_kind: bool, **kw: Any) -> TypeEntry:
+    path = cls if isinstance(cls, str) else class_path(cls)
+    entry = TypeEntry(name, path, is_kind=is_kind, _cls=None if isinstance(cls, str) else cls,
+                      **kw)  # fmt: skip
+    if is_kind:
+        KINDS[name] = entry
+    TYPES_BY_NAME[name] = entry
+    _BY_PATH[path] = entry
+    return entry
 
 
 def register_type(
     name: str,
-    cls: type,
+    cls: type | str,
     *,
     drop: tuple[str, ...] = (),
     encode: Callable[[Any], dict[str, Any]] | None = None,
     decode: Callable[[dict[str, Any]], Any] | None = None,
 ) -> TypeEntry:
-    """Register a class that may appear inside results (a dataclass by default)."""
-    enc, dec = _dataclass_codec(cls, drop, encode, decode)
-    entry = TypeEntry(name, cls, enc, dec)
-    TYPES_BY_CLASS[cls] = entry
-    TYPES_BY_NAME[name] = entry
-    return entry
+    """Register a class that may appear inside results (a dataclass unless ``encode`` and
+    ``decode`` are given)."""
+    return _register(name, cls, False, drop=drop, encode=encode, decode=decode)
 
 
 def register_kind(
     name: str,
-    cls: type,
+    cls: type | str,
     *,
     drop: tuple[str, ...] = (),
     encode: Callable[[Any], dict[str, Any]] | None = None,
     decode: Callable[[dict[str, Any]], Any] | None = None,
     describe: Callable[[Any], Description] | None = None,
-) -> KindEntry:
+) -> TypeEntry:
     """Register a result kind (see the module docstring)."""
-    enc, dec = _dataclass_codec(cls, drop, encode, decode)
-    entry = KindEntry(name, cls, enc, dec, describe or (lambda obj: Description()))
-    KINDS[name] = entry
-    TYPES_BY_CLASS[cls] = entry
-    TYPES_BY_NAME[name] = entry
-    return entry
+    return _register(name, cls, True, drop=drop, encode=encode, decode=decode,
+                     describe=describe)  # fmt: skip
 
 
 def ensure_builtin() -> None:
-    """Register the kinds of upsetlab's own analyses (once)."""
+    """Register the kinds of upsetlab's own analyses (once; no analysis is imported)."""
     global _loaded
     if not _loaded:
         _loaded = True
         from upsetlab.store import kinds  # noqa: F401 - registers on import
 
 
-def kind_of(obj: Any, kind: str | None = None) -> KindEntry:
+class Types:
+    """The codec's view of the registry: entries by class (without importing the others)."""
+
+    def get(self, cls: type) -> TypeEntry | None:
+        return _BY_PATH.get(class_path(cls))
+
+
+TYPES = Types()
+
+
+def kind_of(obj: Any, kind: str | None = None) -> TypeEntry:
     """The kind entry for ``obj`` (or the named kind, checked against the object's class)."""
     ensure_builtin()
     if kind is not None:
@@ -126,15 +149,11 @@ def kind_of(obj: Any, kind: str | None = None) -> KindEntry:
             raise InputError(f"kind: {kind!r} is unknown (known: {', '.join(sorted(KINDS))})")
         entry = KINDS[kind]
         if not isinstance(obj, entry.cls):
-            raise InputError(
-                f"kind: {kind!r} stores {entry.cls.__qualname__}, not {type(obj).__qualname__}"
-            )
+            raise InputError(f"kind: {kind!r} stores {entry.path}, not {class_path(type(obj))}")
         return entry
-    for entry in KINDS.values():
-        if type(obj) is entry.cls:
-            return entry
-    for entry in KINDS.values():
-        if isinstance(obj, entry.cls):
+    for cls in type(obj).__mro__:  # the class itself, or the nearest registered base
+        entry = _BY_PATH.get(class_path(cls))
+        if entry is not None and entry.is_kind:
             return entry
     raise InputError(
         f"save: a {type(obj).__qualname__} is not a result kind the store knows "
