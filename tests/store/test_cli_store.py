@@ -83,3 +83,30 @@ def test_tag_without_save_and_missing_store(capsys, tmp_path):
     assert code == 2 and "--tag: give --save too" in out.err
     code, out = run(capsys, "db", "list", "--db", str(tmp_path / "nowhere" / "s.sqlite"))
     assert code == 2 and out.err.count("\n") == 1 and "does not exist" in out.err
+
+
+def test_save_on_simulate_and_identify(capsys, tmp_path):
+    import numpy as np
+    import pandas as pd
+
+    db = str(tmp_path / "c.sqlite")
+    code, out = run(capsys, "simulate", "gtm", "--initial", "V=100,h=100", "--duration", "0.5",
+                    "--save", "--tag", "sim", "--db", db, "--json")  # fmt: skip
+    assert code == 0 and "saved " in out.err
+    sim_json = json.loads(out.out)
+    rng = np.random.default_rng(0)
+    a, de = rng.uniform(-5, 20, 300), rng.uniform(-10, 10, 300)
+    csv = tmp_path / "d.csv"
+    pd.DataFrame({"alpha": a, "de": de, "CL": 0.1 * a + 0.01 * de}).to_csv(csv, index=False)
+    code, out = run(capsys, "identify", str(csv), "--target", "CL", "--inputs", "alpha,de",
+                    "--max-order", "alpha=2,de=1", "--save", "--db", db)  # fmt: skip
+    assert code == 0
+    with Store(db) as st:
+        (sim,) = st.query(kind="simulation", tag="sim")
+        (ide,) = st.query(kind="mof")
+        res = st.load(sim.id)
+        # the stored run is the printed one (JSON numbers are the doubles, written with repr)
+        assert res.time.tolist() == sim_json["time"]
+        assert res.channels["V"].tolist() == sim_json["channels"]["V"]
+        assert ide.inputs["cli"]["target"] == "CL" and st.load(ide.id).target == "CL"
+        assert sim.model_name == "gtm" and sim.inputs["cli"]["duration"] == 0.5
