@@ -156,6 +156,8 @@ class Store:
         path = engine.sqlite_path(self.url)
         if path is not None:
             engine.check_sqlite_file(path)
+            if not create and not path.exists():  # (connecting would create an empty file)
+                raise StoreError(f"database {str(path)!r} does not exist: run `upsetlab db init`")
         self._engine = engine.make_engine(self.url)
         try:
             self.revision = engine.check_schema(

@@ -138,7 +138,7 @@ def _retryable(exc: BaseException) -> bool:
     return any(
         s in msg
         for s in ("database is locked", "busy", "deadlock", "could not serialize",
-                  "duplicate key", "unique constraint")
+                  "duplicate key", "unique constraint", "foreign key")
     )  # fmt: skip
 
 

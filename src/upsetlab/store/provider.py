@@ -20,7 +20,7 @@ url: str | None = None
 def find_spec(name: str) -> Any | None:
     """The latest stored spec called ``name``, or None."""
     from upsetlab.store.api import Store
-    from upsetlab.store.engine import ENV, default_path, resolve_url, sqlite_path
+    from upsetlab.store.engine import ENV, StoreError, default_path, resolve_url, sqlite_path
 
     target = url or os.environ.get(ENV) or None
     if target is None and not default_path().exists():
@@ -29,7 +29,13 @@ def find_spec(name: str) -> Any | None:
     path = sqlite_path(resolved)
     if path is not None and not path.exists():
         return None
-    with Store(resolved, create=False) as st:
+    try:
+        st = Store(resolved, create=False)
+    except StoreError as exc:
+        if "is empty" in str(exc):
+            return None
+        raise
+    with st:
         return st.find_model(name)
 
 
