@@ -177,3 +177,34 @@ def test_unknown_object_is_refused(sqlite_url, results):
         with pytest.raises(InputError, match=r"\.extra\.callback is a builtins.object"):
             st.save(bad)
         assert st.stats()["results"] == 0
+
+
+def _float_lists(tree, out):
+    if isinstance(tree, list):
+        if sum(isinstance(v, float) for v in tree) >= 8:
+            out.append(len(tree))
+        for v in tree:
+            _float_lists(v, out)
+    elif isinstance(tree, dict):
+        for v in tree.values():
+            _float_lists(v, out)
+    return out
+
+
+@pytest.mark.parametrize("kind", KIND_NAMES)
+def test_arrays_are_blobs_not_json(sqlite_url, results, kind):
+    """The JSON of a result holds no list of numbers: arrays (and long lists of floats, such
+    as envelope curve points) are in the blob."""
+    import json
+
+    import sqlalchemy as sa
+
+    with Store(sqlite_url) as st:
+        rid = st.save(results[kind])
+    eng = sa.create_engine(sqlite_url)
+    with eng.connect() as conn:
+        data, size = conn.execute(sa.text(
+            "SELECT r.data, b.size FROM results r JOIN blobs b ON b.hash = r.blob_hash "
+            "WHERE r.id = :id"), {"id": rid}).one()  # fmt: skip
+    eng.dispose()
+    assert _float_lists(json.loads(data), []) == [] and size > 0

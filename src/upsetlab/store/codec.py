@@ -5,10 +5,14 @@ complex numbers, pandas DataFrames, and the dataclasses registered in
 :mod:`upsetlab.store.registry`) and returns ``(tree, blob)``:
 
 * ``tree`` is plain JSON data. Every float is written with ``repr`` (which reads back to the
-  same double), non-finite floats as ``{"$f": "nan" | "inf" | "-inf"}``; tuples, NumPy scalars,
-  complex numbers, dicts with non-string keys (or keys starting with ``$``) and registered
-  objects carry a one-key tag (``$t``, ``$np``, ``$c``, ``$d``, ``$obj``) so they come back as
-  the same types.
+  same double), non-finite floats as ``{"$f": "nan" | "inf" | "-inf"}``; tuples, NumPy scalars
+  (``{"$n": dtype, "v": value}``: exact for bool, integer, float and complex dtypes up to
+  float64/complex128; others go to the blob as ``$np``), complex numbers, dicts with non-string
+  keys (or keys starting with ``$``) and registered objects carry a tag (``$t``, ``$n``,
+  ``$c``, ``$d``, ``$obj``) so they come back as the same types.
+* Lists of at least :data:`PACK_MIN` plain floats, of equal rows of floats, or of 64-bit ints
+  (curve points, PSE curves) go into the blob as one array (``{"$l": "a5"}``) and come back as
+  the same lists of Python numbers: no JSON list of floats.
 * ``blob`` holds every array and table: arrays in NumPy's ``.npy`` format (dtype, byte order,
   shape and memory order exactly as they were; never pickled), DataFrames as Parquet, all in
   one ``.npz`` container, compressed with Zstandard (level 3: a few ms per MB, where the
@@ -65,7 +69,13 @@ def _encode(x: Any, pk: _Packer, where: str, types: Any) -> Any:
                           for v in x.ravel().tolist()]}  # fmt: skip
         return {"$a": pk.add("a", x)}
     if isinstance(x, np.generic):
-        # NumPy scalar: exact through a 0-d array in the blob (keeps dtype and bits)
+        if (
+            x.dtype.kind in "biufc"
+            and x.dtype.itemsize <= 16
+            and x.dtype.kind + str(x.dtype.itemsize) not in ("f16", "c32")
+        ):  # exact as a Python number (not long double)
+            return {"$n": x.dtype.str, "v": _encode(x.item(), pk, where, types)}
+        # other NumPy scalars: exact through a 0-d array in the blob (keeps dtype and bits)
         return {"$np": pk.add("a", np.asarray(x))}
     if isinstance(x, int):
         return int(x)
@@ -78,6 +88,9 @@ def _encode(x: Any, pk: _Packer, where: str, types: Any) -> Any:
     if isinstance(x, tuple):
         return {"$t": [_encode(v, pk, f"{where}[{i}]", types) for i, v in enumerate(x)]}
     if isinstance(x, list):
+        packed = _pack_list(x)
+        if packed is not None:  # a long list of floats (or of float rows, or ints): the blob
+            return {"$l": pk.add("a", packed)}
         return [_encode(v, pk, f"{where}[{i}]", types) for i, v in enumerate(x)]
     if isinstance(x, dict):
         if all(isinstance(k, str) and not k.startswith("$") for k in x):
@@ -98,16 +111,42 @@ def _encode(x: Any, pk: _Packer, where: str, types: Any) -> Any:
     )
 
 
+#: Lists at least this long of plain floats, of equal float rows or of ints go into the blob.
+PACK_MIN = 8
+
+
+def _pack_list(x: list) -> np.ndarray | None:
+    """``x`` as an array whose ``tolist()`` is ``x`` again (exactly), or None."""
+    if len(x) < PACK_MIN:
+        return None
+    t0 = type(x[0])
+    if t0 is float and all(type(v) is float for v in x):
+        return np.array(x, dtype=np.float64)
+    if t0 is int and all(type(v) is int for v in x):
+        if all(-(2**63) <= v < 2**63 for v in x):
+            return np.array(x, dtype=np.int64)
+        return None
+    if t0 is list and x[0]:
+        n = len(x[0])
+        if all(type(r) is list and len(r) == n and all(type(v) is float for v in r) for r in x):
+            return np.array(x, dtype=np.float64)
+    return None
+
+
 def _decode(t: Any, arrays: Any, types: dict[str, Any]) -> Any:
     if t is None or isinstance(t, bool | str | int | float):
         return t
     if isinstance(t, list):
         return [_decode(v, arrays, types) for v in t]
-    if len(t) == 1 or "$obj" in t or "$oa" in t:
+    if len(t) == 1 or "$obj" in t or "$oa" in t or "$n" in t:
+        if "$n" in t and len(t) == 2:
+            return np.dtype(t["$n"]).type(_decode(t["v"], arrays, types))
         if "$a" in t:
             return arrays[t["$a"]]
         if "$np" in t:
             return arrays[t["$np"]][()]
+        if "$l" in t:
+            return arrays[t["$l"]].tolist()
         if "$f" in t:
             return float(t["$f"])
         if "$c" in t:
