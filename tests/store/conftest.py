@@ -34,7 +34,9 @@ def postgres_url() -> str:
             conn.exec_driver_sql("CREATE SCHEMA public")
         eng.dispose()
     except sa.exc.OperationalError as exc:
-        _pg_unavailable(f"PostgreSQL at {PG_ENV} is not reachable ({str(exc.orig).strip()})")
+        _pg_unavailable(
+            f"PostgreSQL at {PG_ENV} is not reachable ({str(exc.orig).strip().splitlines()[0]})"
+        )
     return url
 
 
