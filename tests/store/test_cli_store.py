@@ -68,8 +68,15 @@ def test_stored_model_by_name(capsys, tmp_path, monkeypatch):
     code, out = run(capsys, "db", "import", str(path), "--tag", "mine", "--db", db)
     assert code == 0 and "model my_gtm@1" in out.out
     path.unlink()  # from now on only the store has it
-    code, out = run(capsys, "trim", "my_gtm", "--speed", "100", "--json", "--db", db)
+    code, out = run(capsys, "trim", "my_gtm", "--speed", "100", "--json", "--save", "--db", db)
     assert code == 0 and json.loads(out.out)["model"] == "my_gtm"
+    code, out = run(capsys, "trim", "my_gtm", "--speed", "100", "--stuck", "aileron=1deg",
+                    "--regulate", "V,gamma,psi_dot", "--save", "--db=" + db)  # fmt: skip
+    assert code == 0
+    with Store(db) as st:  # the stored model saved under its own name; the impaired one derived
+        models = {(m.name.split("~")[0], m.version, m.parent) for m in st.models()}
+        assert models == {("my_gtm", 1, None), ("my_gtm", 1, "my_gtm@1")}
+        assert {r.model_name.split("~")[0] for r in st.query(kind="trim")} == {"my_gtm"}
     code, out = run(capsys, "trim", "my_gtm", "--speed", "100", "--json")  # not in the default
     assert code == 2 and "is not a built-in model" in out.err
     monkeypatch.setenv("UPSETLAB_DB", db)

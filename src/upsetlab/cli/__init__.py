@@ -49,6 +49,7 @@ def main(argv: list[str] | None = None) -> None:
     args = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args
     db = args[args.index("--db") + 1] if "--db" in args[:-1] else None
+    db = next((a.split("=", 1)[1] for a in args if a.startswith("--db=")), db)
     saved_db = os.environ.get("UPSETLAB_DB")
     if db is not None:  # --db URL: the store for this command (model names, --save, db ...)
         os.environ["UPSETLAB_DB"] = db

@@ -214,14 +214,18 @@ def save_results(
     with open_store(db) as st:
         model_name = None
         if spec is not None:
+            from pathlib import Path
+
             base = load_spec(model) if model is not None else spec
-            base_rec = st.save_model(base, name=base.name)
+            # the name the user gave (built-in or stored), or a spec file's own name
+            is_file = model is None or Path(model).suffix in (".yaml", ".yml", ".json")
+            base_rec = st.save_model(base, name=base.name if is_file else model)
             model_name = base_rec.name
             h = spec_hash(spec)
             if h != base_rec.content_hash:
                 derived = st.save_model(
-                    spec, name=f"{base.name}~{h[:8]}", parent=base.name,
-                    provenance={"derived_from": base.name, "options": inputs or {}},
+                    spec, name=f"{base_rec.name}~{h[:8]}", parent=base_rec.name,
+                    provenance={"derived_from": base_rec.name, "options": inputs or {}},
                 )  # fmt: skip
                 model_name = derived.name
         for r in results:
