@@ -61,9 +61,10 @@ def simulate(
         def progress(frac: float) -> None:
             bar.update(task, completed=frac)
 
+    jm = True if jit else None  # default: compiled C when a compiler is present
     try:
         res = run(
-            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jit
+            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jm
         )
     finally:
         if progress is not None:

@@ -33,6 +33,12 @@ from upsetlab.model.equations import (
 from upsetlab.model.spec import AircraftSpec
 
 
+def _cse(expr: ca.SX) -> ca.SX:
+    """``expr`` with common subexpressions shared (CasADi >= 3.6; exact: same operations)."""
+    cse = getattr(ca, "cse", None)
+    return expr if cse is None else cse(expr)
+
+
 def _names_index(names: Sequence[str]) -> dict[str, int]:
     return {n: i for i, n in enumerate(names)}
 
@@ -58,7 +64,7 @@ class FastCall:
 
     def __call__(self, *inputs) -> list[np.ndarray]:
         for a, v in zip(self.args, inputs, strict=True):
-            a[:] = np.ravel(v)
+            a[:] = np.ravel(v, order="F")  # CasADi stores matrices column-major
         self.ev()
         out = []
         for r, (n1, n2) in zip(self.res, self.shapes, strict=True):
@@ -301,8 +307,8 @@ class CompiledModel:
         ops = CasadiBackend()
         ops.group_tables(eq.table_grids())
         der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux)
-        f = ca.vertcat(*[der[n] for n in states])
-        y = ca.vertcat(*[out[n] for n in OUTPUTS])
+        f = _cse(ca.vertcat(*[der[n] for n in states]))
+        y = _cse(ca.vertcat(*[out[n] for n in OUTPUTS]))
         return System(
             states=tuple(states),
             controls=tuple(eq.controls),

@@ -24,7 +24,7 @@ import casadi as ca
 import numpy as np
 
 from upsetlab.errors import InputError
-from upsetlab.model.compiled import CompiledModel, System
+from upsetlab.model.compiled import CompiledModel, FastCall, System
 
 ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
 ADAPTIVE = ("RK45", "RK23", "DOP853", "LSODA", "Radau", "BDF")
@@ -44,6 +44,9 @@ class SimulationResult:
         (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
         Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+    integrator
+        Which code ran the steps: ``{"path": "jit" | "vm", "reason": ...}`` (compiled C from
+        the cache or built now, or the CasADi virtual machine and why).
     """
 
     time: np.ndarray
@@ -54,6 +57,7 @@ class SimulationResult:
     wall_seconds: float = 0.0
     events: list[dict[str, Any]] = field(default_factory=list)
     outputs_fn: Any = field(default=None, repr=False)
+    integrator: dict[str, str] = field(default_factory=dict)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
 
     @property
@@ -76,6 +80,7 @@ class SimulationResult:
             "method": self.method,
             "stop_reason": self.stop_reason,
             "events": self.events,
+            "integrator": dict(self.integrator),
             "time": self.time.tolist(),
             "channels": {k: v.tolist() for k, v in self.channels.items()},
         }
@@ -196,23 +201,45 @@ def _rk4_step(sysm: System) -> ca.Function:
 
 
 class _Stepper:
-    """Compiled RK4 chunks of one system (cached on it), optionally JIT-compiled to C."""
+    """RK4 chunks of one system (cached on it): compiled C when available, else the CasADi VM.
+
+    The RK4 step is one CasADi function; :func:`upsetlab.sim.jit.compiled_function` builds
+    its C twin once per content (cached across processes). Chunks of ``n`` steps are a
+    ``mapaccum`` of the step (no Python in the step loop).
+    """
 
     def __init__(self, sysm: System) -> None:
         self.step = _rk4_step(sysm)
-        self.chunks: dict[tuple[int, bool], ca.Function] = {}
+        self.chunks: dict[tuple[int, str], FastCall] = {}
+        self._jit: tuple[ca.Function | None, Any] | None = None
 
-    def chunk(self, n: int, jit: bool = False) -> ca.Function:
-        key = (n, jit)
-        if key not in self.chunks:
-            fn = self.step.mapaccum("rk4_chunk", n)
+    def step_function(self, jit: bool | None) -> tuple[ca.Function, str, str]:
+        """``(step, path, reason)``: ``jit=None`` compiled if possible, True required, False VM.
+
+        Raises
+        ------
+        InputError
+            ``jit=True`` and no compiled step can be built (the reason is in the message).
+        """
+        from upsetlab.sim.jit import compiled_function
+
+        if jit is False:
+            return self.step, "vm", "VM requested (jit=False)"
+        if self._jit is None or (self._jit[0] is None and jit):
+            self._jit = compiled_function(self.step)
+        fn, info = self._jit
+        if fn is None:
             if jit:
-                ins = fn.mx_in()
-                opts = {"jit": True, "compiler": "shell",
-                        "jit_options": {"flags": ["-O2"], "verbose": False}}  # fmt: skip
-                fn = ca.Function("rk4_chunk_jit", ins, fn.call(ins), opts)
-            self.chunks[key] = fn
-        return self.chunks[key]
+                raise InputError(f"jit: a compiled RK4 step is not available ({info.reason})")
+            return self.step, "vm", info.reason
+        return fn, "jit", info.reason
+
+    def chunk(self, n: int, jit: bool | None = None) -> tuple[FastCall, str, str]:
+        step, path, reason = self.step_function(jit)
+        key = (n, path)
+        if key not in self.chunks:
+            self.chunks[key] = FastCall(step.mapaccum("rk4_chunk", n))
+        return self.chunks[key], path, reason
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
@@ -238,7 +265,7 @@ def simulate(
     atol: float = 1e-8,
     progress: Callable[[float], None] | None = None,
     chunk_steps: int = 500,
-    jit: bool = False,
+    jit: bool | None = None,
 ) -> SimulationResult:
     """Simulate the model open loop.
 
@@ -267,8 +294,11 @@ def simulate(
     chunk_steps
         RK4 steps per compiled call; events and ground contact are checked between chunks.
     jit
-        Compile the RK4 chunk to C with the system compiler (about 1 s once per model, then
-        2-3x faster steps). Needs a C compiler on the PATH.
+        ``rk4`` only. ``None`` (default): run the RK4 step compiled to C when a C compiler is
+        present (built once per model content, cached in a per-user folder and reused by
+        later processes; see :mod:`upsetlab.sim.jit`), else on the CasADi virtual machine;
+        ``True``: require the compiled step (InputError if it cannot be built); ``False``:
+        the virtual machine. ``SimulationResult.integrator`` says which path ran and why.
 
     Returns
     -------
@@ -305,11 +335,12 @@ def simulate(
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
     if method == "rk4":
-        t, X, reason, evlog = _run_rk4(model, x0, u_at, p, duration, dt, events,
+        t, X, reason, evlog, integrator = _run_rk4(model, x0, u_at, p, duration, dt, events,
                                        stop_at_ground, ih, progress, chunk_steps, jit)  # fmt: skip
     elif method in ADAPTIVE:
         t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
                                             stop_at_ground, ih, method, rtol, atol)  # fmt: skip
+        integrator = {"path": "vm", "reason": "scipy solve_ivp on the compiled f (VM calls)"}
     else:
         raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
     U = u_at(t)
@@ -326,6 +357,7 @@ def simulate(
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
         wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
+        integrator=integrator,
     )  # fmt: skip
 
 
@@ -336,7 +368,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         n_steps = int(math.ceil(duration / dt))
     stepper = _stepper(model)
     size = min(chunk, n_steps)  # one compiled chunk size; a short last chunk is padded
-    fn = stepper.chunk(size, jit)
+    fn, path, why = stepper.chunk(size, jit)
     times = [np.array([0.0])]
     states = [x0[None, :]]
     x = x0
@@ -344,12 +376,12 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     reason = "end time reached"
     evlog: list[dict[str, Any]] = []
     prev_g = [float(e(0.0, x0)) for e in events]
+    P = np.repeat(p[:, None], size, axis=1)
     while done < n_steps:
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
         U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
-        P = np.repeat(p[:, None], size, axis=1)
-        Xc = np.asarray(fn(x, U0, Uh, U1, P, dt)).T[:n]  # n x nx
+        Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]  # n x nx
         tk = tk[:n]
         tc = tk + dt
         stop = None
@@ -399,7 +431,8 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
             progress(min(1.0, done / n_steps))
         if stop:
             break
-    return np.concatenate(times), np.vstack(states), reason, evlog
+    integrator = {"path": path, "reason": why}
+    return np.concatenate(times), np.vstack(states), reason, evlog, integrator
 
 
 def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, method, rtol,

@@ -29,9 +29,9 @@ from upsetlab.model.aero.components import (
     FiniteFloat,
     Monomial,
     _convert_terms,
-    _eval_monomials,
     _Strict,
 )
+from upsetlab.model.aero.polyeval import eval_polynomial
 
 
 class BlendedPolynomialComponent(_Strict):
@@ -101,7 +101,7 @@ class BlendedPolynomialComponent(_Strict):
         ws = self.weights(ops, env[self.blend_input])
         value = None
         for w, piece in zip(ws, self.pieces, strict=True):
-            term = w * _eval_monomials(ops, env, piece)
+            term = w * eval_polynomial(ops, env, piece)
             value = term if value is None else value + term
         return value if self.scale == 1.0 else self.scale * value
 

@@ -23,6 +23,8 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from upsetlab.model.aero.polyeval import eval_polynomial
+
 MAX_EXPONENT = 12
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
@@ -101,7 +103,7 @@ class PolynomialComponent(_Strict):
         return names | set(self.validity or {})
 
     def evaluate(self, ops, env: dict[str, Any]):
-        value = _eval_monomials(ops, env, self.terms)
+        value = eval_polynomial(ops, env, self.terms)
         return value if self.scale == 1.0 else self.scale * value
 
     def converted(self, k: dict[str, float]) -> PolynomialComponent:
