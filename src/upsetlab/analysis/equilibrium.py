@@ -202,21 +202,23 @@ class Equilibrium:
         return float(self.model.equations.gravity(NUMPY, self.motion.altitude, prm))
 
     def _build(self) -> None:
-        # the compiled functions depend only on the structure and the scales: cache them on
-        # the model (building costs ~2 ms, a Newton trim on a table model ~1 ms)
-        key = (self.regulated, self.free, self.motion.heading, tuple(self.eq_scale.tolist()))
+        # the compiled functions depend only on the structure (regulated, free, heading): the
+        # set points, controls, parameters *and the scales* are inputs or applied afterwards,
+        # so a trim at a new speed reuses them (building costs ~3-15 ms, a trim ~1 ms)
+        key = (self.regulated, self.free, float(self.motion.heading))
         cache = self.model.__dict__.setdefault("_equilibrium_cache", {})
-        if key in cache:
-            self.__dict__.update(cache[key])
-            return
-        self._build_functions()
-        names = ("_y", "_zs", "_uc", "_p", "_x_of_y", "_u_of_y", "F_expr", "_out_expr", "fun",
-                 "fun_jac", "_fast_fj", "_fast_f")  # fmt: skip
-        if len(cache) > 64:
-            cache.clear()
-        cache[key] = {n: self.__dict__[n] for n in names}
+        entry = cache.get(key)
+        if entry is None:
+            if len(cache) > 64:
+                cache.clear()
+            entry = cache[key] = self._build_functions()
+        self._structure = entry
+        self._y, self._zs, self._uc, self._p = entry["y"], entry["zs"], entry["uc"], entry["p"]
+        self._x_of_y, self._u_of_y = entry["x"], entry["u"]
+        self._out_expr = entry["out"]
+        self._fast_raw_f, self._fast_raw_fj = entry["fast_f"], entry["fast_fj"]
 
-    def _build_functions(self) -> None:
+    def _build_functions(self) -> dict:
         sysm = self.system
         y = ca.SX.sym("y", self.n_y)
         zs = ca.SX.sym("zs", len(self.regulated))
@@ -235,26 +237,51 @@ class Equilibrium:
         f, out = fy(x, u, p)
         rows = [f[sysm.index_x[n]] for n in UNKNOWN_STATES]
         rows += [out[sysm.index_y[k]] - zs[i] for i, k in enumerate(self.regulated)]
-        F = ca.vertcat(*rows) / ca.DM(self.eq_scale)
-        self._y, self._zs, self._uc, self._p = y, zs, uc, p
-        self._x_of_y, self._u_of_y = x, u
-        self.F_expr = F
-        self._out_expr = out
-        self.fun = ca.Function("F", [y, zs, uc, p], [F], ["y", "zs", "uc", "p"], ["F"])
-        jac = ca.densify(ca.jacobian(F, y))
-        self.fun_jac = ca.Function("FJ", [y, zs, uc, p], [F, jac])
-        self._fast_fj = FastCall(self.fun_jac)
-        self._fast_f = FastCall(self.fun)
+        R = ca.vertcat(*rows)  # unscaled [f; h - z*]
+        raw = ca.Function("R", [y, zs, uc, p], [R])
+        raw_jac = ca.Function("RJ", [y, zs, uc, p], [R, ca.densify(ca.jacobian(R, y))])
+        return {"y": y, "zs": zs, "uc": uc, "p": p, "x": x, "u": u, "out": out, "R": R,
+                "fast_f": FastCall(raw), "fast_fj": FastCall(raw_jac), "scaled": {}}  # fmt: skip
+
+    def _scaled(self) -> dict:
+        """Scaled CasADi expression and functions for this object's scales (built on demand)."""
+        scaled = self._structure["scaled"]
+        key = tuple(self.eq_scale.tolist())
+        entry = scaled.get(key)
+        if entry is None:
+            if len(scaled) > 16:
+                scaled.clear()
+            y, zs, uc, p = self._y, self._zs, self._uc, self._p
+            F = self._structure["R"] / ca.DM(self.eq_scale)
+            fun = ca.Function("F", [y, zs, uc, p], [F], ["y", "zs", "uc", "p"], ["F"])
+            fun_jac = ca.Function("FJ", [y, zs, uc, p], [F, ca.densify(ca.jacobian(F, y))])
+            entry = scaled[key] = {"F": F, "fun": fun, "fun_jac": fun_jac}
+        return entry
+
+    @property
+    def F_expr(self) -> ca.SX:
+        """Scaled residual as a CasADi SX expression of the symbols ``y, zs, uc, p``."""
+        return self._scaled()["F"]
+
+    @property
+    def fun(self) -> ca.Function:
+        """Scaled residual ``F(y, zs, uc, p)`` as a CasADi Function (built on first use)."""
+        return self._scaled()["fun"]
+
+    @property
+    def fun_jac(self) -> ca.Function:
+        """``(F, dF/dy)(y, zs, uc, p)``, scaled, as a CasADi Function (built on first use)."""
+        return self._scaled()["fun_jac"]
 
     # -- numeric -----------------------------------------------------------------------------
     def residual(self, y, zs=None, uc=None, p=None) -> np.ndarray:
         """Scaled residual at ``y`` (set points, given controls and parameters by default)."""
-        return self._fast_f(y, self._z(zs), self._u(uc), self._pp(p))[0]
+        return self._fast_raw_f(y, self._z(zs), self._u(uc), self._pp(p))[0] / self.eq_scale
 
     def residual_jacobian(self, y, zs=None, uc=None, p=None) -> tuple[np.ndarray, np.ndarray]:
         """Scaled residual and its exact Jacobian with respect to ``y``."""
-        F, J = self._fast_fj(y, self._z(zs), self._u(uc), self._pp(p))
-        return F, J
+        R, J = self._fast_raw_fj(y, self._z(zs), self._u(uc), self._pp(p))
+        return R / self.eq_scale, J / self.eq_scale[:, None]
 
     def _z(self, zs):
         return self.setpoints if zs is None else zs

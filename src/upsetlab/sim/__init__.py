@@ -1,5 +1,12 @@
 """Simulation of compiled aircraft models (open loop now; closed loop later)."""
 
+from upsetlab.sim.batch import BatchSimulationResult, simulate_batch
 from upsetlab.sim.simulate import SimulationResult, initial_state, simulate
 
-__all__ = ["SimulationResult", "initial_state", "simulate"]
+__all__ = [
+    "BatchSimulationResult",
+    "SimulationResult",
+    "initial_state",
+    "simulate",
+    "simulate_batch",
+]

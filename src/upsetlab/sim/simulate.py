@@ -242,6 +242,27 @@ class _Stepper:
         return self.chunks[key], path, reason
 
 
+def rk4_step_function(
+    model: CompiledModel, jit: bool | None = None
+) -> tuple[ca.Function, str, str]:
+    """The model's RK4 step ``x+ = step(x, u0, u_half, u1, p, h)`` and which path it runs on.
+
+    Parameters
+    ----------
+    model
+        A compiled model (its ``sim`` system).
+    jit
+        As for :func:`simulate`: ``None`` compiled C when possible, ``True`` required,
+        ``False`` the CasADi VM.
+
+    Returns
+    -------
+    (step, path, reason)
+        The CasADi function (compiled twin or VM), ``"jit"`` or ``"vm"``, and why.
+    """
+    return _stepper(model).step_function(jit)
+
+
 def _stepper(model: CompiledModel) -> _Stepper:
     st = getattr(model.sim, "_rk4_stepper", None)
     if st is None:

@@ -1,0 +1,405 @@
+"""Many simulations in one call: initial states and parameter sets batched through one CasADi map.
+
+:func:`simulate_batch` integrates ``N`` runs of the same model with the fixed-step RK4 of
+:func:`upsetlab.sim.simulate.simulate`, all at once: the RK4 step (compiled to C when a C
+compiler is present, see :mod:`upsetlab.sim.jit`) is mapped over the runs
+(``Function.map``) and accumulated over a chunk of steps (``mapaccum``), so one call advances
+every run by a whole chunk and there is no Python per run or per step. Each run sees exactly
+the arithmetic of a single :func:`~upsetlab.sim.simulate.simulate` call with the same inputs
+(the same compiled step), so batched and single runs agree bit for bit.
+
+Runs that reach the ground (``h <= 0``) or leave the model's domain (non-finite state) end
+there, as a single run does (the contact point is interpolated between samples); the batch
+keeps integrating them to the common end time, but their samples beyond the stop are
+discarded.
+"""
+
+from __future__ import annotations
+
+import math
+import time as _time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from upsetlab.errors import InputError
+from upsetlab.model.compiled import CompiledModel
+from upsetlab.sim.simulate import (
+    ControlSpec,
+    SimulationResult,
+    _control_sampler,
+    initial_state,
+    rk4_step_function,
+)
+
+
+@dataclass
+class BatchSimulationResult:
+    """``N`` simulated trajectories on a common time grid.
+
+    Attributes
+    ----------
+    time
+        ``N x T`` sample times, s (NaN after a run's last sample; a run that stopped at the
+        ground has its interpolated contact time as its last sample).
+    states
+        ``N x T x nx`` states (NaN after a run's last sample), in ``state_names`` order.
+    lengths
+        Number of samples of each run.
+    stop_reasons
+        Why each run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+    controls
+        Control name -> ``N x T`` commands at the sample times.
+    params
+        ``N x np`` parameter vectors of the runs (``param_names`` order).
+    integrator
+        ``{"path": "jit" | "vm", "reason": ...}``: which code ran the steps.
+    """
+
+    model: str
+    state_names: tuple[str, ...]
+    param_names: tuple[str, ...]
+    time: np.ndarray
+    states: np.ndarray
+    lengths: np.ndarray
+    stop_reasons: list[str]
+    controls: dict[str, np.ndarray]
+    params: np.ndarray
+    integrator: dict[str, str] = field(default_factory=dict)
+    wall_seconds: float = 0.0
+    outputs_fn: Any = field(default=None, repr=False)
+    _outputs: dict[str, np.ndarray] | None = field(default=None, repr=False)
+
+    def __len__(self) -> int:
+        return int(self.states.shape[0])
+
+    @property
+    def success(self) -> bool:
+        """True when every run reached the end time."""
+        return all(r == "end time reached" for r in self.stop_reasons)
+
+    def channel(self, name: str) -> np.ndarray:
+        """``N x T`` samples of a state, an output (``V``, ``alpha``, ...) or ``<effector>_cmd``.
+
+        Raises
+        ------
+        InputError
+            For an unknown channel name.
+        """
+        if name in self.state_names:
+            return self.states[:, :, self.state_names.index(name)]
+        if name.endswith("_cmd") and name[:-4] in self.controls:
+            return self.controls[name[:-4]]
+        if self._outputs is None:
+            self._outputs = self.outputs_fn() if self.outputs_fn is not None else {}
+        if name in self._outputs:
+            return self._outputs[name]
+        raise InputError(f"channel: {name!r} is not a state, output or command of the batch")
+
+    def run(self, i: int) -> SimulationResult:
+        """Run ``i`` as a :class:`~upsetlab.sim.simulate.SimulationResult`."""
+        n = int(self.lengths[i])
+        states = {k: self.states[i, :n, j].copy() for j, k in enumerate(self.state_names)}
+        for k, v in self.controls.items():
+            states[f"{k}_cmd"] = v[i, :n].copy()
+
+        def outputs() -> dict[str, np.ndarray]:
+            if self._outputs is None:
+                self._outputs = self.outputs_fn() if self.outputs_fn is not None else {}
+            return {k: v[i, :n].copy() for k, v in self._outputs.items()}
+
+        return SimulationResult(
+            time=self.time[i, :n].copy(),
+            states=states,
+            stop_reason=self.stop_reasons[i],
+            method="rk4",
+            model=self.model,
+            outputs_fn=outputs,
+            integrator=dict(self.integrator),
+        )
+
+    def final(self) -> dict[str, np.ndarray]:
+        """Last sample of every state of every run (name -> length-N array)."""
+        idx = self.lengths - 1
+        rows = np.arange(len(self))
+        return {k: self.states[rows, idx, j] for j, k in enumerate(self.state_names)}
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready data: one entry per run (time and states as lists)."""
+        return {
+            "model": self.model,
+            "integrator": dict(self.integrator),
+            "runs": [
+                {
+                    "stop_reason": self.stop_reasons[i],
+                    "time": self.time[i, : self.lengths[i]].tolist(),
+                    "states": {
+                        k: self.states[i, : self.lengths[i], j].tolist()
+                        for j, k in enumerate(self.state_names)
+                    },
+                }
+                for i in range(len(self))
+            ],
+        }
+
+    def to_dataframe(self, channels: Sequence[str] | None = None):
+        """Long table: one row per run and sample, columns ``run``, ``time`` and the channels.
+
+        Parameters
+        ----------
+        channels
+            Channel names (default: every state and command).
+        """
+        import pandas as pd
+
+        names = list(channels) if channels is not None else [
+            *self.state_names, *(f"{k}_cmd" for k in self.controls)
+        ]  # fmt: skip
+        mask = np.arange(self.states.shape[1])[None, :] < self.lengths[:, None]
+        runs = np.broadcast_to(np.arange(len(self))[:, None], mask.shape)[mask]
+        data = {"run": runs, "time": self.time[mask]}
+        for k in names:
+            data[k] = self.channel(k)[mask]
+        return pd.DataFrame(data)
+
+
+def _per_run(value, n: int, what: str) -> list:
+    if value is None or isinstance(value, Mapping):
+        return [value] * n
+    if isinstance(value, Sequence) and not isinstance(value, str):
+        if len(value) != n:
+            raise InputError(f"{what}: {len(value)} entries given for {n} runs")
+        return list(value)
+    raise InputError(f"{what}: expected a mapping (all runs) or a list of mappings (one per run)")
+
+
+def simulate_batch(
+    model: CompiledModel,
+    initials: Sequence[Mapping[str, float]] | np.ndarray,
+    controls: Mapping[str, ControlSpec] | Sequence[Mapping[str, ControlSpec]] | None = None,
+    duration: float = 10.0,
+    *,
+    dt: float = 0.01,
+    params: Mapping[str, float] | Sequence[Mapping[str, float]] | None = None,
+    stop_at_ground: bool = True,
+    chunk_steps: int = 500,
+    jit: bool | None = None,
+) -> BatchSimulationResult:
+    """Simulate many runs of one model in one call (RK4, fixed step).
+
+    Parameters
+    ----------
+    model
+        A compiled model.
+    initials
+        Initial states: a list of named values (one mapping per run, see
+        :func:`~upsetlab.sim.simulate.initial_state`) or an ``N x nx`` array of full states.
+    controls
+        Effector commands: one mapping for every run, or a list with one mapping per run
+        (constants, functions of time or ``(times, values)`` tables, as for
+        :func:`~upsetlab.sim.simulate.simulate`).
+    duration
+        Simulated time, s (common to all runs).
+    dt
+        RK4 step, s.
+    params
+        Parameter overrides: one mapping for every run, or one mapping per run.
+    stop_at_ground
+        End each run at ``h = 0`` (contact located between samples).
+    chunk_steps
+        Most RK4 steps per compiled call (fewer for large batches, to bound memory).
+    jit
+        As for :func:`~upsetlab.sim.simulate.simulate` (``None``: compiled C when possible).
+
+    Returns
+    -------
+    BatchSimulationResult
+
+    Raises
+    ------
+    InputError
+        For a bad duration or step, mismatched list lengths, unknown controls or parameters.
+    """
+    if not (isinstance(duration, int | float) and math.isfinite(duration) and duration > 0):
+        raise InputError(f"duration: {duration!r} is not a positive number of seconds")
+    if not (isinstance(dt, int | float) and math.isfinite(dt) and 0 < dt <= duration):
+        raise InputError(f"dt: {dt!r} must be a positive step no larger than the duration")
+    if not (isinstance(chunk_steps, int) and chunk_steps >= 1):
+        raise InputError(f"chunk_steps: {chunk_steps!r} is not a positive integer")
+    sysm = model.sim
+    if isinstance(initials, np.ndarray):
+        X0 = np.atleast_2d(np.asarray(initials, dtype=float))
+        if X0.shape[1] != sysm.nx:
+            raise InputError(f"initials: rows of {X0.shape[1]} values, the model has {sysm.nx}")
+        n_runs = X0.shape[0]
+        init_list = None
+    else:
+        init_list = list(initials)
+        n_runs = len(init_list)
+    if n_runs < 1:
+        raise InputError("initials: no runs given")
+    ctl_list = [dict(c or {}) for c in _per_run(controls, n_runs, "controls")]
+    prm_list = _per_run(params, n_runs, "params")
+    for c in ctl_list:
+        unknown = set(c) - set(model.controls)
+        if unknown:
+            raise InputError(
+                f"controls: {sorted(unknown)[0]!r} is not an effector of {model.name!r} "
+                f"(effectors: {', '.join(model.controls)})"
+            )
+    P = np.column_stack([sysm.param_vector(p) for p in prm_list])  # np x N
+    if init_list is not None:
+        rows = zip(init_list, ctl_list, prm_list, strict=True)
+        X0 = np.vstack([initial_state(model, v, c, p) if isinstance(v, Mapping)
+                        else np.asarray(v, dtype=float).ravel() for v, c, p in rows])  # fmt: skip
+        if X0.shape[1] != sysm.nx:
+            raise InputError(f"initials: rows of {X0.shape[1]} values, the model has {sysm.nx}")
+    if not np.all(np.isfinite(X0)):
+        raise InputError("initials: some state has non-finite values")
+    u_at = _batch_sampler(model, ctl_list, controls)
+    wall0 = _time.perf_counter()
+    n_steps = int(round(duration / dt))
+    if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
+        n_steps = int(math.ceil(duration / dt))
+    step, path, why = rk4_step_function(model, jit)
+    size = max(1, min(chunk_steps, n_steps))
+    stepper = _BatchStep(step.map(n_runs, "serial"), P, dt)
+    T = n_steps + 1
+    Xall = np.empty((n_runs, T, sysm.nx))
+    Xall[:, 0] = X0
+    x = X0.T.copy()  # nx x N
+    done = 0
+    while done < n_steps:
+        n = min(size, n_steps - done)
+        tk = (done + np.arange(n)) * dt
+        U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)  # nu x n x N
+        for k in range(n):
+            x = stepper(x, U0[:, k], Uh[:, k], U1[:, k])
+            Xall[:, done + 1 + k] = x.T
+        done += n
+    # the grid times as a single run computes them: (k dt) + dt
+    tgrid = np.concatenate([[0.0], np.arange(n_steps) * dt + dt])
+    times = np.broadcast_to(tgrid, (n_runs, T)).copy()
+    lengths = np.full(n_runs, T)
+    reasons = ["end time reached"] * n_runs
+    ih = sysm.index_x["h"]
+    for j in range(n_runs):
+        lengths[j], reasons[j] = _stop(Xall[j], times[j], ih, dt, stop_at_ground)
+        Xall[j, lengths[j] :] = np.nan
+        times[j, lengths[j] :] = np.nan
+    Ug = u_at(tgrid)  # nu x T x N: commands at the grid times
+    cmds = {name: Ug[i].T.copy() for i, name in enumerate(model.controls)}
+    for j in range(n_runs):
+        last = lengths[j] - 1
+        if times[j, last] != tgrid[last]:  # an interpolated contact time
+            uj = u_at(times[j, last : last + 1])[:, 0, j]
+            for i, name in enumerate(model.controls):
+                cmds[name][j, last] = uj[i]
+        for name in model.controls:
+            cmds[name][j, lengths[j] :] = np.nan
+
+    def outputs() -> dict[str, np.ndarray]:
+        mask = np.arange(T)[None, :] < lengths[:, None]
+        Xf = Xall[mask]
+        Uf = np.column_stack([cmds[k][mask] for k in model.controls]) if cmds else None
+        Pf = np.broadcast_to(P.T[:, None, :], (n_runs, T, sysm.n_p))[mask]
+        Y = sysm.batch_outputs(Xf, Uf if Uf is not None else np.zeros((Xf.shape[0], 0)), Pf)
+        res = {}
+        for i, name in enumerate(sysm.outputs):
+            full = np.full((n_runs, T), np.nan)
+            full[mask] = Y[:, i]
+            res[name] = full
+        return res
+
+    return BatchSimulationResult(
+        model=model.name,
+        state_names=tuple(sysm.states),
+        param_names=tuple(sysm.params),
+        time=times,
+        states=Xall,
+        lengths=lengths,
+        stop_reasons=reasons,
+        controls=cmds,
+        params=P.T.copy(),
+        integrator={"path": path, "reason": why},
+        wall_seconds=_time.perf_counter() - wall0,
+        outputs_fn=outputs,
+    )
+
+
+class _BatchStep:
+    """One RK4 step of every run: a buffered call of the step mapped over the runs."""
+
+    def __init__(self, fn, P: np.ndarray, dt: float) -> None:
+        self.fn = fn
+        self.buf, self.ev = fn.buffer()
+        nx = fn.size1_in(0)
+        n_runs = P.shape[1]
+        self.x = np.zeros((nx, n_runs), order="F")
+        self.u = [np.zeros((fn.size1_in(i), n_runs), order="F") for i in (1, 2, 3)]
+        self.p = np.asfortranarray(P, dtype=float)
+        self.h = np.full((1, n_runs), float(dt), order="F")  # map: one step size per run
+        self.out = np.zeros((nx, n_runs), order="F")
+        for i, a in enumerate([self.x, *self.u, self.p, self.h]):
+            self.buf.set_arg(i, memoryview(a.reshape(-1, order="F")))
+        self.buf.set_res(0, memoryview(self.out.reshape(-1, order="F")))
+
+    def __call__(self, x, u0, uh, u1) -> np.ndarray:
+        self.x[...] = x
+        self.u[0][...] = u0
+        self.u[1][...] = uh
+        self.u[2][...] = u1
+        self.ev()
+        return self.out.copy(order="F")
+
+
+def _batch_sampler(model: CompiledModel, ctl_list: list[dict], shared) -> Any:
+    """``u_at(t) -> nu x len(t) x N`` for the runs' control specifications."""
+    n_runs = len(ctl_list)
+    per_control = []
+    for name in model.controls:
+        specs = [c.get(name, 0.0) for c in ctl_list]
+        if all(isinstance(s, int | float) and not isinstance(s, bool) for s in specs):
+            values = np.array(specs, dtype=float)
+            per_control.append(("const", values))
+        elif isinstance(shared, Mapping) or all(s is specs[0] for s in specs):
+            per_control.append(("shared", _control_sampler(name, specs[0])))
+        else:
+            per_control.append(("each", [_control_sampler(name, s) for s in specs]))
+
+    def u_at(t: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, dtype=float)
+        out = np.empty((len(per_control), t.size, n_runs))
+        for i, (kind, obj) in enumerate(per_control):
+            if kind == "const":
+                out[i] = obj[None, :]
+            elif kind == "shared":
+                out[i] = obj(t)[:, None]
+            else:
+                out[i] = np.column_stack([s(t) for s in obj])
+        return out
+
+    return u_at
+
+
+def _stop(X: np.ndarray, t: np.ndarray, ih: int, dt: float, ground: bool) -> tuple[int, str]:
+    """Samples kept and stop reason of one run, as :func:`simulate` decides them."""
+    bad = ~np.all(np.isfinite(X), axis=1)
+    kn = int(np.argmax(bad)) if bad.any() else X.shape[0]
+    if ground and X[0, ih] > 0.0:
+        below = X[:kn, ih] <= 0.0
+        if below.any():
+            k = int(np.argmax(below))
+            xa, xb = X[k - 1], X[k]
+            s = xa[ih] / (xa[ih] - xb[ih])
+            X[k] = xa + s * (xb - xa)
+            t[k] = (t[k] - dt) + s * dt
+            return k + 1, f"ground contact at t={t[k]:.6g} s"
+    if kn < X.shape[0]:
+        return kn, f"non-finite state at t={float(t[kn]):.6g} s (model left its domain)"
+    return X.shape[0], "end time reached"
+
+
+__all__ = ["BatchSimulationResult", "simulate_batch"]
