@@ -22,7 +22,8 @@ one scalar ``mu`` that replaces a set point, a model parameter or a held effecto
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -254,8 +255,7 @@ class Equilibrium:
             y, zs, uc, p = self._y, self._zs, self._uc, self._p
             F = self._structure["R"] / ca.DM(self.eq_scale)
             fun = ca.Function("F", [y, zs, uc, p], [F], ["y", "zs", "uc", "p"], ["F"])
-            fun_jac = ca.Function("FJ", [y, zs, uc, p], [F, ca.densify(ca.jacobian(F, y))])
-            entry = scaled[key] = {"F": F, "fun": fun, "fun_jac": fun_jac}
+            entry = scaled[key] = {"F": F, "fun": fun}
         return entry
 
     @property
@@ -271,7 +271,12 @@ class Equilibrium:
     @property
     def fun_jac(self) -> ca.Function:
         """``(F, dF/dy)(y, zs, uc, p)``, scaled, as a CasADi Function (built on first use)."""
-        return self._scaled()["fun_jac"]
+        entry = self._scaled()
+        if "fun_jac" not in entry:
+            y, F = self._y, entry["F"]
+            entry["fun_jac"] = ca.Function("FJ", [y, self._zs, self._uc, self._p],
+                                           [F, ca.densify(ca.jacobian(F, y))])  # fmt: skip
+        return entry["fun_jac"]
 
     # -- numeric -----------------------------------------------------------------------------
     def residual(self, y, zs=None, uc=None, p=None) -> np.ndarray:
@@ -381,6 +386,22 @@ def equilibrium_function(
         For an unknown parameter name.
     """
     eq = Equilibrium(model, motion, params=params, stuck=stuck, free=free_controls)
+    # F bakes the values in (set points, controls, parameters, scales): the same values give
+    # the same F, kept on the model so that a second continuation of it builds nothing
+    key = (eq.regulated, eq.free, float(motion.heading), tuple(sorted(motion.fixed)), parameter,
+           bool(scaled), *(tuple(np.asarray(v, float).tolist())
+                           for v in (eq.setpoints, eq.u_given, eq.p, eq.eq_scale)))  # fmt: skip
+    cache = model.__dict__.setdefault("_equilibrium_function_cache", {})
+    if key in cache:
+        return cache[key]
+    if len(cache) > 32:
+        cache.clear()
+    cache[key] = out = _equilibrium_function(eq, motion, parameter, scaled)
+    return out
+
+
+def _equilibrium_function(eq: Equilibrium, motion: SteadyMotion, parameter, scaled):
+    model = eq.model
     mu = ca.SX.sym("mu", 1)
     zs = ca.DM(eq.setpoints)
     uc = ca.DM(eq.u_given)
@@ -409,6 +430,42 @@ def equilibrium_function(
     if not scaled:
         F = F * ca.DM(eq.eq_scale)
     return ca.Function("F", [eq._y, mu], [F], ["y", "mu"], ["F"]), eq.y_names, eq
+
+
+def cached_problem(model: CompiledModel, F: ca.Function, build: Callable[[], Any]) -> Any:
+    """The continuation problem of ``F`` built once per model (``build()`` on a miss).
+
+    :func:`equilibrium_function` returns the same ``F`` object for the same motion, values
+    and parameter, so a second continuation of the same trims reuses the problem with all its
+    compiled derivatives and extended systems (fold, Hopf, branch point). Its evaluation
+    counters are reset on reuse, so each branch reports its own counts.
+
+    Parameters
+    ----------
+    model
+        The compiled model the cache is kept on.
+    F
+        The function of :func:`equilibrium_function` (the cache key, by identity).
+    build
+        Called without arguments on a miss; returns the problem object.
+
+    Returns
+    -------
+    The cached or new problem object.
+    """
+    cache = model.__dict__.setdefault("_continuation_problem_cache", {})
+    hit = cache.get(id(F))
+    if hit is not None and hit[0] is F:
+        problem = hit[1]
+        for counter in ("nfev", "njev", "nd2ev", "nd3ev"):
+            if hasattr(problem, counter):
+                setattr(problem, counter, 0)
+        return problem
+    if len(cache) > 32:
+        cache.clear()
+    problem = build()
+    cache[id(F)] = (F, problem)  # F kept alive: its id stays unique
+    return problem
 
 
 def guess_states(eq: Equilibrium, alpha: float) -> np.ndarray:
@@ -464,6 +521,7 @@ __all__ = [
     "KINDS",
     "UNKNOWN_STATES",
     "Equilibrium",
+    "cached_problem",
     "engine_controls",
     "equilibrium_function",
     "guess_states",

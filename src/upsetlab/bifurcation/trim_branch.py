@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from upsetlab.analysis.equilibrium import UNKNOWN_STATES, equilibrium_function
+from upsetlab.analysis.equilibrium import UNKNOWN_STATES, cached_problem, equilibrium_function
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
 from upsetlab.bifurcation.classify import diagnose
@@ -362,7 +362,7 @@ def continue_trim(
     import time
 
     from upsetlab.analysis.trim import trim
-    from upsetlab.continuation import ContinuationOptions, continuation
+    from upsetlab.continuation import ContinuationOptions, ContinuationProblem, continuation
 
     t0 = time.perf_counter()
     lo, hi = (float(v) for v in mu_range)
@@ -436,15 +436,15 @@ def continue_trim(
     }
     opts.update(options or {})
     copts = ContinuationOptions(**opts)
+    build = lambda: ContinuationProblem(F, eq.n_y, stability=mapper.traceable_stability())  # noqa: E731
     br = continuation(
-        F,
+        cached_problem(model, F, build),  # F is cached per values: so is its problem
         y0,
         mu0,
         (lo, hi),
         method=method,
         direction=int(direction),
         options=copts,
-        stability=mapper.traceable_stability(),
     )
     result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
     result.time = time.perf_counter() - t0

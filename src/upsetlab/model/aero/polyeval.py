@@ -82,14 +82,11 @@ def eval_polynomial(ops, env: Mapping[str, Any], terms: Iterable[_Term]):
     -------
     The polynomial's value (``ops.const(0.0)`` for no terms); over SymPy the plain sum.
     """
-    terms = list(terms)
+    terms = terms if isinstance(terms, list) else list(terms)
     if getattr(ops, "name", "") == "sympy":
         return eval_plain(ops, env, terms)
-    merged: dict[tuple[tuple[str, int], ...], float] = {}
-    for t in terms:
-        key = tuple(sorted((n, int(e)) for n, e in t.powers.items() if e))
-        merged[key] = merged.get(key, 0.0) + float(t.coefficient)
-    if not merged:
+    plan = _plan_of(terms)
+    if plan is None:
         return ops.const(0.0)
     powers: dict[tuple[str, int], Any] = {}
 
@@ -99,11 +96,35 @@ def eval_polynomial(ops, env: Mapping[str, Any], terms: Iterable[_Term]):
             powers[key] = env[name] if e == 1 else env[name] ** e
         return powers[key]
 
-    return _horner(ops, power, list(merged.items()))
+    return _evaluate(ops, power, plan)
 
 
-def _horner(ops, power, terms: list[tuple[tuple[tuple[str, int], ...], float]]):
-    """Horner form of ``terms`` = [(((name, exponent), ...), coefficient), ...]."""
+_PLANS: dict[int, tuple[list, Any]] = {}
+
+
+def _plan_of(terms: list):
+    """The Horner plan of a list of monomials, built once per list object."""
+    hit = _PLANS.get(id(terms))
+    if hit is not None and hit[0] is terms:
+        return hit[1]
+    merged: dict[tuple[tuple[str, int], ...], float] = {}
+    for t in terms:
+        key = tuple(sorted((n, int(e)) for n, e in t.powers.items() if e))
+        merged[key] = merged.get(key, 0.0) + float(t.coefficient)
+    plan = _plan(list(merged.items())) if merged else None
+    if len(_PLANS) > 100_000:
+        _PLANS.clear()
+    _PLANS[id(terms)] = (terms, plan)  # the list kept alive: its id stays unique
+    return plan
+
+
+def _plan(terms: list[tuple[tuple[tuple[str, int], ...], float]]):
+    """Horner plan of ``[(((name, exponent), ...), coefficient), ...]``.
+
+    A plan is a float (a constant) or ``(var, k0, groups, gaps)``: the polynomial is
+    ``var^k0 (G_0 + var^gaps[0] (G_1 + var^gaps[1] (... G_last)))`` with ``G_i`` plans in
+    the other variables.
+    """
     constant = 0.0
     rest = []
     for mono, c in terms:
@@ -112,26 +133,33 @@ def _horner(ops, power, terms: list[tuple[tuple[tuple[str, int], ...], float]]):
         else:
             constant += c
     if not rest:
-        return ops.const(constant)
+        return constant
     counts: dict[str, int] = {}
     for mono, _ in rest:
         for n, _e in mono:
             counts[n] = counts.get(n, 0) + 1
     var = min(counts, key=lambda n: (-counts[n], n))
     groups: dict[int, list] = {}
-    has_constant = any(not mono for mono, _ in terms)
-    if has_constant:
+    if any(not mono for mono, _ in terms):
         groups[0] = [((), constant)]
     for mono, c in rest:
         e = dict(mono).get(var, 0)
         reduced = tuple((n, k) for n, k in mono if n != var)
         groups.setdefault(e, []).append((reduced, c))
     ks = sorted(groups)
-    acc = _horner(ops, power, groups[ks[-1]])
-    for k_low, k_high in zip(reversed(ks[:-1]), reversed(ks[1:]), strict=True):
-        acc = _horner(ops, power, groups[k_low]) + power(var, k_high - k_low) * acc
-    if ks[0] > 0:
-        acc = power(var, ks[0]) * acc
+    gaps = [b - a for a, b in zip(ks[:-1], ks[1:], strict=True)]
+    return (var, ks[0], [_plan(groups[k]) for k in ks], gaps)
+
+
+def _evaluate(ops, power, plan):
+    if isinstance(plan, float):
+        return ops.const(plan)
+    var, k0, groups, gaps = plan
+    acc = _evaluate(ops, power, groups[-1])
+    for i in range(len(gaps) - 1, -1, -1):
+        acc = _evaluate(ops, power, groups[i]) + power(var, gaps[i]) * acc
+    if k0 > 0:
+        acc = power(var, k0) * acc
     return acc
 
 
