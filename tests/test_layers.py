@@ -21,6 +21,7 @@ ROOT = Path(upsetlab.__file__).parent
 #: Layer of each top-level part; an arrow goes from a higher number to a lower or equal one.
 LAYERS = {
     "errors": 0,
+    "_threads": 0,
     "results": 0,
     "viz": 1,  # presentation helpers over plain result data (duck-typed, imports no analysis)
     "model": 2,

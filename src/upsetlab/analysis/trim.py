@@ -28,6 +28,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from upsetlab._threads import single_blas_thread
 from upsetlab.analysis.equilibrium import (
     UNKNOWN_STATES,
     Equilibrium,
@@ -252,6 +253,7 @@ def sim_params_at(model: CompiledModel, p) -> np.ndarray:
 
 
 # -- the front function -------------------------------------------------------------------------
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def trim(
     model: CompiledModel,
     motion: SteadyMotion,

@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from upsetlab._threads import single_blas_thread
 from upsetlab.analysis.equilibrium import UNKNOWN_STATES, cached_problem, equilibrium_function
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
@@ -313,6 +314,7 @@ def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: s
     )
 
 
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def continue_trim(
     model: CompiledModel,
     motion: SteadyMotion,

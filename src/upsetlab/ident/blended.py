@@ -23,6 +23,7 @@ from typing import Any
 import numpy as np
 import scipy.linalg as sla
 
+from upsetlab._threads import single_blas_thread
 from upsetlab.errors import InputError
 from upsetlab.ident.data import DataLike, prepare_data
 from upsetlab.ident.mof import MOFResult, _monomial_matrix, format_term, mof
@@ -156,6 +157,7 @@ def _blend_weights(a: np.ndarray, centers: Sequence[float], width: float) -> np.
     return np.column_stack([np.broadcast_to(w, a.shape) for w in ws])
 
 
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def mof_blended(
     data: DataLike,
     target: str | Sequence[float] | np.ndarray,

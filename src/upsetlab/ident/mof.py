@@ -37,6 +37,7 @@ from typing import Any, Literal
 import numpy as np
 import scipy.linalg as sla
 
+from upsetlab._threads import single_blas_thread
 from upsetlab.errors import InputError
 from upsetlab.ident.data import DataLike, load_data, prepare_data
 from upsetlab.results import jsonable
@@ -397,6 +398,7 @@ def evaluate_terms(
 # ------------------------------------------------------------------------------------------
 # the identification
 # ------------------------------------------------------------------------------------------
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def mof(
     data: DataLike,
     target: str | Sequence[float] | np.ndarray,

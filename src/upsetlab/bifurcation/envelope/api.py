@@ -37,6 +37,7 @@ from typing import Any
 import numpy as np
 
 import upsetlab.bifurcation.envelope.curves as ec
+from upsetlab._threads import single_blas_thread
 from upsetlab.analysis.equilibrium import Equilibrium
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
@@ -219,6 +220,7 @@ def _check_range(name: str, rng: Any) -> tuple[float, float]:
 
 
 # -- the front function -------------------------------------------------------------------------
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def envelope(
     model: CompiledModel,
     x: str = "V",
