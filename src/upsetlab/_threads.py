@@ -55,17 +55,18 @@ class single_blas_thread:  # noqa: N801 - used like a function
     """
 
     def __init__(self, limit: int | None = None) -> None:
-        self.limit = _limit() if limit is None else int(limit)
+        self.limit = limit  # None: read $UPSETLAB_BLAS_THREADS on each entry
         self._restore: Any = None
 
     def __enter__(self) -> single_blas_thread:
         depth = getattr(_state, "depth", 0)
         _state.depth = depth + 1
-        if depth == 0 and self.limit > 0:
+        limit = _limit() if self.limit is None else int(self.limit)
+        if depth == 0 and limit > 0:
             ctl = _get_controller()
             blas = [lib for lib in ctl.lib_controllers if lib.user_api == "blas"]
-            if any(lib.num_threads > self.limit for lib in blas):
-                self._restore = ctl.select(user_api="blas").limit(limits=self.limit)
+            if any(lib.num_threads > limit for lib in blas):
+                self._restore = ctl.select(user_api="blas").limit(limits=limit)
         return self
 
     def __exit__(self, *exc: object) -> None:
