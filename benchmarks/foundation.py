@@ -1,19 +1,64 @@
-"""Foundation benchmark: compile time, f and f+Jacobian per call, batches, simulation speed.
+"""Foundation benchmark: compiled expressions, simulation speed (default path), batches, BLAS.
 
-Run: ``python benchmarks/foundation.py``. Prints one table per model (the F-16 of Stevens &
-Lewis tables is the reference case; targets from the foundation issue are shown beside the
-numbers). The peer in the same run is CasADi's ordinary call path (``Function.__call__``) and
-its ``map`` for batches, against which the project's buffered calls and NumPy batches are
-compared.
+Run: ``python benchmarks/foundation.py [--models gtm,f16,...] [--runs 1000]``. Prints, for each
+of the shipped (``gtm``, ``f16``) and reference (``gtm-tables``, ``f16-tables``) models:
+
+* CasADi instructions of ``f`` and of one RK4 step: plain term-by-term polynomials without
+  shared subexpressions (the code before the lean evaluator, rebuilt in this run) against the
+  Horner form with shared subexpressions;
+* the default ``simulate`` (no flags) of 60 s at 100 Hz in x real time, measured in fresh
+  processes: a first process with an empty cache (the C build of the RK4 step is timed), then
+  a second process that finds it in the cache (the steady state of every later process), and
+  the CasADi VM path (``jit=False``) and the plain expression on the VM as peers;
+* 1000 five-second runs, batched (:func:`upsetlab.sim.simulate_batch`) against a loop of
+  :func:`upsetlab.sim.simulate`, with the speed-up;
+* per-call costs of ``f`` and ``f, A, B`` against CasADi's ordinary call.
+
+A last table times MOF identification (``benchmarks/identification.py``'s problem) and a
+series of trims with BLAS at its default threads and limited to one (:mod:`upsetlab._threads`)
+in one process; run it without ``OPENBLAS_NUM_THREADS`` set to see the difference.
+Targets (issue 11): >= 2000x real time by default on every model.
 """
 
 from __future__ import annotations
 
+import argparse
+import json
 import math
+import os
+import subprocess
 import sys
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
+
+CASES = {
+    "gtm": ({"V": 100.0, "alpha": 0.169, "h": 3000.0}, {"thrust": 5.9, "elevator": -0.036}),
+    "gtm-tables": ({"V": 100.0, "alpha": 0.169, "h": 3000.0}, {"thrust": 5.9, "elevator": -0.036}),
+    "f16": ({"V": 502.0, "alpha": 0.03691, "h": 3000.0},
+            {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
+    "f16-tables": ({"V": 502.0, "alpha": 0.03691, "h": 3000.0},
+                   {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
+}  # fmt: skip
+
+_CHILD = r"""
+import json, sys, time
+name, x0, u0 = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
+from upsetlab.catalog import load_model
+from upsetlab.sim import simulate
+model = load_model(name)
+init = {**x0, "theta": x0["alpha"]}
+t = time.perf_counter(); first = simulate(model, init, u0, 1.0); t_first = time.perf_counter() - t
+best = cpu = 1e9
+for _ in range(5):
+    t, c = time.perf_counter(), time.process_time()
+    simulate(model, init, u0, 60.0)
+    best = min(best, time.perf_counter() - t)
+    cpu = min(cpu, time.process_time() - c)
+print(json.dumps({"first": t_first, "run60": best, "cpu60": cpu, "integrator": first.integrator}))
+"""
 
 
 def best_of(fn, repeat: int = 5, number: int = 1) -> float:
@@ -26,85 +71,166 @@ def best_of(fn, repeat: int = 5, number: int = 1) -> float:
     return best
 
 
-def bench(name: str, spec_loader, x0: dict, u0: dict) -> list[tuple[str, str, str, str]]:
-    from upsetlab.model.compiled import compile_model
-    from upsetlab.sim import simulate
+def _child(name: str, cache: str) -> dict:
+    env = {**os.environ, "UPSETLAB_CACHE_DIR": cache}
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+    x0, u0 = CASES[name]
+    out = subprocess.run([sys.executable, "-c", _CHILD, name, json.dumps(x0), json.dumps(u0)],
+                         env=env, capture_output=True, text=True, check=True)  # fmt: skip
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def _plain_model(name: str):
+    """The model compiled as before the lean evaluator: term-by-term sums, no shared CSE."""
+    from upsetlab.catalog import load_spec
+    from upsetlab.model import compiled
+    from upsetlab.model.aero import blended, components, polyeval
+
+    saved = (components.eval_polynomial, blended.eval_polynomial, compiled._cse)
+    components.eval_polynomial = blended.eval_polynomial = polyeval.eval_plain
+    compiled._cse = lambda e: e
+    try:
+        return compiled.compile_model(load_spec(name))
+    finally:
+        components.eval_polynomial, blended.eval_polynomial, compiled._cse = saved
+
+
+def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
+    import casadi as ca
+
+    from upsetlab.catalog import load_model
+    from upsetlab.sim import simulate, simulate_batch
+    from upsetlab.sim.simulate import rk4_step_function
 
     rows = []
     t = time.perf_counter()
-    spec = spec_loader()
-    t_spec = time.perf_counter() - t
+    model = load_model(name)
+    rows.append(("load + compile (both systems)", f"{time.perf_counter() - t:.2f} s", "", ""))
+    plain = _plain_model(name)
+    s, sp = model.sim, plain.sim
+    n_f = ca.Function("f", [s.x_sym, s.u_sym, s.p_sym], [s.f_expr]).n_instructions()
+    n_fp = ca.Function("f", [sp.x_sym, sp.u_sym, sp.p_sym], [sp.f_expr]).n_instructions()
+    st_vm = rk4_step_function(model, jit=False)[0]
+    st_plain = rk4_step_function(plain, jit=False)[0]
+    rows.append(("CasADi instructions of f", f"{n_f}", "", f"plain {n_fp} ({n_fp / n_f:.2f}x)"))
+    rows.append(("instructions per RK4 step", f"{st_vm.n_instructions()}", "",
+                 f"plain {st_plain.n_instructions()}"))  # fmt: skip
+    x0, u0 = CASES[name]
+    init = {**x0, "theta": x0["alpha"]}
+    with tempfile.TemporaryDirectory() as cache:
+        cold = _child(name, cache)
+        warm = _child(name, cache)
+    rows.append(("default simulate, cold cache: first 1 s run", f"{cold['first']:.2f} s", "",
+                 f"{cold['integrator']['path']}: {cold['integrator']['reason'][:38]}"))  # fmt: skip
+    rows.append(("default simulate 60 s, warm cache (new process)", f"{warm['run60'] * 1e3:.1f} ms",
+                 ">= 2000x", f"{60.0 / warm['run60']:.0f}x real time, "
+                             f"{60.0 / warm['cpu60']:.0f}x per CPU s "
+                             f"({warm['integrator']['path']})"))  # fmt: skip
+    simulate(model, init, u0, 1.0, jit=False)
+    t_vm = best_of(lambda: simulate(model, init, u0, 60.0, jit=False), repeat=3)
+    rows.append(("simulate 60 s, CasADi VM (jit=False)", f"{t_vm * 1e3:.1f} ms", "",
+                 f"{60.0 / t_vm:.0f}x real time"))  # fmt: skip
+    simulate(plain, init, u0, 1.0, jit=False)
+    t_pl = best_of(lambda: simulate(plain, init, u0, 60.0, jit=False), repeat=3)
+    rows.append(("simulate 60 s, VM, plain expression", f"{t_pl * 1e3:.1f} ms", "",
+                 f"{60.0 / t_pl:.0f}x real time"))  # fmt: skip
+    # batched against a loop
+    rng = np.random.default_rng(0)
+    dv = 1 + 0.05 * rng.standard_normal(runs)
+    da = 0.03 * rng.standard_normal(runs)
+    inits = [
+        {**init, "V": x0["V"] * a, "alpha": x0["alpha"] + b} for a, b in zip(dv, da, strict=True)
+    ]
+    simulate(model, inits[0], u0, 5.0)
     t = time.perf_counter()
-    model = compile_model(spec)
-    t_compile = time.perf_counter() - t
-    rows.append(("load spec", f"{t_spec * 1e3:.1f} ms", "", ""))
-    rows.append(("compile (both systems)", f"{t_compile:.3f} s", "<= 3 s", ""))
-    s = model.steady
-    x = s.vector("x", {"theta": x0["alpha"], "u": x0["V"] * math.cos(x0["alpha"]),
-                       "w": x0["V"] * math.sin(x0["alpha"])})  # fmt: skip
-    u = s.vector("u", u0)
-    p = s.nominal
-    t_f = best_of(lambda: s.f(x, u, p), number=2000)
-    t_f_peer = best_of(lambda: s._fun["f"](x, u, p), number=500)
+    batch = simulate_batch(model, inits, u0, 5.0)
+    t_batch = time.perf_counter() - t
+    t = time.perf_counter()
+    for v in inits:
+        simulate(model, v, u0, 5.0)
+    t_loop = time.perf_counter() - t
+    rows.append((f"{runs} x 5 s runs, batched ({batch.integrator['path']})",
+                 f"{t_batch:.2f} s", "", f"{runs * 5.0 / t_batch:.0f}x real time"))  # fmt: skip
+    rows.append((f"{runs} x 5 s runs, loop of simulate", f"{t_loop:.2f} s", "",
+                 f"batch speed-up {t_loop / t_batch:.2f}x"))  # fmt: skip
+    # per call
+    ss = model.steady
+    x = ss.vector("x", {"theta": x0["alpha"], "u": x0["V"] * math.cos(x0["alpha"]),
+                        "w": x0["V"] * math.sin(x0["alpha"])})  # fmt: skip
+    u = ss.vector("u", u0)
+    p = ss.nominal
+    t_f = best_of(lambda: ss.f(x, u, p), number=2000)
+    t_f_peer = best_of(lambda: ss._fun["f"](x, u, p), number=500)
     rows.append(("f per call", f"{t_f * 1e6:.1f} us", "", f"{t_f_peer / t_f:.1f}x vs ca call"))
-    t_fj = best_of(lambda: s.jacobians(x, u, p), number=1000)
-    t_fj_peer = best_of(lambda: s._fun["fjac"](x, u, p), number=300)
+    t_fj = best_of(lambda: ss.jacobians(x, u, p), number=1000)
+    t_fj_peer = best_of(lambda: ss._fun["fjac"](x, u, p), number=300)
     rows.append(("f + A + B per call", f"{t_fj * 1e6:.1f} us", "<= 50 us",
                  f"{t_fj_peer / t_fj:.1f}x vs ca call"))  # fmt: skip
-    n = 100_000
-    rng = np.random.default_rng(0)
-    X = x[None, :] + rng.normal(size=(n, s.nx)) * np.r_[[0.02] * 6, [5.0] * 3]
-    U = np.broadcast_to(u, (n, s.nu))
-    t_b = best_of(lambda: s.batch_f(X, U), repeat=3)
-    s.batch_f_casadi(X[:10], U[:10])
-    t_bc = best_of(lambda: s.batch_f_casadi(X, U), repeat=2)
-    rows.append(("batch f, 1e5 points (NumPy)", f"{t_b / n * 1e6:.2f} us/pt", "<= 2 us/pt",
-                 f"{t_bc / t_b:.1f}x vs ca map"))  # fmt: skip
-    rows.append(("batch f, 1e5 points (ca map)", f"{t_bc / n * 1e6:.2f} us/pt", "", ""))
-    init = {"V": x0["V"], "alpha": x0["alpha"], "theta": x0["alpha"], "h": x0.get("h", 1000.0)}
-    simulate(model, init, u0, 1.0, dt=0.01)  # builds the stepper
-    t_sim = best_of(lambda: simulate(model, init, u0, 60.0, dt=0.01), repeat=3)
-    rows.append(("simulate 60 s @ 100 Hz (rk4, VM)", f"{t_sim * 1e3:.1f} ms",
-                 ">= 2000x", f"{60.0 / t_sim:.0f}x real time"))  # fmt: skip
-    try:
-        t = time.perf_counter()
-        simulate(model, init, u0, 1.0, dt=0.01, jit=True)
-        t_jit = time.perf_counter() - t
-        t_simj = best_of(lambda: simulate(model, init, u0, 60.0, dt=0.01, jit=True), repeat=3)
-        rows.append(("  rk4 JIT (C compiled) first call", f"{t_jit:.2f} s", "", "compile"))
-        rows.append(("simulate 60 s @ 100 Hz (rk4, JIT)", f"{t_simj * 1e3:.1f} ms",
-                     ">= 2000x", f"{60.0 / t_simj:.0f}x real time"))  # fmt: skip
-    except Exception as exc:  # noqa: BLE001 - no C compiler: report, do not fail
-        rows.append(("simulate (rk4, JIT)", "n/a", "", f"{type(exc).__name__}: {exc}"[:60]))
-    t_ad = best_of(lambda: simulate(model, init, u0, 60.0, dt=0.01, method="RK45"), repeat=1)
-    rows.append(("simulate 60 s (RK45 adaptive)", f"{t_ad * 1e3:.0f} ms", "",
-                 f"{60.0 / t_ad:.0f}x real time"))  # fmt: skip
     return rows
 
 
-def main() -> int:
+def bench_threads() -> list[tuple[str, str, str, str]]:
+    """MOF and trims with BLAS threads at their default and limited to one, same process."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from identification import INPUTS, MAX_ORDER, MAX_TOTAL, make_data
+
+    from upsetlab._threads import blas_threads
+    from upsetlab.analysis import level, trim
+    from upsetlab.catalog import load_model
+    from upsetlab.ident import mof
+
+    x, z, _true, _nv = make_data(4000, 1)
+    model = load_model("gtm")
+    speeds = np.linspace(80.0, 120.0, 40)
+    rows = []
+    default = blas_threads()
+    times = {}
+    for label, value in (("default", "0"), ("limited to 1", "1")):
+        os.environ["UPSETLAB_BLAS_THREADS"] = value
+        t_mof = best_of(lambda: mof(x, z, INPUTS, MAX_ORDER, MAX_TOTAL, keep_basis=False),
+                        repeat=2)  # fmt: skip
+        t_trim = best_of(lambda: [trim(model, level(float(v))) for v in speeds], repeat=2)
+        times[label] = (t_mof, t_trim)
+    os.environ.pop("UPSETLAB_BLAS_THREADS", None)
+    (m0, t0), (m1, t1) = times["default"], times["limited to 1"]
+    rows.append(("BLAS threads by default", str(default), "", ""))
+    rows.append(("MOF classic, 4000 points, default threads", f"{m0:.2f} s", "", ""))
+    rows.append(("MOF classic, 4000 points, 1 thread", f"{m1:.2f} s", "",
+                 f"{m0 / m1:.2f}x faster limited"))  # fmt: skip
+    rows.append(("40 trims (gtm), default threads", f"{t0 * 1e3:.1f} ms", "", ""))
+    rows.append(("40 trims (gtm), 1 thread", f"{t1 * 1e3:.1f} ms", "",
+                 f"{t0 / t1:.2f}x faster limited"))  # fmt: skip
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
     from rich.console import Console
     from rich.table import Table
 
     from upsetlab import reference as ref
 
-    if not ref.refdata_available():
-        print("reference data absent: nothing to benchmark (set UPSETLAB_REFDATA)")
-        return 0
-    cases = [
-        ("F-16 (f16-tables)", ref.f16_stevens_lewis,
-         {"V": 502.0, "alpha": 0.03691, "h": 1000.0},
-         {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
-        ("GTM (gtm-tables)", ref.gtm_designsim,
-         {"V": 100.0, "alpha": 0.169, "h": 1000.0},
-         {"thrust": 5.9, "elevator": -0.036}),
-    ]  # fmt: skip
-    console = Console()
-    for title, loader, x0, u0 in cases:
-        table = Table(title=title)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--models", default="gtm,f16,gtm-tables,f16-tables")
+    ap.add_argument("--runs", type=int, default=1000)
+    ap.add_argument("--no-threads", action="store_true", help="skip the BLAS threads table")
+    args = ap.parse_args(argv)
+    console = Console(width=130)
+    for name in args.models.split(","):
+        if name.endswith("-tables") and not ref.refdata_available():
+            console.print(f"{name}: reference data absent (set UPSETLAB_REFDATA)")
+            continue
+        table = Table(title=name)
         for col in ("measure", "value", "target", "ratio / note"):
             table.add_column(col)
-        for row in bench(title, loader, x0, u0):
+        for row in bench_model(name, args.runs):
+            table.add_row(*row)
+        console.print(table)
+    if not args.no_threads:
+        table = Table(title="BLAS threads (threadpoolctl), same process")
+        for col in ("measure", "value", "target", "ratio / note"):
+            table.add_column(col)
+        for row in bench_threads():
             table.add_row(*row)
         console.print(table)
     return 0
