@@ -76,6 +76,11 @@ def entries() -> list[ModelEntry]:
 def load_spec(name_or_path: str | Path) -> AircraftSpec:
     """The spec of a named model or of a spec file.
 
+    Parameters
+    ----------
+    name_or_path
+        A built-in or reference model name or a spec file path.
+
     Raises
     ------
     InputError
@@ -106,7 +111,13 @@ def _compiled_by_name(name: str) -> CompiledModel:
 
 
 def load_model(name_or_path: str | Path) -> CompiledModel:
-    """Compiled model of a name or spec file (named models are compiled once per process)."""
+    """Compiled model of a name or spec file (named models are compiled once per process).
+
+    Parameters
+    ----------
+    name_or_path
+        A built-in or reference model name (``upsetlab models list``) or a spec file path.
+    """
     text = str(name_or_path)
     if text in {e.name for e in entries()}:
         return _compiled_by_name(text)

@@ -175,7 +175,19 @@ def trim_sequence(
 ) -> list[Any]:
     """Trim a sequence of motions, each warm-started from the previous converged trim.
 
-    Returns the list of :class:`~upsetlab.analysis.trim.TrimResult` (converged or not).
+    Parameters
+    ----------
+    model
+        The compiled model.
+    motions
+        Steady motions, trimmed in order.
+    **trim_kw
+        Keywords of :func:`~upsetlab.analysis.trim.trim` (unknown ones are refused by it).
+
+    Returns
+    -------
+    list of TrimResult
+        One per motion (converged or not).
     """
     from upsetlab.analysis.trim import trim
 

@@ -154,13 +154,37 @@ class SteadyMotion:
 
 
 def level(V: float, altitude: float = 0.0, **kw: Any) -> SteadyMotion:  # noqa: N803
-    """Straight and level flight: ``V``, ``gamma = 0``, ``psi_dot = 0``, ``beta = 0``."""
+    """Straight and level flight: ``V``, ``gamma = 0``, ``psi_dot = 0``, ``beta = 0``.
+
+    Parameters
+    ----------
+    V
+        Airspeed, ft/s.
+    altitude
+        Altitude, ft.
+    **kw
+        Further :class:`SteadyMotion` arguments (``free``, ``fixed``, ``heading``,
+        ``speed_hint``).
+    """
     return SteadyMotion(V, {"gamma": 0.0, "psi_dot": 0.0, "beta": 0.0}, altitude=altitude,
                         kind="level", **kw)  # fmt: skip
 
 
 def climb(V: float, gamma: float, altitude: float = 0.0, **kw: Any) -> SteadyMotion:  # noqa: N803
-    """Wings-level climb (``gamma > 0``) or descent: ``V, gamma, psi_dot = 0, beta = 0``."""
+    """Wings-level climb (``gamma > 0``) or descent: ``V, gamma, psi_dot = 0, beta = 0``.
+
+    Parameters
+    ----------
+    V
+        Airspeed, ft/s.
+    gamma
+        Flight-path angle, rad (positive up).
+    altitude
+        Altitude, ft.
+    **kw
+        Further :class:`SteadyMotion` arguments (``free``, ``fixed``, ``heading``,
+        ``speed_hint``).
+    """
     return SteadyMotion(V, {"gamma": gamma, "psi_dot": 0.0, "beta": 0.0}, altitude=altitude,
                         kind="climb", **kw)  # fmt: skip
 
@@ -190,6 +214,11 @@ def turn(
     coordination
         ``"beta"`` (zero sideslip, the default) or ``"n_y"`` (zero lateral acceleration: the
         ball centred).
+    altitude
+        Altitude, ft.
+    **kw
+        Further :class:`SteadyMotion` arguments (``free``, ``fixed``, ``heading``,
+        ``speed_hint``).
     """
     if (turn_rate is None) == (bank is None):
         raise InputError("turn: give exactly one of turn_rate (psi_dot, rad/s) and bank (phi, rad)")
@@ -206,6 +235,21 @@ def turn(
 
 def sideslip(V: float, beta: float, gamma: float = 0.0, altitude: float = 0.0,  # noqa: N803
              **kw: Any) -> SteadyMotion:  # fmt: skip
-    """Steady-heading sideslip: ``V``, ``gamma``, ``psi_dot = 0``, ``beta``."""
+    """Steady-heading sideslip: ``V``, ``gamma``, ``psi_dot = 0``, ``beta``.
+
+    Parameters
+    ----------
+    V
+        Airspeed, ft/s.
+    beta
+        Sideslip angle, rad.
+    gamma
+        Flight-path angle, rad.
+    altitude
+        Altitude, ft.
+    **kw
+        Further :class:`SteadyMotion` arguments (``free``, ``fixed``, ``heading``,
+        ``speed_hint``).
+    """
     return SteadyMotion(V, {"gamma": gamma, "psi_dot": 0.0, "beta": beta}, altitude=altitude,
                         kind="sideslip", **kw)  # fmt: skip

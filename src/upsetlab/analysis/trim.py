@@ -221,6 +221,13 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
     :meth:`~upsetlab.model.equations.AircraftEquations.equilibrium_aux` and are refined by
     Newton on their own equations with the simulation parameters (so stuck or degraded
     effectors and engines are in equilibrium too).
+
+    Parameters
+    ----------
+    model
+        The compiled model.
+    x, u, p
+        State, control and parameter vectors of the steady system.
     """
     st, sm = model.steady, model.sim
     xs = np.zeros(sm.nx)

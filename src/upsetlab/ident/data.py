@@ -67,7 +67,12 @@ def table_to_data(
 def load_data(path: str | Path, **read_csv_kwargs: Any) -> pd.DataFrame:
     """Read scattered data from a CSV file (header row with the column names).
 
-    Extra keyword arguments go to :func:`pandas.read_csv`.
+    Parameters
+    ----------
+    path
+        The CSV file.
+    **read_csv_kwargs
+        Passed to :func:`pandas.read_csv` (which refuses unknown ones).
     """
     p = Path(path)
     if not p.is_file():
@@ -116,6 +121,17 @@ def prepare_data(
 
     Rows where the target, any input or the weight is NaN or infinite are dropped with a
     :class:`UserWarning` giving the count.
+
+    Parameters
+    ----------
+    data
+        Columns by name (a mapping of arrays or a DataFrame).
+    target
+        Column name of the identified quantity, or its values.
+    inputs
+        Input column names.
+    weights
+        Column name or values of non-negative weights (default: none).
 
     Raises
     ------

@@ -68,6 +68,17 @@ def candidate_terms(
     ``max_total_order`` or already generated. This is graded order, inputs listed first being
     the most significant (``a, b, c, a^2, ab, ac, b^2, bc, c^2, a^3, ...``).
 
+    Parameters
+    ----------
+    inputs
+        Input names, most significant first.
+    max_order
+        Largest exponent per input (a mapping) or for all inputs (an int).
+    max_total_order
+        Largest total degree (default: no limit beyond ``max_order``).
+    seed
+        Input(s) every term is multiplied by (the first term is their product).
+
     Returns
     -------
     list of dict
@@ -143,7 +154,13 @@ def _seeds(inputs: list[str], seed: str | Sequence[str] | None) -> list[str]:
 
 
 def format_term(term: Mapping[str, int]) -> str:
-    """``{'alpha': 2, 'beta': 1}`` -> ``'alpha^2*beta'``; ``{}`` -> ``'1'``."""
+    """``{'alpha': 2, 'beta': 1}`` -> ``'alpha^2*beta'``; ``{}`` -> ``'1'``.
+
+    Parameters
+    ----------
+    term
+        A monomial ``{input: exponent}``.
+    """
     if not term:
         return "1"
     return "*".join(n if e == 1 else f"{n}^{e}" for n, e in term.items())
@@ -376,7 +393,19 @@ def evaluate_terms(
     data: DataLike,
     inputs: Sequence[str] | None = None,
 ) -> np.ndarray:
-    """``sum(c * prod(x ** e))`` at the points of ``data``."""
+    """``sum(c * prod(x ** e))`` at the points of ``data``.
+
+    Parameters
+    ----------
+    terms
+        Monomials ``{input: exponent}``.
+    coefficients
+        One coefficient per term.
+    data
+        Columns by name (a mapping of arrays or a DataFrame).
+    inputs
+        Input names to read (default: those the terms use).
+    """
     needed = sorted({n for t in terms for n in t} | set(inputs or []))
     cols = list(data.columns) if hasattr(data, "columns") else list(data)
     for n in needed:
@@ -1041,6 +1070,19 @@ def identify_from_csv(
     """Read a CSV file (header row) and run :func:`mof` on it (keywords pass through).
 
     ``weights`` may name a column of the file.
+
+    Parameters
+    ----------
+    path
+        The CSV file.
+    target
+        Column of the identified quantity.
+    inputs
+        Input columns.
+    max_order
+        Largest exponent per input (mapping) or for all (int).
+    **kw
+        Keywords of :func:`mof` (unknown ones are refused by it).
     """
     return mof(load_data(path), target, inputs, max_order, **kw)
 

@@ -361,7 +361,13 @@ class CompiledModel:
 
 
 def compile_model(spec: AircraftSpec) -> CompiledModel:
-    """Compile a specification into a :class:`CompiledModel`."""
+    """Compile a specification into a :class:`CompiledModel`.
+
+    Parameters
+    ----------
+    spec
+        A validated aircraft specification.
+    """
     return CompiledModel(spec)
 
 

@@ -173,7 +173,13 @@ def _load_tables(path: Path, mtime: float) -> F16Tables:
 
 
 def f16_tables(path: str | Path | None = None) -> F16Tables:
-    """Parse the Stevens & Lewis table file (default: the one in the reference data)."""
+    """Parse the Stevens & Lewis table file (default: the one in the reference data).
+
+    Parameters
+    ----------
+    path
+        The table file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(*F16_FILE)
     if not p.is_file():
         raise ReferenceDataError(f"F-16 table file {p} does not exist")

@@ -148,7 +148,13 @@ def _load_tables(path: Path, mtime: float) -> GTMTables:
 
 
 def gtm_tables(path: str | Path | None = None) -> GTMTables:
-    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`)."""
+    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`).
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
     if not p.is_file():
         raise ReferenceDataError(f"GTM aero database {p} does not exist")
@@ -156,7 +162,13 @@ def gtm_tables(path: str | Path | None = None) -> GTMTables:
 
 
 def gtm_raw(path: str | Path | None = None) -> dict[str, Any]:
-    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it."""
+    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it.
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     import scipy.io
 
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
@@ -221,7 +233,13 @@ class GTMParameters:
 
 
 def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
-    """The parsed ``gtm_t2_parameters.txt``."""
+    """The parsed ``gtm_t2_parameters.txt``.
+
+    Parameters
+    ----------
+    path
+        The parameter file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_PARAMS)
     if not p.is_file():
         raise ReferenceDataError(f"GTM parameter file {p} does not exist")
@@ -229,7 +247,13 @@ def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
 
 
 def gtm_max_total_thrust(params: GTMParameters | None = None) -> float:
-    """Twice the 100 % entry of the per-engine static thrust table (lbf)."""
+    """Twice the 100 % entry of the per-engine static thrust table (lbf).
+
+    Parameters
+    ----------
+    params
+        Parsed parameters (default: read from the reference data).
+    """
     prm = params or gtm_parameters()
     pct = prm.row("pct_handle")
     thrust = prm.row("thrust_lbf")
@@ -252,6 +276,13 @@ def gtm_designsim(
     + ``dC3_p(alpha, p_hat)``, ``dC3_q(alpha, q_hat)``, ``dC3_r(alpha, r_hat)`` less their
     zero-rate values. Coning (``dC6_w``), spoilers, flaps, gear, stabilizer trim and damage
     are omitted (see ``docs/reference_data.md``).
+
+    Parameters
+    ----------
+    mat_path
+        The aero database MAT file (default: in the reference data folder).
+    params_path
+        The parameter file (default: in the reference data folder).
 
     Notes
     -----

@@ -54,7 +54,13 @@ def _dml_constants(path: Path, mtime: float) -> dict[str, tuple[float, str]]:
 
 
 def dml_constants(name: str) -> dict[str, float]:
-    """``varID -> initialValue`` of every constant of ``nesc/All_models/<name>.dml``."""
+    """``varID -> initialValue`` of every constant of ``nesc/All_models/<name>.dml``.
+
+    Parameters
+    ----------
+    name
+        The DML file name without extension.
+    """
     p = refdata_file(*MODELS, f"{name}.dml")
     return {k: v for k, (v, _) in _dml_constants(p.resolve(), p.stat().st_mtime).items()}
 
@@ -177,6 +183,11 @@ def nesc_sphere(*, drag: bool = False) -> AircraftSpec:
 
     ``drag=True`` adds the DML's constant ``CD`` (0.1, cases 6-10). Reference span and chord
     are the 6 in diameter (the DML gives only the area).
+
+    Parameters
+    ----------
+    drag
+        Add the constant drag coefficient.
     """
     aero = dml_constants("cannonball_aero")
     inertia = dml_constants("cannonball_inertia")
@@ -207,7 +218,15 @@ def nesc_sphere(*, drag: bool = False) -> AircraftSpec:
 
 
 def nesc_case_path(number: int, sim: str = "05") -> Path:
-    """Path of ``Atmos_<NN>_*/Atmos_<NN>_sim_<sim>.csv``."""
+    """Path of ``Atmos_<NN>_*/Atmos_<NN>_sim_<sim>.csv``.
+
+    Parameters
+    ----------
+    number
+        Check case number.
+    sim
+        Two-digit number of the simulation in the NESC data.
+    """
     root = refdata_file(*CASES)
     nn = f"{int(number):02d}"
     folders = sorted(root.glob(f"Atmos_{nn}_*"))
@@ -225,6 +244,13 @@ def nesc_case_path(number: int, sim: str = "05") -> Path:
 def nesc_case(number: int, sim: str = "05") -> Any:
     """The reference trajectory of NESC check case ``number`` by simulation ``sim``.
 
+    Parameters
+    ----------
+    number
+        Check case number.
+    sim
+        Two-digit number of the simulation in the NESC data (``"05"``: the default).
+
     Returns
     -------
     pandas.DataFrame
@@ -240,7 +266,13 @@ def nesc_case(number: int, sim: str = "05") -> Any:
 
 
 def body_from_ned(phi: float, theta: float, psi: float) -> np.ndarray:
-    """Direction-cosine matrix taking NED components to body components (3-2-1 Euler)."""
+    """Direction-cosine matrix taking NED components to body components (3-2-1 Euler).
+
+    Parameters
+    ----------
+    phi, theta, psi
+        Euler angles, rad.
+    """
     cph, sph = math.cos(phi), math.sin(phi)
     cth, sth = math.cos(theta), math.sin(theta)
     cps, sps = math.cos(psi), math.sin(psi)

@@ -122,6 +122,17 @@ def initial_state(
     ``beta``; ``h`` (or ``altitude``) is altitude in ft. Engine and actuator states not given
     are set in equilibrium with ``controls``.
 
+    Parameters
+    ----------
+    model
+        A compiled model.
+    values
+        State values by name (``V``, ``alpha``, ``beta`` allowed for the velocity).
+    controls
+        Effector commands the engine and actuator states are in equilibrium with.
+    params
+        Parameter overrides by name.
+
     Raises
     ------
     InputError
@@ -308,6 +319,8 @@ def simulate(
         Parameter overrides by name (mass, x_cg, ``elevator.stuck``, ...).
     events
         Functions ``g(t, x)``; the run stops where one changes sign.
+    rtol, atol
+        Relative and absolute tolerances of the adaptive methods.
     stop_at_ground
         Stop at ``h = 0`` (ground contact), located between samples.
     progress

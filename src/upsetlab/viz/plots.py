@@ -78,6 +78,8 @@ def plot_branch(
         Save the figure there (PNG, PDF, SVG by extension).
     title
         Figure title (default: model, motion and parameter).
+    label_points
+        Annotate the special points (folds, Hopf, limits).
 
     Returns
     -------
@@ -178,7 +180,19 @@ def _segments(ax, mu, v, stable, within) -> None:
 
 
 def plot_envelope(envelope, *, ax=None, path: str | None = None, title: str | None = None):
-    """Plot a maneuverability envelope: region polygons and boundary curves by kind."""
+    """Plot a maneuverability envelope: region polygons and boundary curves by kind.
+
+    Parameters
+    ----------
+    envelope
+        An envelope result (:func:`upsetlab.bifurcation.envelope.envelope`).
+    ax
+        Existing axes to draw into.
+    path
+        Save the figure there (format by extension).
+    title
+        Figure title.
+    """
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -229,7 +243,15 @@ def plot_envelope(envelope, *, ax=None, path: str | None = None, title: str | No
 
 
 def save_all(figures: dict[str, Any], directory) -> list[str]:
-    """Save named figures as PNG files in ``directory``; returns the paths."""
+    """Save named figures as PNG files in ``directory``; returns the paths.
+
+    Parameters
+    ----------
+    figures
+        Name -> matplotlib figure.
+    directory
+        Folder to write into (created if missing).
+    """
     from pathlib import Path
 
     out = []

@@ -6,7 +6,15 @@ import math
 
 
 def print_branch(branch, console=None) -> None:
-    """Special points, limits reached and the stop reason, as tables."""
+    """Special points, limits reached and the stop reason, as tables.
+
+    Parameters
+    ----------
+    branch
+        A trim branch (:func:`upsetlab.bifurcation.trim_branch.continue_trim`).
+    console
+        A rich console (default: a new one on stdout).
+    """
     from rich.console import Console
     from rich.markup import escape
     from rich.table import Table
