@@ -9,7 +9,10 @@ Run ``python benchmarks/bifurcation.py``. Prints one table:
   where it stops;
 * a maneuverability envelope (V, gamma), grid sweep + two-parameter continuation; target
   <= 30 s;
-* ``upsetlab demo`` end to end in a subprocess; target <= 60 s.
+* ``upsetlab demo`` end to end in a subprocess; target <= 60 s;
+* fixed costs: a short ``continue_trim`` on a freshly compiled model, then the same call again
+  (its continuation problem is cached per model and values; target <= 0.1 s), and
+  ``upsetlab --help`` in a subprocess (target <= 0.3 s) beside a bare Python start.
 """
 
 from __future__ import annotations
@@ -18,6 +21,12 @@ import subprocess
 import sys
 import tempfile
 import time
+
+
+def _timed(fn) -> float:
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
 
 
 def main(model_name: str = "gtm") -> list[dict]:
@@ -34,6 +43,32 @@ def main(model_name: str = "gtm") -> list[dict]:
                  "target": None, "result": "compiled"})  # fmt: skip
     motion = level(100.0)
     opts = {"ds_max": 0.004, "ds": 0.002, "max_steps": 3000}
+    # fixed cost of a branch: a short branch (4 steps) on a fresh model, then again
+    from upsetlab.catalog import load_spec
+    from upsetlab.model.compiled import compile_model
+
+    fresh = compile_model(load_spec(model_name))
+    short = {"max_steps": 4}
+    t = time.perf_counter()
+    continue_trim(fresh, motion, "V", (70.0, 110.0), direction=-1, options=short)
+    t_first = time.perf_counter() - t
+    t_second = min(
+        _timed(
+            lambda: continue_trim(fresh, motion, "V", (70.0, 110.0), direction=-1, options=short)
+        )  # fmt: skip
+        for _ in range(3)
+    )
+    rows.append({"case": "continue_trim 4 steps, first call (builds)", "seconds": t_first,
+                 "target": None, "result": "problem, derivatives, Hopf system built"})  # fmt: skip
+    rows.append({"case": "continue_trim 4 steps, second call", "seconds": t_second,
+                 "target": 0.1, "result": f"{t_first / t_second:.1f}x less (cached)"})  # fmt: skip
+    help_s = min(_timed(lambda: subprocess.run([sys.executable, "-m", "upsetlab.cli", "--help"],
+                                               capture_output=True, check=True))
+                 for _ in range(3))  # fmt: skip
+    bare = min(_timed(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True))
+               for _ in range(3))  # fmt: skip
+    rows.append({"case": "upsetlab --help (subprocess)", "seconds": help_s, "target": 0.3,
+                 "result": f"bare python start {bare:.3f} s"})  # fmt: skip
     continue_trim(cm, motion, "V", (70.0, 110.0), direction=-1, options=opts)  # compile
     t = time.perf_counter()
     br = continue_trim(cm, motion, "V", (70.0, 110.0), direction=-1, options=opts)

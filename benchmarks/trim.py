@@ -76,5 +76,38 @@ def main() -> None:
     )
 
 
+def fixed_costs(repeat: int = 5) -> None:
+    """Trim at new set points (no recompile) against the first trim, per model."""
+    from upsetlab.model.compiled import compile_model
+
+    print("\nfixed costs: a trim at a speed not trimmed before (median of the new speeds)")
+    hdr = (f"{'model':<12}{'first trim ms':>15}{'new speed ms':>14}{'same speed ms':>15}"
+           f"{'fresh compile ms':>18}{'target':>9}")  # fmt: skip
+    print(hdr)
+    print("-" * len(hdr))
+    from upsetlab.catalog import load_spec
+
+    for name, V in (("f16", 502.0), ("gtm", 100.0), ("f16-tables", 502.0), ("gtm-tables", 100.0)):
+        model = compile_model(load_spec(name))
+        t0 = time.perf_counter()
+        trim(model, level(V))
+        t_first = time.perf_counter() - t0
+        new = []
+        for k in range(1, 4 * repeat + 1):  # every speed new: the set point changes each time
+            t0 = time.perf_counter()
+            trim(model, level(V * (1.0 + 0.01 * k)))
+            new.append(time.perf_counter() - t0)
+        t_same, _ = _best(lambda model=model, V=V: trim(model, level(V)), repeat)
+        fresh = []
+        for _ in range(2):  # peer: the same trim on a model compiled just before (empty cache)
+            m2 = compile_model(load_spec(name))
+            t0 = time.perf_counter()
+            trim(m2, level(V * 1.015))
+            fresh.append(time.perf_counter() - t0)
+        print(f"{name:<12}{t_first * 1e3:>15.2f}{np.median(new) * 1e3:>14.2f}"
+              f"{t_same * 1e3:>15.2f}{min(fresh) * 1e3:>18.2f}{'<= 2 ms':>9}")  # fmt: skip
+
+
 if __name__ == "__main__":
     main()
+    fixed_costs()
