@@ -20,6 +20,8 @@ Environment:
 * ``CC`` chooses the compiler (default: the first of ``cc``, ``gcc``, ``clang`` on the PATH);
 * ``UPSETLAB_CACHE_DIR`` moves the cache.
 
+The folder keeps the :data:`MAX_LIBRARIES` most recent builds; older ones are removed.
+
 When no compiler is found, or the build fails, :func:`compiled_function` returns ``None`` and a
 reason (one line, for :class:`~upsetlab.sim.simulate.SimulationResult`), never a warning: the
 virtual machine gives the same numbers, only slower.
@@ -42,6 +44,7 @@ import casadi as ca
 FORMAT = 1  # bump when the build recipe changes
 FLAGS = ("-O1", "-fPIC", "-shared")
 _OFF = {"0", "never", "off", "false", "no"}
+MAX_LIBRARIES = 200  # the cache keeps the most recent builds (each 0.1-0.5 MB)
 
 
 @dataclass(frozen=True)
@@ -160,6 +163,7 @@ def compiled_function(
                 first = (run.stderr.strip().splitlines() or ["?"])[0][:200]
                 return None, BuildInfo("vm", f"C build failed ({first}): CasADi VM")
             os.replace(obj, lib)
+        _prune(folder)
         out = ca.external(fn.name(), str(lib))
     except (OSError, RuntimeError) as exc:
         return None, BuildInfo(
@@ -168,6 +172,16 @@ def compiled_function(
     _LOADED[key] = out
     dt = time.perf_counter() - t0
     return out, BuildInfo("jit", f"compiled in {dt:.2f} s into {lib.name}", dt)
+
+
+def _prune(folder: Path, keep: int = MAX_LIBRARIES) -> None:
+    """Remove the least recently built libraries beyond ``keep`` (best effort)."""
+    try:
+        libs = sorted(folder.glob("*.so"), key=lambda q: q.stat().st_mtime, reverse=True)
+        for old in libs[keep:]:
+            old.unlink(missing_ok=True)
+    except OSError:
+        pass
 
 
 __all__ = ["BuildInfo", "cache_dir", "compiled_function", "compiler_command", "jit_enabled"]
