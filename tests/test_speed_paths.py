@@ -219,6 +219,8 @@ def test_batch_equals_single_runs_bit_for_bit():
         for k in ("V", "alpha", "gamma"):
             # outputs by the NumPy backend on different batch sizes: round-off only
             assert np.allclose(r[k], rb[k], rtol=1e-13, atol=1e-13), k
+    threaded = simulate_batch(model, inits, controls, 12.0, params=params, jit=False, threads=2)
+    assert np.array_equal(np.nan_to_num(threaded.states), np.nan_to_num(b.states))
     df = b.to_dataframe(["h", "V"])
     assert len(df) == int(b.lengths.sum()) and set(df.columns) == {"run", "time", "h", "V"}
 

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 
 from upsetlab.errors import InputError
-from upsetlab.model.compiled import CompiledModel
+from upsetlab.model.compiled import CompiledModel, FastCall
 from upsetlab.sim.simulate import (
     ControlSpec,
     SimulationResult,
@@ -186,6 +186,7 @@ def simulate_batch(
     stop_at_ground: bool = True,
     chunk_steps: int = 500,
     jit: bool | None = None,
+    threads: int = 1,
 ) -> BatchSimulationResult:
     """Simulate many runs of one model in one call (RK4, fixed step).
 
@@ -212,6 +213,9 @@ def simulate_batch(
         Most RK4 steps per compiled call (fewer for large batches, to bound memory).
     jit
         As for :func:`~upsetlab.sim.simulate.simulate` (``None``: compiled C when possible).
+    threads
+        Runs of a block evaluated on this many threads (CasADi ``map`` with ``"thread"``);
+        1 (default): serial. The results do not depend on it.
 
     Returns
     -------
@@ -228,6 +232,8 @@ def simulate_batch(
         raise InputError(f"dt: {dt!r} must be a positive step no larger than the duration")
     if not (isinstance(chunk_steps, int) and chunk_steps >= 1):
         raise InputError(f"chunk_steps: {chunk_steps!r} is not a positive integer")
+    if not (isinstance(threads, int) and threads >= 1):
+        raise InputError(f"threads: {threads!r} is not a positive integer")
     sysm = model.sim
     if isinstance(initials, np.ndarray):
         X0 = np.atleast_2d(np.asarray(initials, dtype=float))
@@ -264,21 +270,36 @@ def simulate_batch(
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         n_steps = int(math.ceil(duration / dt))
     step, path, why = rk4_step_function(model, jit)
+    # runs in blocks, each block advanced a chunk of steps per call: a map over the block's
+    # runs of the step accumulated over the chunk (each run's steps in a row: the tables and
+    # the code stay in cache as for one run); memory bounded (~1M doubles per input)
     size = max(1, min(chunk_steps, n_steps))
-    stepper = _BatchStep(step.map(n_runs, "serial"), P, dt)
+    block = max(1, min(n_runs, 1_000_000 // (max(1, sysm.n_p) * size)))
     T = n_steps + 1
     Xall = np.empty((n_runs, T, sysm.nx))
     Xall[:, 0] = X0
-    x = X0.T.copy()  # nx x N
-    done = 0
-    while done < n_steps:
-        n = min(size, n_steps - done)
-        tk = (done + np.arange(n)) * dt
-        U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)  # nu x n x N
-        for k in range(n):
-            x = stepper(x, U0[:, k], Uh[:, k], U1[:, k])
-            Xall[:, done + 1 + k] = x.T
-        done += n
+    fns: dict[int, FastCall] = {}
+    for r0 in range(0, n_runs, block):
+        runs = np.arange(r0, min(r0 + block, n_runs))
+        nb = runs.size
+        if nb not in fns:
+            chunk = step.mapaccum("rk4_chunk", size)
+            mapped = chunk.map(nb, "serial") if threads == 1 else chunk.map(nb, "thread", threads)
+            fns[nb] = FastCall(mapped)
+        fn = fns[nb]
+        Pb = np.repeat(P[:, runs], size, axis=1)  # np x (nb size), run-major
+        hb = np.full(nb * size, float(dt))  # the step size, one per step and run
+        x = X0[runs].T.copy()  # nx x nb
+        done = 0
+        while done < n_steps:
+            n = min(size, n_steps - done)
+            tk = (done + np.arange(size)) * dt  # padded to the chunk size, as a single run
+            U = [_runs_major(u_at(t, runs)) for t in (tk, tk + 0.5 * dt, tk + dt)]
+            out = fn(x, *U, Pb, hb)[0]
+            Xc = out.reshape(sysm.nx, nb, size)[:, :, :n]  # nx x nb x n
+            Xall[runs, done + 1 : done + 1 + n] = Xc.transpose(1, 2, 0)
+            x = np.ascontiguousarray(Xc[:, :, n - 1])
+            done += n
     # the grid times as a single run computes them: (k dt) + dt
     tgrid = np.concatenate([[0.0], np.arange(n_steps) * dt + dt])
     times = np.broadcast_to(tgrid, (n_runs, T)).copy()
@@ -294,7 +315,7 @@ def simulate_batch(
     for j in range(n_runs):
         last = lengths[j] - 1
         if times[j, last] != tgrid[last]:  # an interpolated contact time
-            uj = u_at(times[j, last : last + 1])[:, 0, j]
+            uj = u_at(times[j, last : last + 1], np.array([j]))[:, 0, 0]
             for i, name in enumerate(model.controls):
                 cmds[name][j, last] = uj[i]
         for name in model.controls:
@@ -329,30 +350,9 @@ def simulate_batch(
     )
 
 
-class _BatchStep:
-    """One RK4 step of every run: a buffered call of the step mapped over the runs."""
-
-    def __init__(self, fn, P: np.ndarray, dt: float) -> None:
-        self.fn = fn
-        self.buf, self.ev = fn.buffer()
-        nx = fn.size1_in(0)
-        n_runs = P.shape[1]
-        self.x = np.zeros((nx, n_runs), order="F")
-        self.u = [np.zeros((fn.size1_in(i), n_runs), order="F") for i in (1, 2, 3)]
-        self.p = np.asfortranarray(P, dtype=float)
-        self.h = np.full((1, n_runs), float(dt), order="F")  # map: one step size per run
-        self.out = np.zeros((nx, n_runs), order="F")
-        for i, a in enumerate([self.x, *self.u, self.p, self.h]):
-            self.buf.set_arg(i, memoryview(a.reshape(-1, order="F")))
-        self.buf.set_res(0, memoryview(self.out.reshape(-1, order="F")))
-
-    def __call__(self, x, u0, uh, u1) -> np.ndarray:
-        self.x[...] = x
-        self.u[0][...] = u0
-        self.u[1][...] = uh
-        self.u[2][...] = u1
-        self.ev()
-        return self.out.copy(order="F")
+def _runs_major(U: np.ndarray) -> np.ndarray:
+    """``nu x steps x runs`` -> ``nu x (runs steps)`` with the steps of run j in block j."""
+    return U.transpose(0, 2, 1).reshape(U.shape[0], -1)
 
 
 def _batch_sampler(model: CompiledModel, ctl_list: list[dict], shared) -> Any:
@@ -369,16 +369,17 @@ def _batch_sampler(model: CompiledModel, ctl_list: list[dict], shared) -> Any:
         else:
             per_control.append(("each", [_control_sampler(name, s) for s in specs]))
 
-    def u_at(t: np.ndarray) -> np.ndarray:
+    def u_at(t: np.ndarray, runs: np.ndarray | None = None) -> np.ndarray:
         t = np.asarray(t, dtype=float)
-        out = np.empty((len(per_control), t.size, n_runs))
+        runs = np.arange(n_runs) if runs is None else runs
+        out = np.empty((len(per_control), t.size, runs.size))
         for i, (kind, obj) in enumerate(per_control):
             if kind == "const":
-                out[i] = obj[None, :]
+                out[i] = obj[runs][None, :]
             elif kind == "shared":
                 out[i] = obj(t)[:, None]
             else:
-                out[i] = np.column_stack([s(t) for s in obj])
+                out[i] = np.column_stack([obj[j](t) for j in runs])
         return out
 
     return u_at
