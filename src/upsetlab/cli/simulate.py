@@ -31,9 +31,7 @@ def simulate(
     stuck: Annotated[str, typer.Option(help="Stuck effectors, e.g. 'aileron=5deg'.")] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
-    jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
-        False
-    ),
+    jit: Annotated[bool, typer.Option("--jit", help="Require the C-compiled RK4 step.")] = (False),
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:

@@ -103,6 +103,7 @@ class SimulationResult:
             "duration": float(self.time[-1] - self.time[0]),
             "samples": int(self.time.size),
             "stop_reason": self.stop_reason,
+            "integrator": dict(self.integrator),
             "initial": {k: float(self.channels[k][0]) for k in keys},
             "final": {k: float(self.channels[k][-1]) for k in keys},
             "min": {k: float(np.min(self.channels[k])) for k in keys},
