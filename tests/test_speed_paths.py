@@ -154,6 +154,28 @@ def test_compiled_and_vm_paths_agree_on_a_10_s_run(jit_cache):
     assert len(libs) == 1
 
 
+def test_a_new_process_loads_the_cached_library(jit_cache):
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from upsetlab.sim import simulate
+
+    simulate(load_model("gtm"), GTM_INIT, {"thrust": 5.9}, 0.1)  # built here if not yet
+    code = (
+        "from upsetlab.catalog import load_model; from upsetlab.sim import simulate; "
+        "r = simulate(load_model('gtm'), {'V': 100.0, 'alpha': 0.169, 'h': 3000.0}, "
+        "{'thrust': 5.9}, 0.1); print(r.integrator['path'], r.integrator['reason'])"
+    )
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    env = {**os.environ, "UPSETLAB_CACHE_DIR": str(jit_cache)}
+    env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                         text=True, check=True).stdout  # fmt: skip
+    assert out.startswith("jit cached library rk4_"), out
+
+
 def test_cache_key_follows_the_model_content(jit_cache):
     from upsetlab.model.compiled import compile_model
     from upsetlab.sim.jit import compiled_function, compiler_command, content_key
