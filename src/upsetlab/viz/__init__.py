@@ -2,7 +2,9 @@
 
 Both work on plain result objects (duck-typed), so this layer imports no analysis:
 :func:`plot_branch`, :func:`plot_envelope`, :func:`save_all` (:mod:`.plots`, matplotlib loaded
-on first use) and :func:`print_branch` (:mod:`.report`).
+on first use), :func:`print_branch` (:mod:`.report`), and the 3D views of a flight
+:func:`plot_trajectory_3d` and :func:`trajectory_html` (:mod:`.trajectory3d`: an animated,
+self-contained HTML file).
 """
 
 from importlib import import_module
@@ -12,6 +14,8 @@ _LAZY = {
     "plot_envelope": "upsetlab.viz.plots",
     "save_all": "upsetlab.viz.plots",
     "print_branch": "upsetlab.viz.report",
+    "plot_trajectory_3d": "upsetlab.viz.trajectory3d",
+    "trajectory_html": "upsetlab.viz.trajectory3d",
 }
 
 
