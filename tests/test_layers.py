@@ -10,6 +10,7 @@ only serve type annotations, under ``if TYPE_CHECKING:``, do not count).
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -84,7 +85,12 @@ def _imports(path: Path) -> set[str]:
 
 
 def _graph() -> dict[str, set[str]]:
-    return {_module_name(p): _imports(p) for p in sorted(ROOT.rglob("*.py"))}
+    return dict(_graph_cached(tuple(sorted(ROOT.rglob("*.py")))))
+
+
+@functools.cache
+def _graph_cached(paths: tuple[Path, ...]) -> tuple[tuple[str, frozenset[str]], ...]:
+    return tuple((_module_name(p), frozenset(_imports(p))) for p in paths)
 
 
 def _part(module: str) -> str:

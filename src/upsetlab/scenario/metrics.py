@@ -71,7 +71,7 @@ class RecoveryMetrics:
     recovered: bool
     peak_alpha: float
     peak_beta: float
-    peak_bank: float
+    peak_bank: float  # largest |bank| wrapped to [0, pi]
     n_z_min: float
     n_z_max: float
     airspeed_min: float
@@ -180,8 +180,9 @@ def recovery_metrics(
     k0 = int(np.argmax(after))
     h0 = float(h[k0])
     hmin = float(np.min(h[after]))
+    bank = np.abs(np.angle(np.exp(1j * np.asarray(ch["phi"], dtype=float))))  # wrapped to pi
     inside = (
-        (np.abs(ch["phi"]) <= crit.bank)
+        (bank <= crit.bank)
         & (np.abs(ch["p"]) <= crit.rate)
         & (np.abs(ch["q"]) <= crit.rate)
         & (np.abs(ch["r"]) <= crit.rate)
@@ -218,7 +219,7 @@ def recovery_metrics(
         time_to_recover=None if ttr is None else ttr - t_start, recovered=ttr is not None,
         peak_alpha=float(np.max(np.asarray(ch["alpha"])[after])),
         peak_beta=float(np.max(np.abs(ch["beta"])[after])),
-        peak_bank=float(np.max(np.abs(ch["phi"])[after])),
+        peak_bank=float(np.max(bank[after])),
         n_z_min=float(np.min(nz[after])), n_z_max=float(np.max(nz[after])),
         airspeed_min=float(np.min(np.asarray(ch["V"])[after])),
         airspeed_max=float(np.max(np.asarray(ch["V"])[after])),

@@ -1,0 +1,372 @@
+"""Run a scenario: trim, upset, a timeline of failures and pilot inputs, metrics.
+
+:func:`run_scenario` compiles the aircraft once (failures are parameters of the compiled
+model: ``<effector>.stuck/.position/.effectiveness``, ``<engine>.factor``, any other
+parameter such as ``damage.<case>``), trims the initial steady motion, applies the upset, and
+integrates the run in segments between the events that change a parameter (RK4 at the
+scenario's step, each segment starting from the last state of the one before), with the
+pilot's commands as functions of time. The result, :class:`ScenarioResult`, has every channel
+over the whole run, the events as they happened (a surface stuck "at its current position"
+records the position), the stop reason, and the recovery metrics.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from upsetlab.errors import ConvergenceError, InputError
+from upsetlab.scenario.metrics import PassCriteria, RecoveryCriterion, RecoveryMetrics
+from upsetlab.scenario.spec import UPSETS, Event, Scenario
+
+
+@dataclass
+class ScenarioResult:
+    """A scenario run: channels over time, events, stop reason, metrics."""
+
+    name: str
+    scenario_hash: str
+    model: str
+    time: np.ndarray
+    channels: dict[str, np.ndarray]
+    events: list[dict[str, Any]]
+    stop_reason: str
+    metrics: RecoveryMetrics
+    trim: dict[str, Any] | None = None
+    wall_seconds: float = 0.0
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def status(self) -> int:
+        """0: ran to the end; 1: stopped early (ground contact)."""
+        return 0 if self.stop_reason == "end time reached" else 1
+
+    @property
+    def success(self) -> bool:
+        """True when the run passed its criteria (or ran to the end when it has none)."""
+        return bool(self.metrics.passed) if self.metrics.passed is not None else self.status == 0
+
+    @property
+    def message(self) -> str:
+        failures = "; ".join(self.metrics.failures)
+        return self.stop_reason + (f"; failed: {failures}" if failures else "")
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self.channels[name]
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (channels as lists)."""
+        from upsetlab.results import jsonable
+
+        return jsonable({
+            "name": self.name, "scenario_hash": self.scenario_hash, "model": self.model,
+            "status": self.status, "success": self.success, "message": self.message,
+            "stop_reason": self.stop_reason, "events": self.events, "trim": self.trim,
+            "metrics": self.metrics.to_dict(), "wall_seconds": self.wall_seconds,
+            "warnings": self.warnings, "time": self.time, "channels": self.channels,
+        })  # fmt: skip
+
+    def to_dataframe(self):
+        """Channels as a DataFrame indexed by time."""
+        import pandas as pd
+
+        return pd.DataFrame(self.channels, index=pd.Index(self.time, name="time"))
+
+    def html(self, path: str | Path | None = None, **kw: Any) -> str:
+        """The animated 3D view (:func:`upsetlab.viz.trajectory3d.trajectory_html`)."""
+        from upsetlab.viz.trajectory3d import trajectory_html
+
+        return trajectory_html(self, path, title=kw.pop("title", f"upsetlab: {self.name}"), **kw)
+
+    def plot(self, channels=None, *, path: str | Path | None = None, limits=None):
+        """Stacked time histories with the events marked (see :func:`plot_time_histories`)."""
+        from upsetlab.viz.timehistory import plot_time_histories
+
+        return plot_time_histories(self, channels, path=path, limits=limits,
+                                   events=self.events)  # fmt: skip
+
+
+def scenario_hash(sc: Scenario) -> str:
+    """Content hash of a scenario (16 hex digits of SHA-256 of its canonical JSON)."""
+    text = json.dumps(sc.to_dict(), sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _model(sc: Scenario):
+    """The compiled model (the catalog's cached one unless xcg/weight change the spec)."""
+    from upsetlab.catalog import load_model, load_spec
+    from upsetlab.model.compiled import compile_model
+
+    params = dict(sc.aircraft.set)
+    if "xcg" not in params and "weight" not in params:
+        return load_model(sc.aircraft.model), params
+    spec = load_spec(sc.aircraft.model)
+    if "xcg" in params:
+        spec = spec.with_xcg_fraction(params.pop("xcg"))
+    if "weight" in params:
+        g = getattr(spec.gravity, "g", 32.174)
+        params["mass"] = params.pop("weight") / g
+    return compile_model(spec), params
+
+
+def _check_names(model, names, what: str, field_: str) -> None:
+    valid = {"effector": model.controls, "engine": [e.name for e in model.spec.engines],
+             "parameter": model.sim.params}[what]  # fmt: skip
+    for n in names:
+        if n not in valid:
+            raise InputError(f"{field_}: {n!r} is not a{'n' if what[0] == 'e' else ''} {what} of "
+                             f"{model.name!r} (expected one of {', '.join(valid)})")  # fmt: skip
+
+
+def _effector_value(model, name: str, value: Any, field_: str) -> float:
+    """A command or position for an effector, in its own unit (angle, throttle, force)."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    from upsetlab.model.units import parse_quantity
+
+    e = model.spec.effector(name)
+    v, dim = parse_quantity(str(value), field=field_)
+    want = {"angle": "angle", "force": "force", "none": "none"}.get(e.unit, e.unit)
+    if dim is not None and dim != want:
+        raise InputError(f"{field_}: {value!r} is a {dim}, {name} takes a {want} value")
+    return v
+
+
+def _command_signal(model, ev: Event, name: str, cmd) -> Callable[[np.ndarray], np.ndarray]:
+    """The increment a command event adds to an effector's command, as a function of time."""
+    t0 = ev.at
+    f = f"timeline command {name}"
+    if hasattr(cmd, "step"):
+        d = _effector_value(model, name, cmd.step, f + ".step")
+        return lambda t: np.where(t >= t0, d, 0.0)
+    if hasattr(cmd, "ramp"):
+        # absolute target: handled by the caller, which knows the command before the ramp
+        raise AssertionError("ramp is resolved by _commands")
+    if hasattr(cmd, "doublet"):
+        a = _effector_value(model, name, cmd.doublet.amplitude, f + ".doublet.amplitude")
+        w = cmd.doublet.width
+        return lambda t: np.where((t >= t0) & (t < t0 + w), a,
+                                  np.where((t >= t0 + w) & (t < t0 + 2 * w), -a, 0.0))  # fmt: skip
+    raise AssertionError("value is resolved by _commands")
+
+
+def _commands(model, sc: Scenario, base: dict[str, float]) -> dict[str, Callable]:
+    """Each effector's command as a function of time: the initial command, then the events."""
+    pieces: dict[str, list] = {n: [] for n in model.controls}
+    for ev in sc.timeline:
+        for name, cmd in (ev.command or {}).items():
+            _check_names(model, [name], "effector", f"timeline command {name!r}")
+            pieces[name].append((ev, cmd))
+    out = {}
+    for name in model.controls:
+        level = base.get(name, 0.0)
+        funcs: list[Callable] = []
+        for ev, cmd in sorted(pieces[name], key=lambda p: p[0].at):
+            f = f"timeline command {name}"
+            if hasattr(cmd, "value") or hasattr(cmd, "ramp"):
+                # absolute commands: the level before the event is replaced from there on
+                target = _effector_value(model, name, cmd.value if hasattr(cmd, "value")
+                                         else cmd.ramp.to, f)  # fmt: skip
+                t0, dur = ev.at, (cmd.ramp.duration if hasattr(cmd, "ramp") else 0.0)
+                prev = list(funcs)
+                start_level = level
+
+                def absolute(t, t0=t0, dur=dur, target=target, prev=prev, lv=start_level):
+                    before = lv + sum(g(t) for g in prev)
+                    frac = np.clip((t - t0) / dur, 0.0, 1.0) if dur > 0 else (t >= t0) * 1.0
+                    return (1 - frac) * before + frac * target
+
+                level, funcs = 0.0, [absolute]
+            else:
+                funcs.append(_command_signal(model, ev, name, cmd))
+        lv, fs = level, tuple(funcs)
+        out[name] = (lambda t, lv=lv, fs=fs: lv + sum(g(np.asarray(t, dtype=float)) for g in fs)
+                     + 0.0 * np.asarray(t, dtype=float))  # fmt: skip
+    return out
+
+
+def _initial(model, sc: Scenario, params: dict[str, float]):
+    """Initial simulation state, initial commands, and the trim (or None)."""
+    from upsetlab.analysis import motions as mo
+    from upsetlab.analysis.trim import trim
+    from upsetlab.sim.simulate import initial_state
+
+    init = sc.initial
+    tr_info = None
+    if init.trim is not None:
+        t = init.trim
+        if t.turn_rate is not None or t.bank is not None:
+            motion = mo.turn(t.V, t.turn_rate, bank=t.bank, gamma=t.gamma, altitude=t.altitude)
+        elif t.sideslip is not None:
+            motion = mo.sideslip(t.V, t.sideslip, gamma=t.gamma, altitude=t.altitude)
+        elif t.gamma != 0.0:
+            motion = mo.climb(t.V, t.gamma, altitude=t.altitude)
+        else:
+            motion = mo.level(t.V, t.altitude)
+        tr = trim(model, motion, params=params)
+        if not tr.converged:
+            raise ConvergenceError(f"initial.trim: the trim did not converge ({tr.message})")
+        controls = dict(tr.controls)
+        for k, v in init.controls.items():
+            _check_names(model, [k], "effector", f"initial.controls.{k}")
+            controls[k] = _effector_value(model, k, v, f"initial.controls.{k}")
+        x = tr.sim_state()
+        named = dict(zip(model.sim.states, x.tolist(), strict=True))
+        over = {**(UPSETS[init.upset] if init.upset else {}), **init.state}
+        if over:
+            Vab = {"V": tr.outputs["V"], "alpha": tr.outputs["alpha"], "beta": tr.outputs["beta"]}
+            if any(k in over for k in ("u", "v", "w")):
+                vel = {k: over.pop(k, named[k]) for k in ("u", "v", "w")}
+            else:
+                Vab.update({k: over.pop(k) for k in ("V", "alpha", "beta") if k in over})
+                vel = {
+                    "u": Vab["V"] * math.cos(Vab["alpha"]) * math.cos(Vab["beta"]),
+                    "v": Vab["V"] * math.sin(Vab["beta"]),
+                    "w": Vab["V"] * math.sin(Vab["alpha"]) * math.cos(Vab["beta"]),
+                }
+            named.update(vel)
+            named.update(over)
+            x = model.sim.vector("x", named)
+        tr_info = tr.to_dict()
+    else:
+        controls = {}
+        for k, v in init.controls.items():
+            _check_names(model, [k], "effector", f"initial.controls.{k}")
+            controls[k] = _effector_value(model, k, v, f"initial.controls.{k}")
+        x = initial_state(model, dict(init.state), controls, params)
+    return x, controls, tr_info
+
+
+def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioResult:
+    """Run a scenario (a :class:`~upsetlab.scenario.spec.Scenario` or a file path).
+
+    Parameters
+    ----------
+    scenario
+        The scenario, or the path of its file.
+    progress
+        Called with the fraction of simulated time done.
+
+    Returns
+    -------
+    ScenarioResult
+    """
+    from upsetlab.scenario.metrics import recovery_metrics
+    from upsetlab.sim import simulate
+
+    sc = scenario if isinstance(scenario, Scenario) else Scenario.load(scenario)
+    wall0 = time.perf_counter()
+    model, params = _model(sc)
+    _check_names(model, params, "parameter", "aircraft.set")
+    for name, pos in sc.aircraft.stuck.items():
+        _check_names(model, [name], "effector", f"aircraft.stuck.{name}")
+        params[f"{name}.stuck"], params[f"{name}.position"] = 1.0, pos
+    x, base, tr_info = _initial(model, sc, params)
+    commands = _commands(model, sc, base)
+    dt, T = sc.end.dt, sc.end.duration
+    # parameter-changing events split the run into segments
+    changes = sorted({ev.at for ev in sc.timeline if ev.action != "command"} | {0.0})
+    bounds = [*changes, T]
+    sim_states = model.sim.states
+    times, chans, events = [], [], []
+    stop = "end time reached"
+    for k, t0 in enumerate(bounds[:-1]):
+        for ev in (e for e in sc.timeline if e.at == t0 and e.action != "command"):
+            events.append(_apply(model, ev, params, x, commands))
+        t1 = bounds[k + 1]
+        if t1 - t0 < dt / 2:
+            continue
+        ctrl = {n: (lambda t, f=f, t0=t0: f(np.asarray(t, dtype=float) + t0))
+                for n, f in commands.items()}  # fmt: skip
+        res = simulate(model, x, ctrl, t1 - t0, dt=dt, params=params,
+                       stop_at_ground=sc.end.stop_at_ground)  # fmt: skip
+        skip = 1 if times else 0
+        times.append(res.time[skip:] + t0)
+        chans.append({n: v[skip:] for n, v in res.channels.items()})
+        x = np.array([res.states[n][-1] for n in sim_states])
+        if progress:
+            progress(min(1.0, t1 / T))
+        if res.stop_reason != "end time reached":
+            stop = res.stop_reason.replace(
+                f"t={res.time[-1]:.6g}", f"t={res.time[-1] + t0:.6g}")  # fmt: skip
+            if "ground" in res.stop_reason:
+                stop = f"ground contact at t={res.time[-1] + t0:.6g} s"
+            break
+    for ev in sc.timeline:
+        if ev.action == "command":
+            detail = {k: v.model_dump() for k, v in ev.command.items()}
+            events.append({"t": ev.at, "kind": "command", "detail": detail})
+    events.sort(key=lambda e: e["t"])
+    t = np.concatenate(times)
+    channels = {n: np.concatenate([c[n] for c in chans]) for n in chans[0]}
+
+    class _Run:  # what recovery_metrics reads
+        pass
+
+    run = _Run()
+    run.time, run.channels, run.stop_reason = t, channels, stop
+    failures = [e["t"] for e in events if e["kind"] != "command"]
+    t_start = sc.metrics.t_start if sc.metrics.t_start is not None else (
+        failures[0] if failures else 0.0)  # fmt: skip
+    t_start = min(t_start, float(t[-1]))
+    r = sc.metrics.recovery
+    criterion = RecoveryCriterion(bank=r.bank, rate=r.rate, gamma_min=r.gamma_min,
+                                  alpha_max=r.alpha_max, hold=r.hold)  # fmt: skip
+    criteria = None
+    if sc.metrics.pass_ is not None:
+        criteria = PassCriteria(**sc.metrics.pass_.model_dump())
+    metrics = recovery_metrics(run, model, t_start=t_start, criterion=criterion,
+                               criteria=criteria)  # fmt: skip
+    return ScenarioResult(
+        name=sc.name, scenario_hash=scenario_hash(sc), model=model.name, time=t,
+        channels=channels, events=events, stop_reason=stop, metrics=metrics, trim=tr_info,
+        wall_seconds=time.perf_counter() - wall0,
+    )  # fmt: skip
+
+
+def _apply(model, ev: Event, params: dict[str, float], x: np.ndarray, commands) -> dict:
+    """Apply a parameter-changing event to ``params``; the event as it happened."""
+    detail: dict[str, Any] = {}
+    if ev.stuck is not None:
+        _check_names(model, ev.stuck, "effector", f"timeline stuck at t={ev.at}")
+        for name, pos in ev.stuck.items():
+            if pos == "current":
+                key = f"{name}_actuator"
+                if key in model.sim.index_x:
+                    pos = float(x[model.sim.index_x[key]])
+                else:
+                    e = model.spec.effector(name)
+                    pos = float(np.clip(commands[name](np.array([ev.at]))[0], e.min, e.max))
+            params[f"{name}.stuck"], params[f"{name}.position"] = 1.0, float(pos)
+            detail[name] = float(pos)
+    elif ev.effectiveness is not None:
+        _check_names(model, ev.effectiveness, "effector", f"timeline effectiveness at t={ev.at}")
+        for name, k in ev.effectiveness.items():
+            params[f"{name}.effectiveness"] = float(k)
+            detail[name] = float(k)
+    elif ev.lost is not None:
+        _check_names(model, ev.lost, "effector", f"timeline lost at t={ev.at}")
+        for name in ev.lost:
+            params[f"{name}.effectiveness"] = 0.0
+            detail[name] = 0.0
+    elif ev.engine_out is not None:
+        _check_names(model, ev.engine_out, "engine", f"timeline engine_out at t={ev.at}")
+        for name in ev.engine_out:
+            params[f"{name}.factor"] = 0.0
+            detail[name] = 0.0
+    elif ev.set is not None:
+        _check_names(model, ev.set, "parameter", f"timeline set at t={ev.at}")
+        params.update(ev.set)
+        detail = dict(ev.set)
+    return {"t": ev.at, "kind": ev.action, "detail": detail}
+
+
+__all__ = ["ScenarioResult", "run_scenario", "scenario_hash"]

@@ -1,0 +1,334 @@
+"""Scenario files (``upsetlab.scenario/1``): an aircraft, an initial condition, a timeline.
+
+A scenario is data, validated like the aircraft spec (strict pydantic models, unknown fields
+refused, one-line errors naming the field). Quantities are numbers in internal units (ft, s,
+rad, ft/s, rad/s) or strings with a unit (``"5deg"``, ``"100kt"``, ``"30 deg/s"``), parsed
+without evaluating anything. Example::
+
+    schema: upsetlab.scenario/1
+    name: gtm-aileron-stuck
+    aircraft: {model: gtm}
+    initial:
+      trim: {V: 100, altitude: 1000}
+    timeline:
+      - {at: 2.0, stuck: {aileron: 5deg}}
+      - {at: 8.0, command: {elevator: {step: -2deg}}}
+    end: {duration: 30, dt: 0.01}
+    metrics:
+      pass: {max_altitude_loss: 500, max_time_to_recover: 20}
+
+Initial upsets (``initial.upset``) are named sets of state overrides applied to the trim
+(see :data:`UPSETS`); ``initial.state`` overrides any state and wins over the preset.
+Timeline events: ``stuck`` (at ``current`` or a position), ``effectiveness`` (loss of
+effectiveness, 0..1), ``lost`` (effectors producing nothing), ``engine_out``, ``set`` (any model
+parameter, e.g. ``damage.vertical_tail``) and ``command`` (pilot inputs on effectors: ``step``,
+``ramp``, ``doublet`` or ``value``).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
+
+from upsetlab.errors import SpecFileError
+
+SCHEMA_NAME = "upsetlab.scenario/1"
+DEG = math.pi / 180.0
+MAX_DURATION = 3600.0
+
+
+def _quantity(dim: str):
+    def parse(v: Any) -> Any:
+        if isinstance(v, bool):
+            raise ValueError(f"{v!r} is not a number")
+        if isinstance(v, int | float):
+            return float(v)
+        if isinstance(v, str):
+            from upsetlab.model.units import parse_quantity
+
+            value, got = parse_quantity(v, field="value")
+            if got is not None and got != dim:
+                raise ValueError(
+                    f"{v!r} is a {got.replace('_', ' ')}, expected a {dim.replace('_', ' ')}"
+                )
+            return value
+        raise ValueError(f"{v!r} is not a number or a quantity with a unit")
+
+    return BeforeValidator(parse)
+
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Angle = Annotated[Finite, _quantity("angle")]
+Speed = Annotated[Finite, _quantity("velocity")]
+Length = Annotated[Finite, _quantity("length")]
+Rate = Annotated[Finite, _quantity("angular_rate")]
+Seconds = Annotated[float, Field(ge=0.0, le=MAX_DURATION, allow_inf_nan=False)]
+Name = Annotated[str, Field(pattern=r"^[A-Za-z_][A-Za-z0-9_.]*$", max_length=80)]
+
+#: State dimensions for ``initial.state`` (names of the simulation state and air data).
+STATE_DIMENSIONS = {
+    "V": "velocity", "u": "velocity", "v": "velocity", "w": "velocity",
+    "alpha": "angle", "beta": "angle", "phi": "angle", "theta": "angle", "psi": "angle",
+    "p": "angular_rate", "q": "angular_rate", "r": "angular_rate",
+    "h": "length", "x_N": "length", "y_E": "length",
+}  # fmt: skip
+
+#: Initial upsets: state overrides applied to the trim (angles in rad, rates in rad/s).
+UPSETS: dict[str, dict[str, float]] = {
+    "nose-high": {"theta": 40.0 * DEG, "phi": 0.0},
+    "nose-low": {"theta": -30.0 * DEG, "phi": 0.0},
+    "high-bank": {"phi": 60.0 * DEG},
+    "stall": {"alpha": 20.0 * DEG, "q": 0.0},
+    "spin-entry": {"alpha": 30.0 * DEG, "beta": 10.0 * DEG, "r": 30.0 * DEG},
+}
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=False, frozen=True)
+
+
+class AircraftRef(_Strict):
+    """The aircraft: a model name or spec path, parameters, effectors stuck from the start."""
+
+    model: str = Field(min_length=1, max_length=500)
+    set: dict[Name, Finite] = Field(default_factory=dict)
+    stuck: dict[Name, Angle] = Field(default_factory=dict)
+
+
+class TrimSpec(_Strict):
+    """A steady motion to start from: level, climb (``gamma``), turn (``turn_rate`` or
+    ``bank``) or steady sideslip (``sideslip``)."""
+
+    V: Speed = Field(gt=0.0)
+    altitude: Length = 0.0
+    gamma: Angle = 0.0
+    turn_rate: Rate | None = None
+    bank: Angle | None = None
+    sideslip: Angle | None = None
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> TrimSpec:
+        kinds = [k for k in ("turn_rate", "bank", "sideslip") if getattr(self, k) is not None]
+        if len(kinds) > 1:
+            raise ValueError(f"give one of turn_rate, bank, sideslip (got {', '.join(kinds)})")
+        return self
+
+
+def _state_values(v: Any) -> Any:
+    if not isinstance(v, dict):
+        raise ValueError(f"{v!r} is not a mapping of state names to values")
+    out = {}
+    for k, x in v.items():
+        if k not in STATE_DIMENSIONS:
+            raise ValueError(f"{k!r} is not a state (expected {', '.join(STATE_DIMENSIONS)})")
+        out[k] = _quantity(STATE_DIMENSIONS[k]).func(x)
+        if not math.isfinite(out[k]):
+            raise ValueError(f"{k}: {x!r} is not finite")
+    return out
+
+
+class InitialSpec(_Strict):
+    """Where the run starts: a trim, an upset preset on it, state and command overrides."""
+
+    trim: TrimSpec | None = None
+    upset: Literal["nose-high", "nose-low", "high-bank", "stall", "spin-entry"] | None = None
+    state: Annotated[dict[str, float], BeforeValidator(_state_values)] = Field(default_factory=dict)
+    controls: dict[Name, Finite | str] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _enough(self) -> InitialSpec:
+        if self.trim is None and "V" not in self.state and "u" not in self.state:
+            raise ValueError("give a trim, or an airspeed (state.V or state.u/v/w) to start from")
+        if self.upset is not None and self.trim is None:
+            raise ValueError(f"upset {self.upset!r} is applied to a trim: give initial.trim")
+        return self
+
+
+class Step(_Strict):
+    step: Finite | str
+
+
+class Ramp(_Strict):
+    class Body(_Strict):
+        to: Finite | str
+        duration: Seconds = Field(gt=0.0)
+
+    ramp: Body
+
+
+class Doublet(_Strict):
+    class Body(_Strict):
+        amplitude: Finite | str
+        width: Seconds = Field(gt=0.0)
+
+    doublet: Body
+
+
+class Value(_Strict):
+    value: Finite | str
+
+
+Command = Step | Ramp | Doublet | Value
+
+
+class Event(_Strict):
+    """One timeline event at time ``at`` (s): exactly one action."""
+
+    at: Seconds
+    stuck: dict[Name, Angle | Literal["current"]] | None = None
+    effectiveness: dict[Name, Annotated[float, Field(ge=0.0, le=1.0)]] | None = None
+    lost: list[Name] | None = None
+    engine_out: list[Name] | None = None
+    set: dict[Name, Finite] | None = None
+    command: dict[Name, Command] | None = None
+
+    @model_validator(mode="after")
+    def _one_action(self) -> Event:
+        acts = [k for k in ACTIONS if getattr(self, k) is not None]
+        if len(acts) != 1:
+            got = ", ".join(acts) or "none"
+            raise ValueError(f"an event has exactly one of {', '.join(ACTIONS)} (got {got})")
+        return self
+
+    @property
+    def action(self) -> str:
+        return next(k for k in ACTIONS if getattr(self, k) is not None)
+
+
+ACTIONS = ("stuck", "effectiveness", "lost", "engine_out", "set", "command")
+
+
+class EndSpec(_Strict):
+    """How long, with which step, and whether ground contact ends the run."""
+
+    duration: Seconds = Field(gt=0.0)
+    dt: float = Field(default=0.01, gt=0.0, le=1.0, allow_inf_nan=False)
+    stop_at_ground: bool = True
+
+    @model_validator(mode="after")
+    def _steps(self) -> EndSpec:
+        n = self.duration / self.dt
+        if n > 2_000_000:
+            raise ValueError(f"duration/dt = {n:.3g} steps is more than 2e6 (use a larger dt)")
+        if abs(n - round(n)) > 1e-6 * max(1.0, n):
+            raise ValueError(
+                f"duration {self.duration} is not a whole number of steps dt = {self.dt}"
+            )
+        return self
+
+
+class RecoverySpec(_Strict):
+    bank: Angle = 10.0 * DEG
+    rate: Rate = 5.0 * DEG
+    gamma_min: Angle = -5.0 * DEG
+    alpha_max: Angle | None = None
+    hold: float = Field(default=2.0, gt=0.0, le=MAX_DURATION)
+
+
+class PassSpec(_Strict):
+    max_altitude_loss: Length | None = None
+    max_time_to_recover: float | None = Field(default=None, gt=0.0)
+    max_alpha: Angle | None = None
+    max_beta: Angle | None = None
+    n_z_range: tuple[Finite, Finite] | None = None
+    no_ground_contact: bool = True
+
+
+class MetricsSpec(_Strict):
+    """When the upset starts (default: the first failure event, else 0) and the criteria."""
+
+    t_start: Seconds | None = None
+    recovery: RecoverySpec = Field(default_factory=RecoverySpec)
+    pass_: PassSpec | None = Field(default=None, alias="pass")
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+
+class Scenario(_Strict):
+    """A whole scenario (see the module docstring)."""
+
+    schema_: Literal["upsetlab.scenario/1"] = Field(default=SCHEMA_NAME, alias="schema")
+    name: str = Field(default="scenario", max_length=200)
+    description: str = Field(default="", max_length=10_000)
+    aircraft: AircraftRef
+    initial: InitialSpec
+    timeline: list[Event] = Field(default_factory=list, max_length=10_000)
+    end: EndSpec
+    metrics: MetricsSpec = Field(default_factory=MetricsSpec)
+    seed: int = Field(default=0, ge=0, lt=2**63)
+
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+
+    @model_validator(mode="after")
+    def _times(self) -> Scenario:
+        dt = self.end.dt
+        for i, ev in enumerate(self.timeline):
+            if ev.at >= self.end.duration:
+                raise ValueError(f"timeline.{i}.at: {ev.at} s is not before the end "
+                                 f"({self.end.duration} s)")  # fmt: skip
+            k = ev.at / dt
+            if abs(k - round(k)) > 1e-6:
+                raise ValueError(f"timeline.{i}.at: {ev.at} s is not a multiple of end.dt = {dt} s")
+        return self
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (as in a file)."""
+        return self.model_dump(mode="json", by_alias=True, exclude_none=True)
+
+    @classmethod
+    def from_dict(cls, data: Any, *, source: str = "scenario") -> Scenario:
+        """Validate plain data; errors are one line naming the field."""
+        if not isinstance(data, dict):
+            raise SpecFileError(f"{source}: expected a mapping at the top level, got "
+                                f"{type(data).__name__}")  # fmt: skip
+        if data.get("schema", SCHEMA_NAME) != SCHEMA_NAME:
+            raise SpecFileError(f"{source}: schema {data.get('schema')!r} is not {SCHEMA_NAME!r}")
+        try:
+            return cls.model_validate(data)
+        except ValidationError as exc:
+            from upsetlab.model.spec import format_validation_error
+
+            raise SpecFileError(f"{source}: {format_validation_error(exc)}") from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> Scenario:
+        """Read a scenario file (YAML or JSON; data only, no tags that build objects)."""
+        p = Path(path)
+        data = _read(p)
+        sc = cls.from_dict(data, source=str(p))
+        model = sc.aircraft.model
+        if ("/" in model or model.endswith((".yaml", ".yml", ".json"))) and not Path(
+            model
+        ).is_absolute():
+            sc = sc.model_copy(update={"aircraft": sc.aircraft.model_copy(
+                update={"model": str((p.parent / model).resolve())})})  # fmt: skip
+        return sc
+
+
+def _read(path: Path) -> Any:
+    import yaml
+
+    if not path.is_file():
+        raise SpecFileError(f"{path}: not a readable regular file")
+    if path.stat().st_size > 10_000_000:
+        raise SpecFileError(f"{path}: {path.stat().st_size} bytes is more than a scenario file "
+                            "may hold (10 MB)")  # fmt: skip
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as exc:
+        raise SpecFileError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    except UnicodeDecodeError:
+        raise SpecFileError(f"{path}: not UTF-8 text") from None
+
+
+__all__ = ["ACTIONS", "SCHEMA_NAME", "STATE_DIMENSIONS", "UPSETS", "Event", "Scenario"]
