@@ -28,7 +28,10 @@ app = typer.Typer(
 )
 
 #: Command-group modules, in the order their commands appear in ``--help``.
-GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo", "db")
+GROUPS = (
+    "models", "simulate", "trim", "continuation", "envelope", "identify", "scenario", "demo",
+    "db",
+)  # fmt: skip
 
 for _name in GROUPS:
     importlib.import_module(f"upsetlab.cli.{_name}").register(app)
