@@ -18,7 +18,7 @@ import upsetlab
 
 PACKAGES = ("upsetlab", "upsetlab.model", "upsetlab.analysis", "upsetlab.sim",
             "upsetlab.continuation", "upsetlab.bifurcation", "upsetlab.ident",
-            "upsetlab.reference", "upsetlab.viz")  # fmt: skip
+            "upsetlab.reference", "upsetlab.viz", "upsetlab.store")  # fmt: skip
 
 # continuation/ belongs to another work package this round; its gaps are tracked here so the
 # test flips to a failure (strict xfail) once they are fixed

@@ -39,22 +39,73 @@ __all__ = [
 ]
 
 
-def save(result: Any, *, tags=(), url: str | None = None, **kw: Any) -> str:
-    """Save ``result`` in the default store (or ``url``); see :meth:`Store.save`."""
+def save(
+    result: Any,
+    *,
+    tags=(),
+    url: str | None = None,
+    kind: str | None = None,
+    model: Any = None,
+    inputs: dict | None = None,
+    options: dict | None = None,
+    parents=(),
+    label: str = "",
+) -> str:
+    """Save ``result`` in the default store (or ``url``); returns its id.
+
+    Parameters
+    ----------
+    result
+        A result of a registered kind (or an aircraft spec).
+    tags
+        Labels to find it by.
+    url
+        Database (default ``UPSETLAB_DB`` or the default SQLite file).
+    kind, model, inputs, options, parents, label
+        As in :meth:`Store.save`.
+    """
     with Store(url) as st:
-        return st.save(result, tags=tags, **kw)
+        return st.save(result, tags=tags, kind=kind, model=model, inputs=inputs,
+                       options=options, parents=parents, label=label)  # fmt: skip
 
 
 def load(rid: str, *, url: str | None = None) -> Any:
-    """Load a result from the default store (or ``url``); see :meth:`Store.load`."""
+    """Load a result from the default store (or ``url``).
+
+    Parameters
+    ----------
+    rid
+        Result id (or a unique prefix of it).
+    url
+        Database (default ``UPSETLAB_DB`` or the default SQLite file).
+    """
     with Store(url) as st:
         return st.load(rid)
 
 
-def query(*, url: str | None = None, **kw: Any) -> list[ResultRecord]:
-    """Query the default store (or ``url``); see :meth:`Store.query`."""
+def query(
+    *,
+    url: str | None = None,
+    kind: str | None = None,
+    model: str | None = None,
+    tag=None,
+    since=None,
+    until=None,
+    params: dict | None = None,
+    limit: int | None = None,
+) -> list[ResultRecord]:
+    """Query the default store (or ``url``).
+
+    Parameters
+    ----------
+    url
+        Database (default ``UPSETLAB_DB`` or the default SQLite file).
+    kind, model, tag, since, until, params, limit
+        As in :meth:`Store.query`.
+    """
     with Store(url) as st:
-        return st.query(**kw)
+        return st.query(kind=kind, model=model, tag=tag, since=since, until=until,
+                        params=params, limit=limit)  # fmt: skip
 
 
 if "upsetlab.catalog" in sys.modules:  # else the entry point or the CLI installs it

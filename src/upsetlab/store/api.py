@@ -75,7 +75,13 @@ def flatten_params(value: Any, prefix: str = "", out: dict | None = None, depth:
 
 
 def spec_hash(spec: Any) -> str:
-    """Content hash of an aircraft spec: SHA-256 of its canonical JSON (internal units)."""
+    """Content hash of an aircraft spec: SHA-256 of its canonical JSON (internal units).
+
+    Parameters
+    ----------
+    spec
+        An :class:`~upsetlab.model.spec.AircraftSpec`.
+    """
     return codec.digest(codec.canonical_json(spec.to_dict()).encode())
 
 

@@ -32,7 +32,19 @@ def _iso(t: datetime) -> str:
 def export_bundle(
     store: Store, path: str | Path, ids: Sequence[str] | None = None, *, models: bool = True
 ) -> dict[str, int]:
-    """Write the given results (default: all) and the models they use (or all models)."""
+    """Write results and their models to a bundle file; returns the counts.
+
+    Parameters
+    ----------
+    store
+        The store to read.
+    path
+        Bundle file to write (replaced atomically).
+    ids
+        Result ids (default: every result, and every model).
+    models
+        With ``ids=None``: include every model (default True), not only those results use.
+    """
     path = Path(path)
     rids = None if ids is None else [store._resolve_id(i) for i in ids]
 
@@ -103,7 +115,15 @@ def export_bundle(
 
 
 def import_bundle(store: Store, path: str | Path) -> dict[str, int]:
-    """Add a bundle's models, results and blobs (one transaction; present ones skipped)."""
+    """Add a bundle's models, results and blobs (one transaction; present ones skipped).
+
+    Parameters
+    ----------
+    store
+        The store to write.
+    path
+        Bundle file (from :func:`export_bundle`).
+    """
     path = Path(path)
     try:
         z = zipfile.ZipFile(path)

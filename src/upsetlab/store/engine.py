@@ -48,7 +48,13 @@ def default_path() -> Path:
 
 
 def resolve_url(url: str | os.PathLike | None = None) -> str:
-    """The SQLAlchemy URL of ``url``, ``UPSETLAB_DB`` or the default file."""
+    """The SQLAlchemy URL of ``url``, ``UPSETLAB_DB`` or the default file.
+
+    Parameters
+    ----------
+    url
+        ``sqlite:///PATH``, a plain path, ``postgresql[+psycopg]://...``, or None.
+    """
     text = str(url) if url is not None else os.environ.get(ENV, "").strip()
     if not text:
         path = default_path()

@@ -104,8 +104,19 @@ def register_type(
     encode: Callable[[Any], dict[str, Any]] | None = None,
     decode: Callable[[dict[str, Any]], Any] | None = None,
 ) -> TypeEntry:
-    """Register a class that may appear inside results (a dataclass unless ``encode`` and
-    ``decode`` are given)."""
+    """Register a class that may appear inside results.
+
+    Parameters
+    ----------
+    name
+        Stable name written into stored data (never change it once data exist).
+    cls
+        The class or its path ``"module:QualName"`` (imported on first use).
+    drop
+        Fields not stored (live objects); they load as ``None`` (or their default).
+    encode, decode
+        ``obj -> fields`` and ``fields -> obj`` for a class that is not a dataclass.
+    """
     return _register(name, cls, False, drop=drop, encode=encode, decode=decode)
 
 
@@ -118,7 +129,21 @@ def register_kind(
     decode: Callable[[dict[str, Any]], Any] | None = None,
     describe: Callable[[Any], Description] | None = None,
 ) -> TypeEntry:
-    """Register a result kind (see the module docstring)."""
+    """Register a result kind (see the module docstring).
+
+    Parameters
+    ----------
+    name
+        Kind name (stored with every result; never change it once data exist).
+    cls
+        The class or its path ``"module:QualName"`` (imported on first use).
+    drop
+        Fields not stored (live objects); they load as ``None`` (or their default).
+    encode, decode
+        ``obj -> fields`` and ``fields -> obj`` for a class that is not a dataclass.
+    describe
+        ``obj -> Description``: model name, inputs and options recorded with each result.
+    """
     return _register(name, cls, True, drop=drop, encode=encode, decode=decode,
                      describe=describe)  # fmt: skip
 
