@@ -49,8 +49,13 @@ def assert_same(a: Any, b: Any, where: str = "result") -> None:
             assert_same(getattr(a, f.name), getattr(b, f.name), f"{where}.{f.name}")
     elif type(a).__name__ == "DataFrame":
         assert list(a.columns) == list(b.columns) and list(a.dtypes) == list(b.dtypes), where
+        assert type(a.index) is type(b.index) and a.index.dtype == b.index.dtype, where
         assert_same(a.index.to_numpy(), b.index.to_numpy(), f"{where}.index")
         for c in a.columns:
-            assert_same(a[c].to_numpy(), b[c].to_numpy(), f"{where}[{c!r}]")
+            x, y = a[c], b[c]
+            if isinstance(x.dtype, np.dtype):
+                assert_same(x.to_numpy(), y.to_numpy(), f"{where}[{c!r}]")
+            else:  # extension dtypes (categories, nullable ints, strings): equal values, NA
+                assert x.dtype == y.dtype and x.equals(y), f"{where}[{c!r}]"
     else:
         assert a == b, f"{where}: {a!r} != {b!r}"

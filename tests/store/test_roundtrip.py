@@ -43,6 +43,25 @@ def results():
         "label": ["a", "b", "c", "d", "e", "é"],
     })  # fmt: skip
     sim = simulate(cm, tr.sim_state(), tr.controls, 1.0, dt=0.01)
+    from upsetlab.scenario.runner import run_scenario
+    from upsetlab.scenario.spec import Scenario
+    from upsetlab.scenario.sweep import Sweep, run_sweep
+
+    run = run_scenario(Scenario.from_dict({
+        "name": "stuck aileron", "aircraft": {"model": "gtm"},
+        "initial": {"trim": {"V": 100, "altitude": 1000}},
+        "timeline": [{"at": 0.5, "stuck": {"aileron": 0.05}}],
+        "end": {"duration": 2.0, "dt": 0.01},
+    }))  # fmt: skip
+
+    def case(values, seed):
+        x = values["a"] * 2.0 + values["b"]
+        if x > 100:
+            raise ValueError("a is too large")
+        return {"y": x + float(np.random.default_rng(seed).normal()), "ok": x > 3}
+
+    sweep = run_sweep(case, Sweep(grid={"a": [1.0, 2.0, 60.0]}, sample={"b": ("normal", 0, 1)},
+                                  samples=2, seed=1))  # fmt: skip
     return {
         "trim": tr,
         "linear": tr.linearize(),
@@ -57,6 +76,8 @@ def results():
             data, "CL", ["alpha", "de"], {"alpha": 2, "de": 1}, breakpoints=[0.0, 15.0, 30.0]
         ),  # fmt: skip
         "simulation": sim,
+        "scenario_run": run,
+        "sweep": sweep,
         "table": table,
     }
 
@@ -69,7 +90,7 @@ def test_every_registered_kind_is_covered(results):
 
 
 KIND_NAMES = ["trim", "linear", "lpv", "branch", "trim_branch", "envelope", "mof",
-              "mof_blended", "simulation", "table"]  # fmt: skip
+              "mof_blended", "simulation", "scenario_run", "sweep", "table"]  # fmt: skip
 
 
 @pytest.mark.parametrize("kind", KIND_NAMES)
@@ -98,6 +119,23 @@ def test_nested_types_and_special_values(db_url, results):
         assert isinstance(back.free, tuple) and back.limits == tb.limits
         odd = results["table"].copy()
         back_t = st.load(st.save(odd))
+        # columns Parquet alone would change: mixed objects, categories, nullable ints, times
+        odd2 = pd.DataFrame(
+            {"mixed": [True, np.nan, False, "x", np.float64(2.5), None],
+             "cat": pd.Categorical(["a", "b", "a", "c", "b", "a"]),
+             "n": pd.array([1, None, 3, 4, 5, 6], dtype="Int64"),
+             "t": pd.date_range("2026-01-01", periods=6, freq="h"),
+             "s": pd.Series(["u", None, "w", "x", "y", "z"], dtype="str")},
+            index=pd.Index([f"r{i}" for i in range(6)], name="row"),
+        )  # fmt: skip
+        odd2.attrs["source"] = "test"
+        back2 = st.load(st.save(odd2))
+    assert_same(odd2, back2, "table")
+    m = back2["mixed"].tolist()
+    assert m[0] is True and np.isnan(m[1]) and m[3] == "x" and m[5] is None
+    assert type(m[4]) is np.float64
+    assert back2.index.name == "row" and back2.attrs == {"source": "test"}
+    assert str(back2["cat"].dtype) == "category" and str(back2["n"].dtype) == "Int64"
     assert np.signbit(back_t["x"].to_numpy()[2]) and np.isnan(back_t["x"].to_numpy()[1])
     assert back_t["f32"].dtype == np.float32 and back_t["label"].tolist()[-1] == "é"
 

@@ -14,12 +14,14 @@ complex numbers, pandas DataFrames, and the dataclasses registered in
   (curve points, PSE curves) go into the blob as one array (``{"$l": "a5"}``) and come back as
   the same lists of Python numbers: no JSON list of floats.
 * ``blob`` holds every array and table: arrays in NumPy's ``.npy`` format (dtype, byte order,
-  shape and memory order exactly as they were; never pickled), DataFrames as Parquet, all in
+  shape and memory order exactly as they were; never pickled), DataFrames column by column
+  (NumPy-dtype columns as arrays, object columns value by value, extension-dtype columns such
+  as strings or categories as one-column Parquet tables checked to read back equal), all in
   one ``.npz`` container, compressed with Zstandard (level 3: a few ms per MB, where the
   deflate of ``np.savez_compressed`` takes ~50x longer for the same size on float data):
   the blob is ``b"ULZ1"``, the container's length (8 bytes, little-endian) and the zstd frame.
   A plain ``.npz`` (starts with ``PK``) is read too. The tree points at them (``{"$a": "a3"}``,
-  ``{"$df": "t0"}``). No array is ever written as a JSON list of numbers.
+  ``{"$df": {...}}``). No array is ever written as a JSON list of numbers.
 
 :func:`decode` reverses it: arrays come back bit for bit (NaN payloads, signed zeros and
 dtypes included).
@@ -98,7 +100,7 @@ def _encode(x: Any, pk: _Packer, where: str, types: Any) -> Any:
         return {"$d": [[_encode(k, pk, where, types), _encode(v, pk, f"{where}[{k!r}]", types)]
                        for k, v in x.items()]}  # fmt: skip
     if type(x).__name__ == "DataFrame" and type(x).__module__.startswith("pandas"):
-        return {"$df": pk.add("t", _dataframe_bytes(x, where))}
+        return {"$df": _encode_frame(x, pk, where, types)}
     entry = types.get(type(x))
     if entry is not None:
         fields = entry.encode_fields(x)
@@ -157,7 +159,7 @@ def _decode(t: Any, arrays: Any, types: dict[str, Any]) -> Any:
         if "$d" in t:
             return {_decode(k, arrays, types): _decode(v, arrays, types) for k, v in t["$d"]}
         if "$df" in t:
-            return _dataframe_from(arrays[t["$df"]])
+            return _decode_frame(t["$df"], arrays, types)
         if "$oa" in t:
             out = np.empty(len(t["v"]), dtype=object)
             out[:] = [_decode(v, arrays, types) for v in t["v"]]
@@ -170,22 +172,92 @@ def _decode(t: Any, arrays: Any, types: dict[str, Any]) -> Any:
     return {k: _decode(v, arrays, types) for k, v in t.items()}
 
 
-def _dataframe_bytes(df: Any, where: str) -> np.ndarray:
+def _encode_column(col: Any, pk: _Packer, where: str, types: Any) -> dict[str, Any]:
+    """One column (or an index) exactly: NumPy dtypes as arrays, object columns value by value,
+    extension dtypes (strings, categories, nullable integers) as a one-column Parquet table,
+    checked to read back equal (else value by value with the dtype's name)."""
+    import pandas as pd
+
+    name = _encode(col.name, pk, where, types)
+    if isinstance(col.dtype, np.dtype) and col.dtype != object:
+        return {"name": name, "a": pk.add("a", col.to_numpy())}
+    if col.dtype == object:
+        return {"name": name, "v": _encode(col.tolist(), pk, where, types)}
+    raw = _parquet(pd.DataFrame({"c": col.reset_index(drop=True)}), where)
+    back = _from_parquet(raw)["c"]
+    if back.dtype == col.dtype and back.equals(col.reset_index(drop=True)):
+        return {"name": name, "pq": pk.add("t", raw)}
+    return {"name": name, "dtype": str(col.dtype), "v": _encode(col.tolist(), pk, where, types)}
+
+
+def _decode_column(c: dict[str, Any], arrays: Any, types: Any) -> Any:
+    import pandas as pd
+
+    name = _decode(c["name"], arrays, types)
+    if "a" in c:
+        return pd.Series(arrays[c["a"]], name=name, copy=False)
+    if "pq" in c:
+        return _from_parquet(arrays[c["pq"]])["c"].rename(name)
+    values = _decode(c["v"], arrays, types)
+    if "dtype" in c:
+        return pd.Series(values, dtype=c["dtype"], name=name)
+    out = pd.Series(np.empty(len(values), dtype=object), name=name)
+    out[:] = values
+    return out
+
+
+def _encode_frame(df: Any, pk: _Packer, where: str, types: Any) -> dict[str, Any]:
+    import pandas as pd
+
+    idx = df.index
+    if isinstance(idx, pd.RangeIndex):
+        index: dict[str, Any] = {"range": [idx.start, idx.stop, idx.step],
+                                 "name": _encode(idx.name, pk, where, types)}  # fmt: skip
+    elif isinstance(idx, pd.MultiIndex):
+        raise InputError(f"store: table {where or 'value'} has a MultiIndex (reset it first)")
+    else:
+        index = _encode_column(idx.to_series(), pk, f"{where}.index", types)
+    cols = [_encode_column(df.iloc[:, i], pk, f"{where}[{k!r}]", types)
+            for i, k in enumerate(df.columns)]  # fmt: skip
+    return {"columns": cols, "index": index,
+            "attrs": _encode(dict(df.attrs), pk, f"{where}.attrs", types)}  # fmt: skip
+
+
+def _decode_frame(t: dict[str, Any], arrays: Any, types: Any) -> Any:
+    import pandas as pd
+
+    cols = [_decode_column(c, arrays, types) for c in t["columns"]]
+    ix = t["index"]
+    if "range" in ix:
+        index = pd.RangeIndex(*ix["range"], name=_decode(ix["name"], arrays, types))
+    else:
+        ser = _decode_column(ix, arrays, types)
+        index = pd.Index(ser, name=ser.name)
+    n = len(index)
+    df = pd.DataFrame({i: c.reset_index(drop=True) for i, c in enumerate(cols)},
+                      index=pd.RangeIndex(n))  # fmt: skip
+    df.columns = pd.Index([c.name for c in cols], tupleize_cols=False)
+    df.index = index
+    df.attrs.update(_decode(t["attrs"], arrays, types))
+    return df
+
+
+def _parquet(df: Any, where: str) -> np.ndarray:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     try:
-        table = pa.Table.from_pandas(df, preserve_index=True)
+        table = pa.Table.from_pandas(df, preserve_index=False)
     except (pa.ArrowInvalid, pa.ArrowTypeError, TypeError) as exc:
         raise InputError(
             f"store: table {where or 'value'} cannot be written as Parquet: {exc}"
         ) from None
     buf = io.BytesIO()
-    pq.write_table(table, buf, compression="zstd")
+    pq.write_table(table, buf, compression="none")  # the blob is compressed as a whole
     return np.frombuffer(buf.getvalue(), dtype=np.uint8)
 
 
-def _dataframe_from(raw: np.ndarray) -> Any:
+def _from_parquet(raw: np.ndarray) -> Any:
     import pyarrow.parquet as pq
 
     return pq.read_table(io.BytesIO(raw.tobytes())).to_pandas()

@@ -1,19 +1,20 @@
 """The result kinds of upsetlab's analyses, registered with the store.
 
-=============== ======================================================= ====================
-kind            class                                                   dropped (live objects)
-=============== ======================================================= ====================
-``trim``        :class:`upsetlab.analysis.trim.TrimResult`              ``model``, ``equilibrium``
-``linear``      :class:`upsetlab.analysis.linear.LinearModel`           -
-``lpv``         :class:`upsetlab.analysis.lpv.LPVFamily`                -
-``branch``      :class:`upsetlab.continuation.branch.Branch`            ``problem``, ``options``
-``trim_branch`` :class:`upsetlab.bifurcation.trim_branch.TrimBranch`    (its ``branch``'s)
-``envelope``    :class:`upsetlab.bifurcation.envelope.api.Envelope`     -
-``mof``         :class:`upsetlab.ident.mof.MOFResult`                   -
-``mof_blended`` :class:`upsetlab.ident.blended.BlendedMOFResult`        -
-``simulation``  :class:`upsetlab.sim.simulate.SimulationResult`         ``outputs_fn``
-``table``       :class:`pandas.DataFrame` (sweeps, any table)           -
-=============== ======================================================= ====================
+Kind: class (fields not stored: live objects, loaded as None)
+
+* ``trim``: :class:`upsetlab.analysis.trim.TrimResult` (``model``, ``equilibrium``)
+* ``linear``: :class:`upsetlab.analysis.linear.LinearModel`
+* ``lpv``: :class:`upsetlab.analysis.lpv.LPVFamily`
+* ``branch``: :class:`upsetlab.continuation.branch.Branch` (``problem``, ``options``)
+* ``trim_branch``: :class:`upsetlab.bifurcation.trim_branch.TrimBranch` (with its Branch)
+* ``envelope``: :class:`upsetlab.bifurcation.envelope.api.Envelope`
+* ``mof``, ``mof_blended``: :class:`upsetlab.ident.mof.MOFResult`,
+  :class:`upsetlab.ident.blended.BlendedMOFResult`
+* ``simulation``: :class:`upsetlab.sim.simulate.SimulationResult` (``outputs_fn``; the
+  outputs are computed once and stored)
+* ``scenario_run``: :class:`upsetlab.scenario.runner.ScenarioResult`
+* ``sweep``: :class:`upsetlab.scenario.sweep.SweepResult` (its table as Parquet)
+* ``table``: :class:`pandas.DataFrame` (any table)
 
 Aircraft specifications are not results: they go to the models table
 (:meth:`upsetlab.store.Store.save_model`).
@@ -138,6 +139,33 @@ register_kind(
         },
         {"method": r.method},
     ),  # fmt: skip
+)
+# scenarios (upsetlab.scenario): a run with its metrics, and a sweep's table
+register_type("recovery_metrics", "upsetlab.scenario.metrics:RecoveryMetrics")
+register_type("recovery_criterion", "upsetlab.scenario.metrics:RecoveryCriterion")
+register_type("pass_criteria", "upsetlab.scenario.metrics:PassCriteria")
+register_type("sweep_definition", "upsetlab.scenario.sweep:Sweep")
+register_kind(
+    "scenario_run",
+    "upsetlab.scenario.runner:ScenarioResult",
+    describe=lambda r: Description(
+        r.model,
+        {
+            "scenario": r.name,
+            "scenario_hash": r.scenario_hash,
+            "t_end": float(r.time[-1]) if r.time.size else None,
+        },
+        {},
+    ),  # fmt: skip
+)
+register_kind(
+    "sweep",
+    "upsetlab.scenario.sweep:SweepResult",
+    describe=lambda r: Description(
+        None,
+        {"sweep": r.sweep.to_dict(), "sweep_hash": r.sweep_hash, "cases": int(len(r.table))},
+        {"scheduler": r.scheduler, "n_workers": int(r.n_workers)},
+    ),
 )
 register_kind(
     "table",

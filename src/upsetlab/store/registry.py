@@ -87,6 +87,9 @@ def class_path(cls: type) -> str:
 
 def _register(name: str, cls: type | str, is_kind: bool, **kw: Any) -> TypeEntry:
     path = cls if isinstance(cls, str) else class_path(cls)
+    old = TYPES_BY_NAME.get(name)
+    if old is not None and old.path != path:
+        raise InputError(f"register: name {name!r} is already {old.path}, not {path}")
     entry = TypeEntry(name, path, is_kind=is_kind, _cls=None if isinstance(cls, str) else cls,
                       **kw)  # fmt: skip
     if is_kind:
