@@ -8,7 +8,16 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    echo_json,
+    save_results,
+    store_models,
+)
 from upsetlab.errors import InputError
 
 
@@ -34,6 +43,9 @@ def register(app: typer.Typer) -> None:
         html: Annotated[
             Path | None, typer.Option("--html", help="Animated 3D view (self-contained HTML).")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -44,7 +56,9 @@ def register(app: typer.Typer) -> None:
         _out_path(plot, (".png", ".pdf", ".svg"), "--plot")
         _out_path(html, (".html", ".htm"), "--html")
         sc = Scenario.load(file)
+        store_models(db)
         res = run_scenario(sc)
+        save_results(save, tag, db, [res], inputs={"file": str(file), "scenario": sc.to_dict()})
         if plot is not None:
             import matplotlib
 
@@ -81,6 +95,9 @@ def register(app: typer.Typer) -> None:
         ] = None,
         workers: Annotated[int | None, typer.Option("--workers", help="Local workers.")] = None,
         out: Annotated[Path | None, typer.Option("--out", help="Results (.parquet).")] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -112,6 +129,8 @@ def register(app: typer.Typer) -> None:
             res = run_sweep(case, sw, scheduler=scheduler, n_workers=workers,
                             progress=lambda f: bar.update(task, completed=f),
                             extra_hash=sc.to_dict())  # fmt: skip
+        save_results(save, tag, db, [res], inputs={"file": str(file), "vary": list(vary),
+                                                   "scenario": sc.to_dict()})  # fmt: skip
         if out is not None:
             res.to_parquet(out)
         if json_out:

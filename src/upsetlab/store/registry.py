@@ -9,7 +9,7 @@ function, the continuation problem) are not data and are dropped; they come back
 
 Classes are named by ``"module:QualName"`` so that a kind is imported only when an object of
 it is saved or loaded (saving a branch does not import CasADi). Other parts plug in the same
-way (controllers, scenario runs and sweeps register themselves from their own packages)::
+way (a controller kind registers itself from its own package)::
 
     from upsetlab.store.registry import Description, register_kind
     register_kind("controller", "upsetlab.control.design:Controller", drop=("model",),
