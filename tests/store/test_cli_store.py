@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from same import assert_same
+from store_same import assert_same
 
 from upsetlab.store import Store
 

@@ -10,8 +10,8 @@ from datetime import datetime
 
 import pytest
 import sqlalchemy as sa
-from same import assert_same
-from writer import branch
+from store_same import assert_same
+from store_writer import branch
 
 from upsetlab.store import Store, StoreError, codec, engine, registry, schema
 

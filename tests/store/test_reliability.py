@@ -13,12 +13,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from same import assert_same
-from writer import branch
+from store_same import assert_same
+from store_writer import branch
 
 from upsetlab.store import Store, StoreError
 
-WRITER = Path(__file__).with_name("writer.py")
+WRITER = Path(__file__).with_name("store_writer.py")
 SRC = Path(__file__).resolve().parents[2] / "src"
 
 

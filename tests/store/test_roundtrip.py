@@ -8,7 +8,7 @@ from datetime import UTC, datetime, timedelta
 import numpy as np
 import pandas as pd
 import pytest
-from same import assert_same
+from store_same import assert_same
 
 from upsetlab.errors import InputError
 from upsetlab.store import Store

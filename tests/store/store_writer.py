@@ -1,6 +1,6 @@
 """Child process of the reliability tests (run as a script, not collected by pytest).
 
-``python writer.py URL PROC N [--size POINTS] [--hang-on-last BYTES MARKER]`` saves N
+``python store_writer.py URL PROC N [--size POINTS] [--hang-on-last BYTES MARKER]`` saves N
 synthetic branches whose arrays follow from (PROC, i), after waiting for the file named by
 ``WRITER_GO`` if set.
 With ``--hang-on-last``, the last save is a large one that stops just before its commit (the
