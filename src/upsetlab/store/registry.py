@@ -48,6 +48,7 @@ class TypeEntry:
     encode: Callable[[Any], dict[str, Any]] | None = None
     decode: Callable[[dict[str, Any]], Any] | None = None
     describe: Callable[[Any], Description] | None = None
+    post_init: bool = False
     is_kind: bool = False
     _cls: type | None = None
 
@@ -71,7 +72,10 @@ class TypeEntry:
     def decode_fields(self, values: dict[str, Any]) -> Any:
         if self.decode is not None:
             return self.decode(values)
-        return dataclass_from(self.cls, values)
+        obj = dataclass_from(self.cls, values)
+        if self.post_init:  # rebuild what the class derives from its fields (caches, splines)
+            obj.__post_init__()
+        return obj
 
 
 #: kind name -> entry; type name -> entry (kinds are types too); class path -> entry.
@@ -106,6 +110,7 @@ def register_type(
     drop: tuple[str, ...] = (),
     encode: Callable[[Any], dict[str, Any]] | None = None,
     decode: Callable[[dict[str, Any]], Any] | None = None,
+    post_init: bool = False,
 ) -> TypeEntry:
     """Register a class that may appear inside results.
 
@@ -119,8 +124,12 @@ def register_type(
         Fields not stored (live objects); they load as ``None`` (or their default).
     encode, decode
         ``obj -> fields`` and ``fields -> obj`` for a class that is not a dataclass.
+    post_init
+        Call the dataclass's ``__post_init__`` after the fields are set (for classes that
+        derive non-field attributes from their fields).
     """
-    return _register(name, cls, False, drop=drop, encode=encode, decode=decode)
+    return _register(name, cls, False, drop=drop, encode=encode, decode=decode,
+                     post_init=post_init)  # fmt: skip
 
 
 def register_kind(
@@ -131,6 +140,7 @@ def register_kind(
     encode: Callable[[Any], dict[str, Any]] | None = None,
     decode: Callable[[dict[str, Any]], Any] | None = None,
     describe: Callable[[Any], Description] | None = None,
+    post_init: bool = False,
 ) -> TypeEntry:
     """Register a result kind (see the module docstring).
 
@@ -146,9 +156,12 @@ def register_kind(
         ``obj -> fields`` and ``fields -> obj`` for a class that is not a dataclass.
     describe
         ``obj -> Description``: model name, inputs and options recorded with each result.
+    post_init
+        Call the dataclass's ``__post_init__`` after the fields are set (for classes that
+        derive non-field attributes from their fields).
     """
     return _register(name, cls, True, drop=drop, encode=encode, decode=decode,
-                     describe=describe)  # fmt: skip
+                     describe=describe, post_init=post_init)  # fmt: skip
 
 
 def ensure_builtin() -> None:
