@@ -1,0 +1,351 @@
+"""The regulated aircraft as a model: controller + aircraft as one compiled system.
+
+:func:`closed_loop` returns a :class:`ClosedLoopModel` whose ``steady`` and ``sim`` attributes
+are :class:`~upsetlab.model.compiled.System` objects of the same kind as the aircraft's:
+
+* states: the aircraft's states (nine steady states, or the simulation states with engine and
+  actuator states) followed by the integrator states ``xi_<z>``;
+* inputs ("controls"): the set points ``<z>_ref`` (the pilot's commands);
+* parameters: the aircraft's (failure sizes, mass, cg, altitude...), so a continuation in a
+  parameter runs on the closed loop as on the aircraft;
+* outputs: the aircraft's outputs, the effector commands ``<effector>_cmd`` and the errors
+  ``e_<z> = h(x) - z*``.
+
+``f``, outputs and exact Jacobians are CasADi functions of ``(x, u, p)``, so
+:func:`upsetlab.sim.simulate` (which needs ``.sim``, ``.controls``, ``.name``), the generic
+continuation engine and linearization apply unchanged. In ``sim`` the commands go through the
+aircraft's effector position and rate limits (clamps and rate-limited actuators of the
+simulation system) and the integrators have back-calculation anti-windup on position
+saturation: ``xi' = e + (1/T_t) M^{-1} (sat(u) - u)``, ``M = du/dxi``. ``steady`` is the smooth
+law without saturation (limit crossings are reported as events instead), which is what the
+equilibrium and bifurcation analysis needs.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from upsetlab.analysis.equilibrium import UNKNOWN_STATES
+from upsetlab.control.regulator import ScheduledRegulator
+from upsetlab.errors import ConvergenceError, InputError
+from upsetlab.model.compiled import CompiledModel, System
+from upsetlab.results import jsonable
+
+
+def _numpy_equations(fn_f: ca.Function, fn_y: ca.Function, sysm_names) -> Any:
+    """A ``System.batch`` backend for a system without a NumPy definition (CasADi map)."""
+    states, controls, params, outputs = sysm_names
+    cache: dict[int, tuple[ca.Function, ca.Function]] = {}
+
+    def evaluate(xd, ud, pd):
+        n = max(np.size(next(iter(xd.values()))), 1)
+        X = np.array([np.broadcast_to(xd[k], (n,)) for k in states])
+        U = np.array([np.broadcast_to(ud[k], (n,)) for k in controls]).reshape(len(controls), n)
+        P = np.array([np.broadcast_to(pd[k], (n,)) for k in params])
+        if n not in cache:
+            cache[n] = (fn_f.map(n, "serial"), fn_y.map(n, "serial"))
+        fm, ym = cache[n]
+        F = np.asarray(fm(X, U, P))
+        Y = np.asarray(ym(X, U, P))
+        return ({k: F[i] for i, k in enumerate(states)}, {k: Y[i] for i, k in enumerate(outputs)})
+
+    return evaluate
+
+
+class ClosedLoopModel:
+    """A regulator closed around an aircraft (see the module docstring).
+
+    Parameters
+    ----------
+    model
+        The compiled aircraft (with the failure as parameters: the regulator's ``params``).
+    regulator
+        A :class:`~upsetlab.control.regulator.ScheduledRegulator` designed for it.
+    """
+
+    def __init__(self, model: CompiledModel, regulator: ScheduledRegulator) -> None:
+        if tuple(model.controls) != tuple(regulator.controls):
+            raise InputError(
+                f"regulator: designed for effectors {list(regulator.controls)}, the model has "
+                f"{list(model.controls)}"
+            )
+        self.aircraft = model
+        self.regulator = regulator
+        self.name = f"{model.name}+{regulator.method}"
+        self._ndi = None
+        if regulator.method == "ndi":
+            from upsetlab.control.ndi import output_derivative
+
+            self._ndi = output_derivative(model, regulator.regulated)
+        self.steady = self._build(model.steady, steady=True)
+        self.sim = self._build(model.sim, steady=False)
+
+    # -- names -------------------------------------------------------------------------------
+    @property
+    def controls(self) -> tuple[str, ...]:
+        return self.regulator.reference_names()
+
+    @property
+    def integrator_names(self) -> tuple[str, ...]:
+        return tuple(f"xi_{k}" for k in self.regulator.regulated)
+
+    # -- construction ------------------------------------------------------------------------
+    def _law(self, ac: System, x, xi, zref, p, z):
+        """Commands of the free effectors, symbolic."""
+        reg = self.regulator
+        st = self.aircraft.steady
+        if reg.schedule_kind == "setpoint":
+            w = zref[reg.regulated.index(reg.schedule_variable)]
+        else:
+            w = p[ac.index_p[reg.schedule_variable]]
+        sch = reg.symbolic_schedule(w)
+        i8 = [ac.index_x[n] for n in UNKNOWN_STATES]
+        x8 = ca.vertcat(*[x[i] for i in i8])
+        xs8 = ca.vertcat(*[sch["x"][st.index_x[n]] for n in UNKNOWN_STATES])
+        free = [st.index_u[n] for n in reg.free]
+        us = ca.vertcat(*[sch["u"][i] for i in free])
+        if reg.method == "lqi":
+            return us + sch["Kx"] @ (x8 - xs8) + sch["Ki"] @ xi
+        # NDI: one Newton step of the inversion of zdot(x, u) = nu from the scheduled control
+        zdot_fn, L_fn = self._ndi
+        x9 = ca.vertcat(*[x[ac.index_x[n]] if n in ac.index_x else 0.0 for n in st.states])
+        p9 = self._steady_params(ac, p)
+        u_full = ca.vertcat(*[sch["u"][i] for i in range(st.nu)])
+        nu = -sch["Kx"] @ (z - zref) - sch["Ki"] @ xi
+        zd = zdot_fn(x9, u_full, p9)
+        L = L_fn(x9, u_full, p9)[:, free]
+        return us + ca.solve(L, nu - zd)
+
+    def _steady_params(self, ac: System, p):
+        """The steady system's parameter vector from ``ac``'s (altitude from the state)."""
+        st = self.aircraft.steady
+        if ac is st:
+            return p
+        vals = []
+        for n in st.params:
+            if n == "altitude":
+                vals.append(self._x_sym_h)
+            elif n in ac.index_p:
+                vals.append(p[ac.index_p[n]])
+            else:
+                vals.append(float(st.nominal[st.index_p[n]]))
+        return ca.vertcat(*vals)
+
+    def _build(self, ac: System, *, steady: bool) -> System:
+        reg = self.regulator
+        r = reg.r
+        st = self.aircraft.steady
+        x = ca.SX.sym("x", ac.nx + r)
+        zref = ca.SX.sym("zref", r)
+        p = ca.SX.sym("p", ac.n_p)
+        xa = x[: ac.nx]
+        xi = x[ac.nx :]
+        if not steady:
+            self._x_sym_h = xa[ac.index_x["h"]]
+        fy = ca.Function("fy", [ac.x_sym, ac.u_sym, ac.p_sym], [ac.f_expr, ac.y_expr])
+        given = ca.DM(reg.u_given)
+        free_idx = [ac.index_u[n] for n in reg.free]
+        # the regulated outputs (V, gamma, psi_dot... depend on the states only): evaluate at
+        # the given controls for the law's measurement, then at the commands
+        u0 = ca.vertcat(*[given[i] for i in range(ac.nu)])
+        _, y0 = fy(xa, u0, p)
+        z0 = ca.vertcat(*[y0[ac.index_y[k]] for k in reg.regulated])
+        uf = self._law(ac, xa, xi, zref, p, z0)
+        u_cmd = [given[i] for i in range(ac.nu)]
+        for j, i in enumerate(free_idx):
+            u_cmd[i] = uf[j]
+        u = ca.vertcat(*u_cmd)
+        fa, ya = fy(xa, u, p)
+        z = ca.vertcat(*[ya[ac.index_y[k]] for k in reg.regulated])
+        e = z - zref
+        if steady:
+            xidot = e
+        else:
+            lims = [reg.limits.get(n, (-math.inf, math.inf)) for n in reg.free]
+            sat = ca.vertcat(*[ca.fmin(ca.fmax(uf[j], lo), hi) for j, (lo, hi) in enumerate(lims)])
+            M = ca.jacobian(uf, xi)
+            tt = float(reg.antiwindup.get("time_constant", 1.0))
+            xidot = e + ca.solve(M, sat - uf) / tt
+        f = ca.vertcat(fa, xidot)
+        y = ca.vertcat(ya, u, e)
+        states = tuple(ac.states) + self.integrator_names
+        outputs = tuple(ac.outputs) + tuple(f"{n}_cmd" for n in ac.controls) + tuple(
+            f"e_{k}" for k in reg.regulated
+        )
+        prm = dict(reg.params)
+        if steady:
+            prm["altitude"] = reg.altitude
+        nominal = ac.param_vector({k: v for k, v in prm.items() if k in ac.index_p})
+        fn_f = ca.Function("f", [x, zref, p], [f])
+        fn_y = ca.Function("y", [x, zref, p], [y])
+        names = (states, self.controls, ac.params, outputs)
+        return System(
+            states=states, controls=self.controls, params=ac.params, outputs=outputs,
+            nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zref, p_sym=p,
+            f_expr=f, y_expr=y, steady=steady,
+            numpy_equations=_numpy_equations(fn_f, fn_y, names),
+        )  # fmt: skip
+
+    # -- equilibria --------------------------------------------------------------------------
+    def _reduced(self):
+        """Indices of the closed-loop states without the ignorable heading."""
+        s = self.steady
+        return [i for i, n in enumerate(s.states) if n != "psi"]
+
+    def equilibrium(
+        self,
+        references: Mapping[str, float] | None = None,
+        params: Mapping[str, float] | None = None,
+        guess: np.ndarray | None = None,
+        *,
+        tol: float = 1e-12,
+        max_iter: int = 50,
+    ) -> ClosedLoopEquilibrium:
+        """The closed-loop equilibrium at set points ``references`` (Newton, exact Jacobian).
+
+        The first guess (default) is the scheduled equilibrium ``x*(w)`` with zero
+        integrators; the heading stays at the design heading (ignorable).
+
+        Raises
+        ------
+        ConvergenceError
+            If Newton does not converge.
+        """
+        s = self.steady
+        reg = self.regulator
+        zr = reg.reference_vector(references)
+        p = s.param_vector(params)
+        if guess is None:
+            w = self._w(zr, p)
+            x = np.concatenate([reg.scheduled(w)["x"], np.zeros(reg.r)])
+        else:
+            x = np.asarray(guess, dtype=float).copy()
+        keep = self._reduced()
+        scale = np.array([self._xscale(n) for n in s.states])[keep]
+        for it in range(max_iter):
+            f, A, _ = s.jacobians(x, zr, p)
+            fk = f[keep]
+            Ak = A[np.ix_(keep, keep)]
+            dx = np.linalg.lstsq(Ak, -fk, rcond=None)[0]
+            step = np.max(np.abs(dx / scale))
+            if step > 0.5:
+                dx *= 0.5 / step
+            x[keep] += dx
+            if step < tol:
+                break
+        else:
+            raise ConvergenceError(
+                f"closed-loop equilibrium: Newton did not converge at {dict(zip(self.controls, zr))}"
+            )
+        return self._equilibrium_result(x, zr, p, it + 1)
+
+    def _w(self, zr, p) -> float:
+        reg = self.regulator
+        if reg.schedule_kind == "setpoint":
+            return float(zr[reg.regulated.index(reg.schedule_variable)])
+        return float(p[self.steady.index_p[reg.schedule_variable]])
+
+    def _xscale(self, n: str) -> float:
+        if n.startswith("xi_"):
+            return 1.0
+        return {"u": 100.0, "v": 100.0, "w": 100.0}.get(n, 1.0)
+
+    def jacobian(self, x, references=None, params=None) -> np.ndarray:
+        """Closed-loop Jacobian ``A_cl`` without the heading (states x states)."""
+        s = self.steady
+        zr = references if isinstance(references, np.ndarray) else self.regulator.reference_vector(
+            references
+        )
+        p = params if isinstance(params, np.ndarray) else s.param_vector(params)
+        keep = self._reduced()
+        return s.jacobians(x, zr, p)[1][np.ix_(keep, keep)]
+
+    def _equilibrium_result(self, x, zr, p, iterations) -> ClosedLoopEquilibrium:
+        s = self.steady
+        reg = self.regulator
+        keep = self._reduced()
+        f, A, _ = s.jacobians(x, zr, p)
+        Acl = A[np.ix_(keep, keep)]
+        ev = np.linalg.eigvals(Acl)
+        ev = ev[np.argsort(-ev.real, kind="stable")]
+        y = s.output_vector(x, zr, p)
+        out = dict(zip(s.outputs, y.tolist(), strict=True))
+        cmds = {n: out[f"{n}_cmd"] for n in reg.free}
+        within = all(reg.limits[n][0] - 1e-12 <= v <= reg.limits[n][1] + 1e-12
+                     for n, v in cmds.items())  # fmt: skip
+        return ClosedLoopEquilibrium(
+            x=x.copy(), references=dict(zip(self.controls, zr.tolist(), strict=True)),
+            p=p.copy(), eigenvalues=ev, stable=bool(np.all(ev.real < 0)), commands=cmds,
+            within_limits=within, outputs=out, residual=float(np.max(np.abs(f[keep]))),
+            iterations=iterations, states=s.states,
+        )  # fmt: skip
+
+    # -- simulation --------------------------------------------------------------------------
+    def sim_state(self, eq: ClosedLoopEquilibrium, altitude: float | None = None) -> np.ndarray:
+        """Simulation state (aircraft + integrators) at a closed-loop equilibrium."""
+        from upsetlab.analysis.trim import sim_state_at
+
+        st = self.aircraft.steady
+        nst = st.nx
+        xa = eq.x[:nst]
+        u = self.aircraft.steady.vector(
+            "u", {n: eq.outputs[f"{n}_cmd"] for n in self.aircraft.controls}
+        )
+        pa = eq.p.copy()
+        if altitude is not None:
+            pa[st.index_p["altitude"]] = altitude
+        xs = sim_state_at(self.aircraft, xa, u, pa)
+        return np.concatenate([xs, eq.x[nst:]])
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "name": self.name,
+            "steady_states": list(self.steady.states),
+            "sim_states": list(self.sim.states),
+            "controls": list(self.controls),
+            "outputs": list(self.steady.outputs),
+        }
+
+
+@dataclass
+class ClosedLoopEquilibrium:
+    """An equilibrium of the closed loop: states, commands, eigenvalues of ``A_cl``."""
+
+    x: np.ndarray
+    references: dict[str, float]
+    p: np.ndarray
+    eigenvalues: np.ndarray
+    stable: bool
+    commands: dict[str, float]
+    within_limits: bool
+    outputs: dict[str, float]
+    residual: float
+    iterations: int
+    states: tuple[str, ...] = field(default=(), repr=False)
+
+    @property
+    def state(self) -> dict[str, float]:
+        return dict(zip(self.states, self.x.tolist(), strict=True))
+
+    @property
+    def success(self) -> bool:
+        return self.residual < 1e-8
+
+    def to_dict(self) -> dict[str, Any]:
+        return jsonable({
+            "references": self.references, "state": self.state, "commands": self.commands,
+            "eigenvalues": [[float(e.real), float(e.imag)] for e in self.eigenvalues],
+            "stable": self.stable, "within_limits": self.within_limits,
+            "residual": self.residual, "iterations": self.iterations,
+        })  # fmt: skip
+
+
+def closed_loop(model: CompiledModel, regulator: ScheduledRegulator) -> ClosedLoopModel:
+    """Close ``regulator`` around ``model`` (see :class:`ClosedLoopModel`)."""
+    return ClosedLoopModel(model, regulator)

@@ -1,0 +1,143 @@
+"""GTM with the aileron stuck at +5 deg, V, gamma, psi_dot regulated with thrust, elevator and
+rudder, scheduled over V: the issue's main acceptance case."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from control_cases import REG3, STUCK
+
+from upsetlab.analysis.motions import SteadyMotion
+from upsetlab.analysis.trim import trim
+from upsetlab.bifurcation.trim_branch import continue_trim
+from upsetlab.control import (
+    Failure,
+    closed_loop,
+    continue_closed_loop,
+    design_regulator,
+    load_regulator,
+    schedule_report,
+)
+from upsetlab.errors import InputError
+
+
+def test_schedule_keeps_the_open_loop_envelope(stuck_regulator):
+    reg = stuck_regulator
+    # trims exist (inside the identified range, within limits) from the fold at 92.13 up
+    assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
+    reasons = {e["w"]: e["reason"] for e in reg.excluded}
+    assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
+    assert reasons[85.0].startswith("no trim")
+    # at 90 Newton finds a far-away root (sideslip +21 deg): refused as outside the model
+    assert "identified range" in reasons[90.0]
+    assert reg.free == ("thrust", "elevator", "rudder")
+    assert reg.status == 1 and reg.warnings
+
+
+@pytest.mark.parametrize("V", [95.0, 97.5, 100.0, 103.3, 111.1, 120.0])
+def test_closed_loop_equilibria_are_the_trims(gtm, stuck_loop, V):
+    # between design points too: the integrators absorb the interpolation error of u*(w)
+    e = stuck_loop.equilibrium({"V": V})
+    tr = trim(gtm, SteadyMotion(V, {"gamma": 0.0, "psi_dot": 0.0}), stuck=STUCK)
+    assert tr.converged and e.residual < 1e-10
+    # 1e-8: both solve the same equations to ~1e-13 scaled; states in rad and ft/s
+    np.testing.assert_allclose(e.x[:9], tr.x, rtol=0, atol=1e-8)
+    for n in ("thrust", "elevator", "rudder"):
+        assert e.commands[n] == pytest.approx(tr.controls[n], abs=1e-8)
+    assert e.outputs["V"] == pytest.approx(V, abs=1e-9)
+
+
+def test_closed_loop_is_stable_over_the_schedule(stuck_loop):
+    rep = schedule_report(stuck_loop)  # design points and midpoints
+    assert rep.converged.all() and rep.within_limits.all()
+    assert rep.stable.all()
+    # slowest closed-loop mode: -0.81 .. -1.32 1/s on the current gtm; the margin 0.3 is
+    # what "stable" means here with room for the model rebuild
+    assert rep.max_real.max() < -0.3
+
+
+def _open_loop_fold(gtm):
+    br = continue_trim(gtm, SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0}), "V",
+                       (80.0, 120.0), stuck=STUCK, direction=-1)  # fmt: skip
+    folds = [sp for sp in br.special_points if sp.kind == "fold"]
+    assert folds
+    return folds[0]
+
+
+def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
+    fold = _open_loop_fold(gtm)
+    assert fold.diagnosis["primary"] == "transmission-zero-at-origin"
+    # any gains: the default weights and a very different weighting
+    other = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0, 120.0]),
+                             failure=Failure(stuck=STUCK),
+                             weights={"integral_time": 8.0, "control": 0.1, "angle": 1.0})  # fmt: skip
+    for reg in (stuck_regulator, other):
+        cl = closed_loop(gtm, reg)
+        br = continue_closed_loop(cl, "V", (85.0, 120.0), start=100.0, direction=-1)
+        folds = [sp for sp in br.special_points if sp["kind"] == "fold"]
+        assert len(folds) == 1
+        # same equations, same point: located to the continuation's 1e-10 tolerance
+        assert folds[0]["mu"] == pytest.approx(fold.mu, rel=1e-8)
+        # the slowest closed-loop eigenvalue is zero there (J singular -> A_cl singular)
+        assert abs(complex(*folds[0]["slowest"])) < 1e-8
+        # det A_cl = det J det Ki at every point of the branch (column operations, exact)
+        ratio = br.det_ratio
+        np.testing.assert_allclose(ratio, 1.0, rtol=1e-7)
+        # one real eigenvalue crosses zero there: det A_cl changes sign once along the branch
+        assert np.count_nonzero(np.diff(np.sign(br.det_cl))) == 1
+        assert np.min(np.abs(br.slowest)) < 0.01
+        assert br.stable[br.mu > 95.0].all()
+
+
+def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
+    from upsetlab.sim.simulate import simulate
+
+    e = stuck_loop.equilibrium({"V": 100.0})
+    x0 = stuck_loop.sim_state(e)
+    # the closed loop starts in equilibrium in the simulation system too
+    assert np.max(np.abs(stuck_loop.sim.f(x0, [100.0, 0.0, 0.0]))) < 1e-10
+    ref = (np.array([0.0, 1.0, 1.0001, 40.0]), np.array([100.0, 100.0, 105.0, 105.0]))
+    r = simulate(stuck_loop, x0, {"V_ref": ref}, 40.0, dt=0.01)
+    ch, t = r.channels, r.time
+    assert r.stop_reason == "end time reached"
+    # 1 % of V*: the overshoot stays inside it all along, and after 10 s everything does
+    assert ch["V"].max() < 1.01 * 105.0
+    late = t > 11.0
+    assert np.all(np.abs(ch["V"][late] - 105.0) < 0.01 * 105.0)
+    # gamma* = psi_dot* = 0: "1 %" read as 0.01 rad and 0.01 rad/s
+    assert np.all(np.abs(ch["gamma"][late]) < 0.01)
+    assert np.all(np.abs(ch["psi_dot"][late]) < 0.01)
+    assert abs(ch["V"][-1] - 105.0) < 1e-4
+    # the step saturates thrust (30.63 lbf) for a while: the anti-windup lets it recover
+    assert ch["thrust_cmd"].max() > 30.63
+
+
+def test_regulator_round_trips_through_yaml_and_mat(tmp_path, stuck_regulator):
+    from scipy.io import loadmat
+
+    p = stuck_regulator.save(tmp_path / "ctrl.yaml")
+    back = load_regulator(p)
+    for k in ("w", "x_star", "u_star", "Kx", "Ki"):
+        np.testing.assert_array_equal(getattr(back, k), getattr(stuck_regulator, k))
+    assert back.regulated == stuck_regulator.regulated
+    assert back.failure == stuck_regulator.failure
+    assert back.scheduled(101.3)["Kx"] == pytest.approx(stuck_regulator.scheduled(101.3)["Kx"])
+    m = loadmat(stuck_regulator.save_mat(tmp_path / "ctrl.mat"))
+    np.testing.assert_array_equal(m["Kx"], stuck_regulator.Kx)
+    np.testing.assert_array_equal(m["w"].ravel(), stuck_regulator.w)
+
+
+def test_bad_input_is_refused(gtm):
+    with pytest.raises(InputError, match="free effector"):
+        design_regulator(gtm, {"V": 100.0, "gamma": 0.0}, ("V", [100.0]),
+                         failure=Failure(stuck=STUCK))  # fmt: skip
+    with pytest.raises(InputError, match="schedule"):
+        design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
+    with pytest.raises(InputError, match="no value admits"):
+        with pytest.warns(UserWarning):
+            design_regulator(gtm, REG3, ("V", [70.0, 80.0]), failure=Failure(stuck=STUCK))
+    with pytest.raises(InputError, match="weakened"):
+        Failure(weakened={"elevator": 1.5})
+    assert math.isfinite(Failure(lost=["rudder"]).model_params()["rudder.effectiveness"])
