@@ -4,12 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from upsetlab.catalog import load_model
 from control_cases import REG3, STUCK
 
+from upsetlab.catalog import load_model
 from upsetlab.control import Failure, closed_loop, design_regulator
-
 
 
 @pytest.fixture(scope="session")

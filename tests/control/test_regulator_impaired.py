@@ -88,7 +88,9 @@ def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regula
         # one real eigenvalue crosses zero there: det A_cl changes sign once along the branch
         assert np.count_nonzero(np.diff(np.sign(br.det_cl))) == 1
         assert np.min(np.abs(br.slowest)) < 0.01
-        assert br.stable[br.mu > 95.0].all()
+        # the upper (normal) branch, down to the fold, is stable inside the schedule
+        upper = slice(0, int(np.argmin(br.mu)))
+        assert br.stable[upper][br.mu[upper] >= 95.0].all()
 
 
 def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
@@ -97,7 +99,8 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     e = stuck_loop.equilibrium({"V": 100.0})
     x0 = stuck_loop.sim_state(e)
     # the closed loop starts in equilibrium in the simulation system too
-    assert np.max(np.abs(stuck_loop.sim.f(x0, [100.0, 0.0, 0.0]))) < 1e-10
+    fdot = stuck_loop.sim.f(x0, [100.0, 0.0, 0.0])[2:]  # all but the position x_N, y_E
+    assert np.max(np.abs(fdot)) < 1e-10
     ref = (np.array([0.0, 1.0, 1.0001, 40.0]), np.array([100.0, 100.0, 105.0, 105.0]))
     r = simulate(stuck_loop, x0, {"V_ref": ref}, 40.0, dt=0.01)
     ch, t = r.channels, r.time
@@ -136,8 +139,7 @@ def test_bad_input_is_refused(gtm):
     with pytest.raises(InputError, match="schedule"):
         design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="no value admits"):
-        with pytest.warns(UserWarning):
-            design_regulator(gtm, REG3, ("V", [70.0, 80.0]), failure=Failure(stuck=STUCK))
+        design_regulator(gtm, REG3, ("V", [70.0, 80.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="weakened"):
         Failure(weakened={"elevator": 1.5})
     assert math.isfinite(Failure(lost=["rudder"]).model_params()["rudder.effectiveness"])

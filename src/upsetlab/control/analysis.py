@@ -278,8 +278,11 @@ def _assemble(cl, br, parameter, kind, idx, keep, zr, p, elapsed) -> ClosedLoopB
         J = np.block([[A[np.ix_(k8, k8)], B[np.ix_(k8, free_idx)]],
                       [C[np.ix_(reg_idx, k8)], D[np.ix_(reg_idx, free_idx)]]])  # fmt: skip
         dJ[i] = np.linalg.det(J)
-        wv = float(z[reg.regulated.index(reg.schedule_variable)]) if (
-            reg.schedule_kind == "setpoint") else float(q[s.index_p[reg.schedule_variable]])
+        wv = (
+            float(z[reg.regulated.index(reg.schedule_variable)])
+            if (reg.schedule_kind == "setpoint")
+            else float(q[s.index_p[reg.schedule_variable]])
+        )
         if reg.method == "lqi":
             dK[i] = np.linalg.det(reg.scheduled(wv)["Ki"])
         else:

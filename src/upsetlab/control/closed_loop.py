@@ -175,8 +175,10 @@ class ClosedLoopModel:
         f = ca.vertcat(fa, xidot)
         y = ca.vertcat(ya, u, e)
         states = tuple(ac.states) + self.integrator_names
-        outputs = tuple(ac.outputs) + tuple(f"{n}_cmd" for n in ac.controls) + tuple(
-            f"e_{k}" for k in reg.regulated
+        outputs = (
+            tuple(ac.outputs)
+            + tuple(f"{n}_cmd" for n in ac.controls)
+            + tuple(f"e_{k}" for k in reg.regulated)
         )
         prm = dict(reg.params)
         if steady:
@@ -259,8 +261,10 @@ class ClosedLoopModel:
     def jacobian(self, x, references=None, params=None) -> np.ndarray:
         """Closed-loop Jacobian ``A_cl`` without the heading (states x states)."""
         s = self.steady
-        zr = references if isinstance(references, np.ndarray) else self.regulator.reference_vector(
+        zr = (
             references
+            if isinstance(references, np.ndarray)
+            else self.regulator.reference_vector(references)
         )
         p = params if isinstance(params, np.ndarray) else s.param_vector(params)
         keep = self._reduced()

@@ -365,7 +365,7 @@ def _design_point(model, eq, tr, wv, wts, method, ndi_bandwidth) -> dict[str, An
         Q, R = lqi_weights(eq, V, wts)
         Kx, Ki, E = lqi_gains(A, B, C, D, Q, R)
         Ka = np.hstack([Kx, Ki])
-        Ks = Ka * np.concatenate([xs, np.diag(Q)[len(xs):] ** -0.5])[None, :] / us[:, None]
+        Ks = Ka * np.concatenate([xs, np.diag(Q)[len(xs) :] ** -0.5])[None, :] / us[:, None]
         info.update({"gain_norm": float(np.linalg.norm(Ka, 2)),
                      "gain_norm_scaled": float(np.linalg.norm(Ks, 2)),
                      "closed_loop_eigenvalues": _ev(E),

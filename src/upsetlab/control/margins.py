@@ -72,8 +72,10 @@ def regulator_margins(
         raise InputError("margins: only the LQI law has a state-space gain to break loops on")
     res = []
     s = model.steady
-    p = s.param_vector({k: v for k, v in regulator.params.items() if k in s.index_p} | {
-        "altitude": regulator.altitude})
+    p = s.param_vector(
+        {k: v for k, v in regulator.params.items() if k in s.index_p}
+        | {"altitude": regulator.altitude}
+    )
     for i, w in enumerate(regulator.w):
         x, u = regulator.x_star[i], regulator.u_star[i]
         pi = p.copy()
