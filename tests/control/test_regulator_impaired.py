@@ -70,9 +70,9 @@ def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regula
     fold = _open_loop_fold(gtm)
     assert fold.diagnosis["primary"] == "transmission-zero-at-origin"
     # any gains: the default weights and a very different weighting
+    heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
     other = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0, 120.0]),
-                             failure=Failure(stuck=STUCK),
-                             weights={"integral_time": 8.0, "control": 0.1, "angle": 1.0})  # fmt: skip
+                             failure=Failure(stuck=STUCK), weights=heavy)  # fmt: skip
     for reg in (stuck_regulator, other):
         cl = closed_loop(gtm, reg)
         br = continue_closed_loop(cl, "V", (85.0, 120.0), start=100.0, direction=-1)

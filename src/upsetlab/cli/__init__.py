@@ -27,7 +27,7 @@ app = typer.Typer(
 )
 
 #: Command-group modules, in the order their commands appear in ``--help``.
-GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo")
+GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo", "control")
 
 for _name in GROUPS:
     importlib.import_module(f"upsetlab.cli.{_name}").register(app)

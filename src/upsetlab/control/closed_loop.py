@@ -140,7 +140,6 @@ class ClosedLoopModel:
     def _build(self, ac: System, *, steady: bool) -> System:
         reg = self.regulator
         r = reg.r
-        st = self.aircraft.steady
         x = ca.SX.sym("x", ac.nx + r)
         zref = ca.SX.sym("zref", r)
         p = ca.SX.sym("p", ac.n_p)
@@ -230,7 +229,8 @@ class ClosedLoopModel:
             x = np.asarray(guess, dtype=float).copy()
         keep = self._reduced()
         scale = np.array([self._xscale(n) for n in s.states])[keep]
-        for it in range(max_iter):
+        it = 0
+        for it in range(max_iter):  # noqa: B007 - the count is reported
             f, A, _ = s.jacobians(x, zr, p)
             fk = f[keep]
             Ak = A[np.ix_(keep, keep)]
@@ -243,7 +243,8 @@ class ClosedLoopModel:
                 break
         else:
             raise ConvergenceError(
-                f"closed-loop equilibrium: Newton did not converge at {dict(zip(self.controls, zr))}"
+                "closed-loop equilibrium: Newton did not converge at "
+                f"{dict(zip(self.controls, zr.tolist(), strict=True))}"
             )
         return self._equilibrium_result(x, zr, p, it + 1)
 

@@ -358,9 +358,10 @@ def _design_point(model, eq, tr, wv, wts, method, ndi_bandwidth) -> dict[str, An
     sig = d.sigma_J
     cond = float(sig[0] / sig[-1]) if sig[-1] > 0 else math.inf
     V = float(tr.outputs["V"])
+    ev_open = np.linalg.eigvals(A)
     info: dict[str, Any] = {"w": wv, "V": V, "sigma_min_J": float(sig[-1] / sig[0]),
-                            "cond_J": cond, "open_loop_eigenvalues": _ev(np.linalg.eigvals(A)),
-                            "open_loop_stable": bool(np.all(np.linalg.eigvals(A).real < 0))}  # fmt: skip
+                            "cond_J": cond, "open_loop_eigenvalues": _ev(ev_open),
+                            "open_loop_stable": bool(np.all(ev_open.real < 0))}  # fmt: skip
     if method == "lqi":
         Q, R = lqi_weights(eq, V, wts)
         Kx, Ki, E = lqi_gains(A, B, C, D, Q, R)

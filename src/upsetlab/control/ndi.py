@@ -204,7 +204,7 @@ def ndi_point(model, tr, eq, bandwidth: float):
     st = aircraft_structure(model, tr)
     if any(d != 1 for d in st.relative_degrees):
         raise InputError(
-            f"ndi: relative degrees {dict(zip(st.output_names, st.relative_degrees))} are not "
+            f"ndi: relative degrees {dict(zip(st.output_names, st.relative_degrees, strict=True))} are not "
             "all one; the NDI law here inverts first derivatives (use method='lqi')"
         )
     r = len(st.output_names)
