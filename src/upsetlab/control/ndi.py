@@ -203,8 +203,9 @@ def ndi_point(model, tr, eq, bandwidth: float):
     """
     st = aircraft_structure(model, tr)
     if any(d != 1 for d in st.relative_degrees):
+        degs = dict(zip(st.output_names, st.relative_degrees, strict=True))
         raise InputError(
-            f"ndi: relative degrees {dict(zip(st.output_names, st.relative_degrees, strict=True))} are not "
+            f"ndi: relative degrees {degs} are not "
             "all one; the NDI law here inverts first derivatives (use method='lqi')"
         )
     r = len(st.output_names)
