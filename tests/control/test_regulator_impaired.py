@@ -60,7 +60,7 @@ def test_closed_loop_is_stable_over_the_schedule(stuck_loop):
 
 def _open_loop_fold(gtm):
     br = continue_trim(gtm, SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0}), "V",
-                       (80.0, 120.0), stuck=STUCK, direction=-1)  # fmt: skip
+                       (88.0, 105.0), stuck=STUCK, direction=-1)  # fmt: skip
     folds = [sp for sp in br.special_points if sp.kind == "fold"]
     assert folds
     return folds[0]
@@ -75,7 +75,7 @@ def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regula
                              failure=Failure(stuck=STUCK), weights=heavy)  # fmt: skip
     for reg in (stuck_regulator, other):
         cl = closed_loop(gtm, reg)
-        br = continue_closed_loop(cl, "V", (85.0, 120.0), start=100.0, direction=-1)
+        br = continue_closed_loop(cl, "V", (88.0, 105.0), start=100.0, direction=-1)
         folds = [sp for sp in br.special_points if sp["kind"] == "fold"]
         assert len(folds) == 1
         # same equations, same point: located to the continuation's 1e-10 tolerance

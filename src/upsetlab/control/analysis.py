@@ -462,15 +462,19 @@ def closed_loop_envelope(
         guess = None
         for j in order:
             refs, prm = split({x_name: float(xv[j]), y_name: float(y)})
-            try:
-                e = cl.equilibrium(refs, prm, guess=guess)
-            except Exception:  # noqa: BLE001 - no equilibrium here
+            e = None
+            # the neighbour's equilibrium first, then the scheduled x*(w): the first root
+            # inside the model's identified range counts
+            for g in ([guess] if guess is not None else []) + [None]:
                 try:
-                    e = cl.equilibrium(refs, prm)
-                except Exception:  # noqa: BLE001
+                    cand = cl.equilibrium(refs, prm, guess=g)
+                except Exception:  # noqa: BLE001 - no equilibrium from this guess
                     continue
-            if any(not lo - 1e-9 <= e.outputs[k] <= hi + 1e-9 for k, (lo, hi) in box.items()
-                   if k in e.outputs):  # fmt: skip
+                if all(lo - 1e-9 <= cand.outputs[k] <= hi + 1e-9 for k, (lo, hi) in box.items()
+                       if k in cand.outputs):  # fmt: skip
+                    e = cand
+                    break
+            if e is None:
                 continue
             guess = e.x
             mr[i, j] = float(np.max(e.eigenvalues.real))

@@ -161,17 +161,35 @@ def _reduced_symbols(model: CompiledModel, free: Sequence[str], x9, u_full, p):
     return y, v, f8, out
 
 
-def aircraft_structure(model: CompiledModel, trim_result, *, tol: float = 1e-9):
-    """Relative degrees, decoupling matrix and zero dynamics of a trim's regulated outputs."""
+def aircraft_structure(
+    model: CompiledModel,
+    trim_result=None,
+    *,
+    point=None,
+    free: Sequence[str] | None = None,
+    regulated: Sequence[str] | None = None,
+    tol: float = 1e-9,
+) -> InversionStructure:
+    """Relative degrees, decoupling matrix and zero dynamics of regulated outputs at a trim.
+
+    Give a :class:`~upsetlab.analysis.trim.TrimResult`, or ``point=(x, u, p)`` of the steady
+    system with ``free`` and ``regulated`` (e.g. a special point of a trim branch).
+    """
     s = model.steady
-    free = tuple(trim_result.free)
-    reg = tuple(trim_result.regulated)
-    x9, u, p = trim_result.point
+    if trim_result is not None:
+        free = tuple(trim_result.free)
+        reg = tuple(trim_result.regulated)
+        x9, u, p = trim_result.point
+    else:
+        if point is None or free is None or regulated is None:
+            raise InputError("aircraft_structure: give a trim result or point, free, regulated")
+        x9, u, p = (np.asarray(v, dtype=float) for v in point)
+        free, reg = tuple(free), tuple(regulated)
     y, v, f8, out = _reduced_symbols(model, free, x9, u, p)
     h = ca.vertcat(*[out[s.index_y[k]] for k in reg])
     x0 = np.array([x9[s.index_x[n]] for n in UNKNOWN_STATES])
     u0 = np.array([u[s.index_u[n]] for n in free])
-    V = float(trim_result.outputs["V"])
+    V = float(np.linalg.norm(x0[5:8]))
     xsc = np.array([0.2, 0.2, 0.3, 0.3, 0.3, 0.1 * V, 0.1 * V, 0.1 * V])
     eff = {e.name: e for e in model.spec.effectors}
     usc = np.array([eff[n].max - eff[n].min for n in free])
