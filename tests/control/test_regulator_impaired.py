@@ -143,3 +143,25 @@ def test_bad_input_is_refused(gtm):
     with pytest.raises(InputError, match="weakened"):
         Failure(weakened={"elevator": 1.5})
     assert math.isfinite(Failure(lost=["rudder"]).model_params()["rudder.effectiveness"])
+
+
+def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_regulator):
+    import dataclasses
+
+    from upsetlab.sim.simulate import simulate
+
+    ref = (np.array([0.0, 1.0, 1.0001, 30.0]), np.array([100.0, 100.0, 110.0, 110.0]))
+    peaks = {}
+    for tt in (0.3, 1e9):  # back-calculation on, and in effect off
+        reg = dataclasses.replace(stuck_regulator, antiwindup={"method": "back-calculation",
+                                                               "time_constant": tt})  # fmt: skip
+        cl = closed_loop(gtm, reg)
+        x0 = cl.sim_state(cl.equilibrium({"V": 100.0}))
+        r = simulate(cl, x0, {"V_ref": ref}, 30.0, dt=0.01)
+        ch = r.channels
+        # the 10 % step holds thrust at its 30.63 lbf limit for about half a second
+        assert np.sum(ch["thrust_cmd"] > 30.6304) * 0.01 > 0.3
+        assert abs(ch["V"][-1] - 110.0) < 1e-3
+        peaks[tt] = ch["V"].max() - 110.0
+    # measured: 1.32 ft/s overshoot with back-calculation, 3.13 without
+    assert peaks[0.3] < 0.6 * peaks[1e9]

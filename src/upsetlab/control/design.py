@@ -163,7 +163,7 @@ def design_regulator(
     altitude: float = 0.0,
     method: str = "lqi",
     weights: Mapping[str, Any] | None = None,
-    antiwindup_time: float = 1.0,
+    antiwindup_time: float = 0.3,
     ndi_bandwidth: float | None = None,
 ) -> ScheduledRegulator:
     """Design a gain-scheduled regulator of ``regulate`` over ``schedule``.

@@ -16,18 +16,18 @@ def plot_schedule(regulator, report=None, *, path=None):
     w = regulator.w
     ww = np.linspace(w[0], w[-1], 200)
     ax = axes[0]
-    if regulator.method == "lqi":
-        ks = [p.get("gain_norm_scaled", np.nan) for p in regulator.points]
-        ax.plot(w, ks, "o", label="design points")
-        ax.set_ylabel("scaled gain norm |K| (-)")
     kx = np.array([regulator.scheduled(v)["Kx"] for v in ww])
+    ki = np.array([regulator.scheduled(v)["Ki"] for v in ww])
     for i, n in enumerate(regulator.free):
-        ax2 = ax.twinx() if i == 0 else ax2  # noqa: F821 - created on the first pass
-        ax2.plot(ww, np.linalg.norm(kx[:, i, :], axis=1), lw=1, label=f"|Kx| row {n}")
-    ax2.set_ylabel("|Kx| row (unscaled)")
-    ax2.legend(fontsize=7, loc="upper right")
+        ax.semilogy(ww, np.linalg.norm(np.concatenate([kx[:, i, :], ki[:, i, :]], axis=1),
+                                       axis=1), lw=1.2, label=f"|K| row {n}")  # fmt: skip
+    kd = np.concatenate([regulator.Kx, regulator.Ki], axis=2)
+    for i in range(len(regulator.free)):
+        ax.semilogy(w, np.linalg.norm(kd[:, i, :], axis=1), "k.", ms=5)
+    ax.legend(fontsize=7)
     ax.set_xlabel(regulator.schedule_variable)
-    ax.set_title("gains along the schedule")
+    ax.set_ylabel("gain row norm (internal units)")
+    ax.set_title("gains: spline (lines), design points (dots)")
     ax = axes[1]
     ax.semilogy(w, [p["cond_J"] for p in regulator.points], "o-")
     ax.set_xlabel(regulator.schedule_variable)
@@ -64,7 +64,7 @@ def plot_closed_loop_branch(branch, open_loop=None, *, path=None, variable="thet
     ax.plot(mu, np.where(st, v, np.nan), "b-", label="closed loop, stable")
     ax.plot(mu, np.where(~st, v, np.nan), "r--", label="closed loop, unstable")
     if open_loop is not None:
-        ax.plot(open_loop.mu, open_loop.states[variable], "k:", lw=1, label="open-loop trims")
+        ax.plot(open_loop.mu, open_loop.states[variable], "k:", lw=2, label="open-loop trims")
     for sp in branch.special_points:
         if sp["kind"] in ("fold", "hopf", "saturation"):
             ax.plot(sp["mu"], sp["state"][variable], "ks" if sp["kind"] == "fold" else "k^")
@@ -79,9 +79,10 @@ def plot_closed_loop_branch(branch, open_loop=None, *, path=None, variable="thet
     ax.set_xlabel(branch.parameter)
     ax.set_ylabel("slowest closed-loop eigenvalue (Re)")
     ax = axes[2]
-    ax.plot(mu, branch.det_ratio, ".", ms=3)
+    ax.plot(mu, branch.det_ratio - 1.0, ".", ms=3)
     ax.set_xlabel(branch.parameter)
-    ax.set_ylabel("det A_cl / (det J det Ki)")
+    ax.set_ylabel("det A_cl / (det J det Ki) - 1")
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
     fig.tight_layout()
     if path is not None:
         fig.savefig(path, dpi=110)
