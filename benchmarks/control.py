@@ -69,6 +69,11 @@ def main() -> None:
                                            direction=-1), n=2)  # fmt: skip
     rows.append((f"closed-loop branch V 85..120 ({len(br.mu)} points)", t_cl,
                  f"open-loop branch ({len(ob.mu)} points)", t_ol))  # fmt: skip
+    print(f"closed loop: {br.stop_reason}; open loop: {ob.stop_reason}")
+    print(
+        f"per point: closed loop {1e3 * t_cl / len(br.mu):.1f} ms, open loop (with stability, "
+        f"diagnosis) {1e3 * t_ol / len(ob.mu):.1f} ms"
+    )
     print(f"{'measure':<58} {'time s':>8} {'peer':<32} {'peer s':>8} {'ratio':>6}")
     for a, ta, b, tb in rows:
         print(f"{a:<58} {ta:8.3f} {b:<32} {tb:8.3f} {ta / tb:6.2f}")

@@ -20,6 +20,7 @@ from upsetlab.control import (
     closed_loop_envelope,
     continue_closed_loop,
     design_regulator,
+    regulability,
 )
 
 
@@ -57,6 +58,15 @@ def test_zero_dynamics_not_the_decoupling_matrix_degenerate_at_the_fold(gtm):
     # ... so the decoupling matrix stays regular and one zero-dynamics eigenvalue is at 0
     assert not st.singular and st.condition < 1e3
     assert np.min(np.abs(st.zero_dynamics)) < 1e-6
+    # and a regulator designed there is refused with that diagnosis (Theorem 2.2 fails)
+    from upsetlab.analysis.linear import linearize
+
+    lin = linearize(gtm, x, u, p, outputs=["V", "gamma", "psi_dot"]).without_states(["psi"])
+    lin = lin.select(inputs=["thrust", "elevator", "rudder"])
+    ok, why, d = regulability(lin.A, lin.B, lin.C, lin.D, state_scale=[1, 1, 0.3, 0.3, 0.3,
+                              100, 100, 100], control_scale=[30.6, 0.87, 1.05],
+                              output_scale=[100.0, 1.0, 0.35])  # fmt: skip
+    assert not ok and d.primary == "transmission-zero-at-origin" and "Theorem 2.2" in why
 
 
 def test_closed_loop_branch_meets_saturation_where_the_trims_reach_the_limits(gtm):

@@ -165,3 +165,18 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
         peaks[tt] = ch["V"].max() - 110.0
     # measured: 1.32 ft/s overshoot with back-calculation, 3.13 without
     assert peaks[0.3] < 0.6 * peaks[1e9]
+
+
+def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
+    # the paper's "increasing difficulty to regulate" as numbers along the schedule
+    V = [92.14, 92.2, 92.5, 93.0, 94.0, 96.0, 100.0]
+    reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.1327
+    sig = np.array([p["sigma_min_J"] for p in reg.points])
+    gain = np.array([p["gain_norm_scaled"] for p in reg.points])
+    slow = np.array([p["slowest"] for p in reg.points])
+    # measured: sigma_min(J)/sigma_max 2.1e-5 at 92.14 .. 8.7e-4 at 100; scaled |K| 66 .. 24;
+    # slowest closed-loop eigenvalue -0.088 .. -1.3 1/s
+    assert np.all(np.diff(sig) > 0) and sig[0] < 0.05 * sig[-1]
+    assert np.all(np.diff(gain) < 0) and gain[0] > 2 * gain[-1]
+    assert slow[0] > -0.2 and np.all(slow < 0)

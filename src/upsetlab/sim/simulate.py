@@ -245,7 +245,9 @@ def simulate(
     Parameters
     ----------
     model
-        A compiled model.
+        A compiled model, or any object with ``.sim`` (a :class:`System`), ``.controls`` and
+        ``.name``, such as a closed loop (:class:`upsetlab.control.ClosedLoopModel`; its
+        controls are set points, and the initial state must then be a vector).
     initial
         Initial simulation state: a full vector, or named values (see :func:`initial_state`).
     controls
