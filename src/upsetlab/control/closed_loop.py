@@ -102,8 +102,10 @@ class ClosedLoopModel:
         st = self.aircraft.steady
         if reg.schedule_kind == "setpoint":
             w = zref[reg.regulated.index(reg.schedule_variable)]
-        else:
+        elif reg.schedule_variable in ac.index_p:
             w = p[ac.index_p[reg.schedule_variable]]
+        else:  # altitude: a parameter of the steady system, a state of the simulation
+            w = x[ac.index_x["h"]]
         sch = reg.symbolic_schedule(w)
         i8 = [ac.index_x[n] for n in UNKNOWN_STATES]
         x8 = ca.vertcat(*[x[i] for i in i8])
