@@ -61,6 +61,9 @@ _LAZY = {
     "mof": "upsetlab.ident.mof",
     "mof_blended": "upsetlab.ident.blended",
     "MOFResult": "upsetlab.ident.mof",
+    "design_regulator": "upsetlab.control.design",
+    "closed_loop": "upsetlab.control.closed_loop",
+    "Failure": "upsetlab.control.failure",
 }
 
 

@@ -25,8 +25,11 @@ from upsetlab.control import (
 
 
 def test_ndi_closed_loop_poles_are_the_zero_dynamics_and_the_output_poles(gtm):
-    reg = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0]), failure=Failure(stuck=STUCK),
-                           method="ndi")  # fmt: skip
+    from upsetlab.errors import UpsetlabWarning
+
+    with pytest.warns(UpsetlabWarning, match="unstable zero dynamics"):
+        reg = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0]),
+                               failure=Failure(stuck=STUCK), method="ndi")  # fmt: skip
     cl = closed_loop(gtm, reg)
     e = cl.equilibrium({"V": 100.0})  # a design point: the inversion is exact to first order
     tr = trim(gtm, SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0}), stuck=STUCK)

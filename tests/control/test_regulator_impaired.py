@@ -105,9 +105,11 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     r = simulate(stuck_loop, x0, {"V_ref": ref}, 40.0, dt=0.01)
     ch, t = r.channels, r.time
     assert r.stop_reason == "end time reached"
-    # 1 % of V*: the overshoot stays inside it all along, and after 10 s everything does
+    # 1 % of V*: the overshoot stays inside it all along, and from 1 s after the step
+    # everything does (measured: V from 0.38 s, psi_dot from 0.35 s, gamma always)
     assert ch["V"].max() < 1.01 * 105.0
-    late = t > 11.0
+    assert np.all(np.abs(ch["gamma"]) < 0.01)
+    late = t > 2.0
     assert np.all(np.abs(ch["V"][late] - 105.0) < 0.01 * 105.0)
     # gamma* = psi_dot* = 0: "1 %" read as 0.01 rad and 0.01 rad/s
     assert np.all(np.abs(ch["gamma"][late]) < 0.01)

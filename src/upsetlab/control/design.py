@@ -291,6 +291,14 @@ def design_regulator(
             f"{len(excluded)} schedule value(s) refused: "
             + "; ".join(f"{name}={e['w']:.6g} ({e['reason'].split(':')[0]})" for e in excluded)
         )
+    if method == "ndi":
+        bad = [p["w"] for p in pts if p.get("zero_dynamics_stable") is False]
+        if bad:
+            warn.append(
+                f"ndi: unstable zero dynamics at {name} = "
+                + ", ".join(f"{v:.6g}" for v in bad)
+                + " (non-minimum phase outputs): the inverted closed loop is unstable there"
+            )
     for w_ in warn:
         warnings.warn(w_, UpsetlabWarning, stacklevel=2)
     sched_w = np.array([p["w"] for p in pts])
