@@ -160,6 +160,11 @@ def register(app: typer.Typer) -> None:
         par = param or ctrl.schedule_variable
         w = ctrl.w
         span = max(w[-1] - w[0], 1e-6)
+        if par != ctrl.schedule_variable and not (from_ and to):
+            raise InputError(
+                f"--param {par}: give --from and --to (the defaults follow the schedule of "
+                f"{ctrl.schedule_variable})"
+            )
         a = quantity(from_, "--from") if from_ else float(w[len(w) // 2])
         b = quantity(to, "--to") if to else float(w[0] - 0.5 * span)
         lo, hi = min(a, b), max(a, b)
