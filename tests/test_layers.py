@@ -10,6 +10,7 @@ only serve type annotations, under ``if TYPE_CHECKING:``, do not count).
 from __future__ import annotations
 
 import ast
+import functools
 from pathlib import Path
 
 import pytest
@@ -21,6 +22,7 @@ ROOT = Path(upsetlab.__file__).parent
 #: Layer of each top-level part; an arrow goes from a higher number to a lower or equal one.
 LAYERS = {
     "errors": 0,
+    "_threads": 0,
     "results": 0,
     "viz": 1,  # presentation helpers over plain result data (duck-typed, imports no analysis)
     "model": 2,
@@ -84,7 +86,12 @@ def _imports(path: Path) -> set[str]:
 
 
 def _graph() -> dict[str, set[str]]:
-    return {_module_name(p): _imports(p) for p in sorted(ROOT.rglob("*.py"))}
+    return dict(_graph_cached(tuple(sorted(ROOT.rglob("*.py")))))
+
+
+@functools.cache
+def _graph_cached(paths: tuple[Path, ...]) -> tuple[tuple[str, frozenset[str]], ...]:
+    return tuple((_module_name(p), frozenset(_imports(p))) for p in paths)
 
 
 def _part(module: str) -> str:
