@@ -128,6 +128,10 @@ def jit_cache(tmp_path_factory):
     folder = tmp_path_factory.mktemp("jitcache")
     mp.setenv("UPSETLAB_CACHE_DIR", str(folder))
     mp.delenv("UPSETLAB_JIT", raising=False)
+    # a library another test loaded in this process must not stand in for this cache folder
+    import upsetlab.sim.jit as jit
+
+    mp.setattr(jit, "_LOADED", {})
     yield folder
     mp.undo()
 
@@ -138,9 +142,10 @@ GTM_U = {"thrust": 5.9, "elevator": (np.array([0.0, 2.0, 4.0, 10.0]),
 
 
 def test_compiled_and_vm_paths_agree_on_a_10_s_run(jit_cache):
+    from upsetlab.model.compiled import compile_model
     from upsetlab.sim import simulate
 
-    model = load_model("gtm")
+    model = compile_model(load_spec("gtm"))  # its own stepper: not one another test warmed
     a = simulate(model, GTM_INIT, GTM_U, 10.0, jit=True)
     b = simulate(model, GTM_INIT, GTM_U, 10.0, jit=False)
     assert a.integrator["path"] == "jit" and b.integrator["path"] == "vm"
