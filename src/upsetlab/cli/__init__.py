@@ -30,7 +30,7 @@ app = typer.Typer(
 #: Command-group modules, in the order their commands appear in ``--help``.
 GROUPS = (
     "models", "simulate", "trim", "continuation", "envelope", "identify", "scenario", "demo",
-    "db",
+    "control", "db",
 )  # fmt: skip
 
 for _name in GROUPS:
