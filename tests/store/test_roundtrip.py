@@ -60,6 +60,26 @@ def results():
             raise ValueError("a is too large")
         return {"y": x + float(np.random.default_rng(seed).normal()), "ok": x > 3}
 
+    from upsetlab.control import (
+        closed_loop,
+        closed_loop_envelope,
+        continue_closed_loop,
+        design_regulator,
+        schedule_report,
+    )
+
+    reg = design_regulator(cm, {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0, "beta": 0.0},
+                           ("V", [90.0, 100.0, 110.0]))  # fmt: skip
+    cl = closed_loop(cm, reg)
+    control = {
+        "regulator": reg,
+        "closed_loop_equilibrium": cl.equilibrium({"V": 100.0}),
+        "closed_loop_branch": continue_closed_loop(cl, "V", (95.0, 105.0), start=100.0),
+        "schedule_report": schedule_report(cl),
+        "closed_loop_envelope": closed_loop_envelope(
+            cl, "V", [95.0, 100.0, 105.0], "gamma", [-0.02, 0.0, 0.02]
+        ),  # fmt: skip
+    }
     sweep = run_sweep(case, Sweep(grid={"a": [1.0, 2.0, 60.0]}, sample={"b": ("normal", 0, 1)},
                                   samples=2, seed=1))  # fmt: skip
     return {
@@ -78,6 +98,7 @@ def results():
         "simulation": sim,
         "scenario_run": run,
         "sweep": sweep,
+        **control,
         "table": table,
     }
 
@@ -90,7 +111,9 @@ def test_every_registered_kind_is_covered(results):
 
 
 KIND_NAMES = ["trim", "linear", "lpv", "branch", "trim_branch", "envelope", "mof",
-              "mof_blended", "simulation", "scenario_run", "sweep", "table"]  # fmt: skip
+              "mof_blended", "simulation", "scenario_run", "sweep", "regulator",
+              "closed_loop_equilibrium", "closed_loop_branch", "schedule_report",
+              "closed_loop_envelope", "table"]  # fmt: skip
 
 
 @pytest.mark.parametrize("kind", KIND_NAMES)
@@ -246,3 +269,15 @@ def test_arrays_are_blobs_not_json(sqlite_url, results, kind):
             "WHERE r.id = :id"), {"id": rid}).one()  # fmt: skip
     eng.dispose()
     assert _float_lists(json.loads(data), []) == [] and size > 0
+
+
+def test_loaded_regulator_schedules_like_the_saved_one(sqlite_url, results):
+    """The schedule splines (not stored: rebuilt from the design points) give the same gains."""
+    reg = results["regulator"]
+    with Store(sqlite_url) as st:
+        back = st.load(st.save(reg))
+    for w in (90.0, 97.3, 110.0):
+        a, b = reg.scheduled(w), back.scheduled(w)
+        assert list(a) == list(b)
+        for k in a:
+            assert_same(np.asarray(a[k]), np.asarray(b[k]), f"scheduled({w})[{k}]")

@@ -13,7 +13,11 @@ Kind: class (fields not stored: live objects, loaded as None)
 * ``simulation``: :class:`upsetlab.sim.simulate.SimulationResult` (``outputs_fn``; the
   outputs are computed once and stored)
 * ``scenario_run``: :class:`upsetlab.scenario.runner.ScenarioResult`
-* ``sweep``: :class:`upsetlab.scenario.sweep.SweepResult` (its table as Parquet)
+* ``sweep``: :class:`upsetlab.scenario.sweep.SweepResult` (its Sweep and its table)
+* ``regulator``: :class:`upsetlab.control.regulator.ScheduledRegulator` (its schedule splines
+  rebuilt by ``__post_init__`` from the stored design points)
+* ``closed_loop_equilibrium``, ``closed_loop_branch``, ``schedule_report``,
+  ``closed_loop_envelope``: the closed-loop analyses of :mod:`upsetlab.control`
 * ``table``: :class:`pandas.DataFrame` (any table)
 
 Aircraft specifications are not results: they go to the models table
@@ -166,6 +170,52 @@ register_kind(
         {"sweep": r.sweep.to_dict(), "sweep_hash": r.sweep_hash, "cases": int(len(r.table))},
         {"scheduler": r.scheduler, "n_workers": int(r.n_workers)},
     ),
+)
+# recovery control (upsetlab.control): the regulator as data and the closed-loop analyses
+register_type("failure", "upsetlab.control.failure:Failure")
+register_kind(
+    "regulator",
+    "upsetlab.control.regulator:ScheduledRegulator",
+    post_init=True,  # rebuilds the splines of the schedule from the stored design points
+    describe=lambda r: Description(
+        r.model,
+        {
+            "regulated": list(r.regulated),
+            "setpoints": dict(r.setpoints),
+            "schedule": r.schedule_variable,
+            "w": [float(v) for v in r.w],
+            "failure": r.failure.to_dict(),
+        },
+        {"method": r.method, "weights": r.weights},
+    ),  # fmt: skip
+)
+register_kind(
+    "closed_loop_equilibrium",
+    "upsetlab.control.closed_loop:ClosedLoopEquilibrium",
+    describe=lambda r: Description(None, {"references": dict(r.references)}, {}),
+)
+register_kind(
+    "closed_loop_branch",
+    "upsetlab.control.analysis:ClosedLoopBranch",
+    describe=lambda r: Description(
+        None,
+        {
+            "parameter": r.parameter,
+            "mu_start": float(r.mu[0]) if r.mu.size else None,
+            "mu_end": float(r.mu[-1]) if r.mu.size else None,
+        },
+        {},
+    ),  # fmt: skip
+)
+register_kind(
+    "schedule_report",
+    "upsetlab.control.analysis:ScheduleReport",
+    describe=lambda r: Description(None, {"variable": r.variable}, {}),
+)
+register_kind(
+    "closed_loop_envelope",
+    "upsetlab.control.analysis:ClosedLoopEnvelope",
+    describe=lambda r: Description(None, {"x": r.x_name, "y": r.y_name}, {}),
 )
 register_kind(
     "table",
