@@ -7,7 +7,19 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import Altitude, DebugOpt, JsonOpt, Stuck, echo_json, quantity
+from upsetlab.cli.common import (
+    Altitude,
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    Stuck,
+    TagOpt,
+    echo_json,
+    quantity,
+    save_results,
+    store_models,
+)
 from upsetlab.errors import InputError
 
 
@@ -65,6 +77,9 @@ def register(app: typer.Typer) -> None:
         method: Annotated[str, typer.Option("--method", help="lqi or ndi")] = "lqi",
         out: Annotated[Path | None, typer.Option("--out", help="Controller file (YAML).")] = None,
         mat: Annotated[Path | None, typer.Option("--mat", help="Also write a .mat file.")] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -73,6 +88,10 @@ def register(app: typer.Typer) -> None:
         from upsetlab.control import Failure, design_regulator
         from upsetlab.modifications import parse_assignments
 
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug", "load_model", "Failure",
+                             "design_regulator", "parse_assignments")}  # fmt: skip
+        store_models(db)
         name, values = _schedule(schedule)
         reg: dict[str, float] = {}
         for item in (s.strip() for s in regulate.split(",")):
@@ -98,6 +117,7 @@ def register(app: typer.Typer) -> None:
         cm = load_model(model)
         ctrl = design_regulator(cm, reg, (name, values), failure=failure, method=method,
                                 altitude=quantity(altitude, "--altitude") or 0.0)  # fmt: skip
+        save_results(save, tag, db, [ctrl], model=model, spec=cm.spec, inputs=opts)
         if out is not None:
             ctrl.save(out)
         if mat is not None:
@@ -138,6 +158,9 @@ def register(app: typer.Typer) -> None:
         plot: Annotated[
             Path | None, typer.Option("--plot", help="PNG prefix: PREFIX_schedule.png, ...")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -153,6 +176,7 @@ def register(app: typer.Typer) -> None:
             schedule_report,
         )
 
+        store_models(db)
         ctrl = load_regulator(controller)
         cm = load_model(ctrl.model)
         cl = closed_loop(cm, ctrl)
@@ -174,6 +198,9 @@ def register(app: typer.Typer) -> None:
             yname, yvals = _schedule(envelope)
             xv = np.linspace(w[0] - 0.2 * span, w[-1], 9)
             env = closed_loop_envelope(cl, ctrl.schedule_variable, xv, yname, yvals)
+        save_results(save, tag, db, [ctrl, rep, br, env], model=ctrl.model, spec=cm.spec,
+                     inputs={"controller": str(controller), "param": par, "from": a, "to": b,
+                             "envelope": envelope})  # fmt: skip
         if plot is not None:
             from upsetlab.control.plots import plot_closed_loop_branch, plot_schedule
 

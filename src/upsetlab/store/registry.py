@@ -9,10 +9,10 @@ function, the continuation problem) are not data and are dropped; they come back
 
 Classes are named by ``"module:QualName"`` so that a kind is imported only when an object of
 it is saved or loaded (saving a branch does not import CasADi). Other parts plug in the same
-way (a controller kind registers itself from its own package)::
+way (a new result class registers itself from its own package)::
 
     from upsetlab.store.registry import Description, register_kind
-    register_kind("controller", "upsetlab.control.design:Controller", drop=("model",),
+    register_kind("controller", "upsetlab.mypart.results:MyResult", drop=("model",),
                   describe=lambda c: Description(c.model_name, {...}, {...}))
 
 (a class object works as well as its path).
