@@ -12,7 +12,7 @@ it is saved or loaded (saving a branch does not import CasADi). Other parts plug
 way (a new result class registers itself from its own package)::
 
     from upsetlab.store.registry import Description, register_kind
-    register_kind("controller", "upsetlab.mypart.results:MyResult", drop=("model",),
+    register_kind("my_result", "upsetlab.mypart.results:MyResult", drop=("model",),
                   describe=lambda c: Description(c.model_name, {...}, {...}))
 
 (a class object works as well as its path).
