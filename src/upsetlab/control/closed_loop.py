@@ -354,5 +354,19 @@ class ClosedLoopEquilibrium:
 
 
 def closed_loop(model: CompiledModel, regulator: ScheduledRegulator) -> ClosedLoopModel:
-    """Close ``regulator`` around ``model`` (see :class:`ClosedLoopModel`)."""
+    """Close ``regulator`` around ``model`` (see :class:`ClosedLoopModel`).
+
+    Parameters
+    ----------
+    model
+        The compiled aircraft the regulator was designed for (with its failure applied).
+    regulator
+        A scheduled regulator from :func:`upsetlab.control.design_regulator`.
+
+    Returns
+    -------
+    ClosedLoopModel
+        A compiled system of the same kind as the aircraft's (``.steady``, ``.sim``), inputs
+        the set points.
+    """
     return ClosedLoopModel(model, regulator)
