@@ -1,0 +1,1 @@
+"""Exchange with other tools: DAVE-ML, C code, FMUs, MATLAB/Simulink."""

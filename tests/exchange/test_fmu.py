@@ -1,0 +1,98 @@
+"""FMUs of the F-16: FMPy validates them and simulates them as upsetlab does."""
+
+from __future__ import annotations
+
+import zipfile
+
+import numpy as np
+import pytest
+
+fmpy = pytest.importorskip("fmpy")
+
+from fmpy import read_model_description, simulate_fmu  # noqa: E402
+from fmpy.validation import validate_fmu  # noqa: E402
+
+from upsetlab.exchange.fmu import export_fmu  # noqa: E402
+from upsetlab.sim import simulate  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def fmus(f16, f16_start, tmp_path_factory):
+    d = tmp_path_factory.mktemp("fmu")
+    x0, u0 = f16_start
+    binary = export_fmu(f16.sim, d / "f16.fmu", x0=x0, u0=u0, cs_step=0.01)
+    source = export_fmu(f16.sim, d / "f16_source.fmu", x0=x0, u0=u0, kind="source")
+    return binary, source
+
+
+def test_both_fmus_pass_fmpy_validation(fmus):
+    binary, source = fmus
+    assert validate_fmu(str(binary.path)) == []
+    assert validate_fmu(str(source.path)) == []
+    names = zipfile.ZipFile(source.path).namelist()
+    assert not any(n.startswith("binaries/") for n in names)
+    assert "binaries/linux64/f16.so" in zipfile.ZipFile(binary.path).namelist()
+    md = read_model_description(str(binary.path))
+    assert md.modelExchange is not None and md.coSimulation is not None
+    causal = {v.name: v.causality for v in md.modelVariables}
+    assert causal["elevator"] == "input" and causal["mass"] == "parameter"
+    assert causal["alpha"] == "output" and causal["theta"] == "output"
+
+
+def test_cosimulation_rk4_equals_upsetlab_rk4(f16, f16_start, fmus):
+    """Co-simulation (RK4 inside the FMU, one substep per 0.01 s) vs upsetlab's RK4, dt 0.01."""
+    binary, _ = fmus
+    x0, u0 = f16_start
+    s = f16.sim
+    controls = {**u0, "elevator": -0.05}  # a step at t = 0: the aircraft pitches
+    res = simulate_fmu(str(binary.path), fmi_type="CoSimulation", stop_time=3.0,
+                       output_interval=0.01, step_size=0.01, start_values={"elevator": -0.05},
+                       output=list(s.states))  # fmt: skip
+    ours = simulate(f16, x0, controls, 3.0, dt=0.01, stop_at_ground=False)
+    assert np.allclose(res["time"], ours.time[: len(res)], atol=1e-12)
+    err = max(np.max(np.abs(res[n] - ours.channels[n][: len(res)])) for n in s.states)
+    moved = abs(ours.channels["theta"][-1] - x0["theta"])
+    assert moved > 0.01  # a real motion was compared
+    # acceptance 1e-9 (states up to ~1e4 ft: the same RK4 in C and in CasADi)
+    assert err < 1e-9, err
+
+
+def test_model_exchange_euler_equals_explicit_euler(f16, f16_start, fmus):
+    """Model Exchange with FMPy's fixed-step Euler vs explicit Euler over System.f."""
+    binary, _ = fmus
+    x0, u0 = f16_start
+    s = f16.sim
+    h, n = 0.005, 200
+    res = simulate_fmu(str(binary.path), fmi_type="ModelExchange", solver="Euler",
+                       step_size=h, output_interval=h, stop_time=h * n,
+                       output=list(s.states))  # fmt: skip
+    x = s.vector("x", x0)
+    u = s.vector("u", u0)
+    traj = [x.copy()]
+    for _ in range(n):
+        x = x + h * s.f(x, u)
+        traj.append(x.copy())
+    traj = np.array(traj)
+    k = min(len(res), len(traj))
+    err = max(np.max(np.abs(res[name][:k] - traj[:k, i])) for i, name in enumerate(s.states))
+    assert k == n + 1
+    assert err < 1e-9, err
+
+
+def test_fmu_outputs_are_the_air_data(f16, f16_start, fmus):
+    binary, _ = fmus
+    x0, u0 = f16_start
+    res = simulate_fmu(str(binary.path), fmi_type="CoSimulation", stop_time=0.0,
+                       output_interval=0.01, output=["alpha", "V", "qbar", "mach"])  # fmt: skip
+    y = f16.sim.outputs_of(f16.sim.vector("x", x0), f16.sim.vector("u", u0))
+    for n in ("alpha", "V", "qbar", "mach"):
+        assert abs(res[n][0] - y[n]) <= 1e-12 * (1.0 + abs(y[n])), n
+
+
+def test_bad_kind_and_wrong_start_vector(f16, tmp_path):
+    from upsetlab.errors import InputError
+
+    with pytest.raises(InputError, match="kind"):
+        export_fmu(f16.sim, tmp_path / "a.fmu", kind="zip")
+    with pytest.raises(InputError, match="x0"):
+        export_fmu(f16.sim, tmp_path / "a.fmu", x0=[1.0, 2.0])
