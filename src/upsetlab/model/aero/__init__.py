@@ -11,15 +11,21 @@ from pydantic import Field
 
 from upsetlab.model.aero.blended import BlendedPolynomialComponent
 from upsetlab.model.aero.components import Monomial, PolynomialComponent, TableComponent
+from upsetlab.model.aero.expression import ExpressionComponent
 
 Component = Annotated[
-    PolynomialComponent | TableComponent | BlendedPolynomialComponent, Field(discriminator="kind")
+    PolynomialComponent | TableComponent | BlendedPolynomialComponent | ExpressionComponent,
+    Field(discriminator="kind"),
 ]
 
 COMPONENT_KINDS: dict[str, type] = {
     "polynomial": PolynomialComponent,
     "table": TableComponent,
     "blended": BlendedPolynomialComponent,
+    "expression": ExpressionComponent,
 }
 
-__all__ = ["COMPONENT_KINDS", "Component", "Monomial", "PolynomialComponent", "TableComponent"]
+__all__ = [
+    "COMPONENT_KINDS", "Component", "ExpressionComponent", "Monomial", "PolynomialComponent",
+    "TableComponent",
+]  # fmt: skip
