@@ -20,7 +20,7 @@ from upsetlab.sim import simulate  # noqa: E402
 def fmus(f16, f16_start, tmp_path_factory):
     d = tmp_path_factory.mktemp("fmu")
     x0, u0 = f16_start
-    binary = export_fmu(f16.sim, d / "f16.fmu", x0=x0, u0=u0, cs_step=0.01)
+    binary = export_fmu(f16.sim, d / "f16.fmu", x0=x0, u0=u0, cs_step=0.01, opt="-O0")
     source = export_fmu(f16.sim, d / "f16_source.fmu", x0=x0, u0=u0, kind="source")
     return binary, source
 

@@ -312,9 +312,15 @@ def compiler() -> str:
     raise InputError("C compiler: none of cc, gcc, clang is on PATH (needed to build C code)")
 
 
-def compile_shared(sources: Sequence[Path], output: Path, include: Sequence[Path] = ()) -> Path:
-    """Compile C sources into a shared library with the system compiler (``-O1 -fPIC``)."""
-    cmd = [compiler(), "-O1", "-fPIC", "-shared", "-std=c99", "-o", str(output)]
+def compile_shared(
+    sources: Sequence[Path], output: Path, include: Sequence[Path] = (), opt: str = "-O1"
+) -> Path:
+    """Compile C sources into a shared library with the system compiler (``opt -fPIC``).
+
+    ``opt`` is the optimization flag (``-O0`` compiles the large Jacobian code about 3x faster;
+    the numbers are the same: no fast-math at any level).
+    """
+    cmd = [compiler(), opt, "-fPIC", "-shared", "-std=c99", "-o", str(output)]
     cmd += [f"-I{d}" for d in include] + [str(s) for s in sources] + ["-lm"]
     run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode != 0:
@@ -322,9 +328,11 @@ def compile_shared(sources: Sequence[Path], output: Path, include: Sequence[Path
     return output
 
 
-def compile_program(sources: Sequence[Path], output: Path, include: Sequence[Path] = ()) -> Path:
+def compile_program(
+    sources: Sequence[Path], output: Path, include: Sequence[Path] = (), opt: str = "-O1"
+) -> Path:
     """Compile C sources into an executable with the system compiler."""
-    cmd = [compiler(), "-O1", "-std=c99", "-o", str(output)]
+    cmd = [compiler(), opt, "-std=c99", "-o", str(output)]
     cmd += [f"-I{d}" for d in include] + [str(s) for s in sources] + ["-lm"]
     run = subprocess.run(cmd, capture_output=True, text=True)
     if run.returncode != 0:

@@ -223,6 +223,7 @@ def export_fmu(
     kind: str = "binary",
     cs_step: float = 0.01,
     description: str = "",
+    opt: str = "-O1",
 ) -> FMUResult:
     """Write an FMI 2.0 FMU (Model Exchange and Co-Simulation) of ``system``.
 
@@ -243,6 +244,8 @@ def export_fmu(
         Largest RK4 substep of the co-simulation interface, s (> 0).
     description
         Text for ``modelDescription.xml``.
+    opt
+        Optimization flag of the C compiler (binary FMUs).
 
     Returns
     -------
@@ -286,7 +289,7 @@ def export_fmu(
             bindir = root / "binaries" / PLATFORM
             bindir.mkdir(parents=True)
             compile_shared([srcdir / f"{mid}.c", srcdir / f"{mid}_fmi2.c"], bindir / f"{mid}.so",
-                           include=[srcdir])  # fmt: skip
+                           include=[srcdir], opt=opt)  # fmt: skip
         path.parent.mkdir(parents=True, exist_ok=True)
         with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
             for f in sorted(root.rglob("*")):

@@ -499,6 +499,7 @@ class AircraftSpec(_Strict):
         if schema != SCHEMA_NAME:
             raise SpecFileError(f"{source}: field 'schema' is {schema!r}, expected {SCHEMA_NAME!r}")
         try:
+            _resolve_component_kinds(data)
             data = _to_internal_units(data)
             return cls.model_validate(data)
         except ValidationError as exc:
@@ -668,3 +669,90 @@ def _is_plain(data: Any) -> bool:
         return True
     except (TypeError, ValueError):
         return False
+
+
+# -- component kinds added at run time (plug-ins) ------------------------------------------------
+AERO_COMPONENT_GROUP = "upsetlab.aero_components"
+
+
+def _entry_point_kind(kind: str) -> type | None:
+    """The class of plug-in entry point ``kind`` in ``upsetlab.aero_components`` (stdlib
+    metadata only; the plug-in module is imported now, when a spec first uses the kind)."""
+    import warnings
+    from importlib import metadata
+
+    from upsetlab.errors import UpsetlabWarning
+
+    for ep in metadata.entry_points(group=AERO_COMPONENT_GROUP):
+        if ep.name != kind:
+            continue
+        try:
+            return ep.load()
+        except Exception as exc:  # noqa: BLE001 - a broken plug-in is one warning line
+            msg = f"{type(exc).__name__}: {exc}".strip().splitlines()[0]
+            warnings.warn(f"plug-in {kind} failed to load: {msg}", UpsetlabWarning, stacklevel=2)
+            return None
+    return None
+
+
+#: Callables ``resolver(kind) -> class | None`` asked, in order, for a component kind a spec
+#: uses that is not registered; the first is the ``upsetlab.aero_components`` entry points.
+KIND_RESOLVERS: list[Any] = [_entry_point_kind]
+
+
+def _rebuild_component_union() -> None:
+    from typing import Union
+
+    kinds = tuple(COMPONENT_KINDS.values())
+    union = Annotated[Union[kinds], Field(discriminator="kind")]  # noqa: UP007 - runtime tuple
+    Aerodynamics.model_fields["coefficients"].annotation = dict[str, list[union]]
+    Aerodynamics.model_rebuild(force=True)
+    AircraftSpec.model_rebuild(force=True)
+
+
+def register_component_kind(cls: type) -> None:
+    """Add an aerodynamic component kind (a pydantic model with ``kind: Literal[...]``,
+    ``input_names()``, ``evaluate(ops, env)`` and ``converted(k)``) to the specs.
+
+    Raises
+    ------
+    ModelDefinitionError
+        If ``cls`` lacks a ``kind`` default or one of the three methods, or the kind exists.
+    """
+    field = getattr(cls, "model_fields", {}).get("kind")
+    kind = getattr(field, "default", None)
+    if not isinstance(kind, str) or not kind:
+        raise ModelDefinitionError(f"component class {cls!r}: no 'kind' field with a default")
+    missing = [
+        m for m in ("input_names", "evaluate", "converted") if not callable(getattr(cls, m, None))
+    ]
+    if missing:
+        raise ModelDefinitionError(f"component kind {kind!r}: missing methods {missing}")
+    if kind in COMPONENT_KINDS and COMPONENT_KINDS[kind] is not cls:
+        raise ModelDefinitionError(f"component kind {kind!r} is already registered")
+    COMPONENT_KINDS[kind] = cls
+    _rebuild_component_union()
+
+
+def unregister_component_kind(kind: str) -> None:
+    """Remove a kind added by :func:`register_component_kind` (built-in kinds stay)."""
+    if kind in ("polynomial", "table", "blended", "expression"):
+        raise ModelDefinitionError(f"component kind {kind!r} is built in")
+    if COMPONENT_KINDS.pop(kind, None) is not None:
+        _rebuild_component_union()
+
+
+def _resolve_component_kinds(data: dict[str, Any]) -> None:
+    aero = data.get("aerodynamics")
+    coefs = aero.get("coefficients") if isinstance(aero, dict) else None
+    if not isinstance(coefs, dict):
+        return
+    for comps in coefs.values():
+        for c in comps if isinstance(comps, list) else []:
+            kind = c.get("kind") if isinstance(c, dict) else None
+            if isinstance(kind, str) and kind not in COMPONENT_KINDS:
+                for resolve in KIND_RESOLVERS:
+                    cls = resolve(kind)
+                    if cls is not None:
+                        register_component_kind(cls)
+                        break
