@@ -27,10 +27,24 @@ app = typer.Typer(
 )
 
 #: Command-group modules, in the order their commands appear in ``--help``.
-GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo")
+GROUPS = ("models", "simulate", "trim", "continuation", "envelope", "identify", "demo", "exchange")
 
 for _name in GROUPS:
     importlib.import_module(f"upsetlab.cli.{_name}").register(app)
+
+
+def _register_plugins() -> None:
+    """Command groups of ``upsetlab.cli`` plug-ins; a broken one is one warning line."""
+    from upsetlab import plugins
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", UpsetlabWarning)
+        plugins.register_cli(app)
+    for w in caught:
+        typer.echo(f"warning: {w.message}", err=True)
+
+
+_register_plugins()
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:

@@ -1,0 +1,1 @@
+"""Example upsetlab plug-in: the ``sigmoid`` component kind and ``upsetlab example-kinds``."""

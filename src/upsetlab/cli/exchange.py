@@ -1,0 +1,184 @@
+"""Commands ``upsetlab export`` and ``upsetlab import`` (DAVE-ML, FMU, C, Simulink, .mat)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+
+BUILTIN_TARGETS = ("daveml", "fmu", "c", "simulink", "mat")
+
+
+def _start_point(cm, speed: str | None, altitude: str):
+    """Trimmed level flight at ``speed`` (sim-system state and commands), or None."""
+    if speed is None:
+        return None
+    from upsetlab.analysis.motions import level
+    from upsetlab.analysis.trim import sim_state_at, trim
+    from upsetlab.cli.common import quantity
+    from upsetlab.errors import ConvergenceError
+
+    V = quantity(speed, "speed")
+    h = quantity(altitude, "altitude") or 0.0
+    t = trim(cm, level(V, altitude=h))
+    if not t.converged:
+        raise ConvergenceError(f"--speed {speed}: level-flight trim did not converge ({t.message})")
+    x, u, p = t.point
+    return t, sim_state_at(cm, x, u, p), u
+
+
+def _closed_loop(cm, path: str):
+    """A closed-loop system from a controller file (needs ``upsetlab.control``)."""
+    from upsetlab.errors import InputError
+
+    try:
+        from upsetlab import control  # type: ignore[attr-defined]
+    except ImportError:
+        raise InputError(
+            f"--closed-loop {path}: closed-loop systems need upsetlab.control, which this "
+            "installation does not have"
+        ) from None
+    build = getattr(control, "load_closed_loop", None)
+    if build is None:
+        raise InputError(
+            f"--closed-loop {path}: upsetlab.control has no load_closed_loop(model, path)"
+        )
+    return build(cm, path)
+
+
+def register(app: typer.Typer) -> None:
+    """Add ``export`` and ``import`` to the main app."""
+
+    @app.command("export")
+    def export_cmd(
+        model: Annotated[str, typer.Argument(help="Model name or spec file.")],
+        to: Annotated[
+            str, typer.Option("--to", help="daveml, fmu, c, simulink, mat or a plug-in exporter.")
+        ],  # fmt: skip
+        out: Annotated[
+            Path,
+            typer.Option("--out", help="Output file (.dml/.fmu/.mat) or directory (c, simulink)."),
+        ],  # fmt: skip
+        closed_loop: Annotated[
+            str | None,
+            typer.Option("--closed-loop", help="Controller file: export the closed loop."),
+        ] = None,
+        speed: Annotated[
+            str | None,
+            typer.Option(
+                "--speed",
+                help="Start (fmu, simulink) or "
+                "trim speeds (mat, comma-separated) of level flight, ft/s.",
+            ),
+        ] = None,
+        altitude: Annotated[str, typer.Option("--altitude", help="Altitude, ft.")] = "0",
+        system: Annotated[
+            str,
+            typer.Option(
+                "--system", help="sim (12 states + lags) or steady (9 states) for c/fmu/simulink."
+            ),
+        ] = "sim",
+        source: Annotated[bool, typer.Option("--source", help="fmu: a source FMU.")] = False,
+        json_out: JsonOpt = False,
+        debug: DebugOpt = False,
+    ) -> None:
+        """Export a model to another tool: DAVE-ML, FMU (FMI 2.0 ME+CS), C, Simulink, .mat."""
+        from upsetlab.catalog import load_model
+        from upsetlab.errors import InputError
+
+        cm = load_model(model)
+        if system not in ("sim", "steady"):
+            raise InputError(f"--system: {system!r} is not 'sim' or 'steady'")
+        sysm = cm.sim if system == "sim" else cm.steady
+        if closed_loop is not None:
+            if to in ("daveml", "mat"):
+                raise InputError(f"--closed-loop: not available with --to {to}")
+            sysm = _closed_loop(cm, closed_loop)
+        info: dict = {"model": cm.name, "to": to}
+        if to == "daveml":
+            from upsetlab.exchange.daveml import export_daveml, validate_structure
+
+            path = export_daveml(cm.spec, out)
+            info.update(path=str(path), problems=validate_structure(path))
+        elif to in ("fmu", "simulink", "c"):
+            x0 = u0 = None
+            start = _start_point(cm, speed.split(",")[0] if speed else None, altitude)
+            if start is not None and closed_loop is None:
+                t, xs, u = start
+                x0 = xs if system == "sim" else t.point[0]
+                u0 = u
+            if to == "fmu":
+                from upsetlab.exchange.fmu import export_fmu
+
+                res = export_fmu(sysm, out, x0=x0, u0=u0, kind="source" if source else "binary")
+                info.update(res.to_dict())
+            elif to == "simulink":
+                from upsetlab.exchange.simulink import export_simulink
+
+                code = export_simulink(sysm, out, cm.name, x0=x0)
+                info.update(code.to_dict())
+            else:
+                from upsetlab.exchange.codegen import generate_c
+
+                info.update(generate_c(sysm, out, cm.name).to_dict())
+        elif to == "mat":
+            from upsetlab.analysis.linear import linearize
+            from upsetlab.analysis.lpv import lpv_family
+            from upsetlab.exchange.simulink import export_mat
+
+            trims = []
+            for s in speed.split(",") if speed else []:
+                trims.append(_start_point(cm, s.strip(), altitude)[0])
+            lin = [linearize(cm, *t.point) for t in trims]
+            fam = lpv_family(cm, trims) if len(trims) > 1 else None
+            path = export_mat(out, system=cm.steady, trims=trims, linear=lin, lpv=fam)
+            info.update(path=str(path), trims=len(trims), lpv_points=len(trims) if fam else 0)
+        else:
+            from upsetlab import plugins
+
+            exporters = plugins.exporters()
+            if to not in exporters:
+                raise InputError(
+                    f"--to: {to!r} is not one of {', '.join((*BUILTIN_TARGETS, *exporters))}"
+                )
+            info.update(path=str(exporters[to](cm, out)))
+        if json_out:
+            echo_json(info)
+        else:
+            where = info.get("path") or info.get("directory")
+            typer.echo(f"{cm.name}: wrote {to} to {where}")
+
+    @app.command("import")
+    def import_cmd(
+        file: Annotated[Path, typer.Argument(help="DAVE-ML aerodynamic model (.dml).")],
+        out: Annotated[Path, typer.Option("--out", help="Spec file to write (.yaml).")],
+        inertia: Annotated[
+            Path | None, typer.Option("--inertia", help="DAVE-ML mass properties (.dml).")
+        ] = None,  # fmt: skip
+        name: Annotated[str | None, typer.Option("--name", help="Model name.")] = None,
+        check: Annotated[
+            bool,
+            typer.Option("--check/--no-check", help="Run the file's checkData cases (default on)."),
+        ] = True,  # fmt: skip
+        json_out: JsonOpt = False,
+        debug: DebugOpt = False,
+    ) -> None:
+        """Import a DAVE-ML (AIAA S-119) model into an aircraft spec (checkData run first)."""
+        from upsetlab.exchange.daveml import read_daveml, spec_from_daveml
+
+        spec = spec_from_daveml(file, inertia=inertia, name=name, check=check)
+        spec.save(out, header=f"Imported from DAVE-ML {file.name} by upsetlab import.")
+        res = read_daveml(file).check(raise_on_failure=False) if check else None
+        info = {"spec": str(out), "name": spec.name,
+                "check_cases": res.cases if res else 0, "check_values": res.values if res else 0,
+                "worst_error_over_tolerance": res.worst if res else None}  # fmt: skip
+        if json_out:
+            echo_json(info)
+        else:
+            msg = f"{spec.name}: wrote {out}"
+            if res:
+                msg += f" (checkData: {res.cases} cases, {res.values} values passed)"
+            typer.echo(msg)
