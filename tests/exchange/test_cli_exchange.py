@@ -23,8 +23,8 @@ def cli(args, capsys):
 def test_import_nesc_f16_then_export_it_again(refdata, tmp_path, capsys):
     d = refdata / "nesc" / "All_models" / "F16_package" / "F16_S119_source"
     spec = tmp_path / "f16.yaml"
-    code, out, err = cli(["import", str(d / "F16_aero.dml"), "--inertia",
-                          str(d / "F16_inertia.dml"), "--out", str(spec), "--json"], capsys)  # fmt: skip
+    args = ["import", str(d / "F16_aero.dml"), "--inertia", str(d / "F16_inertia.dml")]
+    code, out, err = cli([*args, "--out", str(spec), "--json"], capsys)
     assert code == 0, err
     info = json.loads(out)
     assert info["check_cases"] == 16 and info["check_values"] == 144

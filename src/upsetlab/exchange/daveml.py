@@ -702,6 +702,7 @@ def _walk_inputs(node):
 
 
 def spec_from_daveml(aero: str | Path, *, inertia: str | Path | None = None,
+                     inertia_inputs: Mapping[str, float] | None = None,
                      name: str | None = None, mass: Mapping[str, Any] | None = None,
                      effector_limits: Mapping[str, tuple[float, float]] | None = None,
                      check: bool = True, **kw: Any):  # fmt: skip
@@ -716,7 +717,7 @@ def spec_from_daveml(aero: str | Path, *, inertia: str | Path | None = None,
     model = read_daveml(aero)
     part = import_aero(model, check=check, **kw)
     if inertia is not None:
-        mass = _inertia_from_daveml(read_daveml(inertia), check=check)
+        mass = _inertia_from_daveml(read_daveml(inertia), check=check, inputs=inertia_inputs)
     if mass is None:
         raise InputError("mass: give inertia=FILE.dml or mass={...} (the aero file has none)")
     limits = dict(effector_limits or {})
@@ -745,14 +746,17 @@ def _spec_name(stem: str) -> str:
     return s[:40]
 
 
-def _inertia_from_daveml(model: DaveModel, *, check: bool) -> dict[str, Any]:
+def _inertia_from_daveml(model: DaveModel, *, check: bool,
+                         inputs: Mapping[str, float] | None = None) -> dict[str, Any]:  # fmt: skip
     if check:
         model.check()
+    given = {}
+    for k, val in (inputs or {}).items():
+        given[model.by_name(k).var_id] = np.float64(val)
     with np.errstate(divide="ignore", invalid="ignore"):
-        # inputs at their initialValue (the F-16's cg at 35 % MAC), else 0
-        vals = model.evaluate(
-            NUMPY, {v.var_id: np.float64(0.0) for v in model.inputs if v.initial is None}
-        )
+        # inputs as given, else at their initialValue (the F-16's cg at 35 % MAC), else 0
+        base = {v.var_id: np.float64(0.0) for v in model.inputs if v.initial is None}
+        vals = model.evaluate(NUMPY, {**base, **given})
     names = {v.name: k for k, v in model.variables.items()} | {k: k for k in model.variables}
 
     def get(*keys: str) -> float:
@@ -777,6 +781,66 @@ def _inertia_from_daveml(model: DaveModel, *, check: bool) -> dict[str, Any]:
         },
         "cg": [get("bodyPositionOfCmWrtMrc_X", "DXCG"), get("bodyPositionOfCmWrtMrc_Y", "DYCG"),
                get("bodyPositionOfCmWrtMrc_Z", "DZCG")],
+    }  # fmt: skip
+
+
+def engine_from_daveml(model: DaveModel, *, name: str = "engine", control: str = "throttle",
+                       power_breakpoints: Sequence[float] = (0.0, 50.0, 100.0),
+                       throttle_to_power: tuple[float, float] = (0.0, 100.0),
+                       check: bool = True) -> dict[str, Any]:  # fmt: skip
+    """A table-thrust engine (spec dict) from an S-119 propulsion model.
+
+    The model's ``thrustBodyForce_X`` (inputs ``powerLeverAngle``, ``altitudeMSL``, ``mach``)
+    is tabulated on ``power_breakpoints`` x the altitude and Mach breakpoints of its tables.
+    The tabulation is exact when the thrust is multilinear on that grid (the NESC F-16: linear
+    in power between idle, military (50) and maximum (100), bilinear tables in altitude and
+    Mach); this is checked at 2000 random points and an error raised otherwise.
+    ``throttle_to_power`` maps the effector ``control`` in [0, 1] to power lever angle.
+    """
+    if check:
+        model.check()
+    ids = {v.name: v.var_id for v in model.variables.values()}
+    need = ("powerLeverAngle", "altitudeMSL", "mach", "thrustBodyForce_X")
+    missing = [n for n in need if n not in ids]
+    if missing:
+        raise InputError(f"{model.source}: propulsion model lacks {missing}")
+    pwr, alt, mach, fex = (ids[n] for n in need)
+    grids: dict[str, set[float]] = {alt: set(), mach: set()}
+    for v in model.variables.values():
+        node = v.calculation
+        if isinstance(node, dict) and "table" in node:
+            t = model.tables[node["table"]]
+            for a, b in zip(node["args"], t.breakpoints, strict=True):
+                if a.get("var") in grids:
+                    grids[a["var"]].update(b)
+    if not grids[alt] or not grids[mach]:
+        raise InputError(f"{model.source}: no thrust tables in altitude and Mach")
+    P = np.asarray(power_breakpoints, dtype=float)
+    A = np.array(sorted(grids[alt]))
+    M = np.array(sorted(grids[mach]))
+    pp, aa, mm = np.meshgrid(P, A, M, indexing="ij")
+    table = np.asarray(model.evaluate(NUMPY, {pwr: pp, alt: aa, mach: mm})[fex], dtype=float)
+    rng = np.random.default_rng(0)
+    pts = {pwr: rng.uniform(P[0], P[-1], 2000), alt: rng.uniform(A[0], A[-1], 2000),
+           mach: rng.uniform(M[0], M[-1], 2000)}  # fmt: skip
+    direct = np.asarray(model.evaluate(NUMPY, pts)[fex], dtype=float)
+    from upsetlab.model.backend import interpolate_grid
+
+    tab = interpolate_grid([P, A, M], table, [pts[pwr], pts[alt], pts[mach]])
+    err = float(np.max(np.abs(tab - direct)))
+    if err > 1e-9 * max(1.0, float(np.max(np.abs(direct)))):
+        raise InputError(
+            f"{model.source}: thrust is not multilinear on power {list(P)} x its altitude and "
+            f"Mach breakpoints (largest difference {err:.3g} lbf)"
+        )
+    return {
+        "name": name,
+        "thrust": {
+            "kind": "table", "control": control,
+            "power_map": [[0.0, 1.0], [float(throttle_to_power[0]), float(throttle_to_power[1])]],
+            "power": P.tolist(), "altitude": A.tolist(), "mach": M.tolist(),
+            "thrust": table.tolist(),
+        },
     }  # fmt: skip
 
 
@@ -1099,5 +1163,6 @@ def validate_structure(path: str | Path) -> list[str]:
 
 __all__ = [
     "AIAA_COEFFICIENTS", "AIAA_INPUTS", "CheckResult", "DaveModel", "aiaa_bindings",
+    "engine_from_daveml",
     "export_daveml", "import_aero", "read_daveml", "spec_from_daveml", "validate_structure",
 ]  # fmt: skip

@@ -1,0 +1,137 @@
+"""NESC check cases 11 and 12 (F-16 trim, subsonic and supersonic) from the imported DAVE-ML.
+
+The F-16 is built from the NESC DAVE-ML package (aero with its checkData, inertia at 25 % MAC,
+propulsion tabulated exactly) on upsetlab's flat Earth turning with the Earth at the case's
+latitude, with constant gravity (the case's local gravity). It is trimmed as the package
+README prescribes (wings level, horizontal, unaccelerated; elevator, throttle and pitch
+attitude solve the longitudinal equations) and flown 180 s hands-off, as in the cases.
+
+Tolerances. The NESC report compares the participating simulations with each other; the data
+here carry no numeric pass/fail bound. We require agreement with sims 04 and 05 (sim 02 is the
+known outlier: geocentric-gravity trim) within 3x their mutual spread (with a floor at the
+CSVs' print resolution) for altitude, airspeed, roll and heading; heading after removing the
+convergence of the meridians (psi turns by d(longitude) sin(latitude) along the track on a
+round Earth; the flat Earth keeps a fixed north). Pitch attitude carries the round-Earth lift
+relief a flat Earth lacks (centripetal V^2/R plus Eotvos 2 Omega V_east cos(lat), 1.9e-3 of
+the lift at case 11, 0.011 deg of trim alpha): within 0.02 deg.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.optimize import fsolve
+
+OMEGA_E = 7.292115e-5
+
+
+def nesc_trim(model, V, h, psi, lat):
+    """Wings-level horizontal trim: theta (= alpha), elevator, throttle from u', w', q' = 0."""
+    from upsetlab.reference import body_from_ned
+
+    s = model.sim
+
+    def state(z):
+        th, de, thr = z
+        x = dict.fromkeys(s.states, 0.0)
+        w_b = body_from_ned(0.0, th, psi) @ (OMEGA_E * np.array([math.cos(lat), 0, -math.sin(lat)]))
+        x.update(
+            h=h,
+            theta=th,
+            psi=psi,
+            u=V * math.cos(th),
+            w=V * math.sin(th),
+            p=w_b[0],
+            q=w_b[1],
+            r=w_b[2],
+        )  # fmt: skip  (no rotation relative to the air)
+        u = {"throttle": thr, "elevator": de, "aileron": 0.0, "rudder": 0.0}
+        x.update(model.equations.equilibrium_aux(u))
+        return s.vector("x", x), s.vector("u", u)
+
+    def residual(z):
+        f = s.f(*state(z))
+        return [f[s.index_x[k]] for k in ("u", "w", "q")]
+
+    z = fsolve(residual, [0.05, -0.05, 0.14], xtol=1e-12)
+    assert np.max(np.abs(residual(z))) < 1e-9
+    return z, state(z)
+
+
+@pytest.fixture(scope="module")
+def cases():
+    from upsetlab.reference import require_refdata
+
+    require_refdata()
+    from upsetlab.exchange.nesc import nesc_f16_spec
+    from upsetlab.model.compiled import compile_model
+    from upsetlab.reference import nesc_case
+    from upsetlab.sim import simulate
+
+    out = {}
+    for number in (11, 12):
+        refs = {sim: nesc_case(number, sim) for sim in ("04", "05")}
+        r0 = refs["05"].iloc[0]
+        lat = math.radians(r0["latitude_deg"])
+        V = math.hypot(r0["feVelocity_ft_s_X"], r0["feVelocity_ft_s_Y"])
+        h, psi = r0["altitudeMsl_ft"], math.radians(r0["eulerAngle_deg_Yaw"])
+        model = compile_model(nesc_f16_spec(latitude=lat, gravity=r0["localGravity_ft_s2"]))
+        z, (x, u) = nesc_trim(model, V, h, psi, lat)
+        res = simulate(model, x, dict(zip(model.sim.controls, u, strict=True)), 180.0, dt=0.02,
+                       stop_at_ground=False)  # fmt: skip
+        out[number] = (model, z, refs, res, (V, h, psi, lat))
+    return out
+
+
+def test_case11_trim_matches_the_package_readme(cases):
+    """README Table 11 (its sim: constant g = 32.174): pitch 2.6538 deg, tail -3.2410 deg,
+    throttle 13.9019 %. Tolerances 0.01 deg, 0.01 deg, 0.02 % (round- vs flat-Earth lift)."""
+    from upsetlab.exchange.nesc import nesc_f16_spec
+    from upsetlab.model.compiled import compile_model
+
+    model, _, _, _, (V, h, psi, lat) = cases[11]
+    m32 = compile_model(nesc_f16_spec(latitude=lat, gravity=32.174))
+    z, _ = nesc_trim(m32, V, h, psi, lat)
+    assert math.degrees(z[0]) == pytest.approx(2.6538, abs=0.01)
+    assert math.degrees(z[1]) == pytest.approx(-3.2410, abs=0.01)
+    assert 100 * z[2] == pytest.approx(13.9019, abs=0.02)
+
+
+@pytest.mark.parametrize("number", [11, 12])
+def test_trimmed_flight_follows_the_nesc_simulations(cases, number):
+    _, z, refs, res, _ = cases[number]
+    t = refs["05"]["time"].to_numpy()
+    t = t[t <= 180.0 + 1e-9]
+
+    def ref(sim, col):
+        d = refs[sim]
+        if col == "V":
+            v = np.sqrt(sum(d[f"feVelocity_ft_s_{a}"] ** 2 for a in "XYZ"))
+        else:
+            v = d[col]
+        return np.interp(t, d["time"], v)
+
+    def ours(name, k=1.0):
+        return np.interp(t, res.time, res.channels[name]) * k
+
+    lon = ref("05", "longitude_deg")
+    lat = np.radians(ref("05", "latitude_deg"))
+    meridians = (lon - lon[0]) * np.sin(lat)  # heading change of the round Earth's north
+    rd = 180.0 / math.pi
+    checks = {
+        "altitudeMsl_ft": (ours("h"), 0.05),  # ft (print floor)
+        "V": (ours("V"), 0.005),  # ft/s
+        "eulerAngle_deg_Roll": (ours("phi", rd), 1e-4),  # deg
+        "eulerAngle_deg_Yaw": (ours("psi", rd) + meridians, 1e-3),  # deg
+    }
+    for col, (mine, floor) in checks.items():
+        spread = np.max(np.abs(ref("04", col) - ref("05", col)))
+        err = max(np.max(np.abs(mine - ref(s, col))) for s in ("04", "05"))
+        assert err <= 3.0 * max(spread, floor), (number, col, err, spread)
+    err_theta = max(np.max(np.abs(ours("theta", rd) - ref(s, "eulerAngle_deg_Pitch")))
+                    for s in ("04", "05"))  # fmt: skip
+    assert err_theta < 0.02, err_theta
+    # the run stays in trim: the NESC sims hold altitude to < 0.3 ft; so do we (< 2 ft)
+    assert np.ptp(ours("h")) < 2.0
