@@ -129,9 +129,56 @@ def test_trimmed_flight_follows_the_nesc_simulations(cases, number):
     for col, (mine, floor) in checks.items():
         spread = np.max(np.abs(ref("04", col) - ref("05", col)))
         err = max(np.max(np.abs(mine - ref(s, col))) for s in ("04", "05"))
+        print(f"case {number} {col}: err {err:.3g} spread {spread:.3g}")
         assert err <= 3.0 * max(spread, floor), (number, col, err, spread)
     err_theta = max(np.max(np.abs(ours("theta", rd) - ref(s, "eulerAngle_deg_Pitch")))
                     for s in ("04", "05"))  # fmt: skip
+    print(f"case {number} theta: err {err_theta:.3g}")
     assert err_theta < 0.02, err_theta
     # the run stays in trim: the NESC sims hold altitude to < 0.3 ft; so do we (< 2 ft)
     assert np.ptp(ours("h")) < 2.0
+
+
+@pytest.mark.parametrize(("case", "step", "at"), [("13p1", (0.0, 100.0), 5.0),
+                                                   ("13p2", (-5.0, 0.0), 5.0)])  # fmt: skip
+def test_autopilot_steps_with_the_imported_control_law(cases, case, step, at):
+    """13.1: altitude command +100 ft at 5 s; 13.2: airspeed command -5 KEAS at 5 s (the NESC
+    data: sims 04/05 slow down by 9.8 ft/s TAS = 5 KEAS; the package README says 10 KEAS).
+    F16_control.dml closes the loop (autopilot on, its own trim stick settings). Tolerance:
+    3x the sims' 04-05 spread, floors 0.1 ft and 0.01 ft/s; the autopilot has no integrator,
+    so the trim difference of a flat Earth shows as a steady offset of that order."""
+    from upsetlab.exchange.daveml import read_daveml
+    from upsetlab.exchange.nesc import F16_DIR, FT_S_TO_KT, RHO0, DaveClosedLoop
+    from upsetlab.reference._paths import refdata_file
+
+    model, z, _, _, (V, h, psi, lat) = cases[11]
+    _, (x, u) = nesc_trim(model, V, h, psi, lat)
+    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")))
+    keas = math.sqrt(2.0 * model.sim.outputs_of(x, u)["qbar"] / RHO0) * FT_S_TO_KT
+    sp0 = np.array([keas, h, 45.0, 0.0])
+    dsp = np.array([step[0], step[1], 0.0, 0.0])
+    t, xs = loop.simulate_rk4(x, lambda tk: sp0 + (dsp if tk >= at - 1e-9 else 0.0), 30.0, 0.01)
+    ix = model.sim.index_x
+    import pandas as pd
+
+    folder = next(refdata_file("nesc", "Atmospheric_checkcases").glob(f"Atmos_{case}_*"))
+    refs = {s: pd.read_csv(folder / f"Atmos_{case}_sim_{s}.csv") for s in ("04", "05")}
+    tq = refs["05"]["time"].to_numpy()
+    tq = tq[tq <= 30.0]
+    ours = {"h": xs[:, ix["h"]], "V": np.sqrt(sum(xs[:, ix[k]] ** 2 for k in "uvw"))}
+
+    def ref(s, k):
+        d = refs[s]
+        v = d["altitudeMsl_ft"] if k == "h" else np.sqrt(sum(d[f"feVelocity_ft_s_{a}"] ** 2
+                                                             for a in "XYZ"))  # fmt: skip
+        return np.interp(tq, d["time"], v)
+
+    moved = {"h": 50.0, "V": 5.0}
+    for k, floor in (("h", 0.1), ("V", 0.01)):
+        mine = np.interp(tq, t, ours[k])
+        spread = np.max(np.abs(ref("04", k) - ref("05", k)))
+        err = max(np.max(np.abs(mine - ref(s, k))) for s in ("04", "05"))
+        print(f"case {case} {k}: err {err:.3g} spread {spread:.3g}")
+        assert err <= 3.0 * max(spread, floor), (case, k, err, spread)
+    main = "h" if case == "13p1" else "V"
+    assert np.ptp(ours[main]) > moved[main]  # the step was flown

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+
 from upsetlab.exchange.daveml import engine_from_daveml, read_daveml, spec_from_daveml
 from upsetlab.reference._paths import refdata_file
 
@@ -44,3 +46,76 @@ def nesc_f16_spec(*, latitude: float = 0.0, gravity: float = 32.174, cg_percent_
 
 
 __all__ = ["nesc_f16_spec"]
+
+
+#: Set points of the F16_control.dml autopilot (its input variables), internal order.
+AUTOPILOT_SETPOINTS = ("keasCmd", "altCmd", "baseChiCmd", "latOffset")
+RHO0 = 0.0023768924  # slug/ft^3, sea-level density of the US 1976 atmosphere
+FT_S_TO_KT = 3600.0 / 6076.115
+
+
+class DaveClosedLoop:
+    """The aircraft's simulation system closed by a DAVE-ML control law (static feedback).
+
+    Implements the System interface (``states``, ``controls`` - here the autopilot set points
+    ``keasCmd`` (kt), ``altCmd`` (ft), ``baseChiCmd`` (deg), ``latOffset`` (ft) -, ``params``,
+    ``outputs``, ``nominal``, and the CasADi ``x_sym, u_sym, p_sym, f_expr, y_expr``), so the
+    C, FMU and Simulink exporters take it as they take an aircraft. The control law is
+    ``F16_control.dml`` evaluated over CasADi (autopilot on); its surface commands (deg) and
+    power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100).
+    """
+
+    def __init__(self, model: Any, controller: Any, fixed: dict[str, float] | None = None) -> None:
+        import casadi as ca
+
+        from upsetlab.model.backend import CasadiBackend
+
+        sysm = model.sim
+        self.model = model
+        self.states, self.params = sysm.states, sysm.params
+        self.outputs, self.nominal, self.param_info = sysm.outputs, sysm.nominal, sysm.param_info
+        self.controls = AUTOPILOT_SETPOINTS
+        x, p = sysm.x_sym, sysm.p_sym
+        sp = ca.SX.sym("sp", len(AUTOPILOT_SETPOINTS))
+        y0 = ca.substitute(sysm.y_expr, sysm.u_sym, ca.DM.zeros(sysm.nu))  # air data: no u
+        yi = sysm.index_y
+        xi = sysm.index_x
+        rd = 180.0 / np.pi
+        keas = ca.sqrt(2.0 * y0[yi["qbar"]] / RHO0) * FT_S_TO_KT
+        inputs = {
+            "sasOn": 1.0, "apOn": 1.0, "throttle": 0.0, "longStk": 0.0, "latStk": 0.0,
+            "pedal": 0.0, "altMsl": x[xi["h"]], "Vequiv": keas,
+            "alpha": y0[yi["alpha"]] * rd, "beta": y0[yi["beta"]] * rd,
+            "phi": x[xi["phi"]] * rd, "theta": x[xi["theta"]] * rd, "psi": x[xi["psi"]] * rd,
+            "pb": x[xi["p"]], "qb": x[xi["q"]], "rb": x[xi["r"]],
+            **{k: sp[i] for i, k in enumerate(AUTOPILOT_SETPOINTS)},
+            **(fixed or {}),
+        }  # fmt: skip
+        ops = CasadiBackend()
+        vals = controller.evaluate(ops, inputs)
+        cmd = {"elevator": vals["el"] / rd, "aileron": vals["ail"] / rd,
+               "rudder": vals["rdr"] / rd, "throttle": vals["PWR"] / 100.0}  # fmt: skip
+        u = ca.vertcat(*[cmd[c] for c in sysm.controls])
+        self.command_fn = ca.Function("commands", [x, sp], [u])
+        self.x_sym, self.u_sym, self.p_sym = x, sp, p
+        self.f_expr = ca.substitute(sysm.f_expr, sysm.u_sym, u)
+        self.y_expr = ca.substitute(sysm.y_expr, sysm.u_sym, u)
+        self.f_fn = ca.Function("f_cl", [x, sp, p], [self.f_expr])
+
+    def simulate_rk4(self, x0: np.ndarray, setpoints, duration: float, dt: float):
+        """Fixed-step RK4; ``setpoints(t) -> vector`` held over each step. (times, states)."""
+        import casadi as ca
+
+        x, sp, p, h = ca.SX.sym("x", len(self.states)), ca.SX.sym("s", 4), self.p_sym, dt
+        f = self.f_fn
+        k1 = f(x, sp, p)
+        k2 = f(x + 0.5 * h * k1, sp, p)
+        k3 = f(x + 0.5 * h * k2, sp, p)
+        k4 = f(x + h * k3, sp, p)
+        step = ca.Function("step", [x, sp, p], [x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)])
+        n = int(round(duration / dt))
+        xs = np.empty((n + 1, len(self.states)))
+        xs[0] = x0
+        for k in range(n):
+            xs[k + 1] = np.asarray(step(xs[k], setpoints(k * dt), self.nominal)).ravel()
+        return np.arange(n + 1) * dt, xs
