@@ -139,46 +139,82 @@ def test_trimmed_flight_follows_the_nesc_simulations(cases, number):
     assert np.ptp(ours("h")) < 2.0
 
 
-@pytest.mark.parametrize(("case", "step", "at"), [("13p1", (0.0, 100.0), 5.0),
-                                                   ("13p2", (-5.0, 0.0), 5.0)])  # fmt: skip
-def test_autopilot_steps_with_the_imported_control_law(cases, case, step, at):
-    """13.1: altitude command +100 ft at 5 s; 13.2: airspeed command -5 KEAS at 5 s (the NESC
-    data: sims 04/05 slow down by 9.8 ft/s TAS = 5 KEAS; the package README says 10 KEAS).
-    F16_control.dml closes the loop (autopilot on, its own trim stick settings). Tolerance:
-    3x the sims' 04-05 spread, floors 0.1 ft and 0.01 ft/s; the autopilot has no integrator,
-    so the trim difference of a flat Earth shows as a steady offset of that order."""
+def _crosstrack(model, xv):
+    """Distance right of the 45 deg course through the start point, ft (flat Earth)."""
+    ix = model.sim.index_x
+    chi = math.radians(45.0)
+    return -math.sin(chi) * xv[ix["x_N"]] + math.cos(chi) * xv[ix["y_E"]]
+
+
+#: case -> (duration s, set points(t, x, sp0) -> vector, compared channels)
+AUTOPILOT_CASES = {
+    # 13.1: altitude command +100 ft at 5 s
+    "13p1": (30.0, lambda m, t, x, s: s + (t >= 5.0) * np.array([0, 100.0, 0, 0]), ("h", "V")),
+    # 13.2: airspeed command -5 KEAS at 5 s (the NESC data slow down by 9.8 ft/s TAS = 5 KEAS;
+    # the package README says 10)
+    "13p2": (30.0, lambda m, t, x, s: s + (t >= 5.0) * np.array([-5.0, 0, 0, 0]), ("h", "V")),
+    # 13.3: heading command +15 deg at 15 s
+    "13p3": (60.0, lambda m, t, x, s: s + (t >= 15.0) * np.array([0, 0, 15.0, 0]),
+             ("psi", "phi", "h")),
+    # 13.4: course 2000 ft to the right at 20 s: the deviation input is the cross-track
+    # distance from the new course (the NESC simulations compute it from position)
+    "13p4": (120.0, lambda m, t, x, s: np.array([s[0], s[1], 45.0,
+                                                 _crosstrack(m, x) - 2000.0 * (t >= 20.0)]),
+             ("psi", "phi", "h")),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("case", sorted(AUTOPILOT_CASES))
+def test_autopilot_cases_with_the_imported_control_law(cases, case):
+    """NESC 13.1-13.4 with F16_control.dml closing the loop (autopilot on, its own trim stick
+    settings, the NESC simulations' 30 deg bank-command limit). Tolerance: 3x the 04-05
+    spread of the NESC sims, floors 0.1 ft, 0.01 ft/s, 0.01 deg; heading after removing the
+    meridian convergence, as for case 11. The autopilot has no integrator, so the flat-Earth
+    trim difference shows as a steady offset of that order."""
+    import pandas as pd
+
     from upsetlab.exchange.daveml import read_daveml
     from upsetlab.exchange.nesc import F16_DIR, FT_S_TO_KT, RHO0, DaveClosedLoop
     from upsetlab.reference._paths import refdata_file
 
-    model, z, _, _, (V, h, psi, lat) = cases[11]
+    duration, setpoints, channels = AUTOPILOT_CASES[case]
+    model, _, _, _, (V, h, psi, lat) = cases[11]
     _, (x, u) = nesc_trim(model, V, h, psi, lat)
-    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")))
+    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")),
+                          limits={"phiCmd": (-30.0, 30.0)})  # fmt: skip
     keas = math.sqrt(2.0 * model.sim.outputs_of(x, u)["qbar"] / RHO0) * FT_S_TO_KT
     sp0 = np.array([keas, h, 45.0, 0.0])
-    dsp = np.array([step[0], step[1], 0.0, 0.0])
-    t, xs = loop.simulate_rk4(x, lambda tk: sp0 + (dsp if tk >= at - 1e-9 else 0.0), 30.0, 0.01)
+    t, xs = loop.simulate_rk4(x, lambda tk, xk: setpoints(model, tk, xk, sp0), duration, 0.01)
     ix = model.sim.index_x
-    import pandas as pd
-
     folder = next(refdata_file("nesc", "Atmospheric_checkcases").glob(f"Atmos_{case}_*"))
     refs = {s: pd.read_csv(folder / f"Atmos_{case}_sim_{s}.csv") for s in ("04", "05")}
     tq = refs["05"]["time"].to_numpy()
-    tq = tq[tq <= 30.0]
-    ours = {"h": xs[:, ix["h"]], "V": np.sqrt(sum(xs[:, ix[k]] ** 2 for k in "uvw"))}
+    tq = tq[tq <= duration + 1e-9]
+    rd = 180.0 / math.pi
+    d5 = refs["05"]
+    lon = np.interp(tq, d5["time"], d5["longitude_deg"])
+    meridians = (lon - lon[0]) * np.sin(np.radians(np.interp(tq, d5["time"], d5["latitude_deg"])))
+    ours = {
+        "h": np.interp(tq, t, xs[:, ix["h"]]),
+        "V": np.interp(tq, t, np.sqrt(sum(xs[:, ix[k]] ** 2 for k in "uvw"))),
+        "psi": np.interp(tq, t, xs[:, ix["psi"]] * rd) + meridians,
+        "phi": np.interp(tq, t, xs[:, ix["phi"]] * rd),
+    }
+    cols = {"h": "altitudeMsl_ft", "psi": "eulerAngle_deg_Yaw", "phi": "eulerAngle_deg_Roll"}
+    floors = {"h": 0.1, "V": 0.01, "psi": 0.01, "phi": 0.01}
 
     def ref(s, k):
         d = refs[s]
-        v = d["altitudeMsl_ft"] if k == "h" else np.sqrt(sum(d[f"feVelocity_ft_s_{a}"] ** 2
-                                                             for a in "XYZ"))  # fmt: skip
-        return np.interp(tq, d["time"], v)
+        if k == "V":
+            return np.interp(tq, d["time"], np.sqrt(sum(d[f"feVelocity_ft_s_{a}"] ** 2
+                                                         for a in "XYZ")))  # fmt: skip
+        return np.interp(tq, d["time"], d[cols[k]])
 
-    moved = {"h": 50.0, "V": 5.0}
-    for k, floor in (("h", 0.1), ("V", 0.01)):
-        mine = np.interp(tq, t, ours[k])
+    for k in channels:
         spread = np.max(np.abs(ref("04", k) - ref("05", k)))
-        err = max(np.max(np.abs(mine - ref(s, k))) for s in ("04", "05"))
+        err = max(np.max(np.abs(ours[k] - ref(s, k))) for s in ("04", "05"))
         print(f"case {case} {k}: err {err:.3g} spread {spread:.3g}")
-        assert err <= 3.0 * max(spread, floor), (case, k, err, spread)
-    main = "h" if case == "13p1" else "V"
-    assert np.ptp(ours[main]) > moved[main]  # the step was flown
+        assert err <= 3.0 * max(spread, floors[k]), (case, k, err, spread)
+    main = {"13p1": ("h", 90.0), "13p2": ("V", 9.0), "13p3": ("psi", 14.0), "13p4": ("psi", 10.0)}
+    k, amount = main[case]
+    assert np.ptp(ours[k]) > amount  # the manoeuvre was flown

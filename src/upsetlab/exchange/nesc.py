@@ -62,10 +62,16 @@ class DaveClosedLoop:
     ``outputs``, ``nominal``, and the CasADi ``x_sym, u_sym, p_sym, f_expr, y_expr``), so the
     C, FMU and Simulink exporters take it as they take an aircraft. The control law is
     ``F16_control.dml`` evaluated over CasADi (autopilot on); its surface commands (deg) and
-    power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100).
+    power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100). ``limits``
+    clamps controller variables by varID (file units): the NESC simulations limit the bank
+    command ``phiCmd`` to +-30 deg (their 13.3/13.4 data hold phi at 30.00 deg), which the
+    DML itself does not contain.
     """
 
-    def __init__(self, model: Any, controller: Any, fixed: dict[str, float] | None = None) -> None:
+    def __init__(self, model: Any, controller: Any, fixed: dict[str, float] | None = None,
+                 limits: dict[str, tuple[float, float]] | None = None) -> None:  # fmt: skip
+        import copy
+
         import casadi as ca
 
         from upsetlab.model.backend import CasadiBackend
@@ -91,6 +97,12 @@ class DaveClosedLoop:
             **{k: sp[i] for i, k in enumerate(AUTOPILOT_SETPOINTS)},
             **(fixed or {}),
         }  # fmt: skip
+        if limits:  # clamp controller variables (e.g. the bank command), in the file's units
+            controller = copy.deepcopy(controller)
+            for vid, (lo, hi) in limits.items():
+                var = controller.variables[vid]
+                node = {"op": "max", "args": [var.calculation, float(lo)]}
+                var.calculation = {"op": "min", "args": [node, float(hi)]}
         ops = CasadiBackend()
         vals = controller.evaluate(ops, inputs)
         cmd = {"elevator": vals["el"] / rd, "aileron": vals["ail"] / rd,
@@ -103,7 +115,8 @@ class DaveClosedLoop:
         self.f_fn = ca.Function("f_cl", [x, sp, p], [self.f_expr])
 
     def simulate_rk4(self, x0: np.ndarray, setpoints, duration: float, dt: float):
-        """Fixed-step RK4; ``setpoints(t) -> vector`` held over each step. (times, states)."""
+        """Fixed-step RK4; ``setpoints(t, x) -> vector`` held over each step (the lateral
+        deviation of 13.4 is a function of position). Returns (times, states)."""
         import casadi as ca
 
         x, sp, p, h = ca.SX.sym("x", len(self.states)), ca.SX.sym("s", 4), self.p_sym, dt
@@ -117,5 +130,5 @@ class DaveClosedLoop:
         xs = np.empty((n + 1, len(self.states)))
         xs[0] = x0
         for k in range(n):
-            xs[k + 1] = np.asarray(step(xs[k], setpoints(k * dt), self.nominal)).ravel()
+            xs[k + 1] = np.asarray(step(xs[k], setpoints(k * dt, xs[k]), self.nominal)).ravel()
         return np.arange(n + 1) * dt, xs
