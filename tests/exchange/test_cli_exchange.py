@@ -65,3 +65,15 @@ def test_closed_loop_without_the_control_package_is_one_line(tmp_path, capsys):
     code, _, err = cli(["export", "f16", "--to", "fmu", "--closed-loop", "ctrl.yaml", "--out",
                         str(tmp_path / "x.fmu")], capsys)  # fmt: skip
     assert code == 2 and len(err.strip().splitlines()) == 1 and "upsetlab.control" in err
+
+
+def test_export_closed_loop_with_a_daveml_control_law(refdata, tmp_path, capsys):
+    d = refdata / "nesc" / "All_models" / "F16_package" / "F16_S119_source"
+    code, out, err = cli(["export", "f16", "--to", "c", "--closed-loop",
+                          str(d / "F16_control.dml"), "--out", str(tmp_path), "--json"],
+                         capsys)  # fmt: skip
+    assert code == 0, err
+    info = json.loads(out)
+    assert info["nu"] == 4  # the autopilot set points are the inputs
+    header = (tmp_path / "f16.h").read_text()
+    assert '"keasCmd"' in (tmp_path / "f16.c").read_text() and "F16_NU 4" in header

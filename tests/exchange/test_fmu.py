@@ -96,3 +96,33 @@ def test_bad_kind_and_wrong_start_vector(f16, tmp_path):
         export_fmu(f16.sim, tmp_path / "a.fmu", kind="zip")
     with pytest.raises(InputError, match="x0"):
         export_fmu(f16.sim, tmp_path / "a.fmu", x0=[1.0, 2.0])
+
+
+def test_closed_loop_fmu_equals_its_rk4(refdata, tmp_path):
+    """A closed loop (NESC F-16 + F16_control.dml autopilot) plugs into the same exporter:
+    inputs are the set points; FMPy co-simulation equals the loop's own RK4 (NESC 13.1)."""
+    import math
+
+    from upsetlab.exchange.daveml import read_daveml
+    from upsetlab.exchange.nesc import F16_DIR, FT_S_TO_KT, RHO0, DaveClosedLoop, nesc_f16_spec
+    from upsetlab.model.compiled import compile_model
+    from upsetlab.reference._paths import refdata_file
+
+    model = compile_model(nesc_f16_spec(latitude=0.6286, gravity=32.1886))
+    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")),
+                          limits={"phiCmd": (-30.0, 30.0)})  # fmt: skip
+    s = model.sim
+    x0 = dict.fromkeys(s.states, 0.0)
+    x0.update(h=10013.0, theta=0.0463, u=565.08, w=26.17, psi=math.radians(45.0))
+    x0.update(model.equations.equilibrium_aux(dict.fromkeys(s.controls, 0.0) | {"throttle": 0.139}))
+    x = s.vector("x", x0)
+    keas = math.sqrt(2.0 * s.outputs_of(x, np.zeros(s.nu))["qbar"] / RHO0) * FT_S_TO_KT
+    sp = {"keasCmd": keas, "altCmd": 10113.0, "baseChiCmd": 45.0, "latOffset": 0.0}
+    fmu = export_fmu(loop, tmp_path / "f16_cl.fmu", x0=x, u0=sp, opt="-O0")
+    assert validate_fmu(str(fmu.path)) == []
+    res = simulate_fmu(str(fmu.path), fmi_type="CoSimulation", stop_time=5.0, step_size=0.01,
+                       output_interval=0.01, output=list(s.states))  # fmt: skip
+    t, xs = loop.simulate_rk4(x, lambda tk, xk: np.array(list(sp.values())), 5.0, 0.01)
+    err = max(np.max(np.abs(res[n] - xs[: len(res), i])) for i, n in enumerate(s.states))
+    assert xs[-1, s.index_x["h"]] - 10013.0 > 10.0  # climbing to the commanded altitude
+    assert err < 1e-9, err

@@ -31,8 +31,21 @@ def _start_point(cm, speed: str | None, altitude: str):
 
 
 def _closed_loop(cm, path: str):
-    """A closed-loop system from a controller file (needs ``upsetlab.control``)."""
+    """A closed-loop system: a DAVE-ML control law (``.dml``, S-119 autopilot inputs such as
+    the NESC F16_control.dml) or a controller file of ``upsetlab.control``."""
     from upsetlab.errors import InputError
+
+    if path.lower().endswith(".dml"):
+        from upsetlab.exchange.daveml import read_daveml
+        from upsetlab.exchange.nesc import DaveClosedLoop
+
+        try:
+            return DaveClosedLoop(cm, read_daveml(path))
+        except KeyError as exc:
+            raise InputError(
+                f"--closed-loop {path}: the control law and model {cm.name!r} do not fit "
+                f"(missing {exc})"
+            ) from None
 
     try:
         from upsetlab import control  # type: ignore[attr-defined]
