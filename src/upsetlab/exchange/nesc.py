@@ -45,7 +45,7 @@ def nesc_f16_spec(*, latitude: float = 0.0, gravity: float = 32.174, cg_percent_
     return AircraftSpec.from_dict(data, source="nesc_f16_spec")
 
 
-__all__ = ["nesc_f16_spec"]
+__all__ = ["AUTOPILOT_SETPOINTS", "DaveClosedLoop", "nesc_f16_spec"]
 
 
 #: Set points of the F16_control.dml autopilot (its input variables), internal order.
