@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 
-import pytest
 from scipy.io import loadmat
 
 from upsetlab.cli import main
@@ -55,16 +54,11 @@ def test_export_unknown_target_is_one_line(tmp_path, capsys):
     ]
 
 
-def test_closed_loop_without_the_control_package_is_one_line(tmp_path, capsys):
-    try:
-        import upsetlab.control  # noqa: F401
-    except ImportError:
-        pass
-    else:
-        pytest.skip("upsetlab.control is present: closed loops are tested with it")
-    code, _, err = cli(["export", "f16", "--to", "fmu", "--closed-loop", "ctrl.yaml", "--out",
-                        str(tmp_path / "x.fmu")], capsys)  # fmt: skip
-    assert code == 2 and len(err.strip().splitlines()) == 1 and "upsetlab.control" in err
+def test_closed_loop_with_a_missing_regulator_file_is_one_line(tmp_path, capsys):
+    code, _, err = cli(["export", "f16", "--to", "fmu", "--closed-loop",
+                        str(tmp_path / "ctrl.yaml"), "--out", str(tmp_path / "x.fmu")],
+                       capsys)  # fmt: skip
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "ctrl.yaml" in err
 
 
 def test_export_closed_loop_with_a_daveml_control_law(refdata, tmp_path, capsys):

@@ -126,3 +126,43 @@ def test_closed_loop_fmu_equals_its_rk4(refdata, tmp_path):
     err = max(np.max(np.abs(res[n] - xs[: len(res), i])) for i, n in enumerate(s.states))
     assert xs[-1, s.index_x["h"]] - 10013.0 > 10.0  # climbing to the commanded altitude
     assert err < 1e-9, err
+
+
+def test_regulator_closed_loop_fmu_from_the_cli(tmp_path, capsys):
+    """An upsetlab.control closed loop (GTM + LQI regulator, file from the control package)
+    exported by ``upsetlab export --closed-loop``: FMPy validates it, and its co-simulation from
+    the closed-loop equilibrium, with a speed step, equals RK4 over the loop's System.f."""
+    from upsetlab.catalog import load_model
+    from upsetlab.cli import main
+    from upsetlab.control import closed_loop, design_regulator
+
+    gtm = load_model("gtm")
+    reg = design_regulator(gtm, {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0, "beta": 0.0},
+                           ("V", np.linspace(90.0, 110.0, 3)))  # fmt: skip
+    reg.save(tmp_path / "reg.yaml")
+    out = tmp_path / "gtm_cl.fmu"
+    main(["export", "gtm", "--to", "fmu", "--closed-loop", str(tmp_path / "reg.yaml"),
+          "--out", str(out), "--opt=-O0"])  # fmt: skip
+    capsys.readouterr()
+    assert validate_fmu(str(out)) == []
+    loop = closed_loop(gtm, reg)
+    s = loop.sim
+    eq = loop.equilibrium({"V_ref": 100.0})
+    x0 = loop.sim_state(eq, altitude=0.0)
+    refs = {"V_ref": 105.0, "gamma_ref": 0.0, "psi_dot_ref": 0.0, "beta_ref": 0.0}
+    start = {**dict(zip(s.states, x0.tolist(), strict=True)), **refs}
+    res = simulate_fmu(str(out), fmi_type="CoSimulation", stop_time=3.0, step_size=0.01,
+                       output_interval=0.01, start_values=start, output=list(s.states))  # fmt: skip
+    u = s.vector("u", refs)
+    x, h, traj = x0.copy(), 0.01, [x0.copy()]
+    for _ in range(300):
+        k1 = s.f(x, u)
+        k2 = s.f(x + 0.5 * h * k1, u)
+        k3 = s.f(x + 0.5 * h * k2, u)
+        k4 = s.f(x + h * k3, u)
+        x = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        traj.append(x.copy())
+    traj = np.array(traj)
+    err = max(np.max(np.abs(res[n] - traj[:, i])) for i, n in enumerate(s.states))
+    assert traj[-1, s.index_x["u"]] - traj[0, s.index_x["u"]] > 0.5  # it speeds up
+    assert err < 1e-9, err

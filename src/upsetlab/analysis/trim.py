@@ -28,6 +28,7 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
+from upsetlab._threads import single_blas_thread
 from upsetlab.analysis.equilibrium import (
     UNKNOWN_STATES,
     Equilibrium,
@@ -220,6 +221,13 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
     :meth:`~upsetlab.model.equations.AircraftEquations.equilibrium_aux` and are refined by
     Newton on their own equations with the simulation parameters (so stuck or degraded
     effectors and engines are in equilibrium too).
+
+    Parameters
+    ----------
+    model
+        The compiled model.
+    x, u, p
+        State, control and parameter vectors of the steady system.
     """
     st, sm = model.steady, model.sim
     xs = np.zeros(sm.nx)
@@ -252,6 +260,7 @@ def sim_params_at(model: CompiledModel, p) -> np.ndarray:
 
 
 # -- the front function -------------------------------------------------------------------------
+@single_blas_thread()  # small dense work: BLAS threads only slow it down
 def trim(
     model: CompiledModel,
     motion: SteadyMotion,

@@ -32,7 +32,7 @@ def _start_point(cm, speed: str | None, altitude: str):
 
 def _closed_loop(cm, path: str):
     """A closed-loop system: a DAVE-ML control law (``.dml``, S-119 autopilot inputs such as
-    the NESC F16_control.dml) or a controller file of ``upsetlab.control``."""
+    the NESC F16_control.dml) or a regulator file of ``upsetlab.control`` (``.yaml``)."""
     from upsetlab.errors import InputError
 
     if path.lower().endswith(".dml"):
@@ -47,19 +47,9 @@ def _closed_loop(cm, path: str):
                 f"(missing {exc})"
             ) from None
 
-    try:
-        from upsetlab import control  # type: ignore[attr-defined]
-    except ImportError:
-        raise InputError(
-            f"--closed-loop {path}: closed-loop systems need upsetlab.control, which this "
-            "installation does not have"
-        ) from None
-    build = getattr(control, "load_closed_loop", None)
-    if build is None:
-        raise InputError(
-            f"--closed-loop {path}: upsetlab.control has no load_closed_loop(model, path)"
-        )
-    return build(cm, path)
+    from upsetlab.control import closed_loop, load_regulator
+
+    return closed_loop(cm, load_regulator(path))
 
 
 def register(app: typer.Typer) -> None:
@@ -95,6 +85,9 @@ def register(app: typer.Typer) -> None:
             ),
         ] = "sim",
         source: Annotated[bool, typer.Option("--source", help="fmu: a source FMU.")] = False,
+        opt: Annotated[
+            str, typer.Option("--opt", help="fmu: C optimization flag (-O0 compiles fastest).")
+        ] = "-O1",
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -109,7 +102,9 @@ def register(app: typer.Typer) -> None:
         if closed_loop is not None:
             if to in ("daveml", "mat"):
                 raise InputError(f"--closed-loop: not available with --to {to}")
-            sysm = _closed_loop(cm, closed_loop)
+            loop = _closed_loop(cm, closed_loop)
+            # a regulator's closed loop has .sim/.steady Systems; a DAVE-ML loop is one
+            sysm = getattr(loop, system, loop) if hasattr(loop, "sim") else loop
         info: dict = {"model": cm.name, "to": to}
         if to == "daveml":
             from upsetlab.exchange.daveml import export_daveml, validate_structure
@@ -126,7 +121,10 @@ def register(app: typer.Typer) -> None:
             if to == "fmu":
                 from upsetlab.exchange.fmu import export_fmu
 
-                res = export_fmu(sysm, out, x0=x0, u0=u0, kind="source" if source else "binary")
+                if opt not in ("-O0", "-O1", "-O2", "-O3", "-Os"):
+                    raise InputError(f"--opt: {opt!r} is not one of -O0, -O1, -O2, -O3, -Os")
+                kind = "source" if source else "binary"
+                res = export_fmu(sysm, out, x0=x0, u0=u0, kind=kind, opt=opt)
                 info.update(res.to_dict())
             elif to == "simulink":
                 from upsetlab.exchange.simulink import export_simulink
