@@ -138,3 +138,21 @@ def test_table_model_round_trips(refdata, tmp_path):
         a = sum(comp.evaluate(NUMPY, env) for comp in comps)
         b = sum(comp.evaluate(NUMPY, env) for comp in back.coefficients[c])
         assert np.max(np.abs(a - b) / (1.0 + np.abs(a))) < 1e-12, c
+
+
+def test_wind_axes_model_round_trips(refdata, tmp_path):
+    """Wind-axis force outputs (aeroWindForceCoefficient_*) export and import as wind axes."""
+    from upsetlab.reference import nesc_brick
+
+    spec = nesc_brick(damping=True, drag=True)
+    dave = read_daveml(export_daveml(spec, tmp_path / "brick.dml"))
+    assert dave.check().success
+    part = import_aero(dave, span=spec.geometry.b, chord=spec.geometry.cbar)
+    back = spec.aerodynamics.model_validate(part["aerodynamics"])
+    assert back.axes == "wind"
+    env = {"p_hat": np.linspace(-0.1, 0.1, 7), "q_hat": np.linspace(0.1, -0.1, 7),
+           "r_hat": np.linspace(-0.05, 0.2, 7)}  # fmt: skip
+    for c, comps in spec.aerodynamics.coefficients.items():
+        a = sum(comp.evaluate(NUMPY, env) for comp in comps)
+        b = sum(comp.evaluate(NUMPY, env) for comp in back.coefficients[c])
+        assert np.max(np.abs(a - b)) < 1e-15, c

@@ -59,6 +59,9 @@ AIAA_COEFFICIENTS: dict[str, tuple[str, str]] = {
     "aeroStabilityForceCoefficient_Drag": ("stability", "CD"),
     "aeroStabilityForceCoefficient_Side": ("stability", "CY"),
     "aeroStabilityForceCoefficient_Lift": ("stability", "CL"),
+    "aeroWindForceCoefficient_Drag": ("wind", "CD"),
+    "aeroWindForceCoefficient_Side": ("wind", "CC"),
+    "aeroWindForceCoefficient_Lift": ("wind", "CL"),
     "totalCoefficientOfDrag": ("stability", "CD"),
     "totalCoefficientOfLift": ("stability", "CL"),
 }
@@ -984,10 +987,23 @@ def export_daveml(spec: Any, path: str | Path, *, check_points: int = 8, seed: i
         v = D("variableDef", name=vname, varID=vid, units=unit, initialValue=repr(float(value)))
         v.append(D("isOutput"))
         root.append(v)
-    out_names = BODY_OUTPUT_NAMES if aero.axes == "body" else {
-        **{k: BODY_OUTPUT_NAMES[k] for k in ("Cl", "Cm", "Cn")}, **STABILITY_OUTPUT_NAMES,
-        "CC": "aeroWindForceCoefficient_Side",
-    }  # fmt: skip
+    moments = {k: BODY_OUTPUT_NAMES[k] for k in ("Cl", "Cm", "Cn")}
+    if aero.axes == "body":
+        out_names = BODY_OUTPUT_NAMES
+    elif aero.axes == "stability":
+        out_names = {**moments, **STABILITY_OUTPUT_NAMES}
+    else:
+        out_names = {
+            **moments,
+            "CD": "aeroWindForceCoefficient_Drag",
+            "CC": "aeroWindForceCoefficient_Side",
+            "CL": "aeroWindForceCoefficient_Lift",
+        }
+    if aero.moment_axes != "body":
+        raise InputError(
+            f"export_daveml: moment_axes={aero.moment_axes!r}: S-119 moment outputs are body "
+            "axes; convert the model's moments to body axes first"
+        )
     for c, expr in lowered.items():
         v = D("variableDef", name=out_names[c], varID=c, units="nd")
         calc = D("calculation")
