@@ -22,6 +22,7 @@ ROOT = Path(upsetlab.__file__).parent
 LAYERS = {
     "errors": 0,
     "results": 0,
+    "stability": 0,  # the one eigenvalue stability convention (pure NumPy)
     "viz": 1,  # presentation helpers over plain result data (duck-typed, imports no analysis)
     "model": 2,
     "reference": 3,  # loaders of published data into specs

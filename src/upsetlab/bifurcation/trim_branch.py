@@ -31,6 +31,7 @@ from upsetlab.bifurcation.classify import diagnose
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
 from upsetlab.results import jsonable
+from upsetlab.stability import is_stable
 
 #: Outputs recorded along a branch (besides states and controls).
 BRANCH_OUTPUTS = ("V", "alpha", "beta", "gamma", "psi_dot", "n_z", "thrust", "mach", "qbar")
@@ -42,10 +43,14 @@ _ANGLE_STATES = {"phi", "theta", "psi"}
 class TrimSpecialPoint:
     """A located special point of a trim branch.
 
-    ``kind`` is ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"actuator-limit"``,
-    ``"validity-limit"`` (the aerodynamic model's identified range), ``"event"`` or
-    ``"endpoint"``; ``info["outside_validity"]`` marks points found where the model
-    extrapolates; ``info`` holds its numbers (Hopf frequency; which effector
+    ``kind`` is ``"fold"``, ``"hopf"`` (always located: ``omega > 0``, the first Lyapunov
+    coefficient ``l1`` of the open-loop aircraft at fixed controls and its ``criticality``,
+    ``"supercritical"`` for ``l1 < 0``, ``"subcritical"`` for ``l1 > 0``),
+    ``"stability-change"`` (the unstable eigenvalues change by a complex pair in a step but
+    no Hopf point could be located: ``converged`` False, the counts either side in ``info``),
+    ``"branch-point"``, ``"actuator-limit"``, ``"validity-limit"`` (the aerodynamic model's
+    identified range), ``"event"`` or ``"endpoint"``; ``info["outside_validity"]`` marks
+    points found where the model extrapolates; ``info`` holds its numbers (which effector
     reached which limit; the fold coefficient); ``diagnosis`` the control-bifurcation
     diagnosis at folds and branch points.
     """
@@ -66,7 +71,10 @@ class TrimSpecialPoint:
         if self.kind == "validity-limit":
             return f"model range {self.info.get('variable')} {self.info.get('bound')}"
         if self.kind == "hopf":
-            return "Hopf"
+            crit = self.info.get("criticality")
+            return f"Hopf ({crit})" if crit else "Hopf"
+        if self.kind == "stability-change":
+            return "stability change (not located)"
         if self.kind in ("fold", "branch-point"):
             prim = (self.diagnosis or {}).get("primary")
             return self.kind + (f" ({prim})" if prim else "")
@@ -111,7 +119,10 @@ class TrimBranch:
     special_points
         Located folds, Hopf points, branch points, actuator-limit crossings, endpoints.
     stop_reason
-        Why the continuation stopped.
+        Why the continuation stopped (also ``message``).
+    status
+        The engine's :class:`~upsetlab.continuation.BranchStatus` code; ``success`` is
+        ``status >= 0``.
     """
 
     model: str
@@ -135,6 +146,17 @@ class TrimBranch:
     branch: Any = field(default=None, repr=False)
     within_validity: np.ndarray | None = None
     validity: dict[str, tuple[float, float]] = field(default_factory=dict)
+    status: int = 0
+
+    @property
+    def success(self) -> bool:
+        """The continuation ended normally (``status >= 0``)."""
+        return int(self.status) >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the continuation stopped (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     def __len__(self) -> int:
         return int(self.mu.size)
@@ -181,6 +203,9 @@ class TrimBranch:
             "validity": {k: list(v) for k, v in self.validity.items()},
             "points": points,
             "special_points": [sp.to_dict() for sp in self.special_points],
+            "status": int(self.status),
+            "success": self.success,
+            "message": self.stop_reason,
             "stop_reason": self.stop_reason,
             "time": self.time,
             "counts": dict(self.counts),
@@ -262,33 +287,49 @@ class _Mapper:
         A = s.jacobians(x, u, p)[1]
         return A[np.ix_(self.keep, self.keep)]
 
-    def traceable_stability(self):
-        """``A(y, mu)`` as a function the continuation engine can trace with CasADi symbols.
+    def vector_field(self):
+        """The open-loop dynamics at the point's controls, for the continuation engine.
 
-        (:meth:`stability_matrix` is numeric: traced with symbols it would give NaN.) It is
-        the Jacobian of ``f`` at the equilibrium's own symbolic ``x(y), u(y)``, with ``mu``
-        put where :meth:`xup` puts it.
+        ``f(x8, y, mu)`` is ``f`` of the steady system (heading dropped) at the eight states
+        ``x8`` with the controls and parameters of the point ``(y, mu)`` held fixed, and the
+        point's state is ``y[:8]``. The engine takes the stability matrix ``A = df/dx`` from
+        it and the first Lyapunov coefficient of every Hopf point (the nonlinear terms of
+        the open-loop aircraft at fixed controls), all with exact CasADi derivatives.
         """
         import casadi as ca
 
+        from upsetlab.continuation import VectorField
+
         s = self.model.steady
         eq = self.eq
-        jac = ca.Function("A_full", [s.x_sym, s.u_sym, s.p_sym], [ca.jacobian(s.f_expr, s.x_sym)])
-        full = jac(eq._x_of_y, eq._u_of_y, eq._p)
-        a8 = ca.Function("A8", [eq._y, eq._uc, eq._p], [full[self.keep, self.keep]])
         k = len(self.keep)
+        x8 = ca.SX.sym("x8", k)
+        xs = [ca.SX(0.0)] * s.nx
+        for i, name in enumerate(UNKNOWN_STATES):
+            xs[s.index_x[name]] = x8[i]
+        xs[self.ipsi] = ca.SX(float(eq.motion.heading))
+        fmodel = ca.Function("f", [s.x_sym, s.u_sym, s.p_sym], [s.f_expr])
+        f8 = fmodel(ca.vertcat(*xs), eq._u_of_y, eq._p)[self.keep]
+        F8 = ca.Function("f8", [x8, eq._y, eq._uc, eq._p], [f8])
 
-        def stability(yv, muv):
+        def inputs(muv):
             uc = ca.SX(ca.DM(eq.u_given))
             p = ca.SX(ca.DM(eq.p))
             if self.kind == "held":
                 uc[s.index_u[self.parameter]] = muv
             elif self.kind == "param":
                 p[s.index_p[self.parameter]] = muv
-            m = a8(ca.vertcat(*[yv[i] for i in range(eq.n_y)]), uc, p)
-            return [m[i, :] for i in range(k)]  # rows: the engine rebuilds row-major
+            return uc, p
 
-        return stability
+        def f(xv, yv, muv):
+            uc, p = inputs(muv)
+            xx = ca.vertcat(*[xv[i] for i in range(k)])
+            return F8(xx, ca.vertcat(*[yv[i] for i in range(eq.n_y)]), uc, p)
+
+        def state(yv, muv):
+            return [yv[i] for i in range(k)]
+
+        return VectorField(f, state, k)
 
 
 def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: str) -> tuple:
@@ -444,7 +485,7 @@ def continue_trim(
         method=method,
         direction=int(direction),
         options=copts,
-        stability=mapper.traceable_stability(),
+        stability=mapper.vector_field(),
     )
     result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
     result.time = time.perf_counter() - t0
@@ -485,7 +526,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
     for i in range(n):
         w = np.linalg.eigvals(mapper.stability_matrix(br.y[i], float(br.mu[i])))
         eig[i] = w[np.argsort(-w.real, kind="stable")]
-    stable = _stable(eig)
+    stable = np.asarray(is_stable(eig), dtype=bool).reshape(n)
     within = np.ones(n, dtype=bool)
     for name, (lo, hi) in limits.items():
         v = controls[name]
@@ -518,8 +559,10 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 info = {"effector": eff, "bound": bound, "limit": limits[eff][bound == "max"]}
             else:
                 info = {"event": name}
-        elif kind == "hopf":
-            info = {k: sp.data[k] for k in ("omega", "l1", "message") if k in sp.data}
+        elif kind in ("hopf", "stability-change"):
+            keys = ("omega", "period", "l1", "criticality", "l1_note", "located", "message",
+                    "n_unstable", "n_unstable_complex")  # fmt: skip
+            info = {k: sp.data[k] for k in keys if k in sp.data}
         elif kind == "fold":
             info = {k: sp.data[k] for k in ("a", "b") if k in sp.data}
         diag = None
@@ -556,7 +599,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 state=st,
                 controls=ct,
                 outputs=out,
-                stable=bool(_stable(ev[None, :])[0]),
+                stable=bool(is_stable(ev)),
                 info=info,
                 diagnosis=diag,
                 converged=bool(sp.converged),
@@ -583,11 +626,5 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
         branch=br,
         within_validity=valid,
         validity=validity,
+        status=int(br.status),
     )
-
-
-def _stable(eig: np.ndarray, tol: float = 1e-6) -> np.ndarray:
-    """Stable if every eigenvalue has real part below ``tol`` (neutral modes admitted)."""
-    if eig.size == 0:
-        return np.zeros(eig.shape[0], dtype=bool)
-    return np.all(eig.real < tol, axis=1)

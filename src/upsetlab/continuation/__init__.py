@@ -15,19 +15,23 @@ See docs/continuation.md.
 from __future__ import annotations
 
 from .api import METHODS, continuation, switch_branch
-from .branch import Branch, SpecialPoint
+from .branch import Branch, BranchStatus, SpecialPoint
+from .normal_forms import lyapunov_coefficient
 from .options import ContinuationOptions
-from .problem import ContinuationProblem, FiniteDifferenceWarning
+from .problem import ContinuationProblem, FiniteDifferenceWarning, VectorField
 from .twopar import continuation2
 
 __all__ = [
     "METHODS",
     "Branch",
+    "BranchStatus",
     "ContinuationOptions",
     "ContinuationProblem",
     "FiniteDifferenceWarning",
     "SpecialPoint",
+    "VectorField",
     "continuation",
     "continuation2",
+    "lyapunov_coefficient",
     "switch_branch",
 ]

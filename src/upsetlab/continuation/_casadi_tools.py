@@ -78,35 +78,53 @@ def trace_function(
 class FastFunction:
     """Low-overhead numeric evaluation of a CasADi Function with dense outputs.
 
+    The call goes through a CasADi function buffer with preallocated one-dimensional NumPy
+    arrays (CasADi >= 3.6; on 3.8 ``set_res`` only accepts one-dimensional buffers, so
+    outputs are kept as their nonzeros, column-major, and reshaped or scattered into dense
+    arrays on return). There is no slower fallback: a CasADi without function buffers fails
+    when the function is built.
+
     Parameters
     ----------
     fun : casadi.Function
-        Function whose inputs are dense columns; its outputs are densified.
+        Function whose inputs are dense columns; outputs may be sparse.
     """
 
     def __init__(self, fun: ca.Function) -> None:
-        ins = [fun.mx_in(i) for i in range(fun.n_in())]
-        outs = [ca.densify(o) for o in fun.call(ins)]
-        self.fun = ca.Function(fun.name() + "_dense", ins, outs)
-        self._in = [np.zeros(self.fun.nnz_in(i)) for i in range(self.fun.n_in())]
-        self._out = [np.zeros(self.fun.size_out(i), order="F") for i in range(self.fun.n_out())]
-        self._buffer = None
-        try:
-            buf, ev = self.fun.buffer()
-            for i, a in enumerate(self._in):
-                buf.set_arg(i, memoryview(a))
-            for i, a in enumerate(self._out):
-                buf.set_res(i, memoryview(a))
-            self._buffer = (buf, ev)
-        except Exception:  # noqa: BLE001 - old CasADi without buffers
-            self._buffer = None
+        self.fun = fun
+        self._in = [np.zeros(fun.nnz_in(i)) for i in range(fun.n_in())]
+        for i, a in enumerate(self._in):
+            if a.size != fun.numel_in(i):
+                raise ValueError(f"FastFunction: input {i} of {fun.name()} is not dense")
+        self._out = [np.zeros(fun.nnz_out(i)) for i in range(fun.n_out())]
+        self._shapes = [fun.size_out(i) for i in range(fun.n_out())]
+        # sparse outputs are scattered into dense arrays (no re-traced dense wrapper)
+        self._scatter: list[tuple[np.ndarray, np.ndarray] | None] = []
+        for i in range(fun.n_out()):
+            sp = fun.sparsity_out(i)
+            if sp.is_dense():
+                self._scatter.append(None)
+            else:
+                r, c = sp.get_triplet()
+                self._scatter.append((np.asarray(r, dtype=int), np.asarray(c, dtype=int)))
+        buf, ev = fun.buffer()
+        for i, a in enumerate(self._in):
+            buf.set_arg(i, memoryview(a))
+        for i, a in enumerate(self._out):
+            buf.set_res(i, memoryview(a))
+        self._buf, self._ev = buf, ev
 
     def __call__(self, *args: Any) -> list[np.ndarray]:
-        """Evaluate and return copies of all outputs as NumPy arrays."""
-        if self._buffer is not None:
-            for dst, src in zip(self._in, args, strict=True):
-                dst[:] = np.ravel(src)
-            self._buffer[1]()
-            return [o.copy() for o in self._out]
-        res = self.fun.call([np.ravel(a) for a in args])
-        return [np.array(r.full(), order="F") for r in res]
+        """Evaluate and return copies of all outputs (columns as (n, 1), matrices 2-D)."""
+        for dst, src in zip(self._in, args, strict=True):
+            dst[:] = np.ravel(src)
+        self._ev()
+        res = []
+        for o, sh, sc in zip(self._out, self._shapes, self._scatter, strict=True):
+            if sc is None:
+                res.append(o.reshape(sh, order="F").copy())
+            else:
+                d = np.zeros(sh)
+                d[sc[0], sc[1]] = o
+                res.append(d)
+        return res

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
 
 from ..errors import InputError
-from .branch import Branch, SpecialPoint
-from .core import Tracker, hopf_test_sign, make_weights, null_tangent, start_point, tangent
+from ..stability import count_unstable
+from .branch import Branch, BranchStatus, SpecialPoint
+from .core import Tracker, make_weights, null_tangent, start_point, tangent
 from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
@@ -125,37 +125,40 @@ def continuation(
         opts,
         wz,
         method,
-        detect_folds=opts.detect_folds and method == "arclength",
+        detect_folds=opts.detect_folds,
     )
     slack = 1e-12 * max(1.0, abs(lo), abs(hi))
     if not lo - slack <= mu0 <= hi + slack:
         return tracker.result(
-            f"parameter out of range: mu0={mu0:.10g} not in mu_range [{lo:.10g}, {hi:.10g}]"
+            f"parameter out of range: mu0={mu0:.10g} not in mu_range [{lo:.10g}, {hi:.10g}]",
+            BranchStatus.START_FAILED,
         )
     z0, msg, nit = start_point(problem, y0, mu0, opts)
     if z0 is None:
-        return tracker.result(msg)
+        return tracker.result(msg, BranchStatus.START_FAILED)
     if not lo - slack <= z0[problem.n] <= hi + slack:
         return tracker.result(
-            f"parameter out of range: start corrected to mu={z0[problem.n]:.10g} outside mu_range"
+            f"parameter out of range: start corrected to mu={z0[problem.n]:.10g} outside mu_range",
+            BranchStatus.START_FAILED,
         )
     wz = make_weights(problem, z0, opts)
     tracker.wz = wz
     _, J0 = problem.FJ(z0)
     n = problem.n
-    if problem.stability_kind == "callable" and not np.all(np.isfinite(problem.A(z0, J0))):
-        warnings.warn(
-            "the stability matrix is not finite at the start point: a stability callable must "
-            "be traceable with CasADi symbols (NumPy ufuncs and arithmetic; no float() or "
-            "numeric model calls); stability and Hopf detection will be unreliable",
-            RuntimeWarning,
-            stacklevel=2,
+    if problem.stability_kind in ("callable", "vector_field") and not np.all(
+        np.isfinite(problem.A(z0, J0))
+    ):
+        raise InputError(
+            f"stability: the stability matrix is not finite at the start point (mu={z0[n]:.10g})"
+            " although F is: a stability callable must be traceable with CasADi symbols (NumPy "
+            "ufuncs and arithmetic; no float() or numeric model calls)"
         )
     sv = np.linalg.svd(J0 * wz[None, :], compute_uv=False)
     if not np.all(np.isfinite(sv)) or sv[-1] <= 1e-12 * max(sv[0], 1e-300):
         return tracker.result(
             f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z0[n]:.10g} "
-            "(a branch point or a degenerate start)"
+            "(a branch point or a degenerate start)",
+            BranchStatus.START_FAILED,
         )
     t0 = null_tangent(J0, wz)
     if t0[n] * direction < 0 or (t0[n] == 0 and direction < 0):
@@ -187,10 +190,15 @@ def _run(
         if method == "nrs":
             return run_nrs(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
         return run_kwatny_chang(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
-    except (np.linalg.LinAlgError, FloatingPointError, ValueError, ZeroDivisionError) as exc:
+    except (np.linalg.LinAlgError, FloatingPointError) as exc:
+        # numerical failures of the linear algebra only: a programming error or an exception
+        # of the user's function propagates with its own message
         n = problem.n
         last = f" after mu={tracker.Z[-1][n]:.10g}" if tracker.Z else ""
-        return tracker.result(f"numerical failure{last}: {type(exc).__name__}: {exc}")
+        return tracker.result(
+            f"numerical failure{last}: {type(exc).__name__}: {exc}",
+            BranchStatus.NUMERICAL_FAILURE,
+        )
 
 
 def switch_branch(
@@ -241,8 +249,9 @@ def switch_branch(
     tracker.T.append(t0.copy())
     A_eigs = tracker._eigs(z0, J0)
     tracker.eig.append(A_eigs)
-    tracker.nunst.append(int(np.sum(A_eigs.real > 0)))
-    tracker.nhopf.append(hopf_test_sign(A_eigs))
+    nu, nc = count_unstable(A_eigs) if A_eigs.size else (0, 0)
+    tracker.nunst.append(nu)
+    tracker.ncplx.append(nc)
     # the determinant is zero at the branch point itself: take the sign just off it
     zoff = z0 + 1e-6 * t0
     _, Joff = problem.FJ(zoff)

@@ -3,13 +3,46 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import IntEnum
 from typing import Any
 
 import numpy as np
 
 from ..results import jsonable
 
-__all__ = ["Branch", "SpecialPoint"]
+__all__ = ["Branch", "BranchStatus", "SpecialPoint"]
+
+
+class BranchStatus(IntEnum):
+    """Why a continuation run stopped (``Branch.status``); ``success`` is ``status >= 0``.
+
+    ====  =====================  ==========================================================
+    code  name                   meaning
+    ====  =====================  ==========================================================
+     0    REACHED_END            the branch reached an end of ``mu_range`` (or the box)
+     1    MAX_STEPS              ``options.max_steps`` steps were taken
+     2    STOPPED_AT_POINT       a special point of a kind in ``options.stop_at`` was found
+     3    CLOSED                 the branch returned to its start point (a closed curve)
+    -1    START_FAILED           no start point: Newton failed, singular start, mu0 outside
+    -2    CORRECTOR_FAILED       the corrector failed at the smallest step (or NaN in F)
+    -3    NOT_SMOOTH             repeated folds/branch points at one place: F is not smooth
+    -4    METHOD_FAILED          a step of the method failed (NRS system, fold location,
+                                 a jump to another branch refused, no passage of a fold)
+    -5    NUMERICAL_FAILURE      a linear-algebra failure (singular bordered system)
+    -6    FOLD_NOT_PASSED        the natural method reached a fold, which it cannot pass
+    ====  =====================  ==========================================================
+    """
+
+    REACHED_END = 0
+    MAX_STEPS = 1
+    STOPPED_AT_POINT = 2
+    CLOSED = 3
+    START_FAILED = -1
+    CORRECTOR_FAILED = -2
+    NOT_SMOOTH = -3
+    METHOD_FAILED = -4
+    NUMERICAL_FAILURE = -5
+    FOLD_NOT_PASSED = -6
 
 
 @dataclass
@@ -19,8 +52,11 @@ class SpecialPoint:
     Attributes
     ----------
     kind : str
-        ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"event"``, ``"endpoint"`` and, on
-        two-parameter curves, ``"cusp"`` and ``"bogdanov-takens"``.
+        ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"event"``, ``"endpoint"``,
+        ``"stability-change"`` (the counts of unstable eigenvalues change by a complex pair
+        in a step but no Hopf point could be located there: ``converged`` is False) and, on
+        two-parameter curves, ``"cusp"`` and ``"bogdanov-takens"``.  A ``"hopf"`` point is
+        always located (converged, ``omega > 0``).
     mu : float
         Parameter value.
     y : ndarray
@@ -94,7 +130,9 @@ class Branch:
         Corrector iterations at each point.
     special_points : list of SpecialPoint
     stop_reason : str
-        Why the run stopped.
+        Why the run stopped, in words (also ``message``).
+    status : int
+        :class:`BranchStatus` code of the stop; ``success`` is ``status >= 0``.
     method : str
     counts : dict
         Evaluation counts: ``nfev``, ``njev``, ``nd2ev``, ``nd3ev``.
@@ -115,6 +153,7 @@ class Branch:
     method: str
     counts: dict[str, int]
     time: float
+    status: int
     mu2: np.ndarray | None = None
     extra: dict[str, Any] = field(default_factory=dict)
     problem: Any = field(default=None, repr=False, compare=False)
@@ -127,9 +166,14 @@ class Branch:
 
     @property
     def success(self) -> bool:
-        """True when the run ended at the end of the parameter range or after max_steps."""
-        r = self.stop_reason
-        return r.startswith(("reached", "max_steps", "stopped at", "closed branch"))
+        """True when the run ended normally (``status >= 0``: range end, max_steps, a
+        requested stop, a closed branch)."""
+        return int(self.status) >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the run stopped (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     def points(self, kind: str | None = None) -> list[SpecialPoint]:
         """Special points, optionally of one kind."""
@@ -143,6 +187,9 @@ class Branch:
         return jsonable(
             {
                 "method": self.method,
+                "status": int(self.status),
+                "success": self.success,
+                "message": self.stop_reason,
                 "stop_reason": self.stop_reason,
                 "mu": self.mu,
                 "mu2": self.mu2,
@@ -212,12 +259,31 @@ class Branch:
         for mask, style in ((st, "-"), (~st, "--")):
             yy = np.where(mask, ys, np.nan)
             ax.plot(xs, yy, style, color=color, **kwargs)
-        markers = {"fold": "o", "hopf": "s", "branch-point": "^", "event": "x", "endpoint": "."}
+        markers = {
+            "fold": "o",
+            "hopf": "s",
+            "branch-point": "^",
+            "event": "x",
+            "endpoint": ".",
+            "stability-change": "s",
+        }
         for p in self.special_points:
             px = p.mu if x == "mu" else p.mu2
             py = p.mu2 if var == "mu2" else p.y[int(var)]
-            ax.plot([px], [py], markers.get(p.kind, "*"), color="k")
-            ax.annotate(p.kind, (px, py), fontsize=7)
+            located = p.converged
+            ax.plot(
+                [px],
+                [py],
+                markers.get(p.kind, "*"),
+                color="k",
+                mfc="k" if located else "none",
+            )
+            label = p.kind
+            if p.kind == "hopf" and p.data.get("criticality"):
+                label = f"hopf ({p.data['criticality'][:3]})"
+            elif not located:
+                label += " (not located)"
+            ax.annotate(label, (px, py), fontsize=7)
         ax.set_xlabel(x)
         ax.set_ylabel("mu2" if var == "mu2" else f"y[{var}]")
         return ax

@@ -8,7 +8,9 @@ from typing import Any
 
 import numpy as np
 
-from .branch import Branch, SpecialPoint
+from ..errors import InputError
+from ..stability import count_unstable
+from .branch import Branch, BranchStatus, SpecialPoint
 from .newton import newton
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
@@ -138,8 +140,10 @@ def hopf_test_sign(w: np.ndarray, tiny: float = 1e-10) -> int:
     psi = prod_{i<j} (lambda_i + lambda_j) vanishes at Hopf points (lambda + conj(lambda) = 0)
     and at neutral saddles (real lambda_i + lambda_j = 0); its sign is the product of the
     signs of the real factors only (complex factors come in conjugate pairs), so it is
-    computed without overflow for any size.  Neutral saddles are rejected later by the Hopf
-    Newton solve (no real omega).
+    computed without overflow for any size.  Because it also changes sign at neutral saddles,
+    the continuation does not use it to detect Hopf points (it compares the counts of
+    unstable and of unstable complex eigenvalues, :func:`upsetlab.stability.count_unstable`);
+    it is kept for callers that want the classical test function.
     """
     if w.size == 0 or not np.all(np.isfinite(w)):
         return 0
@@ -177,7 +181,7 @@ class Tracker:
         self.T: list[np.ndarray] = []
         self.eig: list[np.ndarray] = []
         self.nunst: list[int] = []
-        self.nhopf: list[int] = []
+        self.ncplx: list[int] = []
         self.det: list[float] = []
         self.ev: list[np.ndarray] = []
         self.ds: list[float] = []
@@ -186,6 +190,7 @@ class Tracker:
         self.t0 = time.perf_counter()
         self.counts0 = dict(problem.counts())
         self.stop_requested: str | None = None
+        self.stop_status: int = BranchStatus.STOPPED_AT_POINT
 
     # ------------------------------------------------------------------
     def _eigs(self, z: np.ndarray, J: np.ndarray) -> np.ndarray:
@@ -200,12 +205,14 @@ class Tracker:
     def _event_values(self, z: np.ndarray) -> np.ndarray:
         n = self.problem.n
         out = np.empty(len(self.events))
-        for i, (_, g) in enumerate(self.events):
+        for i, (name, g) in enumerate(self.events):
             try:
                 with np.errstate(all="ignore"):
                     out[i] = float(g(z[:n], z[n]))
-            except Exception:  # noqa: BLE001 - a failing event is just not evaluated
-                out[i] = np.nan
+            except Exception as exc:
+                raise InputError(
+                    f"options.events[{name!r}] raised {type(exc).__name__} at mu={z[n]:.10g}: {exc}"
+                ) from exc
         return out
 
     def add(
@@ -213,15 +220,12 @@ class Tracker:
     ) -> None:
         """Append a point and locate the special points between it and the previous one."""
         w = self._eigs(z, J)
-        tiny = 1e-10
-        re = w.real
-        nunst = int(np.sum(re > 0))
-        nh = hopf_test_sign(w, tiny)
+        nunst, ncplx = count_unstable(w) if w.size else (0, 0)
         self.Z.append(z.copy())
         self.T.append(t.copy())
         self.eig.append(w)
         self.nunst.append(nunst)
-        self.nhopf.append(nh)
+        self.ncplx.append(ncplx)
         self.det.append(det)
         self.ev.append(self._event_values(z))
         self.ds.append(ds)
@@ -241,44 +245,75 @@ class Tracker:
                     self.stop_requested = (
                         f"closed branch: returned to the start point after {len(self.Z)} points"
                     )
+                    self.stop_status = BranchStatus.CLOSED
 
     def add_special(self, sp: SpecialPoint) -> None:
         """Record a special point unless the same kind was already found at the same place.
 
-        A branch that keeps producing folds or branch points at (nearly) the same place is
-        oscillating at a point where F is not smooth (a table breakpoint, a clamp): after a
-        few such repeats the run stops with that reason instead of filling the branch.
+        A branch that keeps producing distinct folds or branch points at (nearly) the same
+        place (three among the last six within 1e-4, scaled) is not making progress: the run
+        stops. Whether F is smooth there is then tested (:meth:`smoothness_mismatch`), so the
+        reason says either that F is not smooth (a table breakpoint, a clamp) or that the
+        method failed on a smooth F.
         """
-        if sp.kind in ("fold", "branch-point"):
-            for q in self.special[-6:]:
-                if q.kind in ("fold", "branch-point"):
-                    dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]])
-                    if np.max(np.abs(dz / self.wz[: self.problem.n + 1])) < 1e-4:
-                        self._repeats = getattr(self, "_repeats", 0) + 1
-                        if self._repeats >= 3 and self.stop_requested is None:
-                            self.stop_requested = (
-                                f"repeated {sp.kind} detections at mu={sp.mu:.10g}: F is not "
-                                "smooth there (e.g. a table breakpoint); a smooth model is "
-                                "needed to continue through it"
-                            )
-                        break
+        n = self.problem.n
+        wzn = self.wz[: n + 1]
+
+        def dist(q: SpecialPoint) -> float:
+            return float(np.max(np.abs(np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / wzn)))
+
         for q in self.special:
             if q.kind == sp.kind and (
                 sp.kind != "event" or q.data.get("name") == sp.data.get("name")
             ):
-                dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / self.wz[: self.problem.n + 1]
-                if np.max(np.abs(dz)) < 1e-7:
+                if dist(q) < 1e-7:
                     return
-            if {q.kind, sp.kind} == {"fold", "branch-point"}:
-                dz = np.concatenate([q.y - sp.y, [q.mu - sp.mu]]) / self.wz[: self.problem.n + 1]
-                if np.max(np.abs(dz)) < 1e-6:
-                    if sp.kind == "branch-point" and not q.converged:
-                        pass
-                    else:
-                        return
+            if {q.kind, sp.kind} == {"fold", "branch-point"} and dist(q) < 1e-6:
+                if not (sp.kind == "branch-point" and not q.converged):
+                    return
+        if sp.kind in ("fold", "branch-point") and self.stop_requested is None:
+            recent = [q for q in self.special[-6:] if q.kind in ("fold", "branch-point")]
+            if sum(dist(q) < 1e-4 for q in recent) >= 2:
+                mis = self.smoothness_mismatch(np.concatenate([sp.y, [sp.mu]]))
+                if mis > 0.1:
+                    self.stop_requested = (
+                        f"repeated {sp.kind} detections at mu={sp.mu:.10g}: F is not smooth "
+                        f"there (its Jacobian jumps: second-derivative mismatch {mis:.2g}; e.g. "
+                        "a table breakpoint); a smooth model is needed to continue through it"
+                    )
+                    self.stop_status = BranchStatus.NOT_SMOOTH
+                else:
+                    self.stop_requested = (
+                        f"repeated {sp.kind} detections at mu={sp.mu:.10g}: the method makes no "
+                        f"progress past this point (F is smooth there: second-derivative "
+                        f"mismatch {mis:.1e})"
+                    )
+                    self.stop_status = BranchStatus.METHOD_FAILED
         self.special.append(sp)
         if sp.kind in self.opts.stop_at:
             self.stop_requested = f"stopped at {sp.kind} (mu={sp.mu:.12g})"
+            self.stop_status = BranchStatus.STOPPED_AT_POINT
+
+    def smoothness_mismatch(self, z: np.ndarray) -> float:
+        """Largest relative mismatch of ``(J(z + h t) - J(z - h t)) t`` against its smooth
+        value ``2 h D2F(z)[t, t]`` for h = 1e-2, 1e-3, 1e-4 (scaled), t the last tangent.
+
+        Of order h^2 for a smooth F; of order one when the Jacobian jumps within h of z.
+        """
+        p = self.problem
+        t = self.T[-1] if self.T else np.ones(p.nz) * self.wz
+        worst = 0.0
+        for h in (1e-2, 1e-3, 1e-4):
+            _, Jp = p.FJ(z + h * t)
+            _, Jm = p.FJ(z - h * t)
+            lhs = (Jp - Jm) @ t
+            rhs = 2 * h * p.D2(z, t, t)
+            scale = float(np.max(np.abs(lhs)) + np.max(np.abs(rhs)))
+            scale += 1e-8 * h * float(np.max(np.abs(Jp @ t)) + 1e-300)
+            if not np.all(np.isfinite(lhs)) or not np.all(np.isfinite(rhs)):
+                continue
+            worst = max(worst, float(np.max(np.abs(lhs - rhs))) / scale)
+        return worst
 
     def _between(self, i: int, z: np.ndarray) -> bool:
         za, zb = self.Z[i], self.Z[i + 1]
@@ -328,12 +363,17 @@ class Tracker:
                     {"message": "branch point bracketed but its Newton solve did not converge"},
                 )
             found.append(sp)
-        # Hopf: number of unstable complex eigenvalues changes
-        if opts.detect_hopf and self.nhopf[i] * self.nhopf[i + 1] < 0:
-            wa, wb = self.eig[i], self.eig[i + 1]
-            sp = self._hopf(i, za, zb, wa, wb)
-            if sp is not None:
-                found.append(sp)
+        # Hopf (as BifurcationKit): from the counts of unstable and of unstable complex
+        # eigenvalues. A Hopf crossing changes both by two; a real crossing changes the first
+        # by one, a collision of two real eigenvalues only the second, a neutral saddle
+        # neither. A step is a Hopf bracket when both change, or when the unstable count
+        # changes by two or more (a Hopf point and a collision in one step); the point is
+        # then located and checked, or reported as a "stability-change" it could not locate
+        nua, nca, nub, ncb = self.nunst[i], self.ncplx[i], self.nunst[i + 1], self.ncplx[i + 1]
+        if opts.detect_hopf and min(nua, nub) >= 0:
+            dnu, dnc = nub - nua, ncb - nca
+            if (dnu != 0 and dnc != 0) or abs(dnu) >= 2:
+                found.append(self._hopf(i, za, zb, self.eig[i], self.eig[i + 1]))
         # events
         for k, (name, _g) in enumerate(self.events):
             ga, gb = self.ev[i][k], self.ev[i + 1][k]
@@ -361,16 +401,26 @@ class Tracker:
         for sp in found:
             if "eigenvalues" not in sp.data:
                 z = np.concatenate([sp.y, [sp.mu]])
-                try:
-                    _, J = p.FJ(z)
-                    sp.data["eigenvalues"] = self._eigs(z, J)
-                except Exception:  # noqa: BLE001
-                    pass
+                _, J = p.FJ(z)
+                sp.data["eigenvalues"] = self._eigs(z, J)
             self.add_special(sp)
 
     def _hopf(
-        self, i: int, za: np.ndarray, zb: np.ndarray, wa: np.ndarray, wb: np.ndarray
-    ) -> SpecialPoint | None:
+        self,
+        i: int,
+        za: np.ndarray,
+        zb: np.ndarray,
+        wa: np.ndarray,
+        wb: np.ndarray,
+    ) -> SpecialPoint:
+        """Locate the Hopf point bracketed by points i and i+1, or report the bracket.
+
+        Newton on the Hopf system starts from the complex pair nearest the imaginary axis,
+        first at the interpolated crossing, then at each end. A located point must have
+        converged with omega > 0 inside the step; otherwise the bracket is reported as kind
+        ``"stability-change"`` (converged False, the eigenvalue counts either side in data):
+        never as a Hopf point.
+        """
         p = self.problem
         n = p.n
 
@@ -381,41 +431,63 @@ class Tracker:
             return int(cand[np.argmin(np.abs(w.real[cand]))])
 
         ka, kb = closest(wa), closest(wb)
-        if ka < 0 and kb < 0:
-            return None
+        starts = []
         if ka >= 0 and kb >= 0:
             ra, rb = wa[ka].real, wb[kb].real
             fr = ra / (ra - rb) if ra != rb else 0.5
-            fr = float(np.clip(fr, 0.0, 1.0))
-        else:
-            fr = 0.0 if ka >= 0 else 1.0
-        z0 = za + fr * (zb - za)
-        _, J = p.FJ(z0)
-        A = p.A(z0, J)
-        w, V = np.linalg.eig(A)
-        cand = np.where(w.imag > 0)[0]
-        if cand.size == 0:
-            return None
-        k = int(cand[np.argmin(np.abs(w.real[cand]))])
-        sp = locate_hopf(p, z0, float(w[k].imag), V[:, k], self.wz, self.opts, i)
-        if sp is None or not self._between(i, np.concatenate([sp.y, [sp.mu]])):
-            # a complex pair may appear/disappear by collision (not a Hopf point)
-            if sp is None and ka >= 0 and kb >= 0:
-                return SpecialPoint(
-                    "hopf",
-                    float(z0[n]),
-                    z0[:n].copy(),
-                    i,
-                    None,
-                    False,
-                    {"message": "Hopf bracketed but its Newton solve did not converge"},
-                )
-            return None
-        return sp
+            starts.append(float(np.clip(fr, 0.0, 1.0)))
+        if ka >= 0:
+            starts.append(0.0)
+        if kb >= 0:
+            starts.append(1.0)
+        counts = {
+            "n_unstable": [self.nunst[i], self.nunst[i + 1]],
+            "n_unstable_complex": [self.ncplx[i], self.ncplx[i + 1]],
+        }
+        why = "no complex pair at either end of the step"
+        for fr in dict.fromkeys(starts):
+            z0 = za + fr * (zb - za)
+            _, J = p.FJ(z0)
+            w, V = np.linalg.eig(p.A(z0, J))
+            cand = np.where(w.imag > 0)[0]
+            if cand.size == 0:
+                continue
+            k = int(cand[np.argmin(np.abs(w.real[cand]))])
+            sp = locate_hopf(p, z0, float(w[k].imag), V[:, k], self.wz, self.opts, i)
+            if sp is None:
+                why = "the Hopf Newton solve did not converge (or omega went to 0)"
+                continue
+            if not self._between(i, np.concatenate([sp.y, [sp.mu]])):
+                why = f"the Hopf Newton solve converged outside the step (mu={sp.mu:.10g})"
+                continue
+            sp.data.update(counts)
+            return sp
+        z0 = 0.5 * (za + zb)
+        return SpecialPoint(
+            "stability-change",
+            float(z0[n]),
+            z0[:n].copy(),
+            i,
+            None if p.m == 1 else float(z0[n + 1]),
+            False,
+            {
+                "located": False,
+                "message": (
+                    f"the unstable eigenvalues change from {self.nunst[i]} "
+                    f"({self.ncplx[i]} complex) to {self.nunst[i + 1]} ({self.ncplx[i + 1]} "
+                    f"complex) in this step, but no Hopf point was located: {why}"
+                ),
+                **counts,
+            },
+        )
 
     # ------------------------------------------------------------------
-    def result(self, stop_reason: str, extra: dict[str, Any] | None = None) -> Branch:
-        """Build the Branch (adds endpoint special points)."""
+    def stop(self) -> Branch:
+        """The Branch after a requested stop (closed branch, stop_at, not smooth)."""
+        return self.result(self.stop_requested or "stopped", self.stop_status)
+
+    def result(self, stop_reason: str, status: int, extra: dict[str, Any] | None = None) -> Branch:
+        """Build the Branch (adds endpoint special points); ``status`` a BranchStatus."""
         p = self.problem
         n = p.n
         if self.Z:
@@ -456,6 +528,7 @@ class Tracker:
             method=self.method,
             counts=counts,
             time=time.perf_counter() - self.t0,
+            status=int(status),
             mu2=None if p.m == 1 else Z[:, n + 1].copy(),
             extra=extra or {},
             problem=p,

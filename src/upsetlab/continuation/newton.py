@@ -1,4 +1,8 @@
-"""Dense Newton iteration with scaled convergence tests that never raises on bad input."""
+"""Dense Newton iteration with scaled convergence tests.
+
+A non-finite residual or a singular Jacobian ends the iteration with a message; an exception
+raised by the function itself (a user error) is not caught.
+"""
 
 from __future__ import annotations
 
@@ -75,12 +79,8 @@ def newton(
     w = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
     g = dg = None
     for it in range(1, maxiter + 1):
-        try:
-            with np.errstate(all="ignore"):
-                g, dg = fun(x)
-        except Exception as exc:  # noqa: BLE001 - a failing F stops this solve, not the run
-            first = str(exc).strip().splitlines()[-1][:200] if str(exc).strip() else ""
-            return NewtonResult(x, False, it, f"F raised {type(exc).__name__}: {first}", dg, g)
+        with np.errstate(all="ignore"):
+            g, dg = fun(x)  # an exception of F (a user error) reaches the caller
         if not (np.all(np.isfinite(g)) and np.all(np.isfinite(dg))):
             return NewtonResult(x, False, it, "NaN in F", dg, g)
         rows = np.abs(dg) @ w

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 from .problem import ContinuationProblem
 
-__all__ = ["fold_coefficients", "hopf_lyapunov", "left_null_vector"]
+__all__ = ["fold_coefficients", "hopf_lyapunov", "left_null_vector", "lyapunov_coefficient"]
 
 
 def left_null_vector(M: np.ndarray) -> np.ndarray:
@@ -46,43 +48,82 @@ def fold_coefficients(
     return {"a": a, "b": b, "q": q, "p": p, "pq": pq}
 
 
-def hopf_lyapunov(
-    problem: ContinuationProblem, z: np.ndarray, omega: float, q: np.ndarray
-) -> float | None:
-    """First Lyapunov coefficient l1 of a Hopf point (Kuznetsov's formula).
+def lyapunov_coefficient(
+    A: np.ndarray,
+    B: Callable[[np.ndarray, np.ndarray], np.ndarray],
+    C: Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray],
+    omega: float,
+) -> float:
+    """First Lyapunov coefficient of ``x' = A x + B(x, x)/2 + C(x, x, x)/6 + ...`` at a Hopf point.
 
-    ``l1 = 1/(2 omega) Re[<p, C(q,q,qbar)> - 2 <p, B(q, A^-1 B(q,qbar))>
-    + <p, B(qbar, (2 i omega I - A)^-1 B(q,q))>]`` with ``A q = i omega q``,
-    ``A^T p = -i omega p``, ``<q,q> = 1``, ``<p,q> = 1`` and ``<x,y> = conj(x).y``.
-    ``l1 < 0``: supercritical (stable cycles), ``l1 > 0``: subcritical.
+    Kuznetsov, *Elements of Applied Bifurcation Theory* (3rd ed.), eq. (3.20) and its
+    n-dimensional form (5.39)::
 
-    Only defined when the stability matrix is dF/dy (not for a user-given state matrix of a
-    control system); returns None otherwise.
+        l1 = 1/(2 omega) Re[<p, C(q, q, qbar)> - 2 <p, B(q, A^-1 B(q, qbar))>
+                            + <p, B(qbar, (2 i omega I - A)^-1 B(q, q))>]
+
+    with ``A q = i omega q``, ``A^T p = -i omega p``, ``<q, q> = 1``, ``<p, q> = 1`` and
+    ``<x, y> = conj(x).y``. ``l1 < 0``: supercritical (a stable cycle is born on the side
+    where the equilibrium is unstable: a soft loss of stability); ``l1 > 0``: subcritical
+    (an unstable cycle exists on the stable side: a hard loss of stability).
+
+    Parameters
+    ----------
+    A : (n, n) array
+        Jacobian at the Hopf point (a pair of eigenvalues ``+-i omega``).
+    B, C : callable
+        The second and third derivatives as symmetric multilinear forms, accepting complex
+        vectors.
+    omega : float
+        Hopf frequency (its sign is ignored); refined to the eigenvalue of ``A`` nearest
+        ``i omega``.
+
+    Raises
+    ------
+    numpy.linalg.LinAlgError
+        When ``A`` is singular (a zero eigenvalue beside the pair: Bogdanov-Takens or
+        fold-Hopf) and ``A^-1`` does not exist.
     """
-    if problem.stability_kind != "jacobian":
-        return None
-    n = problem.n
-    _, J = problem.FJ(z)
-    A = J[:, :n]
-    omega = abs(float(omega))
-    q = np.asarray(q, dtype=complex)
-    # refine q as the eigenvector of i omega
+    A = np.asarray(A, dtype=float)
+    n = A.shape[0]
     w, V = np.linalg.eig(A)
-    k = int(np.argmin(np.abs(w - 1j * omega)))
+    k = int(np.argmin(np.abs(w - 1j * abs(float(omega)))))
+    om = float(w[k].imag)
     q = V[:, k]
     q = q / np.linalg.norm(q)
     wl, Vl = np.linalg.eig(A.T)
-    k = int(np.argmin(np.abs(wl + 1j * omega)))
-    p = Vl[:, k]
+    kl = int(np.argmin(np.abs(wl + 1j * om)))
+    p = Vl[:, kl]
     p = p / np.conj(np.vdot(p, q))
     qb = np.conj(q)
-    Bqqb = problem.B(z, q, qb)
-    Bqq = problem.B(z, q, q)
-    h11 = np.linalg.solve(A.astype(complex), Bqqb)
-    h20 = np.linalg.solve(2j * omega * np.eye(n) - A, Bqq)
-    val = (
-        np.vdot(p, problem.C(z, q, q, qb))
-        - 2 * np.vdot(p, problem.B(z, q, h11))
-        + np.vdot(p, problem.B(z, qb, h20))
-    )
-    return float(np.real(val) / (2 * omega))
+    h11 = np.linalg.solve(A.astype(complex), B(q, qb))
+    h20 = np.linalg.solve(2j * om * np.eye(n) - A, B(q, q))
+    val = np.vdot(p, C(q, q, qb)) - 2 * np.vdot(p, B(q, h11)) + np.vdot(p, B(qb, h20))
+    return float(np.real(val) / (2 * om))
+
+
+def hopf_lyapunov(
+    problem: ContinuationProblem, z: np.ndarray, omega: float, q: np.ndarray | None = None
+) -> float | None:
+    """First Lyapunov coefficient l1 of a Hopf point of the problem (see
+    :func:`lyapunov_coefficient`).
+
+    For the default stability (dF/dy) the derivatives are those of F in y; for a
+    :class:`~upsetlab.continuation.problem.VectorField` those of its f in x (the open-loop
+    dynamics at the point's fixed inputs). For a leading block or a bare matrix callable the
+    nonlinear terms are not defined: None. ``q`` is accepted for compatibility and unused
+    (the eigenvector is recomputed from A).
+    """
+    kind = problem.stability_kind
+    if kind == "jacobian":
+        _, J = problem.FJ(z)
+        A = J[:, : problem.n]
+        return lyapunov_coefficient(
+            A, lambda u, v: problem.B(z, u, v), lambda u, v, w: problem.C(z, u, v, w), omega
+        )
+    if kind == "vector_field":
+        A = problem.A(z)
+        return lyapunov_coefficient(
+            A, lambda u, v: problem.vf_B(z, u, v), lambda u, v, w: problem.vf_C(z, u, v, w), omega
+        )
+    return None

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import casadi as ca
@@ -31,11 +32,40 @@ import numpy as np
 from ..errors import InputError
 from ._casadi_tools import FastFunction, TraceError, trace_function
 
-__all__ = ["ContinuationProblem", "FiniteDifferenceWarning"]
+__all__ = ["ContinuationProblem", "FiniteDifferenceWarning", "VectorField"]
 
 
 class FiniteDifferenceWarning(UserWarning):
     """The user function could not be traced with CasADi; finite differences are used."""
+
+
+@dataclass(frozen=True)
+class VectorField:
+    """The dynamics behind the stability of a branch: ``dx/dt = f(x, y, mu, *args)``.
+
+    For a control system whose equilibrium equations ``F(y, mu) = 0`` contain the states and
+    the controls, this is the open-loop vector field at the controls of the point ``y``
+    (held fixed), and ``state(y, mu, *args)`` the state ``x`` of the point (``f(state(y),
+    y, mu) = 0`` on the branch). The stability matrix is ``df/dx`` there, and the first
+    Lyapunov coefficient of a Hopf point is computed from the derivatives of ``f`` in ``x``
+    (Kuznetsov's formula), so it describes the open-loop cycles at fixed controls.
+
+    Both callables are traced with CasADi symbols like ``fun`` (``x`` comes as an object
+    array of scalar symbols, ``y`` and ``mu`` as CasADi symbols).
+
+    Attributes
+    ----------
+    f : callable
+        ``f(x, y, mu, *args)`` returning ``n_states`` derivatives.
+    state : callable
+        ``state(y, mu, *args)`` returning the ``n_states`` state values of the point.
+    n_states : int
+        Number of states.
+    """
+
+    f: Callable[..., Any]
+    state: Callable[..., Any]
+    n_states: int
 
 
 class _FDCallback(ca.Callback):
@@ -84,11 +114,15 @@ class ContinuationProblem:
     mu2_index : int, optional
         When given, ``args[mu2_index]`` is a second free parameter (two-parameter
         continuation); its value in ``args`` is only the default.
-    stability : None, int or callable, optional
+    stability : None, int, callable or VectorField, optional
         What the stability of a point is measured by.  ``None``: eigenvalues of dF/dy.
         An ``int`` ``k`` (or a 1-tuple ``(k,)``): the leading block dF/dy[:k, :k] (control
         systems whose first k equations are the state equations).  A callable
         ``stability(y, mu, *args)`` returning the state matrix A (traced like ``fun``).
+        A :class:`VectorField`: A = df/dx of the given dynamics (and Lyapunov coefficients
+        of Hopf points from them).  The first Lyapunov coefficient is computed for ``None``
+        and :class:`VectorField` only (a bare matrix callable does not define the
+        nonlinear terms).
     """
 
     def __init__(
@@ -215,6 +249,33 @@ class ContinuationProblem:
             self.ns = k
             A = J[:k, :k]
             self.stability_kind = "block"
+        elif isinstance(stability, VectorField):
+            k = int(stability.n_states)
+            if k < 1:
+                raise InputError(f"VectorField.n_states={k!r}: expected a positive integer")
+            mu, args = self._call_args([p[i] for i in range(m)])
+            x = sym_type.sym("x", k)
+            try:
+                X = trace_function(stability.state, y, [mu, *args], sym_type)
+                fx = trace_function(lambda xx, *a: stability.f(xx, *a), x, [y, mu, *args],
+                                    sym_type)  # fmt: skip
+            except TraceError as exc:
+                raise InputError(
+                    f"stability VectorField could not be traced with CasADi symbols ({exc}); "
+                    "write f and state with NumPy ufuncs, arithmetic or CasADi calls"
+                ) from exc
+            for name, e in (("state", X), ("f", fx)):
+                if e.shape[0] != k:
+                    raise InputError(
+                        f"stability VectorField.{name} returned {e.shape[0]} values: expected "
+                        f"n_states={k}"
+                    )
+            Ax = ca.jacobian(fx, x)
+            self._vf_sym = (x, fx, Ax)  # derivative functions built on first use (l1)
+            self._f_state = FastFunction(ca.Function("X", [z], [X]))
+            self.ns = k
+            A = ca.Function("Ax", [x, z], [Ax])(X, z)
+            self.stability_kind = "vector_field"
         elif callable(stability):
             mu, args = self._call_args([p[i] for i in range(m)])
             try:
@@ -226,14 +287,18 @@ class ContinuationProblem:
                 ) from exc
             k = int(round(np.sqrt(Acol.shape[0])))
             if k * k != Acol.shape[0]:
-                raise InputError("stability(y, mu) must return a square matrix")
+                raise InputError(
+                    f"stability(y, mu) returned {Acol.shape[0]} values: expected a square "
+                    "matrix (k x k entries)"
+                )
             self.ns = k
             # trace_function flattens row-major (numpy ravel), rebuild row-major
             A = ca.reshape(Acol, k, k).T
             self.stability_kind = "callable"
         else:
             raise InputError(
-                f"stability={stability!r}: expected None, an int n_states or a callable"
+                f"stability={stability!r}: expected None, an int n_states, a callable or a "
+                "VectorField"
             )
         self._A = A
         self._f_A = FastFunction(ca.Function("A", [z], [A]))
@@ -264,7 +329,7 @@ class ContinuationProblem:
 
     def A(self, z: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
         """Stability matrix at z (dF/dy, a leading block of it, or the user's A)."""
-        if J is not None and self.stability_kind != "callable":
+        if J is not None and self.stability_kind in ("jacobian", "block"):
             return J[: self.ns, : self.ns]
         return self._f_A(z)[0]
 
@@ -307,6 +372,41 @@ class ContinuationProblem:
                     out = out + a_f * b_f * c_f * d(a, b, c)
         return out
 
+    def _vf_functions(self) -> tuple[FastFunction, FastFunction, FastFunction]:
+        """f, f_xx[a1, a2] and f_xxx[a1, a2, a3] of the VectorField (built once, lazily)."""
+        if not hasattr(self, "_f_vB"):
+            x, fx, Ax = self._vf_sym
+            S, k, z = self._sym_type, self.ns, self._z
+            a1, a2, a3 = S.sym("a1", k), S.sym("a2", k), S.sym("a3", k)
+            d2x = ca.jtimes(ca.mtimes(Ax, a1), x, a2)
+            d3x = ca.jtimes(d2x, x, a3)
+            self._f_vf = FastFunction(ca.Function("vf", [x, z], [fx]))
+            self._f_vB = FastFunction(ca.Function("vB", [x, z, a1, a2], [d2x]))
+            self._f_vC = FastFunction(ca.Function("vC", [x, z, a1, a2, a3], [d3x]))
+        return self._f_vf, self._f_vB, self._f_vC
+
+    def state_of(self, z: np.ndarray) -> np.ndarray:
+        """State x of the point z (VectorField stability only)."""
+        return self._f_state(z)[0].ravel()
+
+    def vf_B(self, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """f_xx(u, v) of the VectorField at the state of z (complex directions allowed)."""
+        x = self.state_of(z)
+        self.nd2ev += 1
+        fB = self._vf_functions()[1]
+        return _bilinear(lambda a, b: fB(x, z, a, b)[0].ravel(), u, v)
+
+    def vf_C(self, z: np.ndarray, u: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
+        """f_xxx(u, v, w) of the VectorField at the state of z (complex directions allowed)."""
+        x = self.state_of(z)
+        self.nd3ev += 1
+        fC = self._vf_functions()[2]
+        return _trilinear(lambda a, b, c: fC(x, z, a, b, c)[0].ravel(), u, v, w, self.ns)
+
+    def vf_residual(self, z: np.ndarray) -> np.ndarray:
+        """f(state(z), z) of the VectorField (zero at an equilibrium)."""
+        return self._vf_functions()[0](self.state_of(z), z)[0].ravel()
+
     # ------------------------------------------------------------------ extended systems
     def system(self, name: str) -> FastFunction:
         """Compiled extended system ``name`` returning (G, dG/dZ).
@@ -314,7 +414,9 @@ class ContinuationProblem:
         Systems (Z is the unknown vector, c the normalisation data):
 
         * ``"fold"``: Z = (y, p, v); G = (F, F_y v, c.v - 1).
-        * ``"nrs"``: Z = (y, p, v), param lam; G = (F, F_y v - lam v, v.v - 1) (paper eq. 7).
+        * ``"nrs"``: Z = (y, p, v), params lam, dr, wc; G = (F, Fs v - lam v, v.v - 1)
+          (paper eq. 7) with the scaled ``Fs = diag(dr) F_y diag(wc)`` (see
+          :func:`~upsetlab.continuation.special.scaled_fy`); v is the scaled eigenvector.
         * ``"hopf"``: Z = (y, p, q_r, q_i, omega); G = (F, A q_r + omega q_i,
           A q_i - omega q_r, c.q_r - 1, c.q_i) with A the stability matrix.
         * ``"hopf2"``: Z = (y, p, v, kappa); G = (F, (A^2 + kappa I) v, c1.v - 1, c2.v),
@@ -337,9 +439,12 @@ class ContinuationProblem:
         elif name == "nrs":
             v = S.sym("v", n)
             lam = S.sym("lam")
+            dr = S.sym("dr", n)
+            wc = S.sym("wc", n)
             Z = ca.vertcat(y, p, v)
-            G = ca.vertcat(F, ca.mtimes(Fy, v) - lam * v, ca.dot(v, v) - 1)
-            ins = [Z, lam]
+            Fs_v = dr * ca.mtimes(Fy, wc * v)
+            G = ca.vertcat(F, Fs_v - lam * v, ca.dot(v, v) - 1)
+            ins = [Z, lam, dr, wc]
         elif name == "hopf":
             qr = S.sym("qr", ns)
             qi = S.sym("qi", ns)
@@ -386,3 +491,29 @@ class ContinuationProblem:
     def counts(self) -> dict[str, int]:
         """Evaluation counters (F, Jacobian, second and third directional derivatives)."""
         return {"nfev": self.nfev, "njev": self.njev, "nd2ev": self.nd2ev, "nd3ev": self.nd3ev}
+
+
+def _bilinear(d: Callable[[np.ndarray, np.ndarray], np.ndarray], u: Any, v: Any) -> np.ndarray:
+    """A real symmetric bilinear form d extended to complex arguments."""
+    u = np.asarray(u)
+    v = np.asarray(v)
+    if not (np.iscomplexobj(u) or np.iscomplexobj(v)):
+        return d(u.astype(float), v.astype(float))
+    ur, ui, vr, vi = u.real, u.imag, v.real, v.imag
+    return d(ur, vr) - d(ui, vi) + 1j * (d(ur, vi) + d(ui, vr))
+
+
+def _trilinear(
+    d: Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray], u: Any, v: Any, w: Any, n: int
+) -> np.ndarray:
+    """A real trilinear form d extended to complex arguments."""
+    parts = [(np.asarray(x, dtype=complex).real, np.asarray(x, dtype=complex).imag)
+             for x in (u, v, w)]  # fmt: skip
+    out = np.zeros(n, dtype=complex)
+    for ai, af in ((0, 1.0), (1, 1j)):
+        for bi, bf in ((0, 1.0), (1, 1j)):
+            for ci, cf in ((0, 1.0), (1, 1j)):
+                a, b, c = parts[0][ai], parts[1][bi], parts[2][ci]
+                if np.any(a) and np.any(b) and np.any(c):
+                    out = out + af * bf * cf * d(a, b, c)
+    return out

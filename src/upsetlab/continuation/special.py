@@ -23,6 +23,8 @@ from .problem import ContinuationProblem
 __all__ = [
     "locate_fold",
     "locate_hopf",
+    "locate_nrs",
+    "scaled_fy",
     "locate_bp",
     "locate_on_curve",
     "bp_tangents",
@@ -83,6 +85,23 @@ def locate_fold(
     return SpecialPoint("fold", float(z[n]), z[:n].copy(), index, float(z[n + 1]), True, data)
 
 
+def scaled_fy(J: np.ndarray, wz: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The dimensionless ``Fs = diag(dr) F_y diag(wc)`` whose eigenvalues the NRS steps use.
+
+    ``wc`` are the scales of the unknowns and ``dr`` the inverse row sums ``1 / sum_j
+    |F_y,ij| wc_j`` (the equilibration of the Newton residual test), so that every row of
+    ``Fs`` has absolute sum 1 and its eigenvalues (``|lambda| <= 1``) compare across
+    problems whose equations and unknowns have different units. ``Fs`` is singular exactly
+    where ``F_y`` is. Returns ``(Fs, dr, wc)``.
+    """
+    Fy = J[:, :n]
+    wc = np.asarray(wz[:n], dtype=float)
+    r = np.abs(Fy) @ wc
+    r[r == 0] = 1.0
+    dr = 1.0 / r
+    return dr[:, None] * Fy * wc[None, :], dr, wc
+
+
 def locate_nrs(
     problem: ContinuationProblem,
     z0: np.ndarray,
@@ -90,15 +109,20 @@ def locate_nrs(
     lam: float,
     wz: np.ndarray,
     opts: Any,
+    dr: np.ndarray,
+    wc: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray] | None:
-    """Solve the Newton-Raphson-Seydel system (paper eq. 7) for (z, v) at eigenvalue lam."""
+    """Solve the Newton-Raphson-Seydel system (paper eq. 7) ``F = 0, Fs v = lam v, |v| = 1``
+    for ``(z, v)`` with the scaled ``Fs = diag(dr) F_y diag(wc)`` (:func:`scaled_fy`); ``v``
+    is the scaled eigenvector (the unscaled null direction is ``wc * v``). None when Newton
+    does not converge."""
     n = problem.n
     v0 = np.asarray(v0, dtype=float)
     v0 = v0 / np.linalg.norm(v0)
     Z0 = np.concatenate([z0, v0])
     scale = np.concatenate([wz, np.ones(n)])
     res = newton(
-        lambda Z: problem.sys_eval("nrs", Z, lam),
+        lambda Z: problem.sys_eval("nrs", Z, lam, dr, wc),
         Z0,
         scale=scale,
         tol=opts.tol,
@@ -147,20 +171,37 @@ def locate_hopf(
     if om < 0:
         om = -om
         q = np.conj(q)
+    l1_note = None
     try:
         l1 = hopf_lyapunov(problem, z, om, q)
     except np.linalg.LinAlgError:
-        l1 = None
+        l1, l1_note = None, "A is singular at the Hopf point (a zero eigenvalue beside the pair)"
+    if l1 is None and l1_note is None:
+        l1_note = (
+            "l1 needs the nonlinear terms of the dynamics: pass stability=None (dF/dy) or a "
+            "VectorField"
+        )
     f = problem.F(z)
+    if l1 is None:
+        crit = None
+    elif l1 < 0:
+        crit = "supercritical"
+    elif l1 > 0:
+        crit = "subcritical"
+    else:
+        crit = "degenerate"
     data: dict[str, Any] = {
         "omega": om,
         "period": 2 * np.pi / om,
         "l1": l1,
+        "criticality": crit,
+        "located": True,
         "q": q / np.linalg.norm(q),
         "residual": float(np.max(np.abs(f))),
         "newton_iters": res.nit,
-        "criticality": None if l1 is None else ("subcritical" if l1 > 0 else "supercritical"),
     }
+    if l1_note:
+        data["l1_note"] = l1_note
     mu2 = None if problem.m == 1 else float(z[n + 1])
     return SpecialPoint("hopf", float(z[n]), z[:n].copy(), index, mu2, True, data)
 

@@ -20,7 +20,8 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
-from .branch import Branch, SpecialPoint
+from ..stability import count_unstable
+from .branch import Branch, BranchStatus, SpecialPoint
 from .core import make_weights
 from .methods.arclength import arclength_core
 from .newton import newton
@@ -121,7 +122,7 @@ def continuation2(
     tests: list[np.ndarray] = []
     pprev: list[np.ndarray] = []
 
-    def result(reason: str) -> Branch:
+    def result(reason: str, status: int) -> Branch:
         Zs = np.array(pts) if pts else np.zeros((0, Z0.size))
         extra: dict[str, Any] = {"curve": kind}
         if kind == "hopf" and pts:
@@ -133,7 +134,7 @@ def continuation2(
             mu=Zs[:, n].copy() if pts else np.zeros(0),
             y=Zs[:, :n].copy() if pts else np.zeros((0, n)),
             eigenvalues=eig,
-            n_unstable=np.array([int(np.sum(e.real > 0)) for e in eig], dtype=int),
+            n_unstable=np.array([count_unstable(e)[0] if e.size else 0 for e in eig], dtype=int),
             ds=np.zeros(len(pts)),
             newton_iters=np.zeros(len(pts), dtype=int),
             special_points=special,
@@ -141,6 +142,7 @@ def continuation2(
             method=f"arclength ({kind} curve)",
             counts=problem.counts(),
             time=time.perf_counter() - t_start,
+            status=int(status),
             mu2=Zs[:, n + 1].copy() if pts else None,
             extra=extra,
             problem=problem,
@@ -148,7 +150,10 @@ def continuation2(
         )
 
     if not res.converged:
-        return result(f"singular start: {kind} system did not converge ({res.message})")
+        return result(
+            f"singular start: {kind} system did not converge ({res.message})",
+            BranchStatus.START_FAILED,
+        )
     Z0 = res.x
     _, dG = G(Z0)
     _, _, Vt = np.linalg.svd(dG * wZ[None, :])
@@ -208,11 +213,14 @@ def continuation2(
     def out_of_range(Zp, tp, Z):  # noqa: ANN001, ANN202
         if lo <= Z[n] <= hi and lo2 <= Z[n + 1] <= hi2:
             return None
-        return f"reached the parameter box boundary (mu={Z[n]:.10g}, mu2={Z[n + 1]:.10g})"
+        return (
+            f"reached the parameter box boundary (mu={Z[n]:.10g}, mu2={Z[n + 1]:.10g})",
+            BranchStatus.REACHED_END,
+        )
 
     accept(Z0, dG, t0, 1.0, 0.0, res.nit, Z0, t0)
-    reason = arclength_core(G, Z0, t0, dG, opts, wZ, accept, out_of_range)
-    return result(reason)
+    reason, status = arclength_core(G, Z0, t0, dG, opts, wZ, accept, out_of_range)
+    return result(reason, status)
 
 
 def _square(G: Any, Z: np.ndarray, Zref: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

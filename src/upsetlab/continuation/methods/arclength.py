@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..branch import Branch
+from ..branch import Branch, BranchStatus
 from ..core import Tracker, tangent
 from ..newton import newton
 from ..options import ContinuationOptions
@@ -31,12 +31,13 @@ def arclength_core(
     wz: np.ndarray,
     accept: object,
     out_of_range: object,
-) -> str:
+) -> tuple[str, int]:
     """Generic pseudo-arclength loop on an under-determined system G(Z) = 0 (N x (N+1)).
 
     ``accept(Z, dG, t, det, ds, nit, Z_prev, t_prev) -> str | None`` records a point and may
     ask to stop; ``out_of_range(Z_prev, t_prev, Z) -> str | None`` handles leaving the
-    parameter box (returns a stop reason).  Returns the stop reason.
+    parameter box (returns a stop reason).  Both return ``(reason, status)`` to stop.  Returns
+    the stop reason and its :class:`~upsetlab.continuation.branch.BranchStatus`.
     """
     Z = Z0.copy()
     t = t0.copy()
@@ -80,8 +81,14 @@ def arclength_core(
                 break
             if ds <= opts.ds_min * (1 + 1e-12):
                 if "NaN" in last_msg:
-                    return f"NaN in F near the last point (corrector: {last_msg} at ds_min)"
-                return f"Newton failed to converge at step size ds_min={opts.ds_min:g} ({last_msg})"
+                    return (
+                        f"NaN in F near the last point (corrector: {last_msg} at ds_min)",
+                        BranchStatus.CORRECTOR_FAILED,
+                    )
+                return (
+                    f"Newton failed to converge at step size ds_min={opts.ds_min:g} ({last_msg})",
+                    BranchStatus.CORRECTOR_FAILED,
+                )
             ds = max(ds / 2, opts.ds_min)
         Znew = res.x
         stop = out_of_range(Z, t, Znew)  # type: ignore[operator]
@@ -97,7 +104,7 @@ def arclength_core(
             ds = min(1.4 * ds, opts.ds_max)
         elif res.nit >= max(5, opts.max_newton_iter - 2):
             ds = max(0.7 * ds, opts.ds_min)
-    return f"max_steps reached ({opts.max_steps})"
+    return f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS
 
 
 def run_arclength(
@@ -117,7 +124,7 @@ def run_arclength(
     def accept(Z, dG, t, det, ds, nit, Zp, tp):  # noqa: ANN001, ANN202
         tracker.add(Z, dG, t, det, ds, nit)
         if tracker.stop_requested:
-            return tracker.stop_requested
+            return tracker.stop_requested, tracker.stop_status
         return None
 
     def out_of_range(Zp, tp, Z):  # noqa: ANN001, ANN202
@@ -125,11 +132,11 @@ def run_arclength(
             return None
         end = hi if Z[n] > hi else lo
         finish_at_range_end(tracker, Zp, tp, Z, end)
-        return f"reached mu_range end (mu={end:.10g})"
+        return f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END
 
     if tracker.stop_requested:
-        return tracker.result(tracker.stop_requested)
-    reason = arclength_core(problem.FJ, z0, t0, J0, opts, wz, accept, out_of_range)
-    if tracker.Z and (reason.startswith("NaN") or reason.startswith("Newton failed")):
+        return tracker.stop()
+    reason, status = arclength_core(problem.FJ, z0, t0, J0, opts, wz, accept, out_of_range)
+    if tracker.Z and status == BranchStatus.CORRECTOR_FAILED:
         reason += f"; last point mu={tracker.Z[-1][n]:.10g}"
-    return tracker.result(reason)
+    return tracker.result(reason, status)

@@ -30,8 +30,14 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
 * after a successful step dmu doubles, up to dmu_max (the paper only halves);
 * (7) in step 3(b) and 5 starts from ``z(s_hat)`` (where lambda_0 was computed) instead of
   the paper's ``x_i, mu_i``, falling back to ``x_i, mu_i``; lambda_0 is the *real* eigenvalue
-  of least magnitude (a complex one cannot satisfy (7) with real v); when dF/dx has no real
-  eigenvalue there, the point is corrected by Newton at fixed mu(s_hat) from x(s_hat);
+  of least magnitude of the scaled ``Fs = diag(dr) F_x diag(wc)`` (unknowns by their scales,
+  rows equilibrated: eigenvalues comparable whatever the units; a complex one cannot satisfy
+  (7) with real v); when Fs has no real eigenvalue there, the point is corrected by Newton at
+  fixed mu(s_hat) from x(s_hat);
+* every solution of (7) in steps 3(b) and 5 is guarded like a step: within 0.2 s_hat (0.5
+  s_hat in step 5, where the cubic is used beyond its extremum) of z(s_hat), ahead of the
+  last point along its tangent and on the side of the parameter step; otherwise the run
+  stops with that reason (the paper warns that (7) can land on another branch);
 * if step 5 finds no root with the cubic from before the fold, the cubic built at the fold
   itself is used;
 * if in step 3 the cubic has no extremum (Remark 2.4 then fails because the Newton
@@ -43,12 +49,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..branch import Branch, SpecialPoint
+from ..branch import Branch, BranchStatus, SpecialPoint
 from ..core import Tracker, tangent
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
-from ..special import locate_fold, locate_nrs
+from ..special import locate_fold, locate_nrs, scaled_fy
 from ._common import correct_fixed_mu
 from .nrs import least_real_eigen
 
@@ -164,42 +170,74 @@ def run_kwatny_chang(
         return Jn, tn
 
     def nrs_point(
-        cub: _Cubic, target: float, s_above: float
-    ) -> tuple[np.ndarray, np.ndarray] | None:
+        cub: _Cubic,
+        target: float,
+        s_above: float,
+        z_from: np.ndarray,
+        t_ref: np.ndarray,
+        max_dev: float,
+    ) -> tuple[np.ndarray, np.ndarray] | str:
+        """Steps 3(b) and 5: eq. (7) at z(s_hat), guarded; (z, v) or why it was refused.
+
+        lambda_0 and v_0 are the real eigenvalue of least magnitude of the scaled F_y
+        (:func:`scaled_fy`) at z(s_hat) and its eigenvector. The solution must lie within
+        ``max_dev * s_hat`` (scaled) of z(s_hat), ahead of ``z_from`` along ``t_ref`` and on
+        the side ``sign(target)`` of its parameter: otherwise (7) has landed on another
+        branch, the paper's own warning.
+        """
         roots = cub.roots(target, s_above)
         if not roots:
-            return None
+            return f"no root of mu(s) = mu_i {target:+.3g} beyond s={s_above:.3g}"
         s_hat = roots[0]
         zh = cub.at(s_hat)
         _, Jh = problem.FJ(zh)
-        le = least_real_eigen(Jh[:, :n])
+        Fs, dr, wc = scaled_fy(Jh, wz, n)
+        le = least_real_eigen(Fs)
         if le is None:
             # no real eigenvalue: (7) has no real solution; correct at fixed mu instead
             res = correct_fixed_mu(problem, zh, wz, opts.tol, opts.ftol, opts.max_newton_iter)
-            if res.converged and float(np.max(np.abs((res.x - zh) / wz))) <= 0.2 * s_hat + 1e-8:
-                return res.x, np.zeros(n)
-            return None
-        lam0, v0 = le
-        sol = locate_nrs(problem, zh, v0, lam0, wz, opts)
+            sol = (res.x, np.zeros(n)) if res.converged else None
+        else:
+            lam0, v0 = le
+            sol = locate_nrs(problem, zh, v0, lam0, wz, opts, dr, wc)
+            if sol is None:
+                sol = locate_nrs(problem, cub.z, v0, lam0, wz, opts, dr, wc)
         if sol is None:
-            sol = locate_nrs(problem, cub.z, v0, lam0, wz, opts)
-        return sol
+            return f"eq. (7) did not converge at mu={zh[n]:.10g}"
+        zn, v = sol
+        dev = float(np.max(np.abs((zn - zh) / wz)))
+        if dev > max_dev * s_hat + 10 * opts.tol:
+            return (
+                f"eq. (7) converged {dev:.3g} (scaled) from the cubic's prediction at "
+                f"mu={zh[n]:.10g}, more than {max_dev:g} s_hat = {max_dev * s_hat:.3g}: another "
+                "branch"
+            )
+        if float((t_ref / wz**2) @ (zn - z_from)) <= 0 or (zn[n] - z_from[n]) * target <= 0:
+            return f"eq. (7) landed behind the last point or on the wrong side (mu={zn[n]:.10g})"
+        return zn, v
 
     while npts < int(opts.max_steps):
         if tracker.stop_requested:
-            return tracker.result(tracker.stop_requested)
+            return tracker.stop()
         # Step 1
         if not (lo - 1e-12 * max(1, abs(lo)) <= z[n] <= hi + 1e-12 * max(1, abs(hi))):
-            return tracker.result(f"parameter left mu_range (mu={z[n]:.10g})")
+            return tracker.result(
+                f"parameter left mu_range (mu={z[n]:.10g})", BranchStatus.REACHED_END
+            )
         end = hi if d > 0 else lo
         if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
-            return tracker.result(f"reached mu_range end (mu={end:.10g})")
+            return tracker.result(f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END)
         try:
             t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
         except np.linalg.LinAlgError:
-            return tracker.result(f"singular bordered Jacobian at mu={z[n]:.10g} (step 1)")
+            return tracker.result(
+                f"singular bordered Jacobian at mu={z[n]:.10g} (step 1)",
+                BranchStatus.NUMERICAL_FAILURE,
+            )
         if not (np.all(np.isfinite(z2)) and np.all(np.isfinite(z3))):
-            return tracker.result(f"NaN in the cubic approximation at mu={z[n]:.10g}")
+            return tracker.result(
+                f"NaN in the cubic approximation at mu={z[n]:.10g}", BranchStatus.NUMERICAL_FAILURE
+            )
         cub = _Cubic(z, t, z2, z3, n)
         # Step 2
         accepted = False
@@ -233,10 +271,11 @@ def run_kwatny_chang(
             s_star = ext[0]
             if abs(cub.dmu(s_star)) < dmu_min:
                 break
-            sol = nrs_point(cub, d * dmu_min, 0.0)
-            if sol is None:
+            sol = nrs_point(cub, d * dmu_min, 0.0, z, cub.t, 0.2)
+            if isinstance(sol, str):
                 return tracker.result(
-                    f"kwatny-chang: NRS system (7) did not converge near mu={z[n]:.10g}"
+                    f"kwatny-chang step 3(b) near mu={z[n]:.10g}: {sol}",
+                    BranchStatus.METHOD_FAILED,
                 )
             zn, _v = sol
             J, t_prev = add(zn, cub.t, float(np.linalg.norm((zn - z) / wz)), 0)
@@ -245,7 +284,10 @@ def run_kwatny_chang(
             try:
                 t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
             except np.linalg.LinAlgError:
-                return tracker.result(f"singular bordered Jacobian at mu={z[n]:.10g} (step 3)")
+                return tracker.result(
+                    f"singular bordered Jacobian at mu={z[n]:.10g} (step 3)",
+                    BranchStatus.NUMERICAL_FAILURE,
+                )
             cub = _Cubic(z, t, z2, z3, n)
         ext = cub.extrema()
         if not ext:
@@ -255,7 +297,8 @@ def run_kwatny_chang(
             if zn is None:
                 return tracker.result(
                     f"kwatny-chang: no root of mu(s) = mu_i + dmu and no extremum of mu(s) "
-                    f"at mu={z[n]:.10g} (Newton failed with dmu < dmu_min={dmu_min:g})"
+                    f"at mu={z[n]:.10g} (Newton failed with dmu < dmu_min={dmu_min:g})",
+                    BranchStatus.METHOD_FAILED,
                 )
             J, t_prev = add(zn, cub.t, float(np.linalg.norm((zn - z) / wz)), 0)
             z = zn
@@ -268,11 +311,13 @@ def run_kwatny_chang(
         zs = cub.at(s_star)
         v_guess = cub.t[:n] + s_star * cub.z2[:n] + 0.5 * s_star**2 * cub.z3[:n]
         fold = None
-        sol = locate_nrs(problem, zs, v_guess, 0.0, wz, opts)
+        _, Js = problem.FJ(zs)
+        _, dr, wc = scaled_fy(Js, wz, n)
+        sol = locate_nrs(problem, zs, v_guess / wc, 0.0, wz, opts, dr, wc)
         if sol is not None:
             zf, vf = sol
             if float(np.max(np.abs((zf - zs) / wz))) <= max(10 * s_star, 1e-6):
-                fold = (zf, vf)
+                fold = (zf, wc * vf)
         if fold is None:
             sp = locate_fold(problem, zs, v_guess, wz, opts)
             if sp is not None:
@@ -280,7 +325,8 @@ def run_kwatny_chang(
         if fold is None:
             return tracker.result(
                 f"kwatny-chang: fold location (eq. 7 with lambda_0 = 0) did not converge near "
-                f"mu={z[n]:.10g}"
+                f"mu={z[n]:.10g}",
+                BranchStatus.METHOD_FAILED,
             )
         zf, vf = fold
         _, Jf = problem.FJ(zf)
@@ -308,26 +354,26 @@ def run_kwatny_chang(
         npts += 1
         # Step 5: reverse and jump to the other side with the cubic from before the fold
         d = -d
-        sol = nrs_point(cub, d * dmu_min, s_star)
-        if sol is None:
-            # fallback: the same construction with the cubic built at the fold itself
+        sol = nrs_point(cub, d * dmu_min, s_star, zf, tf, 0.5)
+        if isinstance(sol, str):
+            # the same construction with the cubic built at the fold itself
+            first = sol
             try:
                 tq, q2, q3, _ = cubic_approximation(problem, zf, Jf, cub.t, wz)
-                cf = _Cubic(zf, tq, q2, q3, n)
-                sol = nrs_point(cf, d * dmu_min, 0.0)
             except np.linalg.LinAlgError:
-                sol = None
-        if sol is None:
-            return tracker.result(
-                f"kwatny-chang: could not continue past the fold at mu={zf[n]:.10g} (step 5)"
-            )
+                sol = "singular bordered system at the fold"
+            else:
+                cf = _Cubic(zf, tq, q2, q3, n)
+                sol = nrs_point(cf, d * dmu_min, 0.0, zf, tf, 0.2)
+            if isinstance(sol, str):
+                return tracker.result(
+                    f"kwatny-chang step 5: could not continue past the fold at mu={zf[n]:.10g} "
+                    f"(cubic before the fold: {first}; cubic at the fold: {sol})",
+                    BranchStatus.METHOD_FAILED,
+                )
         zn, _v = sol
-        if float(tf[n]) != 0.0 and np.sign(zn[n] - zf[n]) != d:
-            return tracker.result(
-                f"kwatny-chang: step 5 landed on the wrong side of the fold at mu={zf[n]:.10g}"
-            )
         J, t_prev = add(zn, tf, float(np.linalg.norm((zn - zf) / wz)), 0)
         z = zn
         npts += 1
         dmu = 2 * dmu_min
-    return tracker.result(f"max_steps reached ({opts.max_steps})")
+    return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..branch import Branch
+from ..branch import Branch, BranchStatus
 from ..core import Tracker, tangent
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -77,10 +77,10 @@ def run_natural(
     dmu = dmu_max
     for _ in range(int(opts.max_steps)):
         if tracker.stop_requested:
-            return tracker.result(tracker.stop_requested)
+            return tracker.stop()
         end = hi if d > 0 else lo
         if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
-            return tracker.result(f"reached mu_range end (mu={end:.10g})")
+            return tracker.result(f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END)
         while True:
             step = min(dmu, abs(end - z[n]))
             zn, J, tn, det, nit, msg = natural_step(problem, z, t, z[n] + d * step, wz, opts)
@@ -91,10 +91,11 @@ def run_natural(
                 why = "Jacobian singular" if "singular" in msg else msg
                 return tracker.result(
                     f"fold: no solution beyond mu={z[n]:.10g}, natural-parameter Newton "
-                    f"failed ({why}) with dmu < dmu_min={dmu_min:g}"
+                    f"failed ({why}) with dmu < dmu_min={dmu_min:g}",
+                    BranchStatus.FOLD_NOT_PASSED,
                 )
         tracker.add(zn, J, tn, det, step, nit)
         z, t = zn, tn
         if nit <= 3:
             dmu = min(2 * dmu, dmu_max)
-    return tracker.result(f"max_steps reached ({opts.max_steps})")
+    return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)

@@ -2,27 +2,29 @@
 
 The strategy the paper's section II.B describes before its own method: natural-parameter
 steps; where they fail (increment below ``dmu_min``), take the real eigenvalue of least
-magnitude lambda_0 of dF/dy and its eigenvector, and continue in the eigenvalue instead of
-mu: solve the NRS system (paper eq. 7) ``F = 0, F_y v = lambda v, |v| = 1`` for
-lambda = lambda_0 (1 - k/K), k = 1..2K (K = 4), which passes lambda = 0 (the fold, located
-there exactly) to lambda = -lambda_0 on the other side; then reverse the direction and go on
-with natural steps.  It fails, with a reason, when the eigenvalue of least magnitude is not
-real (the weakness the paper points out).
+magnitude lambda_0 of the scaled dF/dy (:func:`~upsetlab.continuation.special.scaled_fy`) and
+its eigenvector, and continue in the eigenvalue instead of mu: solve the NRS system (paper
+eq. 7) ``F = 0, Fs v = lambda v, |v| = 1`` for lambda = lambda_0 (1 - k/K), k = 1..2K
+(K = 4), which passes lambda = 0 (the fold, located there exactly) to lambda = -lambda_0 on
+the other side; then reverse the direction and go on with natural steps.  Every NRS solve is
+guarded (ahead along the tangent, no longer jump than the steps before: the paper warns that
+(7) can land on another branch).  It fails, with a reason, when the eigenvalue of least
+magnitude is not real (the weakness the paper points out).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..branch import Branch, SpecialPoint
+from ..branch import Branch, BranchStatus, SpecialPoint
 from ..core import Tracker, tangent
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
-from ..special import locate_nrs
+from ..special import locate_nrs, scaled_fy
 from .natural import natural_step
 
-__all__ = ["run_nrs", "least_real_eigen"]
+__all__ = ["run_nrs", "least_real_eigen", "nrs_march"]
 
 
 def least_real_eigen(Fy: np.ndarray) -> tuple[float, np.ndarray] | None:
@@ -36,7 +38,31 @@ def least_real_eigen(Fy: np.ndarray) -> tuple[float, np.ndarray] | None:
     return float(w[k].real), v / np.linalg.norm(v)
 
 
-def pass_fold_nrs(
+def _record_fold(problem: ContinuationProblem, tracker: Tracker, zf: np.ndarray, q: np.ndarray):
+    n = problem.n
+    _, Jf = problem.FJ(zf)
+    coef = fold_coefficients(problem, zf, q, Jf)
+    tracker.add_special(
+        SpecialPoint(
+            "fold",
+            float(zf[n]),
+            zf[:n].copy(),
+            len(tracker.Z) - 1,
+            None,
+            True,
+            {
+                "a": coef["a"],
+                "b": coef["b"],
+                "q": coef["q"],
+                "p": coef["p"],
+                "residual": float(np.max(np.abs(problem.F(zf)))),
+                "located_by": "NRS",
+            },
+        )
+    )
+
+
+def nrs_march(
     problem: ContinuationProblem,
     z: np.ndarray,
     t: np.ndarray,
@@ -44,46 +70,76 @@ def pass_fold_nrs(
     wz: np.ndarray,
     opts: ContinuationOptions,
     tracker: Tracker,
+    d_ref: float,
     steps: int = 4,
 ) -> tuple[np.ndarray, np.ndarray] | str:
-    """March the NRS system through lambda = 0; returns (z, t) beyond the fold or a reason."""
+    """March the NRS system (7) in lambda through 0 (the fold) to the other side.
+
+    lambda_0 and the eigenvector come from the scaled ``Fs`` (:func:`scaled_fy`) at z;
+    lambda goes from lambda_0 to 0 (the fold, recorded) and on to -lambda_0 in
+    ``2 * steps`` equal increments. Every solve is guarded like a continuation step: the
+    new point must lie ahead of the previous one along the tangent and within
+    ``max(4 d_prev, ds_max)`` (scaled) of it, ``d_prev`` the previous step (first: d_ref);
+    otherwise the increment is halved (at most 6 times). Returns (z, t) beyond the fold or
+    the reason of the failure.
+    """
     n = problem.n
-    le = least_real_eigen(J[:, :n])
+    Fs, dr, wc = scaled_fy(J, wz, n)
+    le = least_real_eigen(Fs)
     if le is None:
-        return "NRS: the eigenvalue of least magnitude of dF/dy is complex"
+        return (
+            "NRS: the eigenvalue of least magnitude of the scaled dF/dy is complex, so eq. (7) "
+            "has no real solution there"
+        )
     lam0, v = le
+    if lam0 == 0.0:
+        return "NRS: dF/dy is exactly singular at the last point (lambda_0 = 0)"
     zc, tc = z.copy(), t.copy()
-    for k in range(1, 2 * steps + 1):
-        lam = lam0 * (1 - k / steps)
-        sol = locate_nrs(problem, zc, v, lam, wz, opts)
-        if sol is None:
-            return f"NRS system (7) did not converge at lambda={lam:.3g}"
-        zn, v = sol
+    lam = lam0
+    dlam = lam0 / steps
+    d_prev = max(d_ref, 10 * opts.tol)
+    fold_done = False
+    while abs(lam + lam0) > 1e-12 * abs(lam0) and not (lam * lam0 < 0 and abs(lam) >= abs(lam0)):
+        ok = False
+        why = ""
+        h = dlam
+        for _halving in range(7):
+            lam_try = lam - h
+            if not fold_done and lam_try * lam0 < 0:
+                lam_try = 0.0  # land on the fold exactly
+            sol = locate_nrs(problem, zc, v, lam_try, wz, opts, dr, wc)
+            if sol is None:
+                why = f"eq. (7) did not converge at lambda={lam_try:.3g}"
+            else:
+                zn, vn = sol
+                dz = (zn - zc) / wz
+                dist = float(np.linalg.norm(dz))
+                ahead = float((tc / wz) @ dz)
+                if ahead <= 0:
+                    why = f"eq. (7) at lambda={lam_try:.3g} went back along the branch"
+                elif dist > max(4.0 * d_prev, opts.ds_max):
+                    why = (
+                        f"eq. (7) at lambda={lam_try:.3g} jumped {dist:.3g} (scaled), farther "
+                        f"than max(4 x {d_prev:.3g}, ds_max): another branch"
+                    )
+                else:
+                    ok = True
+                    break
+            h = h / 2
+        if not ok:
+            return f"NRS: {why} (increment halved 6 times)"
         _, Jn = problem.FJ(zn)
         tn, det = tangent(Jn, tc, wz)
-        ds = float(np.linalg.norm((zn - zc) / wz))
-        tracker.add(zn, Jn, tn, det, ds, 0)
-        if k == steps:
-            coef = fold_coefficients(problem, zn, v, Jn)
-            tracker.add_special(
-                SpecialPoint(
-                    "fold",
-                    float(zn[n]),
-                    zn[:n].copy(),
-                    len(tracker.Z) - 1,
-                    None,
-                    True,
-                    {
-                        "a": coef["a"],
-                        "b": coef["b"],
-                        "q": coef["q"],
-                        "p": coef["p"],
-                        "residual": float(np.max(np.abs(problem.F(zn)))),
-                        "located_by": "NRS",
-                    },
-                )
-            )
-        zc, tc = zn, tn
+        tracker.add(zn, Jn, tn, det, dist, 0)
+        if lam_try == 0.0 and not fold_done:
+            _record_fold(problem, tracker, zn, wc * vn)
+            fold_done = True
+        zc, tc, v, lam, d_prev = zn, tn, vn, lam_try, dist
+    if tc[n] * t[n] > 0:
+        return (
+            f"NRS: the march to lambda={-lam0:.3g} did not pass a fold (the tangent's parameter "
+            "component kept its sign)"
+        )
     return zc, tc
 
 
@@ -109,12 +165,13 @@ def run_nrs(
         t = -t
     dmu = dmu_max
     nsteps = 0
+    d_last = float(opts.ds)
     while nsteps < int(opts.max_steps):
         if tracker.stop_requested:
-            return tracker.result(tracker.stop_requested)
+            return tracker.stop()
         end = hi if d > 0 else lo
         if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
-            return tracker.result(f"reached mu_range end (mu={end:.10g})")
+            return tracker.result(f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END)
         zn = None
         while dmu >= dmu_min:
             step = min(dmu, abs(end - z[n]))
@@ -123,18 +180,22 @@ def run_nrs(
                 break
             dmu /= 2
         if zn is None:
-            out = pass_fold_nrs(problem, z, t, J, wz, opts, tracker)
+            out = nrs_march(problem, z, t, J, wz, opts, tracker, d_last)
             if isinstance(out, str):
-                return tracker.result(f"{out} (after natural steps failed at mu={z[n]:.10g})")
+                return tracker.result(
+                    f"{out} (after natural steps failed at mu={z[n]:.10g})",
+                    BranchStatus.METHOD_FAILED,
+                )
             z, t = out
             _, J = problem.FJ(z)
-            d = -d
+            d = 1 if t[n] > 0 else -1
             dmu = dmu_min * 2
             nsteps += 8
             continue
+        d_last = float(np.linalg.norm((zn - z) / wz))
         tracker.add(zn, Jn, tn, det, step, nit)
         z, t, J = zn, tn, Jn
         nsteps += 1
         if nit <= 3:
             dmu = min(2 * dmu, dmu_max)
-    return tracker.result(f"max_steps reached ({opts.max_steps})")
+    return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)
