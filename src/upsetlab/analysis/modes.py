@@ -23,6 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from upsetlab.stability import unstable_mask
+
 LONGITUDINAL = ("theta", "q", "u", "w", "V", "alpha", "h", "x_N")
 LATERAL = ("phi", "psi", "p", "r", "v", "beta", "y_E")
 
@@ -121,7 +123,11 @@ def compute_modes(A, states, V: float, *, zero_tol: float = 1e-9) -> list[Mode]:
         energy = np.abs(vi) ** 2
         lon = float(energy[is_lon].sum() / max(energy.sum(), 1e-300))
         items.append((li, vi, lon))
-    modes = [_mode(li, vi, lon, states, zero_tol * scale_A) for li, vi, lon in items]
+    unstable = {complex(li): bool(u) for li, u in zip(lam, unstable_mask(lam), strict=True)}
+    modes = [
+        _mode(li, vi, lon, states, zero_tol * scale_A, unstable[complex(li)])
+        for li, vi, lon in items
+    ]
     _name(modes, states)
     order = {
         "short period": 0,
@@ -135,7 +141,7 @@ def compute_modes(A, states, V: float, *, zero_tol: float = 1e-9) -> list[Mode]:
     return modes
 
 
-def _mode(li, vi, lon, states, ztol) -> Mode:
+def _mode(li, vi, lon, states, ztol, unstable: bool) -> Mode:
     re, im = float(li.real), float(li.imag)
     wn = abs(li)
     osc = abs(im) > ztol
@@ -149,7 +155,7 @@ def _mode(li, vi, lon, states, ztol) -> Mode:
         name="", eigenvalue=complex(re, abs(im) if osc else 0.0), frequency=float(wn),
         damping=float(damping), time_constant=float(tc),
         period=(2 * math.pi / abs(im)) if osc else None, time_to_half=float(t2),
-        stable=re < 0, oscillatory=osc, shape=shape, longitudinal_fraction=lon,
+        stable=not unstable, oscillatory=osc, shape=shape, longitudinal_fraction=lon,
     )  # fmt: skip
 
 

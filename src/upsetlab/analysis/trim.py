@@ -36,7 +36,9 @@ from upsetlab.analysis.equilibrium import (
 )
 from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.errors import InputError
+from upsetlab.model.atmosphere import check_altitude
 from upsetlab.model.compiled import CompiledModel
+from upsetlab.stability import is_stable
 
 #: Default options (``options=`` overrides any of them).
 DEFAULT_OPTIONS: dict[str, Any] = {
@@ -83,7 +85,8 @@ class TrimResult:
         Eigenvalues of ``A`` without the heading (``psi`` is ignorable; its zero eigenvalue
         is left out), sorted by real part.
     stable
-        All eigenvalues with negative real part.
+        No eigenvalue unstable, by the one convention of :mod:`upsetlab.stability`
+        (``Re > 1e-9 max(1, spectral radius)``; neutral modes admitted).
     free, held, stuck
         Effector names by role.
     x, u, p
@@ -121,8 +124,16 @@ class TrimResult:
 
     @property
     def success(self) -> bool:
-        """Alias of :attr:`converged` (SciPy style)."""
+        """Alias of :attr:`converged` (SciPy style): ``status >= 0``."""
         return self.converged
+
+    @property
+    def status(self) -> int:
+        """SciPy-style code: 0 trimmed within limits, 1 trimmed but an effector beyond its
+        limits (the equations hold; not flyable), -1 not converged."""
+        if not self.converged:
+            return -1
+        return 0 if self.within_limits else 1
 
     @property
     def point(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -166,6 +177,8 @@ class TrimResult:
             "model": self.model_name,
             "motion": self.motion.to_dict(),
             "method": self.method,
+            "status": self.status,
+            "success": bool(self.converged),
             "converged": bool(self.converged),
             "message": self.message,
             "residual": float(self.residual),
@@ -232,6 +245,7 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
     ps = sm.param_vector({n: p[st.index_p[n]] for n in sm.params})
     aux = [sm.index_x[k] for k in model.equations.aux_states]
     if aux:
+        why = "no convergence in 20 Newton iterations"
         for _ in range(20):
             f, A, _B = sm.jacobians(xs, u, ps)
             fa = f[aux]
@@ -240,8 +254,21 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
             try:
                 dx = np.linalg.solve(A[np.ix_(aux, aux)], -fa)
             except np.linalg.LinAlgError:
+                why = "singular Jacobian of the engine/actuator equations"
                 break
             xs[aux] += dx
+        fa = sm.jacobians(xs, u, ps)[0][aux]
+        # converged when the auxiliary derivatives vanish to rounding of their states
+        tol = 1e-10 * max(1.0, float(np.max(np.abs(xs[aux]))))
+        if not np.all(np.isfinite(fa)) or float(np.max(np.abs(fa))) > tol:
+            from upsetlab.errors import ConvergenceError
+
+            names = [model.equations.aux_states[i] for i in np.argsort(-np.abs(fa))[:3]]
+            raise ConvergenceError(
+                f"sim_state_at: the engine/actuator states ({', '.join(names)}) have no "
+                f"equilibrium at these commands ({why}; largest derivative "
+                f"{float(np.max(np.abs(fa))):.3g}, expected <= {tol:.1g})"
+            )
     return xs
 
 
@@ -305,6 +332,7 @@ def trim(
     if not isinstance(motion, SteadyMotion):
         raise InputError(f"motion: {motion!r} is not a SteadyMotion (use level(), turn(), ...)")
     eq = Equilibrium(model, motion, params=params, stuck=stuck)
+    check_altitude(motion.altitude, model.spec.atmosphere.model, "altitude of the trim")
     if method == "newton":
         msg = eq.square_message()
         if msg:
@@ -616,7 +644,7 @@ def _result(eq: Equilibrium, y, method, converged, reason, iterations, nfev, opt
     keep = [i for i, n in enumerate(sysm.states) if n != "psi"]
     ev = np.linalg.eigvals(A[np.ix_(keep, keep)])
     ev = ev[np.lexsort((ev.imag, ev.real))]
-    stable = bool(np.all(ev.real < 0.0))
+    stable = bool(is_stable(ev))  # the one convention: no eigenvalue unstable
     limits = []
     within = True
     for e in model.spec.effectors:

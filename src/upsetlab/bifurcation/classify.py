@@ -18,7 +18,12 @@ and ``C x = 0``; a left null vector ``[v; w]`` has ``v' A + w' C = 0`` and ``v' 
 * ``w = 0`` (so ``v' A = 0``, ``v' B = 0``): a zero-eigenvalue mode the controls cannot move (2);
 * otherwise: a transmission zero at the origin (1) - the set points cannot be followed
   smoothly through this point in the direction ``x, u`` although every piece is controllable
-  and observable.
+  and observable. This label is given only when it is proved: every rank test (``B``, ``C``,
+  PBH controllability and observability at 0) passes by a clear margin (``PROOF_MARGIN`` times
+  the tolerance) and the transfer matrix has full normal rank (checked at a generic complex
+  ``s``), so that 0 is an invariant zero that is neither an input- nor an output-decoupling
+  zero, i.e. a transmission zero. When a test falls in between, the diagnosis is
+  ``"unclassified"`` with the numbers.
 
 Each condition is also checked by its own rank test (PBH at ``lambda = 0``, ranks of ``B`` and
 ``C``), on a scaled system so that feet per second and radians compare fairly.
@@ -40,7 +45,12 @@ KINDS = (
     "unobservable-zero-mode",
     "insufficient-independent-controls",
     "redundant-regulated-variables",
+    "unclassified",
 )
+
+#: A rank test counts as clearly passed (full rank) above ``PROOF_MARGIN * tol``; between
+#: ``tol`` and that the diagnosis does not name a cause ("unclassified").
+PROOF_MARGIN = 100.0
 
 _WORDS = {
     "transmission-zero-at-origin": (
@@ -64,6 +74,10 @@ _WORDS = {
     "redundant-regulated-variables": (
         "redundant regulated variables: a combination of the regulated variables is fixed by "
         "the others (regulate a different variable instead)"
+    ),
+    "unclassified": (
+        "unclassified: J is singular but no rank test names the cause with a clear margin, "
+        "so none of Theorem 2.3's cases is proved"
     ),
 }
 
@@ -238,7 +252,21 @@ def diagnose(
         if tests["A"] <= tol and tests["pbh_observability"] <= tol:
             kinds.append("unobservable-zero-mode")
         if not kinds:
-            kinds.append("transmission-zero-at-origin")
+            clear = all(
+                tests[k] > PROOF_MARGIN * tol
+                for k in ("rank_B", "rank_C", "pbh_controllability", "pbh_observability")
+            )
+            # normal rank: the transfer matrix G(s) = C (sI - A)^-1 B + D at a generic complex s
+            # of the size of the spectrum (full rank there unless it is rank deficient for all s)
+            rho = max(1.0, float(np.max(np.abs(np.linalg.eigvals(As)))))
+            s_gen = (0.3719 + 0.9283j) * rho
+            G = Cs @ np.linalg.solve(s_gen * np.eye(n) - As, Bs.astype(complex)) + Ds
+            sv_g = np.linalg.svd(G, compute_uv=False)
+            tests["normal_rank"] = float(sv_g[-1] / max(float(sv_g[0]), 1e-300))
+            if clear and tests["normal_rank"] > PROOF_MARGIN * tol:
+                kinds.append("transmission-zero-at-origin")
+            else:
+                kinds.append("unclassified")
         # null vectors back in physical units
         rv = Vt[-1] * np.r_[sx, su]
         lv = U[:, -1] / np.r_[sx, sz]
@@ -258,6 +286,11 @@ def diagnose(
                 text += f" [mode (left vector): {_fmt(left['states'])}]"
             elif kind == "unobservable-zero-mode":
                 text += f" [mode: {_fmt(right['states'])}]"
+            elif kind == "unclassified":
+                text += " [tests (relative smallest singular values): " + ", ".join(
+                    f"{k} {v:.2e}" for k, v in tests.items()
+                )
+                text += f"; tol {tol:g}, margin {PROOF_MARGIN:g}]"
             else:
                 text += (
                     f" [zero direction: states {_fmt(right['states'])}; controls "

@@ -463,6 +463,14 @@ class Tracker:
             sp.data.update(counts)
             return sp
         z0 = 0.5 * (za + zb)
+        da, db = np.prod(wa).real, np.prod(wb).real
+        if da * db < 0:
+            how = (
+                "; a real eigenvalue crosses zero (det A changes sign) and two real eigenvalues "
+                "collide into a complex pair (or split) in the same step"
+            )
+        else:
+            how = ""
         return SpecialPoint(
             "stability-change",
             float(z0[n]),
@@ -475,7 +483,7 @@ class Tracker:
                 "message": (
                     f"the unstable eigenvalues change from {self.nunst[i]} "
                     f"({self.ncplx[i]} complex) to {self.nunst[i + 1]} ({self.ncplx[i + 1]} "
-                    f"complex) in this step, but no Hopf point was located: {why}"
+                    f"complex) in this step{how}; no Hopf point was located: {why}"
                 ),
                 **counts,
             },

@@ -289,10 +289,32 @@ class MOFResult:
         )
 
     # -- reporting ------------------------------------------------------------------------------
+    @property
+    def status(self) -> int:
+        """0: a model was fitted (a fit that cannot be made raises instead); 1: fitted but
+        with no term selected (the target is modelled by its mean only)."""
+        return 0 if self.n_functions > 0 else 1
+
+    @property
+    def success(self) -> bool:
+        """Always True for a returned fit (``status >= 0``)."""
+        return self.status >= 0
+
+    @property
+    def message(self) -> str:
+        """The fit in words."""
+        return (
+            f"{self.target}: {self.n_functions} of {self.n_candidates} candidate functions, "
+            f"fit error {self.fit_error_percent:.3g} %"
+        )
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable summary: terms, coefficients, standard errors, fit statistics,
         the PSE and MSE curves and the settings."""
         return {
+            "status": self.status,
+            "success": self.success,
+            "message": self.message,
             "method": self.method,
             "target": self.target,
             "inputs": list(self.inputs),

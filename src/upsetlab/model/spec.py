@@ -185,6 +185,12 @@ class Effector(_Strict):
     def _limits(self) -> Effector:
         if not self.min < self.max:
             raise ValueError(f"limits [{self.min}, {self.max}] are empty (expected min < max)")
+        if self.rate_limit is not None and self.time_constant is None:
+            raise ValueError(
+                f"rate_limit: {self.rate_limit} is given without time_constant: the rate limit "
+                "acts on the actuator state, which exists only with a first-order lag (give "
+                "time_constant in s, or drop rate_limit)"
+            )
         if isinstance(self.state, Stuck) and not self.min <= self.state.position <= self.max:
             raise ValueError(
                 f"state.position: stuck at {self.state.position} outside the limits "

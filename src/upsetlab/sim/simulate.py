@@ -24,6 +24,7 @@ import casadi as ca
 import numpy as np
 
 from upsetlab.errors import InputError
+from upsetlab.model.atmosphere import check_altitude
 from upsetlab.model.compiled import CompiledModel, System
 
 ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
@@ -43,7 +44,11 @@ class SimulationResult:
         and every effector command. The outputs are computed from the states on first use
         (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
-        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...); also
+        ``message``.
+    status
+        0: end time reached; 1: stopped by ground contact or a user event; -1: the state
+        became non-finite or the integrator failed. ``success`` is ``status >= 0``.
     """
 
     time: np.ndarray
@@ -55,6 +60,17 @@ class SimulationResult:
     events: list[dict[str, Any]] = field(default_factory=list)
     outputs_fn: Any = field(default=None, repr=False)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    status: int = 0
+
+    @property
+    def success(self) -> bool:
+        """The run ended normally (``status >= 0``)."""
+        return self.status >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the run ended (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     @property
     def channels(self) -> dict[str, np.ndarray]:
@@ -74,6 +90,9 @@ class SimulationResult:
         return {
             "model": self.model,
             "method": self.method,
+            "status": self.status,
+            "success": self.success,
+            "message": self.stop_reason,
             "stop_reason": self.stop_reason,
             "events": self.events,
             "time": self.time.tolist(),
@@ -178,6 +197,20 @@ def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.
     raise InputError(
         f"controls.{name}: {spec!r} is not a number, a function of time or a (times, values) table"
     )
+
+
+def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -> float:
+    """``events[j](t, x)`` as a finite float; a failing or non-finite event is an error."""
+    try:
+        g = float(e(t, x))
+    except Exception as exc:
+        raise InputError(f"events[{j}] raised {type(exc).__name__} at t={t:.6g} s: {exc}") from exc
+    if not math.isfinite(g):
+        raise InputError(
+            f"events[{j}] returned {g} at t={t:.6g} s: expected a finite number (its sign "
+            "change stops the run)"
+        )
+    return g
 
 
 def _rk4_step(sysm: System) -> ca.Function:
@@ -323,9 +356,22 @@ def simulate(
         Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
+    if X.size:
+        check_altitude(X[:, ih], model.spec.atmosphere.model, "h in the simulation")
+    finite = bool(X.size) and bool(np.all(np.isfinite(X[-1])))
+    reached = bool(t.size) and float(t[-1]) >= duration - 1e-9 * max(1.0, duration)
+    if evlog:
+        status = 1  # a user event stopped the run
+    elif finite and reached:
+        status = 0
+    elif finite and stop_at_ground and abs(float(X[-1, ih])) < 1e-6:
+        status = 1  # ground contact
+    else:
+        status = -1  # non-finite state or integrator failure
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
         wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
+        status=status,
     )  # fmt: skip
 
 
@@ -343,7 +389,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     done = 0
     reason = "end time reached"
     evlog: list[dict[str, Any]] = []
-    prev_g = [float(e(0.0, x0)) for e in events]
+    prev_g = [_event_value(e, j, 0.0, x0) for j, e in enumerate(events)]
     while done < n_steps:
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
@@ -375,7 +421,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         if events and stop is None:
             for k in range(Xc.shape[0]):
                 for j, e in enumerate(events):
-                    g = float(e(float(tc[k]), Xc[k]))
+                    g = _event_value(e, j, float(tc[k]), Xc[k])
                     if np.sign(g) != np.sign(prev_g[j]) and prev_g[j] != 0.0:
                         xa = x if k == 0 else Xc[k - 1]
                         s = prev_g[j] / (prev_g[j] - g)
@@ -423,10 +469,10 @@ def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, 
         ground.terminal = True  # type: ignore[attr-defined]
         ground.direction = -1  # type: ignore[attr-defined]
         evs.append(ground)
-    for e in events:
+    for j, e in enumerate(events):
 
-        def ev(t, x, e=e):
-            return float(e(t, x))
+        def ev(t, x, e=e, j=j):
+            return _event_value(e, j, t, x)
 
         ev.terminal = True  # type: ignore[attr-defined]
         evs.append(ev)

@@ -1,7 +1,9 @@
 """Static plots (matplotlib): trim branches against their parameter, envelopes.
 
 Stable points are drawn solid, unstable ones dashed; points where an effector is beyond its
-limit are drawn faint; special points are marked and labelled; effector limits are shaded.
+limit are drawn faint; special points are marked and labelled (located points filled, brackets
+that could not be located hollow; Hopf points labelled with their criticality); effector limits
+are shaded.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ _MARKERS = {
     "fold": ("o", "tab:red"),
     "branch-point": ("s", "tab:purple"),
     "hopf": ("D", "tab:orange"),
+    "stability-change": ("D", "tab:gray"),
     "actuator-limit": ("v", "tab:brown"),
     "validity-limit": ("|", "tab:gray"),
     "event": ("x", "tab:gray"),
@@ -107,7 +110,17 @@ def plot_branch(
             val = _special_value(branch, sp, name)
             if val is None:
                 continue
-            ax.plot([sp.mu], [val], marker=marker, color=color, ms=7, ls="none", zorder=5)
+            # located points filled; brackets that could not be located hollow
+            ax.plot(
+                [sp.mu],
+                [val],
+                marker=marker,
+                color=color,
+                mfc=color if sp.converged else "none",
+                ms=7,
+                ls="none",
+                zorder=5,
+            )
             if label_points:
                 ax.annotate(
                     sp.label(),

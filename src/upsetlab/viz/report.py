@@ -25,9 +25,9 @@ def print_branch(branch, console=None) -> None:
                 f"({math.degrees(sp.info['limit']):.1f} deg): beyond it the model extrapolates"
             )
         elif sp.kind == "hopf":
-            details = f"omega {sp.info.get('omega', float('nan')):.4g} rad/s"
-            if not sp.converged:
-                details = "a complex pair changes stability here; not located (Newton failed)"
+            details = hopf_text(sp.info)
+        elif sp.kind == "stability-change":
+            details = "not a located Hopf point: " + str(sp.info.get("message", ""))
         elif sp.diagnosis:
             details = sp.diagnosis["summary"]
         if sp.info.get("outside_validity") and sp.kind != "validity-limit":
@@ -42,11 +42,30 @@ def print_branch(branch, console=None) -> None:
         )
     console.print(t)
     n = len(branch)
+    status = getattr(branch, "status", None)
+    code = "" if status is None else f" (status {int(status)})"
     console.print(
         f"{n} points, {int(branch.stable.sum())} open-loop stable, "
         f"{int(branch.within_limits.sum())} within effector limits; "
-        f"stop: {branch.stop_reason}; {branch.time * 1e3:.0f} ms"
+        f"stop{code}: {branch.stop_reason}; {branch.time * 1e3:.0f} ms"
     )
 
 
-__all__ = ["print_branch"]
+def hopf_text(info) -> str:
+    """One line on a located Hopf point: frequency, period, l1 and what it means."""
+    om = info.get("omega", float("nan"))
+    text = f"omega {om:.4g} rad/s (period {2 * math.pi / om:.3g} s)"
+    l1 = info.get("l1")
+    crit = info.get("criticality")
+    if l1 is None:
+        return text + "; l1 not computed" + (f" ({info['l1_note']})" if "l1_note" in info else "")
+    if crit == "supercritical":
+        meaning = "soft: a small stable cycle grows from the trim as it loses stability"
+    elif crit == "subcritical":
+        meaning = "hard: an unstable cycle surrounds the stable trim; past it, divergence"
+    else:
+        meaning = "degenerate (l1 = 0: a Bautin point)"
+    return f"{text}; l1 {l1:+.3g}, {crit} ({meaning})"
+
+
+__all__ = ["hopf_text", "print_branch"]

@@ -42,7 +42,6 @@ from upsetlab.analysis.motions import SteadyMotion
 from upsetlab.analysis.variables import canonical
 from upsetlab.bifurcation.envelope.grid import (
     NS,
-    STABILITY_TOL,
     GridResult,
     NodeInfo,
     Plane,
@@ -52,6 +51,7 @@ from upsetlab.continuation.core import hopf_test_sign
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
 from upsetlab.results import jsonable
+from upsetlab.stability import count_unstable
 
 METHODS = ("both", "grid", "continuation")
 STABILITY = ("stabilizable", "open-loop", "ignore")
@@ -112,10 +112,39 @@ class Envelope:
     time: float = 0.0
     timings: dict[str, float] = field(default_factory=dict)
 
+    @property
+    def status(self) -> int:
+        """0: the curves and the grid agree at every far node; 1: some far nodes disagree
+        (the result is usable but flagged, see ``agreement``); 2: no agreement was measured
+        (no curves traced)."""
+        a = self.agreement
+        if not a:
+            return 2
+        return 0 if a.get("nodes_far_agree") == a.get("nodes_far") else 1
+
+    @property
+    def success(self) -> bool:
+        """An envelope was computed (``status >= 0``; disagreements are flagged by status)."""
+        return self.status >= 0
+
+    @property
+    def message(self) -> str:
+        """The status in words."""
+        a = self.agreement or {}
+        if self.status == 2:
+            return "grid only: no boundary curves were traced, so no agreement was measured"
+        far, ok = a.get("nodes_far", 0), a.get("nodes_far_agree", 0)
+        if self.status == 0:
+            return f"curves and grid agree at all {far} far nodes"
+        return f"curves and grid disagree at {far - ok} of {far} far nodes (see agreement)"
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-serialisable (no NaN; angles in radians)."""
         return jsonable(
             {
+                "status": self.status,
+                "success": self.success,
+                "message": self.message,
                 "model": self.model,
                 "x": self.x,
                 "y": self.y,
@@ -564,9 +593,8 @@ def _on_traced(
 
 def _mode_counts(ev: np.ndarray) -> tuple[int, int, float]:
     """Unstable eigenvalues (all, complex) and the sign of ``det A`` (product of eigenvalues)."""
-    unst = ev.real > STABILITY_TOL
-    cplx = np.abs(ev.imag) > 1e-9 * np.maximum(1.0, np.abs(ev))
-    return int(unst.sum()), int((unst & cplx).sum()), float(np.sign(np.prod(ev).real))
+    nu, nc = count_unstable(ev)
+    return nu, nc, float(np.sign(np.prod(ev).real))
 
 
 def _stability_seeds(res: GridResult, A: np.ndarray, B: np.ndarray) -> dict[str, list[tuple]]:

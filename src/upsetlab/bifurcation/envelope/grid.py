@@ -26,10 +26,11 @@ import numpy as np
 
 from upsetlab.analysis.equilibrium import UNKNOWN_STATES, Equilibrium
 from upsetlab.analysis.zeros import pbh_controllability
+from upsetlab.stability import STABILITY_TOL as _STABILITY_TOL
+from upsetlab.stability import unstable_mask
 
-#: Real part above which an eigenvalue counts as unstable (neutral modes admitted, as in
-#: :mod:`upsetlab.bifurcation.trim_branch`).
-STABILITY_TOL = 1e-6
+#: The one stability convention (:mod:`upsetlab.stability`): re-exported for callers.
+STABILITY_TOL = _STABILITY_TOL
 #: Relative PBH measure below which a mode counts as uncontrollable.
 PBH_TOL = 1e-6
 
@@ -196,7 +197,7 @@ class Plane:
         B = J[:NS, NS:] * self.eq_scale[:NS, None]
         ev = np.linalg.eigvals(A)
         ev = ev[np.argsort(-ev.real, kind="stable")]
-        unstable = ev[ev.real > STABILITY_TOL]
+        unstable = ev[unstable_mask(ev)]
         # PBH on the scaled system (states by their scales, effectors by their ranges)
         sx = self.y_scale[:NS]
         su = self.y_scale[NS:]
