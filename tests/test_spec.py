@@ -28,7 +28,7 @@ BASE = {
         "moment_reference": [-3.962, 0.0, 0.0], "mac_leading_edge_x": 0.0,
     },
     "effectors": [
-        {"name": "elevator", "min": -25.0, "max": 25.0, "rate_limit": 60.0},
+        {"name": "elevator", "min": -25.0, "max": 25.0, "rate_limit": 60.0, "time_constant": 0.05},
         {"name": "aileron", "min": -21.5, "max": 21.5, "state": {"mode": "stuck", "position": 5.0}},
         {"name": "throttle", "unit": "none", "min": 0.0, "max": 1.0},
         {"name": "thrust", "unit": "force", "min": 0.0, "max": 30.0},

@@ -126,13 +126,15 @@ def test_casadi_expression_input_and_block_stability():
     assert b2.eigenvalues.shape[1] == 1
 
 
-def test_function_that_raises_stops_with_reason():
-    """A user function that raises (outside its domain) stops the run with the reason."""
+def test_function_that_raises_reaches_the_user():
+    """A user function that raises (outside its domain) is an InputError with its message
+    (issue 10: not a stop reason "NaN in F")."""
     import math
 
     import numpy as np
 
     from upsetlab.continuation import continuation
+    from upsetlab.errors import InputError
 
     def f(y, mu):
         # math.sqrt cannot be traced (finite differences are used) and raises below mu = 0.5
@@ -142,7 +144,5 @@ def test_function_that_raises_stops_with_reason():
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        br = continuation(f, np.array([0.84]), 1.0, (0.0, 2.0), method="natural", direction=-1)
-    assert len(br.mu) >= 2
-    assert br.mu.min() >= 0.5 - 1e-12
-    assert math.isfinite(br.mu[-1]) and br.stop_reason
+        with pytest.raises(InputError, match="fun raised ValueError .*math domain error"):
+            continuation(f, np.array([0.84]), 1.0, (0.0, 2.0), method="natural", direction=-1)

@@ -45,6 +45,11 @@ def _prepare_options(
     return opts
 
 
+def _extra_pars(problem: ContinuationProblem) -> list[float]:
+    """Values of the extra free parameters (two-parameter problems)."""
+    return [] if problem.m == 1 else [float(problem.args[problem.mu2_index])]
+
+
 def _problem(fun: Any, n: int, args: Sequence[Any], stability: Any) -> ContinuationProblem:
     if isinstance(fun, ContinuationProblem):
         return fun
@@ -118,6 +123,7 @@ def continuation(
     problem = _problem(fun, y0.size, args, stability)
     if problem.n != y0.size:
         raise InputError(f"y0 has {y0.size} values, the problem has n={problem.n} unknowns")
+    problem.check_trace(y0, np.concatenate([[mu0], [float(a) for a in _extra_pars(problem)]]))
     z_guess = np.concatenate([y0, [mu0]])
     wz = make_weights(problem, z_guess, opts)
     tracker = Tracker(

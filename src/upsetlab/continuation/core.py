@@ -219,6 +219,8 @@ class Tracker:
         self, z: np.ndarray, J: np.ndarray, t: np.ndarray, det: float, ds: float, nit: int
     ) -> None:
         """Append a point and locate the special points between it and the previous one."""
+        if self.Z:  # the start was checked (and possibly rebuilt) by continuation()
+            self.problem.check_trace(z[: self.problem.n], z[self.problem.n :], at_start=False)
         w = self._eigs(z, J)
         nunst, ncplx = count_unstable(w) if w.size else (0, 0)
         self.Z.append(z.copy())

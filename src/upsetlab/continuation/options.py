@@ -126,8 +126,17 @@ class ContinuationOptions:
                 raise InputError(f"options.{name}={val!r}: expected a positive number or None")
         for name in ("max_newton_iter", "max_newton_iter_locate", "max_steps"):
             val = getattr(self, name)
-            if int(val) < 1:
+            if (
+                isinstance(val, bool)
+                or not isinstance(val, (int, np.integer, float, np.floating))
+                or not np.isfinite(val)
+                or val != int(val)
+                or int(val) < 1
+            ):
                 raise InputError(f"options.{name}={val!r}: expected a positive integer")
+        for name in ("ds", "ds_min", "ds_max", "tol", "ftol", "theta", "locate_tol"):
+            if isinstance(getattr(self, name), bool):
+                raise InputError(f"options.{name}={getattr(self, name)!r}: expected a number")
 
     def event_list(self) -> list[tuple[str, Callable[..., Any]]]:
         """Events as (name, function) pairs."""

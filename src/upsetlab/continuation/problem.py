@@ -76,6 +76,7 @@ class _FDCallback(ca.Callback):
         self._f = f
         self._nz = nz
         self._n = n
+        self.error: tuple[Exception, np.ndarray] | None = None
         self.construct("user_fd", {"enable_fd": True, "fd_method": "central"})
 
     def get_n_in(self) -> int:  # noqa: D102
@@ -95,7 +96,16 @@ class _FDCallback(ca.Callback):
         try:
             with np.errstate(all="ignore"):
                 out = np.asarray(self._f(z), dtype=float).ravel()
-        except Exception:  # noqa: BLE001 - F undefined here: NaN, which the solvers report
+        except Exception as exc:  # noqa: BLE001 - kept and re-raised outside CasADi
+            # an exception cannot cross CasADi's C++ call cleanly: keep it, return NaN, and
+            # let ContinuationProblem raise it with its message right after the call
+            self.error = (exc, z.copy())
+            out = np.full(self._n, np.nan)
+        if out.size != self._n:
+            self.error = (
+                InputError(f"fun returned {out.size} values at z={z!r}: expected n={self._n}"),
+                z.copy(),
+            )
             out = np.full(self._n, np.nan)
         return [out]
 
@@ -152,6 +162,9 @@ class ContinuationProblem:
         self.nd3ev = 0
         self._keep: list[Any] = []
         self._user_fun = fun
+        self._stability = stability
+        # a plain Python function can be compared with its trace (see check_trace)
+        self._numeric_fun = callable(fun) and not isinstance(fun, (ca.Function, tuple))
         self._build(fun, stability)
 
     # ------------------------------------------------------------------ building
@@ -162,7 +175,7 @@ class ContinuationProblem:
             args[self.mu2_index] = p[1]
         return p[0], args
 
-    def _build(self, fun: Any, stability: Any) -> None:
+    def _build(self, fun: Any, stability: Any, force_fd: str | None = None) -> None:
         n, m = self.n, self.m
         sym_type: type = ca.SX
         if isinstance(fun, tuple) and len(fun) == 3:
@@ -188,6 +201,8 @@ class ContinuationProblem:
         y = sym_type.sym("y", n)
         p = sym_type.sym("p", m)
         try:
+            if force_fd:
+                raise TraceError(force_fd)
             mu, args = self._call_args([p[i] for i in range(m)])
             F = trace_function(pyfun, y, [mu, *args], sym_type)
             if not ca.depends_on(F, y) or "nan" in str(F):
@@ -201,14 +216,17 @@ class ContinuationProblem:
                     "square system"
                 )
         except TraceError as exc:
-            warnings.warn(
-                f"upsetlab.continuation: could not trace fun with CasADi symbols ({exc}); "
-                "using finite differences for all derivatives (Jacobian about 1e-6 accurate, "
-                "higher derivatives worse). Write fun with NumPy ufuncs and arithmetic only "
-                "to get exact derivatives.",
-                FiniteDifferenceWarning,
-                stacklevel=4,
-            )
+            if force_fd:
+                pass  # check_trace has warned
+            else:
+                warnings.warn(
+                    f"upsetlab.continuation: could not trace fun with CasADi symbols ({exc}); "
+                    "using finite differences for all derivatives (Jacobian about 1e-6 "
+                    "accurate, higher derivatives worse). Write fun with NumPy ufuncs and "
+                    "arithmetic only to get exact derivatives.",
+                    FiniteDifferenceWarning,
+                    stacklevel=4,
+                )
             self.traced = False
             sym_type = ca.MX
             y = ca.MX.sym("y", n)
@@ -305,16 +323,93 @@ class ContinuationProblem:
         self._systems: dict[str, Any] = {}
 
     # ------------------------------------------------------------------ numeric calls
+    def check_trace(self, y: np.ndarray, pars: np.ndarray, *, at_start: bool = True) -> None:
+        """Compare the traced F with ``fun`` called on numbers at (y, pars) (and nearby).
+
+        A function that branches on values (``if float(y[0]) > 0: ...``) traces silently to
+        one branch (CasADi's ``float`` of a symbol is NaN). At the start (``at_start``), a
+        difference rebuilds the problem on finite differences of ``fun`` itself with a
+        :class:`FiniteDifferenceWarning`; later on the branch (the continuation checks every
+        point) it raises :class:`~upsetlab.errors.InputError`, since the points computed so
+        far came from the wrong expression. An exception of ``fun`` is raised as an
+        :class:`~upsetlab.errors.InputError` with its message.
+        """
+        if not self.traced or not self._numeric_fun:
+            return
+        z0 = np.concatenate([np.asarray(y, dtype=float), np.asarray(pars, dtype=float)])
+        pts = [z0]
+        if at_start:
+            rng = np.random.default_rng(12345)
+            pts.append(z0 + 1e-3 * np.maximum(1.0, np.abs(z0)) * rng.uniform(-1, 1, z0.size))
+        for z in pts:
+            mu, args = self._call_args(list(z[self.n :]))
+            try:
+                with np.errstate(all="ignore"):
+                    direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
+            except Exception as exc:
+                raise InputError(
+                    f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: "
+                    f"{exc}"
+                ) from exc
+            direct = direct.ravel()
+            traced = self._f_F(z)[0].ravel()
+            if direct.shape != traced.shape:
+                raise InputError(
+                    f"fun returned {direct.size} values for n={self.n} unknowns: expected a "
+                    "square system"
+                )
+            fd, ft = np.isfinite(direct), np.isfinite(traced)
+            if np.array_equal(fd, ft) and np.all(
+                np.abs(direct[fd] - traced[fd]) <= 1e-8 * (1.0 + np.abs(direct[fd]))
+            ):
+                continue
+            if not at_start:
+                raise InputError(
+                    f"fun: its CasADi trace differs from fun evaluated on numbers at "
+                    f"y={z[: self.n]!r}, mu={z[self.n :]!r} (it branches on values, e.g. "
+                    "float() or comparisons of y): write it with np.where or casadi.if_else, "
+                    "or start the continuation where the branch it takes holds"
+                )
+            warnings.warn(
+                "upsetlab.continuation: the CasADi trace of fun differs from fun evaluated "
+                "on numbers (it branches on values, e.g. float() or comparisons of y); "
+                "using finite differences of fun itself (Jacobian about 1e-6 accurate, "
+                "higher derivatives worse)",
+                FiniteDifferenceWarning,
+                stacklevel=3,
+            )
+            self._build(self._user_fun, self._stability, force_fd="trace differs from fun")
+            return
+
+    def _raise_user_error(self) -> None:
+        """Re-raise an exception of the user's function (finite-difference path)."""
+        for cb in self._keep:
+            err = getattr(cb, "error", None)
+            if err is not None:
+                cb.error = None
+                exc, z = err
+                if isinstance(exc, InputError):
+                    raise exc
+                raise InputError(
+                    f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, "
+                    f"mu={z[self.n :]!r}: {exc}"
+                ) from exc
+
     def F(self, z: np.ndarray) -> np.ndarray:
         """Residual F at z = (y, p)."""
         self.nfev += 1
-        return self._f_F(z)[0].ravel()
+        out = self._f_F(z)[0].ravel()
+        if not self.traced:
+            self._raise_user_error()
+        return out
 
     def FJ(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Residual and Jacobian [F_y F_p] (n x (n+m)) at z."""
         self.nfev += 1
         self.njev += 1
         f, j = self._f_FJ(z)
+        if not self.traced:
+            self._raise_user_error()
         return f.ravel(), j
 
     def D2(self, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -486,6 +581,8 @@ class ContinuationProblem:
         self.nfev += 1
         self.njev += 1
         g, dg = self.system(name)(Z, *par)
+        if not self.traced:
+            self._raise_user_error()
         return g.ravel(), dg
 
     def counts(self) -> dict[str, int]:

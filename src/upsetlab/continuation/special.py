@@ -89,14 +89,17 @@ def scaled_fy(J: np.ndarray, wz: np.ndarray, n: int) -> tuple[np.ndarray, np.nda
     """The dimensionless ``Fs = diag(dr) F_y diag(wc)`` whose eigenvalues the NRS steps use.
 
     ``wc`` are the scales of the unknowns and ``dr`` the inverse row sums ``1 / sum_j
-    |F_y,ij| wc_j`` (the equilibration of the Newton residual test), so that every row of
-    ``Fs`` has absolute sum 1 and its eigenvalues (``|lambda| <= 1``) compare across
-    problems whose equations and unknowns have different units. ``Fs`` is singular exactly
-    where ``F_y`` is. Returns ``(Fs, dr, wc)``.
+    |J_ij| wz_j`` of the whole Jacobian ``J = [F_y F_mu]`` (the equilibration of the Newton
+    residual test), so that every row of ``Fs`` has absolute sum at most 1 and its
+    eigenvalues (``|lambda| <= 1``) compare across problems whose equations and unknowns
+    have different units. ``Fs`` is singular exactly where ``F_y`` is. Returns
+    ``(Fs, dr, wc)``.
     """
     Fy = J[:, :n]
     wc = np.asarray(wz[:n], dtype=float)
-    r = np.abs(Fy) @ wc
+    # rows by the whole Jacobian [F_y F_mu] (F_mu is not zero at a fold, so the scaling does
+    # not cancel the singularity of F_y, as a row scaling by F_y alone would for n = 1)
+    r = np.abs(J) @ np.asarray(wz[: J.shape[1]], dtype=float)
     r[r == 0] = 1.0
     dr = 1.0 / r
     return dr[:, None] * Fy * wc[None, :], dr, wc

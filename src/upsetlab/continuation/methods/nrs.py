@@ -94,19 +94,22 @@ def nrs_march(
     lam0, v = le
     if lam0 == 0.0:
         return "NRS: dF/dy is exactly singular at the last point (lambda_0 = 0)"
+    lam0 = float(lam0)
     zc, tc = z.copy(), t.copy()
-    lam = lam0
-    dlam = lam0 / steps
+    # lambda = lambda_0 (1 - f): f from 0 to 1 (the fold, exactly) to 2 (the other side)
+    f = 0.0
+    df = 1.0 / steps
     d_prev = max(d_ref, 10 * opts.tol)
     fold_done = False
-    while abs(lam + lam0) > 1e-12 * abs(lam0) and not (lam * lam0 < 0 and abs(lam) >= abs(lam0)):
+    while f < 2.0 - 1e-12:
         ok = False
         why = ""
-        h = dlam
+        h = df
         for _halving in range(7):
-            lam_try = lam - h
-            if not fold_done and lam_try * lam0 < 0:
-                lam_try = 0.0  # land on the fold exactly
+            f_try = min(f + h, 2.0)
+            if not fold_done and f_try >= 1.0 - 1e-9:
+                f_try = 1.0  # land on the fold exactly
+            lam_try = 0.0 if f_try == 1.0 else lam0 * (1.0 - f_try)
             sol = locate_nrs(problem, zc, v, lam_try, wz, opts, dr, wc)
             if sol is None:
                 why = f"eq. (7) did not converge at lambda={lam_try:.3g}"
@@ -131,10 +134,10 @@ def nrs_march(
         _, Jn = problem.FJ(zn)
         tn, det = tangent(Jn, tc, wz)
         tracker.add(zn, Jn, tn, det, dist, 0)
-        if lam_try == 0.0 and not fold_done:
+        if f_try == 1.0 and not fold_done:
             _record_fold(problem, tracker, zn, wc * vn)
             fold_done = True
-        zc, tc, v, lam, d_prev = zn, tn, vn, lam_try, dist
+        zc, tc, v, f, d_prev = zn, tn, vn, f_try, dist
     if tc[n] * t[n] > 0:
         return (
             f"NRS: the march to lambda={-lam0:.3g} did not pass a fold (the tangent's parameter "
