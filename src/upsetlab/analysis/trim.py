@@ -246,6 +246,8 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
     aux = [sm.index_x[k] for k in model.equations.aux_states]
     if aux:
         why = "no convergence in 20 Newton iterations"
+        # converged when the auxiliary derivatives vanish to rounding of their start values
+        tol = 1e-10 * max(1.0, float(np.max(np.abs(xs[aux]))))
         for _ in range(20):
             f, A, _B = sm.jacobians(xs, u, ps)
             fa = f[aux]
@@ -258,8 +260,6 @@ def sim_state_at(model: CompiledModel, x, u, p) -> np.ndarray:
                 break
             xs[aux] += dx
         fa = sm.jacobians(xs, u, ps)[0][aux]
-        # converged when the auxiliary derivatives vanish to rounding of their states
-        tol = 1e-10 * max(1.0, float(np.max(np.abs(xs[aux]))))
         if not np.all(np.isfinite(fa)) or float(np.max(np.abs(fa))) > tol:
             from upsetlab.errors import ConvergenceError
 

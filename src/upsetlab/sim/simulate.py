@@ -364,8 +364,8 @@ def simulate(
         status = 1  # a user event stopped the run
     elif finite and reached:
         status = 0
-    elif finite and stop_at_ground and abs(float(X[-1, ih])) < 1e-6:
-        status = 1  # ground contact
+    elif finite and stop_at_ground and X[0, ih] > 0.0 and abs(float(X[-1, ih])) < 1e-6:
+        status = 1  # ground contact (located at h = 0, from above)
     else:
         status = -1  # non-finite state or integrator failure
     return SimulationResult(
