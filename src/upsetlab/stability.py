@@ -47,9 +47,10 @@ def _threshold(ev: np.ndarray, tol: float) -> np.ndarray:
     """``tol * max(1, spectral radius)`` along the last axis (kept for broadcasting)."""
     if ev.shape[-1] == 0:
         return np.full(ev.shape[:-1] + (1,), tol)
-    with np.errstate(invalid="ignore"):
-        rho = np.max(np.abs(ev), axis=-1, keepdims=True)
-    return tol * np.maximum(1.0, np.nan_to_num(rho, nan=1.0))
+    rho = np.max(np.abs(ev), axis=-1, keepdims=True)
+    if ev.ndim > 1 or not np.isfinite(rho[0]):
+        rho = np.where(np.isfinite(rho), rho, 1.0)
+    return tol * np.maximum(1.0, rho)
 
 
 def unstable_mask(eigenvalues, tol: float = STABILITY_TOL) -> np.ndarray:

@@ -77,10 +77,15 @@ def newton(
     """
     x = np.array(x0, dtype=float)
     w = np.ones_like(x) if scale is None else np.asarray(scale, dtype=float)
+    with np.errstate(all="ignore"):
+        return _iterate(fun, x, w, tol, ftol, maxiter, max_step)
+
+
+def _iterate(fun, x, w, tol, ftol, maxiter, max_step) -> NewtonResult:  # noqa: ANN001
+    """The Newton loop of :func:`newton` (inside one ``np.errstate``)."""
     g = dg = None
     for it in range(1, maxiter + 1):
-        with np.errstate(all="ignore"):
-            g, dg = fun(x)  # an exception of F (a user error) reaches the caller
+        g, dg = fun(x)  # an exception of F (a user error) reaches the caller
         if not (np.all(np.isfinite(g)) and np.all(np.isfinite(dg))):
             return NewtonResult(x, False, it, "NaN in F", dg, g)
         rows = np.abs(dg) @ w

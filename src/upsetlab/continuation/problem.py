@@ -342,10 +342,9 @@ class ContinuationProblem:
             rng = np.random.default_rng(12345)
             pts.append(z0 + 1e-3 * np.maximum(1.0, np.abs(z0)) * rng.uniform(-1, 1, z0.size))
         for z in pts:
-            mu, args = self._call_args(list(z[self.n :]))
+            mu, args = self._call_args(z[self.n :].tolist())
             try:
-                with np.errstate(all="ignore"):
-                    direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
+                direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
             except Exception as exc:
                 raise InputError(
                     f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: "
@@ -358,6 +357,9 @@ class ContinuationProblem:
                     f"fun returned {direct.size} values for n={self.n} unknowns: expected a "
                     "square system"
                 )
+            diff = np.abs(direct - traced)
+            if (diff <= 1e-8 * (1.0 + np.abs(direct))).all():
+                continue
             fd, ft = np.isfinite(direct), np.isfinite(traced)
             if np.array_equal(fd, ft) and np.all(
                 np.abs(direct[fd] - traced[fd]) <= 1e-8 * (1.0 + np.abs(direct[fd]))
