@@ -75,10 +75,15 @@ def count_unstable(eigenvalues, tol: float = STABILITY_TOL) -> tuple[int, int]:
     eigenvalues) changes neither.
     """
     ev = np.asarray(eigenvalues, dtype=complex).ravel()
-    if ev.size == 0 or not np.all(np.isfinite(ev)):
+    if ev.size == 0:
         return -1, -1
-    u = unstable_mask(ev, tol)
-    return int(u.sum()), int((u & complex_mask(ev)).sum())
+    mag = np.abs(ev)
+    rho = float(mag.max())
+    if not np.isfinite(rho):
+        return -1, -1
+    # the same tests as unstable_mask and complex_mask, inlined (called at every point)
+    u = ev.real > tol * max(1.0, rho)
+    return int(u.sum()), int((u & (np.abs(ev.imag) > IMAG_TOL * np.maximum(1.0, mag))).sum())
 
 
 def is_stable(eigenvalues, tol: float = STABILITY_TOL):

@@ -92,13 +92,38 @@ class _Cubic:
 
     def roots(self, target: float, s_above: float = 0.0) -> list[float]:
         """Real roots s > s_above of mu(s) - mu_i = target, ascending."""
-        r = np.roots([self.a3, self.a2, self.a1, -target])
+        r = _roots([self.a3, self.a2, self.a1, -target])
         return _real_positive(r, s_above)
 
     def extrema(self) -> list[float]:
         """Real roots s > 0 of dmu/ds = 0, ascending."""
-        r = np.roots([3 * self.a3, 2 * self.a2, self.a1])
+        r = _roots([3 * self.a3, 2 * self.a2, self.a1])
         return _real_positive(r, 0.0)
+
+
+def _roots(c: list[float]) -> np.ndarray:
+    """Roots of the polynomial with coefficients c (highest first), like ``np.roots`` for
+    degree <= 3 without its overhead: leading exact zeros dropped, a linear or quadratic in
+    closed form, a cubic by the eigenvalues of its companion matrix."""
+    i = 0
+    while i < len(c) and c[i] == 0.0:
+        i += 1
+    c = [float(v) for v in c[i:]]
+    if len(c) <= 1:
+        return np.zeros(0, dtype=complex)
+    if len(c) == 2:
+        return np.array([-c[1] / c[0]], dtype=complex)
+    if len(c) == 3:
+        a, b, cc = c
+        d = np.sqrt(complex(b * b - 4 * a * cc))
+        q = -0.5 * (b + (d if b >= 0 else -d))  # no cancellation
+        if q == 0:
+            return np.zeros(2, dtype=complex)
+        return np.array([q / a, cc / q], dtype=complex)
+    comp = np.zeros((len(c) - 1, len(c) - 1))
+    comp[0, :] = -np.asarray(c[1:]) / c[0]
+    comp[np.arange(1, len(c) - 1), np.arange(len(c) - 2)] = 1.0
+    return np.linalg.eigvals(comp)
 
 
 def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
