@@ -10,7 +10,10 @@ Groups (``[project.entry-points."<group>"]`` in a plug-in's ``pyproject.toml``):
   ``export(model, out, **options) -> path``;
 * ``upsetlab.cli`` - value: ``register(app)`` adding typer commands (loaded at CLI start-up, so
   ``upsetlab --help`` lists them);
-* ``upsetlab.ui_pages`` - value: a page factory (loaded by the UI).
+* ``upsetlab.ui_pages`` - value: a page factory (loaded by the UI);
+* ``upsetlab.spec_providers`` - value: ``find(name) -> AircraftSpec | None``, a source of model
+  names for :func:`upsetlab.catalog.load_spec` after the built-in names and files (the store
+  declares one), loaded by the catalog on its first unknown name.
 
 Aerodynamic kinds need no activation: :mod:`upsetlab.model.spec` looks a kind it does not know
 up in ``upsetlab.aero_components`` when a spec uses it. Discovery reads entry-point metadata
@@ -34,6 +37,7 @@ GROUPS = {
     "exporters": "upsetlab.exporters",
     "cli": "upsetlab.cli",
     "ui_pages": "upsetlab.ui_pages",
+    "spec_providers": "upsetlab.spec_providers",
 }
 
 _loaded: dict[tuple[str, str], Any] = {}
