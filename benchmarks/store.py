@@ -44,7 +44,8 @@ def synthetic_branch(n: int = N_BRANCH, seed: int = 0):
     inner = Branch(
         mu=mu, y=rng.standard_normal((n, 12)), eigenvalues=eig, n_unstable=rng.integers(0, 3, n),
         ds=rng.random(n), newton_iters=rng.integers(1, 5, n), special_points=[],
-        stop_reason="reached end", method="arclength", counts={"nfev": 9000}, time=1.0,
+        stop_reason="reached end", status=0, method="arclength", counts={"nfev": 9000},
+        time=1.0,
     )  # fmt: skip
     sps = [TrimSpecialPoint("fold", float(mu[k]), {k2: float(v[k]) for k2, v in states.items()},
                             {k2: float(v[k]) for k2, v in controls.items()},

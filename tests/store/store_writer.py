@@ -25,7 +25,7 @@ def branch(proc: int, i: int, n: int = 50):
     return Branch(
         mu=rng.standard_normal(n), y=y, eigenvalues=rng.standard_normal((n, 2)) + 1j,
         n_unstable=rng.integers(0, 3, n), ds=rng.random(n), newton_iters=rng.integers(1, 5, n),
-        special_points=[sp], stop_reason="reached end", method="synthetic",
+        special_points=[sp], stop_reason="reached end", status=0, method="synthetic",
         counts={"proc": proc, "i": i}, time=0.0,
     )  # fmt: skip
 
