@@ -424,8 +424,10 @@ def simulate(
         Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
-    if X.size:
-        check_altitude(X[:, ih], model.spec.atmosphere.model, "h in the simulation")
+    # a closed loop (upsetlab.control) flies its aircraft's atmosphere
+    spec = getattr(model, "spec", None) or getattr(getattr(model, "aircraft", None), "spec", None)
+    if X.size and spec is not None:
+        check_altitude(X[:, ih], spec.atmosphere.model, "h in the simulation")
     finite = bool(X.size) and bool(np.all(np.isfinite(X[-1])))
     reached = bool(t.size) and float(t[-1]) >= duration - 1e-9 * max(1.0, duration)
     if evlog:
