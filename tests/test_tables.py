@@ -163,3 +163,24 @@ def test_table_component_fields_round_trip_and_validate():
     with pytest.raises(ValueError, match="extrapolation"):
         TableComponent(inputs=["alpha"], breakpoints=[[0.0, 1.0]], values=[0.0, 1.0],
                        extrapolation="cubic")  # fmt: skip
+
+
+def test_bspline_short_axis_is_linear_on_both_backends():
+    """An axis with fewer than 4 breakpoints is linear (degree 1) in the tensor product."""
+    b1 = np.array([0.0, 1.0, 2.5, 4.0, 6.0])
+    b2 = np.array([-1.0, 0.0, 2.0])  # 3 points: degree 1
+    rng = np.random.default_rng(7)
+    values = rng.normal(size=(b1.size, b2.size))
+    ops = CasadiBackend()
+    x = ca.SX.sym("x", 2)
+    fn = ca.Function("f", [x], [ops.table("t", [b1, b2], values, [x[0], x[1]], "bspline")])
+    pts = np.array([[0.5, -0.5], [3.3, 1.2], [5.5, 0.4]])
+    cas = np.array([float(fn(p)) for p in pts])
+    num = NUMPY.table("t", [b1, b2], values, [pts[:, 0], pts[:, 1]], "bspline")
+    np.testing.assert_allclose(num, cas, rtol=0, atol=1e-12)  # same coefficients: rounding
+    # linear in the short axis: the midpoint of two breakpoints is the mean along that axis
+    mid = float(fn([3.3, 1.0]))
+    ends = (float(fn([3.3, 0.0])) + float(fn([3.3, 2.0]))) / 2
+    assert mid == pytest.approx(ends, abs=1e-12)
+    # the grid values are reproduced (interpolation)
+    assert float(fn([2.5, 2.0])) == pytest.approx(values[2, 2], abs=1e-12)

@@ -83,34 +83,57 @@ class CasadiBackend(Backend):
         extrapolation)``; tables share a lookup when grid, interpolation and extrapolation agree.
         """
         by_grid: dict[tuple, list[np.ndarray]] = {}
+        aliases: dict[tuple, list[np.ndarray]] = {}  # equal contents: one output, many arrays
         for item in grids:
             bps, vals, interp, extrap = _grid_entry(item)
             key = (tuple(tuple(float(v) for v in b) for b in bps), interp, extrap)
             members = by_grid.setdefault(key, [])
-            if all(m is not vals for m in members):
+            same = next(
+                (m for m in members if m.shape == vals.shape and np.array_equal(m, vals)), None
+            )
+            if same is None:
                 members.append(vals)
-        for (grid, interp, extrap), members in by_grid.items():
+                aliases[(key, id(vals))] = [vals]
+            elif all(a is not vals for a in aliases[(key, id(same))]):
+                aliases[(key, id(same))].append(vals)
+        for key, members in by_grid.items():
+            grid, interp, extrap = key
             gi = len(self._groups)
-            stacked = np.stack([m.ravel(order="F") for m in members], axis=0)
-            f = self._interpolant(f"tables_{gi}", grid, stacked.ravel(order="F"), interp)
+            f = self._interpolant(f"tables_{gi}", grid, members, interp)
             self._groups.append((f, grid, interp, extrap))
             for j, m in enumerate(members):
-                self._members[(id(m), interp, extrap)] = (gi, j)
-                self._keep.append(m)
+                for a in aliases[(key, id(m))]:
+                    self._members[(id(a), interp, extrap)] = (gi, j)
+                    self._keep.append(a)
 
-    def _interpolant(self, name: str, grid, flat_values: np.ndarray, interp: str):
+    def _interpolant(self, name: str, grid, members: Sequence[np.ndarray], interp: str):
+        """(function, edge-gradient function) of the tables ``members`` on ``grid``.
+
+        Linear: CasADi's interpolant. B-spline: the coefficients are SciPy's (the same as
+        CasADi's own ``bspline`` interpolant, which solves for them much more slowly: minutes
+        for the GTM's 3-D tables) in a ``Function.bspline``, wrapped so that SX expressions
+        can call it.
+        """
         if interp not in INTERPOLATIONS:
             raise ValueError(f"interpolation {interp!r} (expected one of {INTERPOLATIONS})")
-        opts = {}
-        if interp == "bspline":
-            opts = {"degree": bspline_degrees(grid)}
-        f = self.ca.interpolant(
-            _safe_name(name), interp, [list(g) for g in grid], flat_values.tolist(), opts
+        safe = _safe_name(name)
+        if interp == "linear":
+            stacked = np.stack([m.ravel(order="F") for m in members], axis=0)
+            flat = stacked.ravel(order="F").tolist()
+            return self.ca.interpolant(safe, "linear", [list(g) for g in grid], flat), None
+        knots, degrees = None, bspline_degrees(grid)
+        coefs = []
+        for m in members:
+            knots, c = bspline_coefficients(grid, m)
+            coefs.append(c)
+        flat = np.stack(coefs, axis=0).ravel(order="F").tolist()  # output index fastest
+        spline = self.ca.Function.bspline(
+            safe + "_bspline", [list(t) for t in knots], flat, degrees, len(members)
         )
-        jac = None
-        if interp == "bspline":  # gradient at the edge point, for linear extrapolation
-            z = self.ca.SX.sym("z", len(grid))
-            jac = self.ca.Function(f"{_safe_name(name)}_jac", [z], [self.ca.jacobian(f(z), z)])
+        xm = self.ca.MX.sym("x", len(grid))
+        f = self.ca.Function(safe, [xm], [spline(xm)], {"never_inline": True})
+        z = self.ca.SX.sym("z", len(grid))
+        jac = self.ca.Function(f"{safe}_jac", [z], [self.ca.jacobian(f(z), z)])
         return f, jac
 
     def _lookup(self, fj, grid, interp: str, extrap: str, xs):
@@ -199,7 +222,7 @@ class CasadiBackend(Backend):
         entry = self._interpolants.get(cache_key)
         if entry is None:
             grid = [np.asarray(b, dtype=float) for b in breakpoints]
-            fj = self._interpolant(key, grid, values.ravel(order="F"), interpolation)
+            fj = self._interpolant(key, grid, [values], interpolation)
             entry = (fj, grid, values)  # keep values alive: id() stays unique
             self._interpolants[cache_key] = entry
         return self._lookup(entry[0], entry[1], interpolation, extrapolation, xs)
@@ -378,22 +401,33 @@ def interpolate_grid(
     return out
 
 
-def bspline_of(breakpoints: Sequence[np.ndarray], values: np.ndarray):
-    """SciPy ``NdBSpline`` interpolating ``values`` on the grid (CasADi's ``bspline`` knots).
+def bspline_coefficients(
+    breakpoints: Sequence[Sequence[float]], values: np.ndarray
+) -> tuple[list[np.ndarray], np.ndarray]:
+    """Knots and coefficients of the tensor-product B-spline through ``values`` on the grid.
 
-    The coefficients are those of ``make_interp_spline`` (not-a-knot) applied along each axis in
-    turn, which is the unique tensor-product spline on those knots through the grid values.
+    The coefficients are those of SciPy's ``make_interp_spline`` (not-a-knot, degree
+    :func:`bspline_degrees`) applied along each axis in turn: the unique tensor-product spline
+    on those knots through the grid values, which is also what CasADi's ``bspline``
+    interpolant computes.
     """
-    from scipy.interpolate import NdBSpline, make_interp_spline
+    from scipy.interpolate import make_interp_spline
 
     c = np.asarray(values, dtype=float)
     knots = []
-    degrees = bspline_degrees(breakpoints)
-    for ax, (b, k) in enumerate(zip(breakpoints, degrees, strict=True)):
+    for ax, (b, k) in enumerate(zip(breakpoints, bspline_degrees(breakpoints), strict=True)):
         sp = make_interp_spline(np.asarray(b, dtype=float), c, k=k, axis=ax)
         c = np.moveaxis(sp.c, 0, ax)
-        knots.append(sp.t)
-    return NdBSpline(tuple(knots), c, tuple(degrees))
+        knots.append(np.asarray(sp.t, dtype=float))
+    return knots, c
+
+
+def bspline_of(breakpoints: Sequence[np.ndarray], values: np.ndarray):
+    """SciPy ``NdBSpline`` through ``values`` on the grid (see :func:`bspline_coefficients`)."""
+    from scipy.interpolate import NdBSpline
+
+    knots, c = bspline_coefficients(breakpoints, values)
+    return NdBSpline(tuple(knots), c, tuple(bspline_degrees(breakpoints)))
 
 
 def evaluate_bspline(spline, breakpoints: Sequence[np.ndarray], xs, extrapolation: str):
@@ -427,6 +461,7 @@ __all__ = [
     "SYMPY",
     "Backend",
     "CasadiBackend",
+    "bspline_coefficients",
     "bspline_of",
     "evaluate_bspline",
     "interpolate_grid",

@@ -66,6 +66,7 @@ def table(
     *,
     interpolation: str = "linear",
     extrapolation: str = "clamp",
+    scale: float = 1.0,
 ) -> dict[str, Any]:
     """A table component as plain data (angles as the file declares them)."""
     comp: dict[str, Any] = {
@@ -79,6 +80,8 @@ def table(
     }
     if multiplier is not None:
         comp["multiplier"] = [multiplier] if isinstance(multiplier, dict) else list(multiplier)
+    if scale != 1.0:
+        comp["scale"] = float(scale)
     return comp
 
 

@@ -376,17 +376,17 @@ def gtm_damage_cases(t: GTMTables, *, interpolation: str = "linear") -> list[dic
             if surface == "rudder":
                 for ci, c in enumerate(SIX):
                     add(c, table(f"{name}_{c}_rudder_lost", ["alpha", "beta", "rudder"],
-                                 ab + [t.rud], -t.rudder[..., ci],
+                                 ab + [t.rud], t.rudder[..., ci], scale=-1.0,
                                  interpolation=interpolation))  # fmt: skip
             elif surface == "left aileron":
                 for ci, c in enumerate(SIX):
                     add(c, table(f"{name}_{c}_left_aileron_lost", ["alpha", "beta", "aileron"],
-                                 ab + [t.ail], -t.aileron_left[..., ci],
+                                 ab + [t.ail], t.aileron_left[..., ci], scale=-1.0,
                                  interpolation=interpolation))  # fmt: skip
             else:  # two of the four elevator segments
                 for ci, c in enumerate(LONG3):
                     add(c, table(f"{name}_{c}_left_elevator_lost", ["alpha", "beta", "elevator"],
-                                 ab + [t.elev], -0.5 * t.elevator[..., ci],
+                                 ab + [t.elev], t.elevator[..., ci], scale=-0.5,
                                  interpolation=interpolation))  # fmt: skip
         gone = f"; surfaces lost: {', '.join(lost)}" if lost else ""
         out.append(
