@@ -26,6 +26,9 @@ def best_of(fn, repeat: int = 5, number: int = 1) -> float:
     return best
 
 
+FAB: dict[str, float] = {}  # f + A + B per call of each model (for the comparison at the end)
+
+
 def bench(name: str, spec_loader, x0: dict, u0: dict) -> list[tuple[str, str, str, str]]:
     from upsetlab.model.compiled import compile_model
     from upsetlab.sim import simulate
@@ -48,6 +51,7 @@ def bench(name: str, spec_loader, x0: dict, u0: dict) -> list[tuple[str, str, st
     t_f_peer = best_of(lambda: s._fun["f"](x, u, p), number=500)
     rows.append(("f per call", f"{t_f * 1e6:.1f} us", "", f"{t_f_peer / t_f:.1f}x vs ca call"))
     t_fj = best_of(lambda: s.jacobians(x, u, p), number=1000)
+    FAB[name] = t_fj
     t_fj_peer = best_of(lambda: s._fun["fjac"](x, u, p), number=300)
     rows.append(("f + A + B per call", f"{t_fj * 1e6:.1f} us", "<= 50 us",
                  f"{t_fj_peer / t_fj:.1f}x vs ca call"))  # fmt: skip
@@ -91,14 +95,19 @@ def main() -> int:
     if not ref.refdata_available():
         print("reference data absent: nothing to benchmark (set UPSETLAB_REFDATA)")
         return 0
+    only = sys.argv[1:]  # optional substrings of the titles to run
     cases = [
-        ("F-16 (f16-tables)", ref.f16_stevens_lewis,
+        ("F-16 (f16-tables, linear extrapolation)", ref.f16_stevens_lewis,
          {"V": 502.0, "alpha": 0.03691, "h": 1000.0},
          {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
         ("GTM (gtm-tables)", ref.gtm_designsim,
          {"V": 100.0, "alpha": 0.169, "h": 1000.0},
          {"thrust": 5.9, "elevator": -0.036}),
+        ("GTM (gtm-tables-smooth, bspline)", lambda: ref.gtm_designsim(interpolation="bspline"),
+         {"V": 100.0, "alpha": 0.169, "h": 1000.0},
+         {"thrust": 5.9, "elevator": -0.036}),
     ]  # fmt: skip
+    cases = [c for c in cases if not only or any(o in c[0] for o in only)]
     console = Console()
     for title, loader, x0, u0 in cases:
         table = Table(title=title)
@@ -107,6 +116,12 @@ def main() -> int:
         for row in bench(title, loader, x0, u0):
             table.add_row(*row)
         console.print(table)
+    lin, spl = FAB.get("GTM (gtm-tables)"), FAB.get("GTM (gtm-tables-smooth, bspline)")
+    if lin and spl:
+        console.print(
+            f"f + A + B: gtm-tables-smooth {spl * 1e6:.1f} us, gtm-tables {lin * 1e6:.1f} us "
+            f"(B-spline lookups {spl / lin:.2f}x the linear ones, same data, same process)"
+        )
     return 0
 
 
