@@ -224,3 +224,38 @@ def test_vertical_tail_fraction_continuation(gtm_tables):
     assert br.mu[-1] == pytest.approx(0.5556, abs=2e-3)
     hopf = [sp.mu for sp in br.special_points if sp.kind == "hopf"]
     assert len(hopf) >= 1 and min(abs(h - 0.626) for h in hopf) < 0.01  # a Hopf next to the fold
+
+
+def _run(capsys, *args):
+    from upsetlab.cli import main
+
+    code = 0
+    try:
+        main(list(args))
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else 1
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_cli_damage(capsys, gtm_tables):
+    import json
+
+    code, out, _ = _run(capsys, "trim", "gtm-tables", "--speed", "100", "--damage",
+                        "vertical-tail=1", "--stuck", "rudder=0", "--regulate", "V,gamma,psi_dot",
+                        "--json")  # fmt: skip
+    assert code == 0
+    res = json.loads(out)
+    # the same trim as the API's (vertical tail off, rudder held at 0): bank -0.114 deg
+    assert math.degrees(res["state"]["phi"]) == pytest.approx(-0.114, abs=2e-3)
+    assert res["controls"]["thrust"] == pytest.approx(5.6454, abs=1e-4)
+    code, out, _ = _run(capsys, "continue", "gtm-tables", "--param", "damage.vertical_tail",
+                        "--from", "0", "--to", "1", "--speed", "100", "--stuck", "rudder=0",
+                        "--regulate", "V,gamma,psi_dot", "--json")  # fmt: skip
+    assert code == 0
+    br = json.loads(out)
+    folds = [sp for sp in br["special_points"] if sp["kind"] == "fold"]
+    assert len(folds) == 1 and folds[0]["mu"] == pytest.approx(0.626, abs=2e-3)
+    for bad, needle in (("wing=1", "not a damage case"), ("vertical_tail=2", "outside [0, 1]")):
+        code, _, err = _run(capsys, "trim", "gtm-tables", "--speed", "100", "--damage", bad)
+        assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
