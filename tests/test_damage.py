@@ -156,3 +156,14 @@ def test_damage_duplicate_and_with_damage_errors():
         spec.with_damage("wing", 1.0)
     with pytest.raises(ModelDefinitionError, match=r"vertical_tail: fraction 2.0 is outside"):
         spec.with_damage("vertical_tail", 2.0)
+
+
+def test_json_file_with_exponent_floats_round_trips(tmp_path):
+    # JSON writes 7e-05; a YAML 1.1 reader would take it for a string: .json is read as JSON
+    spec = _spec()
+    data = spec.to_dict()
+    data["damage"][1]["coefficients"]["Cl"][0]["terms"][0]["coefficient"] = 7e-05
+    changed = AircraftSpec.from_dict(data)
+    path = changed.save(tmp_path / "d.json")
+    assert "7e-05" in path.read_text()
+    assert AircraftSpec.load(path) == changed

@@ -107,8 +107,14 @@ def test_positions(spec):
 
 
 def test_round_trip(spec, tmp_path):
-    path = spec.save(tmp_path / "gtm.yaml")
+    # the full spec (six damage cases: ~3x the tables) through JSON; YAML without the damage
+    # cases (the same writer and reader, a third of the time)
+    path = spec.save(tmp_path / "gtm.json")
     assert AircraftSpec.load(path) == spec
+    intact = gtm_designsim(damage=False)
+    assert not intact.damage
+    path = intact.save(tmp_path / "gtm.yaml")
+    assert AircraftSpec.load(path) == intact
 
 
 def test_base_table_at_every_breakpoint(spec, raw):

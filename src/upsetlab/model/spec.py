@@ -587,8 +587,16 @@ class AircraftSpec(_Strict):
             text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as exc:
             raise SpecFileError(f"{path}: cannot read spec file ({exc})") from None
+        if path.suffix == ".json":
+            # YAML 1.1 reads JSON's '7e-05' as a string: JSON files are read as JSON
+            try:
+                data = json.loads(text)
+            except json.JSONDecodeError as exc:
+                raise SpecFileError(f"{path}: not a JSON spec file ({exc})") from None
+            return cls.from_dict(data, source=str(path))
         try:
-            data = yaml.safe_load(text)
+            # libyaml's safe loader when present (same safe constructor, ~10x faster on tables)
+            data = yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # noqa: S506
         except yaml.YAMLError as exc:
             first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
             raise SpecFileError(f"{path}: not a YAML/JSON spec file ({first})") from None
