@@ -198,7 +198,13 @@ def _load_tables(path: Path, mtime: float) -> GTMTables:
 
 
 def gtm_tables(path: str | Path | None = None) -> GTMTables:
-    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`)."""
+    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`).
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
     if not p.is_file():
         raise ReferenceDataError(f"GTM aero database {p} does not exist")
@@ -206,7 +212,13 @@ def gtm_tables(path: str | Path | None = None) -> GTMTables:
 
 
 def gtm_raw(path: str | Path | None = None) -> dict[str, Any]:
-    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it."""
+    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it.
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     import scipy.io
 
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
@@ -271,7 +283,13 @@ class GTMParameters:
 
 
 def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
-    """The parsed ``gtm_t2_parameters.txt``."""
+    """The parsed ``gtm_t2_parameters.txt``.
+
+    Parameters
+    ----------
+    path
+        The parameter file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_PARAMS)
     if not p.is_file():
         raise ReferenceDataError(f"GTM parameter file {p} does not exist")
@@ -279,7 +297,13 @@ def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
 
 
 def gtm_max_total_thrust(params: GTMParameters | None = None) -> float:
-    """Twice the 100 % entry of the per-engine static thrust table (lbf)."""
+    """Twice the 100 % entry of the per-engine static thrust table (lbf).
+
+    Parameters
+    ----------
+    params
+        Parsed parameters (default: read from the reference data).
+    """
     prm = params or gtm_parameters()
     pct = prm.row("pct_handle")
     thrust = prm.row("thrust_lbf")
@@ -430,6 +454,13 @@ def gtm_designsim(
         DesignSim does.
     damage
         Include the damage cases.
+
+    Parameters
+    ----------
+    mat_path
+        The aero database MAT file (default: in the reference data folder).
+    params_path
+        The parameter file (default: in the reference data folder).
 
     Notes
     -----
