@@ -184,3 +184,23 @@ def test_bspline_short_axis_is_linear_on_both_backends():
     assert mid == pytest.approx(ends, abs=1e-12)
     # the grid values are reproduced (interpolation)
     assert float(fn([2.5, 2.0])) == pytest.approx(values[2, 2], abs=1e-12)
+
+
+def test_expression_form_of_tables():
+    """Expression components (DAVE-ML) carry linear tables with their extrapolation; a B-spline
+    table has no expression form and says so."""
+    from upsetlab.errors import ModelDefinitionError
+    from upsetlab.model.aero.expression import ExpressionBuilder, ExpressionComponent, Node
+
+    comp = TableComponent(inputs=["alpha"], breakpoints=[[0.0, 1.0, 2.0]], values=[0.0, 1.0, 3.0],
+                          extrapolation="linear")  # fmt: skip
+    b = ExpressionBuilder()
+    node = comp.evaluate(b, {"alpha": Node({"in": "alpha"})})
+    (table,) = b.tables.values()
+    assert table.extrapolation == "linear"
+    expr = ExpressionComponent(tables=b.tables, result=Node.of(node), definitions=b.definitions)
+    # beyond the grid the expression extrapolates like the table: 3 + 2 * (4 - 2) = 7
+    assert float(expr.evaluate(NUMPY, {"alpha": np.asarray(4.0)})) == pytest.approx(7.0)
+    spline = comp.model_copy(update={"interpolation": "bspline"})
+    with pytest.raises(ModelDefinitionError, match="no expression form"):
+        spline.evaluate(ExpressionBuilder(), {"alpha": Node({"in": "alpha"})})
