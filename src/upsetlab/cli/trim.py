@@ -16,6 +16,7 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    Damage,
     DbOpt,
     DebugOpt,
     Gamma,
@@ -38,10 +39,10 @@ from upsetlab.errors import InputError
 
 
 def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, regulate, set_,
-              method, coordination):  # fmt: skip
+              method, coordination, damage=""):  # fmt: skip
     from upsetlab.analysis.trim import trim
 
-    cm, params = model_and_params(model, stuck, set_)
+    cm, params = model_and_params(model, stuck, set_, damage)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
                           coordination)  # fmt: skip
     return trim(cm, motion, method=method, params=params)
@@ -60,6 +61,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
@@ -73,7 +75,7 @@ def register(app: typer.Typer) -> None:
         """Trim a model to a steady motion (level, climb, turn, sideslip or general)."""
         opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
         save_results(save, tag, db, [res], model=model, spec=res.model.spec, inputs=opts)
         if json_out:
             echo_json(res.to_dict())
@@ -96,6 +98,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
@@ -122,7 +125,7 @@ def register(app: typer.Typer) -> None:
         opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None

@@ -18,9 +18,10 @@ calculations, the six coefficients as outputs, and ``checkData`` computed by ups
 file checks itself on re-import. :func:`validate_structure` is a structural check (the
 DAVE-ML 2.0 DTD/RELAX NG schema is not available offline here).
 
-Ungridded tables (``ungriddedTableDef``) and interpolation other than linear/extrapolation
-other than ``neither`` (clamped) are refused with a clear error: upsetlab's backends have no
-scattered-data interpolation.
+Ungridded tables (``ungriddedTableDef``), interpolation other than linear and extrapolation other
+than ``neither`` (clamped) or ``both`` (linear) on every axis of a table are refused with a clear
+error: upsetlab's backends have no scattered-data interpolation. B-spline tables have no
+DAVE-ML form here and are refused on export.
 """
 
 from __future__ import annotations
@@ -182,7 +183,11 @@ class DaveModel:
     def evaluate(self, ops, inputs: Mapping[str, Any]) -> dict[str, Any]:
         """Every variable's value over backend ``ops``, the inputs given by varID."""
         grids = {
-            k: ([np.asarray(b, float) for b in t.breakpoints], np.asarray(t.values, float))
+            k: (
+                [np.asarray(b, float) for b in t.breakpoints],
+                np.asarray(t.values, float),
+                t.extrapolation,
+            )
             for k, t in self.tables.items()
         }
         local: dict[str, Any] = {}
@@ -500,12 +505,14 @@ def read_daveml(path: str | Path) -> DaveModel:
         if out_id not in variables:
             raise SpecFileError(f"{where}: dependent variable {out_id!r} is not defined")
         ind = _children(fn, "independentVarRef")
+        extrap = {r.get("extrapolate", "neither") for r in ind}
+        if extrap not in ({"neither"}, {"both"}):
+            raise SpecFileError(
+                f"{where}: extrapolate={sorted(extrap)} is not supported (only 'neither' on "
+                "every axis: clamped at the table edges, or 'both' on every axis: linear)"
+            )
+        extrapolation = "linear" if extrap == {"both"} else "clamp"
         for r in ind:
-            if r.get("extrapolate", "neither") != "neither":
-                raise SpecFileError(
-                    f"{where}: extrapolate={r.get('extrapolate')!r} is not supported "
-                    "(only 'neither': clamped at the table edges)"
-                )
             if r.get("interpolate", "linear") != "linear":
                 raise SpecFileError(
                     f"{where}: interpolate={r.get('interpolate')!r} is not supported (only linear)"
@@ -520,7 +527,7 @@ def read_daveml(path: str | Path) -> DaveModel:
             x = _numbers(_text(ipts[0]), where)
             y = _numbers(_text(dpts), where)
             args = [{"var": ipts[0].get("varID")}]
-            table = ExpressionTable(breakpoints=[x], values=y)
+            table = ExpressionTable(breakpoints=[x], values=y, extrapolation=extrapolation)
         else:
             gt = _child(defn, "griddedTableDef")
             if gt is None:
@@ -549,7 +556,9 @@ def read_daveml(path: str | Path) -> DaveModel:
                 )
             # DAVE-ML: the last breakpoint set changes most rapidly (C order)
             values = np.asarray(data, dtype=float).reshape(shape).tolist()
-            table = ExpressionTable(breakpoints=[bps[b] for b in refs], values=values)
+            table = ExpressionTable(
+                breakpoints=[bps[b] for b in refs], values=values, extrapolation=extrapolation
+            )
         tid = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in f"t_{out_id}")
         tables[tid] = table
         variables[out_id].calculation = {"table": tid, "args": args}
@@ -1029,8 +1038,9 @@ def export_daveml(spec: Any, path: str | Path, *, check_points: int = 8, seed: i
         t = builder.tables[tname]
         f = D("function", name=f"{vid}_fn")
         for aid, b in zip(arg_ids, t.breakpoints, strict=True):
+            ext = "both" if t.extrapolation == "linear" else "neither"
             f.append(D("independentVarRef", varID=aid, min=repr(b[0]), max=repr(b[-1]),
-                       extrapolate="neither"))  # fmt: skip
+                       extrapolate=ext))  # fmt: skip
         f.append(D("dependentVarRef", varID=vid))
         fd = D("functionDefn", name=f"{vid}_defn")
         if tname in written:

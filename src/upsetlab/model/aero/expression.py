@@ -7,8 +7,9 @@ tables, such as DAVE-ML (AIAA S-119) models with MathML calculations. A tree nod
 * ``{"in": NAME}`` - an aerodynamic input of the spec (``alpha``, ``p_hat``, an effector...);
 * ``{"var": NAME}`` - a local definition of the component (evaluated before, in order);
 * ``{"op": OP, "args": [node, ...]}`` - an operation of :data:`OPERATIONS`;
-* ``{"table": NAME, "args": [node, ...]}`` - multilinear lookup (clamped) in a gridded table
-  of the component (one argument per axis).
+* ``{"table": NAME, "args": [node, ...]}`` - multilinear lookup in a gridded table of the
+  component (one argument per axis), clamped at its edges or, with the table's
+  ``extrapolation: linear``, continued linearly beyond them.
 
 Nothing is parsed from strings: the tree is data, checked on load (known operations, their
 arity, defined names) and evaluated by a small interpreter over the backend operations, so it
@@ -112,9 +113,9 @@ def evaluate_node(ops, node: Any, env: dict[str, Any], local: dict[str, Any], ta
     if "var" in node:
         return local[node["var"]]
     if "table" in node:
-        bps, vals = tables[node["table"]]
+        bps, vals, extrapolation = tables[node["table"]]
         xs = [evaluate_node(ops, a, env, local, tables) for a in node["args"]]
-        return ops.table(node["table"], bps, vals, xs)
+        return ops.table(node["table"], bps, vals, xs, "linear", extrapolation)
     op = node["op"]
     if op == "piecewise":  # [value1, cond1, value2, cond2, ..., otherwise?]
         args = node["args"]
@@ -206,6 +207,7 @@ class ExpressionTable(_Strict):
 
     breakpoints: list[Annotated[list[FiniteFloat], Field(min_length=2)]] = Field(min_length=1)
     values: Any
+    extrapolation: Literal["clamp", "linear"] = "clamp"
 
     @model_validator(mode="after")
     def _check(self) -> ExpressionTable:
@@ -250,9 +252,13 @@ class ExpressionComponent(_Strict):
         return self
 
     @cached_property
-    def _grids(self) -> dict[str, tuple[list[np.ndarray], np.ndarray]]:
+    def _grids(self) -> dict[str, tuple[list[np.ndarray], np.ndarray, str]]:
         return {
-            k: ([np.asarray(b, dtype=float) for b in t.breakpoints], np.asarray(t.values, float))
+            k: (
+                [np.asarray(b, dtype=float) for b in t.breakpoints],
+                np.asarray(t.values, float),
+                t.extrapolation,
+            )
             for k, t in self.tables.items()
         }
 
@@ -417,8 +423,15 @@ class ExpressionBuilder:
     def clamp(self, x, lo, hi):
         return self._f("min", self._f("max", x, lo), hi)
 
-    def table(self, key, breakpoints, values, xs):
-        name = self._ids.get(id(values))
+    def table(self, key, breakpoints, values, xs, interpolation="linear", extrapolation="clamp"):
+        if interpolation != "linear":
+            from upsetlab.errors import ModelDefinitionError
+
+            raise ModelDefinitionError(
+                f"table {key!r}: interpolation {interpolation!r} has no expression form "
+                "(expression tables are multilinear)"
+            )
+        name = self._ids.get((id(values), extrapolation))
         if name is None:
             base = "".join(c if c.isalnum() or c == "_" else "_" for c in key) or "table"
             name, i = base, 1
@@ -428,8 +441,9 @@ class ExpressionBuilder:
             self.tables[name] = ExpressionTable(
                 breakpoints=[[float(v) for v in b] for b in breakpoints],
                 values=np.asarray(values, dtype=float).tolist(),
+                extrapolation=extrapolation,
             )
-            self._ids[id(values)] = name
+            self._ids[(id(values), extrapolation)] = name
             self._keep.append(values)
         return self.bind(Node({"table": name, "args": [Node.of(x) for x in xs]}))
 
