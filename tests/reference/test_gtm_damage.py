@@ -222,8 +222,10 @@ def test_vertical_tail_fraction_continuation(gtm_tables):
     # table (+-30 deg) at f = 0.5556: a located table-range stop, not 600 steps
     assert br.stop_reason.startswith("left the range of the tables in aileron (min -30 deg)")
     assert br.mu[-1] == pytest.approx(0.5556, abs=2e-3)
-    hopf = [sp.mu for sp in br.special_points if sp.kind == "hopf"]
-    assert len(hopf) >= 1 and min(abs(h - 0.626) for h in hopf) < 0.01  # a Hopf next to the fold
+    # a complex pair crosses next to the fold; on the linear tables the Jacobian jumps at the
+    # breakpoints, so the engine brackets it (stability-change) rather than locating a Hopf point
+    hopf = [sp.mu for sp in br.special_points if sp.kind in ("hopf", "stability-change")]
+    assert len(hopf) >= 1 and min(abs(h - 0.626) for h in hopf) < 0.01
 
 
 def _run(capsys, *args):

@@ -64,7 +64,11 @@ def test_level_branch_in_v_against_the_tables(smooth, gtm_tables):
     assert abs(thrust[0].mu - lin_thrust[0].mu) < 0.5  # spline vs polyline of the same data
     # the first Hopf point (a lateral pair): smooth 98.20, tables 98.52 ft/s
     assert sp["hopf"][0].mu == pytest.approx(98.20, abs=0.02)
-    assert abs(sp["hopf"][0].mu - [p for p in lin.special_points if p.kind == "hopf"][0].mu) < 0.5
+    # on the linear tables the same crossing is only bracketed (the Jacobian jumps at the
+    # breakpoints: stability-change); the smooth model locates it, with its l1
+    lin_change = [p for p in lin.special_points if p.kind in ("hopf", "stability-change")]
+    assert abs(sp["hopf"][0].mu - lin_change[0].mu) < 0.5
+    assert sp["hopf"][0].info["criticality"] == "supercritical"
     # the smooth model folds inside the alpha 50..55 deg breakpoint interval, where the linear
     # tables only have a kink: 55.42 ft/s, alpha 52.57 deg, diagnosed as a transmission zero at
     # the origin (the lateral controls lose independence), then the branch turns and the
@@ -78,9 +82,14 @@ def test_level_branch_in_v_against_the_tables(smooth, gtm_tables):
     # the tables' branch has no fold of its own: it ends where the rudder leaves its table
     assert not [p for p in lin.special_points if p.kind == "fold"]
     assert lin.mu[-1] == pytest.approx(50.94, abs=0.01)
-    # fewer stability changes on the smooth model: the linear tables' eigenvalues jump at
-    # breakpoints (16 Hopf detections against 6)
-    assert len(sp["hopf"]) < len([p for p in lin.special_points if p.kind == "hopf"])
+    # fewer stability changes on the smooth model, all of its Hopf points located; the linear
+    # tables' eigenvalues jump at breakpoints: every change there is an unlocated bracket
+    def changes(b):
+        return [p for p in b.special_points if p.kind in ("hopf", "stability-change")]
+
+    assert len(changes(br)) < len(changes(lin))
+    assert all(p.kind == "stability-change" for p in changes(lin))
+    assert all(p.converged for p in sp["hopf"])
 
 
 def test_papers_method_passes_where_the_tables_stop(smooth, gtm_tables):
