@@ -156,3 +156,47 @@ def test_damage_duplicate_and_with_damage_errors():
         spec.with_damage("wing", 1.0)
     with pytest.raises(ModelDefinitionError, match=r"vertical_tail: fraction 2.0 is outside"):
         spec.with_damage("vertical_tail", 2.0)
+
+
+def test_json_file_with_exponent_floats_round_trips(tmp_path):
+    # JSON writes 7e-05; a YAML 1.1 reader would take it for a string: .json is read as JSON
+    spec = _spec()
+    data = spec.to_dict()
+    data["damage"][1]["coefficients"]["Cl"][0]["terms"][0]["coefficient"] = 7e-05
+    changed = AircraftSpec.from_dict(data)
+    path = changed.save(tmp_path / "d.json")
+    assert "7e-05" in path.read_text()
+    assert AircraftSpec.load(path) == changed
+
+
+def test_registered_component_kind_in_a_damage_case():
+    # a kind added at run time is accepted in damage cases too (the union is rebuilt there)
+    from typing import Literal
+
+    from pydantic import BaseModel, ConfigDict
+
+    from upsetlab.model.spec import register_component_kind, unregister_component_kind
+
+    class Offset(BaseModel):
+        model_config = ConfigDict(extra="forbid", frozen=True)
+        kind: Literal["offset_test"] = "offset_test"
+        value: float
+
+        def input_names(self):
+            return set()
+
+        def evaluate(self, ops, env):
+            return ops.const(self.value)
+
+        def converted(self, k):
+            return self
+
+    register_component_kind(Offset)
+    try:
+        data = copy.deepcopy(SPEC)
+        data["damage"][1]["coefficients"] = {"Cl": [{"kind": "offset_test", "value": 0.02}]}
+        model = compile_model(AircraftSpec.from_dict(data))
+        tip = _outputs(model, 0.0, {"damage.vertical_tail": 0.0, "damage.left_tip": 0.5})
+        assert tip["Cl"] == pytest.approx(0.01, rel=1e-12)  # 0.5 * 0.02
+    finally:
+        unregister_component_kind("offset_test")

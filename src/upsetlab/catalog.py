@@ -77,8 +77,38 @@ def entries() -> list[ModelEntry]:
     return found
 
 
+#: Further sources of model names (name -> spec or None), consulted after the built-in names
+#: and files: plug-ins register here, or declare an entry point in the group
+#: ``upsetlab.spec_providers`` (``upsetlab.store`` adds the models saved in a store).
+SPEC_PROVIDERS: dict[str, Callable[[str], AircraftSpec | None]] = {}
+_entry_points_loaded = False
+
+
+def _plugin_providers() -> list[Callable[[str], AircraftSpec | None]]:
+    """The providers, with those declared as entry points loaded on the first call."""
+    global _entry_points_loaded
+    if not _entry_points_loaded:
+        _entry_points_loaded = True
+        from importlib.metadata import entry_points
+
+        for ep in entry_points(group="upsetlab.spec_providers"):
+            if ep.name not in SPEC_PROVIDERS:
+                SPEC_PROVIDERS[ep.name] = ep.load()
+    return list(SPEC_PROVIDERS.values())
+
+
+def register_spec_provider(key: str, find: Callable[[str], AircraftSpec | None]) -> None:
+    """Add (or replace) a source of model names for :func:`load_spec`."""
+    SPEC_PROVIDERS[key] = find
+
+
 def load_spec(name_or_path: str | Path) -> AircraftSpec:
     """The spec of a named model or of a spec file.
+
+    Parameters
+    ----------
+    name_or_path
+        A built-in or reference model name or a spec file path.
 
     Raises
     ------
@@ -94,6 +124,10 @@ def load_spec(name_or_path: str | Path) -> AircraftSpec:
         if not path.exists():
             raise InputError(f"model: file {text!r} does not exist")
         return AircraftSpec.load(path)
+    for find in _plugin_providers():
+        spec = find(text)
+        if spec is not None:
+            return spec
     names = [e.name for e in entries()]
     hint = ""
     if text in {e.name for e in _reference_entries()}:
@@ -110,7 +144,13 @@ def _compiled_by_name(name: str) -> CompiledModel:
 
 
 def load_model(name_or_path: str | Path) -> CompiledModel:
-    """Compiled model of a name or spec file (named models are compiled once per process)."""
+    """Compiled model of a name or spec file (named models are compiled once per process).
+
+    Parameters
+    ----------
+    name_or_path
+        A built-in or reference model name (``upsetlab models list``) or a spec file path.
+    """
     text = str(name_or_path)
     if text in {e.name for e in entries()}:
         return _compiled_by_name(text)

@@ -22,7 +22,8 @@ one scalar ``mu`` that replaces a set point, a model parameter or a held effecto
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -202,21 +203,23 @@ class Equilibrium:
         return float(self.model.equations.gravity(NUMPY, self.motion.altitude, prm))
 
     def _build(self) -> None:
-        # the compiled functions depend only on the structure and the scales: cache them on
-        # the model (building costs ~2 ms, a Newton trim on a table model ~1 ms)
-        key = (self.regulated, self.free, self.motion.heading, tuple(self.eq_scale.tolist()))
+        # the compiled functions depend only on the structure (regulated, free, heading): the
+        # set points, controls, parameters *and the scales* are inputs or applied afterwards,
+        # so a trim at a new speed reuses them (building costs ~3-15 ms, a trim ~1 ms)
+        key = (self.regulated, self.free, float(self.motion.heading))
         cache = self.model.__dict__.setdefault("_equilibrium_cache", {})
-        if key in cache:
-            self.__dict__.update(cache[key])
-            return
-        self._build_functions()
-        names = ("_y", "_zs", "_uc", "_p", "_x_of_y", "_u_of_y", "F_expr", "_out_expr", "fun",
-                 "fun_jac", "_fast_fj", "_fast_f")  # fmt: skip
-        if len(cache) > 64:
-            cache.clear()
-        cache[key] = {n: self.__dict__[n] for n in names}
+        entry = cache.get(key)
+        if entry is None:
+            if len(cache) > 64:
+                cache.clear()
+            entry = cache[key] = self._build_functions()
+        self._structure = entry
+        self._y, self._zs, self._uc, self._p = entry["y"], entry["zs"], entry["uc"], entry["p"]
+        self._x_of_y, self._u_of_y = entry["x"], entry["u"]
+        self._out_expr = entry["out"]
+        self._fast_raw_f, self._fast_raw_fj = entry["fast_f"], entry["fast_fj"]
 
-    def _build_functions(self) -> None:
+    def _build_functions(self) -> dict:
         sysm = self.system
         y = ca.SX.sym("y", self.n_y)
         zs = ca.SX.sym("zs", len(self.regulated))
@@ -235,26 +238,55 @@ class Equilibrium:
         f, out = fy(x, u, p)
         rows = [f[sysm.index_x[n]] for n in UNKNOWN_STATES]
         rows += [out[sysm.index_y[k]] - zs[i] for i, k in enumerate(self.regulated)]
-        F = ca.vertcat(*rows) / ca.DM(self.eq_scale)
-        self._y, self._zs, self._uc, self._p = y, zs, uc, p
-        self._x_of_y, self._u_of_y = x, u
-        self.F_expr = F
-        self._out_expr = out
-        self.fun = ca.Function("F", [y, zs, uc, p], [F], ["y", "zs", "uc", "p"], ["F"])
-        jac = ca.densify(ca.jacobian(F, y))
-        self.fun_jac = ca.Function("FJ", [y, zs, uc, p], [F, jac])
-        self._fast_fj = FastCall(self.fun_jac)
-        self._fast_f = FastCall(self.fun)
+        R = ca.vertcat(*rows)  # unscaled [f; h - z*]
+        raw = ca.Function("R", [y, zs, uc, p], [R])
+        raw_jac = ca.Function("RJ", [y, zs, uc, p], [R, ca.densify(ca.jacobian(R, y))])
+        return {"y": y, "zs": zs, "uc": uc, "p": p, "x": x, "u": u, "out": out, "R": R,
+                "fast_f": FastCall(raw), "fast_fj": FastCall(raw_jac), "scaled": {}}  # fmt: skip
+
+    def _scaled(self) -> dict:
+        """Scaled CasADi expression and functions for this object's scales (built on demand)."""
+        scaled = self._structure["scaled"]
+        key = tuple(self.eq_scale.tolist())
+        entry = scaled.get(key)
+        if entry is None:
+            if len(scaled) > 16:
+                scaled.clear()
+            y, zs, uc, p = self._y, self._zs, self._uc, self._p
+            F = self._structure["R"] / ca.DM(self.eq_scale)
+            fun = ca.Function("F", [y, zs, uc, p], [F], ["y", "zs", "uc", "p"], ["F"])
+            entry = scaled[key] = {"F": F, "fun": fun}
+        return entry
+
+    @property
+    def F_expr(self) -> ca.SX:
+        """Scaled residual as a CasADi SX expression of the symbols ``y, zs, uc, p``."""
+        return self._scaled()["F"]
+
+    @property
+    def fun(self) -> ca.Function:
+        """Scaled residual ``F(y, zs, uc, p)`` as a CasADi Function (built on first use)."""
+        return self._scaled()["fun"]
+
+    @property
+    def fun_jac(self) -> ca.Function:
+        """``(F, dF/dy)(y, zs, uc, p)``, scaled, as a CasADi Function (built on first use)."""
+        entry = self._scaled()
+        if "fun_jac" not in entry:
+            y, F = self._y, entry["F"]
+            entry["fun_jac"] = ca.Function("FJ", [y, self._zs, self._uc, self._p],
+                                           [F, ca.densify(ca.jacobian(F, y))])  # fmt: skip
+        return entry["fun_jac"]
 
     # -- numeric -----------------------------------------------------------------------------
     def residual(self, y, zs=None, uc=None, p=None) -> np.ndarray:
         """Scaled residual at ``y`` (set points, given controls and parameters by default)."""
-        return self._fast_f(y, self._z(zs), self._u(uc), self._pp(p))[0]
+        return self._fast_raw_f(y, self._z(zs), self._u(uc), self._pp(p))[0] / self.eq_scale
 
     def residual_jacobian(self, y, zs=None, uc=None, p=None) -> tuple[np.ndarray, np.ndarray]:
         """Scaled residual and its exact Jacobian with respect to ``y``."""
-        F, J = self._fast_fj(y, self._z(zs), self._u(uc), self._pp(p))
-        return F, J
+        R, J = self._fast_raw_fj(y, self._z(zs), self._u(uc), self._pp(p))
+        return R / self.eq_scale, J / self.eq_scale[:, None]
 
     def _z(self, zs):
         return self.setpoints if zs is None else zs
@@ -354,6 +386,22 @@ def equilibrium_function(
         For an unknown parameter name.
     """
     eq = Equilibrium(model, motion, params=params, stuck=stuck, free=free_controls)
+    # F bakes the values in (set points, controls, parameters, scales): the same values give
+    # the same F, kept on the model so that a second continuation of it builds nothing
+    key = (eq.regulated, eq.free, float(motion.heading), tuple(sorted(motion.fixed)), parameter,
+           bool(scaled), *(tuple(np.asarray(v, float).tolist())
+                           for v in (eq.setpoints, eq.u_given, eq.p, eq.eq_scale)))  # fmt: skip
+    cache = model.__dict__.setdefault("_equilibrium_function_cache", {})
+    if key in cache:
+        return cache[key]
+    if len(cache) > 32:
+        cache.clear()
+    cache[key] = out = _equilibrium_function(eq, motion, parameter, scaled)
+    return out
+
+
+def _equilibrium_function(eq: Equilibrium, motion: SteadyMotion, parameter, scaled):
+    model = eq.model
     mu = ca.SX.sym("mu", 1)
     zs = ca.DM(eq.setpoints)
     uc = ca.DM(eq.u_given)
@@ -382,6 +430,42 @@ def equilibrium_function(
     if not scaled:
         F = F * ca.DM(eq.eq_scale)
     return ca.Function("F", [eq._y, mu], [F], ["y", "mu"], ["F"]), eq.y_names, eq
+
+
+def cached_problem(model: CompiledModel, F: ca.Function, build: Callable[[], Any]) -> Any:
+    """The continuation problem of ``F`` built once per model (``build()`` on a miss).
+
+    :func:`equilibrium_function` returns the same ``F`` object for the same motion, values
+    and parameter, so a second continuation of the same trims reuses the problem with all its
+    compiled derivatives and extended systems (fold, Hopf, branch point). Its evaluation
+    counters are reset on reuse, so each branch reports its own counts.
+
+    Parameters
+    ----------
+    model
+        The compiled model the cache is kept on.
+    F
+        The function of :func:`equilibrium_function` (the cache key, by identity).
+    build
+        Called without arguments on a miss; returns the problem object.
+
+    Returns
+    -------
+    The cached or new problem object.
+    """
+    cache = model.__dict__.setdefault("_continuation_problem_cache", {})
+    hit = cache.get(id(F))
+    if hit is not None and hit[0] is F:
+        problem = hit[1]
+        for counter in ("nfev", "njev", "nd2ev", "nd3ev"):
+            if hasattr(problem, counter):
+                setattr(problem, counter, 0)
+        return problem
+    if len(cache) > 32:
+        cache.clear()
+    problem = build()
+    cache[id(F)] = (F, problem)  # F kept alive: its id stays unique
+    return problem
 
 
 def guess_states(eq: Equilibrium, alpha: float) -> np.ndarray:
@@ -437,6 +521,7 @@ __all__ = [
     "KINDS",
     "UNKNOWN_STATES",
     "Equilibrium",
+    "cached_problem",
     "engine_controls",
     "equilibrium_function",
     "guess_states",

@@ -101,6 +101,7 @@ def model_and_params(model: str, stuck: str, set_: str, damage: str = ""):
     from upsetlab.model.compiled import compile_model
     from upsetlab.modifications import apply_modifications, parse_assignments
 
+    store_models()
     spec = load_spec(model)
     for name, pos in parse_assignments(stuck, "--stuck").items():
         e = spec.effector(name)
@@ -131,3 +132,113 @@ def check_motion(motion: str, gamma, turn_rate, bank, sideslip) -> None:
         raise InputError("--motion turn: give --turn-rate or --bank")
     if motion == "sideslip" and sideslip is None:
         raise InputError("--motion sideslip: give --sideslip")
+
+
+# -- the store: --save [--tag T] [--db URL] on every analysis command ----------------------------
+SaveOpt = Annotated[
+    bool, typer.Option("--save", help="Save the result in the store (see `upsetlab db`).")
+]
+TagOpt = Annotated[
+    list[str] | None, typer.Option("--tag", help="Tag of the saved result (repeatable).")
+]
+DbOpt = Annotated[
+    str | None,
+    typer.Option("--db", help="Store: SQLite path or URL (default UPSETLAB_DB, or the user's "
+                 "data folder)."),
+]  # fmt: skip
+
+
+def spec_of(model: str, stuck: str, set_: str):
+    """The aircraft spec a command runs on (``--stuck`` applied; ``--set`` values are
+    parameters, recorded with the command's options)."""
+    from upsetlab.catalog import load_spec
+    from upsetlab.modifications import apply_modifications
+
+    return apply_modifications(load_spec(model), stuck, set_)[0]
+
+
+def _find_in_store(name: str):
+    from upsetlab.store.provider import find_spec
+
+    return find_spec(name)
+
+
+def store_models(db: str | None = None) -> None:
+    """Let model names resolve to the specs saved in the store (``--db`` or the default)."""
+    from upsetlab import catalog
+
+    if db is not None:
+        from upsetlab.store import provider
+
+        provider.url = db
+    catalog.register_spec_provider("store", _find_in_store)
+
+
+def open_store(db: str | None, **kw: Any):
+    """The store of ``--db`` (an older schema: offer the upgrade when run from a terminal)."""
+    import sys
+
+    from upsetlab.store import Store, StoreError
+
+    try:
+        return Store(db, **kw)
+    except StoreError as exc:
+        if "older than" not in str(exc) or not sys.stdin.isatty():
+            raise
+        if not typer.confirm(f"{exc}. Upgrade it now?", default=False, err=True):
+            raise
+        return Store(db, upgrade=True, **kw)
+
+
+def save_results(
+    save: bool,
+    tags: list[str] | None,
+    db: str | None,
+    results: list[Any],
+    *,
+    model: str | None = None,
+    spec: Any = None,
+    inputs: dict[str, Any] | None = None,
+    chain: bool = True,
+) -> list[str]:
+    """With ``--save``, store ``results`` (in order; with ``chain`` each later one records the
+    first as its parent) with the command's options as inputs, and print their ids on stderr.
+
+    ``spec`` is the aircraft the command used; when ``--stuck`` changed it, it is stored as a
+    derived model (``<model>~<hash>``) whose parent is the named model.
+    """
+    if not save:
+        if tags:
+            raise InputError("--tag: give --save too (tags label a saved result)")
+        return []
+    from upsetlab.catalog import load_spec
+    from upsetlab.store import spec_hash
+
+    ids: list[str] = []
+    with open_store(db) as st:
+        model_name = None
+        if spec is not None:
+            from pathlib import Path
+
+            base = load_spec(model) if model is not None else spec
+            # the name the user gave (built-in or stored), or a spec file's own name
+            is_file = model is None or Path(model).suffix in (".yaml", ".yml", ".json")
+            base_rec = st.save_model(base, name=base.name if is_file else model)
+            model_name = base_rec.name
+            h = spec_hash(spec)
+            if h != base_rec.content_hash:
+                derived = st.save_model(
+                    spec, name=f"{base_rec.name}~{h[:8]}", parent=base_rec.name,
+                    provenance={"derived_from": base_rec.name, "options": inputs or {}},
+                )  # fmt: skip
+                model_name = derived.name
+        for r in results:
+            if r is None:
+                continue
+            parents = ids[:1] if chain and ids else []
+            ids.append(st.save(r, tags=tags or (), model=model_name,
+                               inputs={"cli": inputs or {}}, parents=parents))  # fmt: skip
+        url = st.stats()["url"]
+    for rid in ids:
+        typer.echo(f"saved {rid} to {url}", err=True)
+    return ids

@@ -8,7 +8,16 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    echo_json,
+    save_results,
+    store_models,
+)
 from upsetlab.errors import InputError
 
 
@@ -34,9 +43,10 @@ def simulate(
     ] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
-    jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
-        False
-    ),
+    jit: Annotated[bool, typer.Option("--jit", help="Require the C-compiled RK4 step.")] = (False),
+    save: SaveOpt = False,
+    tag: TagOpt = None,
+    db: DbOpt = None,
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:
@@ -46,6 +56,10 @@ def simulate(
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
 
+    opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+            if k not in ("save", "tag", "db", "debug", "load_spec", "compile_model",
+                         "apply_modifications", "parse_assignments", "run")}  # fmt: skip
+    store_models(db)
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")
     spec, params = apply_modifications(load_spec(model), stuck, set_, damage)
@@ -64,13 +78,15 @@ def simulate(
         def progress(frac: float) -> None:
             bar.update(task, completed=frac)
 
+    jm = True if jit else None  # default: compiled C when a compiler is present
     try:
         res = run(
-            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jit
+            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jm
         )
     finally:
         if progress is not None:
             bar.stop()
+    save_results(save, tag, db, [res], model=model, spec=spec, inputs=opts)
     if csv is not None:
         res.to_csv(csv)
     if json_out:

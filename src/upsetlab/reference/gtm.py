@@ -198,7 +198,13 @@ def _load_tables(path: Path, mtime: float) -> GTMTables:
 
 
 def gtm_tables(path: str | Path | None = None) -> GTMTables:
-    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`)."""
+    """The GTM T2 aero database, rebuilt as the loader uses it (see :class:`GTMTables`).
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
     if not p.is_file():
         raise ReferenceDataError(f"GTM aero database {p} does not exist")
@@ -206,7 +212,13 @@ def gtm_tables(path: str | Path | None = None) -> GTMTables:
 
 
 def gtm_raw(path: str | Path | None = None) -> dict[str, Any]:
-    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it."""
+    """The MAT file as ``scipy.io.loadmat(squeeze_me=True, struct_as_record=False)`` reads it.
+
+    Parameters
+    ----------
+    path
+        The MAT file (default: in the reference data folder).
+    """
     import scipy.io
 
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_MAT)
@@ -271,7 +283,13 @@ class GTMParameters:
 
 
 def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
-    """The parsed ``gtm_t2_parameters.txt``."""
+    """The parsed ``gtm_t2_parameters.txt``.
+
+    Parameters
+    ----------
+    path
+        The parameter file (default: in the reference data folder).
+    """
     p = Path(path) if path is not None else refdata_file(GTM_DIR, GTM_PARAMS)
     if not p.is_file():
         raise ReferenceDataError(f"GTM parameter file {p} does not exist")
@@ -279,7 +297,13 @@ def gtm_parameters(path: str | Path | None = None) -> GTMParameters:
 
 
 def gtm_max_total_thrust(params: GTMParameters | None = None) -> float:
-    """Twice the 100 % entry of the per-engine static thrust table (lbf)."""
+    """Twice the 100 % entry of the per-engine static thrust table (lbf).
+
+    Parameters
+    ----------
+    params
+        Parsed parameters (default: read from the reference data).
+    """
     prm = params or gtm_parameters()
     pct = prm.row("pct_handle")
     thrust = prm.row("thrust_lbf")
@@ -376,17 +400,17 @@ def gtm_damage_cases(t: GTMTables, *, interpolation: str = "linear") -> list[dic
             if surface == "rudder":
                 for ci, c in enumerate(SIX):
                     add(c, table(f"{name}_{c}_rudder_lost", ["alpha", "beta", "rudder"],
-                                 ab + [t.rud], -t.rudder[..., ci],
+                                 ab + [t.rud], t.rudder[..., ci], scale=-1.0,
                                  interpolation=interpolation))  # fmt: skip
             elif surface == "left aileron":
                 for ci, c in enumerate(SIX):
                     add(c, table(f"{name}_{c}_left_aileron_lost", ["alpha", "beta", "aileron"],
-                                 ab + [t.ail], -t.aileron_left[..., ci],
+                                 ab + [t.ail], t.aileron_left[..., ci], scale=-1.0,
                                  interpolation=interpolation))  # fmt: skip
             else:  # two of the four elevator segments
                 for ci, c in enumerate(LONG3):
                     add(c, table(f"{name}_{c}_left_elevator_lost", ["alpha", "beta", "elevator"],
-                                 ab + [t.elev], -0.5 * t.elevator[..., ci],
+                                 ab + [t.elev], t.elevator[..., ci], scale=-0.5,
                                  interpolation=interpolation))  # fmt: skip
         gone = f"; surfaces lost: {', '.join(lost)}" if lost else ""
         out.append(
@@ -430,6 +454,13 @@ def gtm_designsim(
         DesignSim does.
     damage
         Include the damage cases.
+
+    Parameters
+    ----------
+    mat_path
+        The aero database MAT file (default: in the reference data folder).
+    params_path
+        The parameter file (default: in the reference data folder).
 
     Notes
     -----

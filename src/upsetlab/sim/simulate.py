@@ -26,7 +26,8 @@ import numpy as np
 
 from upsetlab.errors import InputError, UpsetlabWarning
 from upsetlab.model.aero.validity import describe_excursions, range_excursions, validity_box
-from upsetlab.model.compiled import CompiledModel, System
+from upsetlab.model.atmosphere import check_altitude
+from upsetlab.model.compiled import CompiledModel, FastCall, System
 
 ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
 ADAPTIVE = ("RK45", "RK23", "DOP853", "LSODA", "Radau", "BDF")
@@ -45,11 +46,19 @@ class SimulationResult:
         and every effector command. The outputs are computed from the states on first use
         (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
-        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...); also
+        ``message``.
+    status
+        0: end time reached; 1: stopped by ground contact or a user event; -1: the state
+        became non-finite or the integrator failed. ``success`` is ``status >= 0``.
+    integrator
+        Which code ran the steps: ``{"path": "jit" | "vm", "reason": ...}`` (compiled C from
+        the cache or built now, or the CasADi virtual machine and why).
     events
         Events met during the run: user events, ground contact, and ``validity:<input>:<side>``
         where an input of an identified aerodynamic model (alpha, beta, the non-dimensional
-        rates, a surface) first leaves the model's identified range.
+        rates, a surface) first leaves the model's identified range (these do not stop the
+        run and do not change ``status``).
     warnings
         One line per flag (e.g. the run left the identified range); also issued as
         :class:`~upsetlab.errors.UpsetlabWarning`.
@@ -64,7 +73,19 @@ class SimulationResult:
     events: list[dict[str, Any]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     outputs_fn: Any = field(default=None, repr=False)
+    integrator: dict[str, str] = field(default_factory=dict)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    status: int = 0
+
+    @property
+    def success(self) -> bool:
+        """The run ended normally (``status >= 0``)."""
+        return self.status >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the run ended (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     @property
     def channels(self) -> dict[str, np.ndarray]:
@@ -89,10 +110,14 @@ class SimulationResult:
         return {
             "model": self.model,
             "method": self.method,
+            "status": self.status,
+            "success": self.success,
+            "message": self.stop_reason,
             "stop_reason": self.stop_reason,
             "events": self.events,
             "warnings": list(self.warnings),
             "left_identified_range": self.left_identified_range,
+            "integrator": dict(self.integrator),
             "time": self.time.tolist(),
             "channels": {k: v.tolist() for k, v in self.channels.items()},
         }
@@ -115,6 +140,7 @@ class SimulationResult:
             "duration": float(self.time[-1] - self.time[0]),
             "samples": int(self.time.size),
             "stop_reason": self.stop_reason,
+            "integrator": dict(self.integrator),
             "initial": {k: float(self.channels[k][0]) for k in keys},
             "final": {k: float(self.channels[k][-1]) for k in keys},
             "min": {k: float(np.min(self.channels[k])) for k in keys},
@@ -133,6 +159,17 @@ def initial_state(
     Velocity may be given as body components ``u, v, w`` or as ``V`` with ``alpha`` and
     ``beta``; ``h`` (or ``altitude``) is altitude in ft. Engine and actuator states not given
     are set in equilibrium with ``controls``.
+
+    Parameters
+    ----------
+    model
+        A compiled model.
+    values
+        State values by name (``V``, ``alpha``, ``beta`` allowed for the velocity).
+    controls
+        Effector commands the engine and actuator states are in equilibrium with.
+    params
+        Parameter overrides by name.
 
     Raises
     ------
@@ -197,6 +234,20 @@ def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.
     )
 
 
+def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -> float:
+    """``events[j](t, x)`` as a finite float; a failing or non-finite event is an error."""
+    try:
+        g = float(e(t, x))
+    except Exception as exc:
+        raise InputError(f"events[{j}] raised {type(exc).__name__} at t={t:.6g} s: {exc}") from exc
+    if not math.isfinite(g):
+        raise InputError(
+            f"events[{j}] returned {g} at t={t:.6g} s: expected a finite number (its sign "
+            "change stops the run)"
+        )
+    return g
+
+
 def _rk4_step(sysm: System) -> ca.Function:
     x, p = sysm.x_sym, sysm.p_sym
     u0 = ca.SX.sym("u0", sysm.nu)
@@ -213,23 +264,66 @@ def _rk4_step(sysm: System) -> ca.Function:
 
 
 class _Stepper:
-    """Compiled RK4 chunks of one system (cached on it), optionally JIT-compiled to C."""
+    """RK4 chunks of one system (cached on it): compiled C when available, else the CasADi VM.
+
+    The RK4 step is one CasADi function; :func:`upsetlab.sim.jit.compiled_function` builds
+    its C twin once per content (cached across processes). Chunks of ``n`` steps are a
+    ``mapaccum`` of the step (no Python in the step loop).
+    """
 
     def __init__(self, sysm: System) -> None:
         self.step = _rk4_step(sysm)
-        self.chunks: dict[tuple[int, bool], ca.Function] = {}
+        self.chunks: dict[tuple[int, str], FastCall] = {}
+        self._jit: tuple[ca.Function | None, Any] | None = None
 
-    def chunk(self, n: int, jit: bool = False) -> ca.Function:
-        key = (n, jit)
-        if key not in self.chunks:
-            fn = self.step.mapaccum("rk4_chunk", n)
+    def step_function(self, jit: bool | None) -> tuple[ca.Function, str, str]:
+        """``(step, path, reason)``: ``jit=None`` compiled if possible, True required, False VM.
+
+        Raises
+        ------
+        InputError
+            ``jit=True`` and no compiled step can be built (the reason is in the message).
+        """
+        from upsetlab.sim.jit import compiled_function
+
+        if jit is False:
+            return self.step, "vm", "VM requested (jit=False)"
+        if self._jit is None or (self._jit[0] is None and jit):
+            self._jit = compiled_function(self.step)
+        fn, info = self._jit
+        if fn is None:
             if jit:
-                ins = fn.mx_in()
-                opts = {"jit": True, "compiler": "shell",
-                        "jit_options": {"flags": ["-O2"], "verbose": False}}  # fmt: skip
-                fn = ca.Function("rk4_chunk_jit", ins, fn.call(ins), opts)
-            self.chunks[key] = fn
-        return self.chunks[key]
+                raise InputError(f"jit: a compiled RK4 step is not available ({info.reason})")
+            return self.step, "vm", info.reason
+        return fn, "jit", info.reason
+
+    def chunk(self, n: int, jit: bool | None = None) -> tuple[FastCall, str, str]:
+        step, path, reason = self.step_function(jit)
+        key = (n, path)
+        if key not in self.chunks:
+            self.chunks[key] = FastCall(step.mapaccum("rk4_chunk", n))
+        return self.chunks[key], path, reason
+
+
+def rk4_step_function(
+    model: CompiledModel, jit: bool | None = None
+) -> tuple[ca.Function, str, str]:
+    """The model's RK4 step ``x+ = step(x, u0, u_half, u1, p, h)`` and which path it runs on.
+
+    Parameters
+    ----------
+    model
+        A compiled model (its ``sim`` system).
+    jit
+        As for :func:`simulate`: ``None`` compiled C when possible, ``True`` required,
+        ``False`` the CasADi VM.
+
+    Returns
+    -------
+    (step, path, reason)
+        The CasADi function (compiled twin or VM), ``"jit"`` or ``"vm"``, and why.
+    """
+    return _stepper(model).step_function(jit)
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
@@ -255,14 +349,16 @@ def simulate(
     atol: float = 1e-8,
     progress: Callable[[float], None] | None = None,
     chunk_steps: int = 500,
-    jit: bool = False,
+    jit: bool | None = None,
 ) -> SimulationResult:
     """Simulate the model open loop.
 
     Parameters
     ----------
     model
-        A compiled model.
+        A compiled model, or any object with ``.sim`` (a :class:`System`), ``.controls`` and
+        ``.name``, such as a closed loop (:class:`upsetlab.control.ClosedLoopModel`; its
+        controls are set points, and the initial state must then be a vector).
     initial
         Initial simulation state: a full vector, or named values (see :func:`initial_state`).
     controls
@@ -277,6 +373,8 @@ def simulate(
         Parameter overrides by name (mass, x_cg, ``elevator.stuck``, ...).
     events
         Functions ``g(t, x)``; the run stops where one changes sign.
+    rtol, atol
+        Relative and absolute tolerances of the adaptive methods.
     stop_at_ground
         Stop at ``h = 0`` (ground contact), located between samples.
     progress
@@ -284,8 +382,11 @@ def simulate(
     chunk_steps
         RK4 steps per compiled call; events and ground contact are checked between chunks.
     jit
-        Compile the RK4 chunk to C with the system compiler (about 1 s once per model, then
-        2-3x faster steps). Needs a C compiler on the PATH.
+        ``rk4`` only. ``None`` (default): run the RK4 step compiled to C when a C compiler is
+        present (built once per model content, cached in a per-user folder and reused by
+        later processes; see :mod:`upsetlab.sim.jit`), else on the CasADi virtual machine;
+        ``True``: require the compiled step (InputError if it cannot be built); ``False``:
+        the virtual machine. ``SimulationResult.integrator`` says which path ran and why.
 
     Returns
     -------
@@ -322,11 +423,12 @@ def simulate(
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
     if method == "rk4":
-        t, X, reason, evlog = _run_rk4(model, x0, u_at, p, duration, dt, events,
+        t, X, reason, evlog, integrator = _run_rk4(model, x0, u_at, p, duration, dt, events,
                                        stop_at_ground, ih, progress, chunk_steps, jit)  # fmt: skip
     elif method in ADAPTIVE:
         t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
                                             stop_at_ground, ih, method, rtol, atol)  # fmt: skip
+        integrator = {"path": "vm", "reason": "scipy solve_ivp on the compiled f (VM calls)"}
     else:
         raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
     U = u_at(t)
@@ -340,10 +442,24 @@ def simulate(
         Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
+    # a closed loop (upsetlab.control) flies its aircraft's atmosphere
+    spec = getattr(model, "spec", None) or getattr(getattr(model, "aircraft", None), "spec", None)
+    if X.size and spec is not None:
+        check_altitude(X[:, ih], spec.atmosphere.model, "h in the simulation")
+    finite = bool(X.size) and bool(np.all(np.isfinite(X[-1])))
+    reached = bool(t.size) and float(t[-1]) >= duration - 1e-9 * max(1.0, duration)
+    if evlog:
+        status = 1  # a user event stopped the run
+    elif finite and reached:
+        status = 0
+    elif finite and stop_at_ground and X[0, ih] > 0.0 and abs(float(X[-1, ih])) < 1e-6:
+        status = 1  # ground contact (located at h = 0, from above)
+    else:
+        status = -1  # non-finite state or integrator failure
     flags: list[str] = []
-    box = validity_box(model.spec)
-    if box and t.size:
-        excursions = range_excursions(box, t, _aero_inputs(model, states))
+    box = validity_box(spec) if spec is not None else {}
+    if box and t.size and all(k in states for k in ("u", "v", "w", "p", "q", "r")):
+        excursions = range_excursions(box, t, _aero_inputs(spec, states))
         if excursions:
             evlog = sorted(evlog + excursions, key=lambda e: e.get("time", 0.0))
             flags.append(describe_excursions(model.name, excursions))
@@ -351,18 +467,18 @@ def simulate(
         warnings.warn(msg, UpsetlabWarning, stacklevel=2)
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
-        wall_seconds=_time.perf_counter() - wall0, events=evlog, warnings=flags,
-        outputs_fn=outputs,
+        wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
+        integrator=integrator, status=status, warnings=flags,
     )  # fmt: skip
 
 
-def _aero_inputs(model: CompiledModel, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+def _aero_inputs(spec, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """alpha, beta, the non-dimensional rates and the surface positions along a run (from the
     states, as the equations of motion form them without wind)."""
     u, v, w = states["u"], states["v"], states["w"]
     V = np.sqrt(u * u + v * v + w * w)
-    vr = np.maximum(V, model.spec.aerodynamics.min_airspeed)
-    geo = model.spec.geometry
+    vr = np.maximum(V, spec.aerodynamics.min_airspeed)
+    geo = spec.geometry
     with np.errstate(invalid="ignore", divide="ignore"):
         out = {
             "alpha": np.arctan2(w, u),
@@ -371,7 +487,7 @@ def _aero_inputs(model: CompiledModel, states: dict[str, np.ndarray]) -> dict[st
             "q_hat": states["q"] * geo.cbar / (2.0 * vr),
             "r_hat": states["r"] * geo.b / (2.0 * vr),
         }
-    for e in model.spec.effectors:
+    for e in spec.effectors:
         key = f"{e.name}_actuator"
         if key in states:
             out[e.name] = states[key]
@@ -387,20 +503,20 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         n_steps = int(math.ceil(duration / dt))
     stepper = _stepper(model)
     size = min(chunk, n_steps)  # one compiled chunk size; a short last chunk is padded
-    fn = stepper.chunk(size, jit)
+    fn, path, why = stepper.chunk(size, jit)
     times = [np.array([0.0])]
     states = [x0[None, :]]
     x = x0
     done = 0
     reason = "end time reached"
     evlog: list[dict[str, Any]] = []
-    prev_g = [float(e(0.0, x0)) for e in events]
+    prev_g = [_event_value(e, j, 0.0, x0) for j, e in enumerate(events)]
+    P = np.repeat(p[:, None], size, axis=1)
     while done < n_steps:
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
         U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
-        P = np.repeat(p[:, None], size, axis=1)
-        Xc = np.asarray(fn(x, U0, Uh, U1, P, dt)).T[:n]  # n x nx
+        Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]  # n x nx
         tk = tk[:n]
         tc = tk + dt
         stop = None
@@ -426,7 +542,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         if events and stop is None:
             for k in range(Xc.shape[0]):
                 for j, e in enumerate(events):
-                    g = float(e(float(tc[k]), Xc[k]))
+                    g = _event_value(e, j, float(tc[k]), Xc[k])
                     if np.sign(g) != np.sign(prev_g[j]) and prev_g[j] != 0.0:
                         xa = x if k == 0 else Xc[k - 1]
                         s = prev_g[j] / (prev_g[j] - g)
@@ -450,7 +566,8 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
             progress(min(1.0, done / n_steps))
         if stop:
             break
-    return np.concatenate(times), np.vstack(states), reason, evlog
+    integrator = {"path": path, "reason": why}
+    return np.concatenate(times), np.vstack(states), reason, evlog, integrator
 
 
 def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, method, rtol,
@@ -474,10 +591,10 @@ def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, 
         ground.terminal = True  # type: ignore[attr-defined]
         ground.direction = -1  # type: ignore[attr-defined]
         evs.append(ground)
-    for e in events:
+    for j, e in enumerate(events):
 
-        def ev(t, x, e=e):
-            return float(e(t, x))
+        def ev(t, x, e=e, j=j):
+            return _event_value(e, j, t, x)
 
         ev.terminal = True  # type: ignore[attr-defined]
         evs.append(ev)

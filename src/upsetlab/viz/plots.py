@@ -1,7 +1,9 @@
 """Static plots (matplotlib): trim branches against their parameter, envelopes.
 
 Stable points are drawn solid, unstable ones dashed; points where an effector is beyond its
-limit are drawn faint; special points are marked and labelled; effector limits are shaded.
+limit are drawn faint; special points are marked and labelled (located points filled, brackets
+that could not be located hollow; Hopf points labelled with their criticality); effector limits
+are shaded.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ _MARKERS = {
     "fold": ("o", "tab:red"),
     "branch-point": ("s", "tab:purple"),
     "hopf": ("D", "tab:orange"),
+    "stability-change": ("D", "tab:gray"),
     "actuator-limit": ("v", "tab:brown"),
     "validity-limit": ("|", "tab:gray"),
     "event": ("x", "tab:gray"),
@@ -78,6 +81,8 @@ def plot_branch(
         Save the figure there (PNG, PDF, SVG by extension).
     title
         Figure title (default: model, motion and parameter).
+    label_points
+        Annotate the special points (folds, Hopf, limits).
 
     Returns
     -------
@@ -107,7 +112,17 @@ def plot_branch(
             val = _special_value(branch, sp, name)
             if val is None:
                 continue
-            ax.plot([sp.mu], [val], marker=marker, color=color, ms=7, ls="none", zorder=5)
+            # located points filled; brackets that could not be located hollow
+            ax.plot(
+                [sp.mu],
+                [val],
+                marker=marker,
+                color=color,
+                mfc=color if sp.converged else "none",
+                ms=7,
+                ls="none",
+                zorder=5,
+            )
             if label_points:
                 ax.annotate(
                     sp.label(),
@@ -178,7 +193,19 @@ def _segments(ax, mu, v, stable, within) -> None:
 
 
 def plot_envelope(envelope, *, ax=None, path: str | None = None, title: str | None = None):
-    """Plot a maneuverability envelope: region polygons and boundary curves by kind."""
+    """Plot a maneuverability envelope: region polygons and boundary curves by kind.
+
+    Parameters
+    ----------
+    envelope
+        An envelope result (:func:`upsetlab.bifurcation.envelope.envelope`).
+    ax
+        Existing axes to draw into.
+    path
+        Save the figure there (format by extension).
+    title
+        Figure title.
+    """
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -229,7 +256,15 @@ def plot_envelope(envelope, *, ax=None, path: str | None = None, title: str | No
 
 
 def save_all(figures: dict[str, Any], directory) -> list[str]:
-    """Save named figures as PNG files in ``directory``; returns the paths."""
+    """Save named figures as PNG files in ``directory``; returns the paths.
+
+    Parameters
+    ----------
+    figures
+        Name -> matplotlib figure.
+    directory
+        Folder to write into (created if missing).
+    """
     from pathlib import Path
 
     out = []

@@ -31,11 +31,11 @@ from upsetlab.model.aero.components import (
     _check_boxes,
     _convert_box,
     _convert_terms,
-    _eval_monomials,
     _held_env,
     _memo,
     _Strict,
 )
+from upsetlab.model.aero.polyeval import eval_polynomial
 
 
 class BlendedPolynomialComponent(_Strict):
@@ -118,7 +118,7 @@ class BlendedPolynomialComponent(_Strict):
         ws = self.piece_weights(ops, env)
         value = None
         for w, piece in zip(ws, self.pieces, strict=True):
-            term = w * _eval_monomials(ops, env, piece)
+            term = w * eval_polynomial(ops, env, piece)
             value = term if value is None else value + term
         return value if self.scale == 1.0 else self.scale * value
 

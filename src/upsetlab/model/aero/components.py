@@ -23,6 +23,8 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from upsetlab.model.aero.polyeval import eval_polynomial
+
 MAX_EXPONENT = 12
 SATURATION_MARGIN = 0.05  # held inputs approach the box edge + 5 % of its width
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
@@ -185,7 +187,7 @@ class PolynomialComponent(_Strict):
         return names | set(self.validity or {}) | set(self.saturation or {})
 
     def evaluate(self, ops, env: dict[str, Any]):
-        value = _eval_monomials(ops, _held_env(ops, env, self.saturation), self.terms)
+        value = eval_polynomial(ops, _held_env(ops, env, self.saturation), self.terms)
         return value if self.scale == 1.0 else self.scale * value
 
     def converted(self, k: dict[str, float]) -> PolynomialComponent:
