@@ -22,6 +22,7 @@ from upsetlab.control import (
     design_regulator,
     regulability,
 )
+from upsetlab.errors import ConvergenceError
 
 
 def test_ndi_closed_loop_poles_are_the_zero_dynamics_and_the_output_poles(gtm):
@@ -81,27 +82,39 @@ def test_closed_loop_branch_meets_saturation_where_the_trims_reach_the_limits(gt
           if sp.kind == "actuator-limit"}  # fmt: skip
     cl_sat = {(sp["info"]["effector"], sp["info"]["bound"]): sp["mu"]
               for sp in br.special_points if sp["kind"] == "saturation"}  # fmt: skip
-    # elevator at -30 deg on the return branch (79.04), thrust at idle (101.57 ft/s)
-    assert set(cl_sat) == set(ol) == {("elevator", "min"), ("thrust", "min")}
+    # on the new gtm the level branch from 100 down to 70 reaches full thrust at 72.635 ft/s
+    # and no other limit (the fold now lies below 50 ft/s)
+    assert set(cl_sat) == set(ol) == {("thrust", "max")}
     for k, mu in ol.items():
         assert cl_sat[k] == pytest.approx(mu, rel=1e-9)  # same point, located to 1e-12
-    fold_ol = next(sp.mu for sp in ob.special_points if sp.kind == "fold")
-    fold_cl = next(sp["mu"] for sp in br.special_points if sp["kind"] == "fold")
-    assert fold_cl == pytest.approx(fold_ol, rel=1e-9)
+        assert mu == pytest.approx(72.635, abs=1e-3)
+    # no fold in this range, open or closed loop (same equations)
+    assert not [sp for sp in ob.special_points if sp.kind == "fold"]
+    assert not [sp for sp in br.special_points if sp["kind"] == "fold"]
     np.testing.assert_allclose(br.det_ratio, 1.0, rtol=1e-7)
     assert not br.within_limits.all() and br.within_limits[0]
+    assert np.all(br.within_limits[br.mu > 72.64]) and not np.any(br.within_limits[br.mu < 72.63])
 
 
 def test_closed_loop_envelope_in_speed_and_flight_path(stuck_loop):
     V = np.array([88.0, 91.0, 94.0, 100.0, 110.0])
     gam = np.array([-0.05, 0.0, 0.05])
     env = closed_loop_envelope(stuck_loop, "V", V, "gamma", gam)
-    # below the impaired aircraft's fold (92.1 ft/s at gamma = 0, 87.6-94.7 over gamma) the
-    # regulated aircraft has no equilibrium in the identified range; above it, it is usable
-    assert np.all(env.status[:, :2] == 3)
-    assert np.all(env.status[:, 3:] == 0)
-    assert np.all(env.max_real[:, 3:] < 0)
-    assert 0.3 < env.usable_fraction < 0.8
+    # open-loop folds of the impaired aircraft: V = 92.50, 91.60, 90.56 ft/s at gamma = -0.05,
+    # 0, +0.05 (continue_trim). Above them the regulated aircraft is usable on the scheduled
+    # sheet: V >= 94 everywhere, and V = 91 at gamma = +0.05
+    assert np.all(env.status[:, 2:] == 0) and env.status[2, 1] == 0
+    assert np.all(env.max_real[:, 2:] < 0)
+    # below the fold there is no equilibrium on the scheduled sheet: Newton from x*(w) fails
+    for Vb, gb in ((88.0, -0.05), (91.0, -0.05), (88.0, 0.0), (91.0, 0.0), (88.0, 0.05)):
+        with pytest.raises(ConvergenceError, match="did not converge"):
+            stuck_loop.equilibrium({"V": Vb, "gamma": gb})
+    # the grid, warm-started along each row, follows the branch past the fold onto its
+    # post-stall sheet (inside the identified range, alpha <= 85 deg, since the rebuild):
+    # there beyond the effector limits (2) or not reached (3) at gamma <= 0, and usable
+    # (0) at V = 88, gamma = +0.05 (measured)
+    assert env.status[:2, :2].tolist() == [[2, 3], [2, 2]] and env.status[2, 0] == 0
+    assert env.usable_fraction == pytest.approx(11 / 15)
 
 
 def test_schedule_on_the_stuck_position(gtm):

@@ -23,17 +23,25 @@ from upsetlab.control import (
 from upsetlab.errors import InputError
 
 
-def test_schedule_keeps_the_open_loop_envelope(stuck_regulator):
+def test_schedule_keeps_the_open_loop_envelope(gtm, stuck_regulator):
     reg = stuck_regulator
-    # trims exist (inside the identified range, within limits) from the fold at 92.13 up
+    # the schedule is the trim family above the fold at 91.5977 (continue_trim, below)
     assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
     reasons = {e["w"]: e["reason"] for e in reg.excluded}
     assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
-    assert reasons[85.0].startswith("no trim")
-    # at 90 Newton finds a far-away root (sideslip +21 deg): refused as outside the model
-    assert "identified range" in reasons[90.0]
+    for r in reasons.values():
+        assert r.startswith("beyond the fold") and "V = 91.5977" in r
+        assert "transmission-zero-at-origin" in r
     assert reg.free == ("thrust", "elevator", "rudder")
     assert reg.status == 1 and reg.warnings
+    # below the fold the warm-started trims jump to the post-stall sheet (alpha 17-25 deg at
+    # 90-80 ft/s; 11.3 deg at 95 above it), which on its own admits regulators: refused above
+    # only because x*(w) is not one smooth family across the fold (the former schedule
+    # interpolated gains between the two sheets)
+    low = design_regulator(gtm, REG3, ("V", [80.0, 85.0, 90.0]), failure=Failure(stuck=STUCK))
+    assert low.w.tolist() == [80.0, 85.0, 90.0] and not low.excluded
+    alpha = np.degrees(np.arctan2(low.x_star[:, 8], low.x_star[:, 6]))
+    assert np.all(alpha > 15.0) and np.degrees(np.arctan2(reg.x_star[0, 8], reg.x_star[0, 6])) < 12
 
 
 @pytest.mark.parametrize("V", [95.0, 97.5, 100.0, 103.3, 111.1, 120.0])
@@ -53,22 +61,23 @@ def test_closed_loop_is_stable_over_the_schedule(stuck_loop):
     rep = schedule_report(stuck_loop)  # design points and midpoints
     assert rep.converged.all() and rep.within_limits.all()
     assert rep.stable.all()
-    # slowest closed-loop mode: -0.81 .. -1.32 1/s on the current gtm; the margin 0.3 is
-    # what "stable" means here with room for the model rebuild
+    # slowest closed-loop mode: measured -0.82 .. -1.47 1/s on the current gtm (-1.00 at
+    # 95); the margin 0.3 is what "stable" means here with room for a model rebuild
     assert rep.max_real.max() < -0.3
 
 
-def _open_loop_fold(gtm):
+def _open_loop_folds(gtm):
     br = continue_trim(gtm, SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0}), "V",
                        (88.0, 105.0), stuck=STUCK, direction=-1)  # fmt: skip
-    folds = [sp for sp in br.special_points if sp.kind == "fold"]
-    assert folds
-    return folds[0]
+    return [sp for sp in br.special_points if sp.kind == "fold"]
 
 
 def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
-    fold = _open_loop_fold(gtm)
-    assert fold.diagnosis["primary"] == "transmission-zero-at-origin"
+    # the new gtm's branch folds twice in a tight S (91.5977 down, 91.8500 back down): the
+    # fold where the family above ends and the turn onto the post-stall sheet
+    ol = _open_loop_folds(gtm)
+    assert [round(f.mu, 4) for f in ol] == [91.5977, 91.85]
+    assert all(f.diagnosis["primary"] == "transmission-zero-at-origin" for f in ol)
     # any gains: the default weights and a very different weighting
     heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
     other = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0, 120.0]),
@@ -77,19 +86,20 @@ def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regula
         cl = closed_loop(gtm, reg)
         br = continue_closed_loop(cl, "V", (88.0, 105.0), start=100.0, direction=-1)
         folds = [sp for sp in br.special_points if sp["kind"] == "fold"]
-        assert len(folds) == 1
-        # same equations, same point: located to the continuation's 1e-10 tolerance
-        assert folds[0]["mu"] == pytest.approx(fold.mu, rel=1e-8)
-        # the slowest closed-loop eigenvalue is zero there (J singular -> A_cl singular)
-        assert abs(complex(*folds[0]["slowest"])) < 1e-8
+        assert len(folds) == len(ol)
+        for f, fo in zip(folds, ol, strict=True):
+            # same equations, same point: located to the continuation's 1e-10 tolerance
+            assert f["mu"] == pytest.approx(fo.mu, rel=1e-8)
+            # the slowest closed-loop eigenvalue is zero there (J singular -> A_cl singular)
+            assert abs(complex(*f["slowest"])) < 1e-8
         # det A_cl = det J det Ki at every point of the branch (column operations, exact)
         ratio = br.det_ratio
         np.testing.assert_allclose(ratio, 1.0, rtol=1e-7)
-        # one real eigenvalue crosses zero there: det A_cl changes sign once along the branch
-        assert np.count_nonzero(np.diff(np.sign(br.det_cl))) == 1
+        # one real eigenvalue crosses zero at each fold: det A_cl changes sign there only
+        assert np.count_nonzero(np.diff(np.sign(br.det_cl))) == len(ol)
         assert np.min(np.abs(br.slowest)) < 0.01
-        # the upper (normal) branch, down to the fold, is stable inside the schedule
-        upper = slice(0, int(np.argmin(br.mu)))
+        # the upper (normal) branch, down to the first fold, is stable inside the schedule
+        upper = slice(0, int(np.argmax(br.mu <= ol[0].mu + 1e-6)))
         assert br.stable[upper][br.mu[upper] >= 95.0].all()
 
 
@@ -140,8 +150,9 @@ def test_bad_input_is_refused(gtm):
                          failure=Failure(stuck=STUCK))  # fmt: skip
     with pytest.raises(InputError, match="schedule"):
         design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
+    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.58)
     with pytest.raises(InputError, match="no value admits"):
-        design_regulator(gtm, REG3, ("V", [70.0, 80.0]), failure=Failure(stuck=STUCK))
+        design_regulator(gtm, REG3, ("V", [60.0, 65.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="weakened"):
         Failure(weakened={"elevator": 1.5})
     assert math.isfinite(Failure(lost=["rudder"]).model_params()["rudder.effectiveness"])
@@ -171,14 +182,16 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
 
 def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
     # the paper's "increasing difficulty to regulate" as numbers along the schedule
-    V = [92.14, 92.2, 92.5, 93.0, 94.0, 96.0, 100.0]
+    V = [91.61, 91.65, 91.8, 92.0, 92.5, 93.0, 94.0, 96.0, 100.0]
     reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
-    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.1327
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 91.5977
     sig = np.array([p["sigma_min_J"] for p in reg.points])
     gain = np.array([p["gain_norm_scaled"] for p in reg.points])
     slow = np.array([p["slowest"] for p in reg.points])
-    # measured: sigma_min(J)/sigma_max 2.1e-5 at 92.14 .. 8.7e-4 at 100; scaled |K| 66 .. 24;
-    # slowest closed-loop eigenvalue -0.088 .. -1.3 1/s
-    assert np.all(np.diff(sig) > 0) and sig[0] < 0.05 * sig[-1]
+    # measured: sigma_min(J)/sigma_max 2.0e-5 at 91.61 .. 8.9e-4 at 96 (8.8e-4 at 100: it
+    # peaks near 97 and is monotone only towards the fold); scaled |K| 65 .. 23;
+    # slowest closed-loop eigenvalue -0.086 .. -1.47 1/s
+    near = np.asarray(V) <= 96.0
+    assert np.all(np.diff(sig[near]) > 0) and sig[0] < 0.05 * sig[near][-1]
     assert np.all(np.diff(gain) < 0) and gain[0] > 2 * gain[-1]
-    assert slow[0] > -0.2 and np.all(slow < 0)
+    assert slow[0] > -0.2 and np.all(np.diff(slow) < 0) and np.all(slow < 0)

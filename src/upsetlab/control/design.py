@@ -13,7 +13,9 @@ which is stabilizable exactly when ``(A, B)`` is stabilizable and ``rank [[A, B]
 n + r`` (Theorem 2.2's condition). Where that fails the point is refused with the Theorem 2.3
 diagnosis (:func:`upsetlab.bifurcation.classify.diagnose`); near it the gain norm and the
 conditioning of ``J`` are recorded per point, the paper's "increasing difficulty to regulate"
-as numbers.
+as numbers. Values beyond the first fold of the trim family on either side of the design set
+point are refused too (located by continuation): past a fold the warm-started trims lie on
+another sheet of the branch, and gains interpolated across it would mix the two.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from upsetlab.bifurcation.classify import diagnose
 from upsetlab.bifurcation.trim_branch import validity_box
 from upsetlab.control.failure import Failure
 from upsetlab.control.regulator import ScheduledRegulator
-from upsetlab.errors import InputError, UpsetlabWarning
+from upsetlab.errors import ConvergenceError, InputError, UpsetlabWarning
 from upsetlab.model.compiled import CompiledModel
 
 #: Default LQ weights (Bryson's rule on these typical sizes; see docs/control.md).
@@ -255,9 +257,21 @@ def design_regulator(
         if not tr.converged and guess is not None:
             tr = trim(model, mot, params=prm, stuck=stk)
         trims[wv] = tr
+    # x*(w) is one smooth family only up to the first fold on either side of the start: past
+    # it the warm-started trims lie on another sheet of the branch (e.g. past the stall)
+    w0 = float(values[order[0]])
+    folds = _family_folds(model, motion, params, stuck, name, values, trims[w0], w0)
     pts, excluded = [], []
     for wv in values:
         tr = trims[float(wv)]
+        lo_f, hi_f = folds
+        fold = lo_f if lo_f is not None and wv < lo_f[0] else None
+        fold = hi_f if hi_f is not None and wv > hi_f[0] else fold
+        if fold is not None:
+            excluded.append({"w": float(wv), "reason": f"beyond the fold of the trim family at "
+                             f"{name} = {fold[0]:.6g} ({fold[1]}): x*(w) turns back there and "
+                             "cannot be scheduled across it", "diagnosis": None})  # fmt: skip
+            continue
         info = _design_point(model, eq, tr, float(wv), wts, method, ndi_bandwidth)
         if info.get("refused"):
             excluded.append({"w": float(wv), "reason": info["reason"],
@@ -323,6 +337,36 @@ def design_regulator(
     )  # fmt: skip
     out.design_seconds = time.perf_counter() - t0
     return out
+
+
+def _family_folds(model, motion, params, stuck, name, values, tr0, w0):
+    """``(fold below w0, fold above w0)`` as ``(value, diagnosis)`` or ``None`` each.
+
+    The trims at the schedule values are warm-started from their neighbours, which keeps them
+    on one branch only while no fold lies between them; a pseudo-arclength continuation from
+    the start trim over the schedule's range, stopped at the first fold each way, finds where
+    the family ``x*(w)`` ends.
+    """
+    from upsetlab.bifurcation.trim_branch import continue_trim
+
+    out: list[Any] = [None, None]
+    if values.size < 2 or not tr0.converged:
+        return tuple(out)
+    lo, hi = float(values[0]), float(values[-1])
+    for k, (d, has) in enumerate(((-1, w0 > lo), (1, w0 < hi))):
+        if not has:
+            continue
+        try:
+            br = continue_trim(model, motion, name, (lo, hi), direction=d, start=w0,
+                               stuck=stuck, params=params, initial_guess=tr0,
+                               options={"stop_at": ("fold",), "detect_hopf": False,
+                                        "compute_stability": False})  # fmt: skip
+        except (InputError, ConvergenceError):
+            continue  # no continuation from the start: the per-value checks still apply
+        f = next((sp for sp in br.special_points if sp.kind == "fold"), None)
+        if f is not None:
+            out[k] = (float(f.mu), (f.diagnosis or {}).get("primary", "fold"))
+    return tuple(out)
 
 
 def _at(motion, params, stuck, name, kind, wv):
