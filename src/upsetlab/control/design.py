@@ -361,8 +361,11 @@ def _family_folds(model, motion, params, stuck, name, values, tr0, w0):
                                stuck=stuck, params=params, initial_guess=tr0,
                                options={"stop_at": ("fold",), "detect_hopf": False,
                                         "compute_stability": False})  # fmt: skip
-        except (InputError, ConvergenceError):
-            continue  # no continuation from the start: the per-value checks still apply
+        except (InputError, ConvergenceError) as exc:
+            # no continuation from the start: the per-value checks still apply
+            warnings.warn(f"schedule not checked for folds ({exc})", UpsetlabWarning,
+                          stacklevel=3)  # fmt: skip
+            continue
         f = next((sp for sp in br.special_points if sp.kind == "fold"), None)
         if f is not None:
             out[k] = (float(f.mu), (f.diagnosis or {}).get("primary", "fold"))
