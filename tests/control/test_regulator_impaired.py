@@ -116,7 +116,7 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     ch, t = r.channels, r.time
     assert r.stop_reason == "end time reached"
     # 1 % of V*: the overshoot stays inside it all along, and from 1 s after the step
-    # everything does (measured: V from 0.38 s, psi_dot from 0.35 s, gamma always)
+    # everything does (measured: V from 0.38 s, psi_dot from 0.22 s, gamma always)
     assert ch["V"].max() < 1.01 * 105.0
     assert np.all(np.abs(ch["gamma"]) < 0.01)
     late = t > 2.0
@@ -176,7 +176,7 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
         assert np.sum(ch["thrust_cmd"] > 30.6304) * 0.01 > 0.3
         assert abs(ch["V"][-1] - 110.0) < 1e-3
         peaks[tt] = ch["V"].max() - 110.0
-    # measured: 1.32 ft/s overshoot with back-calculation, 3.13 without
+    # measured: 1.30 ft/s overshoot with back-calculation, 3.19 without
     assert peaks[0.3] < 0.6 * peaks[1e9]
 
 
