@@ -6,6 +6,7 @@ evaluating anything: values are numbers with an optional unit.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from upsetlab.errors import InputError
@@ -14,8 +15,30 @@ if TYPE_CHECKING:
     from upsetlab.model.spec import AircraftSpec
 
 
-def parse_assignments(text: str | None, field: str) -> dict[str, float]:
-    """Parse ``"V=502,alpha=2deg"`` into internal values (no evaluation: numbers and units only)."""
+def parse_assignments(
+    text: str | None,
+    field: str,
+    dimensions: Mapping[str, str | None] | None = None,
+) -> dict[str, float]:
+    """Parse ``"V=502,alpha=2deg"`` into internal values (no evaluation: numbers and units only).
+
+    Parameters
+    ----------
+    text
+        Comma-separated ``NAME=VALUE`` items; values are numbers with an optional unit.
+    field
+        The option, for messages (``--initial``).
+    dimensions
+        The names allowed and the dimension of each (``None``: any unit). When given, an
+        unknown name is refused with the list of valid ones, and a unit of the wrong dimension
+        (``V=5deg``) is refused.
+
+    Raises
+    ------
+    InputError
+        For an item that is not ``NAME=VALUE``, a name given twice, an unknown name, or a
+        value that is not a finite number with a unit of the right dimension.
+    """
     from upsetlab.model.units import parse_quantity
 
     out: dict[str, float] = {}
@@ -28,10 +51,28 @@ def parse_assignments(text: str | None, field: str) -> dict[str, float]:
         if "=" not in item:
             raise InputError(f"{field}: {item!r} is not NAME=VALUE (e.g. V=502,alpha=2deg)")
         name, value = (s.strip() for s in item.split("=", 1))
-        if not name.replace("_", "").replace(".", "").isalnum():
-            raise InputError(f"{field}: {name!r} is not a valid name")
-        out[name], _ = parse_quantity(value, field=f"{field} {name}")
+        if not name or not name.replace("_", "").replace(".", "").isalnum() or not name.isascii():
+            raise InputError(f"{field}: {name!r} is not a valid name (expected NAME=VALUE)")
+        if name in out:
+            raise InputError(f"{field}: {name!r} is given twice (expected each name once)")
+        dim = None
+        if dimensions is not None:
+            if name not in dimensions:
+                raise InputError(
+                    f"{field}: {name!r} is unknown (expected one of {', '.join(dimensions)})"
+                )
+            dim = dimensions[name]
+        out[name], _ = parse_quantity(value, field=f"{field} {name}", expected=dim)
     return out
+
+
+def set_dimensions(spec: AircraftSpec, params: Sequence[str]) -> dict[str, str | None]:
+    """Names ``--set`` accepts (the model's parameters, ``xcg``, ``weight``) and dimensions."""
+    from upsetlab.model.inputs import parameter_dimension
+
+    eu = {e.name: e.unit for e in spec.effectors}
+    names = ["xcg", "weight", *params]
+    return {n: parameter_dimension(n, eu) for n in names}
 
 
 def apply_modifications(
@@ -40,12 +81,26 @@ def apply_modifications(
     """Apply ``--stuck name=pos`` and ``--set xcg=0.3,weight=...``; returns (spec, params)."""
     from upsetlab.model.spec import Stuck
 
-    for name, pos in parse_assignments(stuck, "--stuck").items():
+    from upsetlab.model.equations import parameters_of
+    from upsetlab.model.inputs import check_inertia, check_parameter, check_parameters
+
+    eu = {e.name: ("angle" if e.unit == "angle" else e.unit) for e in spec.effectors}
+    stuck_dims = {n: ({"angle": "angle", "force": "force"}.get(u, "none")) for n, u in eu.items()}
+    for name, pos in parse_assignments(stuck, "--stuck", stuck_dims).items():
         spec = spec.with_effector_state(name, Stuck(position=pos))
-    params = parse_assignments(sets, "--set")
+    known = [q.name for q in parameters_of(spec, steady=False)]
+    params = parse_assignments(sets, "--set", set_dimensions(spec, known))
+    if "mass" in params and "weight" in params:
+        raise InputError("--set: mass and weight are both given (expected one of them)")
     if "xcg" in params:
         spec = spec.with_xcg_fraction(params.pop("xcg"))
     if "weight" in params:
+        w = check_parameter("weight", params.pop("weight"), field="--set weight")
         g = getattr(spec.gravity, "g", 32.174)
-        params["mass"] = params.pop("weight") / g
+        params["mass"] = w / g
+    current = {q.name: q.nominal for q in parameters_of(spec, steady=False)}
+    current.update(params)
+    check_parameters(params, None, field="--set")
+    if any(n in params for n in ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")):
+        check_inertia(current, field="--set inertia")
     return spec, params

@@ -373,6 +373,10 @@ def continue_trim(
         model, motion, free, parameter, params=params, stuck=stuck
     )
     kind, key, mu0 = _parameter_kind(model, motion, eq, parameter)
+    if kind == "param":  # the range must stay in the parameter's physical domain
+        from upsetlab.model.inputs import check_parameter_range
+
+        check_parameter_range(parameter, lo, hi, atmosphere=model.spec.atmosphere.model)
     if start is not None:
         mu0 = float(start)
     if not lo <= mu0 <= hi:

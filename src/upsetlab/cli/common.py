@@ -9,6 +9,7 @@ changes a parameter. Values accept units (``5deg``, ``150kt``, ``0.3rad/s``).
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any
 
 import typer
@@ -35,26 +36,49 @@ Method = Annotated[str, typer.Option("--method", help="newton or ipopt.")]
 Coord = Annotated[str, typer.Option("--coordination", help="Turns: beta (=0) or n_y (=0).")]
 
 
-def quantity(text: str | None, field: str) -> float | None:
-    """A number with an optional unit, in internal units (``None`` stays ``None``)."""
+def quantity(text: str | None, field: str, expected: str | None = None) -> float | None:
+    """A number with an optional unit of dimension ``expected``, in internal units."""
     from upsetlab.model.units import parse_quantity
 
     if text is None:
         return None
-    return parse_quantity(text, field=field)[0]
+    return parse_quantity(text, field=field, expected=expected)[0]
 
 
-def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination):
-    """The :class:`~upsetlab.analysis.motions.SteadyMotion` of the command-line options."""
+def _bounded(value: float | None, field: str, low: float, high: float, what: str) -> None:
+    if value is not None and not low <= value <= high:
+        raise InputError(f"{field}: {value:.6g} is outside [{low:.6g}, {high:.6g}] "
+                         f"(expected {what})")  # fmt: skip
+
+
+def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
+                 atmosphere: str | None = None):  # fmt: skip
+    """The :class:`~upsetlab.analysis.motions.SteadyMotion` of the command-line options.
+
+    Each option is parsed with its dimension (``--speed 5deg`` is refused) and checked for
+    its physical range (airspeed > 0, altitude within the atmosphere model's range, |gamma| <=
+    90 deg, |bank| and |sideslip| < 90 deg).
+    """
     from upsetlab.analysis import motions as mo
     from upsetlab.analysis.variables import canonical
+    from upsetlab.model.inputs import FLIGHT_DIMENSIONS, MAX_AIRSPEED, check_parameter
 
-    V = quantity(speed, "--speed")
-    h = quantity(altitude, "--altitude") or 0.0
-    g = quantity(gamma, "--gamma")
-    tr = quantity(turn_rate, "--turn-rate")
-    ph = quantity(bank, "--bank")
-    sb = quantity(sideslip, "--sideslip")
+    half = math.pi / 2
+    V = quantity(speed, "--speed", "velocity")
+    if V is not None and not 0.0 < V <= MAX_AIRSPEED:
+        raise InputError(f"--speed: {V:.6g} ft/s is not an airspeed (expected 0 < V <= "
+                         f"{MAX_AIRSPEED:g} ft/s)")  # fmt: skip
+    h = quantity(altitude, "--altitude", "length") or 0.0
+    check_parameter("altitude", h, field="--altitude", atmosphere=atmosphere)
+    g = quantity(gamma, "--gamma", "angle")
+    _bounded(g, "--gamma", -half, half, "a flight-path angle within +-90 deg, in rad")
+    tr = quantity(turn_rate, "--turn-rate", "angular_rate")
+    ph = quantity(bank, "--bank", "angle")
+    _bounded(ph, "--bank", -half * 0.999, half * 0.999, "a bank angle within +-90 deg, in rad")
+    sb = quantity(sideslip, "--sideslip", "angle")
+    _bounded(sb, "--sideslip", -half * 0.999, half * 0.999, "a sideslip within +-90 deg, in rad")
+    if coordination not in ("beta", "n_y"):
+        raise InputError(f"--coordination: {coordination!r} is unknown (expected beta or n_y)")
     if regulate.strip():
         given = {"V": V, "gamma": g, "psi_dot": tr, "phi": ph, "beta": sb}
         reg: dict[str, float] = {}
@@ -62,12 +86,16 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
             item = item.strip()
             if not item:
                 continue
+            name = item.split("=", 1)[0].strip()
+            key = canonical(name)
+            if key in reg:
+                raise InputError(f"--regulate: {name!r} is given twice (expected each once)")
             if "=" in item:
-                name, val = (s.strip() for s in item.split("=", 1))
-                key = canonical(name)
-                reg[key] = quantity(val, f"--regulate {name}")  # type: ignore[assignment]
+                val = item.split("=", 1)[1].strip()
+                reg[key] = quantity(  # type: ignore[assignment]
+                    val, f"--regulate {name}", FLIGHT_DIMENSIONS.get(key)
+                )
                 continue
-            key = canonical(item)
             value = given.get(key)
             if value is None:
                 if key in ("gamma", "psi_dot", "beta", "phi", "n_y", "p", "q", "r", "phi_dot",
@@ -92,13 +120,20 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
 
 
 def model_and_params(model: str, stuck: str, set_: str):
-    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values."""
+    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values.
+
+    ``--stuck`` positions are parsed in the effector's unit and must lie within its limits;
+    ``--set`` names must be parameters of the model (or ``xcg``, ``weight``), in their
+    dimension and physical domain (see :func:`upsetlab.modifications.apply_modifications`).
+    """
     from upsetlab.catalog import load_spec
     from upsetlab.model.compiled import compile_model
     from upsetlab.modifications import apply_modifications, parse_assignments
 
     spec = load_spec(model)
-    for name, pos in parse_assignments(stuck, "--stuck").items():
+    dims = {e.name: {"angle": "angle", "force": "force"}.get(e.unit, "none")
+            for e in spec.effectors}  # fmt: skip
+    for name, pos in parse_assignments(stuck, "--stuck", dims).items():
         e = spec.effector(name)
         if not e.min <= pos <= e.max:
             unit = " rad" if e.unit == "angle" else ""
@@ -108,6 +143,14 @@ def model_and_params(model: str, stuck: str, set_: str):
             )
     spec, params = apply_modifications(spec, stuck, set_)
     return compile_model(spec), params
+
+
+def output_path(path, field: str, suffixes) -> None:
+    """Refuse an output path before the work starts (missing folder, unknown extension)."""
+    from upsetlab.model.inputs import check_output_path
+
+    if path is not None:
+        check_output_path(path, field, suffixes)
 
 
 def echo_json(data: Any, indent: int | None = 1) -> None:

@@ -27,6 +27,7 @@ from upsetlab.cli.common import (
     check_motion,
     echo_json,
     model_and_params,
+    output_path,
     quantity,
 )
 from upsetlab.errors import InputError
@@ -63,15 +64,26 @@ def run_continuation(
 
     if method not in METHODS:
         raise InputError(f"--method: {method!r} is unknown (expected one of {', '.join(METHODS)})")
-    a = quantity(from_, "--from")
-    b = quantity(to, "--to")
-    if a is None or b is None:
+    from upsetlab.analysis.variables import canonical
+    from upsetlab.model.inputs import check_parameter_range, parameter_dimension
+
+    if from_ is None or to is None:
         raise InputError("--from and --to: both ends of the parameter range are required")
-    if a == b:
-        raise InputError(f"--from/--to: the range [{a}, {b}] is empty")
     cm, params = model_and_params(model, stuck, set_)
+    eu = {e.name: e.unit for e in cm.spec.effectors}
+    dim = parameter_dimension(canonical(param), eu)
+    a = quantity(from_, "--from", dim)
+    b = quantity(to, "--to", dim)
+    assert a is not None and b is not None
+    if a == b:
+        raise InputError(f"--from/--to: the range [{a}, {b}] is empty (expected from != to)")
+    check_parameter_range(canonical(param), min(a, b), max(a, b), field="--from/--to",
+                          atmosphere=cm.spec.atmosphere.model)  # fmt: skip
+    if canonical(param) == "V" and min(a, b) <= 0:
+        raise InputError(f"--from/--to: V from {a:.6g} to {b:.6g} ft/s (expected airspeeds > 0)")
     speed = _start_speed(param, a, speed)
-    motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination)
+    motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
+                          atmosphere=cm.spec.atmosphere.model)  # fmt: skip
     lo, hi = min(a, b), max(a, b)
     direction = 1 if b > a else -1
     return continue_trim(
@@ -119,7 +131,10 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Continue the trims of a steady motion in one parameter (the paper's method or
         pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
+        from upsetlab.model.inputs import PLOT_SUFFIXES
+
         check_motion(motion, gamma, turn_rate, bank, sideslip)
+        output_path(plot, "--plot", PLOT_SUFFIXES)
         br = run_continuation(
             model,
             param,

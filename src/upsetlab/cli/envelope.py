@@ -23,6 +23,7 @@ from upsetlab.cli.common import (
     build_motion,
     echo_json,
     model_and_params,
+    output_path,
     quantity,
 )
 from upsetlab.errors import InputError
@@ -71,13 +72,22 @@ def register(app: typer.Typer) -> None:
         stable); boundaries by two-parameter continuation."""
         from upsetlab.bifurcation.envelope import envelope, start_value
 
-        xr = _pair(x_range, "--x-range", quantity)
-        yr = _pair(y_range, "--y-range", quantity)
+        from upsetlab.analysis.variables import canonical
+        from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
+
+        output_path(plot, "--plot", PLOT_SUFFIXES)
         try:
             nxg, nyg = (int(v) for v in grid.lower().split("x"))
         except ValueError:
             raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
         cm, params = model_and_params(model, stuck, set_)
+        eu = {e.name: e.unit for e in cm.spec.effectors}
+        xr = _pair(x_range, "--x-range", quantity, parameter_dimension(canonical(x), eu))
+        yr = _pair(y_range, "--y-range", quantity, parameter_dimension(canonical(y), eu))
+        for name, (lo, hi), opt in ((x, xr, "--x-range"), (y, yr, "--y-range")):
+            if canonical(name) == "V" and not 0.0 < lo < hi <= MAX_AIRSPEED:
+                raise InputError(f"{opt}: V from {lo:.6g} to {hi:.6g} ft/s (expected airspeeds "
+                                 f"0 < low < high <= {MAX_AIRSPEED:g})")  # fmt: skip
         motion = None
         if regulate.strip() or speed is not None:
             motion = build_motion(
@@ -113,11 +123,13 @@ def register(app: typer.Typer) -> None:
         _print(env, plot)
 
 
-def _pair(text: str, field_: str, q: Callable[[str, str], float | None]) -> tuple[float, float]:
+def _pair(
+    text: str, field_: str, q: Callable[..., float | None], dim: str | None = None
+) -> tuple[float, float]:
     parts = [p.strip() for p in text.split(",")]
     if len(parts) != 2 or not all(parts):
-        raise InputError(f"{field_}: {text!r} is not low,high")
-    lo, hi = (q(p, field_) for p in parts)
+        raise InputError(f"{field_}: {text!r} is not low,high (expected e.g. 60,110)")
+    lo, hi = (q(p, field_, dim) for p in parts)
     assert lo is not None and hi is not None
     return lo, hi
 

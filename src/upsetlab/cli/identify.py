@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import echo_json
+from upsetlab.cli.common import echo_json, output_path
 from upsetlab.errors import InputError
 
 
@@ -25,8 +25,10 @@ def _orders(text: str) -> dict[str, int] | int:
         if not item.strip():
             continue
         if "=" not in item:
-            raise InputError(f"--max-order: {item!r} is not NAME=ORDER")
+            raise InputError(f"--max-order: {item!r} is not NAME=ORDER (e.g. alpha=4)")
         name, value = (s.strip() for s in item.split("=", 1))
+        if name in out:
+            raise InputError(f"--max-order: {name!r} is given twice (expected each input once)")
         out[name] = _int(value, f"--max-order {name}")
     return out
 
@@ -79,11 +81,20 @@ def register(app: typer.Typer) -> None:
             raise InputError(f"--method: {method!r} is unknown (expected classic or forward)")
         if penalty not in ("functions", "terms"):
             raise InputError(f"--penalty: {penalty!r} is unknown (expected functions or terms)")
-        if not data.exists():
-            raise InputError(f"DATA: file {str(data)!r} does not exist")
+        from upsetlab.model.inputs import PLOT_SUFFIXES
+
+        output_path(plot, "--plot", PLOT_SUFFIXES)
+        output_path(component, "--component", (".yaml", ".yml", ".json"))
+        if max_total_order is not None and max_total_order < 0:
+            raise InputError(f"--max-total-order: {max_total_order} (expected an order >= 0)")
+        if noise_variance is not None and not noise_variance > 0:
+            raise InputError(f"--noise-variance: {noise_variance} (expected a positive number)")
         names = [s.strip() for s in inputs.split(",") if s.strip()]
         if not names:
             raise InputError("--inputs: give at least one input column")
+        for i, n in enumerate(names):
+            if n in names[:i]:
+                raise InputError(f"--inputs: {n!r} is given twice (expected each column once)")
         res = identify_from_csv(
             data,
             target,

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json, output_path
 from upsetlab.errors import InputError
 
 
@@ -43,13 +43,23 @@ def simulate(
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
 
+    from upsetlab.model.inputs import FLIGHT_DIMENSIONS, parameter_dimension
+
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")
+    if not (math.isfinite(dt) and 0 < dt <= duration):
+        raise InputError(f"--dt: {dt} s (expected a positive step no longer than --duration)")
+    output_path(csv, "--csv", (".csv",))
     spec, params = apply_modifications(load_spec(model), stuck, set_)
     cm = compile_model(spec)
-    x0 = parse_assignments(initial, "--initial")
-    u = parse_assignments(controls, "--controls")
-    n_steps = duration / dt if dt > 0 else 0
+    eu = {e.name: e.unit for e in spec.effectors}
+    names = ("V", "alpha", "beta", "altitude", *cm.sim.states)
+    x0 = parse_assignments(
+        initial, "--initial",
+        {n: FLIGHT_DIMENSIONS.get(n) or parameter_dimension(n, eu) for n in names},
+    )  # fmt: skip
+    u = parse_assignments(controls, "--controls", {n: parameter_dimension(n, eu) for n in eu})
+    n_steps = duration / dt
     progress = None
     if n_steps > 20000 and not json_out:
         from rich.progress import Progress
@@ -71,9 +81,12 @@ def simulate(
     if csv is not None:
         res.to_csv(csv)
     if json_out:
-        echo_json({"time": res.time, "channels": res.channels, "stop_reason": res.stop_reason})
-        return
-    _print_summary(res)
+        echo_json({"time": res.time, "channels": res.channels, "stop_reason": res.stop_reason,
+                   "warnings": res.warnings})  # fmt: skip
+    else:
+        _print_summary(res)
+    if res.stop_reason.startswith("non-finite"):
+        raise SystemExit(1)  # the run failed (a warning line says where); never exit 0
 
 
 def _print_summary(res) -> None:

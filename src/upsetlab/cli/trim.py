@@ -29,6 +29,7 @@ from upsetlab.cli.common import (
     build_motion,
     echo_json,
     model_and_params,
+    output_path,
 )
 from upsetlab.errors import InputError
 
@@ -37,9 +38,11 @@ def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, r
               method, coordination):  # fmt: skip
     from upsetlab.analysis.trim import trim
 
+    if method not in ("newton", "ipopt"):
+        raise InputError(f"--method: {method!r} is unknown (expected newton or ipopt)")
     cm, params = model_and_params(model, stuck, set_)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
-                          coordination)  # fmt: skip
+                          coordination, atmosphere=cm.spec.atmosphere.model)  # fmt: skip
     return trim(cm, motion, method=method, params=params)
 
 
@@ -107,6 +110,7 @@ def register(app: typer.Typer) -> None:
         """Trim, then linearize: A, B, C, D, named modes, transmission zeros."""
         from upsetlab.analysis.lpv import lpv_family
 
+        output_path(save, "--save", (".npz", ".mat"))
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination)  # fmt: skip
         if not res.converged:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -110,11 +110,32 @@ class ContinuationOptions:
         raise InputError(f"options={options!r}: expected None, a dict or ContinuationOptions")
 
     def validate(self) -> None:
-        """Raise InputError on non-positive or inconsistent step sizes and limits."""
+        """Raise InputError on non-positive or inconsistent step sizes and limits.
+
+        Counts must be whole numbers within bounds (``max_steps`` <= 1,000,000, Newton
+        iterations <= 1000): a request that cannot finish is refused before it starts.
+        """
+        from upsetlab.model.inputs import check_count, check_real
+
         for name in ("ds", "ds_min", "ds_max", "tol", "ftol", "theta", "locate_tol"):
-            val = getattr(self, name)
-            if not (np.isfinite(val) and val > 0):
-                raise InputError(f"options.{name}={val!r}: expected a positive finite number")
+            check_real(getattr(self, name), f"options.{name}", positive=True)
+        for name in ("dmu", "dmu_min", "mu_scale"):
+            if getattr(self, name) is not None:
+                check_real(getattr(self, name), f"options.{name}", positive=True)
+        for name, high in (("max_steps", 1_000_000), ("max_newton_iter", 1000),
+                           ("max_newton_iter_locate", 1000)):  # fmt: skip
+            setattr(self, name, check_count(getattr(self, name), f"options.{name}", high=high))
+        for name in ("detect_folds", "detect_hopf", "detect_bp", "compute_stability"):
+            if not isinstance(getattr(self, name), bool | np.bool_):
+                raise InputError(f"options.{name}={getattr(self, name)!r}: expected True or False")
+        if isinstance(self.stop_at, str) or not all(isinstance(k, str) for k in self.stop_at):
+            raise InputError(f"options.stop_at={self.stop_at!r}: expected a list of kinds, "
+                             "e.g. ['hopf']")  # fmt: skip
+        ev = self.events
+        evs = ev.values() if isinstance(ev, Mapping) else ([ev] if callable(ev) else ev)
+        if isinstance(ev, str) or not isinstance(evs, Iterable) or not all(map(callable, evs)):
+            raise InputError(f"options.events={ev!r}: expected functions g(y, mu) (a list or "
+                             "a mapping name -> function)")  # fmt: skip
         if not self.ds_min <= self.ds <= self.ds_max:
             raise InputError(
                 f"options.ds={self.ds!r}: expected ds_min ({self.ds_min}) <= ds <= ds_max "

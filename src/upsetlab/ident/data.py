@@ -67,15 +67,32 @@ def table_to_data(
 def load_data(path: str | Path, **read_csv_kwargs: Any) -> pd.DataFrame:
     """Read scattered data from a CSV file (header row with the column names).
 
+    The file is read through :func:`upsetlab.model.inputs.read_text`: a regular UTF-8 file of
+    at most ``MAX_DATA_BYTES`` (a device, a FIFO or a huge file is refused before reading).
     Extra keyword arguments go to :func:`pandas.read_csv`.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read or is not CSV (one line naming the path).
     """
+    import io
+
+    from upsetlab.errors import SpecFileError
+    from upsetlab.model.inputs import MAX_DATA_BYTES, read_text
+
     p = Path(path)
-    if not p.is_file():
-        raise InputError(f"path: {str(p)!r} is not a readable file (expected a CSV file)")
     try:
-        df = pd.read_csv(p, **read_csv_kwargs)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise InputError(f"path: {str(p)!r} cannot be read as CSV ({exc})") from None
+        text = read_text(p, what="data file", max_bytes=MAX_DATA_BYTES)
+    except SpecFileError as exc:
+        raise InputError(str(exc)) from None
+    if not text.strip():
+        raise InputError(f"data file: {str(p)!r} is empty (expected a CSV file with a header row)")
+    try:
+        df = pd.read_csv(io.StringIO(text), **read_csv_kwargs)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise InputError(f"data file: {str(p)!r} cannot be read as CSV ({first})") from None
     df.columns = [str(c).strip() for c in df.columns]
     return df
 

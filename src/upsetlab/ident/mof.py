@@ -90,6 +90,7 @@ def candidate_terms(
             f"{'*'.join(seeds)}"
         )
     caps = [orders[n] for n in inputs]
+    _check_candidate_count(inputs, caps, start, total)
     out = [start]
     seen = {start}
     prev = [start]
@@ -107,6 +108,31 @@ def candidate_terms(
         out.extend(new)
         prev = new
     return [{n: e for n, e in zip(inputs, t, strict=True) if e} for t in out]
+
+
+#: Most candidate terms one identification may generate (each is a column of N values).
+MAX_CANDIDATES = 50_000
+
+
+def _check_candidate_count(inputs: list[str], caps: list[int], start: tuple, total: int) -> None:
+    """Refuse a candidate set too large to build, counted before it is generated."""
+    counts = [0] * (total + 1)  # number of exponent tuples by total order (generating function)
+    counts[sum(start)] = 1
+    for cap, s0 in zip(caps, start, strict=True):
+        new = [0] * (total + 1)
+        for k, c in enumerate(counts):
+            if c:
+                for e in range(s0, cap + 1):
+                    if k + e - s0 <= total:
+                        new[k + e - s0] += c
+        counts = new
+    n = sum(counts)
+    if n > MAX_CANDIDATES:
+        raise InputError(
+            f"max_order: {len(inputs)} inputs with maximum exponents {caps} and total order "
+            f"{total} give {n:.3g} candidate terms (expected at most {MAX_CANDIDATES}: lower "
+            "the orders or set max_total_order)"
+        )
 
 
 def _orders(inputs: list[str], max_order: Mapping[str, int] | int) -> dict[str, int]:

@@ -137,14 +137,20 @@ class System:
         InputError
             For an unknown parameter name (the message lists the known ones).
         """
+        from upsetlab.model.inputs import check_parameters
+
         p = self.nominal.copy()
+        changed: dict[str, float] = {}
         for name, value in {**(overrides or {}), **kw}.items():
             if name not in self.index_p:
                 raise InputError(
                     f"parameter {name!r} is not a parameter of this model "
                     f"(parameters: {', '.join(self.params)})"
                 )
-            p[self.index_p[name]] = float(value)
+            if isinstance(value, str | bytes | bool):
+                raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
+            p[self.index_p[name]] = changed[name] = float(value)
+        check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)))
         return p
 
     def vector(self, kind: str, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:

@@ -506,18 +506,23 @@ class AircraftSpec(_Strict):
 
     @classmethod
     def load(cls, path: str | Path) -> AircraftSpec:
-        """Read a YAML or JSON spec file (safe loader: tags that build objects are refused)."""
-        path = Path(path)
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise SpecFileError(f"{path}: cannot read spec file ({exc})") from None
-        try:
-            data = yaml.safe_load(text)
-        except yaml.YAMLError as exc:
-            first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
-            raise SpecFileError(f"{path}: not a YAML/JSON spec file ({first})") from None
-        return cls.from_dict(data, source=str(path))
+        """Read a YAML or JSON spec file.
+
+        Through :func:`upsetlab.model.inputs.load_yaml_file`: a regular file of at most
+        ``MAX_SPEC_BYTES``, UTF-8, safe YAML (tags that build objects refused) without
+        duplicate keys, deep nesting or alias bombs; syntax errors give line and column.
+
+        Raises
+        ------
+        SpecFileError
+            The file cannot be read or parsed.
+        ModelDefinitionError
+            The data is not a valid spec (one line naming the field).
+        """
+        from upsetlab.model.inputs import load_yaml_file
+
+        data = load_yaml_file(path, what="spec file")
+        return cls.from_dict(data, source=f"spec file {str(path)!r}")
 
     @classmethod
     def json_schema(cls) -> dict[str, Any]:
@@ -537,10 +542,15 @@ def format_validation_error(exc: ValidationError) -> str:
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
     value = e.get("input")
-    shown = "" if isinstance(value, dict | list) else f" (got {value!r})"
+    shown = "" if isinstance(value, dict | list) else f" (got {_short(value)})"
     more = f" [+{len(errors) - 1} more error(s)]" if len(errors) > 1 else ""
     where = f"field '{loc}': " if loc else ""
     return f"{where}{msg}{shown}{more}"
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[: limit - 15]}... ({len(text)} chars)"
 
 
 def _loc_part(p: Any) -> str:

@@ -54,6 +54,7 @@ class SimulationResult:
     wall_seconds: float = 0.0
     events: list[dict[str, Any]] = field(default_factory=list)
     outputs_fn: Any = field(default=None, repr=False)
+    warnings: list[str] = field(default_factory=list)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
 
     @property
@@ -76,6 +77,7 @@ class SimulationResult:
             "method": self.method,
             "stop_reason": self.stop_reason,
             "events": self.events,
+            "warnings": list(self.warnings),
             "time": self.time.tolist(),
             "channels": {k: v.tolist() for k, v in self.channels.items()},
         }
@@ -148,6 +150,8 @@ def _complete_controls(model: CompiledModel, controls: Mapping[str, Any]) -> dic
     for n in model.controls:
         c = controls.get(n, 0.0)
         out[n] = float(_control_sampler(n, c)(np.array([0.0]))[0])
+        if not math.isfinite(out[n]):
+            raise InputError(f"controls.{n}: command is {out[n]} at t=0 s (expected finite values)")
     return out
 
 
@@ -172,7 +176,13 @@ def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.
                     return out
             except Exception:  # noqa: BLE001 - fall back to point-by-point calls
                 pass
-            return np.array([float(spec(float(ti))) for ti in np.ravel(t)]).reshape(np.shape(t))
+            try:
+                vals = [float(spec(float(ti))) for ti in np.ravel(t)]
+            except Exception as exc:  # noqa: BLE001 - the user's function: its message
+                raise InputError(
+                    f"controls.{name}: the command function raised {type(exc).__name__}: {exc}"
+                ) from exc
+            return np.array(vals).reshape(np.shape(t))
 
         return sample
     raise InputError(
@@ -276,10 +286,11 @@ def simulate(
     """
     import time as _time
 
-    if not (isinstance(duration, int | float) and math.isfinite(duration) and duration > 0):
-        raise InputError(f"duration: {duration!r} is not a positive number of seconds")
-    if not (isinstance(dt, int | float) and math.isfinite(dt) and 0 < dt <= duration):
-        raise InputError(f"dt: {dt!r} must be a positive step no larger than the duration")
+    duration, dt, chunk_steps, events = _check_run_request(
+        model, duration, dt, method, rtol, atol, chunk_steps, events
+    )
+    if isinstance(initial, Mapping):
+        _check_initial(model, initial)
     controls = dict(controls or {})
     unknown = set(controls) - set(model.controls)
     if unknown:
@@ -300,7 +311,9 @@ def simulate(
     p = sysm.param_vector(params)
 
     def u_at(t: np.ndarray) -> np.ndarray:
-        return np.stack([s(t) for s in samplers], axis=0) if samplers else np.zeros((0, t.size))
+        if not samplers:
+            return np.zeros((0, t.size))
+        return np.stack([_sample(n, s, t) for n, s in zip(model.controls, samplers)], axis=0)
 
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
@@ -310,7 +323,7 @@ def simulate(
     elif method in ADAPTIVE:
         t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
                                             stop_at_ground, ih, method, rtol, atol)  # fmt: skip
-    else:
+    else:  # pragma: no cover - refused by _check_run_request
         raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
     U = u_at(t)
     states: dict[str, np.ndarray] = {}
@@ -323,10 +336,140 @@ def simulate(
         Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
+    flags = _run_warnings(model, t, X, U, reason)
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
         wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
+        warnings=flags,
     )  # fmt: skip
+
+
+#: Most samples (steps of rk4, output points of adaptive methods) one run may store.
+MAX_SAMPLES = 1_000_000
+
+
+def _check_run_request(model, duration, dt, method, rtol, atol, chunk_steps, events):
+    """Refuse bad or unbounded run requests before any work (see :mod:`upsetlab.model.inputs`)."""
+    from upsetlab.model.inputs import check_count, check_real
+
+    duration = check_real(duration, "duration", positive=True)
+    dt = check_real(dt, "dt", positive=True)
+    if dt > duration:
+        raise InputError(f"dt: {dt:g} s is longer than the duration {duration:g} s (expected "
+                         "0 < dt <= duration)")  # fmt: skip
+    n = duration / dt
+    if n > MAX_SAMPLES:
+        raise InputError(
+            f"duration/dt: {duration:g} s / {dt:g} s is {n:.3g} samples (expected at most "
+            f"{MAX_SAMPLES:,}: a larger dt or a shorter duration)"
+        )
+    if method != "rk4" and method not in ADAPTIVE:
+        raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
+    check_real(rtol, "rtol", positive=True)
+    check_real(atol, "atol", positive=True)
+    chunk_steps = check_count(chunk_steps, "chunk_steps", high=100_000)
+    if callable(events):
+        events = [events]
+    if not all(callable(e) for e in events):
+        raise InputError("events: expected a sequence of functions g(t, x)")
+    return duration, dt, chunk_steps, [_guarded_event(j, e) for j, e in enumerate(events)]
+
+
+def _guarded_event(j: int, e: Callable[[float, np.ndarray], float]):
+    def g(t: float, x: np.ndarray) -> float:
+        try:
+            v = float(e(t, x))
+        except Exception as exc:  # noqa: BLE001 - the user's function: its message, not ours
+            raise InputError(
+                f"events[{j}]: the event function raised {type(exc).__name__}: {exc} at t={t:.6g}"
+            ) from exc
+        if not math.isfinite(v):
+            raise InputError(f"events[{j}]: the event function returned {v} at t={t:.6g} "
+                             "(expected a finite number)")  # fmt: skip
+        return v
+
+    return g
+
+
+def _sample(name: str, sampler, t: np.ndarray) -> np.ndarray:
+    try:
+        out = sampler(t)
+    except InputError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - the user's function: its message, not ours
+        raise InputError(
+            f"controls.{name}: the command function raised {type(exc).__name__}: {exc}"
+        ) from exc
+    if not np.all(np.isfinite(out)):
+        k = int(np.argmax(~np.isfinite(out)))
+        raise InputError(f"controls.{name}: command is {out.ravel()[k]} at t="
+                         f"{float(np.ravel(t)[k]):.6g} s (expected finite values)")  # fmt: skip
+    return out
+
+
+_VELOCITY_NAMES = ("V", "u", "v", "w")
+
+
+def _check_initial(model: CompiledModel, initial: Mapping[str, Any]) -> None:
+    """An initial state that has a velocity (if the model has aerodynamics) and altitude and
+    airspeed in range."""
+    from upsetlab.model.inputs import MAX_AIRSPEED, check_parameter
+
+    for k, v in initial.items():
+        if isinstance(v, str | bytes | bool) or not isinstance(v, int | float | np.number):
+            raise InputError(f"initial {k}: {v!r} is not a number (expected a float)")
+        if not math.isfinite(float(v)):
+            raise InputError(f"initial {k}: {v!r} is not finite (expected a finite number)")
+    spec = model.spec
+    has_aero = any(spec.aerodynamics.coefficients.values())
+    if has_aero and not any(k in initial for k in _VELOCITY_NAMES):
+        raise InputError(
+            "initial: no velocity given for a model with aerodynamics (expected V=... with "
+            "alpha, theta, or u, v, w; give V=0 explicitly to start at rest)"
+        )
+    if "V" in initial and not 0.0 <= float(initial["V"]) <= MAX_AIRSPEED:
+        raise InputError(f"initial V: {float(initial['V']):.6g} ft/s (expected an airspeed in "
+                         f"[0, {MAX_AIRSPEED:g}] ft/s; use u for backward flight)")  # fmt: skip
+    for k in ("h", "altitude"):
+        if k in initial:
+            atm = spec.atmosphere.model
+            check_parameter("altitude", initial[k], field=f"initial {k}", atmosphere=atm)
+
+
+def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
+    """UpsetlabWarnings of a finished run: non-finite end, commands beyond effector limits,
+    altitude outside the atmosphere's range (the run itself went on)."""
+    import warnings
+
+    from upsetlab.errors import UpsetlabWarning
+    from upsetlab.model.inputs import ATMOSPHERE_RANGE_FT
+
+    out: list[str] = []
+    if reason.startswith("non-finite"):
+        out.append(f"simulation: {reason}; the run stopped there")
+    for i, n in enumerate(model.controls):
+        e = model.spec.effector(n)
+        if U.shape[1] == 0:
+            break
+        lo, hi = float(np.min(U[i])), float(np.max(U[i]))
+        span = e.max - e.min
+        if lo < e.min - 1e-9 * span or hi > e.max + 1e-9 * span:
+            k = 180.0 / math.pi if e.unit == "angle" else 1.0
+            unit = " deg" if e.unit == "angle" else (" lbf" if e.unit == "force" else "")
+            val = lo * k if lo < e.min - 1e-9 * span else hi * k
+            out.append(f"controls.{n}: command {val:.6g}{unit} is beyond the effector limits "
+                       f"[{e.min * k:.6g}, {e.max * k:.6g}]{unit}; it was clamped to the limit")  # fmt: skip
+    ih = model.sim.index_x["h"]
+    atm = model.spec.atmosphere.model
+    rng = ATMOSPHERE_RANGE_FT.get(atm)
+    h = X[:, ih][np.isfinite(X[:, ih])]
+    if rng is not None and h.size and (h.min() < rng[0] or h.max() > rng[1]):
+        bad = h.min() if h.min() < rng[0] else h.max()
+        out.append(f"altitude: h reaches {bad:.6g} ft, outside the {atm} atmosphere's range "
+                   f"[{rng[0]:.6g}, {rng[1]:.6g}] ft (air data extrapolated there)")  # fmt: skip
+    for msg in out:
+        warnings.warn(msg, UpsetlabWarning, stacklevel=3)
+    return out
 
 
 def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk,

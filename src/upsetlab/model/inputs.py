@@ -1,0 +1,551 @@
+"""Input hardening in one place: reading files, physical domains, resource bounds, output paths.
+
+Everything a user hands to upsetlab passes one of these checks before any work starts:
+
+* **Files** (:func:`read_text`, :func:`load_yaml_file`): only regular files, at most
+  ``max_bytes`` read (a device, a FIFO or a sparse 3 GiB file is refused before it is read),
+  UTF-8; YAML through a safe loader that refuses object-building tags (``!!python/...``) and
+  unknown tags, duplicate keys, nesting deeper than :data:`MAX_YAML_DEPTH` and alias expansion
+  beyond :data:`MAX_ALIAS_NODES` nodes (alias bombs); syntax errors keep their line and column.
+  Spec files (:meth:`upsetlab.model.spec.AircraftSpec.load`), the catalog, CSV data
+  (:func:`upsetlab.ident.data.load_data`) and scenario files read through here.
+* **Physical domains** (:func:`check_parameter`, :func:`check_parameters`,
+  :func:`check_parameter_range`): mass, moments of inertia (positive, the tensor positive
+  definite and within the triangle inequality), gravity (``g >= 0``: zero gravity is a valid
+  rigid-body check), weight, effectiveness and stuck fractions, engine factors, and altitude
+  within the atmosphere model's range (:data:`ATMOSPHERE_RANGE_FT`); a continuation range is
+  refused when it leaves the domain (mass through zero).
+* **Resource requests** (:func:`check_count`): integers of steps, samples, grid nodes and
+  candidates, with upper bounds that keep a run within minutes and memory within a few GiB.
+* **Output paths** (:func:`check_output_path`): the folder exists, the name is not a folder, the
+  extension is one the writer knows; checked before a long computation, not after it.
+
+Every refusal is an :class:`~upsetlab.errors.InputError` (files: a
+:class:`~upsetlab.errors.SpecFileError`) whose one-line message names the field, the value and
+what was expected.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import stat
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from upsetlab.errors import InputError, SpecFileError
+
+#: Largest spec or scenario file read (the shipped models are < 100 kB).
+MAX_SPEC_BYTES = 64 * 2**20
+#: Largest data (CSV) file read.
+MAX_DATA_BYTES = 512 * 2**20
+#: Deepest nesting of YAML collections (specs nest < 15 levels; N-D tables one per axis).
+MAX_YAML_DEPTH = 100
+#: Nodes that aliases may add to a document when expanded (an alias bomb adds 10^9).
+MAX_ALIAS_NODES = 100_000
+
+#: Altitude range (ft, geometric) of each atmosphere model of ``model/atmosphere.py``:
+#: ``us1976`` is defined from -5 km to 47 km; the Stevens & Lewis formula
+#: ``rho = 2.377e-3 (1 - 0.703e-5 h)^4.14`` is the book's fit, used here up to 100 kft (its
+#: density vanishes at 142 kft).
+ATMOSPHERE_RANGE_FT: dict[str, tuple[float, float]] = {
+    "us1976": (-5000.0 / 0.3048, 47000.0 / 0.3048),
+    "stevens-lewis": (-5000.0 / 0.3048, 100000.0),
+}
+#: Range accepted when the atmosphere model is not known at the check (the widest).
+ALTITUDE_RANGE_FT = (
+    min(r[0] for r in ATMOSPHERE_RANGE_FT.values()),
+    max(r[1] for r in ATMOSPHERE_RANGE_FT.values()),
+)
+#: Largest airspeed accepted as an input, ft/s (above orbital speed: no aircraft model).
+MAX_AIRSPEED = 30000.0
+
+
+# -- files ------------------------------------------------------------------------------------
+def _describe_mode(mode: int) -> str:
+    if stat.S_ISDIR(mode):
+        return "a directory"
+    if stat.S_ISFIFO(mode):
+        return "a FIFO (named pipe)"
+    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
+        return "a device"
+    if stat.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def read_bytes(path: str | Path, *, what: str = "file", max_bytes: int = MAX_SPEC_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``max_bytes``.
+
+    The file is opened without blocking (a FIFO cannot hang the call), checked to be a regular
+    file on the open descriptor, and read up to ``max_bytes + 1`` bytes (files whose size the
+    system does not report, as under ``/proc``, are bounded too).
+
+    Raises
+    ------
+    SpecFileError
+        Missing, not a regular file, unreadable, or larger than ``max_bytes``.
+    """
+    p = str(path)
+    try:
+        fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
+    except FileNotFoundError:
+        raise SpecFileError(f"{what}: {p!r} does not exist") from None
+    except IsADirectoryError:
+        raise SpecFileError(f"{what}: {p!r} is a directory (expected a regular file)") from None
+    except OSError as exc:
+        raise SpecFileError(f"{what}: {p!r} cannot be opened ({exc.strerror or exc})") from None
+    try:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            raise SpecFileError(
+                f"{what}: {p!r} is {_describe_mode(st.st_mode)} (expected a regular file)"
+            )
+        if st.st_size > max_bytes:
+            raise SpecFileError(
+                f"{what}: {p!r} has {st.st_size} bytes (expected at most {max_bytes})"
+            )
+        chunks, total = [], 0
+        while total <= max_bytes:
+            b = os.read(fd, min(1 << 20, max_bytes + 1 - total))
+            if not b:
+                break
+            chunks.append(b)
+            total += len(b)
+        if total > max_bytes:
+            raise SpecFileError(f"{what}: {p!r} has more than {max_bytes} bytes (expected fewer)")
+        return b"".join(chunks)
+    except OSError as exc:
+        raise SpecFileError(f"{what}: {p!r} cannot be read ({exc.strerror or exc})") from None
+    finally:
+        os.close(fd)
+
+
+def read_text(path: str | Path, *, what: str = "file", max_bytes: int = MAX_SPEC_BYTES) -> str:
+    """The UTF-8 text of a regular file of at most ``max_bytes`` (see :func:`read_bytes`).
+
+    Raises
+    ------
+    SpecFileError
+        As :func:`read_bytes`, and for text that is not UTF-8 (with its line) or has NUL bytes.
+    """
+    data = read_bytes(path, what=what, max_bytes=max_bytes)
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise SpecFileError(
+            f"{what}: {str(path)!r} line {line}: byte 0x{data[exc.start]:02x} is not UTF-8 "
+            "(expected a UTF-8 text file)"
+        ) from None
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    nul = text.find("\x00")
+    if nul >= 0:
+        line = text[:nul].count("\n") + 1
+        raise SpecFileError(
+            f"{what}: {str(path)!r} line {line}: NUL byte (expected a text file, not binary data)"
+        )
+    return text
+
+
+class _Loader(yaml.SafeLoader):
+    """Safe loader with a depth limit, an alias budget and duplicate keys refused."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+        self._alias_nodes = 0
+        self._sizes: dict[int, int] = {}
+        self._open: set[str] = set()
+
+    def compose_node(self, parent, index):  # type: ignore[no-untyped-def]
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            if event.anchor in self._open:
+                raise yaml.composer.ComposerError(
+                    None, None, f"alias *{event.anchor} refers to a collection that contains it "
+                    "(expected no recursive aliases)", event.start_mark,
+                )  # fmt: skip
+            node = super().compose_node(parent, index)
+            self._alias_nodes += self._size(node)
+            if self._alias_nodes > MAX_ALIAS_NODES:
+                raise yaml.constructor.ConstructorError(
+                    None, None,
+                    f"aliases expand to more than {MAX_ALIAS_NODES} nodes (an alias bomb?); "
+                    "expected a document without large repeated aliases",
+                    event.start_mark,
+                )  # fmt: skip
+            return node
+        self._depth += 1
+        event = self.peek_event()
+        if self._depth > MAX_YAML_DEPTH:
+            raise yaml.composer.ComposerError(
+                None, None, f"nesting deeper than {MAX_YAML_DEPTH} levels (expected a flatter "
+                "document)", event.start_mark,
+            )  # fmt: skip
+        anchor = getattr(event, "anchor", None)
+        if anchor is not None:
+            self._open.add(anchor)
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+            self._open.discard(anchor)
+
+    def _size(self, node: yaml.Node) -> int:
+        """Number of nodes of ``node`` expanded (memoized: shared subtrees counted once each)."""
+        key = id(node)
+        if key in self._sizes:
+            if self._sizes[key] < 0:
+                raise yaml.constructor.ConstructorError(
+                    None, None, "an alias refers to a collection that contains it "
+                    "(expected no recursive aliases)", node.start_mark,
+                )  # fmt: skip
+            return self._sizes[key]
+        self._sizes[key] = -1  # in progress
+        if isinstance(node, yaml.SequenceNode):
+            n = 1 + sum(self._size(c) for c in node.value)
+        elif isinstance(node, yaml.MappingNode):
+            n = 1 + sum(self._size(k) + self._size(v) for k, v in node.value)
+        else:
+            n = 1
+        self._sizes[key] = n
+        return n
+
+    def construct_mapping(self, node, deep=False):  # type: ignore[no-untyped-def]
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[Any, Any] = {}
+            for key_node, _ in node.value:
+                if key_node.tag == "tag:yaml.org,2002:merge":
+                    continue
+                key = self.construct_object(key_node, deep=deep)
+                try:
+                    dup = key in seen
+                except TypeError:
+                    continue  # unhashable keys are reported by the base class
+                if dup:
+                    raise yaml.constructor.ConstructorError(
+                        "while constructing a mapping", node.start_mark,
+                        f"key {key!r} appears twice (first on line {seen[key].line + 1}; "
+                        "expected each key once)", key_node.start_mark,
+                    )  # fmt: skip
+                seen[key] = key_node.start_mark
+        return super().construct_mapping(node, deep=deep)
+
+    def construct_yaml_int(self, node):  # type: ignore[no-untyped-def]
+        try:
+            return super().construct_yaml_int(node)
+        except ValueError:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"integer {str(node.value)[:20]}... has too many digits "
+                "(expected a number of at most 4300 digits)", node.start_mark,
+            ) from None  # fmt: skip
+
+
+def _refuse_tag(loader: _Loader, node: yaml.Node) -> Any:
+    raise yaml.constructor.ConstructorError(
+        None, None, f"tag {node.tag!r} is refused (a spec file is data: expected plain YAML "
+        "without object-building or custom tags)", node.start_mark,
+    )  # fmt: skip
+
+
+_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
+_Loader.add_constructor(None, _refuse_tag)
+
+
+def _yaml_error_line(exc: yaml.YAMLError) -> str:
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    problem = getattr(exc, "problem", None) or str(exc).splitlines()[0] or type(exc).__name__
+    context = getattr(exc, "context", None)
+    where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark is not None else ""
+    if isinstance(exc, yaml.reader.ReaderError):
+        line = exc.name  # not kept by the reader; the character and its offset are
+        problem = f"character {exc.character!r} at offset {exc.position} is not allowed in YAML"
+        del line
+    extra = f" ({context})" if context else ""
+    return f"{where}{problem}{extra}"
+
+
+def load_yaml(text: str, *, source: str = "document") -> Any:
+    """Parse YAML (or JSON) text with the hardened safe loader (see the module docstring).
+
+    Raises
+    ------
+    SpecFileError
+        With the line and column of a syntax error, a tag, a duplicate key, too deep nesting or
+        an alias bomb.
+    """
+    loader = None
+    try:
+        loader = _Loader(text)
+        return loader.get_single_data()
+    except yaml.YAMLError as exc:
+        raise SpecFileError(
+            f"{source}: not a valid YAML/JSON document ({_yaml_error_line(exc)})"
+        ) from None
+    except RecursionError:  # pragma: no cover - the depth limit comes first
+        raise SpecFileError(
+            f"{source}: nesting too deep (expected at most {MAX_YAML_DEPTH} levels)"
+        ) from None
+    finally:
+        if loader is not None:
+            loader.dispose()
+
+
+def load_yaml_file(path: str | Path, *, what: str = "spec file") -> Any:
+    """Read a YAML/JSON file with :func:`read_text` and parse it with :func:`load_yaml`."""
+    text = read_text(path, what=what)
+    return load_yaml(text, source=f"{what} {str(path)!r}")
+
+
+# -- output paths -----------------------------------------------------------------------------
+#: Image formats matplotlib writes.
+PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg", ".eps", ".ps", ".tif", ".tiff", ".webp")
+
+
+def check_output_path(path: str | Path, field: str, suffixes: Iterable[str]) -> Path:
+    """Refuse an output path whose folder is missing, that is a folder, or has an unknown suffix.
+
+    Raises
+    ------
+    InputError
+        Naming the option, the path and what was expected.
+    """
+    p = Path(path)
+    allowed = tuple(s.lower() for s in suffixes)
+    if p.is_dir():
+        raise InputError(f"{field}: {str(p)!r} is a folder (expected a file name)")
+    if p.suffix.lower() not in allowed:
+        raise InputError(
+            f"{field}: {str(p)!r} has extension {p.suffix or '(none)'!r} "
+            f"(expected one of {', '.join(allowed)})"
+        )
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise InputError(f"{field}: folder {str(parent)!r} does not exist (create it first)")
+    if not os.access(parent, os.W_OK):
+        raise InputError(f"{field}: folder {str(parent)!r} is not writable")
+    return p
+
+
+def check_output_folder(path: str | Path, field: str) -> Path:
+    """Refuse an output folder that is a file or whose parent folder is missing."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise InputError(f"{field}: {str(p)!r} is a file (expected a folder)")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not p.exists() and not parent.is_dir():
+        raise InputError(f"{field}: folder {str(parent)!r} does not exist (create it first)")
+    return p
+
+
+# -- resource requests ------------------------------------------------------------------------
+def check_count(value: Any, field: str, *, low: int = 1, high: int) -> int:
+    """An integer in ``[low, high]`` (bools, floats with a fraction and strings refused)."""
+    ok = isinstance(value, int | np.integer) and not isinstance(value, bool)
+    if not ok and isinstance(value, float | np.floating) and float(value).is_integer():
+        ok, value = True, int(value)
+    if not ok:
+        raise InputError(f"{field}: {value!r} is not a whole number (expected {low}..{high})")
+    v = int(value)
+    if not low <= v <= high:
+        raise InputError(f"{field}: {v} is outside {low}..{high} (expected a count in that range)")
+    return v
+
+
+def check_real(value: Any, field: str, *, positive: bool = False) -> float:
+    """A finite real number (bools and strings refused), optionally > 0."""
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise InputError(f"{field}: {value!r} is not a number (expected a finite real number)")
+    v = float(value)
+    if not math.isfinite(v) or (positive and v <= 0):
+        want = "a positive finite number" if positive else "a finite number"
+        raise InputError(f"{field}: {value!r} (expected {want})")
+    return v
+
+
+# -- physical domains -------------------------------------------------------------------------
+_DOMAINS: dict[str, tuple[float, float, bool, bool, str]] = {
+    # name: (low, high, low open, high open, what it is)
+    "mass": (0.0, math.inf, True, True, "a mass > 0 slug"),
+    "weight": (0.0, math.inf, True, True, "a weight > 0 lbf"),
+    "Ixx": (0.0, math.inf, True, True, "a moment of inertia > 0 slug ft^2"),
+    "Iyy": (0.0, math.inf, True, True, "a moment of inertia > 0 slug ft^2"),
+    "Izz": (0.0, math.inf, True, True, "a moment of inertia > 0 slug ft^2"),
+    "g": (0.0, math.inf, False, True, "a gravitational acceleration >= 0 ft/s^2"),
+    "effectiveness": (0.0, 1.0, False, False, "an effectiveness in [0, 1]"),
+    "stuck": (0.0, 1.0, False, False, "a stuck fraction in [0, 1]"),
+    "factor": (0.0, math.inf, False, True, "a thrust factor >= 0"),
+}
+
+
+def _domain(name: str, atmosphere: str | None = None) -> tuple[float, float, bool, bool, str]:
+    if name == "altitude":
+        lo, hi = ATMOSPHERE_RANGE_FT.get(atmosphere or "", ALTITUDE_RANGE_FT)
+        which = (f"the {atmosphere} atmosphere's" if atmosphere in ATMOSPHERE_RANGE_FT
+                 else "the atmosphere models'")  # fmt: skip
+        return lo, hi, False, False, f"an altitude within {which} range [{lo:.6g}, {hi:.6g}] ft"
+    key = name.rsplit(".", 1)[-1] if "." in name else name
+    if "." in name and key in ("effectiveness", "stuck", "factor"):
+        return _DOMAINS[key]
+    if key in _DOMAINS and "." not in name:
+        return _DOMAINS[key]
+    return (-math.inf, math.inf, True, True, "a finite number")
+
+
+def check_parameter(
+    name: str, value: Any, *, field: str | None = None, atmosphere: str | None = None
+) -> float:
+    """A parameter value inside its physical domain (mass > 0, altitude in the atmosphere, ...).
+
+    Raises
+    ------
+    InputError
+        ``field`` (default ``name``), the value and the domain.
+    """
+    where = field or name
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise InputError(f"{where}: {value!r} is not a number (expected a finite real number)")
+    v = float(value)
+    lo, hi, lo_open, hi_open, what = _domain(name, atmosphere)
+    if not math.isfinite(v):
+        raise InputError(f"{where}: {value!r} is not finite (expected {what})")
+    below = v <= lo if lo_open else v < lo
+    above = v >= hi if hi_open else v > hi
+    if below or above:
+        raise InputError(f"{where}: {v:.6g} is outside the physical domain (expected {what})")
+    return v
+
+
+def check_parameter_range(
+    name: str, low: float, high: float, *, field: str = "mu_range", atmosphere: str | None = None
+) -> None:
+    """Refuse a continuation range that leaves the parameter's physical domain."""
+    lo_d, hi_d, lo_open, hi_open, what = _domain(name, atmosphere)
+    for end in (low, high):
+        below = end <= lo_d if lo_open else end < lo_d
+        above = end >= hi_d if hi_open else end > hi_d
+        if below or above:
+            raise InputError(
+                f"{field}: {name} from {low:.6g} to {high:.6g} leaves the physical domain "
+                f"(expected {what} over the whole range)"
+            )
+
+
+_INERTIA = ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
+
+
+def check_inertia(values: Mapping[str, float], *, field: str = "inertia") -> None:
+    """The inertia tensor of six values is positive definite and meets the triangle inequality."""
+    ixx, iyy, izz, ixy, ixz, iyz = (float(values[n]) for n in _INERTIA)
+    tensor = np.array([[ixx, -ixy, -ixz], [-ixy, iyy, -iyz], [-ixz, -iyz, izz]])
+    if not np.all(np.isfinite(tensor)):
+        raise InputError(f"{field}: non-finite inertia values (expected finite numbers)")
+    eig = np.linalg.eigvalsh(tensor)
+    shown = [float(f"{e:.6g}") for e in eig]
+    if eig[0] <= 0:
+        raise InputError(
+            f"{field}: the tensor with Ixx={ixx:.6g}, Iyy={iyy:.6g}, Izz={izz:.6g}, "
+            f"Ixy={ixy:.6g}, Ixz={ixz:.6g}, Iyz={iyz:.6g} has principal moments {shown} "
+            "(expected a positive definite tensor)"
+        )
+    a, b, c = eig
+    if a + b < c * (1 - 1e-9):
+        raise InputError(
+            f"{field}: principal moments {shown} violate the triangle inequality "
+            f"({a:.6g} + {b:.6g} < {c:.6g}; expected those of a rigid body)"
+        )
+
+
+def check_parameters(
+    changed: Mapping[str, Any],
+    current: Mapping[str, float] | None = None,
+    *,
+    field: str = "params",
+    atmosphere: str | None = None,
+) -> None:
+    """Check changed parameter values against their domains and, when an inertia value changed
+    and ``current`` holds all six, the tensor as a whole."""
+    for name, value in changed.items():
+        check_parameter(name, value, field=f"{field} {name}", atmosphere=atmosphere)
+    if current is not None and any(n in changed for n in _INERTIA):
+        if all(n in current for n in _INERTIA):
+            check_inertia(current, field=f"{field} inertia")
+
+
+# -- dimensions of named quantities -----------------------------------------------------------
+#: Dimension of every flight variable a user can name (states, set points, outputs).
+FLIGHT_DIMENSIONS: dict[str, str] = {
+    "V": "velocity", "u": "velocity", "v": "velocity", "w": "velocity",
+    "climb_rate": "velocity", "h_dot": "velocity",
+    "alpha": "angle", "beta": "angle", "gamma": "angle", "phi": "angle", "theta": "angle",
+    "psi": "angle", "chi": "angle",
+    "p": "angular_rate", "q": "angular_rate", "r": "angular_rate", "psi_dot": "angular_rate",
+    "phi_dot": "angular_rate", "theta_dot": "angular_rate",
+    "h": "length", "altitude": "length", "x_N": "length", "y_E": "length",
+    "n_x": "none", "n_y": "none", "n_z": "none", "mach": "none", "xcg": "none",
+    "thrust_total": "force", "weight": "force",
+}  # fmt: skip
+
+
+def parameter_dimension(name: str, effector_units: Mapping[str, str] | None = None) -> str | None:
+    """Dimension of a model parameter or flight variable by name (``None``: not known)."""
+    eu = effector_units or {}
+    if name in FLIGHT_DIMENSIONS:
+        return FLIGHT_DIMENSIONS[name]
+    if name == "mass":
+        return "mass"
+    if name in _INERTIA:
+        return "inertia"
+    if name in ("x_cg", "y_cg", "z_cg"):
+        return "length"
+    if name == "g":
+        return "acceleration"
+    if name.startswith("scale_") or name.startswith("damage."):
+        return "none"
+    if "." in name:
+        base, attr = name.rsplit(".", 1)
+        if attr in ("stuck", "effectiveness", "factor"):
+            return "none"
+        if attr == "position" and base in eu:
+            return _effector_dimension(eu[base])
+    if name in eu:
+        return _effector_dimension(eu[name])
+    if name.endswith("_actuator") and name[: -len("_actuator")] in eu:
+        return _effector_dimension(eu[name[: -len("_actuator")]])
+    return None
+
+
+def _effector_dimension(unit: str) -> str:
+    return {"angle": "angle", "force": "force"}.get(unit, "none")
+
+
+__all__ = [
+    "ALTITUDE_RANGE_FT",
+    "ATMOSPHERE_RANGE_FT",
+    "FLIGHT_DIMENSIONS",
+    "MAX_AIRSPEED",
+    "MAX_ALIAS_NODES",
+    "MAX_DATA_BYTES",
+    "MAX_SPEC_BYTES",
+    "MAX_YAML_DEPTH",
+    "PLOT_SUFFIXES",
+    "check_count",
+    "check_inertia",
+    "check_output_folder",
+    "check_output_path",
+    "check_parameter",
+    "check_parameter_range",
+    "check_parameters",
+    "check_real",
+    "load_yaml",
+    "load_yaml_file",
+    "parameter_dimension",
+    "read_bytes",
+    "read_text",
+]
