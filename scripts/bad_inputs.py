@@ -5,7 +5,8 @@ once) with a wall-clock timeout and an address-space limit, through the CLI in-p
 (``upsetlab.cli.main``) or through the Python API, and is classified:
 
 ``clear``      refused with one line naming the field (and the value) and what was expected
-``flagged``    a result with a ``warning: ...`` line (UpsetlabWarning)
+``flagged``    a result with a ``warning: ...`` line (UpsetlabWarning), or a trim printed as
+               "NOT converged" with its reason and exit code 1
 ``ok``         a valid input that ran (control cases; a refusal there is counted ``misleading``)
 ``silent``     accepted without a word although the input is bad (silently wrong/absurd)
 ``traceback``  an internal error / a non-upsetlab exception
@@ -41,7 +42,7 @@ EXPECT_WORDS = (
     "expected", "expect", "must", "give ", "one of", "need", "at most", "at least", "outside",
     "beyond", "between", "refused", "is not", "not a", "no ", "cannot", "only", "unknown",
     "does not exist", "larger", "smaller", "too ", "limit", ">", "<", "should", "twice",
-    "invalid", "required",
+    "invalid", "required", "choose", "raised",
 )  # fmt: skip
 
 
@@ -69,9 +70,9 @@ def _spec_files(d: Path) -> list[tuple]:
         put(name, yaml.safe_dump(data, sort_keys=False), hint)
 
     put("deep_list", "schema: upsetlab.aircraft/1\nname: x\nmass: " + "[" * 5000 + "]" * 5000,
-        "depth")  # fmt: skip
-    put("deep_map", "a:\n" + "".join(" " * (i + 1) + "a:\n" for i in range(3000)), "depth")
-    put("deep_flow_map", "{a: " * 4000 + "1" + "}" * 4000, "depth")
+        "nesting")  # fmt: skip
+    put("deep_map", "a:\n" + "".join(" " * (i + 1) + "a:\n" for i in range(3000)), "nesting")
+    put("deep_flow_map", "{a: " * 4000 + "1" + "}" * 4000, "nesting")
     bomb = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
     for i in range(1, 10):
         bomb.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]")
@@ -97,7 +98,7 @@ def _spec_files(d: Path) -> list[tuple]:
     put("merge_key", "schema: upsetlab.aircraft/1\nbase: &b {name: x}\n<<: *b\n", "")
     put("long_line", "schema: upsetlab.aircraft/1\nname: " + "x" * 200000 + "\n", "name")
     put("huge_int", "schema: upsetlab.aircraft/1\nname: x\nmass: {mass: 1" + "0" * 5000 + "}\n",
-        "mass")  # fmt: skip
+        "line")  # fmt: skip
     mutate("mass_neg", "mass", lambda s: s["mass"].update(mass=-1.0))
     mutate("mass_zero", "mass", lambda s: s["mass"].update(mass=0.0))
     mutate("mass_str", "mass", lambda s: s["mass"].update(mass="1.5"))
@@ -107,9 +108,11 @@ def _spec_files(d: Path) -> list[tuple]:
     mutate("mass_1e400", "mass", lambda s: s["mass"].update(mass=1e308 * 10))
     mutate("Ixx_neg", "Ixx", lambda s: s["mass"]["inertia"].update(Ixx=-5.0))
     mutate("Ixx_zero", "Ixx", lambda s: s["mass"]["inertia"].update(Ixx=0.0))
-    mutate("inertia_triangle", "inertia", lambda s: s["mass"]["inertia"].update(Ixx=1.0,
-                                                                              Iyy=1.0,
-                                                                              Izz=50.0))
+    mutate(
+        "inertia_triangle",
+        "inertia",
+        lambda s: s["mass"]["inertia"].update(Ixx=1.0, Iyy=1.0, Izz=50.0),
+    )
     mutate("inertia_not_pd", "inertia", lambda s: s["mass"]["inertia"].update(Ixz=1e6))
     mutate("g_zero", "g", lambda s: s.update(gravity={"model": "constant", "g": 0.0}))
     mutate("g_neg", "g", lambda s: s.update(gravity={"model": "constant", "g": -32.2}))
@@ -134,7 +137,7 @@ def _spec_files(d: Path) -> list[tuple]:
     big = d / "big.yaml"
     with open(big, "wb") as f:  # sparse: cheap to make, huge to read
         f.truncate(3 * 2**30)
-    out.append(("spec.big_sparse", str(big), "size"))
+    out.append(("spec.big_sparse", str(big), "bytes"))
     fifo = d / "fifo.yaml"
     os.mkfifo(fifo)
     out.append(("spec.fifo", str(fifo), "regular"))
@@ -143,7 +146,7 @@ def _spec_files(d: Path) -> list[tuple]:
     out.append(("spec.dev_null", "/dev/null", "regular"))
     out.append(("spec.directory", str(d), "regular"))
     out.append(("spec.missing", str(d / "missing.yaml"), "exist"))
-    out.append(("spec.proc_self", "/proc/self/status", "regular"))
+    out.append(("spec.proc_self", "/proc/self/status", "line"))
     link = d / "loop.yaml"
     os.symlink(link, link)
     out.append(("spec.symlink_loop", str(link), ""))
@@ -233,9 +236,9 @@ def cases(d: Path) -> list[dict]:
     # -- simulate ------------------------------------------------------------------------------
     sim = ["simulate", "gtm", "--initial", "V=100,alpha=0.05,theta=0.05,h=1000"]
     cli("sim.ok", [*sim, "--duration", "1"], "ok")
-    cli("sim.no_initial", ["simulate", "gtm", "--duration", "1"], hint="--initial")
+    cli("sim.no_initial", ["simulate", "gtm", "--duration", "1"], hint="initial")
     cli("sim.only_h", ["simulate", "gtm", "--initial", "h=1000", "--duration", "1"],
-        hint="--initial")  # fmt: skip
+        hint="initial")  # fmt: skip
     for v, hint in [("V=100,V=200", "V"), ("V=5deg", "V"), ("h=-1e5", "h"), ("h=1e7", "h"),
                     ("foo=1", "foo"), ("alpha=10ft", "alpha"), ("V=-5,h=100", "V"),
                     ("V=nan", "V"), ("V=100,u=100", "u"), ("alpha=0.1", "alpha"),
@@ -260,7 +263,8 @@ def cases(d: Path) -> list[dict]:
     cli("sim.csv_dir", [*sim, "--duration", "1", "--csv", str(d)], hint="--csv")
     cli("sim.set_mass_neg", [*sim, "--duration", "1", "--set", "mass=-1"], hint="mass")
     cli("sim.set_Ixx_neg", [*sim, "--duration", "1", "--set", "Ixx=-5"], hint="Ixx")
-    cli("sim.set_g_zero", [*sim, "--duration", "1", "--set", "g=0"], hint="g")
+    cli("sim.set_g_zero", [*sim, "--duration", "1", "--set", "g=0"], "ok")  # zero-g allowed
+    cli("sim.set_g_neg", [*sim, "--duration", "1", "--set", "g=-1"], hint="g")
     cli("sim.stuck_unknown", [*sim, "--duration", "1", "--stuck", "flap=1"], hint="flap")
     cli("sim.stuck_beyond", [*sim, "--duration", "1", "--stuck", "aileron=80deg"],
         hint="aileron")  # fmt: skip
@@ -319,12 +323,12 @@ def cases(d: Path) -> list[dict]:
     cli("identify.ok", [*ident, "--max-order", "2"], "ok")
     for dpath, hint in [("/dev/zero", "regular"), (str(d / "fifo.yaml"), "regular"),
                         (str(d / "missing.csv"), "exist"), (str(d), "regular"),
-                        (str(d / "big.yaml"), "size"), (str(d / "binary.yaml"), "csv"),
-                        (str(d / "empty.yaml"), "csv")]:  # fmt: skip
+                        (str(d / "big.yaml"), "bytes"), (str(d / "binary.yaml"), "line"),
+                        (str(d / "empty.yaml"), "empty")]:  # fmt: skip
         cli(f"identify.data.{Path(dpath).name}", ["identify", dpath, "--target", "CZ",
                                                    "--inputs", "alpha", "--max-order", "2"],
             hint=hint)  # fmt: skip
-    for mo, hint in [("1000000", "max-order"), ("alpha=-1", "alpha"), ("alpha=2.5", "alpha"),
+    for mo, hint in [("1000000", "max_order"), ("alpha=-1", "alpha"), ("alpha=2.5", "alpha"),
                      ("alpha=2,alpha=3", "alpha"), ("beta=2", "beta"), ("x", "max-order"),
                      ("alpha", "alpha")]:  # fmt: skip
         cli(f"identify.max_order.{mo}", [*ident, "--max-order", mo], hint=hint)
@@ -335,7 +339,7 @@ def cases(d: Path) -> list[dict]:
     cli("identify.target_bogus", ["identify", str(csv), "--target", "CL", "--inputs", "alpha",
                                   "--max-order", "2"], hint="CL")  # fmt: skip
     cli("identify.total_neg", [*ident, "--max-order", "2", "--max-total-order", "-1"],
-        hint="max_total_order")  # fmt: skip
+        hint="max-total-order")  # fmt: skip
     cli("identify.noise_neg", [*ident, "--max-order", "2", "--noise-variance", "-1"],
         hint="noise")  # fmt: skip
     cli("identify.component_dir", [*ident, "--max-order", "2", "--component",
@@ -346,7 +350,8 @@ def cases(d: Path) -> list[dict]:
     names = [f"x{i}" for i in range(12)]
     wide.write_text(",".join([*names, "z"]) + "\n" + "1," * 12 + "1\n")
     cli("identify.candidates", ["identify", str(wide), "--target", "z", "--inputs",
-                                ",".join(names), "--max-order", "12"], hint="candidate")  # fmt: skip
+                                ",".join(names), "--max-order", "12"],
+        hint="candidate")  # fmt: skip
     # -- API -----------------------------------------------------------------------------------
     S = "ul.simulate(cm, {'V': 100, 'alpha': 0.05, 'theta': 0.05, 'h': 1000}"
     api("api.sim.ok", S + ", duration=1)", "ok")
@@ -360,7 +365,8 @@ def cases(d: Path) -> list[dict]:
     api("api.sim.method", S + ", duration=1, method='euler')", hint="method")
     api("api.sim.no_initial", "ul.simulate(cm, {}, duration=1)", hint="initial")
     api("api.sim.params_mass", S + ", duration=1, params={'mass': -1})", hint="mass")
-    api("api.sim.params_g", S + ", duration=1, params={'g': 0})", hint="g")
+    api("api.sim.params_g", S + ", duration=1, params={'g': 0})", "ok")  # zero-g: allowed
+    api("api.sim.params_g_neg", S + ", duration=1, params={'g': -1})", hint="g")
     api("api.sim.params_Ixx", S + ", duration=1, params={'Ixx': -1})", hint="Ixx")
     api("api.sim.params_nan", S + ", duration=1, params={'mass': float('nan')})", hint="mass")
     api("api.sim.params_unknown", S + ", duration=1, params={'wing': 1})", hint="wing")
@@ -402,8 +408,8 @@ def cases(d: Path) -> list[dict]:
                       ({"ds": "0.1"}, "ds"), ({"detect_hopf": "no"}, "detect_hopf"),
                       ({"stop_at": "hopf"}, "stop_at"), ({"scale": [1, 2]}, "scale"),
                       ({"dmu": -5}, "dmu"), ({"events": 5}, "events")]:  # fmt: skip
-        api(f"api.cont.options.{opt}", CT.format(par="V", rng=(60.0, 100.0), st=100.0,
-                                                 opt=opt), hint=hint)  # fmt: skip
+        code = CT.format(par="V", rng=(60.0, 100.0), st=100.0, opt=opt)
+        api(f"api.cont.options.{opt}", code.replace("nan", "float('nan')"), hint=hint)
     F = "lambda y, mu: [y[0]**2 + mu, y[1] - mu]"
     CO = "ul.continuation(" + F + ", [1.0, -1.0], -1.0, (-2.0, 0.5), options={opt}{extra})"
     api("api.continuation.ok", CO.format(opt=None, extra=""), "ok")
@@ -416,10 +422,16 @@ def cases(d: Path) -> list[dict]:
     api("api.continuation.stab_too_big",
         CO.format(opt=None, extra=", stability=lambda y, mu: np.eye(3) * y[0]"),
         hint="stability")  # fmt: skip
-    api("api.continuation.fun_raises",
-        "ul.continuation(lambda y, mu: [1/0], [1.0], 0.0, (-1.0, 1.0))", hint="ZeroDivision")
-    api("api.continuation.range_nan",
-        "ul.continuation(" + F + ", [1.0, -1.0], -1.0, (float('nan'), 0.5))", hint="mu_range")
+    api(
+        "api.continuation.fun_raises",
+        "ul.continuation(lambda y, mu: [1/0], [1.0], 0.0, (-1.0, 1.0))",
+        hint="ZeroDivision",
+    )
+    api(
+        "api.continuation.range_nan",
+        "ul.continuation(" + F + ", [1.0, -1.0], -1.0, (float('nan'), 0.5))",
+        hint="mu_range",
+    )
     E = "ul.envelope(cm, grid={g}, method='grid')"
     api("api.envelope.grid_huge", E.format(g=(10**4, 10**4)), hint="grid")
     api("api.envelope.grid_float", E.format(g=(2.5, 3)), hint="grid")
@@ -433,8 +445,14 @@ def cases(d: Path) -> list[dict]:
         "ul.mof({f'x{i}': np.ones(3) for i in range(14)} | {'z': np.ones(3)}, 'z', "
         "[f'x{i}' for i in range(14)], 12)", hint="candidate")  # fmt: skip
     U = "__import__('upsetlab.model.units', fromlist=['x']).parse_quantity({t!r}, field='q'{k})"
-    for t, k in [("5deg", ", expected='velocity'"), ("3rad", ", expected='length'"),
-                 ("100", ", expected='bogus'"), ("1e999", ""), ("nan", ""), ("5 deg deg", "")]:
+    for t, k in [
+        ("5deg", ", expected='velocity'"),
+        ("3rad", ", expected='length'"),
+        ("100", ", expected='bogus'"),
+        ("1e999", ""),
+        ("nan", ""),
+        ("5 deg deg", ""),
+    ]:
         api(f"api.units.{t}{k}", U.format(t=t, k=k), hint="q")
     return C
 
@@ -508,8 +526,10 @@ def _run_case(case: dict, ns: dict) -> dict:
             cls = _message_class(lines, case["hint"])
             if case["expect"] == "ok":
                 cls = "misleading"
+        elif rc == 1 and "NOT converged" in out.getvalue():
+            cls = "flagged"  # an honest failed trim: printed with its reason, exit code 1
         else:
-            cls = "misleading"  # e.g. a trim that 'does not converge' on an absurd input
+            cls = "misleading"  # exit 1 without a word, or an error that is not one line
     else:
         if rc == 0:
             cls = "ok" if case["expect"] == "ok" else ("flagged" if uw else "silent")

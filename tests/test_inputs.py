@@ -66,8 +66,14 @@ def test_recursive_alias_is_refused():
         I.load_yaml("a: &a [1, *a]\nb: *a\n")
 
 
-@pytest.mark.parametrize("text", ["[" * 5000 + "]" * 5000, "{a: " * 3000 + "1" + "}" * 3000,
-                                  "a:\n" + "".join(" " * (i + 1) + "a:\n" for i in range(2000))])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "[" * 5000 + "]" * 5000,
+        "{a: " * 3000 + "1" + "}" * 3000,
+        "a:\n" + "".join(" " * (i + 1) + "a:\n" for i in range(2000)),
+    ],
+)
 def test_deep_nesting_is_refused_with_its_position(text):
     with pytest.raises(SpecFileError, match=r"line \d+, column \d+: nesting deeper than 100"):
         I.load_yaml(text)
@@ -90,8 +96,9 @@ def test_duplicate_keys_are_refused_with_both_lines():
         I.load_yaml("schema: s\nname: x\nname: y\n")
 
 
-@pytest.mark.parametrize("tag", ["!!python/object/apply:os.system [ls]", "!!python/name:os.system",
-                                 "!custom x"])
+@pytest.mark.parametrize(
+    "tag", ["!!python/object/apply:os.system [ls]", "!!python/name:os.system", "!custom x"]
+)
 def test_tags_are_refused(tag):
     with pytest.raises(SpecFileError, match="tag .* is refused"):
         I.load_yaml(f"name: {tag}\n")
@@ -126,8 +133,13 @@ def test_csv_reader_refuses_devices_and_fifos(tmp_path):
 
 
 # -- the loader: properties -------------------------------------------------------------------
-_scalars = st.none() | st.booleans() | st.integers(-10**6, 10**6) | st.text(max_size=8) | \
-    st.floats(allow_nan=False, allow_infinity=False)
+_scalars = (
+    st.none()
+    | st.booleans()
+    | st.integers(-(10**6), 10**6)
+    | st.text(max_size=8)
+    | st.floats(allow_nan=False, allow_infinity=False)
+)
 _docs = st.recursive(_scalars, lambda c: st.lists(c, max_size=4) | st.dictionaries(
     st.text(min_size=1, max_size=6), c, max_size=4), max_leaves=30)  # fmt: skip
 
@@ -210,13 +222,16 @@ def test_quantity_value_times_unit_factor(x, unit, space):
 
 
 @FAST
-@given(st.floats(-1e6, 1e6, allow_nan=False), st.sampled_from(_UNITS),
-       st.sampled_from(["velocity", "angle", "length", "angular_rate", "force", "mass", "none"]))
+@given(
+    st.floats(-1e6, 1e6, allow_nan=False),
+    st.sampled_from(_UNITS),
+    st.sampled_from(["velocity", "angle", "length", "angular_rate", "force", "mass", "none"]),
+)
 def test_quantity_of_another_dimension_is_refused(x, unit, expected):
     dim = _QUANTITY_UNITS[unit][0]
     if dim == expected:
         return
-    with pytest.raises(InputError, match=f"--opt: .* expected "):
+    with pytest.raises(InputError, match="--opt: .* expected "):
         parse_quantity(f"{x!r}{unit}", field="--opt", expected=expected)
 
 
@@ -279,7 +294,9 @@ def test_assignments_refuse_unknown_names_with_the_valid_ones_and_wrong_dimensio
     with pytest.raises(InputError, match=r"--initial V: '5deg' is an angle"):
         parse_assignments("V=5deg", "--initial", dims)
     assert parse_assignments("V=50m/s,alpha=2deg", "--initial", dims) == {
-        "V": pytest.approx(50 / 0.3048, rel=1e-15), "alpha": pytest.approx(math.radians(2))}
+        "V": pytest.approx(50 / 0.3048, rel=1e-15),
+        "alpha": pytest.approx(math.radians(2)),
+    }
 
 
 # -- physical domains -------------------------------------------------------------------------

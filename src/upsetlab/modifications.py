@@ -39,6 +39,7 @@ def parse_assignments(
         For an item that is not ``NAME=VALUE``, a name given twice, an unknown name, or a
         value that is not a finite number with a unit of the right dimension.
     """
+    from upsetlab.model.inputs import compact_names
     from upsetlab.model.units import parse_quantity
 
     out: dict[str, float] = {}
@@ -59,7 +60,7 @@ def parse_assignments(
         if dimensions is not None:
             if name not in dimensions:
                 raise InputError(
-                    f"{field}: {name!r} is unknown (expected one of {', '.join(dimensions)})"
+                    f"{field}: {name!r} is unknown (expected one of {compact_names(dimensions)})"
                 )
             dim = dimensions[name]
         out[name], _ = parse_quantity(value, field=f"{field} {name}", expected=dim)
@@ -79,10 +80,9 @@ def apply_modifications(
     spec: AircraftSpec, stuck: str | None, sets: str | None
 ) -> tuple[AircraftSpec, dict[str, float]]:
     """Apply ``--stuck name=pos`` and ``--set xcg=0.3,weight=...``; returns (spec, params)."""
-    from upsetlab.model.spec import Stuck
-
     from upsetlab.model.equations import parameters_of
     from upsetlab.model.inputs import check_inertia, check_parameter, check_parameters
+    from upsetlab.model.spec import Stuck
 
     eu = {e.name: ("angle" if e.unit == "angle" else e.unit) for e in spec.effectors}
     stuck_dims = {n: ({"angle": "angle", "force": "force"}.get(u, "none")) for n, u in eu.items()}

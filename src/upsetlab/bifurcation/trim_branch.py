@@ -439,7 +439,7 @@ def continue_trim(
         "ds_max": 0.05,
     }
     opts.update(options or {})
-    copts = ContinuationOptions(**opts)
+    copts = ContinuationOptions.from_any(opts)  # unknown option names refused by name
     br = continuation(
         F,
         y0,

@@ -52,22 +52,25 @@ def _bounded(value: float | None, field: str, low: float, high: float, what: str
 
 
 def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
-                 atmosphere: str | None = None):  # fmt: skip
+                 spec=None):  # fmt: skip
     """The :class:`~upsetlab.analysis.motions.SteadyMotion` of the command-line options.
 
     Each option is parsed with its dimension (``--speed 5deg`` is refused) and checked for
-    its physical range (airspeed > 0, altitude within the atmosphere model's range, |gamma| <=
-    90 deg, |bank| and |sideslip| < 90 deg).
+    its physical range (airspeed from the model's ``aerodynamics.min_airspeed`` to 30000 ft/s,
+    altitude within the atmosphere model's range, |gamma| <= 90 deg, |bank| and |sideslip| <
+    90 deg); ``spec`` is the model's spec (its atmosphere and minimum airspeed).
     """
     from upsetlab.analysis import motions as mo
     from upsetlab.analysis.variables import canonical
     from upsetlab.model.inputs import FLIGHT_DIMENSIONS, MAX_AIRSPEED, check_parameter
 
     half = math.pi / 2
+    atmosphere = None if spec is None else spec.atmosphere.model
+    v_min = 0.0 if spec is None else spec.aerodynamics.min_airspeed
     V = quantity(speed, "--speed", "velocity")
-    if V is not None and not 0.0 < V <= MAX_AIRSPEED:
-        raise InputError(f"--speed: {V:.6g} ft/s is not an airspeed (expected 0 < V <= "
-                         f"{MAX_AIRSPEED:g} ft/s)")  # fmt: skip
+    if V is not None and not (0.0 < V and v_min <= V <= MAX_AIRSPEED):
+        raise InputError(f"--speed: {V:.6g} ft/s is not an airspeed of this model (expected "
+                         f"{v_min:g} <= V <= {MAX_AIRSPEED:g} ft/s)")  # fmt: skip
     h = quantity(altitude, "--altitude", "length") or 0.0
     check_parameter("altitude", h, field="--altitude", atmosphere=atmosphere)
     g = quantity(gamma, "--gamma", "angle")

@@ -71,19 +71,23 @@ def run_continuation(
         raise InputError("--from and --to: both ends of the parameter range are required")
     cm, params = model_and_params(model, stuck, set_)
     eu = {e.name: e.unit for e in cm.spec.effectors}
-    dim = parameter_dimension(canonical(param), eu)
+    try:
+        key = canonical(param)
+    except InputError:
+        key = param  # a model parameter (mass, x_cg, ...): continue_trim names what is valid
+    dim = parameter_dimension(key, eu)
     a = quantity(from_, "--from", dim)
     b = quantity(to, "--to", dim)
     assert a is not None and b is not None
     if a == b:
         raise InputError(f"--from/--to: the range [{a}, {b}] is empty (expected from != to)")
-    check_parameter_range(canonical(param), min(a, b), max(a, b), field="--from/--to",
+    check_parameter_range(key, min(a, b), max(a, b), field="--from/--to",
                           atmosphere=cm.spec.atmosphere.model)  # fmt: skip
-    if canonical(param) == "V" and min(a, b) <= 0:
+    if key == "V" and min(a, b) <= 0:
         raise InputError(f"--from/--to: V from {a:.6g} to {b:.6g} ft/s (expected airspeeds > 0)")
     speed = _start_speed(param, a, speed)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
-                          atmosphere=cm.spec.atmosphere.model)  # fmt: skip
+                          spec=cm.spec)  # fmt: skip
     lo, hi = min(a, b), max(a, b)
     direction = 1 if b > a else -1
     return continue_trim(

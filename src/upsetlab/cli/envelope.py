@@ -70,9 +70,8 @@ def register(app: typer.Typer) -> None:
         """Maneuverability envelope in a plane of two set points: where trims exist, lie within
         effector limits and are stabilizable (or, with --stability open-loop, open-loop
         stable); boundaries by two-parameter continuation."""
-        from upsetlab.bifurcation.envelope import envelope, start_value
-
         from upsetlab.analysis.variables import canonical
+        from upsetlab.bifurcation.envelope import envelope, start_value
         from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
 
         output_path(plot, "--plot", PLOT_SUFFIXES)
@@ -80,10 +79,22 @@ def register(app: typer.Typer) -> None:
             nxg, nyg = (int(v) for v in grid.lower().split("x"))
         except ValueError:
             raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
+        if nxg < 3 or nyg < 3 or nxg * nyg > 40000:
+            raise InputError(f"--grid: {grid!r} (expected NXxNY with NX, NY >= 3 and NX*NY <= "
+                             "40000)")  # fmt: skip
+        axes = []
+        for opt, name in (("--x", x), ("--y", y)):
+            try:
+                axes.append(canonical(name))
+            except InputError:
+                raise InputError(
+                    f"{opt}: {name!r} is not a set point (expected a regulated "
+                    "variable: V, gamma, psi_dot, beta, phi, ...)"
+                ) from None
         cm, params = model_and_params(model, stuck, set_)
         eu = {e.name: e.unit for e in cm.spec.effectors}
-        xr = _pair(x_range, "--x-range", quantity, parameter_dimension(canonical(x), eu))
-        yr = _pair(y_range, "--y-range", quantity, parameter_dimension(canonical(y), eu))
+        xr = _pair(x_range, "--x-range", quantity, parameter_dimension(axes[0], eu))
+        yr = _pair(y_range, "--y-range", quantity, parameter_dimension(axes[1], eu))
         for name, (lo, hi), opt in ((x, xr, "--x-range"), (y, yr, "--y-range")):
             if canonical(name) == "V" and not 0.0 < lo < hi <= MAX_AIRSPEED:
                 raise InputError(f"{opt}: V from {lo:.6g} to {hi:.6g} ft/s (expected airspeeds "
@@ -92,7 +103,7 @@ def register(app: typer.Typer) -> None:
         if regulate.strip() or speed is not None:
             motion = build_motion(
                 speed or repr(start_value("V", xr)), "0", None, None, None, None,
-                regulate, "beta",
+                regulate, "beta", spec=cm.spec,
             )  # fmt: skip
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn

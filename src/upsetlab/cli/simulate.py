@@ -40,10 +40,9 @@ def simulate(
     """Simulate a model open loop from an initial state with constant commands."""
     from upsetlab.catalog import load_spec
     from upsetlab.model.compiled import compile_model
+    from upsetlab.model.inputs import FLIGHT_DIMENSIONS, parameter_dimension
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
-
-    from upsetlab.model.inputs import FLIGHT_DIMENSIONS, parameter_dimension
 
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")

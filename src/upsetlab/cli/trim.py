@@ -42,7 +42,7 @@ def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, r
         raise InputError(f"--method: {method!r} is unknown (expected newton or ipopt)")
     cm, params = model_and_params(model, stuck, set_)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
-                          coordination, atmosphere=cm.spec.atmosphere.model)  # fmt: skip
+                          coordination, spec=cm.spec)  # fmt: skip
     return trim(cm, motion, method=method, params=params)
 
 
@@ -116,6 +116,9 @@ def register(app: typer.Typer) -> None:
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
+        for i, o in enumerate(outs or []):
+            if o in outs[:i]:  # type: ignore[index]
+                raise InputError(f"--outputs: {o!r} is given twice (expected each output once)")
         lin = res.linearize(outputs=outs)
         if save is not None:
             lpv_family(res.model, [res], outputs=outs).save(save)

@@ -45,6 +45,20 @@ def _prepare_options(
     return opts
 
 
+def _check_stability_shape(stability: Any, y0: np.ndarray, mu0: float, args, n: int) -> None:
+    """A stability callable returns a square k x k matrix, k <= n (checked numerically at the
+    start guess; a callable that only takes CasADi symbols is checked by its traced size)."""
+    try:
+        A0 = np.asarray(stability(y0, mu0, *args), dtype=float)
+    except Exception:  # noqa: BLE001 - symbolic-only callables: the traced size is checked
+        return
+    if A0.ndim != 2 or A0.shape[0] != A0.shape[1] or not 1 <= A0.shape[0] <= n:
+        raise InputError(
+            f"stability: the callable returns shape {list(A0.shape)} (expected a square k x k "
+            f"matrix with 1 <= k <= n = {n})"
+        )
+
+
 def _problem(fun: Any, n: int, args: Sequence[Any], stability: Any) -> ContinuationProblem:
     if isinstance(fun, ContinuationProblem):
         return fun
@@ -118,6 +132,8 @@ def continuation(
     problem = _problem(fun, y0.size, args, stability)
     if problem.n != y0.size:
         raise InputError(f"y0 has {y0.size} values, the problem has n={problem.n} unknowns")
+    if callable(stability):
+        _check_stability_shape(stability, y0, mu0, args, problem.n)
     z_guess = np.concatenate([y0, [mu0]])
     wz = make_weights(problem, z_guess, opts)
     tracker = Tracker(

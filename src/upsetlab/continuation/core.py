@@ -25,7 +25,13 @@ def make_weights(
     if isinstance(opts.scale, str) or opts.scale is None:
         sy = np.maximum(np.abs(z0[:n]), 1.0)
     else:
-        sy = np.broadcast_to(np.asarray(opts.scale, dtype=float), (n,)).copy()
+        try:
+            sy = np.broadcast_to(np.asarray(opts.scale, dtype=float), (n,)).copy()
+        except (TypeError, ValueError):
+            from ..errors import InputError
+
+            raise InputError(f"options.scale={opts.scale!r}: expected 'auto', one positive "
+                             f"scale or {n} (one per unknown)") from None  # fmt: skip
         if np.any(~np.isfinite(sy)) or np.any(sy <= 0):
             from ..errors import InputError
 

@@ -143,14 +143,17 @@ class System:
         changed: dict[str, float] = {}
         for name, value in {**(overrides or {}), **kw}.items():
             if name not in self.index_p:
+                from upsetlab.model.inputs import compact_names
+
                 raise InputError(
-                    f"parameter {name!r} is not a parameter of this model "
-                    f"(parameters: {', '.join(self.params)})"
+                    f"params: {name!r} is not a parameter of this model "
+                    f"(expected one of {compact_names(self.params)})"
                 )
             if isinstance(value, str | bytes | bool):
                 raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
             p[self.index_p[name]] = changed[name] = float(value)
-        check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)))
+        check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)),
+                         steady=self.steady)  # fmt: skip
         return p
 
     def vector(self, kind: str, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:

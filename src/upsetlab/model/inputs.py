@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 import os
 import stat
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -399,7 +399,12 @@ def _domain(name: str, atmosphere: str | None = None) -> tuple[float, float, boo
 
 
 def check_parameter(
-    name: str, value: Any, *, field: str | None = None, atmosphere: str | None = None
+    name: str,
+    value: Any,
+    *,
+    field: str | None = None,
+    atmosphere: str | None = None,
+    steady: bool = False,
 ) -> float:
     """A parameter value inside its physical domain (mass > 0, altitude in the atmosphere, ...).
 
@@ -413,6 +418,8 @@ def check_parameter(
         raise InputError(f"{where}: {value!r} is not a number (expected a finite real number)")
     v = float(value)
     lo, hi, lo_open, hi_open, what = _domain(name, atmosphere)
+    if name == "g" and steady:  # a steady flight needs weight to balance
+        lo_open, what = True, "a gravitational acceleration > 0 ft/s^2 for a steady motion"
     if not math.isfinite(v):
         raise InputError(f"{where}: {value!r} is not finite (expected {what})")
     below = v <= lo if lo_open else v < lo
@@ -425,8 +432,13 @@ def check_parameter(
 def check_parameter_range(
     name: str, low: float, high: float, *, field: str = "mu_range", atmosphere: str | None = None
 ) -> None:
-    """Refuse a continuation range that leaves the parameter's physical domain."""
+    """Refuse a continuation range that leaves the parameter's physical domain.
+
+    Continuation follows steady motions, so ``g`` must stay > 0 there.
+    """
     lo_d, hi_d, lo_open, hi_open, what = _domain(name, atmosphere)
+    if name == "g":
+        lo_open, what = True, "a gravitational acceleration > 0 ft/s^2 for a steady motion"
     for end in (low, high):
         below = end <= lo_d if lo_open else end < lo_d
         above = end >= hi_d if hi_open else end > hi_d
@@ -468,11 +480,14 @@ def check_parameters(
     *,
     field: str = "params",
     atmosphere: str | None = None,
+    steady: bool = False,
 ) -> None:
     """Check changed parameter values against their domains and, when an inertia value changed
-    and ``current`` holds all six, the tensor as a whole."""
+    and ``current`` holds all six, the tensor as a whole. ``steady``: the values are for a
+    steady motion (trim, continuation), where ``g`` must be > 0."""
     for name, value in changed.items():
-        check_parameter(name, value, field=f"{field} {name}", atmosphere=atmosphere)
+        check_parameter(name, value, field=f"{field} {name}", atmosphere=atmosphere,
+                        steady=steady)  # fmt: skip
     if current is not None and any(n in changed for n in _INERTIA):
         if all(n in current for n in _INERTIA):
             check_inertia(current, field=f"{field} inertia")
@@ -525,6 +540,51 @@ def _effector_dimension(unit: str) -> str:
     return {"angle": "angle", "force": "force"}.get(unit, "none")
 
 
+def compact_names(names: Sequence[str] | Mapping[str, object]) -> str:
+    """Names listed compactly: ``{aileron,rudder}.{stuck,position}``, ``scale_{CX,CY}``."""
+    names = list(names)
+    groups: dict[str, list[str]] = {}
+    order: list[str] = []
+    for n in names:
+        if "." in n:
+            base, attr = n.rsplit(".", 1)
+            key = f".{attr}"
+            part = base
+        elif n.startswith("scale_"):
+            key, part = "scale_", n[len("scale_") :]
+        else:
+            key, part = "", n
+        if key not in groups:
+            groups[key] = []
+            order.append(key)
+        groups[key].append(part)
+    # merge attribute groups over the same bases: {a,b}.{x,y}
+    merged: dict[tuple[str, ...], list[str]] = {}
+    out: list[str] = []
+    for key in order:
+        parts = groups[key]
+        if key == "":
+            out.extend(parts)
+        elif key == "scale_":
+            out.append("scale_{" + ",".join(parts) + "}" if len(parts) > 1 else "scale_" + parts[0])
+        else:
+            bases = tuple(parts)
+            if bases not in merged:
+                merged[bases] = []
+                out.append(f"<{len(merged) - 1}>")
+            merged[bases].append(key[1:])
+    text = []
+    for item in out:
+        if item.startswith("<") and item.endswith(">"):
+            bases, attrs = list(merged.items())[int(item[1:-1])]
+            b = "{" + ",".join(bases) + "}" if len(bases) > 1 else bases[0]
+            a = "{" + ",".join(attrs) + "}" if len(attrs) > 1 else attrs[0]
+            text.append(f"{b}.{a}")
+        else:
+            text.append(item)
+    return ", ".join(text)
+
+
 __all__ = [
     "ALTITUDE_RANGE_FT",
     "ATMOSPHERE_RANGE_FT",
@@ -543,6 +603,7 @@ __all__ = [
     "check_parameter_range",
     "check_parameters",
     "check_real",
+    "compact_names",
     "load_yaml",
     "load_yaml_file",
     "parameter_dimension",

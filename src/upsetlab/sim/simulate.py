@@ -305,7 +305,8 @@ def simulate(
     else:
         x0 = np.asarray(initial, dtype=float).ravel()
         if x0.size != sysm.nx:
-            raise InputError(f"initial: {x0.size} values given, the model has {sysm.nx} states")
+            raise InputError(f"initial: {x0.size} values given (expected {sysm.nx}, one per "
+                             f"state: {', '.join(sysm.states)})")  # fmt: skip
     if not np.all(np.isfinite(x0)):
         raise InputError("initial: state has non-finite values")
     p = sysm.param_vector(params)
@@ -313,7 +314,8 @@ def simulate(
     def u_at(t: np.ndarray) -> np.ndarray:
         if not samplers:
             return np.zeros((0, t.size))
-        return np.stack([_sample(n, s, t) for n, s in zip(model.controls, samplers)], axis=0)
+        pairs = zip(model.controls, samplers, strict=True)
+        return np.stack([_sample(n, s, t) for n, s in pairs], axis=0)
 
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
@@ -457,8 +459,10 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
             k = 180.0 / math.pi if e.unit == "angle" else 1.0
             unit = " deg" if e.unit == "angle" else (" lbf" if e.unit == "force" else "")
             val = lo * k if lo < e.min - 1e-9 * span else hi * k
-            out.append(f"controls.{n}: command {val:.6g}{unit} is beyond the effector limits "
-                       f"[{e.min * k:.6g}, {e.max * k:.6g}]{unit}; it was clamped to the limit")  # fmt: skip
+            out.append(
+                f"controls.{n}: command {val:.6g}{unit} is beyond the effector limits "
+                f"[{e.min * k:.6g}, {e.max * k:.6g}]{unit}; it was clamped to the limit"
+            )
     ih = model.sim.index_x["h"]
     atm = model.spec.atmosphere.model
     rng = ATMOSPHERE_RANGE_FT.get(atm)
