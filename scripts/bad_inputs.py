@@ -453,7 +453,7 @@ def cases(d: Path) -> list[dict]:
         ("nan", ""),
         ("5 deg deg", ""),
     ]:
-        api(f"api.units.{t}{k}", U.format(t=t, k=k), hint="q")
+        api(f"api.units.{t}{k}", U.format(t=t, k=k), hint="expected" if "bogus" in k else "q")
     return C
 
 
@@ -526,6 +526,8 @@ def _run_case(case: dict, ns: dict) -> dict:
             cls = _message_class(lines, case["hint"])
             if case["expect"] == "ok":
                 cls = "misleading"
+        elif rc == 1 and not lines and uw:
+            cls = "flagged"  # a run that failed (non-finite) with its warning lines, exit 1
         elif rc == 1 and "NOT converged" in out.getvalue():
             cls = "flagged"  # an honest failed trim: printed with its reason, exit code 1
         else:

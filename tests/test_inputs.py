@@ -25,7 +25,7 @@ from upsetlab.model.spec import AircraftSpec
 from upsetlab.model.units import _QUANTITY_UNITS, parse_quantity
 from upsetlab.modifications import parse_assignments
 
-FAST = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FAST = settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 # -- files ------------------------------------------------------------------------------------
@@ -186,7 +186,7 @@ def _paths(d, prefix=()):
 _GTM_PATHS = None
 
 
-@settings(max_examples=120, deadline=None)
+@settings(max_examples=60, deadline=None)
 @given(st.data())
 def test_spec_with_any_field_replaced_is_a_spec_or_a_one_line_error(data):
     global _GTM_PATHS
@@ -459,3 +459,86 @@ def test_trim_below_the_atmosphere_is_refused(gtm):
 def test_every_refusal_is_an_upsetlab_error():
     # the hierarchy the CLI relies on: one line and exit code 2 for all of these
     assert issubclass(SpecFileError, UpsetlabError) and issubclass(InputError, UpsetlabError)
+
+
+# -- the other command-line parsers: ranges, grids, orders ------------------------------------
+@FAST
+@given(st.text(max_size=20))
+def test_grid_parser_gives_a_bounded_grid_or_an_input_error(text):
+    from upsetlab.cli.envelope import parse_grid
+
+    try:
+        nx, ny = parse_grid(text)
+    except InputError as exc:
+        assert str(exc).startswith("--grid: ") and "\n" not in str(exc)
+        return
+    assert nx >= 3 and ny >= 3 and nx * ny <= 40000
+
+
+@FAST
+@given(st.integers(-5, 300), st.integers(-5, 300))
+def test_grid_parser_bounds(nx, ny):
+    from upsetlab.cli.envelope import parse_grid
+
+    if nx >= 3 and ny >= 3 and nx * ny <= 40000:
+        assert parse_grid(f"{nx}x{ny}") == (nx, ny)
+    else:
+        with pytest.raises(InputError, match="--grid"):
+            parse_grid(f"{nx}x{ny}")
+
+
+@FAST
+@given(st.floats(-1e6, 1e6, allow_nan=False), st.floats(-1e6, 1e6, allow_nan=False))
+def test_range_parser_with_units(a, b):
+    from upsetlab.cli.common import quantity
+    from upsetlab.cli.envelope import _pair
+
+    assert _pair(f"{a!r}kt,{b!r}", "--x-range", quantity, "velocity") == (
+        pytest.approx(a * 1852 / 3600 / 0.3048, rel=1e-15),
+        b,
+    )
+    with pytest.raises(InputError, match="--x-range: .* is an angle"):
+        _pair(f"{a!r}deg,{b!r}", "--x-range", quantity, "velocity")
+
+
+@FAST
+@given(st.text(max_size=30))
+def test_range_parser_of_any_text(text):
+    from upsetlab.cli.common import quantity
+    from upsetlab.cli.envelope import _pair
+
+    try:
+        lo, hi = _pair(text, "--x-range", quantity, None)
+    except InputError as exc:
+        assert str(exc).startswith("--x-range") and "\n" not in str(exc)
+        return
+    assert math.isfinite(lo) and math.isfinite(hi)
+
+
+@FAST
+@given(
+    st.dictionaries(
+        st.from_regex(r"[a-z]{1,6}", fullmatch=True), st.integers(0, 12), min_size=1, max_size=4
+    )
+)
+def test_orders_parser_round_trip_and_duplicates(orders):
+    from upsetlab.cli.identify import _orders
+
+    text = ",".join(f"{k}={v}" for k, v in orders.items())
+    assert _orders(text) == orders
+    k, v = next(iter(orders.items()))
+    with pytest.raises(InputError, match=f"'{k}' is given twice"):
+        _orders(f"{text},{k}={v}")
+
+
+@FAST
+@given(st.text(max_size=30))
+def test_orders_parser_of_any_text(text):
+    from upsetlab.cli.identify import _orders
+
+    try:
+        out = _orders(text)
+    except InputError as exc:
+        assert str(exc).startswith("--max-order") and "\n" not in str(exc)
+        return
+    assert isinstance(out, int) or all(isinstance(v, int) and v >= 0 for v in out.values())

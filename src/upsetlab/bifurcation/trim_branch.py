@@ -306,10 +306,12 @@ def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: s
         if parameter == "altitude":
             return "param", parameter, float(motion.altitude)
         return "param", parameter, float(eq.p[s.index_p[parameter]])
+    from upsetlab.model.inputs import compact_names
+
     raise InputError(
         f"parameter: {parameter!r} is neither a regulated variable of the motion "
         f"({', '.join(eq.regulated)}), an effector held by the motion, nor a model parameter "
-        f"({', '.join(s.params)})"
+        f"({compact_names(s.params)})"
     )
 
 

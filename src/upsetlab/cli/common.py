@@ -90,7 +90,13 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
             if not item:
                 continue
             name = item.split("=", 1)[0].strip()
-            key = canonical(name)
+            try:
+                key = canonical(name)
+            except InputError:
+                raise InputError(
+                    f"--regulate: {name!r} is not a variable (expected e.g. V, gamma, psi_dot, "
+                    "beta, phi, p, q, r, n_y, climb_rate, alpha, theta)"
+                ) from None
             if key in reg:
                 raise InputError(f"--regulate: {name!r} is given twice (expected each once)")
             if "=" in item:
@@ -123,14 +129,31 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
 
 
 def model_and_params(model: str, stuck: str, set_: str):
-    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values.
+    """The compiled model with ``--stuck`` and ``--set`` applied, and the parameter values."""
+    spec, params = spec_and_params(model, stuck, set_)
+    return compile_spec(model, spec, stuck, set_), params
+
+
+def compile_spec(model: str, spec, stuck: str, set_: str):
+    """The compiled model of ``spec`` (an unmodified named model comes from the catalog's
+    cache, compiled once per process)."""
+    from upsetlab.catalog import entries, load_model
+    from upsetlab.model.compiled import compile_model
+
+    if not stuck.strip() and not set_.strip() and model in {e.name for e in entries()}:
+        return load_model(model)
+    return compile_model(spec)
+
+
+def spec_and_params(model: str, stuck: str, set_: str):
+    """The spec with ``--stuck`` and ``--set`` applied, and the parameter values (validated,
+    not compiled: check the other options before the expensive step).
 
     ``--stuck`` positions are parsed in the effector's unit and must lie within its limits;
     ``--set`` names must be parameters of the model (or ``xcg``, ``weight``), in their
     dimension and physical domain (see :func:`upsetlab.modifications.apply_modifications`).
     """
     from upsetlab.catalog import load_spec
-    from upsetlab.model.compiled import compile_model
     from upsetlab.modifications import apply_modifications, parse_assignments
 
     spec = load_spec(model)
@@ -144,8 +167,7 @@ def model_and_params(model: str, stuck: str, set_: str):
                 f"--stuck {name}: position {pos:.6g}{unit} is beyond the effector's limits "
                 f"[{e.min:.6g}, {e.max:.6g}]{unit}"
             )
-    spec, params = apply_modifications(spec, stuck, set_)
-    return compile_model(spec), params
+    return apply_modifications(spec, stuck, set_)
 
 
 def output_path(path, field: str, suffixes) -> None:

@@ -25,10 +25,11 @@ from upsetlab.cli.common import (
     TurnRate,
     build_motion,
     check_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
     output_path,
     quantity,
+    spec_and_params,
 )
 from upsetlab.errors import InputError
 from upsetlab.viz.report import print_branch
@@ -69,8 +70,8 @@ def run_continuation(
 
     if from_ is None or to is None:
         raise InputError("--from and --to: both ends of the parameter range are required")
-    cm, params = model_and_params(model, stuck, set_)
-    eu = {e.name: e.unit for e in cm.spec.effectors}
+    spec, params = spec_and_params(model, stuck, set_)
+    eu = {e.name: e.unit for e in spec.effectors}
     try:
         key = canonical(param)
     except InputError:
@@ -82,12 +83,13 @@ def run_continuation(
     if a == b:
         raise InputError(f"--from/--to: the range [{a}, {b}] is empty (expected from != to)")
     check_parameter_range(key, min(a, b), max(a, b), field="--from/--to",
-                          atmosphere=cm.spec.atmosphere.model)  # fmt: skip
+                          atmosphere=spec.atmosphere.model)  # fmt: skip
     if key == "V" and min(a, b) <= 0:
         raise InputError(f"--from/--to: V from {a:.6g} to {b:.6g} ft/s (expected airspeeds > 0)")
     speed = _start_speed(param, a, speed)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
-                          spec=cm.spec)  # fmt: skip
+                          spec=spec)  # fmt: skip
+    cm = compile_spec(model, spec, stuck, set_)
     lo, hi = min(a, b), max(a, b)
     direction = 1 if b > a else -1
     return continue_trim(

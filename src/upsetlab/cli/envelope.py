@@ -21,10 +21,11 @@ from upsetlab.cli.common import (
     SetOpt,
     Stuck,
     build_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
     output_path,
     quantity,
+    spec_and_params,
 )
 from upsetlab.errors import InputError
 
@@ -75,13 +76,7 @@ def register(app: typer.Typer) -> None:
         from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
 
         output_path(plot, "--plot", PLOT_SUFFIXES)
-        try:
-            nxg, nyg = (int(v) for v in grid.lower().split("x"))
-        except ValueError:
-            raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
-        if nxg < 3 or nyg < 3 or nxg * nyg > 40000:
-            raise InputError(f"--grid: {grid!r} (expected NXxNY with NX, NY >= 3 and NX*NY <= "
-                             "40000)")  # fmt: skip
+        nxg, nyg = parse_grid(grid)
         axes = []
         for opt, name in (("--x", x), ("--y", y)):
             try:
@@ -91,8 +86,8 @@ def register(app: typer.Typer) -> None:
                     f"{opt}: {name!r} is not a set point (expected a regulated "
                     "variable: V, gamma, psi_dot, beta, phi, ...)"
                 ) from None
-        cm, params = model_and_params(model, stuck, set_)
-        eu = {e.name: e.unit for e in cm.spec.effectors}
+        spec, params = spec_and_params(model, stuck, set_)
+        eu = {e.name: e.unit for e in spec.effectors}
         xr = _pair(x_range, "--x-range", quantity, parameter_dimension(axes[0], eu))
         yr = _pair(y_range, "--y-range", quantity, parameter_dimension(axes[1], eu))
         for name, (lo, hi), opt in ((x, xr, "--x-range"), (y, yr, "--y-range")):
@@ -103,8 +98,9 @@ def register(app: typer.Typer) -> None:
         if regulate.strip() or speed is not None:
             motion = build_motion(
                 speed or repr(start_value("V", xr)), "0", None, None, None, None,
-                regulate, "beta", spec=cm.spec,
+                regulate, "beta", spec=spec,
             )  # fmt: skip
+        cm = compile_spec(model, spec, stuck, set_)
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -132,6 +128,17 @@ def register(app: typer.Typer) -> None:
             echo_json(env.to_dict(), indent=None)
             return
         _print(env, plot)
+
+
+def parse_grid(text: str) -> tuple[int, int]:
+    """``"21x15"`` -> (21, 15); at least 3x3 and at most 40000 nodes."""
+    parts = text.strip().lower().split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() and p.strip().isascii() for p in parts):
+        raise InputError(f"--grid: {text!r} is not NXxNY (expected e.g. 21x15)")
+    nx, ny = (int(p) for p in parts)
+    if nx < 3 or ny < 3 or nx * ny > 40000:
+        raise InputError(f"--grid: {text!r} (expected NXxNY with NX, NY >= 3 and NX*NY <= 40000)")
+    return nx, ny
 
 
 def _pair(

@@ -27,9 +27,10 @@ from upsetlab.cli.common import (
     Stuck,
     TurnRate,
     build_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
     output_path,
+    spec_and_params,
 )
 from upsetlab.errors import InputError
 
@@ -40,9 +41,10 @@ def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, r
 
     if method not in ("newton", "ipopt"):
         raise InputError(f"--method: {method!r} is unknown (expected newton or ipopt)")
-    cm, params = model_and_params(model, stuck, set_)
+    spec, params = spec_and_params(model, stuck, set_)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
-                          coordination, spec=cm.spec)  # fmt: skip
+                          coordination, spec=spec)  # fmt: skip
+    cm = compile_spec(model, spec, stuck, set_)
     return trim(cm, motion, method=method, params=params)
 
 

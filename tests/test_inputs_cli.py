@@ -1,0 +1,127 @@
+"""Bad input through the command line: one line naming the option and the value, exit code 2.
+
+A representative subset of ``scripts/bad_inputs.py`` (which runs a few hundred cases, forked
+with a timeout and a memory limit): every class of bad input the campaign found once gave a
+traceback, a hang, a silently wrong result or a misleading message.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+
+import pytest
+
+from upsetlab.cli import main
+
+
+def run(capsys, *args):
+    code = 0
+    try:
+        main(list(args))
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else 1
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def refused(capsys, *args, match: tuple[str, ...]):
+    code, _, err = run(capsys, *args)
+    lines = [ln for ln in err.splitlines() if ln.strip() and not ln.startswith("warning:")]
+    assert code == 2, err
+    assert len(lines) == 1 and lines[0].startswith("error: "), err
+    for m in match:
+        assert m in lines[0], lines[0]
+    return lines[0]
+
+
+TRIM = ("trim", "gtm")
+SIM = ("simulate", "gtm", "--initial", "V=100,alpha=0.05,theta=0.05,h=1000", "--duration", "1")
+
+
+@pytest.mark.parametrize("args, match", [
+    # quantities of the wrong dimension (once taken as a number of internal units)
+    ((*TRIM, "--speed", "5deg"), ("--speed", "'5deg'", "an angle", "expected a speed")),
+    ((*TRIM, "--speed", "100", "--altitude", "3rad"), ("--altitude", "'3rad'", "a length")),
+    ((*TRIM, "--speed", "100", "--turn-rate", "5deg"), ("--turn-rate", "an angular rate")),
+    ((*TRIM, "--speed", "100", "--gamma", "100ft"), ("--gamma", "'100ft'", "an angle")),
+    # physically impossible values (once accepted, trimmed at 9x sea-level density, ...)
+    ((*TRIM, "--speed", "100", "--altitude", "-1e5"), ("--altitude", "-100000", "atmosphere")),
+    ((*TRIM, "--speed", "-100"), ("--speed", "-100", "expected")),
+    ((*TRIM, "--speed", "100", "--gamma", "2"), ("--gamma", "2", "90 deg")),
+    ((*TRIM, "--speed", "100", "--set", "mass=-1"), ("--set mass", "-1", "a mass > 0")),
+    ((*TRIM, "--speed", "100", "--set", "Ixx=-5"), ("--set Ixx", "-5", "inertia > 0")),
+    ((*TRIM, "--speed", "100", "--set", "weight=0"), ("--set weight", "0", "a weight > 0")),
+    ((*TRIM, "--speed", "100", "--set", "Izz=20"), ("--set inertia", "triangle")),
+    ((*TRIM, "--speed", "100", "--set", "g=0"), ("g", "> 0", "steady")),
+    # duplicates and unknown names (once: the last one won / a KeyError)
+    ((*TRIM, "--speed", "100", "--set", "mass=1,mass=2"), ("--set", "'mass' is given twice")),
+    ((*TRIM, "--speed", "100", "--set", "foo=1"), ("--set", "'foo' is unknown", "mass, Ixx")),
+    ((*TRIM, "--speed", "100", "--stuck", "aileron=1deg,aileron=2deg"), ("'aileron'", "twice")),
+    ((*TRIM, "--regulate", "V=100,V=200"), ("--regulate", "'V' is given twice")),
+    (("simulate", "gtm", "--initial", "V=100,V=200"), ("--initial", "'V' is given twice")),
+    (("simulate", "gtm", "--initial", "V=5deg"), ("--initial V", "'5deg'", "a speed")),
+    (("simulate", "gtm", "--initial", "foo=1"), ("--initial", "'foo' is unknown", "alpha")),
+    ((*SIM, "--controls", "elevator=5ft"), ("--controls elevator", "'5ft'", "an angle")),
+    # a simulation without a velocity (once: V = 0, non-finite, exit 0)
+    (("simulate", "gtm", "--duration", "1"), ("initial: no velocity given", "V=0 explicitly")),
+    # resource requests (once: ran for ever or asked for 74 GiB)
+    ((*SIM[:-2], "--duration", "1e9"), ("duration/dt", "samples", "at most")),
+    ((*SIM[:-2], "--duration", "10", "--dt", "1e-9"), ("duration/dt", "at most")),
+    (("envelope", "gtm", "--grid", "1000000x1000000"), ("--grid", "NX*NY <= 40000")),
+    # continuation ranges outside the physical domain (once: mass through zero)
+    (("continue", "gtm", "--param", "mass", "--from", "1", "--to", "-1", "--speed", "100"),
+     ("mass from -1 to 1", "physical domain", "a mass > 0")),
+    (("continue", "gtm", "--param", "V", "--from", "5deg", "--to", "60"),
+     ("--from", "'5deg'", "a speed")),
+])  # fmt: skip
+def test_bad_option_is_one_line_naming_option_value_and_expectation(capsys, args, match):
+    refused(capsys, *args, match=match)
+
+
+def test_output_paths_are_checked_before_the_work(capsys, tmp_path):
+    refused(capsys, *SIM, "--csv", str(tmp_path / "no" / "x.csv"),
+            match=("--csv", "does not exist"))  # fmt: skip
+    refused(capsys, *SIM, "--csv", str(tmp_path / "x.xlsx"), match=("--csv", "'.xlsx'", ".csv"))
+    refused(capsys, "linearize", "gtm", "--speed", "100", "--save", str(tmp_path / "a.txt"),
+            match=("--save", ".npz"))  # fmt: skip
+    refused(capsys, "continue", "gtm", "--param", "V", "--from", "100", "--to", "60", "--plot",
+            str(tmp_path / "p.docx"), match=("--plot", ".png"))  # fmt: skip
+    assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("kind", ["fifo", "dev_zero", "directory", "alias_bomb", "deep"])
+def test_spec_files_that_used_to_hang_or_blow_up(capsys, tmp_path, kind):
+    if kind == "fifo":
+        path = tmp_path / "m.yaml"
+        os.mkfifo(path)
+        want = "FIFO"
+    elif kind == "dev_zero":
+        path, want = "/dev/zero", "device"
+    elif kind == "directory":
+        path, want = tmp_path, "directory"
+    elif kind == "alias_bomb":
+        path = tmp_path / "m.yaml"
+        lines = ["a0: &a0 [x, x, x, x, x, x, x, x, x, x]"]
+        lines += [f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 10) + "]" for i in range(1, 10)]
+        path.write_text("\n".join(lines))
+        want = "aliases expand"
+    else:
+        path = tmp_path / "m.yaml"
+        path.write_text("schema: upsetlab.aircraft/1\nname: x\nmass: " + "[" * 5000 + "]" * 5000)
+        want = "nesting deeper"
+    refused(capsys, "models", "show", str(path), match=(str(path), want))
+
+
+def test_commands_beyond_limits_are_flagged_in_text_and_json(capsys):
+    code, out, err = run(capsys, *SIM[:-1], "0.1", "--controls", "elevator=25deg", "--json")
+    assert code == 0
+    assert "warning: controls.elevator: command 25 deg is beyond the effector limits" in err
+    data = json.loads(out)
+    assert any("controls.elevator" in w for w in data["warnings"])
+
+
+def test_a_run_that_goes_non_finite_does_not_exit_0(capsys):
+    code, _, err = run(capsys, "simulate", "gtm", "--initial", "V=0,h=1000", "--duration", "1")
+    assert code == 1
+    assert "warning: simulation: non-finite state" in err
