@@ -352,6 +352,69 @@ def cases(d: Path) -> list[dict]:
     cli("identify.candidates", ["identify", str(wide), "--target", "z", "--inputs",
                                 ",".join(names), "--max-order", "12"],
         hint="candidate")  # fmt: skip
+    # -- more careless input ------------------------------------------------------------------
+    cli("misc.model_empty", ["models", "show", ""], hint="model")
+    cli("misc.speed_spaces", [*trim, "--speed", "   "], hint="--speed")
+    cli("misc.speed_long", [*trim, "--speed", "1" * 100000], hint="--speed")
+    cli("misc.set_commas", [*trim, "--speed", "100", "--set", ",,,"], "ok")
+    cli("misc.set_eq", [*trim, "--speed", "100", "--set", "=,="], hint="--set")
+    cli("misc.set_scale_nan", [*trim, "--speed", "100", "--set", "scale_CX=nan"], hint="scale_CX")
+    cli("misc.set_mass_tiny", [*trim, "--speed", "100", "--set", "mass=1e-300"], hint="mass")
+    cli("misc.set_mass_weight", [*trim, "--speed", "100", "--set", "mass=5,weight=100"],
+        hint="weight")  # fmt: skip
+    cli("misc.set_unicode", [*trim, "--speed", "100", "--set", "mäss=1"], hint="--set")
+    cli("misc.initial_huge_alpha", ["simulate", "gtm", "--initial", "V=100,alpha=1e308",
+                                    "--duration", "1"], "flag", "alpha")  # fmt: skip
+    cli("misc.sim_dt_large", ["simulate", "gtm", "--initial", "V=100,h=1000", "--dt", "5",
+                              "--duration", "10"], "flag", "")  # fmt: skip
+    cli("misc.sim_duration_tiny", [*sim, "--duration", "1e-300"], hint="dt")
+    cli("misc.sim_json_nonfinite", ["simulate", "gtm", "--initial", "V=0,h=1000",
+                                    "--duration", "1", "--json"], "flag", "")  # fmt: skip
+    cli("misc.continue_tiny_range", ["continue", "gtm", "--param", "V", "--from", "100",
+                                     "--to", "100.0000001"], "ok")  # fmt: skip
+    cli("misc.continue_huge_xcg", ["continue", "gtm", "--param", "x_cg", "--from", "-1e9",
+                                   "--to", "1e9", "--speed", "100"], "flag", "x_cg")  # fmt: skip
+    cli(
+        "misc.envelope_psidot",
+        [
+            "envelope",
+            "gtm",
+            "--method",
+            "grid",
+            "--grid",
+            "3x3",
+            "--y",
+            "psi_dot",
+            "--y-range",
+            "-50,50",
+        ],
+        "ok",
+    )  # an honest empty envelope
+    cli("misc.demo_out_file", ["demo", "--out", str(d / "data.csv")], hint="--out")
+    cli("misc.demo_out_missing", ["demo", "--out", str(d / "no" / "deeper")], hint="--out")
+    bad_csvs = {
+        "nonnumeric": "alpha,CZ\na,b\nc,d\n",
+        "dupheader": "alpha,alpha,CZ\n1,2,3\n4,5,6\n",
+        "onerow": "alpha,CZ\n0.1,0.2\n",
+        "nan": "alpha,CZ\nnan,nan\nnan,nan\n",
+        "ragged": "alpha,CZ\n1,2,3,4\n5\n",
+        "headeronly": "alpha,CZ\n",
+    }
+    for name, text in bad_csvs.items():
+        f = d / f"{name}.csv"
+        f.write_text(text)
+        cli(f"misc.csv.{name}", ["identify", str(f), "--target", "CZ", "--inputs", "alpha",
+                                 "--max-order", "2"], hint="")  # fmt: skip
+    cli("misc.csv_weights_bogus", [*ident, "--max-order", "2", "--weights", "w"], hint="w")
+    many = d / "many_effectors.yaml"
+    base = yaml.safe_load((Path(__file__).resolve().parents[1] / "src/upsetlab/model/builtin"
+                           / "gtm.yaml").read_text()) if False else None  # fmt: skip
+    del base
+    many.write_text("schema: upsetlab.aircraft/1\nname: x\nitems: [" + "1," * 1_500_000 + "1]\n")
+    cli("misc.spec_many_nodes", ["models", "show", str(many)], hint="nodes")
+    jnan = d / "nan.json"
+    jnan.write_text('{"schema": "upsetlab.aircraft/1", "name": "x", "mass": {"mass": NaN}}')
+    cli("misc.json_nan", ["models", "show", str(jnan)], hint="mass")
     # -- API -----------------------------------------------------------------------------------
     S = "ul.simulate(cm, {'V': 100, 'alpha': 0.05, 'theta': 0.05, 'h': 1000}"
     api("api.sim.ok", S + ", duration=1)", "ok")

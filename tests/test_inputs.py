@@ -87,7 +87,9 @@ def test_nesting_at_the_limit_loads():
 def test_syntax_error_keeps_line_and_column(tmp_path):
     p = tmp_path / "bad.yaml"
     p.write_text("schema: upsetlab.aircraft/1\nname: [x\nmass: 2\n")
-    with pytest.raises(SpecFileError, match=r"line 3, column 5: expected ',' or ']'"):
+    with pytest.raises(
+        SpecFileError, match=r"line 3, column 5: (did not find )?expected ',' or ']'"
+    ):
         AircraftSpec.load(p)
 
 
@@ -542,3 +544,32 @@ def test_orders_parser_of_any_text(text):
         assert str(exc).startswith("--max-order") and "\n" not in str(exc)
         return
     assert isinstance(out, int) or all(isinstance(v, int) and v >= 0 for v in out.values())
+
+
+@pytest.mark.parametrize("loader", I._LOADERS, ids=lambda c: c.__name__)
+def test_every_loader_variant_is_hardened(loader, monkeypatch):
+    # libyaml's event parser when installed, PyYAML's otherwise: the same hooks on both
+    monkeypatch.setattr(I, "_Loader", loader)
+    with pytest.raises(SpecFileError, match="nesting deeper"):
+        I.load_yaml("[" * 500 + "]" * 500)
+    with pytest.raises(SpecFileError, match="appears twice"):
+        I.load_yaml("a: 1\na: 2\n")
+    with pytest.raises(SpecFileError, match="is refused"):
+        I.load_yaml("a: !!python/name:os.system\n")
+    monkeypatch.setattr(I, "MAX_YAML_NODES", 1000)  # the budget itself, on a small document
+    with pytest.raises(SpecFileError, match="more than 1000 values"):
+        I.load_yaml("[" + "1," * 1000 + "1]")
+    assert len(I.load_yaml("[" + "1," * 998 + "1]")) == 999
+    assert I.load_yaml("a: [1, 2.5, x]\nb: {c: null}\n") == {"a": [1, 2.5, "x"], "b": {"c": None}}
+
+
+def test_csv_with_a_repeated_header_or_ragged_rows_is_refused(tmp_path):
+    from upsetlab.ident.data import load_data
+
+    p = tmp_path / "d.csv"
+    p.write_text("alpha,alpha,CZ\n1,2,3\n")
+    with pytest.raises(InputError, match="column 'alpha' appears twice"):
+        load_data(p)
+    p.write_text("alpha,CZ\n1,2\n1,2,3,4\n")
+    with pytest.raises(InputError, match="line 3 has 4 fields \\(expected 2"):
+        load_data(p)

@@ -82,6 +82,8 @@ def load_spec(name_or_path: str | Path) -> AircraftSpec:
         When the name is neither a known model nor an existing file.
     """
     text = str(name_or_path)
+    if not text.strip():
+        raise InputError("model: the name is empty (expected a built-in model or a spec file)")
     for e in entries():
         if e.name == text:
             return e.loader()

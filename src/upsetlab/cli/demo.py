@@ -31,5 +31,7 @@ def register(app: typer.Typer) -> None:
         """The main job: the GTM in level flight from 100 ft/s down through stall and back
         (the paper's Figures 2 and 3), with special points, diagnosis and limits reached."""
         from upsetlab.bifurcation.demo import run_demo
+        from upsetlab.model.inputs import check_output_folder
 
+        check_output_folder(out, "--out")
         run_demo(model=model, out=out, json_out=json_out)

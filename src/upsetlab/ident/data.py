@@ -88,6 +88,8 @@ def load_data(path: str | Path, **read_csv_kwargs: Any) -> pd.DataFrame:
         raise InputError(str(exc)) from None
     if not text.strip():
         raise InputError(f"data file: {str(p)!r} is empty (expected a CSV file with a header row)")
+    if not read_csv_kwargs:  # the default format: one header row, commas
+        _check_csv_shape(text, p)
     try:
         df = pd.read_csv(io.StringIO(text), **read_csv_kwargs)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
@@ -95,6 +97,24 @@ def load_data(path: str | Path, **read_csv_kwargs: Any) -> pd.DataFrame:
         raise InputError(f"data file: {str(p)!r} cannot be read as CSV ({first})") from None
     df.columns = [str(c).strip() for c in df.columns]
     return df
+
+
+def _check_csv_shape(text: str, path: Path) -> None:
+    """Unique header names and the same number of fields on every row (pandas would rename a
+    repeated column and take extra fields as an index without a word)."""
+    import csv
+    import io
+
+    rows = csv.reader(io.StringIO(text))
+    header = [h.strip() for h in next(rows, [])]
+    for i, h in enumerate(header):
+        if h in header[:i]:
+            raise InputError(f"data file: {str(path)!r} column {h!r} appears twice in the header "
+                             "(expected unique column names)")  # fmt: skip
+    for line, row in enumerate(rows, start=2):
+        if row and len(row) != len(header):
+            raise InputError(f"data file: {str(path)!r} line {line} has {len(row)} fields "
+                             f"(expected {len(header)}, as in the header)")  # fmt: skip
 
 
 @dataclass(frozen=True)

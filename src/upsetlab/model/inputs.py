@@ -39,14 +39,17 @@ import yaml
 
 from upsetlab.errors import InputError, SpecFileError
 
-#: Largest spec or scenario file read (the shipped models are < 100 kB).
-MAX_SPEC_BYTES = 64 * 2**20
+#: Largest spec or scenario file read (the shipped models are < 100 kB, gtm-tables 2.2 MB).
+MAX_SPEC_BYTES = 32 * 2**20
 #: Largest data (CSV) file read.
 MAX_DATA_BYTES = 512 * 2**20
 #: Deepest nesting of YAML collections (specs nest < 15 levels; N-D tables one per axis).
 MAX_YAML_DEPTH = 100
 #: Nodes that aliases may add to a document when expanded (an alias bomb adds 10^9).
 MAX_ALIAS_NODES = 100_000
+#: Values (scalars and collections) of one document; the largest reference table model
+#: (gtm-tables, 2.2 MB of YAML) has 113,000.
+MAX_YAML_NODES = 1_000_000
 
 #: Altitude range (ft, geometric) of each atmosphere model of ``model/atmosphere.py``:
 #: ``us1976`` is defined from -5 km to 47 km; the Stevens & Lewis formula
@@ -153,12 +156,17 @@ def read_text(path: str | Path, *, what: str = "file", max_bytes: int = MAX_SPEC
     return text
 
 
-class _Loader(yaml.SafeLoader):
-    """Safe loader with a depth limit, an alias budget and duplicate keys refused."""
+class _Hardened:
+    """Safe loading with a depth limit, a node and alias budget, duplicate keys refused.
 
-    def __init__(self, stream: str) -> None:
-        super().__init__(stream)
+    Mixed into a loader whose composer is PyYAML's Python ``Composer`` (the hooks are on
+    ``compose_node``), over libyaml's C event parser when it is installed (about 5x faster than
+    the pure-Python scanner, so a file at the size limit parses in seconds) or PyYAML's.
+    """
+
+    def _init_budget(self) -> None:
         self._depth = 0
+        self._nodes = 0
         self._alias_nodes = 0
         self._sizes: dict[int, int] = {}
         self._open: set[str] = set()
@@ -182,7 +190,13 @@ class _Loader(yaml.SafeLoader):
                 )  # fmt: skip
             return node
         self._depth += 1
+        self._nodes += 1
         event = self.peek_event()
+        if self._nodes > MAX_YAML_NODES:
+            raise yaml.composer.ComposerError(
+                None, None, f"more than {MAX_YAML_NODES} values (expected a smaller document)",
+                event.start_mark,
+            )  # fmt: skip
         if self._depth > MAX_YAML_DEPTH:
             raise yaml.composer.ComposerError(
                 None, None, f"nesting deeper than {MAX_YAML_DEPTH} levels (expected a flatter "
@@ -247,15 +261,38 @@ class _Loader(yaml.SafeLoader):
             ) from None  # fmt: skip
 
 
-def _refuse_tag(loader: _Loader, node: yaml.Node) -> Any:
+def _refuse_tag(loader: Any, node: yaml.Node) -> Any:
     raise yaml.constructor.ConstructorError(
         None, None, f"tag {node.tag!r} is refused (a spec file is data: expected plain YAML "
         "without object-building or custom tags)", node.start_mark,
     )  # fmt: skip
 
 
-_Loader.add_constructor("tag:yaml.org,2002:int", _Loader.construct_yaml_int)
-_Loader.add_constructor(None, _refuse_tag)
+class _PyLoader(_Hardened, yaml.SafeLoader):
+    def __init__(self, stream: str) -> None:
+        yaml.SafeLoader.__init__(self, stream)
+        self._init_budget()
+
+
+_LOADERS: list[type] = [_PyLoader]
+if getattr(yaml, "__with_libyaml__", False):
+    from yaml._yaml import CParser
+
+    class _CLoader(_Hardened, yaml.composer.Composer, CParser, yaml.constructor.SafeConstructor,
+                   yaml.resolver.Resolver):  # fmt: skip
+        def __init__(self, stream: str) -> None:
+            CParser.__init__(self, stream)
+            yaml.composer.Composer.__init__(self)
+            yaml.constructor.SafeConstructor.__init__(self)
+            yaml.resolver.Resolver.__init__(self)
+            self._init_budget()
+
+    _LOADERS.insert(0, _CLoader)
+
+for _cls in _LOADERS:
+    _cls.add_constructor("tag:yaml.org,2002:int", _Hardened.construct_yaml_int)
+    _cls.add_constructor(None, _refuse_tag)
+_Loader = _LOADERS[0]
 
 
 def _yaml_error_line(exc: yaml.YAMLError) -> str:
@@ -594,6 +631,7 @@ __all__ = [
     "MAX_DATA_BYTES",
     "MAX_SPEC_BYTES",
     "MAX_YAML_DEPTH",
+    "MAX_YAML_NODES",
     "PLOT_SUFFIXES",
     "check_count",
     "check_inertia",
