@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -573,3 +574,17 @@ def test_csv_with_a_repeated_header_or_ragged_rows_is_refused(tmp_path):
     p.write_text("alpha,CZ\n1,2\n1,2,3,4\n")
     with pytest.raises(InputError, match="line 3 has 4 fields \\(expected 2"):
         load_data(p)
+
+
+def test_stability_callable_of_the_wrong_size_is_refused():
+    from upsetlab.continuation import continuation
+
+    def F(y, mu):
+        return [y[0] ** 2 + mu, y[1] - mu]
+
+    for shape in [(2, 8), (3, 3), (4,)]:
+        with pytest.raises(InputError, match=re.escape(f"returns shape {list(shape)}")):
+            continuation(F, [1.0, -1.0], -1.0, (-2.0, 0.5),
+                         stability=lambda y, mu, s=shape: np.zeros(s))  # fmt: skip
+    with pytest.raises(InputError, match="options.scale"):
+        continuation(F, [1.0, -1.0], -1.0, (-2.0, 0.5), options={"scale": [1.0, 2.0, 3.0]})
