@@ -146,7 +146,7 @@ def _spec_files(d: Path) -> list[tuple]:
     out.append(("spec.dev_null", "/dev/null", "regular"))
     out.append(("spec.directory", str(d), "regular"))
     out.append(("spec.missing", str(d / "missing.yaml"), "exist"))
-    out.append(("spec.proc_self", "/proc/self/status", "line"))
+    out.append(("spec.proc_self", "/proc/self/status", "schema"))
     link = d / "loop.yaml"
     os.symlink(link, link)
     out.append(("spec.symlink_loop", str(link), ""))
@@ -411,7 +411,7 @@ def cases(d: Path) -> list[dict]:
                            / "gtm.yaml").read_text()) if False else None  # fmt: skip
     del base
     many.write_text("schema: upsetlab.aircraft/1\nname: x\nitems: [" + "1," * 1_500_000 + "1]\n")
-    cli("misc.spec_many_nodes", ["models", "show", str(many)], hint="nodes")
+    cli("misc.spec_many_nodes", ["models", "show", str(many)], hint="values")
     jnan = d / "nan.json"
     jnan.write_text('{"schema": "upsetlab.aircraft/1", "name": "x", "mass": {"mass": NaN}}')
     cli("misc.json_nan", ["models", "show", str(jnan)], hint="mass")

@@ -373,10 +373,12 @@ def equilibrium_function(
         elif parameter in sysm.index_p:
             p[sysm.index_p[parameter]] = mu
         else:
+            from upsetlab.model.inputs import compact_names
+
             raise InputError(
                 f"parameter: {parameter!r} is neither a regulated variable of the motion "
                 f"({', '.join(eq.regulated)}), a held effector, nor a model parameter "
-                f"({', '.join(sysm.params)})"
+                f"({compact_names(sysm.params)})"
             )
     F = eq.fun(eq._y, zs, uc, p)
     if not scaled:
