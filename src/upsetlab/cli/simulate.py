@@ -31,9 +31,7 @@ def simulate(
     stuck: Annotated[str, typer.Option(help="Stuck effectors, e.g. 'aileron=5deg'.")] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
-    jit: Annotated[bool, typer.Option("--jit", help="Compile the RK4 loop to C (long runs).")] = (
-        False
-    ),
+    jit: Annotated[bool, typer.Option("--jit", help="Require the C-compiled RK4 step.")] = (False),
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:
@@ -70,9 +68,10 @@ def simulate(
         def progress(frac: float) -> None:
             bar.update(task, completed=frac)
 
+    jm = True if jit else None  # default: compiled C when a compiler is present
     try:
         res = run(
-            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jit
+            cm, x0, u, duration, dt=dt, method=method, params=params, progress=progress, jit=jm
         )
     finally:
         if progress is not None:
