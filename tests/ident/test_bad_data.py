@@ -90,7 +90,7 @@ def test_csv_round_trip(tmp_path, small):
     ref = mof(small, "CZ", ["alpha", "beta", "de"], {"alpha": 3, "beta": 2, "de": 1})
     # CSV stores 17 significant digits (pandas default repr): identical model to ~1e-12
     np.testing.assert_allclose(res.coefficients, ref.coefficients, rtol=1e-9)
-    with pytest.raises(InputError, match="not a readable file"):
+    with pytest.raises(InputError, match="missing.csv' does not exist"):
         load_data(tmp_path / "missing.csv")
 
 

@@ -491,8 +491,8 @@ def _check_initial(model: CompiledModel, initial: Mapping[str, Any]) -> None:
             raise InputError(f"initial {k}: {v!r} is not a number (expected a float)")
         if not math.isfinite(float(v)):
             raise InputError(f"initial {k}: {v!r} is not finite (expected a finite number)")
-    spec = model.spec
-    has_aero = any(spec.aerodynamics.coefficients.values())
+    spec = getattr(model, "spec", None)  # a closed loop (upsetlab.control) has none
+    has_aero = spec is not None and any(spec.aerodynamics.coefficients.values())
     if has_aero and not any(k in initial for k in _VELOCITY_NAMES):
         raise InputError(
             "initial: no velocity given for a model with aerodynamics (expected V=... with "
@@ -503,7 +503,7 @@ def _check_initial(model: CompiledModel, initial: Mapping[str, Any]) -> None:
                          f"[0, {MAX_AIRSPEED:g}] ft/s; use u for backward flight)")  # fmt: skip
     for k in ("h", "altitude"):
         if k in initial:
-            atm = spec.atmosphere.model
+            atm = None if spec is None else spec.atmosphere.model
             check_parameter("altitude", initial[k], field=f"initial {k}", atmosphere=atm)
 
 
@@ -518,10 +518,12 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
     out: list[str] = []
     if reason.startswith("non-finite"):
         out.append(f"simulation: {reason}; the run stopped there")
+    spec = getattr(model, "spec", None)  # a closed loop's inputs are set points: no limits
+    effectors = {} if spec is None else {e.name: e for e in spec.effectors}
     for i, n in enumerate(model.controls):
-        e = model.spec.effector(n)
-        if U.shape[1] == 0:
-            break
+        e = effectors.get(n)
+        if e is None or U.shape[1] == 0:
+            continue
         lo, hi = float(np.min(U[i])), float(np.max(U[i]))
         span = e.max - e.min
         if lo < e.min - 1e-9 * span or hi > e.max + 1e-9 * span:
@@ -532,10 +534,11 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
                 f"controls.{n}: command {val:.6g}{unit} is beyond the effector limits "
                 f"[{e.min * k:.6g}, {e.max * k:.6g}]{unit}; it was clamped to the limit"
             )
-    ih = model.sim.index_x["h"]
-    atm = model.spec.atmosphere.model
-    rng = ATMOSPHERE_RANGE_FT.get(atm)
-    h = X[:, ih][np.isfinite(X[:, ih])]
+    ih = model.sim.index_x.get("h")
+    aspec = spec or getattr(getattr(model, "aircraft", None), "spec", None)
+    atm = None if aspec is None else aspec.atmosphere.model
+    rng = ATMOSPHERE_RANGE_FT.get(atm or "")
+    h = X[:, ih][np.isfinite(X[:, ih])] if ih is not None else np.zeros(0)
     if rng is not None and h.size and (h.min() < rng[0] or h.max() > rng[1]):
         bad = h.min() if h.min() < rng[0] else h.max()
         out.append(f"altitude: h reaches {bad:.6g} ft, outside the {atm} atmosphere's range "
