@@ -588,3 +588,19 @@ def test_stability_callable_of_the_wrong_size_is_refused():
                          stability=lambda y, mu, s=shape: np.zeros(s))  # fmt: skip
     with pytest.raises(InputError, match="options.scale"):
         continuation(F, [1.0, -1.0], -1.0, (-2.0, 0.5), options={"scale": [1.0, 2.0, 3.0]})
+
+
+def test_scenario_and_controller_files_use_the_same_reader(tmp_path):
+    from upsetlab.control.regulator import load_regulator
+    from upsetlab.scenario.spec import Scenario
+
+    fifo = tmp_path / "s.yaml"
+    os.mkfifo(fifo)
+    with pytest.raises(SpecFileError, match="scenario file: .* is a FIFO"):
+        Scenario.load(fifo)
+    deep = tmp_path / "deep.yaml"
+    deep.write_text("[" * 1000 + "]" * 1000)
+    with pytest.raises(SpecFileError, match="scenario file .*nesting deeper than 100"):
+        Scenario.load(deep)
+    with pytest.raises(InputError, match="controller file: .* is a FIFO"):
+        load_regulator(fifo)
