@@ -138,10 +138,15 @@ class System:
     def param_vector(self, overrides: Mapping[str, float] | None = None, **kw: float) -> np.ndarray:
         """Nominal parameters with some replaced by name.
 
+        Changed values are checked against their physical domains
+        (:func:`upsetlab.model.inputs.check_parameters`: mass and inertia > 0 and a physical
+        tensor, ``g >= 0`` (``> 0`` for the steady system), altitude in the atmosphere, ...).
+
         Raises
         ------
         InputError
-            For an unknown parameter name (the message lists the known ones).
+            For an unknown parameter name (the message lists the known ones), a value that is
+            not a number, or one outside its domain.
         """
         from upsetlab.model.inputs import check_parameters
 
@@ -157,9 +162,13 @@ class System:
                 )
             if isinstance(value, str | bytes | bool):
                 raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
-            p[self.index_p[name]] = changed[name] = float(value)
-        check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)),
-                         steady=self.steady)  # fmt: skip
+            i = self.index_p[name]
+            p[i] = float(value)
+            if p[i] != self.nominal[i]:  # nominal values were validated with the spec
+                changed[name] = p[i]
+        if changed:
+            check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)),
+                             steady=self.steady)  # fmt: skip
         return p
 
     def vector(self, kind: str, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:
