@@ -424,9 +424,9 @@ def _equilibrium_function(eq: Equilibrium, motion: SteadyMotion, parameter, scal
             from upsetlab.model.inputs import compact_names
 
             raise InputError(
-                f"parameter: {parameter!r} is neither a regulated variable of the motion "
-                f"({', '.join(eq.regulated)}), a held effector, nor a model parameter "
-                f"({compact_names(sysm.params)})"
+                f"parameter: {parameter!r} is unknown (expected a regulated variable of the "
+                f"motion: {', '.join(eq.regulated)}; a held effector; or a model parameter: "
+                f"{compact_names(sysm.params)})"
             )
     F = eq.fun(eq._y, zs, uc, p)
     if not scaled:

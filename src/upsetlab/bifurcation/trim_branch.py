@@ -310,9 +310,9 @@ def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: s
     from upsetlab.model.inputs import compact_names
 
     raise InputError(
-        f"parameter: {parameter!r} is neither a regulated variable of the motion "
-        f"({', '.join(eq.regulated)}), an effector held by the motion, nor a model parameter "
-        f"({compact_names(s.params)})"
+        f"parameter: {parameter!r} is unknown (expected a regulated variable of the motion: "
+        f"{', '.join(eq.regulated)}; an effector held by the motion; or a model parameter: "
+        f"{compact_names(s.params)})"
     )
 
 
