@@ -14,6 +14,10 @@ of the shipped (``gtm``, ``f16``) and reference (``gtm-tables``, ``f16-tables``)
   :func:`upsetlab.sim.simulate`, with the speed-up;
 * per-call costs of ``f`` and ``f, A, B`` against CasADi's ordinary call.
 
+A table of table lookups compares, in one process, ``f, A, B`` of ``f16-tables`` (linear
+extrapolation beyond the edges, the book's Fortran) with the same tables clamped, and of
+``gtm-tables-smooth`` (cubic B-splines) with ``gtm-tables`` (linear).
+
 A last table times MOF identification (``benchmarks/identification.py``'s problem) and a
 series of trims with BLAS at its default threads and limited to one (:mod:`upsetlab._threads`)
 in one process; run it without ``OPENBLAS_NUM_THREADS`` set to see the difference.
@@ -41,6 +45,8 @@ CASES = {
             {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
     "f16-tables": ({"V": 502.0, "alpha": 0.03691, "h": 3000.0},
                    {"throttle": 0.1385, "elevator": math.radians(-0.7588)}),
+    "gtm-tables-smooth": ({"V": 100.0, "alpha": 0.169, "h": 3000.0},
+                          {"thrust": 5.9, "elevator": -0.036}),
 }  # fmt: skip
 
 _CHILD = r"""
@@ -170,6 +176,41 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def _fab_time(model, name: str) -> float:
+    x0, u0 = CASES[name]
+    ss = model.steady
+    x = ss.vector("x", {"theta": x0["alpha"], "u": x0["V"] * math.cos(x0["alpha"]),
+                        "w": x0["V"] * math.sin(x0["alpha"])})  # fmt: skip
+    u = ss.vector("u", u0)
+    return best_of(lambda: ss.jacobians(x, u, ss.nominal), number=1000)
+
+
+def bench_tables() -> list[tuple[str, str, str, str]]:
+    """f + A + B of the table variants against their linear / clamped peers, same process."""
+    from upsetlab.catalog import load_model, load_spec
+    from upsetlab.model.compiled import compile_model
+
+    f16 = load_model("f16-tables")
+    data = load_spec("f16-tables").to_dict()
+    for comps in data["aerodynamics"]["coefficients"].values():
+        for c in comps:
+            if c["kind"] == "table":
+                c["extrapolation"] = "clamp"
+    data["engines"][0]["thrust"]["extrapolation"] = "clamp"
+    from upsetlab.model.spec import AircraftSpec
+
+    f16_clamped = compile_model(AircraftSpec.from_dict(data))
+    t_lin, t_clamp = _fab_time(f16, "f16-tables"), _fab_time(f16_clamped, "f16-tables")
+    t_gtm = _fab_time(load_model("gtm-tables"), "gtm-tables")
+    t_smooth = _fab_time(load_model("gtm-tables-smooth"), "gtm-tables-smooth")
+    return [
+        ("f16-tables f + A + B (linear extrapolation)", f"{t_lin * 1e6:.1f} us", "",
+         f"{t_lin / t_clamp:.2f}x the clamped tables ({t_clamp * 1e6:.1f} us)"),
+        ("gtm-tables-smooth f + A + B (B-splines)", f"{t_smooth * 1e6:.1f} us", "",
+         f"{t_smooth / t_gtm:.2f}x gtm-tables ({t_gtm * 1e6:.1f} us, linear)"),
+    ]  # fmt: skip
+
+
 def bench_threads() -> list[tuple[str, str, str, str]]:
     """MOF and trims with BLAS threads at their default and limited to one, same process."""
     sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -214,10 +255,20 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--models", default="gtm,f16,gtm-tables,f16-tables")
     ap.add_argument("--runs", type=int, default=1000)
     ap.add_argument("--no-threads", action="store_true", help="skip the BLAS threads table")
+    ap.add_argument("--tables", action="store_true", help="only the table-lookup comparison")
     args = ap.parse_args(argv)
     console = Console(width=130)
+    if ref.refdata_available():
+        table = Table(title="Table lookups: interpolation / extrapolation variants, same process")
+        for col in ("measure", "value", "target", "ratio / note"):
+            table.add_column(col)
+        for row in bench_tables():
+            table.add_row(*row)
+        console.print(table)
+    if args.tables:
+        return 0
     for name in args.models.split(","):
-        if name.endswith("-tables") and not ref.refdata_available():
+        if "-tables" in name and not ref.refdata_available():
             console.print(f"{name}: reference data absent (set UPSETLAB_REFDATA)")
             continue
         table = Table(title=name)

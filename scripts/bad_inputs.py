@@ -36,6 +36,8 @@ from pathlib import Path
 import yaml
 
 TIMEOUT_S = 40
+#: The option of ``linearize`` that writes A, B, C, D (``--save`` before the store landed).
+SAVE = os.environ.get("UPSETLAB_BAD_INPUTS_WRITE", "--write")
 MEMORY_EXTRA = 1536 * 2**20  # bytes of address space a case may add to the parent's
 
 EXPECT_WORDS = (
@@ -223,12 +225,12 @@ def cases(d: Path) -> list[dict]:
     cli("trim.no_speed", trim, hint="--speed")
     cli("trim.bad_model", ["trim", "no-such-model", "--speed", "100"], hint="model")
     cli("trim.model_dir", ["trim", str(d), "--speed", "100"], hint="")
-    cli("linearize.save_missing_dir", ["linearize", "gtm", "--speed", "100", "--save",
-                                       str(d / "no" / "x.npz")], hint="--save")  # fmt: skip
-    cli("linearize.save_ext", ["linearize", "gtm", "--speed", "100", "--save",
-                               str(d / "x.txt")], hint="--save")  # fmt: skip
-    cli("linearize.save_dir", ["linearize", "gtm", "--speed", "100", "--save", str(d)],
-        hint="--save")  # fmt: skip
+    cli("linearize.save_missing_dir", ["linearize", "gtm", "--speed", "100", SAVE,
+                                       str(d / "no" / "x.npz")], hint=SAVE)  # fmt: skip
+    cli("linearize.save_ext", ["linearize", "gtm", "--speed", "100", SAVE,
+                               str(d / "x.txt")], hint=SAVE)  # fmt: skip
+    cli("linearize.save_dir", ["linearize", "gtm", "--speed", "100", SAVE, str(d)],
+        hint=SAVE)  # fmt: skip
     cli("linearize.outputs", ["linearize", "gtm", "--speed", "100", "--outputs", "bogus"],
         hint="bogus")  # fmt: skip
     cli("linearize.outputs_dup", ["linearize", "gtm", "--speed", "100", "--outputs", "V,V"],

@@ -83,8 +83,8 @@ def test_output_paths_are_checked_before_the_work(capsys, tmp_path):
     refused(capsys, *SIM, "--csv", str(tmp_path / "no" / "x.csv"),
             match=("--csv", "does not exist"))  # fmt: skip
     refused(capsys, *SIM, "--csv", str(tmp_path / "x.xlsx"), match=("--csv", "'.xlsx'", ".csv"))
-    refused(capsys, "linearize", "gtm", "--speed", "100", "--save", str(tmp_path / "a.txt"),
-            match=("--save", ".npz"))  # fmt: skip
+    refused(capsys, "linearize", "gtm", "--speed", "100", "--write", str(tmp_path / "a.txt"),
+            match=("--write", ".npz"))  # fmt: skip
     refused(capsys, "continue", "gtm", "--param", "V", "--from", "100", "--to", "60", "--plot",
             str(tmp_path / "p.docx"), match=("--plot", ".png"))  # fmt: skip
     assert not list(tmp_path.iterdir())

@@ -32,11 +32,15 @@ def _reference_entries() -> list[ModelEntry]:
 
     return [
         ModelEntry("f16-tables", "reference",
-                   "F-16, Stevens & Lewis tables (NASA TP-1538 subset), alpha -10..45 deg",
+                   "F-16, Stevens & Lewis tables (NASA TP-1538 subset), alpha -10..45 deg, "
+                   "linear beyond (the book's Fortran)",
                    ref.f16_stevens_lewis),
         ModelEntry("gtm-tables", "reference",
-                   "NASA GTM T2 5.5% subscale, DesignSim aerodynamic tables",
+                   "NASA GTM T2 5.5% subscale, DesignSim aerodynamic tables (+6 damage cases)",
                    ref.gtm_designsim),
+        ModelEntry("gtm-tables-smooth", "reference",
+                   "GTM DesignSim tables through cubic B-splines (smooth, for continuation)",
+                   lambda: ref.gtm_designsim(interpolation="bspline")),
         ModelEntry("nesc-brick", "reference", "NESC check case 2 tumbling brick (no damping)",
                    lambda: ref.nesc_brick(damping=False)),
         ModelEntry("nesc-brick-damped", "reference", "NESC check case 3 tumbling brick, damped",
@@ -73,6 +77,31 @@ def entries() -> list[ModelEntry]:
     return found
 
 
+#: Further sources of model names (name -> spec or None), consulted after the built-in names
+#: and files: plug-ins register here, or declare an entry point in the group
+#: ``upsetlab.spec_providers`` (``upsetlab.store`` adds the models saved in a store).
+SPEC_PROVIDERS: dict[str, Callable[[str], AircraftSpec | None]] = {}
+_entry_points_loaded = False
+
+
+def _plugin_providers() -> list[Callable[[str], AircraftSpec | None]]:
+    """The providers, with those declared as entry points loaded on the first call."""
+    global _entry_points_loaded
+    if not _entry_points_loaded:
+        _entry_points_loaded = True
+        from importlib.metadata import entry_points
+
+        for ep in entry_points(group="upsetlab.spec_providers"):
+            if ep.name not in SPEC_PROVIDERS:
+                SPEC_PROVIDERS[ep.name] = ep.load()
+    return list(SPEC_PROVIDERS.values())
+
+
+def register_spec_provider(key: str, find: Callable[[str], AircraftSpec | None]) -> None:
+    """Add (or replace) a source of model names for :func:`load_spec`."""
+    SPEC_PROVIDERS[key] = find
+
+
 def load_spec(name_or_path: str | Path) -> AircraftSpec:
     """The spec of a named model or of a spec file.
 
@@ -97,6 +126,10 @@ def load_spec(name_or_path: str | Path) -> AircraftSpec:
         if not path.exists():
             raise InputError(f"model: file {text!r} does not exist")
         return AircraftSpec.load(path)
+    for find in _plugin_providers():
+        spec = find(text)
+        if spec is not None:
+            return spec
     names = [e.name for e in entries()]
     hint = ""
     if text in {e.name for e in _reference_entries()}:

@@ -12,7 +12,11 @@ engine of :mod:`upsetlab.continuation` on the equilibrium function of
 * every crossing of an effector limit located (kind ``"actuator-limit"``) and every point
   beyond a limit flagged, so the usable part of the curve is visible;
 * at every fold and branch point (singular ``J = [[A, B], [C, D]]``) the control-bifurcation
-  diagnosis of Theorem 2.3 (:func:`upsetlab.bifurcation.classify.diagnose`).
+  diagnosis of Theorem 2.3 (:func:`upsetlab.bifurcation.classify.diagnose`);
+* honest stops on table models: a branch that leaves the range of the tables in an input
+  (beyond it every clamped table is constant in that input) stops there, at a located
+  ``"table-range"`` point; a branch whose tangent lies in unknowns on which the equations no
+  longer depend (vanishing columns of ``DF``) stops with that reason instead of running on.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from upsetlab.bifurcation.classify import diagnose
 from upsetlab.errors import InputError
 from upsetlab.model.compiled import CompiledModel
 from upsetlab.results import jsonable
+from upsetlab.stability import is_stable
 
 #: Outputs recorded along a branch (besides states and controls).
 BRANCH_OUTPUTS = ("V", "alpha", "beta", "gamma", "psi_dot", "n_z", "thrust", "mach", "qbar")
@@ -43,10 +48,15 @@ _ANGLE_STATES = {"phi", "theta", "psi"}
 class TrimSpecialPoint:
     """A located special point of a trim branch.
 
-    ``kind`` is ``"fold"``, ``"hopf"``, ``"branch-point"``, ``"actuator-limit"``,
-    ``"validity-limit"`` (the aerodynamic model's identified range), ``"event"`` or
-    ``"endpoint"``; ``info["outside_validity"]`` marks points found where the model
-    extrapolates; ``info`` holds its numbers (Hopf frequency; which effector
+    ``kind`` is ``"fold"``, ``"hopf"`` (always located: ``omega > 0``, the first Lyapunov
+    coefficient ``l1`` of the open-loop aircraft at fixed controls and its ``criticality``,
+    ``"supercritical"`` for ``l1 < 0``, ``"subcritical"`` for ``l1 > 0``),
+    ``"stability-change"`` (the unstable eigenvalues change by a complex pair in a step but
+    no Hopf point could be located: ``converged`` False, the counts either side in ``info``),
+    ``"branch-point"``, ``"actuator-limit"``, ``"validity-limit"`` (the aerodynamic model's
+    identified range), ``"table-range"`` (the branch leaves the range of the clamped tables in
+    an input), ``"event"`` or ``"endpoint"``; ``info["outside_validity"]`` marks points found
+    where the model extrapolates; ``info`` holds its numbers (which effector
     reached which limit; the fold coefficient); ``diagnosis`` the control-bifurcation
     diagnosis at folds and branch points.
     """
@@ -66,8 +76,13 @@ class TrimSpecialPoint:
             return f"{self.info.get('effector')} {self.info.get('bound')}"
         if self.kind == "validity-limit":
             return f"model range {self.info.get('variable')} {self.info.get('bound')}"
+        if self.kind == "table-range":
+            return f"table range {self.info.get('variable')} {self.info.get('bound')}"
         if self.kind == "hopf":
-            return "Hopf"
+            crit = self.info.get("criticality")
+            return f"Hopf ({crit})" if crit else "Hopf"
+        if self.kind == "stability-change":
+            return "stability change (not located)"
         if self.kind in ("fold", "branch-point"):
             prim = (self.diagnosis or {}).get("primary")
             return self.kind + (f" ({prim})" if prim else "")
@@ -112,7 +127,10 @@ class TrimBranch:
     special_points
         Located folds, Hopf points, branch points, actuator-limit crossings, endpoints.
     stop_reason
-        Why the continuation stopped.
+        Why the continuation stopped (also ``message``).
+    status
+        The engine's :class:`~upsetlab.continuation.BranchStatus` code; ``success`` is
+        ``status >= 0``.
     """
 
     model: str
@@ -136,6 +154,17 @@ class TrimBranch:
     branch: Any = field(default=None, repr=False)
     within_validity: np.ndarray | None = None
     validity: dict[str, tuple[float, float]] = field(default_factory=dict)
+    status: int = 0
+
+    @property
+    def success(self) -> bool:
+        """The continuation ended normally (``status >= 0``)."""
+        return int(self.status) >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the continuation stopped (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     def __len__(self) -> int:
         return int(self.mu.size)
@@ -182,6 +211,9 @@ class TrimBranch:
             "validity": {k: list(v) for k, v in self.validity.items()},
             "points": points,
             "special_points": [sp.to_dict() for sp in self.special_points],
+            "status": int(self.status),
+            "success": self.success,
+            "message": self.stop_reason,
             "stop_reason": self.stop_reason,
             "time": self.time,
             "counts": dict(self.counts),
@@ -263,33 +295,49 @@ class _Mapper:
         A = s.jacobians(x, u, p)[1]
         return A[np.ix_(self.keep, self.keep)]
 
-    def traceable_stability(self):
-        """``A(y, mu)`` as a function the continuation engine can trace with CasADi symbols.
+    def vector_field(self):
+        """The open-loop dynamics at the point's controls, for the continuation engine.
 
-        (:meth:`stability_matrix` is numeric: traced with symbols it would give NaN.) It is
-        the Jacobian of ``f`` at the equilibrium's own symbolic ``x(y), u(y)``, with ``mu``
-        put where :meth:`xup` puts it.
+        ``f(x8, y, mu)`` is ``f`` of the steady system (heading dropped) at the eight states
+        ``x8`` with the controls and parameters of the point ``(y, mu)`` held fixed, and the
+        point's state is ``y[:8]``. The engine takes the stability matrix ``A = df/dx`` from
+        it and the first Lyapunov coefficient of every Hopf point (the nonlinear terms of
+        the open-loop aircraft at fixed controls), all with exact CasADi derivatives.
         """
         import casadi as ca
 
+        from upsetlab.continuation import VectorField
+
         s = self.model.steady
         eq = self.eq
-        jac = ca.Function("A_full", [s.x_sym, s.u_sym, s.p_sym], [ca.jacobian(s.f_expr, s.x_sym)])
-        full = jac(eq._x_of_y, eq._u_of_y, eq._p)
-        a8 = ca.Function("A8", [eq._y, eq._uc, eq._p], [full[self.keep, self.keep]])
         k = len(self.keep)
+        x8 = ca.SX.sym("x8", k)
+        xs = [ca.SX(0.0)] * s.nx
+        for i, name in enumerate(UNKNOWN_STATES):
+            xs[s.index_x[name]] = x8[i]
+        xs[self.ipsi] = ca.SX(float(eq.motion.heading))
+        fmodel = ca.Function("f", [s.x_sym, s.u_sym, s.p_sym], [s.f_expr])
+        f8 = fmodel(ca.vertcat(*xs), eq._u_of_y, eq._p)[self.keep]
+        F8 = ca.Function("f8", [x8, eq._y, eq._uc, eq._p], [f8])
 
-        def stability(yv, muv):
+        def inputs(muv):
             uc = ca.SX(ca.DM(eq.u_given))
             p = ca.SX(ca.DM(eq.p))
             if self.kind == "held":
                 uc[s.index_u[self.parameter]] = muv
             elif self.kind == "param":
                 p[s.index_p[self.parameter]] = muv
-            m = a8(ca.vertcat(*[yv[i] for i in range(eq.n_y)]), uc, p)
-            return [m[i, :] for i in range(k)]  # rows: the engine rebuilds row-major
+            return uc, p
 
-        return stability
+        def f(xv, yv, muv):
+            uc, p = inputs(muv)
+            xx = ca.vertcat(*[xv[i] for i in range(k)])
+            return F8(xx, ca.vertcat(*[yv[i] for i in range(eq.n_y)]), uc, p)
+
+        def state(yv, muv):
+            return [yv[i] for i in range(k)]
+
+        return VectorField(f, state, k)
 
 
 def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: str) -> tuple:
@@ -331,6 +379,7 @@ def continue_trim(
     free: Sequence[str] | None = None,
     options: Mapping[str, Any] | None = None,
     initial_guess: Any = None,
+    stop_at_table_edges: bool = True,
 ) -> TrimBranch:
     """Continue the trims of ``motion`` in ``parameter`` over ``mu_range``.
 
@@ -358,6 +407,10 @@ def continue_trim(
         Overrides of :class:`upsetlab.continuation.ContinuationOptions` fields.
     initial_guess
         First guess of the starting trim.
+    stop_at_table_edges
+        Stop where the branch leaves the range of the clamped tables in an input (see
+        :func:`table_ranges`; a located ``"table-range"`` point). Independently, a branch that
+        runs along unknowns the equations do not depend on always stops.
 
     Returns
     -------
@@ -433,6 +486,10 @@ def continue_trim(
             span = b - a
             events[f"validity:{name}:max"] = lambda y, mu, f=fn, b=b, s=span: (f(y, mu) - b) / s
             events[f"validity:{name}:min"] = lambda y, mu, f=fn, a=a, s=span: (f(y, mu) - a) / s
+    # the range of the clamped tables: beyond it the model no longer depends on the input
+    ranges = table_ranges(model) if stop_at_table_edges else {}
+    table_events = _table_events(model, eq, ranges, mapper, kind, parameter)
+    events.update(table_events)
     mu_scale = max(abs(mu0), 0.1 * (hi - lo), 1e-6)
     opts = {
         "events": events,
@@ -441,10 +498,15 @@ def continue_trim(
         "max_steps": 600,
         # aircraft trim surfaces fold tightly near the stall: long steps can jump sheets
         "ds_max": 0.05,
+        "stop_at": tuple(f"event:{name}" for name in table_events),
+        "stop_check": _degenerate_direction_check(model, eq, mapper, mu_scale, parameter),
     }
-    opts.update(options or {})
+    user = dict(options or {})
+    if "stop_at" in user:
+        user["stop_at"] = tuple(user["stop_at"]) + opts["stop_at"]
+    opts.update(user)
     copts = ContinuationOptions.from_any(opts)  # unknown option names refused by name
-    build = lambda: ContinuationProblem(F, eq.n_y, stability=mapper.traceable_stability())  # noqa: E731
+    build = lambda: ContinuationProblem(F, eq.n_y, stability=mapper.vector_field())  # noqa: E731
     br = continuation(
         cached_problem(model, F, build),  # F is cached per values: so is its problem
         y0,
@@ -454,9 +516,111 @@ def continue_trim(
         direction=int(direction),
         options=copts,
     )
-    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity)
+    result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity, ranges)
     result.time = time.perf_counter() - t0
     return result
+
+
+def table_ranges(model: CompiledModel) -> dict[str, tuple[float, float]]:
+    """Inputs on which the model depends only through clamped tables, with the widest range.
+
+    Beyond ``range[input]`` every table of the input (base aerodynamics and damage cases) is
+    constant in it, so the model no longer depends on the input there. Inputs that a
+    polynomial, a table multiplier or a linearly extrapolated table also reads are absent (the
+    model keeps depending on them), as are inputs of no table.
+    """
+    from upsetlab.model.aero import TableComponent
+
+    spec = model.spec
+    groups = [spec.aerodynamics.coefficients] + [c.coefficients for c in spec.damage]
+    box: dict[str, tuple[float, float]] = {}
+    unbounded: set[str] = set()
+    for coefficients in groups:
+        for comps in coefficients.values():
+            for comp in comps:
+                if not isinstance(comp, TableComponent) or comp.extrapolation != "clamp":
+                    unbounded |= comp.input_names()
+                    continue
+                for t in comp.multiplier or []:
+                    unbounded |= set(t.powers)
+                for name, b in zip(comp.inputs, comp.breakpoints, strict=True):
+                    lo, hi = box.get(name, (math.inf, -math.inf))
+                    box[name] = (min(lo, b[0]), max(hi, b[-1]))
+    return {k: v for k, v in box.items() if k not in unbounded}
+
+
+def _table_events(model, eq, ranges, mapper, kind: str, parameter: str) -> dict[str, Any]:
+    """Located events where the branch leaves ``ranges`` in an input it can move."""
+    s = model.steady
+    geo = model.spec.geometry
+    vmin = model.spec.aerodynamics.min_airspeed
+    nst = len(UNKNOWN_STATES)
+    ix = {n: UNKNOWN_STATES.index(n) for n in ("u", "v", "w", "p", "q", "r")}
+
+    def speed(y):
+        return max(math.sqrt(float(y[ix["u"]] ** 2 + y[ix["v"]] ** 2 + y[ix["w"]] ** 2)), vmin)
+
+    value_of: dict[str, Any] = {
+        "alpha": lambda y, mu: math.atan2(float(y[ix["w"]]), float(y[ix["u"]])),
+        "beta": lambda y, mu: math.atan2(
+            float(y[ix["v"]]), math.hypot(float(y[ix["u"]]), float(y[ix["w"]]))
+        ),
+        "p_hat": lambda y, mu: float(y[ix["p"]]) * geo.b / (2.0 * speed(y)),
+        "q_hat": lambda y, mu: float(y[ix["q"]]) * geo.cbar / (2.0 * speed(y)),
+        "r_hat": lambda y, mu: float(y[ix["r"]]) * geo.b / (2.0 * speed(y)),
+    }
+    for j, name in enumerate(eq.free):
+        eff_key = f"{name}.effectiveness"
+        k_eff = float(eq.p[s.index_p[eff_key]])
+        if kind == "param" and parameter == eff_key:
+            value_of[name] = lambda y, mu, i=nst + j: float(mu) * float(y[i])
+        else:
+            value_of[name] = lambda y, mu, i=nst + j, k=k_eff: k * float(y[i])
+    if kind == "held":
+        value_of[parameter] = lambda y, mu: float(mu)
+    events: dict[str, Any] = {}
+    for name, fn in value_of.items():
+        if name not in ranges:
+            continue
+        a, b = ranges[name]
+        span = b - a
+        events[f"table:{name}:max"] = lambda y, mu, f=fn, b=b, s=span: (f(y, mu) - b) / s
+        events[f"table:{name}:min"] = lambda y, mu, f=fn, a=a, s=span: (f(y, mu) - a) / s
+    return events
+
+
+def _degenerate_direction_check(
+    model, eq, mapper, mu_scale: float, parameter: str = "mu", share: float = 0.9
+):
+    """``stop_check`` of the engine: stop when the tangent runs along unknowns that ``F``
+    does not depend on (their scaled columns of ``DF`` vanish), e.g. an effector beyond the
+    range of every table it enters. ``share`` is the part of the scaled tangent's squared norm
+    that must lie in such unknowns."""
+    ys = np.asarray(eq.y_scale, dtype=float)
+    es = np.asarray(eq.eq_scale, dtype=float)
+    names = list(UNKNOWN_STATES) + list(eq.free)
+
+    def check(y, mu, t):
+        A, B, C, D = mapper.linear(y, mu)
+        J = np.block([[A, B], [C, D]]) * ys[None, :] / es[:, None]
+        col = np.linalg.norm(J, axis=0)
+        if not np.all(np.isfinite(col)) or col.max() == 0.0:
+            return None
+        dead = col <= 1e-10 * col.max()
+        if not np.any(dead):
+            return None
+        ts = np.asarray(t[: len(ys)], dtype=float) / ys
+        total = float(ts @ ts) + (float(t[len(ys)]) / mu_scale) ** 2
+        if total == 0.0 or float(ts[dead] @ ts[dead]) < share * total:
+            return None
+        which = ", ".join(n for n, d in zip(names, dead, strict=True) if d)
+        return (
+            f"degenerate direction at {parameter}={mu:.10g}: the branch runs along {which}, "
+            "on which the equations no longer "
+            "depend (their columns of DF vanish, e.g. beyond the range of a clamped table)"
+        )
+
+    return check
 
 
 def validity_box(model: CompiledModel) -> dict[str, tuple[float, float]]:
@@ -474,7 +638,9 @@ def validity_box(model: CompiledModel) -> dict[str, tuple[float, float]]:
     return box
 
 
-def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity) -> TrimBranch:
+def _assemble(
+    model, motion, eq, mapper, parameter, method, br, limits, validity, ranges=None
+) -> TrimBranch:
     s = model.steady
     n = len(br.mu)
     X = np.zeros((n, s.nx))
@@ -493,7 +659,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
     for i in range(n):
         w = np.linalg.eigvals(mapper.stability_matrix(br.y[i], float(br.mu[i])))
         eig[i] = w[np.argsort(-w.real, kind="stable")]
-    stable = _stable(eig)
+    stable = np.asarray(is_stable(eig), dtype=bool).reshape(n)
     within = np.ones(n, dtype=bool)
     for name, (lo, hi) in limits.items():
         v = controls[name]
@@ -520,14 +686,24 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 _, var, bound = name.split(":")
                 kind = "validity-limit"
                 info = {"variable": var, "bound": bound, "limit": validity[var][bound == "max"]}
+            elif name.startswith("table:"):
+                _, var, bound = name.split(":")
+                kind = "table-range"
+                info = {
+                    "variable": var,
+                    "bound": bound,
+                    "limit": (ranges or {})[var][bound == "max"],
+                }
             elif ":" in name:
                 eff, bound = name.split(":", 1)
                 kind = "actuator-limit"
                 info = {"effector": eff, "bound": bound, "limit": limits[eff][bound == "max"]}
             else:
                 info = {"event": name}
-        elif kind == "hopf":
-            info = {k: sp.data[k] for k in ("omega", "l1", "message") if k in sp.data}
+        elif kind in ("hopf", "stability-change"):
+            keys = ("omega", "period", "l1", "criticality", "l1_note", "located", "message",
+                    "n_unstable", "n_unstable_complex")  # fmt: skip
+            info = {k: sp.data[k] for k in keys if k in sp.data}
         elif kind == "fold":
             info = {k: sp.data[k] for k in ("a", "b") if k in sp.data}
         diag = None
@@ -564,12 +740,29 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
                 state=st,
                 controls=ct,
                 outputs=out,
-                stable=bool(_stable(ev[None, :])[0]),
+                stable=bool(is_stable(ev)),
                 info=info,
                 diagnosis=diag,
                 converged=bool(sp.converged),
             )
         )
+    stop_reason = br.stop_reason
+    if stop_reason.startswith("stopped at event"):
+        edge = [i for i, sp in enumerate(specials) if sp.kind == "table-range"]
+        if edge:
+            e = specials[edge[-1]]
+            # points located past the edge in the same last step are artifacts of the clamp
+            specials = specials[: edge[-1] + 1] + [
+                sp for sp in specials[edge[-1] + 1 :] if sp.kind == "endpoint"
+            ]
+            var, lim = e.info["variable"], float(e.info["limit"])
+            dims = model.spec.input_dimensions()
+            shown = f"{math.degrees(lim):.6g} deg" if dims.get(var) == "angle" else f"{lim:.6g}"
+            stop_reason = (
+                f"left the range of the tables in {var} ({e.info['bound']} {shown}) at "
+                f"{parameter}={e.mu:.10g}: beyond it the model does not depend on it "
+                "(clamped tables)"
+            )
     return TrimBranch(
         model=model.name,
         parameter=parameter,
@@ -583,7 +776,7 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
         stable=stable,
         within_limits=within,
         special_points=specials,
-        stop_reason=br.stop_reason,
+        stop_reason=stop_reason,
         free=tuple(eq.free),
         regulated=tuple(eq.regulated),
         limits=limits,
@@ -591,11 +784,5 @@ def _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity
         branch=br,
         within_validity=valid,
         validity=validity,
+        status=int(br.status),
     )
-
-
-def _stable(eig: np.ndarray, tol: float = 1e-6) -> np.ndarray:
-    """Stable if every eigenvalue has real part below ``tol`` (neutral modes admitted)."""
-    if eig.size == 0:
-        return np.zeros(eig.shape[0], dtype=bool)
-    return np.all(eig.real < tol, axis=1)

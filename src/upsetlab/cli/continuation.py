@@ -15,13 +15,17 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    Damage,
+    DbOpt,
     DebugOpt,
     Gamma,
     JsonOpt,
     Regulate,
+    SaveOpt,
     SetOpt,
     Sideslip,
     Stuck,
+    TagOpt,
     TurnRate,
     build_motion,
     check_motion,
@@ -29,7 +33,9 @@ from upsetlab.cli.common import (
     echo_json,
     output_path,
     quantity,
+    save_results,
     spec_and_params,
+    spec_of,
 )
 from upsetlab.errors import InputError
 from upsetlab.viz.report import print_branch
@@ -59,6 +65,7 @@ def run_continuation(
     set_,
     method,
     coordination,
+    damage="",
 ):
     """Build the motion from the options and continue it (shared by the CLI commands)."""
     from upsetlab.bifurcation.trim_branch import continue_trim
@@ -70,7 +77,7 @@ def run_continuation(
 
     if from_ is None or to is None:
         raise InputError("--from and --to: both ends of the parameter range are required")
-    spec, params = spec_and_params(model, stuck, set_)
+    spec, params = spec_and_params(model, stuck, set_, damage)
     eu = {e.name: e.unit for e in spec.effectors}
     try:
         key = canonical(param)
@@ -89,7 +96,7 @@ def run_continuation(
     speed = _start_speed(param, a, speed)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
                           spec=spec)  # fmt: skip
-    cm = compile_spec(model, spec, stuck, set_)
+    cm = compile_spec(model, spec, stuck, set_, damage)
     lo, hi = min(a, b), max(a, b)
     direction = 1 if b > a else -1
     return continue_trim(
@@ -124,6 +131,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Annotated[str, typer.Option("--method", help=", ".join(METHODS))] = "arclength",
@@ -132,6 +140,9 @@ def register(app: typer.Typer) -> None:
         variables: Annotated[str, typer.Option("--vars", help="Variables to plot.")] = (
             "alpha,elevator,theta,thrust"
         ),
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -139,6 +150,8 @@ def register(app: typer.Typer) -> None:
         pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
         from upsetlab.model.inputs import PLOT_SUFFIXES
 
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug")}  # fmt: skip
         check_motion(motion, gamma, turn_rate, bank, sideslip)
         output_path(plot, "--plot", PLOT_SUFFIXES)
         br = run_continuation(
@@ -157,6 +170,10 @@ def register(app: typer.Typer) -> None:
             set_,
             method,
             coordination,
+            damage,
+        )
+        save_results(
+            save, tag, db, [br], model=model, spec=spec_of(model, stuck, set_), inputs=opts
         )
         if plot is not None:
             names = [v.strip() for v in variables.split(",") if v.strip()]

@@ -16,15 +16,20 @@ from typing import Annotated, Any
 import typer
 
 from upsetlab.cli.common import (
+    Damage,
+    DbOpt,
     DebugOpt,
     JsonOpt,
+    SaveOpt,
     SetOpt,
     Stuck,
+    TagOpt,
     build_motion,
     compile_spec,
     echo_json,
     output_path,
     quantity,
+    save_results,
     spec_and_params,
 )
 from upsetlab.errors import InputError
@@ -45,6 +50,7 @@ def register(app: typer.Typer) -> None:
         ),
         y_range: Annotated[str, typer.Option("--y-range", help="low,high.")] = "-0.1,0.1",
         stuck: Stuck = "",
+        damage: Damage = "",
         set_: SetOpt = "",
         speed: Annotated[
             str | None, typer.Option("--speed", help="V when it is not an axis.")
@@ -65,6 +71,9 @@ def register(app: typer.Typer) -> None:
             ),
         ] = "stabilizable",
         plot: Annotated[Path | None, typer.Option("--plot", help="Write a plot (PNG).")] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
@@ -74,6 +83,10 @@ def register(app: typer.Typer) -> None:
         from upsetlab.analysis.variables import canonical
         from upsetlab.bifurcation.envelope import envelope, start_value
         from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
+
+        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+                if k not in ("save", "tag", "db", "debug", "envelope", "start_value", "canonical",
+                             "MAX_AIRSPEED", "PLOT_SUFFIXES", "parameter_dimension")}  # fmt: skip
 
         output_path(plot, "--plot", PLOT_SUFFIXES)
         nxg, nyg = parse_grid(grid)
@@ -86,7 +99,7 @@ def register(app: typer.Typer) -> None:
                     f"{opt}: {name!r} is not a set point (expected a regulated "
                     "variable: V, gamma, psi_dot, beta, phi, ...)"
                 ) from None
-        spec, params = spec_and_params(model, stuck, set_)
+        spec, params = spec_and_params(model, stuck, set_, damage)
         eu = {e.name: e.unit for e in spec.effectors}
         xr = _pair(x_range, "--x-range", quantity, parameter_dimension(axes[0], eu))
         yr = _pair(y_range, "--y-range", quantity, parameter_dimension(axes[1], eu))
@@ -100,7 +113,7 @@ def register(app: typer.Typer) -> None:
                 speed or repr(start_value("V", xr)), "0", None, None, None, None,
                 regulate, "beta", spec=spec,
             )  # fmt: skip
-        cm = compile_spec(model, spec, stuck, set_)
+        cm = compile_spec(model, spec, stuck, set_, damage)
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -119,6 +132,7 @@ def register(app: typer.Typer) -> None:
                 method=method, stability=stability,
                 progress=lambda f, s: bar.update(task, completed=f, description=s),
             )  # fmt: skip
+        save_results(save, tag, db, [env], model=model, spec=cm.spec, inputs=opts)
         if plot is not None:
             import matplotlib.pyplot as plt
 

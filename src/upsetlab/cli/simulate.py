@@ -8,7 +8,17 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json, output_path
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    echo_json,
+    output_path,
+    save_results,
+    store_models,
+)
 from upsetlab.errors import InputError
 
 
@@ -29,9 +39,15 @@ def simulate(
     dt: Annotated[float, typer.Option(help="Step (rk4) or output interval, s.")] = 0.01,
     method: Annotated[str, typer.Option(help="rk4, RK45, DOP853, LSODA, Radau, BDF.")] = "rk4",
     stuck: Annotated[str, typer.Option(help="Stuck effectors, e.g. 'aileron=5deg'.")] = "",
+    damage: Annotated[
+        str, typer.Option("--damage", help="Damage fractions 0..1, e.g. 'vertical_tail=1'.")
+    ] = "",
     set_: Annotated[str, typer.Option("--set", help="Parameters, e.g. 'xcg=0.30,mass=600'.")] = "",
     csv: Annotated[Path | None, typer.Option(help="Write the channels to a CSV file.")] = None,
     jit: Annotated[bool, typer.Option("--jit", help="Require the C-compiled RK4 step.")] = (False),
+    save: SaveOpt = False,
+    tag: TagOpt = None,
+    db: DbOpt = None,
     json_out: JsonOpt = False,
     debug: DebugOpt = False,
 ) -> None:
@@ -42,12 +58,16 @@ def simulate(
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
 
+    opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
+            if k not in ("save", "tag", "db", "debug", "load_spec", "compile_model",
+                         "apply_modifications", "parse_assignments", "run")}  # fmt: skip
+    store_models(db)
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")
     if not (math.isfinite(dt) and 0 < dt <= duration):
         raise InputError(f"--dt: {dt} s (expected a positive step no longer than --duration)")
     output_path(csv, "--csv", (".csv",))
-    spec, params = apply_modifications(load_spec(model), stuck, set_)
+    spec, params = apply_modifications(load_spec(model), stuck, set_, damage)
     cm = compile_model(spec)
     eu = {e.name: e.unit for e in spec.effectors}
     names = ("V", "alpha", "beta", "altitude", *cm.sim.states)
@@ -76,6 +96,7 @@ def simulate(
     finally:
         if progress is not None:
             bar.stop()
+    save_results(save, tag, db, [res], model=model, spec=spec, inputs=opts)
     if csv is not None:
         res.to_csv(csv)
     if json_out:

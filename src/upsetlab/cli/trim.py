@@ -16,35 +16,40 @@ from upsetlab.cli.common import (
     Altitude,
     Bank,
     Coord,
+    Damage,
+    DbOpt,
     DebugOpt,
     Gamma,
     JsonOpt,
     Method,
     Regulate,
+    SaveOpt,
     SetOpt,
     Sideslip,
     Speed,
     Stuck,
+    TagOpt,
     TurnRate,
     build_motion,
     compile_spec,
     echo_json,
     output_path,
+    save_results,
     spec_and_params,
 )
 from upsetlab.errors import InputError
 
 
 def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, regulate, set_,
-              method, coordination):  # fmt: skip
+              method, coordination, damage=""):  # fmt: skip
     from upsetlab.analysis.trim import trim
 
     if method not in ("newton", "ipopt"):
         raise InputError(f"--method: {method!r} is unknown (expected newton or ipopt)")
-    spec, params = spec_and_params(model, stuck, set_)
+    spec, params = spec_and_params(model, stuck, set_, damage)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
                           coordination, spec=spec)  # fmt: skip
-    cm = compile_spec(model, spec, stuck, set_)
+    cm = compile_spec(model, spec, stuck, set_, damage)
     return trim(cm, motion, method=method, params=params)
 
 
@@ -61,16 +66,22 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
         coordination: Coord = "beta",
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Trim a model to a steady motion (level, climb, turn, sideslip or general)."""
+        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
+        save_results(save, tag, db, [res], model=model, spec=res.model.spec, inputs=opts)
         if json_out:
             echo_json(res.to_dict())
         else:
@@ -92,6 +103,7 @@ def register(app: typer.Typer) -> None:
         bank: Bank = None,
         sideslip: Sideslip = None,
         stuck: Stuck = "",
+        damage: Damage = "",
         regulate: Regulate = "",
         set_: SetOpt = "",
         method: Method = "newton",
@@ -103,18 +115,23 @@ def register(app: typer.Typer) -> None:
                 help="Outputs, e.g. V,alpha,beta,q (default V,alpha,beta,p,q,r,phi,theta,psi).",
             ),
         ] = "",
-        save: Annotated[
-            Path | None, typer.Option("--save", help="Write A, B, C, D to .npz or .mat.")
+        write: Annotated[
+            Path | None, typer.Option("--write", help="Write A, B, C, D to .npz or .mat.")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Trim, then linearize: A, B, C, D, named modes, transmission zeros."""
         from upsetlab.analysis.lpv import lpv_family
 
-        output_path(save, "--save", (".npz", ".mat"))
+        output_path(write, "--write", (".npz", ".mat"))
+        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
+
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
-                        regulate, set_, method, coordination)  # fmt: skip
+                        regulate, set_, method, coordination, damage)  # fmt: skip
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
@@ -122,8 +139,17 @@ def register(app: typer.Typer) -> None:
             if o in outs[:i]:  # type: ignore[index]
                 raise InputError(f"--outputs: {o!r} is given twice (expected each output once)")
         lin = res.linearize(outputs=outs)
-        if save is not None:
-            lpv_family(res.model, [res], outputs=outs).save(save)
+        if write is not None:
+            lpv_family(res.model, [res], outputs=outs).save(write)
+        save_results(
+            save,
+            tag,
+            db,
+            [res, lin],
+            model=model,
+            spec=res.model.spec,
+            inputs={k: str(v) if isinstance(v, Path) else v for k, v in opts.items()},
+        )
         if json_out:
             echo_json({"trim": res.to_dict(), "linear": lin.to_dict()})
             return

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import stat
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
@@ -38,6 +39,7 @@ import numpy as np
 import yaml
 
 from upsetlab.errors import InputError, SpecFileError
+from upsetlab.model.atmosphere import ALTITUDE_RANGE
 
 #: Largest spec or scenario file read (the shipped models are < 100 kB, gtm-tables 2.2 MB).
 MAX_SPEC_BYTES = 32 * 2**20
@@ -51,14 +53,10 @@ MAX_ALIAS_NODES = 100_000
 #: (gtm-tables, 2.2 MB of YAML) has 113,000.
 MAX_YAML_NODES = 1_000_000
 
-#: Altitude range (ft, geometric) of each atmosphere model of ``model/atmosphere.py``:
-#: ``us1976`` is defined from -5 km to 47 km; the Stevens & Lewis formula
-#: ``rho = 2.377e-3 (1 - 0.703e-5 h)^4.14`` is the book's fit, used here up to 100 kft (its
-#: density vanishes at 142 kft).
-ATMOSPHERE_RANGE_FT: dict[str, tuple[float, float]] = {
-    "us1976": (-5000.0 / 0.3048, 47000.0 / 0.3048),
-    "stevens-lewis": (-5000.0 / 0.3048, 100000.0),
-}
+#: Altitude range (ft, geometric) of each atmosphere model: the models' own
+#: (:data:`upsetlab.model.atmosphere.ALTITUDE_RANGE`: us1976 -5..47 km, Stevens & Lewis up to
+#: 100 kft).
+ATMOSPHERE_RANGE_FT: dict[str, tuple[float, float]] = dict(ALTITUDE_RANGE)
 #: Range accepted when the atmosphere model is not known at the check (the widest).
 ALTITUDE_RANGE_FT = (
     min(r[0] for r in ATMOSPHERE_RANGE_FT.values()),
@@ -289,9 +287,16 @@ if getattr(yaml, "__with_libyaml__", False):
 
     _LOADERS.insert(0, _CLoader)
 
+#: YAML 1.2 floats: YAML 1.1 (PyYAML) reads ``1e-3`` or ``7e-05`` (no dot) as strings.
+_FLOAT_12 = re.compile(
+    r"^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?|[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)"
+    r"|\.[0-9_]+(?:[eE][-+]?[0-9]+)?|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
+)
+
 for _cls in _LOADERS:
     _cls.add_constructor("tag:yaml.org,2002:int", _Hardened.construct_yaml_int)
     _cls.add_constructor(None, _refuse_tag)
+    _cls.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
 _Loader = _LOADERS[0]
 
 
@@ -334,10 +339,36 @@ def load_yaml(text: str, *, source: str = "document") -> Any:
             loader.dispose()
 
 
+def load_json(text: str, *, source: str = "document") -> Any:
+    """Parse JSON text: duplicate keys refused, nesting bounded, errors with line and column."""
+    import json
+
+    def pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
+        out: dict[str, Any] = {}
+        for k, v in items:
+            if k in out:
+                raise SpecFileError(f"{source}: key {k!r} appears twice (expected each key once)")
+            out[k] = v
+        return out
+
+    try:
+        return json.loads(text, object_pairs_hook=pairs)
+    except json.JSONDecodeError as exc:
+        raise SpecFileError(
+            f"{source}: not valid JSON (line {exc.lineno}, column {exc.colno}: {exc.msg})"
+        ) from None
+    except RecursionError:
+        raise SpecFileError(f"{source}: nesting too deep (expected a flatter document)") from None
+
+
 def load_yaml_file(path: str | Path, *, what: str = "spec file") -> Any:
-    """Read a YAML/JSON file with :func:`read_text` and parse it with :func:`load_yaml`."""
+    """Read a file with :func:`read_text` and parse it: ``.json`` with :func:`load_json` (YAML
+    1.1 would take JSON's ``7e-05`` for a string), anything else with :func:`load_yaml`."""
     text = read_text(path, what=what)
-    return load_yaml(text, source=f"{what} {str(path)!r}")
+    source = f"{what} {str(path)!r}"
+    if Path(path).suffix.lower() == ".json":
+        return load_json(text, source=source)
+    return load_yaml(text, source=source)
 
 
 # -- output paths -----------------------------------------------------------------------------
@@ -642,6 +673,7 @@ __all__ = [
     "check_parameters",
     "check_real",
     "compact_names",
+    "load_json",
     "load_yaml",
     "load_yaml_file",
     "parameter_dimension",

@@ -185,6 +185,12 @@ class Effector(_Strict):
     def _limits(self) -> Effector:
         if not self.min < self.max:
             raise ValueError(f"limits [{self.min}, {self.max}] are empty (expected min < max)")
+        if self.rate_limit is not None and self.time_constant is None:
+            raise ValueError(
+                f"rate_limit: {self.rate_limit} is given without time_constant: the rate limit "
+                "acts on the actuator state, which exists only with a first-order lag (give "
+                "time_constant in s, or drop rate_limit)"
+            )
         if isinstance(self.state, Stuck) and not self.min <= self.state.position <= self.max:
             raise ValueError(
                 f"state.position: stuck at {self.state.position} outside the limits "
@@ -216,7 +222,9 @@ class TableThrust(_Strict):
     """Throttle -> power -> thrust(power, altitude, Mach) by tables.
 
     ``power_map`` is piecewise linear ``throttle -> power``; ``thrust`` is a 3-D table with
-    axes (power, altitude, mach), interpolated linearly and clamped. With a ``lag``, power
+    axes (power, altitude, mach), interpolated linearly and clamped at its edges
+    (``extrapolation: clamp``, the default) or continued linearly beyond them (``linear``, as
+    the Stevens & Lewis Fortran does in altitude and Mach). With a ``lag``, power
     follows the commanded power dynamically in simulation; steady analyses take it at its
     commanded value.
     """
@@ -229,6 +237,7 @@ class TableThrust(_Strict):
     mach: Annotated[list[FiniteFloat], Field(min_length=2)]
     thrust: Any
     lag: Annotated[FirstOrderLag | StevensLewisLag, Field(discriminator="kind")] | None = None
+    extrapolation: Literal["clamp", "linear"] = "clamp"
 
     @model_validator(mode="after")
     def _check(self) -> TableThrust:
@@ -248,6 +257,7 @@ class TableThrust(_Strict):
             inputs=["power", "altitude", "mach"],
             breakpoints=[self.power, self.altitude, self.mach],
             values=self.thrust,
+            extrapolation=self.extrapolation,
         )
         return self
 
@@ -257,6 +267,7 @@ class TableThrust(_Strict):
             inputs=["power", "altitude", "mach"],
             breakpoints=[self.power, self.altitude, self.mach],
             values=self.thrust,
+            extrapolation=self.extrapolation,
         )
 
 
@@ -303,6 +314,26 @@ class Aerodynamics(_Strict):
                     f"(expected one of {', '.join(allowed)})"
                 )
         return self
+
+
+DamageName = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]{0,39}$")]
+DamageFraction = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)]
+
+
+class DamageCase(_Strict):
+    """A structural damage case: aerodynamic increments scaled by a damage fraction.
+
+    The total of coefficient ``C`` is ``base + sum_k fraction_k * (sum of case k's components
+    of C)``: ``fraction`` 0 is the intact aircraft, 1 the fully damaged one (e.g. the DesignSim
+    ``dC6_damage`` increment of "vertical tail off"). The fraction of each case is the parameter
+    ``damage.<name>`` of the compiled systems (nominal value: ``fraction``), so analyses vary it
+    without rebuilding the model. Coefficient names and axes are those of ``aerodynamics``.
+    """
+
+    name: DamageName
+    description: str = ""
+    fraction: DamageFraction = 0.0
+    coefficients: dict[str, list[Component]] = Field(default_factory=dict)
 
 
 class ConstantGravity(_Strict):
@@ -362,6 +393,7 @@ class AircraftSpec(_Strict):
     )
     atmosphere: Atmosphere = Field(default_factory=Atmosphere)
     earth_rotation: EarthRotation | None = None
+    damage: list[DamageCase] = Field(default_factory=list)
 
     model_config = ConfigDict(extra="forbid", strict=True, populate_by_name=True)
 
@@ -400,15 +432,32 @@ class AircraftSpec(_Strict):
                     f"a {eng.thrust.kind} thrust model needs unit {want!r}"
                 )
         known = set(FLIGHT_INPUTS) | set(eff)
-        for coef, comps in self.aerodynamics.coefficients.items():
-            for j, comp in enumerate(comps):
-                bad = sorted(comp.input_names() - known)
-                if bad:
+        groups = [("aerodynamics.coefficients", self.aerodynamics.coefficients)]
+        allowed = COEFFICIENTS[self.aerodynamics.axes]
+        names: list[str] = []
+        for i, case in enumerate(self.damage):
+            where = f"damage[{i}]"
+            if case.name in names:
+                raise ValueError(f"{where}.name: {case.name!r} is used twice")
+            names.append(case.name)
+            for coef in case.coefficients:
+                if coef not in allowed:
                     raise ValueError(
-                        f"aerodynamics.coefficients.{coef}[{j}]: unknown input {bad[0]!r} "
-                        f"(expected a flight input {sorted(FLIGHT_INPUTS)} or an effector "
-                        f"{sorted(eff)})"
+                        f"{where}.coefficients.{coef}: unknown coefficient for "
+                        f"aerodynamics.axes={self.aerodynamics.axes!r} "
+                        f"(expected one of {', '.join(allowed)})"
                     )
+            groups.append((f"{where}.coefficients", case.coefficients))
+        for prefix, coefficients in groups:
+            for coef, comps in coefficients.items():
+                for j, comp in enumerate(comps):
+                    bad = sorted(comp.input_names() - known)
+                    if bad:
+                        raise ValueError(
+                            f"{prefix}.{coef}[{j}]: unknown input {bad[0]!r} "
+                            f"(expected a flight input {sorted(FLIGHT_INPUTS)} or an effector "
+                            f"{sorted(eff)})"
+                        )
         return self
 
     # -- derived ------------------------------------------------------------------------------
@@ -461,10 +510,42 @@ class AircraftSpec(_Strict):
             effs.append(e)
         return self.model_copy(update={"effectors": effs})
 
+    def damage_case(self, name: str) -> DamageCase:
+        """The damage case ``name`` (``-`` accepted for ``_``).
+
+        Raises
+        ------
+        ModelDefinitionError
+            When the model has no such case (the message lists its cases).
+        """
+        key = name.replace("-", "_")
+        for case in self.damage:
+            if case.name == key:
+                return case
+        known = ", ".join(c.name for c in self.damage) or "none"
+        raise ModelDefinitionError(
+            f"damage: {name!r} is not a damage case of model {self.name!r} (cases: {known})"
+        )
+
+    def with_damage(self, name: str, fraction: float) -> AircraftSpec:
+        """Copy with the default fraction of damage case ``name`` set (0 intact .. 1 damaged)."""
+        case = self.damage_case(name)
+        f = float(fraction)
+        if not (math.isfinite(f) and 0.0 <= f <= 1.0):
+            raise ModelDefinitionError(
+                f"damage.{case.name}: fraction {fraction!r} is outside [0, 1] "
+                "(0 = intact, 1 = fully damaged)"
+            )
+        cases = [c.model_copy(update={"fraction": f}) if c is case else c for c in self.damage]
+        return self.model_copy(update={"damage": cases})
+
     # -- files --------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         """Plain data in internal units (what :meth:`save` writes)."""
-        return self.model_dump(mode="json", by_alias=True, exclude_none=True)
+        data = self.model_dump(mode="json", by_alias=True, exclude_none=True)
+        if not data.get("damage"):
+            data.pop("damage", None)  # files without damage stay as they were
+        return data
 
     def to_yaml(self, header: str = "") -> str:
         text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
@@ -499,6 +580,7 @@ class AircraftSpec(_Strict):
         if schema != SCHEMA_NAME:
             raise SpecFileError(f"{source}: field 'schema' is {schema!r}, expected {SCHEMA_NAME!r}")
         try:
+            _resolve_component_kinds(data)
             data = _to_internal_units(data)
             return cls.model_validate(data)
         except ValidationError as exc:
@@ -509,8 +591,9 @@ class AircraftSpec(_Strict):
         """Read a YAML or JSON spec file.
 
         Through :func:`upsetlab.model.inputs.load_yaml_file`: a regular file of at most
-        ``MAX_SPEC_BYTES``, UTF-8, safe YAML (tags that build objects refused) without
-        duplicate keys, deep nesting or alias bombs; syntax errors give line and column.
+        ``MAX_SPEC_BYTES``, UTF-8; ``.json`` read as JSON (YAML 1.1 would read ``7e-05`` as a
+        string), other files as safe YAML (tags that build objects refused) without duplicate
+        keys, deep nesting or alias bombs; syntax errors give line and column.
 
         Raises
         ------
@@ -650,13 +733,25 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
         dims = dict(FLIGHT_INPUTS)
         dims.update(eff_units)
         kin = {n: k(dim) for n, dim in dims.items()}
-        coefs = aero.get("coefficients")
-        if isinstance(coefs, dict):
-            for name, comps in coefs.items():
-                if not isinstance(comps, list):
-                    continue
-                coefs[name] = [_convert_component(c, kin) for c in comps]
+        _convert_coefficients(aero.get("coefficients"), kin)
+    damage = d.get("damage")
+    if isinstance(damage, list):
+        dims = dict(FLIGHT_INPUTS)
+        dims.update(eff_units)
+        kin = {n: k(dim) for n, dim in dims.items()}
+        for case in damage:
+            if isinstance(case, dict):
+                _convert_coefficients(case.get("coefficients"), kin)
     return d
+
+
+def _convert_coefficients(coefs: Any, kin: dict[str, float]) -> None:
+    """Convert, in place, every component of a ``{coefficient: [components]}`` mapping."""
+    if not isinstance(coefs, dict):
+        return
+    for name, comps in coefs.items():
+        if isinstance(comps, list):
+            coefs[name] = [_convert_component(c, kin) for c in comps]
 
 
 def _convert_component(raw: Any, kin: dict[str, float]) -> Any:
@@ -678,3 +773,99 @@ def _is_plain(data: Any) -> bool:
         return True
     except (TypeError, ValueError):
         return False
+
+
+# -- component kinds added at run time (plug-ins) ------------------------------------------------
+AERO_COMPONENT_GROUP = "upsetlab.aero_components"
+
+
+def _entry_point_kind(kind: str) -> type | None:
+    """The class of plug-in entry point ``kind`` in ``upsetlab.aero_components`` (stdlib
+    metadata only; the plug-in module is imported now, when a spec first uses the kind)."""
+    import warnings
+    from importlib import metadata
+
+    from upsetlab.errors import UpsetlabWarning
+
+    for ep in metadata.entry_points(group=AERO_COMPONENT_GROUP):
+        if ep.name != kind:
+            continue
+        try:
+            return ep.load()
+        except Exception as exc:  # noqa: BLE001 - a broken plug-in is one warning line
+            msg = f"{type(exc).__name__}: {exc}".strip().splitlines()[0]
+            warnings.warn(f"plug-in {kind} failed to load: {msg}", UpsetlabWarning, stacklevel=2)
+            return None
+    return None
+
+
+#: Callables ``resolver(kind) -> class | None`` asked, in order, for a component kind a spec
+#: uses that is not registered; the first is the ``upsetlab.aero_components`` entry points.
+KIND_RESOLVERS: list[Any] = [_entry_point_kind]
+
+
+def _rebuild_component_union() -> None:
+    from typing import Union
+
+    kinds = tuple(COMPONENT_KINDS.values())
+    union = Annotated[Union[kinds], Field(discriminator="kind")]  # noqa: UP007 - runtime tuple
+    Aerodynamics.model_fields["coefficients"].annotation = dict[str, list[union]]
+    Aerodynamics.model_rebuild(force=True)
+    DamageCase.model_fields["coefficients"].annotation = dict[str, list[union]]
+    DamageCase.model_rebuild(force=True)
+    AircraftSpec.model_rebuild(force=True)
+
+
+def register_component_kind(cls: type) -> None:
+    """Add an aerodynamic component kind (a pydantic model with ``kind: Literal[...]``,
+    ``input_names()``, ``evaluate(ops, env)`` and ``converted(k)``) to the specs.
+
+    Raises
+    ------
+    ModelDefinitionError
+        If ``cls`` lacks a ``kind`` default or one of the three methods, or the kind exists.
+    """
+    field = getattr(cls, "model_fields", {}).get("kind")
+    kind = getattr(field, "default", None)
+    if not isinstance(kind, str) or not kind:
+        raise ModelDefinitionError(f"component class {cls!r}: no 'kind' field with a default")
+    missing = [
+        m for m in ("input_names", "evaluate", "converted") if not callable(getattr(cls, m, None))
+    ]
+    if missing:
+        raise ModelDefinitionError(f"component kind {kind!r}: missing methods {missing}")
+    if kind in COMPONENT_KINDS and COMPONENT_KINDS[kind] is not cls:
+        raise ModelDefinitionError(f"component kind {kind!r} is already registered")
+    COMPONENT_KINDS[kind] = cls
+    _rebuild_component_union()
+
+
+def unregister_component_kind(kind: str) -> None:
+    """Remove a kind added by :func:`register_component_kind` (built-in kinds stay)."""
+    if kind in ("polynomial", "table", "blended", "expression"):
+        raise ModelDefinitionError(f"component kind {kind!r} is built in")
+    if COMPONENT_KINDS.pop(kind, None) is not None:
+        _rebuild_component_union()
+
+
+def _resolve_component_kinds(data: dict[str, Any]) -> None:
+    aero = data.get("aerodynamics")
+    groups = [aero.get("coefficients") if isinstance(aero, dict) else None]
+    damage = data.get("damage")
+    for case in damage if isinstance(damage, list) else []:
+        groups.append(case.get("coefficients") if isinstance(case, dict) else None)
+    for coefs in groups:
+        if isinstance(coefs, dict):
+            _resolve_kinds_of(coefs)
+
+
+def _resolve_kinds_of(coefs: dict[str, Any]) -> None:
+    for comps in coefs.values():
+        for c in comps if isinstance(comps, list) else []:
+            kind = c.get("kind") if isinstance(c, dict) else None
+            if isinstance(kind, str) and kind not in COMPONENT_KINDS:
+                for resolve in KIND_RESOLVERS:
+                    cls = resolve(kind)
+                    if cls is not None:
+                        register_component_kind(cls)
+                        break

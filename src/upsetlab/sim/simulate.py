@@ -24,6 +24,7 @@ import casadi as ca
 import numpy as np
 
 from upsetlab.errors import InputError
+from upsetlab.model.atmosphere import check_altitude
 from upsetlab.model.compiled import CompiledModel, FastCall, System
 
 ControlSpec = float | Callable[[Any], Any] | tuple[Sequence[float], Sequence[float]]
@@ -43,7 +44,11 @@ class SimulationResult:
         and every effector command. The outputs are computed from the states on first use
         (one vectorized evaluation), so a run that only needs states does not pay for them.
     stop_reason
-        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...).
+        Why the run ended (``"end time reached"``, ``"ground contact at t=..."``, ...); also
+        ``message``.
+    status
+        0: end time reached; 1: stopped by ground contact or a user event; -1: the state
+        became non-finite or the integrator failed. ``success`` is ``status >= 0``.
     integrator
         Which code ran the steps: ``{"path": "jit" | "vm", "reason": ...}`` (compiled C from
         the cache or built now, or the CasADi virtual machine and why).
@@ -60,6 +65,17 @@ class SimulationResult:
     warnings: list[str] = field(default_factory=list)
     integrator: dict[str, str] = field(default_factory=dict)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    status: int = 0
+
+    @property
+    def success(self) -> bool:
+        """The run ended normally (``status >= 0``)."""
+        return self.status >= 0
+
+    @property
+    def message(self) -> str:
+        """Why the run ended (the same as ``stop_reason``)."""
+        return self.stop_reason
 
     @property
     def channels(self) -> dict[str, np.ndarray]:
@@ -79,6 +95,9 @@ class SimulationResult:
         return {
             "model": self.model,
             "method": self.method,
+            "status": self.status,
+            "success": self.success,
+            "message": self.stop_reason,
             "stop_reason": self.stop_reason,
             "events": self.events,
             "warnings": list(self.warnings),
@@ -205,6 +224,20 @@ def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.
     raise InputError(
         f"controls.{name}: {spec!r} is not a number, a function of time or a (times, values) table"
     )
+
+
+def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -> float:
+    """``events[j](t, x)`` as a finite float; a failing or non-finite event is an error."""
+    try:
+        g = float(e(t, x))
+    except Exception as exc:
+        raise InputError(f"events[{j}] raised {type(exc).__name__} at t={t:.6g} s: {exc}") from exc
+    if not math.isfinite(g):
+        raise InputError(
+            f"events[{j}] returned {g} at t={t:.6g} s: expected a finite number (its sign "
+            "change stops the run)"
+        )
+    return g
 
 
 def _rk4_step(sysm: System) -> ca.Function:
@@ -407,11 +440,26 @@ def simulate(
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
     flags = _run_warnings(model, t, X, U, reason)
+    # a closed loop (upsetlab.control) flies its aircraft's atmosphere
+    spec = getattr(model, "spec", None) or getattr(getattr(model, "aircraft", None), "spec", None)
+    if X.size and spec is not None:
+        if not check_altitude(X[:, ih], spec.atmosphere.model, "h in the simulation"):
+            flags.append(f"altitude: h leaves the {spec.atmosphere.model} atmosphere's range "
+                         "(air data held at the boundary values)")  # fmt: skip
+    finite = bool(X.size) and bool(np.all(np.isfinite(X[-1])))
+    reached = bool(t.size) and float(t[-1]) >= duration - 1e-9 * max(1.0, duration)
+    if evlog:
+        status = 1  # a user event stopped the run
+    elif finite and reached:
+        status = 0
+    elif finite and stop_at_ground and X[0, ih] > 0.0 and abs(float(X[-1, ih])) < 1e-6:
+        status = 1  # ground contact (located at h = 0, from above)
+    else:
+        status = -1  # non-finite state or integrator failure
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
         wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
-        warnings=flags,
-        integrator=integrator,
+        integrator=integrator, status=status, warnings=flags,
     )  # fmt: skip
 
 
@@ -508,12 +556,11 @@ def _check_initial(model: CompiledModel, initial: Mapping[str, Any]) -> None:
 
 
 def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
-    """UpsetlabWarnings of a finished run: non-finite end, commands beyond effector limits,
-    altitude outside the atmosphere's range (the run itself went on)."""
+    """UpsetlabWarnings of a finished run: non-finite end, commands beyond effector limits (the
+    altitude range is checked by :func:`upsetlab.model.atmosphere.check_altitude`)."""
     import warnings
 
     from upsetlab.errors import UpsetlabWarning
-    from upsetlab.model.inputs import ATMOSPHERE_RANGE_FT
 
     out: list[str] = []
     if reason.startswith("non-finite"):
@@ -534,15 +581,6 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
                 f"controls.{n}: command {val:.6g}{unit} is beyond the effector limits "
                 f"[{e.min * k:.6g}, {e.max * k:.6g}]{unit}; it was clamped to the limit"
             )
-    ih = model.sim.index_x.get("h")
-    aspec = spec or getattr(getattr(model, "aircraft", None), "spec", None)
-    atm = None if aspec is None else aspec.atmosphere.model
-    rng = ATMOSPHERE_RANGE_FT.get(atm or "")
-    h = X[:, ih][np.isfinite(X[:, ih])] if ih is not None else np.zeros(0)
-    if rng is not None and h.size and (h.min() < rng[0] or h.max() > rng[1]):
-        bad = h.min() if h.min() < rng[0] else h.max()
-        out.append(f"altitude: h reaches {bad:.6g} ft, outside the {atm} atmosphere's range "
-                   f"[{rng[0]:.6g}, {rng[1]:.6g}] ft (air data extrapolated there)")  # fmt: skip
     for msg in out:
         warnings.warn(msg, UpsetlabWarning, stacklevel=3)
     return out
@@ -562,7 +600,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     done = 0
     reason = "end time reached"
     evlog: list[dict[str, Any]] = []
-    prev_g = [float(e(0.0, x0)) for e in events]
+    prev_g = [_event_value(e, j, 0.0, x0) for j, e in enumerate(events)]
     P = np.repeat(p[:, None], size, axis=1)
     while done < n_steps:
         n = min(size, n_steps - done)
@@ -594,7 +632,7 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         if events and stop is None:
             for k in range(Xc.shape[0]):
                 for j, e in enumerate(events):
-                    g = float(e(float(tc[k]), Xc[k]))
+                    g = _event_value(e, j, float(tc[k]), Xc[k])
                     if np.sign(g) != np.sign(prev_g[j]) and prev_g[j] != 0.0:
                         xa = x if k == 0 else Xc[k - 1]
                         s = prev_g[j] / (prev_g[j] - g)
@@ -643,10 +681,10 @@ def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, 
         ground.terminal = True  # type: ignore[attr-defined]
         ground.direction = -1  # type: ignore[attr-defined]
         evs.append(ground)
-    for e in events:
+    for j, e in enumerate(events):
 
-        def ev(t, x, e=e):
-            return float(e(t, x))
+        def ev(t, x, e=e, j=j):
+            return _event_value(e, j, t, x)
 
         ev.terminal = True  # type: ignore[attr-defined]
         evs.append(ev)
