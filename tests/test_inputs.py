@@ -424,7 +424,7 @@ def test_user_functions_that_raise_reach_the_user_with_their_message(gtm):
 
     with pytest.raises(InputError, match="controls.elevator: .*ValueError: table ends at 3 s"):
         simulate(gtm, X0, {"elevator": bad}, duration=1.0)
-    with pytest.raises(InputError, match="events\\[0\\]: .*ZeroDivisionError"):
+    with pytest.raises(InputError, match="events\\[0\\] raised ZeroDivisionError"):
         simulate(gtm, X0, duration=1.0, events=[lambda t, x: 1 / 0])
     with pytest.raises(InputError, match="controls.elevator: command is nan"):
         simulate(gtm, X0, {"elevator": lambda t: np.full_like(t, np.nan)}, duration=1.0)
@@ -451,12 +451,23 @@ def test_continuation_in_mass_through_zero_is_refused(gtm):
         continue_trim(gtm, level(100.0, 0.0), "mass", (-1.0, 10.0), start=5.0)
 
 
-def test_trim_below_the_atmosphere_is_refused(gtm):
+def test_altitude_outside_the_atmosphere(gtm):
     from upsetlab.analysis.motions import level
     from upsetlab.analysis.trim import trim
+    from upsetlab.errors import UpsetlabWarning
 
-    with pytest.raises(InputError, match="altitude.*atmosphere"):
+    # the API flags it (the atmosphere's guard holds the air data at the boundary) ...
+    with pytest.warns(UpsetlabWarning, match="atmosphere's range"):
         trim(gtm, level(100.0, -1e5))
+    # ... a continuation range or a simulation start outside it is refused
+    with pytest.raises(InputError, match="mu_range: altitude from -1e\\+06.*us1976 atmosphere"):
+        from upsetlab.bifurcation.trim_branch import continue_trim
+
+        continue_trim(gtm, level(100.0, 0.0), "altitude", (-1e6, 0.0), start=0.0)
+    from upsetlab.sim import simulate
+
+    with pytest.raises(InputError, match="initial h: .*us1976 atmosphere"):
+        simulate(gtm, {"V": 100.0, "h": -1e5}, duration=1.0)
 
 
 def test_every_refusal_is_an_upsetlab_error():

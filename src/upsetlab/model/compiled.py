@@ -164,7 +164,9 @@ class System:
                 raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
             i = self.index_p[name]
             p[i] = float(value)
-            if p[i] != self.nominal[i]:  # nominal values were validated with the spec
+            # nominal values were validated with the spec; the altitude of a steady motion is
+            # flagged by the atmosphere's own guard (a warning: air data held at the boundary)
+            if p[i] != self.nominal[i] and name != "altitude":
                 changed[name] = p[i]
         if changed:
             check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)),

@@ -491,23 +491,7 @@ def _check_run_request(model, duration, dt, method, rtol, atol, chunk_steps, eve
         events = [events]
     if not all(callable(e) for e in events):
         raise InputError("events: expected a sequence of functions g(t, x)")
-    return duration, dt, chunk_steps, [_guarded_event(j, e) for j, e in enumerate(events)]
-
-
-def _guarded_event(j: int, e: Callable[[float, np.ndarray], float]):
-    def g(t: float, x: np.ndarray) -> float:
-        try:
-            v = float(e(t, x))
-        except Exception as exc:  # noqa: BLE001 - the user's function: its message, not ours
-            raise InputError(
-                f"events[{j}]: the event function raised {type(exc).__name__}: {exc} at t={t:.6g}"
-            ) from exc
-        if not math.isfinite(v):
-            raise InputError(f"events[{j}]: the event function returned {v} at t={t:.6g} "
-                             "(expected a finite number)")  # fmt: skip
-        return v
-
-    return g
+    return duration, dt, chunk_steps, list(events)
 
 
 def _sample(name: str, sampler, t: np.ndarray) -> np.ndarray:
