@@ -503,6 +503,9 @@ def continue_trim(
     }
     user = dict(options or {})
     if "stop_at" in user:
+        if isinstance(user["stop_at"], str):
+            raise InputError(f"options.stop_at={user['stop_at']!r}: expected a list of kinds, "
+                             "e.g. ['hopf']")  # fmt: skip
         user["stop_at"] = tuple(user["stop_at"]) + opts["stop_at"]
     opts.update(user)
     copts = ContinuationOptions.from_any(opts)  # unknown option names refused by name
