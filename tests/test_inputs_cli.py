@@ -122,6 +122,8 @@ def test_commands_beyond_limits_are_flagged_in_text_and_json(capsys):
 
 
 def test_a_run_that_goes_non_finite_does_not_exit_0(capsys):
-    code, _, err = run(capsys, "simulate", "gtm", "--initial", "V=0,h=1000", "--duration", "1")
+    # RK4 with a 5 s step on an aircraft: unstable integration, the state overflows
+    code, _, err = run(capsys, "simulate", "gtm", "--initial", "V=100,h=1000", "--dt", "5",
+                       "--duration", "50")  # fmt: skip
     assert code == 1
     assert "warning: simulation: non-finite state" in err

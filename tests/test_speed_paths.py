@@ -193,7 +193,7 @@ def test_cache_key_follows_the_model_content(jit_cache):
     assert content_key(step_a, cc) == content_key(step_b, cc)  # same content, same key
     # one coefficient changed: another key, so the stale library is never loaded
     data = spec.model_dump()
-    comp = data["aerodynamics"]["coefficients"]["Cm"][-1]
+    comp = next(c for c in data["aerodynamics"]["coefficients"]["Cm"] if "terms" in c)
     comp["terms"][0]["coefficient"] *= 1.0 + 1e-9
     changed = type(spec).model_validate(data)
     step_c = rk4_step_function(compile_model(changed), jit=False)[0]

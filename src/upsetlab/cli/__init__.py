@@ -29,8 +29,8 @@ app = typer.Typer(
 
 #: Command-group modules, in the order their commands appear in ``--help``.
 GROUPS = (
-    "models", "simulate", "trim", "continuation", "envelope", "identify", "scenario", "demo",
-    "control", "exchange", "db",
+    "models", "simulate", "trim", "continuation", "envelope", "identify", "compare", "scenario",
+    "demo", "control", "exchange", "db",
 )  # fmt: skip
 
 for _name in GROUPS:

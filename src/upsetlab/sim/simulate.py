@@ -16,6 +16,7 @@ unless given. A run stops at the end time, at ground contact (``h <= 0``) or at 
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -23,7 +24,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from upsetlab.errors import InputError
+from upsetlab.errors import InputError, UpsetlabWarning
+from upsetlab.model.aero.validity import describe_excursions, range_excursions, validity_box
 from upsetlab.model.atmosphere import check_altitude
 from upsetlab.model.compiled import CompiledModel, FastCall, System
 
@@ -52,6 +54,14 @@ class SimulationResult:
     integrator
         Which code ran the steps: ``{"path": "jit" | "vm", "reason": ...}`` (compiled C from
         the cache or built now, or the CasADi virtual machine and why).
+    events
+        Events met during the run: user events, ground contact, and ``validity:<input>:<side>``
+        where an input of an identified aerodynamic model (alpha, beta, the non-dimensional
+        rates, a surface) first leaves the model's identified range (these do not stop the
+        run and do not change ``status``).
+    warnings
+        One line per flag (e.g. the run left the identified range); also issued as
+        :class:`~upsetlab.errors.UpsetlabWarning`.
     """
 
     time: np.ndarray
@@ -61,8 +71,8 @@ class SimulationResult:
     model: str
     wall_seconds: float = 0.0
     events: list[dict[str, Any]] = field(default_factory=list)
-    outputs_fn: Any = field(default=None, repr=False)
     warnings: list[str] = field(default_factory=list)
+    outputs_fn: Any = field(default=None, repr=False)
     integrator: dict[str, str] = field(default_factory=dict)
     _channels: dict[str, np.ndarray] | None = field(default=None, repr=False)
     status: int = 0
@@ -87,6 +97,11 @@ class SimulationResult:
     def __getitem__(self, name: str) -> np.ndarray:
         return self.channels[name]
 
+    @property
+    def left_identified_range(self) -> bool:
+        """True if the run left the identified range of the aerodynamic model."""
+        return any(str(e.get("event", "")).startswith("validity:") for e in self.events)
+
     def final(self) -> dict[str, float]:
         """Last sample of every channel."""
         return {k: float(v[-1]) for k, v in self.channels.items()}
@@ -101,6 +116,7 @@ class SimulationResult:
             "stop_reason": self.stop_reason,
             "events": self.events,
             "warnings": list(self.warnings),
+            "left_identified_range": self.left_identified_range,
             "integrator": dict(self.integrator),
             "time": self.time.tolist(),
             "channels": {k: v.tolist() for k, v in self.channels.items()},
@@ -456,6 +472,16 @@ def simulate(
         status = 1  # ground contact (located at h = 0, from above)
     else:
         status = -1  # non-finite state or integrator failure
+    range_flags: list[str] = []  # (the flags above were warned as they were found)
+    box = validity_box(spec) if spec is not None else {}
+    if box and t.size and all(k in states for k in ("u", "v", "w", "p", "q", "r")):
+        excursions = range_excursions(box, t, _aero_inputs(spec, states))
+        if excursions:
+            evlog = sorted(evlog + excursions, key=lambda e: e.get("time", 0.0))
+            range_flags.append(describe_excursions(model.name, excursions))
+    for msg in range_flags:
+        warnings.warn(msg, UpsetlabWarning, stacklevel=2)
+    flags += range_flags
     return SimulationResult(
         time=t, states=states, stop_reason=reason, method=method, model=model.name,
         wall_seconds=_time.perf_counter() - wall0, events=evlog, outputs_fn=outputs,
@@ -567,6 +593,30 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
             )
     for msg in out:
         warnings.warn(msg, UpsetlabWarning, stacklevel=3)
+    return out
+
+
+def _aero_inputs(spec, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """alpha, beta, the non-dimensional rates and the surface positions along a run (from the
+    states, as the equations of motion form them without wind)."""
+    u, v, w = states["u"], states["v"], states["w"]
+    V = np.sqrt(u * u + v * v + w * w)
+    vr = np.maximum(V, spec.aerodynamics.min_airspeed)
+    geo = spec.geometry
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out = {
+            "alpha": np.arctan2(w, u),
+            "beta": np.arcsin(np.clip(v / np.where(V > 0, V, 1.0), -1.0, 1.0)),
+            "p_hat": states["p"] * geo.b / (2.0 * vr),
+            "q_hat": states["q"] * geo.cbar / (2.0 * vr),
+            "r_hat": states["r"] * geo.b / (2.0 * vr),
+        }
+    for e in spec.effectors:
+        key = f"{e.name}_actuator"
+        if key in states:
+            out[e.name] = states[key]
+        elif f"{e.name}_cmd" in states:
+            out[e.name] = np.clip(states[f"{e.name}_cmd"], e.min, e.max)
     return out
 
 
