@@ -357,10 +357,12 @@ def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: s
         if parameter == "altitude":
             return "param", parameter, float(motion.altitude)
         return "param", parameter, float(eq.p[s.index_p[parameter]])
+    from upsetlab.model.inputs import compact_names
+
     raise InputError(
-        f"parameter: {parameter!r} is neither a regulated variable of the motion "
-        f"({', '.join(eq.regulated)}), an effector held by the motion, nor a model parameter "
-        f"({', '.join(s.params)})"
+        f"parameter: {parameter!r} is unknown (expected a regulated variable of the motion: "
+        f"{', '.join(eq.regulated)}; an effector held by the motion; or a model parameter: "
+        f"{compact_names(s.params)})"
     )
 
 
@@ -430,6 +432,10 @@ def continue_trim(
         model, motion, free, parameter, params=params, stuck=stuck
     )
     kind, key, mu0 = _parameter_kind(model, motion, eq, parameter)
+    if kind == "param":  # the range must stay in the parameter's physical domain
+        from upsetlab.model.inputs import check_parameter_range
+
+        check_parameter_range(parameter, lo, hi, atmosphere=model.spec.atmosphere.model)
     if start is not None:
         mu0 = float(start)
     if not lo <= mu0 <= hi:
@@ -499,9 +505,12 @@ def continue_trim(
     }
     user = dict(options or {})
     if "stop_at" in user:
+        if isinstance(user["stop_at"], str):
+            raise InputError(f"options.stop_at={user['stop_at']!r}: expected a list of kinds, "
+                             "e.g. ['hopf']")  # fmt: skip
         user["stop_at"] = tuple(user["stop_at"]) + opts["stop_at"]
     opts.update(user)
-    copts = ContinuationOptions(**opts)
+    copts = ContinuationOptions.from_any(opts)  # unknown option names refused by name
     build = lambda: ContinuationProblem(F, eq.n_y, stability=mapper.vector_field())  # noqa: E731
     br = continuation(
         cached_problem(model, F, build),  # F is cached per values: so is its problem

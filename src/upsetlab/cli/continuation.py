@@ -29,10 +29,12 @@ from upsetlab.cli.common import (
     TurnRate,
     build_motion,
     check_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
+    output_path,
     quantity,
     save_results,
+    spec_and_params,
     spec_of,
 )
 from upsetlab.errors import InputError
@@ -70,15 +72,31 @@ def run_continuation(
 
     if method not in METHODS:
         raise InputError(f"--method: {method!r} is unknown (expected one of {', '.join(METHODS)})")
-    a = quantity(from_, "--from")
-    b = quantity(to, "--to")
-    if a is None or b is None:
+    from upsetlab.analysis.variables import canonical
+    from upsetlab.model.inputs import check_parameter_range, parameter_dimension
+
+    if from_ is None or to is None:
         raise InputError("--from and --to: both ends of the parameter range are required")
+    spec, params = spec_and_params(model, stuck, set_, damage)
+    eu = {e.name: e.unit for e in spec.effectors}
+    try:
+        key = canonical(param)
+    except InputError:
+        key = param  # a model parameter (mass, x_cg, ...): continue_trim names what is valid
+    dim = parameter_dimension(key, eu)
+    a = quantity(from_, "--from", dim)
+    b = quantity(to, "--to", dim)
+    assert a is not None and b is not None
     if a == b:
-        raise InputError(f"--from/--to: the range [{a}, {b}] is empty")
-    cm, params = model_and_params(model, stuck, set_, damage)
+        raise InputError(f"--from/--to: the range [{a}, {b}] is empty (expected from != to)")
+    check_parameter_range(key, min(a, b), max(a, b), field="--from/--to",
+                          atmosphere=spec.atmosphere.model)  # fmt: skip
+    if key == "V" and min(a, b) <= 0:
+        raise InputError(f"--from/--to: V from {a:.6g} to {b:.6g} ft/s (expected airspeeds > 0)")
     speed = _start_speed(param, a, speed)
-    motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination)
+    motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, coordination,
+                          spec=spec)  # fmt: skip
+    cm = compile_spec(model, spec, stuck, set_, damage)
     lo, hi = min(a, b), max(a, b)
     direction = 1 if b > a else -1
     return continue_trim(
@@ -130,9 +148,12 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Continue the trims of a steady motion in one parameter (the paper's method or
         pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
+        from upsetlab.model.inputs import PLOT_SUFFIXES
+
         opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
                 if k not in ("save", "tag", "db", "debug")}  # fmt: skip
         check_motion(motion, gamma, turn_rate, bank, sideslip)
+        output_path(plot, "--plot", PLOT_SUFFIXES)
         br = run_continuation(
             model,
             param,

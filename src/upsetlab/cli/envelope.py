@@ -25,10 +25,12 @@ from upsetlab.cli.common import (
     Stuck,
     TagOpt,
     build_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
+    output_path,
     quantity,
     save_results,
+    spec_and_params,
 )
 from upsetlab.errors import InputError
 
@@ -78,24 +80,40 @@ def register(app: typer.Typer) -> None:
         """Maneuverability envelope in a plane of two set points: where trims exist, lie within
         effector limits and are stabilizable (or, with --stability open-loop, open-loop
         stable); boundaries by two-parameter continuation."""
+        from upsetlab.analysis.variables import canonical
         from upsetlab.bifurcation.envelope import envelope, start_value
+        from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
 
         opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-                if k not in ("save", "tag", "db", "debug", "envelope", "start_value")}  # fmt: skip
+                if k not in ("save", "tag", "db", "debug", "envelope", "start_value", "canonical",
+                             "MAX_AIRSPEED", "PLOT_SUFFIXES", "parameter_dimension")}  # fmt: skip
 
-        xr = _pair(x_range, "--x-range", quantity)
-        yr = _pair(y_range, "--y-range", quantity)
-        try:
-            nxg, nyg = (int(v) for v in grid.lower().split("x"))
-        except ValueError:
-            raise InputError(f"--grid: {grid!r} is not NXxNY (e.g. 21x15)") from None
-        cm, params = model_and_params(model, stuck, set_, damage)
+        output_path(plot, "--plot", PLOT_SUFFIXES)
+        nxg, nyg = parse_grid(grid)
+        axes = []
+        for opt, name in (("--x", x), ("--y", y)):
+            try:
+                axes.append(canonical(name))
+            except InputError:
+                raise InputError(
+                    f"{opt}: {name!r} is not a set point (expected a regulated "
+                    "variable: V, gamma, psi_dot, beta, phi, ...)"
+                ) from None
+        spec, params = spec_and_params(model, stuck, set_, damage)
+        eu = {e.name: e.unit for e in spec.effectors}
+        xr = _pair(x_range, "--x-range", quantity, parameter_dimension(axes[0], eu))
+        yr = _pair(y_range, "--y-range", quantity, parameter_dimension(axes[1], eu))
+        for name, (lo, hi), opt in ((x, xr, "--x-range"), (y, yr, "--y-range")):
+            if canonical(name) == "V" and not 0.0 < lo < hi <= MAX_AIRSPEED:
+                raise InputError(f"{opt}: V from {lo:.6g} to {hi:.6g} ft/s (expected airspeeds "
+                                 f"0 < low < high <= {MAX_AIRSPEED:g})")  # fmt: skip
         motion = None
         if regulate.strip() or speed is not None:
             motion = build_motion(
                 speed or repr(start_value("V", xr)), "0", None, None, None, None,
-                regulate, "beta",
+                regulate, "beta", spec=spec,
             )  # fmt: skip
+        cm = compile_spec(model, spec, stuck, set_, damage)
         from rich.console import Console
         from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
@@ -126,11 +144,24 @@ def register(app: typer.Typer) -> None:
         _print(env, plot)
 
 
-def _pair(text: str, field_: str, q: Callable[[str, str], float | None]) -> tuple[float, float]:
+def parse_grid(text: str) -> tuple[int, int]:
+    """``"21x15"`` -> (21, 15); at least 3x3 and at most 40000 nodes."""
+    parts = text.strip().lower().split("x")
+    if len(parts) != 2 or not all(p.strip().isdigit() and p.strip().isascii() for p in parts):
+        raise InputError(f"--grid: {text!r} is not NXxNY (expected e.g. 21x15)")
+    nx, ny = (int(p) for p in parts)
+    if nx < 3 or ny < 3 or nx * ny > 40000:
+        raise InputError(f"--grid: {text!r} (expected NXxNY with NX, NY >= 3 and NX*NY <= 40000)")
+    return nx, ny
+
+
+def _pair(
+    text: str, field_: str, q: Callable[..., float | None], dim: str | None = None
+) -> tuple[float, float]:
     parts = [p.strip() for p in text.split(",")]
     if len(parts) != 2 or not all(parts):
-        raise InputError(f"{field_}: {text!r} is not low,high")
-    lo, hi = (q(p, field_) for p in parts)
+        raise InputError(f"{field_}: {text!r} is not low,high (expected e.g. 60,110)")
+    lo, hi = (q(p, field_, dim) for p in parts)
     assert lo is not None and hi is not None
     return lo, hi
 

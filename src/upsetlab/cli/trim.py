@@ -31,9 +31,11 @@ from upsetlab.cli.common import (
     TagOpt,
     TurnRate,
     build_motion,
+    compile_spec,
     echo_json,
-    model_and_params,
+    output_path,
     save_results,
+    spec_and_params,
 )
 from upsetlab.errors import InputError
 
@@ -42,9 +44,12 @@ def _run_trim(model, speed, altitude, gamma, turn_rate, bank, sideslip, stuck, r
               method, coordination, damage=""):  # fmt: skip
     from upsetlab.analysis.trim import trim
 
-    cm, params = model_and_params(model, stuck, set_, damage)
+    if method not in ("newton", "ipopt"):
+        raise InputError(f"--method: {method!r} is unknown (expected newton or ipopt)")
+    spec, params = spec_and_params(model, stuck, set_, damage)
     motion = build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate,
-                          coordination)  # fmt: skip
+                          coordination, spec=spec)  # fmt: skip
+    cm = compile_spec(model, spec, stuck, set_, damage)
     return trim(cm, motion, method=method, params=params)
 
 
@@ -122,6 +127,7 @@ def register(app: typer.Typer) -> None:
         """Trim, then linearize: A, B, C, D, named modes, transmission zeros."""
         from upsetlab.analysis.lpv import lpv_family
 
+        output_path(write, "--write", (".npz", ".mat"))
         opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
@@ -129,6 +135,9 @@ def register(app: typer.Typer) -> None:
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
         outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
+        for i, o in enumerate(outs or []):
+            if o in outs[:i]:  # type: ignore[index]
+                raise InputError(f"--outputs: {o!r} is given twice (expected each output once)")
         lin = res.linearize(outputs=outs)
         if write is not None:
             lpv_family(res.model, [res], outputs=outs).save(write)

@@ -297,15 +297,14 @@ def load_regulator(path: str | Path) -> ScheduledRegulator:
     InputError
         If the file is missing, not YAML, or not a controller file.
     """
-    import yaml
+    from upsetlab.errors import SpecFileError
+    from upsetlab.model.inputs import load_yaml_file
 
     path = Path(path)
-    if not path.is_file():
-        raise InputError(f"controller file: {str(path)!r} does not exist")
-    try:
-        data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(f"controller file {str(path)!r}: not YAML ({exc})") from None
+    try:  # the hardened reader: regular file, size limit, safe YAML with budgets
+        data = load_yaml_file(path, what="controller file")
+    except SpecFileError as exc:
+        raise InputError(str(exc)) from None
     return ScheduledRegulator.from_dict(data)
 
 

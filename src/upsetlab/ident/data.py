@@ -70,19 +70,56 @@ def load_data(path: str | Path, **read_csv_kwargs: Any) -> pd.DataFrame:
     Parameters
     ----------
     path
-        The CSV file.
+        The CSV file, read through :func:`upsetlab.model.inputs.read_text`: a regular UTF-8
+        file of at most ``MAX_DATA_BYTES`` (a device, a FIFO or a huge file is refused before
+        reading).
     **read_csv_kwargs
         Passed to :func:`pandas.read_csv` (which refuses unknown ones).
+
+    Raises
+    ------
+    InputError
+        The file cannot be read or is not CSV (one line naming the path).
     """
+    import io
+
+    from upsetlab.errors import SpecFileError
+    from upsetlab.model.inputs import MAX_DATA_BYTES, read_text
+
     p = Path(path)
-    if not p.is_file():
-        raise InputError(f"path: {str(p)!r} is not a readable file (expected a CSV file)")
     try:
-        df = pd.read_csv(p, **read_csv_kwargs)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise InputError(f"path: {str(p)!r} cannot be read as CSV ({exc})") from None
+        text = read_text(p, what="data file", max_bytes=MAX_DATA_BYTES)
+    except SpecFileError as exc:
+        raise InputError(str(exc)) from None
+    if not text.strip():
+        raise InputError(f"data file: {str(p)!r} is empty (expected a CSV file with a header row)")
+    if not read_csv_kwargs:  # the default format: one header row, commas
+        _check_csv_shape(text, p)
+    try:
+        df = pd.read_csv(io.StringIO(text), **read_csv_kwargs)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
+        first = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise InputError(f"data file: {str(p)!r} cannot be read as CSV ({first})") from None
     df.columns = [str(c).strip() for c in df.columns]
     return df
+
+
+def _check_csv_shape(text: str, path: Path) -> None:
+    """Unique header names and the same number of fields on every row (pandas would rename a
+    repeated column and take extra fields as an index without a word)."""
+    import csv
+    import io
+
+    rows = csv.reader(io.StringIO(text))
+    header = [h.strip() for h in next(rows, [])]
+    for i, h in enumerate(header):
+        if h in header[:i]:
+            raise InputError(f"data file: {str(path)!r} column {h!r} appears twice in the header "
+                             "(expected unique column names)")  # fmt: skip
+    for line, row in enumerate(rows, start=2):
+        if row and len(row) != len(header):
+            raise InputError(f"data file: {str(path)!r} line {line} has {len(row)} fields "
+                             f"(expected {len(header)}, as in the header)")  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -138,19 +138,39 @@ class System:
     def param_vector(self, overrides: Mapping[str, float] | None = None, **kw: float) -> np.ndarray:
         """Nominal parameters with some replaced by name.
 
+        Changed values are checked against their physical domains
+        (:func:`upsetlab.model.inputs.check_parameters`: mass and inertia > 0 and a physical
+        tensor, ``g >= 0`` (``> 0`` for the steady system), altitude in the atmosphere, ...).
+
         Raises
         ------
         InputError
-            For an unknown parameter name (the message lists the known ones).
+            For an unknown parameter name (the message lists the known ones), a value that is
+            not a number, or one outside its domain.
         """
+        from upsetlab.model.inputs import check_parameters
+
         p = self.nominal.copy()
+        changed: dict[str, float] = {}
         for name, value in {**(overrides or {}), **kw}.items():
             if name not in self.index_p:
+                from upsetlab.model.inputs import compact_names
+
                 raise InputError(
-                    f"parameter {name!r} is not a parameter of this model "
-                    f"(parameters: {', '.join(self.params)})"
+                    f"params: {name!r} is not a parameter of this model "
+                    f"(expected one of {compact_names(self.params)})"
                 )
-            p[self.index_p[name]] = float(value)
+            if isinstance(value, str | bytes | bool):
+                raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
+            i = self.index_p[name]
+            p[i] = float(value)
+            # nominal values were validated with the spec; the altitude of a steady motion is
+            # flagged by the atmosphere's own guard (a warning: air data held at the boundary)
+            if p[i] != self.nominal[i] and name != "altitude":
+                changed[name] = p[i]
+        if changed:
+            check_parameters(changed, dict(zip(self.params, p.tolist(), strict=True)),
+                             steady=self.steady)  # fmt: skip
         return p
 
     def vector(self, kind: str, values: Mapping[str, float], default: float = 0.0) -> np.ndarray:

@@ -316,19 +316,13 @@ class Scenario(_Strict):
 
 
 def _read(path: Path) -> Any:
-    import yaml
+    """The data of a scenario file, read by the hardened reader of :mod:`upsetlab.model.inputs`
+    (regular file, at most 10 MB, UTF-8, safe YAML without alias bombs, deep nesting or
+    duplicate keys; syntax errors with line and column)."""
+    from upsetlab.model.inputs import load_yaml, read_text
 
-    if not path.is_file():
-        raise SpecFileError(f"{path}: not a readable regular file")
-    if path.stat().st_size > 10_000_000:
-        raise SpecFileError(f"{path}: {path.stat().st_size} bytes is more than a scenario file "
-                            "may hold (10 MB)")  # fmt: skip
-    try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise SpecFileError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
-    except UnicodeDecodeError:
-        raise SpecFileError(f"{path}: not UTF-8 text") from None
+    text = read_text(path, what="scenario file", max_bytes=10_000_000)
+    return load_yaml(text, source=f"scenario file {str(path)!r}")
 
 
 __all__ = ["ACTIONS", "SCHEMA_NAME", "STATE_DIMENSIONS", "UPSETS", "Event", "Scenario"]
