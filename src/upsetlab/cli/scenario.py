@@ -15,20 +15,11 @@ from upsetlab.cli.common import (
     SaveOpt,
     TagOpt,
     echo_json,
+    output_path,
     save_results,
     store_models,
 )
 from upsetlab.errors import InputError
-
-
-def _out_path(path: Path | None, suffixes: tuple[str, ...], field: str) -> None:
-    """Check an output path before the work starts."""
-    if path is None:
-        return
-    if path.suffix.lower() not in suffixes:
-        raise InputError(f"{field}: {str(path)!r} does not end in {' or '.join(suffixes)}")
-    if not path.parent.is_dir():
-        raise InputError(f"{field}: folder {str(path.parent)!r} does not exist")
 
 
 def register(app: typer.Typer) -> None:
@@ -53,8 +44,8 @@ def register(app: typer.Typer) -> None:
         from upsetlab.scenario.runner import run_scenario
         from upsetlab.scenario.spec import Scenario
 
-        _out_path(plot, (".png", ".pdf", ".svg"), "--plot")
-        _out_path(html, (".html", ".htm"), "--html")
+        output_path(plot, "--plot", (".png", ".pdf", ".svg"))
+        output_path(html, "--html", (".html", ".htm"))
         sc = Scenario.load(file)
         store_models(db)
         res = run_scenario(sc)
@@ -109,7 +100,7 @@ def register(app: typer.Typer) -> None:
         from upsetlab.scenario.spec import Scenario
         from upsetlab.scenario.sweep import Sweep, parse_vary, run_sweep
 
-        _out_path(out, (".parquet",), "--out")
+        output_path(out, "--out", (".parquet",))
         if workers is not None and workers < 1:
             raise InputError(f"--workers: {workers} is not a positive whole number")
         grid, sample = {}, {}
