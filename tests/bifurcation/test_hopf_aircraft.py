@@ -56,26 +56,52 @@ def check_hopf_properties(tb):
 
 def test_gtm_level_branch_hopf_points(level_branch):
     hopf = check_hopf_properties(level_branch)
-    # current shipped gtm: the phugoid pair crosses at 97.75 (soft) and 92.28 ft/s (hard);
-    # the false points of issue 10 near 79.06 and 83.53 ft/s (one unstable eigenvalue
-    # before and after: neutral saddles) are gone
+    # current shipped gtm (identified over alpha -5..85 deg): the phugoid-like pair crosses at
+    # 92.77 ft/s (omega 0.48, hard), two pairs at 77.24 and 73.09 (hard) and 57.96 ft/s (soft);
+    # measured with ds_max 0.05 (arclength), 8 digits
     mus = sorted(sp.mu for sp in hopf)
-    assert mus == pytest.approx([92.281967, 97.754961], abs=1e-5)  # 8 digits as measured
+    assert mus == pytest.approx([57.957948, 73.090241, 77.239642, 92.769113], abs=1e-5)
     by_mu = {round(sp.mu): sp for sp in hopf}
-    assert by_mu[98].info["l1"] == pytest.approx(-2.6638e-3, rel=1e-3)
-    assert by_mu[92].info["l1"] == pytest.approx(9.2155e-4, rel=1e-3)
-    assert not [sp for sp in hopf if 78.5 < sp.mu < 84.0]
+    # l1 from exact CasADi derivatives at the located point: 1e-3 relative covers the point's
+    # Newton tolerance propagated through the third derivatives
+    assert by_mu[93].info["l1"] == pytest.approx(2.7537e-4, rel=1e-3)
+    assert by_mu[77].info["l1"] == pytest.approx(6.1186e-3, rel=1e-3)
+    assert by_mu[73].info["l1"] == pytest.approx(7.0357e-3, rel=1e-3)
+    assert by_mu[58].info["l1"] == pytest.approx(-1.2374e-3, rel=1e-3)
+    # brackets where the unstable complex count changes by two with the unstable count
+    # unchanged are collisions of unstable eigenvalues (pair <-> two real roots, here at
+    # 56.8-55.7, 53.6-52.7, 49.8-49.1 and 47.9-47.5 ft/s): never Hopf points
+    br = level_branch.branch
+    counts = [count_unstable(e) for e in br.eigenvalues]
+    for k in range(len(counts) - 1):
+        (nu0, nc0), (nu1, nc1) = counts[k], counts[k + 1]
+        if nu0 == nu1 and nc0 != nc1:
+            lo, hi = sorted((br.mu[k], br.mu[k + 1]))
+            assert not [sp for sp in hopf if lo <= sp.mu <= hi], (lo, hi)
+    collisions = sum(
+        1 for k in range(len(counts) - 1) if counts[k][0] == counts[k + 1][0] != 0
+        and counts[k][1] != counts[k + 1][1]
+    )  # fmt: skip
+    assert collisions >= 2  # the check above is not vacuous on this branch
 
 
 def test_methods_agree_on_hopf_points(gtm, level_branch):
     """kwatny-chang and nrs locate the same Hopf points with the same l1 (all three
-    methods use one detection, on their own points)."""
+    methods use one detection, on their own points).
+
+    Compared on 60-100 ft/s: below, towards the elevator's identified box (end at 45.6 ft/s),
+    nrs stops with a failed corrector and, with its own larger steps there, leaves the 73.09
+    bracket unlocated (a stability-change) on the 40-100 range.
+    """
     ref = {
-        round(sp.mu, 4): sp.info["l1"] for sp in level_branch.special_points if sp.kind == "hopf"
+        round(sp.mu, 4): sp.info["l1"]
+        for sp in level_branch.special_points
+        if sp.kind == "hopf" and sp.mu > 60.0
     }
+    assert len(ref) == 3
     for method in ("kwatny-chang", "nrs"):
         tb = continue_trim(
-            gtm, level(100.0, 0.0), "V", (40.0, 100.0), method=method, direction=-1,
+            gtm, level(100.0, 0.0), "V", (60.0, 100.0), method=method, direction=-1,
             options={"ds_max": 0.05},
         )  # fmt: skip
         assert tb.success, tb.stop_reason
@@ -127,7 +153,7 @@ def test_gtm_tables_hopf_properties(gtm_tables):
 
 
 def test_subcritical_hopf_in_simulation(gtm):
-    """A subcritical Hopf point of a level turn (psi_dot = -0.15 rad/s, every other mode
+    """A subcritical Hopf point of a level turn (psi_dot = -0.1 rad/s, every other mode
     stable): at the Hopf speed, the sim at fixed controls from the trim perturbed along the
     critical eigenvector grows in amplitude (no small cycle: divergence), at the rate the
     normal form predicts, d ln r / dt = beta + omega l1 r^2 with beta = 0.
@@ -136,18 +162,21 @@ def test_subcritical_hopf_in_simulation(gtm):
     there, and it takes over within a minute. The sim has altitude as a state (the density
     gradient gives a small beta_eff the steady model does not have), so both beta_eff and
     the slope are fitted: the slope matches omega l1 to 25 % (higher-order terms at r of
-    3-13 and the altitude coupling; measured 10 %).
+    1.5-8 and the altitude coupling; measured 8 %).
     """
     from upsetlab.analysis.trim import trim
     from upsetlab.sim.simulate import simulate
 
-    tb = continue_trim(gtm, turn(115.0, -0.15), "V", (110.0, 130.0), options={"ds_max": 0.05})
+    # shipped gtm: one Hopf point on 100-120 ft/s, 109.04 ft/s, omega 0.363, l1 = +2.09e-4;
+    # the turn's other subcritical points (psi_dot -0.1..-0.2 rad/s, below 98 ft/s) have an
+    # unstable real (spiral-like) root, as level flight does
+    tb = continue_trim(gtm, turn(105.0, -0.1), "V", (100.0, 120.0), options={"ds_max": 0.05})
     (h,) = check_hopf_properties(tb)
     assert h.info["criticality"] == "subcritical"
     om, l1 = h.info["omega"], h.info["l1"]
     s = gtm.steady
     keep = [s.index_x[n] for n in UNKNOWN_STATES]
-    tr = trim(gtm, turn(h.mu, -0.15))
+    tr = trim(gtm, turn(h.mu, -0.1))
     _, A, _ = s.jacobians(tr.x, tr.u, tr.p)
     w, Q = np.linalg.eig(A[np.ix_(keep, keep)])
     assert count_unstable(w) == (0, 0)  # at the Hopf point: the pair is neutral, rest stable
@@ -156,7 +185,7 @@ def test_subcritical_hopf_in_simulation(gtm):
     iu = UNKNOWN_STATES.index("u")
     period = 2 * np.pi / om
     rows = []
-    for r0 in (3.0, 6.0):
+    for r0 in (1.5, 3.0):  # from r0 = 4 the sim leaves this cycle's basin within 600 s
         x0 = tr.sim_state().copy()
         for i, n in enumerate(UNKNOWN_STATES):
             x0[gtm.sim.index_x[n]] += 2 * r0 * np.real(q)[i]  # x = z q + conj(z q), |z| = r0

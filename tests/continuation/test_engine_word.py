@@ -202,16 +202,28 @@ def test_smoothness_test_tells_a_kink_from_a_smooth_fold():
 
 
 def test_nrs_passes_the_smooth_gtm_fold():
-    """nrs used to stop at the GTM stall fold with 'F is not smooth there' (issue 10)."""
-    from upsetlab.analysis.motions import level
+    """nrs used to stop at a smooth GTM fold with 'F is not smooth there' (issue 10).
+
+    The shipped gtm (identified over alpha -5..85 deg) has no level-flight fold above its
+    thrust limit; with the aileron stuck at +5 deg (regulating V, gamma, psi_dot with thrust,
+    elevator, rudder) its branch folds at 91.60 ft/s and turns back at 91.85 ft/s (a narrow S,
+    both smooth folds of the polynomial model; docs/bifurcation.md).
+    """
+    import math
+
+    from upsetlab.analysis.motions import SteadyMotion
     from upsetlab.bifurcation.trim_branch import continue_trim
     from upsetlab.catalog import load_model
 
     cm = load_model("gtm")
+    motion = SteadyMotion(regulate={"V": 100.0, "gamma": 0.0, "psi_dot": 0.0})
+    stuck = {"aileron": math.radians(5.0)}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        tb = continue_trim(cm, level(100.0, 0.0), "V", (40.0, 100.0), method="nrs", direction=-1)
+        tb = continue_trim(cm, motion, "V", (85.0, 100.0), method="nrs", direction=-1, stuck=stuck)
     assert tb.success and tb.status == BranchStatus.REACHED_END, tb.stop_reason
     assert "not smooth" not in tb.stop_reason
     folds = [sp.mu for sp in tb.special_points if sp.kind == "fold"]
-    assert folds == pytest.approx([75.77761859], abs=1e-7)  # the arclength value, 10 digits
+    # the arclength values (measured 91.5976672651318, 91.84997959296685; nrs agrees to 2e-12):
+    # both located by the same fold Newton, so 1e-7 is the located points' tolerance
+    assert folds == pytest.approx([91.59766727, 91.84997959], abs=1e-7)
