@@ -47,8 +47,10 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
     env = envelopes[plane, stuck]
     a = env.agreement
     # every node farther than one grid spacing from all curves is on the side the curves say
-    # (exact: a node that far from a boundary has no reason to be misclassified)
-    assert a["nodes_far"] > 0.6 * a["nodes"]
+    # (exact: a node that far from a boundary has no reason to be misclassified); at least
+    # half the nodes are that far (measured 172-234 of 315: in V-psi_dot the thrust limit
+    # winds through the box), so the check is not vacuous
+    assert a["nodes_far"] > 0.5 * a["nodes"]
     assert a["disagreeing_far_nodes"] == []
     # every active curve point lies between feasible and infeasible nodes (within one spacing)
     assert a["curve_points"] > 20
@@ -62,45 +64,84 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
 
 
 def test_boundaries_of_the_four_envelopes(envelopes):
-    assert _labels(envelopes["V-gamma", False]) == {"fold", "thrust max", "thrust min"}
-    assert _labels(envelopes["V-gamma", True]) == {"fold", "thrust min"}
-    assert _labels(envelopes["V-psi_dot", False]) == {"fold", "thrust max"}
-    assert _labels(envelopes["V-psi_dot", True]) == {"fold"}
-    # the stuck aileron moves the fold (loss of lateral balance) well above the stall
-    for plane in PLANES:
-        v_nom = min(p[0] for c in envelopes[plane, False].curves if c["kind"] == "fold"
-                    for p, act in zip(c["points"], c["active"], strict=True) if act)  # fmt: skip
-        v_stk = min(p[0] for c in envelopes[plane, True].curves if c["kind"] == "fold"
-                    for p, act in zip(c["points"], c["active"], strict=True) if act)  # fmt: skip
-        assert v_stk > v_nom + 8.0
+    # the gtm identified over alpha -5..85 deg has no fold within its limits in these boxes:
+    # slow flight ends where the thrust needed reaches the engines' maximum, steep descents
+    # where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast climbs
+    assert _labels(envelopes["V-gamma", False]) == {"thrust max", "thrust min", "elevator min"}
+    assert _labels(envelopes["V-gamma", True]) == {"thrust max", "thrust min", "elevator min"}
+    assert _labels(envelopes["V-psi_dot", False]) == {"thrust max"}
+    assert _labels(envelopes["V-psi_dot", True]) == {"thrust max"}
 
 
-def _fold_speed_at(env, yv):
-    """V where the active fold curve crosses y = yv (linear interpolation)."""
+def _crossing_speeds(env, label, yv):
+    """V where the active parts of the curves labelled ``label`` cross y = yv."""
+    out = []
     for c in env.curves:
-        if c["kind"] != "fold":
+        if c["label"] != label:
             continue
         p = np.asarray(c["points"])
         for k in range(len(p) - 1):
             (x0, y0), (x1, y1) = p[k], p[k + 1]
             if (y0 - yv) * (y1 - yv) <= 0 and y0 != y1 and c["active"][k]:
-                return x0 + (yv - y0) / (y1 - y0) * (x1 - x0)
-    return None
+                out.append(x0 + (yv - y0) / (y1 - y0) * (x1 - x0))
+    return sorted(out)
 
 
 @pytest.mark.parametrize("stuck", [False, True])
-def test_fold_curve_matches_one_parameter_fold(gtm, envelopes, stuck):
+def test_thrust_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck):
+    """Level flight's minimum speed: the thrust-max curve at gamma = 0 is the actuator-limit
+    event of the one-parameter branch (72.635 ft/s; stuck aileron 73.582 ft/s, where the
+    sideslip and rudder it needs add drag)."""
     env = envelopes["V-gamma", stuck]
     reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0}
     if not stuck:
         reg["beta"] = 0.0
-    br = continue_trim(gtm, SteadyMotion(regulate=reg), "V", (70.0, 110.0), direction=-1,
+    br = continue_trim(gtm, SteadyMotion(regulate=reg), "V", (70.0, 100.0), direction=-1,
                        stuck=STUCK if stuck else None)  # fmt: skip
+    lim = [sp.mu for sp in br.special_points
+           if sp.kind == "actuator-limit" and sp.info["effector"] == "thrust"]  # fmt: skip
+    v = _crossing_speeds(env, "thrust max", 0.0)
+    assert len(lim) == 1 and len(v) == 1
+    # the curve is a polyline of converged limit points ~0.5 ft/s apart: chord error << 0.05
+    assert v[0] == pytest.approx(lim[0], abs=0.05)
+    assert lim[0] == pytest.approx(73.582 if stuck else 72.635, abs=1e-3)  # as measured
+
+
+def test_fold_curve_matches_one_parameter_fold():
+    """A fold that bounds an envelope: gtm-tables-smooth in steep descents (gamma -0.4 to
+    -0.09 rad) has its fold within the effector limits; at gamma = -0.2 rad the traced fold
+    curve crosses where the one-parameter branch folds (84.2238 ft/s)."""
+    from upsetlab.catalog import load_model
+
+    smooth = load_model("gtm-tables-smooth")
+    env = envelope(smooth, "V", "gamma", (70.0, 100.0), (-0.4, 0.0), grid=(13, 9))
+    assert "fold" in _labels(env)
+    reg = {"V": 100.0, "gamma": -0.2, "psi_dot": 0.0, "beta": 0.0}
+    br = continue_trim(smooth, SteadyMotion(regulate=reg), "V", (70.0, 100.0), direction=-1)
     folds = [sp.mu for sp in br.special_points if sp.kind == "fold"]
-    v = _fold_speed_at(env, 0.0)
-    assert folds and v is not None
+    v = _crossing_speeds(env, "fold", -0.2)
+    assert len(folds) == 1 and len(v) == 1
     # the curve is a polyline of converged fold points ~0.5 ft/s apart: chord error << 0.05
-    assert v == pytest.approx(folds[0], abs=0.05)
+    # (measured 3e-4)
+    assert v[0] == pytest.approx(folds[0], abs=0.05)
+    assert folds[0] == pytest.approx(84.2238, abs=1e-3)  # as measured
+
+
+def test_overlapping_pieces_of_one_boundary_cross_once():
+    """Two traced pieces of one boundary that overlap (one stopped at an event where the
+    other starts) are crossed once by a segment through the overlap (the V-psi_dot stuck
+    envelope had two far nodes misclassified by that double count)."""
+    from upsetlab.bifurcation.envelope import curves as ec
+
+    p1 = np.array([[0.0, 1.0], [2.0, 1.0]])
+    p2 = np.array([[1.5, 1.0 + 1e-9], [4.0, 1.0]])  # the same line, overlapping on 1.5-2
+    o = np.array([0.0, 0.0])
+    pts = np.array([[3.6, 2.0], [5.0, 2.0], [1.0, 2.0], [1.8, 0.5]])  # y = 1 at x 1.8, 2.5, 0.5
+    assert list(ec.crossings(o, pts, [p1, p2])) == [2, 1, 1, 0]  # the double count
+    assert list(ec.crossings(o, pts, [p1, p2], merge=0.05)) == [1, 1, 1, 0]
+    # two distinct boundaries crossed apart are still two crossings
+    p3 = np.array([[0.0, 1.5], [4.0, 1.5]])
+    assert list(ec.crossings(o, pts[:1], [p1, p3], merge=0.05)) == [2]
 
 
 def test_to_dict_is_json_and_plot_writes(envelopes, tmp_path):
@@ -154,8 +195,8 @@ def test_cli_envelope_json(capsys, tmp_path):
 # -- open-loop stability boundaries ---------------------------------------------------------------
 @pytest.fixture(scope="module")
 def open_loop(gtm):
-    # the nominal GTM is open-loop stable only above ~101 ft/s (spiral-like real root through
-    # zero) and where no lightly damped pair is unstable (Hopf curve, 86-110 ft/s)
+    # the nominal gtm is open-loop stable only above a real (spiral-like) root's crossing
+    # through zero; the lightly damped pairs cross (Hopf curves) where that root is unstable
     return envelope(gtm, "V", "gamma", (85.0, 110.0), (-0.2, 0.2), grid=(13, 11),
                     stability="open-loop")  # fmt: skip
 
@@ -181,8 +222,14 @@ def test_open_loop_stability_curves_agree_with_grid(open_loop):
     assert a["disagreeing_far_nodes"] == []
     assert a["curve_points"] > 20 and a["curve_points_between"] == a["curve_points"]
     assert a["edges_covered"] == a["edges_changed"] > 0
-    kinds = {c["crossing"] for c in env.curves if c["kind"] == "stability" and any(c["active"])}
+    # both kinds are traced; on the gtm identified over alpha -5..85 deg the Hopf curves lie
+    # inside the region where the real root is unstable, so only the real crossing bounds the
+    # stable region (bounds nothing: not active), and the node agreement above checks that a
+    # Hopf crossing moves the unstable count by two there, not the feasibility
+    kinds = {c["crossing"] for c in env.curves if c["kind"] == "stability"}
     assert kinds == {"hopf", "real-eigenvalue"}
+    active = {c["crossing"] for c in env.curves if c["kind"] == "stability" and any(c["active"])}
+    assert active == {"real-eigenvalue"}
     assert "ok" in set(env.grid["reason"]) and "unstable" in set(env.grid["reason"])
     d = env.to_dict()
     json.dumps(d, allow_nan=False)

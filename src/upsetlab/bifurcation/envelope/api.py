@@ -684,7 +684,9 @@ def _predict(
     keys = {c["constraint"] for c in curves} - {"stability"}
     for key in keys:
         lines = [_grid_units(plane, c["ab"], nx, ny) for c in curves if c["constraint"] == key]
-        flips = ec.crossings(origin, pts, lines) % 2 == 1
+        # pieces of one boundary traced from different seeds may overlap where one stopped at
+        # an event: a crossing of both within 0.05 grid spacings counts once
+        flips = ec.crossings(origin, pts, lines, merge=0.05) % 2 == 1
         st0 = True if key == "fold" else start.margins[key] >= 0
         ok &= np.where(flips, not st0, st0)
     for key, m in start.margins.items():

@@ -231,8 +231,21 @@ def distance_to_polylines(points: np.ndarray, lines: Sequence[np.ndarray]) -> np
     return best
 
 
-def crossings(origin: np.ndarray, points: np.ndarray, lines: Sequence[np.ndarray]) -> np.ndarray:
-    """Number of crossings of each segment ``origin -> point`` with the polylines."""
+def crossings(
+    origin: np.ndarray,
+    points: np.ndarray,
+    lines: Sequence[np.ndarray],
+    merge: float | None = None,
+) -> np.ndarray:
+    """Number of crossings of each segment ``origin -> point`` with the polylines.
+
+    With ``merge`` (a distance in the units of the points), crossings of *different*
+    polylines closer than ``merge`` along the segment count once: two traced pieces of one
+    boundary that overlap where one stopped at an event and the other started are crossed
+    once by a segment through the overlap, not twice.
+    """
+    if merge is not None:
+        return _merged_crossings(origin, points, lines, merge)
     pts = np.asarray(points, dtype=float).reshape(-1, 2)
     o = np.asarray(origin, dtype=float)
     count = np.zeros(len(pts), dtype=int)
@@ -252,6 +265,39 @@ def crossings(origin: np.ndarray, points: np.ndarray, lines: Sequence[np.ndarray
                 u = (qp[..., 0] * R[..., 1] - qp[..., 1] * R[..., 0]) / den
             hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
             count[c : c + 2048] += np.sum(hit, axis=1)
+    return count
+
+
+def _merged_crossings(
+    origin: np.ndarray, points: np.ndarray, lines: Sequence[np.ndarray], merge: float
+) -> np.ndarray:
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    o = np.asarray(origin, dtype=float)
+    r = pts - o
+    length = np.hypot(r[:, 0], r[:, 1])
+    hits: list[list[tuple[float, int]]] = [[] for _ in range(len(pts))]
+    for li, line in enumerate(lines):
+        line = np.asarray(line, dtype=float)
+        if len(line) < 2:
+            continue
+        q0, q1 = line[:-1], line[1:]
+        s = q1 - q0
+        qp = q0[None] - o
+        den = r[:, None, 0] * s[None, :, 1] - r[:, None, 1] * s[None, :, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (qp[..., 0] * s[None, :, 1] - qp[..., 1] * s[None, :, 0]) / den
+            u = (qp[..., 0] * r[:, None, 1] - qp[..., 1] * r[:, None, 0]) / den
+        hit = (den != 0) & (t >= 0) & (t < 1) & (u >= 0) & (u < 1)
+        for k, m in zip(*np.nonzero(hit), strict=True):
+            hits[k].append((float(t[k, m] * length[k]), li))
+    count = np.zeros(len(pts), dtype=int)
+    for k, hk in enumerate(hits):
+        last: tuple[float, int] | None = None
+        for d, li in sorted(hk):
+            if last is not None and li != last[1] and d - last[0] < merge:
+                continue  # the same boundary crossed where two traced pieces overlap
+            count[k] += 1
+            last = (d, li)
     return count
 
 
