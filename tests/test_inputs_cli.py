@@ -109,7 +109,7 @@ def test_spec_files_that_used_to_hang_or_blow_up(capsys, tmp_path, kind):
     else:
         path = tmp_path / "m.yaml"
         path.write_text("schema: upsetlab.aircraft/1\nname: x\nmass: " + "[" * 5000 + "]" * 5000)
-        want = "nesting deeper"
+        want = "nesting"  # our depth limit or libyaml's own (newer PyYAML), both one line
     refused(capsys, "models", "show", str(path), match=(str(path), want))
 
 

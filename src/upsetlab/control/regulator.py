@@ -264,10 +264,10 @@ class ScheduledRegulator:
 
     def save(self, path: str | Path) -> Path:
         """Write the regulator as YAML (:func:`load_regulator` reads it back exactly)."""
-        import yaml
+        from upsetlab.model.inputs import dump_yaml
 
         path = Path(path)
-        path.write_text(yaml.safe_dump(self.to_dict(), sort_keys=False))
+        path.write_text(dump_yaml(self.to_dict(), sort_keys=False))
         return path
 
     def save_mat(self, path: str | Path) -> Path:

@@ -300,6 +300,31 @@ for _cls in _LOADERS:
 _Loader = _LOADERS[0]
 
 
+class _Dumper(yaml.SafeDumper):
+    """PyYAML's safe dumper that quotes every string the loader above would read as a number
+    (``"1e5"``, ``"0E0"``: YAML 1.1 writes them bare, the YAML 1.2 reader takes them as floats)."""
+
+
+_Dumper.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
+
+
+def dump_yaml(data: Any, **kwargs: Any) -> str:
+    """YAML text of plain data that :func:`load_yaml` reads back as the same data.
+
+    Parameters
+    ----------
+    data
+        Mappings, lists, strings, numbers, booleans and None.
+    **kwargs
+        Passed to :func:`yaml.dump` (``sort_keys``, ``default_flow_style``, ``width``).
+
+    Returns
+    -------
+    str
+    """
+    return yaml.dump(data, Dumper=_Dumper, **kwargs)
+
+
 def _yaml_error_line(exc: yaml.YAMLError) -> str:
     mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
     problem = getattr(exc, "problem", None) or str(exc).splitlines()[0] or type(exc).__name__

@@ -23,7 +23,6 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from upsetlab.errors import ModelDefinitionError, SpecFileError
@@ -548,7 +547,9 @@ class AircraftSpec(_Strict):
         return data
 
     def to_yaml(self, header: str = "") -> str:
-        text = yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
+        from upsetlab.model.inputs import dump_yaml
+
+        text = dump_yaml(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
         if header:
             text = "".join(f"# {line}\n" if line else "#\n" for line in header.splitlines()) + text
         return text
