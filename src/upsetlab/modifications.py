@@ -105,7 +105,6 @@ def apply_modifications(
     ``damage.<case>`` (the spec's default fraction), so every analysis starts from it.
     """
     from upsetlab.model.equations import parameters_of
-    from upsetlab.model.inputs import check_inertia, check_parameter, check_parameters
     from upsetlab.model.spec import Stuck
 
     eu = {e.name: ("angle" if e.unit == "angle" else e.unit) for e in spec.effectors}
@@ -116,17 +115,40 @@ def apply_modifications(
         spec = spec.with_damage(name, fraction)
     known = [q.name for q in parameters_of(spec, steady=False)]
     params = parse_assignments(sets, "--set", set_dimensions(spec, known))
+    return apply_parameters(spec, params, field="--set")
+
+
+def apply_parameters(
+    spec: AircraftSpec, values: dict[str, float], *, field: str = "parameters"
+) -> tuple[AircraftSpec, dict[str, float]]:
+    """Apply parsed parameter values: ``xcg`` (a cg fraction) and ``weight`` change the spec
+    (``weight`` becomes ``mass``), the rest stay parameters; every value is checked against
+    its physical domain (mass, inertia, g, ...). Returns (spec, params).
+
+    Parameters
+    ----------
+    spec
+        The aircraft.
+    values
+        Parameter values by name, in internal units.
+    field
+        What the values came from, for error messages (``--set``, ``aircraft.set``).
+    """
+    from upsetlab.model.equations import parameters_of
+    from upsetlab.model.inputs import check_inertia, check_parameter, check_parameters
+
+    params = dict(values)
     if "mass" in params and "weight" in params:
-        raise InputError("--set: mass and weight are both given (expected one of them)")
+        raise InputError(f"{field}: mass and weight are both given (expected one of them)")
     if "xcg" in params:
         spec = spec.with_xcg_fraction(params.pop("xcg"))
     if "weight" in params:
-        w = check_parameter("weight", params.pop("weight"), field="--set weight")
+        w = check_parameter("weight", params.pop("weight"), field=f"{field} weight")
         g = getattr(spec.gravity, "g", 32.174)
         params["mass"] = w / g
     current = {q.name: q.nominal for q in parameters_of(spec, steady=False)}
     current.update(params)
-    check_parameters(params, None, field="--set")
+    check_parameters(params, None, field=field)
     if any(n in params for n in ("Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")):
-        check_inertia(current, field="--set inertia")
+        check_inertia(current, field=f"{field} inertia")
     return spec, params

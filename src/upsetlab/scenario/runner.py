@@ -19,6 +19,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -102,18 +103,14 @@ def scenario_hash(sc: Scenario) -> str:
 
 def _model(sc: Scenario):
     """The compiled model (the catalog's cached one unless xcg/weight change the spec)."""
-    from upsetlab.catalog import load_model, load_spec
+    from upsetlab.catalog import load_model
     from upsetlab.model.compiled import compile_model
+    from upsetlab.modifications import apply_parameters
 
-    params = dict(sc.aircraft.set)
-    if "xcg" not in params and "weight" not in params:
-        return load_model(sc.aircraft.model), params
-    spec = load_spec(sc.aircraft.model)
-    if "xcg" in params:
-        spec = spec.with_xcg_fraction(params.pop("xcg"))
-    if "weight" in params:
-        g = getattr(spec.gravity, "g", 32.174)
-        params["mass"] = params.pop("weight") / g
+    model = load_model(sc.aircraft.model)
+    spec, params = apply_parameters(model.spec, sc.aircraft.set, field="aircraft.set")
+    if spec is model.spec:  # no xcg/weight: the catalog's compiled model serves
+        return model, params
     return compile_model(spec), params
 
 
@@ -141,21 +138,16 @@ def _effector_value(model, name: str, value: Any, field_: str) -> float:
 
 
 def _command_signal(model, ev: Event, name: str, cmd) -> Callable[[np.ndarray], np.ndarray]:
-    """The increment a command event adds to an effector's command, as a function of time."""
+    """The increment a relative command (``step`` or ``doublet``) adds from its event on."""
     t0 = ev.at
     f = f"timeline command {name}"
     if hasattr(cmd, "step"):
         d = _effector_value(model, name, cmd.step, f + ".step")
         return lambda t: np.where(t >= t0, d, 0.0)
-    if hasattr(cmd, "ramp"):
-        # absolute target: handled by the caller, which knows the command before the ramp
-        raise AssertionError("ramp is resolved by _commands")
-    if hasattr(cmd, "doublet"):
-        a = _effector_value(model, name, cmd.doublet.amplitude, f + ".doublet.amplitude")
-        w = cmd.doublet.width
-        return lambda t: np.where((t >= t0) & (t < t0 + w), a,
-                                  np.where((t >= t0 + w) & (t < t0 + 2 * w), -a, 0.0))  # fmt: skip
-    raise AssertionError("value is resolved by _commands")
+    a = _effector_value(model, name, cmd.doublet.amplitude, f + ".doublet.amplitude")
+    w = cmd.doublet.width
+    return lambda t: np.where((t >= t0) & (t < t0 + w), a,
+                              np.where((t >= t0 + w) & (t < t0 + 2 * w), -a, 0.0))  # fmt: skip
 
 
 def _commands(model, sc: Scenario, base: dict[str, float]) -> dict[str, Callable]:
@@ -308,11 +300,7 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
     t = np.concatenate(times)
     channels = {n: np.concatenate([c[n] for c in chans]) for n in chans[0]}
 
-    class _Run:  # what recovery_metrics reads
-        pass
-
-    run = _Run()
-    run.time, run.channels, run.stop_reason = t, channels, stop
+    run = SimpleNamespace(time=t, channels=channels, stop_reason=stop)  # what metrics read
     failures = [e["t"] for e in events if e["kind"] != "command"]
     t_start = sc.metrics.t_start if sc.metrics.t_start is not None else (
         failures[0] if failures else 0.0)  # fmt: skip
