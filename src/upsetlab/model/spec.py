@@ -629,7 +629,7 @@ def format_validation_error(exc: ValidationError) -> str:
     shown = "" if isinstance(value, dict | list) else f" (got {_short(value)})"
     more = f" [+{len(errors) - 1} more error(s)]" if len(errors) > 1 else ""
     where = f"field '{loc}': " if loc else ""
-    return f"{where}{msg}{shown}{more}"
+    return " ".join(f"{where}{msg}{shown}{more}".splitlines())
 
 
 def _short(value: Any, limit: int = 60) -> str:
@@ -638,7 +638,10 @@ def _short(value: Any, limit: int = 60) -> str:
 
 
 def _loc_part(p: Any) -> str:
-    return f"[{p}]" if isinstance(p, int) else str(p)
+    if isinstance(p, int):
+        return f"[{p}]"
+    text = str(p)
+    return text if text.isprintable() and "'" not in text else repr(text)
 
 
 # -- unit conversion on load --------------------------------------------------------------------
