@@ -20,9 +20,9 @@ PACKAGES = ("upsetlab", "upsetlab.model", "upsetlab.analysis", "upsetlab.sim",
             "upsetlab.continuation", "upsetlab.bifurcation", "upsetlab.ident",
             "upsetlab.reference", "upsetlab.viz", "upsetlab.store")  # fmt: skip
 
-# continuation/ belongs to another work package this round; its gaps are tracked here so the
-# test flips to a failure (strict xfail) once they are fixed
-KNOWN_GAPS = {"upsetlab.continuation.twopar.continuation2"}
+# functions whose documentation gaps are known and tracked: the test is a strict xfail for them,
+# so it flips to a failure once they are fixed (none now)
+KNOWN_GAPS: set[str] = set()
 
 SECTIONS = ("Returns", "Raises", "Yields", "Attributes", "Notes", "Examples", "See Also",
             "Warns", "Warnings", "Other Parameters", "References")  # fmt: skip

@@ -63,6 +63,11 @@ def continuation2(
         Initial direction (sign of the mu2 component of the tangent).
     options : optional
         ContinuationOptions (ds, ds_max, tolerances, max_steps...).
+    stability : None, int or callable
+        Stability matrix, as for :func:`continuation`: dF/dy (None), its leading ``k x k``
+        block, or ``stability(y, mu, *args)`` returning A. It is the matrix of the Hopf
+        curve's defining system and of the reported stability (``n_unstable``); pass the same
+        value as for the one-parameter branch the point came from.
 
     Returns
     -------
