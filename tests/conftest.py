@@ -8,12 +8,12 @@ from pathlib import Path
 import pytest
 from hypothesis import settings
 
+from upsetlab.reference import require_refdata
+
 # CI runs the property tests on a fixed example sequence (HYPOTHESIS_PROFILE=ci, set by .ci/run)
 # so that a run is reproducible; locally they draw new examples each time to keep finding cases.
 settings.register_profile("ci", derandomize=True, database=None, print_blob=True)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
-
-from upsetlab.reference import require_refdata
 
 
 @pytest.fixture
