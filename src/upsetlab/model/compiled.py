@@ -5,7 +5,10 @@
 :mod:`upsetlab.model.equations`:
 
 * ``model.steady`` - the nine-state steady-motion system (altitude is a parameter);
-* ``model.sim`` - the simulation system (12 rigid-body states plus engine and actuator states).
+* ``model.sim`` - the simulation system (12 rigid-body states plus engine and actuator states);
+* ``model.sim_disturbed`` - the same simulation system with the wind and gusts
+  (:data:`~upsetlab.model.equations.DISTURBANCES`) as further inputs after the effector
+  commands, built on first use only (runs without wind never build nor call it).
 
 Each system evaluates ``f(x, u, p)``, the outputs, the Jacobians ``A = df/dx``, ``B = df/du``,
 ``df/dp``, output Jacobians, directional derivatives of any order, and batches of points.
@@ -24,6 +27,8 @@ import numpy as np
 from upsetlab.errors import InputError
 from upsetlab.model.backend import NUMPY, CasadiBackend
 from upsetlab.model.equations import (
+    DISTURBANCES,
+    DISTURBED_OUTPUTS,
     OUTPUTS,
     STATES_SIM,
     STATES_STEADY,
@@ -303,7 +308,23 @@ class CompiledModel:
         self.equations = AircraftEquations(spec)
         self.steady = self._build(steady=True)
         self.sim = self._build(steady=False)
+        self._sim_disturbed: System | None = None
         self.compile_seconds = time.perf_counter() - t0
+
+    @property
+    def sim_disturbed(self) -> System:
+        """The simulation system with disturbance inputs (built on first use, then kept).
+
+        Its controls are the effector commands followed by
+        :data:`~upsetlab.model.equations.DISTURBANCES` (mean wind in NED axes, gust velocities
+        in body axes, rotary gusts); its outputs are :data:`OUTPUTS` (air data from the
+        air-relative velocity) followed by
+        :data:`~upsetlab.model.equations.DISTURBED_OUTPUTS`. States and parameters are those
+        of :attr:`sim`; with all disturbances zero it gives the same ``f`` as :attr:`sim`.
+        """
+        if self._sim_disturbed is None:
+            self._sim_disturbed = self._build(steady=False, disturbed=True)
+        return self._sim_disturbed
 
     @property
     def name(self) -> str:
@@ -313,27 +334,33 @@ class CompiledModel:
     def controls(self) -> tuple[str, ...]:
         return tuple(self.equations.controls)
 
-    def _build(self, *, steady: bool) -> System:
+    def _build(self, *, steady: bool, disturbed: bool = False) -> System:
         eq = self.equations
         states = STATES_STEADY if steady else STATES_SIM + tuple(eq.aux_states)
         pinfo = eq.params_steady if steady else eq.params_sim
+        controls = tuple(eq.controls) + (DISTURBANCES if disturbed else ())
+        outputs = OUTPUTS + (DISTURBED_OUTPUTS if disturbed else ())
         x = ca.SX.sym("x", len(states))
-        u = ca.SX.sym("u", len(eq.controls))
+        u = ca.SX.sym("u", len(controls))
         p = ca.SX.sym("p", len(pinfo))
         xd = {n: x[i] for i, n in enumerate(states)}
-        ud = {n: u[i] for i, n in enumerate(eq.controls)}
+        ud = {n: u[i] for i, n in enumerate(controls)}
         pd = {q.name: p[i] for i, q in enumerate(pinfo)}
         aux = {n: xd[n] for n in eq.aux_states} if not steady else None
+
+        def dist_of(ud):
+            return {n: ud[n] for n in DISTURBANCES} if disturbed else None
+
         ops = CasadiBackend()
         ops.group_tables(eq.table_grids())
-        der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux)
+        der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux, dist=dist_of(ud))
         f = _cse(ca.vertcat(*[der[n] for n in states]))
-        y = _cse(ca.vertcat(*[out[n] for n in OUTPUTS]))
+        y = _cse(ca.vertcat(*[out[n] for n in outputs]))
         return System(
             states=tuple(states),
-            controls=tuple(eq.controls),
+            controls=controls,
             params=tuple(q.name for q in pinfo),
-            outputs=OUTPUTS,
+            outputs=outputs,
             nominal=np.array([q.nominal for q in pinfo], dtype=float),
             param_info=tuple(pinfo),
             x_sym=x,
@@ -344,7 +371,7 @@ class CompiledModel:
             steady=steady,
             numpy_equations=lambda xd, ud, pd: eq.evaluate(
                 NUMPY, xd, ud, pd, steady=steady,
-                aux=None if steady else {n: xd[n] for n in eq.aux_states},
+                aux=None if steady else {n: xd[n] for n in eq.aux_states}, dist=dist_of(ud),
             ),
         )  # fmt: skip
 
@@ -356,13 +383,19 @@ class CompiledModel:
         p: Mapping[str, Any] | None = None,
         *,
         steady: bool = True,
+        dist: Mapping[str, Any] | None = None,
     ) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-        """The same equations over NumPy: arrays in ``x``/``u``/``p`` broadcast (vectorized)."""
+        """The same equations over NumPy: arrays in ``x``/``u``/``p`` broadcast (vectorized).
+
+        ``dist``: disturbances by name (simulation system only; missing ones are zero).
+        """
         sysm = self.steady if steady else self.sim
         prm = dict(zip(sysm.params, sysm.nominal.tolist(), strict=True))
         prm.update(p or {})
         aux = {n: x[n] for n in self.equations.aux_states} if not steady else None
-        return self.equations.evaluate(NUMPY, x, u, prm, steady=steady, aux=aux)
+        if dist is not None:
+            dist = {n: dist.get(n, 0.0) for n in DISTURBANCES}
+        return self.equations.evaluate(NUMPY, x, u, prm, steady=steady, aux=aux, dist=dist)
 
     def equations_latex(self, *, steady: bool = True) -> str:
         """LaTeX of the state equations (tables appear as named functions of their inputs)."""

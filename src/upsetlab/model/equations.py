@@ -7,8 +7,9 @@ point to the centre of gravity, engine thrust, thrust moments and engine gyrosco
 Two systems are assembled from the same functions:
 
 * the **simulation** system: states ``[x_N, y_E, h, phi, theta, psi, u, v, w, p, q, r]`` plus
-  auxiliary states for engine lags (``<engine>_power`` or ``<engine>_thrust``) and actuator lags
-  (``<effector>_actuator``); position limits and rate limits of the actuators act here only;
+  auxiliary states for engine lags (``<engine>_power`` or ``<engine>_thrust``) and actuators
+  (``<effector>_actuator``, the position; second-order actuators also
+  ``<effector>_actuator_rate``); position limits and rate limits of the actuators act here only;
 * the **steady-motion** system of the paper (section III): the nine states
   ``[phi, theta, psi, p, q, r, u, v, w]`` with altitude a parameter, engines and actuators at
   their equilibrium (deflection = command, power = commanded power), so equilibria of it are
@@ -17,6 +18,14 @@ Two systems are assembled from the same functions:
 Every physical quantity that an analysis may vary is a parameter ``p`` of the compiled
 functions (mass, inertia, cg, aerodynamic scale factors, effector states, engine states,
 gravity, and, in the steady system, altitude).
+
+Wind and gusts (:data:`DISTURBANCES`) are optional inputs of the simulation system: the mean
+wind in NED axes ``wind_N, wind_E, wind_D`` (ft/s) and the gust velocities ``u_g, v_g, w_g``
+(ft/s, body axes) and rotary gusts ``p_g, q_g, r_g`` (rad/s) of MIL-F-8785C. The air data
+come from the air-relative body velocity ``v_b - R_bn w_ned - v_gust`` and the aerodynamic
+rates are the body rates minus the gust rates; the states stay the ground-relative velocity
+and the inertial rates (navigation and rigid body unchanged). Without disturbances
+(``dist=None``) the expressions are exactly those of the undisturbed equations.
 """
 
 from __future__ import annotations
@@ -43,6 +52,14 @@ from upsetlab.model.spec import (
 
 STATES_SIM = ("x_N", "y_E", "h", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r")
 STATES_STEADY = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w")
+
+#: Disturbance inputs of the simulation system (ft/s, rad/s): mean wind in NED axes, gust
+#: velocities in body axes, rotary gusts.
+DISTURBANCES = ("wind_N", "wind_E", "wind_D", "u_g", "v_g", "w_g", "p_g", "q_g", "r_g")
+
+#: Extra outputs of the disturbed simulation system: ground speed (horizontal, ft/s), ground
+#: track (rad from north), air-relative body velocity (ft/s).
+DISTURBED_OUTPUTS = ("ground_speed", "track", "u_air", "v_air", "w_air")
 
 #: Outputs of both systems, in this order (angles rad, speeds ft/s, rates rad/s).
 OUTPUTS = (
@@ -74,6 +91,11 @@ OUTPUT_DESCRIPTIONS = {
     "Cl": "body-axis rolling-moment coefficient about the moment reference",
     "Cm": "body-axis pitching-moment coefficient about the moment reference",
     "Cn": "body-axis yawing-moment coefficient about the moment reference",
+    "ground_speed": "horizontal speed over the ground, ft/s (with disturbances)",
+    "track": "ground track angle from north, rad (with disturbances)",
+    "u_air": "air-relative body velocity x, ft/s (with disturbances)",
+    "v_air": "air-relative body velocity y, ft/s (with disturbances)",
+    "w_air": "air-relative body velocity z, ft/s (with disturbances)",
 }
 
 
@@ -232,6 +254,8 @@ def auxiliary_states(spec: AircraftSpec) -> list[str]:
     for e in spec.effectors:
         if e.time_constant is not None:
             names.append(f"{e.name}_actuator")
+        elif e.natural_frequency is not None:
+            names += [f"{e.name}_actuator", f"{e.name}_actuator_rate"]
     return names
 
 
@@ -394,6 +418,7 @@ class AircraftEquations:
         *,
         steady: bool,
         aux: Mapping[str, Any] | None = None,
+        dist: Mapping[str, Any] | None = None,
     ) -> tuple[dict[str, Any], dict[str, Any]]:
         """State derivatives and outputs.
 
@@ -411,11 +436,15 @@ class AircraftEquations:
             True for the nine-state steady-motion system, False for the simulation system.
         aux
             Auxiliary (engine, actuator) states of the simulation system.
+        dist
+            Disturbances by name (:data:`DISTURBANCES`), simulation system only. ``None``
+            (default): no wind, and the expressions are those of the undisturbed system.
 
         Returns
         -------
         (derivatives, outputs)
-            Dictionaries keyed by state names and by :data:`OUTPUTS`.
+            Dictionaries keyed by state names and by :data:`OUTPUTS` (and, with ``dist``,
+            :data:`DISTURBED_OUTPUTS`).
         """
         spec = self.spec
         aux = dict(aux or {})
@@ -437,7 +466,21 @@ class AircraftEquations:
         positions, aux_dot = {}, {}
         for e in spec.effectors:
             key = f"{e.name}_actuator"
-            if not steady and key in aux:
+            if not steady and key in aux and e.natural_frequency is not None:
+                # second order (x'' = wn^2 (u - x) - 2 zeta wn x' when no limit acts), with the
+                # rate limit on the commanded rate, which the rate follows by a first-order lag
+                # 1 / (2 zeta wn): the rate is a running average of values within the limit, so
+                # it stays within it; the surface stops at its position limits
+                wn, zeta = e.natural_frequency, e.damping
+                target = ops.clamp(u[e.name], e.min, e.max)
+                rate_cmd = (wn / (2.0 * zeta)) * (target - aux[key])
+                if e.rate_limit is not None:
+                    rate_cmd = ops.clamp(rate_cmd, -e.rate_limit, e.rate_limit)
+                rkey = f"{key}_rate"
+                aux_dot[key] = aux[rkey]
+                aux_dot[rkey] = (2.0 * zeta * wn) * (rate_cmd - aux[rkey])
+                positions[e.name] = ops.clamp(aux[key], e.min, e.max)
+            elif not steady and key in aux:
                 target = ops.clamp(u[e.name], e.min, e.max)
                 rate = (target - aux[key]) / e.time_constant
                 if e.rate_limit is not None:
@@ -450,8 +493,20 @@ class AircraftEquations:
                 positions[e.name] = u[e.name]
         eff = self.effective_deflections(ops, positions, prm)
 
+        # air-relative velocity and rates (the states are ground-relative and inertial)
+        ua, va, wa = u_, v_, w_
+        pa, qa, ra = p_rel, q_rel, r_rel
+        if dist is not None:
+            if steady:
+                raise ValueError("disturbances are inputs of the simulation system only")
+            wind = [dist["wind_N"], dist["wind_E"], dist["wind_D"]]
+            wb = ned_to_body(ops, phi, theta, psi, wind)
+            ua = u_ - wb[0] - dist["u_g"]
+            va = v_ - wb[1] - dist["v_g"]
+            wa = w_ - wb[2] - dist["w_g"]
+            pa, qa, ra = p_rel - dist["p_g"], q_rel - dist["q_g"], r_rel - dist["r_g"]
         air = air_data(ops, h, spec.atmosphere.model)
-        V, alpha, beta = wind_angles(ops, u_, v_, w_)
+        V, alpha, beta = wind_angles(ops, ua, va, wa)
         qbar = 0.5 * air.density * V * V
         mach = V / air.speed_of_sound
         geo = spec.geometry
@@ -459,9 +514,9 @@ class AircraftEquations:
         env = {
             "alpha": alpha,
             "beta": beta,
-            "p_hat": p_rel * geo.b / (2.0 * v_rates),
-            "q_hat": q_rel * geo.cbar / (2.0 * v_rates),
-            "r_hat": r_rel * geo.b / (2.0 * v_rates),
+            "p_hat": pa * geo.b / (2.0 * v_rates),
+            "q_hat": qa * geo.cbar / (2.0 * v_rates),
+            "r_hat": ra * geo.b / (2.0 * v_rates),
             "mach": mach,
             "altitude": h,
             "airspeed": V,
@@ -526,6 +581,12 @@ class AircraftEquations:
             "phi": phi, "theta": theta, "psi": psi, "p": p_, "q": q_, "r": r_,
             "u": u_, "v": v_, "w": w_,
         }  # fmt: skip
+        if dist is not None:
+            out.update({
+                "ground_speed": ops.sqrt(n_dot * n_dot + e_dot * e_dot),
+                "track": ops.atan2(e_dot, n_dot),
+                "u_air": ua, "v_air": va, "w_air": wa,
+            })  # fmt: skip
         return der, out
 
     def gravity(self, ops, h, prm):
@@ -562,4 +623,6 @@ class AircraftEquations:
         for e in self.spec.effectors:
             if f"{e.name}_actuator" in self.aux_states:
                 out[f"{e.name}_actuator"] = positions[e.name]
+            if f"{e.name}_actuator_rate" in self.aux_states:
+                out[f"{e.name}_actuator_rate"] = 0.0
         return out

@@ -177,6 +177,14 @@ class Effector(_Strict):
     time_constant: Positive | None = Field(
         default=None, description="first-order actuator lag in simulation, s"
     )
+    natural_frequency: Positive | None = Field(
+        default=None,
+        description="second-order actuator natural frequency in simulation, rad/s (a "
+        "frequency: not converted by units.angles)",
+    )
+    damping: Positive | None = Field(
+        default=None, description="second-order actuator damping ratio (with natural_frequency)"
+    )
     sign_convention: str = ""
     state: EffectorState = Field(default_factory=Nominal)
 
@@ -184,11 +192,30 @@ class Effector(_Strict):
     def _limits(self) -> Effector:
         if not self.min < self.max:
             raise ValueError(f"limits [{self.min}, {self.max}] are empty (expected min < max)")
-        if self.rate_limit is not None and self.time_constant is None:
+        if self.natural_frequency is not None and self.time_constant is not None:
             raise ValueError(
-                f"rate_limit: {self.rate_limit} is given without time_constant: the rate limit "
-                "acts on the actuator state, which exists only with a first-order lag (give "
-                "time_constant in s, or drop rate_limit)"
+                f"natural_frequency: {self.natural_frequency} is given with time_constant "
+                f"{self.time_constant}: an actuator is first order (time_constant) or second "
+                "order (natural_frequency and damping), not both"
+            )
+        if self.natural_frequency is not None and self.damping is None:
+            raise ValueError(
+                f"damping: missing for the second-order actuator (natural_frequency "
+                f"{self.natural_frequency} rad/s): give the damping ratio, e.g. 0.7"
+            )
+        if self.damping is not None and self.natural_frequency is None:
+            raise ValueError(
+                f"damping: {self.damping} is given without natural_frequency (expected both, "
+                "for a second-order actuator, or neither)"
+            )
+        if self.rate_limit is not None and self.time_constant is None and (
+            self.natural_frequency is None
+        ):
+            raise ValueError(
+                f"rate_limit: {self.rate_limit} is given without time_constant or "
+                "natural_frequency: the rate limit acts on the actuator state, which exists "
+                "only with actuator dynamics (give time_constant in s, or natural_frequency in "
+                "rad/s with damping, or drop rate_limit)"
             )
         if isinstance(self.state, Stuck) and not self.min <= self.state.position <= self.max:
             raise ValueError(

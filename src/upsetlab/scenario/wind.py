@@ -34,6 +34,11 @@ class SteadyWind:
     direction: float = 0.0
     down: float = 0.0
 
+    @property
+    def uniform(self) -> bool:
+        """True: the same wind at every position (a simulation need not sample it per state)."""
+        return True
+
     def velocity(self, t, x_N, y_E, h):
         """Wind (w_N, w_E, w_D), ft/s, broadcast to the shape of the inputs."""
         shape = np.broadcast(np.asarray(t), np.asarray(x_N), np.asarray(y_E), np.asarray(h)).shape

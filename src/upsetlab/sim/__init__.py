@@ -1,7 +1,7 @@
 """Simulation of compiled aircraft models (open loop now; closed loop later)."""
 
 from upsetlab.sim.batch import BatchSimulationResult, simulate_batch
-from upsetlab.sim.simulate import SimulationResult, initial_state, simulate
+from upsetlab.sim.simulate import SimulationResult, initial_state, simulate, with_mean_wind
 
 __all__ = [
     "BatchSimulationResult",
@@ -9,4 +9,5 @@ __all__ = [
     "initial_state",
     "simulate",
     "simulate_batch",
+    "with_mean_wind",
 ]

@@ -11,6 +11,12 @@ Two integrators share one front function, :func:`simulate`:
 Effector commands are constants, functions of time, or tables ``(times, values)`` (linear,
 held at the ends). Engine and actuator states start in equilibrium with the initial commands
 unless given. A run stops at the end time, at ground contact (``h <= 0``) or at a user event.
+
+Wind and gusts (``wind=``, ``gusts=``, see :mod:`upsetlab.sim.disturbances`) make the run use
+the model's disturbed system (``CompiledModel.sim_disturbed``, built on first use): the air
+data come from the air-relative velocity; the states stay ground-relative. The RK4 step holds
+the disturbances at their values at the step's start (zero-order hold). Runs without them use
+``model.sim`` exactly as before.
 """
 
 from __future__ import annotations
@@ -312,9 +318,18 @@ class _Stepper:
             self.chunks[key] = FastCall(step.mapaccum("rk4_chunk", n))
         return self.chunks[key], path, reason
 
+    def single(self, jit: bool | None = None) -> tuple[Callable, str, str]:
+        """One step as a low-overhead call ``step(x, u0, uh, u1, p, h) -> [x+]``."""
+        step, path, reason = self.step_function(jit)
+        key = (0, path)
+        if key not in self.chunks:
+            fast = FastCall(step)
+            self.chunks[key] = fast
+        return self.chunks[key], path, reason
+
 
 def rk4_step_function(
-    model: CompiledModel, jit: bool | None = None
+    model: CompiledModel, jit: bool | None = None, *, disturbed: bool = False
 ) -> tuple[ca.Function, str, str]:
     """The model's RK4 step ``x+ = step(x, u0, u_half, u1, p, h)`` and which path it runs on.
 
@@ -325,20 +340,29 @@ def rk4_step_function(
     jit
         As for :func:`simulate`: ``None`` compiled C when possible, ``True`` required,
         ``False`` the CasADi VM.
+    disturbed
+        The step of the disturbed system (``model.sim_disturbed``: the inputs are the effector
+        commands followed by the nine disturbances).
 
     Returns
     -------
     (step, path, reason)
         The CasADi function (compiled twin or VM), ``"jit"`` or ``"vm"``, and why.
     """
+    if disturbed:
+        return _system_stepper(model.sim_disturbed).step_function(jit)
     return _stepper(model).step_function(jit)
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
-    st = getattr(model.sim, "_rk4_stepper", None)
+    return _system_stepper(model.sim)
+
+
+def _system_stepper(sysm: System) -> _Stepper:
+    st = getattr(sysm, "_rk4_stepper", None)
     if st is None:
-        st = _Stepper(model.sim)
-        model.sim._rk4_stepper = st  # type: ignore[attr-defined]
+        st = _Stepper(sysm)
+        sysm._rk4_stepper = st  # type: ignore[attr-defined]
     return st
 
 
@@ -358,6 +382,8 @@ def simulate(
     progress: Callable[[float], None] | None = None,
     chunk_steps: int = 500,
     jit: bool | None = None,
+    wind: Any = None,
+    gusts: Any = None,
 ) -> SimulationResult:
     """Simulate the model open loop.
 
@@ -395,12 +421,25 @@ def simulate(
         later processes; see :mod:`upsetlab.sim.jit`), else on the CasADi virtual machine;
         ``True``: require the compiled step (InputError if it cannot be built); ``False``:
         the virtual machine. ``SimulationResult.integrator`` says which path ran and why.
+    wind
+        Mean wind: a constant NED vector (ft/s), a wind field with ``velocity(t, x_N, y_E,
+        h)`` (:mod:`upsetlab.scenario.wind`) or a function ``f(t, (x_N, y_E, h))`` giving
+        ``(w_N, w_E, w_D)``. Named initial ``V``/``alpha``/``beta`` are then relative to the
+        air (the mean wind at t = 0 is added to the ground velocity); a state vector is the
+        ground-relative state. The channels ``wind_N``, ``wind_E``, ``wind_D`` record it.
+    gusts
+        Gust record (``DrydenTurbulence.generate``: ``time`` and ``channels``) or a mapping of
+        ``u_g v_g w_g`` (ft/s, body axes) and ``p_g q_g r_g`` (rad/s) to constants,
+        functions of time or ``(times, values)`` records (held between samples). Recorded as
+        channels of the same names.
 
     Returns
     -------
     SimulationResult
     """
     import time as _time
+
+    from upsetlab.sim.disturbances import disturbance_inputs
 
     duration, dt, chunk_steps, events = _check_run_request(
         model, duration, dt, method, rtol, atol, chunk_steps, events
@@ -415,9 +454,17 @@ def simulate(
             f"(effectors: {', '.join(model.controls)})"
         )
     samplers = [_control_sampler(n, controls.get(n, 0.0)) for n in model.controls]
+    dist = disturbance_inputs(wind, gusts, duration)
     sysm = model.sim
+    if dist is not None:
+        if not hasattr(model, "sim_disturbed"):
+            raise InputError(f"wind/gusts: {model.name!r} has no disturbance inputs (expected a "
+                             "compiled aircraft model)")  # fmt: skip
+        sysm = model.sim_disturbed
     if isinstance(initial, Mapping):
         x0 = initial_state(model, initial, controls, params)
+        if dist is not None and "V" in initial:
+            x0 = with_mean_wind(model, x0, dist)
     else:
         x0 = np.asarray(initial, dtype=float).ravel()
         if x0.size != sysm.nx:
@@ -437,10 +484,12 @@ def simulate(
     ih = sysm.index_x["h"]
     if method == "rk4":
         t, X, reason, evlog, integrator = _run_rk4(model, x0, u_at, p, duration, dt, events,
-                                       stop_at_ground, ih, progress, chunk_steps, jit)  # fmt: skip
+                                       stop_at_ground, ih, progress, chunk_steps, jit,
+                                       sysm, dist)  # fmt: skip
     elif method in ADAPTIVE:
         t, X, reason, evlog = _run_adaptive(model, x0, u_at, p, duration, dt, events,
-                                            stop_at_ground, ih, method, rtol, atol)  # fmt: skip
+                                            stop_at_ground, ih, method, rtol, atol,
+                                            sysm, dist)  # fmt: skip
         integrator = {"path": "vm", "reason": "scipy solve_ivp on the compiled f (VM calls)"}
     else:  # pragma: no cover - refused by _check_run_request
         raise InputError(f"method: {method!r} is unknown (expected 'rk4' or one of {ADAPTIVE})")
@@ -450,9 +499,18 @@ def simulate(
         states[n] = X[:, i]
     for i, n in enumerate(model.controls):
         states[f"{n}_cmd"] = U[i]
+    Uy = U
+    if dist is not None:
+        from upsetlab.model.equations import DISTURBANCES
+
+        D = dist.sample(t, X, sysm.index_x) if t.size else np.zeros((9, 0))
+        for i, n in enumerate(DISTURBANCES):
+            states[n] = D[i]
+        Uy = np.vstack([U, D])
+        integrator = {**integrator, "disturbances": _hold_note(method)}
 
     def outputs() -> dict[str, np.ndarray]:
-        Y = sysm.batch_outputs(X, U.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
+        Y = sysm.batch_outputs(X, Uy.T, p) if t.size else np.zeros((0, len(sysm.outputs)))
         return {n: Y[:, i] for i, n in enumerate(sysm.outputs)}
 
     flags = _run_warnings(model, t, X, U, reason)
@@ -475,7 +533,13 @@ def simulate(
     range_flags: list[str] = []  # (the flags above were warned as they were found)
     box = validity_box(spec) if spec is not None else {}
     if box and t.size and all(k in states for k in ("u", "v", "w", "p", "q", "r")):
-        excursions = range_excursions(box, t, _aero_inputs(spec, states))
+        if dist is not None:  # the aerodynamics see the air-relative velocity and rates
+            from upsetlab.sim.disturbances import air_relative_states
+
+            aero_states = air_relative_states(states, D)
+        else:
+            aero_states = states
+        excursions = range_excursions(box, t, _aero_inputs(spec, aero_states))
         if excursions:
             evlog = sorted(evlog + excursions, key=lambda e: e.get("time", 0.0))
             range_flags.append(describe_excursions(model.name, excursions))
@@ -491,6 +555,45 @@ def simulate(
 
 #: Most samples (steps of rk4, output points of adaptive methods) one run may store.
 MAX_SAMPLES = 1_000_000
+
+
+def _hold_note(method: str) -> str:
+    from upsetlab.sim.disturbances import HOLD
+
+    return HOLD if method == "rk4" else "disturbances evaluated at (t, x) by the adaptive solver"
+
+
+def with_mean_wind(model, x: np.ndarray, wind: Any, t: float = 0.0) -> np.ndarray:
+    """A state whose air-relative velocity is ``x``'s body velocity: ``u, v, w`` plus the mean
+    wind (body axes) at ``t`` and ``x``'s position.
+
+    Use it to start a run in wind from a trim (the steady system's velocity is relative to
+    the air; in a uniform steady wind the trim is the same air-relative motion).
+
+    Parameters
+    ----------
+    model
+        The compiled model.
+    x
+        Simulation state vector (body velocity relative to the air).
+    wind
+        What :func:`simulate` takes as ``wind=``, or a
+        :class:`~upsetlab.sim.disturbances.DisturbanceInputs`.
+    t
+        Time of the wind, s.
+    """
+    from upsetlab.sim.disturbances import DisturbanceInputs, disturbance_inputs, wind_in_body
+
+    d = wind if isinstance(wind, DisturbanceInputs) else disturbance_inputs(wind, None)
+    x = np.asarray(x, dtype=float).copy()
+    if d is None:
+        return x
+    ix = model.sim.index_x
+    w = d.sample(np.array([t]), x[None, :], ix)[:3, 0]
+    wb = wind_in_body(x[ix["phi"]], x[ix["theta"]], x[ix["psi"]], w)
+    for i, n in enumerate(("u", "v", "w")):
+        x[ix[n]] += float(wb[i])
+    return x
 
 
 def _check_run_request(model, duration, dt, method, rtol, atol, chunk_steps, events):
@@ -621,13 +724,17 @@ def _aero_inputs(spec, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
 
 
 def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progress, chunk,
-             jit):  # fmt: skip
+             jit, sysm=None, dist=None):  # fmt: skip
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         n_steps = int(math.ceil(duration / dt))
-    stepper = _stepper(model)
+    stepper = _stepper(model) if dist is None else _system_stepper(sysm)
     size = min(chunk, n_steps)  # one compiled chunk size; a short last chunk is padded
-    fn, path, why = stepper.chunk(size, jit)
+    if dist is not None and dist.state_dependent:  # one step at a time: wind at each state
+        fn, path, why = stepper.single(jit)
+        size = min(size, 50)  # (events and ground contact checked every 50 steps)
+    else:
+        fn, path, why = stepper.chunk(size, jit)
     times = [np.array([0.0])]
     states = [x0[None, :]]
     x = x0
@@ -640,7 +747,14 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
         U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
-        Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]  # n x nx
+        if dist is None:
+            Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]  # n x nx
+        elif not dist.state_dependent:  # held at t_k over step k
+            D = dist.sample(tk)
+            U0, Uh, U1 = (np.vstack([Uc, D]) for Uc in (U0, Uh, U1))
+            Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]
+        else:
+            Xc = _steps_in_state_wind(fn, x, U0, Uh, U1, p, dt, tk, n, dist, sysm.index_x)
         tk = tk[:n]
         tc = tk + dt
         stop = None
@@ -694,17 +808,35 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     return np.concatenate(times), np.vstack(states), reason, evlog, integrator
 
 
+def _steps_in_state_wind(step, x, U0, Uh, U1, p, dt, tk, n, dist, index) -> np.ndarray:
+    """``n`` RK4 steps one at a time, the disturbances at each step's start state (held)."""
+    out = np.full((n, x.size), np.nan)
+    for k in range(n):
+        d = dist.sample(tk[k : k + 1], x[None, :], index)[:, 0]
+        x = step(x, np.r_[U0[:, k], d], np.r_[Uh[:, k], d], np.r_[U1[:, k], d], p, dt)[0]
+        out[k] = x
+        if not np.all(np.isfinite(x)):
+            break
+    return out
+
+
 def _run_adaptive(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, method, rtol,
-                  atol):  # fmt: skip
+                  atol, sysm=None, dist=None):  # fmt: skip
     from scipy.integrate import solve_ivp
 
-    sysm = model.sim
+    sysm = model.sim if sysm is None else sysm
+
+    def inputs(t, x):
+        u = u_at(np.array([t]))[:, 0]
+        if dist is None:
+            return u
+        return np.r_[u, dist.sample(np.array([t]), x[None, :], sysm.index_x)[:, 0]]
 
     def rhs(t, x):
-        return sysm.f(x, u_at(np.array([t]))[:, 0], p)
+        return sysm.f(x, inputs(t, x), p)
 
     def jac(t, x):
-        return sysm.jacobians(x, u_at(np.array([t]))[:, 0], p)[1]
+        return sysm.jacobians(x, inputs(t, x), p)[1]
 
     evs = []
     if stop_at_ground and x0[ih] > 0.0:
