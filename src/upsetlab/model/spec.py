@@ -208,8 +208,10 @@ class Effector(_Strict):
                 f"damping: {self.damping} is given without natural_frequency (expected both, "
                 "for a second-order actuator, or neither)"
             )
-        if self.rate_limit is not None and self.time_constant is None and (
-            self.natural_frequency is None
+        if (
+            self.rate_limit is not None
+            and self.time_constant is None
+            and (self.natural_frequency is None)
         ):
             raise ValueError(
                 f"rate_limit: {self.rate_limit} is given without time_constant or "

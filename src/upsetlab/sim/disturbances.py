@@ -81,9 +81,7 @@ def _gust_sampler(name: str, spec: Any) -> Callable[[np.ndarray], np.ndarray]:
             except Exception:  # noqa: BLE001 - fall back to point-by-point calls
                 pass
             try:
-                return np.array([float(spec(float(ti))) for ti in np.ravel(t)]).reshape(
-                    np.shape(t)
-                )
+                return np.array([float(spec(float(ti))) for ti in np.ravel(t)]).reshape(np.shape(t))
             except Exception as exc:  # noqa: BLE001 - the user's function: its message
                 raise InputError(
                     f"gusts.{name}: the gust function raised {type(exc).__name__}: {exc}"
@@ -231,9 +229,11 @@ def disturbance_inputs(wind: Any = None, gusts: Any = None, duration: float | No
                                  f"{', '.join(GUSTS)})")  # fmt: skip
             s = _gust_sampler(name, spec)
             end = getattr(s, "end", None)
-            if end is not None and duration is not None and end < duration - 1e-6 * max(
-                1.0, duration
-            ) - _step_of(spec):
+            if (
+                end is not None
+                and duration is not None
+                and end < duration - 1e-6 * max(1.0, duration) - _step_of(spec)
+            ):
                 raise InputError(f"gusts.{name}: the record ends at t={end:.6g} s, before the "
                                  f"run's end {duration:.6g} s")  # fmt: skip
             d.gust_samplers[name] = s
