@@ -347,3 +347,50 @@ def test_gravity_model_equatorial_j2():
     # WGS-84 mu, a, J2: NESC's value agrees to 5e-9 (its J2/mu digits differ slightly)
     assert g + 7.292115e-5**2 * r == pytest.approx(32.1065359519, rel=1e-8)
     assert math.isfinite(g)
+
+
+def test_backends_agree_on_the_disturbed_system(smooth):
+    """Wind and gusts: CasADi SX, NumPy and SymPy give the same f and outputs (1e-11), and zero
+    disturbances give the undisturbed system's f exactly (the same expressions plus zeros)."""
+    import sympy as sp
+
+    from upsetlab.model.backend import SYMPY
+    from upsetlab.model.equations import DISTURBANCES
+
+    sd, sim = smooth.sim_disturbed, smooth.sim
+    rng = np.random.default_rng(2)
+    n = 40
+    X = np.zeros((n, sim.nx))
+    ix = sim.index_x
+    X[:, [ix[k] for k in ("phi", "theta", "psi", "p", "q", "r")]] = rng.uniform(-0.5, 0.5, (n, 6))
+    X[:, ix["u"]], X[:, ix["v"]] = rng.uniform(60, 120, n), rng.uniform(-10, 10, n)
+    X[:, ix["w"]], X[:, ix["h"]] = rng.uniform(-5, 20, n), rng.uniform(0, 5000, n)
+    U = np.column_stack([rng.uniform(-0.3, 0.3, (n, 3)), rng.uniform(0, 30, n)])
+    D = np.column_stack([rng.uniform(-20, 20, (n, 6)), rng.uniform(-0.3, 0.3, (n, 3))])
+    UD = np.hstack([U, D])
+    F = np.array([sd.f(X[i], UD[i]) for i in range(n)])
+    Y = np.array([sd.output_vector(X[i], UD[i]) for i in range(n)])
+    Fn, Yn = sd.batch(X, UD)  # the NumPy backend
+    np.testing.assert_allclose(Fn, F, rtol=1e-11, atol=1e-11)
+    np.testing.assert_allclose(Yn, Y, rtol=1e-11, atol=1e-11)
+    # the disturbances matter (the test could fail): air data differ from the calm ones
+    Y0 = np.array([sim.output_vector(X[i], U[i]) for i in range(n)])
+    assert np.max(np.abs(Y[:, sd.index_y["alpha"]] - Y0[:, sim.index_y["alpha"]])) > 0.05
+    F0 = np.array([sim.f(X[i], U[i]) for i in range(n)])
+    Fz = np.array([sd.f(X[i], np.r_[U[i], np.zeros(9)]) for i in range(n)])
+    np.testing.assert_array_equal(Fz, F0)
+    # SymPy: the symbolic disturbed equations at one point
+    eq = smooth.equations
+    syms = {k: sp.Symbol(k) for k in sim.states}
+    dsyms = {k: sp.Symbol(k) for k in DISTURBANCES}
+    prm = dict(zip(sim.params, sim.nominal.tolist(), strict=True))
+    ud = dict(zip(sim.controls, U[0].tolist(), strict=True))
+    aux = {k: syms[k] for k in eq.aux_states}
+    ders, outs = eq.evaluate(SYMPY, syms, ud, prm, steady=False, aux=aux, dist=dsyms)
+    subs = {**dict(zip(syms.values(), X[0].tolist(), strict=True)),
+            **dict(zip(dsyms.values(), D[0].tolist(), strict=True))}  # fmt: skip
+    Fs = np.array([float(sp.sympify(ders[k]).subs(subs).evalf()) for k in sim.states])
+    np.testing.assert_allclose(Fs, F[0], rtol=1e-10, atol=1e-10)
+    for k in ("V", "alpha", "beta", "u_air"):
+        val = float(sp.sympify(outs[k]).subs(subs).evalf())
+        assert abs(val - Y[0, sd.index_y[k]]) < 1e-10 * max(1.0, abs(val)), k

@@ -276,3 +276,51 @@ def test_microburst_f16_gain_matches_the_headwind_change():
     # (the rest: the sink of 60 ft/s relative to the air adds ~4 ft/s to |v - w|)
     dh = (gs[k_loss] + head_t[k_loss]) - (gs[0] + head_t[0])
     assert dh < loss and abs(dh - loss) < 0.25 * abs(loss)
+
+
+def scenario_of(disturbances, duration=10.0, seed=0):
+    from upsetlab.scenario.spec import Scenario
+
+    return Scenario.from_dict({
+        "name": "wind", "aircraft": {"model": "gtm"},
+        "initial": {"trim": {"V": 100.0, "altitude": 1000.0}},
+        "end": {"duration": duration, "dt": 0.01}, "disturbances": disturbances, "seed": seed,
+    })  # fmt: skip
+
+
+def test_scenario_wind_and_turbulence_are_inputs_of_the_run(gtm):
+    from upsetlab.scenario.runner import run_scenario
+
+    calm = run_scenario(scenario_of({}))
+    cross = run_scenario(scenario_of({"wind": {"kind": "steady", "speed": "20 ft/s",
+                                               "direction": "-90deg"}}))  # fmt: skip
+    # a steady crosswind from the west: the same air-relative run, drifted 20 ft/s east
+    # (the air data as in the calm run to round-off; positions: RK4 of constant velocities)
+    np.testing.assert_allclose(cross["V"], calm["V"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(cross["alpha"], calm["alpha"], rtol=0, atol=1e-11)
+    np.testing.assert_allclose(cross["y_E"] - calm["y_E"], 20.0 * cross.time, atol=1e-6)
+    np.testing.assert_allclose(cross["wind_E"], 20.0, rtol=0, atol=1e-12)
+    # turbulence: the gusts of the scenario's seed, the same run for the same seed
+    sc = {"turbulence": {"severity": "light"}}
+    a, b = run_scenario(scenario_of(sc, seed=7)), run_scenario(scenario_of(sc, seed=7))
+    c = run_scenario(scenario_of(sc, seed=8))
+    np.testing.assert_array_equal(a["alpha"], b["alpha"])
+    assert np.max(np.abs(a["alpha"] - c["alpha"])) > 1e-3
+    from upsetlab.scenario.turbulence import DrydenTurbulence
+
+    g = DrydenTurbulence("light", wingspan=gtm.spec.geometry.b).generate(
+        10.01, 0.01, 100.0, 1000.0, seed=7
+    )
+    np.testing.assert_array_equal(a["w_g"], g["w_g"][: a.time.size])
+    assert np.std(a["alpha"] - calm["alpha"]) > 1e-3  # the gusts move the air data
+
+
+def test_scenario_disturbance_errors_name_the_field():
+    from upsetlab.errors import SpecFileError
+
+    with pytest.raises(SpecFileError, match=r"disturbances.wind\[0\].microburst.: give one of lam"):
+        scenario_of({"wind": {"kind": "microburst", "radius": 1000}})
+    with pytest.raises(SpecFileError, match=r"disturbances.wind\[0\].steady.speed"):
+        scenario_of({"wind": [{"kind": "steady", "speed": "5deg"}]})
+    with pytest.raises(SpecFileError, match="disturbances.turbulence.severity"):
+        scenario_of({"turbulence": {"severity": "extreme"}})

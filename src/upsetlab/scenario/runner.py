@@ -251,6 +251,7 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
     -------
     ScenarioResult
     """
+    from upsetlab.scenario.disturbances import scenario_disturbances
     from upsetlab.scenario.metrics import recovery_metrics
     from upsetlab.sim import simulate
 
@@ -262,6 +263,8 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
         _check_names(model, [name], "effector", f"aircraft.stuck.{name}")
         params[f"{name}.stuck"], params[f"{name}.position"] = 1.0, pos
     x, base, tr_info = _initial(model, sc, params)
+    dist = scenario_disturbances(sc, model, x)  # wind and gusts: inputs of the equations
+    x = dist.initial_state(model, x)
     commands = _commands(model, sc, base)
     dt, T = sc.end.dt, sc.end.duration
     # parameter-changing events split the run into segments
@@ -279,7 +282,7 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
         ctrl = {n: (lambda t, f=f, t0=t0: f(np.asarray(t, dtype=float) + t0))
                 for n, f in commands.items()}  # fmt: skip
         res = simulate(model, x, ctrl, t1 - t0, dt=dt, params=params,
-                       stop_at_ground=sc.end.stop_at_ground)  # fmt: skip
+                       stop_at_ground=sc.end.stop_at_ground, **dist.segment(t0))  # fmt: skip
         skip = 1 if times else 0
         times.append(res.time[skip:] + t0)
         chans.append({n: v[skip:] for n, v in res.channels.items()})

@@ -23,6 +23,11 @@ Timeline events: ``stuck`` (at ``current`` or a position), ``effectiveness`` (lo
 effectiveness, 0..1), ``lost`` (effectors producing nothing), ``engine_out``, ``set`` (any model
 parameter, e.g. ``damage.vertical_tail``) and ``command`` (pilot inputs on effectors: ``step``,
 ``ramp``, ``doublet`` or ``value``).
+
+``disturbances`` (optional): ``wind`` (``{kind: steady, speed, direction, down}``,
+``{kind: shear, w20, direction, z0}``, ``{kind: microburst, x_c, y_c, radius, z_m, lam |
+max_outflow}``, or a list of them, summed) and ``turbulence`` (Dryden: ``severity`` or
+``w20`` and ``probability``, ``seed``): inputs of the equations of the run.
 """
 
 from __future__ import annotations
@@ -254,6 +259,79 @@ class MetricsSpec(_Strict):
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
 
 
+class SteadyWindSpec(_Strict):
+    """A uniform steady wind from ``direction`` (rad from north; where it blows from)."""
+
+    kind: Literal["steady"]
+    speed: Speed = Field(ge=0.0)
+    direction: Angle = 0.0
+    down: Speed = 0.0
+
+
+class ShearSpec(_Strict):
+    """The MIL-F-8785C logarithmic wind-shear profile (``W20`` at 20 ft, from ``direction``)."""
+
+    kind: Literal["shear"]
+    w20: Speed = Field(ge=0.0)
+    direction: Angle = 0.0
+    z0: Length = Field(default=0.15, gt=0.0)
+
+
+class MicroburstSpec(_Strict):
+    """An Oseguera-Bowles microburst centred at ``(x_c, y_c)``; strength ``lam`` (1/s) or the
+    peak horizontal wind ``max_outflow``."""
+
+    kind: Literal["microburst"]
+    x_c: Length = 0.0
+    y_c: Length = 0.0
+    radius: Length = Field(default=2000.0, gt=0.0)
+    z_m: Length = Field(default=100.0, gt=0.0)
+    lam: Finite | None = None
+    max_outflow: Speed | None = None
+
+    @model_validator(mode="after")
+    def _strength(self) -> MicroburstSpec:
+        if (self.lam is None) == (self.max_outflow is None):
+            raise ValueError("give one of lam (1/s) or max_outflow (ft/s)")
+        return self
+
+
+def _wind_list(v: Any) -> Any:
+    return [v] if isinstance(v, dict) else v
+
+
+WindSpec = Annotated[SteadyWindSpec | ShearSpec | MicroburstSpec, Field(discriminator="kind")]
+
+
+class TurbulenceSpec(_Strict):
+    """Dryden turbulence (MIL-F-8785C): a severity or ``w20`` and ``probability``; the filters
+    of ``airspeed`` and ``altitude`` (default: the initial condition's), ``seed`` (default:
+    the scenario's)."""
+
+    model: Literal["dryden"] = "dryden"
+    severity: Literal["light", "moderate", "severe"] | None = "moderate"
+    w20: Speed | None = Field(default=None, ge=0.0)
+    probability: float | None = Field(default=None, gt=0.0, lt=1.0)
+    airspeed: Speed | None = Field(default=None, gt=0.0)
+    altitude: Length | None = Field(default=None, ge=0.0)
+    seed: int | None = Field(default=None, ge=0, lt=2**63)
+
+    @model_validator(mode="after")
+    def _intensity(self) -> TurbulenceSpec:
+        if self.severity is None and (self.w20 is None or self.probability is None):
+            raise ValueError("give severity, or both w20 and probability")
+        return self
+
+
+class DisturbancesSpec(_Strict):
+    """Mean wind (one field or a list, summed) and turbulence: inputs of the equations."""
+
+    wind: Annotated[list[WindSpec], BeforeValidator(_wind_list)] = Field(
+        default_factory=list, max_length=20
+    )
+    turbulence: TurbulenceSpec | None = None
+
+
 class Scenario(_Strict):
     """A whole scenario (see the module docstring)."""
 
@@ -264,6 +342,7 @@ class Scenario(_Strict):
     initial: InitialSpec
     timeline: list[Event] = Field(default_factory=list, max_length=10_000)
     end: EndSpec
+    disturbances: DisturbancesSpec | None = None
     metrics: MetricsSpec = Field(default_factory=MetricsSpec)
     seed: int = Field(default=0, ge=0, lt=2**63)
 
