@@ -626,6 +626,9 @@ def parameter_dimension(name: str, effector_units: Mapping[str, str] | None = No
         return _effector_dimension(eu[name])
     if name.endswith("_actuator") and name[: -len("_actuator")] in eu:
         return _effector_dimension(eu[name[: -len("_actuator")]])
+    if name.endswith("_actuator_rate") and name[: -len("_actuator_rate")] in eu:
+        unit = eu[name[: -len("_actuator_rate")]]
+        return "angular_rate" if unit == "angle" else None  # (force or throttle per second)
     return None
 
 
