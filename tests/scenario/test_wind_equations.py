@@ -324,3 +324,31 @@ def test_scenario_disturbance_errors_name_the_field():
         scenario_of({"wind": [{"kind": "steady", "speed": "5deg"}]})
     with pytest.raises(SpecFileError, match="disturbances.turbulence.severity"):
         scenario_of({"turbulence": {"severity": "extreme"}})
+
+
+def test_batch_with_wind_and_gusts_equals_single_runs(gtm):
+    from upsetlab.scenario.turbulence import DrydenTurbulence
+    from upsetlab.sim import simulate_batch
+
+    tr = trim(gtm, mo.level(100.0, 300.0))
+    mb = Microburst(x_c=1500.0, y_c=0.0, radius=600.0, z_m=200.0).with_max_outflow(15.0)
+    X0 = np.vstack([tr.sim_state()] * 3)
+    X0[1, gtm.sim.index_x["h"]], X0[2, gtm.sim.index_x["y_E"]] = 350.0, 200.0
+    X0 = np.vstack([with_mean_wind(gtm, x, mb) for x in X0])
+    ctl = dict(tr.controls)
+    names = gtm.sim.states
+    # position-dependent wind (stepwise, the block's wind in one call) and per-run gust
+    # records with a uniform wind (compiled chunks): each run is the single run, bit for bit
+    g = [DrydenTurbulence("light", wingspan=7.0).generate(4.0, 0.01, 100.0, 300.0, seed=s)
+         for s in range(3)]  # fmt: skip
+    for kw, per in (({"wind": mb}, [{"wind": mb}] * 3),
+                    ({"wind": SteadyWind(10.0, 0.3), "gusts": g},
+                     [{"wind": SteadyWind(10.0, 0.3), "gusts": gj} for gj in g])):  # fmt: skip
+        b = simulate_batch(gtm, X0, ctl, 4.0, **kw)
+        for j in range(3):
+            r = simulate(gtm, X0[j], ctl, 4.0, **per[j])
+            np.testing.assert_array_equal(
+                b.states[j], np.column_stack([r.states[n] for n in names])
+            )
+            np.testing.assert_array_equal(b.channel("alpha")[j], r["alpha"])
+            np.testing.assert_array_equal(b.run(j)["wind_N"], r["wind_N"])

@@ -12,6 +12,12 @@ Runs that reach the ground (``h <= 0``) or leave the model's domain (non-finite 
 there, as a single run does (the contact point is interpolated between samples); the batch
 keeps integrating them to the common end time, but their samples beyond the stop are
 discarded.
+
+Wind and gusts (``wind=``, ``gusts=``: one for every run or one per run, as for
+:func:`~upsetlab.sim.simulate.simulate`) run the batch on the disturbed system, held over
+each step; a wind that depends on the position is evaluated at every step for the whole block
+at once (one vectorized call when the runs share the wind) and the block advances one mapped
+step at a time.
 """
 
 from __future__ import annotations
@@ -68,6 +74,7 @@ class BatchSimulationResult:
     controls: dict[str, np.ndarray]
     params: np.ndarray
     integrator: dict[str, str] = field(default_factory=dict)
+    disturbances: dict[str, np.ndarray] = field(default_factory=dict)
     wall_seconds: float = 0.0
     outputs_fn: Any = field(default=None, repr=False)
     _outputs: dict[str, np.ndarray] | None = field(default=None, repr=False)
@@ -92,6 +99,8 @@ class BatchSimulationResult:
             return self.states[:, :, self.state_names.index(name)]
         if name.endswith("_cmd") and name[:-4] in self.controls:
             return self.controls[name[:-4]]
+        if name in self.disturbances:
+            return self.disturbances[name]
         if self._outputs is None:
             self._outputs = self.outputs_fn() if self.outputs_fn is not None else {}
         if name in self._outputs:
@@ -104,6 +113,8 @@ class BatchSimulationResult:
         states = {k: self.states[i, :n, j].copy() for j, k in enumerate(self.state_names)}
         for k, v in self.controls.items():
             states[f"{k}_cmd"] = v[i, :n].copy()
+        for k, v in self.disturbances.items():
+            states[k] = v[i, :n].copy()
 
         def outputs() -> dict[str, np.ndarray]:
             if self._outputs is None:
@@ -187,6 +198,8 @@ def simulate_batch(
     chunk_steps: int = 500,
     jit: bool | None = None,
     threads: int = 1,
+    wind: Any = None,
+    gusts: Any = None,
 ) -> BatchSimulationResult:
     """Simulate many runs of one model in one call (RK4, fixed step).
 
@@ -216,6 +229,10 @@ def simulate_batch(
     threads
         Runs of a block evaluated on this many threads (CasADi ``map`` with ``"thread"``);
         1 (default): serial. The results do not depend on it.
+    wind, gusts
+        As for :func:`~upsetlab.sim.simulate.simulate`: one for every run, or a list with one
+        per run (None entries: calm). Named initial ``V``/``alpha``/``beta`` are relative to
+        the mean wind at t = 0.
 
     Returns
     -------
@@ -265,11 +282,22 @@ def simulate_batch(
     if not np.all(np.isfinite(X0)):
         raise InputError("initials: some state has non-finite values")
     u_at = _batch_sampler(model, ctl_list, controls)
+    dists = _batch_disturbances(wind, gusts, n_runs, duration)
+    if dists is not None:
+        from upsetlab.sim.simulate import with_mean_wind
+
+        sysm = model.sim_disturbed
+        for j, d in enumerate(dists):
+            if d is not None and init_list is not None and isinstance(init_list[j], Mapping) and (
+                "V" in init_list[j]
+            ):
+                X0[j] = with_mean_wind(model, X0[j], d)
+    stepwise = dists is not None and any(d is not None and d.state_dependent for d in dists)
     wall0 = _time.perf_counter()
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         n_steps = int(math.ceil(duration / dt))
-    step, path, why = rk4_step_function(model, jit)
+    step, path, why = rk4_step_function(model, jit, disturbed=dists is not None)
     # runs in blocks, each block advanced a chunk of steps per call: a map over the block's
     # runs of the step accumulated over the chunk (each run's steps in a row: the tables and
     # the code stay in cache as for one run); memory bounded (~1M doubles per input)
@@ -283,7 +311,7 @@ def simulate_batch(
         runs = np.arange(r0, min(r0 + block, n_runs))
         nb = runs.size
         if nb not in fns:
-            chunk = step.mapaccum("rk4_chunk", size)
+            chunk = step if stepwise else step.mapaccum("rk4_chunk", size)
             mapped = chunk.map(nb, "serial") if threads == 1 else chunk.map(nb, "thread", threads)
             fns[nb] = FastCall(mapped)
         fn = fns[nb]
@@ -294,7 +322,18 @@ def simulate_batch(
         while done < n_steps:
             n = min(size, n_steps - done)
             tk = (done + np.arange(size)) * dt  # padded to the chunk size, as a single run
-            U = [_runs_major(u_at(t, runs)) for t in (tk, tk + 0.5 * dt, tk + dt)]
+            if stepwise:
+                Xc = _stepwise_chunk(fn, x, u_at, runs, P[:, runs], dt, tk[:n], dists,
+                                     sysm.index_x)  # fmt: skip
+                Xall[runs, done + 1 : done + 1 + n] = Xc.transpose(1, 2, 0)
+                x = np.ascontiguousarray(Xc[:, :, n - 1])
+                done += n
+                continue
+            U = [u_at(t, runs) for t in (tk, tk + 0.5 * dt, tk + dt)]
+            if dists is not None:  # held at t_k over step k
+                D = _block_disturbances(dists, runs, tk)  # 9 x size x nb
+                U = [np.concatenate([Uc, D], axis=0) for Uc in U]
+            U = [_runs_major(Uc) for Uc in U]
             out = fn(x, *U, Pb, hb)[0]
             Xc = out.reshape(sysm.nx, nb, size)[:, :, :n]  # nx x nb x n
             Xall[runs, done + 1 : done + 1 + n] = Xc.transpose(1, 2, 0)
@@ -321,10 +360,25 @@ def simulate_batch(
         for name in model.controls:
             cmds[name][j, lengths[j] :] = np.nan
 
+    dist_ch: dict[str, np.ndarray] = {}
+    if dists is not None:
+        from upsetlab.model.equations import DISTURBANCES
+
+        full = np.full((len(DISTURBANCES), n_runs, T), np.nan)
+        for j in range(n_runs):
+            if dists[j] is None:
+                full[:, j, : lengths[j]] = 0.0
+            else:
+                L = lengths[j]
+                full[:, j, :L] = dists[j].sample(times[j, :L], Xall[j, :L], sysm.index_x)
+        dist_ch = {name: full[i] for i, name in enumerate(DISTURBANCES)}
+
     def outputs() -> dict[str, np.ndarray]:
         mask = np.arange(T)[None, :] < lengths[:, None]
         Xf = Xall[mask]
-        Uf = np.column_stack([cmds[k][mask] for k in model.controls]) if cmds else None
+        names = [*(model.controls if cmds else ()), *dist_ch]
+        src = {**cmds, **dist_ch}
+        Uf = np.column_stack([src[k][mask] for k in names]) if names else None
         Pf = np.broadcast_to(P.T[:, None, :], (n_runs, T, sysm.n_p))[mask]
         Y = sysm.batch_outputs(Xf, Uf if Uf is not None else np.zeros((Xf.shape[0], 0)), Pf)
         res = {}
@@ -347,7 +401,68 @@ def simulate_batch(
         integrator={"path": path, "reason": why},
         wall_seconds=_time.perf_counter() - wall0,
         outputs_fn=outputs,
+        disturbances=dist_ch,
     )
+
+
+def _batch_disturbances(wind, gusts, n_runs: int, duration: float):
+    """One :class:`~upsetlab.sim.disturbances.DisturbanceInputs` (or None) per run; None
+    when no run has any. Runs given the same wind and gusts share one object."""
+    from upsetlab.sim.disturbances import disturbance_inputs
+
+    if wind is None and gusts is None:
+        return None
+
+    def per_run(v, what):
+        if isinstance(v, list):
+            if len(v) != n_runs:
+                raise InputError(f"{what}: {len(v)} entries given for {n_runs} runs")
+            return v, False
+        return [v] * n_runs, True
+
+    winds, w_shared = per_run(wind, "wind")
+    gl, g_shared = per_run(gusts, "gusts")
+    if w_shared and g_shared:
+        d = disturbance_inputs(wind, gusts, duration)
+        return [d] * n_runs
+    return [disturbance_inputs(w, g, duration) for w, g in zip(winds, gl, strict=True)]
+
+
+def _block_disturbances(dists, runs: np.ndarray, tk: np.ndarray) -> np.ndarray:
+    """``9 x len(tk) x len(runs)`` disturbances (independent of the state) at ``tk``."""
+    out = np.zeros((9, tk.size, runs.size))
+    cache: dict[int, np.ndarray] = {}
+    for c, j in enumerate(runs):
+        d = dists[j]
+        if d is None:
+            continue
+        if id(d) not in cache:
+            cache[id(d)] = d.sample(tk)
+        out[:, :, c] = cache[id(d)]
+    return out
+
+
+def _stepwise_chunk(fn, x, u_at, runs, P, dt, tk, dists, index) -> np.ndarray:
+    """Steps at ``tk`` one at a time for the block (``nx x nb x n``), each with the
+    disturbances at the runs' states at its start (held over the step)."""
+    nb = runs.size
+    out = np.empty((x.shape[0], nb, tk.size))
+    groups: dict[int, list[int]] = {}
+    for c, j in enumerate(runs):
+        if dists[j] is not None:
+            groups.setdefault(id(dists[j]), []).append(c)
+    for k, t in enumerate(tk):
+        U = [u_at(np.array([tt]), runs)[:, 0, :] for tt in (t, t + 0.5 * dt, t + dt)]
+        D = np.zeros((9, nb))
+        alive = np.all(np.isfinite(x), axis=0)  # runs that left the domain: no wind (unused)
+        for cols in groups.values():
+            live = [c for c in cols if alive[c]]
+            if live:
+                d = dists[runs[live[0]]]
+                D[:, live] = d.sample(np.full(len(live), t), x[:, live].T, index)
+        out[:, :, k] = fn(x, *(np.vstack([Uc, D]) for Uc in U), P, np.full(nb, dt))[0]
+        x = np.ascontiguousarray(out[:, :, k])
+    return out
 
 
 def _runs_major(U: np.ndarray) -> np.ndarray:
