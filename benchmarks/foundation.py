@@ -18,6 +18,13 @@ A table of table lookups compares, in one process, ``f, A, B`` of ``f16-tables``
 extrapolation beyond the edges, the book's Fortran) with the same tables clamped, and of
 ``gtm-tables-smooth`` (cubic B-splines) with ``gtm-tables`` (linear).
 
+A wind table (per model) compares, in one process, the calm 60 s run (``model.sim``) with the
+same run in a steady wind and in Dryden gusts (the disturbed system, compiled chunks), and
+through a microburst (the wind evaluated at every step's position), and times the one-off
+build of the disturbed system. The zero wind vector flies the calm run's trajectory on the
+disturbed system (its cost over the calm run is the disturbed path's own); the other runs fly
+other trajectories (the start is not a trim), which changes the cost of table lookups a little.
+
 A last table times MOF identification (``benchmarks/identification.py``'s problem) and a
 series of trims with BLAS at its default threads and limited to one (:mod:`upsetlab._threads`)
 in one process; run it without ``OPENBLAS_NUM_THREADS`` set to see the difference.
@@ -176,6 +183,39 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def bench_wind(name: str) -> list[tuple[str, str, str, str]]:
+    """Calm against disturbed runs of 60 s at 100 Hz, same process (see the docstring)."""
+    from upsetlab.catalog import load_model
+    from upsetlab.scenario.turbulence import DrydenTurbulence
+    from upsetlab.scenario.wind import Microburst, SteadyWind
+    from upsetlab.sim import simulate
+
+    model = load_model(name)
+    x0, u0 = CASES[name]
+    init = {**x0, "theta": x0["alpha"]}
+    simulate(model, init, u0, 1.0)
+    t_calm = best_of(lambda: simulate(model, init, u0, 60.0))
+    t = time.perf_counter()
+    simulate(model, init, u0, 1.0, wind=(1.0, 0.0, 0.0))  # builds sim_disturbed and its step
+    t_build = time.perf_counter() - t
+    gusts = DrydenTurbulence("moderate", wingspan=model.spec.geometry.b).generate(
+        60.0, 0.01, x0["V"], x0["h"], seed=1)  # fmt: skip
+    mb = Microburst(x_c=3000.0, radius=1500.0, z_m=300.0).with_max_outflow(20.0)
+    rows = [("simulate 60 s calm (model.sim)", f"{t_calm * 1e3:.1f} ms", "",
+             f"{60.0 / t_calm:.0f}x real time")]  # fmt: skip
+    for label, kw in (("zero wind vector (the disturbed system, same flight)",
+                       {"wind": (0.0, 0.0, 0.0)}),
+                      ("steady wind", {"wind": SteadyWind(20.0, 1.0)}),
+                      ("Dryden gust record", {"gusts": gusts}),
+                      ("microburst (wind at each step's state)", {"wind": mb})):  # fmt: skip
+        tw = best_of(lambda kw=kw: simulate(model, init, u0, 60.0, **kw), repeat=3)
+        rows.append((f"simulate 60 s, {label}", f"{tw * 1e3:.1f} ms", "",
+                     f"{tw / t_calm:.2f}x the calm run"))  # fmt: skip
+    rows.append(("first wind run: build sim_disturbed + its RK4 step", f"{t_build:.2f} s", "",
+                 "once per model (C step cached across processes)"))  # fmt: skip
+    return rows
+
+
 def _fab_time(model, name: str) -> float:
     x0, u0 = CASES[name]
     ss = model.steady
@@ -256,6 +296,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", type=int, default=1000)
     ap.add_argument("--no-threads", action="store_true", help="skip the BLAS threads table")
     ap.add_argument("--tables", action="store_true", help="only the table-lookup comparison")
+    ap.add_argument("--no-wind", action="store_true", help="skip the wind tables")
     args = ap.parse_args(argv)
     console = Console(width=130)
     if ref.refdata_available():
@@ -277,6 +318,13 @@ def main(argv: list[str] | None = None) -> int:
         for row in bench_model(name, args.runs):
             table.add_row(*row)
         console.print(table)
+        if not args.no_wind:
+            table = Table(title=f"{name}: wind and gusts, same process")
+            for col in ("measure", "value", "target", "ratio / note"):
+                table.add_column(col)
+            for row in bench_wind(name):
+                table.add_row(*row)
+            console.print(table)
     if not args.no_threads:
         table = Table(title="BLAS threads (threadpoolctl), same process")
         for col in ("measure", "value", "target", "ratio / note"):
