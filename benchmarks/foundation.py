@@ -183,8 +183,19 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def best_cpu(fn, repeat: int = 5) -> float:
+    """Least process CPU time of ``fn`` (less sensitive than wall time to a loaded machine)."""
+    best = math.inf
+    for _ in range(repeat):
+        t = time.process_time()
+        fn()
+        best = min(best, time.process_time() - t)
+    return best
+
+
 def bench_wind(name: str) -> list[tuple[str, str, str, str]]:
-    """Calm against disturbed runs of 60 s at 100 Hz, same process (see the docstring)."""
+    """Calm against disturbed runs of 60 s at 100 Hz, same process, CPU time (see the
+    docstring)."""
     from upsetlab.catalog import load_model
     from upsetlab.scenario.turbulence import DrydenTurbulence
     from upsetlab.scenario.wind import Microburst, SteadyWind
@@ -194,21 +205,21 @@ def bench_wind(name: str) -> list[tuple[str, str, str, str]]:
     x0, u0 = CASES[name]
     init = {**x0, "theta": x0["alpha"]}
     simulate(model, init, u0, 1.0)
-    t_calm = best_of(lambda: simulate(model, init, u0, 60.0))
+    t_calm = best_cpu(lambda: simulate(model, init, u0, 60.0))
     t = time.perf_counter()
     simulate(model, init, u0, 1.0, wind=(1.0, 0.0, 0.0))  # builds sim_disturbed and its step
     t_build = time.perf_counter() - t
     gusts = DrydenTurbulence("moderate", wingspan=model.spec.geometry.b).generate(
         60.0, 0.01, x0["V"], x0["h"], seed=1)  # fmt: skip
     mb = Microburst(x_c=3000.0, radius=1500.0, z_m=300.0).with_max_outflow(20.0)
-    rows = [("simulate 60 s calm (model.sim)", f"{t_calm * 1e3:.1f} ms", "",
+    rows = [("simulate 60 s calm (model.sim), CPU", f"{t_calm * 1e3:.1f} ms", "",
              f"{60.0 / t_calm:.0f}x real time")]  # fmt: skip
     for label, kw in (("zero wind vector (the disturbed system, same flight)",
                        {"wind": (0.0, 0.0, 0.0)}),
                       ("steady wind", {"wind": SteadyWind(20.0, 1.0)}),
                       ("Dryden gust record", {"gusts": gusts}),
                       ("microburst (wind at each step's state)", {"wind": mb})):  # fmt: skip
-        tw = best_of(lambda kw=kw: simulate(model, init, u0, 60.0, **kw), repeat=3)
+        tw = best_cpu(lambda kw=kw: simulate(model, init, u0, 60.0, **kw), repeat=3)
         rows.append((f"simulate 60 s, {label}", f"{tw * 1e3:.1f} ms", "",
                      f"{tw / t_calm:.2f}x the calm run"))  # fmt: skip
     rows.append(("first wind run: build sim_disturbed + its RK4 step", f"{t_build:.2f} s", "",

@@ -288,8 +288,11 @@ def simulate_batch(
 
         sysm = model.sim_disturbed
         for j, d in enumerate(dists):
-            if d is not None and init_list is not None and isinstance(init_list[j], Mapping) and (
-                "V" in init_list[j]
+            if (
+                d is not None
+                and init_list is not None
+                and isinstance(init_list[j], Mapping)
+                and ("V" in init_list[j])
             ):
                 X0[j] = with_mean_wind(model, X0[j], d)
     stepwise = dists is not None and any(d is not None and d.state_dependent for d in dists)

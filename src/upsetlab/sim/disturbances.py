@@ -144,7 +144,9 @@ class DisturbanceInputs:
                 w = self.wind_field.velocity(t, pos[0], pos[1], pos[2])
             else:
                 w = self._call_fn(t, pos)
-            arr = np.array([np.broadcast_to(np.asarray(c, dtype=float), (n,)) for c in w])
+            arr = np.asarray(w, dtype=float)
+            if arr.shape != (3, n):
+                arr = np.array([np.broadcast_to(np.asarray(c, dtype=float), (n,)) for c in w])
         except InputError:
             raise
         except Exception as exc:  # noqa: BLE001 - the user's wind: its message

@@ -811,9 +811,13 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
 def _steps_in_state_wind(step, x, U0, Uh, U1, p, dt, tk, n, dist, index) -> np.ndarray:
     """``n`` RK4 steps one at a time, the disturbances at each step's start state (held)."""
     out = np.full((n, x.size), np.nan)
+    nu = U0.shape[0]
+    a0, ah, a1 = (np.empty(nu + 9) for _ in range(3))
     for k in range(n):
         d = dist.sample(tk[k : k + 1], x[None, :], index)[:, 0]
-        x = step(x, np.r_[U0[:, k], d], np.r_[Uh[:, k], d], np.r_[U1[:, k], d], p, dt)[0]
+        a0[:nu], ah[:nu], a1[:nu] = U0[:, k], Uh[:, k], U1[:, k]
+        a0[nu:] = ah[nu:] = a1[nu:] = d
+        x = step(x, a0, ah, a1, p, dt)[0]
         out[k] = x
         if not np.all(np.isfinite(x)):
             break
