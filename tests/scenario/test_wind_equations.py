@@ -352,3 +352,20 @@ def test_batch_with_wind_and_gusts_equals_single_runs(gtm):
             )
             np.testing.assert_array_equal(b.channel("alpha")[j], r["alpha"])
             np.testing.assert_array_equal(b.run(j)["wind_N"], r["wind_N"])
+
+
+def test_adaptive_method_takes_the_wind_too(gtm):
+    tr = trim(gtm, mo.level(100.0, 1000.0))
+    wind = SteadyWind(20.0, -math.pi / 2)
+    x0 = with_mean_wind(gtm, tr.sim_state(), wind)
+    rk = simulate(gtm, x0, dict(tr.controls), 3.0, dt=0.01, wind=wind)
+    ad = simulate(gtm, x0, dict(tr.controls), 3.0, dt=0.01, wind=wind, method="RK45",
+                  rtol=1e-10, atol=1e-10)  # fmt: skip
+    # both hold the air-relative trim (to the trim residual and the solvers' tolerances) and
+    # drift east with the wind, 3 s x 20 ft/s (the calm trim itself drifts 0.06 ft in 3 s)
+    for r in (rk, ad):
+        assert np.max(np.abs(r["V"] - 100.0)) < 1e-6
+        assert abs(r["y_E"][-1] - 60.0) < 0.1
+    # and agree: RK4 at dt 0.01 and RK45 at 1e-10 on a steady flight (round-off level)
+    assert abs(ad["y_E"][-1] - rk["y_E"][-1]) < 1e-6
+    assert "adaptive" in ad.integrator["disturbances"]
