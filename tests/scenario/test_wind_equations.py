@@ -200,10 +200,10 @@ def test_gust_record_is_held_per_step_and_recorded(gtm):
         simulate(gtm, tr.sim_state(), dict(tr.controls), 1.0, wind=(1.0, 2.0))
 
 
-def microburst_run(model, V, h0, mb, duration):
+def microburst_run(model, V, h0, mb, duration, dt=0.01):
     tr = trim(model, mo.level(V, h0))
     x0 = with_mean_wind(model, tr.sim_state(), mb)
-    return tr, simulate(model, x0, dict(tr.controls), duration, dt=0.01, wind=mb)
+    return tr, simulate(model, x0, dict(tr.controls), duration, dt=dt, wind=mb)
 
 
 def wind_along_path(run, mb):
@@ -369,3 +369,20 @@ def test_adaptive_method_takes_the_wind_too(gtm):
     # and agree: RK4 at dt 0.01 and RK45 at 1e-10 on a steady flight (round-off level)
     assert abs(ad["y_E"][-1] - rk["y_E"][-1]) < 1e-6
     assert "adaptive" in ad.integrator["disturbances"]
+
+
+def test_held_wind_is_first_order_in_the_step(gtm):
+    """The zero-order hold of a wind that changes along the path: the error halves with the
+    step (first order), and is small at dt 0.01 (the wind changes 0.02 ft/s per step here)."""
+    mb = Microburst(x_c=1500.0, y_c=0.0, radius=600.0, z_m=200.0).with_max_outflow(15.0)
+    V = {}
+    for dt in (0.02, 0.01, 0.005):
+        _, run = microburst_run(gtm, 100.0, 300.0, mb, 10.0, dt=dt)
+        V[dt] = run["V"][:: int(round(0.02 / dt))]
+    e1 = np.max(np.abs(V[0.02] - V[0.01]))
+    e2 = np.max(np.abs(V[0.01] - V[0.005]))
+    # first order: successive differences halve (measured 1.998; RK4's own error is 1e-4 of
+    # it, so 1.7..2.3 leaves room for the higher terms only)
+    assert 1.7 < e1 / e2 < 2.3
+    # the dt = 0.01 run is within e2 (measured 0.0052 ft/s) of the converged airspeed
+    assert e2 < 0.01

@@ -8,8 +8,9 @@ which samples the nine disturbance inputs of the disturbed simulation system
 The fixed-step RK4 of :func:`upsetlab.sim.simulate` holds the disturbances over each step
 (zero-order hold): step ``k`` from ``t_k`` uses the values at ``(t_k, x_k)`` in all four
 stages. A steady wind is therefore exact; a wind that varies along the path or in time is
-followed to first order in the step (at 100 ft/s through a microburst of radius 2000 ft the
-wind changes by about 0.1 ft/s per 0.01 s step). The outputs at a sample use the disturbance
+followed to first order in the step (the F-16 at 502 ft/s through a 40 ft/s microburst of
+radius 2000 ft sees the wind change by up to 0.14 ft/s per 0.01 s step; its airspeed is then
+within 0.02 ft/s of the converged one). The outputs at a sample use the disturbance
 values of that sample, so the recorded air data are exactly the kinematics of the recorded
 states and disturbances.
 
