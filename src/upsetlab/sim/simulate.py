@@ -701,7 +701,8 @@ def _run_warnings(model: CompiledModel, t, X, U, reason: str) -> list[str]:
 
 def _aero_inputs(spec, states: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """alpha, beta, the non-dimensional rates and the surface positions along a run (from the
-    states, as the equations of motion form them without wind)."""
+    states as the equations of motion form them; in wind, pass the air-relative states of
+    :func:`upsetlab.sim.disturbances.air_relative_states`)."""
     u, v, w = states["u"], states["v"], states["w"]
     V = np.sqrt(u * u + v * v + w * w)
     vr = np.maximum(V, spec.aerodynamics.min_airspeed)
