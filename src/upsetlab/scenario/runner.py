@@ -331,10 +331,10 @@ def _apply(model, ev: Event, params: dict[str, float], x: np.ndarray, commands) 
         for name, pos in ev.stuck.items():
             if pos == "current":
                 key = f"{name}_actuator"
-                if key in model.sim.index_x:
-                    pos = float(x[model.sim.index_x[key]])
+                e = model.spec.effector(name)
+                if key in model.sim.index_x:  # (a second-order actuator may overshoot: at the stop)
+                    pos = float(np.clip(x[model.sim.index_x[key]], e.min, e.max))
                 else:
-                    e = model.spec.effector(name)
                     pos = float(np.clip(commands[name](np.array([ev.at]))[0], e.min, e.max))
             params[f"{name}.stuck"], params[f"{name}.position"] = 1.0, float(pos)
             detail[name] = float(pos)
