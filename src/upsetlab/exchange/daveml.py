@@ -101,6 +101,17 @@ class Variable:
     is_input: bool
     is_output: bool
     description: str = ""
+    #: S-119 ``minValue``/``maxValue``: the variable's value is limited to this range
+    min_value: float | None = None
+    max_value: float | None = None
+
+    def limited(self, node: Any) -> Any:
+        """``node`` clamped to the variable's ``[minValue, maxValue]`` (unchanged without)."""
+        if self.min_value is not None:
+            node = {"op": "max", "args": [node, self.min_value]}
+        if self.max_value is not None:
+            node = {"op": "min", "args": [node, self.max_value]}
+        return node
 
 
 @dataclass
@@ -209,6 +220,8 @@ class DaveModel:
                     f"{self.source}: variable {k!r} has no value (no calculation, table or "
                     "initialValue)"
                 )
+            if v.min_value is not None or v.max_value is not None:
+                local[k] = evaluate_node(ops, v.limited({"var": k}), {}, local, grids)
         return local
 
     def check(self, *, raise_on_failure: bool = True) -> CheckResult:
@@ -270,12 +283,12 @@ class DaveModel:
                         f"{self.source}: input {v.name!r} ({k}) of {var_id!r} has no binding to "
                         "an upsetlab input"
                     )
-                defs[k] = bindings[k]
+                defs[k] = v.limited(bindings[k])
             elif v.calculation is not None:
-                defs[k] = v.calculation
+                defs[k] = v.limited(v.calculation)
                 _tables_of(v.calculation, tables)
             elif v.initial is not None:
-                defs[k] = float(v.initial)
+                defs[k] = v.limited(float(v.initial))
             else:
                 raise ModelDefinitionError(f"{self.source}: variable {k!r} has no value")
         return ExpressionComponent(
@@ -476,7 +489,18 @@ def read_daveml(path: str | Path) -> DaveModel:
         except ValueError:
             raise SpecFileError(f"{src}: variableDef {vid!r}: initialValue {init!r}") from None
         desc = _child(el, "description")
+        lims = {}
+        for attr, key in (("minValue", "min_value"), ("maxValue", "max_value")):
+            text = el.get(attr)
+            if text is not None:
+                try:
+                    lims[key] = float(text)
+                except ValueError:
+                    raise SpecFileError(f"{src}: variableDef {vid!r}: {attr} {text!r}") from None
+                if not math.isfinite(lims[key]):
+                    raise SpecFileError(f"{src}: variableDef {vid!r}: {attr} {text!r}")
         variables[vid] = Variable(
+            **lims,
             var_id=vid, name=el.get("name") or vid, units=el.get("units", ""), initial=initial,
             calculation=calc, is_input=_child(el, "isInput") is not None,
             is_output=_child(el, "isOutput") is not None,

@@ -3,12 +3,13 @@
 :func:`nesc_f16_spec` imports ``F16_aero.dml`` (checkData run), ``F16_inertia.dml`` (cg at
 25 % MAC, as the package README prescribes for the check cases) and ``F16_prop.dml``
 (tabulated exactly, see :func:`~upsetlab.exchange.daveml.engine_from_daveml`) into an aircraft
-spec on the flat, rotating Earth of :mod:`upsetlab.model.equations` (``earth_rotation`` at the
-case's latitude, constant gravity = the case's local gravity).
+spec on the WGS-84 rotating ellipsoid with J2 gravitation (:mod:`upsetlab.model.earth`), the
+Earth of the check cases (or, for comparison, the flat Earth turning with the Earth).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -22,11 +23,23 @@ LIMITS = {"elevator": (-0.4363323, 0.4363323), "aileron": (-0.3752458, 0.3752458
           "rudder": (-0.5235988, 0.5235988)}  # fmt: skip
 
 
-def nesc_f16_spec(*, latitude: float = 0.0, gravity: float = 32.174, cg_percent_mac: float = 25.0,
+def nesc_f16_spec(*, earth: str = "wgs84", latitude: float = 0.0, gravity: float | None = None,
+                  cg_percent_mac: float = 25.0,
                   earth_rate: float = 7.292115e-5) -> Any:  # fmt: skip
-    """The NESC F-16 spec from the DAVE-ML package (``latitude`` rad, ``gravity`` ft/s^2)."""
+    """The NESC F-16 spec from the DAVE-ML package.
+
+    ``earth="wgs84"`` (the check cases' Earth: the WGS-84 rotating ellipsoid with J2
+    gravitation, :mod:`upsetlab.model.earth`; ``gravity=G`` instead puts a constant ``G``
+    ft/s^2 along the local down, as the package README's own simulation did with 32.174;
+    ``latitude`` (rad) is then that of the steady-motion system). ``earth="flat"``: the flat
+    Earth turning with the Earth at ``latitude`` (``earth_rotation``), constant ``gravity``
+    (default 32.174).
+    """
+    from upsetlab.errors import InputError
     from upsetlab.model.spec import AircraftSpec
 
+    if earth not in ("wgs84", "flat"):
+        raise InputError(f"earth: {earth!r} is not 'wgs84' or 'flat'")
     aero = refdata_file(*F16_DIR, "F16_aero.dml")
     spec = spec_from_daveml(aero, inertia=refdata_file(*F16_DIR, "F16_inertia.dml"),
                             inertia_inputs={"vrsPositionOfCM": cg_percent_mac},
@@ -35,9 +48,15 @@ def nesc_f16_spec(*, latitude: float = 0.0, gravity: float = 32.174, cg_percent_
     data = spec.to_dict()
     data["effectors"].insert(0, {"name": "throttle", "unit": "none", "min": 0.0, "max": 1.0})
     data["engines"] = [engine]
-    data["gravity"] = {"model": "constant", "g": float(gravity)}
     data["atmosphere"] = {"model": "us1976"}
-    data["earth_rotation"] = {"rate": float(earth_rate), "latitude": float(latitude)}
+    if earth == "wgs84":
+        data["earth"] = {"model": "wgs84", "omega": float(earth_rate), "latitude": float(latitude)}
+        data["gravity"] = (
+            {"model": "j2"} if gravity is None else {"model": "constant", "g": float(gravity)}
+        )
+    else:
+        data["gravity"] = {"model": "constant", "g": float(32.174 if gravity is None else gravity)}
+        data["earth_rotation"] = {"rate": float(earth_rate), "latitude": float(latitude)}
     data["provenance"] = (
         "NESC F-16 DAVE-ML package (F16_aero.dml checkData passed, F16_inertia.dml at "
         f"{cg_percent_mac} % MAC, F16_prop.dml tabulated exactly), NASA/TM-2015-218675"
@@ -45,7 +64,30 @@ def nesc_f16_spec(*, latitude: float = 0.0, gravity: float = 32.174, cg_percent_
     return AircraftSpec.from_dict(data, source="nesc_f16_spec")
 
 
-__all__ = ["AUTOPILOT_SETPOINTS", "DaveClosedLoop", "nesc_f16_spec"]
+def nesc_wgs84_state(row: Any) -> dict[str, float]:
+    """The WGS-84 12-state of one row of a NESC check-case CSV (a mapping of its columns).
+
+    Geodetic latitude, longitude (rad) and altitude (ft); Euler angles relative to the local
+    NED frame; ``u, v, w`` the Earth-relative velocity ``feVelocity`` in body axes; ``p, q, r``
+    the inertial body rates ``bodyAngularRateWrtEi``.
+    """
+    from upsetlab.model.backend import NUMPY
+    from upsetlab.model.equations import ned_to_body
+
+    phi, theta, psi = (math.radians(float(row[f"eulerAngle_deg_{c}"]))
+                       for c in ("Roll", "Pitch", "Yaw"))  # fmt: skip
+    v_ned = [float(row[f"feVelocity_ft_s_{a}"]) for a in "XYZ"]
+    u, v, w = (float(c) for c in ned_to_body(NUMPY, phi, theta, psi, v_ned))
+    p, q, r = (math.radians(float(row[f"bodyAngularRateWrtEi_deg_s_{c}"]))
+               for c in ("Roll", "Pitch", "Yaw"))  # fmt: skip
+    return {"latitude": math.radians(float(row["latitude_deg"])),
+            "longitude": math.radians(float(row["longitude_deg"])),
+            "h": float(row["altitudeMsl_ft"]), "phi": phi, "theta": theta, "psi": psi,
+            "u": u, "v": v, "w": w, "p": p, "q": q, "r": r}  # fmt: skip
+
+
+__all__ = ["AUTOPILOT_SETPOINTS", "DaveClosedLoop", "autopilot_trims", "nesc_f16_spec",
+           "nesc_wgs84_state"]  # fmt: skip
 
 
 #: Set points of the F16_control.dml autopilot (its input variables), internal order.
@@ -62,10 +104,10 @@ class DaveClosedLoop:
     ``outputs``, ``nominal``, and the CasADi ``x_sym, u_sym, p_sym, f_expr, y_expr``), so the
     C, FMU and Simulink exporters take it as they take an aircraft. The control law is
     ``F16_control.dml`` evaluated over CasADi (autopilot on); its surface commands (deg) and
-    power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100). ``limits``
-    clamps controller variables by varID (file units): the NESC simulations limit the bank
-    command ``phiCmd`` to +-30 deg (their 13.3/13.4 data hold phi at 30.00 deg), which the
-    DML itself does not contain.
+    power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100). The file's own
+    ``minValue``/``maxValue`` limits act (bank command ``phiCmd`` +-30 deg, course correction
+    ``deltaChiCmd`` +-30 deg, pitch correction ``deltaThetaCmd`` +-5 deg, stick and throttle
+    totals); ``limits`` clamps further controller variables by varID (file units).
     """
 
     def __init__(self, model: Any, controller: Any, fixed: dict[str, float] | None = None,
@@ -132,3 +174,36 @@ class DaveClosedLoop:
         for k in range(n):
             xs[k + 1] = np.asarray(step(xs[k], setpoints(k * dt, xs[k]), self.nominal)).ravel()
         return np.arange(n + 1) * dt, xs
+
+
+def autopilot_trims(model: Any, law: Any, x: Any, u: Any, setpoints: Any, *,
+                    engaged: bool = True) -> dict[str, float]:  # fmt: skip
+    """``trimmedPilotControl_long`` and ``_throttle`` (varIDs ``longStkTrim``,
+    ``throttleTrim``) that make F16_control.dml command the trim ``u`` at state ``x``.
+
+    ``engaged=False``: with SAS and autopilot off, as the package README prescribes (the
+    mixer: ``el = -25 totalLongCmd`` deg, ``PLA = 100 totalThrottle`` %); the autopilot then
+    starts with the LQR's offsets from the file's design trim (``trimmedAlpha``, ...).
+    ``engaged=True``: with the autopilot on at the ``setpoints``, so the closed loop starts in
+    equilibrium (what NESC sim 05 shows: no transient before the 5 s step). Both are solved
+    by Newton on the two commands (the law is linear in these inputs inside its limits).
+    """
+    from upsetlab.errors import ModelDefinitionError
+
+    ic = list(model.sim.controls)
+    u = np.asarray(u, dtype=float)
+    de, thr = u[ic.index("elevator")], u[ic.index("throttle")]
+    trims = {"longStkTrim": -math.degrees(de) / 25.0, "throttleTrim": float(thr)}
+    modes = {} if engaged else {"sasOn": 0.0, "apOn": 0.0}
+    for _ in range(5):
+        loop = DaveClosedLoop(model, law, fixed={**trims, **modes})
+        c = np.asarray(loop.command_fn(x, np.asarray(setpoints, float))).ravel()
+        e_de, e_thr = c[ic.index("elevator")] - de, c[ic.index("throttle")] - thr
+        if abs(e_de) < 1e-13 and abs(e_thr) < 1e-13:
+            return trims
+        trims = {"longStkTrim": trims["longStkTrim"] + math.degrees(e_de) / 25.0,
+                 "throttleTrim": trims["throttleTrim"] - float(e_thr)}  # fmt: skip
+    raise ModelDefinitionError(
+        f"autopilot_trims: the control law does not reach the trim commands (left: elevator "
+        f"{e_de:.3g} rad, throttle {e_thr:.3g}; a limit of the law is active)"
+    )

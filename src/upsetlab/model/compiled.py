@@ -25,7 +25,6 @@ from upsetlab.errors import InputError
 from upsetlab.model.backend import NUMPY, CasadiBackend
 from upsetlab.model.equations import (
     OUTPUTS,
-    STATES_SIM,
     STATES_STEADY,
     AircraftEquations,
     ParameterInfo,
@@ -315,7 +314,7 @@ class CompiledModel:
 
     def _build(self, *, steady: bool) -> System:
         eq = self.equations
-        states = STATES_STEADY if steady else STATES_SIM + tuple(eq.aux_states)
+        states = STATES_STEADY if steady else eq.sim_states + tuple(eq.aux_states)
         pinfo = eq.params_steady if steady else eq.params_sim
         x = ca.SX.sym("x", len(states))
         u = ca.SX.sym("u", len(eq.controls))

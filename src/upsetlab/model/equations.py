@@ -29,6 +29,7 @@ import numpy as np
 
 from upsetlab.model.aero import TableComponent
 from upsetlab.model.atmosphere import air_data
+from upsetlab.model.earth import j2_gravity_ned, wgs84_terms
 from upsetlab.model.spec import (
     COEFFICIENTS,
     AircraftSpec,
@@ -43,6 +44,8 @@ from upsetlab.model.spec import (
 
 STATES_SIM = ("x_N", "y_E", "h", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r")
 STATES_STEADY = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w")
+#: Simulation states with ``earth: wgs84`` (geodetic latitude, longitude in rad; h ft).
+STATES_SIM_WGS84 = ("latitude", "longitude", *STATES_SIM[2:])
 
 #: Outputs of both systems, in this order (angles rad, speeds ft/s, rates rad/s).
 OUTPUTS = (
@@ -218,6 +221,8 @@ def parameters_of(spec: AircraftSpec, *, steady: bool) -> list[ParameterInfo]:
         )
     if steady:
         out.append(ParameterInfo("altitude", 0.0, "altitude of the steady motion, ft"))
+        if spec.earth is not None:  # WGS-84 Earth (model/earth.py): where the motion is
+            out.append(ParameterInfo("latitude", spec.earth.latitude, "geodetic latitude, rad"))
     return out
 
 
@@ -280,6 +285,8 @@ class AircraftEquations:
         self.spec = spec
         self.controls = [e.name for e in spec.effectors]
         self.aux_states = auxiliary_states(spec)
+        #: simulation states: geodetic navigation with the WGS-84 Earth (model/earth.py)
+        self.sim_states = STATES_SIM if spec.earth is None else STATES_SIM_WGS84
         self.params_sim = parameters_of(spec, steady=False)
         self.params_steady = parameters_of(spec, steady=True)
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
@@ -432,6 +439,19 @@ class AircraftEquations:
             wn = [rot.rate * float(np.cos(lat)), 0.0, -rot.rate * float(np.sin(lat))]
             omega_earth = ned_to_body(ops, phi, theta, psi, wn)
             p_rel, q_rel, r_rel = p_ - omega_earth[0], q_ - omega_earth[1], r_ - omega_earth[2]
+        # --- WGS-84 rotating ellipsoidal Earth (model/earth.py) ------------------------------
+        round_earth = None
+        p_nb, q_nb, r_nb = p_rel, q_rel, r_rel  # body rates relative to the local NED frame
+        if spec.earth is not None:
+            lat = prm["latitude"] if steady else x["latitude"]
+            v_ned = body_to_ned(ops, phi, theta, psi, [u_, v_, w_])
+            to_body = lambda vn: ned_to_body(ops, phi, theta, psi, vn)  # noqa: E731
+            round_earth = wgs84_terms(ops, spec.earth, spec.gravity, lat, h, v_ned, to_body, prm)
+            omega_earth = round_earth.omega_ie_b
+            p_rel, q_rel, r_rel = p_ - omega_earth[0], q_ - omega_earth[1], r_ - omega_earth[2]
+            w_in = round_earth.omega_in_b
+            p_nb, q_nb, r_nb = p_ - w_in[0], q_ - w_in[1], r_ - w_in[2]
+        # --- end WGS-84 ------------------------------------------------------------------------
 
         # actuators: in simulation the surfaces follow their lagged states; commands are clamped
         positions, aux_dot = {}, {}
@@ -498,12 +518,14 @@ class AircraftEquations:
             [-prm["Ixy"], prm["Iyy"], -prm["Iyz"]],
             [-prm["Ixz"], -prm["Iyz"], prm["Izz"]],
         ]
-        g = self.gravity(ops, h, prm)
+        g = self.gravity(ops, h, prm) if round_earth is None else round_earth.gravity_magnitude
         vdot, omega_dot = rigid_body(
             ops, phi, theta, [u_, v_, w_], [p_, q_, r_], force, moment,
-            prm["mass"], inertia, h_rotor, g, omega_earth,
+            prm["mass"], inertia, h_rotor, g if round_earth is None else 0.0, omega_earth,
         )  # fmt: skip
-        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_rel, q_rel, r_rel)
+        if round_earth is not None:  # WGS-84: gravity is a vector (J2 has a north component)
+            vdot = [vdot[i] + round_earth.gravity_b[i] for i in range(3)]
+        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_nb, q_nb, r_nb)
         n_dot, e_dot, d_dot = body_to_ned(ops, phi, theta, psi, [u_, v_, w_])
 
         der = {
@@ -511,7 +533,9 @@ class AircraftEquations:
             "u": vdot[0], "v": vdot[1], "w": vdot[2],
             "p": omega_dot[0], "q": omega_dot[1], "r": omega_dot[2],
         }  # fmt: skip
-        if not steady:
+        if not steady and round_earth is not None:
+            der.update(round_earth.nav_rates)
+        elif not steady:
             der.update({"x_N": n_dot, "y_E": e_dot, "h": -d_dot})
             der.update(aux_dot)
         weight = prm["mass"] * g
@@ -532,6 +556,12 @@ class AircraftEquations:
         grav = self.spec.gravity
         if isinstance(grav, ConstantGravity):
             return prm["g"]
+        if self.spec.earth is not None:  # J2 on the WGS-84 Earth: |g| at the steady latitude
+            lat = prm.get("latitude", self.spec.earth.latitude)
+            g_n, _, g_d = j2_gravity_ned(ops, lat, h, a=self.spec.earth.a, mu=grav.mu, j2=grav.j2,
+                                         e2=self.spec.earth.f * (2.0 - self.spec.earth.f),
+                                         omega=self.spec.earth.omega)  # fmt: skip
+            return ops.sqrt(g_n * g_n + g_d * g_d)
         r = grav.radius + h
         ratio = grav.radius / r
         return grav.mu / (r * r) * (1.0 + 1.5 * grav.j2 * ratio * ratio) - grav.omega**2 * r

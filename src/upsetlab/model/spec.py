@@ -70,6 +70,8 @@ RESERVED_NAMES = set(FLIGHT_INPUTS) | {
     "h",
     "x_N",
     "y_E",
+    "latitude",
+    "longitude",
     "thrust_total",
     "mass",
     "g",
@@ -355,6 +357,36 @@ class EquatorialGravity(_Strict):
     omega: NonNegative = 7.292115e-5  # rad/s
 
 
+class J2Gravity(_Strict):
+    """J2 gravitation of the WGS-84 Earth at the aircraft's position, less the centrifugal term.
+
+    Only with ``earth: {model: wgs84}`` (it needs the position on the ellipsoid); see
+    :mod:`upsetlab.model.earth`. The NESC check cases' gravity (their ``localGravity`` is this
+    gravitation's magnitude).
+    """
+
+    model: Literal["j2"] = "j2"
+    mu: Positive = 1.4076441757205108e16  # ft^3/s^2 (WGS-84 3.986004418e14 m^3/s^2)
+    j2: FiniteFloat = 1.082626684e-3
+
+
+class WGS84Earth(_Strict):
+    """The rotating ellipsoidal Earth (WGS-84): geodetic navigation states (see
+    :mod:`upsetlab.model.earth`).
+
+    The simulation states ``x_N, y_E`` become ``latitude, longitude`` (geodetic, rad); ``h`` is
+    the height above the ellipsoid. ``latitude`` here is the latitude of the steady-motion
+    system (which has no navigation states); gravity is ``j2`` or ``constant`` (along the local
+    geodetic down).
+    """
+
+    model: Literal["wgs84"] = "wgs84"
+    a: Positive = 20925646.325459316  # ft, semi-major axis (6378137 m)
+    f: Annotated[float, Field(ge=0.0, lt=0.1, allow_inf_nan=False)] = 1.0 / 298.257223563
+    omega: NonNegative = 7.292115e-5  # rad/s
+    latitude: Annotated[float, Field(ge=-math.pi / 2, le=math.pi / 2, allow_inf_nan=False)] = 0.0
+
+
 class Atmosphere(_Strict):
     """``us1976``: US Standard Atmosphere 1976 (0-47 km); ``stevens-lewis``: the book's model."""
 
@@ -387,11 +419,12 @@ class AircraftSpec(_Strict):
     effectors: list[Effector] = Field(default_factory=list)
     engines: list[Engine] = Field(default_factory=list)
     aerodynamics: Aerodynamics = Field(default_factory=Aerodynamics)
-    gravity: Annotated[ConstantGravity | EquatorialGravity, Field(discriminator="model")] = Field(
-        default_factory=ConstantGravity
-    )
+    gravity: Annotated[
+        ConstantGravity | EquatorialGravity | J2Gravity, Field(discriminator="model")
+    ] = Field(default_factory=ConstantGravity)
     atmosphere: Atmosphere = Field(default_factory=Atmosphere)
     earth_rotation: EarthRotation | None = None
+    earth: WGS84Earth | None = None  # None: the flat Earth
     damage: list[DamageCase] = Field(default_factory=list)
 
     model_config = ConfigDict(extra="forbid", strict=True, populate_by_name=True)
@@ -430,6 +463,17 @@ class AircraftSpec(_Strict):
                     f"engines[{i}].thrust.control: effector {c!r} has unit {eff[c].unit!r}, "
                     f"a {eng.thrust.kind} thrust model needs unit {want!r}"
                 )
+        if self.earth is not None and self.earth_rotation is not None:
+            raise ValueError(
+                "earth_rotation: not used with earth: wgs84 (the ellipsoid turns at earth.omega)"
+            )
+        if self.earth is not None and isinstance(self.gravity, EquatorialGravity):
+            raise ValueError(
+                "gravity.model: 'equatorial-j2' is a flat-Earth approximation; with earth: wgs84 "
+                "use 'j2' or 'constant'"
+            )
+        if self.earth is None and isinstance(self.gravity, J2Gravity):
+            raise ValueError("gravity.model: 'j2' needs earth: {model: wgs84} (a position)")
         known = set(FLIGHT_INPUTS) | set(eff)
         groups = [("aerodynamics.coefficients", self.aerodynamics.coefficients)]
         allowed = COEFFICIENTS[self.aerodynamics.axes]
@@ -722,6 +766,12 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
     rot = d.get("earth_rotation")
     if isinstance(rot, dict) and "latitude" in rot:
         rot["latitude"] = _scaled(rot["latitude"], k("angle"))
+    earth = d.get("earth")
+    if isinstance(earth, dict):
+        if "a" in earth:
+            earth["a"] = _scaled(earth["a"], k("length"))
+        if "latitude" in earth:
+            earth["latitude"] = _scaled(earth["latitude"], k("angle"))
     grav = d.get("gravity")
     if isinstance(grav, dict):
         if "g" in grav:
