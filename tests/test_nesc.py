@@ -1,4 +1,4 @@
-"""NESC 6-DOF check cases 1-3 (NASA/TM-2015-218675) on the flat-Earth model.
+"""NESC 6-DOF check cases 1-3 (NASA/TM-2015-218675) on the flat-Earth model and on WGS-84.
 
 The NESC cases run on a rotating, oblate Earth. The flat-Earth model follows them when
 (1) gravity is the effective local gravity at the equator (J2 gravity less the centrifugal
@@ -124,4 +124,57 @@ def test_dropped_sphere_altitude(refdata):
     # acceptance: 0.5 ft over 30 s (the sphere falls ~14,000 ft); the remaining difference is
     # the Coriolis and oblateness effects a flat Earth cannot carry
     assert err.max() < 0.5, err.max()
+    assert ref["altitudeMsl_ft"].iloc[-1] < 30000.0 - 10000.0  # a real fall was compared
+
+
+# -- the same cases on the WGS-84 rotating ellipsoid, the check cases' own Earth ----------------
+def wgs84_spec(spec):
+    """The flat-Earth NESC spec moved onto ``earth: wgs84`` with J2 gravity."""
+    from upsetlab.model.spec import AircraftSpec
+
+    d = spec.to_dict()
+    d.pop("earth_rotation", None)
+    d["earth"] = {"model": "wgs84"}
+    d["gravity"] = {"model": "j2"}
+    return AircraftSpec.from_dict(d, source="test")
+
+
+def run_wgs84(number, spec):
+    from upsetlab.exchange.nesc import nesc_wgs84_state
+    from upsetlab.reference import nesc_case
+
+    ref = nesc_case(number, "05")
+    ref = ref[ref["time"] <= 30.0 + 1e-9]
+    model = compile_model(wgs84_spec(spec))
+    res = simulate(model, nesc_wgs84_state(ref.iloc[0]), {}, 30.0, dt=0.01, stop_at_ground=False)
+    return ref, res
+
+
+@pytest.mark.parametrize("number", [1, 2, 3])
+def test_cases_1_to_3_on_the_wgs84_earth(refdata, number):
+    """Position, attitude and rates follow NESC sim 05 with no frame correction.
+
+    Bounds: altitude 0.01 ft and latitude/longitude 1e-8 deg (0.004 ft) over a 14,000 ft fall
+    (measured 9.5e-4 ft, 6e-12 deg; the flat Earth's bound was 0.5 ft: Coriolis, oblateness);
+    Euler angles 1e-3 deg and body rates 1e-3 deg/s (measured 2e-4 and 6e-5: RK4 at 100 Hz on
+    the tumbling brick; the flat Earth needed 2e-3 and 0.01).
+    """
+    from upsetlab.reference import nesc_brick, nesc_sphere
+
+    spec = nesc_sphere() if number == 1 else nesc_brick(damping=number == 3)
+    ref, res = run_wgs84(number, spec)
+    err_h = np.max(np.abs(sample(res, ref, "h") - ref["altitudeMsl_ft"].to_numpy()))
+    err_lat = np.max(np.abs(np.degrees(sample(res, ref, "latitude")) - ref["latitude_deg"]))
+    err_lon = np.max(np.abs(np.degrees(sample(res, ref, "longitude")) - ref["longitude_deg"]))
+    err_e = euler_errors(res, ref)
+    err_w = max(
+        np.max(np.abs(np.degrees(sample(res, ref, o)) - ref[f"bodyAngularRateWrtEi_deg_s_{c}"]))
+        for o, c in (("p", "Roll"), ("q", "Pitch"), ("r", "Yaw"))
+    )
+    print(f"case {number}: h {err_h:.3g} ft, lat {err_lat:.3g}, lon {err_lon:.3g} deg, "
+          f"euler {err_e:.3g} deg, rates {err_w:.3g} deg/s")  # fmt: skip
+    assert err_h < 0.01
+    assert err_lat < 1e-8 and err_lon < 1e-8
+    assert err_e < 1e-3
+    assert err_w < 1e-3
     assert ref["altitudeMsl_ft"].iloc[-1] < 30000.0 - 10000.0  # a real fall was compared
