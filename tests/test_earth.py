@@ -44,7 +44,8 @@ def round_model():
 
 def test_ecef_round_trip_and_nesc_positions(refdata):
     """Geodetic <-> ECEF: NESC's gePosition is the WGS-84 point of its lat/lon/alt to 1e-5 ft
-    (2e-6 measured at 89.95 deg, where the printed longitude digits limit it); our inverse returns it to 1e-12 rad, 1e-6 ft."""
+    (2e-6 measured at 89.95 deg, where the printed longitude digits limit it); our inverse
+    returns it to 1e-12 rad, 1e-6 ft."""
     from upsetlab.model.earth import ecef_to_geodetic, geodetic_to_ecef
     from upsetlab.reference import nesc_case
 
