@@ -18,10 +18,12 @@ calculations, the six coefficients as outputs, and ``checkData`` computed by ups
 file checks itself on re-import. :func:`validate_structure` is a structural check (the
 DAVE-ML 2.0 DTD/RELAX NG schema is not available offline here).
 
-Ungridded tables (``ungriddedTableDef``), interpolation other than linear and extrapolation other
-than ``neither`` (clamped) or ``both`` (linear) on every axis of a table are refused with a clear
-error: upsetlab's backends have no scattered-data interpolation. B-spline tables have no
-DAVE-ML form here and are refused on export.
+Ungridded tables (``ungriddedTableDef``/``ungriddedTableRef``) are imported: a full tensor
+grid as a gridded table, scattered points as a Delaunay simplex interpolant written as an
+expression tree (see :mod:`upsetlab.exchange.ungridded`). Interpolation other than linear and
+extrapolation other than ``neither`` (clamped) or ``both`` (linear) on every axis of a table are
+refused with a clear error. B-spline tables have no DAVE-ML form here and are refused on
+export.
 """
 
 from __future__ import annotations
@@ -452,8 +454,13 @@ def _mathml(el, where: str) -> Any:
     raise SpecFileError(f"{where}: MathML element <{tag}> is not supported")
 
 
-def read_daveml(path: str | Path) -> DaveModel:
+def read_daveml(path: str | Path, *, ungridded: str = "auto") -> DaveModel:
     """Read a DAVE-ML file into a :class:`DaveModel` (no check cases run; see ``check``).
+
+    ``ungridded``: how ``ungriddedTableDef`` tables are interpolated (see
+    :mod:`upsetlab.exchange.ungridded`): ``"auto"`` - points on a full tensor grid become a
+    gridded (multilinear) table, other points a Delaunay simplex interpolant; ``"simplex"`` -
+    always the simplex interpolant.
 
     Raises
     ------
@@ -461,6 +468,8 @@ def read_daveml(path: str | Path) -> DaveModel:
         For unreadable XML or constructs outside the supported subset (named in the message).
     """
     path = Path(path)
+    if ungridded not in ("auto", "simplex"):
+        raise InputError(f"ungridded: {ungridded!r} is not 'auto' or 'simplex'")
     parser = etree.XMLParser(resolve_entities=False, no_network=True, load_dtd=False)
     try:
         root = etree.parse(str(path), parser).getroot()
@@ -513,11 +522,9 @@ def read_daveml(path: str | Path) -> DaveModel:
     gtables: dict[str, Any] = {}
     for el in _children(root, "griddedTableDef"):
         gtables[el.get("gtID")] = el
+    utables: dict[str, Any] = {}
     for el in _children(root, "ungriddedTableDef"):
-        raise SpecFileError(
-            f"{src}: ungriddedTableDef {el.get('utID')!r}: ungridded (scattered) tables are not "
-            "supported (no scattered-data interpolation in upsetlab's backends)"
-        )
+        utables[el.get("utID")] = el
     tables: dict[str, ExpressionTable] = {}
     for fn in _children(root, "function"):
         fname = fn.get("name", "function")
@@ -543,6 +550,21 @@ def read_daveml(path: str | Path) -> DaveModel:
                 )
         args = [{"var": r.get("varID")} for r in ind]
         defn = _child(fn, "functionDefn")
+        tid = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in f"t_{out_id}")
+        ut = None
+        if defn is not None:
+            ut = _child(defn, "ungriddedTableDef")
+            uref = _child(defn, "ungriddedTableRef")
+            if ut is None and uref is not None:
+                ut = utables.get(uref.get("utID"))
+                if ut is None:
+                    raise SpecFileError(f"{where}: ungriddedTableRef {uref.get('utID')!r} unknown")
+        if ut is not None:
+            calc = _ungridded_function(ut, ind, args, tid, extrapolation, ungridded, variables,
+                                       tables, f"{where}: ungriddedTableDef "
+                                       f"{ut.get('utID') or ut.get('name')!r}")  # fmt: skip
+            variables[out_id].calculation = calc
+            continue
         if defn is None:  # simple form: independentVarPts / dependentVarPts
             ipts = _children(fn, "independentVarPts")
             dpts = _child(fn, "dependentVarPts")
@@ -583,7 +605,6 @@ def read_daveml(path: str | Path) -> DaveModel:
             table = ExpressionTable(
                 breakpoints=[bps[b] for b in refs], values=values, extrapolation=extrapolation
             )
-        tid = "".join(ch if ch.isalnum() or ch == "_" else "_" for ch in f"t_{out_id}")
         tables[tid] = table
         variables[out_id].calculation = {"table": tid, "args": args}
     checks: list[CheckCase] = []
@@ -603,6 +624,36 @@ def read_daveml(path: str | Path) -> DaveModel:
     model = DaveModel(name=name, source=src, variables=variables, tables=tables, checks=checks)
     model.order()  # undefined or circular references fail here
     return model
+
+
+def _ungridded_function(ut, ind, args, tid: str, extrapolation: str, mode: str,
+                        variables: dict[str, Variable], tables: dict[str, ExpressionTable],
+                        where: str) -> Any:  # fmt: skip
+    """The calculation of a function defined by an ungridded table (gridded if the points are
+    a full grid and ``mode == "auto"``, else the simplex interpolant, whose intermediate values
+    become variables ``<tid>_...``)."""
+    from upsetlab.exchange import ungridded as ug
+
+    n = len(ind)
+    pts, vals = ug.parse_points(ut, n, where, _numbers)
+    grid = ug.full_grid(pts, vals) if (mode == "auto" or n == 1) else None
+    if grid is not None:
+        tables[tid] = ExpressionTable(breakpoints=grid[0], values=grid[1].tolist(),
+                                      extrapolation=extrapolation)  # fmt: skip
+        return {"table": tid, "args": args}
+    nodes = list(args)
+    if extrapolation == "clamp":  # extrapolate="neither": inputs held in their range
+        for k, r in enumerate(ind):
+            lo = float(r.get("min")) if r.get("min") is not None else float(pts[:, k].min())
+            hi = float(r.get("max")) if r.get("max") is not None else float(pts[:, k].max())
+            nodes[k] = ug.clamp_node(nodes[k], lo, hi)
+    defs, result = ug.simplex_expression(pts, vals, nodes, tid, where)
+    for name, node in defs:
+        if name in variables:
+            raise SpecFileError(f"{where}: internal name {name!r} is also a varID of the file")
+        variables[name] = Variable(var_id=name, name=name, units="", initial=None,
+                                   calculation=node, is_input=False, is_output=False)  # fmt: skip
+    return result
 
 
 def _signal_id(sig, by_name, src, case) -> str:
