@@ -5,12 +5,17 @@ Groups (``[project.entry-points."<group>"]`` in a plug-in's ``pyproject.toml``):
 * ``upsetlab.aero_components`` - name: the component ``kind``; value: the component class (a
   pydantic model with ``kind``, ``input_names``, ``evaluate``, ``converted``), loaded when a
   spec first uses that kind;
-* ``upsetlab.continuation_methods`` - name: method name; value: a callable (loaded on request);
+* ``upsetlab.continuation_methods`` - name: a ``method=`` of :func:`upsetlab.continuation`
+  and ``--method`` of ``upsetlab continue``; value: ``run(ctx) -> Branch`` (``ctx``: the
+  run context, see docs/exchange.md), loaded when a run asks for that name;
 * ``upsetlab.exporters`` - name: a ``--to`` value of ``upsetlab export``; value:
   ``export(model, out, **options) -> path``;
 * ``upsetlab.cli`` - value: ``register(app)`` adding typer commands (loaded at CLI start-up, so
   ``upsetlab --help`` lists them);
-* ``upsetlab.ui_pages`` - value: a page factory (loaded by the UI);
+* ``upsetlab.ui_pages`` - name: the page's route name; value: an object with ``title`` (str)
+  and ``build()`` (a callable that builds the page's elements into the current NiceGUI
+  container), or such a callable itself (``title`` then from its attribute or the name);
+  listed by :func:`ui_page_plugins`, which the UI calls;
 * ``upsetlab.spec_providers`` - value: ``find(name) -> AircraftSpec | None``, a source of model
   names for :func:`upsetlab.catalog.load_spec` after the built-in names and files (the store
   declares one), loaded by the catalog on its first unknown name.
@@ -152,6 +157,60 @@ def ui_pages() -> dict[str, Any]:
     return load_group("ui_pages")
 
 
+@dataclass(frozen=True)
+class UIPage:
+    """A UI page contributed by a plug-in (see :func:`ui_page_plugins`)."""
+
+    name: str  # entry-point name: letters, digits, '-' and '_' (a route segment)
+    title: str  # what the navigation shows
+    build: Any  # build() -> None: adds the page's elements to the current NiceGUI container
+    distribution: str
+
+    def to_dict(self) -> dict[str, str]:
+        return {"name": self.name, "title": self.title, "distribution": self.distribution}
+
+
+def ui_page_plugins() -> list[UIPage]:
+    """The UI pages of the ``upsetlab.ui_pages`` plug-ins, in name order.
+
+    Each entry point's object is either a callable ``build()`` (title: its ``title``
+    attribute, else the name) or an object with a ``title`` string and a callable ``build``.
+    A plug-in that fails to load or breaks this contract gives one warning
+    ``plug-in NAME failed to load: ...`` and is left out; the others are returned. ``build``
+    is not called here: the UI calls it, with no arguments, inside the page it serves at a
+    route of its choosing (e.g. ``/plugins/NAME``), and shows an error in that page if it
+    raises.
+    """
+    import re
+
+    out = []
+    for ep in entry_points("ui_pages"):
+        obj = load("ui_pages", ep.name)
+        if obj is None:
+            continue
+        build = getattr(obj, "build", None)
+        if build is None and callable(obj) and not isinstance(obj, type):
+            build = obj
+        title = getattr(obj, "title", None)
+        title = ep.name if title is None and build is obj else title
+        problem = None
+        if not re.fullmatch(r"[A-Za-z0-9_-]{1,64}", ep.name):
+            problem = "the name is not a route segment (letters, digits, '-', '_')"
+        elif not callable(build):
+            problem = "no callable build()"
+        elif not isinstance(title, str) or not title.strip():
+            problem = "no title (a non-empty string)"
+        if problem is not None:
+            _loaded.pop((GROUPS["ui_pages"], ep.name), None)  # warned once: remembered as failed
+            _failed[(GROUPS["ui_pages"], ep.name)] = problem
+            warnings.warn(f"plug-in {ep.name} failed to load: {problem}", UpsetlabWarning,
+                          stacklevel=2)  # fmt: skip
+            continue
+        dist = getattr(ep, "dist", None)
+        out.append(UIPage(ep.name, title.strip(), build, dist.name if dist is not None else "?"))
+    return out
+
+
 def _reset() -> None:
     """Forget loaded and failed plug-ins (tests)."""
     _loaded.clear()
@@ -159,6 +218,7 @@ def _reset() -> None:
 
 
 __all__ = [
-    "GROUPS", "PluginInfo", "aero_component", "continuation_methods", "discover", "entry_points",
-    "exporters", "load", "load_group", "register_cli", "ui_pages",
+    "GROUPS", "PluginInfo", "UIPage", "aero_component", "continuation_methods", "discover",
+    "entry_points", "exporters", "load", "load_group", "register_cli", "ui_page_plugins",
+    "ui_pages",
 ]  # fmt: skip

@@ -182,3 +182,91 @@ def test_broken_aero_kind_warns_and_the_spec_error_is_clear(broken_site, on_path
     msgs = [str(w.message) for w in caught if issubclass(w.category, UpsetlabWarning)]
     assert msgs == ["plug-in brokenkind failed to load: RuntimeError: deliberately broken"]
     assert load_spec("gtm").name == "gtm"  # everything else keeps working
+
+
+def circle(y, mu):
+    """y^2 + mu^2 = 1: the upper branch y = sqrt(1 - mu^2) folds at mu = 1."""
+    return [y[0] ** 2 + mu**2 - 1.0]
+
+
+def test_plugin_continuation_method_is_dispatched(example_site, on_path):
+    """``method="fixed-step"`` runs the example plug-in: points exactly dmu apart on the exact
+    branch (Newton to 1e-10), stopping at the first step past the fold (mu = 0.9; upsetlab's
+    ``natural`` halves the step there and gets within dmu_min of the fold instead)."""
+    from upsetlab.continuation import BranchStatus, continuation
+    from upsetlab.continuation.api import available_methods
+
+    on_path(example_site)
+    assert "fixed-step" in available_methods()
+    br = continuation(circle, [0.6], -0.8, (-1.0, 1.0), method="fixed-step",
+                      options={"dmu": 0.1})  # fmt: skip
+    np.testing.assert_allclose(br.mu, np.arange(-0.8, 0.95, 0.1), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(br.y[:, 0], np.sqrt(1.0 - br.mu**2), rtol=0, atol=1e-10)
+    assert br.status == BranchStatus.FOLD_NOT_PASSED and "fixed step 0.1" in br.stop_reason
+    assert br.method == "fixed-step"
+    nat = continuation(circle, [0.6], -0.8, (-1.0, 1.0), method="natural", options={"dmu": 0.1})
+    assert nat.mu[-1] > 0.99  # the built-in method is a different one
+
+
+def test_unknown_method_names_the_plugin_methods(example_site, on_path):
+    from upsetlab.continuation import continuation
+    from upsetlab.errors import InputError
+
+    on_path(example_site)
+    with pytest.raises(InputError, match=r"method='nope': expected one of \(.*'fixed-step'\)"):
+        continuation(circle, [0.6], -0.8, (-1.0, 1.0), method="nope")
+
+
+def test_plugin_method_from_the_cli(example_site):
+    """``upsetlab continue gtm --method fixed-step`` runs the plug-in end to end: equally
+    spaced speeds (the default dmu, range/50 = 0.4 ft/s) from 120 down to 100 ft/s."""
+    import json
+
+    run = run_cli(["continue", "gtm", "--param", "V", "--from", "120", "--to", "100",
+                   "--method", "fixed-step", "--json"], example_site)  # fmt: skip
+    assert run.returncode == 0, run.stderr
+    data = json.loads(run.stdout)
+    v = np.array([p["mu"] for p in data["points"]])
+    steps = np.diff(v)
+    assert data["method"] == "fixed-step"
+    assert np.allclose(steps, steps[0], rtol=0, atol=1e-9) and steps[0] < 0
+    assert v[0] == pytest.approx(120.0) and v[-1] == pytest.approx(100.0)
+    bad = run_cli(["continue", "gtm", "--param", "V", "--from", "120", "--to", "100",
+                   "--method", "nope"], example_site)  # fmt: skip
+    assert bad.returncode == 2 and "fixed-step" in bad.stderr
+
+
+def test_ui_page_plugins_contract(example_site, broken_site, tmp_path, on_path):
+    """The example's page is listed with its title and a build callable (not called here:
+    the UI calls it); a page plug-in without build() or title is one warning and left out."""
+    import warnings
+
+    from upsetlab import plugins
+    from upsetlab.errors import UpsetlabWarning
+
+    bad = tmp_path / "site_badpage"
+    install_dist(bad, "upsetlab-bad-page", "0.1",
+                 {"upsetlab.ui_pages": {"nobuild": "upsetlab_bad_page:PAGE",
+                                        "bad name": "upsetlab_bad_page:build"}},
+                 None,
+                 {"upsetlab_bad_page": "PAGE = object()\ndef build():\n    pass\n"})  # fmt: skip
+    on_path(example_site)
+    on_path(bad)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        pages = plugins.ui_page_plugins()
+        again = plugins.ui_page_plugins()
+    assert [p.name for p in pages] == ["example-kinds"] == [p.name for p in again]
+    page = pages[0]
+    assert page.title == "Component kinds (example plug-in)" and callable(page.build)
+    assert page.to_dict()["distribution"] == "upsetlab-example-plugin"
+    msgs = sorted(str(w.message) for w in caught if issubclass(w.category, UpsetlabWarning))
+    assert msgs == [
+        "plug-in bad name failed to load: the name is not a route segment (letters, digits, "
+        "'-', '_')",
+        "plug-in nobuild failed to load: no callable build()",
+    ]  # each once, although listed twice
+    from upsetlab_example_plugin.ui import kinds_table
+
+    rows = kinds_table()  # what the page shows
+    assert {r["model"] for r in rows} == {"gtm", "f16"} and all(r["kinds"] for r in rows)

@@ -69,9 +69,11 @@ def run_continuation(
 ):
     """Build the motion from the options and continue it (shared by the CLI commands)."""
     from upsetlab.bifurcation.trim_branch import continue_trim
+    from upsetlab.continuation.api import available_methods
 
-    if method not in METHODS:
-        raise InputError(f"--method: {method!r} is unknown (expected one of {', '.join(METHODS)})")
+    if method not in available_methods():  # built-in and plug-in methods
+        known = ", ".join(available_methods())
+        raise InputError(f"--method: {method!r} is unknown (expected one of {known})")
     from upsetlab.analysis.variables import canonical
     from upsetlab.model.inputs import check_parameter_range, parameter_dimension
 

@@ -16,9 +16,52 @@ from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
 
-__all__ = ["continuation", "switch_branch", "METHODS"]
+__all__ = ["continuation", "switch_branch", "METHODS", "available_methods"]
 
 METHODS = ("natural", "nrs", "kwatny-chang", "arclength")
+
+
+# --- plug-in methods (entry-point group upsetlab.continuation_methods) ---------------------------
+def available_methods() -> tuple[str, ...]:
+    """The built-in methods and the installed plug-in methods (names only; none is loaded)."""
+    from importlib import metadata
+
+    eps = metadata.entry_points(group="upsetlab.continuation_methods")
+    return METHODS + tuple(sorted({ep.name for ep in eps} - set(METHODS)))
+
+
+_PLUGIN_METHODS: dict[str, Any] = {}
+
+
+def _plugin_method(name: str) -> Any:
+    """``run(ctx) -> Branch`` of plug-in method ``name``, or None (one warning if it fails to
+    load). ``ctx`` has the attributes ``problem, z0, t0, J0, options, wz, mu_range, tracker,
+    direction`` (see docs/exchange.md, "Plug-ins")."""
+    import warnings
+    from importlib import metadata
+
+    from ..errors import UpsetlabWarning
+
+    if name in _PLUGIN_METHODS:
+        return _PLUGIN_METHODS[name]
+    fn = None
+    for ep in metadata.entry_points(group="upsetlab.continuation_methods"):
+        if ep.name == name and name not in METHODS:
+            try:
+                fn = ep.load()
+                if not callable(fn):
+                    raise TypeError(f"{ep.value} is not callable")
+            except Exception as exc:  # noqa: BLE001 - a broken plug-in is one warning line
+                msg = f"{type(exc).__name__}: {exc}".strip().splitlines()[0]
+                warnings.warn(f"plug-in {name} failed to load: {msg}", UpsetlabWarning,
+                              stacklevel=3)  # fmt: skip
+                fn = None
+            break
+    _PLUGIN_METHODS[name] = fn
+    return fn
+
+
+# --- end plug-in methods ---------------------------------------------------------------------
 
 
 def _check_range(mu_range: Any) -> tuple[float, float]:
@@ -124,8 +167,9 @@ def continuation(
     InputError
         On malformed arguments (unknown method, bad range, wrong shapes).
     """
-    if method not in METHODS:
-        raise InputError(f"method={method!r}: expected one of {METHODS}")
+    plugin = None if method in METHODS else _plugin_method(method)
+    if method not in METHODS and plugin is None:
+        raise InputError(f"method={method!r}: expected one of {available_methods()}")
     if direction not in (1, -1):
         raise InputError(f"direction={direction!r}: expected 1 or -1")
     lo, hi = _check_range(mu_range)
@@ -187,7 +231,7 @@ def continuation(
         t0 = -t0
     t0, det0 = tangent(J0, t0, wz)
     tracker.add(z0, J0, t0, det0, 0.0, nit)
-    br = _run(method, problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    br = _run(method, problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction, plugin)
     br.extra["mu_range"] = (lo, hi)
     return br
 
@@ -203,8 +247,16 @@ def _run(
     mu_range: tuple[float, float],
     tracker: Tracker,
     direction: int,
+    plugin: Any = None,
 ) -> Branch:
     try:
+        if plugin is not None:  # the run context of a plug-in method (attributes by name)
+            from types import SimpleNamespace
+
+            ctx = SimpleNamespace(problem=problem, z0=z0, t0=t0, J0=J0, options=opts, wz=wz,
+                                  mu_range=mu_range, tracker=tracker,
+                                  direction=direction)  # fmt: skip
+            return plugin(ctx)
         if method == "arclength":
             return run_arclength(problem, z0, t0, J0, opts, wz, mu_range, tracker)
         if method == "natural":
