@@ -108,12 +108,12 @@ def test_closed_loop_fmu_equals_its_rk4(refdata, tmp_path):
     from upsetlab.model.compiled import compile_model
     from upsetlab.reference._paths import refdata_file
 
-    model = compile_model(nesc_f16_spec(latitude=0.6286, gravity=32.1886))
-    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")),
-                          limits={"phiCmd": (-30.0, 30.0)})  # fmt: skip
+    model = compile_model(nesc_f16_spec())  # the WGS-84 Earth, J2 gravity
+    loop = DaveClosedLoop(model, read_daveml(refdata_file(*F16_DIR, "F16_control.dml")))
     s = model.sim
     x0 = dict.fromkeys(s.states, 0.0)
-    x0.update(h=10013.0, theta=0.0463, u=565.08, w=26.17, psi=math.radians(45.0))
+    x0.update(latitude=0.6286, longitude=-1.3208, h=10013.0, theta=0.0463, u=565.08, w=26.17,
+              psi=math.radians(45.0))  # fmt: skip
     x0.update(model.equations.equilibrium_aux(dict.fromkeys(s.controls, 0.0) | {"throttle": 0.139}))
     x = s.vector("x", x0)
     keas = math.sqrt(2.0 * s.outputs_of(x, np.zeros(s.nu))["qbar"] / RHO0) * FT_S_TO_KT
