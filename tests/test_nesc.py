@@ -152,12 +152,14 @@ def run_wgs84(number, spec):
 
 @pytest.mark.parametrize("number", [1, 2, 3])
 def test_cases_1_to_3_on_the_wgs84_earth(refdata, number):
-    """Position, attitude and rates follow NESC sim 05 with no frame correction.
+    """Position, attitude and rates follow NESC sim 05 with no frame correction and no
+    special gravity model (the flat-Earth runs above need ``equatorial-j2`` and
+    ``earth_rotation``, and have no latitude/longitude to compare).
 
     Bounds: altitude 0.01 ft and latitude/longitude 1e-8 deg (0.004 ft) over a 14,000 ft fall
-    (measured 9.5e-4 ft, 6e-12 deg; the flat Earth's bound was 0.5 ft: Coriolis, oblateness);
-    Euler angles 1e-3 deg and body rates 1e-3 deg/s (measured 2e-4 and 6e-5: RK4 at 100 Hz on
-    the tumbling brick; the flat Earth needed 2e-3 and 0.01).
+    (measured 9.5e-4 ft, 6e-12 deg; the flat-Earth runs: 9.4e-4 ft); Euler angles 1e-3 deg and
+    body rates 1e-3 deg/s (measured 1.9e-4 and 5.8e-5: RK4 at 100 Hz on the tumbling brick, as
+    on the flat Earth).
     """
     from upsetlab.reference import nesc_brick, nesc_sphere
 
