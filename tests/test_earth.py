@@ -21,7 +21,7 @@ def body(**extra):
         "schema": SCHEMA_NAME, "name": "roundbody",
         "mass": {"mass": 2.0, "inertia": {"Ixx": 1.2, "Iyy": 4.6, "Izz": 5.6, "Ixz": 0.27}},
         "geometry": {"S": 5.9, "b": 6.85, "cbar": 0.915},
-        "effectors": [{"name": "elevator", "min": -0.5, "max": 0.5}],
+        "effectors": [{"name": "elevator", "min": -0.5, "max": 0.5, "time_constant": 0.05}],
         "aerodynamics": {"axes": "body", "coefficients": {
             "CX": poly((-0.03, {}), (0.2, {"alpha": 1})),
             "CZ": poly((-0.1, {}), (-4.0, {"alpha": 1}), (-0.5, {"elevator": 1})),
@@ -89,8 +89,11 @@ def test_three_backends_agree_on_the_round_earth(round_model):
                          rng.uniform(0, 30000, n), rng.uniform(-0.5, 0.5, (n, 3)),
                          rng.uniform(150, 300, n), rng.uniform(-20, 20, n),
                          rng.uniform(-10, 30, n), rng.uniform(-0.3, 0.3, (n, 3))])  # fmt: skip
+    X = np.column_stack([X, rng.uniform(-0.3, 0.3, n)])  # the elevator actuator state
+    assert s.states[-1] == "elevator_actuator"
     U = rng.uniform(-0.3, 0.3, (n, 1))
     F = s.batch_f(X, U)
+    np.testing.assert_allclose(F[:, -1], (U[:, 0] - X[:, -1]) / 0.05, rtol=1e-14)  # the lag
     der, out = round_model.evaluate_numpy({k: X[:, i] for i, k in enumerate(s.states)},
                                           {"elevator": U[:, 0]}, steady=False)  # fmt: skip
     np.testing.assert_allclose(np.column_stack([der[k] for k in s.states]), F, rtol=1e-11,
@@ -98,7 +101,8 @@ def test_three_backends_agree_on_the_round_earth(round_model):
     eq = round_model.equations
     syms = {k: sp.Symbol(k) for k in s.states}
     prm = dict(zip(s.params, s.nominal.tolist(), strict=True))
-    ders, _ = eq.evaluate(SYMPY, syms, {"elevator": float(U[0, 0])}, prm, steady=False, aux={})
+    aux = {"elevator_actuator": syms["elevator_actuator"]}
+    ders, _ = eq.evaluate(SYMPY, syms, {"elevator": float(U[0, 0])}, prm, steady=False, aux=aux)
     subs = dict(zip(syms.values(), X[0].tolist(), strict=True))
     Fs = np.array([float(ders[k].subs(subs).evalf(30)) for k in s.states])
     np.testing.assert_allclose(Fs, F[0], rtol=1e-10, atol=1e-13)
@@ -119,6 +123,7 @@ def test_equations_against_first_principles(round_model):
     x = {"latitude": lat, "longitude": lon, "h": h, "phi": phi, "theta": th, "psi": psi,
          "u": 250.0, "v": 8.0, "w": 20.0, "p": 0.05, "q": -0.02, "r": 0.03}  # fmt: skip
     u = {"elevator": 0.05}
+    x["elevator_actuator"] = 0.05
     f = dict(zip(s.states, s.f(s.vector("x", x), s.vector("u", u)), strict=True))
     vn = np.array(body_to_ned(NUMPY, phi, th, psi, [x["u"], x["v"], x["w"]]))
     e2 = WGS84_F * (2 - WGS84_F)
@@ -183,3 +188,18 @@ def test_steady_system_has_the_latitude_parameter(round_model):
     assert "latitude" in st.params
     assert st.nominal[st.params.index("latitude")] == 0.6
     assert round_model.sim.states[:3] == ("latitude", "longitude", "h")
+
+
+def test_steady_and_simulation_systems_agree_on_the_round_earth(round_model):
+    """The nine steady states' derivatives equal the simulation's at the same latitude and
+    altitude (the steady system is the same equations with latitude a parameter)."""
+    st, sim = round_model.steady, round_model.sim
+    x9 = np.array([0.1, 0.05, 0.3, 0.02, 0.01, -0.01, 200.0, 2.0, 12.0])
+    u = np.array([-0.05])
+    p = st.param_vector(altitude=5000.0, latitude=-0.4)
+    f9 = st.f(x9, u, p)
+    nav = {"h": 5000.0, "latitude": -0.4, "longitude": 2.0, "elevator_actuator": -0.05}
+    xs = sim.vector("x", {**dict(zip(st.states, x9.tolist(), strict=True)), **nav})
+    fs = sim.f(xs, u)
+    np.testing.assert_allclose(fs[[sim.index_x[n] for n in st.states]], f9, rtol=1e-14,
+                               atol=1e-14)  # fmt: skip

@@ -533,10 +533,9 @@ class AircraftEquations:
             "u": vdot[0], "v": vdot[1], "w": vdot[2],
             "p": omega_dot[0], "q": omega_dot[1], "r": omega_dot[2],
         }  # fmt: skip
-        if not steady and round_earth is not None:
-            der.update(round_earth.nav_rates)
-        elif not steady:
-            der.update({"x_N": n_dot, "y_E": e_dot, "h": -d_dot})
+        if not steady:
+            nav = {"x_N": n_dot, "y_E": e_dot, "h": -d_dot}
+            der.update(nav if round_earth is None else round_earth.nav_rates)  # WGS-84: lat, lon
             der.update(aux_dot)
         weight = prm["mass"] * g
         out = {
