@@ -116,10 +116,15 @@ def test_case11_trim_matches_the_nesc_data_and_the_package_readme(cases):
     assert 100 * z32[2] == pytest.approx(13.9019, abs=0.02)
 
 
-def _compare(t, ours, refs, col_of, floors, *, tag, factor=None):
+def _wrap(d):
+    return (d + 180.0) % 360.0 - 180.0
+
+
+def _compare(t, ours, refs, col_of, floors, *, tag, factor=None, angles=()):
     """Assert both criteria of the module docstring for each channel; return the errors.
 
-    Criterion 1 and the spread use the time span both sims cover; criterion 2 all of ``t``."""
+    Criterion 1 and the spread use the time span both sims cover; criterion 2 all of ``t``.
+    Differences of the channels in ``angles`` (deg) are wrapped to +-180."""
     errs = {}
 
     def ref(sim, k):
@@ -132,9 +137,10 @@ def _compare(t, ours, refs, col_of, floors, *, tag, factor=None):
 
     common = t <= refs["04"]["time"].iloc[-1] + 1e-9  # sim 04 ends earlier in cases 13.x
     for k, mine in ours.items():
-        spread = float(np.max(np.abs(ref("04", k) - ref("05", k))[common]))
-        err = max(float(np.max(np.abs(mine - ref(s, k))[common])) for s in ("04", "05"))
-        err05 = float(np.max(np.abs(mine - ref("05", k))))
+        w = _wrap if k in angles else (lambda d: d)
+        spread = float(np.max(np.abs(w(ref("04", k) - ref("05", k)))[common]))
+        err = max(float(np.max(np.abs(w(mine - ref(s, k)))[common])) for s in ("04", "05"))
+        err05 = float(np.max(np.abs(w(mine - ref("05", k)))))
         print(f"{tag} {k}: vs 04/05 {err:.3g}, vs 05 {err05:.3g}, spread {spread:.3g}")
         assert err <= 3.0 * max(spread, floors[k]), (tag, k, err, spread)
         if factor is not None and k in factor:
@@ -270,3 +276,54 @@ def test_autopilot_cases_with_the_imported_control_law(cases, case):
     main = {"13p1": ("h", 90.0), "13p2": ("V", 9.0), "13p3": ("psi", 14.0), "13p4": ("psi", 10.0)}
     k, amount = main[case]
     assert np.ptp(allv[k]) > amount  # the manoeuvre was flown
+
+
+@pytest.mark.parametrize(("number", "pole"), [(15, 1.0), (16, 0.0)])
+def test_gnc_circles_the_north_pole_and_the_equator_date_line(cases, number, pole):
+    """NESC 15 and 16: F16_gnc.dml (its navigation feedback: geodetic latitude and longitude)
+    flies a 3 nm circle around the North Pole / the equator-date line crossing for 180 s -
+    longitude sweeps 360 deg, the date line is crossed. Trim at each case's start as above,
+    autopilot engaged at equilibrium (``circlePoleSW`` selects the circle). Criterion 1 on
+    every channel; criterion 2 at 0.5x the spread (as for 13.x) on latitude, longitude,
+    heading and roll (measured 0.02-0.23x); altitude criterion 1 only (measured 1.4x the
+    04-05 spread against 05 at the pole: the bank-and-climb transients of the intercept)."""
+    from upsetlab.exchange.daveml import read_daveml
+    from upsetlab.exchange.nesc import (
+        F16_DIR,
+        FT_S_TO_KT,
+        RHO0,
+        DaveClosedLoop,
+        autopilot_trims,  # fmt: skip
+        nesc_wgs84_state,
+    )
+    from upsetlab.reference import nesc_case
+    from upsetlab.reference._paths import refdata_file
+
+    model, _ = cases
+    law = read_daveml(refdata_file(*F16_DIR, "F16_gnc.dml"))
+    refs = {s: nesc_case(number, s) for s in ("04", "05")}
+    x0 = nesc_wgs84_state(refs["05"].iloc[0])
+    z, (x, u) = wgs84_level_trim(model, x0)
+    assert math.degrees(z[0]) == pytest.approx(refs["05"]["eulerAngle_deg_Pitch"].iloc[0],
+                                               abs=1e-4)  # fmt: skip
+    names = ("keasCmd", "altCmd")
+    keas = math.sqrt(2.0 * model.sim.outputs_of(x, u)["qbar"] / RHO0) * FT_S_TO_KT
+    sp = np.array([keas, x0["h"]])
+    fixed = {"circlePoleSW": pole}
+    trims = autopilot_trims(model, law, x, u, sp, names=names, fixed=fixed)
+    loop = DaveClosedLoop(model, law, fixed={**fixed, **trims}, setpoints=names)
+    t, xs = loop.simulate_rk4(x, lambda tk, xk: sp, 180.0, 0.01)
+    ix = model.sim.index_x
+    tq = refs["05"]["time"].to_numpy()
+    tq = tq[tq <= 180.0 + 1e-9]
+    mine = {k: np.interp(tq, t, xs[:, ix[k]] * (1.0 if k == "h" else RD))
+            for k in ("latitude", "longitude", "h", "psi", "phi")}  # fmt: skip
+    floors = {"latitude": 1e-7, "longitude": 1e-6, "h": 0.1, "psi": 0.01, "phi": 0.01}
+    _compare(tq, mine, refs, COLS, floors, tag=f"case {number}",
+             factor=dict.fromkeys(("latitude", "longitude", "psi", "phi"), 0.5),
+             angles=("longitude", "psi"))  # fmt: skip
+    if number == 15:  # around the pole: longitude sweeps a full turn
+        assert np.ptp(mine["longitude"]) > 300.0
+    else:  # around the equator-date line crossing: heading turns a full turn, the date line
+        assert np.ptp(mine["psi"]) > 300.0  # is crossed (our longitude is not wrapped)
+        assert mine["longitude"].min() < -180.0 < mine["longitude"][0]

@@ -100,8 +100,11 @@ class DaveClosedLoop:
     """The aircraft's simulation system closed by a DAVE-ML control law (static feedback).
 
     Implements the System interface (``states``, ``controls`` - here the autopilot set points
-    ``keasCmd`` (kt), ``altCmd`` (ft), ``baseChiCmd`` (deg), ``latOffset`` (ft) -, ``params``,
-    ``outputs``, ``nominal``, and the CasADi ``x_sym, u_sym, p_sym, f_expr, y_expr``), so the
+    ``setpoints``, by default F16_control.dml's ``keasCmd`` (kt), ``altCmd`` (ft),
+    ``baseChiCmd`` (deg), ``latOffset`` (ft); F16_gnc.dml takes ``("keasCmd", "altCmd")``
+    and, on a WGS-84 model, gets its geodetic latitude/longitude feedback from the state -,
+    ``params``, ``outputs``, ``nominal``, and the CasADi ``x_sym, u_sym, p_sym, f_expr,
+    y_expr``), so the
     C, FMU and Simulink exporters take it as they take an aircraft. The control law is
     ``F16_control.dml`` evaluated over CasADi (autopilot on); its surface commands (deg) and
     power lever angle (%) drive the aircraft's effectors (throttle = PLA / 100). The file's own
@@ -111,7 +114,8 @@ class DaveClosedLoop:
     """
 
     def __init__(self, model: Any, controller: Any, fixed: dict[str, float] | None = None,
-                 limits: dict[str, tuple[float, float]] | None = None) -> None:  # fmt: skip
+                 limits: dict[str, tuple[float, float]] | None = None,
+                 setpoints: tuple[str, ...] = AUTOPILOT_SETPOINTS) -> None:  # fmt: skip
         import copy
 
         import casadi as ca
@@ -122,9 +126,9 @@ class DaveClosedLoop:
         self.model = model
         self.states, self.params = sysm.states, sysm.params
         self.outputs, self.nominal, self.param_info = sysm.outputs, sysm.nominal, sysm.param_info
-        self.controls = AUTOPILOT_SETPOINTS
+        self.controls = tuple(setpoints)
         x, p = sysm.x_sym, sysm.p_sym
-        sp = ca.SX.sym("sp", len(AUTOPILOT_SETPOINTS))
+        sp = ca.SX.sym("sp", len(self.controls))
         y0 = ca.substitute(sysm.y_expr, sysm.u_sym, ca.DM.zeros(sysm.nu))  # air data: no u
         yi = sysm.index_y
         xi = sysm.index_x
@@ -136,9 +140,13 @@ class DaveClosedLoop:
             "alpha": y0[yi["alpha"]] * rd, "beta": y0[yi["beta"]] * rd,
             "phi": x[xi["phi"]] * rd, "theta": x[xi["theta"]] * rd, "psi": x[xi["psi"]] * rd,
             "pb": x[xi["p"]], "qb": x[xi["q"]], "rb": x[xi["r"]],
-            **{k: sp[i] for i, k in enumerate(AUTOPILOT_SETPOINTS)},
+            **{k: sp[i] for i, k in enumerate(self.controls)},
             **(fixed or {}),
         }  # fmt: skip
+        if "latitude" in xi:  # WGS-84 model: F16_gnc.dml's navigation feedback (deg, lon wrapped)
+            lon = x[xi["longitude"]]
+            inputs.setdefault("ownshipN_deg", x[xi["latitude"]] * rd)
+            inputs.setdefault("ownshipE_deg", ca.atan2(ca.sin(lon), ca.cos(lon)) * rd)
         if limits:  # clamp controller variables (e.g. the bank command), in the file's units
             controller = copy.deepcopy(controller)
             for vid, (lo, hi) in limits.items():
@@ -161,7 +169,8 @@ class DaveClosedLoop:
         deviation of 13.4 is a function of position). Returns (times, states)."""
         import casadi as ca
 
-        x, sp, p, h = ca.SX.sym("x", len(self.states)), ca.SX.sym("s", 4), self.p_sym, dt
+        x, p, h = ca.SX.sym("x", len(self.states)), self.p_sym, dt
+        sp = ca.SX.sym("s", len(self.controls))
         f = self.f_fn
         k1 = f(x, sp, p)
         k2 = f(x + 0.5 * h * k1, sp, p)
@@ -177,15 +186,17 @@ class DaveClosedLoop:
 
 
 def autopilot_trims(model: Any, law: Any, x: Any, u: Any, setpoints: Any, *,
-                    engaged: bool = True) -> dict[str, float]:  # fmt: skip
+                    engaged: bool = True, names: tuple[str, ...] = AUTOPILOT_SETPOINTS,
+                    fixed: dict[str, float] | None = None) -> dict[str, float]:  # fmt: skip
     """``trimmedPilotControl_long`` and ``_throttle`` (varIDs ``longStkTrim``,
     ``throttleTrim``) that make F16_control.dml command the trim ``u`` at state ``x``.
 
     ``engaged=False``: with SAS and autopilot off, as the package README prescribes (the
     mixer: ``el = -25 totalLongCmd`` deg, ``PLA = 100 totalThrottle`` %); the autopilot then
     starts with the LQR's offsets from the file's design trim (``trimmedAlpha``, ...).
-    ``engaged=True``: with the autopilot on at the ``setpoints``, so the closed loop starts in
-    equilibrium (what NESC sim 05 shows: no transient before the 5 s step). Both are solved
+    ``engaged=True``: with the autopilot on at the ``setpoints`` (values of ``names``; other
+    law inputs in ``fixed``), so the closed loop starts in equilibrium (what NESC sim 05 shows:
+    no transient before the 5 s step). Both are solved
     by Newton on the two commands (the law is linear in these inputs inside its limits).
     """
     from upsetlab.errors import ModelDefinitionError
@@ -196,7 +207,8 @@ def autopilot_trims(model: Any, law: Any, x: Any, u: Any, setpoints: Any, *,
     trims = {"longStkTrim": -math.degrees(de) / 25.0, "throttleTrim": float(thr)}
     modes = {} if engaged else {"sasOn": 0.0, "apOn": 0.0}
     for _ in range(5):
-        loop = DaveClosedLoop(model, law, fixed={**trims, **modes})
+        loop = DaveClosedLoop(model, law, fixed={**(fixed or {}), **trims, **modes},
+                              setpoints=names)  # fmt: skip
         c = np.asarray(loop.command_fn(x, np.asarray(setpoints, float))).ravel()
         e_de, e_thr = c[ic.index("elevator")] - de, c[ic.index("throttle")] - thr
         if abs(e_de) < 1e-13 and abs(e_thr) < 1e-13:
