@@ -70,6 +70,11 @@ def nesc_wgs84_state(row: Any) -> dict[str, float]:
     Geodetic latitude, longitude (rad) and altitude (ft); Euler angles relative to the local
     NED frame; ``u, v, w`` the Earth-relative velocity ``feVelocity`` in body axes; ``p, q, r``
     the inertial body rates ``bodyAngularRateWrtEi``.
+
+    Parameters
+    ----------
+    row
+        One row of the CSV (``pandas.Series`` or a mapping of column name to value).
     """
     from upsetlab.model.backend import NUMPY
     from upsetlab.model.equations import ned_to_body
@@ -198,6 +203,21 @@ def autopilot_trims(model: Any, law: Any, x: Any, u: Any, setpoints: Any, *,
     law inputs in ``fixed``), so the closed loop starts in equilibrium (what NESC sim 05 shows:
     no transient before the 5 s step). Both are solved
     by Newton on the two commands (the law is linear in these inputs inside its limits).
+
+    Parameters
+    ----------
+    model
+        The compiled NESC F-16 (``CompiledModel``).
+    law
+        The control law (``DaveModel`` of F16_control.dml or F16_gnc.dml).
+    x, u
+        Trimmed state and effector commands (vectors of ``model.sim``).
+    setpoints, names
+        Values and varIDs of the law's set-point inputs.
+    engaged
+        Trim with the autopilot engaged (True) or with SAS and autopilot off (False).
+    fixed
+        Further law inputs by varID (e.g. ``circlePoleSW`` of F16_gnc.dml).
     """
     from upsetlab.errors import ModelDefinitionError
 

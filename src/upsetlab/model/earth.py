@@ -56,7 +56,17 @@ class EarthTerms:
 
 
 def radii(ops, lat, a: float, e2: float):
-    """Meridian and prime-vertical radii of curvature ``(R_M, R_N)`` at geodetic ``lat``."""
+    """Meridian and prime-vertical radii of curvature ``(R_M, R_N)`` at geodetic ``lat``.
+
+    Parameters
+    ----------
+    ops
+        Backend.
+    lat
+        Geodetic latitude, rad.
+    a, e2
+        Semi-major axis (ft) and first eccentricity squared of the ellipsoid.
+    """
     s = ops.sin(lat)
     w2 = 1.0 - e2 * s * s
     w = ops.sqrt(w2)
@@ -68,6 +78,16 @@ def j2_gravity_ned(ops, lat, h, *, a: float, e2: float, mu: float, j2: float, om
 
     Independent of longitude (the field is axially symmetric), so the ECEF position is taken in
     the meridian plane: ``x = (R_N + h) cos lat``, ``z = (R_N (1-e^2) + h) sin lat``.
+
+    Parameters
+    ----------
+    ops
+        Backend.
+    lat, h
+        Geodetic latitude (rad) and height above the ellipsoid (ft).
+    a, e2, mu, j2, omega
+        Semi-major axis (ft), eccentricity squared, gravitational parameter (ft^3/s^2),
+        second zonal harmonic, rotation rate (rad/s; 0 gives the gravitation alone).
     """
     sl, cl = ops.sin(lat), ops.cos(lat)
     _, rn = radii(ops, lat, a, e2)
@@ -84,7 +104,20 @@ def j2_gravity_ned(ops, lat, h, *, a: float, e2: float, mu: float, j2: float, om
 
 
 def j2_gravitation_magnitude(lat: float, h: float, **kw: float) -> float:
-    """|J2 gravitation| (no centrifugal term), ft/s^2 - what NESC's ``localGravity`` prints."""
+    """|J2 gravitation| (no centrifugal term), ft/s^2 - what NESC's ``localGravity`` prints.
+
+    Parameters
+    ----------
+    lat, h
+        Geodetic latitude (rad) and height (ft).
+    **kw
+        ``a, e2, mu, j2`` other than WGS-84's.
+    """
+    unknown = set(kw) - {"a", "e2", "mu", "j2"}
+    if unknown:
+        from upsetlab.errors import InputError
+
+        raise InputError(f"j2_gravitation_magnitude: unknown keyword {sorted(unknown)[0]!r}")
     from upsetlab.model.backend import NUMPY
 
     gn, _, gd = j2_gravity_ned(NUMPY, lat, h, **{**_defaults(), **kw, "omega": 0.0})
@@ -142,7 +175,15 @@ def wgs84_terms(ops, earth: Any, gravity: Any, lat, h, v_ned, body_from_ned, prm
 
 def geodetic_to_ecef(lat: float, lon: float, h: float, *, a: float = WGS84_A,
                      f: float = WGS84_F) -> np.ndarray:  # fmt: skip
-    """ECEF position (ft) of geodetic latitude, longitude (rad) and height (ft)."""
+    """ECEF position (ft) of geodetic latitude, longitude (rad) and height (ft).
+
+    Parameters
+    ----------
+    lat, lon, h
+        Geodetic latitude and longitude (rad), height above the ellipsoid (ft).
+    a, f
+        Semi-major axis (ft) and flattening (WGS-84 by default).
+    """
     e2 = f * (2.0 - f)
     rn = a / math.sqrt(1.0 - e2 * math.sin(lat) ** 2)
     return np.array([(rn + h) * math.cos(lat) * math.cos(lon),
@@ -152,7 +193,15 @@ def geodetic_to_ecef(lat: float, lon: float, h: float, *, a: float = WGS84_A,
 
 def ecef_to_geodetic(xyz: Any, *, a: float = WGS84_A, f: float = WGS84_F) -> tuple[float, ...]:
     """Geodetic ``(lat, lon, h)`` (rad, rad, ft) of an ECEF position (ft), by fixed-point
-    iteration on the latitude (converges to 1e-15 rad in a few steps off the poles' axis)."""
+    iteration on the latitude (converges to 1e-15 rad in a few steps off the poles' axis).
+
+    Parameters
+    ----------
+    xyz
+        ECEF position, ft.
+    a, f
+        Semi-major axis (ft) and flattening (WGS-84 by default).
+    """
     x, y, z = (float(v) for v in xyz)
     e2 = f * (2.0 - f)
     lon = math.atan2(y, x)
