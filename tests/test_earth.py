@@ -178,6 +178,13 @@ def test_spec_validation_of_the_earth_option():
         body(earth_rotation={"rate": 7.292115e-5, "latitude": 0.1})
     with pytest.raises(SpecError, match="equatorial-j2"):
         body(gravity={"model": "equatorial-j2"})
+    # a file's declared units apply: latitude in degrees, the semi-major axis in metres
+    metric = body(units={"system": "SI", "angles": "deg"}, mass={"mass": 29.2, "inertia": {
+        "Ixx": 1.63, "Iyy": 6.24, "Izz": 7.59, "Ixz": 0.366}}, geometry={"S": 0.548,
+        "b": 2.09, "cbar": 0.279}, effectors=[{"name": "elevator", "min": -28.6, "max": 28.6}],
+        earth={"model": "wgs84", "latitude": 36.0, "a": 6378137.0})  # fmt: skip
+    assert metric.earth.latitude == pytest.approx(math.radians(36.0), rel=1e-15)
+    assert metric.earth.a == pytest.approx(6378137.0 / 0.3048, rel=1e-15)
     # flat Earth stays the default: the states and their names are unchanged
     flat = compile_model(body(earth=None, gravity={"model": "constant"}))
     assert flat.sim.states[:3] == ("x_N", "y_E", "h")
