@@ -24,9 +24,10 @@ pass/fail bound. Two criteria:
    simulation samples the step moves the first 0.1-0.5 s of the response (at 5.1 s of 13.1
    sim 04's pitch is 3.495 deg, sim 05's 3.570, ours 3.494; measured 0.15-0.44x); after the
    transients the runs agree with 05 to 0.003 ft/s, 0.001 ft and 4e-4 deg (checked
-   separately). Roll in 13.3/13.4 has criterion 1 only: the bank to the 30 deg limit takes
-   0.5 s (60 deg/s), so a 12 ms difference in when the step acts is 0.75 deg, as far from 05
-   as from 04.
+   separately). Roll in 13.3/13.4 has criterion 1 only: the roll into the 30 deg bank reaches
+   150 deg/s, so 5 ms of difference in when or how the step acts is 0.75 deg. Ours is
+   converged in the step (0.753 deg from 05 at dt 0.01, 0.005 and 0.0025 s; 0.37-0.42 from
+   04) and lies between the two sims, which differ by 0.81 deg there.
 """
 
 from __future__ import annotations
