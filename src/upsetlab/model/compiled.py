@@ -30,7 +30,6 @@ from upsetlab.model.equations import (
     DISTURBANCES,
     DISTURBED_OUTPUTS,
     OUTPUTS,
-    STATES_SIM,
     STATES_STEADY,
     AircraftEquations,
     ParameterInfo,
@@ -336,7 +335,7 @@ class CompiledModel:
 
     def _build(self, *, steady: bool, disturbed: bool = False) -> System:
         eq = self.equations
-        states = STATES_STEADY if steady else STATES_SIM + tuple(eq.aux_states)
+        states = STATES_STEADY if steady else eq.sim_states + tuple(eq.aux_states)
         pinfo = eq.params_steady if steady else eq.params_sim
         controls = tuple(eq.controls) + (DISTURBANCES if disturbed else ())
         outputs = OUTPUTS + (DISTURBED_OUTPUTS if disturbed else ())
