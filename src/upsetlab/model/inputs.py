@@ -592,7 +592,7 @@ FLIGHT_DIMENSIONS: dict[str, str] = {
     "V": "velocity", "u": "velocity", "v": "velocity", "w": "velocity",
     "climb_rate": "velocity", "h_dot": "velocity",
     "alpha": "angle", "beta": "angle", "gamma": "angle", "phi": "angle", "theta": "angle",
-    "psi": "angle", "chi": "angle",
+    "psi": "angle", "chi": "angle", "latitude": "angle", "longitude": "angle",
     "p": "angular_rate", "q": "angular_rate", "r": "angular_rate", "psi_dot": "angular_rate",
     "phi_dot": "angular_rate", "theta_dot": "angular_rate",
     "h": "length", "altitude": "length", "x_N": "length", "y_E": "length",
