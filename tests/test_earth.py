@@ -210,3 +210,23 @@ def test_steady_and_simulation_systems_agree_on_the_round_earth(round_model):
     fs = sim.f(xs, u)
     np.testing.assert_allclose(fs[[sim.index_x[n] for n in st.states]], f9, rtol=1e-14,
                                atol=1e-14)  # fmt: skip
+
+
+def test_uniform_wind_flies_on_the_round_earth_and_a_position_field_is_refused(round_model):
+    """A uniform wind needs no position; a wind field that depends on x_N, y_E cannot be placed
+    on latitude/longitude states, and says so instead of reading the wrong columns."""
+    from upsetlab.errors import InputError
+    from upsetlab.scenario.wind import Microburst
+    from upsetlab.sim import simulate
+
+    s = round_model.sim
+    x0 = np.zeros(len(s.states))
+    x0[list(s.states).index("h")] = 1000.0
+    x0[list(s.states).index("u")] = 60.0
+    controls = {"elevator": 0.0}
+    calm = simulate(round_model, x0, controls, 0.2, dt=0.01)
+    windy = simulate(round_model, x0, controls, 0.2, dt=0.01, wind=(0.0, 0.0, 0.0))
+    # zero wind through the disturbed system is the calm run (same equations, zero inputs)
+    np.testing.assert_allclose(windy["V"], calm["V"], rtol=0, atol=1e-9)
+    with pytest.raises(InputError, match="flat-Earth states x_N, y_E"):
+        simulate(round_model, x0, controls, 0.2, dt=0.01, wind=Microburst())

@@ -127,6 +127,10 @@ class DisturbanceInputs:
             if self.state_dependent:
                 if X is None or index is None:
                     raise InputError("wind: a wind field that depends on position needs states")
+                if "x_N" not in index:
+                    raise InputError("wind: a wind field that depends on position needs the "
+                                     "flat-Earth states x_N, y_E; this model is on the WGS-84 "
+                                     "Earth (latitude, longitude): use a uniform wind")  # fmt: skip
                 X = np.atleast_2d(X)
                 pos = [X[:, index["x_N"]], X[:, index["y_E"]], X[:, index["h"]]]
             else:
