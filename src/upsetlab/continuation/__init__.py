@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from .api import METHODS, continuation, switch_branch
 from .branch import Branch, BranchStatus, SpecialPoint
+from .context import RunContext
 from .normal_forms import lyapunov_coefficient
 from .options import ContinuationOptions
 from .problem import ContinuationProblem, FiniteDifferenceWarning, VectorField
@@ -28,6 +29,7 @@ __all__ = [
     "ContinuationOptions",
     "ContinuationProblem",
     "FiniteDifferenceWarning",
+    "RunContext",
     "SpecialPoint",
     "VectorField",
     "continuation",

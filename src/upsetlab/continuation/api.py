@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -11,14 +11,28 @@ import numpy as np
 from ..errors import InputError
 from ..stability import count_unstable
 from .branch import Branch, BranchStatus, SpecialPoint
+from .context import RunContext
 from .core import Tracker, make_weights, null_tangent, start_point, tangent
 from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
 
-__all__ = ["continuation", "switch_branch", "METHODS"]
+__all__ = ["continuation", "switch_branch", "METHODS", "RunContext"]
 
-METHODS = ("natural", "nrs", "kwatny-chang", "arclength")
+#: The one-parameter methods by name: each is ``method(ctx: RunContext) -> Branch``.
+METHODS: dict[str, Callable[[RunContext], Branch]] = {
+    "natural": run_natural,
+    "nrs": run_nrs,
+    "kwatny-chang": run_kwatny_chang,
+    "arclength": run_arclength,
+}
+
+
+def _method(name: str) -> Callable[[RunContext], Branch]:
+    """The method called ``name`` (InputError naming the known ones otherwise)."""
+    if isinstance(name, str) and name in METHODS:
+        return METHODS[name]
+    raise InputError(f"method={name!r}: expected one of {tuple(METHODS)}")
 
 
 def _check_range(mu_range: Any) -> tuple[float, float]:
@@ -124,8 +138,7 @@ def continuation(
     InputError
         On malformed arguments (unknown method, bad range, wrong shapes).
     """
-    if method not in METHODS:
-        raise InputError(f"method={method!r}: expected one of {METHODS}")
+    run = _method(method)
     if direction not in (1, -1):
         raise InputError(f"direction={direction!r}: expected 1 or -1")
     lo, hi = _check_range(mu_range)
@@ -187,31 +200,17 @@ def continuation(
         t0 = -t0
     t0, det0 = tangent(J0, t0, wz)
     tracker.add(z0, J0, t0, det0, 0.0, nit)
-    br = _run(method, problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    ctx = RunContext(problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    br = _run(run, ctx)
     br.extra["mu_range"] = (lo, hi)
     return br
 
 
-def _run(
-    method: str,
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def _run(run: Callable[[RunContext], Branch], ctx: RunContext) -> Branch:
+    """Run a method; a failure of the linear algebra ends the branch with status -5."""
+    tracker, problem = ctx.tracker, ctx.problem
     try:
-        if method == "arclength":
-            return run_arclength(problem, z0, t0, J0, opts, wz, mu_range, tracker)
-        if method == "natural":
-            return run_natural(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
-        if method == "nrs":
-            return run_nrs(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
-        return run_kwatny_chang(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
+        return run(ctx)
     except (np.linalg.LinAlgError, FloatingPointError) as exc:
         # numerical failures of the linear algebra only: a programming error or an exception
         # of the user's function propagates with its own message
@@ -260,7 +259,6 @@ def switch_branch(
             mu_range = (float(np.min(branch.mu)) - w, float(np.max(branch.mu)) + w)
     lo, hi = _check_range(mu_range)
     opts = _prepare_options(options if options is not None else branch.options, (lo, hi))
-    n = problem.n
     z0 = np.concatenate([sp.y, [sp.mu]])
     wz = make_weights(problem, z0, opts)
     t0 = np.asarray(sp.data["tangent_other"], dtype=float) * direction
@@ -288,6 +286,5 @@ def switch_branch(
     tracker.special.append(
         SpecialPoint("branch-point", sp.mu, sp.y.copy(), 0, None, True, dict(sp.data))
     )
-    out = _run("arclength", problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
-    _ = n
-    return out
+    ctx = RunContext(problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    return _run(run_arclength, ctx)

@@ -106,12 +106,13 @@ class ContinuationOptions:
         if isinstance(options, ContinuationOptions):
             return dataclasses.replace(options)
         if isinstance(options, Mapping):
-            names = {f.name for f in dataclasses.fields(cls)}
-            bad = [k for k in options if k not in names]
-            if bad:
-                raise InputError(
-                    f"options: unknown field(s) {bad}; expected some of {sorted(names)}"
-                )
+            names = [f.name for f in dataclasses.fields(cls)]
+            for key in options:
+                if key not in names:
+                    raise InputError(
+                        f"options.{key}: unknown option (a dict of options is converted to "
+                        f"ContinuationOptions; expected one of {sorted(names)})"
+                    )
             return cls(**dict(options))
         raise InputError(f"options={options!r}: expected None, a dict or ContinuationOptions")
 

@@ -13,10 +13,10 @@ from __future__ import annotations
 import numpy as np
 
 from ..branch import Branch, BranchStatus
-from ..core import Tracker, tangent
+from ..context import RunContext
+from ..core import tangent
 from ..newton import newton
 from ..options import ContinuationOptions
-from ..problem import ContinuationProblem
 from ._common import finish_at_range_end, in_range
 
 __all__ = ["run_arclength", "arclength_core"]
@@ -107,19 +107,12 @@ def arclength_core(
     return f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS
 
 
-def run_arclength(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-) -> Branch:
+def run_arclength(ctx: RunContext) -> Branch:
     """Pseudo-arclength continuation of a one-parameter branch from a corrected point."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, J0 = ctx.z0, ctx.t0, ctx.J0
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
 
     def accept(Z, dG, t, det, ds, nit, Zp, tp):  # noqa: ANN001, ANN202
         tracker.add(Z, dG, t, det, ds, nit)

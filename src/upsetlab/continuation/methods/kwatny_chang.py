@@ -50,7 +50,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..branch import Branch, BranchStatus, SpecialPoint
-from ..core import Tracker, tangent
+from ..context import RunContext
+from ..core import tangent
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -164,20 +165,12 @@ def _arclength_step(
     return None
 
 
-def run_kwatny_chang(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def run_kwatny_chang(ctx: RunContext) -> Branch:
     """Steps 1-5 of the paper."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, J0, direction = ctx.z0, ctx.t0, ctx.J0, ctx.direction
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
     d = 1 if direction >= 0 else -1

@@ -12,7 +12,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..branch import Branch, BranchStatus
-from ..core import Tracker, tangent
+from ..context import RunContext
+from ..core import tangent
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
 from ._common import correct_fixed_mu
@@ -54,20 +55,12 @@ def natural_step(
     return zn, J, tn, det, res.nit, "converged"
 
 
-def run_natural(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def run_natural(ctx: RunContext) -> Branch:
     """Natural-parameter continuation with step halving down to ``dmu_min``."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, direction = ctx.z0, ctx.t0, ctx.direction
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
     d = 1 if direction >= 0 else -1

@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..branch import Branch, BranchStatus, SpecialPoint
+from ..context import RunContext
 from ..core import Tracker, tangent
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
@@ -146,20 +147,12 @@ def nrs_march(
     return zc, tc
 
 
-def run_nrs(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def run_nrs(ctx: RunContext) -> Branch:
     """Natural steps, NRS through folds, direction reversal."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, J0, direction = ctx.z0, ctx.t0, ctx.J0, ctx.direction
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
     d = 1 if direction >= 0 else -1
