@@ -518,6 +518,158 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
             print(f"  {peer}: {note}")
 
 
+# --------------------------------------------------------------------------------------------
+# Sparse path: 1-D Bratu by finite differences against a plain scipy-sparse pseudo-arclength
+# --------------------------------------------------------------------------------------------
+
+BRATU_N = (50, 200, 800, 3200)
+BRATU_RANGE = (0.5, 4.0)  # from lam = 0.5 on the lower branch, through the fold, to lam = 0.5
+
+
+def bratu_options(N: int) -> dict:
+    """Options of the Bratu runs: the unknowns scaled by sqrt(N - 2), so the scaled norm is
+    the discrete L2 norm of u and the number of steps does not grow with N."""
+    return {"scale": float(np.sqrt(N - 2)), "ds": 0.05, "ds_max": 0.5, "max_steps": 400}
+
+
+def baseline_bratu(N: int, lam0: float, lam_range: tuple[float, float], opts: dict) -> dict:
+    """Plain pseudo-arclength on the FD Bratu problem with scipy.sparse and SuperLU.
+
+    Hand-written F and sparse Jacobian; Keller's bordered corrector (Newton, one splu per
+    iteration) and tangent (one splu per point) in the same weighted norm and with the same
+    step control as upsetlab's arclength; a fold is reported where the tangent's lam
+    component changes sign (not located); no stability.
+    """
+    import scipy.sparse as sps
+    from scipy.sparse.linalg import splu
+
+    m = N - 2
+    h = 1.0 / (N - 1)
+    lap = sps.diags([np.ones(m - 1), -2 * np.ones(m), np.ones(m - 1)], [-1, 0, 1]) / h**2
+    lap = sps.csc_matrix(lap)
+    w = np.concatenate([np.full(m, opts["scale"]), [max(abs(lam0), 1.0)]])
+
+    def F(z: np.ndarray) -> np.ndarray:
+        u, lam = z[:m], z[m]
+        return lap @ u + lam * np.exp(u)
+
+    def J(z: np.ndarray) -> sps.csc_matrix:
+        u, lam = z[:m], z[m]
+        e = np.exp(u)
+        return sps.hstack([lap + sps.diags(lam * e), e[:, None]], format="csc")
+
+    def bordered(z: np.ndarray, row: np.ndarray) -> sps.csc_matrix:
+        return sps.vstack([J(z), row[None, :]], format="csc")
+
+    def tangent(z: np.ndarray, t_prev: np.ndarray) -> np.ndarray:
+        rhs = np.zeros(m + 1)
+        rhs[-1] = 1.0
+        t = splu(bordered(z, t_prev / w**2)).solve(rhs)
+        return t / np.linalg.norm(t / w)
+
+    # start: Newton in u at lam0 from u = 0
+    z = np.concatenate([np.zeros(m), [lam0]])
+    for _ in range(40):
+        du = splu(sps.csc_matrix(J(z)[:, :m])).solve(-F(z))
+        z[:m] += du
+        if np.max(np.abs(du)) / opts["scale"] < 1e-10:
+            break
+    t = tangent(z, np.concatenate([np.zeros(m), [1.0]]))
+    pts, folds, ds = [z.copy()], [], opts["ds"]
+    ds_min, ds_max = 1e-6, opts["ds_max"]
+    for _ in range(opts["max_steps"]):
+        while True:
+            zp = z + ds * t
+            tw = t / w**2
+            x, ok = zp.copy(), False
+            for it in range(1, 9):
+                g = np.concatenate([F(x), [tw @ (x - zp)]])
+                dx = splu(bordered(x, tw)).solve(-g)
+                x += dx
+                if np.max(np.abs(dx) / w) < 1e-10:
+                    ok = True
+                    break
+            if ok:
+                t_new = tangent(x, t)
+                if (t_new / w) @ (t / w) >= 0.8 or ds <= 4 * ds_min:
+                    break
+            if ds <= ds_min:
+                return {"points": len(pts), "folds": folds, "stop": "corrector failed"}
+            ds = max(ds / 2, ds_min)
+        if t[m] * t_new[m] < 0:
+            folds.append(0.5 * (z[m] + x[m]))
+        z, t = x, t_new
+        pts.append(z.copy())
+        if not lam_range[0] <= z[m] <= lam_range[1]:
+            break
+        ds = min(2 * ds, ds_max) if it <= 2 else (min(1.4 * ds, ds_max) if it == 3 else ds)
+    return {"points": len(pts), "folds": folds, "stop": "left the range"}
+
+
+def bratu_fd_fold(N: int) -> float:
+    """Fold of the FD Bratu problem with N grid points (tight Newton on the fold system)."""
+    b = continuation(
+        ex.bratu_fd,
+        np.zeros(N - 2),
+        BRATU_RANGE[0],
+        BRATU_RANGE,
+        args=(N,),
+        options=dict(bratu_options(N), compute_stability=False, detect_hopf=False,
+                     detect_bp=False, stop_at=("fold",)),  # fmt: skip
+    )
+    return b.points("fold")[0].mu
+
+
+def sparse_table(reps: int = 3) -> None:
+    """Bratu N = 50..3200: upsetlab arclength (auto path, and dense up to N = 800) against the
+    plain scipy-sparse baseline, best of ``reps``."""
+    from upsetlab.continuation import ContinuationProblem
+
+    print("Bratu FD (lam from 0.5 through the fold back to 0.5): upsetlab arclength vs a plain")
+    print("scipy-sparse pseudo-arclength (same steps; no fold location, no stability)")
+    print(
+        f"{'N':>5s} {'path':7s} {'pts':>4s} {'fold lam':>13s} {'n_unst':>6s} {'build s':>8s} "
+        f"{'run s':>8s} {'base pts':>8s} {'base s':>8s} {'run/base':>8s} {'(build+run)/base':>16s}"
+    )
+    prev = None
+    for N in BRATU_N:
+        m = N - 2
+        best_base = np.inf
+        for _ in range(reps):
+            t = time.perf_counter()
+            base = baseline_bratu(N, BRATU_RANGE[0], BRATU_RANGE, bratu_options(N))
+            best_base = min(best_base, time.perf_counter() - t)
+        paths = ["auto"] + (["dense"] if N <= 800 and N > 50 else [])
+        for path in paths:
+            t = time.perf_counter()
+            prob = ContinuationProblem(ex.bratu_fd, m, args=(N,))
+            build = time.perf_counter() - t
+            opts = dict(bratu_options(N), linear_solver=path)
+            best = np.inf
+            for _ in range(reps if path == "auto" or N <= 200 else 1):
+                t = time.perf_counter()
+                b = continuation(prob, np.zeros(m), BRATU_RANGE[0], BRATU_RANGE, options=opts)
+                best = min(best, time.perf_counter() - t)
+            folds = [p.mu for p in b.points("fold")]
+            solver = b.extra.get("linear_solver", path)
+            print(
+                f"{N:5d} {solver:7s} {len(b):4d} {folds[0] if folds else np.nan:13.10f} "
+                f"{'/'.join(str(k) for k in sorted(set(b.n_unstable))):>6s} {build:8.3f} "
+                f"{best:8.3f} {base['points']:8d} {best_base:8.3f} {best / best_base:8.2f} "
+                f"{(build + best) / best_base:16.2f}"
+            )
+            if path == "auto":
+                if prev is not None:
+                    slope = np.log(best / prev[1]) / np.log(N / prev[0])
+                    print(f"{'':5s} growth of the run time from N={prev[0]}: N^{slope:.2f}")
+                prev = (N, best)
+    print(
+        "  run: the continuation() call on a built ContinuationProblem (start, branch, fold\n"
+        "    located by Newton on its extended system, stability at every point: all\n"
+        "    eigenvalues dense, the 6 nearest 0 sparse); build: tracing and compiling F once."
+    )
+
+
 def main() -> None:
     print(
         f"{'problem':14s} {'method':13s} {'found/ref':>9s} {'max rel err':>11s} "

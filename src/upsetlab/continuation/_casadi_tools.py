@@ -8,6 +8,7 @@ from typing import Any
 
 import casadi as ca
 import numpy as np
+from scipy.sparse import csc_matrix as _csc_matrix
 
 __all__ = ["FastFunction", "trace_function", "TraceError"]
 
@@ -90,8 +91,9 @@ class FastFunction:
         Function whose inputs are dense columns; outputs may be sparse.
     """
 
-    def __init__(self, fun: ca.Function) -> None:
+    def __init__(self, fun: ca.Function, sparse: bool = False) -> None:
         self.fun = fun
+        self.sparse = sparse
         self._in = [np.zeros(fun.nnz_in(i)) for i in range(fun.n_in())]
         for i, a in enumerate(self._in):
             if a.size != fun.numel_in(i):
@@ -100,8 +102,17 @@ class FastFunction:
         self._shapes = [fun.size_out(i) for i in range(fun.n_out())]
         # sparse outputs are scattered into dense arrays (no re-traced dense wrapper)
         self._scatter: list[tuple[np.ndarray, np.ndarray] | None] = []
+        # sparse mode: matrix outputs as scipy CSC matrices on CasADi's own column-compressed
+        # pattern (the buffer holds the nonzeros in that order: no conversion, no densify)
+        self._csc: list[tuple[np.ndarray, np.ndarray] | None] = []
         for i in range(fun.n_out()):
             sp = fun.sparsity_out(i)
+            if sparse and sp.size2() > 1:
+                colind, row = sp.get_ccs()
+                self._csc.append((np.asarray(row, dtype=np.int32),
+                                  np.asarray(colind, dtype=np.int32)))  # fmt: skip
+            else:
+                self._csc.append(None)
             if sp.is_dense():
                 self._scatter.append(None)
             else:
@@ -120,8 +131,13 @@ class FastFunction:
             dst[:] = np.ravel(src)
         self._ev()
         res = []
-        for o, sh, sc in zip(self._out, self._shapes, self._scatter, strict=True):
-            if sc is None:
+        for o, sh, sc, cs in zip(self._out, self._shapes, self._scatter, self._csc, strict=True):
+            if cs is not None:
+                m = _csc_matrix((o.copy(), cs[0], cs[1]), shape=sh)
+                m.indices, m.indptr = cs  # shared pattern arrays (bordering caches on them)
+                m.has_sorted_indices = True
+                res.append(m)
+            elif sc is None:
                 res.append(o.reshape(sh, order="F").copy())
             else:
                 d = np.zeros(sh)

@@ -3,21 +3,24 @@
 from __future__ import annotations
 
 import math
+from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+import casadi as ca
 import numpy as np
 
 from ..errors import InputError
 from ..stability import count_unstable
 from .branch import Branch, BranchStatus, SpecialPoint
 from .context import RunContext
-from .core import Tracker, make_weights, null_tangent, start_point, tangent
+from .core import Tracker, make_weights, null_tangent, rank_deficient, start_point, tangent
+from .linalg import use_sparse
 from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
 
-__all__ = ["continuation", "switch_branch", "METHODS", "RunContext"]
+__all__ = ["continuation", "switch_branch", "METHODS", "RunContext", "clear_problem_cache"]
 
 #: The one-parameter methods by name: each is ``method(ctx: RunContext) -> Branch``.
 METHODS: dict[str, Callable[[RunContext], Branch]] = {
@@ -78,10 +81,47 @@ def _extra_pars(problem: ContinuationProblem) -> list[float]:
     return [] if problem.m == 1 else [float(problem.args[problem.mu2_index])]
 
 
-def _problem(fun: Any, n: int, args: Sequence[Any], stability: Any) -> ContinuationProblem:
+#: Problems built from plain functions, by (fun, n, args, stability): a second continuation
+#: of the same function reuses the traced and compiled problem (LRU, a few entries).
+_PROBLEMS: OrderedDict[Any, ContinuationProblem] = OrderedDict()
+_PROBLEMS_MAX = 8
+
+
+def clear_problem_cache() -> None:
+    """Forget the problems kept for repeated continuations of the same function."""
+    _PROBLEMS.clear()
+
+
+def _problem(
+    fun: Any, n: int, args: Sequence[Any], stability: Any, y0: np.ndarray, pars: np.ndarray
+) -> ContinuationProblem:
+    """The problem of ``fun``: built and checked against ``fun`` at the start (a cached one is
+    reused only if its trace still agrees with ``fun`` there; else it is rebuilt)."""
     if isinstance(fun, ContinuationProblem):
+        if fun.n == y0.size:
+            fun.check_trace(y0, np.concatenate([pars, _extra_pars(fun)]))
         return fun
-    return ContinuationProblem(fun, n, args=args, stability=stability)
+    key = None
+    if callable(fun) and not isinstance(fun, ca.Function):
+        try:
+            key = (fun, int(n), tuple(args), stability)
+            hash(key)
+        except TypeError:  # unhashable args (arrays) or stability: not cached
+            key = None
+    if key is not None and key in _PROBLEMS:
+        problem = _PROBLEMS[key]
+        if problem.traced and not problem.trace_differs(y0, pars):
+            _PROBLEMS.move_to_end(key)
+            return problem
+        del _PROBLEMS[key]  # fun changed (it reads mutable state): build it again
+    problem = ContinuationProblem(fun, n, args=args, stability=stability)
+    if problem.n == y0.size:
+        problem.check_trace(y0, pars)
+    if key is not None and problem.traced:
+        _PROBLEMS[key] = problem
+        while len(_PROBLEMS) > _PROBLEMS_MAX:
+            _PROBLEMS.popitem(last=False)
+    return problem
 
 
 def continuation(
@@ -147,10 +187,10 @@ def continuation(
         raise InputError(f"y0={y0!r}: expected finite values")
     mu0 = float(mu0)
     opts = _prepare_options(options, (lo, hi))
-    problem = _problem(fun, y0.size, args, stability)
+    problem = _problem(fun, y0.size, args, stability, y0, np.array([mu0]))
     if problem.n != y0.size:
         raise InputError(f"y0 has {y0.size} values, the problem has n={problem.n} unknowns")
-    problem.check_trace(y0, np.concatenate([[mu0], [float(a) for a in _extra_pars(problem)]]))
+    problem.set_sparse(use_sparse(problem.n, problem.jac_nnz, opts.linear_solver))
     if callable(stability):
         _check_stability_shape(stability, y0, mu0, args, problem.n)
     z_guess = np.concatenate([y0, [mu0]])
@@ -188,8 +228,7 @@ def continuation(
             " although F is: a stability callable must be traceable with CasADi symbols (NumPy "
             "ufuncs and arithmetic; no float() or numeric model calls)"
         )
-    sv = np.linalg.svd(J0 * wz[None, :], compute_uv=False)
-    if not np.all(np.isfinite(sv)) or sv[-1] <= 1e-12 * max(sv[0], 1e-300):
+    if rank_deficient(J0, wz):
         return tracker.result(
             f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z0[n]:.10g} "
             "(a branch point or a degenerate start)",
@@ -259,6 +298,7 @@ def switch_branch(
             mu_range = (float(np.min(branch.mu)) - w, float(np.max(branch.mu)) + w)
     lo, hi = _check_range(mu_range)
     opts = _prepare_options(options if options is not None else branch.options, (lo, hi))
+    problem.set_sparse(use_sparse(problem.n, problem.jac_nnz, opts.linear_solver))
     z0 = np.concatenate([sp.y, [sp.mu]])
     wz = make_weights(problem, z0, opts)
     t0 = np.asarray(sp.data["tangent_other"], dtype=float) * direction
@@ -269,7 +309,7 @@ def switch_branch(
     tracker.T.append(t0.copy())
     A_eigs = tracker._eigs(z0, J0)
     tracker.eig.append(A_eigs)
-    nu, nc = count_unstable(A_eigs) if A_eigs.size else (0, 0)
+    nu, nc = count_unstable(A_eigs, tracker._tol) if A_eigs.size else (0, 0)
     tracker.nunst.append(nu)
     tracker.ncplx.append(nc)
     # the determinant is zero at the branch point itself: take the sign just off it

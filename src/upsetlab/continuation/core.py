@@ -7,16 +7,29 @@ import time
 from typing import Any
 
 import numpy as np
+from scipy.sparse import diags
 
 from ..errors import InputError
-from ..stability import count_unstable
+from ..stability import STABILITY_TOL, count_unstable
 from .branch import Branch, BranchStatus, SpecialPoint
+from .linalg import (
+    all_finite,
+    border,
+    dense_eigvals,
+    dense_solve,
+    eig_near,
+    eigs_near_zero,
+    factor,
+    issparse,
+    null_vector,
+    spectral_radius_bound,
+)
 from .newton import newton
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
 from .special import locate_bp, locate_fold, locate_hopf, locate_on_curve
 
-__all__ = ["Tracker", "tangent", "null_tangent", "start_point", "make_weights"]
+__all__ = ["Tracker", "tangent", "null_tangent", "rank_deficient", "start_point", "make_weights"]
 
 
 def make_weights(
@@ -43,22 +56,50 @@ def make_weights(
     return np.concatenate([sy, ps / opts.theta])
 
 
-def tangent(J: np.ndarray, t_prev: np.ndarray, wz: np.ndarray) -> tuple[np.ndarray, float]:
-    """Tangent of the curve, oriented like t_prev; returns (t, sign of the bordered det)."""
-    M = np.vstack([J, (t_prev / wz**2)[None, :]])
+def tangent(J: Any, t_prev: np.ndarray, wz: np.ndarray) -> tuple[np.ndarray, float]:
+    """Tangent of the curve, oriented like t_prev; returns (t, sign of the bordered det).
+
+    ``[J; (t_prev/wz^2)^T] t = e_last``; dense: LAPACK solve and slogdet; sparse: one
+    SuperLU factorization gives both the solve and the sign of the determinant.
+    """
+    M = border(J, t_prev / wz**2)
     rhs = np.zeros(M.shape[0])
     rhs[-1] = 1.0
-    t = np.linalg.solve(M, rhs)
+    if issparse(M):
+        F = factor(M)
+        t = F.solve(rhs)
+        sign = F.sign()
+    else:
+        t, sign = dense_solve(M, rhs)
     t = t / np.linalg.norm(t / wz)
-    sign, _ = np.linalg.slogdet(M)
     return t, float(sign)
 
 
-def null_tangent(J: np.ndarray, wz: np.ndarray) -> np.ndarray:
-    """Null vector of J (scaled SVD), unit in the scaled norm."""
-    _, _, Vt = np.linalg.svd(J * wz[None, :])
-    t = Vt[-1] * wz
-    return t / np.linalg.norm(t / wz)
+def null_tangent(J: Any, wz: np.ndarray) -> np.ndarray:
+    """Null vector of J (scaled SVD; sparse: a bordered solve), unit in the scaled norm."""
+    return null_vector(J, wz)
+
+
+def rank_deficient(J: Any, wz: np.ndarray, rtol: float = 1e-12) -> bool:
+    """Whether [F_y F_mu] is (numerically) rank deficient.
+
+    Dense: smallest singular value of ``J diag(wz)`` below ``rtol`` times the largest.
+    Sparse: the bordered matrix ``[J; r^T]`` (r a fixed pseudo-random row) is exactly singular
+    for SuperLU or its pivot ratio min |U_ii| / max |U_ii| is below ``rtol`` (a cheaper and
+    rougher test than the singular values).
+    """
+    if not issparse(J):
+        sv = np.linalg.svd(J * wz[None, :], compute_uv=False)
+        return bool(not np.all(np.isfinite(sv)) or sv[-1] <= rtol * max(sv[0], 1e-300))
+    if not all_finite(J):
+        return True
+    rng = np.random.default_rng(2024)
+    r = rng.uniform(0.5, 1.5, J.shape[1]) / wz
+    try:
+        F = factor(border(J @ diags(wz), r * wz))
+    except np.linalg.LinAlgError:
+        return True
+    return F.pivot_ratio() <= rtol
 
 
 def start_point(
@@ -117,8 +158,7 @@ def start_point(
     if res2.converged:
         z[: n + 1] = res2.x
         _, J = problem.FJ(z)
-        sv = np.linalg.svd(J[:, : n + 1] * wz[None, : n + 1], compute_uv=False)
-        if sv[-1] > 1e-10 * sv[0]:
+        if not rank_deficient(J[:, : n + 1], wz[: n + 1], 1e-10):
             return z, f"converged (mu moved: fixed-mu Newton {first})", res.nit + res2.nit
         return (
             None,
@@ -197,15 +237,41 @@ class Tracker:
         self.counts0 = dict(problem.counts())
         self.stop_requested: str | None = None
         self.stop_status: int = BranchStatus.STOPPED_AT_POINT
+        # sparse stability: eigenvalues computed, ARPACK start vector, threshold scaling
+        self.n_eigs = max(1, min(int(opts.n_eigs), problem.ns))
+        self._v0: np.ndarray | None = None
+        self._tol = STABILITY_TOL
+        self.eig_incomplete = False
 
     # ------------------------------------------------------------------
-    def _eigs(self, z: np.ndarray, J: np.ndarray) -> np.ndarray:
+    def _eigs(self, z: np.ndarray, J: Any) -> np.ndarray:
+        """Eigenvalues of the stability matrix at z, by decreasing real part.
+
+        Dense: all of them. Sparse: the ``options.n_eigs`` nearest the origin (ARPACK
+        shift-invert, warm-started from the previous point), and ``self._tol`` set so that
+        the unstable threshold is ``STABILITY_TOL max(1, rho)`` with rho bounded by the
+        matrix norm (the computed eigenvalues do not give the spectral radius).
+        """
+        self._tol = STABILITY_TOL
         if not (self.opts.compute_stability or self.opts.detect_hopf):
             return np.zeros(0, dtype=complex)
         A = self.problem.A(z, J)
+        if issparse(A):
+            k = self.n_eigs
+            if not all_finite(A):
+                return np.full(k, np.nan, dtype=complex)
+            w, V = eigs_near_zero(A, k, v0=self._v0)
+            self._v0 = np.real(V[:, -1]) + np.real(V[:, 0])
+            rho_w = float(np.max(np.abs(w))) if w.size else 0.0
+            rho = max(spectral_radius_bound(A), rho_w)
+            self._tol = STABILITY_TOL * max(1.0, rho) / max(1.0, rho_w)
+            if w.size and w[np.argmax(np.abs(w))].real > self._tol * max(1.0, rho_w):
+                # the farthest computed eigenvalue is unstable: more may lie beyond it
+                self.eig_incomplete = True
+            return w
         if not np.all(np.isfinite(A)):
             return np.full(self.problem.ns, np.nan, dtype=complex)
-        w = np.linalg.eigvals(A)
+        w = dense_eigvals(A)
         return w[np.argsort(-w.real, kind="stable")]
 
     def _event_values(self, z: np.ndarray) -> np.ndarray:
@@ -228,7 +294,7 @@ class Tracker:
         if self.Z:  # the start was checked (and possibly rebuilt) by continuation()
             self.problem.check_trace(z[: self.problem.n], z[self.problem.n :], at_start=False)
         w = self._eigs(z, J)
-        nunst, ncplx = count_unstable(w) if w.size else (0, 0)
+        nunst, ncplx = count_unstable(w, self._tol) if w.size else (0, 0)
         self.Z.append(z.copy())
         self.T.append(t.copy())
         self.eig.append(w)
@@ -462,12 +528,22 @@ class Tracker:
         for fr in dict.fromkeys(starts):
             z0 = za + fr * (zb - za)
             _, J = p.FJ(z0)
-            w, V = np.linalg.eig(p.A(z0, J))
-            cand = np.where(w.imag > 0)[0]
-            if cand.size == 0:
-                continue
-            k = int(cand[np.argmin(np.abs(w.real[cand]))])
-            sp = locate_hopf(p, z0, float(w[k].imag), V[:, k], self.wz, self.opts, i)
+            A = p.A(z0, J)
+            if issparse(A):
+                # the pair nearest the axis at the nearer end, refined by shift-invert there
+                wk = wa[ka] if (fr <= 0.5 and ka >= 0) or kb < 0 else wb[kb]
+                lam, q = eig_near(A, 1j * abs(wk.imag))
+                if lam.imag == 0:
+                    continue
+                om0, q0 = abs(lam.imag), (q if lam.imag > 0 else np.conj(q))
+            else:
+                w, V = np.linalg.eig(A)
+                cand = np.where(w.imag > 0)[0]
+                if cand.size == 0:
+                    continue
+                k = int(cand[np.argmin(np.abs(w.real[cand]))])
+                om0, q0 = float(w[k].imag), V[:, k]
+            sp = locate_hopf(p, z0, om0, q0, self.wz, self.opts, i)
             if sp is None:
                 why = "the Hopf Newton solve did not converge (or omega went to 0)"
                 continue
@@ -507,6 +583,19 @@ class Tracker:
     def stop(self) -> Branch:
         """The Branch after a requested stop (closed branch, stop_at, not smooth)."""
         return self.result(self.stop_requested or "stopped", self.stop_status)
+
+    def _extra(self, extra: dict[str, Any] | None) -> dict[str, Any]:
+        out = dict(extra or {})
+        out["linear_solver"] = "sparse" if self.problem.sparse else "dense"
+        if self.problem.sparse and (self.opts.compute_stability or self.opts.detect_hopf):
+            out["n_eigs"] = self.n_eigs
+            if self.eig_incomplete:
+                out["stability_note"] = (
+                    f"the farthest of the {self.n_eigs} eigenvalues computed (nearest the "
+                    "origin) was unstable at some points: more unstable eigenvalues may lie "
+                    "beyond them (raise options.n_eigs)"
+                )
+        return out
 
     def result(self, stop_reason: str, status: int, extra: dict[str, Any] | None = None) -> Branch:
         """Build the Branch (adds endpoint special points); ``status`` a BranchStatus."""
@@ -552,7 +641,7 @@ class Tracker:
             time=time.perf_counter() - self.t0,
             status=int(status),
             mu2=None if p.m == 1 else Z[:, n + 1].copy(),
-            extra=extra or {},
+            extra=self._extra(extra),
             problem=p,
             options=self.opts,
         )

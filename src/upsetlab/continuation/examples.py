@@ -20,6 +20,8 @@ __all__ = [
     "pp2",
     "brusselator3",
     "brusselator",
+    "brusselator_chain",
+    "brusselator_chain_hopf",
     "REFERENCE",
 ]
 
@@ -49,12 +51,12 @@ def bratu_fd(u: Any, lam: Any, N: int = 51) -> list[Any]:
     including the boundary (N - 2 unknowns)."""
     m = N - 2
     h = 1.0 / (N - 1)
-    out = []
-    for i in range(m):
-        left = u[i - 1] if i > 0 else 0.0
-        right = u[i + 1] if i < m - 1 else 0.0
-        out.append((left - 2 * u[i] + right) / h**2 + lam * np.exp(u[i]))
-    return out
+    # vectorized (numbers or an object array of CasADi symbols alike)
+    if not isinstance(u, np.ndarray):
+        u = np.array([u[i] for i in range(m)], dtype=object)
+    zero = np.zeros(1, dtype=u.dtype)
+    pad = np.concatenate([zero, u, zero])
+    return (pad[:-2] - 2 * pad[1:-1] + pad[2:]) / h**2 + np.exp(pad[1:-1]) * lam
 
 
 def enz(s: Any, s0: Any, mu: Any = 0.0, rho: Any = 100.0, kappa: Any = 1.0) -> list[Any]:
@@ -98,6 +100,42 @@ def brusselator(u: Any, B: Any, A: Any = 1.0) -> list[Any]:
     """Brusselator x' = A - (B + 1) x + x^2 y, y' = B x - x^2 y (Hopf at B = 1 + A^2)."""
     x, y = u[0], u[1]
     return [A - (B + 1) * x + x**2 * y, B * x - x**2 * y]
+
+
+def brusselator_chain(u: Any, B: Any, m: int = 100, A: Any = 1.0, d: Any = 0.01) -> Any:
+    """The Brusselator on [0, 1] by finite differences: m interior cells, unknowns
+    ``(x_1, y_1, ..., x_m, y_m)`` (interleaved, so the Jacobian is banded), diffusion d for
+    both species, Dirichlet ends x = A, y = B / A.
+
+    The homogeneous state x = A, y = B / A solves it for every B; its first Hopf point is at
+    ``B = 1 + A^2 + 2 d k_1`` with ``k_1 = 4 sin^2(pi h / 2) / h^2``, h = 1 / (m + 1) (the
+    first discrete Laplacian mode; :func:`brusselator_chain_hopf`).
+    """
+    h = 1.0 / (m + 1)
+    if not isinstance(u, np.ndarray):
+        u = np.array([u[i] for i in range(2 * m)], dtype=object)
+    x, y = u[0::2], u[1::2]
+    ends = np.array([A, A], dtype=u.dtype)
+    xa = np.concatenate([ends[:1], x, ends[1:]])
+    lx = (xa[:-2] - 2 * x + xa[2:]) / h**2
+    ly = (np.concatenate([[0.0], y[:-1]]) - 2 * y + np.concatenate([y[1:], [0.0]])) / h**2
+    fx = A - (B + 1) * x + x * x * y + d * lx
+    # the Dirichlet values y = B / A at both ends enter the first and last rows
+    fy = B * x - x * x * y + d * ly
+    out = [v for i in range(m) for v in (fx[i], fy[i])]
+    out[1] = out[1] + d * (B / A) / h**2
+    out[-1] = out[-1] + d * (B / A) / h**2
+    return out
+
+
+def brusselator_chain_hopf(m: int, A: float = 1.0, d: float = 0.01) -> tuple[float, float]:
+    """(B, omega) of the first Hopf point of :func:`brusselator_chain` (exact for the
+    discretization: the trace of the first mode's 2 x 2 block vanishes)."""
+    h = 1.0 / (m + 1)
+    k1 = 4.0 * math.sin(math.pi * h / 2) ** 2 / h**2
+    B = 1 + A * A + 2 * d * k1
+    det = (A * A + d * k1) * (1 - B + d * k1) + A * A * B
+    return B, math.sqrt(det)
 
 
 REFERENCE: dict[str, Any] = {

@@ -1,4 +1,4 @@
-"""Dense Newton iteration with scaled convergence tests.
+"""Newton iteration (dense or sparse Jacobian) with scaled convergence tests.
 
 A non-finite residual or a singular Jacobian ends the iteration with a message; an exception
 raised by the function itself (a user error) is not caught.
@@ -10,6 +10,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+
+from .linalg import dense_solve, factor, issparse, lstsq_min_norm
 
 __all__ = ["NewtonResult", "newton"]
 
@@ -84,25 +86,29 @@ def newton(
 def _iterate(fun, x, w, tol, ftol, maxiter, max_step) -> NewtonResult:  # noqa: ANN001
     """The Newton loop of :func:`newton` (inside one ``np.errstate``)."""
     g = dg = None
+    isfinite = np.isfinite
     for it in range(1, maxiter + 1):
         g, dg = fun(x)  # an exception of F (a user error) reaches the caller
-        if not (np.all(np.isfinite(g)) and np.all(np.isfinite(dg))):
+        sparse = issparse(dg)
+        if not (isfinite(g).all() and isfinite(dg.data if sparse else dg).all()):
             return NewtonResult(x, False, it, "NaN in F", dg, g)
-        rows = np.abs(dg) @ w
+        rows = (abs(dg) @ w) if sparse else (np.abs(dg) @ w)
         rows[rows == 0] = 1.0
-        rnorm = float(np.max(np.abs(g) / rows)) if g.size else 0.0
+        rnorm = float((np.abs(g) / rows).max()) if g.size else 0.0
         if rnorm < 1e-15:
             return NewtonResult(x, True, it - 1, "converged", dg, g)
         try:
-            if dg.shape[0] == dg.shape[1]:
-                dx = np.linalg.solve(dg, -g)
+            if dg.shape[0] != dg.shape[1]:
+                dx = lstsq_min_norm(dg, -g)
+            elif sparse:
+                dx = factor(dg).solve(-g)
             else:
-                dx = np.linalg.lstsq(dg, -g, rcond=None)[0]
+                dx = dense_solve(dg, -g)[0]
         except np.linalg.LinAlgError:
             return NewtonResult(x, False, it, "singular Jacobian", dg, g)
-        if not np.all(np.isfinite(dx)):
+        if not isfinite(dx).all():
             return NewtonResult(x, False, it, "singular Jacobian", dg, g)
-        snorm = float(np.max(np.abs(dx) / w))
+        snorm = float((np.abs(dx) / w).max())
         if snorm > max_step:
             return NewtonResult(x, False, it, "step too large", dg, g)
         x = x + dx

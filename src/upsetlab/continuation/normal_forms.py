@@ -3,18 +3,23 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
+from scipy.sparse import identity
 
+from .linalg import eig_near, factor, issparse
+from .linalg import left_null_vector as _left_null_vector
 from .problem import ContinuationProblem
 
 __all__ = ["fold_coefficients", "hopf_lyapunov", "left_null_vector", "lyapunov_coefficient"]
 
 
-def left_null_vector(M: np.ndarray) -> np.ndarray:
-    """Unit left singular vector of the smallest singular value of M."""
-    U, _, _ = np.linalg.svd(M)
-    return U[:, -1]
+def left_null_vector(M: Any, q: np.ndarray | None = None) -> np.ndarray:
+    """Unit left singular vector of the smallest singular value of M (dense), or the left
+    null vector by a bordered transposed solve with the right null vector q (sparse M; see
+    :func:`upsetlab.continuation.linalg.left_null_vector`)."""
+    return _left_null_vector(M, q)
 
 
 def fold_coefficients(
@@ -37,14 +42,15 @@ def fold_coefficients(
     Fy = J[:, :n]
     q = np.asarray(q, dtype=float)
     q = q / np.linalg.norm(q)
-    p = left_null_vector(Fy)
+    p = left_null_vector(Fy, q)
     pq = float(p @ q)
     if abs(pq) < 1e-14:
         # Bogdanov-Takens-like degeneracy: <p, q> = 0, normalisation impossible
         return {"a": None, "b": None, "q": q, "p": p, "pq": pq}
     p = p / pq
     a = 0.5 * float(p @ problem.B(z, q, q))
-    b = float(p @ J[:, n])
+    Fmu = J[:, n].toarray().ravel() if issparse(J) else J[:, n]
+    b = float(p @ Fmu)
     return {"a": a, "b": b, "q": q, "p": p, "pq": pq}
 
 
@@ -84,20 +90,35 @@ def lyapunov_coefficient(
         When ``A`` is singular (a zero eigenvalue beside the pair: Bogdanov-Takens or
         fold-Hopf) and ``A^-1`` does not exist.
     """
-    A = np.asarray(A, dtype=float)
-    n = A.shape[0]
-    w, V = np.linalg.eig(A)
-    k = int(np.argmin(np.abs(w - 1j * abs(float(omega)))))
-    om = float(w[k].imag)
-    q = V[:, k]
-    q = q / np.linalg.norm(q)
-    wl, Vl = np.linalg.eig(A.T)
-    kl = int(np.argmin(np.abs(wl + 1j * om)))
-    p = Vl[:, kl]
-    p = p / np.conj(np.vdot(p, q))
-    qb = np.conj(q)
-    h11 = np.linalg.solve(A.astype(complex), B(q, qb))
-    h20 = np.linalg.solve(2j * om * np.eye(n) - A, B(q, q))
+    if issparse(A):
+        # sparse: the eigenpairs near +-i omega by shift-invert, the solves by SuperLU
+        A = A.tocsc()
+        n = A.shape[0]
+        lam, q = eig_near(A, 1j * abs(float(omega)))
+        om = float(lam.imag)
+        q = q / np.linalg.norm(q)
+        _, p = eig_near(A.T, -1j * om)
+        p = p / np.conj(np.vdot(p, q))
+        qb = np.conj(q)
+        h11 = factor(A.astype(complex)).solve(B(q, qb).astype(complex))
+        h20 = factor((2j * om * identity(n, format="csc") - A).tocsc()).solve(
+            np.asarray(B(q, q), dtype=complex)
+        )
+    else:
+        A = np.asarray(A, dtype=float)
+        n = A.shape[0]
+        w, V = np.linalg.eig(A)
+        k = int(np.argmin(np.abs(w - 1j * abs(float(omega)))))
+        om = float(w[k].imag)
+        q = V[:, k]
+        q = q / np.linalg.norm(q)
+        wl, Vl = np.linalg.eig(A.T)
+        kl = int(np.argmin(np.abs(wl + 1j * om)))
+        p = Vl[:, kl]
+        p = p / np.conj(np.vdot(p, q))
+        qb = np.conj(q)
+        h11 = np.linalg.solve(A.astype(complex), B(q, qb))
+        h20 = np.linalg.solve(2j * om * np.eye(n) - A, B(q, q))
     val = np.vdot(p, C(q, q, qb)) - 2 * np.vdot(p, B(q, h11)) + np.vdot(p, B(qb, h20))
     return float(np.real(val) / (2 * om))
 

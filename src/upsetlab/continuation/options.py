@@ -71,6 +71,17 @@ class ContinuationOptions:
     locate_tol : float
         Tolerance of the secant location of events, cusps and Bogdanov-Takens points
         (relative, in arclength).  Default 1e-12.
+    linear_solver : {"auto", "dense", "sparse"}
+        Linear algebra of the run. ``"dense"``: NumPy/LAPACK solves, determinants and all
+        eigenvalues. ``"sparse"``: the Jacobian stays a scipy.sparse matrix (CasADi's
+        pattern), SuperLU factorizations for the corrector and the bordered systems (the
+        determinant sign of the branch-point test from the LU factors), and stability from
+        the ``n_eigs`` eigenvalues nearest the origin (ARPACK shift-invert). ``"auto"``
+        (default): sparse when there are at least 150 unknowns and at most 5 % of the
+        Jacobian is structurally nonzero.
+    n_eigs : int
+        Eigenvalues computed per point on the sparse path (the stability counts are exact
+        for the eigenvalues nearer the origin than the farthest one computed).  Default 6.
     """
 
     ds: float = 0.02
@@ -94,6 +105,8 @@ class ContinuationOptions:
     theta: float = 1.0
     compute_stability: bool = True
     locate_tol: float = 1e-12
+    linear_solver: str = "auto"
+    n_eigs: int = 6
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -132,6 +145,10 @@ class ContinuationOptions:
         for name, high in (("max_steps", 1_000_000), ("max_newton_iter", 1000),
                            ("max_newton_iter_locate", 1000)):  # fmt: skip
             setattr(self, name, check_count(getattr(self, name), f"options.{name}", high=high))
+        if self.linear_solver not in ("auto", "dense", "sparse"):
+            raise InputError(f"options.linear_solver={self.linear_solver!r}: expected 'auto', "
+                             "'dense' or 'sparse'")  # fmt: skip
+        self.n_eigs = check_count(self.n_eigs, "options.n_eigs", high=1000)
         for name in ("detect_folds", "detect_hopf", "detect_bp", "compute_stability"):
             if not isinstance(getattr(self, name), bool | np.bool_):
                 raise InputError(f"options.{name}={getattr(self, name)!r}: expected True or False")

@@ -160,6 +160,7 @@ class ContinuationProblem:
         self.njev = 0
         self.nd2ev = 0
         self.nd3ev = 0
+        self.sparse = False
         self._keep: list[Any] = []
         self._user_fun = fun
         self._stability = stability
@@ -250,9 +251,15 @@ class ContinuationProblem:
         d2 = ca.jtimes(ca.mtimes(J, u), z, v)
         d3 = ca.jtimes(d2, z, w)
         self._f_F = FastFunction(ca.Function("F", [z], [F]))
-        self._f_FJ = FastFunction(ca.Function("FJ", [z], [F, J]))
+        self._fun_FJ = ca.Function("FJ", [z], [F, J])
+        self._f_FJ = FastFunction(self._fun_FJ, sparse=self.sparse)
         self._f_D2 = FastFunction(ca.Function("D2", [z, u, v], [d2]))
         self._f_D3 = FastFunction(ca.Function("D3", [z, u, v, w], [d3]))
+        # D2(z)[u, u] and D3(z)[u, u, u] in one call (the cubic of the kwatny-chang method)
+        d2uu = ca.jtimes(ca.mtimes(J, u), z, u)
+        self._f_D23 = FastFunction(
+            ca.Function("D23", [z, u], [d2uu, ca.jtimes(d2uu, z, u)])
+        )
         # stability matrix
         self.stability_kind = "jacobian"
         if stability is None:
@@ -319,8 +326,26 @@ class ContinuationProblem:
                 "VectorField"
             )
         self._A = A
-        self._f_A = FastFunction(ca.Function("A", [z], [A]))
+        self._fun_A = ca.Function("A", [z], [A])
+        self._f_A = FastFunction(self._fun_A, sparse=self.sparse)
         self._systems: dict[str, Any] = {}
+
+    # ------------------------------------------------------------------ linear algebra
+    @property
+    def jac_nnz(self) -> int:
+        """Structural nonzeros of the Jacobian [F_y F_p] (CasADi's sparsity)."""
+        return int(self._J.nnz())
+
+    def set_sparse(self, sparse: bool) -> None:
+        """Switch the matrices returned by :meth:`FJ`, :meth:`A` and :meth:`sys_eval` between
+        dense arrays and scipy.sparse CSC matrices (CasADi's pattern, never densified)."""
+        sparse = bool(sparse)
+        if sparse == self.sparse:
+            return
+        self.sparse = sparse
+        self._f_FJ = FastFunction(self._fun_FJ, sparse=sparse)
+        self._f_A = FastFunction(self._fun_A, sparse=sparse)
+        self._systems = {}
 
     # ------------------------------------------------------------------ numeric calls
     def check_trace(self, y: np.ndarray, pars: np.ndarray, *, at_start: bool = True) -> None:
@@ -342,28 +367,7 @@ class ContinuationProblem:
             rng = np.random.default_rng(12345)
             pts.append(z0 + 1e-3 * np.maximum(1.0, np.abs(z0)) * rng.uniform(-1, 1, z0.size))
         for z in pts:
-            mu, args = self._call_args(z[self.n :].tolist())
-            try:
-                direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
-            except Exception as exc:
-                raise InputError(
-                    f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: "
-                    f"{exc}"
-                ) from exc
-            direct = direct.ravel()
-            traced = self._f_F(z)[0].ravel()
-            if direct.shape != traced.shape:
-                raise InputError(
-                    f"fun returned {direct.size} values for n={self.n} unknowns: expected a "
-                    "square system"
-                )
-            diff = np.abs(direct - traced)
-            if (diff <= 1e-8 * (1.0 + np.abs(direct))).all():
-                continue
-            fd, ft = np.isfinite(direct), np.isfinite(traced)
-            if np.array_equal(fd, ft) and np.all(
-                np.abs(direct[fd] - traced[fd]) <= 1e-8 * (1.0 + np.abs(direct[fd]))
-            ):
+            if not self._differs(z):
                 continue
             if not at_start:
                 raise InputError(
@@ -382,6 +386,42 @@ class ContinuationProblem:
             )
             self._build(self._user_fun, self._stability, force_fd="trace differs from fun")
             return
+
+    def _differs(self, z: np.ndarray) -> bool:
+        """Whether the traced F and ``fun`` on numbers differ at z (InputError if fun raises
+        or returns the wrong number of values)."""
+        mu, args = self._call_args(z[self.n :].tolist())
+        try:
+            direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
+        except Exception as exc:
+            raise InputError(
+                f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: "
+                f"{exc}"
+            ) from exc
+        direct = direct.ravel()
+        traced = self._f_F(z)[0].ravel()
+        if direct.shape != traced.shape:
+            raise InputError(
+                f"fun returned {direct.size} values for n={self.n} unknowns: expected a "
+                "square system"
+            )
+        if (np.abs(direct - traced) <= 1e-8 * (1.0 + np.abs(direct))).all():
+            return False
+        fd, ft = np.isfinite(direct), np.isfinite(traced)
+        return not (
+            np.array_equal(fd, ft)
+            and np.all(np.abs(direct[fd] - traced[fd]) <= 1e-8 * (1.0 + np.abs(direct[fd])))
+        )
+
+    def trace_differs(self, y: np.ndarray, pars: np.ndarray) -> bool:
+        """Whether the trace disagrees with ``fun`` at (y, pars) or at the nearby point that
+        :meth:`check_trace` uses at the start (no rebuild, no warning)."""
+        if not self.traced or not self._numeric_fun:
+            return False
+        z0 = np.concatenate([np.asarray(y, dtype=float), np.asarray(pars, dtype=float)])
+        rng = np.random.default_rng(12345)
+        z1 = z0 + 1e-3 * np.maximum(1.0, np.abs(z0)) * rng.uniform(-1, 1, z0.size)
+        return self._differs(z0) or self._differs(z1)
 
     def _raise_user_error(self) -> None:
         """Re-raise an exception of the user's function (finite-difference path)."""
@@ -419,6 +459,13 @@ class ContinuationProblem:
         self.nd2ev += 1
         return self._f_D2(z, u, v)[0].ravel()
 
+    def D2D3(self, z: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(D^2F(z)[u, u], D^3F(z)[u, u, u]) in one evaluation."""
+        self.nd2ev += 1
+        self.nd3ev += 1
+        d2, d3 = self._f_D23(z, u)
+        return d2.ravel(), d3.ravel()
+
     def D3(self, z: np.ndarray, u: np.ndarray, v: np.ndarray, w: np.ndarray) -> np.ndarray:
         """Third directional derivative D^3F(z)[u, v, w]."""
         self.nd3ev += 1
@@ -427,6 +474,8 @@ class ContinuationProblem:
     def A(self, z: np.ndarray, J: np.ndarray | None = None) -> np.ndarray:
         """Stability matrix at z (dF/dy, a leading block of it, or the user's A)."""
         if J is not None and self.stability_kind in ("jacobian", "block"):
+            if self.stability_kind == "jacobian":
+                return J[:, : self.ns]
             return J[: self.ns, : self.ns]
         return self._f_A(z)[0]
 
@@ -531,7 +580,7 @@ class ContinuationProblem:
             v = S.sym("v", n)
             c = S.sym("c", n)
             Z = ca.vertcat(y, p, v)
-            G = ca.vertcat(F, ca.mtimes(Fy, v), ca.dot(c, v) - 1)
+            G = [F, ca.mtimes(Fy, v), ca.dot(c, v) - 1]
             ins = [Z, c]
         elif name == "nrs":
             v = S.sym("v", n)
@@ -540,7 +589,7 @@ class ContinuationProblem:
             wc = S.sym("wc", n)
             Z = ca.vertcat(y, p, v)
             Fs_v = dr * ca.mtimes(Fy, wc * v)
-            G = ca.vertcat(F, Fs_v - lam * v, ca.dot(v, v) - 1)
+            G = [F, Fs_v - lam * v, ca.dot(v, v) - 1]
             ins = [Z, lam, dr, wc]
         elif name == "hopf":
             qr = S.sym("qr", ns)
@@ -548,13 +597,13 @@ class ContinuationProblem:
             om = S.sym("om")
             c = S.sym("c", ns)
             Z = ca.vertcat(y, p, qr, qi, om)
-            G = ca.vertcat(
+            G = [
                 F,
                 ca.mtimes(A, qr) + om * qi,
                 ca.mtimes(A, qi) - om * qr,
                 ca.dot(c, qr) - 1,
                 ca.dot(c, qi),
-            )
+            ]
             ins = [Z, c]
         elif name == "hopf2":
             v = S.sym("v", ns)
@@ -563,18 +612,21 @@ class ContinuationProblem:
             c2 = S.sym("c2", ns)
             Z = ca.vertcat(y, p, v, ka)
             Av = ca.mtimes(A, v)
-            G = ca.vertcat(F, ca.mtimes(A, Av) + ka * v, ca.dot(c1, v) - 1, ca.dot(c2, v))
+            G = [F, ca.mtimes(A, Av) + ka * v, ca.dot(c1, v) - 1, ca.dot(c2, v)]
             ins = [Z, c1, c2]
         elif name == "bp":
             phi = S.sym("phi", n)
             beta = S.sym("beta")
             c = S.sym("c", n)
             Z = ca.vertcat(y, p, phi, beta)
-            G = ca.vertcat(F + beta * phi, ca.mtimes(J.T, phi), ca.dot(c, phi) - 1)
+            G = [F + beta * phi, ca.mtimes(J.T, phi), ca.dot(c, phi) - 1]
             ins = [Z, c]
         else:
             raise InputError(f"system={name!r}: unknown extended system")
-        fn = FastFunction(ca.Function(name, ins, [G, ca.jacobian(G, Z)]))
+        # the Jacobian block by block: one jacobian of the whole system, whose normalisation
+        # rows are dense, costs CasADi time quadratic in n (35 s for n = 3198)
+        dG = ca.vertcat(*[ca.jacobian(g, Z) for g in G])
+        fn = FastFunction(ca.Function(name, ins, [ca.vertcat(*G), dG]), sparse=self.sparse)
         self._systems[name] = fn
         return fn
 

@@ -14,8 +14,10 @@ from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+from scipy.sparse import diags
 
 from .branch import SpecialPoint
+from .linalg import abs_row_sums, border, issparse, null_space_sparse
 from .newton import newton
 from .normal_forms import fold_coefficients, hopf_lyapunov
 from .problem import ContinuationProblem
@@ -99,9 +101,11 @@ def scaled_fy(J: np.ndarray, wz: np.ndarray, n: int) -> tuple[np.ndarray, np.nda
     wc = np.asarray(wz[:n], dtype=float)
     # rows by the whole Jacobian [F_y F_mu] (F_mu is not zero at a fold, so the scaling does
     # not cancel the singularity of F_y, as a row scaling by F_y alone would for n = 1)
-    r = np.abs(J) @ np.asarray(wz[: J.shape[1]], dtype=float)
+    r = abs_row_sums(J, np.asarray(wz[: J.shape[1]], dtype=float))
     r[r == 0] = 1.0
     dr = 1.0 / r
+    if issparse(Fy):
+        return (diags(dr) @ Fy @ diags(wc)).tocsc(), dr, wc
     return dr[:, None] * Fy * wc[None, :], dr, wc
 
 
@@ -218,11 +222,17 @@ def bp_tangents(
     Empty list when the branching equation has no real root (isolated point).
     """
     _, J = problem.FJ(z)
-    Js = J * wz[None, :]
-    U, _, Vt = np.linalg.svd(Js)
-    phi = U[:, -1]
-    e1 = Vt[-1] * wz
-    e2 = Vt[-2] * wz
+    if issparse(J):
+        Js = J @ diags(wz)
+        phi = null_space_sparse(Js.T, 1)[:, 0]
+        E = null_space_sparse(Js, 2)
+        e1, e2 = E[:, 0] * wz, E[:, 1] * wz
+    else:
+        Js = J * wz[None, :]
+        U, _, Vt = np.linalg.svd(Js)
+        phi = U[:, -1]
+        e1 = Vt[-1] * wz
+        e2 = Vt[-2] * wz
     c11 = float(phi @ problem.D2(z, e1, e1))
     c12 = float(phi @ problem.D2(z, e1, e2))
     c22 = float(phi @ problem.D2(z, e2, e2))
@@ -251,8 +261,11 @@ def locate_bp(
     """Newton on the branch-point system from z0; also the tangent of the other branch."""
     n = problem.n
     _, J = problem.FJ(z0)
-    U, _, _ = np.linalg.svd(J * wz[None, :])
-    phi0 = U[:, -1]
+    if issparse(J):
+        phi0 = null_space_sparse((J @ diags(wz)).T, 1)[:, 0]
+    else:
+        U, _, _ = np.linalg.svd(J * wz[None, :])
+        phi0 = U[:, -1]
     c = phi0.copy()
     Z0 = np.concatenate([z0, phi0, [0.0]])
     scale = np.concatenate([wz, np.ones(n), [1.0]])
@@ -316,7 +329,7 @@ def locate_on_curve(
 
         def aug(Z: np.ndarray, s: float = s) -> tuple[np.ndarray, np.ndarray]:
             g, dg = G(Z)
-            return np.concatenate([g, [tw @ (Z - Za) - s]]), np.vstack([dg, tw[None, :]])
+            return np.concatenate([g, [tw @ (Z - Za) - s]]), border(dg, tw)
 
         res = newton(aug, Zp, scale=wz, tol=opts.tol, ftol=opts.ftol, maxiter=12)
         if not res.converged:

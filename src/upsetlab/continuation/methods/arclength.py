@@ -10,11 +10,14 @@ more than ~37 degrees; the run stops when the corrector fails at ``ds_min``.
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..branch import Branch, BranchStatus
 from ..context import RunContext
 from ..core import tangent
+from ..linalg import border
 from ..newton import newton
 from ..options import ContinuationOptions
 from ._common import finish_at_range_end, in_range
@@ -43,6 +46,7 @@ def arclength_core(
     t = t0.copy()
     ds = float(opts.ds)
     cos_min = 0.8
+    last: list[Any] = [None]  # Jacobian of G at the last corrector iterate
     for _step in range(int(opts.max_steps)):
         last_msg = ""
         while True:
@@ -51,7 +55,8 @@ def arclength_core(
 
             def aug(X: np.ndarray, Zp: np.ndarray = Zp, tw: np.ndarray = tw):
                 g, dg = G(X)  # type: ignore[operator]
-                return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
+                last[0] = dg
+                return np.concatenate([g, [tw @ (X - Zp)]]), border(dg, tw)
 
             res = newton(
                 aug,
@@ -64,7 +69,7 @@ def arclength_core(
             )
             ok = res.converged and np.all(np.isfinite(res.x))
             if ok:
-                dG = res.jac[:-1]
+                dG = last[0]
                 try:
                     t_new, det = tangent(dG, t, wz)
                 except np.linalg.LinAlgError:

@@ -52,6 +52,7 @@ import numpy as np
 from ..branch import Branch, BranchStatus, SpecialPoint
 from ..context import RunContext
 from ..core import tangent
+from ..linalg import border, dense_solve, factor, issparse
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -68,14 +69,30 @@ def cubic_approximation(
     J: np.ndarray,
     t_prev: np.ndarray,
     wz: np.ndarray,
+    *,
+    is_tangent: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """Tangent t and the second and third order terms z2, z3 of the curve at z (step 1)."""
-    t, det = tangent(J, t_prev, wz)
-    M = np.vstack([J, (t / wz**2)[None, :]])
-    r2 = np.concatenate([-problem.D2(z, t, t), [0.0]])
-    z2 = np.linalg.solve(M, r2)
-    r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - problem.D3(z, t, t, t), [0.0]])
-    z3 = np.linalg.solve(M, r3)
+    """Tangent t and the second and third order terms z2, z3 of the curve at z (step 1).
+
+    ``is_tangent``: t_prev is already the unit tangent at z from this J (the point was just
+    added), so it is not solved for again (the returned sign is then NaN: unused).
+    """
+    if is_tangent:
+        t, det = t_prev, float("nan")
+    else:
+        t, det = tangent(J, t_prev, wz)
+    M = border(J, t / wz**2)
+    d2, d3 = problem.D2D3(z, t)
+    r2 = np.concatenate([-d2, [0.0]])
+    if issparse(M):
+        F = factor(M)
+        z2 = F.solve(r2)
+        r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
+        z3 = F.solve(r3)
+    else:
+        z2 = dense_solve(M, r2)[0]
+        r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
+        z3 = dense_solve(M, r3)[0]
     return t, z2, z3, det
 
 
@@ -148,7 +165,7 @@ def _arclength_step(
 
         def aug(X: np.ndarray, Zp: np.ndarray = Zp) -> tuple[np.ndarray, np.ndarray]:
             g, dg = problem.FJ(X)
-            return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
+            return np.concatenate([g, [tw @ (X - Zp)]]), border(dg, tw)
 
         res = newton(
             aug,
@@ -246,7 +263,7 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
             return tracker.result(f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END)
         try:
-            t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+            t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz, is_tangent=True)
         except np.linalg.LinAlgError:
             return tracker.result(
                 f"singular bordered Jacobian at mu={z[n]:.10g} (step 1)",
@@ -300,7 +317,7 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
             z = zn
             npts += 1
             try:
-                t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+                t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz, is_tangent=True)
             except np.linalg.LinAlgError:
                 return tracker.result(
                     f"singular bordered Jacobian at mu={z[n]:.10g} (step 3)",

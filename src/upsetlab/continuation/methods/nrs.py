@@ -19,6 +19,7 @@ import numpy as np
 from ..branch import Branch, BranchStatus, SpecialPoint
 from ..context import RunContext
 from ..core import Tracker, tangent
+from ..linalg import eigs_near_zero, issparse
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -30,7 +31,10 @@ __all__ = ["run_nrs", "least_real_eigen", "nrs_march"]
 
 def least_real_eigen(Fy: np.ndarray) -> tuple[float, np.ndarray] | None:
     """Real eigenvalue of least magnitude of Fy and its unit eigenvector (None if none)."""
-    w, V = np.linalg.eig(Fy)
+    if issparse(Fy):
+        w, V = eigs_near_zero(Fy, min(6, Fy.shape[0]))
+    else:
+        w, V = np.linalg.eig(Fy)
     real = np.where(np.abs(w.imag) <= 1e-9 * np.maximum(1.0, np.abs(w)))[0]
     if real.size == 0:
         return None
