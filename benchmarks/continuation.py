@@ -581,8 +581,9 @@ def baseline_bratu(N: int, lam0: float, lam_range: tuple[float, float], opts: di
         while True:
             zp = z + ds * t
             tw = t / w**2
-            x, ok = zp.copy(), False
-            for it in range(1, 9):
+            x, ok, nit = zp.copy(), False, 0
+            for _ in range(8):
+                nit += 1
                 g = np.concatenate([F(x), [tw @ (x - zp)]])
                 dx = splu(bordered(x, tw)).solve(-g)
                 x += dx
@@ -602,22 +603,8 @@ def baseline_bratu(N: int, lam0: float, lam_range: tuple[float, float], opts: di
         pts.append(z.copy())
         if not lam_range[0] <= z[m] <= lam_range[1]:
             break
-        ds = min(2 * ds, ds_max) if it <= 2 else (min(1.4 * ds, ds_max) if it == 3 else ds)
+        ds = min(2 * ds, ds_max) if nit <= 2 else (min(1.4 * ds, ds_max) if nit == 3 else ds)
     return {"points": len(pts), "folds": folds, "stop": "left the range"}
-
-
-def bratu_fd_fold(N: int) -> float:
-    """Fold of the FD Bratu problem with N grid points (tight Newton on the fold system)."""
-    b = continuation(
-        ex.bratu_fd,
-        np.zeros(N - 2),
-        BRATU_RANGE[0],
-        BRATU_RANGE,
-        args=(N,),
-        options=dict(bratu_options(N), compute_stability=False, detect_hopf=False,
-                     detect_bp=False, stop_at=("fold",)),  # fmt: skip
-    )
-    return b.points("fold")[0].mu
 
 
 def sparse_table(reps: int = 3) -> None:

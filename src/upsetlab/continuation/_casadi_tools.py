@@ -128,11 +128,13 @@ class FastFunction:
     def __call__(self, *args: Any) -> list[np.ndarray]:
         """Evaluate and return copies of all outputs (columns as (n, 1), matrices 2-D)."""
         for dst, src in zip(self._in, args, strict=True):
-            dst[:] = np.ravel(src)
+            dst[:] = src.ravel() if getattr(src, "ndim", 1) > 1 else src
         self._ev()
         res = []
         for o, sh, sc, cs in zip(self._out, self._shapes, self._scatter, self._csc, strict=True):
-            if cs is not None:
+            if sc is None and cs is None:
+                res.append(o.reshape(sh, order="F").copy() if sh[1] > 1 else o.reshape(sh).copy())
+            elif cs is not None:
                 m = _csc_matrix((o.copy(), cs[0], cs[1]), shape=sh)
                 m.indices, m.indptr = cs  # shared pattern arrays (bordering caches on them)
                 m.has_sorted_indices = True

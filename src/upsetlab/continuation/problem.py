@@ -257,9 +257,7 @@ class ContinuationProblem:
         self._f_D3 = FastFunction(ca.Function("D3", [z, u, v, w], [d3]))
         # D2(z)[u, u] and D3(z)[u, u, u] in one call (the cubic of the kwatny-chang method)
         d2uu = ca.jtimes(ca.mtimes(J, u), z, u)
-        self._f_D23 = FastFunction(
-            ca.Function("D23", [z, u], [d2uu, ca.jtimes(d2uu, z, u)])
-        )
+        self._f_D23 = FastFunction(ca.Function("D23", [z, u], [d2uu, ca.jtimes(d2uu, z, u)]))
         # stability matrix
         self.stability_kind = "jacobian"
         if stability is None:
@@ -395,8 +393,7 @@ class ContinuationProblem:
             direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
         except Exception as exc:
             raise InputError(
-                f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: "
-                f"{exc}"
+                f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: {exc}"
             ) from exc
         direct = direct.ravel()
         traced = self._f_F(z)[0].ravel()

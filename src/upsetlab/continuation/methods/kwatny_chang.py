@@ -52,7 +52,7 @@ import numpy as np
 from ..branch import Branch, BranchStatus, SpecialPoint
 from ..context import RunContext
 from ..core import tangent
-from ..linalg import border, dense_solve, factor, issparse
+from ..linalg import border, dense_eigvals, dense_solve, factor, issparse
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -141,7 +141,7 @@ def _roots(c: list[float]) -> np.ndarray:
     comp = np.zeros((len(c) - 1, len(c) - 1))
     comp[0, :] = -np.asarray(c[1:]) / c[0]
     comp[np.arange(1, len(c) - 1), np.arange(len(c) - 2)] = 1.0
-    return np.linalg.eigvals(comp)
+    return dense_eigvals(comp)
 
 
 def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
