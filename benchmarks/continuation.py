@@ -459,8 +459,10 @@ def run_xpplab(py: str, run: tuple, refs: dict) -> dict:
     )
 
 
-def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
+def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> dict[tuple[str, str], dict]:
+    """Run the peers on PEER_RUNS, print their table; returns {(problem, peer): result}."""
     refs = {p[0]: p[-1] for p in PROBLEMS}
+    results: dict[tuple[str, str], dict] = {}
     auto_cmd, auto_env, auto_note = auto_setup()
     xpp_py, xpp_note = xpplab_python()
     print(
@@ -495,6 +497,7 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
             except Exception as e:  # a broken peer is reported, never fatal
                 failures[peer] = f"failed on {problem}: {type(e).__name__}: {e}"[:200]
                 continue
+            results[(problem, peer)] = r
             print(
                 f"{problem:14s} {peer:13s} {r['found']:>4d}/{r['nref']:<4d} {r['worst']:11.1e} "
                 f"{r['pts']:5d} {fmt(r['compute'])} {fmt(r['process'])} {fmt(r['e2e'])} "
@@ -516,6 +519,43 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
             print(f"  {peer}: ran ({note})")
         else:
             print(f"  {peer}: {note}")
+    return results
+
+
+def ab_targets(peer: dict[tuple[str, str], dict], reps: int = 30) -> None:
+    """Issue 11's speed targets on ab p2=17: arclength against AUTO-07p's executable (and its
+    compute time), kwatny-chang against arclength; best of ``reps`` continuation() calls."""
+    from upsetlab.continuation.api import clear_problem_cache
+
+    def best(method: str, cold: bool) -> float:
+        out = np.inf
+        for _ in range(reps):
+            if cold:
+                clear_problem_cache()
+            t = time.perf_counter()
+            continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
+            out = min(out, time.perf_counter() - t)
+        return out * 1e3
+
+    arc, kc = best("arclength", False), best("kwatny-chang", False)
+    arc_cold, kc_cold = best("arclength", True), best("kwatny-chang", True)
+    auto = peer.get(("ab p2=17", "AUTO-07p"))
+    xpp = peer.get(("ab p2=17", "xpplab"))
+    print(f"ab p2=17 targets (ms, best of {reps}; warm: the problem of ex.ab cached from a")
+    print("previous call; cold: cache cleared, so tracing and compiling F are included):")
+    print(f"  arclength     {arc:6.2f} warm  {arc_cold:6.2f} cold")
+    print(f"  kwatny-chang  {kc:6.2f} warm  {kc_cold:6.2f} cold   kwatny-chang / arclength = "
+          f"{kc / arc:.2f} warm, {kc_cold / arc_cold:.2f} cold (target <= 2)")  # fmt: skip
+    if auto is not None:
+        print(f"  AUTO-07p executable {auto['process']:6.2f}, compute {auto['compute']:6.2f}:  "
+              f"arclength / AUTO exe = {arc / auto['process']:.2f} warm, "
+              f"{arc_cold / auto['process']:.2f} cold (target <= 1); arclength / AUTO compute"
+              f" = {arc / auto['compute']:.2f}")  # fmt: skip
+    else:
+        print("  AUTO-07p: not run (see the peers' notes); no ratio")
+    if xpp is not None:
+        print(f"  xpplab compute {xpp['compute']:6.2f}: arclength / xpplab = "
+              f"{arc / xpp['compute']:.2f} warm")  # fmt: skip
 
 
 # --------------------------------------------------------------------------------------------
@@ -699,7 +739,11 @@ def main() -> None:
         f"{dt * 1e3:8.1f}  hopf after switch"
     )
     print()
-    peers(ours)
+    peer = peers(ours)
+    print()
+    ab_targets(peer)
+    print()
+    sparse_table()
 
 
 if __name__ == "__main__":

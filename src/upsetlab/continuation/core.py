@@ -205,6 +205,9 @@ def hopf_test_sign(w: np.ndarray, tiny: float = 1e-10) -> int:
     return -1 if neg % 2 else 1
 
 
+_NO_EVENTS = np.zeros(0)
+
+
 class Tracker:
     """Collects the points of a one-parameter branch and locates special points on the way."""
 
@@ -242,6 +245,7 @@ class Tracker:
         self._v0: np.ndarray | None = None
         self._tol = STABILITY_TOL
         self.eig_incomplete = False
+        self._z0s: tuple[np.ndarray, np.ndarray] | None = None
 
     # ------------------------------------------------------------------
     def _eigs(self, z: np.ndarray, J: Any) -> np.ndarray:
@@ -292,7 +296,7 @@ class Tracker:
     ) -> None:
         """Append a point and locate the special points between it and the previous one."""
         if self.Z:  # the start was checked (and possibly rebuilt) by continuation()
-            self.problem.check_trace(z[: self.problem.n], z[self.problem.n :], at_start=False)
+            self.problem.check_point(z)
         w = self._eigs(z, J)
         nunst, ncplx = count_unstable(w, self._tol) if w.size else (0, 0)
         self.Z.append(z.copy())
@@ -301,7 +305,7 @@ class Tracker:
         self.nunst.append(nunst)
         self.ncplx.append(ncplx)
         self.det.append(det)
-        self.ev.append(self._event_values(z))
+        self.ev.append(self._event_values(z) if self.events else _NO_EVENTS)
         self.ds.append(ds)
         self.nit.append(nit)
         if len(self.Z) >= 2:
@@ -313,7 +317,9 @@ class Tracker:
                 self.stop_requested = str(reason)
         if len(self.Z) > 10 and self.stop_requested is None:
             # closed branch: the last step passes (almost) through the start point
-            z0, za = self.Z[0] / self.wz, self.Z[-2] / self.wz
+            if self._z0s is None or self._z0s[0] is not self.Z[0]:
+                self._z0s = (self.Z[0], self.Z[0] / self.wz)
+            z0, za = self._z0s[1], self.Z[-2] / self.wz
             zb = z / self.wz
             seg = zb - za
             L2 = float(seg @ seg)
@@ -475,6 +481,8 @@ class Tracker:
                         {"name": name, "value": test(Zs, None)},
                     )
                 )
+        if not found:
+            return
         # order by position along the step
         tw = ta / self.wz**2
         found.sort(key=lambda s: float(tw @ (np.concatenate([s.y, [s.mu]]) - za)))

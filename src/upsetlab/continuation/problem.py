@@ -385,17 +385,33 @@ class ContinuationProblem:
             self._build(self._user_fun, self._stability, force_fd="trace differs from fun")
             return
 
+    def check_point(self, z: np.ndarray) -> None:
+        """:meth:`check_trace` at a point z = (y, pars) along the branch (InputError when the
+        trace and ``fun`` on numbers part)."""
+        if self.traced and self._numeric_fun and self._differs(z):
+            self.check_trace(z[: self.n], z[self.n :], at_start=False)
+
     def _differs(self, z: np.ndarray) -> bool:
         """Whether the traced F and ``fun`` on numbers differ at z (InputError if fun raises
         or returns the wrong number of values)."""
-        mu, args = self._call_args(z[self.n :].tolist())
+        n = self.n
+        if self.m == 1:
+            mu, args = float(z[n]), self.args
+        else:
+            mu, args = self._call_args(z[n:].tolist())
         try:
-            direct = np.asarray(self._user_fun(z[: self.n].copy(), mu, *args), dtype=float)
+            out = self._user_fun(z[:n].copy(), mu, *args)
+            if type(out) is list and len(out) == n:
+                try:  # a list of numbers (fast path)
+                    direct = np.fromiter(out, float, n)
+                except (TypeError, ValueError):
+                    direct = np.asarray(out, dtype=float).ravel()
+            else:
+                direct = np.asarray(out, dtype=float).ravel()
         except Exception as exc:
             raise InputError(
-                f"fun raised {type(exc).__name__} at y={z[: self.n]!r}, mu={z[self.n :]!r}: {exc}"
+                f"fun raised {type(exc).__name__} at y={z[:n]!r}, mu={z[n:]!r}: {exc}"
             ) from exc
-        direct = direct.ravel()
         traced = self._f_F(z)[0].ravel()
         if direct.shape != traced.shape:
             raise InputError(

@@ -47,6 +47,8 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..branch import Branch, BranchStatus, SpecialPoint
@@ -197,9 +199,11 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
     npts = 0
 
     def add(
-        zn: np.ndarray, t_ref: np.ndarray, ds: float, nit: int
+        zn: np.ndarray, t_ref: np.ndarray, ds: float, nit: int, Jn: Any = None
     ) -> tuple[np.ndarray, np.ndarray]:
-        _, Jn = problem.FJ(zn)
+        # Jn: the Jacobian of the corrector's last iterate (within tol of zn), when known
+        if Jn is None:
+            _, Jn = problem.FJ(zn)
         tn, det = tangent(Jn, t_ref, wz)
         tracker.add(zn, Jn, tn, det, ds, nit)
         return Jn, tn
@@ -289,7 +293,7 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
                 if res.converged:
                     dev = float(np.max(np.abs((res.x - guess) / wz)))
                     if dev <= 0.2 * s + 10 * opts.tol:
-                        J, t_prev = add(res.x, t, s, res.nit)
+                        J, t_prev = add(res.x, t, s, res.nit, res.jac)
                         z = res.x
                         npts += 1
                         accepted = True

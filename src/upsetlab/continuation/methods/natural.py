@@ -45,7 +45,9 @@ def natural_step(
         err = float(np.linalg.norm((zn - zpred) / wz))
         if err > 0.5 * pred_len + 1e-8:
             return None, None, None, 0.0, res.nit, "corrected point far from the tangent"
-    f, J = problem.FJ(zn)
+    J = res.jac  # at the corrector's last iterate (within tol of zn)
+    if J is None:
+        _, J = problem.FJ(zn)
     try:
         tn, det = tangent(J, t, wz)
     except np.linalg.LinAlgError:
