@@ -22,7 +22,7 @@ PACKAGES = ("upsetlab", "upsetlab.model", "upsetlab.analysis", "upsetlab.sim",
 
 # continuation/ belongs to another work package this round; its gaps are tracked here so the
 # test flips to a failure (strict xfail) once they are fixed
-KNOWN_GAPS = {"upsetlab.continuation.twopar.continuation2"}
+KNOWN_GAPS: set[str] = set()
 
 SECTIONS = ("Returns", "Raises", "Yields", "Attributes", "Notes", "Examples", "See Also",
             "Warns", "Warnings", "Other Parameters", "References")  # fmt: skip

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from upsetlab.continuation import METHODS, RunContext, continuation
+from upsetlab.continuation import METHODS, RunContext, continuation, switch_branch
 from upsetlab.continuation import examples as ex
 from upsetlab.continuation.linalg import border, dense_solve, factor
 from upsetlab.errors import InputError
@@ -188,3 +188,26 @@ def test_problem_cache_follows_the_function():
         K["k"] = 1.0
     assert b3.problem is not b1.problem
     np.testing.assert_allclose(b3.y[:, 0], 3.0 * b3.mu, atol=1e-12)
+
+
+def test_sparse_path_on_small_problems():
+    """Forced onto the sparse path, the small benchmark problems give their reference points:
+    ab p2=17 (two folds, two Hopf points with l1), Lorenz (branch point at rho = 1, switch,
+    Hopf at rho = 470/19)."""
+    R = ex.REFERENCE
+    o = {"linear_solver": "sparse"}
+    b = continuation(ex.ab, [0, 0], 0.0, (0, 0.25), args=(17.0, 3.0), options=o)
+    assert b.extra["linear_solver"] == "sparse"
+    # located by Newton on the extended systems: the 13-digit references to 1e-11
+    assert sorted(p.mu for p in b.points("fold")) == pytest.approx(
+        sorted(R["ab17"]["fold"]), rel=1e-11
+    )
+    hopf = b.points("hopf")
+    assert [p.mu for p in hopf] == pytest.approx(R["ab17"]["hopf"], rel=1e-11)
+    # l1 references to 9 digits
+    assert [p.data["l1"] for p in hopf] == pytest.approx(R["ab17"]["hopf_l1"], rel=1e-7)
+    b = continuation(ex.lorenz, [0, 0, 0], 0.5, (0, 30), options=o)
+    (bp,) = b.points("branch-point")
+    assert bp.mu == pytest.approx(1.0, abs=1e-12)
+    b2 = switch_branch(b, bp, mu_range=(0, 30), options=o)
+    assert [p.mu for p in b2.points("hopf")] == pytest.approx([470 / 19], rel=1e-12)

@@ -5,9 +5,9 @@ from __future__ import annotations
 import math
 from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
+from types import FunctionType
 from typing import Any
 
-import casadi as ca
 import numpy as np
 
 from ..errors import InputError
@@ -102,7 +102,9 @@ def _problem(
             fun.check_trace(y0, np.concatenate([pars, _extra_pars(fun)]))
         return fun
     key = None
-    if callable(fun) and not isinstance(fun, ca.Function):
+    # only module-level functions: a closure or lambda made per call would never be hit
+    # again and would keep its captured objects alive in the cache
+    if isinstance(fun, FunctionType) and fun.__closure__ is None and fun.__name__ != "<lambda>":
         try:
             key = (fun, int(n), tuple(args), stability)
             hash(key)

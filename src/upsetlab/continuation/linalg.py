@@ -331,7 +331,15 @@ def eigs_near_zero(
             F = Factor(A - sigma * sp.identity(n, format="csc"))
         op = spla.LinearOperator((n, n), matvec=F.solve, dtype=float)
         start = np.ones(n) if v0 is None or v0.shape != (n,) else np.asarray(v0, dtype=float)
-        mu, V = spla.eigs(op, k=k, which="LM", v0=start, tol=tol)
+        try:
+            mu, V = spla.eigs(op, k=k, which="LM", v0=start, tol=tol)
+        except spla.ArpackNoConvergence:
+            try:  # a larger Krylov space, from a plain start vector
+                ncv = min(n - 1, max(4 * k + 1, 40))
+                mu, V = spla.eigs(op, k=k, which="LM", v0=np.ones(n), tol=tol, ncv=ncv,
+                                  maxiter=50 * n)  # fmt: skip
+            except spla.ArpackNoConvergence as exc:
+                raise np.linalg.LinAlgError(f"ARPACK did not converge: {exc}") from exc
         w = sigma + 1.0 / mu
     order = np.argsort(-w.real, kind="stable")
     return w[order], V[:, order]
@@ -340,6 +348,10 @@ def eigs_near_zero(
 def eig_near(A: Any, sigma: complex, tol: float = 1e-12) -> tuple[complex, np.ndarray]:
     """The eigenvalue of A nearest ``sigma`` and its eigenvector (shift-invert, sparse A)."""
     n = A.shape[0]
+    if n <= 3:  # ARPACK needs k < n - 1
+        w, V = np.linalg.eig(A.toarray() if sp.issparse(A) else np.asarray(A))
+        k = int(np.argmin(np.abs(w - sigma)))
+        return complex(w[k]), V[:, k]
     A = sp.csc_matrix(A)
     M = (A - sigma * sp.identity(n, format="csc")).astype(complex)
     try:
@@ -348,7 +360,10 @@ def eig_near(A: Any, sigma: complex, tol: float = 1e-12) -> tuple[complex, np.nd
         sigma = sigma + 1e-10 * max(spectral_radius_bound(A), 1e-300)
         F = Factor(sp.csc_matrix((A - sigma * sp.identity(n, format="csc")).astype(complex)))
     op = spla.LinearOperator((n, n), matvec=lambda x: F.solve(x.astype(complex)), dtype=complex)
-    mu, V = spla.eigs(op, k=1, which="LM", v0=np.ones(n, dtype=complex), tol=tol)
+    try:
+        mu, V = spla.eigs(op, k=1, which="LM", v0=np.ones(n, dtype=complex), tol=tol)
+    except spla.ArpackNoConvergence as exc:
+        raise np.linalg.LinAlgError(f"ARPACK did not converge: {exc}") from exc
     return complex(sigma + 1.0 / mu[0]), V[:, 0]
 
 
@@ -368,5 +383,8 @@ def null_space_sparse(M: Any, k: int) -> np.ndarray:
     delta = 1e-14 * max(spla.norm(G, 1), 1e-300)
     F = Factor(G + delta * sp.identity(n, format="csc"))
     op = spla.LinearOperator((n, n), matvec=F.solve, dtype=float)
-    w, V = spla.eigsh(op, k=k, which="LM", v0=np.ones(n))
+    try:
+        w, V = spla.eigsh(op, k=k, which="LM", v0=np.ones(n))
+    except spla.ArpackNoConvergence as exc:
+        raise np.linalg.LinAlgError(f"ARPACK did not converge: {exc}") from exc
     return V[:, np.argsort(-w)]

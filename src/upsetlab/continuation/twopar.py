@@ -63,6 +63,9 @@ def continuation2(
         Initial direction (sign of the mu2 component of the tangent).
     options : optional
         ContinuationOptions (ds, ds_max, tolerances, max_steps...).
+    stability : None, int, callable or VectorField, optional
+        The stability matrix, as for :func:`~upsetlab.continuation.continuation` (a Hopf
+        curve continues the Hopf points of this matrix).
 
     Returns
     -------
