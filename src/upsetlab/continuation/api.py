@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import threading
 from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
 from types import FunctionType
@@ -81,8 +82,9 @@ def _extra_pars(problem: ContinuationProblem) -> list[float]:
     return [] if problem.m == 1 else [float(problem.args[problem.mu2_index])]
 
 
-#: Problems built from plain functions, by (fun, n, args, stability): a second continuation
-#: of the same function reuses the traced and compiled problem (LRU, a few entries).
+#: Problems built from plain functions, by (fun, n, args, stability, thread): a second
+#: continuation of the same function reuses the traced and compiled problem (LRU, a few
+#: entries).
 _PROBLEMS: OrderedDict[Any, ContinuationProblem] = OrderedDict()
 _PROBLEMS_MAX = 8
 
@@ -106,7 +108,8 @@ def _problem(
     # again and would keep its captured objects alive in the cache
     if isinstance(fun, FunctionType) and fun.__closure__ is None and fun.__name__ != "<lambda>":
         try:
-            key = (fun, int(n), tuple(args), stability)
+            # per thread: a problem's compiled functions evaluate into shared buffers
+            key = (fun, int(n), tuple(args), stability, threading.get_ident())
             hash(key)
         except TypeError:  # unhashable args (arrays) or stability: not cached
             key = None
