@@ -522,40 +522,84 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> dict[tuple[str
     return results
 
 
-def ab_targets(peer: dict[tuple[str, str], dict], reps: int = 30) -> None:
+def _auto_ab_exe() -> tuple[object, str] | None:
+    """AUTO-07p's executable for ab p2=17, built once in a temporary directory: returns a
+    function running it once (-> wall seconds, AUTO's 'Total Time') and the directory, or
+    None when AUTO is not installed (or fails)."""
+    cmd, env, _ = auto_setup()
+    if cmd is None:
+        return None
+    run = next(r for r in PEER_RUNS if r[0] == "ab p2=17")
+    _, model, par, icp, uz, dsmax = run[:6]
+    d = tempfile.mkdtemp(prefix="upsetlab_auto_ab_")
+    with open(os.path.join(d, f"{model}.f90"), "w") as fh:
+        fh.write(auto_sources(model, par))
+    cfile = os.path.join(d, f"c.{model}")
+    with open(cfile, "w") as fh:
+        fh.write(auto_constants(model, par, icp, uz, dsmax))
+    with open(os.path.join(d, "run.auto"), "w") as fh:
+        fh.write(f"run(e='{model}', c='{model}')\n")
+    p = subprocess.run(cmd + ["run.auto"], cwd=d, env=env, capture_output=True, text=True,
+                       timeout=300)  # fmt: skip
+    exe = os.path.join(d, f"{model}.exe")
+    if p.returncode != 0 or not os.path.exists(exe):
+        shutil.rmtree(d, ignore_errors=True)
+        return None
+
+    def once() -> tuple[float, float]:
+        with open(cfile) as stdin:
+            t = time.perf_counter()
+            q = subprocess.run([exe], cwd=d, env=env, stdin=stdin, capture_output=True,
+                               text=True, timeout=300)  # fmt: skip
+            dt = time.perf_counter() - t
+        m = re.search(r"Total Time\s+([-+0-9.Ee]+)", q.stdout)
+        return dt, float(m.group(1)) if m else np.nan
+
+    return once, d
+
+
+def ab_targets(reps: int = 30) -> None:
     """Issue 11's speed targets on ab p2=17: arclength against AUTO-07p's executable (and its
-    compute time), kwatny-chang against arclength; best of ``reps`` continuation() calls."""
+    compute time), kwatny-chang against arclength. The runs are interleaved (one of each per
+    round, best of ``reps`` rounds), so a changing machine load affects all alike."""
     from upsetlab.continuation.api import clear_problem_cache
 
-    def best(method: str, cold: bool) -> float:
-        out = np.inf
-        for _ in range(reps):
-            if cold:
-                clear_problem_cache()
-            t = time.perf_counter()
-            continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
-            out = min(out, time.perf_counter() - t)
-        return out * 1e3
+    def ours(method: str, cold: bool) -> float:
+        if cold:
+            clear_problem_cache()
+        t = time.perf_counter()
+        continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
+        return time.perf_counter() - t
 
-    arc, kc = best("arclength", False), best("kwatny-chang", False)
-    arc_cold, kc_cold = best("arclength", True), best("kwatny-chang", True)
-    auto = peer.get(("ab p2=17", "AUTO-07p"))
-    xpp = peer.get(("ab p2=17", "xpplab"))
-    print(f"ab p2=17 targets (ms, best of {reps}; warm: the problem of ex.ab cached from a")
-    print("previous call; cold: cache cleared, so tracing and compiling F are included):")
-    print(f"  arclength     {arc:6.2f} warm  {arc_cold:6.2f} cold")
-    print(f"  kwatny-chang  {kc:6.2f} warm  {kc_cold:6.2f} cold   kwatny-chang / arclength = "
-          f"{kc / arc:.2f} warm, {kc_cold / arc_cold:.2f} cold (target <= 2)")  # fmt: skip
+    auto = _auto_ab_exe()
+    best = {k: np.inf for k in ("arc", "kc", "arc_cold", "kc_cold", "exe", "compute")}
+    try:
+        for _ in range(reps):
+            best["arc"] = min(best["arc"], ours("arclength", False))
+            best["kc"] = min(best["kc"], ours("kwatny-chang", False))
+            if auto is not None:
+                exe, comp = auto[0]()  # type: ignore[operator]
+                best["exe"], best["compute"] = min(best["exe"], exe), min(best["compute"], comp)
+            best["arc_cold"] = min(best["arc_cold"], ours("arclength", True))
+            best["kc_cold"] = min(best["kc_cold"], ours("kwatny-chang", True))
+            ours("arclength", False)  # rebuild the cached problem for the next warm round
+    finally:
+        if auto is not None:
+            shutil.rmtree(auto[1], ignore_errors=True)
+    ms = {k: v * 1e3 for k, v in best.items()}
+    print(f"ab p2=17 targets (ms, best of {reps} interleaved rounds; warm: the problem of ex.ab")
+    print("cached from a previous call; cold: cache cleared, tracing and compiling F included):")
+    print(f"  arclength     {ms['arc']:6.2f} warm  {ms['arc_cold']:6.2f} cold")
+    print(f"  kwatny-chang  {ms['kc']:6.2f} warm  {ms['kc_cold']:6.2f} cold   kwatny-chang / "
+          f"arclength = {ms['kc'] / ms['arc']:.2f} warm, {ms['kc_cold'] / ms['arc_cold']:.2f} "
+          "cold (target <= 2)")  # fmt: skip
     if auto is not None:
-        print(f"  AUTO-07p executable {auto['process']:6.2f}, compute {auto['compute']:6.2f}:  "
-              f"arclength / AUTO exe = {arc / auto['process']:.2f} warm, "
-              f"{arc_cold / auto['process']:.2f} cold (target <= 1); arclength / AUTO compute"
-              f" = {arc / auto['compute']:.2f}")  # fmt: skip
+        print(f"  AUTO-07p executable {ms['exe']:6.2f} (its compute {ms['compute']:6.2f}): "
+              f"arclength / AUTO exe = {ms['arc'] / ms['exe']:.2f} warm, "
+              f"{ms['arc_cold'] / ms['exe']:.2f} cold (target <= 1); arclength / AUTO compute "
+              f"= {ms['arc'] / ms['compute']:.2f}")  # fmt: skip
     else:
-        print("  AUTO-07p: not run (see the peers' notes); no ratio")
-    if xpp is not None:
-        print(f"  xpplab compute {xpp['compute']:6.2f}: arclength / xpplab = "
-              f"{arc / xpp['compute']:.2f} warm")  # fmt: skip
+        print("  AUTO-07p: not installed (or it failed); no ratio")
 
 
 # --------------------------------------------------------------------------------------------
@@ -739,9 +783,9 @@ def main() -> None:
         f"{dt * 1e3:8.1f}  hopf after switch"
     )
     print()
-    peer = peers(ours)
+    peers(ours)
     print()
-    ab_targets(peer)
+    ab_targets()
     print()
     sparse_table()
 
