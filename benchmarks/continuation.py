@@ -459,8 +459,10 @@ def run_xpplab(py: str, run: tuple, refs: dict) -> dict:
     )
 
 
-def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
+def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> dict[tuple[str, str], dict]:
+    """Run the peers on PEER_RUNS, print their table; returns {(problem, peer): result}."""
     refs = {p[0]: p[-1] for p in PROBLEMS}
+    results: dict[tuple[str, str], dict] = {}
     auto_cmd, auto_env, auto_note = auto_setup()
     xpp_py, xpp_note = xpplab_python()
     print(
@@ -495,6 +497,7 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
             except Exception as e:  # a broken peer is reported, never fatal
                 failures[peer] = f"failed on {problem}: {type(e).__name__}: {e}"[:200]
                 continue
+            results[(problem, peer)] = r
             print(
                 f"{problem:14s} {peer:13s} {r['found']:>4d}/{r['nref']:<4d} {r['worst']:11.1e} "
                 f"{r['pts']:5d} {fmt(r['compute'])} {fmt(r['process'])} {fmt(r['e2e'])} "
@@ -516,6 +519,226 @@ def peers(ours: dict[str, tuple[int, int, float, int, float]]) -> None:
             print(f"  {peer}: ran ({note})")
         else:
             print(f"  {peer}: {note}")
+    return results
+
+
+def _auto_ab_exe() -> tuple[object, str] | None:
+    """AUTO-07p's executable for ab p2=17, built once in a temporary directory: returns a
+    function running it once (-> wall seconds, AUTO's 'Total Time') and the directory, or
+    None when AUTO is not installed (or fails)."""
+    cmd, env, _ = auto_setup()
+    if cmd is None:
+        return None
+    run = next(r for r in PEER_RUNS if r[0] == "ab p2=17")
+    _, model, par, icp, uz, dsmax = run[:6]
+    d = tempfile.mkdtemp(prefix="upsetlab_auto_ab_")
+    with open(os.path.join(d, f"{model}.f90"), "w") as fh:
+        fh.write(auto_sources(model, par))
+    cfile = os.path.join(d, f"c.{model}")
+    with open(cfile, "w") as fh:
+        fh.write(auto_constants(model, par, icp, uz, dsmax))
+    with open(os.path.join(d, "run.auto"), "w") as fh:
+        fh.write(f"run(e='{model}', c='{model}')\n")
+    p = subprocess.run(cmd + ["run.auto"], cwd=d, env=env, capture_output=True, text=True,
+                       timeout=300)  # fmt: skip
+    exe = os.path.join(d, f"{model}.exe")
+    if p.returncode != 0 or not os.path.exists(exe):
+        shutil.rmtree(d, ignore_errors=True)
+        return None
+
+    def once() -> tuple[float, float]:
+        with open(cfile) as stdin:
+            t = time.perf_counter()
+            q = subprocess.run([exe], cwd=d, env=env, stdin=stdin, capture_output=True,
+                               text=True, timeout=300)  # fmt: skip
+            dt = time.perf_counter() - t
+        m = re.search(r"Total Time\s+([-+0-9.Ee]+)", q.stdout)
+        return dt, float(m.group(1)) if m else np.nan
+
+    return once, d
+
+
+def ab_targets(reps: int = 30) -> None:
+    """Issue 11's speed targets on ab p2=17: arclength against AUTO-07p's executable (and its
+    compute time), kwatny-chang against arclength. The runs are interleaved (one of each per
+    round, best of ``reps`` rounds), so a changing machine load affects all alike."""
+    from upsetlab.continuation.api import clear_problem_cache
+
+    def ours(method: str, cold: bool) -> float:
+        if cold:
+            clear_problem_cache()
+        t = time.perf_counter()
+        continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
+        return time.perf_counter() - t
+
+    auto = _auto_ab_exe()
+    best = {k: np.inf for k in ("arc", "kc", "arc_cold", "kc_cold", "exe", "compute")}
+    try:
+        for _ in range(reps):
+            best["arc"] = min(best["arc"], ours("arclength", False))
+            best["kc"] = min(best["kc"], ours("kwatny-chang", False))
+            if auto is not None:
+                exe, comp = auto[0]()  # type: ignore[operator]
+                best["exe"], best["compute"] = min(best["exe"], exe), min(best["compute"], comp)
+            best["arc_cold"] = min(best["arc_cold"], ours("arclength", True))
+            best["kc_cold"] = min(best["kc_cold"], ours("kwatny-chang", True))
+            ours("arclength", False)  # rebuild the cached problem for the next warm round
+    finally:
+        if auto is not None:
+            shutil.rmtree(auto[1], ignore_errors=True)
+    ms = {k: v * 1e3 for k, v in best.items()}
+    print(f"ab p2=17 targets (ms, best of {reps} interleaved rounds; warm: the problem of ex.ab")
+    print("cached from a previous call; cold: cache cleared, tracing and compiling F included):")
+    print(f"  arclength     {ms['arc']:6.2f} warm  {ms['arc_cold']:6.2f} cold")
+    print(f"  kwatny-chang  {ms['kc']:6.2f} warm  {ms['kc_cold']:6.2f} cold   kwatny-chang / "
+          f"arclength = {ms['kc'] / ms['arc']:.2f} warm, {ms['kc_cold'] / ms['arc_cold']:.2f} "
+          "cold (target <= 2)")  # fmt: skip
+    if auto is not None:
+        print(f"  AUTO-07p executable {ms['exe']:6.2f} (its compute {ms['compute']:6.2f}): "
+              f"arclength / AUTO exe = {ms['arc'] / ms['exe']:.2f} warm, "
+              f"{ms['arc_cold'] / ms['exe']:.2f} cold (target <= 1); arclength / AUTO compute "
+              f"= {ms['arc'] / ms['compute']:.2f}")  # fmt: skip
+    else:
+        print("  AUTO-07p: not installed (or it failed); no ratio")
+
+
+# --------------------------------------------------------------------------------------------
+# Sparse path: 1-D Bratu by finite differences against a plain scipy-sparse pseudo-arclength
+# --------------------------------------------------------------------------------------------
+
+BRATU_N = (50, 200, 800, 3200)
+BRATU_RANGE = (0.5, 4.0)  # from lam = 0.5 on the lower branch, through the fold, to lam = 0.5
+
+
+def bratu_options(N: int) -> dict:
+    """Options of the Bratu runs: the unknowns scaled by sqrt(N - 2), so the scaled norm is
+    the discrete L2 norm of u and the number of steps does not grow with N."""
+    return {"scale": float(np.sqrt(N - 2)), "ds": 0.05, "ds_max": 0.5, "max_steps": 400}
+
+
+def baseline_bratu(N: int, lam0: float, lam_range: tuple[float, float], opts: dict) -> dict:
+    """Plain pseudo-arclength on the FD Bratu problem with scipy.sparse and SuperLU.
+
+    Hand-written F and sparse Jacobian; Keller's bordered corrector (Newton, one splu per
+    iteration) and tangent (one splu per point) in the same weighted norm and with the same
+    step control as upsetlab's arclength; a fold is reported where the tangent's lam
+    component changes sign (not located); no stability.
+    """
+    import scipy.sparse as sps
+    from scipy.sparse.linalg import splu
+
+    m = N - 2
+    h = 1.0 / (N - 1)
+    lap = sps.diags([np.ones(m - 1), -2 * np.ones(m), np.ones(m - 1)], [-1, 0, 1]) / h**2
+    lap = sps.csc_matrix(lap)
+    w = np.concatenate([np.full(m, opts["scale"]), [max(abs(lam0), 1.0)]])
+
+    def F(z: np.ndarray) -> np.ndarray:
+        u, lam = z[:m], z[m]
+        return lap @ u + lam * np.exp(u)
+
+    def J(z: np.ndarray) -> sps.csc_matrix:
+        u, lam = z[:m], z[m]
+        e = np.exp(u)
+        return sps.hstack([lap + sps.diags(lam * e), e[:, None]], format="csc")
+
+    def bordered(z: np.ndarray, row: np.ndarray) -> sps.csc_matrix:
+        return sps.vstack([J(z), row[None, :]], format="csc")
+
+    def tangent(z: np.ndarray, t_prev: np.ndarray) -> np.ndarray:
+        rhs = np.zeros(m + 1)
+        rhs[-1] = 1.0
+        t = splu(bordered(z, t_prev / w**2)).solve(rhs)
+        return t / np.linalg.norm(t / w)
+
+    # start: Newton in u at lam0 from u = 0
+    z = np.concatenate([np.zeros(m), [lam0]])
+    for _ in range(40):
+        du = splu(sps.csc_matrix(J(z)[:, :m])).solve(-F(z))
+        z[:m] += du
+        if np.max(np.abs(du)) / opts["scale"] < 1e-10:
+            break
+    t = tangent(z, np.concatenate([np.zeros(m), [1.0]]))
+    pts, folds, ds = [z.copy()], [], opts["ds"]
+    ds_min, ds_max = 1e-6, opts["ds_max"]
+    for _ in range(opts["max_steps"]):
+        while True:
+            zp = z + ds * t
+            tw = t / w**2
+            x, ok, nit = zp.copy(), False, 0
+            for _ in range(8):
+                nit += 1
+                g = np.concatenate([F(x), [tw @ (x - zp)]])
+                dx = splu(bordered(x, tw)).solve(-g)
+                x += dx
+                if np.max(np.abs(dx) / w) < 1e-10:
+                    ok = True
+                    break
+            if ok:
+                t_new = tangent(x, t)
+                if (t_new / w) @ (t / w) >= 0.8 or ds <= 4 * ds_min:
+                    break
+            if ds <= ds_min:
+                return {"points": len(pts), "folds": folds, "stop": "corrector failed"}
+            ds = max(ds / 2, ds_min)
+        if t[m] * t_new[m] < 0:
+            folds.append(0.5 * (z[m] + x[m]))
+        z, t = x, t_new
+        pts.append(z.copy())
+        if not lam_range[0] <= z[m] <= lam_range[1]:
+            break
+        ds = min(2 * ds, ds_max) if nit <= 2 else (min(1.4 * ds, ds_max) if nit == 3 else ds)
+    return {"points": len(pts), "folds": folds, "stop": "left the range"}
+
+
+def sparse_table(reps: int = 3) -> None:
+    """Bratu N = 50..3200: upsetlab arclength (auto path, and dense up to N = 800) against the
+    plain scipy-sparse baseline, best of ``reps``."""
+    from upsetlab.continuation import ContinuationProblem
+
+    print("Bratu FD (lam from 0.5 through the fold back to 0.5): upsetlab arclength vs a plain")
+    print("scipy-sparse pseudo-arclength (same steps; no fold location, no stability)")
+    print(
+        f"{'N':>5s} {'path':7s} {'pts':>4s} {'fold lam':>13s} {'n_unst':>6s} {'build s':>8s} "
+        f"{'run s':>8s} {'base pts':>8s} {'base s':>8s} {'run/base':>8s} {'(build+run)/base':>16s}"
+    )
+    prev = None
+    for N in BRATU_N:
+        m = N - 2
+        best_base = np.inf
+        for _ in range(reps):
+            t = time.perf_counter()
+            base = baseline_bratu(N, BRATU_RANGE[0], BRATU_RANGE, bratu_options(N))
+            best_base = min(best_base, time.perf_counter() - t)
+        paths = ["auto"] + (["dense"] if N <= 800 and N > 50 else [])
+        for path in paths:
+            t = time.perf_counter()
+            prob = ContinuationProblem(ex.bratu_fd, m, args=(N,))
+            build = time.perf_counter() - t
+            opts = dict(bratu_options(N), linear_solver=path)
+            best = np.inf
+            for _ in range(reps if path == "auto" or N <= 200 else 1):
+                t = time.perf_counter()
+                b = continuation(prob, np.zeros(m), BRATU_RANGE[0], BRATU_RANGE, options=opts)
+                best = min(best, time.perf_counter() - t)
+            folds = [p.mu for p in b.points("fold")]
+            solver = b.extra.get("linear_solver", path)
+            print(
+                f"{N:5d} {solver:7s} {len(b):4d} {folds[0] if folds else np.nan:13.10f} "
+                f"{'/'.join(str(k) for k in sorted(set(b.n_unstable))):>6s} {build:8.3f} "
+                f"{best:8.3f} {base['points']:8d} {best_base:8.3f} {best / best_base:8.2f} "
+                f"{(build + best) / best_base:16.2f}"
+            )
+            if path == "auto":
+                if prev is not None:
+                    slope = np.log(best / prev[1]) / np.log(N / prev[0])
+                    print(f"{'':5s} growth of the run time from N={prev[0]}: N^{slope:.2f}")
+                prev = (N, best)
+    print(
+        "  run: the continuation() call on a built ContinuationProblem (start, branch, fold\n"
+        "    located by Newton on its extended system, stability at every point: all\n"
+        "    eigenvalues dense, the 6 nearest 0 sparse); build: tracing and compiling F once."
+    )
 
 
 def main() -> None:
@@ -561,6 +784,10 @@ def main() -> None:
     )
     print()
     peers(ours)
+    print()
+    ab_targets()
+    print()
+    sparse_table()
 
 
 if __name__ == "__main__":

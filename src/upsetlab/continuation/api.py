@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+import threading
+from collections import OrderedDict
+from collections.abc import Callable, Mapping, Sequence
+from types import FunctionType
 from typing import Any
 
 import numpy as np
@@ -11,14 +14,34 @@ import numpy as np
 from ..errors import InputError
 from ..stability import count_unstable
 from .branch import Branch, BranchStatus, SpecialPoint
-from .core import Tracker, make_weights, null_tangent, start_point, tangent
+from .context import RunContext
+from .core import Tracker, make_weights, null_tangent, rank_deficient, start_point, tangent
+from .linalg import use_sparse
 from .methods import run_arclength, run_kwatny_chang, run_natural, run_nrs
 from .options import ContinuationOptions
 from .problem import ContinuationProblem
 
-__all__ = ["continuation", "switch_branch", "METHODS", "available_methods"]
+__all__ = ["continuation", "switch_branch", "METHODS", "RunContext", "available_methods",
+           "clear_problem_cache"]  # fmt: skip
 
-METHODS = ("natural", "nrs", "kwatny-chang", "arclength")
+#: The one-parameter methods by name: each is ``method(ctx: RunContext) -> Branch``.
+METHODS: dict[str, Callable[[RunContext], Branch]] = {
+    "natural": run_natural,
+    "nrs": run_nrs,
+    "kwatny-chang": run_kwatny_chang,
+    "arclength": run_arclength,
+}
+
+
+def _method(name: str) -> Callable[[RunContext], Branch]:
+    """The method called ``name``: built in, or an installed plug-in (InputError naming the
+    known ones otherwise)."""
+    if isinstance(name, str) and name in METHODS:
+        return METHODS[name]
+    plugin = _plugin_method(name) if isinstance(name, str) else None
+    if plugin is None:
+        raise InputError(f"method={name!r}: expected one of {available_methods()}")
+    return plugin
 
 
 # --- plug-in methods (entry-point group upsetlab.continuation_methods) ---------------------------
@@ -27,7 +50,7 @@ def available_methods() -> tuple[str, ...]:
     from importlib import metadata
 
     eps = metadata.entry_points(group="upsetlab.continuation_methods")
-    return METHODS + tuple(sorted({ep.name for ep in eps} - set(METHODS)))
+    return tuple(METHODS) + tuple(sorted({ep.name for ep in eps} - set(METHODS)))
 
 
 _PLUGIN_METHODS: dict[str, Any] = {}
@@ -107,10 +130,51 @@ def _extra_pars(problem: ContinuationProblem) -> list[float]:
     return [] if problem.m == 1 else [float(problem.args[problem.mu2_index])]
 
 
-def _problem(fun: Any, n: int, args: Sequence[Any], stability: Any) -> ContinuationProblem:
+#: Problems built from plain functions, by (fun, n, args, stability, thread): a second
+#: continuation of the same function reuses the traced and compiled problem (LRU, a few
+#: entries).
+_PROBLEMS: OrderedDict[Any, ContinuationProblem] = OrderedDict()
+_PROBLEMS_MAX = 8
+
+
+def clear_problem_cache() -> None:
+    """Forget the problems kept for repeated continuations of the same function."""
+    _PROBLEMS.clear()
+
+
+def _problem(
+    fun: Any, n: int, args: Sequence[Any], stability: Any, y0: np.ndarray, pars: np.ndarray
+) -> ContinuationProblem:
+    """The problem of ``fun``: built and checked against ``fun`` at the start (a cached one is
+    reused only if its trace still agrees with ``fun`` there; else it is rebuilt)."""
     if isinstance(fun, ContinuationProblem):
+        if fun.n == y0.size:
+            fun.check_trace(y0, np.concatenate([pars, _extra_pars(fun)]))
         return fun
-    return ContinuationProblem(fun, n, args=args, stability=stability)
+    key = None
+    # only module-level functions: a closure or lambda made per call would never be hit
+    # again and would keep its captured objects alive in the cache
+    if isinstance(fun, FunctionType) and fun.__closure__ is None and fun.__name__ != "<lambda>":
+        try:
+            # per thread: a problem's compiled functions evaluate into shared buffers
+            key = (fun, int(n), tuple(args), stability, threading.get_ident())
+            hash(key)
+        except TypeError:  # unhashable args (arrays) or stability: not cached
+            key = None
+    if key is not None and key in _PROBLEMS:
+        problem = _PROBLEMS[key]
+        if problem.traced and not problem.trace_differs(y0, pars):
+            _PROBLEMS.move_to_end(key)
+            return problem
+        del _PROBLEMS[key]  # fun changed (it reads mutable state): build it again
+    problem = ContinuationProblem(fun, n, args=args, stability=stability)
+    if problem.n == y0.size:
+        problem.check_trace(y0, pars)
+    if key is not None and problem.traced:
+        _PROBLEMS[key] = problem
+        while len(_PROBLEMS) > _PROBLEMS_MAX:
+            _PROBLEMS.popitem(last=False)
+    return problem
 
 
 def continuation(
@@ -167,9 +231,7 @@ def continuation(
     InputError
         On malformed arguments (unknown method, bad range, wrong shapes).
     """
-    plugin = None if method in METHODS else _plugin_method(method)
-    if method not in METHODS and plugin is None:
-        raise InputError(f"method={method!r}: expected one of {available_methods()}")
+    run = _method(method)
     if direction not in (1, -1):
         raise InputError(f"direction={direction!r}: expected 1 or -1")
     lo, hi = _check_range(mu_range)
@@ -178,10 +240,10 @@ def continuation(
         raise InputError(f"y0={y0!r}: expected finite values")
     mu0 = float(mu0)
     opts = _prepare_options(options, (lo, hi))
-    problem = _problem(fun, y0.size, args, stability)
+    problem = _problem(fun, y0.size, args, stability, y0, np.array([mu0]))
     if problem.n != y0.size:
         raise InputError(f"y0 has {y0.size} values, the problem has n={problem.n} unknowns")
-    problem.check_trace(y0, np.concatenate([[mu0], [float(a) for a in _extra_pars(problem)]]))
+    problem.set_sparse(use_sparse(problem.n, problem.jac_nnz, opts.linear_solver))
     if callable(stability):
         _check_stability_shape(stability, y0, mu0, args, problem.n)
     z_guess = np.concatenate([y0, [mu0]])
@@ -219,8 +281,7 @@ def continuation(
             " although F is: a stability callable must be traceable with CasADi symbols (NumPy "
             "ufuncs and arithmetic; no float() or numeric model calls)"
         )
-    sv = np.linalg.svd(J0 * wz[None, :], compute_uv=False)
-    if not np.all(np.isfinite(sv)) or sv[-1] <= 1e-12 * max(sv[0], 1e-300):
+    if rank_deficient(J0, wz):
         return tracker.result(
             f"singular start: Jacobian [F_y F_mu] rank deficient at mu={z0[n]:.10g} "
             "(a branch point or a degenerate start)",
@@ -231,39 +292,17 @@ def continuation(
         t0 = -t0
     t0, det0 = tangent(J0, t0, wz)
     tracker.add(z0, J0, t0, det0, 0.0, nit)
-    br = _run(method, problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction, plugin)
+    ctx = RunContext(problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    br = _run(run, ctx)
     br.extra["mu_range"] = (lo, hi)
     return br
 
 
-def _run(
-    method: str,
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-    plugin: Any = None,
-) -> Branch:
+def _run(run: Callable[[RunContext], Branch], ctx: RunContext) -> Branch:
+    """Run a method; a failure of the linear algebra ends the branch with status -5."""
+    tracker, problem = ctx.tracker, ctx.problem
     try:
-        if plugin is not None:  # the run context of a plug-in method (attributes by name)
-            from types import SimpleNamespace
-
-            ctx = SimpleNamespace(problem=problem, z0=z0, t0=t0, J0=J0, options=opts, wz=wz,
-                                  mu_range=mu_range, tracker=tracker,
-                                  direction=direction)  # fmt: skip
-            return plugin(ctx)
-        if method == "arclength":
-            return run_arclength(problem, z0, t0, J0, opts, wz, mu_range, tracker)
-        if method == "natural":
-            return run_natural(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
-        if method == "nrs":
-            return run_nrs(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
-        return run_kwatny_chang(problem, z0, t0, J0, opts, wz, mu_range, tracker, direction)
+        return run(ctx)
     except (np.linalg.LinAlgError, FloatingPointError) as exc:
         # numerical failures of the linear algebra only: a programming error or an exception
         # of the user's function propagates with its own message
@@ -312,7 +351,7 @@ def switch_branch(
             mu_range = (float(np.min(branch.mu)) - w, float(np.max(branch.mu)) + w)
     lo, hi = _check_range(mu_range)
     opts = _prepare_options(options if options is not None else branch.options, (lo, hi))
-    n = problem.n
+    problem.set_sparse(use_sparse(problem.n, problem.jac_nnz, opts.linear_solver))
     z0 = np.concatenate([sp.y, [sp.mu]])
     wz = make_weights(problem, z0, opts)
     t0 = np.asarray(sp.data["tangent_other"], dtype=float) * direction
@@ -323,7 +362,7 @@ def switch_branch(
     tracker.T.append(t0.copy())
     A_eigs = tracker._eigs(z0, J0)
     tracker.eig.append(A_eigs)
-    nu, nc = count_unstable(A_eigs) if A_eigs.size else (0, 0)
+    nu, nc = count_unstable(A_eigs, tracker._tol) if A_eigs.size else (0, 0)
     tracker.nunst.append(nu)
     tracker.ncplx.append(nc)
     # the determinant is zero at the branch point itself: take the sign just off it
@@ -340,6 +379,5 @@ def switch_branch(
     tracker.special.append(
         SpecialPoint("branch-point", sp.mu, sp.y.copy(), 0, None, True, dict(sp.data))
     )
-    out = _run("arclength", problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
-    _ = n
-    return out
+    ctx = RunContext(problem, z0, t0, J0, opts, wz, (lo, hi), tracker, direction)
+    return _run(run_arclength, ctx)

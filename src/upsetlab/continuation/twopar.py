@@ -63,11 +63,9 @@ def continuation2(
         Initial direction (sign of the mu2 component of the tangent).
     options : optional
         ContinuationOptions (ds, ds_max, tolerances, max_steps...).
-    stability : None, int or callable
-        Stability matrix, as for :func:`continuation`: dF/dy (None), its leading ``k x k``
-        block, or ``stability(y, mu, *args)`` returning A. It is the matrix of the Hopf
-        curve's defining system and of the reported stability (``n_unstable``); pass the same
-        value as for the one-parameter branch the point came from.
+    stability : None, int, callable or VectorField, optional
+        The stability matrix, as for :func:`~upsetlab.continuation.continuation` (a Hopf
+        curve continues the Hopf points of this matrix).
 
     Returns
     -------

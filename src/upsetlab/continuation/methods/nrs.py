@@ -17,7 +17,9 @@ from __future__ import annotations
 import numpy as np
 
 from ..branch import Branch, BranchStatus, SpecialPoint
+from ..context import RunContext
 from ..core import Tracker, tangent
+from ..linalg import eigs_near_zero, issparse
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -29,7 +31,10 @@ __all__ = ["run_nrs", "least_real_eigen", "nrs_march"]
 
 def least_real_eigen(Fy: np.ndarray) -> tuple[float, np.ndarray] | None:
     """Real eigenvalue of least magnitude of Fy and its unit eigenvector (None if none)."""
-    w, V = np.linalg.eig(Fy)
+    if issparse(Fy):
+        w, V = eigs_near_zero(Fy, min(6, Fy.shape[0]))
+    else:
+        w, V = np.linalg.eig(Fy)
     real = np.where(np.abs(w.imag) <= 1e-9 * np.maximum(1.0, np.abs(w)))[0]
     if real.size == 0:
         return None
@@ -146,20 +151,12 @@ def nrs_march(
     return zc, tc
 
 
-def run_nrs(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def run_nrs(ctx: RunContext) -> Branch:
     """Natural steps, NRS through folds, direction reversal."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, J0, direction = ctx.z0, ctx.t0, ctx.J0, ctx.direction
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
     d = 1 if direction >= 0 else -1
