@@ -30,7 +30,7 @@ app = typer.Typer(
 #: Command-group modules, in the order their commands appear in ``--help``.
 GROUPS = (
     "models", "simulate", "trim", "continuation", "envelope", "identify", "compare", "scenario",
-    "demo", "control", "exchange", "db",
+    "demo", "control", "exchange", "db", "ui",
 )  # fmt: skip
 
 for _name in GROUPS:

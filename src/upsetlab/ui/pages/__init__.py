@@ -1,0 +1,1 @@
+"""The pages of the web front end (one module per page; see upsetlab.ui.registry)."""
