@@ -68,6 +68,12 @@ def flat_scalars(data: Any, prefix: str = "", out: dict | None = None) -> dict[s
     if isinstance(data, dict):
         for k, v in data.items():
             flat_scalars(v, f"{prefix}.{k}" if prefix else str(k), out)
+    elif isinstance(data, list) and _keyed(data):
+        # records with a unique label or name (terms, special points): keyed by it, so two
+        # results with the same items in another order compare item by item
+        key = "label" if all("label" in v for v in data) else "name"
+        for v in data:
+            flat_scalars({k: x for k, x in v.items() if k != key}, f"{prefix}[{v[key]}]", out)
     elif isinstance(data, list):
         if len(data) > 16:
             out[f"{prefix}.length"] = len(data)
@@ -77,6 +83,16 @@ def flat_scalars(data: Any, prefix: str = "", out: dict | None = None) -> dict[s
     else:
         out[prefix or "value"] = data
     return out
+
+
+def _keyed(items: list) -> bool:
+    if not items or len(items) > 200 or not all(isinstance(v, dict) for v in items):
+        return False
+    for key in ("label", "name"):
+        labels = [v.get(key) for v in items]
+        if all(isinstance(x, str) and x for x in labels) and len(set(labels)) == len(labels):
+            return True
+    return False
 
 
 def compare(a: tuple[Any, Any], b: tuple[Any, Any]) -> list[dict[str, Any]]:
@@ -147,6 +163,22 @@ def mat_arrays(data: Any) -> dict[str, Any]:
             return
         if isinstance(x, np.ndarray) and x.dtype.kind in "biufc":
             out[_mat_name(path, taken)] = x
+            return
+        if isinstance(x, list | tuple) and x and all(isinstance(v, dict) for v in x):
+            # a list of records (terms, points): one column per key, e.g. terms_coefficient
+            keys = list(dict.fromkeys(k for v in x for k in v))
+            for k in keys:
+                col = [v.get(k) for v in x]
+                if all(isinstance(c, int | float) and not isinstance(c, bool) or c is None
+                       for c in col):  # fmt: skip
+                    out[_mat_name(f"{path}_{k}", taken)] = np.array(
+                        [math.nan if c is None else float(c) for c in col]
+                    )
+                elif all(isinstance(c, str) for c in col):
+                    out[_mat_name(f"{path}_{k}", taken)] = np.array(col, dtype=object)
+                else:
+                    for i, c in enumerate(col[:200]):
+                        walk(c, f"{path}_{k}_{i}")
             return
         if isinstance(x, list | tuple) and x:
             try:

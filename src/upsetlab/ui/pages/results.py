@@ -67,15 +67,16 @@ async def build(ctx: UiContext) -> None:
         except UpsetlabError as exc:
             ui.notify(f"error: {exc}", type="negative")
             return
-        table.rows = _rows(recs)
-        table.selected = []
-        table.update()
+        rows = _rows(recs)
+        if rows != table.rows:  # (re-rendering the rows would swallow a click in progress)
+            table.rows = rows
+            table.selected = []
+            table.update()
         count.text = f"{len(recs)} result(s)"
 
     for el in (model, kind):
         el.on_value_change(refresh)
     tag.on("keydown.enter", refresh)
-    tag.on("blur", refresh)
     refresh()
     table.on("rowClick", lambda e: ui.navigate.to(f"/results?id={e.args[1]['id']}"))
 
@@ -89,6 +90,7 @@ async def build(ctx: UiContext) -> None:
             ui.notify("select one result to open or two to compare")
 
     with ui.row():
+        testid(ui.button("Filter", on_click=refresh).props("outline"), "results-filter")
         testid(ui.button("Open / compare selected", on_click=open_selected), "results-open")
     note("Click a row to open it; select two to compare them.")
 
