@@ -10,8 +10,8 @@ import os
 import numpy as np
 import pandas as pd
 import pytest
-from browser import artifact_dir, browser_page
 
+from browser import artifact_dir, browser_page
 from upsetlab.ident import mof
 from upsetlab.store import Store
 from upsetlab.ui import export
