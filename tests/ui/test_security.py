@@ -109,3 +109,23 @@ def test_cli_refuses_a_short_token_and_says_how_to_install(monkeypatch, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert e.value.code == 2
     assert err == ["error: the web UI needs NiceGUI and plotly: pip install 'upsetlab[ui]'"]
+
+
+def test_oversized_upload_refused_in_the_wizard(app_server, tmp_path):
+    """The page's uploader refuses a file over the limit before sending it, and says so."""
+    from browser import browser_page
+
+    big = tmp_path / "big.csv"
+    big.write_text("alpha,CZ\n" + "0.1,0.2\n" * (UPLOAD_LIMIT // 8 + 10))
+    assert big.stat().st_size > UPLOAD_LIMIT
+    with browser_page() as page:
+        sent = []
+        page.on("request", lambda r: sent.append(r.url) if "/upload/" in r.url else None)
+        page.goto(app_server.url + "wizard")
+        page.get_by_text("Aerodynamics", exact=True).first.click()
+        page.get_by_test_id("tab-identify").click()
+        page.get_by_test_id("csv-upload").locator("input[type=file]").set_input_files(str(big))
+        msg = page.get_by_test_id("upload-error")
+        msg.get_by_text(f"larger than the limit of {UPLOAD_LIMIT} bytes").wait_for()
+        assert sent == []  # never sent (the server would answer 413 anyway: test above)
+        assert page.get_by_test_id("csv-info").inner_text() == ""

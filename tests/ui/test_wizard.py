@@ -93,7 +93,8 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path):
                            ("elevator", -0.011)):  # fmt: skip
             assert found[term][0] == pytest.approx(want, rel=1e-8, abs=1e-12), term
             assert found[term][1] < 1e-8  # standard errors of an exact fit: round-off only
-        page.screenshot(path=os.path.join(shots, "wizard_mof.png"), full_page=True)
+        page.get_by_test_id("step-aerodynamics").screenshot(  # (docs/img/ui_wizard.png)
+            path=os.path.join(shots, "wizard_identify.png"))
         page.get_by_test_id("mof-add").click()
         page.get_by_test_id("component-CZ-0").get_by_text("CZ_mof").wait_for()
         page.get_by_test_id("mof-save").click()
@@ -102,7 +103,9 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path):
         page.get_by_test_id("review-check").click()
         page.get_by_test_id("review-ok").wait_for()
         page.get_by_test_id("review-save").click()
-        page.get_by_test_id("save-status").get_by_text("saved wiz_plane version 1").wait_for()
+        status = page.get_by_test_id("save-status")
+        page.wait_for_function("e => e.innerText.trim() !== ''", arg=status.element_handle())
+        assert status.inner_text() == "saved wiz_plane version 1 to the store"
         with page.expect_download() as dl:
             page.get_by_test_id("review-yaml").click()
         yaml_path = tmp_path / "wiz_plane.yaml"

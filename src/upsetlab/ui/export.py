@@ -254,6 +254,8 @@ def to_png_bytes(obj: Any, record: Any = None) -> bytes:
             from upsetlab.viz.plots import plot_branch
 
             fig = plot_branch(obj)
+        elif kind in ("mof", "mof_blended") and hasattr(obj, "pse_curve"):
+            fig = _pse_figure(obj, plt)
         elif kind == "envelope":
             from upsetlab.viz.plots import plot_envelope
 
@@ -270,6 +272,23 @@ def to_png_bytes(obj: Any, record: Any = None) -> bytes:
     fig.savefig(buf, format="png", dpi=100)
     plt.close(fig)
     return buf.getvalue()
+
+
+def _pse_figure(res: Any, plt: Any) -> Any:
+    """PSE and MSE against the number of orthogonal functions, the selected one marked."""
+    pse, mse = np.asarray(res.pse_curve, float), np.asarray(res.mse_curve, float)
+    k = np.arange(1, len(pse) + 1)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    ax.semilogy(k, pse, "o-", label="PSE")
+    ax.semilogy(k, np.maximum(mse, 1e-300), ":", label="MSE")
+    if res.n_functions:
+        ax.semilogy([res.n_functions], [pse[res.n_functions - 1]], "*", ms=14, label="selected")
+    ax.set_xlabel("orthogonal functions")
+    ax.set_ylabel("error")
+    ax.set_title(getattr(res, "message", "MOF"))
+    ax.legend()
+    fig.tight_layout()
+    return fig
 
 
 def _generic_figure(obj: Any, kind: str, plt: Any) -> Any:

@@ -399,6 +399,7 @@ def _identify_panel(wiz: Wizard, components: Any):
     note(f"Upload a CSV (header row; at most {limit // 1024} KiB): one column per input (alpha, "
          "beta, p_hat, ..., effector names; angles in the units of the first step) and the "
          "measured coefficient. It is read as numbers only.")  # fmt: skip
+    upload_slot = ui.row()
     info = testid(ui.label(""), "csv-info")
     upload_err = testid(ui.label("").classes("text-negative"), "upload-error")
     with ui.row().classes("items-center"):
@@ -440,9 +441,10 @@ def _identify_panel(wiz: Wizard, components: Any):
     def rejected() -> None:
         upload_err.text = f"refused: the file is larger than the limit of {limit} bytes"
 
-    testid(ui.upload(label="CSV data", auto_upload=True, max_file_size=limit,
-                     on_upload=uploaded, on_rejected=rejected)
-           .props('accept=".csv,text/csv"').classes("w-96"), "csv-upload")  # fmt: skip
+    with upload_slot:
+        testid(ui.upload(label="CSV data", auto_upload=True, max_file_size=limit,
+                         on_upload=uploaded, on_rejected=rejected)
+               .props('accept=".csv,text/csv"').classes("w-96"), "csv-upload")  # fmt: skip
 
     def run() -> None:
         out.clear()
@@ -555,6 +557,7 @@ def _step_review(wiz: Wizard) -> None:
         return errors
 
     def save() -> None:
+        status.text = ""
         if check():
             status.text = "not saved: fix the errors above"
             return
@@ -563,8 +566,8 @@ def _step_review(wiz: Wizard) -> None:
         try:
             rec = wiz.ctx.store().save_model(spec, name=spec.name, tags=tag_list,
                                              description=spec.description)  # fmt: skip
-        except UpsetlabError as exc:
-            status.text = f"error: {exc}"
+        except Exception as exc:  # noqa: BLE001 - one line on the page (store errors included)
+            status.text = f"error: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}"
             return
         status.text = f"saved {rec.name} version {rec.version} to the store"
 
