@@ -9,7 +9,7 @@ import time
 import pytest
 import ui_testjobs
 
-from browser import artifact_dir, browser_page
+from browser import artifact_dir
 from upsetlab.errors import InputError
 from upsetlab.ui import registry
 from upsetlab.ui.jobs import JobRunner
@@ -93,12 +93,12 @@ def test_pages_of_the_registry_are_served_with_navigation(app_server):
         assert f"nav-{path[1:]}" in page_html  # the header lists the registry's pages
 
 
-def test_responsive_while_a_job_runs_and_cancel_stops_it(app_server, tmp_path):
+def test_responsive_while_a_job_runs_and_cancel_stops_it(app_server, tmp_path, new_page):
     """A CPU-bound job (pure-Python loop, 120 s) runs in its process; meanwhile other requests
     are answered at once. Bound: 1 s per request (the issue's figure; measured 10-60 ms here,
     while a job run on the event loop would hold each request for the job's whole 120 s)."""
     shots = artifact_dir(tmp_path)
-    with browser_page() as page:
+    with new_page() as page:
         page.goto(app_server.url + "test-long-job")
         page.get_by_test_id("start").click()
         page.get_by_text("busy loop: running").wait_for(timeout=30000)

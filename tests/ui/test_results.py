@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from browser import artifact_dir, browser_page
+from browser import artifact_dir
 from upsetlab.ident import mof
 from upsetlab.store import Store
 from upsetlab.ui import export
@@ -41,10 +41,10 @@ def _coefs(res) -> dict[str, float]:
     return {format_term(t): float(c) for t, c in zip(res.terms, res.coefficients, strict=True)}
 
 
-def test_browse_filter_open_compare_download(app_server, stored, tmp_path):
+def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_page):
     (ida, idb, idt), a, b, _ = stored
     shots = artifact_dir(tmp_path)
-    with browser_page(width=1300, height=900) as page:
+    with new_page(width=1300, height=900) as page:
         page.goto(app_server.url + "results")
         tag = page.get_by_test_id("filter-tag")
         tag.fill("browse")

@@ -111,14 +111,12 @@ def test_cli_refuses_a_short_token_and_says_how_to_install(monkeypatch, capsys):
     assert err == ["error: the web UI needs NiceGUI and plotly: pip install 'upsetlab[ui]'"]
 
 
-def test_oversized_upload_refused_in_the_wizard(app_server, tmp_path):
+def test_oversized_upload_refused_in_the_wizard(app_server, tmp_path, new_page):
     """The page's uploader refuses a file over the limit before sending it, and says so."""
-    from browser import browser_page
-
     big = tmp_path / "big.csv"
     big.write_text("alpha,CZ\n" + "0.1,0.2\n" * (UPLOAD_LIMIT // 8 + 10))
     assert big.stat().st_size > UPLOAD_LIMIT
-    with browser_page() as page:
+    with new_page() as page:
         sent = []
         page.on("request", lambda r: sent.append(r.url) if "/upload/" in r.url else None)
         page.goto(app_server.url + "wizard")

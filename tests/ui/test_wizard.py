@@ -9,7 +9,7 @@ import os
 import numpy as np
 import pytest
 
-from browser import artifact_dir, browser_page
+from browser import artifact_dir
 from upsetlab.store import Store
 
 #: The "measured" coefficient: CZ = -0.05 - 0.09 alpha + 0.004 alpha^2 - 0.011 elevator, alpha
@@ -42,11 +42,11 @@ def _field(page, testid: str):
     )
 
 
-def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path):
+def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path, new_page):
     shots = artifact_dir(tmp_path)
     data = tmp_path / "cz_data.csv"
     _csv(data)
-    with browser_page(width=1200, height=900) as page:
+    with new_page(width=1200, height=900) as page:
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
         page.goto(app_server.url + "wizard")
@@ -94,7 +94,8 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path):
             assert found[term][0] == pytest.approx(want, rel=1e-8, abs=1e-12), term
             assert found[term][1] < 1e-8  # standard errors of an exact fit: round-off only
         page.get_by_test_id("step-aerodynamics").screenshot(  # (docs/img/ui_wizard.png)
-            path=os.path.join(shots, "wizard_identify.png"))
+            path=os.path.join(shots, "wizard_identify.png")
+        )
         page.get_by_test_id("mof-add").click()
         page.get_by_test_id("component-CZ-0").get_by_text("CZ_mof").wait_for()
         page.get_by_test_id("mof-save").click()
@@ -131,9 +132,9 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path):
     assert again.to_dict() == spec.to_dict()
 
 
-def test_every_validation_error_is_shown_at_its_field(app_server, tmp_path):
+def test_every_validation_error_is_shown_at_its_field(app_server, tmp_path, new_page):
     """Several errors on several steps at once: the review lists each, each field is marked."""
-    with browser_page(width=1200, height=900) as page:
+    with new_page(width=1200, height=900) as page:
         page.goto(app_server.url + "wizard")
         _fill(page, "f-name", "bad_plane")
         page.get_by_text("Geometry", exact=True).first.click()
@@ -155,3 +156,48 @@ def test_every_validation_error_is_shown_at_its_field(app_server, tmp_path):
         page.screenshot(path=os.path.join(artifact_dir(tmp_path), "wizard_errors.png"))
     with Store(f"sqlite:///{app_server.db}") as st:
         assert not [m for m in st.models() if m.name == "bad_plane"]
+
+
+def test_generated_terms_picked_and_entered_become_a_polynomial(app_server, new_page):
+    """Candidate terms of alpha up to order 2 (1, alpha, alpha^2, SIDPAC order), two picked,
+    their coefficients typed: the coefficient's component holds exactly those terms."""
+    from upsetlab.ui.draft import parse_terms
+
+    with new_page(width=1200, height=900) as page:
+        page.goto(app_server.url + "wizard")
+        page.get_by_text("Aerodynamics", exact=True).first.click()
+        page.get_by_text("Generate terms", exact=True).click()
+        page.get_by_role("button", name="Generate").click()
+        table = page.get_by_test_id("gen-table")
+        table.locator("tbody tr").first.wait_for()
+        texts = [t.strip() for t in table.locator("tbody tr").all_inner_texts()]
+        assert texts == ["1", "alpha", "alpha^2"]
+        for term in ("1", "alpha^2"):
+            row = table.locator("tbody tr").filter(has=page.get_by_text(term, exact=True))
+            row.locator(".q-checkbox").first.click()
+        page.get_by_role("button", name="Use the picked terms").click()
+        poly = page.get_by_test_id("poly-text")
+        poly.wait_for()
+        text = poly.input_value()
+        assert parse_terms(text) == [{"coefficient": 0.0, "powers": {}},
+                                     {"coefficient": 0.0, "powers": {"alpha": 2}}]  # fmt: skip
+        poly.fill(text.replace("0.0\n", "0.021\n").replace("0.0 alpha^2", "-1.5 alpha^2"))
+        page.get_by_test_id("poly-add").click()
+        page.get_by_test_id("component-CX-0").get_by_text("2 terms").wait_for()
+        poly.fill("0.5 alpha^x")
+        page.get_by_test_id("poly-add").click()
+        page.get_by_text("line 1 '0.5 alpha^x' is not a term").wait_for()
+
+
+def test_models_page_and_starting_from_a_copy(app_server):
+    from upsetlab.catalog import load_spec
+
+    gtm = load_spec("gtm")
+    status, body, _ = app_server.get("/models?model=gtm")
+    assert status == 200
+    assert f"gtm: {len(gtm.effectors)} effectors, {len(gtm.engines)} engines" in body
+    assert "name: gtm" in body  # its spec, shown as YAML
+    status, body, _ = app_server.get("/wizard?from=gtm")
+    assert status == 200 and "Editing a copy of gtm" in body and "gtm_copy" in body
+    status, body, _ = app_server.get("/wizard?from=no_such_model")
+    assert status == 200 and "neither a built-in model nor in the store" in body

@@ -17,7 +17,7 @@ from upsetlab.results import to_json
 from upsetlab.ui import export
 from upsetlab.ui.context import UiContext
 from upsetlab.ui.registry import page
-from upsetlab.ui.widgets import download_button, error_box, note, testid
+from upsetlab.ui.widgets import download_button, note, testid
 
 ANY = "(any)"
 
@@ -161,15 +161,6 @@ async def _compare(ctx: UiContext, a: str, b: str) -> None:
     show_all.on_value_change(lambda e: (setattr(table, "rows", rows if e.value else
                                                 [r for r in rows if not r["same"]]),
                                         table.update()))  # fmt: skip
-    with ui.row().classes("w-full no-wrap gap-4"):
-        for label, rec, obj in (("A", ra, oa), ("B", rb, ob)):
-            with ui.column().classes("w-1/2"):
-                ui.link(f"open {label}", f"/results?id={rec.id}")
-                try:
-                    png = await run.io_bound(export.to_png_bytes, obj, rec)
-                except Exception as exc:  # noqa: BLE001 - the comparison table stays
-                    error_box(f"no figure: {exc}")
-                    continue
-                ui.image("data:image/png;base64," + base64.b64encode(png).decode()).classes(
-                    "w-full"
-                )
+    with ui.row():
+        ui.link("open A", f"/results?id={ra.id}")
+        ui.link("open B", f"/results?id={rb.id}")

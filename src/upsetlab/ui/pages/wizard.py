@@ -360,6 +360,7 @@ def _generate_panel(wiz: Wizard, poly: Any, tabs: Any, t_poly: Any) -> None:
         selection="multiple",
         pagination=15,
     ).classes("w-96")
+    testid(table, "gen-table")
     err = ui.label("").classes("text-negative")
 
     def generate() -> None:
