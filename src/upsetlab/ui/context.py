@@ -96,6 +96,7 @@ class UiContext:
     def __post_init__(self) -> None:
         self._shared.setdefault("lock", threading.RLock())
         self._shared.setdefault("compiled", {})
+        self._shared.setdefault("builtin_specs", {})
 
     # -- per visit --------------------------------------------------------------------------
     def for_request(self, params: Mapping[str, str]) -> UiContext:
@@ -154,9 +155,15 @@ class UiContext:
 
         name = check_name(name, "model")
         if version is None:
+            cache = self._shared["builtin_specs"]  # shipped files do not change while serving
+            if name in cache:
+                return cache[name]
             for e in catalog.entries():
                 if e.name == name:
-                    return e.loader()
+                    spec = e.loader()
+                    with self._shared["lock"]:
+                        cache[name] = spec
+                    return spec
         spec = (
             self.store().find_model(name) if version is None
             else self.store().load_model(name, version)

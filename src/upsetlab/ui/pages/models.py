@@ -8,6 +8,9 @@ from upsetlab.ui.context import UiContext
 from upsetlab.ui.registry import page
 from upsetlab.ui.widgets import download_button, note, testid
 
+#: Lines of a spec's YAML shown on the page (the download has all).
+SHOWN_LINES = 400
+
 
 @page("/models", "Models", order=10)
 def build(ctx: UiContext) -> None:
@@ -26,7 +29,14 @@ def build(ctx: UiContext) -> None:
     if name is None:
         return
     spec = ctx.resolve_spec(name)
-    text = spec.to_yaml(f"{name} (from the upsetlab store or catalog)")
+    from upsetlab.store.api import spec_hash
+
+    key = ("yaml", spec_hash(spec))
+    text = ctx._shared.get(key)
+    if text is None:  # (a large spec takes about a second to write)
+        for k in [k for k in ctx._shared if isinstance(k, tuple) and k[0] == "yaml"][16:]:
+            del ctx._shared[k]
+        text = ctx._shared[key] = spec.to_yaml(f"{name} (from the upsetlab store or catalog)")
     with ui.row().classes("items-center"):
         testid(ui.label(f"{name}: {len(spec.effectors)} effectors, {len(spec.engines)} engines"),
                "model-summary")  # fmt: skip
@@ -36,4 +46,9 @@ def build(ctx: UiContext) -> None:
             testname="model-yaml",
         )
         ui.link("Edit a copy in the wizard", f"/wizard?from={name}")
-    testid(ui.code(text, language="yaml").classes("w-full"), "model-spec")
+    lines = text.splitlines()
+    shown = "\n".join(lines[:SHOWN_LINES])
+    if len(lines) > SHOWN_LINES:
+        shown += f"\n# ... {len(lines) - SHOWN_LINES} more lines: download the YAML for all"
+    testid(ui.label(shown).classes("w-full whitespace-pre font-mono text-caption q-pa-sm "
+                                   "bg-grey-2"), "model-spec")  # fmt: skip
