@@ -119,3 +119,36 @@ def test_responsive_while_a_job_runs_and_cancel_stops_it(app_server, tmp_path, n
         page.get_by_test_id("job-cancel").click()
         page.get_by_text("busy loop: cancelled").wait_for(timeout=30000)
         assert _wait(lambda: not _alive(pid), 10)
+
+
+def test_plugin_pages_join_the_registry_and_a_bad_one_is_one_warning(monkeypatch):
+    from dataclasses import dataclass
+
+    from upsetlab import plugins
+    from upsetlab.errors import UpsetlabWarning
+    from upsetlab.ui import app
+
+    @dataclass(frozen=True)
+    class P:
+        name: str
+        title: str
+        build: object
+        distribution: str = "test"
+
+    calls = []
+    pages = [P("Wind_Tunnel", "Wind tunnel", lambda: calls.append("no-arg")),
+             P("ctxpage", "With context", lambda ctx: calls.append(ctx)),
+             P("../x", "Bad", lambda: None)]  # fmt: skip
+    monkeypatch.setattr(plugins, "ui_page_plugins", lambda: pages, raising=False)
+    try:
+        with pytest.warns(UpsetlabWarning, match=r"plug-in \.\./x failed to load: page path"):
+            names = app._plugin_pages()
+        assert names == ["plugin:Wind_Tunnel", "plugin:ctxpage"]
+        tunnel, ctxp = registry.get("/plugins/wind_tunnel"), registry.get("/plugins/ctxpage")
+        assert (tunnel.title, ctxp.title) == ("Wind tunnel", "With context")
+        tunnel.build("CTX")
+        ctxp.build("CTX")
+        assert calls == ["no-arg", "CTX"]  # build() with no argument, or build(ctx)
+    finally:
+        for path in ("/plugins/wind_tunnel", "/plugins/ctxpage"):
+            registry.unregister(path)

@@ -11,6 +11,7 @@ import importlib.util
 import inspect
 import logging
 import os
+import re
 import warnings
 from collections.abc import Iterable
 from contextlib import contextmanager
@@ -33,9 +34,9 @@ _created: dict = {}
 def load_pages(extra: Iterable[str] = ()) -> list[str]:
     """Import the page modules (their ``@page`` decorators register them); names imported.
 
-    Built-in modules that are not there are skipped; a plug-in that fails is one
-    :class:`~upsetlab.errors.UpsetlabWarning` and is skipped. An ``upsetlab.ui_pages`` entry
-    point is a module (imported) or a callable ``register()`` (called once).
+    Built-in modules that are not there are skipped; the ``upsetlab.ui_pages`` plug-ins are
+    registered by :func:`_plugin_pages` (a failing one is one
+    :class:`~upsetlab.errors.UpsetlabWarning` and is skipped).
     """
     loaded = []
     for name in BUILTIN_PAGES:
@@ -43,10 +44,38 @@ def load_pages(extra: Iterable[str] = ()) -> list[str]:
         if importlib.util.find_spec(mod) is not None:
             importlib.import_module(mod)
             loaded.append(mod)
+    loaded += _plugin_pages()
+    for mod in extra:
+        importlib.import_module(mod)
+        loaded.append(mod)
+    return loaded
+
+
+def _plugin_pages() -> list[str]:
+    """Register the ``upsetlab.ui_pages`` plug-ins' pages; their names.
+
+    With :func:`upsetlab.plugins.ui_page_plugins` (name, title, ``build()``): each is served at
+    ``/plugins/<name>`` in the shared layout, ``build()`` called with no argument (or with
+    the visit's :class:`UiContext` if it takes one). Without it (older plug-in API): an entry
+    point that is a module registers its own ``@page`` s on import, a callable
+    ``register()`` is called once. A failing plug-in is one warning and is left out.
+    """
     from upsetlab import plugins
 
-    finder = getattr(plugins, "ui_page_plugins", None) or getattr(plugins, "ui_pages", None)
-    for name, obj in (finder() if finder is not None else {}).items():
+    names = []
+    listed = getattr(plugins, "ui_page_plugins", None)
+    if listed is not None:
+        for p in listed():
+            path = "/plugins/" + re.sub(r"[^a-z0-9_-]", "-", p.name.lower())
+            try:
+                registry.page(path, p.title, order=200, nav=True)(_plugin_builder(p.build))
+            except UpsetlabError as exc:
+                warnings.warn(f"plug-in {p.name} failed to load: {exc}", UpsetlabWarning,
+                              stacklevel=2)  # fmt: skip
+                continue
+            names.append(f"plugin:{p.name}")
+        return names
+    for name, obj in plugins.ui_pages().items():
         try:
             if callable(obj) and not inspect.ismodule(obj):
                 obj()
@@ -54,11 +83,26 @@ def load_pages(extra: Iterable[str] = ()) -> list[str]:
             warnings.warn(f"plug-in {name} failed to load: {type(exc).__name__}: {exc}",
                           UpsetlabWarning, stacklevel=2)  # fmt: skip
             continue
-        loaded.append(f"plugin:{name}")
-    for mod in extra:
-        importlib.import_module(mod)
-        loaded.append(mod)
-    return loaded
+        names.append(f"plugin:{name}")
+    return names
+
+
+def _plugin_builder(build):
+    """``build(ctx)`` for the registry from a plug-in's ``build()`` (or ``build(ctx)``)."""
+    try:
+        params = [
+            q for q in inspect.signature(build).parameters.values()
+            if q.default is q.empty and q.kind in (q.POSITIONAL_ONLY, q.POSITIONAL_OR_KEYWORD)
+        ]  # fmt: skip
+    except (TypeError, ValueError):
+        params = []
+
+    def page_build(ctx: UiContext) -> None:
+        build(ctx) if params else build()
+
+    page_build.__qualname__ = f"plugin:{getattr(build, '__qualname__', repr(build))}"
+    page_build.__module__ = getattr(build, "__module__", "plugin")
+    return page_build
 
 
 @contextmanager

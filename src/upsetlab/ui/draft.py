@@ -253,7 +253,7 @@ def validate_data(data: dict[str, Any]) -> list[FieldError]:
     Each part (mass, geometry, every effector, every engine, the aerodynamics) is checked on
     its own first, in the units the draft declares (the checks there do not depend on units,
     and the messages then show the numbers as typed); the whole spec (unit conversion, the
-    cross-checks between parts) is checked when the parts pass.
+    cross-checks between parts) too, adding the errors of fields the parts did not report.
     """
     from pydantic import ValidationError
 
@@ -285,13 +285,37 @@ def validate_data(data: dict[str, Any]) -> list[FieldError]:
             model.model_validate(value)
         except ValidationError as exc:
             errs += [_field_error(e, prefix) for e in exc.errors(include_url=False)]
-    if errs:
-        return errs
+    for group in ("effectors", "engines"):  # names used twice (the spec checks this only
+        names: list[Any] = []  # when every item is valid)
+        for i, item in enumerate(raw.get(group) or []):
+            name = item.get("name") if isinstance(item, dict) else None
+            path = f"{group}[{i}].name"
+            if name in names and not any(_overlaps(path, e.path) for e in errs):
+                errs.append(FieldError(path, group, f"{name!r} is used twice"))
+            elif group == "effectors" and name in S.RESERVED_NAMES:
+                errs.append(FieldError(path, group, f"{name!r} is reserved for a flight "
+                                                    "variable (choose another)"))  # fmt: skip
+            names.append(name)
     try:
         S.AircraftSpec.model_validate(S._to_internal_units(raw))
     except ValidationError as exc:
-        return [_field_error(e) for e in exc.errors(include_url=False)]
-    return []
+        # the whole spec adds what the parts cannot see (names used twice, engines on
+        # effectors, unknown inputs); the parts' own errors are not repeated
+        seen = [e.path for e in errs]
+        for e in exc.errors(include_url=False):
+            fe = _field_error(e)
+            if not any(_overlaps(fe.path, p) for p in seen):
+                errs.append(fe)
+                seen.append(fe.path)
+    return errs
+
+
+def _overlaps(a: str, b: str) -> bool:
+    """One path is the other or inside it."""
+    if a == b:
+        return True
+    short, long = sorted((a, b), key=len)
+    return long.startswith(short + ".") or long.startswith(short + "[") or not short
 
 
 _LEAD = re.compile(r"^([A-Za-z_][A-Za-z0-9_]*(?:\[\d+\]|\.[A-Za-z_][A-Za-z0-9_]*)*): (.*)$")
