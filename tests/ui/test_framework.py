@@ -110,6 +110,7 @@ def test_responsive_while_a_job_runs_and_cancel_stops_it(app_server, tmp_path, n
             status, body, _ = app_server.get("/jobs", timeout=30)
             times.append(time.perf_counter() - t0)
             assert status == 200
+        assert "busy loop" in body and f'"pid":{pid}' in body.replace(" ", "")  # listed
         print(f"\n/jobs while the job runs: {', '.join(f'{1000 * t:.0f}' for t in times)} ms")
         assert max(times) < 1.0
         # the page itself keeps updating: the progress text changes while the job runs

@@ -52,8 +52,14 @@ def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_p
         page.get_by_test_id("results-count").get_by_text("3 result(s)").wait_for()
         rows = page.get_by_test_id("results-table").locator("tbody tr")
         assert rows.count() == 3
-        assert sorted(rows.all_inner_texts()) == sorted(rows.all_inner_texts())
         page.screenshot(path=os.path.join(shots, "results_list.png"))
+        page.get_by_test_id("filter-kind").click()  # and by kind: the one table of the three
+        page.get_by_role("option", name="table", exact=True).click()
+        page.get_by_test_id("results-count").get_by_text("1 result(s)").wait_for()
+        assert "a table" in rows.first.inner_text()
+        page.get_by_test_id("filter-kind").click()
+        page.get_by_role("option", name="(any)", exact=True).click()
+        page.get_by_test_id("results-count").get_by_text("3 result(s)").wait_for()
         # open the first identification by clicking its row
         page.get_by_test_id("results-table").get_by_text("slope 4").click()
         page.get_by_test_id("result-title").get_by_text(f"mof {ida}").wait_for()
