@@ -97,3 +97,10 @@ def start_app(db: Path, *, upload_limit: int = 200_000, extra=("ui_testapp",)) -
             f"run(port={free_port()}, db_url={f'sqlite:///{db}'!r}, "
             f"upload_limit={upload_limit}, extra_pages={list(extra)!r})")  # fmt: skip
     return start(["-c", code])
+
+
+def goto(page, url: str) -> None:
+    """Open ``url`` and wait for NiceGUI's websocket handshake (events sent before it, such as
+    typing into a field right after the load, would be lost)."""
+    page.goto(url)
+    page.wait_for_function("window.did_handshake === true", timeout=30000)

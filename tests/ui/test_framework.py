@@ -8,6 +8,7 @@ import time
 
 import pytest
 import ui_testjobs
+from server import goto
 
 from browser import artifact_dir
 from upsetlab.errors import InputError
@@ -99,7 +100,7 @@ def test_responsive_while_a_job_runs_and_cancel_stops_it(app_server, tmp_path, n
     while a job run on the event loop would hold each request for the job's whole 120 s)."""
     shots = artifact_dir(tmp_path)
     with new_page() as page:
-        page.goto(app_server.url + "test-long-job")
+        goto(page, app_server.url + "test-long-job")
         page.get_by_test_id("start").click()
         page.get_by_text("busy loop: running").wait_for(timeout=30000)
         pid = int(page.get_by_test_id("job-pid").inner_text().split()[1])

@@ -10,6 +10,7 @@ import os
 import numpy as np
 import pandas as pd
 import pytest
+from server import goto
 
 from browser import artifact_dir
 from upsetlab.ident import mof
@@ -45,7 +46,7 @@ def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_p
     (ida, idb, idt), a, b, _ = stored
     shots = artifact_dir(tmp_path)
     with new_page(width=1300, height=900) as page:
-        page.goto(app_server.url + "results")
+        goto(page, app_server.url + "results")
         tag = page.get_by_test_id("filter-tag")
         tag.fill("browse")
         tag.press("Enter")
@@ -64,6 +65,7 @@ def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_p
         page.get_by_test_id("results-table").get_by_text("slope 4").click()
         page.get_by_test_id("result-title").get_by_text(f"mof {ida}").wait_for()
         page.get_by_test_id("result-figure").wait_for()
+        page.wait_for_function("window.did_handshake === true")  # (a new page after the click)
         record = json.loads(page.get_by_test_id("result-record").locator("code").inner_text())
         assert record["id"] == ida and record["kind"] == "mof" and record["tags"] == ["browse"]
         with page.expect_download() as dl:
@@ -84,7 +86,7 @@ def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_p
         assert open(dl.value.path(), "rb").read(8) == b"\x89PNG\r\n\x1a\n"
         page.screenshot(path=os.path.join(shots, "results_open.png"), full_page=True)
         # compare the two identifications
-        page.goto(app_server.url + f"results?id={ida[:8]}&compare={idb[:8]}")
+        goto(page, app_server.url + f"results?id={ida[:8]}&compare={idb[:8]}")
         page.get_by_test_id("compare-count").wait_for()
         table = page.get_by_test_id("compare-table")
         row = table.locator("tbody tr", has_text="result.terms[alpha].coefficient")
@@ -94,7 +96,7 @@ def test_browse_filter_open_compare_download(app_server, stored, tmp_path, new_p
         assert float(cells[3]) == pytest.approx(1.5, rel=1e-6)  # B - A
         page.screenshot(path=os.path.join(shots, "results_compare.png"), full_page=True)
         # a bad id is one line on the page, not a crash
-        page.goto(app_server.url + "results?id=zzzz")
+        goto(page, app_server.url + "results?id=zzzz")
         assert "is not a result id" in page.get_by_test_id("page-error").inner_text()
 
 

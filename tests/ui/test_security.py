@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from server import free_port, start
+from server import free_port, goto, start
 
 from conftest import UPLOAD_LIMIT
 from upsetlab.ui.context import UiContext, check_name, looks_like_path
@@ -119,7 +119,7 @@ def test_oversized_upload_refused_in_the_wizard(app_server, tmp_path, new_page):
     with new_page() as page:
         sent = []
         page.on("request", lambda r: sent.append(r.url) if "/upload/" in r.url else None)
-        page.goto(app_server.url + "wizard")
+        goto(page, app_server.url + "wizard")
         page.get_by_text("Aerodynamics", exact=True).first.click()
         page.get_by_test_id("tab-identify").click()
         page.get_by_test_id("csv-upload").locator("input[type=file]").set_input_files(str(big))

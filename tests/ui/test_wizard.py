@@ -8,6 +8,7 @@ import os
 
 import numpy as np
 import pytest
+from server import goto
 
 from browser import artifact_dir
 from upsetlab.store import Store
@@ -49,7 +50,7 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path, new_
     with new_page(width=1200, height=900) as page:
         errors = []
         page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(app_server.url + "wizard")
+        goto(page, app_server.url + "wizard")
         _fill(page, "f-name", "wiz_plane")
         _fill(page, "f-description", "built in the browser test")
         page.get_by_test_id("next-general").click()
@@ -135,7 +136,7 @@ def test_wizard_builds_a_model_from_data_and_saves_it(app_server, tmp_path, new_
 def test_every_validation_error_is_shown_at_its_field(app_server, tmp_path, new_page):
     """Several errors on several steps at once: the review lists each, each field is marked."""
     with new_page(width=1200, height=900) as page:
-        page.goto(app_server.url + "wizard")
+        goto(page, app_server.url + "wizard")
         _fill(page, "f-name", "bad_plane")
         page.get_by_text("Geometry", exact=True).first.click()
         _fill(page, "f-geometry.S", -2)
@@ -164,7 +165,7 @@ def test_generated_terms_picked_and_entered_become_a_polynomial(app_server, new_
     from upsetlab.ui.draft import parse_terms
 
     with new_page(width=1200, height=900) as page:
-        page.goto(app_server.url + "wizard")
+        goto(page, app_server.url + "wizard")
         page.get_by_text("Aerodynamics", exact=True).first.click()
         page.get_by_text("Generate terms", exact=True).click()
         page.get_by_role("button", name="Generate").click()
