@@ -127,3 +127,13 @@ def test_oversized_upload_refused_in_the_wizard(app_server, tmp_path, new_page):
         msg.get_by_text(f"larger than the limit of {UPLOAD_LIMIT} bytes").wait_for()
         assert sent == []  # never sent (the server would answer 413 anyway: test above)
         assert page.get_by_test_id("csv-info").inner_text() == ""
+
+
+def test_local_server_answers_only_to_localhost_names(app_server):
+    """DNS rebinding: a page elsewhere reaching 127.0.0.1 through its own domain name."""
+    for host in ("evil.example", "evil.example:8080", "10.0.0.5"):
+        status, body, _ = app_server.get("/models", headers={"Host": host})
+        assert status == 421 and "only to localhost" in body, host
+    port = app_server.url.split(":")[2].split("/")[0]
+    for host in (f"localhost:{port}", f"127.0.0.1:{port}", f"[::1]:{port}"):
+        assert app_server.get("/jobs", headers={"Host": host})[0] == 200, host

@@ -7,7 +7,6 @@ one a random token is generated and printed (a warning line), and every request 
 
 from __future__ import annotations
 
-import ipaddress
 import os
 import secrets
 import socket
@@ -19,16 +18,6 @@ from upsetlab.cli.common import DbOpt
 from upsetlab.errors import InputError
 
 INSTALL_HINT = "the web UI needs NiceGUI and plotly: pip install 'upsetlab[ui]'"
-
-
-def is_local(host: str) -> bool:
-    """True for loopback addresses and ``localhost`` (nothing else can reach the server)."""
-    if host.strip().lower() in ("localhost", "localhost.localdomain"):
-        return True
-    try:
-        return ipaddress.ip_address(host.strip("[]")).is_loopback
-    except ValueError:
-        return False
 
 
 def free_port(host: str = "127.0.0.1") -> int:
@@ -63,6 +52,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Serve the web front end: model wizard, analyses, results browser."""
         import importlib.util
+
+        from upsetlab.ui.security import is_local
 
         if (
             importlib.util.find_spec("nicegui") is None

@@ -170,6 +170,7 @@ def create_app(
     upload_limit: int = DEFAULT_UPLOAD_LIMIT,
     jobs: JobRunner | None = None,
     extra_pages: Iterable[str] = (),
+    local_only: bool = True,
 ) -> UiContext:
     """Register every page and the guard on NiceGUI's application; the server's context.
 
@@ -187,6 +188,9 @@ def create_app(
         The job runner (default: a new :class:`JobRunner`).
     extra_pages
         Further page modules to import (e.g. a test's).
+    local_only
+        Without a token, answer only requests addressed to localhost / 127.0.0.1 (the
+        ``Host`` header; DNS rebinding). ``run`` sets it from the bind address.
     """
     if _created:
         raise RuntimeError("create_app() was already called in this process")
@@ -198,12 +202,14 @@ def create_app(
         ctx = UiContext(db_url=db_url, jobs=jobs, upload_limit=upload_limit, token=token)
     if ctx.jobs is None:
         ctx.jobs = JobRunner()
+    ctx.local_only = local_only
     if ctx.db_url is not None:  # job processes and model lookups see the same store
         os.environ["UPSETLAB_DB"] = ctx.db_url
     load_pages(extra_pages)
     for info in registry.pages():
         _register(info, ctx)
-    app.add_middleware(Guard, token=ctx.token, max_body=ctx.upload_limit)
+    app.add_middleware(Guard, token=ctx.token, max_body=ctx.upload_limit,
+                       local_only=ctx.local_only)  # fmt: skip
     app.on_shutdown(lambda: (ctx.jobs.shutdown(), ctx.close()))
     _created["ctx"] = ctx
     return ctx
@@ -253,8 +259,10 @@ def run(
     """
     from nicegui import app, ui
 
+    from upsetlab.ui.security import is_local
+
     ctx = create_app(db_url=db_url, token=token, upload_limit=upload_limit,
-                     extra_pages=extra_pages)  # fmt: skip
+                     extra_pages=extra_pages, local_only=is_local(host))  # fmt: skip
     if announce:
         app.on_startup(lambda: _announce_when_listening(host, port, ctx.token))
     ui.run(host=host, port=port, title="upsetlab", reload=False, show=False,

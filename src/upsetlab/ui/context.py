@@ -91,6 +91,7 @@ class UiContext:
     upload_limit: int = DEFAULT_UPLOAD_LIMIT
     token: str | None = None
     params: Mapping[str, str] = field(default_factory=dict)
+    local_only: bool = True
     _shared: dict = field(default_factory=dict, repr=False)
 
     def __post_init__(self) -> None:

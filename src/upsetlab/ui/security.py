@@ -9,6 +9,9 @@
   file path (``..``, a separator in a value, ``~``, NUL, a drive letter) is refused with 400
   before any page runs. Pages take model names and ids only, and check them again
   (:meth:`upsetlab.ui.context.UiContext.param`).
+* **Host** (local binds without a token): a request whose ``Host`` header is not the loopback
+  address or ``localhost`` is refused with 421, so a web page elsewhere cannot reach the
+  server through a domain that resolves to 127.0.0.1 (DNS rebinding).
 * **Body size**: a request body larger than the upload limit (plus 64 KiB of multipart
   framing) is refused with 413, by its ``Content-Length`` or, when chunked, as soon as the
   bytes received pass the limit.
@@ -17,6 +20,7 @@
 from __future__ import annotations
 
 import hmac
+import ipaddress
 from collections.abc import Awaitable, Callable
 from http.cookies import SimpleCookie
 from typing import Any
@@ -35,10 +39,12 @@ ASGIApp = Callable[..., Awaitable[None]]
 class Guard:
     """ASGI middleware; ``Guard(app, token=..., max_body=...)``."""
 
-    def __init__(self, app: ASGIApp, token: str | None = None, max_body: int = 5 << 20) -> None:
+    def __init__(self, app: ASGIApp, token: str | None = None, max_body: int = 5 << 20,
+                 local_only: bool = False) -> None:  # fmt: skip
         self.app = app
         self.token = token or None
         self.max_body = int(max_body) + FRAMING
+        self.local_only = bool(local_only) and self.token is None
 
     async def __call__(self, scope: Scope, receive: Callable, send: Callable) -> None:
         kind = scope.get("type")
@@ -46,6 +52,15 @@ class Guard:
             await self.app(scope, receive, send)
             return
         query = parse_qsl(scope.get("query_string", b"").decode("latin-1"), keep_blank_values=True)
+        if self.local_only and not _local_host(_header(scope, b"host")):
+            await self._refuse(
+                kind,
+                send,
+                receive,
+                421,
+                "refused: this server answers only to localhost / 127.0.0.1",
+            )
+            return
         bad = self._bad_parameter(scope, query)
         if bad:
             await self._refuse(kind, send, receive, 400, f"refused: {bad}")
@@ -185,6 +200,23 @@ def _replay(body: bytes, receive: Callable) -> Callable:
     return replay
 
 
+def is_local(host: str) -> bool:
+    """True for loopback addresses and ``localhost`` (nothing else can reach the server)."""
+    if host.strip().lower() in ("localhost", "localhost.localdomain"):
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def _local_host(host: str | None) -> bool:
+    if not host:
+        return False
+    name = host.rsplit(":", 1)[0] if not host.endswith("]") else host
+    return name.strip("[]").lower() in ("127.0.0.1", "localhost", "::1") or name.startswith("127.")
+
+
 def _header(scope: Scope, name: bytes) -> str | None:
     for k, v in scope.get("headers", []):
         if k.lower() == name:
@@ -196,4 +228,4 @@ def _same(a: str, b: str) -> bool:
     return hmac.compare_digest(a.encode("utf-8", "replace"), b.encode("utf-8", "replace"))
 
 
-__all__ = ["COOKIE", "Guard"]
+__all__ = ["COOKIE", "Guard", "is_local"]
