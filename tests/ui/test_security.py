@@ -40,6 +40,9 @@ def test_page_checks_names_again_and_never_reads_a_path(tmp_path):
     assert looks_like_path(str(spec)) and not looks_like_path("gtm~1a2b3c4d")
     assert check_name("gtm_stuck-aileron.v2") == "gtm_stuck-aileron.v2"
     assert ctx.resolve_spec("gtm").name  # a built-in name resolves
+    with pytest.raises(Exception, match="'gtm' is a built-in model"):
+        ctx.check_new_model_name("gtm")  # a stored 'gtm' would be hidden by the built-in one
+    assert ctx.check_new_model_name("my_gtm") == "my_gtm"
     ctx.close()
 
 

@@ -173,6 +173,16 @@ class UiContext:
             raise InputError(f"model: {name!r} is neither a built-in model nor in the store")
         return spec
 
+    def check_new_model_name(self, name: Any) -> str:
+        """``name`` if a model may be saved under it: a plain name that no built-in model has
+        (a stored model of that name would be hidden by the built-in one)."""
+        from upsetlab import catalog
+
+        name = check_name(name, "name")
+        if name in {e.name for e in catalog.entries()}:
+            raise InputError(f"name: {name!r} is a built-in model; save under another name")
+        return name
+
     def resolve_model(self, name: Any) -> CompiledModel:
         """The compiled model of a built-in or stored name (compiled once per content)."""
         from upsetlab.model.compiled import compile_model

@@ -563,6 +563,12 @@ def _step_review(wiz: Wizard) -> None:
             status.text = "not saved: fix the errors above"
             return
         spec = wiz.draft.spec()
+        try:
+            wiz.ctx.check_new_model_name(spec.name)
+        except UpsetlabError as exc:
+            status.text = f"not saved: {exc}"
+            wiz.show_errors([FieldError("name", "general", str(exc))])
+            return
         tag_list = [t.strip() for t in (tags.value or "").split(",") if t.strip()]
         try:
             rec = wiz.ctx.store().save_model(spec, name=spec.name, tags=tag_list,
