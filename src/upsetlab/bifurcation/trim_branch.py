@@ -22,7 +22,7 @@ engine of :mod:`upsetlab.continuation` on the equilibrium function of
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -382,6 +382,7 @@ def continue_trim(
     options: Mapping[str, Any] | None = None,
     initial_guess: Any = None,
     stop_at_table_edges: bool = True,
+    progress: Callable[[float], None] | None = None,
 ) -> TrimBranch:
     """Continue the trims of ``motion`` in ``parameter`` over ``mu_range``.
 
@@ -413,6 +414,9 @@ def continue_trim(
         Stop where the branch leaves the range of the clamped tables in an input (see
         :func:`table_ranges`; a located ``"table-range"`` point). Independently, a branch that
         runs along unknowns the equations do not depend on always stops.
+    progress
+        Called at every accepted point with the share of the run done (0..1): the larger of
+        the parameter's distance travelled over the range and the steps over ``max_steps``.
 
     Returns
     -------
@@ -510,6 +514,9 @@ def continue_trim(
                              "e.g. ['hopf']")  # fmt: skip
         user["stop_at"] = tuple(user["stop_at"]) + opts["stop_at"]
     opts.update(user)
+    if progress is not None:
+        opts["stop_check"] = _reporting(opts["stop_check"], progress, mu0, lo, hi, direction,
+                                        int(opts["max_steps"]))  # fmt: skip
     copts = ContinuationOptions.from_any(opts)  # unknown option names refused by name
     build = lambda: ContinuationProblem(F, eq.n_y, stability=mapper.vector_field())  # noqa: E731
     br = continuation(
@@ -524,6 +531,22 @@ def continue_trim(
     result = _assemble(model, motion, eq, mapper, parameter, method, br, limits, validity, ranges)
     result.time = time.perf_counter() - t0
     return result
+
+
+def _reporting(check, progress, mu0: float, lo: float, hi: float, direction: int, steps: int):
+    """``stop_check`` that also reports the share of the run done to ``progress`` (never
+    decreasing: a branch that turns back at a fold does not undo its progress)."""
+    span = (hi - mu0) if direction > 0 else (mu0 - lo)
+    state = [0, 0.0]  # accepted points, share reported
+
+    def wrapped(y, mu, t):
+        state[0] += 1
+        done = abs(float(mu) - mu0) / span if span > 0 else 0.0
+        state[1] = min(1.0, max(state[1], done, state[0] / max(steps, 1)))
+        progress(state[1])
+        return None if check is None else check(y, mu, t)
+
+    return wrapped
 
 
 def table_ranges(model: CompiledModel) -> dict[str, tuple[float, float]]:

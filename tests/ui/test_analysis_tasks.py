@@ -1,0 +1,234 @@
+"""The analysis pages' work without a browser: form values -> results -> plotly figures, tables.
+
+Numbers are checked against the library called directly and against the published values of
+docs/bifurcation.md and docs/control.md (the stuck-aileron GTM folds at 91.5977 ft/s).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from upsetlab.errors import InputError, UpsetlabError
+from upsetlab.ui import figures
+from upsetlab.ui.tasks import analysis as A
+
+STUCK = {"model": "gtm", "motion": "level", "V": "100", "altitude": "0", "stuck": "aileron=5deg"}
+
+
+@pytest.fixture(scope="module")
+def stuck_branch():
+    """The stuck-aileron GTM continued in V from 100 down to 90 ft/s, as the page asks."""
+    seen: list[float] = []
+    out = A.run_continuation({**STUCK, "parameter": "V", "from": "100", "to": "90"},
+                             lambda f, s: seen.append(f))  # fmt: skip
+    return out, seen
+
+
+def test_trim_from_form_values_equals_the_library_trim():
+    from upsetlab.analysis.motions import turn
+    from upsetlab.analysis.trim import trim
+    from upsetlab.catalog import load_model
+
+    out = A.run_trim({"model": "gtm", "motion": "turn", "V": "110ft/s", "bank": "20deg",
+                      "altitude": "1000", "damage": "vertical_tail=0.5"})  # fmt: skip
+    t = out["trim"]
+    direct = trim(load_model("gtm"), turn(110.0, bank=math.radians(20.0), altitude=1000.0),
+                  params={"damage.vertical_tail": 0.5})  # fmt: skip
+    assert t["converged"] and direct.converged
+    # same equations, same Newton: the same point to round-off of the solver (tol 1e-10 scaled)
+    for k, v in direct.controls.items():
+        assert t["controls"][k] == pytest.approx(v, abs=1e-9)
+    assert t["state"]["phi"] == pytest.approx(math.radians(20.0), abs=1e-12)
+    rows = {(r["group"], r["name"]): r for r in figures.trim_rows(t, out["units"])}
+    # display units: angles and surfaces in degrees, thrust in lbf
+    assert float(rows[("state", "phi")]["value"]) == pytest.approx(20.0, rel=1e-5)
+    assert rows[("effector", "elevator")]["unit"] == "deg"
+    assert float(rows[("effector", "elevator")]["value"]) == pytest.approx(
+        math.degrees(direct.controls["elevator"]), rel=1e-5)  # fmt: skip
+    assert rows[("effector", "thrust")]["unit"] == "lbf"
+    assert rows[("regulated", "phi")]["note"] == "set point 20"
+
+
+def test_stuck_effector_drops_beta_and_ipopt_mode_imposes_limits():
+    out = A.run_trim(STUCK)
+    t = out["trim"]
+    assert t["converged"] and t["stuck"] == ["aileron"]
+    assert "beta dropped" in out["notes"][0]
+    from upsetlab.analysis.motions import SteadyMotion
+    from upsetlab.analysis.trim import trim
+    from upsetlab.catalog import load_model
+
+    direct = trim(load_model("gtm"), SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0}),
+                  stuck={"aileron": math.radians(5.0)})  # fmt: skip
+    # the form's "5deg" is the library's radians(5): the same trim to the solver's round-off
+    assert t["state"]["phi"] == pytest.approx(direct.state["phi"], abs=1e-10)
+    assert t["outputs"]["beta"] == pytest.approx(direct.outputs["beta"], abs=1e-10)
+    assert t["state"]["phi"] < 0 and t["outputs"]["beta"] < 0  # banks and slips left
+    # IPOPT mode keeps all four regulated variables with three free effectors: it meets the
+    # equations f = 0 and minimises the regulated errors, and says so
+    ip = A.run_trim({**STUCK, "method": "ipopt"})["trim"]
+    assert ip["method"] == "ipopt" and ip["regulated_met"] is False and out["notes"]
+    # on a square motion IPOPT (polished by Newton) finds Newton's trim
+    nt = A.run_trim({"model": "gtm", "V": "100"})["trim"]
+    ip = A.run_trim({"model": "gtm", "V": "100", "method": "ipopt"})["trim"]
+    assert ip["converged"] and ip["regulated_met"]
+    for k, v in nt["controls"].items():
+        assert ip["controls"][k] == pytest.approx(v, abs=1e-8)  # both converged to 1e-10 scaled
+
+
+def test_bad_form_values_are_refused_naming_the_field():
+    with pytest.raises(InputError, match="model: '../etc/passwd'"):
+        A.run_trim({"model": "../etc/passwd", "V": "100"})
+    with pytest.raises(InputError, match="file name"):
+        A.run_trim({"model": "spec.yaml", "V": "100"})
+    with pytest.raises(InputError, match="V"):
+        A.run_trim({"model": "gtm", "V": "5deg"})
+    with pytest.raises(InputError, match="damage: 'wing'"):
+        A.run_trim({"model": "gtm", "V": "100", "damage": "wing=1"})
+    with pytest.raises(InputError, match="stuck aileron: position"):
+        A.run_trim({"model": "gtm", "V": "100", "stuck": "aileron=40deg"})
+    with pytest.raises(InputError, match="engines_out"):
+        A.run_trim({"model": "gtm", "V": "100", "engines_out": "engine_3"})
+    with pytest.raises(InputError, match="bank"):
+        A.run_trim({"model": "gtm", "V": "100", "motion": "turn"})
+    with pytest.raises(InputError, match="aileron.position"):
+        A.run_continuation({**STUCK, "stuck": "", "parameter": "aileron.position",
+                            "from": "0", "to": "5deg"})  # fmt: skip
+
+
+def test_continuation_finds_the_folds_with_their_diagnosis(stuck_branch):
+    out, seen = stuck_branch
+    rows = figures.special_point_rows(out["branch"])
+    folds = [r for r in rows if r["kind"] == "fold"]
+    # docs/bifurcation.md and tests/continuation/test_engine_word.py: 91.5977 and 91.8500
+    assert [round(r["mu"], 4) for r in folds] == [91.5977, 91.85]
+    assert all(r["label"] == "fold (transmission-zero-at-origin)" for r in folds)
+    assert folds[0]["diagnosis"].startswith("a transmission zero at the origin")
+    hopf = [r for r in rows if r["kind"] == "hopf"]
+    assert len(hopf) == 1 and "subcritical" in hopf[0]["label"]
+    # progress is reported along the run, increasing, ending near 1
+    assert len(seen) > 5 and seen == sorted(seen) and seen[-1] > 0.9
+
+
+def test_branch_figure_styles_follow_stability_and_limits(stuck_branch):
+    out, _ = stuck_branch
+    br = out["branch"]
+    fig = figures.branch_figure(br, ["alpha", "rudder"], units=out["units"])
+    arr = figures.branch_arrays(br)
+    lines = [t for t in fig.data if t.mode == "lines"]
+    # every line trace has one style; its points are all stable (solid) or all unstable (dashed)
+    mu = arr["mu"]
+    for t in lines:
+        idx = [int(np.argmin(np.abs(mu - x))) for x in t.x]
+        inner = idx[:-1] if len(idx) > 1 else idx  # the last point is shared with the next run
+        assert all(arr["stable"][i] == (t.line.dash == "solid") for i in inner)
+    # the alpha panel is in degrees: the first point's alpha (rad) times 180/pi
+    alpha0 = next(t for t in lines if t.yaxis == "y")
+    assert alpha0.y[0] == pytest.approx(math.degrees(arr["vars"]["alpha"][0]), rel=1e-12)
+    # one marker per special point and panel where the variable is recorded (no endpoints)
+    markers = [t for t in fig.data if t.mode == "markers"]
+    n_special = sum(sp["kind"] != "endpoint" for sp in br["special_points"])
+    assert len(markers) == 2 * n_special
+    fold = next(t for t in markers if t.meta["special_point"] == "fold")
+    assert "transmission zero at the origin" in fold.hovertext[0]
+    # the rudder's limits shade its panel (two bands beyond +-30 deg)
+    bands = [s for s in fig.layout.shapes if s.yref == "y2"]
+    assert sorted(round(v, 6) for s in bands for v in (s.y0, s.y1) if abs(abs(v) - 30) < 1e-6) \
+        == [-30.0, 30.0]  # fmt: skip
+    with pytest.raises(InputError, match="not recorded"):
+        figures.branch_figure(br, ["nonsense"])
+
+
+def test_weight_is_continued_as_mass_and_damage_fractions():
+    out = A.run_continuation({"model": "gtm", "motion": "level", "V": "100",
+                              "parameter": "weight", "from": "57.75lbf", "to": "60lbf",
+                              "max_steps": "60"})  # fmt: skip
+    br = out["branch"]
+    assert br["parameter"] == "mass"
+    g = 32.174  # the GTM's constant gravity (ft/s^2)
+    assert br["points"][0]["mu"] == pytest.approx(57.75 / g, rel=1e-12)
+    out = A.run_continuation({"model": "gtm", "motion": "level", "V": "100",
+                              "parameter": "damage.vertical_tail", "from": "0", "to": "0.3",
+                              "max_steps": "40"})  # fmt: skip
+    assert out["branch"]["parameter"] == "damage.vertical_tail"
+    assert out["branch"]["points"][0]["mu"] == 0.0
+
+
+def test_control_design_refuses_beyond_the_fold_and_gives_margins():
+    from upsetlab.errors import UpsetlabWarning
+
+    with pytest.warns(UpsetlabWarning, match="refused"):
+        out = A.run_control({"model": "gtm", "motion": "level", "V": "100", "stuck": "aileron=5deg",
+                             "regulate_names": "V,gamma,psi_dot", "schedule": "V=90:110:5",
+                             "cl_from": "100", "cl_to": "96"})  # fmt: skip
+    reg = out["regulator"]
+    rows = figures.regulator_rows(reg, out["margins"])
+    refused = [r for r in rows if r["status"] == "refused"]
+    assert [r["w"] for r in refused] == ["90"]
+    assert "beyond the fold" in refused[0]["reason"] and "91.5977" in refused[0]["reason"]
+    # docs/control.md: gain margin 30.0 dB, phase margin 67.4 deg, worst at 95 ft/s
+    m95 = next(m for m in out["margins"] if m["w"] == 95.0)
+    assert m95["min_gain_margin_db"] == pytest.approx(30.0, abs=0.05)
+    assert m95["min_phase_margin_deg"] == pytest.approx(67.4, abs=0.05)
+    fig = figures.schedule_figure(reg, out["margins"])
+    assert any(t.name == "refused" for t in fig.data)
+    cl = out["closed_loop"]
+    # the closed loop's equilibria are the trims: det A_cl / (det J det Ki) = 1 (docs/control.md)
+    assert np.allclose(cl["det_ratio"], 1.0, atol=1e-8)
+    assert len(figures.closed_loop_figure(cl).data) >= 4
+
+
+def test_scenario_text_runs_with_events_and_view():
+    text = A.example_scenarios()["gtm_aileron_stuck"]
+    out = A.run_scenario_text({"text": text, "duration": "4", "max_frames": "200"})
+    run = out["run"]
+    assert run["time"][-1] == pytest.approx(4.0, abs=1e-9)
+    assert [e["kind"] for e in run["events"]] == ["stuck"]
+    # the stuck position of the file (5 deg) reaches the run's event record in radians
+    assert run["events"][0]["detail"]["aileron"] == pytest.approx(math.radians(5.0), abs=1e-12)
+    fig = figures.time_history_figure(run, ["phi", "aileron_actuator"], limits=out["limits"],
+                                      units=out["units"])  # fmt: skip
+    vlines = [s for s in fig.layout.shapes if s.type == "line"]
+    assert len(vlines) == 2 and {s.x0 for s in vlines} == {2.0}  # the event, in both panels
+    phi, act = fig.data[0], fig.data[1]
+    assert np.allclose(phi.y, np.degrees(run["channels"]["phi"]), rtol=1e-12)
+    assert np.allclose(act.y, np.degrees(run["channels"]["aileron_actuator"]), rtol=1e-12)
+    # the aileron's limits (+-20 deg) shade its panel; the event's hover says what happened
+    bands = {round(v, 9) for sh in fig.layout.shapes if sh.type == "rect" for v in (sh.y0, sh.y1)}
+    assert {-20.0, 20.0} <= bands
+    ev = next(t for t in fig.data if t.name == "events")
+    assert "stuck" in ev.hovertext[0] and "aileron" in ev.hovertext[0]
+    assert "window.upsetlabView" in out["view"] and "http" not in out["view"].split("<script>")[1]
+
+
+def test_scenario_text_is_data_only():
+    good = A.example_scenarios()["gtm_aileron_stuck"]
+    with pytest.raises(UpsetlabError, match="tag .* is refused"):
+        A.parse_scenario("!!python/object/apply:os.system ['true']")
+    with pytest.raises(InputError, match="bytes"):
+        A.parse_scenario(good + "#" * A.MAX_SCENARIO_BYTES)
+    with pytest.raises(UpsetlabError, match="aircraft.model"):
+        A.parse_scenario(good.replace("model: gtm", "model: /etc/passwd"))
+    with pytest.raises(InputError, match="duration"):
+        A.parse_scenario(good, duration=-1.0)
+
+
+def test_envelope_figure_from_a_small_envelope():
+    out = A.run_envelope({"model": "gtm", "x": "V", "y": "gamma", "x_from": "65", "x_to": "85",
+                          "y_from": "-0.05", "y_to": "0.05", "nx": "5", "ny": "3"})  # fmt: skip
+    env = out["envelope"]
+    rows = figures.envelope_rows(env)
+    thrust = [c for c in env["curves"] if c["kind"] == "actuator-limit"
+              and c.get("effector") == "thrust" and c.get("bound") == "max"]  # fmt: skip
+    assert thrust and rows
+    # docs/bifurcation.md: thrust max at V = 72.635 ft/s at gamma = 0 (the level branch's limit)
+    pts = np.asarray(thrust[0]["points"])
+    v0 = np.interp(0.0, pts[:, 1], pts[:, 0]) if pts[0, 1] < pts[-1, 1] else \
+        np.interp(0.0, pts[::-1, 1], pts[::-1, 0])  # fmt: skip
+    assert v0 == pytest.approx(72.635, abs=0.06)
+    fig = figures.envelope_figure(env)
+    grid = [t for t in fig.data if t.name and t.name.startswith("grid")]
+    assert sum(len(t.x) for t in grid) == 5 * 3
