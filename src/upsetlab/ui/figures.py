@@ -124,8 +124,15 @@ def trim_rows(result: Mapping[str, Any], units: Mapping[str, str] | None = None)
             add("output", name, result["outputs"][name])
     for i, (re, im) in enumerate(result.get("eigenvalues", [])):
         ev = f"{re:.5g}" + (f" {'+' if im >= 0 else '-'} {abs(im):.5g}j" if im else "")
-        rows.append({"group": "eigenvalue", "name": f"lambda {i + 1}", "value": ev, "unit": "1/s",
-                     "note": "unstable" if re > 1e-9 * max(1.0, abs(complex(re, im))) else ""})
+        rows.append(
+            {
+                "group": "eigenvalue",
+                "name": f"lambda {i + 1}",
+                "value": ev,
+                "unit": "1/s",
+                "note": "unstable" if re > 1e-9 * max(1.0, abs(complex(re, im))) else "",
+            }
+        )
     return rows
 
 
@@ -444,8 +451,15 @@ def schedule_figure(regulator: Mapping[str, Any], margins: Sequence[Mapping] | N
     limits = {k: tuple(v) for k, v in (regulator.get("limits") or {}).items()}
     points = regulator.get("points", [])
     n_rows = 3 + (1 if margins else 0)
-    fig = _subplots(n_rows, ["trimmed controls u*(w)", "gain norm (scaled) and sigma_min(J)",
-                             "slowest closed-loop eigenvalue (1/s)", "worst margins"][:n_rows])
+    fig = _subplots(
+        n_rows,
+        [
+            "trimmed controls u*(w)",
+            "gain norm (scaled) and sigma_min(J)",
+            "slowest closed-loop eigenvalue (1/s)",
+            "worst margins",
+        ][:n_rows],
+    )
     u_star = np.asarray(regulator.get("u_star", []), dtype=float).reshape(len(w), -1)
     for j, name in enumerate(controls):
         if name not in free:
@@ -459,14 +473,38 @@ def schedule_figure(regulator: Mapping[str, Any], margins: Sequence[Mapping] | N
                   row=2, col=1)  # fmt: skip
     fig.add_trace(go.Scatter(x=w * kw, y=np.asarray(sj) * 1e4, mode="lines+markers",
                              name="sigma_min(J)/sigma_max x 1e4"), row=2, col=1)  # fmt: skip
-    fig.add_trace(go.Scatter(x=w * kw, y=[p.get("slowest", np.nan) for p in points],
-                             mode="lines+markers", name="slowest eigenvalue"), row=3, col=1)
+    fig.add_trace(
+        go.Scatter(
+            x=w * kw,
+            y=[p.get("slowest", np.nan) for p in points],
+            mode="lines+markers",
+            name="slowest eigenvalue",
+        ),
+        row=3,
+        col=1,
+    )
     if margins:
         mw = [m["w"] * kw for m in margins]
-        fig.add_trace(go.Scatter(x=mw, y=[m["min_gain_margin_db"] for m in margins],
-                                 mode="lines+markers", name="gain margin (dB)"), row=4, col=1)
-        fig.add_trace(go.Scatter(x=mw, y=[m["min_phase_margin_deg"] for m in margins],
-                                 mode="lines+markers", name="phase margin (deg)"), row=4, col=1)
+        fig.add_trace(
+            go.Scatter(
+                x=mw,
+                y=[m["min_gain_margin_db"] for m in margins],
+                mode="lines+markers",
+                name="gain margin (dB)",
+            ),
+            row=4,
+            col=1,
+        )
+        fig.add_trace(
+            go.Scatter(
+                x=mw,
+                y=[m["min_phase_margin_deg"] for m in margins],
+                mode="lines+markers",
+                name="phase margin (deg)",
+            ),
+            row=4,
+            col=1,
+        )
     ex = regulator.get("excluded", [])
     if ex:
         fig.add_trace(go.Scatter(

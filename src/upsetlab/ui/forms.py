@@ -42,10 +42,18 @@ class MotionForm:
                 .classes("w-52"), f"{p}motion")  # fmt: skip
             self.V = field("V (ft/s)", V, name=f"{p}V", hint="airspeed, e.g. 100 or 55kt")
             self.altitude = field("altitude (ft)", "0", name=f"{p}altitude")
-            self.gamma = field("gamma (rad)", "0", name=f"{p}gamma",
-                               hint="flight-path angle, e.g. 3deg (positive up)")
-            self.turn_rate = field("turn rate (rad/s)", "", name=f"{p}turn_rate",
-                                   hint="psi_dot, e.g. 0.1 or 5deg/s; or give the bank")
+            self.gamma = field(
+                "gamma (rad)",
+                "0",
+                name=f"{p}gamma",
+                hint="flight-path angle, e.g. 3deg (positive up)",
+            )
+            self.turn_rate = field(
+                "turn rate (rad/s)",
+                "",
+                name=f"{p}turn_rate",
+                hint="psi_dot, e.g. 0.1 or 5deg/s; or give the bank",
+            )
             self.bank = field("bank (rad)", "", name=f"{p}bank", hint="e.g. 20deg")
             self.sideslip = field("sideslip (rad)", "", name=f"{p}sideslip", hint="e.g. 5deg")
             self.coordination = testid(
@@ -93,16 +101,37 @@ class ImpairmentForm:
         with ui.expansion("impairments and parameters", value=opened).classes("w-full") as exp:
             testid(exp, f"{p}impairments")
             with ui.row().classes("items-end gap-2"):
-                self.stuck = field("stuck effectors", "", name=f"{p}stuck", width="w-56",
-                                   hint="e.g. aileron=5deg,rudder=0")
-                self.weakened = field("weakened (effectiveness)", "", name=f"{p}weakened",
-                                      width="w-56", hint="e.g. elevator=0.5 (0: lost)")
-                self.engines_out = field("engines out", "", name=f"{p}engines_out",
-                                         width="w-44", hint="e.g. engine_left")
-                self.damage = field("damage (fraction)", "", name=f"{p}damage", width="w-56",
-                                    hint="e.g. vertical_tail=0.5,left_wingtip=1")
-                self.set = field("parameters", "", name=f"{p}set", width="w-56",
-                                 hint="e.g. xcg=0.30 (chord fraction), weight=60lbf, x_cg=0.1")
+                self.stuck = field(
+                    "stuck effectors",
+                    "",
+                    name=f"{p}stuck",
+                    width="w-56",
+                    hint="e.g. aileron=5deg,rudder=0",
+                )
+                self.weakened = field(
+                    "weakened (effectiveness)",
+                    "",
+                    name=f"{p}weakened",
+                    width="w-56",
+                    hint="e.g. elevator=0.5 (0: lost)",
+                )
+                self.engines_out = field(
+                    "engines out", "", name=f"{p}engines_out", width="w-44", hint="e.g. engine_left"
+                )
+                self.damage = field(
+                    "damage (fraction)",
+                    "",
+                    name=f"{p}damage",
+                    width="w-56",
+                    hint="e.g. vertical_tail=0.5,left_wingtip=1",
+                )
+                self.set = field(
+                    "parameters",
+                    "",
+                    name=f"{p}set",
+                    width="w-56",
+                    hint="e.g. xcg=0.30 (chord fraction), weight=60lbf, x_cg=0.1",
+                )
 
     def values(self) -> dict[str, Any]:
         return {"stuck": self.stuck.value, "weakened": self.weakened.value,
@@ -113,9 +142,12 @@ class ImpairmentForm:
 def table(rows: list[dict], *, name: str, columns: list[str] | None = None):
     """A plain table of rows (every column shown, in order) with a test id."""
     cols = columns or (list(rows[0]) if rows else [])
-    t = ui.table(columns=[{"name": c, "label": c, "field": c, "align": "left"} for c in cols],
-                 rows=[{**r, "_k": i} for i, r in enumerate(rows)], row_key="_k")
-    t.props("dense flat bordered").classes("w-full")
+    t = ui.table(
+        columns=[{"name": c, "label": c, "field": c, "align": "left"} for c in cols],
+        rows=[{**r, "_k": i} for i, r in enumerate(rows)],
+        row_key="_k",
+    )
+    t.props("dense flat bordered wrap-cells").classes("w-full")
     return testid(t, name)
 
 

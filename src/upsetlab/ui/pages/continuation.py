@@ -17,10 +17,12 @@ DEFAULT_VARIABLES = ("alpha", "elevator", "thrust")
 
 @page("/continuation", "Continuation", order=40)
 def build(ctx: UiContext) -> None:
-    note("Trims of a steady motion continued in a set point, a physical parameter (weight, "
-         "cg, altitude), the position of a stuck effector or a damage fraction. Stable trims "
-         "solid, unstable dashed, beyond an effector limit faint over a shaded band; hover a "
-         "special point for its diagnosis.")
+    note(
+        "Trims of a steady motion continued in a set point, a physical parameter (weight, "
+        "cg, altitude), the position of a stuck effector or a damage fraction. Stable trims "
+        "solid, unstable dashed, beyond an effector limit faint over a shaded band; hover a "
+        "special point for its diagnosis."
+    )
     with ui.row().classes("items-end gap-2"):
         model = model_select(ctx, value=ctx.param("model", "gtm", kind="name"),
                              on_change=lambda _: refresh_choices())  # fmt: skip
@@ -30,8 +32,12 @@ def build(ctx: UiContext) -> None:
                        "cont-parameter")  # fmt: skip
         lo = field("from", "100", name="cont-from", hint="start of the branch (trimmed here)")
         hi = field("to", "80", name="cont-to")
-        method = testid(ui.select(list(CONTINUATION_METHODS), value="arclength", label="method")
-                        .props("dense outlined").classes("w-36"), "cont-method")
+        method = testid(
+            ui.select(list(CONTINUATION_METHODS), value="arclength", label="method")
+            .props("dense outlined")
+            .classes("w-36"),
+            "cont-method",
+        )
         steps = field("max steps", "400", name="cont-steps", width="w-24")
     motion = MotionForm("cont-")
     imp = ImpairmentForm("cont-")
@@ -74,8 +80,12 @@ def build(ctx: UiContext) -> None:
                 testid(ui.label(f"saved as {r['saved']}"), "cont-saved")
             known = figures.branch_variables(br)
             chosen = [v for v in DEFAULT_VARIABLES if v in known] or known[:2]
-            pick = testid(ui.select(known, value=chosen, multiple=True, label="variables")
-                          .props("dense outlined use-chips").classes("w-full"), "cont-variables")
+            pick = testid(
+                ui.select(known, value=chosen, multiple=True, label="variables")
+                .props("dense outlined use-chips")
+                .classes("w-full"),
+                "cont-variables",
+            )
             holder = ui.column().classes("w-full")
 
             def draw() -> None:
@@ -88,8 +98,11 @@ def build(ctx: UiContext) -> None:
             draw()
             ui.label("special points").classes("text-subtitle1")
             rows = figures.special_point_rows(br)
-            table(rows, name="cont-special-points",
-                  columns=["kind", "mu", "label", "stable", "located", "diagnosis"])
+            table(
+                rows,
+                name="cont-special-points",
+                columns=["kind", "mu", "label", "stable", "located", "diagnosis"],
+            )
 
     def start() -> None:
         req = {"model": model.value, "parameter": param.value, "from": lo.value, "to": hi.value,
@@ -98,8 +111,12 @@ def build(ctx: UiContext) -> None:
         out.clear()
         jobbox.clear()
         with jobbox:
-            job = ctx.jobs.submit(continuation_job, req, ctx.db_url,
-                                  title=f"continuation of {model.value} in {param.value}")
+            job = ctx.jobs.submit(
+                continuation_job,
+                req,
+                ctx.db_url,
+                title=f"continuation of {model.value} in {param.value}",
+            )
             job_panel(job, show, testname="cont-job")
 
     run.on_click(start)

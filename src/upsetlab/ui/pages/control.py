@@ -11,26 +11,50 @@ from upsetlab.ui.context import UiContext
 from upsetlab.ui.forms import ImpairmentForm, MotionForm, field, save_box, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import control_job
-from upsetlab.ui.widgets import download_button, error_box, job_panel, model_select, note, plot
-from upsetlab.ui.widgets import testid
+from upsetlab.ui.widgets import (
+    download_button,
+    error_box,
+    job_panel,
+    model_select,
+    note,
+    plot,
+    testid,
+)
 
 
 @page("/control", "Control design", order=55)
 def build(ctx: UiContext) -> None:
-    note("The post-failure regulator of the paper: the working effectors hold the regulated "
-         "variables (as many of each). Schedule points beyond a fold of the trim family, "
-         "beyond the limits or where Theorem 2.2 fails are refused with the reason.")
+    note(
+        "The post-failure regulator of the paper: the working effectors hold the regulated "
+        "variables (as many of each). Schedule points beyond a fold of the trim family, "
+        "beyond the limits or where Theorem 2.2 fails are refused with the reason."
+    )
     with ui.row().classes("items-end gap-2"):
         model = model_select(ctx, value=ctx.param("model", "gtm", kind="name"))
-        names = field("regulated", "V,gamma,psi_dot", name="ctl-regulate", width="w-48",
-                      hint="names among the motion's set points (default: all of them)")
-        schedule = field("schedule", "V=90:110:5", name="ctl-schedule", width="w-40",
-                         hint="NAME=LOW:HIGH:N, a set point or a parameter (aileron.position)")
+        names = field(
+            "regulated",
+            "V,gamma,psi_dot",
+            name="ctl-regulate",
+            width="w-48",
+            hint="names among the motion's set points (default: all of them)",
+        )
+        schedule = field(
+            "schedule",
+            "V=90:110:5",
+            name="ctl-schedule",
+            width="w-40",
+            hint="NAME=LOW:HIGH:N, a set point or a parameter (aileron.position)",
+        )
         method = testid(ui.select({"lqi": "LQ + integral", "ndi": "NDI"}, value="lqi",
                                   label="law").props("dense outlined").classes("w-36"),
                         "ctl-method")  # fmt: skip
-        cl_from = field("closed loop from", "", name="ctl-cl-from", width="w-32",
-                        hint="continue the closed loop from here (optional)")
+        cl_from = field(
+            "closed loop from",
+            "",
+            name="ctl-cl-from",
+            width="w-32",
+            hint="continue the closed loop from here (optional)",
+        )
         cl_to = field("to", "", name="ctl-cl-to", width="w-24")
     motion = MotionForm("ctl-")
     imp = ImpairmentForm("ctl-", opened=True)
@@ -48,8 +72,13 @@ def build(ctx: UiContext) -> None:
                 return
             r = job.result
             reg = r["regulator"]
-            testid(ui.label(f"{reg['message']}: {len(reg['points'])} design points kept, "
-                            f"{len(reg['excluded'])} refused"), "ctl-summary")
+            testid(
+                ui.label(
+                    f"{reg['message']}: {len(reg['points'])} design points kept, "
+                    f"{len(reg['excluded'])} refused"
+                ),
+                "ctl-summary",
+            )
             for w in reg.get("warnings", []):
                 note(w)
             if r.get("saved"):

@@ -17,9 +17,11 @@ AXES = ["V", "gamma", "psi_dot", "beta", "phi"]
 
 @page("/envelope", "Envelope", order=50)
 def build(ctx: UiContext) -> None:
-    note("Where trims exist on the primary equilibrium surface, lie within the effector "
-         "limits and are stabilizable (or open-loop stable): the boundary curves by "
-         "continuation, compared with a grid sweep at its far nodes.")
+    note(
+        "Where trims exist on the primary equilibrium surface, lie within the effector "
+        "limits and are stabilizable (or open-loop stable): the boundary curves by "
+        "continuation, compared with a grid sweep at its far nodes."
+    )
     with ui.row().classes("items-end gap-2"):
         model = model_select(ctx, value=ctx.param("model", "gtm", kind="name"))
         x = testid(ui.select(AXES, value="V", label="x").props("dense outlined").classes("w-28"),
@@ -36,8 +38,12 @@ def build(ctx: UiContext) -> None:
         stab = testid(ui.select(["stabilizable", "open-loop", "ignore"], value="stabilizable",
                                 label="stability").props("dense outlined").classes("w-36"),
                       "env-stability")  # fmt: skip
-        method = testid(ui.select(["both", "grid", "continuation"], value="both", label="method")
-                        .props("dense outlined").classes("w-32"), "env-method")
+        method = testid(
+            ui.select(["both", "grid", "continuation"], value="both", label="method")
+            .props("dense outlined")
+            .classes("w-32"),
+            "env-method",
+        )
     imp = ImpairmentForm("env-")
     with ui.row().classes("items-center"):
         save = save_box("env-save")

@@ -27,10 +27,12 @@ def viewer(html_text: str, *, height: int = 560):
 
 @page("/scenario", "Scenario", order=60)
 def build(ctx: UiContext) -> None:
-    note("A scenario file (upsetlab.scenario/1: aircraft, initial trim and upset, timeline of "
-         "failures and pilot inputs, end, metrics), from the examples or uploaded; the text is "
-         "read as data and may be edited before the run. Models are named (built-in or "
-         "stored), never paths.")
+    note(
+        "A scenario file (upsetlab.scenario/1: aircraft, initial trim and upset, timeline of "
+        "failures and pilot inputs, end, metrics), from the examples or uploaded; the text is "
+        "read as data and may be edited before the run. Models are named (built-in or "
+        "stored), never paths."
+    )
     examples = example_scenarios()
     limit = min(ctx.upload_limit, MAX_SCENARIO_BYTES)
     with ui.row().classes("items-end gap-2"):
@@ -44,10 +46,19 @@ def build(ctx: UiContext) -> None:
                                       f"refused: a scenario file is at most {limit} bytes",
                                       type="negative")).props("dense accept=.yaml,.yml,.json")
                         .classes("w-80"), "scn-upload")  # fmt: skip
-        duration = field("duration override (s)", "", name="scn-duration", width="w-40",
-                         hint="shorten or lengthen the run (end.duration)")
-    text = testid(ui.textarea("scenario", value=examples.get(pick.value or "", ""))
-                  .props("outlined autogrow").classes("w-full font-mono"), "scn-text")
+        duration = field(
+            "duration override (s)",
+            "",
+            name="scn-duration",
+            width="w-40",
+            hint="shorten or lengthen the run (end.duration)",
+        )
+    text = testid(
+        ui.textarea("scenario", value=examples.get(pick.value or "", ""))
+        .props("outlined autogrow")
+        .classes("w-full font-mono"),
+        "scn-text",
+    )
     with ui.row().classes("items-center"):
         save = save_box("scn-save")
         run = testid(ui.button("Run"), "scn-run")
@@ -80,40 +91,45 @@ def build(ctx: UiContext) -> None:
                 return
             r = job.result
             run_data = r["run"]
-            testid(ui.label(f"{run_data['name']}: {run_data['message']} "
-                            f"({'passed' if run_data['success'] else 'failed'})"), "scn-summary")
+            testid(
+                ui.label(
+                    f"{run_data['name']}: {run_data['message']} "
+                    f"({'passed' if run_data['success'] else 'failed'})"
+                ),
+                "scn-summary",
+            )
             for w in run_data.get("warnings", []):
                 note(w)
             if r.get("saved"):
                 testid(ui.label(f"saved as {r['saved']}"), "scn-saved")
-            with ui.tabs() as tabs:
-                t_hist = ui.tab("time histories")
-                t_view = testid(ui.tab("3D view"), "scn-tab-3d")
-                t_metrics = ui.tab("metrics and events")
-            with ui.tab_panels(tabs, value=t_hist).classes("w-full"):
-                with ui.tab_panel(t_hist):
-                    chans = sorted(run_data["channels"])
-                    pick_ch = testid(ui.select(chans, multiple=True, label="channels",
-                                               value=[c for c in DEFAULT_CHANNELS if c in chans])
-                                     .props("dense outlined use-chips").classes("w-full"),
-                                     "scn-channels")  # fmt: skip
-                    holder = ui.column().classes("w-full")
+            ui.label("time histories").classes("text-subtitle1")
+            chans = sorted(run_data["channels"])
+            pick_ch = testid(
+                ui.select(chans, multiple=True, label="channels",
+                          value=[c for c in DEFAULT_CHANNELS if c in chans])
+                .props("dense outlined use-chips").classes("w-full"),
+                "scn-channels",
+            )  # fmt: skip
+            holder = ui.column().classes("w-full")
 
-                    def draw() -> None:
-                        holder.clear()
-                        with holder:
-                            plot(figures.time_history_figure(
-                                run_data, pick_ch.value or None, limits=r["limits"],
-                                units=r["units"]), testname="scn-plot")  # fmt: skip
+            def draw() -> None:
+                holder.clear()
+                with holder:
+                    fig = figures.time_history_figure(
+                        run_data, pick_ch.value or None, limits=r["limits"], units=r["units"]
+                    )
+                    plot(fig, testname="scn-plot")
 
-                    pick_ch.on_value_change(lambda _: draw())
-                    draw()
-                with ui.tab_panel(t_view):
-                    viewer(r["view"])
-                with ui.tab_panel(t_metrics):
-                    table([{"t": e["t"], "event": figures.event_text(e)}
-                           for e in run_data["events"]], name="scn-events")
-                    table(figures.metrics_rows(run_data), name="scn-metrics")
+            pick_ch.on_value_change(lambda _: draw())
+            draw()
+            ui.label("3D view (drag to orbit, wheel to zoom, the slider plays the run back)") \
+                .classes("text-subtitle1")  # fmt: skip
+            viewer(r["view"])
+            with testid(ui.expansion("events and recovery metrics").classes("w-full"),
+                        "scn-details"):  # fmt: skip
+                table([{"t": e["t"], "event": figures.event_text(e)}
+                       for e in run_data["events"]], name="scn-events")  # fmt: skip
+                table(figures.metrics_rows(run_data), name="scn-metrics")
 
     def start() -> None:
         req = {"text": text.value, "name": pick.value or "uploaded scenario",

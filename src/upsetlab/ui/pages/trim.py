@@ -14,18 +14,27 @@ from upsetlab.ui.widgets import error_box, job_panel, model_select, note, testid
 
 @page("/trim", "Trim", order=30)
 def build(ctx: UiContext) -> None:
-    note("A steady motion (level, climb or descent, coordinated turn, steady sideslip, or any "
-         "regulated set) of a built-in or stored model; impairments are parameters of the "
-         "model. Newton solves the square system (limits reported); IPOPT imposes the limits "
-         "and minimises control effort or the deviation from the reference controls.")
+    note(
+        "A steady motion (level, climb or descent, coordinated turn, steady sideslip, or any "
+        "regulated set) of a built-in or stored model; impairments are parameters of the "
+        "model. Newton solves the square system (limits reported); IPOPT imposes the limits "
+        "and minimises control effort or the deviation from the reference controls."
+    )
     with ui.row().classes("items-end gap-2"):
         model = model_select(ctx, value=ctx.param("model", "gtm", kind="name"))
         method = testid(ui.select({"newton": "Newton (square)", "ipopt": "IPOPT (limits)"},
                                   value="newton", label="mode").props("dense outlined")
                         .classes("w-44"), "trim-method")  # fmt: skip
-        objective = testid(ui.select({"effort": "min effort", "deviation": "min deviation"},
-                                     value="effort", label="IPOPT objective")
-                           .props("dense outlined").classes("w-40"), "trim-objective")
+        objective = testid(
+            ui.select(
+                {"effort": "min effort", "deviation": "min deviation"},
+                value="effort",
+                label="IPOPT objective",
+            )
+            .props("dense outlined")
+            .classes("w-40"),
+            "trim-objective",
+        )
     motion = MotionForm("trim-")
     imp = ImpairmentForm("trim-")
     with ui.row().classes("items-center"):
@@ -42,8 +51,12 @@ def build(ctx: UiContext) -> None:
                 return
             r = job.result
             t = r["trim"]
-            testid(ui.label(figures.trim_summary(t)).classes(
-                "text-positive" if t["converged"] else "text-negative"), "trim-summary")
+            testid(
+                ui.label(figures.trim_summary(t)).classes(
+                    "text-positive" if t["converged"] else "text-negative"
+                ),
+                "trim-summary",
+            )
             for n in r.get("notes", []):
                 note(n)
             if r.get("saved"):

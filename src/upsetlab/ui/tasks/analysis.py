@@ -15,7 +15,6 @@ of the chord) changes the spec, which is compiled then; ``weight`` becomes ``mas
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -34,16 +33,15 @@ MOTIONS = {
 TRIM_METHODS = ("newton", "ipopt")
 IPOPT_OBJECTIVES = ("effort", "deviation")
 CONTINUATION_METHODS = ("arclength", "kwatny-chang", "nrs", "natural")
-_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+~-]{0,127}$")
 
 
 # -- models -------------------------------------------------------------------------------------
 def check_model_name(name: Any, field: str = "model") -> str:
-    """A model name as a form may give it: a built-in or stored model, never a path."""
-    if not isinstance(name, str) or not _NAME.match(name.strip()) or ".." in name:
-        raise InputError(f"{field}: {name!r} is not a model name (expected a built-in or "
-                         "stored model such as 'gtm'; file paths are not accepted here)")
-    name = name.strip()
+    """A model name as a form may give it: a built-in or stored model, never a path (the
+    rules of :func:`upsetlab.ui.context.check_name`; a spec file's name is refused too)."""
+    from upsetlab.ui.context import check_name
+
+    name = check_name(name.strip() if isinstance(name, str) else name, field)
     if name.lower().endswith((".yaml", ".yml", ".json")):
         raise InputError(f"{field}: {name!r} is a file name (expected a model name)")
     return name
@@ -186,8 +184,10 @@ def motion_of(req: Mapping[str, Any], spec):
 
     V = quantity(req, "V", "velocity")
     if V is not None and not (0.0 < V and spec.aerodynamics.min_airspeed <= V <= MAX_AIRSPEED):
-        raise InputError(f"V: {V:.6g} ft/s is not an airspeed of this model (expected "
-                         f"{spec.aerodynamics.min_airspeed:g} <= V <= {MAX_AIRSPEED:g} ft/s)")
+        raise InputError(
+            f"V: {V:.6g} ft/s is not an airspeed of this model (expected "
+            f"{spec.aerodynamics.min_airspeed:g} <= V <= {MAX_AIRSPEED:g} ft/s)"
+        )
     if kind == "general":
         reg: dict[str, float] = {}
         for item in (s.strip() for s in _text(req, "regulate").split(",") if s.strip()):
@@ -291,10 +291,18 @@ def save_result(result, name: str, spec, req: Mapping[str, Any], *, db: str | No
         model_name = rec.name
         if spec_hash(spec) != rec.content_hash:
             h = spec_hash(spec)
-            model_name = st.save_model(spec, name=f"{name}~{h[:8]}", parent=name,
-                                       provenance={"derived_from": name, "ui": dict(req)}).name
-        return st.save(result, tags=tags, model=model_name,
-                       inputs={"ui": {k: v for k, v in req.items() if k != "save"}})
+            model_name = st.save_model(
+                spec,
+                name=f"{name}~{h[:8]}",
+                parent=name,
+                provenance={"derived_from": name, "ui": dict(req)},
+            ).name
+        return st.save(
+            result,
+            tags=tags,
+            model=model_name,
+            inputs={"ui": {k: v for k, v in req.items() if k != "save"}},
+        )
 
 
 # -- continuation -------------------------------------------------------------------------------
@@ -396,11 +404,20 @@ def run_envelope(req: Mapping[str, Any], progress: Progress = None, *, db: str |
 
     motion = default_motion(model, x, y, tuple(sorted(xr)), tuple(sorted(yr)), stuck,
                             altitude=h, params=params)  # fmt: skip
-    env = envelope(model, x, y, tuple(sorted(xr)), tuple(sorted(yr)), motion=motion,
-                   stuck=stuck, params=params, grid=(nx, ny),
-                   method=_text(req, "method") or "both",
-                   stability=_text(req, "stability") or "stabilizable",
-                   progress=None if progress is None else (lambda f, s: progress(f, s)))
+    env = envelope(
+        model,
+        x,
+        y,
+        tuple(sorted(xr)),
+        tuple(sorted(yr)),
+        motion=motion,
+        stuck=stuck,
+        params=params,
+        grid=(nx, ny),
+        method=_text(req, "method") or "both",
+        stability=_text(req, "stability") or "stabilizable",
+        progress=None if progress is None else (lambda f, s: progress(f, s)),
+    )
     out = {"model": name, "envelope": env.to_dict(), "request": dict(req)}
     if req.get("save"):
         out["saved"] = save_result(env, name, spec, req, db=db, tags=("ui", "envelope"))
