@@ -168,10 +168,20 @@ def _canvas_state(frame) -> tuple[int, str]:
 def test_scenario_page_runs_and_plays_back_the_3d_view(app_server, page, tmp_path):
     shots = artifact_dir(tmp_path)
     page.goto(_url(app_server, "/scenario"))
-    assert "gtm-aileron-stuck-open-loop" in _field(page, "scn-text").input_value()
-    _fill(page, "scn-duration", "6")
+    example = _field(page, "scn-text").input_value()
+    assert "name: gtm-aileron-stuck-open-loop" in example
+    # upload the example, renamed and shortened to 6 s, as a file: the page reads it as text
+    upload = tmp_path / "uploaded.yaml"
+    upload.write_text(example.replace("name: gtm-aileron-stuck-open-loop", "name: uploaded-run")
+                      .replace("duration: 60", "duration: 6"), encoding="utf-8")  # fmt: skip
+    page.get_by_test_id("scn-upload").locator("input[type=file]").set_input_files(upload)
+    page.wait_for_function(
+        "() => document.querySelector('[data-testid=scn-text] textarea, textarea"
+        "[data-testid=scn-text]').value.includes('uploaded-run')", timeout=TIMEOUT
+    )  # fmt: skip
     page.get_by_test_id("scn-run").click()
     page.get_by_test_id("scn-summary").wait_for(timeout=TIMEOUT)
+    assert page.get_by_test_id("scn-summary").inner_text().startswith("uploaded-run: ")
     page.get_by_test_id("scn-plot").locator(".main-svg").first.wait_for(timeout=TIMEOUT)
     traces = _plot_traces(page, "scn-plot")
     page.screenshot(path=os.path.join(shots, "ui_scenario_histories.png"), full_page=True)

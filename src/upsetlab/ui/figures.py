@@ -577,9 +577,11 @@ def closed_loop_figure(branch: Mapping[str, Any], variables: Sequence[str] = ("t
     fig.add_trace(go.Scatter(x=mu * kx, y=slow[:, 0], mode="lines", name="slowest Re"),
                   row=r, col=1)  # fmt: skip
     fig.update_yaxes(title_text="slowest Re (1/s)", row=r, col=1)
-    fig.add_trace(go.Scatter(x=mu * kx, y=np.asarray(branch.get("det_ratio", []), dtype=float),
-                             mode="lines", name="det ratio"), row=r + 1, col=1)  # fmt: skip
-    fig.update_yaxes(title_text="det A_cl / (det J det Ki)", row=r + 1, col=1)
+    ratio = np.asarray(branch.get("det_ratio", []), dtype=float) - 1.0  # 0 for the LQI law
+    fig.add_trace(go.Scatter(x=mu * kx, y=ratio, mode="lines", name="det ratio - 1"),
+                  row=r + 1, col=1)  # fmt: skip
+    fig.update_yaxes(title_text="det A_cl/(det J det Ki) - 1", exponentformat="e",
+                     row=r + 1, col=1)  # fmt: skip
     for sp in branch.get("special_points", []):
         if sp.get("kind") == "endpoint":
             continue
