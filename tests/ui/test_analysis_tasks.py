@@ -94,6 +94,11 @@ def test_bad_form_values_are_refused_naming_the_field():
         A.run_trim({"model": "gtm", "V": "100", "engines_out": "engine_3"})
     with pytest.raises(InputError, match="bank"):
         A.run_trim({"model": "gtm", "V": "100", "motion": "turn"})
+    with pytest.raises(InputError, match="max_steps: 1.5 is not a whole number"):
+        A.run_continuation({**STUCK, "parameter": "V", "from": "100", "to": "99",
+                            "max_steps": "1.5"})  # fmt: skip
+    with pytest.raises(InputError, match="schedule n"):
+        A.run_control({**STUCK, "schedule": "V=95:105:2.5"})
     with pytest.raises(InputError, match="aileron.position"):
         A.run_continuation({**STUCK, "stuck": "", "parameter": "aileron.position",
                             "from": "0", "to": "5deg"})  # fmt: skip

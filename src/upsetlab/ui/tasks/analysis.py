@@ -53,8 +53,8 @@ def resolve_spec(name: str, db: str | None = None):
 
     name = check_model_name(name)
     builtin = {e.name for e in catalog.entries()}
-    if name in builtin:
-        return catalog.load_spec(name)
+    if name in builtin:  # the spec of the process's compiled model (compiled once, kept)
+        return catalog.load_model(name).spec
     _register_store(db)
     from upsetlab.store import provider
 
@@ -107,6 +107,14 @@ def quantity(req: Mapping[str, Any], key: str, dim: str | None, default: float |
     if not s:
         return default
     return parse_quantity(s, field=key, expected=dim)[0]
+
+
+def count(req: Mapping[str, Any], key: str, default: int, low: int, high: int) -> int:
+    """A whole number field in ``[low, high]`` (``default`` when empty)."""
+    from upsetlab.model.inputs import check_count
+
+    v = quantity(req, key, "none")
+    return default if v is None else check_count(v, key, low=low, high=high)
 
 
 def _assignments(req, key, spec, dims) -> dict[str, float]:
@@ -327,13 +335,9 @@ def run_continuation(req: Mapping[str, Any], progress: Progress = None, *, db: s
     from upsetlab.model.inputs import parameter_dimension
 
     name = check_model_name(req.get("model"))
-    spec0 = resolve_spec(name, db)
-    stuck, params, changes = impairments(req, spec0)
-    motion = motion_of(req, spec0)
-    model, spec, extra = resolve_model(name, db, changes)
-    params.update(extra)
-    motion, note = _regulated_for_free(motion, model, stuck, params)
-    notes = [note] if note else []
+    spec = resolve_spec(name, db)
+    stuck, params, changes = impairments(req, spec)
+    motion = motion_of(req, spec)
     parameter = _text(req, "parameter") or "V"
     method = _text(req, "method") or "arclength"
     if method not in CONTINUATION_METHODS:
@@ -359,9 +363,11 @@ def run_continuation(req: Mapping[str, Any], progress: Progress = None, *, db: s
         start = None if start is None else start / g
     a, b = sorted((lo, hi))
     start = lo if start is None else start  # trimmed at the 'from' end unless told otherwise
-    max_steps = int(quantity(req, "max_steps", "none", 400))
-    if not 1 <= max_steps <= 5000:
-        raise InputError(f"max_steps: {max_steps} is outside [1, 5000]")
+    max_steps = count(req, "max_steps", 400, 1, 5000)
+    model, spec, extra = resolve_model(name, db, changes)  # the form is checked: compile now
+    params.update(extra)
+    motion, note = _regulated_for_free(motion, model, stuck, params)
+    notes = [note] if note else []
     if progress:
         progress(0.02, "starting trim")
     br = continue_trim(model, motion, key, (a, b), method=method, direction=direction,
@@ -397,8 +403,8 @@ def run_envelope(req: Mapping[str, Any], progress: Progress = None, *, db: str |
           quantity(req, "y_to", FLIGHT_DIMENSIONS.get(y)))  # fmt: skip
     if None in xr or None in yr:
         raise InputError("x_from, x_to, y_from, y_to: give the box of the envelope")
-    nx = int(quantity(req, "nx", "none", 11))
-    ny = int(quantity(req, "ny", "none", 9))
+    nx = count(req, "nx", 11, 3, 101)
+    ny = count(req, "ny", 9, 3, 101)
     h = quantity(req, "altitude", "length", 0.0)
     from upsetlab.bifurcation.envelope.api import default_motion
 
@@ -441,7 +447,7 @@ def run_control(req: Mapping[str, Any], progress: Progress = None, *, db: str | 
         regulator_margins,
         schedule_report,
     )
-    from upsetlab.model.inputs import FLIGHT_DIMENSIONS, parameter_dimension
+    from upsetlab.model.inputs import check_count, parameter_dimension
 
     name = check_model_name(req.get("model"))
     spec0 = resolve_spec(name, db)
@@ -461,16 +467,14 @@ def run_control(req: Mapping[str, Any], progress: Progress = None, *, db: str | 
     if "=" not in sched or sched.count(":") != 2:
         raise InputError(f"schedule: {sched!r} is not NAME=LOW:HIGH:N (e.g. V=90:110:5)")
     var, rng = (s.strip() for s in sched.split("=", 1))
-    dim = FLIGHT_DIMENSIONS.get(canonical(var)) if var in regulate or var in FLIGHT_DIMENSIONS \
-        else parameter_dimension(var, effector_units(spec))  # fmt: skip
+    dim = parameter_dimension(var, effector_units(spec))  # flight variables and parameters
     from upsetlab.model.units import parse_quantity
 
     lo_s, hi_s, n_s = rng.split(":")
     lo = parse_quantity(lo_s, field="schedule low", expected=dim)[0]
     hi = parse_quantity(hi_s, field="schedule high", expected=dim)[0]
-    n = parse_quantity(n_s, field="schedule n", expected="none")[0]
-    if not (n == int(n) and 2 <= n <= 200):
-        raise InputError(f"schedule n: {n_s!r} is not a whole number in [2, 200]")
+    n = check_count(parse_quantity(n_s, field="schedule n", expected="none")[0], "schedule n",
+                    low=2, high=200)  # fmt: skip
     method = _text(req, "method") or "lqi"
     failure = Failure(stuck=stuck, params=params)
     if progress:
@@ -488,8 +492,7 @@ def run_control(req: Mapping[str, Any], progress: Progress = None, *, db: str | 
     if a is not None and b is not None and a != b:
         if progress:
             progress(0.6, "closed-loop continuation")
-        param = var if reg.schedule_kind == "param" else var
-        br = continue_closed_loop(cl, param, tuple(sorted((a, b))), start=a,
+        br = continue_closed_loop(cl, var, tuple(sorted((a, b))), start=a,
                                   direction=1 if b > a else -1)  # fmt: skip
         out["closed_loop"] = br.to_dict()
     if req.get("save"):
@@ -555,7 +558,7 @@ def run_scenario_text(req: Mapping[str, Any], progress: Progress = None, *,
     if sc.aircraft.model not in _builtin_names():
         _register_store(db)
     res = run_scenario(sc, progress=None if progress is None else (lambda f: progress(f, "run")))
-    max_frames = int(quantity(req, "max_frames", "none", 600))
+    max_frames = count(req, "max_frames", 600, 2, 5000)
     out = {
         "model": sc.aircraft.model,
         "run": res.to_dict(),
