@@ -79,6 +79,30 @@ def test_stuck_effector_drops_beta_and_ipopt_mode_imposes_limits():
         assert ip["controls"][k] == pytest.approx(v, abs=1e-8)  # both converged to 1e-10 scaled
 
 
+def test_held_effector_trim_is_a_level_trim_of_another_speed():
+    # hold the thrust of the 100 ft/s level trim and regulate gamma = psi_dot = beta = 0 only:
+    # Newton lands on the other level equilibrium with that thrust (the front side of the
+    # thrust curve); the level trim at that speed must need the same thrust
+    t100 = A.run_trim({"model": "gtm", "V": "100"})["trim"]["controls"]["thrust"]
+    held = A.run_trim({"model": "gtm", "motion": "general", "held": f"thrust={t100!r}",
+                       "regulate": "gamma=0,psi_dot=0,beta=0"})["trim"]  # fmt: skip
+    assert held["converged"] and held["held"] == ["thrust"]
+    V = held["outputs"]["V"]
+    assert V > 110.0  # not the 100 ft/s trim
+    again = A.run_trim({"model": "gtm", "V": repr(V)})["trim"]
+    assert again["controls"]["thrust"] == pytest.approx(t100, rel=1e-8)  # both to 1e-10 scaled
+    assert again["controls"]["elevator"] == pytest.approx(held["controls"]["elevator"], abs=1e-8)
+    # the held thrust as the continuation parameter
+    out = A.run_continuation({"model": "gtm", "motion": "general", "held": f"thrust={t100!r}",
+                              "regulate": "gamma=0,psi_dot=0,beta=0", "parameter": "thrust",
+                              "from": repr(t100), "to": "6.5lbf", "max_steps": "40"})  # fmt: skip
+    pts = out["branch"]["points"]
+    assert pts[0]["mu"] == t100 and pts[-1]["mu"] == pytest.approx(6.5, abs=1e-9)
+    with pytest.raises(InputError, match="not held"):
+        A.run_continuation({"model": "gtm", "V": "100", "parameter": "thrust", "from": "5",
+                            "to": "6"})  # fmt: skip
+
+
 def test_bad_form_values_are_refused_naming_the_field():
     with pytest.raises(InputError, match="model: '../etc/passwd'"):
         A.run_trim({"model": "../etc/passwd", "V": "100"})

@@ -64,6 +64,9 @@ class MotionForm:
                                   name=f"{p}regulate", width="w-80",
                                   hint="NAME=VALUE items: V, gamma, psi_dot, phi, beta, p, q, r, "
                                        "n_y, climb_rate, alpha, theta ...")  # fmt: skip
+            self.held = field("held effectors", "", name=f"{p}held", width="w-52",
+                              hint="effectors held at positions, not solved for (e.g. "
+                                   "thrust=6lbf); drop as many regulated variables")  # fmt: skip
         self._show()
 
     def _show(self) -> None:
@@ -78,7 +81,8 @@ class MotionForm:
 
     def values(self) -> dict[str, Any]:
         k = self.kind.value
-        out: dict[str, Any] = {"motion": k, "altitude": self.altitude.value}
+        out: dict[str, Any] = {"motion": k, "altitude": self.altitude.value,
+                               "held": self.held.value}  # fmt: skip
         if k == "general":
             out["regulate"] = self.regulate.value
             return out

@@ -183,6 +183,16 @@ def motion_of(req: Mapping[str, Any], spec):
     h = quantity(req, "altitude", "length", 0.0)
     check_parameter("altitude", h, field="altitude", atmosphere=spec.atmosphere.model)
     heading = quantity(req, "heading", "angle", 0.0)
+    eu = effector_units(spec)
+    held = _assignments(req, "held", spec,
+                        {n: {"angle": "angle", "force": "force"}.get(u, "none")
+                         for n, u in eu.items()})  # fmt: skip
+    for name, pos in held.items():
+        e = spec.effector(name)
+        if not e.min <= pos <= e.max:
+            raise InputError(f"held {name}: position {pos:.6g} is beyond the effector's limits "
+                             f"[{e.min:.6g}, {e.max:.6g}]")  # fmt: skip
+    kw = {"heading": heading, "fixed": held}
 
     def bounded(key, dim, lim, what):
         v = quantity(req, key, dim)
@@ -212,26 +222,25 @@ def motion_of(req: Mapping[str, Any], spec):
         if not reg:
             raise InputError("regulate: give the regulated variables (e.g. V=100,gamma=0,"
                              "psi_dot=0)")  # fmt: skip
-        return mo.SteadyMotion(regulate=reg, altitude=h, heading=heading, speed_hint=V)
+        return mo.SteadyMotion(regulate=reg, altitude=h, speed_hint=V, **kw)
     if V is None:
         raise InputError("V: the airspeed is required")
     gamma = bounded("gamma", "angle", half, "a flight-path angle within +-90 deg") or 0.0
     if kind == "level":
-        return mo.level(V, h, heading=heading)
+        return mo.level(V, h, **kw)
     if kind == "climb":
-        return mo.climb(V, gamma, h, heading=heading)
+        return mo.climb(V, gamma, h, **kw)
     if kind == "sideslip":
         beta = bounded("sideslip", "angle", 0.999 * half, "a sideslip within +-90 deg")
         if beta is None:
             raise InputError("sideslip: give the sideslip angle of the steady sideslip")
-        return mo.sideslip(V, beta, gamma, h, heading=heading)
+        return mo.sideslip(V, beta, gamma, h, **kw)
     tr = quantity(req, "turn_rate", "angular_rate")
     bank = bounded("bank", "angle", 0.999 * half, "a bank angle within +-90 deg")
     if (tr is None) == (bank is None):
         raise InputError("turn_rate, bank: give exactly one of them (the other follows)")
     coord = _text(req, "coordination") or "beta"
-    return mo.turn(V, tr, bank=bank, gamma=gamma, altitude=h, coordination=coord,
-                   heading=heading)  # fmt: skip
+    return mo.turn(V, tr, bank=bank, gamma=gamma, altitude=h, coordination=coord, **kw)
 
 
 def _regulated_for_free(motion, model, stuck, params):
@@ -322,6 +331,7 @@ def parameter_choices(spec) -> dict[str, list[str]]:
         "set point": ["V", "gamma", "psi_dot", "beta", "phi"],
         "physical": ["weight", "mass", "x_cg", "altitude"],
         "stuck position": [f"{e.name}.position" for e in spec.effectors],
+        "held effector": [e.name for e in spec.effectors],
         "damage fraction": [f"damage.{d.name}" for d in spec.damage],
     }
 
@@ -349,6 +359,9 @@ def run_continuation(req: Mapping[str, Any], progress: Progress = None, *, db: s
         if eff not in stuck:
             raise InputError(f"parameter: {parameter!r} varies a stuck position, but {eff!r} is "
                              f"not stuck (give stuck {eff}=POSITION)")  # fmt: skip
+    if parameter in effector_units(spec) and parameter not in motion.fixed:
+        raise InputError(f"parameter: {parameter!r} varies a held effector, but {parameter!r} is "
+                         f"not held (give held {parameter}=POSITION)")  # fmt: skip
     lo, hi = quantity(req, "from", dim), quantity(req, "to", dim)
     if lo is None or hi is None:
         raise InputError("from, to: give both ends of the parameter range")
