@@ -68,11 +68,16 @@ def page(browser):
     assert browser.errors == []  # no script error on the page
 
 
-def test_trim_page_trims_and_saves(app_server, page, tmp_path):
+def test_trim_page_trims_a_stored_model_and_saves(app_server, page, tmp_path):
+    from upsetlab.catalog import load_spec
     from upsetlab.store import Store
 
     shots = artifact_dir(tmp_path)
-    page.goto(_url(app_server, "/trim?model=gtm"))
+    # a model of the store (as the wizard leaves one): the page offers it and the job finds it
+    with Store(f"sqlite:///{app_server.db}") as st:
+        st.save_model(load_spec("gtm"), name="ui_stored_gtm")
+    page.goto(_url(app_server, "/trim?model=ui_stored_gtm"))
+    assert "ui_stored_gtm (store)" in page.get_by_test_id("model").inner_text()
     page.get_by_test_id("trim-motion").click()
     page.get_by_role("option", name="coordinated turn").click()
     _fill(page, "trim-V", "105")
@@ -86,6 +91,7 @@ def test_trim_page_trims_and_saves(app_server, page, tmp_path):
     page.screenshot(path=os.path.join(shots, "ui_trim.png"), full_page=True)
     with Store(f"sqlite:///{app_server.db}") as st:
         stored = st.load(saved)
+        assert st.record(saved).model_name == "ui_stored_gtm"
     # the stored trim is the one the page shows (tests/ui/test_analysis_tasks.py checks that
     # the form's trim is the library's), in degrees to the 6 digits the table prints
     assert stored.converged and stored.motion.kind == "turn"
