@@ -142,6 +142,17 @@ def test_continuation_page_draws_the_diagram_and_diagnoses_the_fold(app_server, 
     rows = _table(page, "cont-special-points")
     page.screenshot(path=os.path.join(shots, "ui_continuation.png"), full_page=True)
     traces = _plot_traces(page, "cont-plot")
+    # hover the special points' markers with the mouse: one shows the fold's diagnosis
+    hover = ""
+    points = page.get_by_test_id("cont-plot").locator(".scatterlayer path.point")
+    for i in range(points.count()):
+        points.nth(i).hover(force=True)
+        label = page.get_by_test_id("cont-plot").locator(".hoverlayer .hovertext")
+        if label.count() and "fold" in label.first.text_content():
+            hover = label.first.text_content()
+            break
+    assert "transmission zero at the origin" in hover
+    page.screenshot(path=os.path.join(shots, "ui_continuation_hover.png"))
     folds = [r for r in rows if r[0] == "fold"]
     # docs/bifurcation.md: the narrow S of two folds at 91.598 and 91.850 ft/s
     assert [round(float(r[1]), 3) for r in folds] == [91.598, 91.85]
