@@ -60,6 +60,10 @@ def scale_and_label(
 ) -> tuple[float, str]:  # fmt: skip
     """Factor from internal to display units, and the axis label, of a variable."""
     limits = limits or {}
+    if name.endswith(".position"):  # a stuck effector's position: the effector's unit
+        base = name[: -len(".position")]
+        k, label = scale_and_label(base, limits, units)
+        return k, name + label[len(base) :]
     if name in ANGLES:
         return 180.0 / math.pi, f"{name} (deg)"
     if name in RATES:
@@ -68,7 +72,7 @@ def scale_and_label(
         name in limits and is_angle_effector(name, limits, units)
     ):
         return 180.0 / math.pi, f"{name} (deg)"
-    unit = UNITS.get(name) or (units or {}).get(name)
+    unit = UNITS.get(name) or {"force": "lbf"}.get((units or {}).get(name, ""), None)
     if unit in (None, "none", "angle"):
         return 1.0, name
     return 1.0, f"{name} ({unit})"
