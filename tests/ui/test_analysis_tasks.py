@@ -261,3 +261,34 @@ def test_envelope_figure_from_a_small_envelope():
     fig = figures.envelope_figure(env)
     grid = [t for t in fig.data if t.name and t.name.startswith("grid")]
     assert sum(len(t.x) for t in grid) == 5 * 3
+
+
+def test_branch_figure_on_a_made_up_branch():
+    # seven points: stable for mu < 3, the elevator beyond its limit for 2 <= mu <= 4
+    pts = [{"mu": float(m), "stable": m < 3, "within_limits": not 2 <= m <= 4,
+            "state": {"phi": 0.0}, "controls": {"elevator": 0.1 * m},
+            "outputs": {"alpha": 0.01 * m}} for m in range(7)]  # fmt: skip
+    sp = {"kind": "fold", "mu": 5.0, "state": {}, "controls": {"elevator": 0.5}, "outputs": {},
+          "stable": False, "info": {}, "converged": True,
+          "diagnosis": {"primary": "transmission-zero-at-origin", "summary": "a zero"}}  # fmt: skip
+    branch = {"points": pts, "special_points": [sp], "parameter": "V",
+              "limits": {"elevator": [-0.3, 0.35]}}  # fmt: skip
+    fig = figures.branch_figure(branch, ["elevator"])
+    runs = [(t.name, [float(x) for x in t.x], t.line.dash, t.opacity)
+            for t in fig.data if t.mode == "lines"]  # fmt: skip
+    assert runs == [
+        ("stable", [0.0, 1.0, 2.0], "solid", 1.0),
+        ("stable, beyond a limit", [2.0, 3.0], "solid", 0.35),
+        ("unstable, beyond a limit", [3.0, 4.0, 5.0], "dash", 0.35),
+        ("unstable", [5.0, 6.0], "dash", 1.0),
+    ]
+    # the elevator in degrees; bands beyond -0.3 and 0.35 rad; the interval beyond shaded
+    assert fig.data[0].y[-1] == pytest.approx(math.degrees(0.2), rel=1e-12)
+    rects = [s for s in fig.layout.shapes if s.type == "rect"]
+    assert [(s.x0, s.x1) for s in rects if s.yref == "paper" or "domain" in str(s.yref)] == [
+        (2.0, 4.0)]  # fmt: skip
+    ys = sorted(round(v, 9) for s in rects if s.yref == "y" for v in (s.y0, s.y1))
+    assert round(math.degrees(-0.3), 9) in ys and round(math.degrees(0.35), 9) in ys
+    mark = next(t for t in fig.data if t.mode == "markers")
+    assert (mark.x[0], mark.y[0]) == (5.0, pytest.approx(math.degrees(0.5)))
+    assert mark.text[0] == "fold (transmission-zero-at-origin)" and "a zero" in mark.hovertext[0]

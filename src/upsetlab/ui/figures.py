@@ -287,7 +287,8 @@ def branch_figure(
     mu = arr["mu"] * kx
     fig = _subplots(len(variables))
     legend_done: set[str] = set()
-    rows = {r["mu"]: r for r in special_point_rows(branch)}
+    specials = [sp for sp in branch.get("special_points", []) if sp.get("kind") != "endpoint"]
+    rows = special_point_rows(branch)  # one per special point that is not an endpoint, in order
     for row, name in enumerate(variables, start=1):
         ky, ylabel = scale_and_label(name, limits, units)
         y = arr["vars"][name] * ky
@@ -309,14 +310,11 @@ def branch_figure(
             fig.add_hrect(y0=hi, y1=top + pad, fillcolor=LIMIT_FILL, line_width=0, row=row, col=1)
             fig.add_hrect(y0=bottom - pad, y1=lo, fillcolor=LIMIT_FILL, line_width=0, row=row,
                           col=1)  # fmt: skip
-        for sp in branch.get("special_points", []):
+        for sp, r in zip(specials, rows, strict=True):
             kind = sp.get("kind")
-            if kind == "endpoint":
-                continue
             val = _special_value(sp, name)
             if val is None:
                 continue
-            r = rows.get(float(sp["mu"]), {})
             symbol, color = MARKERS.get(kind, ("x", "black"))
             located = bool(sp.get("converged", True))
             if not located and not symbol.endswith("-open"):
@@ -335,11 +333,11 @@ def branch_figure(
             legend_done.add(kind)
         fig.update_yaxes(title_text=ylabel, row=row, col=1)
     # parameter intervals with an effector beyond its limit: shaded across every panel
+    # (from the first to the last point beyond: the located limit lies in the step before)
     beyond = ~arr["within"]
-    for seg, _, within in _segments(mu, mu, np.zeros_like(beyond), ~beyond):
-        if not within:
-            fig.add_vrect(x0=float(mu[seg][0]), x1=float(mu[seg][-1]), fillcolor=LIMIT_FILL,
-                          line_width=0)  # fmt: skip
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], beyond.astype(int), [0]])))
+    for i, j in zip(edges[::2], edges[1::2] - 1, strict=True):
+        fig.add_vrect(x0=float(mu[i]), x1=float(mu[j]), fillcolor=LIMIT_FILL, line_width=0)
     fig.update_xaxes(title_text=xlabel, row=len(variables), col=1)
     reg = ", ".join((branch.get("motion") or {}).get("regulate", {}))
     fig.update_layout(
