@@ -87,6 +87,8 @@ def test_trim_page_trims_a_stored_model_and_saves(app_server, page, tmp_path):
     page.get_by_test_id("trim-summary").wait_for(timeout=TIMEOUT)
     assert page.get_by_test_id("trim-summary").inner_text().startswith("converged")
     rows = {(r[0], r[1]): r for r in _table(page, "trim-table")}
+    modes = [r[0] for r in _table(page, "trim-modes")]
+    assert "short period" in modes and "Dutch roll" in modes
     saved = page.get_by_test_id("trim-saved").inner_text().split()[-1]
     page.screenshot(path=os.path.join(shots, "ui_trim.png"), full_page=True)
     with Store(f"sqlite:///{app_server.db}") as st:

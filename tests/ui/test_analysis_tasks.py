@@ -50,6 +50,16 @@ def test_trim_from_form_values_equals_the_library_trim():
         math.degrees(direct.controls["elevator"]), rel=1e-5)  # fmt: skip
     assert rows[("effector", "thrust")]["unit"] == "lbf"
     assert rows[("regulated", "phi")]["note"] == "set point 20"
+    # the modes table: each oscillatory mode's damping and frequency are those of its eigenvalue
+    modes = {r["mode"]: r for r in figures.mode_rows(out["modes"])}
+    sp = next(m for m in out["modes"] if m["name"] == "short period")
+    re, im = sp["eigenvalue"]
+    assert float(modes["short period"]["damping"]) == pytest.approx(-re / math.hypot(re, im),
+                                                                   rel=1e-5)  # fmt: skip
+    assert float(modes["short period"]["frequency (rad/s)"]) == pytest.approx(
+        math.hypot(re, im), rel=1e-5
+    )
+    assert {"short period", "phugoid", "Dutch roll"} <= set(modes)
 
 
 def test_stuck_effector_drops_beta_and_ipopt_mode_imposes_limits():

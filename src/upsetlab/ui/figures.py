@@ -140,6 +140,24 @@ def trim_rows(result: Mapping[str, Any], units: Mapping[str, str] | None = None)
     return rows
 
 
+def mode_rows(modes: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The named modes of a trim's linearization (``Mode.to_dict()``) as table rows."""
+    rows = []
+    for m in modes:
+        re, im = m["eigenvalue"]
+        ev = f"{re:.5g}" + (f" +- {abs(im):.5g}j" if im else "")
+        rows.append({
+            "mode": m["name"], "eigenvalue": ev,
+            "frequency (rad/s)": _fmt(m.get("frequency", float("nan"))),
+            "damping": _fmt(m["damping"]) if m.get("oscillatory") else "",
+            "time constant (s)": _fmt(m.get("time_constant", float("nan"))),
+            "period (s)": _fmt(m["period"]) if m.get("period") else "",
+            "time to half/double (s)": _fmt(m.get("time_to_half_or_double", float("nan"))),
+            "stable": "yes" if m.get("stable") else "no",
+        })  # fmt: skip
+    return rows
+
+
 def _fmt(v: float) -> str:
     return f"{v:.6g}" if isinstance(v, int | float) and math.isfinite(v) else str(v)
 

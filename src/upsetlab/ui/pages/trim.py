@@ -62,6 +62,9 @@ def build(ctx: UiContext) -> None:
             if r.get("saved"):
                 testid(ui.label(f"saved as {r['saved']}"), "trim-saved")
             table(figures.trim_rows(t, r.get("units")), name="trim-table")
+            if r.get("modes"):
+                ui.label("modes of the linearization").classes("text-subtitle1")
+                table(figures.mode_rows(r["modes"]), name="trim-modes")
 
     def start() -> None:
         req = {"model": model.value, "method": method.value, "objective": objective.value,

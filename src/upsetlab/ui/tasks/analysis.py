@@ -290,7 +290,9 @@ def run_trim(req: Mapping[str, Any], progress: Progress = None, *, db: str | Non
     res = trim(model, motion, method=method, params=params, stuck=stuck,
                options=options or None)  # fmt: skip
     out = {"model": name, "trim": res.to_dict(), "units": effector_units(spec), "notes": notes,
-           "request": dict(req)}  # fmt: skip
+           "request": dict(req), "modes": []}  # fmt: skip
+    if res.converged:  # the named modes of the linearization at the trim
+        out["modes"] = [m.to_dict() for m in res.linearize().modes()]
     if req.get("save"):
         out["saved"] = save_result(res, name, spec, req, db=db, tags=("ui", "trim"))
     return out
