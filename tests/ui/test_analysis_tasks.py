@@ -302,3 +302,23 @@ def test_branch_figure_on_a_made_up_branch():
     mark = next(t for t in fig.data if t.mode == "markers")
     assert (mark.x[0], mark.y[0]) == (5.0, pytest.approx(math.degrees(0.5)))
     assert mark.text[0] == "fold (transmission-zero-at-origin)" and "a zero" in mark.hovertext[0]
+
+
+def test_a_stored_model_runs_a_scenario_and_unknown_names_are_refused(tmp_path):
+    from upsetlab.catalog import load_spec
+    from upsetlab.store import Store
+
+    db = f"sqlite:///{tmp_path / 'store.sqlite'}"
+    with Store(db) as st:
+        st.save_model(load_spec("gtm"), name="stored_gtm")
+    text = A.example_scenarios()["gtm_aileron_stuck"].replace("model: gtm", "model: stored_gtm")
+    out = A.run_scenario_text({"text": text, "duration": "2.5", "save": True}, db=db)
+    ref = A.run_scenario_text({"text": A.example_scenarios()["gtm_aileron_stuck"],
+                               "duration": "2.5"})  # fmt: skip
+    # the same spec under another name: the same run to the last bit (same compiled equations)
+    assert out["model"] == "stored_gtm"
+    assert out["run"]["channels"]["phi"] == ref["run"]["channels"]["phi"]
+    with Store(db) as st:
+        assert st.record(out["saved"]).model_name == "stored_gtm"
+    with pytest.raises(InputError, match="neither a built-in model"):
+        A.run_trim({"model": "no_such_model", "V": "100"}, db=db)
