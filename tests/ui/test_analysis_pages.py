@@ -18,6 +18,7 @@ import os
 
 import numpy as np
 import pytest
+from server import goto
 
 from browser import artifact_dir, browser_page
 
@@ -76,7 +77,7 @@ def test_trim_page_trims_a_stored_model_and_saves(app_server, page, tmp_path):
     # a model of the store (as the wizard leaves one): the page offers it and the job finds it
     with Store(f"sqlite:///{app_server.db}") as st:
         st.save_model(load_spec("gtm"), name="ui_stored_gtm")
-    page.goto(_url(app_server, "/trim?model=ui_stored_gtm"))
+    goto(page, _url(app_server, "/trim?model=ui_stored_gtm"))
     assert "ui_stored_gtm (store)" in page.get_by_test_id("model").inner_text()
     page.get_by_test_id("trim-motion").click()
     page.get_by_role("option", name="coordinated turn").click()
@@ -128,7 +129,7 @@ def _plot_traces(page, testid: str) -> list[dict]:
 
 def test_continuation_page_draws_the_diagram_and_diagnoses_the_fold(app_server, page, tmp_path):
     shots = artifact_dir(tmp_path)
-    page.goto(_url(app_server, "/continuation?model=gtm"))
+    goto(page, _url(app_server, "/continuation?model=gtm"))
     assert page.get_by_test_id("cont-parameter").inner_text().strip().endswith("V")
     _fill(page, "cont-from", "100")
     _fill(page, "cont-to", "90")
@@ -186,7 +187,7 @@ def _canvas_state(frame) -> tuple[int, str]:
 
 def test_scenario_page_runs_and_plays_back_the_3d_view(app_server, page, tmp_path):
     shots = artifact_dir(tmp_path)
-    page.goto(_url(app_server, "/scenario"))
+    goto(page, _url(app_server, "/scenario"))
     example = _field(page, "scn-text").input_value()
     assert "name: gtm-aileron-stuck-open-loop" in example
     # upload the example, renamed and shortened to 6 s, as a file: the page reads it as text
