@@ -83,6 +83,7 @@ class ClosedLoopModel:
             from upsetlab.control.ndi import output_derivative
 
             self._ndi = output_derivative(model, regulator.regulated)
+        self._sensed: dict[str, SensedClosedLoop] = {}
         self.steady = self._build(model.steady, steady=True)
         self.sim = self._build(model.sim, steady=False)
 
@@ -139,11 +140,13 @@ class ClosedLoopModel:
                 vals.append(float(st.nominal[st.index_p[n]]))
         return ca.vertcat(*vals)
 
-    def _build(self, ac: System, *, steady: bool) -> System:
+    def _build(self, ac: System, *, steady: bool, sensors: str | None = None) -> System:
         reg = self.regulator
         r = reg.r
         x = ca.SX.sym("x", ac.nx + r)
-        zref = ca.SX.sym("zref", r)
+        n_in = r + (len(UNKNOWN_STATES) * (1 if sensors == "noise" else 2) if sensors else 0)
+        zin = ca.SX.sym("zref", n_in)
+        zref = zin[:r]
         p = ca.SX.sym("p", ac.n_p)
         xa = x[: ac.nx]
         xi = x[ac.nx :]
@@ -152,12 +155,23 @@ class ClosedLoopModel:
         fy = ca.Function("fy", [ac.x_sym, ac.u_sym, ac.p_sym], [ac.f_expr, ac.y_expr])
         given = ca.DM(reg.u_given)
         free_idx = [ac.index_u[n] for n in reg.free]
+        # what the law measures: the states, or (sensors) the fed-back states plus noise
+        # inputs, taken from delayed-measurement inputs when the sensors have a delay
+        xm = xa
+        if sensors:
+            k = len(UNKNOWN_STATES)
+            noise = zin[r : r + k]
+            rows = [xa[i] for i in range(ac.nx)]
+            for j, n in enumerate(UNKNOWN_STATES):
+                base = zin[r + k + j] if sensors == "delay" else rows[ac.index_x[n]]
+                rows[ac.index_x[n]] = base + noise[j]
+            xm = ca.vertcat(*rows)
         # the regulated outputs (V, gamma, psi_dot... depend on the states only): evaluate at
         # the given controls for the law's measurement, then at the commands
         u0 = ca.vertcat(*[given[i] for i in range(ac.nu)])
-        _, y0 = fy(xa, u0, p)
+        _, y0 = fy(xm, u0, p)
         z0 = ca.vertcat(*[y0[ac.index_y[k]] for k in reg.regulated])
-        uf = self._law(ac, xa, xi, zref, p, z0)
+        uf = self._law(ac, xm, xi, zref, p, z0)
         u_cmd = [given[i] for i in range(ac.nu)]
         for j, i in enumerate(free_idx):
             u_cmd[i] = uf[j]
@@ -165,6 +179,7 @@ class ClosedLoopModel:
         fa, ya = fy(xa, u, p)
         z = ca.vertcat(*[ya[ac.index_y[k]] for k in reg.regulated])
         e = z - zref
+        em = z0 - zref if sensors else e  # the integrators integrate the measured error
         if steady:
             xidot = e
         else:
@@ -172,7 +187,7 @@ class ClosedLoopModel:
             sat = ca.vertcat(*[ca.fmin(ca.fmax(uf[j], lo), hi) for j, (lo, hi) in enumerate(lims)])
             M = ca.jacobian(uf, xi)
             tt = float(reg.antiwindup.get("time_constant", 1.0))
-            xidot = e + ca.solve(M, sat - uf) / tt
+            xidot = em + ca.solve(M, sat - uf) / tt
         f = ca.vertcat(fa, xidot)
         y = ca.vertcat(ya, u, e)
         states = tuple(ac.states) + self.integrator_names
@@ -185,12 +200,13 @@ class ClosedLoopModel:
         if steady:
             prm["altitude"] = reg.altitude
         nominal = ac.param_vector({k: v for k, v in prm.items() if k in ac.index_p})
-        fn_f = ca.Function("f", [x, zref, p], [f])
-        fn_y = ca.Function("y", [x, zref, p], [y])
-        names = (states, self.controls, ac.params, outputs)
+        inputs = self.controls + (sensor_input_names(sensors) if sensors else ())
+        fn_f = ca.Function("f", [x, zin, p], [f])
+        fn_y = ca.Function("y", [x, zin, p], [y])
+        names = (states, inputs, ac.params, outputs)
         return System(
-            states=states, controls=self.controls, params=ac.params, outputs=outputs,
-            nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zref, p_sym=p,
+            states=states, controls=inputs, params=ac.params, outputs=outputs,
+            nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zin, p_sym=p,
             f_expr=f, y_expr=y, steady=steady,
             numpy_equations=_numpy_equations(fn_f, fn_y, names),
         )  # fmt: skip
@@ -310,6 +326,22 @@ class ClosedLoopModel:
         xs = sim_state_at(self.aircraft, xa, u, pa)
         return np.concatenate([xs, eq.x[nst:]])
 
+    def with_sensors(self, delayed: bool = False) -> SensedClosedLoop:
+        """The simulation closed loop with the law's measurements as inputs (built once).
+
+        The law measures the eight fed-back states ``phi theta p q r u v w`` as
+        ``x_meas = x + n`` (``delayed=False``) or ``x_meas = m + n`` (``delayed=True``), with
+        the noise inputs ``noise_<s>`` and the delayed-measurement inputs ``meas_<s>``
+        (:func:`sensor_input_names`) after the set points; the regulated outputs the law and
+        its integrators use are computed from ``x_meas``. The aircraft itself flies the true
+        states. With zero noise and ``meas = x`` it is the loop of :attr:`sim`.
+        """
+        kind = "delay" if delayed else "noise"
+        if kind not in self._sensed:
+            sysm = self._build(self.aircraft.sim, steady=False, sensors=kind)
+            self._sensed[kind] = SensedClosedLoop(self, sysm, kind)
+        return self._sensed[kind]
+
     def describe(self) -> dict[str, Any]:
         return {
             "name": self.name,
@@ -318,6 +350,34 @@ class ClosedLoopModel:
             "controls": list(self.controls),
             "outputs": list(self.steady.outputs),
         }
+
+
+def sensor_input_names(kind: str) -> tuple[str, ...]:
+    """Inputs a sensed closed loop takes after its set points (``kind`` "noise" or "delay")."""
+    names = tuple(f"noise_{n}" for n in UNKNOWN_STATES)
+    if kind == "delay":
+        names += tuple(f"meas_{n}" for n in UNKNOWN_STATES)
+    return names
+
+
+class SensedClosedLoop:
+    """A closed loop whose law reads measured states (see :meth:`ClosedLoopModel.with_sensors`).
+
+    It has ``sim``, ``controls`` (set points, then the sensor inputs), ``name``, ``aircraft``
+    and ``regulator``, so :func:`upsetlab.sim.simulate` runs it (compiled RK4).
+    """
+
+    def __init__(self, loop: ClosedLoopModel, sysm: System, kind: str) -> None:
+        self.loop = loop
+        self.sim = sysm
+        self.kind = kind
+        self.aircraft = loop.aircraft
+        self.regulator = loop.regulator
+        self.name = f"{loop.name}+sensors"
+
+    @property
+    def controls(self) -> tuple[str, ...]:
+        return tuple(self.sim.controls)
 
 
 @dataclass

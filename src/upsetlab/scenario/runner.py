@@ -26,7 +26,7 @@ import numpy as np
 
 from upsetlab.errors import ConvergenceError, InputError
 from upsetlab.scenario.metrics import PassCriteria, RecoveryCriterion, RecoveryMetrics
-from upsetlab.scenario.spec import UPSETS, Event, Scenario
+from upsetlab.scenario.spec import CONTROL_ACTIONS, FAILURE_ACTIONS, UPSETS, Event, Scenario
 
 
 @dataclass
@@ -137,36 +137,44 @@ def _effector_value(model, name: str, value: Any, field_: str) -> float:
     return v
 
 
-def _command_signal(model, ev: Event, name: str, cmd) -> Callable[[np.ndarray], np.ndarray]:
+def _command_signal(model, ev: Event, name: str, cmd,
+                    value=None) -> Callable[[np.ndarray], np.ndarray]:  # fmt: skip
     """The increment a relative command (``step`` or ``doublet``) adds from its event on."""
+    value = value or (lambda n, v, f: _effector_value(model, n, v, f))
     t0 = ev.at
     f = f"timeline command {name}"
     if hasattr(cmd, "step"):
-        d = _effector_value(model, name, cmd.step, f + ".step")
+        d = value(name, cmd.step, f + ".step")
         return lambda t: np.where(t >= t0, d, 0.0)
-    a = _effector_value(model, name, cmd.doublet.amplitude, f + ".doublet.amplitude")
+    a = value(name, cmd.doublet.amplitude, f + ".doublet.amplitude")
     w = cmd.doublet.width
     return lambda t: np.where((t >= t0) & (t < t0 + w), a,
                               np.where((t >= t0 + w) & (t < t0 + 2 * w), -a, 0.0))  # fmt: skip
 
 
-def _commands(model, sc: Scenario, base: dict[str, float]) -> dict[str, Callable]:
-    """Each effector's command as a function of time: the initial command, then the events."""
-    pieces: dict[str, list] = {n: [] for n in model.controls}
+def _commands(model, sc: Scenario, base: dict[str, float], *, after: float = 0.0,
+              names=None, value=None) -> dict[str, Callable]:  # fmt: skip
+    """Each effector's command as a function of time: the initial command, then the events
+    (those at or after ``after``). With ``names`` and ``value``: the same for set points."""
+    names = tuple(model.controls) if names is None else tuple(names)
+    value = value or (lambda n, v, f: _effector_value(model, n, v, f))
+    pieces: dict[str, list] = {n: [] for n in names}
     for ev in sc.timeline:
         for name, cmd in (ev.command or {}).items():
-            _check_names(model, [name], "effector", f"timeline command {name!r}")
-            pieces[name].append((ev, cmd))
+            if name in model.controls or names != tuple(model.controls):
+                if name in pieces and ev.at >= after - 1e-12:
+                    pieces[name].append((ev, cmd))
+            else:
+                _check_setpoint_name(model, name)
     out = {}
-    for name in model.controls:
+    for name in names:
         level = base.get(name, 0.0)
         funcs: list[Callable] = []
         for ev, cmd in sorted(pieces[name], key=lambda p: p[0].at):
             f = f"timeline command {name}"
             if hasattr(cmd, "value") or hasattr(cmd, "ramp"):
                 # absolute commands: the level before the event is replaced from there on
-                target = _effector_value(model, name, cmd.value if hasattr(cmd, "value")
-                                         else cmd.ramp.to, f)  # fmt: skip
+                target = value(name, cmd.value if hasattr(cmd, "value") else cmd.ramp.to, f)
                 t0, dur = ev.at, (cmd.ramp.duration if hasattr(cmd, "ramp") else 0.0)
                 prev = list(funcs)
                 start_level = level
@@ -178,11 +186,21 @@ def _commands(model, sc: Scenario, base: dict[str, float]) -> dict[str, Callable
 
                 level, funcs = 0.0, [absolute]
             else:
-                funcs.append(_command_signal(model, ev, name, cmd))
+                funcs.append(_command_signal(model, ev, name, cmd, value))
         lv, fs = level, tuple(funcs)
         out[name] = (lambda t, lv=lv, fs=fs: lv + sum(g(np.asarray(t, dtype=float)) for g in fs)
                      + 0.0 * np.asarray(t, dtype=float))  # fmt: skip
     return out
+
+
+def _check_setpoint_name(model, name: str) -> None:
+    """A command name that is not an effector must be a regulated variable (a set point)."""
+    from upsetlab.analysis.variables import KINDS
+
+    if name not in KINDS:
+        raise InputError(f"timeline command {name!r}: not an effector of {model.name!r} "
+                         f"({', '.join(model.controls)}) nor a regulated variable (set point: "
+                         "V, gamma, psi_dot, beta, ...)")  # fmt: skip
 
 
 def _initial(model, sc: Scenario, params: dict[str, float]):
@@ -237,7 +255,9 @@ def _initial(model, sc: Scenario, params: dict[str, float]):
     return x, controls, tr_info
 
 
-def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioResult:
+def run_scenario(
+    scenario: Scenario | str | Path, *, progress=None, controllers=None
+) -> ScenarioResult:
     """Run a scenario (a :class:`~upsetlab.scenario.spec.Scenario` or a file path).
 
     Parameters
@@ -246,6 +266,9 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
         The scenario, or the path of its file.
     progress
         Called with the fraction of simulated time done.
+    controllers
+        Regulators by id for controllers given as ``store: <id>`` (the CLI reads them from
+        the result store).
 
     Returns
     -------
@@ -264,33 +287,42 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
     x, base, tr_info = _initial(model, sc, params)
     commands = _commands(model, sc, base)
     dt, T = sc.end.dt, sc.end.duration
-    # parameter-changing events split the run into segments
+    # parameter-changing and controller events split the run into segments
     changes = sorted({ev.at for ev in sc.timeline if ev.action != "command"} | {0.0})
     bounds = [*changes, T]
-    sim_states = model.sim.states
+    loop = _Loop(model, sc, base, tr_info, controllers)
     times, chans, events = [], [], []
     stop = "end time reached"
     for k, t0 in enumerate(bounds[:-1]):
-        for ev in (e for e in sc.timeline if e.at == t0 and e.action != "command"):
-            events.append(_apply(model, ev, params, x, commands))
+        at_t0 = [e for e in sc.timeline if e.at == t0 and e.action != "command"]
+        for ev in (e for e in at_t0 if e.action in FAILURE_ACTIONS):
+            events.append(_apply(model, ev, params, x, loop.current_commands(commands)))
+        for ev in (e for e in at_t0 if e.action in CONTROL_ACTIONS):
+            events.append(loop.switch(ev, x, params))
+            if ev.action == "disengage":
+                commands = _commands(model, sc, loop.held(), after=t0)
         t1 = bounds[k + 1]
         if t1 - t0 < dt / 2:
             continue
-        ctrl = {n: (lambda t, f=f, t0=t0: f(np.asarray(t, dtype=float) + t0))
-                for n, f in commands.items()}  # fmt: skip
-        res = simulate(model, x, ctrl, t1 - t0, dt=dt, params=params,
-                       stop_at_ground=sc.end.stop_at_ground)  # fmt: skip
+        if loop.engaged is None:
+            ctrl = {n: (lambda t, f=f, t0=t0: f(np.asarray(t, dtype=float) + t0))
+                    for n, f in commands.items()}  # fmt: skip
+            res = simulate(model, x, ctrl, t1 - t0, dt=dt, params=params,
+                           stop_at_ground=sc.end.stop_at_ground)  # fmt: skip
+            seg_t, seg_ch, reason = res.time, res.channels, res.stop_reason
+            x = np.array([res.states[n][-1] for n in model.sim.states])
+        else:
+            seg_t, seg_ch, reason, x = loop.simulate(x, t0, t1 - t0, params, times, chans)
         skip = 1 if times else 0
-        times.append(res.time[skip:] + t0)
-        chans.append({n: v[skip:] for n, v in res.channels.items()})
-        x = np.array([res.states[n][-1] for n in sim_states])
+        times.append(seg_t[skip:] + t0)
+        chans.append({n: v[skip:] for n, v in seg_ch.items()})
+        loop.record(chans[-1])
         if progress:
             progress(min(1.0, t1 / T))
-        if res.stop_reason != "end time reached":
-            stop = res.stop_reason.replace(
-                f"t={res.time[-1]:.6g}", f"t={res.time[-1] + t0:.6g}")  # fmt: skip
-            if "ground" in res.stop_reason:
-                stop = f"ground contact at t={res.time[-1] + t0:.6g} s"
+        if reason != "end time reached":
+            stop = reason.replace(f"t={seg_t[-1]:.6g}", f"t={seg_t[-1] + t0:.6g}")
+            if "ground" in reason:
+                stop = f"ground contact at t={seg_t[-1] + t0:.6g} s"
             break
     for ev in sc.timeline:
         if ev.action == "command":
@@ -298,10 +330,10 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
             events.append({"t": ev.at, "kind": "command", "detail": detail})
     events.sort(key=lambda e: e["t"])
     t = np.concatenate(times)
-    channels = {n: np.concatenate([c[n] for c in chans]) for n in chans[0]}
+    channels = _join_channels(chans, loop.active)
 
     run = SimpleNamespace(time=t, channels=channels, stop_reason=stop)  # what metrics read
-    failures = [e["t"] for e in events if e["kind"] != "command"]
+    failures = [e["t"] for e in events if e["kind"] in FAILURE_ACTIONS]
     t_start = sc.metrics.t_start if sc.metrics.t_start is not None else (
         failures[0] if failures else 0.0)  # fmt: skip
     t_start = min(t_start, float(t[-1]))
@@ -316,8 +348,120 @@ def run_scenario(scenario: Scenario | str | Path, *, progress=None) -> ScenarioR
     return ScenarioResult(
         name=sc.name, scenario_hash=scenario_hash(sc), model=model.name, time=t,
         channels=channels, events=events, stop_reason=stop, metrics=metrics, trim=tr_info,
-        wall_seconds=time.perf_counter() - wall0,
+        wall_seconds=time.perf_counter() - wall0, warnings=loop.notes,
     )  # fmt: skip
+
+
+def _join_channels(chans: list[dict[str, np.ndarray]], controlled: bool) -> dict:
+    """The segments' channels end to end; channels a segment lacks (the controller's in an
+    open-loop segment) are NaN there; ``engaged`` is 1 where a controller flew."""
+    keys = list(dict.fromkeys(k for c in chans for k in c))
+    out = {}
+    for k in keys:
+        out[k] = np.concatenate([c[k] if k in c else np.full(len(next(iter(c.values()))),
+                                                             np.nan) for c in chans])  # fmt: skip
+    if controlled:
+        flags = [float(any(n.startswith("xi_") for n in c)) for c in chans]
+        out["engaged"] = np.concatenate([np.full(len(next(iter(c.values()))), f)
+                                         for c, f in zip(chans, flags, strict=True)])  # fmt: skip
+    return out
+
+
+class _Loop:
+    """The controller side of a run: which regulator flies, its set points, its state."""
+
+    def __init__(self, model, sc: Scenario, base, tr_info, controllers) -> None:
+        from upsetlab.scenario.engage import sensor_noise
+
+        self.model, self.sc = model, sc
+        self.engaged = None
+        self.xi: np.ndarray | None = None
+        self.last_u = np.array([base.get(n, 0.0) for n in model.controls])
+        self.trim_outputs = (tr_info or {}).get("outputs")
+        self.given = dict(controllers or {})
+        self.notes: list[str] = []
+        self.active = any(e.action in CONTROL_ACTIONS for e in sc.timeline)
+        self.noise = sensor_noise(sc, sc.end.duration) if self.active else None
+        self.delay = sc.sensors.delay if sc.sensors is not None else 0.0
+
+    def current_commands(self, commands):
+        """Effector commands for "stuck at current": the law's last ones when engaged."""
+        if self.engaged is None:
+            return commands
+        return {n: (lambda t, v=float(v): np.full(np.shape(t), v))
+                for n, v in zip(self.model.controls, self.last_u, strict=True)}  # fmt: skip
+
+    def held(self) -> dict[str, float]:
+        return dict(zip(self.model.controls, self.last_u.tolist(), strict=True))
+
+    def switch(self, ev: Event, x: np.ndarray, params) -> dict[str, Any]:
+        """Engage, reconfigure or disengage at ``ev.at``; the event as it happened."""
+        from upsetlab.scenario import engage as eg
+
+        if ev.action == "disengage":
+            self.engaged, self.xi = None, None
+            return {"t": ev.at, "kind": "disengage", "detail": {"held": self.held()}}
+        spec = ev.engage if ev.engage is not None else ev.reconfigure
+        if ev.action == "engage" and not spec.given:
+            spec = self.sc.controller.model_copy(update={"bumpless": spec.bumpless}) if (
+                spec.bumpless) else self.sc.controller  # fmt: skip
+        prev = self.engaged if ev.action == "reconfigure" else None
+        reg, source, notes = eg.resolve_controller(
+            self.model, spec, params=params, x=x, u=self.last_u,
+            trim_outputs=self.trim_outputs, base_dir=None, given=self.given,
+            previous=prev, t=ev.at)  # fmt: skip
+        self.notes += notes
+        if spec.file is not None or spec.store is not None:
+            msg = eg.mismatch_warning(self.model, reg, params)
+            if msg:
+                import warnings
+
+                from upsetlab.errors import UpsetlabWarning
+
+                warnings.warn(msg, UpsetlabWarning, stacklevel=3)
+                self.notes.append(msg)
+        loop = eg.loop_for(self.model, reg)
+        setpoints = dict(reg.setpoints) if prev is None else dict(prev.setpoints)
+        refs = _commands(self.model, self.sc, setpoints, after=ev.at, names=reg.regulated,
+                         value=lambda n, v, f: eg.setpoint_value(n, v, f))  # fmt: skip
+        self.engaged = eg.Engagement(
+            regulator=reg,
+            loop=loop,
+            spec=spec,
+            t=ev.at,
+            source=source,
+            setpoints=setpoints,
+            references=refs,
+        )
+        zr = np.array([refs[k](np.array([ev.at]))[0] for k in reg.regulated])
+        p = loop.sim.param_vector(params)
+        self.xi = eg.initial_integrators(loop, x, self.last_u, zr, p, spec.bumpless)
+        return {"t": ev.at, "kind": ev.action, "detail": self.engaged.event_detail()}
+
+    def simulate(self, x, t0, duration, params, times, chans):
+        """A closed-loop segment; returns ``(t, channels, stop reason, aircraft state)``."""
+        from upsetlab.scenario.engage import FED_BACK, simulate_closed
+
+        nx = self.model.sim.nx
+        hist = None
+        if self.delay > 0 and times:
+            tp = np.concatenate(times)
+            xp = np.vstack([np.column_stack([c[n] for n in FED_BACK]) for c in chans])
+            hist = (tp, xp)
+        xc = np.concatenate([x, self.xi])
+        t, ch, reason, last = simulate_closed(
+            self.engaged, xc, t0, duration, dt=self.sc.end.dt, params=params,
+            stop_at_ground=self.sc.end.stop_at_ground, noise=self.noise, delay=self.delay,
+            history=hist)  # fmt: skip
+        self.xi = last[nx:]
+        return t, ch, reason, last[:nx]
+
+    def record(self, ch: dict[str, np.ndarray]) -> None:
+        """Keep the last effector commands (for bumpless engagement, hold, stuck-current)."""
+        for i, n in enumerate(self.model.controls):
+            v = ch.get(f"{n}_cmd")
+            if v is not None and len(v):
+                self.last_u[i] = float(v[-1])
 
 
 def _apply(model, ev: Event, params: dict[str, float], x: np.ndarray, commands) -> dict:

@@ -181,6 +181,115 @@ class Value(_Strict):
 Command = Step | Ramp | Doublet | Value
 
 
+# -- controllers (upsetlab.control) and sensors ----------------------------------------------
+
+
+def _schedule_values(v: Any) -> Any:
+    """``"lo:hi:n"`` (numbers, internal units) or a list of numbers/quantities."""
+    if isinstance(v, str):
+        parts = v.split(":")
+        if len(parts) != 3:
+            raise ValueError(f"{v!r} is not lo:hi:n or a list of values")
+        try:
+            lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
+        except ValueError:
+            raise ValueError(f"{v!r} is not lo:hi:n with numbers lo, hi and a count n") from None
+        if not (math.isfinite(lo) and math.isfinite(hi) and 1 <= n <= 200 and lo <= hi):
+            raise ValueError(f"{v!r}: expected finite lo <= hi and 1 <= n <= 200")
+        return [lo + (hi - lo) * k / max(n - 1, 1) for k in range(n)]
+    if isinstance(v, list | tuple):
+        from upsetlab.model.units import parse_quantity
+
+        out = []
+        for x in v:
+            if isinstance(x, bool) or not isinstance(x, int | float | str):
+                raise ValueError(f"{x!r} is not a number or a quantity")
+            val = float(x) if not isinstance(x, str) else parse_quantity(x, field="value")[0]
+            if not math.isfinite(val):
+                raise ValueError(f"{x!r} is not finite")
+            out.append(val)
+        if not 1 <= len(out) <= 200:
+            raise ValueError(f"{len(out)} schedule values (expected 1 to 200)")
+        return out
+    raise ValueError(f"{v!r} is not lo:hi:n or a list of values")
+
+
+ScheduleValues = Annotated[list[float], BeforeValidator(_schedule_values)]
+
+
+class ControllerSpec(_Strict):
+    """A controller from :mod:`upsetlab.control`: designed in the run, or loaded.
+
+    Designed in the run (at the event's time, for the model with the failures then in force,
+    at the current altitude): ``regulate`` (regulated variables and set points: a number or a
+    quantity, ``trim`` for the initial trim's value, ``current`` for the value at the event),
+    ``schedule`` (one variable: a set point such as ``V`` or a parameter such as
+    ``aileron.position``, with ``lo:hi:n`` or a list of values), optional ``free`` effectors,
+    ``method``, LQ ``weights`` (overrides of ``upsetlab.control.design.DEFAULT_WEIGHTS``)
+    and ``antiwindup_time``. Loaded: ``file`` (a controller saved by
+    ``upsetlab control design --out``) or ``store`` (the id of a saved controller result).
+    ``bumpless``: start the integrators so the first command equals the last one (default:
+    integrators at zero).
+    """
+
+    regulate: dict[Name, Finite | str] | None = None
+    schedule: dict[Name, ScheduleValues] | None = None
+    free: list[Name] | None = None
+    method: Literal["lqi", "ndi"] = "lqi"
+    weights: dict[Name, Finite | dict[Name, Finite]] | None = None
+    antiwindup_time: float = Field(default=0.3, gt=0.0, le=100.0)
+    file: str | None = Field(default=None, min_length=1, max_length=500)
+    store: str | None = Field(default=None, min_length=1, max_length=200)
+    bumpless: bool = False
+
+    @model_validator(mode="after")
+    def _source(self) -> ControllerSpec:
+        loaded = [k for k in ("file", "store") if getattr(self, k) is not None]
+        if len(loaded) > 1:
+            raise ValueError("give one of file, store")
+        if loaded and (self.regulate is not None or self.schedule is not None):
+            raise ValueError(f"a controller from {loaded[0]} takes no regulate/schedule")
+        if self.schedule is not None and len(self.schedule) != 1:
+            raise ValueError(f"schedule names exactly one variable (got {len(self.schedule)})")
+        if (self.regulate is None) != (self.schedule is None) and not loaded:
+            raise ValueError("a designed controller needs both regulate and schedule")
+        for k, v in (self.regulate or {}).items():
+            if isinstance(v, str) and v not in ("trim", "current"):
+                from upsetlab.model.units import parse_quantity
+
+                try:
+                    parse_quantity(v, field=k)
+                except Exception:  # noqa: BLE001 - reported as the field's error
+                    raise ValueError(f"regulate.{k}: {v!r} is not a number, a quantity, "
+                                     "'trim' or 'current'") from None  # fmt: skip
+        return self
+
+    @property
+    def given(self) -> bool:
+        """True when the spec says which controller (design data, a file or a store id)."""
+        return self.regulate is not None or self.file is not None or self.store is not None
+
+
+class SensorSpec(_Strict):
+    """What the controller measures: the true states plus seeded Gaussian noise (standard
+    deviations by state, sampled every ``sample_time`` s and interpolated linearly between
+    samples) and a transport ``delay`` (a whole number of steps)."""
+
+    noise: Annotated[dict[str, float], BeforeValidator(_state_values)] = Field(default_factory=dict)
+    delay: Seconds = 0.0
+    sample_time: float | None = Field(default=None, gt=0.0, le=1.0, allow_inf_nan=False)
+
+    @model_validator(mode="after")
+    def _fed_back(self) -> SensorSpec:
+        fed = ("phi", "theta", "p", "q", "r", "u", "v", "w")
+        for k, v in self.noise.items():
+            if k not in fed:
+                raise ValueError(f"noise.{k}: the controller measures {', '.join(fed)}")
+            if v < 0:
+                raise ValueError(f"noise.{k}: {v} is not a standard deviation (>= 0)")
+        return self
+
+
 class Event(_Strict):
     """One timeline event at time ``at`` (s): exactly one action."""
 
@@ -191,6 +300,15 @@ class Event(_Strict):
     engine_out: list[Name] | None = None
     set: dict[Name, Finite] | None = None
     command: dict[Name, Command] | None = None
+    engage: ControllerSpec | None = None
+    reconfigure: ControllerSpec | None = None
+    disengage: dict[str, Any] | None = None
+
+    @model_validator(mode="after")
+    def _empty_disengage(self) -> Event:
+        if self.disengage:
+            raise ValueError("disengage takes no fields (write disengage: {})")
+        return self
 
     @model_validator(mode="after")
     def _one_action(self) -> Event:
@@ -205,7 +323,21 @@ class Event(_Strict):
         return next(k for k in ACTIONS if getattr(self, k) is not None)
 
 
-ACTIONS = ("stuck", "effectiveness", "lost", "engine_out", "set", "command")
+ACTIONS = (
+    "stuck",
+    "effectiveness",
+    "lost",
+    "engine_out",
+    "set",
+    "command",
+    "engage",
+    "reconfigure",
+    "disengage",
+)
+#: Actions that change the aircraft's parameters (the runner starts a segment at each).
+FAILURE_ACTIONS = ("stuck", "effectiveness", "lost", "engine_out", "set")
+#: Actions that switch the controller (a segment starts at each).
+CONTROL_ACTIONS = ("engage", "reconfigure", "disengage")
 
 
 class EndSpec(_Strict):
@@ -266,6 +398,8 @@ class Scenario(_Strict):
     end: EndSpec
     metrics: MetricsSpec = Field(default_factory=MetricsSpec)
     seed: int = Field(default=0, ge=0, lt=2**63)
+    controller: ControllerSpec | None = None
+    sensors: SensorSpec | None = None
 
     model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
 
@@ -279,7 +413,31 @@ class Scenario(_Strict):
             k = ev.at / dt
             if abs(k - round(k)) > 1e-6:
                 raise ValueError(f"timeline.{i}.at: {ev.at} s is not a multiple of end.dt = {dt} s")
+        self._check_control_events()
+        if self.sensors is not None:
+            k = self.sensors.delay / dt
+            if abs(k - round(k)) > 1e-6:
+                raise ValueError(f"sensors.delay: {self.sensors.delay} s is not a multiple of "
+                                 f"end.dt = {dt} s")  # fmt: skip
         return self
+
+    def _check_control_events(self) -> None:
+        """Engage/reconfigure/disengage in a sensible order, each with a controller."""
+        engaged = False
+        for ev in sorted(self.timeline, key=lambda e: e.at):
+            where = f"timeline event at {ev.at} s"
+            if ev.engage is not None:
+                if engaged:
+                    raise ValueError(f"{where}: engage while a controller is engaged "
+                                     "(use reconfigure, or disengage first)")  # fmt: skip
+                if not ev.engage.given and self.controller is None:
+                    raise ValueError(f"{where}: engage names no controller and the scenario "
+                                     "has no top-level controller")  # fmt: skip
+                engaged = True
+            elif ev.reconfigure is not None or ev.disengage is not None:
+                if not engaged:
+                    raise ValueError(f"{where}: {ev.action} without an engaged controller")
+                engaged = ev.disengage is None
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data (as in a file)."""
@@ -312,7 +470,29 @@ class Scenario(_Strict):
         ).is_absolute():
             sc = sc.model_copy(update={"aircraft": sc.aircraft.model_copy(
                 update={"model": str((p.parent / model).resolve())})})  # fmt: skip
+        return _resolve_controller_files(sc, p.parent)
+
+
+def _resolve_controller_files(sc: Scenario, base: Path) -> Scenario:
+    """Controller ``file:`` paths made absolute (relative to the scenario file)."""
+    specs = [sc.controller] + [e.engage or e.reconfigure for e in sc.timeline]
+    if not any(c is not None and c.file and not Path(c.file).is_absolute() for c in specs):
         return sc
+    data = sc.to_dict()
+
+    def fix(d: Any) -> None:
+        if (
+            isinstance(d, dict)
+            and isinstance(d.get("file"), str)
+            and not Path(d["file"]).is_absolute()
+        ):
+            d["file"] = str((base / d["file"]).resolve())
+
+    fix(data.get("controller"))
+    for ev in data.get("timeline", []):
+        fix(ev.get("engage"))
+        fix(ev.get("reconfigure"))
+    return Scenario.from_dict(data, source="scenario")
 
 
 def _read(path: Path) -> Any:
@@ -325,4 +505,15 @@ def _read(path: Path) -> Any:
     return load_yaml(text, source=f"scenario file {str(path)!r}")
 
 
-__all__ = ["ACTIONS", "SCHEMA_NAME", "STATE_DIMENSIONS", "UPSETS", "Event", "Scenario"]
+__all__ = [
+    "ACTIONS",
+    "CONTROL_ACTIONS",
+    "FAILURE_ACTIONS",
+    "SCHEMA_NAME",
+    "STATE_DIMENSIONS",
+    "UPSETS",
+    "ControllerSpec",
+    "Event",
+    "Scenario",
+    "SensorSpec",
+]
