@@ -151,12 +151,14 @@ def resolve_controller(
         if previous is None:
             raise InputError("reconfigure: no controller engaged to redesign")
         reg0 = previous.regulator
-        regulate: dict[str, Any] = dict(previous.setpoints)
+        at = np.array([t])
+        regulate: dict[str, Any] = {k: float(f(at)[0]) for k, f in previous.references.items()}
         values = sorted({*reg0.w.tolist(), *(float(e["w"]) for e in reg0.excluded
                                               if "w" in e)})  # fmt: skip
         schedule = (reg0.schedule_variable, values)
-        spec = spec.model_copy(update={"method": reg0.method,
-                                       "weights": spec.weights or reg0_weights(reg0)})
+        spec = spec.model_copy(
+            update={"method": reg0.method, "weights": spec.weights or reg0_weights(reg0)}
+        )
     else:
         regulate = dict(spec.regulate)
         ((name, values),) = spec.schedule.items()
@@ -330,8 +332,11 @@ def simulate_closed(
             c[f"{k}_ref"] = lambda t, f=f, ta=ta: f(np.asarray(t, dtype=float) + ta)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", UpsetlabWarning)
-            res = simulate(sensed, x, c, n * dt, dt=dt, params=params,
+            # (a one-step run is taken as the first step of two: simulate needs two)
+            res = simulate(sensed, x, c, max(n, 2) * dt, dt=dt, params=params,
                            stop_at_ground=stop_at_ground)  # fmt: skip
+            if n == 1 and res.time.size > 2:
+                res = _first_step(res)
         flags = list(caught)
         skip = 1 if times else 0
         times.append(res.time[skip:] + done * dt)
@@ -352,6 +357,16 @@ def simulate_closed(
     t = np.concatenate(times)
     channels = {k: np.concatenate([c[k] for c in chans]) for k in chans[0]}
     return t, channels, reason, x
+
+
+def _first_step(res):
+    """A run cut to its first step (samples 0 and 1)."""
+    from upsetlab.sim.simulate import SimulationResult
+
+    return SimulationResult(time=res.time[:2], states={k: v[:2] for k, v in res.states.items()},
+                            stop_reason=res.stop_reason, method=res.method, model=res.model,
+                            outputs_fn=lambda: {k: v[:2] for k, v in res.channels.items()},
+                            status=res.status)  # fmt: skip
 
 
 def _last(res, sysm) -> np.ndarray:

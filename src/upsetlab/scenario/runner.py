@@ -421,7 +421,11 @@ class _Loop:
                 warnings.warn(msg, UpsetlabWarning, stacklevel=3)
                 self.notes.append(msg)
         loop = eg.loop_for(self.model, reg)
-        setpoints = dict(reg.setpoints) if prev is None else dict(prev.setpoints)
+        if prev is None:
+            setpoints = dict(reg.setpoints)
+        else:  # the set points in force (the pilot's commands included) carry over
+            at = np.array([ev.at])
+            setpoints = {k: float(f(at)[0]) for k, f in prev.references.items()}
         refs = _commands(self.model, self.sc, setpoints, after=ev.at, names=reg.regulated,
                          value=lambda n, v, f: eg.setpoint_value(n, v, f))  # fmt: skip
         self.engaged = eg.Engagement(

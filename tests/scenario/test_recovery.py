@@ -1,0 +1,244 @@
+"""Closed-loop recoveries: the regulator of ``upsetlab.control`` engaged in scenario timelines.
+
+The acceptance runs of issue 13 with the regulator, each against an independent reference:
+the impaired trim of ``upsetlab trim`` (the CLI, run here), the recovery criterion of the
+scenario, and the model's limits. The closed loop is the compiled one of
+``upsetlab.control.closed_loop`` (no second simulator). Numbers measured on the shipped ``gtm``
+are in docs/scenarios.md.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from upsetlab.cli import main
+from upsetlab.errors import SpecFileError
+from upsetlab.scenario.runner import run_scenario
+from upsetlab.scenario.spec import Scenario
+
+DEG = math.pi / 180.0
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "scenarios"
+
+
+def _run(path_or_sc, **kw):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # schedule values refused, range excursions: reported
+        return run_scenario(path_or_sc, **kw)
+
+
+def _cli_trim(capsys, altitude: float) -> dict:
+    """The impaired trim as ``upsetlab trim`` gives it (the CLI, JSON output)."""
+    try:
+        main(["trim", "gtm", "--speed", "100", "--altitude", f"{altitude:.10g}", "--stuck",
+              "aileron=5deg", "--regulate", "V,gamma,psi_dot", "--json"])  # fmt: skip
+    except SystemExit as exc:
+        assert not exc.code
+    return json.loads(capsys.readouterr().out)
+
+
+@pytest.fixture(scope="module")
+def stuck_regulated():
+    return _run(EXAMPLES / "gtm_aileron_stuck_regulated.yaml")
+
+
+def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, capsys):
+    """GTM level at 100 ft/s and 1000 ft, aileron stuck at +5 deg at t = 2 s, regulator (V,
+    gamma, psi_dot with thrust, elevator, rudder) designed for the failure and engaged at
+    t = 3 s: after 30 s of closed loop the aircraft flies the impaired trim."""
+    res = stuck_regulated
+    assert res.stop_reason == "end time reached"
+    eng = [e for e in res.events if e["kind"] == "engage"]
+    assert len(eng) == 1 and eng[0]["t"] == 3.0
+    assert eng[0]["detail"]["free"] == ["thrust", "elevator", "rudder"]
+    assert eng[0]["detail"]["failure"].startswith("aileron stuck at 0.0872")
+    ch = res.channels
+    # open loop before 3 s (no controller channels), closed loop after
+    assert np.all(ch["engaged"][res.time < 3.0 - 1e-9] == 0.0)
+    assert np.all(ch["engaged"][res.time > 3.0 + 1e-9] == 1.0)
+    assert np.all(np.isnan(ch["xi_V"][res.time < 3.0 - 1e-9]))
+    # the roll-off of the second before engagement is real: bank beyond 30 deg
+    assert res.metrics.peak_bank > 30 * DEG
+    # reference: `upsetlab trim` at the altitude the run ends at (gamma = 0 is held, so the
+    # aircraft flies level where the transient left it: 996 ft)
+    h_end = float(ch["h"][-1])
+    ref = _cli_trim(capsys, h_end)
+    assert ref["converged"]
+    final = {"phi": ch["phi"][-1], "beta": ch["beta"][-1], "rudder": ch["rudder_actuator"][-1]}
+    want = {"phi": ref["state"]["phi"], "beta": ref["outputs"]["beta"],
+            "rudder": ref["controls"]["rudder"]}  # fmt: skip
+    for k in final:
+        # the issue's tolerance: within 2 % after 30 s (measured: 1e-6 relative; the slowest
+        # closed-loop mode, -0.67 1/s, has decayed by e^-20 in 30 s)
+        assert final[k] == pytest.approx(want[k], rel=0.02), k
+        assert final[k] == pytest.approx(want[k], rel=1e-4), k  # what the run achieves
+    # set points held: V 100 ft/s, gamma 0, psi_dot 0 (integral action: no offset)
+    assert ch["V"][-1] == pytest.approx(100.0, abs=1e-6)
+    assert abs(ch["gamma"][-1]) < 1e-8 and abs(ch["psi_dot"][-1]) < 1e-8
+    # against the 1000 ft trim too: density 0.1 % higher, bank/sideslip/rudder move < 0.1 %
+    ref0 = _cli_trim(capsys, 1000.0)
+    assert final["phi"] == pytest.approx(ref0["state"]["phi"], rel=0.02)
+    # reported: altitude lost (measured 8.4 ft) and time in effector saturation (the rudder
+    # at its limit for 0.05 s right after engagement)
+    m = res.metrics
+    assert 1.0 < m.altitude_lost < 50.0
+    assert m.saturation_time["rudder"] > 0.0 and m.saturation_time["aileron"] == 0.0
+    assert m.recovered and m.passed
+
+
+def test_without_control_the_same_failure_reaches_the_ground():
+    """The open-loop twin of the run above (examples/scenarios/gtm_aileron_stuck.yaml):
+    ground contact at t = 11.36 s (measured; the bound is the roll-off-and-dive time scale)."""
+    res = _run(EXAMPLES / "gtm_aileron_stuck.yaml")
+    assert res.stop_reason.startswith("ground contact at t=")
+    assert float(res.time[-1]) == pytest.approx(11.36, abs=0.05)  # RK4 at 0.01 s, located
+    assert "engaged" not in res.channels
+
+
+@pytest.mark.parametrize(
+    ("file", "V_end"),
+    [("gtm_nose_high_regulated.yaml", 100.0), ("gtm_high_bank_regulated.yaml", 80.0)],
+)
+def test_upset_recoveries_with_the_regulator(file, V_end):
+    """Nose-high 40 deg pitch at 100 ft/s and 60 deg bank at 80 ft/s (3000 ft), regulator of
+    the normal aircraft (V, gamma, psi_dot, beta) engaged at 0.5 s: recovered by the stated
+    criterion (wings within 10 deg, rates under 5 deg/s, gamma above -5 deg, held 3 s)."""
+    res = _run(EXAMPLES / file)
+    m = res.metrics
+    assert res.stop_reason == "end time reached" and not m.ground_contact
+    assert m.recovered and m.passed
+    # measured 2.98 s (nose-high) and 3.10 s (high bank); the bound is the pass criterion
+    assert m.time_to_recover < 20.0
+    # no altitude lost: the nose-high climbs through the upset, the regulated turn is level
+    assert m.altitude_lost < 50.0
+    # the recovery ends on the set points (integral action)
+    assert res["V"][-1] == pytest.approx(V_end, abs=1e-3)
+    assert abs(res["phi"][-1]) < 1 * DEG and abs(res["gamma"][-1]) < 1e-6
+    if "nose_high" in file:
+        # the push-over leaves the identified range of the model (alpha below -5 deg, to
+        # -16 deg): the run reports it; its numbers there are extrapolations of the model
+        assert m.outside_identified_range["alpha"] > 0.1
+        assert m.saturation_time["thrust"] > 0.0
+    else:
+        # bank held beyond 60 deg only at the start; alpha peaks at 34 deg (inside the
+        # rebuilt gtm's identified range, -5..85 deg), the rudder and thrust saturate
+        assert 60 * DEG <= m.peak_bank < 65 * DEG
+        assert m.outside_identified_range.get("alpha", 0.0) == 0.0
+        assert m.saturation_time["thrust"] > 0.5
+
+
+def test_sensor_noise_is_seeded_and_the_loop_still_settles(stuck_regulated):
+    """Sensor noise (seeded) on what the regulator measures: the same seed gives the same run,
+    another seed another; the noisy loop still recovers to the impaired trim."""
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base["end"] = {"duration": 13.0, "dt": 0.01}
+    base["sensors"] = {"noise": {"phi": "0.2deg", "p": "0.5deg/s", "r": "0.5deg/s",
+                                 "u": 0.3}}  # fmt: skip
+    a = _run(Scenario.from_dict(base))
+    b = _run(Scenario.from_dict(base))
+    c = _run(Scenario.from_dict({**base, "seed": 7}))
+    assert np.array_equal(a["phi"], b["phi"])  # the same seed: bit for bit
+    assert not np.array_equal(a["phi"], c["phi"])
+    # 10 s after engagement the noiseless loop is at the trim bank (-2.52 deg) to 0.01 deg;
+    # the noisy one within a few noise standard deviations (0.2 deg; measured 0.14 deg)
+    ref = stuck_regulated
+    k = int(np.searchsorted(ref.time, 13.0 - 1e-9))
+    assert abs(a["phi"][-1] - ref["phi"][k]) < 1.0 * DEG
+    assert a.metrics.recovered
+
+
+def _near_trim(delay: float):
+    """Regulator engaged at the trim (aileron stuck at 0), a 2 ft/s step of V* at 1 s."""
+    data = {
+        "aircraft": {"model": "gtm"}, "initial": {"trim": {"V": 100, "altitude": 1000}},
+        "controller": {"regulate": {"V": 100, "gamma": 0, "psi_dot": 0},
+                       "schedule": {"V": "90:120:7"}, "weights": {"integral_time": 5}},
+        "timeline": [{"at": 0.0, "stuck": {"aileron": "0deg"}}, {"at": 0.0, "engage": {}},
+                     {"at": 1.0, "command": {"V": {"step": 2}}}],
+        "end": {"duration": 8.0, "dt": 0.01}, "sensors": {"delay": delay},
+    }  # fmt: skip
+    return _run(Scenario.from_dict(data))
+
+
+def test_transport_delay_margin_agrees_with_the_linear_margins():
+    """A transport delay on the measurements: 0.02 s is tolerated, 0.03 s destabilizes the
+    lateral loop. Independent reference: the loop-at-a-time margins of the design (python-
+    control, rigid body) are 75.5 deg at 33.6 rad/s on the rudder loop, a delay margin of
+    0.039 s, which the simulated 0.032 s first-order actuators (48 deg of lag at that
+    frequency) reduce to about 0.015-0.025 s."""
+    ok, bad = _near_trim(0.02), _near_trim(0.03)
+    assert ok["V"][-1] == pytest.approx(102.0, abs=0.05)  # the step is followed
+    assert np.max(np.abs(ok["phi"])) < 3 * DEG  # measured 1.74 deg
+    assert np.max(np.abs(bad["phi"])) > 20 * DEG  # measured 49 deg: a divergent oscillation
+    # before engagement nothing differs; the delay acts from the first closed-loop step
+    assert ok.time[0] == bad.time[0] == 0.0
+
+
+def test_setpoint_commands_reconfigure_and_disengage(stuck_regulated):
+    """A pilot step in V* reaches the regulator; a reconfiguration after a second failure
+    redesigns for it; disengaging holds the last commands."""
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base["end"] = {"duration": 25.0, "dt": 0.01}
+    base["timeline"] = [
+        {"at": 2.0, "stuck": {"aileron": "5deg"}},
+        {"at": 3.0, "engage": {}},
+        {"at": 10.0, "command": {"V": {"step": 5}}},
+        {"at": 18.0, "effectiveness": {"elevator": 0.7}},
+        {"at": 18.0, "reconfigure": {}},
+        {"at": 24.0, "disengage": {}},
+    ]
+    res = _run(Scenario.from_dict(base))
+    kinds = [e["kind"] for e in res.events]
+    assert kinds == ["stuck", "engage", "command", "effectiveness", "reconfigure", "disengage"]
+    rec = res.events[4]["detail"]
+    assert "elevator at 70 % effectiveness" in rec["failure"]
+    # V* stepped to 105 ft/s at 10 s: V is there within 1 % by 18 s, and stays after the
+    # redesign (the set point carries over)
+    t = res.time
+    assert res["V_ref"][np.searchsorted(t, 12.0)] == pytest.approx(105.0)
+    k18, k24 = np.searchsorted(t, 17.99), np.searchsorted(t, 23.99)
+    assert res["V"][k18] == pytest.approx(105.0, rel=0.01)
+    assert res["V"][k24] == pytest.approx(105.0, rel=0.01)
+    # after disengagement the effector commands are held
+    after = t > 24.0 + 1e-9
+    assert np.ptp(res["rudder_cmd"][after]) == 0.0 and np.all(res["engaged"][after] == 0.0)
+
+
+def test_controller_from_a_file_and_bad_controller_specs(tmp_path, stuck_regulated):
+    """A controller saved by ``upsetlab control design`` engages from its file; bad controller
+    specs are one-line errors naming the field."""
+    from upsetlab.scenario import engage as eg
+
+    # the regulator the run designed, saved as the CLI saves it, then loaded by a scenario
+    reg = next(iter(eg._REGULATORS.values()))
+    reg.save(tmp_path / "ctrl.yaml")
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base.pop("controller")
+    base["end"] = {"duration": 8.0, "dt": 0.01}
+    base["timeline"][1] = {"at": 3.0, "engage": {"file": "ctrl.yaml"}}
+    f = tmp_path / "s.yaml"
+    from upsetlab.model.inputs import dump_yaml
+
+    f.write_text(dump_yaml(base))
+    res = _run(f)
+    assert res.events[1]["detail"]["source"] == "file ctrl.yaml"
+    k = np.searchsorted(stuck_regulated.time, 8.0 - 1e-9)
+    assert res["phi"][-1] == pytest.approx(stuck_regulated["phi"][k], abs=1e-9)
+    bad = [
+        ({"at": 3.0, "engage": {"regulate": {"V": 100}}}, "both regulate and schedule"),
+        ({"at": 3.0, "reconfigure": {}}, "without an engaged controller"),
+        ({"at": 3.0, "engage": {"regulate": {"V": "5deg"}, "schedule": {"V": "1:2:3"}}}, None),
+    ]
+    for ev, word in bad:
+        d = {**base, "timeline": [ev]}
+        if word is None:  # a set point of the wrong dimension: refused when it is designed
+            with pytest.raises(Exception, match="V"):
+                _run(Scenario.from_dict(d))
+            continue
+        with pytest.raises(SpecFileError, match=word):
+            Scenario.from_dict(d)
