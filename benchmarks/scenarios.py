@@ -1,95 +1,142 @@
-"""Monte Carlo sweep of GTM aileron failures: in-process loop against a Dask LocalCluster.
+"""Closed-loop Monte Carlo sweep of GTM aileron failures: in-process loop against Dask.
 
-Run: ``python benchmarks/scenarios.py [--cases N] [--duration S]``. Each case trims the GTM in
-level flight at 100 ft/s and 1000 ft, runs open loop until the failure time, sticks the
-aileron at the sampled position and runs on to the end (RK4, 0.01 s), and computes the
-recovery metrics. The cases run in this process (a plain loop), on a ``distributed``
-LocalCluster of 1 worker and of 2 workers; the table gives the time per case, the speed-up of
-2 workers against 1, and checks that all three tables are identical (each case's seed is its
-own). BLAS is pinned to one thread (small matrices).
+Run: ``python benchmarks/scenarios.py [--cases 1000] [--duration 30]``. Each case is the
+scenario ``examples/scenarios/gtm_aileron_sweep.yaml``: the GTM trimmed level at 100 ft/s and
+1000 ft, the aileron sticks at the sampled position (uniform in -8..+8 deg) at the case's
+failure time (a grid of 10 values from 1 to 5.5 s), the regulator (V, gamma, psi_dot with
+thrust, elevator and rudder; LQ with integral action scheduled on the stuck position, designed
+once here and read from its file by every case) engages 1 s after the failure, the sensors
+add noise that follows the case's seed, and the run goes on to 30 s (RK4 at 0.01 s, compiled
+closed loop); then the recovery metrics. The cases run in this process (a plain loop), on a
+``distributed`` LocalCluster of 1 worker and of 2 workers (single-threaded processes). The
+table gives the wall time, the time per case, the speed-up of 2 workers against 1 and whether
+the three tables are identical (each case's seed is its own); the load average of the machine
+(``os.getloadavg``) is printed before and after each row, since the cores are shared.
+BLAS is pinned to one thread (small matrices).
 """
 
 from __future__ import annotations
 
 import argparse
-import functools
 import os
+import sys
+import tempfile
 import time
+import warnings
+from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# this folder holds benchmarks/control.py: keep it from shadowing python-control (`control`)
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
 import numpy as np  # noqa: E402
 
+from upsetlab.scenario.cases import ScenarioCase, set_path  # noqa: E402
+from upsetlab.scenario.spec import Scenario  # noqa: E402
 from upsetlab.scenario.sweep import Sweep, run_sweep  # noqa: E402
 
-
-@functools.cache
-def _gtm_trim():
-    from upsetlab.analysis import level, trim
-    from upsetlab.catalog import load_model
-
-    gtm = load_model("gtm")
-    return gtm, trim(gtm, level(100.0, 1000.0))
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "scenarios" / "gtm_aileron_sweep.yaml"
+REACTION = 1.0  # s from the failure to the engagement
 
 
-class AileronFailure:
-    """Case function: aileron sticks at ``position`` (rad) at ``failure_time`` (s)."""
+class ReactionCase(ScenarioCase):
+    """A sweep case whose regulator engages ``REACTION`` s after the sampled failure time."""
 
-    def __init__(self, duration: float) -> None:
-        self.duration = duration
+    def scenario(self, values, seed):
+        data = __import__("copy").deepcopy(self.data)
+        for n, v in values.items():
+            set_path(data, self.paths[n], v)
+        data["timeline"][1]["at"] = round(float(values["failure.time"]) + REACTION, 6)
+        data["seed"] = int(seed)
+        return Scenario.from_dict(data, source="case")
 
     def __call__(self, values, seed):
-        from upsetlab.scenario.metrics import recovery_metrics
-        from upsetlab.sim import simulate
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # flags are in the rows (outside_range...)
+            return super().__call__(values, seed)
 
-        gtm, tr = _gtm_trim()
-        u = dict(tr.controls)
-        t1 = float(values["failure_time"])
-        a = simulate(gtm, tr.sim_state(), u, t1, dt=0.01)
-        x1 = np.array([a.states[n][-1] for n in gtm.sim.states])
-        stuck = {"aileron.stuck": 1.0, "aileron.position": float(values["position"])}
-        b = simulate(gtm, x1, u, self.duration - t1, dt=0.01, params=stuck)
-        m = recovery_metrics(b, gtm)
-        return {"altitude_lost": m.altitude_lost, "peak_bank": m.peak_bank,
-                "peak_alpha": m.peak_alpha, "ground_contact": m.ground_contact,
-                "t_end": t1 + float(b.time[-1])}  # fmt: skip
+
+def _base(duration: float, folder: Path) -> Scenario:
+    """The example with the regulator designed once and saved (cases read the file)."""
+    from upsetlab.scenario import engage as eg
+
+    sc = Scenario.load(EXAMPLE)
+    data = sc.to_dict()
+    data["end"]["duration"] = duration
+    t0 = time.perf_counter()
+    from upsetlab.catalog import load_model
+
+    model = load_model("gtm")
+    c = sc.controller
+    x = np.zeros(model.sim.nx)
+    x[model.sim.index_x["h"]] = 1000.0
+    params = {"aileron.stuck": 1.0, "aileron.position": 0.0}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        reg, _, _ = eg.resolve_controller(model, c, params=params, x=x, u=np.zeros(4),
+                                          trim_outputs=None, base_dir=None, given=None,
+                                          previous=None, t=0.0)  # fmt: skip
+    path = folder / "regulator.yaml"
+    reg.save(path)
+    print(f"regulator: {reg.message}; designed in {time.perf_counter() - t0:.1f} s")
+    data.pop("controller")
+    data["timeline"][1] = {"at": 3.0, "engage": {"file": str(path)}}
+    return Scenario.from_dict(data)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--cases", type=int, default=200)
+    ap.add_argument("--cases", type=int, default=1000)
     ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--runners", default="loop,1,2", help="loop and/or worker counts")
     args = ap.parse_args()
-    n_times = 5
-    sweep = Sweep(grid={"failure_time": list(np.linspace(1.0, 5.0, n_times))},
-                  sample={"position": ("uniform", 0.0, np.radians(10.0))},
+    n_times = 10
+    times = [round(1.0 + 0.5 * k, 6) for k in range(n_times)]
+    sweep = Sweep(grid={"failure.time": times},
+                  sample={"failure.position": ("uniform", -np.radians(8.0), np.radians(8.0))},
                   samples=max(1, args.cases // n_times), seed=2026)  # fmt: skip
-    fn = AileronFailure(args.duration)
-    _gtm_trim()  # compile once here so the loop is not charged for it
-    rows, tables = [], {}
-    runners = (
-        ("loop (this process)", {}),
-        ("LocalCluster, 1 worker", {"scheduler": "local", "n_workers": 1}),
-        ("LocalCluster, 2 workers", {"scheduler": "local", "n_workers": 2}),
-    )
-    for label, kw in runners:
+    with tempfile.TemporaryDirectory() as tmp:
+        base = _base(args.duration, Path(tmp))
+        fn = ReactionCase(base, ["failure.time", "failure.position"])
         t0 = time.perf_counter()
-        res = run_sweep(fn, sweep, **kw)
-        wall = time.perf_counter() - t0
-        tables[label] = res.table
-        rows.append((label, sweep.size, wall, wall / sweep.size, res.success_rate))
-    base = tables["LocalCluster, 1 worker"]
-    same = all(t.equals(base) for t in tables.values())
-    print(f"{sweep.size} GTM aileron-failure cases, {args.duration:g} s each (RK4 0.01 s)")
-    print(f"{'runner':26s} {'cases':>6s} {'wall s':>8s} {'ms/case':>8s} {'ok':>5s}")
-    for label, n, wall, per, ok in rows:
-        print(f"{label:26s} {n:6d} {wall:8.2f} {per * 1e3:8.1f} {ok:5.2f}")
-    w1, w2 = rows[1][2], rows[2][2]
-    print(f"speed-up 2 workers / 1 worker: {w1 / w2:.2f}x; tables identical: {same}")
-    t = tables["loop (this process)"]
+        fn({"failure.time": 2.0, "failure.position": 0.05}, 1)  # compile/load once here
+        print(f"first case in this process (closed loop built, C code loaded): "
+              f"{time.perf_counter() - t0:.2f} s")  # fmt: skip
+        rows, tables = [], {}
+        for r in args.runners.split(","):
+            label = "loop (this process)" if r == "loop" else f"LocalCluster, {r} worker(s)"
+            kw = {} if r == "loop" else {"scheduler": "local", "n_workers": int(r)}
+            load0 = os.getloadavg()[0]
+            t0 = time.perf_counter()
+            res = run_sweep(fn, sweep, **kw)
+            wall = time.perf_counter() - t0
+            load1 = os.getloadavg()[0]
+            tables[label] = res.table
+            ok = float(res.table["recovered"].mean()) if "recovered" in res.table else 0.0
+            rows.append((label, sweep.size, wall, wall / sweep.size, ok, load0, load1))
+            print(f"  {label}: {wall:.1f} s", flush=True)
+    labels = list(tables)
+    cols = [c for c in tables[labels[0]].columns if c not in ("wall_seconds",)]
+    same = all(tables[k][cols].equals(tables[labels[0]][cols]) for k in labels)
+    print(f"\n{sweep.size} closed-loop GTM aileron-failure cases, {args.duration:g} s each "
+          "(RK4 0.01 s, regulator engaged 1 s after the failure, noisy sensors)")  # fmt: skip
+    print(f"{'runner':28s} {'cases':>6s} {'wall s':>8s} {'ms/case':>8s} {'recov.':>7s} "
+          f"{'load before':>11s} {'load after':>10s}")  # fmt: skip
+    for label, n, wall, per, ok, l0, l1 in rows:
+        print(f"{label:28s} {n:6d} {wall:8.1f} {per * 1e3:8.1f} {ok:7.3f} {l0:11.2f} {l1:10.2f}")
+    w = {lab: row[2] for lab, row in zip(labels, rows, strict=True)}
+    one, two = "LocalCluster, 1 worker(s)", "LocalCluster, 2 worker(s)"
+    if one in w and two in w:
+        print(f"speed-up 2 workers / 1 worker: {w[one] / w[two]:.2f}x "
+              f"(on {os.cpu_count()} cores shared with other work)")  # fmt: skip
+    print(f"tables identical across runners (by seed): {same}")
+    t = tables[labels[0]]
     print(
-        f"ground contact in {int(t['ground_contact'].sum())}/{len(t)} cases; "
-        f"median altitude lost {t['altitude_lost'].median():.0f} ft"
+        f"recovered {int(t['recovered'].sum())}/{len(t)}; ground contact "
+        f"{int(t['ground_contact'].sum())}; altitude lost median "
+        f"{t['altitude_lost'].median():.1f} ft, max {t['altitude_lost'].max():.1f} ft; "
+        f"rudder saturated > 0 s in {int((t['saturation_time.rudder'] > 0).sum())} cases"
     )
 
 

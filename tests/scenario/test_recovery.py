@@ -242,3 +242,57 @@ def test_controller_from_a_file_and_bad_controller_specs(tmp_path, stuck_regulat
             continue
         with pytest.raises(SpecFileError, match=word):
             Scenario.from_dict(d)
+
+
+def test_closed_loop_sweep_is_identical_by_seed_on_two_workers(tmp_path, stuck_regulated):
+    """A small closed-loop sweep (noisy sensors, the case's seed) gives the same table in this
+    process and on a Dask LocalCluster of 2 worker processes."""
+    from upsetlab.scenario import engage as eg
+    from upsetlab.scenario.cases import ScenarioCase
+    from upsetlab.scenario.sweep import Sweep, run_sweep
+
+    reg = next(iter(eg._REGULATORS.values()))
+    reg.save(tmp_path / "ctrl.yaml")
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base.pop("controller")
+    base["end"] = {"duration": 5.0, "dt": 0.01}
+    base["timeline"][1] = {"at": 3.0, "engage": {"file": str(tmp_path / "ctrl.yaml")}}
+    base["sensors"] = {"noise": {"phi": "0.2deg", "r": "0.5deg/s"}}
+    sweep = Sweep(grid={"failure.time": [1.0, 2.0]}, samples=2, seed=11,
+                  sample={"failure.position": ("uniform", 0.0, 0.1)})  # fmt: skip
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fn = ScenarioCase(Scenario.from_dict(base), ["failure.time", "failure.position"])
+        serial = run_sweep(fn, sweep)
+        dask = run_sweep(fn, sweep, scheduler="local", n_workers=2)
+    assert (serial.table["status"] == 0).all()
+    assert serial.table.equals(dask.table)
+    assert serial.table["seed"].nunique() == 4  # each case its own noise
+
+
+def test_cli_runs_a_scenario_with_a_stored_controller(tmp_path, capsys, stuck_regulated):
+    """``engage: {store: ID}``: the CLI reads the controller from the result store."""
+    from upsetlab.scenario import engage as eg
+    from upsetlab.store import Store
+
+    db = str(tmp_path / "store.sqlite")
+    with Store(db) as st:
+        rid = st.save(next(iter(eg._REGULATORS.values())))
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base.pop("controller")
+    base["end"] = {"duration": 8.0, "dt": 0.01}
+    base["timeline"][1] = {"at": 3.0, "engage": {"store": rid}}
+    from upsetlab.model.inputs import dump_yaml
+
+    f = tmp_path / "s.yaml"
+    f.write_text(dump_yaml(base))
+    code = 0
+    try:
+        main(["scenario", "run", str(f), "--db", db, "--json"])
+    except SystemExit as exc:
+        code = exc.code or 0
+    d = json.loads(capsys.readouterr().out)
+    assert code == 0 and d["events"][1]["detail"]["source"] == f"store {rid}"
+    # the peak bank (at 3.3 s) is the one of the in-run design: the same regulator
+    assert d["metrics"]["peak_bank"] == pytest.approx(stuck_regulated.metrics.peak_bank,
+                                                      rel=1e-9)  # fmt: skip

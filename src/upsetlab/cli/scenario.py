@@ -48,7 +48,7 @@ def register(app: typer.Typer) -> None:
         output_path(html, "--html", (".html", ".htm"))
         sc = Scenario.load(file)
         store_models(db)
-        res = run_scenario(sc)
+        res = run_scenario(sc, controllers=stored_controllers(sc, db))
         save_results(save, tag, db, [res], inputs={"file": str(file), "scenario": sc.to_dict()})
         if plot is not None:
             import matplotlib
@@ -113,7 +113,8 @@ def register(app: typer.Typer) -> None:
             target.update(part)
         sw = Sweep(grid=grid, sample=sample, samples=samples, seed=seed)
         sc = Scenario.load(file)
-        case = ScenarioCase(sc, list(grid) + list(sample))
+        store_models(db)
+        case = ScenarioCase(sc, list(grid) + list(sample), stored_controllers(sc, db))
         err = Console(stderr=True)
         with Progress(console=err, transient=True, disable=json_out) as bar:
             task = bar.add_task(f"{sw.size} cases", total=1.0)
@@ -140,6 +141,28 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"failed case: {msg}")
         if out is not None:
             typer.echo(f"table written to {out}")
+
+
+def stored_controllers(sc, db: str | None) -> dict:
+    """The regulators a scenario names by ``store: <id>``, read from the result store."""
+    specs = [sc.controller] + [e.engage or e.reconfigure for e in sc.timeline]
+    ids = sorted({c.store for c in specs if c is not None and c.store is not None})
+    if not ids:
+        return {}
+    from upsetlab.cli.common import open_store
+    from upsetlab.control import ScheduledRegulator
+
+    out = {}
+    with open_store(db) as st:
+        for rid in ids:
+            obj = st.load(rid)
+            if not isinstance(obj, ScheduledRegulator):
+                raise InputError(
+                    f"controller store: {rid!r} is a {type(obj).__name__}, not a "
+                    "controller (save one with `upsetlab control design --save`)"
+                )
+            out[rid] = obj
+    return out
 
 
 def _print(res, plot, html) -> None:

@@ -58,6 +58,51 @@ def _numpy_equations(fn_f: ca.Function, fn_y: ca.Function, sysm_names) -> Any:
     return evaluate
 
 
+def _split_equations(ac: System, law: ca.Function, sysm_names, fallback) -> Any:
+    """A faster ``System.batch`` backend: the law (commands, integrator rates, errors) by a
+    CasADi map of its own small function (compiled to C when a compiler is there), the
+    aircraft by its NumPy backend at the commands.
+
+    The aircraft's part of the closed loop is ``f(x, u(x), p)`` and its outputs at the same
+    point, so this is the closed loop's ``f`` and outputs (the aircraft's two backends agree
+    to rounding); without a NumPy backend on the aircraft the CasADi map of the whole loop runs.
+    """
+    if ac.numpy_equations is None:
+        return fallback
+    states, controls, params, outputs = sysm_names
+    cache: dict[int, ca.Function] = {}
+    fast: dict[str, ca.Function] = {}
+    nxa = ac.nx
+    r = len(states) - nxa
+
+    def evaluate(xd, ud, pd):
+        n = max(np.size(next(iter(xd.values()))), 1)
+        X = np.array([np.broadcast_to(xd[k], (n,)) for k in states])
+        U = np.array([np.broadcast_to(ud[k], (n,)) for k in controls]).reshape(len(controls), n)
+        P = np.array([np.broadcast_to(pd[k], (n,)) for k in params])
+        if n not in cache:
+            if "law" not in fast:  # the law compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["law"] = compiled_function(law)[0] or law
+            cache[n] = fast["law"].map(n, "serial")
+        ucmd, xidot, err = (np.asarray(v).reshape(-1, n) for v in cache[n](X, U, P))
+        xa = {k: xd[k] for k in states[:nxa]}
+        ua = {k: ucmd[i] for i, k in enumerate(ac.controls)}
+        der, out = ac.numpy_equations(xa, ua, {k: pd[k] for k in ac.params})
+        der = dict(der)
+        for j, k in enumerate(states[nxa:]):
+            der[k] = xidot[j] if r else None
+        out = dict(out)
+        for i, k in enumerate(ac.controls):
+            out[f"{k}_cmd"] = ucmd[i]
+        for j, k in enumerate(outputs[len(outputs) - r :]):
+            out[k] = err[j]
+        return der, out
+
+    return evaluate
+
+
 class ClosedLoopModel:
     """A regulator closed around an aircraft (see the module docstring).
 
@@ -208,7 +253,8 @@ class ClosedLoopModel:
             states=states, controls=inputs, params=ac.params, outputs=outputs,
             nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zin, p_sym=p,
             f_expr=f, y_expr=y, steady=steady,
-            numpy_equations=_numpy_equations(fn_f, fn_y, names),
+            numpy_equations=_split_equations(ac, ca.Function("law", [x, zin, p], [u, xidot, e]),
+                                             names, _numpy_equations(fn_f, fn_y, names)),
         )  # fmt: skip
 
     # -- equilibria --------------------------------------------------------------------------

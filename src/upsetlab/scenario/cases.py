@@ -3,8 +3,9 @@
 Sweep variables name fields of the scenario by their path, with list items by index:
 ``initial.trim.V``, ``aircraft.set.xcg``, ``timeline.0.at``, ``timeline.0.stuck.aileron``,
 ``end.duration``. Two aliases name the first failure event (the first timeline event that is
-not a pilot command): ``failure.time`` (its ``at``) and ``failure.position`` (the position of
-its one stuck effector). Each case is validated as a whole scenario before it runs.
+neither a pilot command nor a controller event): ``failure.time`` (its ``at``) and
+``failure.position`` (the position of its one stuck effector). Each case is validated as a
+whole scenario before it runs.
 """
 
 from __future__ import annotations
@@ -17,8 +18,10 @@ from upsetlab.scenario.spec import Scenario
 
 
 def _failure_index(data: dict[str, Any]) -> int:
+    from upsetlab.scenario.spec import FAILURE_ACTIONS
+
     for i, ev in enumerate(data.get("timeline", [])):
-        if "command" not in ev:
+        if any(k in ev for k in FAILURE_ACTIONS):
             return i
     raise InputError("failure.*: the scenario's timeline has no failure event")
 
@@ -63,7 +66,8 @@ def set_path(data: dict[str, Any], path: list[str | int], value: Any) -> None:
 class ScenarioCase:
     """Case function of a sweep over a scenario (picklable, for Dask workers)."""
 
-    def __init__(self, scenario: Scenario, names: list[str]) -> None:
+    def __init__(self, scenario: Scenario, names: list[str], controllers=None) -> None:
+        self.controllers = dict(controllers or {})  # regulators named by ``store:`` ids
         self.data = scenario.to_dict()
         self.paths = {n: resolve_path(self.data, n) for n in names}
         # one check up front: every varied path accepts a value of the base scenario's kind
@@ -80,7 +84,7 @@ class ScenarioCase:
     def __call__(self, values: dict[str, Any], seed: int) -> dict[str, Any]:
         from upsetlab.scenario.runner import run_scenario
 
-        res = run_scenario(self.scenario(values, seed))
+        res = run_scenario(self.scenario(values, seed), controllers=self.controllers)
         row = res.metrics.to_row()
         row["stop_reason"] = res.stop_reason
         row["success"] = res.success

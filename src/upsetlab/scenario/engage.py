@@ -36,6 +36,7 @@ _DIMENSION = {"speed": "velocity", "angle": "angle", "rate": "angular_rate"}
 
 _REGULATORS: dict[str, Any] = {}  # design key -> regulator (per process: sweeps reuse them)
 _LOOPS: dict[int, Any] = {}  # id(regulator) -> closed loop
+_FILES: dict[tuple[str, int], Any] = {}  # (path, mtime) -> regulator read from a file
 
 
 def failure_from_params(model, params: Mapping[str, float]):
@@ -141,7 +142,18 @@ def resolve_controller(
         p = Path(spec.file)
         if not p.is_absolute() and base_dir is not None:
             p = base_dir / p
-        return load_regulator(p), f"file {p.name}", notes
+        try:
+            key = (str(p.resolve()), p.stat().st_mtime_ns)
+        except OSError:
+            key = None
+        if key is None or key not in _FILES:  # a sweep reads each file once per process
+            reg = load_regulator(p)
+            if key is None:
+                return reg, f"file {p.name}", notes
+            if len(_FILES) > 64:
+                _FILES.clear()
+            _FILES[key] = reg
+        return _FILES[key], f"file {p.name}", notes
     if spec.store is not None:
         if not given or spec.store not in given:
             raise InputError(f"controller store: {spec.store!r} was not given to the run (the "
@@ -180,7 +192,18 @@ def resolve_controller(
         else:
             reg_values[k] = setpoint_value(k, v, f"controller regulate.{k}")
     failure = failure_from_params(model, params)
-    altitude = float(x[model.sim.index_x["h"]])
+    altitude = spec.altitude if spec.altitude is not None else float(x[model.sim.index_x["h"]])
+    sched_name, sched_values = schedule
+    eff = sched_name[: -len(".position")] if sched_name.endswith(".position") else None
+    if eff is not None and eff in failure.stuck:
+        # scheduled on the stuck position: designed from the middle of the schedule, so the
+        # regulator does not depend on where the surface stuck in this run (sweeps share it)
+        from upsetlab.control import Failure
+
+        mid = float(sorted(sched_values)[len(sched_values) // 2])
+        d = failure.to_dict()
+        d["stuck"] = {**d["stuck"], eff: mid}
+        failure = Failure.from_dict(d)
     key = _design_key(model, spec, reg_values, failure, altitude)
     if key in _REGULATORS:
         return _REGULATORS[key], "designed (cached)", notes

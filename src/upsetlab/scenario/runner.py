@@ -274,7 +274,6 @@ def run_scenario(
     -------
     ScenarioResult
     """
-    from upsetlab.scenario.metrics import recovery_metrics
     from upsetlab.sim import simulate
 
     sc = scenario if isinstance(scenario, Scenario) else Scenario.load(scenario)
@@ -324,6 +323,13 @@ def run_scenario(
             if "ground" in reason:
                 stop = f"ground contact at t={seg_t[-1] + t0:.6g} s"
             break
+    return _finish(sc, model, times, chans, events, stop, tr_info, loop, wall0)
+
+
+def _finish(sc, model, times, chans, events, stop, tr_info, loop, wall0) -> ScenarioResult:
+    """The run's channels end to end, its events in time order, the metrics, the result."""
+    from upsetlab.scenario.metrics import recovery_metrics
+
     for ev in sc.timeline:
         if ev.action == "command":
             detail = {k: v.model_dump() for k, v in ev.command.items()}

@@ -221,13 +221,16 @@ class ControllerSpec(_Strict):
     """A controller from :mod:`upsetlab.control`: designed in the run, or loaded.
 
     Designed in the run (at the event's time, for the model with the failures then in force,
-    at the current altitude): ``regulate`` (regulated variables and set points: a number or a
-    quantity, ``trim`` for the initial trim's value, ``current`` for the value at the event),
-    ``schedule`` (one variable: a set point such as ``V`` or a parameter such as
-    ``aileron.position``, with ``lo:hi:n`` or a list of values), optional ``free`` effectors,
-    ``method``, LQ ``weights`` (overrides of ``upsetlab.control.design.DEFAULT_WEIGHTS``)
-    and ``antiwindup_time``. Loaded: ``file`` (a controller saved by
-    ``upsetlab control design --out``) or ``store`` (the id of a saved controller result).
+    at ``altitude``, default the current one): ``regulate`` (regulated variables and set
+    points: a number or a quantity, ``trim`` for the initial trim's value, ``current`` for
+    the value at the event), ``schedule`` (one variable: a set point such as ``V`` or a
+    parameter such as ``aileron.position``, with ``lo:hi:n`` or a list of values), optional
+    ``free`` effectors, ``method``, LQ ``weights`` (overrides of
+    ``upsetlab.control.design.DEFAULT_WEIGHTS``), ``altitude`` and ``antiwindup_time``.
+    Loaded: ``file`` (a controller saved by ``upsetlab control design --out``) or ``store``
+    (the id of a saved controller result). A regulator scheduled on the position of a stuck
+    effector is designed from the middle of its schedule (it does not depend on where the
+    surface stuck, so a sweep shares one design).
     ``bumpless``: start the integrators so the first command equals the last one (default:
     integrators at zero).
     """
@@ -237,6 +240,7 @@ class ControllerSpec(_Strict):
     free: list[Name] | None = None
     method: Literal["lqi", "ndi"] = "lqi"
     weights: dict[Name, Finite | dict[Name, Finite]] | None = None
+    altitude: Length | None = None
     antiwindup_time: float = Field(default=0.3, gt=0.0, le=100.0)
     file: str | None = Field(default=None, min_length=1, max_length=500)
     store: str | None = Field(default=None, min_length=1, max_length=200)
