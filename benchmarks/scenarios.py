@@ -85,11 +85,33 @@ def _base(duration: float, folder: Path) -> Scenario:
     return Scenario.from_dict(data)
 
 
+def _batched(fn: ReactionCase, sweep: Sweep, block: int = 100):
+    """The sweep's cases batched in this process (:func:`upsetlab.scenario.batch.run_scenarios`,
+    ``block`` cases at a time), as a table like the sweep's."""
+    import pandas as pd
+
+    from upsetlab.scenario.batch import run_scenarios
+
+    cases = sweep.cases().to_dict(orient="records")
+    out = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for k in range(0, len(cases), block):
+            part = cases[k : k + block]
+            scs = [fn.scenario({n: c[n] for n in fn.paths}, int(c["seed"])) for c in part]
+            for c, res in zip(part, run_scenarios(scs), strict=True):
+                row = {"case": c["case"], **res.metrics.to_row()}
+                row["stop_reason"], row["success"] = res.stop_reason, res.success
+                out.append(row)
+    return pd.DataFrame(out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--cases", type=int, default=1000)
     ap.add_argument("--duration", type=float, default=30.0)
-    ap.add_argument("--runners", default="loop,1,2", help="loop and/or worker counts")
+    ap.add_argument("--runners", default="batch,loop,1,2",
+                    help="batch, loop and/or worker counts")  # fmt: skip
     args = ap.parse_args()
     n_times = 10
     times = [round(1.0 + 0.5 * k, 6) for k in range(n_times)]
@@ -104,7 +126,19 @@ def main() -> None:
         print(f"first case in this process (closed loop built, C code loaded): "
               f"{time.perf_counter() - t0:.2f} s")  # fmt: skip
         rows, tables = [], {}
+        batched = None
+        if "batch" in args.runners.split(","):
+            load0 = os.getloadavg()[0]
+            t0 = time.perf_counter()
+            batched = _batched(fn, sweep)
+            wall = time.perf_counter() - t0
+            ok = float(batched["recovered"].mean())
+            rows_b = ("batched, this process", sweep.size, wall, wall / sweep.size, ok, load0,
+                      os.getloadavg()[0])  # fmt: skip
+            print(f"  batched: {wall:.1f} s", flush=True)
         for r in args.runners.split(","):
+            if r == "batch":
+                continue
             label = "loop (this process)" if r == "loop" else f"LocalCluster, {r} worker(s)"
             kw = {} if r == "loop" else {"scheduler": "local", "n_workers": int(r)}
             load0 = os.getloadavg()[0]
@@ -115,23 +149,35 @@ def main() -> None:
             tables[label] = res.table
             ok = float(res.table["recovered"].mean()) if "recovered" in res.table else 0.0
             rows.append((label, sweep.size, wall, wall / sweep.size, ok, load0, load1))
-            print(f"  {label}: {wall:.1f} s", flush=True)
+            bad = res.table[res.table["status"] != 0]
+            print(f"  {label}: {wall:.1f} s; {len(bad)} case(s) failed", flush=True)
+            for msg in bad["message"].unique()[:3]:
+                print(f"    failed: {msg}")
     labels = list(tables)
-    cols = [c for c in tables[labels[0]].columns if c not in ("wall_seconds",)]
-    same = all(tables[k][cols].equals(tables[labels[0]][cols]) for k in labels)
+    same = all(tables[k].equals(tables[labels[0]]) for k in labels)
+    if batched is not None:
+        rows.insert(0, rows_b)
     print(f"\n{sweep.size} closed-loop GTM aileron-failure cases, {args.duration:g} s each "
           "(RK4 0.01 s, regulator engaged 1 s after the failure, noisy sensors)")  # fmt: skip
     print(f"{'runner':28s} {'cases':>6s} {'wall s':>8s} {'ms/case':>8s} {'recov.':>7s} "
           f"{'load before':>11s} {'load after':>10s}")  # fmt: skip
     for label, n, wall, per, ok, l0, l1 in rows:
         print(f"{label:28s} {n:6d} {wall:8.1f} {per * 1e3:8.1f} {ok:7.3f} {l0:11.2f} {l1:10.2f}")
-    w = {lab: row[2] for lab, row in zip(labels, rows, strict=True)}
+    w = {row[0]: row[2] for row in rows}
     one, two = "LocalCluster, 1 worker(s)", "LocalCluster, 2 worker(s)"
     if one in w and two in w:
         print(f"speed-up 2 workers / 1 worker: {w[one] / w[two]:.2f}x "
               f"(on {os.cpu_count()} cores shared with other work)")  # fmt: skip
     print(f"tables identical across runners (by seed): {same}")
-    t = tables[labels[0]]
+    if batched is not None and labels:
+        ref = tables[labels[0]]
+        num = [c for c in batched.columns if c in ref.columns and ref[c].dtype.kind == "f"]
+        a, b = batched[num].to_numpy(float), ref[num].to_numpy(float)
+        d = np.nanmax(np.abs(a - b) / (1.0 + np.abs(b)))
+        same_b = all((batched[c] == ref[c]).all() for c in ("recovered", "ground_contact"))
+        print(f"batched against {labels[0]}: largest relative difference of the metrics "
+              f"{d:.1e}; recovered/ground contact the same in every case: {same_b}")  # fmt: skip
+    t = tables[labels[0]] if labels else batched
     print(
         f"recovered {int(t['recovered'].sum())}/{len(t)}; ground contact "
         f"{int(t['ground_contact'].sum())}; altitude lost median "

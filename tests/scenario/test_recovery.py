@@ -296,3 +296,39 @@ def test_cli_runs_a_scenario_with_a_stored_controller(tmp_path, capsys, stuck_re
     # the peak bank (at 3.3 s) is the one of the in-run design: the same regulator
     assert d["metrics"]["peak_bank"] == pytest.approx(stuck_regulated.metrics.peak_bank,
                                                       rel=1e-9)  # fmt: skip
+
+
+def test_batched_scenarios_agree_with_single_runs(tmp_path, stuck_regulated):
+    """Scenarios run in lockstep (one compiled map per system and segment) give the runs of
+    ``run_scenario`` to rounding: different failure times, positions and noise seeds."""
+    from upsetlab.scenario import engage as eg
+    from upsetlab.scenario.batch import run_scenarios
+
+    reg = next(iter(eg._REGULATORS.values()))
+    reg.save(tmp_path / "ctrl.yaml")
+    base = Scenario.load(EXAMPLES / "gtm_aileron_stuck_regulated.yaml").to_dict()
+    base.pop("controller")
+    base["end"] = {"duration": 6.0, "dt": 0.01}
+    base["sensors"] = {"noise": {"phi": "0.2deg", "r": "0.5deg/s"}}
+    scs = []
+    for k, (tf, pos) in enumerate([(1.0, "5deg"), (1.5, "3deg"), (2.0, "6deg")]):
+        d = json.loads(json.dumps(base))
+        d["timeline"] = [
+            {"at": tf, "stuck": {"aileron": pos}},
+            {"at": tf + 1.0, "engage": {"file": str(tmp_path / "ctrl.yaml")}},
+        ]
+        d["seed"] = k  # fmt: skip
+        scs.append(Scenario.from_dict(d))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        batch = run_scenarios(scs)
+    for sc, b in zip(scs, batch, strict=True):
+        a = _run(sc)
+        assert a.stop_reason == b.stop_reason and a.time.size == b.time.size
+        assert np.allclose(a.time, b.time, rtol=0, atol=1e-12)  # grid times, other sums
+        assert [e["kind"] for e in a.events] == [e["kind"] for e in b.events]
+        for k in ("phi", "V", "h", "rudder_cmd", "xi_psi_dot", "n_z"):
+            # the same compiled steps; only the sample times of the commands and the noise
+            # are formed from other segment starts (and the outputs by compiled C): rounding
+            assert np.allclose(a[k], b[k], rtol=1e-9, atol=1e-12, equal_nan=True), k
+        assert b.metrics.altitude_lost == pytest.approx(a.metrics.altitude_lost, rel=1e-9)

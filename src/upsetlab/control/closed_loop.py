@@ -58,7 +58,26 @@ def _numpy_equations(fn_f: ca.Function, fn_y: ca.Function, sysm_names) -> Any:
     return evaluate
 
 
-def _split_equations(ac: System, law: ca.Function, sysm_names, fallback) -> Any:
+_BLOCK = 512  # points per call of a compiled map (one map serves every batch size)
+
+
+def _compiled_batch(fy: ca.Function, X, U, P) -> tuple[np.ndarray, np.ndarray]:
+    """``f`` and outputs at ``n`` points by a compiled map over blocks of :data:`_BLOCK`."""
+    n = X.shape[1]
+    F, Y = [], []
+    m = fy.map(_BLOCK, "serial")
+    for k in range(0, n, _BLOCK):
+        j = min(n, k + _BLOCK)
+        pad = _BLOCK - (j - k)
+        blk = [np.pad(A[:, k:j], ((0, 0), (0, pad)), mode="edge") for A in (X, U, P)]
+        fo, yo = m(*blk)
+        F.append(np.asarray(fo)[:, : j - k])
+        Y.append(np.asarray(yo)[:, : j - k])
+    return np.hstack(F), np.hstack(Y)
+
+
+def _split_equations(ac: System, law: ca.Function, sysm_names, fallback, fy=None,
+                     owner=None) -> Any:  # fmt: skip
     """A faster ``System.batch`` backend: the law (commands, integrator rates, errors) by a
     CasADi map of its own small function (compiled to C when a compiler is there), the
     aircraft by its NumPy backend at the commands.
@@ -80,6 +99,24 @@ def _split_equations(ac: System, law: ca.Function, sysm_names, fallback) -> Any:
         X = np.array([np.broadcast_to(xd[k], (n,)) for k in states])
         U = np.array([np.broadcast_to(ud[k], (n,)) for k in controls]).reshape(len(controls), n)
         P = np.array([np.broadcast_to(pd[k], (n,)) for k in params])
+        if fy is not None and owner is not None and owner.compiled_outputs:
+            if "fy" not in fast:  # the whole loop compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["fy"] = compiled_function(fy)[0]
+            if fast["fy"] is not None:
+                F, Y = _compiled_batch(fast["fy"], X, U, P)
+                return ({k: F[i] for i, k in enumerate(states)},
+                        {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
+        if fy is not None and owner is not None and owner.compiled_outputs:
+            if "fy" not in fast:  # the whole loop compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["fy"] = compiled_function(fy)[0]
+            if fast["fy"] is not None:
+                F, Y = _compiled_batch(fast["fy"], X, U, P)
+                return ({k: F[i] for i, k in enumerate(states)},
+                        {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
         if n not in cache:
             if "law" not in fast:  # the law compiled to C (cached across processes)
                 from upsetlab.sim.jit import compiled_function
@@ -129,6 +166,9 @@ class ClosedLoopModel:
 
             self._ndi = output_derivative(model, regulator.regulated)
         self._sensed: dict[str, SensedClosedLoop] = {}
+        #: Outputs of simulation runs by the loop compiled to C (one more build per loop,
+        #: worth it for sweeps; off: the law compiled, the aircraft by its NumPy backend)
+        self.compiled_outputs = False
         self.steady = self._build(model.steady, steady=True)
         self.sim = self._build(model.sim, steady=False)
 
@@ -254,7 +294,8 @@ class ClosedLoopModel:
             nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zin, p_sym=p,
             f_expr=f, y_expr=y, steady=steady,
             numpy_equations=_split_equations(ac, ca.Function("law", [x, zin, p], [u, xidot, e]),
-                                             names, _numpy_equations(fn_f, fn_y, names)),
+                                             names, _numpy_equations(fn_f, fn_y, names),
+                                             ca.Function("fy", [x, zin, p], [f, y]), self),
         )  # fmt: skip
 
     # -- equilibria --------------------------------------------------------------------------

@@ -82,9 +82,15 @@ class ScenarioCase:
         return Scenario.from_dict(data, source="case")
 
     def __call__(self, values: dict[str, Any], seed: int) -> dict[str, Any]:
+        from upsetlab.scenario import engage
         from upsetlab.scenario.runner import run_scenario
 
-        res = run_scenario(self.scenario(values, seed), controllers=self.controllers)
+        was = engage.COMPILED_OUTPUTS["on"]
+        engage.COMPILED_OUTPUTS["on"] = True  # a sweep: closed-loop outputs by compiled C
+        try:
+            res = run_scenario(self.scenario(values, seed), controllers=self.controllers)
+        finally:
+            engage.COMPILED_OUTPUTS["on"] = was
         row = res.metrics.to_row()
         row["stop_reason"] = res.stop_reason
         row["success"] = res.success

@@ -228,6 +228,11 @@ def reg0_weights(reg) -> dict[str, Any] | None:
     return w or None
 
 
+#: Closed loops built here compute the outputs of their runs by compiled C (sweeps and
+#: batches turn it on: one more C build per loop, then about 5x faster outputs).
+COMPILED_OUTPUTS = {"on": False}
+
+
 def loop_for(model, regulator):
     """The compiled closed loop of ``regulator`` around ``model`` (kept per regulator)."""
     from upsetlab.control import closed_loop
@@ -239,6 +244,7 @@ def loop_for(model, regulator):
             _LOOPS.clear()
         hit = (regulator, closed_loop(model, regulator))
         _LOOPS[key] = hit
+    hit[1].compiled_outputs = COMPILED_OUTPUTS["on"]
     return hit[1]
 
 
