@@ -73,10 +73,10 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     want = {"phi": ref["state"]["phi"], "beta": ref["outputs"]["beta"],
             "rudder": ref["controls"]["rudder"]}  # fmt: skip
     for k in final:
-        # the issue's tolerance: within 2 % after 30 s (measured: 1e-6 relative; the slowest
-        # closed-loop mode, -0.67 1/s, has decayed by e^-20 in 30 s)
+        # the issue's tolerance: within 2 % after 30 s (the slowest closed-loop mode,
+        # -0.67 1/s, has decayed by e^-20 in 30 s)
         assert final[k] == pytest.approx(want[k], rel=0.02), k
-        assert final[k] == pytest.approx(want[k], rel=1e-4), k  # what the run achieves
+        assert final[k] == pytest.approx(want[k], rel=1e-8), k  # what it achieves: 5e-13
     # set points held: V 100 ft/s, gamma 0, psi_dot 0 (integral action: no offset)
     assert ch["V"][-1] == pytest.approx(100.0, abs=1e-6)
     assert abs(ch["gamma"][-1]) < 1e-8 and abs(ch["psi_dot"][-1]) < 1e-8
@@ -125,8 +125,9 @@ def test_upset_recoveries_with_the_regulator(file, V_end):
         assert m.outside_identified_range["alpha"] > 0.1
         assert m.saturation_time["thrust"] > 0.0
     else:
-        # bank held beyond 60 deg only at the start; alpha peaks at 34 deg (inside the
-        # rebuilt gtm's identified range, -5..85 deg), the rudder and thrust saturate
+        # bank beyond 60 deg only at the start; holding gamma = 0 in the bank asks for
+        # n = 2 at 80 ft/s: alpha peaks at 34 deg (inside the rebuilt gtm's identified
+        # range, -5..85 deg) and thrust saturates (2.3 s)
         assert 60 * DEG <= m.peak_bank < 65 * DEG
         assert m.outside_identified_range.get("alpha", 0.0) == 0.0
         assert m.saturation_time["thrust"] > 0.5
@@ -332,3 +333,22 @@ def test_batched_scenarios_agree_with_single_runs(tmp_path, stuck_regulated):
             # are formed from other segment starts (and the outputs by compiled C): rounding
             assert np.allclose(a[k], b[k], rtol=1e-9, atol=1e-12, equal_nan=True), k
         assert b.metrics.altitude_lost == pytest.approx(a.metrics.altitude_lost, rel=1e-9)
+
+
+@pytest.mark.parametrize("path", sorted(EXAMPLES.glob("*.yaml")), ids=lambda p: p.stem)
+def test_example_scenarios_load_and_run(path):
+    """Every example loads; those no other test runs run here, cut to 4 s (the runs above
+    cover the regulated examples in full)."""
+    sc = Scenario.load(path)
+    covered = {"gtm_aileron_stuck", "gtm_aileron_stuck_regulated", "gtm_nose_high_regulated",
+               "gtm_high_bank_regulated"}  # fmt: skip
+    if path.stem in covered:
+        return
+    d = sc.to_dict()
+    d["end"]["duration"] = 4.0
+    d["timeline"] = [e for e in d["timeline"] if e["at"] < 4.0]
+    res = _run(Scenario.from_dict(d))
+    assert res.stop_reason == "end time reached" and res.time[-1] == pytest.approx(4.0)
+    if sc.controller is not None:
+        assert any(e["kind"] == "engage" for e in res.events)
+        assert np.all(res["engaged"][res.time > 3.0 + 1e-9] == 1.0)
