@@ -427,9 +427,9 @@ class _Loop:
                 warnings.warn(msg, UpsetlabWarning, stacklevel=3)
                 self.notes.append(msg)
         loop = eg.loop_for(self.model, reg)
-        if prev is None:
+        if prev is None or spec.given:
             setpoints = dict(reg.setpoints)
-        else:  # the set points in force (the pilot's commands included) carry over
+        else:  # a redesign: the set points in force (the pilot's commands included) carry over
             at = np.array([ev.at])
             setpoints = {k: float(f(at)[0]) for k, f in prev.references.items()}
         refs = _commands(self.model, self.sc, setpoints, after=ev.at, names=reg.regulated,
