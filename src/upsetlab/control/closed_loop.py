@@ -58,6 +58,88 @@ def _numpy_equations(fn_f: ca.Function, fn_y: ca.Function, sysm_names) -> Any:
     return evaluate
 
 
+_BLOCK = 512  # points per call of a compiled map (one map serves every batch size)
+
+
+def _compiled_batch(fy: ca.Function, X, U, P) -> tuple[np.ndarray, np.ndarray]:
+    """``f`` and outputs at ``n`` points by a compiled map over blocks of :data:`_BLOCK`."""
+    n = X.shape[1]
+    F, Y = [], []
+    m = fy.map(_BLOCK, "serial")
+    for k in range(0, n, _BLOCK):
+        j = min(n, k + _BLOCK)
+        pad = _BLOCK - (j - k)
+        blk = [np.pad(A[:, k:j], ((0, 0), (0, pad)), mode="edge") for A in (X, U, P)]
+        fo, yo = m(*blk)
+        F.append(np.asarray(fo)[:, : j - k])
+        Y.append(np.asarray(yo)[:, : j - k])
+    return np.hstack(F), np.hstack(Y)
+
+
+def _split_equations(ac: System, law: ca.Function, sysm_names, fallback, fy=None,
+                     owner=None) -> Any:  # fmt: skip
+    """A faster ``System.batch`` backend: the law (commands, integrator rates, errors) by a
+    CasADi map of its own small function (compiled to C when a compiler is there), the
+    aircraft by its NumPy backend at the commands.
+
+    The aircraft's part of the closed loop is ``f(x, u(x), p)`` and its outputs at the same
+    point, so this is the closed loop's ``f`` and outputs (the aircraft's two backends agree
+    to rounding); without a NumPy backend on the aircraft the CasADi map of the whole loop runs.
+    """
+    if ac.numpy_equations is None:
+        return fallback
+    states, controls, params, outputs = sysm_names
+    cache: dict[int, ca.Function] = {}
+    fast: dict[str, ca.Function] = {}
+    nxa = ac.nx
+    r = len(states) - nxa
+
+    def evaluate(xd, ud, pd):
+        n = max(np.size(next(iter(xd.values()))), 1)
+        X = np.array([np.broadcast_to(xd[k], (n,)) for k in states])
+        U = np.array([np.broadcast_to(ud[k], (n,)) for k in controls]).reshape(len(controls), n)
+        P = np.array([np.broadcast_to(pd[k], (n,)) for k in params])
+        if fy is not None and owner is not None and owner.compiled_outputs:
+            if "fy" not in fast:  # the whole loop compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["fy"] = compiled_function(fy)[0]
+            if fast["fy"] is not None:
+                F, Y = _compiled_batch(fast["fy"], X, U, P)
+                return ({k: F[i] for i, k in enumerate(states)},
+                        {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
+        if fy is not None and owner is not None and owner.compiled_outputs:
+            if "fy" not in fast:  # the whole loop compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["fy"] = compiled_function(fy)[0]
+            if fast["fy"] is not None:
+                F, Y = _compiled_batch(fast["fy"], X, U, P)
+                return ({k: F[i] for i, k in enumerate(states)},
+                        {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
+        if n not in cache:
+            if "law" not in fast:  # the law compiled to C (cached across processes)
+                from upsetlab.sim.jit import compiled_function
+
+                fast["law"] = compiled_function(law)[0] or law
+            cache[n] = fast["law"].map(n, "serial")
+        ucmd, xidot, err = (np.asarray(v).reshape(-1, n) for v in cache[n](X, U, P))
+        xa = {k: xd[k] for k in states[:nxa]}
+        ua = {k: ucmd[i] for i, k in enumerate(ac.controls)}
+        der, out = ac.numpy_equations(xa, ua, {k: pd[k] for k in ac.params})
+        der = dict(der)
+        for j, k in enumerate(states[nxa:]):
+            der[k] = xidot[j] if r else None
+        out = dict(out)
+        for i, k in enumerate(ac.controls):
+            out[f"{k}_cmd"] = ucmd[i]
+        for j, k in enumerate(outputs[len(outputs) - r :]):
+            out[k] = err[j]
+        return der, out
+
+    return evaluate
+
+
 class ClosedLoopModel:
     """A regulator closed around an aircraft (see the module docstring).
 
@@ -83,6 +165,10 @@ class ClosedLoopModel:
             from upsetlab.control.ndi import output_derivative
 
             self._ndi = output_derivative(model, regulator.regulated)
+        self._sensed: dict[str, SensedClosedLoop] = {}
+        #: Outputs of simulation runs by the loop compiled to C (one more build per loop,
+        #: worth it for sweeps; off: the law compiled, the aircraft by its NumPy backend)
+        self.compiled_outputs = False
         self.steady = self._build(model.steady, steady=True)
         self.sim = self._build(model.sim, steady=False)
 
@@ -139,11 +225,13 @@ class ClosedLoopModel:
                 vals.append(float(st.nominal[st.index_p[n]]))
         return ca.vertcat(*vals)
 
-    def _build(self, ac: System, *, steady: bool) -> System:
+    def _build(self, ac: System, *, steady: bool, sensors: str | None = None) -> System:
         reg = self.regulator
         r = reg.r
         x = ca.SX.sym("x", ac.nx + r)
-        zref = ca.SX.sym("zref", r)
+        n_in = r + (len(UNKNOWN_STATES) * (1 if sensors == "noise" else 2) if sensors else 0)
+        zin = ca.SX.sym("zref", n_in)
+        zref = zin[:r]
         p = ca.SX.sym("p", ac.n_p)
         xa = x[: ac.nx]
         xi = x[ac.nx :]
@@ -152,12 +240,23 @@ class ClosedLoopModel:
         fy = ca.Function("fy", [ac.x_sym, ac.u_sym, ac.p_sym], [ac.f_expr, ac.y_expr])
         given = ca.DM(reg.u_given)
         free_idx = [ac.index_u[n] for n in reg.free]
+        # what the law measures: the states, or (sensors) the fed-back states plus noise
+        # inputs, taken from delayed-measurement inputs when the sensors have a delay
+        xm = xa
+        if sensors:
+            k = len(UNKNOWN_STATES)
+            noise = zin[r : r + k]
+            rows = [xa[i] for i in range(ac.nx)]
+            for j, n in enumerate(UNKNOWN_STATES):
+                base = zin[r + k + j] if sensors == "delay" else rows[ac.index_x[n]]
+                rows[ac.index_x[n]] = base + noise[j]
+            xm = ca.vertcat(*rows)
         # the regulated outputs (V, gamma, psi_dot... depend on the states only): evaluate at
         # the given controls for the law's measurement, then at the commands
         u0 = ca.vertcat(*[given[i] for i in range(ac.nu)])
-        _, y0 = fy(xa, u0, p)
+        _, y0 = fy(xm, u0, p)
         z0 = ca.vertcat(*[y0[ac.index_y[k]] for k in reg.regulated])
-        uf = self._law(ac, xa, xi, zref, p, z0)
+        uf = self._law(ac, xm, xi, zref, p, z0)
         u_cmd = [given[i] for i in range(ac.nu)]
         for j, i in enumerate(free_idx):
             u_cmd[i] = uf[j]
@@ -165,6 +264,7 @@ class ClosedLoopModel:
         fa, ya = fy(xa, u, p)
         z = ca.vertcat(*[ya[ac.index_y[k]] for k in reg.regulated])
         e = z - zref
+        em = z0 - zref if sensors else e  # the integrators integrate the measured error
         if steady:
             xidot = e
         else:
@@ -172,7 +272,7 @@ class ClosedLoopModel:
             sat = ca.vertcat(*[ca.fmin(ca.fmax(uf[j], lo), hi) for j, (lo, hi) in enumerate(lims)])
             M = ca.jacobian(uf, xi)
             tt = float(reg.antiwindup.get("time_constant", 1.0))
-            xidot = e + ca.solve(M, sat - uf) / tt
+            xidot = em + ca.solve(M, sat - uf) / tt
         f = ca.vertcat(fa, xidot)
         y = ca.vertcat(ya, u, e)
         states = tuple(ac.states) + self.integrator_names
@@ -185,14 +285,17 @@ class ClosedLoopModel:
         if steady:
             prm["altitude"] = reg.altitude
         nominal = ac.param_vector({k: v for k, v in prm.items() if k in ac.index_p})
-        fn_f = ca.Function("f", [x, zref, p], [f])
-        fn_y = ca.Function("y", [x, zref, p], [y])
-        names = (states, self.controls, ac.params, outputs)
+        inputs = self.controls + (sensor_input_names(sensors) if sensors else ())
+        fn_f = ca.Function("f", [x, zin, p], [f])
+        fn_y = ca.Function("y", [x, zin, p], [y])
+        names = (states, inputs, ac.params, outputs)
         return System(
-            states=states, controls=self.controls, params=ac.params, outputs=outputs,
-            nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zref, p_sym=p,
+            states=states, controls=inputs, params=ac.params, outputs=outputs,
+            nominal=nominal, param_info=ac.param_info, x_sym=x, u_sym=zin, p_sym=p,
             f_expr=f, y_expr=y, steady=steady,
-            numpy_equations=_numpy_equations(fn_f, fn_y, names),
+            numpy_equations=_split_equations(ac, ca.Function("law", [x, zin, p], [u, xidot, e]),
+                                             names, _numpy_equations(fn_f, fn_y, names),
+                                             ca.Function("fy", [x, zin, p], [f, y]), self),
         )  # fmt: skip
 
     # -- equilibria --------------------------------------------------------------------------
@@ -310,6 +413,22 @@ class ClosedLoopModel:
         xs = sim_state_at(self.aircraft, xa, u, pa)
         return np.concatenate([xs, eq.x[nst:]])
 
+    def with_sensors(self, delayed: bool = False) -> SensedClosedLoop:
+        """The simulation closed loop with the law's measurements as inputs (built once).
+
+        The law measures the eight fed-back states ``phi theta p q r u v w`` as
+        ``x_meas = x + n`` (``delayed=False``) or ``x_meas = m + n`` (``delayed=True``), with
+        the noise inputs ``noise_<s>`` and the delayed-measurement inputs ``meas_<s>``
+        (:func:`sensor_input_names`) after the set points; the regulated outputs the law and
+        its integrators use are computed from ``x_meas``. The aircraft itself flies the true
+        states. With zero noise and ``meas = x`` it is the loop of :attr:`sim`.
+        """
+        kind = "delay" if delayed else "noise"
+        if kind not in self._sensed:
+            sysm = self._build(self.aircraft.sim, steady=False, sensors=kind)
+            self._sensed[kind] = SensedClosedLoop(self, sysm, kind)
+        return self._sensed[kind]
+
     def describe(self) -> dict[str, Any]:
         return {
             "name": self.name,
@@ -318,6 +437,34 @@ class ClosedLoopModel:
             "controls": list(self.controls),
             "outputs": list(self.steady.outputs),
         }
+
+
+def sensor_input_names(kind: str) -> tuple[str, ...]:
+    """Inputs a sensed closed loop takes after its set points (``kind`` "noise" or "delay")."""
+    names = tuple(f"noise_{n}" for n in UNKNOWN_STATES)
+    if kind == "delay":
+        names += tuple(f"meas_{n}" for n in UNKNOWN_STATES)
+    return names
+
+
+class SensedClosedLoop:
+    """A closed loop whose law reads measured states (see :meth:`ClosedLoopModel.with_sensors`).
+
+    It has ``sim``, ``controls`` (set points, then the sensor inputs), ``name``, ``aircraft``
+    and ``regulator``, so :func:`upsetlab.sim.simulate` runs it (compiled RK4).
+    """
+
+    def __init__(self, loop: ClosedLoopModel, sysm: System, kind: str) -> None:
+        self.loop = loop
+        self.sim = sysm
+        self.kind = kind
+        self.aircraft = loop.aircraft
+        self.regulator = loop.regulator
+        self.name = f"{loop.name}+sensors"
+
+    @property
+    def controls(self) -> tuple[str, ...]:
+        return tuple(self.sim.controls)
 
 
 @dataclass
