@@ -31,9 +31,15 @@ def _missing(reason: str):
     pytest.skip(reason)
 
 
-@contextmanager
-def browser_page(width: int = 1000, height: int = 700):
-    """A Playwright page in headless Chromium; skips (or fails) when either is missing."""
+_SHARED: dict = {}
+
+
+def shared_chromium():
+    """The one headless Chromium of this test process (Playwright's sync API allows one running
+    instance per thread); started on first use, closed by :func:`close_shared` at the end of
+    the session. Skips (or fails) when Playwright or Chromium is missing."""
+    if "browser" in _SHARED:
+        return _SHARED["browser"]
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
@@ -41,13 +47,35 @@ def browser_page(width: int = 1000, height: int = 700):
     exe = chromium_path()
     if exe is None:
         _missing("no Chromium: install the Debian package 'chromium' (apt-get install chromium)")
-    with sync_playwright() as pw:
+    pw = sync_playwright().start()
+    try:
         browser = pw.chromium.launch(executable_path=exe, args=CHROMIUM_ARGS)
-        try:
-            page = browser.new_page(viewport={"width": width, "height": height})
-            yield page
-        finally:
-            browser.close()
+    except Exception:
+        pw.stop()
+        raise
+    _SHARED.update(pw=pw, browser=browser)
+    return browser
+
+
+def close_shared() -> None:
+    """Close the shared Chromium and Playwright (called once at the end of the session)."""
+    browser, pw = _SHARED.pop("browser", None), _SHARED.pop("pw", None)
+    if browser is not None:
+        browser.close()
+    if pw is not None:
+        pw.stop()
+
+
+@contextmanager
+def browser_page(width: int = 1000, height: int = 700):
+    """A fresh Playwright page (own context) in the shared headless Chromium; skips (or fails)
+    when either is missing."""
+    context = shared_chromium().new_context(viewport={"width": width, "height": height},
+                                            accept_downloads=True)  # fmt: skip
+    try:
+        yield context.new_page()
+    finally:
+        context.close()
 
 
 def artifact_dir(tmp_path) -> str:

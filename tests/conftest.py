@@ -16,6 +16,15 @@ settings.register_profile("ci", derandomize=True, database=None, print_blob=True
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
+def pytest_sessionfinish(session, exitstatus):
+    """Close the shared headless Chromium of the browser tests, if one was started."""
+    import sys
+
+    browser = sys.modules.get("browser")
+    if browser is not None and hasattr(browser, "close_shared"):
+        browser.close_shared()
+
+
 @pytest.fixture
 def refdata() -> Path:
     """The reference-data folder; skips if absent (fails if UPSETLAB_REQUIRE_REFDATA=1)."""

@@ -11,28 +11,15 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))  # server.py, ui_testjo
 
 pytest.importorskip("nicegui", reason="the UI needs NiceGUI: pip install '.[ui]'")
 
-from server import start_app  # noqa: E402
-
-#: Upload limit of the test server (bytes): small, so an oversized upload is cheap to make.
-UPLOAD_LIMIT = 200_000
+from server import UPLOAD_LIMIT, start_app  # noqa: E402
 
 
 @pytest.fixture(scope="session")
 def chromium():
-    """One headless Chromium for the whole UI test session (a new context per test)."""
+    """The shared headless Chromium (tests/browser.py; a new context per test)."""
     import browser as b
 
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        b._missing("playwright is not installed (pip install '.[test]')")
-    exe = b.chromium_path()
-    if exe is None:
-        b._missing("no Chromium: install the Debian package 'chromium' (apt-get install chromium)")
-    with sync_playwright() as pw:
-        br = pw.chromium.launch(executable_path=exe, args=b.CHROMIUM_ARGS)
-        yield br
-        br.close()
+    return b.shared_chromium()
 
 
 @pytest.fixture

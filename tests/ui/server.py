@@ -17,6 +17,10 @@ HERE = Path(__file__).resolve().parent
 SRC = HERE.parents[1] / "src"
 
 
+#: Upload limit of the test server (bytes): small, so an oversized upload is cheap to make.
+UPLOAD_LIMIT = 200_000
+
+
 def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -91,7 +95,7 @@ def start(args: list[str], *, timeout: float = 90.0) -> Server:
     return srv
 
 
-def start_app(db: Path, *, upload_limit: int = 200_000, extra=("ui_testapp",)) -> Server:
+def start_app(db: Path, *, upload_limit: int = UPLOAD_LIMIT, extra=("ui_testapp",)) -> Server:
     """The app with the test pages, a store at ``db`` and a small upload limit."""
     code = ("import sys; from upsetlab.ui.app import run; "
             f"run(port={free_port()}, db_url={f'sqlite:///{db}'!r}, "

@@ -5,9 +5,8 @@ from __future__ import annotations
 import re
 
 import pytest
-from server import free_port, goto, start
+from server import UPLOAD_LIMIT, free_port, goto, start
 
-from conftest import UPLOAD_LIMIT
 from upsetlab.ui.context import UiContext, check_name, looks_like_path
 from upsetlab.ui.security import FRAMING
 

@@ -10,6 +10,8 @@ default file, and only when that database exists: looking a name up never create
 from __future__ import annotations
 
 import os
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
 #: Database the provider reads (None: ``UPSETLAB_DB`` or the default file); the CLI sets it
@@ -17,12 +19,13 @@ from typing import Any
 url: str | None = None
 
 
-def find_spec(name: str) -> Any | None:
-    """The latest stored spec called ``name``, or None."""
+def find_spec(name: str, db_url: str | None = None) -> Any | None:
+    """The latest stored spec called ``name`` in ``db_url`` (default: :data:`url`, then
+    ``UPSETLAB_DB``, then the default file), or None."""
     from upsetlab.store.api import Store
     from upsetlab.store.engine import ENV, StoreError, default_path, resolve_url, sqlite_path
 
-    target = url or os.environ.get(ENV) or None
+    target = db_url or url or os.environ.get(ENV) or None
     if target is None and not default_path().exists():
         return None
     resolved = resolve_url(target)
@@ -37,6 +40,21 @@ def find_spec(name: str) -> Any | None:
         raise
     with st:
         return st.find_model(name)
+
+
+@contextmanager
+def using(db_url: str | None) -> Iterator[None]:
+    """Within the block, model names resolve in ``db_url`` (None: no change); the previous
+    :data:`url` is restored after it, so one caller's store does not leak into the next."""
+    global url
+    if db_url is None:
+        yield
+        return
+    saved, url = url, db_url
+    try:
+        yield
+    finally:
+        url = saved
 
 
 def install(db_url: str | None = None) -> None:

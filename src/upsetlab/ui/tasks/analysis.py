@@ -55,10 +55,10 @@ def resolve_spec(name: str, db: str | None = None):
     builtin = {e.name for e in catalog.entries()}
     if name in builtin:  # the spec of the process's compiled model (compiled once, kept)
         return catalog.load_model(name).spec
-    _register_store(db)
     from upsetlab.store import provider
 
-    spec = provider.find_spec(name)
+    provider.install()  # the catalog consults the store (the url stays the caller's)
+    spec = provider.find_spec(name, db)
     if spec is None:
         known = ", ".join(sorted(builtin))
         raise InputError(f"model: {name!r} is neither a built-in model ({known}) nor a model "
@@ -569,10 +569,12 @@ def run_scenario_text(req: Mapping[str, Any], progress: Progress = None, *,
 
     sc = parse_scenario(req.get("text", ""), source=_text(req, "name") or "scenario",
                         duration=quantity(req, "duration", "time"))  # fmt: skip
+    from upsetlab.store import provider
+
     spec = resolve_spec(sc.aircraft.model, db)
-    if sc.aircraft.model not in _builtin_names():
-        _register_store(db)
-    res = run_scenario(sc, progress=None if progress is None else (lambda f: progress(f, "run")))
+    with provider.using(db):  # the runner finds a stored model through the catalog
+        res = run_scenario(sc, progress=None if progress is None else
+                           (lambda f: progress(f, "run")))  # fmt: skip
     max_frames = count(req, "max_frames", 600, 2, 5000)
     out = {
         "model": sc.aircraft.model,
@@ -586,21 +588,6 @@ def run_scenario_text(req: Mapping[str, Any], progress: Progress = None, *,
         out["saved"] = save_result(res, sc.aircraft.model, spec, {"scenario": sc.to_dict()},
                                    db=db, tags=("ui", "scenario"))  # fmt: skip
     return out
-
-
-def _builtin_names() -> set[str]:
-    from upsetlab import catalog
-
-    return {e.name for e in catalog.entries()}
-
-
-def _register_store(db: str | None) -> None:
-    """Let the scenario runner's catalog resolve stored model names."""
-    from upsetlab import catalog
-    from upsetlab.store import provider
-
-    provider.url = db
-    catalog.register_spec_provider("store", provider.find_spec)
 
 
 # -- job entry points: fn(progress, request, db) for the job runner ---------------------------
