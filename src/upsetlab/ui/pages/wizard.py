@@ -293,12 +293,11 @@ def _step_aerodynamics(wiz: Wizard) -> None:
             ui.label(f"{wiz.coefficient}: no component yet (the coefficient is zero)")
         for j, c in enumerate(comps):
             with ui.row().classes("items-center"):
-                n = len(c.get("terms", [])) if c.get("kind") == "polynomial" else ""
-                testid(ui.label(f"{wiz.coefficient}[{j}]: {c.get('kind')} {c.get('name', '')} "
-                                f"{n} terms"), f"component-{wiz.coefficient}-{j}")  # fmt: skip
-                ui.button(icon="delete", on_click=lambda j=j: (
+                testid(ui.label(f"{wiz.coefficient}[{j}]: {c.get('kind')} {c.get('name', '')}"
+                                f"{_size(c)}"), f"component-{wiz.coefficient}-{j}")  # fmt: skip
+                testid(ui.button(icon="delete", on_click=lambda j=j: (
                     wiz.draft.remove_component(wiz.coefficient, j), components.refresh())
-                ).props("flat dense")  # fmt: skip
+                ).props("flat dense"), f"remove-component-{wiz.coefficient}-{j}")  # fmt: skip
         wiz.group_error("aerodynamics")
 
     def coef_changed() -> None:
@@ -340,6 +339,14 @@ def _step_aerodynamics(wiz: Wizard) -> None:
             _generate_panel(wiz, poly, tabs, t_poly)
         with ui.tab_panel(t_data):
             auto_target = _identify_panel(wiz, components)
+
+
+def _size(component: dict[str, Any]) -> str:
+    """How big a component is, for its line in the list (a copied model's kinds included)."""
+    for key, what in (("terms", "terms"), ("pieces", "pieces"), ("components", "parts")):
+        if isinstance(component.get(key), list):
+            return f", {len(component[key])} {what}"
+    return ""
 
 
 def _generate_panel(wiz: Wizard, poly: Any, tabs: Any, t_poly: Any) -> None:
