@@ -242,3 +242,28 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         page.screenshot(path=os.path.join(shots, "e2e_continuation_hover.png"))
         # plotly.js rejects a resize of a plot on a step the stepper has hidden: harmless
         assert [e for e in errors if "Resize must be passed a displayed plot" not in e] == []
+
+
+def test_a_value_typed_while_the_connection_is_down_reaches_the_server(app_server, new_page):
+    """A dropped websocket (a missed ping on a loaded machine): NiceGUI's client buffers the
+    events and, without the app's hook (``ui/app.py``), flushed them on reconnecting before
+    the new handshake, where the server dropped them and the field reverted: the wizard then
+    saved the default name ``my_aircraft`` instead of the typed one. With the hook the events
+    wait for the handshake."""
+    with new_page(width=1200, height=900) as page:
+        goto(page, _url(app_server, "/wizard"))
+        # the transport dies; socket.io reconnects on its own after 1.5 s (as after a drop)
+        page.evaluate("""() => { const m = window.socket.io;
+            m.reconnectionDelay(1500); m.reconnectionDelayMax(1500); m.randomizationFactor(0);
+            m.engine.close(); }""")
+        page.wait_for_function("!window.socket.connected")
+        # the deterministic part of the mechanism: no event may go out before the handshake
+        assert page.evaluate("window.did_handshake") is False
+        _fill(page, "f-name", "typed_offline")
+        page.wait_for_function("window.socket.connected && window.did_handshake", timeout=30000)
+        assert _field(page, "f-name").input_value() == "typed_offline"
+        page.get_by_text("Review and save").first.click()
+        page.get_by_test_id("review-save").click()
+        status = page.get_by_test_id("save-status")
+        status.get_by_text("saved").wait_for()
+        assert status.inner_text() == "saved typed_offline version 1 to the store"

@@ -28,6 +28,19 @@ BUILTIN_PAGES = ("home", "models", "wizard", "trim", "continuation", "envelope",
                  "scenario", "results", "jobs")  # fmt: skip
 
 log = logging.getLogger("upsetlab.ui")
+
+#: NiceGUI (3.18) holds a page's events until the websocket's handshake, but only the first
+#: one: after a dropped connection (a missed ping on a loaded machine) socket.io buffers the
+#: events and sends them on reconnecting *before* the new handshake, and the server drops
+#: them (the client has no socket then): a value typed meanwhile was lost silently. Marking
+#: the handshake undone on every disconnect makes NiceGUI hold them until it is redone.
+HOLD_EVENTS_WHILE_RECONNECTING = """<script>
+(function hook() {
+  if (window.socket && window.socket.on) {
+    window.socket.on("disconnect", () => { window.did_handshake = false; });
+  } else { setTimeout(hook, 20); }
+})();
+</script>"""
 _created: dict = {}
 
 
@@ -110,6 +123,7 @@ def layout(info: registry.PageInfo):
     """The frame of every page: header with the navigation, heading, content column."""
     from nicegui import ui
 
+    ui.add_head_html(HOLD_EVENTS_WHILE_RECONNECTING)
     ui.query("body").classes("bg-grey-1")
     with ui.header().classes("items-center gap-4 bg-blue-grey-9 q-px-md q-py-sm"):
         ui.link("upsetlab", "/").classes("text-h6 text-white no-underline")
