@@ -173,9 +173,9 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         model = compile_model(spec)
         lib = trim(model, level(V_FROM))
         assert lib.converged
-        base = trim(compile_model(gtm), level(V_FROM))
-        # the identified pitch control is not gtm's: the trim elevator moves by ~0.65 deg
-        assert abs(math.degrees(lib.controls["elevator"] - base.controls["elevator"])) > 0.3
+        # the identified pitch control is not gtm's: its level trim at 100 ft/s needs
+        # -2.191 deg of elevator (computed once with the library), this model -1.544 deg
+        assert abs(math.degrees(lib.controls["elevator"]) - (-2.191)) > 0.3
         branch = continue_trim(model, level(V_FROM), "V", (V_TO, V_FROM), direction=-1,
                                start=V_FROM, options={"max_steps": 400})  # fmt: skip
         hopfs = [sp for sp in branch.to_dict()["special_points"] if sp["kind"] == "hopf"]
@@ -267,3 +267,30 @@ def test_a_value_typed_while_the_connection_is_down_reaches_the_server(app_serve
         status = page.get_by_test_id("save-status")
         status.get_by_text("saved").wait_for()
         assert status.inner_text() == "saved typed_offline version 1 to the store"
+
+
+def test_a_value_typed_before_the_page_is_connected_is_kept(app_server, new_page):
+    """The page is shown before its websocket is up (seconds under load) and a user may type
+    at once. The wizard used to set its fields' values after making them, which queues an
+    ``updateValue`` call per text field; delivered after the typing it put the default back
+    (and sent it to the server): the model was saved as ``my_aircraft`` (half of the visits
+    typed at the first paint, before this fix)."""
+    received: list[str] = []
+    with new_page(width=1200, height=900) as page:
+        page.on("websocket", lambda ws: ws.on("framereceived", lambda p: received.append(str(p))))
+        page.goto(_url(app_server, "/wizard"), wait_until="commit")
+        box = page.get_by_test_id("f-name")  # the native input: typed as soon as it is there
+        box.fill("typed_early")
+        box.blur()
+        page.wait_for_function("window.did_handshake === true", timeout=30000)
+        page.get_by_test_id("next-general").click()  # a round trip: the first messages are in
+        page.get_by_test_id("next-mass").wait_for()
+        page.get_by_text("General", exact=True).first.click()
+        assert page.get_by_test_id("f-name").input_value() == "typed_early"  # not put back
+        page.get_by_text("Review and save").first.click()
+        page.get_by_test_id("review-save").click()
+        status = page.get_by_test_id("save-status")
+        status.get_by_text("saved").wait_for()
+        assert status.inner_text() == "saved typed_early version 1 to the store"
+    # the deterministic part: the page's first messages reset no field
+    assert received and not [m for m in received if "updateValue" in m]

@@ -47,8 +47,14 @@ class Wizard:
         self.coefficient = "CX"
 
     # -- fields -------------------------------------------------------------------------------
-    def _bind(self, element: Any, path: str, convert=None) -> Any:
-        element.value = self.draft.get(path)
+    def _bind(self, element: Any, path: str, convert=None, *, preset: bool = False) -> Any:
+        """Bind ``element`` to the draft's ``path``. Text fields are made with their value
+        (``preset``): assigning it afterwards queues an ``updateValue`` call to the browser
+        that, delivered after the user has started typing (the page is shown before its
+        websocket is up, seconds under load), put the old value back and sent it to the
+        server: a typed name was lost silently."""
+        if not preset:
+            element.value = self.draft.get(path)
 
         def changed(e: Any) -> None:
             value = e.value
@@ -63,8 +69,12 @@ class Wizard:
         testid(element, f"f-{path}")
         return element
 
-    def text(self, label: str, path: str, **kw: Any) -> Any:
-        return self._bind(ui.input(label, **kw).classes("w-64"), path, _text_or_none(path))
+    def text(self, label: str, path: str, *, area: bool = False) -> Any:
+        value = self.draft.get(path)
+        value = "" if value is None else str(value)
+        el = ui.textarea(label, value=value) if area else ui.input(label, value=value)
+        return self._bind(el.classes("w-full" if area else "w-64"), path, _text_or_none(path),
+                          preset=True)  # fmt: skip
 
     def number(self, label: str, path: str, *, optional: bool = False, width: str = "w-36") -> Any:
         el = ui.number(label).classes(width)
@@ -162,7 +172,7 @@ def _next(wiz: Wizard, stepper: Any, step: str) -> None:
 # -- steps ---------------------------------------------------------------------------------------
 def _step_general(wiz: Wizard) -> None:
     wiz.text("model name", "name")
-    wiz._bind(ui.textarea("description").classes("w-full"), "description", _text_or_none("d"))
+    wiz.text("description", "description", area=True)
     wiz.text("provenance", "provenance")
     with ui.row():
         wiz.choice("unit system", "units.system", {"US": "US (ft, slug, lbf)",
