@@ -233,13 +233,15 @@ def _find_in_store(name: str):
 
 
 def store_models(db: str | None = None) -> None:
-    """Let model names resolve to the specs saved in the store (``--db`` or the default)."""
+    """Let model names resolve to the specs saved in the store (``--db`` or the default).
+
+    ``--db`` reaches the lookup through ``UPSETLAB_DB``, which :func:`upsetlab.cli.main` sets
+    for the command's duration only; nothing here is left set for a later command run in the
+    same process. ``db`` is accepted for the callers' symmetry with :func:`open_store`.
+    """
     from upsetlab import catalog
 
-    if db is not None:
-        from upsetlab.store import provider
-
-        provider.url = db
+    del db  # (main() has put it in UPSETLAB_DB for this command)
     catalog.register_spec_provider("store", _find_in_store)
 
 
