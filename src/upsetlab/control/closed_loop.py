@@ -35,6 +35,7 @@ from upsetlab.analysis.equilibrium import UNKNOWN_STATES
 from upsetlab.control.regulator import ScheduledRegulator
 from upsetlab.errors import ConvergenceError, InputError
 from upsetlab.model.compiled import CompiledModel, System
+from upsetlab.model.equations import DISTURBANCES
 from upsetlab.results import jsonable
 
 
@@ -93,6 +94,7 @@ def _split_equations(ac: System, law: ca.Function, sysm_names, fallback, fy=None
     fast: dict[str, ca.Function] = {}
     nxa = ac.nx
     r = len(states) - nxa
+    nd = sum(1 for k in ac.controls if k in DISTURBANCES)
 
     def evaluate(xd, ud, pd):
         n = max(np.size(next(iter(xd.values()))), 1)
@@ -131,7 +133,7 @@ def _split_equations(ac: System, law: ca.Function, sysm_names, fallback, fy=None
         for j, k in enumerate(states[nxa:]):
             der[k] = xidot[j] if r else None
         out = dict(out)
-        for i, k in enumerate(ac.controls):
+        for i, k in enumerate(ac.controls[: len(ac.controls) - nd]):  # (not the disturbances)
             out[f"{k}_cmd"] = ucmd[i]
         for j, k in enumerate(outputs[len(outputs) - r :]):
             out[k] = err[j]
@@ -166,6 +168,7 @@ class ClosedLoopModel:
 
             self._ndi = output_derivative(model, regulator.regulated)
         self._sensed: dict[str, SensedClosedLoop] = {}
+        self._sim_disturbed: System | None = None
         #: Outputs of simulation runs by the loop compiled to C (one more build per loop,
         #: worth it for sweeps; off: the law compiled, the aircraft by its NumPy backend)
         self.compiled_outputs = False
@@ -176,6 +179,25 @@ class ClosedLoopModel:
     @property
     def controls(self) -> tuple[str, ...]:
         return self.regulator.reference_names()
+
+    @property
+    def sim_disturbed(self) -> System:
+        """The simulation closed loop with the wind and gusts as inputs (built on first use).
+
+        Its inputs are the set points followed by
+        :data:`~upsetlab.model.equations.DISTURBANCES`, passed through to the aircraft's
+        ``sim_disturbed`` (air data from the air-relative velocity). The law feeds back the
+        air-relative body velocity ``u_air, v_air, w_air`` (what air data measure: the design
+        is about the air-relative trim), the attitude and the inertial rates, and regulates
+        the outputs of the disturbed aircraft (``V`` air-relative, ``gamma`` and ``psi_dot``
+        from the ground velocity and the Euler rates). In a uniform steady wind the loop then
+        flies, relative to the air, exactly the calm loop; with zero disturbances it gives
+        ``sim``'s ``f``. :func:`upsetlab.sim.simulate` uses it for ``wind=``/``gusts=``.
+        """
+        if self._sim_disturbed is None:
+            self._sim_disturbed = self._build(self.aircraft.sim_disturbed, steady=False,
+                                              disturbed=True)  # fmt: skip
+        return self._sim_disturbed
 
     @property
     def integrator_names(self) -> tuple[str, ...]:
@@ -225,12 +247,14 @@ class ClosedLoopModel:
                 vals.append(float(st.nominal[st.index_p[n]]))
         return ca.vertcat(*vals)
 
-    def _build(self, ac: System, *, steady: bool, sensors: str | None = None) -> System:
+    def _build(self, ac: System, *, steady: bool, sensors: str | None = None,
+               disturbed: bool = False) -> System:  # fmt: skip
         reg = self.regulator
         r = reg.r
         x = ca.SX.sym("x", ac.nx + r)
         n_in = r + (len(UNKNOWN_STATES) * (1 if sensors == "noise" else 2) if sensors else 0)
-        zin = ca.SX.sym("zref", n_in)
+        nd = len(DISTURBANCES) if disturbed else 0
+        zin = ca.SX.sym("zref", n_in + nd)
         zref = zin[:r]
         p = ca.SX.sym("p", ac.n_p)
         xa = x[: ac.nx]
@@ -253,14 +277,22 @@ class ClosedLoopModel:
             xm = ca.vertcat(*rows)
         # the regulated outputs (V, gamma, psi_dot... depend on the states only): evaluate at
         # the given controls for the law's measurement, then at the commands
-        u0 = ca.vertcat(*[given[i] for i in range(ac.nu)])
+        n_eff = ac.nu - nd
+        dist = [zin[n_in + j] for j in range(nd)]  # wind and gusts: passed to the aircraft
+        u0 = ca.vertcat(*[given[i] for i in range(n_eff)], *dist)
         _, y0 = fy(xm, u0, p)
         z0 = ca.vertcat(*[y0[ac.index_y[k]] for k in reg.regulated])
-        uf = self._law(ac, xm, xi, zref, p, z0)
-        u_cmd = [given[i] for i in range(ac.nu)]
+        xl = xm
+        if disturbed:  # the law feeds back the air-relative velocity (air data), as designed
+            rows = [xm[i] for i in range(ac.nx)]
+            for n in ("u", "v", "w"):
+                rows[ac.index_x[n]] = y0[ac.index_y[f"{n}_air"]]
+            xl = ca.vertcat(*rows)
+        uf = self._law(ac, xl, xi, zref, p, z0)
+        u_cmd = [given[i] for i in range(n_eff)]
         for j, i in enumerate(free_idx):
             u_cmd[i] = uf[j]
-        u = ca.vertcat(*u_cmd)
+        u = ca.vertcat(*u_cmd, *dist)
         fa, ya = fy(xa, u, p)
         z = ca.vertcat(*[ya[ac.index_y[k]] for k in reg.regulated])
         e = z - zref
@@ -274,11 +306,11 @@ class ClosedLoopModel:
             tt = float(reg.antiwindup.get("time_constant", 1.0))
             xidot = em + ca.solve(M, sat - uf) / tt
         f = ca.vertcat(fa, xidot)
-        y = ca.vertcat(ya, u, e)
+        y = ca.vertcat(ya, u[:n_eff], e) if disturbed else ca.vertcat(ya, u, e)
         states = tuple(ac.states) + self.integrator_names
         outputs = (
             tuple(ac.outputs)
-            + tuple(f"{n}_cmd" for n in ac.controls)
+            + tuple(f"{n}_cmd" for n in ac.controls[:n_eff])
             + tuple(f"e_{k}" for k in reg.regulated)
         )
         prm = dict(reg.params)
@@ -286,6 +318,7 @@ class ClosedLoopModel:
             prm["altitude"] = reg.altitude
         nominal = ac.param_vector({k: v for k, v in prm.items() if k in ac.index_p})
         inputs = self.controls + (sensor_input_names(sensors) if sensors else ())
+        inputs += DISTURBANCES if disturbed else ()
         fn_f = ca.Function("f", [x, zin, p], [f])
         fn_y = ca.Function("y", [x, zin, p], [y])
         names = (states, inputs, ac.params, outputs)
@@ -461,10 +494,22 @@ class SensedClosedLoop:
         self.aircraft = loop.aircraft
         self.regulator = loop.regulator
         self.name = f"{loop.name}+sensors"
+        self._sim_disturbed: System | None = None
 
     @property
     def controls(self) -> tuple[str, ...]:
         return tuple(self.sim.controls)
+
+    @property
+    def sim_disturbed(self) -> System:
+        """The sensed loop with the wind and gusts as further inputs (built on first use; see
+        :attr:`ClosedLoopModel.sim_disturbed`). The measured states are ground-relative (plus
+        noise, or the delayed measurements); the law subtracts the present wind and gusts
+        from the measured velocity to get the air-relative velocity it feeds back."""
+        if self._sim_disturbed is None:
+            self._sim_disturbed = self.loop._build(self.aircraft.sim_disturbed, steady=False,
+                                                   sensors=self.kind, disturbed=True)  # fmt: skip
+        return self._sim_disturbed
 
 
 @dataclass

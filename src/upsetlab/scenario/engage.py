@@ -301,22 +301,26 @@ def simulate_closed(
     params: Mapping[str, float], stop_at_ground: bool,
     noise: tuple[np.ndarray, np.ndarray] | None, delay: float,
     history: tuple[np.ndarray, np.ndarray] | None,
+    disturbances: Mapping[str, Any] | None = None,
 ):  # fmt: skip
     """One closed-loop segment from ``t0`` (absolute time) for ``duration`` s.
 
     Returns ``(time, channels, stop_reason, last_state)`` with ``time`` relative to ``t0``.
     ``history`` ``(times, N x 8)``: the fed-back states of the run so far at absolute times
-    (what the delayed measurements read at the start of the segment).
+    (what the delayed measurements read at the start of the segment). ``disturbances``:
+    ``wind=`` and ``gusts=`` of :func:`upsetlab.sim.simulate` with times from ``t0`` (the
+    closed loop's disturbed system flies them, as the aircraft's does open loop).
     """
     from upsetlab.sim import simulate
 
     loop = eng.loop
     reg = loop.regulator
+    dist = dict(disturbances or {})
     refs = {f"{k}_ref": (lambda t, f=f: f(np.asarray(t, dtype=float) + t0))
             for k, f in eng.references.items()}  # fmt: skip
     if noise is None and delay <= 0:
         res = simulate(loop, x0, refs, duration, dt=dt, params=params,
-                       stop_at_ground=stop_at_ground)  # fmt: skip
+                       stop_at_ground=stop_at_ground, **dist)  # fmt: skip
         return res.time, _closed_channels(res, reg), res.stop_reason, _last(res, loop.sim)
     sensed = loop.with_sensors(delayed=delay > 0)
     ctrl: dict[str, Any] = dict(refs)
@@ -328,7 +332,7 @@ def simulate_closed(
             ctrl[f"noise_{n}"] = 0.0
     if delay <= 0:
         res = simulate(sensed, x0, ctrl, duration, dt=dt, params=params,
-                       stop_at_ground=stop_at_ground)  # fmt: skip
+                       stop_at_ground=stop_at_ground, **dist)  # fmt: skip
         return res.time, _closed_channels(res, reg), res.stop_reason, _last(res, sensed.sim)
     # delayed: windows one delay long, each measuring the states of the window before
     n_steps = int(round(duration / dt))
@@ -361,11 +365,9 @@ def simulate_closed(
             c[f"{k}_ref"] = lambda t, f=f, ta=ta: f(np.asarray(t, dtype=float) + ta)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", UpsetlabWarning)
-            # (a one-step run is taken as the first step of two: simulate needs two)
-            res = simulate(sensed, x, c, max(n, 2) * dt, dt=dt, params=params,
-                           stop_at_ground=stop_at_ground)  # fmt: skip
-            if n == 1 and res.time.size > 2:
-                res = _first_step(res)
+            res = simulate(sensed, x, c, n * dt, dt=dt, params=params,
+                           stop_at_ground=stop_at_ground,
+                           **_shifted_disturbances(dist, done * dt))  # fmt: skip
         flags = list(caught)
         skip = 1 if times else 0
         times.append(res.time[skip:] + done * dt)
@@ -388,14 +390,36 @@ def simulate_closed(
     return t, channels, reason, x
 
 
-def _first_step(res):
-    """A run cut to its first step (samples 0 and 1)."""
-    from upsetlab.sim.simulate import SimulationResult
+def _shifted_disturbances(dist: Mapping[str, Any], s: float) -> dict[str, Any]:
+    """``wind=``/``gusts=`` of a segment for a window starting ``s`` seconds into it."""
+    if not dist or s == 0.0:
+        return dict(dist)
+    out: dict[str, Any] = {}
+    wind = dist.get("wind")
+    if wind is not None:
+        if hasattr(wind, "shifted") and hasattr(wind, "t0"):  # a scenario's WindSum
+            out["wind"] = wind.shifted(wind.t0 + s)
+        elif hasattr(wind, "velocity") or callable(wind):
+            from upsetlab.sim.disturbances import disturbance_inputs
 
-    return SimulationResult(time=res.time[:2], states={k: v[:2] for k, v in res.states.items()},
-                            stop_reason=res.stop_reason, method=res.method, model=res.model,
-                            outputs_fn=lambda: {k: v[:2] for k, v in res.channels.items()},
-                            status=res.status)  # fmt: skip
+            d = disturbance_inputs(wind, None)
+            assert d is not None
+            index = {"x_N": 0, "y_E": 1, "h": 2}
+
+            def shifted(t, pos, d=d, index=index):
+                X = np.atleast_2d(np.asarray(pos, dtype=float).T)  # rows (x_N, y_E, h)
+                return d.sample(np.asarray(t, dtype=float) + s, X, index)[:3]
+
+            out["wind"] = shifted
+        else:
+            out["wind"] = wind
+    gusts = dist.get("gusts")
+    if gusts is not None:
+        if isinstance(gusts, Mapping) and all(isinstance(v, tuple) for v in gusts.values()):
+            out["gusts"] = {k: (np.asarray(v[0], dtype=float) - s, v[1]) for k, v in gusts.items()}
+        else:
+            raise InputError("sensor delay with gusts: expected gust records (times, values)")
+    return out
 
 
 def _last(res, sysm) -> np.ndarray:

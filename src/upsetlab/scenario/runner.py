@@ -456,11 +456,6 @@ class _Loop:
         """A closed-loop segment; returns ``(t, channels, stop reason, aircraft state)``."""
         from upsetlab.scenario.engage import FED_BACK, simulate_closed
 
-        if disturbances:
-            raise InputError("scenario: wind and turbulence with an engaged controller are not "
-                             "supported yet (the closed loop has no disturbance inputs); run "
-                             "the disturbed segment open loop")  # fmt: skip
-
         nx = self.model.sim.nx
         hist = None
         if self.delay > 0 and times:
@@ -471,7 +466,7 @@ class _Loop:
         t, ch, reason, last = simulate_closed(
             self.engaged, xc, t0, duration, dt=self.sc.end.dt, params=params,
             stop_at_ground=self.sc.end.stop_at_ground, noise=self.noise, delay=self.delay,
-            history=hist)  # fmt: skip
+            history=hist, disturbances=disturbances)  # fmt: skip
         self.xi = last[nx:]
         return t, ch, reason, last[:nx]
 

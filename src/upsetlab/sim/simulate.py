@@ -748,12 +748,13 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
         U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        # (a one-step chunk comes back as a vector: one column, nx x 1)
         if dist is None:
-            Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]  # n x nx
+            Xc = _columns(fn(x, U0, Uh, U1, P, dt)[0], x.size).T[:n]  # n x nx
         elif not dist.state_dependent:  # held at t_k over step k
             D = dist.sample(tk)
             U0, Uh, U1 = (np.vstack([Uc, D]) for Uc in (U0, Uh, U1))
-            Xc = fn(x, U0, Uh, U1, P, dt)[0].T[:n]
+            Xc = _columns(fn(x, U0, Uh, U1, P, dt)[0], x.size).T[:n]
         else:
             Xc = _steps_in_state_wind(fn, x, U0, Uh, U1, p, dt, tk, n, dist, sysm.index_x)
         tk = tk[:n]
@@ -807,6 +808,11 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
             break
     integrator = {"path": path, "reason": why}
     return np.concatenate(times), np.vstack(states), reason, evlog, integrator
+
+
+def _columns(X: np.ndarray, nx: int) -> np.ndarray:
+    """A chunk's states as ``nx x n`` columns (a one-step chunk is returned 1-D)."""
+    return X.reshape(nx, 1) if X.ndim == 1 else X
 
 
 def _steps_in_state_wind(step, x, U0, Uh, U1, p, dt, tk, n, dist, index) -> np.ndarray:
