@@ -6,7 +6,9 @@ and between two such times the runs that fly the same system (the open-loop airc
 closed loop: the same regulator) are integrated by one :func:`upsetlab.sim.simulate_batch`
 call (the compiled RK4 step mapped over the runs and accumulated over the steps: no Python per
 run or per step). Each run keeps its own parameters (failures), commands, set points and
-sensor noise. Trims of equal initial conditions are solved once.
+sensor noise, wind and turbulence (its own seed: open-loop and closed-loop segments fly them on
+the disturbed systems, as :func:`run_scenario` does). Trims of equal initial conditions are
+solved once.
 
 Per step the arithmetic is that of a single run; only the times at which the commands and
 the noise are sampled are formed from other segment starts, so a batched run agrees with
@@ -43,6 +45,7 @@ class _Run:
         self.stop = "end time reached"
         self.done = False
         self.wall0 = time.perf_counter()
+        self.dist: Any = None  # the scenario's wind and gusts (ScenarioDisturbances)
 
 
 def run_scenarios(
@@ -90,6 +93,7 @@ def run_scenarios(
 
 
 def _run_all(scs: list[Scenario], controllers) -> list:
+    from upsetlab.scenario.disturbances import scenario_disturbances
     from upsetlab.scenario.runner import _apply, _check_names, _commands, _finish, _initial, _model
     from upsetlab.sim.batch import simulate_batch
 
@@ -107,7 +111,10 @@ def _run_all(scs: list[Scenario], controllers) -> list:
         if key not in trims:
             trims[key] = _initial(model, sc, dict(params0))
         x, base, tr = trims[key]
-        runs.append(_Run(sc, model, dict(params0), x.copy(), base, tr, controllers))
+        run = _Run(sc, model, dict(params0), x.copy(), base, tr, controllers)
+        run.dist = scenario_disturbances(sc, model, run.x)  # wind and gusts, as run_scenario
+        run.x = run.dist.initial_state(model, run.x)
+        runs.append(run)
     dt = first.end.dt
     cuts = sorted({0.0} | {ev.at for sc in scs for ev in sc.timeline if ev.action != "command"}
                   | {sc.end.duration for sc in scs})  # fmt: skip
@@ -145,8 +152,13 @@ def _run_all(scs: list[Scenario], controllers) -> list:
                     X0.append(np.concatenate([run.x, run.loop.xi]))
                     ctrls.append(_closed_inputs(run, t0))
                 prms.append(run.params)
+            segs = [run.dist.segment(t0) for run in members]
+            kw = {}
+            if any(segs):  # per-run wind and gusts (runs without any fly zero disturbances)
+                kw = {"wind": [g.get("wind") for g in segs],
+                      "gusts": [g.get("gusts") for g in segs]}  # fmt: skip
             res = simulate_batch(system, np.vstack(X0), ctrls, t1 - t0, dt=dt, params=prms,
-                                 stop_at_ground=first.end.stop_at_ground)  # fmt: skip
+                                 stop_at_ground=first.end.stop_at_ground, **kw)  # fmt: skip
             for i, run in enumerate(members):
                 _take(run, res.run(i), t0, model.sim.nx, system.sim.states)
     out = []

@@ -463,7 +463,8 @@ def _stepwise_chunk(fn, x, u_at, runs, P, dt, tk, dists, index) -> np.ndarray:
             if live:
                 d = dists[runs[live[0]]]
                 D[:, live] = d.sample(np.full(len(live), t), x[:, live].T, index)
-        out[:, :, k] = fn(x, *(np.vstack([Uc, D]) for Uc in U), P, np.full(nb, dt))[0]
+        xn = fn(x, *(np.vstack([Uc, D]) for Uc in U), P, np.full(nb, dt))[0]
+        out[:, :, k] = xn.reshape(x.shape)  # (one run: the map returns a vector)
         x = np.ascontiguousarray(out[:, :, k])
     return out
 
