@@ -114,6 +114,7 @@ def _run_all(scs: list[Scenario], controllers) -> list:
         run = _Run(sc, model, dict(params0), x.copy(), base, tr, controllers)
         run.dist = scenario_disturbances(sc, model, run.x)  # wind and gusts, as run_scenario
         run.x = run.dist.initial_state(model, run.x)
+        run.loop.dist = run.dist
         runs.append(run)
     dt = first.end.dt
     cuts = sorted({0.0} | {ev.at for sc in scs for ev in sc.timeline if ev.action != "command"}

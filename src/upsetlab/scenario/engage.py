@@ -258,15 +258,21 @@ def mismatch_warning(model, regulator, params) -> str | None:
 
 
 def initial_integrators(loop, x: np.ndarray, u_last: np.ndarray, refs: np.ndarray,
-                        params: np.ndarray, bumpless: bool) -> np.ndarray:  # fmt: skip
+                        params: np.ndarray, bumpless: bool,
+                        disturbances: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
     """Integrator states at engagement: zero, or (bumpless) those that make the law's first
-    commands equal the effectors' last commands."""
+    commands equal the effectors' last commands (``disturbances``: the nine wind and gust
+    inputs at engagement, for the law that feeds back the air-relative velocity)."""
     r = loop.regulator.r
     xi = np.zeros(r)
     if not bumpless:
         return xi
     sysm = loop.sim
     nu = len(refs)
+    if disturbances is not None:
+        sysm = loop.sim_disturbed
+        refs = np.concatenate([refs, np.asarray(disturbances, dtype=float)])
+        nu = len(refs)
     xc = np.concatenate([x, xi])
     y0 = sysm.output_vector(xc, refs[:nu], params)
     idx = [sysm.outputs.index(f"{n}_cmd") for n in loop.regulator.free]

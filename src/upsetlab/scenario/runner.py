@@ -293,6 +293,7 @@ def run_scenario(
     changes = sorted({ev.at for ev in sc.timeline if ev.action != "command"} | {0.0})
     bounds = [*changes, T]
     loop = _Loop(model, sc, base, tr_info, controllers)
+    loop.dist = dist
     times, chans, events = [], [], []
     stop = "end time reached"
     for k, t0 in enumerate(bounds[:-1]):
@@ -393,6 +394,7 @@ class _Loop:
         self.active = any(e.action in CONTROL_ACTIONS for e in sc.timeline)
         self.noise = sensor_noise(sc, sc.end.duration) if self.active else None
         self.delay = sc.sensors.delay if sc.sensors is not None else 0.0
+        self.dist: Any = None  # the run's wind and gusts (ScenarioDisturbances), if any
 
     def current_commands(self, commands):
         """Effector commands for "stuck at current": the law's last ones when engaged."""
@@ -449,8 +451,19 @@ class _Loop:
         )
         zr = np.array([refs[k](np.array([ev.at]))[0] for k in reg.regulated])
         p = loop.sim.param_vector(params)
-        self.xi = eg.initial_integrators(loop, x, self.last_u, zr, p, spec.bumpless)
+        d = self._disturbances_at(ev.at, x) if spec.bumpless else None
+        self.xi = eg.initial_integrators(loop, x, self.last_u, zr, p, spec.bumpless, d)
         return {"t": ev.at, "kind": ev.action, "detail": self.engaged.event_detail()}
+
+    def _disturbances_at(self, t: float, x: np.ndarray) -> np.ndarray | None:
+        """The nine wind and gust inputs at time ``t`` and state ``x`` (None in calm air)."""
+        from upsetlab.sim.disturbances import disturbance_inputs
+
+        seg = self.dist.segment(t) if self.dist is not None else {}
+        d = disturbance_inputs(**seg) if seg else None
+        if d is None:
+            return None
+        return d.sample(np.array([0.0]), x[None, :], self.model.sim.index_x)[:, 0]
 
     def simulate(self, x, t0, duration, params, times, chans, disturbances=None):
         """A closed-loop segment; returns ``(t, channels, stop reason, aircraft state)``."""
