@@ -35,6 +35,17 @@ def _quiet(fn, *a, **kw):
         return fn(*a, **kw)
 
 
+@pytest.fixture(scope="module", autouse=True)
+def _keep_the_design_cache():
+    """Leave the process's regulator cache as found (other modules read the first entry)."""
+    from upsetlab.scenario import engage as eg
+
+    saved = dict(eg._REGULATORS)
+    yield
+    eg._REGULATORS.clear()
+    eg._REGULATORS.update(saved)
+
+
 @pytest.fixture(scope="module")
 def gtm():
     return load_model("gtm")
