@@ -134,10 +134,10 @@ def test_regulator_holds_airspeed_in_a_crosswind_and_the_track_drifts(regulated)
     # the ramp disturbs the loop (measured: V 99.96..100.04 ft/s, h within 0.03 ft), then
     # the integrators bring V back: the regulated airspeed is the air-relative one
     assert np.max(np.abs(run["V"] - 100.0)) < 0.1
-    assert abs(run["V"][-1] - 100.0) < 1e-6  # measured 1e-12 after 55 s of steady wind
+    assert abs(run["V"][-1] - 100.0) < 1e-6  # measured 0 (to rounding) after 55 s of wind
     assert abs(run["gamma"][-1]) < 1e-9 and abs(run["psi_dot"][-1]) < 1e-9  # measured 1e-16
     # relative to the air the loop settles where the calm loop settles (Galilean change of
-    # frame: the law feeds back the air-relative velocity); measured 1.5e-8 ft/s, 8e-10 rad
+    # frame: the law feeds back the air-relative velocity); measured 8e-8 ft/s, 8e-10 rad
     # after 60 s, the rest of the slowest closed-loop mode
     for n in ("u", "v", "w"):
         assert abs(run[f"{n}_air"][-1] - calm[n][-1]) < 1e-6, n
@@ -150,7 +150,8 @@ def test_regulator_holds_airspeed_in_a_crosswind_and_the_track_drifts(regulated)
     drift = math.atan2(air[1] + 20.0, air[0]) - chi_air  # the triangle's drift angle
     assert abs(run["track"][-1] - chi_air - drift) < 1e-9  # kinematics only (rounding)
     # and against the heading: drift = atan(20 / V_h) to first order in the air track's
-    # offset from the heading (the calm loop's sideslip with the rudder held, 1.04e-3 rad)
+    # offset from the heading (the loop's sideslip with the rudder held: the air track is
+    # 1.10e-3 rad off the heading; measured track - heading - atan(20/V_h) = 1.06e-3 rad)
     vh = math.hypot(air[0], air[1])
     assert abs(drift - math.atan2(20.0 * math.cos(chi_air), vh + 20.0 * math.sin(chi_air))) < 1e-12
     assert abs((run["track"][-1] - run["psi"][-1]) - math.atan(20.0 / vh)) < 1.5e-3
