@@ -251,3 +251,23 @@ def test_one_step_run_is_one_rk4_step(gtm):
     wr = simulate(gtm, x0, u, dt, dt=dt, wind=(0.0, 0.0, 0.0))
     np.testing.assert_allclose([wr.states[n][-1] for n in s.states], x1, rtol=1e-12,
                                atol=1e-12)  # fmt: skip
+
+
+def test_bumpless_engagement_in_wind_starts_as_the_calm_engagement():
+    """Engaged bumpless at t = 1 s in a steady 20 ft/s crosswind: the first commands are the
+    calm run's (relative to the air the states are the same; the integrators are solved with
+    the disturbed law: a solve with the calm law at the ground-relative velocity would start
+    from other integrators, a bump of the wind's feedback)."""
+    wind = {"wind": [{"kind": "steady", "speed": 20, "direction": "270deg"}]}
+    runs = [_quiet(run_scenario, _scenario(timeline=[{"at": 1.0, "engage": {"bumpless": True}}],
+                                           end={"duration": 1.5, "dt": 0.01}, **kw))
+            for kw in ({"disturbances": wind}, {})]  # fmt: skip
+    windy, calm = runs
+    k = int(np.searchsorted(calm.time, 1.0 - 1e-9)) + 1  # the first closed-loop sample
+    assert windy.channels["engaged"][k] == 1.0 and windy.channels["engaged"][k - 2] == 0.0
+    for n in ("thrust_cmd", "elevator_cmd", "aileron_cmd", "xi_V", "xi_gamma", "xi_psi_dot"):
+        # measured 1e-12 relative at the first sample. Later the runs part at second order
+        # (8e-6 relative after 0.1 s): the regulated gamma is over the ground, whose horizontal
+        # speed includes the wind, so it differs from the calm one while h changes
+        np.testing.assert_allclose(windy.channels[n][k], calm.channels[n][k], rtol=1e-9,
+                                   atol=1e-11, err_msg=n)  # fmt: skip

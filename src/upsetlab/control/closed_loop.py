@@ -191,8 +191,10 @@ class ClosedLoopModel:
         is about the air-relative trim), the attitude and the inertial rates, and regulates
         the outputs of the disturbed aircraft (``V`` air-relative, ``gamma`` and ``psi_dot``
         from the ground velocity and the Euler rates). In a uniform steady wind the loop then
-        flies, relative to the air, exactly the calm loop; with zero disturbances it gives
-        ``sim``'s ``f``. :func:`upsetlab.sim.simulate` uses it for ``wind=``/``gusts=``.
+        settles, relative to the air, where the calm loop settles (its transients differ at
+        second order: ``gamma`` over the ground has the wind in its horizontal speed); with
+        zero disturbances it gives ``sim``'s ``f``. :func:`upsetlab.sim.simulate` uses it for
+        ``wind=``/``gusts=``.
         """
         if self._sim_disturbed is None:
             self._sim_disturbed = self._build(self.aircraft.sim_disturbed, steady=False,
