@@ -106,6 +106,7 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     import casadi as ca
 
     from upsetlab.catalog import load_model
+    from upsetlab.model import fastpath
     from upsetlab.sim import simulate, simulate_batch
     from upsetlab.sim.simulate import rk4_step_function
 
@@ -169,10 +170,19 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     t_f = best_of(lambda: ss.f(x, u, p), number=2000)
     t_f_peer = best_of(lambda: ss._fun["f"](x, u, p), number=500)
     rows.append(("f per call", f"{t_f * 1e6:.1f} us", "", f"{t_f_peer / t_f:.1f}x vs ca call"))
-    t_fj = best_of(lambda: ss.jacobians(x, u, p), number=1000)
+    vm = ss._fast["fjac"]
+    t_vm = best_of(lambda: vm(x, u, p), number=300)
     t_fj_peer = best_of(lambda: ss._fun["fjac"](x, u, p), number=300)
-    rows.append(("f + A + B per call", f"{t_fj * 1e6:.1f} us", "<= 50 us",
-                 f"{t_fj_peer / t_fj:.1f}x vs ca call"))  # fmt: skip
+    with tempfile.TemporaryDirectory() as cache:  # a cold build, timed
+        os.environ["UPSETLAB_CACHE_DIR"] = cache
+        t = time.perf_counter()
+        status = fastpath.prepare(ss, wait=True)
+        t_build = time.perf_counter() - t
+        os.environ.pop("UPSETLAB_CACHE_DIR")
+        t_fj = best_of(lambda: ss.jacobians(x, u, p), number=1000)
+    rows.append(("f + A + B per call (default: compiled C)", f"{t_fj * 1e6:.1f} us", "<= 50 us",
+                 f"{t_vm / t_fj:.1f}x vs VM ({t_vm * 1e6:.1f} us), {t_fj_peer / t_fj:.1f}x vs "
+                 f"ca call; path {status['path']}, cold build {t_build:.1f} s"))  # fmt: skip
     return rows
 
 
@@ -182,7 +192,8 @@ def _fab_time(model, name: str) -> float:
     x = ss.vector("x", {"theta": x0["alpha"], "u": x0["V"] * math.cos(x0["alpha"]),
                         "w": x0["V"] * math.sin(x0["alpha"])})  # fmt: skip
     u = ss.vector("u", u0)
-    return best_of(lambda: ss.jacobians(x, u, ss.nominal), number=1000)
+    vm = ss._fast["fjac"]  # the VM, as in the peers (the compiled path is timed above)
+    return best_of(lambda: vm(x, u, ss.nominal), number=1000)
 
 
 def bench_tables() -> list[tuple[str, str, str, str]]:

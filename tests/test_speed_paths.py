@@ -129,9 +129,9 @@ def jit_cache(tmp_path_factory):
     mp.setenv("UPSETLAB_CACHE_DIR", str(folder))
     mp.delenv("UPSETLAB_JIT", raising=False)
     # a library another test loaded in this process must not stand in for this cache folder
-    import upsetlab.sim.jit as jit
+    import upsetlab.model.native as native
 
-    mp.setattr(jit, "_LOADED", {})
+    mp.setattr(native, "_LOADED", {})
     yield folder
     mp.undo()
 
@@ -303,3 +303,88 @@ def test_single_blas_thread_limits_and_restores():
             assert all(v <= 1 for v in blas_threads().values())
         assert all(v <= 1 for v in blas_threads().values())  # inner exit keeps the limit
     assert blas_threads() == before
+
+
+# -- compiled f + A + B (model.fastpath) -------------------------------------------------------
+def _small_spec():
+    """f16 with one aerodynamic component per coefficient: a C build of about a second."""
+    data = load_spec("f16").model_dump()
+    for name, comps in data["aerodynamics"]["coefficients"].items():
+        data["aerodynamics"]["coefficients"][name] = comps[:1]
+    return type(load_spec("f16")).model_validate(data)
+
+
+def _state(ss, V=502.0, alpha=0.037):
+    return ss.vector("x", {"theta": alpha, "u": V * np.cos(alpha), "w": V * np.sin(alpha)})
+
+
+def test_compiled_jacobians_agree_with_the_vm(jit_cache):
+    from upsetlab.model import fastpath
+    from upsetlab.model.compiled import compile_model
+
+    ss = compile_model(_small_spec()).steady
+    status = fastpath.prepare(ss, wait=True)
+    assert status["path"] == "jit", status
+    vm = ss._fast["fjac"]
+    rng = np.random.default_rng(3)
+    for V, alpha in ((502.0, 0.037), (300.0, 0.2), (150.0, 0.6)):
+        x = _state(ss, V, alpha) + rng.normal(0.0, 0.01, ss.nx)
+        u = rng.uniform(-0.2, 0.2, ss.nu)
+        for a, b in zip(ss.jacobians(x, u), vm(x, u, ss.nominal), strict=True):
+            # same IEEE operations in C and in the VM (no fast-math): equal to round-off
+            assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, float(np.max(np.abs(b))))
+    assert fastpath.native_status(ss)["path"] == "jit"
+
+
+def test_jacobians_use_the_cached_library_after_the_lookup_calls(jit_cache):
+    from upsetlab.model import fastpath
+    from upsetlab.model.compiled import compile_model
+
+    spec = _small_spec()
+    assert fastpath.prepare(compile_model(spec).steady, wait=True)["path"] == "jit"
+    ss = compile_model(spec).steady  # another system of the same content
+    x, u = _state(ss), np.zeros(ss.nu)
+    for _ in range(fastpath.LOOKUP_AFTER - 1):
+        ss.jacobians(x, u)
+    assert fastpath.native_status(ss)["path"] == "vm"  # a one-off trim never hashes
+    ss.jacobians(x, u)
+    st = fastpath.native_status(ss)
+    assert st["path"] == "jit" and st["reason"] == "cached library", st
+
+
+def test_jit_off_keeps_the_jacobians_on_the_vm(jit_cache, monkeypatch):
+    from upsetlab.model import fastpath
+    from upsetlab.model.compiled import compile_model
+
+    monkeypatch.setenv("UPSETLAB_JIT", "0")
+    ss = compile_model(_small_spec()).steady
+    x, u = _state(ss), np.zeros(ss.nu)
+    for _ in range(fastpath.LOOKUP_AFTER + 5):
+        ss.jacobians(x, u)
+    ss.__dict__["_native_fjac"].vm_seconds = fastpath.BUILD_AFTER_SECONDS  # as if it had
+    ss.jacobians(x, u)
+    st = fastpath.native_status(ss)
+    assert st["path"] == "vm" and "off" in st["reason"], st
+
+
+def test_jacobians_build_in_the_background_once_the_vm_time_is_spent(jit_cache):
+    from upsetlab.model import fastpath
+    from upsetlab.model.compiled import compile_model
+
+    data = _small_spec().model_dump()
+    comps = [c for cs in data["aerodynamics"]["coefficients"].values() for c in cs]
+    comp = next(c for c in comps if "terms" in c)
+    comp["terms"][0]["coefficient"] *= 1.0 + 1e-9  # content no other test built: a cold build
+    ss = compile_model(type(_small_spec()).model_validate(data)).steady
+    x, u = _state(ss), np.zeros(ss.nu)
+    for _ in range(fastpath.LOOKUP_AFTER + 1):
+        ss.jacobians(x, u)
+    nj = ss.__dict__["_native_fjac"]
+    assert nj.path == "vm" and nj.thread is None  # looked up, not found, not worth a build
+    nj.vm_seconds = fastpath.BUILD_AFTER_SECONDS
+    ref = ss.jacobians(x, u)  # starts the build, answered by the VM
+    assert nj.thread is not None
+    nj.thread.join(timeout=120.0)
+    assert fastpath.native_status(ss)["path"] == "jit"
+    for a, b in zip(ss.jacobians(x, u), ref, strict=True):
+        assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, float(np.max(np.abs(b))))

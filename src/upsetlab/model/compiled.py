@@ -30,6 +30,7 @@ from upsetlab.model.equations import (
     AircraftEquations,
     ParameterInfo,
 )
+from upsetlab.model.fastpath import native_jacobians
 from upsetlab.model.spec import AircraftSpec
 
 
@@ -201,8 +202,11 @@ class System:
         return dict(zip(self.outputs, self.output_vector(x, u, p).tolist(), strict=True))
 
     def jacobians(self, x, u, p=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(f, A, B)``: derivative and exact Jacobians w.r.t. states and controls."""
-        f, A, B = self._fast["fjac"](x, u, self._p(p))
+        """``(f, A, B)``: derivative and exact Jacobians w.r.t. states and controls.
+
+        Compiled to C once it pays, same numbers to round-off (:mod:`upsetlab.model.fastpath`).
+        """
+        f, A, B = native_jacobians(self)(x, u, self._p(p))
         return f, A, B
 
     def dfdp(self, x, u, p=None) -> np.ndarray:
