@@ -39,6 +39,7 @@ into the file header and printed.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import sys
 import time
@@ -107,6 +108,13 @@ class Plan:
     damage_budget_percent: float = 1.5
     damage_max_terms: int = 10  # plain polynomials (every term costs in f, A, B)
     part_centers: dict[str, list[float]] = field(default_factory=dict)  # "CX": denser centers
+    # surfaces whose increments are identified as smooth ramps between the table's deflection
+    # breakpoints (see _ramp_parts): budget per corner (% of the coefficient's rms) and the
+    # largest number of terms per blended piece of each corner's (alpha, beta) function
+    ramps: tuple[str, ...] = ()
+    ramp_budget_percent: float = 1.8
+    ramp_piece_terms: int = 12
+    ramp_beta_order: int = 6
 
     def erange(self, e) -> tuple[float, float]:
         """Validity range of a surface effector (default: its limits)."""
@@ -143,6 +151,9 @@ PLANS = {
             **{f"{c}.elevator": 20 for c in COEFFICIENTS["body"]},
         },
         effector_beta_orders={"elevator": 2},
+        # aileron and rudder: V-shaped at zero deflection and very large at alpha 60-85 deg
+        # (CY up to 2.8): ramps between the table breakpoints (10 deg aileron, 10/30 deg rudder)
+        ramps=("aileron", "rudder"),
         beta_weight=9.0,
         budgets={
             "CX.static": 0.8,
@@ -247,9 +258,13 @@ def term_magnitude(comp, env) -> np.ndarray:
 
 
 def _component_dict(comp, box: dict) -> dict:
-    """A fitted component with its validity box and the inputs it holds to the box."""
+    """A fitted component with its validity box and the inputs it holds to the box.
+
+    A ramp component (:func:`_ramp_component`) holds its surface to the ramp's own range.
+    """
     validity = {k: box[k] for k in sorted(comp.input_names()) if k in box}
     held = {k: v for k, v in validity.items() if k in _nonlinear_inputs(comp)}
+    held.update({k: list(v) for k, v in _RAMP_HOLDS.get(comp.name, {}).items()})
     return comp.model_copy(update={"validity": validity, "saturation": held}).model_dump(
         mode="json", exclude_none=True
     )
@@ -516,6 +531,99 @@ def _box_points(plan: Plan, surfaces, rng: np.random.Generator, n: int) -> dict:
     return pts
 
 
+# ------------------------------------------------------------------------------------------
+# surface increments as smooth ramps between the table's deflection breakpoints
+# ------------------------------------------------------------------------------------------
+_RAMP_HOLDS: dict[str, dict[str, tuple[float, float]]] = {}  # component name -> held range
+
+
+def _ramp_box(corner: float) -> tuple[float, float]:
+    """Hold range of the ramp from 0 to ``corner``: its inputs are held (C2, tanh) to
+    ``[m, corner - m]`` (mirrored for a negative corner), ``m`` the hold margin of
+    :func:`~upsetlab.model.aero.components._smooth_hold_expr` (5 % of the range), so the held
+    deflection runs from 0 to ``corner`` with both bends rounded symmetrically about them."""
+    from upsetlab.model.aero.components import SATURATION_MARGIN
+
+    c = abs(corner)
+    m = SATURATION_MARGIN * c / (1.0 + 2.0 * SATURATION_MARGIN)
+    return (m, c - m) if corner > 0 else (-c + m, -m)
+
+
+def _ramp_corners(ref: AircraftSpec, c: str, e, plan: Plan) -> list[tuple]:
+    """``(corner, inner, outer)`` breakpoints of the table of surface ``e`` in coefficient ``c``:
+    every non-zero breakpoint within the validity range, its neighbour towards 0, and its
+    neighbour away from 0 (None at the range's edge)."""
+    lo, hi = plan.erange(e)
+    bps = {lo, hi, 0.0}
+    for comp in ref.aerodynamics.coefficients.get(c, []):
+        if getattr(comp, "inputs", None) and e.name in comp.inputs:
+            bps |= {float(x) for x in comp.breakpoints[comp.inputs.index(e.name)]
+                    if lo - 1e-12 <= x <= hi + 1e-12}  # fmt: skip
+    bp = sorted(bps)
+    out = []
+    for i, x in enumerate(bp):
+        if abs(x) < 1e-12:
+            continue
+        step = 1 if x > 0 else -1
+        j = i + step
+        out.append((x, bp[i - step], bp[j] if 0 <= j < len(bp) else None))
+    return out
+
+
+def _ramp_parts(c, ref, plan, tab, e, grid, check):
+    """Parts of the increment of surface ``e`` in ``c``, one per table breakpoint ``e_k``.
+
+    The tables are linear in the deflection between breakpoints, so the increment (zero at
+    zero deflection) is exactly ``sum_k G_k(alpha, beta) r_k(e)`` with the ramps
+    ``r_k = clamp(e, 0, e_k)`` of the non-zero breakpoints and ``G_k`` the change of slope at
+    ``e_k`` (outer slope 0 at the edge of the range). Each ``G_k * |e_k|`` is identified as a
+    function of (alpha, beta) like the static parts; the model uses the smooth ramp (the
+    deflection held, C2, to :func:`_ramp_box`), so the increment is smooth with rounded
+    bends at the breakpoints. A plain polynomial in the deflection cannot follow the V-shaped
+    (bend at 0) and large increments of the GTM's aileron and rudder tables at alpha 60-85 deg.
+    """
+    (a, b), (ca, cb) = grid, check
+    name = e.name
+
+    def g(aa, bb, corner, inner, outer):
+        def slope(x0, x1):
+            z1 = tab(c, alpha=aa, beta=bb, **{name: np.full(aa.shape, x1)})
+            z0 = tab(c, alpha=aa, beta=bb, **{name: np.full(aa.shape, x0)})
+            return (z1 - z0) / (x1 - x0)
+
+        out = slope(inner, corner)
+        if outer is not None:
+            out = out - slope(corner, outer)
+        return out * abs(corner)
+
+    parts = []
+    for corner, inner, outer in _ramp_corners(ref, c, e, plan):
+        label = f"{name}{corner / D:+.0f}"
+        parts.append((label, {"alpha": a, "beta": b, "z": g(a, b, corner, inner, outer)},
+                      {"alpha": ca, "beta": cb, "z": g(ca, cb, corner, inner, outer)},
+                      ["alpha", "beta"], {"alpha": plan.static_alpha_order,
+                                          "beta": plan.ramp_beta_order}, None,
+                      (name, corner)))  # fmt: skip
+    return parts
+
+
+def _with_ramp(comp, surface: str, corner: float):
+    """``comp * r(e)``: every term times the deflection (held to the ramp's range), divided by
+    ``|corner|`` (``comp`` was fitted to ``G * |corner|``)."""
+    k = 1.0 / abs(corner)
+
+    def terms(ts):
+        return [Monomial(coefficient=t.coefficient * k, powers={**t.powers, surface: 1})
+                for t in ts]  # fmt: skip
+
+    if isinstance(comp, PolynomialComponent):
+        out = comp.model_copy(update={"terms": terms(comp.terms)})
+    else:
+        out = comp.model_copy(update={"pieces": [terms(p) for p in comp.pieces]})
+    _RAMP_HOLDS[out.name] = {surface: _ramp_box(corner)}
+    return out
+
+
 def _parts(c, ref, plan, tab, uses, surfaces, rng):
     """(label, training data, check data, inputs, max orders, seed) of each part of ``c``."""
     a0, a1 = plan.alpha
@@ -537,6 +645,9 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
             "beta" if lat else None)]  # fmt: skip
     for e in surfaces:
         if e.name not in used:
+            continue
+        if e.name in plan.ramps:
+            out.extend(_ramp_parts(c, ref, plan, tab, e, (a, b), (ca, cb)))
             continue
         e0, e1 = plan.erange(e)
         E = lin(e0, e1, 2.0 * D)
@@ -579,9 +690,18 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
     for c in COEFFICIENTS[axes]:
         coef_rms = _rms(tab(c, **_box_points(plan, surfaces, rng, N_CHECK)))
         comps, detail = [], {}
-        for label, data, check, inputs, orders, seed in _parts(c, ref, plan, tab, uses,
-                                                               surfaces, rng):  # fmt: skip
-            budget = plan.budgets.get(f"{c}.{label}", plan.budget_percent) / 100 * coef_rms
+        for part in _parts(c, ref, plan, tab, uses, surfaces, rng):
+            label, data, check, inputs, orders, seed = part[:6]
+            ramp = part[6] if len(part) > 6 else None  # (surface, corner) of a ramp part
+            default = plan.ramp_budget_percent if ramp else plan.budget_percent
+            budget = plan.budgets.get(f"{c}.{label}", default) / 100 * coef_rms
+            fplan = (
+                plan
+                if ramp is None
+                else dataclasses.replace(
+                    plan, max_piece_terms=plan.ramp_piece_terms, part_centers={}
+                )
+            )
             share = _rms(check["z"])
             if share < 1e-9 * max(coef_rms, 1e-300):
                 continue
@@ -594,8 +714,10 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
                 ref_static = np.abs(tab(c, alpha=data["alpha"], beta=data.get("beta", 0.0)))
                 wr = 1.0 / (ref_static + plan.relative_floor[c]) ** 2
                 data = {**data, "_w": wr / wr.mean()}
-            comp, err, kind = _fit(data, check, inputs, orders, seed, budget, plan,
+            comp, err, kind = _fit(data, check, inputs, orders, seed, budget, fplan,
                                    label=f"{c}_{label}")  # fmt: skip
+            if ramp is not None:
+                comp = _with_ramp(comp, *ramp)
             comps.append(comp)
             detail[label] = {"kind": kind, "terms": _n_terms(comp),
                              "error_percent": round(100 * err / coef_rms, 3)}  # fmt: skip
@@ -774,6 +896,14 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
         "not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward",
         "selection, fewest terms meeting an error budget per part); parts the stall makes too",
         "nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i).",
+        *(
+            [
+                f"Increments of {', '.join(plan.ramps)}: one part per table breakpoint (label",
+                "surface+-deg): a function of (alpha, beta) times the deflection held to 0..it.",
+            ]
+            if plan.ramps
+            else []
+        ),
         "Validity box (rad; rates non-dimensional): "
         + ", ".join(f"{k} [{v[0]:.4g}, {v[1]:.4g}]" for k, v in box.items()),
         f"Fit error of each coefficient vs the tables on {N_CHECK:,} random points of the box",
