@@ -195,8 +195,9 @@ def default_cases(model) -> list[dict[str, Any]]:
     GTM-like (trim speeds near 100 ft/s): level 54-120 ft/s, climb +3 deg 60-120 ft/s and
     30-deg-bank turns 66-120 ft/s (40 trims, alpha 6-55 deg; on ``gtm-tables`` level flight
     below about 53.9 ft/s needs the aileron and rudder beyond their limits, and the turn
-    does not trim below about 66 ft/s). Others (F-16-like): level 140-900 ft/s and eigenvalues at 200, 300,
-    502, 700 ft/s, climbs and turns 300-700 ft/s. Sea level; ``altitude`` in ft.
+    does not trim below about 66 ft/s). Others (F-16-like): level 140-900 ft/s and
+    eigenvalues at 200, 300, 502, 700 ft/s, climbs and turns 300-700 ft/s. Sea level;
+    ``altitude`` in ft.
     """
     m = _model(model)
     cases: list[dict[str, Any]] = []
