@@ -193,8 +193,9 @@ def test_cache_key_follows_the_model_content(jit_cache):
     assert content_key(step_a, cc) == content_key(step_b, cc)  # same content, same key
     # one coefficient changed: another key, so the stale library is never loaded
     data = spec.model_dump()
-    comp = next(c for c in data["aerodynamics"]["coefficients"]["Cm"] if "terms" in c)
-    comp["terms"][0]["coefficient"] *= 1.0 + 1e-9
+    comp = data["aerodynamics"]["coefficients"]["Cm"][0]  # a plain or a blended polynomial
+    terms = comp["terms"] if "terms" in comp else comp["pieces"][0]
+    terms[0]["coefficient"] *= 1.0 + 1e-9
     changed = type(spec).model_validate(data)
     step_c = rk4_step_function(compile_model(changed), jit=False)[0]
     assert content_key(step_c, cc) != content_key(step_a, cc)

@@ -72,9 +72,10 @@ class NativeJacobians:
             self.vm_seconds += time.perf_counter() - t0
 
     def _use(self, fn, reason: str) -> None:
-        from upsetlab.model.compiled import FastCall
-
-        self.system._fast[f"{self.key}@c"] = FastCall(fn)
+        # the same low-overhead caller as the VM function's (model.compiled.FastCall; taken
+        # from it so that this module does not import model.compiled, which imports it)
+        fast_call = type(self.system._fast[self.key])
+        self.system._fast[f"{self.key}@c"] = fast_call(fn)
         self.reason = reason
         self.path = "jit"
 
