@@ -7,8 +7,9 @@ point to the centre of gravity, engine thrust, thrust moments and engine gyrosco
 Two systems are assembled from the same functions:
 
 * the **simulation** system: states ``[x_N, y_E, h, phi, theta, psi, u, v, w, p, q, r]`` plus
-  auxiliary states for engine lags (``<engine>_power`` or ``<engine>_thrust``) and actuator lags
-  (``<effector>_actuator``); position limits and rate limits of the actuators act here only;
+  auxiliary states for engine lags (``<engine>_power`` or ``<engine>_thrust``) and actuators
+  (``<effector>_actuator``, the position; second-order actuators also
+  ``<effector>_actuator_rate``); position limits and rate limits of the actuators act here only;
 * the **steady-motion** system of the paper (section III): the nine states
   ``[phi, theta, psi, p, q, r, u, v, w]`` with altitude a parameter, engines and actuators at
   their equilibrium (deflection = command, power = commanded power), so equilibria of it are
@@ -17,6 +18,14 @@ Two systems are assembled from the same functions:
 Every physical quantity that an analysis may vary is a parameter ``p`` of the compiled
 functions (mass, inertia, cg, aerodynamic scale factors, effector states, engine states,
 gravity, and, in the steady system, altitude).
+
+Wind and gusts (:data:`DISTURBANCES`) are optional inputs of the simulation system: the mean
+wind in NED axes ``wind_N, wind_E, wind_D`` (ft/s) and the gust velocities ``u_g, v_g, w_g``
+(ft/s, body axes) and rotary gusts ``p_g, q_g, r_g`` (rad/s) of MIL-F-8785C. The air data
+come from the air-relative body velocity ``v_b - R_bn w_ned - v_gust`` and the aerodynamic
+rates are the body rates minus the gust rates; the states stay the ground-relative velocity
+and the inertial rates (navigation and rigid body unchanged). Without disturbances
+(``dist=None``) the expressions are exactly those of the undisturbed equations.
 """
 
 from __future__ import annotations
@@ -29,6 +38,7 @@ import numpy as np
 
 from upsetlab.model.aero import TableComponent
 from upsetlab.model.atmosphere import air_data
+from upsetlab.model.earth import j2_gravity_ned, wgs84_terms
 from upsetlab.model.spec import (
     COEFFICIENTS,
     AircraftSpec,
@@ -43,6 +53,16 @@ from upsetlab.model.spec import (
 
 STATES_SIM = ("x_N", "y_E", "h", "phi", "theta", "psi", "u", "v", "w", "p", "q", "r")
 STATES_STEADY = ("phi", "theta", "psi", "p", "q", "r", "u", "v", "w")
+#: Simulation states with ``earth: wgs84`` (geodetic latitude, longitude in rad; h ft).
+STATES_SIM_WGS84 = ("latitude", "longitude", *STATES_SIM[2:])
+
+#: Disturbance inputs of the simulation system (ft/s, rad/s): mean wind in NED axes, gust
+#: velocities in body axes, rotary gusts.
+DISTURBANCES = ("wind_N", "wind_E", "wind_D", "u_g", "v_g", "w_g", "p_g", "q_g", "r_g")
+
+#: Extra outputs of the disturbed simulation system: ground speed (horizontal, ft/s), ground
+#: track (rad from north), air-relative body velocity (ft/s).
+DISTURBED_OUTPUTS = ("ground_speed", "track", "u_air", "v_air", "w_air")
 
 #: Outputs of both systems, in this order (angles rad, speeds ft/s, rates rad/s).
 OUTPUTS = (
@@ -74,6 +94,11 @@ OUTPUT_DESCRIPTIONS = {
     "Cl": "body-axis rolling-moment coefficient about the moment reference",
     "Cm": "body-axis pitching-moment coefficient about the moment reference",
     "Cn": "body-axis yawing-moment coefficient about the moment reference",
+    "ground_speed": "horizontal speed over the ground, ft/s (with disturbances)",
+    "track": "ground track angle from north, rad (with disturbances)",
+    "u_air": "air-relative body velocity x, ft/s (with disturbances)",
+    "v_air": "air-relative body velocity y, ft/s (with disturbances)",
+    "w_air": "air-relative body velocity z, ft/s (with disturbances)",
 }
 
 
@@ -218,6 +243,8 @@ def parameters_of(spec: AircraftSpec, *, steady: bool) -> list[ParameterInfo]:
         )
     if steady:
         out.append(ParameterInfo("altitude", 0.0, "altitude of the steady motion, ft"))
+        if spec.earth is not None:  # WGS-84 Earth (model/earth.py): where the motion is
+            out.append(ParameterInfo("latitude", spec.earth.latitude, "geodetic latitude, rad"))
     return out
 
 
@@ -232,6 +259,8 @@ def auxiliary_states(spec: AircraftSpec) -> list[str]:
     for e in spec.effectors:
         if e.time_constant is not None:
             names.append(f"{e.name}_actuator")
+        elif e.natural_frequency is not None:
+            names += [f"{e.name}_actuator", f"{e.name}_actuator_rate"]
     return names
 
 
@@ -280,6 +309,8 @@ class AircraftEquations:
         self.spec = spec
         self.controls = [e.name for e in spec.effectors]
         self.aux_states = auxiliary_states(spec)
+        #: simulation states: geodetic navigation with the WGS-84 Earth (model/earth.py)
+        self.sim_states = STATES_SIM if spec.earth is None else STATES_SIM_WGS84
         self.params_sim = parameters_of(spec, steady=False)
         self.params_steady = parameters_of(spec, steady=True)
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
@@ -394,6 +425,7 @@ class AircraftEquations:
         *,
         steady: bool,
         aux: Mapping[str, Any] | None = None,
+        dist: Mapping[str, Any] | None = None,
     ) -> tuple[dict[str, Any], dict[str, Any]]:
         """State derivatives and outputs.
 
@@ -411,11 +443,15 @@ class AircraftEquations:
             True for the nine-state steady-motion system, False for the simulation system.
         aux
             Auxiliary (engine, actuator) states of the simulation system.
+        dist
+            Disturbances by name (:data:`DISTURBANCES`), simulation system only. ``None``
+            (default): no wind, and the expressions are those of the undisturbed system.
 
         Returns
         -------
         (derivatives, outputs)
-            Dictionaries keyed by state names and by :data:`OUTPUTS`.
+            Dictionaries keyed by state names and by :data:`OUTPUTS` (and, with ``dist``,
+            :data:`DISTURBED_OUTPUTS`).
         """
         spec = self.spec
         aux = dict(aux or {})
@@ -432,12 +468,39 @@ class AircraftEquations:
             wn = [rot.rate * float(np.cos(lat)), 0.0, -rot.rate * float(np.sin(lat))]
             omega_earth = ned_to_body(ops, phi, theta, psi, wn)
             p_rel, q_rel, r_rel = p_ - omega_earth[0], q_ - omega_earth[1], r_ - omega_earth[2]
+        # --- WGS-84 rotating ellipsoidal Earth (model/earth.py) ------------------------------
+        round_earth = None
+        p_nb, q_nb, r_nb = p_rel, q_rel, r_rel  # body rates relative to the local NED frame
+        if spec.earth is not None:
+            lat = prm["latitude"] if steady else x["latitude"]
+            v_ned = body_to_ned(ops, phi, theta, psi, [u_, v_, w_])
+            to_body = lambda vn: ned_to_body(ops, phi, theta, psi, vn)  # noqa: E731
+            round_earth = wgs84_terms(ops, spec.earth, spec.gravity, lat, h, v_ned, to_body, prm)
+            omega_earth = round_earth.omega_ie_b
+            p_rel, q_rel, r_rel = p_ - omega_earth[0], q_ - omega_earth[1], r_ - omega_earth[2]
+            w_in = round_earth.omega_in_b
+            p_nb, q_nb, r_nb = p_ - w_in[0], q_ - w_in[1], r_ - w_in[2]
+        # --- end WGS-84 ------------------------------------------------------------------------
 
         # actuators: in simulation the surfaces follow their lagged states; commands are clamped
         positions, aux_dot = {}, {}
         for e in spec.effectors:
             key = f"{e.name}_actuator"
-            if not steady and key in aux:
+            if not steady and key in aux and e.natural_frequency is not None:
+                # second order (x'' = wn^2 (u - x) - 2 zeta wn x' when no limit acts), with the
+                # rate limit on the commanded rate, which the rate follows by a first-order lag
+                # 1 / (2 zeta wn): the rate is a running average of values within the limit, so
+                # it stays within it; the surface stops at its position limits
+                wn, zeta = e.natural_frequency, e.damping
+                target = ops.clamp(u[e.name], e.min, e.max)
+                rate_cmd = (wn / (2.0 * zeta)) * (target - aux[key])
+                if e.rate_limit is not None:
+                    rate_cmd = ops.clamp(rate_cmd, -e.rate_limit, e.rate_limit)
+                rkey = f"{key}_rate"
+                aux_dot[key] = aux[rkey]
+                aux_dot[rkey] = (2.0 * zeta * wn) * (rate_cmd - aux[rkey])
+                positions[e.name] = ops.clamp(aux[key], e.min, e.max)
+            elif not steady and key in aux:
                 target = ops.clamp(u[e.name], e.min, e.max)
                 rate = (target - aux[key]) / e.time_constant
                 if e.rate_limit is not None:
@@ -450,8 +513,20 @@ class AircraftEquations:
                 positions[e.name] = u[e.name]
         eff = self.effective_deflections(ops, positions, prm)
 
+        # air-relative velocity and rates (the states are ground-relative and inertial)
+        ua, va, wa = u_, v_, w_
+        pa, qa, ra = p_rel, q_rel, r_rel
+        if dist is not None:
+            if steady:
+                raise ValueError("disturbances are inputs of the simulation system only")
+            wind = [dist["wind_N"], dist["wind_E"], dist["wind_D"]]
+            wb = ned_to_body(ops, phi, theta, psi, wind)
+            ua = u_ - wb[0] - dist["u_g"]
+            va = v_ - wb[1] - dist["v_g"]
+            wa = w_ - wb[2] - dist["w_g"]
+            pa, qa, ra = p_rel - dist["p_g"], q_rel - dist["q_g"], r_rel - dist["r_g"]
         air = air_data(ops, h, spec.atmosphere.model)
-        V, alpha, beta = wind_angles(ops, u_, v_, w_)
+        V, alpha, beta = wind_angles(ops, ua, va, wa)
         qbar = 0.5 * air.density * V * V
         mach = V / air.speed_of_sound
         geo = spec.geometry
@@ -459,9 +534,9 @@ class AircraftEquations:
         env = {
             "alpha": alpha,
             "beta": beta,
-            "p_hat": p_rel * geo.b / (2.0 * v_rates),
-            "q_hat": q_rel * geo.cbar / (2.0 * v_rates),
-            "r_hat": r_rel * geo.b / (2.0 * v_rates),
+            "p_hat": pa * geo.b / (2.0 * v_rates),
+            "q_hat": qa * geo.cbar / (2.0 * v_rates),
+            "r_hat": ra * geo.b / (2.0 * v_rates),
             "mach": mach,
             "altitude": h,
             "airspeed": V,
@@ -498,12 +573,14 @@ class AircraftEquations:
             [-prm["Ixy"], prm["Iyy"], -prm["Iyz"]],
             [-prm["Ixz"], -prm["Iyz"], prm["Izz"]],
         ]
-        g = self.gravity(ops, h, prm)
+        g = self.gravity(ops, h, prm) if round_earth is None else round_earth.gravity_magnitude
         vdot, omega_dot = rigid_body(
             ops, phi, theta, [u_, v_, w_], [p_, q_, r_], force, moment,
-            prm["mass"], inertia, h_rotor, g, omega_earth,
+            prm["mass"], inertia, h_rotor, g if round_earth is None else 0.0, omega_earth,
         )  # fmt: skip
-        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_rel, q_rel, r_rel)
+        if round_earth is not None:  # WGS-84: gravity is a vector (J2 has a north component)
+            vdot = [vdot[i] + round_earth.gravity_b[i] for i in range(3)]
+        phi_dot, theta_dot, psi_dot = euler_rates(ops, phi, theta, p_nb, q_nb, r_nb)
         n_dot, e_dot, d_dot = body_to_ned(ops, phi, theta, psi, [u_, v_, w_])
 
         der = {
@@ -512,7 +589,8 @@ class AircraftEquations:
             "p": omega_dot[0], "q": omega_dot[1], "r": omega_dot[2],
         }  # fmt: skip
         if not steady:
-            der.update({"x_N": n_dot, "y_E": e_dot, "h": -d_dot})
+            nav = {"x_N": n_dot, "y_E": e_dot, "h": -d_dot}
+            der.update(nav if round_earth is None else round_earth.nav_rates)  # WGS-84: lat, lon
             der.update(aux_dot)
         weight = prm["mass"] * g
         out = {
@@ -526,12 +604,24 @@ class AircraftEquations:
             "phi": phi, "theta": theta, "psi": psi, "p": p_, "q": q_, "r": r_,
             "u": u_, "v": v_, "w": w_,
         }  # fmt: skip
+        if dist is not None:
+            out.update({
+                "ground_speed": ops.sqrt(n_dot * n_dot + e_dot * e_dot),
+                "track": ops.atan2(e_dot, n_dot),
+                "u_air": ua, "v_air": va, "w_air": wa,
+            })  # fmt: skip
         return der, out
 
     def gravity(self, ops, h, prm):
         grav = self.spec.gravity
         if isinstance(grav, ConstantGravity):
             return prm["g"]
+        if self.spec.earth is not None:  # J2 on the WGS-84 Earth: |g| at the steady latitude
+            lat = prm.get("latitude", self.spec.earth.latitude)
+            g_n, _, g_d = j2_gravity_ned(ops, lat, h, a=self.spec.earth.a, mu=grav.mu, j2=grav.j2,
+                                         e2=self.spec.earth.f * (2.0 - self.spec.earth.f),
+                                         omega=self.spec.earth.omega)  # fmt: skip
+            return ops.sqrt(g_n * g_n + g_d * g_d)
         r = grav.radius + h
         ratio = grav.radius / r
         return grav.mu / (r * r) * (1.0 + 1.5 * grav.j2 * ratio * ratio) - grav.omega**2 * r
@@ -562,4 +652,6 @@ class AircraftEquations:
         for e in self.spec.effectors:
             if f"{e.name}_actuator" in self.aux_states:
                 out[f"{e.name}_actuator"] = positions[e.name]
+            if f"{e.name}_actuator_rate" in self.aux_states:
+                out[f"{e.name}_actuator_rate"] = 0.0
         return out

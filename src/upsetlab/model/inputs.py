@@ -592,7 +592,7 @@ FLIGHT_DIMENSIONS: dict[str, str] = {
     "V": "velocity", "u": "velocity", "v": "velocity", "w": "velocity",
     "climb_rate": "velocity", "h_dot": "velocity",
     "alpha": "angle", "beta": "angle", "gamma": "angle", "phi": "angle", "theta": "angle",
-    "psi": "angle", "chi": "angle",
+    "psi": "angle", "chi": "angle", "latitude": "angle", "longitude": "angle",
     "p": "angular_rate", "q": "angular_rate", "r": "angular_rate", "psi_dot": "angular_rate",
     "phi_dot": "angular_rate", "theta_dot": "angular_rate",
     "h": "length", "altitude": "length", "x_N": "length", "y_E": "length",
@@ -626,6 +626,9 @@ def parameter_dimension(name: str, effector_units: Mapping[str, str] | None = No
         return _effector_dimension(eu[name])
     if name.endswith("_actuator") and name[: -len("_actuator")] in eu:
         return _effector_dimension(eu[name[: -len("_actuator")]])
+    if name.endswith("_actuator_rate") and name[: -len("_actuator_rate")] in eu:
+        unit = eu[name[: -len("_actuator_rate")]]
+        return "angular_rate" if unit == "angle" else None  # (force or throttle per second)
     return None
 
 

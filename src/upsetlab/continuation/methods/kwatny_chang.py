@@ -47,10 +47,14 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from ..branch import Branch, BranchStatus, SpecialPoint
-from ..core import Tracker, tangent
+from ..context import RunContext
+from ..core import tangent
+from ..linalg import border, dense_eigvals, dense_solve, factor, issparse
 from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
@@ -67,14 +71,30 @@ def cubic_approximation(
     J: np.ndarray,
     t_prev: np.ndarray,
     wz: np.ndarray,
+    *,
+    is_tangent: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
-    """Tangent t and the second and third order terms z2, z3 of the curve at z (step 1)."""
-    t, det = tangent(J, t_prev, wz)
-    M = np.vstack([J, (t / wz**2)[None, :]])
-    r2 = np.concatenate([-problem.D2(z, t, t), [0.0]])
-    z2 = np.linalg.solve(M, r2)
-    r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - problem.D3(z, t, t, t), [0.0]])
-    z3 = np.linalg.solve(M, r3)
+    """Tangent t and the second and third order terms z2, z3 of the curve at z (step 1).
+
+    ``is_tangent``: t_prev is already the unit tangent at z from this J (the point was just
+    added), so it is not solved for again (the returned sign is then NaN: unused).
+    """
+    if is_tangent:
+        t, det = t_prev, float("nan")
+    else:
+        t, det = tangent(J, t_prev, wz)
+    M = border(J, t / wz**2)
+    d2, d3 = problem.D2D3(z, t)
+    r2 = np.concatenate([-d2, [0.0]])
+    if issparse(M):
+        F = factor(M)
+        z2 = F.solve(r2)
+        r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
+        z3 = F.solve(r3)
+    else:
+        z2 = dense_solve(M, r2)[0]
+        r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
+        z3 = dense_solve(M, r3)[0]
     return t, z2, z3, det
 
 
@@ -123,7 +143,7 @@ def _roots(c: list[float]) -> np.ndarray:
     comp = np.zeros((len(c) - 1, len(c) - 1))
     comp[0, :] = -np.asarray(c[1:]) / c[0]
     comp[np.arange(1, len(c) - 1), np.arange(len(c) - 2)] = 1.0
-    return np.linalg.eigvals(comp)
+    return dense_eigvals(comp)
 
 
 def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
@@ -147,7 +167,7 @@ def _arclength_step(
 
         def aug(X: np.ndarray, Zp: np.ndarray = Zp) -> tuple[np.ndarray, np.ndarray]:
             g, dg = problem.FJ(X)
-            return np.concatenate([g, [tw @ (X - Zp)]]), np.vstack([dg, tw[None, :]])
+            return np.concatenate([g, [tw @ (X - Zp)]]), border(dg, tw)
 
         res = newton(
             aug,
@@ -164,20 +184,12 @@ def _arclength_step(
     return None
 
 
-def run_kwatny_chang(
-    problem: ContinuationProblem,
-    z0: np.ndarray,
-    t0: np.ndarray,
-    J0: np.ndarray,
-    opts: ContinuationOptions,
-    wz: np.ndarray,
-    mu_range: tuple[float, float],
-    tracker: Tracker,
-    direction: int,
-) -> Branch:
+def run_kwatny_chang(ctx: RunContext) -> Branch:
     """Steps 1-5 of the paper."""
+    problem, tracker, opts, wz = ctx.problem, ctx.tracker, ctx.options, ctx.wz
+    z0, t0, J0, direction = ctx.z0, ctx.t0, ctx.J0, ctx.direction
     n = problem.n
-    lo, hi = mu_range
+    lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
     d = 1 if direction >= 0 else -1
@@ -187,9 +199,11 @@ def run_kwatny_chang(
     npts = 0
 
     def add(
-        zn: np.ndarray, t_ref: np.ndarray, ds: float, nit: int
+        zn: np.ndarray, t_ref: np.ndarray, ds: float, nit: int, Jn: Any = None
     ) -> tuple[np.ndarray, np.ndarray]:
-        _, Jn = problem.FJ(zn)
+        # Jn: the Jacobian of the corrector's last iterate (within tol of zn), when known
+        if Jn is None:
+            _, Jn = problem.FJ(zn)
         tn, det = tangent(Jn, t_ref, wz)
         tracker.add(zn, Jn, tn, det, ds, nit)
         return Jn, tn
@@ -253,7 +267,7 @@ def run_kwatny_chang(
         if abs(end - z[n]) <= 1e-12 * max(1.0, abs(end)):
             return tracker.result(f"reached mu_range end (mu={end:.10g})", BranchStatus.REACHED_END)
         try:
-            t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+            t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz, is_tangent=True)
         except np.linalg.LinAlgError:
             return tracker.result(
                 f"singular bordered Jacobian at mu={z[n]:.10g} (step 1)",
@@ -279,7 +293,7 @@ def run_kwatny_chang(
                 if res.converged:
                     dev = float(np.max(np.abs((res.x - guess) / wz)))
                     if dev <= 0.2 * s + 10 * opts.tol:
-                        J, t_prev = add(res.x, t, s, res.nit)
+                        J, t_prev = add(res.x, t, s, res.nit, res.jac)
                         z = res.x
                         npts += 1
                         accepted = True
@@ -307,7 +321,7 @@ def run_kwatny_chang(
             z = zn
             npts += 1
             try:
-                t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz)
+                t, z2, z3, _ = cubic_approximation(problem, z, J, t_prev, wz, is_tangent=True)
             except np.linalg.LinAlgError:
                 return tracker.result(
                     f"singular bordered Jacobian at mu={z[n]:.10g} (step 3)",
