@@ -25,6 +25,9 @@ build of the disturbed system. The zero wind vector flies the calm run's traject
 disturbed system (its cost over the calm run is the disturbed path's own); the other runs fly
 other trajectories (the start is not a trim), which changes the cost of table lookups a little.
 
+``--step`` prints only the kernel of the default simulation: the compiled RK4 step of every
+model in one process (instructions, size of the generated C, cold build, CPU time per step).
+
 A last table times MOF identification (``benchmarks/identification.py``'s problem) and a
 series of trims with BLAS at its default threads and limited to one (:mod:`upsetlab._threads`)
 in one process; run it without ``OPENBLAS_NUM_THREADS`` set to see the difference.
@@ -307,6 +310,63 @@ def bench_threads() -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
+    """The kernel of the default simulation: one compiled RK4 step, all models in one process.
+
+    Per model: CasADi instructions of ``f`` and of the step, the size of the generated C, the
+    cold C build (empty cache) and the CPU time per step of a chunk of 6000 steps (the 60 s at
+    100 Hz of the simulation table, without anything around it), best of 9 rounds taken in
+    turn over the models (a loaded machine slows them alike), with the ratio to the first
+    model. ``x real time`` is the kernel's bound on the 100 Hz simulation (h = 0.01 s per step).
+    """
+    import casadi as ca
+
+    from upsetlab.catalog import load_model
+    from upsetlab.sim.simulate import rk4_step_function
+
+    n = 6000
+    rows, calls = [], {}
+    with tempfile.TemporaryDirectory() as cache:
+        os.environ["UPSETLAB_CACHE_DIR"] = cache
+        try:
+            for name in names:
+                model = load_model(name)
+                s = model.sim
+                n_f = ca.Function("f", [s.x_sym, s.u_sym, s.p_sym], [s.f_expr]).n_instructions()
+                vm = rk4_step_function(model, jit=False)[0]
+                src = ca.CodeGenerator("step.c")
+                src.add(vm)
+                t = time.perf_counter()
+                step, path, _reason = rk4_step_function(model)
+                t_build = time.perf_counter() - t
+                x0, u0 = CASES.get(name, CASES["gtm"])  # a spec file: the GTM trim
+                xd = {"theta": x0["alpha"], "h": x0["h"], "u": x0["V"] * math.cos(x0["alpha"]),
+                      "w": x0["V"] * math.sin(x0["alpha"])}  # fmt: skip
+                x = np.array([xd.get(k, 0.0) for k in s.states])
+                u = np.array([u0.get(k, 0.0) for k in s.controls])[:, None].repeat(n, axis=1)
+                pr = np.asarray(s.nominal, dtype=float)[:, None].repeat(n, axis=1)
+                chunk = step.mapaccum("chunk", n)
+                args = (x, u, u, u, pr, np.full(n, 0.01))
+                chunk(*args)
+                calls[name] = (chunk, args)
+                size = len(src.dump()) // 1024
+                rows.append([name, f"{n_f} / {vm.n_instructions()}",
+                             f"{size} KB, {t_build:.1f} s ({path})"])  # fmt: skip
+        finally:
+            os.environ.pop("UPSETLAB_CACHE_DIR", None)
+    best = dict.fromkeys(calls, math.inf)
+    for _ in range(9):
+        for name, (chunk, args) in calls.items():
+            t = time.process_time()
+            chunk(*args)
+            best[name] = min(best[name], (time.process_time() - t) / n)
+    peer = best[names[0]]
+    return [(f"{name}: instructions f / RK4 step", ins, f"C {c}",
+             f"{best[name] * 1e6:.2f} us CPU per step = {0.01 / best[name]:.0f}x real time "
+             f"(kernel); {best[name] / peer:.2f}x {names[0]}")
+            for name, ins, c in rows]  # fmt: skip
+
+
 def main(argv: list[str] | None = None) -> int:
     from rich.console import Console
     from rich.table import Table
@@ -319,8 +379,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-threads", action="store_true", help="skip the BLAS threads table")
     ap.add_argument("--tables", action="store_true", help="only the table-lookup comparison")
     ap.add_argument("--no-wind", action="store_true", help="skip the wind tables")
+    ap.add_argument("--step", action="store_true", help="only the RK4 step kernel table")
     args = ap.parse_args(argv)
     console = Console(width=130)
+    if args.step:
+        table = Table(title="RK4 step kernel (compiled C), all models in one process")
+        for col in ("measure", "value", "C source, cold build", "CPU per step"):
+            table.add_column(col)
+        for row in bench_step(args.models.split(",")):
+            table.add_row(*row)
+        console.print(table)
+        return 0
     if ref.refdata_available():
         table = Table(title="Table lookups: interpolation / extrapolation variants, same process")
         for col in ("measure", "value", "target", "ratio / note"):
