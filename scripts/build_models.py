@@ -151,9 +151,14 @@ PLANS = {
             **{f"{c}.elevator": 20 for c in COEFFICIENTS["body"]},
         },
         effector_beta_orders={"elevator": 2},
-        # aileron and rudder: V-shaped at zero deflection and very large at alpha 60-85 deg
-        # (CY up to 2.8): ramps between the table breakpoints (10 deg aileron, 10/30 deg rudder)
-        ramps=("aileron", "rudder"),
+        # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
+        # (CY up to 2.8). ramps=("aileron", "rudder") fits them as ramps between the table
+        # breakpoints (10 deg aileron, 10/30 deg rudder): measured rms errors CX 4.7, CY 3.5,
+        # CZ 1.7, Cl 4.7, Cm 3.1, Cn 6.1 % (against 21, 44, 3.2, 18, 6.2, 40 % now), but 5974
+        # terms instead of 2659, 1.5x the CPU per RK4 step and about 1.7x the test suite's time
+        # (docs/shipped_models.md, "Next"). Not the shipped default yet: the shipped gtm.yaml is
+        # this plan with ramps=().
+        ramps=(),
         beta_weight=9.0,
         budgets={
             "CX.static": 0.8,

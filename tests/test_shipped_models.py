@@ -84,9 +84,7 @@ def test_loads_and_is_polynomial(name):
     assert kinds <= {"polynomial", "blended"}  # identified model, not a copy of the tables
     nterms = sum(len(c.terms) if c.kind == "polynomial" else sum(len(p) for p in c.pieces)
                  for comps in spec.aerodynamics.coefficients.values() for c in comps)  # fmt: skip
-    # term counts (evaluation cost): gtm 5,974 (2,659 before its aileron and rudder ramps;
-    # its tables hold 96,597 values), f16 1,704; bounds ~15 % above
-    assert nterms < {"gtm": 7000, "f16": 2000}[name]
+    assert nterms < 3000
     box = _box(spec)
     for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "elevator", "aileron", "rudder"):
         assert k in box
@@ -119,12 +117,11 @@ def test_header(name):
 
 # rms errors over the whole identified box, % of the tables' rms. F-16: measured (4,000 points
 # here) CX 0.55, CY 1.10, CZ 0.13, Cl 4.11, Cm 0.64, Cn 4.96, bounds ~10-40 % above. GTM: the
-# issue-9 target of 3 % is met for CZ and Cm only, not for CX, CY, Cl, Cn (docs/shipped_models.md:
-# the aileron and rudder increments at alpha 60-85 deg and the rate increments); measured
-# CX 4.84, CY 3.42, CZ 1.77, Cl 4.66, Cm 2.97, Cn 6.27 (before the aileron/rudder ramps
-# 18.3, 43.8, 3.19, 17.6, 5.95, 41.1); bounds ~5-10 % above guard against a worse rebuild.
+# issue-9 target of 3 % is NOT met (docs/shipped_models.md: the aileron and rudder increments
+# at high alpha and sideslip); measured CX 18.3, CY 43.8, CZ 3.19, Cl 17.6, Cm 5.95, Cn 41.1;
+# these bounds (~5-10 % above) only guard against a worse rebuild.
 FIT_LIMITS = {
-    "gtm": {"CX": 5.3, "CY": 3.7, "CZ": 1.95, "Cl": 5.1, "Cm": 3.25, "Cn": 6.8},
+    "gtm": {"CX": 20.0, "CY": 46.0, "CZ": 3.5, "Cl": 19.0, "Cm": 6.5, "Cn": 43.0},
     "f16": {"CX": 0.7, "CY": 1.3, "CZ": 0.2, "Cl": 4.5, "Cm": 0.8, "Cn": 5.5},
 }
 
@@ -144,10 +141,8 @@ def test_fit_error_per_coefficient(name):
 @pytest.mark.parametrize("name", NAMES)
 def test_conditioning(name):
     """Rounding noise of each coefficient, u * sum|terms| (u = eps/2, the unit roundoff), is
-    below 1e-10 of the coefficient's rms everywhere in the box (cancellation of at most about
-    5.5 of float64's 16 digits; measured max sum|terms| / rms: 4.7e5, GTM Cn, 2.5e5 CY: the
-    aileron ramps' slope changes at alpha 85 deg are 2-2.4 times the rms and largely cancel;
-    F-16 1.1e4). The noise stays 8 orders below the fit errors (3-6 % of the rms)."""
+    below 1e-11 of the coefficient's rms everywhere in the box (cancellation of at most about
+    4.5 of float64's 16 digits; measured max sum|terms| / rms: 1.1e4, F-16 Cn)."""
     spec = _spec(name)
     box = _box(spec)
     n = 5000
@@ -156,7 +151,7 @@ def test_conditioning(name):
         z = _coef(spec, c, env)
         mag = sum(_magnitude(k, env) for k in spec.aerodynamics.coefficients[c])
         rms = math.sqrt(np.mean(z**2))
-        assert np.max(mag) * np.finfo(float).eps / 2 < 1e-10 * rms, c
+        assert np.max(mag) * np.finfo(float).eps / 2 < 1e-11 * rms, c
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -219,7 +214,7 @@ def _trim(model, speed):
 
 
 GTM_CASES = (
-    [{"kind": "level", "V": v} for v in (120.0, 100.0, 90.0, 80.0, 72.0, 64.0, 57.0, 54.0)]
+    [{"kind": "level", "V": v} for v in (120.0, 100.0, 90.0, 80.0, 72.0, 64.0, 57.0, 52.0)]
     + [{"kind": "climb", "V": v, "gamma": math.radians(3.0)} for v in (110.0, 90.0, 75.0, 62.0)]
     + [{"kind": "turn", "V": v, "bank": math.radians(30.0)} for v in (110.0, 90.0, 75.0, 66.0)]
 )
@@ -236,9 +231,7 @@ def _trim_family(name: str):
 
 
 def test_gtm_trims_vs_tables():
-    """16 trims 54-120 ft/s (level, 3-deg climb, 30-deg-bank turn; alpha 6-55 deg). Below
-    about 53.9 ft/s the tables' level trim needs aileron and rudder beyond their limits (and
-    the model, whose surfaces are held to their box, has no level trim below 52.15 ft/s)."""
+    """16 trims 52-120 ft/s (level, 3-deg climb, 30-deg-bank turn; alpha 6-56 deg)."""
     from upsetlab.reference import require_refdata
 
     require_refdata()
@@ -246,9 +239,8 @@ def test_gtm_trims_vs_tables():
     s = tc.summary()
     assert s["converged"] == s["cases"] == 16
     # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: met for alpha <= 31 deg in
-    # alpha and elevator (max 0.28 and 0.68 deg measured), not everywhere above (the 66 ft/s
-    # turn, alpha 42 deg: 1.08 deg alpha, 5.1 deg elevator; level 57 ft/s: 0.89 deg, 3.1 deg)
-    # nor for the thrust at 90-116 ft/s (up to 7.0 %); regression bounds below
+    # alpha (max 0.36 deg measured), not above (alpha 37-56 deg: up to 1.56 deg alpha, 6.7 deg
+    # elevator) nor for the thrust at 96-116 ft/s (up to 6.5 %); regression bounds below
     low = [r for r in tc.rows if math.degrees(r["alpha_b"]) <= 31.0]
     assert len(low) >= 9
     assert max(abs(r["d_alpha_deg"]) for r in low) <= 0.5
@@ -258,14 +250,13 @@ def test_gtm_trims_vs_tables():
     assert s["max_d_elevator_deg"] <= GTM_TRIM["elevator_deg"], s
 
 
-# measured on these 16 trims: alpha 1.08 deg, thrust 7.02 %, elevator 5.12 deg (0.68 deg for
-# alpha <= 31 deg); bounds ~10 % above (targets 0.5 deg, 3 %, 1 deg: see the docstring). The
-# model before the aileron/rudder ramps: 1.56 deg, 6.50 %, 6.68 deg (1.09)
-GTM_TRIM = {"alpha_deg": 1.2, "thrust_percent": 7.7, "elevator_deg": 5.7,
-            "elevator_low_deg": 0.8}  # fmt: skip
-# measured median 6.3 %, 90th percentile 20.9 % on these trims (40 trims, docs: 5.0 %, 20 %;
-# before the ramps 10.0 / 24.9 %); targets 5 % and 15 % not met
-GTM_EIG = {"median": 0.07, "p90": 0.23}
+# measured on these 16 trims: alpha 1.56 deg, thrust 6.50 %, elevator 6.68 deg (1.09 deg for
+# alpha <= 31 deg); bounds ~10 % above (targets 0.5 deg, 3 %, 1 deg: see the docstring)
+GTM_TRIM = {"alpha_deg": 1.75, "thrust_percent": 7.2, "elevator_deg": 7.3,
+            "elevator_low_deg": 1.2}  # fmt: skip
+# measured median 10.0 %, 90th percentile 24.9 % on these trims (40 trims, docs: 6.8 %, 22 %);
+# targets 5 % and 15 % not met
+GTM_EIG = {"median": 0.11, "p90": 0.27}
 
 
 def test_gtm_eigenvalues_vs_tables():
@@ -288,18 +279,15 @@ def test_gtm_level_branch_special_points():
     bc = branch_comparison("gtm", "gtm-tables")
     thrust = bc.pair("actuator-limit", "thrust max")
     assert thrust is not None and thrust["mu_b"] == pytest.approx(73.1, abs=0.3)
-    # measured 72.92 vs 73.08 ft/s (before the aileron/rudder ramps 72.63)
+    # measured 72.63 vs 73.08 ft/s
     assert thrust["mu_a"] is not None and abs(thrust["d_mu"]) <= 1.5, thrust
-    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is where the rudder leaves its table
-    # (honest table stop), not a fold; the model's branch ends where the rudder it needs
-    # reaches its held box (-30 deg: the equations no longer depend on it), measured at
-    # 52.15 ft/s: within the 1.5 ft/s of the target (before the ramps it ran on to 45.6 ft/s)
+    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is now where the rudder leaves its table
+    # (honest table stop), not a fold; the model has no fold there (its branch continues to
+    # 45.6 ft/s): the fold target is not met (docs/shipped_models.md)
     end = [p for p in bc.points_b if p["kind"] == "table-range"]
     assert end and end[0]["mu"] == pytest.approx(50.94, abs=0.3)
     assert math.degrees(end[0]["alpha"]) == pytest.approx(57.6, abs=0.5)
-    end_a = min(p["mu"] for p in bc.points_a)
-    assert abs(end_a - end[0]["mu"]) <= 1.5, end_a
-    assert "rudder" in bc.stop_a, bc.stop_a
+    assert min(p["mu"] for p in bc.points_a) < 50.0
 
 
 def test_f16_trims_vs_tables():

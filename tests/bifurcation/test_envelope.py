@@ -48,7 +48,7 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
     a = env.agreement
     # every node farther than one grid spacing from all curves is on the side the curves say
     # (exact: a node that far from a boundary has no reason to be misclassified); at least
-    # half the nodes are that far (measured 171-241 of 315: in V-psi_dot the thrust limit
+    # half the nodes are that far (measured 172-234 of 315: in V-psi_dot the thrust limit
     # winds through the box), so the check is not vacuous
     assert a["nodes_far"] > 0.5 * a["nodes"]
     assert a["disagreeing_far_nodes"] == []
@@ -64,18 +64,13 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
 
 
 def test_boundaries_of_the_four_envelopes(envelopes):
-    # the gtm identified over alpha -5..85 deg has no fold within its limits in three boxes:
+    # the gtm identified over alpha -5..85 deg has no fold within its limits in these boxes:
     # slow flight ends where the thrust needed reaches the engines' maximum, steep descents
-    # where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast climbs;
-    # with the aileron/rudder ramps level turns below about 57 ft/s reach the elevator's
-    # minimum too (the level branch reaches -30 deg at 57.35 ft/s)
+    # where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast climbs
     assert _labels(envelopes["V-gamma", False]) == {"thrust max", "thrust min", "elevator min"}
     assert _labels(envelopes["V-gamma", True]) == {"thrust max", "thrust min", "elevator min"}
-    assert _labels(envelopes["V-psi_dot", False]) == {"thrust max", "elevator min"}
-    # stuck aileron in turns: bounded by a fold (the S of the stuck level branch, folds at
-    # 91.68 and 92.29 ft/s, continued in psi_dot), which cuts the region off before the
-    # thrust limit (measured; the former fit's region reached the thrust limit)
-    assert _labels(envelopes["V-psi_dot", True]) == {"fold"}
+    assert _labels(envelopes["V-psi_dot", False]) == {"thrust max"}
+    assert _labels(envelopes["V-psi_dot", True]) == {"thrust max"}
 
 
 def _crossing_speeds(env, label, yv):
@@ -95,7 +90,7 @@ def _crossing_speeds(env, label, yv):
 @pytest.mark.parametrize("stuck", [False, True])
 def test_thrust_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck):
     """Level flight's minimum speed: the thrust-max curve at gamma = 0 is the actuator-limit
-    event of the one-parameter branch (72.916 ft/s; stuck aileron 73.801 ft/s, where the
+    event of the one-parameter branch (72.635 ft/s; stuck aileron 73.582 ft/s, where the
     sideslip and rudder it needs add drag)."""
     env = envelopes["V-gamma", stuck]
     reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0}
@@ -109,7 +104,7 @@ def test_thrust_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck):
     assert len(lim) == 1 and len(v) == 1
     # the curve is a polyline of converged limit points ~0.5 ft/s apart: chord error << 0.05
     assert v[0] == pytest.approx(lim[0], abs=0.05)
-    assert lim[0] == pytest.approx(73.801 if stuck else 72.916, abs=1e-3)  # as measured
+    assert lim[0] == pytest.approx(73.582 if stuck else 72.635, abs=1e-3)  # as measured
 
 
 def test_fold_curve_matches_one_parameter_fold():

@@ -30,7 +30,7 @@ def gtm():
 @pytest.fixture(scope="module")
 def level_branch(gtm):
     return continue_trim(
-        gtm, level(100.0, 0.0), "V", (40.0, 100.0), direction=-1, options={"ds_max": 0.02}
+        gtm, level(100.0, 0.0), "V", (40.0, 100.0), direction=-1, options={"ds_max": 0.05}
     )
 
 
@@ -44,15 +44,10 @@ def check_hopf_properties(tb):
         l1 = sp.info["l1"]
         assert l1 is not None and np.isfinite(l1) and l1 != 0
         assert sp.info["criticality"] == ("supercritical" if l1 < 0 else "subcritical")
-        # the open-loop eigenvalues (eight states) either side of the located point: the
-        # number of unstable complex ones changes, by pairs (one pair crosses; in the same
-        # step a real eigenvalue may cross, or two unstable real ones may merge into a pair:
-        # gtm near 77.17 ft/s, unstable (total, complex) (1, 0) -> (2, 2) with arclength
-        # steps, (2, 0) -> (4, 4) with kwatny-chang's)
+        # the open-loop eigenvalues (eight states) either side of the located point
         before = count_unstable(br.eigenvalues[raw.index])
         after = count_unstable(br.eigenvalues[raw.index + 1])
-        d_complex = after[1] - before[1]
-        assert d_complex != 0 and d_complex % 2 == 0, (sp.mu, before, after)
+        assert abs(after[0] - before[0]) == 2, (sp.mu, before, after)
     for sp in tb.special_points:
         if sp.kind == "stability-change":
             assert not sp.converged and sp.info["located"] is False
@@ -61,25 +56,21 @@ def check_hopf_properties(tb):
 
 def test_gtm_level_branch_hopf_points(level_branch):
     hopf = check_hopf_properties(level_branch)
-    # current shipped gtm (alpha -5..85 deg, aileron/rudder ramps): the phugoid-like pair
-    # crosses at 92.40 ft/s (omega 0.48, hard), pairs at 77.17 (hard), 65.45 (soft), 61.62
-    # (hard) and 59.05 ft/s (omega 4.25, soft); measured with ds_max 0.02 (arclength; with 0.05
-    # two pairs cross in the 77.17 step), 8 digits; the same points with 0.05 to 1e-12
+    # current shipped gtm (identified over alpha -5..85 deg): the phugoid-like pair crosses at
+    # 92.77 ft/s (omega 0.48, hard), two pairs at 77.24 and 73.09 (hard) and 57.96 ft/s (soft);
+    # measured with ds_max 0.05 (arclength), 8 digits
     mus = sorted(sp.mu for sp in hopf)
-    assert mus == pytest.approx([59.053589, 61.616434, 65.445992, 77.172361, 92.399983],
-                                abs=1e-5)  # fmt: skip
+    assert mus == pytest.approx([57.957948, 73.090241, 77.239642, 92.769113], abs=1e-5)
     by_mu = {round(sp.mu): sp for sp in hopf}
     # l1 from exact CasADi derivatives at the located point: 1e-3 relative covers the point's
     # Newton tolerance propagated through the third derivatives
-    assert by_mu[92].info["l1"] == pytest.approx(4.4468e-4, rel=1e-3)
-    assert by_mu[77].info["l1"] == pytest.approx(5.5257e-3, rel=1e-3)
-    assert by_mu[65].info["l1"] == pytest.approx(-3.6298e-4, rel=1e-3)
-    assert by_mu[62].info["l1"] == pytest.approx(5.2205e-3, rel=1e-3)
-    assert by_mu[59].info["l1"] == pytest.approx(-1.1167e-3, rel=1e-3)
+    assert by_mu[93].info["l1"] == pytest.approx(2.7537e-4, rel=1e-3)
+    assert by_mu[77].info["l1"] == pytest.approx(6.1186e-3, rel=1e-3)
+    assert by_mu[73].info["l1"] == pytest.approx(7.0357e-3, rel=1e-3)
+    assert by_mu[58].info["l1"] == pytest.approx(-1.2374e-3, rel=1e-3)
     # brackets where the unstable complex count changes by two with the unstable count
-    # unchanged are collisions of unstable eigenvalues (pair <-> two real roots): never Hopf
-    # points. The former gtm had four at 47.5-56.8 ft/s; this branch (to 52.15 ft/s) has none,
-    # so the check below guards only against a rebuild that brings them back
+    # unchanged are collisions of unstable eigenvalues (pair <-> two real roots, here at
+    # 56.8-55.7, 53.6-52.7, 49.8-49.1 and 47.9-47.5 ft/s): never Hopf points
     br = level_branch.branch
     counts = [count_unstable(e) for e in br.eigenvalues]
     for k in range(len(counts) - 1):
@@ -87,36 +78,37 @@ def test_gtm_level_branch_hopf_points(level_branch):
         if nu0 == nu1 and nc0 != nc1:
             lo, hi = sorted((br.mu[k], br.mu[k + 1]))
             assert not [sp for sp in hopf if lo <= sp.mu <= hi], (lo, hi)
+    collisions = sum(
+        1 for k in range(len(counts) - 1) if counts[k][0] == counts[k + 1][0] != 0
+        and counts[k][1] != counts[k + 1][1]
+    )  # fmt: skip
+    assert collisions >= 2  # the check above is not vacuous on this branch
 
 
 def test_methods_agree_on_hopf_points(gtm, level_branch):
     """kwatny-chang and nrs locate the same Hopf points with the same l1 (all three
     methods use one detection, on their own points).
 
-    Compared on 60-100 ft/s (four located Hopf points). Near the thrust limit (72.9 ft/s) a
-    bracket at about 73.2 ft/s is not located by arclength (a stability-change, 73.16) nor by
-    nrs (73.40), while kwatny-chang, on its own points, locates a Hopf point there (measured
-    73.198): an extra point of a method must lie in such an unlocated bracket.
+    Compared on 60-100 ft/s: below, towards the elevator's identified box (end at 45.6 ft/s),
+    nrs stops with a failed corrector and, with its own larger steps there, leaves the 73.09
+    bracket unlocated (a stability-change) on the 40-100 range.
     """
     ref = {
         round(sp.mu, 4): sp.info["l1"]
         for sp in level_branch.special_points
         if sp.kind == "hopf" and sp.mu > 60.0
     }
-    assert len(ref) == 4
-    unlocated = [sp.mu for sp in level_branch.special_points if sp.kind == "stability-change"]
+    assert len(ref) == 3
     for method in ("kwatny-chang", "nrs"):
         tb = continue_trim(
             gtm, level(100.0, 0.0), "V", (60.0, 100.0), method=method, direction=-1,
-            options={"ds_max": 0.02},
+            options={"ds_max": 0.05},
         )  # fmt: skip
         assert tb.success, tb.stop_reason
         got = {round(sp.mu, 4): sp.info["l1"] for sp in check_hopf_properties(tb)}
-        assert set(ref) <= set(got)
+        assert got.keys() == ref.keys()
         for k in ref:
             assert got[k] == pytest.approx(ref[k], rel=1e-8)  # same point to Newton tolerance
-        for k in set(got) - set(ref):
-            assert min(abs(k - u) for u in unlocated) < 0.5, (method, k, unlocated)
 
 
 def test_demo_text_and_plot_show_the_difference(level_branch):

@@ -206,8 +206,8 @@ def test_nrs_passes_the_smooth_gtm_fold():
 
     The shipped gtm (identified over alpha -5..85 deg) has no level-flight fold above its
     thrust limit; with the aileron stuck at +5 deg (regulating V, gamma, psi_dot with thrust,
-    elevator, rudder) its branch folds at 91.68 ft/s and again at 92.29 ft/s (an S, both smooth
-    folds of the polynomial model; docs/bifurcation.md).
+    elevator, rudder) its branch folds at 91.60 ft/s and turns back at 91.85 ft/s (a narrow S,
+    both smooth folds of the polynomial model; docs/bifurcation.md).
     """
     import math
 
@@ -224,6 +224,6 @@ def test_nrs_passes_the_smooth_gtm_fold():
     assert tb.success and tb.status == BranchStatus.REACHED_END, tb.stop_reason
     assert "not smooth" not in tb.stop_reason
     folds = [sp.mu for sp in tb.special_points if sp.kind == "fold"]
-    # the arclength values (measured 91.67827934749923, 92.29471493859042; nrs agrees to 2e-12):
+    # the arclength values (measured 91.5976672651318, 91.84997959296685; nrs agrees to 2e-12):
     # both located by the same fold Newton, so 1e-7 is the located points' tolerance
-    assert folds == pytest.approx([91.67827935, 92.29471494], abs=1e-7)
+    assert folds == pytest.approx([91.59766727, 91.84997959], abs=1e-7)

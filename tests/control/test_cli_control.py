@@ -37,7 +37,7 @@ def test_design_and_analyze(tmp_path, capsys):
     a = json.loads(out)
     assert all(a["schedule"]["stable"])
     folds = [sp for sp in a["branch"]["special_points"] if sp["kind"] == "fold"]
-    assert folds and folds[0]["mu"] == pytest.approx(91.6783, abs=1e-3)  # open loop: 91.67828
+    assert folds and folds[0]["mu"] == pytest.approx(91.5977, abs=1e-3)
     assert (tmp_path / "p_schedule.png").is_file() and (tmp_path / "p_branch.png").is_file()
 
 

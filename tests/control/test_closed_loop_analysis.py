@@ -82,27 +82,26 @@ def test_closed_loop_branch_meets_saturation_where_the_trims_reach_the_limits(gt
           if sp.kind == "actuator-limit"}  # fmt: skip
     cl_sat = {(sp["info"]["effector"], sp["info"]["bound"]): sp["mu"]
               for sp in br.special_points if sp["kind"] == "saturation"}  # fmt: skip
-    # on the gtm (alpha -5..85 deg, aileron/rudder ramps) the level branch from 100 down to
-    # 70 reaches full thrust at 72.916 ft/s and no other limit (no fold on the branch)
+    # on the new gtm the level branch from 100 down to 70 reaches full thrust at 72.635 ft/s
+    # and no other limit (the fold now lies below 50 ft/s)
     assert set(cl_sat) == set(ol) == {("thrust", "max")}
     for k, mu in ol.items():
         assert cl_sat[k] == pytest.approx(mu, rel=1e-9)  # same point, located to 1e-12
-        assert mu == pytest.approx(72.916, abs=1e-3)
+        assert mu == pytest.approx(72.635, abs=1e-3)
     # no fold in this range, open or closed loop (same equations)
     assert not [sp for sp in ob.special_points if sp.kind == "fold"]
     assert not [sp for sp in br.special_points if sp["kind"] == "fold"]
     np.testing.assert_allclose(br.det_ratio, 1.0, rtol=1e-7)
     assert not br.within_limits.all() and br.within_limits[0]
-    assert np.all(br.within_limits[br.mu > 72.92]) and not np.any(br.within_limits[br.mu < 72.91])
+    assert np.all(br.within_limits[br.mu > 72.64]) and not np.any(br.within_limits[br.mu < 72.63])
 
 
 def test_closed_loop_envelope_in_speed_and_flight_path(stuck_loop):
     V = np.array([88.0, 91.0, 94.0, 100.0, 110.0])
     gam = np.array([-0.05, 0.0, 0.05])
     env = closed_loop_envelope(stuck_loop, "V", V, "gamma", gam)
-    # open-loop folds of the impaired aircraft: V = 91.68 (and 92.29) ft/s at gamma = 0
-    # (continue_trim; the former fit 92.50, 91.60, 90.56 at gamma = -0.05, 0, +0.05).
-    # Above them the regulated aircraft is usable on the scheduled
+    # open-loop folds of the impaired aircraft: V = 92.50, 91.60, 90.56 ft/s at gamma = -0.05,
+    # 0, +0.05 (continue_trim). Above them the regulated aircraft is usable on the scheduled
     # sheet: V >= 94 everywhere, and V = 91 at gamma = +0.05
     assert np.all(env.status[:, 2:] == 0) and env.status[2, 1] == 0
     assert np.all(env.max_real[:, 2:] < 0)
@@ -111,12 +110,11 @@ def test_closed_loop_envelope_in_speed_and_flight_path(stuck_loop):
         with pytest.raises(ConvergenceError, match="did not converge"):
             stuck_loop.equilibrium({"V": Vb, "gamma": gb})
     # the grid, warm-started along each row, follows the branch past the fold onto its
-    # post-stall sheet (inside the identified range, alpha <= 85 deg, since the rebuild) or
-    # does not reach it: on the gtm with aileron/rudder ramps not reached (3) at V = 88 and
-    # 91 for gamma <= 0 and at V = 88 for gamma = +0.05 (measured; the fit before the ramps:
-    # beyond the effector limits (2) in three of them, usable (0) at V = 88, gamma = +0.05)
-    assert env.status[:2, :2].tolist() == [[3, 3], [3, 3]] and env.status[2, 0] == 3
-    assert env.usable_fraction == pytest.approx(10 / 15)
+    # post-stall sheet (inside the identified range, alpha <= 85 deg, since the rebuild):
+    # there beyond the effector limits (2) or not reached (3) at gamma <= 0, and usable
+    # (0) at V = 88, gamma = +0.05 (measured)
+    assert env.status[:2, :2].tolist() == [[2, 3], [2, 2]] and env.status[2, 0] == 0
+    assert env.usable_fraction == pytest.approx(11 / 15)
 
 
 def test_schedule_on_the_stuck_position(gtm):

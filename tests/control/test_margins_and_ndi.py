@@ -103,15 +103,8 @@ def test_aircraft_inversion_structure(gtm, stuck_regulator):
     assert st.relative_degrees == [1, 1, 1] and not st.singular
     # zero dynamics (8 - 3 = 5 eigenvalues) = the transmission zeros of (A, B, C)
     lin = tr.regulator_system()
-
-    # sorted by real part rounded to 1e-8 (a conjugate pair's real parts differ by rounding,
-    # which would order the pair differently in the two lists), then imaginary part
-    def order(v):
-        v = np.asarray(v, dtype=complex)
-        return v[np.lexsort((v.imag, np.round(v.real, 8)))]
-
-    z = order(lin.zeros())
-    np.testing.assert_allclose(order(st.zero_dynamics), z, rtol=1e-6, atol=1e-9)
+    z = np.sort_complex(lin.zeros())
+    np.testing.assert_allclose(np.sort_complex(st.zero_dynamics), z, rtol=1e-6, atol=1e-9)
     # elevator -> flight path is non-minimum phase: a real zero near +19 1/s; inverting
     # gamma with relative degree one would make it a closed-loop pole (so LQI is the law)
     assert st.zero_dynamics_stable is False

@@ -25,12 +25,12 @@ from upsetlab.errors import InputError
 
 def test_schedule_keeps_the_open_loop_envelope(gtm, stuck_regulator):
     reg = stuck_regulator
-    # the schedule is the trim family above the fold at 91.6783 (continue_trim, below)
+    # the schedule is the trim family above the fold at 91.5977 (continue_trim, below)
     assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
     reasons = {e["w"]: e["reason"] for e in reg.excluded}
     assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
     for r in reasons.values():
-        assert r.startswith("beyond the fold") and "V = 91.6783" in r
+        assert r.startswith("beyond the fold") and "V = 91.5977" in r
         assert "transmission-zero-at-origin" in r
     assert reg.free == ("thrust", "elevator", "rudder")
     assert reg.status == 1 and reg.warnings
@@ -73,13 +73,16 @@ def _open_loop_folds(gtm):
 
 
 def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
-    # the gtm's branch folds twice in an S (91.6783 down, 92.2947 back down): the
+    # the new gtm's branch folds twice in a tight S (91.5977 down, 91.8500 back down): the
     # fold where the family above ends and the turn onto the post-stall sheet
     ol = _open_loop_folds(gtm)
-    assert [round(f.mu, 4) for f in ol] == [91.6783, 92.2947]
+    assert [round(f.mu, 4) for f in ol] == [91.5977, 91.85]
     assert all(f.diagnosis["primary"] == "transmission-zero-at-origin" for f in ol)
-    # the default weights (a very different weighting: the test below)
-    for reg in (stuck_regulator,):
+    # any gains: the default weights and a very different weighting
+    heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
+    other = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0, 120.0]),
+                             failure=Failure(stuck=STUCK), weights=heavy)  # fmt: skip
+    for reg in (stuck_regulator, other):
         cl = closed_loop(gtm, reg)
         br = continue_closed_loop(cl, "V", (88.0, 105.0), start=100.0, direction=-1)
         folds = [sp for sp in br.special_points if sp["kind"] == "fold"]
@@ -98,23 +101,6 @@ def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regula
         # the upper (normal) branch, down to the first fold, is stable inside the schedule
         upper = slice(0, int(np.argmax(br.mu <= ol[0].mu + 1e-6)))
         assert br.stable[upper][br.mu[upper] >= 95.0].all()
-
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="on the gtm with aileron/rudder ramps the closed loop of these gains, continued "
-    "from 100 ft/s with direction=-1, turns back at 95.12 ft/s without a fold and runs up to "
-    "105 ft/s (25 points, no special point); the open-loop folds are at 91.68 and 92.29",
-)
-def test_closed_loop_fold_with_very_different_gains(gtm):
-    ol = _open_loop_folds(gtm)
-    heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
-    other = design_regulator(gtm, REG3, ("V", [95.0, 100.0, 110.0, 120.0]),
-                             failure=Failure(stuck=STUCK), weights=heavy)  # fmt: skip
-    br = continue_closed_loop(closed_loop(gtm, other), "V", (88.0, 105.0), start=100.0,
-                              direction=-1)  # fmt: skip
-    folds = [sp for sp in br.special_points if sp["kind"] == "fold"]
-    assert [round(f["mu"], 4) for f in folds] == [round(f.mu, 4) for f in ol]
 
 
 def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
@@ -139,10 +125,8 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     assert np.all(np.abs(ch["gamma"][late]) < 0.01)
     assert np.all(np.abs(ch["psi_dot"][late]) < 0.01)
     assert abs(ch["V"][-1] - 105.0) < 1e-4
-    # the step asks for nearly full thrust (limit 30.63 lbf; measured peak 30.36 lbf on the
-    # gtm with aileron/rudder ramps, the former fit saturated): the saturated case and its
-    # anti-windup are test_back_calculation_reduces_the_windup_of_a_saturating_step
-    assert 0.97 * 30.63 < ch["thrust_cmd"].max()
+    # the step saturates thrust (30.63 lbf) for a while: the anti-windup lets it recover
+    assert ch["thrust_cmd"].max() > 30.63
 
 
 def test_regulator_round_trips_through_yaml_and_mat(tmp_path, stuck_regulator):
@@ -198,9 +182,9 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
 
 def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
     # the paper's "increasing difficulty to regulate" as numbers along the schedule
-    V = [91.69, 91.73, 91.8, 92.0, 92.5, 93.0, 94.0, 96.0, 100.0]
+    V = [91.61, 91.65, 91.8, 92.0, 92.5, 93.0, 94.0, 96.0, 100.0]
     reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
-    assert reg.w.tolist() == V  # all admissible: just above the fold at 91.6783
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 91.5977
     sig = np.array([p["sigma_min_J"] for p in reg.points])
     gain = np.array([p["gain_norm_scaled"] for p in reg.points])
     slow = np.array([p["slowest"] for p in reg.points])

@@ -192,21 +192,18 @@ def eigenvalue_errors(la, lb, floor: float = EIG_FLOOR) -> np.ndarray:
 def default_cases(model) -> list[dict[str, Any]]:
     """A family of steady motions suited to the aircraft (by its speed range).
 
-    GTM-like (trim speeds near 100 ft/s): level 54-120 ft/s, climb +3 deg 60-120 ft/s and
-    30-deg-bank turns 66-120 ft/s (40 trims, alpha 6-55 deg; on ``gtm-tables`` level flight
-    below about 53.9 ft/s needs the aileron and rudder beyond their limits, and the turn
-    does not trim below about 66 ft/s). Others (F-16-like): level 140-900 ft/s and
-    eigenvalues at 200, 300, 502, 700 ft/s, climbs and turns 300-700 ft/s. Sea level;
-    ``altitude`` in ft.
+    GTM-like (trim speeds near 100 ft/s): level 52-120 ft/s, climb +3 deg and 30-deg-bank
+    turns 60-120 ft/s. Others (F-16-like): level 140-900 ft/s and eigenvalues at 200, 300,
+    502, 700 ft/s, climbs and turns 300-700 ft/s. Sea level; ``altitude`` in ft.
     """
     m = _model(model)
     cases: list[dict[str, Any]] = []
     if "thrust" in m.controls:  # the GTM's engines are commanded in lbf
-        for V in np.linspace(120.0, 54.0, 18):
+        for V in np.linspace(120.0, 52.0, 18):
             cases.append({"kind": "level", "V": float(V)})
         for V in np.linspace(120.0, 60.0, 11):
             cases.append({"kind": "climb", "V": float(V), "gamma": math.radians(3.0)})
-        for V in np.linspace(120.0, 66.0, 11):
+        for V in np.linspace(120.0, 60.0, 11):
             cases.append({"kind": "turn", "V": float(V), "bank": math.radians(30.0)})
     else:
         for V in (900.0, 800.0, 700.0, 600.0, 502.0, 400.0, 300.0, 250.0, 200.0, 170.0, 140.0):
