@@ -11,7 +11,7 @@ from typing import Any
 
 from nicegui import ui
 
-from upsetlab.ui.widgets import testid
+from upsetlab.ui.widgets import error_box, testid
 
 MOTION_LABELS = {
     "level": "level flight",
@@ -158,3 +158,26 @@ def table(rows: list[dict], *, name: str, columns: list[str] | None = None):
 def save_box(name: str):
     """A 'save to the store' checkbox."""
     return testid(ui.checkbox("save to the store", value=False), name)
+
+
+def run_controls(prefix: str, label: str):
+    """The 'save to the store' box and the run button of an analysis page (test ids
+    ``<prefix>-save`` and ``<prefix>-run``), then the columns of its job panel and its result.
+
+    Returns
+    -------
+    (save, run, jobbox, out)
+    """
+    with ui.row().classes("items-center"):
+        save = save_box(f"{prefix}-save")
+        run = testid(ui.button(label), f"{prefix}-run")
+    return save, run, ui.column().classes("w-full"), ui.column().classes("w-full")
+
+
+def failed(job, prefix: str) -> bool:
+    """Show a job that did not finish as an error box (test id ``<prefix>-error``); True if
+    it did not."""
+    if job.status == "done":
+        return False
+    error_box(job.error or job.status, testname=f"{prefix}-error")
+    return True

@@ -7,10 +7,10 @@ from nicegui import ui
 
 from upsetlab.ui import figures
 from upsetlab.ui.context import UiContext
-from upsetlab.ui.forms import ImpairmentForm, MotionForm, field, save_box, table
+from upsetlab.ui.forms import ImpairmentForm, MotionForm, failed, field, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import CONTINUATION_METHODS, continuation_job, parameter_choices
-from upsetlab.ui.widgets import error_box, job_panel, model_select, note, plot, testid
+from upsetlab.ui.widgets import job_panel, model_select, note, plot, testid
 
 DEFAULT_VARIABLES = ("alpha", "elevator", "thrust")
 
@@ -41,11 +41,7 @@ def build(ctx: UiContext) -> None:
         steps = field("max steps", "400", name="cont-steps", width="w-24")
     motion = MotionForm("cont-")
     imp = ImpairmentForm("cont-")
-    with ui.row().classes("items-center"):
-        save = save_box("cont-save")
-        run = testid(ui.button("Continue"), "cont-run")
-    jobbox = ui.column().classes("w-full")
-    out = ui.column().classes("w-full")
+    save, run, jobbox, out = run_controls("cont", "Continue")
     choices: dict[str, list[str]] = {}
 
     def refresh_choices() -> None:
@@ -68,8 +64,7 @@ def build(ctx: UiContext) -> None:
     def show(job) -> None:
         out.clear()
         with out:
-            if job.status != "done":
-                error_box(job.error or job.status, testname="cont-error")
+            if failed(job, "cont"):
                 return
             r = job.result
             br = r["branch"]

@@ -8,12 +8,11 @@ from nicegui import ui
 
 from upsetlab.ui import figures
 from upsetlab.ui.context import UiContext
-from upsetlab.ui.forms import ImpairmentForm, MotionForm, field, save_box, table
+from upsetlab.ui.forms import ImpairmentForm, MotionForm, failed, field, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import control_job
 from upsetlab.ui.widgets import (
     download_button,
-    error_box,
     job_panel,
     model_select,
     note,
@@ -58,17 +57,12 @@ def build(ctx: UiContext) -> None:
         cl_to = field("to", "", name="ctl-cl-to", width="w-24")
     motion = MotionForm("ctl-")
     imp = ImpairmentForm("ctl-", opened=True)
-    with ui.row().classes("items-center"):
-        save = save_box("ctl-save")
-        run = testid(ui.button("Design"), "ctl-run")
-    jobbox = ui.column().classes("w-full")
-    out = ui.column().classes("w-full")
+    save, run, jobbox, out = run_controls("ctl", "Design")
 
     def show(job) -> None:
         out.clear()
         with out:
-            if job.status != "done":
-                error_box(job.error or job.status, testname="ctl-error")
+            if failed(job, "ctl"):
                 return
             r = job.result
             reg = r["regulator"]

@@ -7,10 +7,10 @@ from nicegui import ui
 
 from upsetlab.ui import figures
 from upsetlab.ui.context import UiContext
-from upsetlab.ui.forms import ImpairmentForm, field, save_box, table
+from upsetlab.ui.forms import ImpairmentForm, failed, field, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import envelope_job
-from upsetlab.ui.widgets import error_box, job_panel, model_select, note, plot, testid
+from upsetlab.ui.widgets import job_panel, model_select, note, plot, testid
 
 AXES = ["V", "gamma", "psi_dot", "beta", "phi"]
 
@@ -45,17 +45,12 @@ def build(ctx: UiContext) -> None:
             "env-method",
         )
     imp = ImpairmentForm("env-")
-    with ui.row().classes("items-center"):
-        save = save_box("env-save")
-        run = testid(ui.button("Compute envelope"), "env-run")
-    jobbox = ui.column().classes("w-full")
-    out = ui.column().classes("w-full")
+    save, run, jobbox, out = run_controls("env", "Compute envelope")
 
     def show(job) -> None:
         out.clear()
         with out:
-            if job.status != "done":
-                error_box(job.error or job.status, testname="env-error")
+            if failed(job, "env"):
                 return
             env = job.result["envelope"]
             testid(ui.label(env["message"]), "env-summary")

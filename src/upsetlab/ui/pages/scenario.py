@@ -7,10 +7,10 @@ from nicegui import ui
 
 from upsetlab.ui import figures
 from upsetlab.ui.context import UiContext
-from upsetlab.ui.forms import field, save_box, table
+from upsetlab.ui.forms import failed, field, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import MAX_SCENARIO_BYTES, example_scenarios, scenario_job
-from upsetlab.ui.widgets import error_box, job_panel, note, plot, testid
+from upsetlab.ui.widgets import job_panel, note, plot, testid
 
 DEFAULT_CHANNELS = ["V", "alpha", "beta", "phi", "theta", "h", "n_z"]
 
@@ -59,11 +59,7 @@ def build(ctx: UiContext) -> None:
         .classes("w-full font-mono"),
         "scn-text",
     )
-    with ui.row().classes("items-center"):
-        save = save_box("scn-save")
-        run = testid(ui.button("Run"), "scn-run")
-    jobbox = ui.column().classes("w-full")
-    out = ui.column().classes("w-full")
+    save, run, jobbox, out = run_controls("scn", "Run")
 
     def load_example(name) -> None:
         if name in examples:
@@ -86,8 +82,7 @@ def build(ctx: UiContext) -> None:
     def show(job) -> None:
         out.clear()
         with out:
-            if job.status != "done":
-                error_box(job.error or job.status, testname="scn-error")
+            if failed(job, "scn"):
                 return
             r = job.result
             run_data = r["run"]

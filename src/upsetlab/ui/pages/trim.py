@@ -6,10 +6,10 @@ from nicegui import ui
 
 from upsetlab.ui import figures
 from upsetlab.ui.context import UiContext
-from upsetlab.ui.forms import ImpairmentForm, MotionForm, save_box, table
+from upsetlab.ui.forms import ImpairmentForm, MotionForm, failed, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import trim_job
-from upsetlab.ui.widgets import error_box, job_panel, model_select, note, testid
+from upsetlab.ui.widgets import job_panel, model_select, note, testid
 
 
 @page("/trim", "Trim", order=30)
@@ -37,17 +37,12 @@ def build(ctx: UiContext) -> None:
         )
     motion = MotionForm("trim-")
     imp = ImpairmentForm("trim-")
-    with ui.row().classes("items-center"):
-        save = save_box("trim-save")
-        run = testid(ui.button("Trim"), "trim-run")
-    jobbox = ui.column().classes("w-full")
-    out = ui.column().classes("w-full")
+    save, run, jobbox, out = run_controls("trim", "Trim")
 
     def show(job) -> None:
         out.clear()
         with out:
-            if job.status != "done":
-                error_box(job.error or job.status, testname="trim-error")
+            if failed(job, "trim"):
                 return
             r = job.result
             t = r["trim"]
