@@ -517,18 +517,13 @@ def run_control(req: Mapping[str, Any], progress: Progress = None, *, db: str | 
 
 # -- scenarios ----------------------------------------------------------------------------------
 def example_scenarios() -> dict[str, str]:
-    """The example scenario files shipped with the sources (name -> YAML text), read from
-    ``examples/scenarios/`` beside the package when present."""
-    from pathlib import Path
-
+    """The example scenario files shipped with the package (name -> YAML text): the files of
+    ``upsetlab/scenario/examples/`` (``examples/scenarios/`` in the sources links to them)."""
     from upsetlab.model.inputs import read_text
+    from upsetlab.scenario import EXAMPLES_DIR
 
-    out = {}
-    for d in (Path(__file__).resolve().parents[4] / "examples" / "scenarios",):
-        if d.is_dir():
-            for p in sorted(d.glob("*.yaml")):
-                out[p.stem] = read_text(p, what="example scenario")
-    return out
+    return {p.stem: read_text(p, what="example scenario")
+            for p in sorted(EXAMPLES_DIR.glob("*.yaml"))}  # fmt: skip
 
 
 #: Largest scenario text accepted from a page (a scenario is a few kB).
