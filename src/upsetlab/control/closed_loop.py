@@ -110,15 +110,6 @@ def _split_equations(ac: System, law: ca.Function, sysm_names, fallback, fy=None
                 F, Y = _compiled_batch(fast["fy"], X, U, P)
                 return ({k: F[i] for i, k in enumerate(states)},
                         {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
-        if fy is not None and owner is not None and owner.compiled_outputs:
-            if "fy" not in fast:  # the whole loop compiled to C (cached across processes)
-                from upsetlab.sim.jit import compiled_function
-
-                fast["fy"] = compiled_function(fy)[0]
-            if fast["fy"] is not None:
-                F, Y = _compiled_batch(fast["fy"], X, U, P)
-                return ({k: F[i] for i, k in enumerate(states)},
-                        {k: Y[i] for i, k in enumerate(outputs)})  # fmt: skip
         if n not in cache:
             if "law" not in fast:  # the law compiled to C (cached across processes)
                 from upsetlab.sim.jit import compiled_function

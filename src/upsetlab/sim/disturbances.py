@@ -73,22 +73,9 @@ def _gust_sampler(name: str, spec: Any) -> Callable[[np.ndarray], np.ndarray]:
     if isinstance(spec, tuple) and len(spec) == 2:
         return _held_table(name, *spec)
     if callable(spec):
+        from upsetlab.sim.simulate import function_sampler
 
-        def sample(t: np.ndarray) -> np.ndarray:
-            try:
-                out = np.asarray(spec(t), dtype=float)
-                if out.shape == np.shape(t):
-                    return out
-            except Exception:  # noqa: BLE001 - fall back to point-by-point calls
-                pass
-            try:
-                return np.array([float(spec(float(ti))) for ti in np.ravel(t)]).reshape(np.shape(t))
-            except Exception as exc:  # noqa: BLE001 - the user's function: its message
-                raise InputError(
-                    f"gusts.{name}: the gust function raised {type(exc).__name__}: {exc}"
-                ) from exc
-
-        return sample
+        return function_sampler(spec, f"gusts.{name}", "gust")
     raise InputError(f"gusts.{name}: {spec!r} is not a number, a function of time or a "
                      "(times, values) record")  # fmt: skip
 

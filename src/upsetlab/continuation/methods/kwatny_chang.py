@@ -51,16 +51,15 @@ from typing import Any
 
 import numpy as np
 
-from ..branch import Branch, BranchStatus, SpecialPoint
+from ..branch import Branch, BranchStatus
 from ..context import RunContext
 from ..core import tangent
 from ..linalg import border, dense_eigvals, dense_solve, factor, issparse
-from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
 from ..special import locate_fold, locate_nrs, scaled_fy
 from ._common import correct_fixed_mu
-from .nrs import least_real_eigen
+from .nrs import least_real_eigen, record_fold
 
 __all__ = ["run_kwatny_chang", "cubic_approximation"]
 
@@ -369,27 +368,9 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
             )
         zf, vf = fold
         _, Jf = problem.FJ(zf)
-        coef = fold_coefficients(problem, zf, vf, Jf)
         tf, detf = tangent(Jf, cub.t, wz)
         tracker.add(zf, Jf, tf, detf, float(np.linalg.norm((zf - z) / wz)), 0)
-        tracker.add_special(
-            SpecialPoint(
-                "fold",
-                float(zf[n]),
-                zf[:n].copy(),
-                len(tracker.Z) - 1,
-                None,
-                True,
-                {
-                    "a": coef["a"],
-                    "b": coef["b"],
-                    "q": coef["q"],
-                    "p": coef["p"],
-                    "residual": float(np.max(np.abs(problem.F(zf)))),
-                    "located_by": "kwatny-chang step 4",
-                },
-            )
-        )
+        record_fold(problem, tracker, zf, vf, Jf, located_by="kwatny-chang step 4")
         npts += 1
         # Step 5: reverse and jump to the other side with the cubic from before the fold
         d = -d

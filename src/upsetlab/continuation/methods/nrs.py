@@ -43,9 +43,19 @@ def least_real_eigen(Fy: np.ndarray) -> tuple[float, np.ndarray] | None:
     return float(w[k].real), v / np.linalg.norm(v)
 
 
-def _record_fold(problem: ContinuationProblem, tracker: Tracker, zf: np.ndarray, q: np.ndarray):
+def record_fold(
+    problem: ContinuationProblem,
+    tracker: Tracker,
+    zf: np.ndarray,
+    q: np.ndarray,
+    Jf: np.ndarray | None = None,
+    located_by: str = "NRS",
+) -> None:
+    """Record the fold at ``zf`` (null vector ``q``; ``Jf`` = [F_y F_mu] there if known) as
+    the tracker's latest point's special point, with its normal-form coefficients."""
     n = problem.n
-    _, Jf = problem.FJ(zf)
+    if Jf is None:
+        _, Jf = problem.FJ(zf)
     coef = fold_coefficients(problem, zf, q, Jf)
     tracker.add_special(
         SpecialPoint(
@@ -61,7 +71,7 @@ def _record_fold(problem: ContinuationProblem, tracker: Tracker, zf: np.ndarray,
                 "q": coef["q"],
                 "p": coef["p"],
                 "residual": float(np.max(np.abs(problem.F(zf)))),
-                "located_by": "NRS",
+                "located_by": located_by,
             },
         )
     )
@@ -140,7 +150,7 @@ def nrs_march(
         tn, det = tangent(Jn, tc, wz)
         tracker.add(zn, Jn, tn, det, dist, 0)
         if f_try == 1.0 and not fold_done:
-            _record_fold(problem, tracker, zn, wc * vn)
+            record_fold(problem, tracker, zn, wc * vn)
             fold_done = True
         zc, tc, v, f, d_prev = zn, tn, vn, f_try, dist
     if tc[n] * t[n] > 0:
