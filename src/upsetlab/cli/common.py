@@ -10,6 +10,8 @@ changes a parameter. Values accept units (``5deg``, ``150kt``, ``0.3rad/s``).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from pathlib import Path
 from typing import Annotated, Any
 
 import typer
@@ -259,6 +261,18 @@ def open_store(db: str | None, **kw: Any):
         if not typer.confirm(f"{exc}. Upgrade it now?", default=False, err=True):
             raise
         return Store(db, upgrade=True, **kw)
+
+
+#: Options of every analysis command that are not inputs of its result.
+_STORE_OPTIONS = ("save", "tag", "db", "debug")
+
+
+def command_inputs(values: Mapping[str, Any]) -> dict[str, Any]:
+    """A command's options as the inputs recorded with its saved results: ``locals()`` taken
+    as the command's first statement (its parameters only), without the store and debug
+    options, paths as text."""
+    return {k: str(v) if isinstance(v, Path) else v for k, v in values.items()
+            if k not in _STORE_OPTIONS}  # fmt: skip
 
 
 def save_results(

@@ -29,6 +29,7 @@ from upsetlab.cli.common import (
     TurnRate,
     build_motion,
     check_motion,
+    command_inputs,
     compile_spec,
     echo_json,
     output_path,
@@ -150,10 +151,9 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Continue the trims of a steady motion in one parameter (the paper's method or
         pseudo-arclength): folds, Hopf points, actuator limits, control-bifurcation diagnosis."""
+        opts = command_inputs(locals())
         from upsetlab.model.inputs import PLOT_SUFFIXES
 
-        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-                if k not in ("save", "tag", "db", "debug")}  # fmt: skip
         check_motion(motion, gamma, turn_rate, bank, sideslip)
         output_path(plot, "--plot", PLOT_SUFFIXES)
         br = run_continuation(

@@ -15,6 +15,7 @@ from upsetlab.cli.common import (
     SaveOpt,
     Stuck,
     TagOpt,
+    command_inputs,
     echo_json,
     quantity,
     save_results,
@@ -84,13 +85,11 @@ def register(app: typer.Typer) -> None:
         debug: DebugOpt = False,
     ) -> None:
         """Design a gain-scheduled regulator for a normal or impaired aircraft."""
+        opts = command_inputs(locals())
         from upsetlab.catalog import load_model
         from upsetlab.control import Failure, design_regulator
         from upsetlab.modifications import parse_assignments
 
-        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-                if k not in ("save", "tag", "db", "debug", "load_model", "Failure",
-                             "design_regulator", "parse_assignments")}  # fmt: skip
         store_models(db)
         name, values = _schedule(schedule)
         reg: dict[str, float] = {}

@@ -25,6 +25,7 @@ from upsetlab.cli.common import (
     Stuck,
     TagOpt,
     build_motion,
+    command_inputs,
     compile_spec,
     echo_json,
     output_path,
@@ -80,13 +81,10 @@ def register(app: typer.Typer) -> None:
         """Maneuverability envelope in a plane of two set points: where trims exist, lie within
         effector limits and are stabilizable (or, with --stability open-loop, open-loop
         stable); boundaries by two-parameter continuation."""
+        opts = command_inputs(locals())
         from upsetlab.analysis.variables import canonical
         from upsetlab.bifurcation.envelope import envelope, start_value
         from upsetlab.model.inputs import MAX_AIRSPEED, PLOT_SUFFIXES, parameter_dimension
-
-        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-                if k not in ("save", "tag", "db", "debug", "envelope", "start_value", "canonical",
-                             "MAX_AIRSPEED", "PLOT_SUFFIXES", "parameter_dimension")}  # fmt: skip
 
         output_path(plot, "--plot", PLOT_SUFFIXES)
         nxg, nyg = parse_grid(grid)

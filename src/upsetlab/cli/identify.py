@@ -7,7 +7,15 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DbOpt, SaveOpt, TagOpt, echo_json, output_path, save_results
+from upsetlab.cli.common import (
+    DbOpt,
+    SaveOpt,
+    TagOpt,
+    command_inputs,
+    echo_json,
+    output_path,
+    save_results,
+)
 from upsetlab.errors import InputError
 
 
@@ -80,10 +88,8 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Identify a polynomial model of TARGET from CSV data (Morelli's multivariate orthogonal
         functions, terms chosen by predicted squared error)."""
+        opts = command_inputs(locals())
         from upsetlab.ident import identify_from_csv
-
-        opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-                if k not in ("save", "tag", "db", "debug", "identify_from_csv")}  # fmt: skip
 
         if method not in ("classic", "classic-refit", "forward"):
             raise InputError(

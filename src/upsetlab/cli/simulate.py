@@ -14,6 +14,7 @@ from upsetlab.cli.common import (
     JsonOpt,
     SaveOpt,
     TagOpt,
+    command_inputs,
     echo_json,
     output_path,
     save_results,
@@ -52,15 +53,13 @@ def simulate(
     debug: DebugOpt = False,
 ) -> None:
     """Simulate a model open loop from an initial state with constant commands."""
+    opts = command_inputs(locals())
     from upsetlab.catalog import load_spec
     from upsetlab.model.compiled import compile_model
     from upsetlab.model.inputs import FLIGHT_DIMENSIONS, parameter_dimension
     from upsetlab.modifications import apply_modifications, parse_assignments
     from upsetlab.sim import simulate as run
 
-    opts = {k: str(v) if isinstance(v, Path) else v for k, v in locals().items()
-            if k not in ("save", "tag", "db", "debug", "load_spec", "compile_model",
-                         "apply_modifications", "parse_assignments", "run")}  # fmt: skip
     store_models(db)
     if not (math.isfinite(duration) and duration > 0):
         raise InputError(f"--duration: {duration} is not a positive number of seconds")

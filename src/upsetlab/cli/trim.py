@@ -31,6 +31,7 @@ from upsetlab.cli.common import (
     TagOpt,
     TurnRate,
     build_motion,
+    command_inputs,
     compile_spec,
     echo_json,
     output_path,
@@ -78,7 +79,7 @@ def register(app: typer.Typer) -> None:
         debug: DebugOpt = False,
     ) -> None:
         """Trim a model to a steady motion (level, climb, turn, sideslip or general)."""
-        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
+        opts = command_inputs(locals())
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination, damage)  # fmt: skip
         save_results(save, tag, db, [res], model=model, spec=res.model.spec, inputs=opts)
@@ -125,10 +126,10 @@ def register(app: typer.Typer) -> None:
         debug: DebugOpt = False,
     ) -> None:
         """Trim, then linearize: A, B, C, D, named modes, transmission zeros."""
+        opts = command_inputs(locals())
         from upsetlab.analysis.lpv import lpv_family
 
         output_path(write, "--write", (".npz", ".mat"))
-        opts = {k: v for k, v in locals().items() if k not in ("save", "tag", "db", "debug")}
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination, damage)  # fmt: skip
