@@ -64,6 +64,31 @@ def _held_table(name: str, times, values) -> Callable[[np.ndarray], np.ndarray]:
     return sample
 
 
+def function_sampler(
+    fn: Callable[..., Any], field: str, kind: str
+) -> Callable[[np.ndarray], np.ndarray]:
+    """A user's function of time as a sampler of arrays of times: called once on the array
+    when it returns an array of the same shape, else once per time; an exception is an
+    InputError naming ``field`` (e.g. ``controls.elevator``) and the ``kind`` of function."""
+
+    def sample(t: np.ndarray) -> np.ndarray:
+        try:
+            out = np.asarray(fn(t), dtype=float)
+            if out.shape == np.shape(t):
+                return out
+        except Exception:  # noqa: BLE001 - fall back to point-by-point calls
+            pass
+        try:
+            vals = [float(fn(float(ti))) for ti in np.ravel(t)]
+        except Exception as exc:  # noqa: BLE001 - the user's function: its message
+            raise InputError(
+                f"{field}: the {kind} function raised {type(exc).__name__}: {exc}"
+            ) from exc
+        return np.array(vals).reshape(np.shape(t))
+
+    return sample
+
+
 def _gust_sampler(name: str, spec: Any) -> Callable[[np.ndarray], np.ndarray]:
     if isinstance(spec, int | float) and not isinstance(spec, bool):
         v = float(spec)
@@ -73,8 +98,6 @@ def _gust_sampler(name: str, spec: Any) -> Callable[[np.ndarray], np.ndarray]:
     if isinstance(spec, tuple) and len(spec) == 2:
         return _held_table(name, *spec)
     if callable(spec):
-        from upsetlab.sim.simulate import function_sampler
-
         return function_sampler(spec, f"gusts.{name}", "gust")
     raise InputError(f"gusts.{name}: {spec!r} is not a number, a function of time or a "
                      "(times, values) record")  # fmt: skip
