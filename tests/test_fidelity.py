@@ -52,16 +52,25 @@ def test_compare_cli(tmp_path, capsys):
     import json
 
     from upsetlab.cli import main
+    from upsetlab.store import Store
 
+    db = str(tmp_path / "f.sqlite")
     try:
         main(["compare", "gtm", "gtm", "--points", "300", "--no-branch", "--json",
-              "--plot", str(tmp_path)])  # fmt: skip
+              "--plot", str(tmp_path), "--save", "--tag", "self", "--db", db])  # fmt: skip
     except SystemExit as exc:
         assert exc.code in (0, None)
-    data = json.loads(capsys.readouterr().out)
+    out = capsys.readouterr()
+    data = json.loads(out.out)
     assert data["model_a"] == data["model_b"] == "gtm"
     assert data["trims"]["summary"]["max_d_alpha_deg"] == 0.0
     assert len(data["plots"]) == 3 and all((tmp_path / p).exists() for p in data["plots"])
+    assert "saved " in out.err
+    with Store(db) as st:  # the saved report is the printed one
+        (rec,) = st.query(kind="fidelity", tag="self")
+        back = st.load(rec.id)
+        assert rec.model_name == "gtm" and rec.inputs["cli"]["points"] == 300
+        assert back.coefficients.rows == data["coefficients"]["rows"]
     with pytest.raises(SystemExit) as exc:
         main(["compare", "gtm", "no-such-model"])
     assert exc.value.code == 2

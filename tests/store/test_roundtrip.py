@@ -80,6 +80,16 @@ def results():
             cl, "V", [95.0, 100.0, 105.0], "gamma", [-0.02, 0.0, 0.02]
         ),  # fmt: skip
     }
+    from upsetlab.bifurcation.fidelity import FidelityReport, branch_comparison
+    from upsetlab.ident.fidelity import coefficient_errors, trim_comparison
+
+    tables = load_model("gtm-tables")
+    fidelity = FidelityReport(  # compare_models's parts, small (a short branch, two trims)
+        "gtm", "gtm-tables", coefficient_errors(cm, tables, n_points=300),
+        trim_comparison(cm, tables, [{"kind": "level", "V": 100.0},
+                                     {"kind": "turn", "V": 90.0, "bank": 0.3}]),
+        branch_comparison(cm, tables, mu_range=(90.0, 100.0)), 1.5,
+    )  # fmt: skip
     sweep = run_sweep(case, Sweep(grid={"a": [1.0, 2.0, 60.0]}, sample={"b": ("normal", 0, 1)},
                                   samples=2, seed=1))  # fmt: skip
     return {
@@ -99,6 +109,7 @@ def results():
         "scenario_run": run,
         "sweep": sweep,
         **control,
+        "fidelity": fidelity,
         "table": table,
     }
 
@@ -113,7 +124,7 @@ def test_every_registered_kind_is_covered(results):
 KIND_NAMES = ["trim", "linear", "lpv", "branch", "trim_branch", "envelope", "mof",
               "mof_blended", "simulation", "scenario_run", "sweep", "regulator",
               "closed_loop_equilibrium", "closed_loop_branch", "schedule_report",
-              "closed_loop_envelope", "table"]  # fmt: skip
+              "closed_loop_envelope", "fidelity", "table"]  # fmt: skip
 
 
 @pytest.mark.parametrize("kind", KIND_NAMES)

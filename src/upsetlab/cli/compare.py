@@ -14,7 +14,16 @@ from typing import Annotated
 
 import typer
 
-from upsetlab.cli.common import DebugOpt, JsonOpt, echo_json
+from upsetlab.cli.common import (
+    DbOpt,
+    DebugOpt,
+    JsonOpt,
+    SaveOpt,
+    TagOpt,
+    command_inputs,
+    echo_json,
+    save_results,
+)
 
 
 def _fmt(v, digits: int = 3) -> str:
@@ -39,11 +48,15 @@ def register(app: typer.Typer) -> None:
         plot: Annotated[
             Path | None, typer.Option("--plot", help="Folder for the comparison figures.")
         ] = None,
+        save: SaveOpt = False,
+        tag: TagOpt = None,
+        db: DbOpt = None,
         json_out: JsonOpt = False,
         debug: DebugOpt = False,
     ) -> None:
         """Fidelity of MODEL_A against MODEL_B: coefficients, trims and eigenvalues, and the
         special points of the same continuation."""
+        opts = command_inputs(locals())
         from rich.console import Console
         from rich.table import Table
 
@@ -52,7 +65,10 @@ def register(app: typer.Typer) -> None:
 
         if points < 100:
             raise InputError(f"--points: {points} (expected at least 100)")
+        if tag and not save:
+            raise InputError("--tag: give --save too (tags label a saved result)")
         rep = compare_models(model_a, model_b, n_points=points, branch=not no_branch)
+        save_results(save, tag, db, [rep], inputs=opts)
         paths = rep.plot(plot) if plot is not None else []
         if json_out:
             data = rep.to_dict()

@@ -18,6 +18,8 @@ Kind: class (fields not stored: live objects, loaded as None)
   rebuilt by ``__post_init__`` from the stored design points)
 * ``closed_loop_equilibrium``, ``closed_loop_branch``, ``schedule_report``,
   ``closed_loop_envelope``: the closed-loop analyses of :mod:`upsetlab.control`
+* ``fidelity``: :class:`upsetlab.bifurcation.fidelity.FidelityReport` (``upsetlab compare``:
+  coefficient errors, trims and eigenvalues, special points, with both branches)
 * ``table``: :class:`pandas.DataFrame` (any table)
 
 Aircraft specifications are not results: they go to the models table
@@ -216,6 +218,24 @@ register_kind(
     "closed_loop_envelope",
     "upsetlab.control.analysis:ClosedLoopEnvelope",
     describe=lambda r: Description(None, {"x": r.x_name, "y": r.y_name}, {}),
+)
+# fidelity of one model against another (upsetlab compare)
+register_type("coefficient_errors", "upsetlab.ident.fidelity:CoefficientErrors")
+register_type("trim_comparison", "upsetlab.ident.fidelity:TrimComparison")
+register_type("branch_comparison", "upsetlab.bifurcation.fidelity:BranchComparison")
+register_kind(
+    "fidelity",
+    "upsetlab.bifurcation.fidelity:FidelityReport",
+    describe=lambda r: Description(
+        r.model_a,
+        {
+            "reference": r.model_b,
+            "points": int(r.coefficients.n_points),
+            "trims": len(r.trims.rows),
+            "branch": r.branch is not None,
+        },
+        {},
+    ),  # fmt: skip
 )
 register_kind(
     "table",
