@@ -530,7 +530,8 @@ def _error_lines(err: str) -> list[str]:
 
 
 def _message_class(msg_lines: list[str], hint: str) -> str:
-    if len(msg_lines) != 1 or len(msg_lines[0]) > 400:
+    # one line, and short enough to read (a list of every valid choice may run to ~450)
+    if len(msg_lines) != 1 or len(msg_lines[0]) > 500:
         return "misleading"
     line = msg_lines[0].lower()
     if hint and hint.lower() not in line:

@@ -623,3 +623,15 @@ def test_scenario_and_controller_files_use_the_same_reader(tmp_path):
         Scenario.load(deep)
     with pytest.raises(InputError, match="controller file: .* is a FIFO"):
         load_regulator(fifo)
+
+
+@pytest.mark.parametrize("value", ["100", b"100", True])
+def test_motion_set_points_are_numbers_not_text(value):
+    """The API takes numbers in internal units: text may carry another unit (knots), a bool is
+    no speed; both are refused by name rather than converted."""
+    from upsetlab.analysis.motions import level, turn
+
+    with pytest.raises(InputError, match=r"^V: .* \(expected a number in internal units"):
+        level(value)
+    with pytest.raises(InputError, match=r"phi: .* is a "):  # bank is the regulated phi
+        turn(100.0, bank=value)

@@ -37,6 +37,17 @@ UNKNOWN_STATES = ("phi", "theta", "p", "q", "r", "u", "v", "w")
 EQUATION_NAMES = ("phi_dot", "theta_dot", "p_dot", "q_dot", "r_dot", "u_dot", "v_dot", "w_dot")
 
 
+def unknown_parameter(parameter: str, regulated, params) -> InputError:
+    """The error for a continuation parameter that is neither a set point of the motion, a held
+    effector nor a model parameter (one line, the choices listed compactly)."""
+    from upsetlab.model.inputs import compact_names
+
+    return InputError(
+        f"parameter: {parameter!r} is unknown (expected a set point: {', '.join(regulated)}; "
+        f"a held effector; or a parameter: {compact_names(params)})"
+    )
+
+
 def engine_controls(model: CompiledModel) -> set[str]:
     """Names of the effectors that command an engine (throttle, thrust)."""
     out = set()
@@ -421,13 +432,7 @@ def _equilibrium_function(eq: Equilibrium, motion: SteadyMotion, parameter, scal
         elif parameter in sysm.index_p:
             p[sysm.index_p[parameter]] = mu
         else:
-            from upsetlab.model.inputs import compact_names
-
-            raise InputError(
-                f"parameter: {parameter!r} is unknown (expected a regulated variable of the "
-                f"motion: {', '.join(eq.regulated)}; a held effector; or a model parameter: "
-                f"{compact_names(sysm.params)})"
-            )
+            raise unknown_parameter(parameter, eq.regulated, sysm.params)
     F = eq.fun(eq._y, zs, uc, p)
     if not scaled:
         F = F * ca.DM(eq.eq_scale)

@@ -33,6 +33,11 @@ from upsetlab.errors import InputError
 
 
 def _finite(name: str, value: Any) -> float:
+    if isinstance(value, str | bytes | bool):  # "100" may be knots or ft/s: the API takes numbers
+        raise InputError(
+            f"{name}: {value!r} is a {type(value).__name__} (expected a number in internal "
+            "units: ft/s, rad, rad/s, ft)"
+        )
     try:
         v = float(value)
     except (TypeError, ValueError):

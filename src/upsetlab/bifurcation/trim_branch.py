@@ -357,13 +357,9 @@ def _parameter_kind(model: CompiledModel, motion: SteadyMotion, eq, parameter: s
         if parameter == "altitude":
             return "param", parameter, float(motion.altitude)
         return "param", parameter, float(eq.p[s.index_p[parameter]])
-    from upsetlab.model.inputs import compact_names
+    from upsetlab.analysis.equilibrium import unknown_parameter
 
-    raise InputError(
-        f"parameter: {parameter!r} is unknown (expected a regulated variable of the motion: "
-        f"{', '.join(eq.regulated)}; an effector held by the motion; or a model parameter: "
-        f"{compact_names(s.params)})"
-    )
+    raise unknown_parameter(parameter, eq.regulated, s.params)
 
 
 @single_blas_thread()  # small dense work: BLAS threads only slow it down
