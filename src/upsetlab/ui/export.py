@@ -260,6 +260,8 @@ def to_png_bytes(obj: Any, record: Any = None) -> bytes:
             from upsetlab.viz.plots import plot_envelope
 
             fig = plot_envelope(obj)
+        elif kind == "fidelity":
+            fig = obj.coefficients.plot()  # an Axes: its figure is taken below
     except Exception:  # noqa: BLE001 - a generic figure instead
         fig = None
     if isinstance(fig, tuple):
