@@ -182,3 +182,37 @@ def test_every_hopf_changes_the_unstable_count_by_two():
         assert math.isfinite(h.data["l1"])
         nu = h.data["n_unstable"]
         assert abs(nu[1] - nu[0]) == 2, nu
+
+
+def two_pairs(y, mu):
+    """Two planar Hopf normal forms side by side (Kuznetsov's l1 = 2 a / w, a = -1 for both):
+    a pair 0.2 (mu - 0.75) +- 1i, crossing at mu = 0.75 (l1 = -2), and a pair
+    3 (mu - 1) +- 2i, crossing at mu = 1 (l1 = -1)."""
+    r1 = y[0] ** 2 + y[1] ** 2
+    r2 = y[2] ** 2 + y[3] ** 2
+    a1, a2 = 0.2 * (mu - 0.75), 3 * (mu - 1)
+    return [
+        a1 * y[0] - y[1] - r1 * y[0],
+        y[0] + a1 * y[1] - r1 * y[1],
+        a2 * y[2] - 2 * y[3] - r2 * y[2],
+        2 * y[2] + a2 * y[3] - r2 * y[3],
+    ]
+
+
+def test_hopf_of_a_pair_that_is_not_the_nearest_the_axis():
+    """In the step that brackets the second crossing (mu 0.9 -> 1.1, real parts -0.3 -> 0.3)
+    the other pair (0.03 -> 0.07) is nearest the axis at both ends; the Hopf Newton from it
+    converges to its own crossing at 0.75, outside the step. The crossing pair, matched by
+    frequency across the step, is located (it used to be reported as an unlocated
+    "stability-change")."""
+    b = continuation(two_pairs, [0, 0, 0, 0], 0.0, (0.0, 2.0))
+    i = int(np.searchsorted(b.mu, 1.0))
+    assert b.mu[i - 1] == pytest.approx(0.9) and b.mu[i] == pytest.approx(1.1)  # the case
+    assert [p.mu for p in b.special_points if p.kind == "stability-change"] == []
+    hopf = sorted(b.points("hopf"), key=lambda p: p.mu)
+    assert len(hopf) == 2 and all(p.converged for p in hopf)
+    # exact: the real parts vanish at mu = 0.75 and 1 with omega = 1 and 2
+    for p, mu, om, l1 in zip(hopf, (0.75, 1.0), (1.0, 2.0), (-2.0, -1.0), strict=True):
+        assert p.mu == pytest.approx(mu, abs=1e-12)
+        assert p.data["omega"] == pytest.approx(om, rel=1e-12)
+        assert p.data["l1"] == pytest.approx(l1, rel=REL)

@@ -208,6 +208,22 @@ def hopf_test_sign(w: np.ndarray, tiny: float = 1e-10) -> int:
 _NO_EVENTS = np.zeros(0)
 
 
+def _crossing_pairs(wa: np.ndarray, wb: np.ndarray) -> list[tuple[complex, complex]]:
+    """Complex pairs (upper eigenvalues) at one end of a step matched to the pair of nearest
+    frequency at the other end, where the real part changes sign: the candidate Hopf
+    crossings, nearest the axis first."""
+    ua = wa[wa.imag > 1e-10 * np.maximum(1.0, np.abs(wa))]
+    ub = wb[wb.imag > 1e-10 * np.maximum(1.0, np.abs(wb))]
+    out = []
+    if ua.size and ub.size:
+        for a in ua:
+            b = ub[int(np.argmin(np.abs(ub.imag - a.imag)))]
+            if a.real * b.real < 0:
+                out.append((complex(a), complex(b)))
+    out.sort(key=lambda ab: min(abs(ab[0].real), abs(ab[1].real)))
+    return out
+
+
 class Tracker:
     """Collects the points of a one-parameter branch and locates special points on the way."""
 
@@ -560,6 +576,33 @@ class Tracker:
                 continue
             sp.data.update(counts)
             return sp
+        # the pair nearest the axis need not be the one that crosses it (another pair may
+        # stay near it on one side): try the pairs whose real part changes sign over the
+        # step, each matched to the pair of nearest frequency at the other end
+        for wka, wkb in _crossing_pairs(wa, wb):
+            if (ka >= 0 and wka == wa[ka]) or (kb >= 0 and wkb == wb[kb]):
+                continue  # tried above
+            fr = float(np.clip(wka.real / (wka.real - wkb.real), 0.0, 1.0))
+            for f in dict.fromkeys((fr, 0.0, 1.0)):
+                target = wka + f * (wkb - wka)
+                z0 = za + f * (zb - za)
+                _, J = p.FJ(z0)
+                A = p.A(z0, J)
+                if issparse(A):
+                    lam, q = eig_near(A, target)
+                    if lam.imag == 0:
+                        continue
+                    om0, q0 = abs(lam.imag), (q if lam.imag > 0 else np.conj(q))
+                else:
+                    w, V = np.linalg.eig(A)
+                    k = int(np.argmin(np.abs(w - target)))
+                    if w[k].imag <= 0:
+                        continue
+                    om0, q0 = float(w[k].imag), V[:, k]
+                sp = locate_hopf(p, z0, om0, q0, self.wz, self.opts, i)
+                if sp is not None and self._between(i, np.concatenate([sp.y, [sp.mu]])):
+                    sp.data.update(counts)
+                    return sp
         z0 = 0.5 * (za + zb)
         da, db = np.prod(wa).real, np.prod(wb).real
         if da * db < 0:
