@@ -102,6 +102,8 @@ def _prepare_options(
 ) -> ContinuationOptions:
     opts = ContinuationOptions.from_any(options)
     opts.validate()
+    if opts.dmu_adapt is None:
+        opts.dmu_adapt = opts.dmu is None
     if opts.dmu is None:
         opts.dmu = (mu_range[1] - mu_range[0]) / 50.0
     if opts.dmu_min is None:

@@ -35,6 +35,14 @@ class ContinuationOptions:
     dmu : float or None
         Parameter increment of "natural", "nrs" and "kwatny-chang" (the paper's
         Delta mu_max, the starting increment).  ``None``: 1/50 of the width of ``mu_range``.
+    dmu_adapt : bool or None
+        "kwatny-chang" only. ``False``: ``dmu`` is the paper's Delta mu_max, the starting and
+        largest increment (it is halved on failure and doubles back up to ``dmu`` after a
+        success). ``True``: ``dmu`` is only the starting increment; after a step whose Newton
+        correction took at most 2 iterations the increment doubles (x1.4 after 3, x0.7 after 5
+        or more, as the arclength step ``ds``), bounded by the reach of the cubic
+        approximation at s = ``ds_max``. ``None`` (default): ``True`` when ``dmu`` is not
+        given, ``False`` when it is.
     dmu_min : float or None
         Smallest parameter increment (the paper's Delta mu_min).  ``None``: ``dmu * 1e-3``.
     tol : float
@@ -89,6 +97,7 @@ class ContinuationOptions:
     ds_max: float = 0.2
     dmu: float | None = None
     dmu_min: float | None = None
+    dmu_adapt: bool | None = None
     tol: float = 1e-10
     ftol: float = 1e-8
     max_newton_iter: int = 8
@@ -149,6 +158,9 @@ class ContinuationOptions:
             raise InputError(f"options.linear_solver={self.linear_solver!r}: expected 'auto', "
                              "'dense' or 'sparse'")  # fmt: skip
         self.n_eigs = check_count(self.n_eigs, "options.n_eigs", high=1000)
+        if self.dmu_adapt is not None and not isinstance(self.dmu_adapt, bool | np.bool_):
+            raise InputError(f"options.dmu_adapt={self.dmu_adapt!r}: expected True, False or "
+                             "None")  # fmt: skip
         for name in ("detect_folds", "detect_hopf", "detect_bp", "compute_stability"):
             if not isinstance(getattr(self, name), bool | np.bool_):
                 raise InputError(f"options.{name}={getattr(self, name)!r}: expected True or False")

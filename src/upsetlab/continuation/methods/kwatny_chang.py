@@ -27,7 +27,16 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
   "apply NR to f(x_{i+1}, mu_{i+1}) = 0"); a correction that fails, or lands farther than
   ``0.2 s`` from the prediction, counts like "no root" (halve dmu);
 * a root s larger than ``ds_max`` is treated as "no root" (the cubic is only local);
-* after a successful step dmu doubles, up to dmu_max (the paper only halves);
+* the increments. A ``dmu`` given by the user is the paper's Delta mu_max: the starting
+  increment and the largest; after a successful step dmu doubles, up to dmu_max (the paper
+  only halves), and after a fold it starts again from 2 dmu_min. Without a ``dmu``
+  (``options.dmu_adapt``, default: adaptive when dmu is not given) the paper fixes no value,
+  and ours is adaptive: it starts at width/50, each step first tries the cubic's reach
+  ``d (mu(ds_max) - mu_i)`` when mu(s) is monotone on (0, ds_max] (the largest increment
+  whose root is within ds_max: the halving's limit, found without halving), and after a
+  step whose Newton correction took <= 2 iterations the increment doubles (x1.4 after 3,
+  x0.7 after >= 5: arclength's rule for ds), so the steps are bounded like arclength's, by
+  s <= ds_max and the corrector's effort; after a fold it starts again from width/50;
 * (7) in step 3(b) and 5 starts from ``z(s_hat)`` (where lambda_0 was computed) instead of
   the paper's ``x_i, mu_i``, falling back to ``x_i, mu_i``; lambda_0 is the *real* eigenvalue
   of least magnitude of the scaled ``Fs = diag(dr) F_x diag(wc)`` (unknowns by their scales,
@@ -153,6 +162,16 @@ def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
     return sorted(out)
 
 
+def _reach(cub: _Cubic, d: int, ds_max: float) -> float | None:
+    """The parameter increment ``d (mu(ds_max) - mu_i)`` of the cubic at s = ds_max, when
+    mu(s) moves monotonically in the direction d on (0, ds_max] (else None): the largest
+    increment whose root s is within ds_max."""
+    if any(s <= ds_max for s in cub.extrema()):
+        return None
+    r = d * cub.dmu(ds_max)
+    return r if r > 0 else None
+
+
 def _arclength_step(
     problem: ContinuationProblem, cub: _Cubic, wz: np.ndarray, opts: ContinuationOptions
 ) -> np.ndarray | None:
@@ -191,6 +210,10 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
     lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
+    # adaptive (the default when dmu is not given): dmu is the starting increment and grows
+    # after easy steps, bounded only by the cubic's reach at s = ds_max; else the paper's
+    # Delta mu_max, never exceeded
+    adapt = bool(opts.dmu_adapt)
     d = 1 if direction >= 0 else -1
     z, J = z0.copy(), J0
     t_prev = t0.copy() if t0[n] * d >= 0 else -t0
@@ -279,10 +302,14 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         cub = _Cubic(z, t, z2, z3, n)
         # Step 2
         accepted = False
+        if adapt:
+            reach = _reach(cub, d, opts.ds_max)
+            if reach is not None and reach < dmu:
+                dmu = max(reach, dmu_min)
         while dmu >= dmu_min:
             step = min(dmu, abs(end - z[n]))
             roots = cub.roots(d * step)
-            if roots and roots[0] <= opts.ds_max:
+            if roots and roots[0] <= opts.ds_max * (1 + 1e-9):
                 s = roots[0]
                 guess = cub.at(s)
                 guess[n] = z[n] + d * step
@@ -296,7 +323,16 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
                         z = res.x
                         npts += 1
                         accepted = True
-                        dmu = min(2 * dmu, dmu_max)
+                        if not adapt:
+                            dmu = min(2 * dmu, dmu_max)
+                        elif res.nit <= 2:
+                            dmu = 2 * step
+                        elif res.nit == 3:
+                            dmu = 1.4 * step
+                        elif res.nit >= 5:
+                            dmu = max(0.7 * step, dmu_min)
+                        else:
+                            dmu = step
                         break
             dmu /= 2
         if accepted:
@@ -395,5 +431,7 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         J, t_prev = add(zn, tf, float(np.linalg.norm((zn - zf) / wz)), 0)
         z = zn
         npts += 1
-        dmu = 2 * dmu_min
+        # past the fold: the starting increment again (adaptive), else 2 dmu_min doubling
+        # back up to dmu_max
+        dmu = dmu_max if adapt else 2 * dmu_min
     return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)
