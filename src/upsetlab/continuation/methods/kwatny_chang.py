@@ -56,6 +56,7 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
 
 from __future__ import annotations
 
+import cmath
 from typing import Any
 
 import numpy as np
@@ -120,46 +121,42 @@ class _Cubic:
 
     def roots(self, target: float, s_above: float = 0.0) -> list[float]:
         """Real roots s > s_above of mu(s) - mu_i = target, ascending."""
-        r = _roots([self.a3, self.a2, self.a1, -target])
-        return _real_positive(r, s_above)
+        return _real_positive(_roots([self.a3, self.a2, self.a1, -target]), s_above)
 
     def extrema(self) -> list[float]:
         """Real roots s > 0 of dmu/ds = 0, ascending."""
-        r = _roots([3 * self.a3, 2 * self.a2, self.a1])
-        return _real_positive(r, 0.0)
+        return _real_positive(_roots([3 * self.a3, 2 * self.a2, self.a1]), 0.0)
 
 
-def _roots(c: list[float]) -> np.ndarray:
+def _roots(c: list[float]) -> list[complex]:
     """Roots of the polynomial with coefficients c (highest first), like ``np.roots`` for
     degree <= 3 without its overhead: leading exact zeros dropped, a linear or quadratic in
-    closed form, a cubic by the eigenvalues of its companion matrix."""
+    closed form, a cubic by the eigenvalues of its companion matrix (LAPACK dgeev)."""
     i = 0
     while i < len(c) and c[i] == 0.0:
         i += 1
     c = [float(v) for v in c[i:]]
     if len(c) <= 1:
-        return np.zeros(0, dtype=complex)
+        return []
     if len(c) == 2:
-        return np.array([-c[1] / c[0]], dtype=complex)
+        return [complex(-c[1] / c[0])]
     if len(c) == 3:
         a, b, cc = c
-        d = np.sqrt(complex(b * b - 4 * a * cc))
+        d = cmath.sqrt(complex(b * b - 4 * a * cc))
         q = -0.5 * (b + (d if b >= 0 else -d))  # no cancellation
         if q == 0:
-            return np.zeros(2, dtype=complex)
-        return np.array([q / a, cc / q], dtype=complex)
-    comp = np.zeros((len(c) - 1, len(c) - 1))
-    comp[0, :] = -np.asarray(c[1:]) / c[0]
-    comp[np.arange(1, len(c) - 1), np.arange(len(c) - 2)] = 1.0
-    return dense_eigvals(comp)
+            return [0j, 0j]
+        return [q / a, cc / q]
+    c0 = c[0]
+    comp = np.array([[-v / c0 for v in c[1:]], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    return dense_eigvals(comp).tolist()
 
 
-def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
-    out = []
-    for x in np.atleast_1d(r):
-        if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > s_above * (1 + 1e-12) + 1e-300:
-            out.append(float(x.real))
-    return sorted(out)
+def _real_positive(r: list[complex], s_above: float) -> list[float]:
+    lim = s_above * (1 + 1e-12) + 1e-300
+    return sorted(
+        x.real for x in r if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > lim
+    )
 
 
 def _reach(cub: _Cubic, d: int, ds_max: float) -> float | None:
