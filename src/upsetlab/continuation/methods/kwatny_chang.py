@@ -154,9 +154,7 @@ def _roots(c: list[float]) -> list[complex]:
 
 def _real_positive(r: list[complex], s_above: float) -> list[float]:
     lim = s_above * (1 + 1e-12) + 1e-300
-    return sorted(
-        x.real for x in r if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > lim
-    )
+    return sorted(x.real for x in r if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > lim)
 
 
 def _reach(cub: _Cubic, d: int, ds_max: float) -> float | None:
