@@ -564,12 +564,16 @@ def ab_targets(reps: int = 30) -> None:
     round, best of ``reps`` rounds), so a changing machine load affects all alike."""
     from upsetlab.continuation.api import clear_problem_cache
 
+    pts: dict[str, int] = {}
+
     def ours(method: str, cold: bool) -> float:
         if cold:
             clear_problem_cache()
         t = time.perf_counter()
-        continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
-        return time.perf_counter() - t
+        b = continuation(ex.ab, [0, 0], 0.0, (0, 0.25), method=method, args=(17.0, 3.0))
+        dt = time.perf_counter() - t
+        pts[method] = len(b)
+        return dt
 
     auto = _auto_ab_exe()
     best = {k: np.inf for k in ("arc", "kc", "arc_cold", "kc_cold", "exe", "compute")}
@@ -583,18 +587,25 @@ def ab_targets(reps: int = 30) -> None:
             best["arc_cold"] = min(best["arc_cold"], ours("arclength", True))
             best["kc_cold"] = min(best["kc_cold"], ours("kwatny-chang", True))
             ours("arclength", False)  # rebuild the cached problem for the next warm round
+        if auto is not None:
+            pts["auto"] = parse_fort7(os.path.join(auto[1], "fort.7"))[0]
     finally:
         if auto is not None:
             shutil.rmtree(auto[1], ignore_errors=True)
     ms = {k: v * 1e3 for k, v in best.items()}
+    pa, pk = pts["arclength"], pts["kwatny-chang"]
     print(f"ab p2=17 targets (ms, best of {reps} interleaved rounds; warm: the problem of ex.ab")
-    print("cached from a previous call; cold: cache cleared, tracing and compiling F included):")
-    print(f"  arclength     {ms['arc']:6.2f} warm  {ms['arc_cold']:6.2f} cold")
-    print(f"  kwatny-chang  {ms['kc']:6.2f} warm  {ms['kc_cold']:6.2f} cold   kwatny-chang / "
-          f"arclength = {ms['kc'] / ms['arc']:.2f} warm, {ms['kc_cold'] / ms['arc_cold']:.2f} "
-          "cold (target <= 2)")  # fmt: skip
+    print("cached from a previous call; cold: cache cleared, tracing and compiling F included;")
+    print("pts: points of the branch, ms/pt: warm time per point):")
+    print(f"  arclength     {ms['arc']:6.2f} warm  {ms['arc_cold']:6.2f} cold  {pa:4d} pts  "
+          f"{ms['arc'] / pa:.3f} ms/pt")  # fmt: skip
+    print(f"  kwatny-chang  {ms['kc']:6.2f} warm  {ms['kc_cold']:6.2f} cold  {pk:4d} pts  "
+          f"{ms['kc'] / pk:.3f} ms/pt   kwatny-chang / arclength = {ms['kc'] / ms['arc']:.2f} "
+          f"warm, {ms['kc_cold'] / ms['arc_cold']:.2f} cold (target <= 2); points "
+          f"{pk / pa:.2f}, per point {ms['kc'] / pk / (ms['arc'] / pa):.2f}")  # fmt: skip
     if auto is not None:
-        print(f"  AUTO-07p executable {ms['exe']:6.2f} (its compute {ms['compute']:6.2f}): "
+        print(f"  AUTO-07p executable {ms['exe']:6.2f} (its compute {ms['compute']:6.2f}, "
+              f"{pts['auto']} pts): "
               f"arclength / AUTO exe = {ms['arc'] / ms['exe']:.2f} warm, "
               f"{ms['arc_cold'] / ms['exe']:.2f} cold (target <= 1); arclength / AUTO compute "
               f"= {ms['arc'] / ms['compute']:.2f}")  # fmt: skip
