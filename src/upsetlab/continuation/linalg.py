@@ -26,6 +26,8 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from scipy.linalg.lapack import dgeev as _dgeev
 from scipy.linalg.lapack import dgesv as _dgesv
+from scipy.linalg.lapack import dgetrf as _dgetrf
+from scipy.linalg.lapack import dgetrs as _dgetrs
 from scipy.sparse.csgraph import connected_components
 
 __all__ = [
@@ -218,6 +220,24 @@ def dense_solve(M: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
     d = lu.diagonal()
     neg = int((d < 0).sum()) + int((piv != _arange(piv.size)).sum())
     return x, (-1.0 if neg % 2 else 1.0)
+
+
+def dense_lu(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """LU factors of a dense square M by LAPACK ``dgetrf`` directly, for several solves with
+    :func:`dense_lu_solve` (each the same as :func:`dense_solve`'s ``dgesv``, which is
+    ``dgetrf`` + ``dgetrs``). Raises ``numpy.linalg.LinAlgError`` when M is exactly singular."""
+    lu, piv, info = _dgetrf(M)
+    if info != 0:
+        raise np.linalg.LinAlgError("Singular matrix" if info > 0 else f"dgetrf info={info}")
+    return lu, piv
+
+
+def dense_lu_solve(lu: tuple[np.ndarray, np.ndarray], b: np.ndarray) -> np.ndarray:
+    """``M x = b`` from the factors of :func:`dense_lu` (LAPACK ``dgetrs``)."""
+    x, info = _dgetrs(lu[0], lu[1], b)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"dgetrs info={info}")
+    return x
 
 
 _ARANGE: dict[int, np.ndarray] = {}

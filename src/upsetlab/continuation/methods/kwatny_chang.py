@@ -64,7 +64,7 @@ import numpy as np
 from ..branch import Branch, BranchStatus
 from ..context import RunContext
 from ..core import tangent
-from ..linalg import border, dense_eigvals, dense_solve, factor, issparse
+from ..linalg import border, dense_eigvals, dense_lu, dense_lu_solve, factor, issparse
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
 from ..special import locate_fold, locate_nrs, scaled_fy
@@ -101,9 +101,10 @@ def cubic_approximation(
         r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
         z3 = F.solve(r3)
     else:
-        z2 = dense_solve(M, r2)[0]
+        lu = dense_lu(M)
+        z2 = dense_lu_solve(lu, r2)
         r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
-        z3 = dense_solve(M, r3)[0]
+        z3 = dense_lu_solve(lu, r3)
     return t, z2, z3, det
 
 
@@ -297,13 +298,13 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         cub = _Cubic(z, t, z2, z3, n)
         # Step 2
         accepted = False
-        if adapt:
-            reach = _reach(cub, d, opts.ds_max)
-            if reach is not None and reach < dmu:
-                dmu = max(reach, dmu_min)
+        reach = _reach(cub, d, opts.ds_max) if adapt else None
+        if reach is not None and reach < dmu:
+            dmu = max(reach, dmu_min)
         while dmu >= dmu_min:
             step = min(dmu, abs(end - z[n]))
-            roots = cub.roots(d * step)
+            # the reach's root is s = ds_max (mu(s) is monotone on (0, ds_max])
+            roots = [float(opts.ds_max)] if step == reach else cub.roots(d * step)
             if roots and roots[0] <= opts.ds_max * (1 + 1e-9):
                 s = roots[0]
                 guess = cub.at(s)
