@@ -222,6 +222,15 @@ def dense_solve(M: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
     return x, (-1.0 if neg % 2 else 1.0)
 
 
+def dense_solve_only(M: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``M x = b`` by LAPACK ``dgesv`` (as :func:`dense_solve`, without the determinant's
+    sign). Raises ``numpy.linalg.LinAlgError`` when M is exactly singular."""
+    _, _, x, info = _dgesv(M, b)
+    if info != 0:
+        raise np.linalg.LinAlgError("Singular matrix" if info > 0 else f"dgesv info={info}")
+    return x
+
+
 def dense_lu(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """LU factors of a dense square M by LAPACK ``dgetrf`` directly, for several solves with
     :func:`dense_lu_solve` (each the same as :func:`dense_solve`'s ``dgesv``, which is

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .linalg import dense_solve, factor, issparse, lstsq_min_norm
+from .linalg import dense_solve_only, factor, issparse, lstsq_min_norm
 
 __all__ = ["NewtonResult", "newton"]
 
@@ -89,11 +89,12 @@ def _iterate(fun, x, w, tol, ftol, maxiter, max_step) -> NewtonResult:  # noqa: 
     isfinite = np.isfinite
     for it in range(1, maxiter + 1):
         g, dg = fun(x)  # an exception of F (a user error) reaches the caller
-        sparse = issparse(dg)
+        sparse = type(dg) is not np.ndarray and issparse(dg)
         if not (isfinite(g).all() and isfinite(dg.data if sparse else dg).all()):
             return NewtonResult(x, False, it, "NaN in F", dg, g)
         rows = (abs(dg) @ w) if sparse else (np.abs(dg) @ w)
-        rows[rows == 0] = 1.0
+        if not rows.all():
+            rows[rows == 0] = 1.0
         rnorm = float((np.abs(g) / rows).max()) if g.size else 0.0
         if rnorm < 1e-15:
             return NewtonResult(x, True, it - 1, "converged", dg, g)
@@ -103,7 +104,7 @@ def _iterate(fun, x, w, tol, ftol, maxiter, max_step) -> NewtonResult:  # noqa: 
             elif sparse:
                 dx = factor(dg).solve(-g)
             else:
-                dx = dense_solve(dg, -g)[0]
+                dx = dense_solve_only(dg, -g)
         except np.linalg.LinAlgError:
             return NewtonResult(x, False, it, "singular Jacobian", dg, g)
         if not isfinite(dx).all():
