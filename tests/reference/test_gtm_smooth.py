@@ -94,9 +94,10 @@ def test_level_branch_in_v_against_the_tables(smooth, gtm_tables):
 
 
 def test_papers_method_passes_where_the_tables_stop(smooth, gtm_tables):
-    # Kwatny-Chang (the paper's method) on the tables stops at 53.93 ft/s, where the aileron
-    # (-20 deg) and rudder (-30 deg) cross table breakpoints; on the smooth model it reaches
-    # and locates the fold
+    # Kwatny-Chang (the paper's method) on the tables stops at a table breakpoint (95.35 ft/s
+    # with its default adaptive increments; 53.93 ft/s, where the aileron (-20 deg) and rudder
+    # (-30 deg) cross breakpoints, with dmu = 2); on the smooth model it reaches and locates
+    # the fold
     lin = continue_trim(gtm_tables, level(100.0), "V", (30.0, 130.0), direction=-1,
                         method="kwatny-chang")  # fmt: skip
     assert "did not converge" in lin.stop_reason
