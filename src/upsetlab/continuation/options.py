@@ -33,16 +33,18 @@ class ContinuationOptions:
         Largest arclength step; also the largest value of the cubic's parameter s
         ("kwatny-chang").  Default 0.2.
     dmu : float or None
-        Parameter increment of "natural", "nrs" and "kwatny-chang" (the paper's
-        Delta mu_max, the starting increment).  ``None``: 1/50 of the width of ``mu_range``.
+        Parameter increment of "natural", "nrs" and "kwatny-chang" (their largest; for
+        "kwatny-chang" the paper's Delta mu_max, the starting increment, unless
+        ``dmu_adapt``).  ``None``: 1/50 of the width of ``mu_range``.
     dmu_adapt : bool or None
         "kwatny-chang" only. ``False``: ``dmu`` is the paper's Delta mu_max, the starting and
         largest increment (it is halved on failure and doubles back up to ``dmu`` after a
-        success). ``True``: ``dmu`` is only the starting increment; after a step whose Newton
-        correction took at most 2 iterations the increment doubles (x1.4 after 3, x0.7 after 5
-        or more, as the arclength step ``ds``), bounded by the reach of the cubic
-        approximation at s = ``ds_max``. ``None`` (default): ``True`` when ``dmu`` is not
-        given, ``False`` when it is.
+        success). ``True``: ``dmu`` is only the starting increment; each step first tries the
+        increment that the cubic approximation reaches at s = ``ds_max`` (when mu(s) is
+        monotone up to there), and after a step whose Newton correction took at most 2
+        iterations the increment doubles (x1.4 after 3, x0.7 after 5 or more, as the
+        arclength step ``ds``). ``None`` (default): ``True`` when ``dmu`` is not given,
+        ``False`` when it is (docs/continuation.md, "Parameter increments").
     dmu_min : float or None
         Smallest parameter increment (the paper's Delta mu_min).  ``None``: ``dmu * 1e-3``.
     tol : float
