@@ -27,7 +27,16 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
   "apply NR to f(x_{i+1}, mu_{i+1}) = 0"); a correction that fails, or lands farther than
   ``0.2 s`` from the prediction, counts like "no root" (halve dmu);
 * a root s larger than ``ds_max`` is treated as "no root" (the cubic is only local);
-* after a successful step dmu doubles, up to dmu_max (the paper only halves);
+* the increments. A ``dmu`` given by the user is the paper's Delta mu_max: the starting
+  increment and the largest; after a successful step dmu doubles, up to dmu_max (the paper
+  only halves), and after a fold it starts again from 2 dmu_min. Without a ``dmu``
+  (``options.dmu_adapt``, default: adaptive when dmu is not given) the paper fixes no value,
+  and ours is adaptive: it starts at width/50, each step first tries the cubic's reach
+  ``d (mu(ds_max) - mu_i)`` when mu(s) is monotone on (0, ds_max] (the largest increment
+  whose root is within ds_max: the halving's limit, found without halving), and after a
+  step whose Newton correction took <= 2 iterations the increment doubles (x1.4 after 3,
+  x0.7 after >= 5: arclength's rule for ds), so the steps are bounded like arclength's, by
+  s <= ds_max and the corrector's effort; after a fold it starts again from width/50;
 * (7) in step 3(b) and 5 starts from ``z(s_hat)`` (where lambda_0 was computed) instead of
   the paper's ``x_i, mu_i``, falling back to ``x_i, mu_i``; lambda_0 is the *real* eigenvalue
   of least magnitude of the scaled ``Fs = diag(dr) F_x diag(wc)`` (unknowns by their scales,
@@ -47,6 +56,7 @@ Choices where the paper is not explicit (documented in docs/continuation.md):
 
 from __future__ import annotations
 
+import cmath
 from typing import Any
 
 import numpy as np
@@ -54,7 +64,7 @@ import numpy as np
 from ..branch import Branch, BranchStatus
 from ..context import RunContext
 from ..core import tangent
-from ..linalg import border, dense_eigvals, dense_solve, factor, issparse
+from ..linalg import border, dense_eigvals, dense_lu, dense_lu_solve, factor, issparse
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
 from ..special import locate_fold, locate_nrs, scaled_fy
@@ -91,9 +101,10 @@ def cubic_approximation(
         r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
         z3 = F.solve(r3)
     else:
-        z2 = dense_solve(M, r2)[0]
+        lu = dense_lu(M)
+        z2 = dense_lu_solve(lu, r2)
         r3 = np.concatenate([-3.0 * problem.D2(z, t, z2) - d3, [0.0]])
-        z3 = dense_solve(M, r3)[0]
+        z3 = dense_lu_solve(lu, r3)
     return t, z2, z3, det
 
 
@@ -111,46 +122,50 @@ class _Cubic:
 
     def roots(self, target: float, s_above: float = 0.0) -> list[float]:
         """Real roots s > s_above of mu(s) - mu_i = target, ascending."""
-        r = _roots([self.a3, self.a2, self.a1, -target])
-        return _real_positive(r, s_above)
+        return _real_positive(_roots([self.a3, self.a2, self.a1, -target]), s_above)
 
     def extrema(self) -> list[float]:
         """Real roots s > 0 of dmu/ds = 0, ascending."""
-        r = _roots([3 * self.a3, 2 * self.a2, self.a1])
-        return _real_positive(r, 0.0)
+        return _real_positive(_roots([3 * self.a3, 2 * self.a2, self.a1]), 0.0)
 
 
-def _roots(c: list[float]) -> np.ndarray:
+def _roots(c: list[float]) -> list[complex]:
     """Roots of the polynomial with coefficients c (highest first), like ``np.roots`` for
     degree <= 3 without its overhead: leading exact zeros dropped, a linear or quadratic in
-    closed form, a cubic by the eigenvalues of its companion matrix."""
+    closed form, a cubic by the eigenvalues of its companion matrix (LAPACK dgeev)."""
     i = 0
     while i < len(c) and c[i] == 0.0:
         i += 1
     c = [float(v) for v in c[i:]]
     if len(c) <= 1:
-        return np.zeros(0, dtype=complex)
+        return []
     if len(c) == 2:
-        return np.array([-c[1] / c[0]], dtype=complex)
+        return [complex(-c[1] / c[0])]
     if len(c) == 3:
         a, b, cc = c
-        d = np.sqrt(complex(b * b - 4 * a * cc))
+        d = cmath.sqrt(complex(b * b - 4 * a * cc))
         q = -0.5 * (b + (d if b >= 0 else -d))  # no cancellation
         if q == 0:
-            return np.zeros(2, dtype=complex)
-        return np.array([q / a, cc / q], dtype=complex)
-    comp = np.zeros((len(c) - 1, len(c) - 1))
-    comp[0, :] = -np.asarray(c[1:]) / c[0]
-    comp[np.arange(1, len(c) - 1), np.arange(len(c) - 2)] = 1.0
-    return dense_eigvals(comp)
+            return [0j, 0j]
+        return [q / a, cc / q]
+    c0 = c[0]
+    comp = np.array([[-v / c0 for v in c[1:]], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    return dense_eigvals(comp).tolist()
 
 
-def _real_positive(r: np.ndarray, s_above: float) -> list[float]:
-    out = []
-    for x in np.atleast_1d(r):
-        if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > s_above * (1 + 1e-12) + 1e-300:
-            out.append(float(x.real))
-    return sorted(out)
+def _real_positive(r: list[complex], s_above: float) -> list[float]:
+    lim = s_above * (1 + 1e-12) + 1e-300
+    return sorted(x.real for x in r if abs(x.imag) <= 1e-10 * max(1.0, abs(x)) and x.real > lim)
+
+
+def _reach(cub: _Cubic, d: int, ds_max: float) -> float | None:
+    """The parameter increment ``d (mu(ds_max) - mu_i)`` of the cubic at s = ds_max, when
+    mu(s) moves monotonically in the direction d on (0, ds_max] (else None): the largest
+    increment whose root s is within ds_max."""
+    if any(s <= ds_max for s in cub.extrema()):
+        return None
+    r = d * cub.dmu(ds_max)
+    return r if r > 0 else None
 
 
 def _arclength_step(
@@ -191,6 +206,10 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
     lo, hi = ctx.mu_range
     dmu_max = float(opts.dmu)
     dmu_min = float(opts.dmu_min)
+    # adaptive (the default when dmu is not given): dmu is the starting increment and grows
+    # after easy steps, bounded only by the cubic's reach at s = ds_max; else the paper's
+    # Delta mu_max, never exceeded
+    adapt = bool(opts.dmu_adapt)
     d = 1 if direction >= 0 else -1
     z, J = z0.copy(), J0
     t_prev = t0.copy() if t0[n] * d >= 0 else -t0
@@ -279,10 +298,14 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         cub = _Cubic(z, t, z2, z3, n)
         # Step 2
         accepted = False
+        reach = _reach(cub, d, opts.ds_max) if adapt else None
+        if reach is not None and reach < dmu:
+            dmu = max(reach, dmu_min)
         while dmu >= dmu_min:
             step = min(dmu, abs(end - z[n]))
-            roots = cub.roots(d * step)
-            if roots and roots[0] <= opts.ds_max:
+            # the reach's root is s = ds_max (mu(s) is monotone on (0, ds_max])
+            roots = [float(opts.ds_max)] if step == reach else cub.roots(d * step)
+            if roots and roots[0] <= opts.ds_max * (1 + 1e-9):
                 s = roots[0]
                 guess = cub.at(s)
                 guess[n] = z[n] + d * step
@@ -296,7 +319,16 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
                         z = res.x
                         npts += 1
                         accepted = True
-                        dmu = min(2 * dmu, dmu_max)
+                        if not adapt:
+                            dmu = min(2 * dmu, dmu_max)
+                        elif res.nit <= 2:
+                            dmu = 2 * step
+                        elif res.nit == 3:
+                            dmu = 1.4 * step
+                        elif res.nit >= 5:
+                            dmu = max(0.7 * step, dmu_min)
+                        else:
+                            dmu = step
                         break
             dmu /= 2
         if accepted:
@@ -395,5 +427,7 @@ def run_kwatny_chang(ctx: RunContext) -> Branch:
         J, t_prev = add(zn, tf, float(np.linalg.norm((zn - zf) / wz)), 0)
         z = zn
         npts += 1
-        dmu = 2 * dmu_min
+        # past the fold: the starting increment again (adaptive), else 2 dmu_min doubling
+        # back up to dmu_max
+        dmu = dmu_max if adapt else 2 * dmu_min
     return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)
