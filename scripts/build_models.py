@@ -42,6 +42,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import sys
+import textwrap
 import time
 import warnings
 from dataclasses import dataclass, field
@@ -50,6 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from upsetlab.model.aero import BlendedPolynomialComponent, Monomial, PolynomialComponent
+from upsetlab.model.aero.components import SATURATION_MARGIN
 from upsetlab.model.backend import NUMPY
 from upsetlab.model.spec import COEFFICIENTS, FLIGHT_INPUTS, AircraftSpec
 
@@ -111,9 +113,17 @@ class Plan:
     # surfaces whose increments are identified as smooth ramps between the table's deflection
     # breakpoints (see _ramp_parts): budget per corner (% of the coefficient's rms) and the
     # largest number of terms per blended piece of each corner's (alpha, beta) function
-    ramps: tuple[str, ...] = ()
+    ramps: tuple[str, ...] = ()  # "aileron" (every coefficient) or "CY.aileron" (one)
     ramp_budget_percent: float = 1.8
+    ramp_budgets: dict[str, float] = field(default_factory=dict)  # "CY.aileron": every corner
+    # surfaces whose tables are mirror-symmetric (C(alpha, -beta, -e) = +-C(alpha, beta, e), +
+    # for CX, CZ, Cm): only the positive corners are fitted, the negative ones are their mirror
+    # images, and the increment is written exactly as P(alpha, beta) sat(e) + Q(alpha, beta)
+    # (r_+(e) - r_-(e)) (P, Q the beta-parity parts): the parity part that goes with the
+    # symmetric saturation sat = r_+ + r_- is stored once instead of twice (_mirrored_ramp)
+    ramp_mirror: tuple[str, ...] = ()
     ramp_piece_terms: int = 12
+    ramp_piece_caps: dict[str, int] = field(default_factory=dict)  # "Cn.rudder": cap per piece
     ramp_beta_order: int = 6
 
     def erange(self, e) -> tuple[float, float]:
@@ -136,37 +146,47 @@ PLANS = {
         effector_beta_order=4,
         effector_orders={"elevator": 4, "aileron": 4, "rudder": 4},
         relative_floor={"CX": 0.03},
-        # the elevator increments are piecewise linear in the deflection (10-deg breakpoints):
-        # blended in alpha and the deflection (centres mid-segment). (Doing the same for the
-        # aileron and rudder, tried, cost 40 % more terms for no better trims.)
-        blend2={"elevator": [d * D for d in (-25, -15, -5, 5, 15)]},
-        blend2_width=0.15,
-        blend2_alpha_centers=[d * D for d in (-5, 5, 13, 21, 30, 38, 46, 54, 62, 72, 85)],
+        # every surface increment is piecewise linear in the deflection (elevator 10-deg
+        # breakpoints, aileron 10, rudder 10/30): ramps between the table's breakpoints, each
+        # corner a blended function of (alpha, beta) times the deflection held (C2) to
+        # 0..corner (_ramp_parts). Aileron and rudder are V-shaped at zero deflection and very
+        # large at alpha 60-85 deg (CY up to 2.8): no polynomial in the deflection follows them
+        # (CY 44 %, Cn 40 % rms error with the former plan). Their tables are mirror-symmetric,
+        # so only the positive corners are fitted (ramp_mirror). Per-part budgets and piece caps
+        # below: a total of about 4,000 terms; the lateral corners at high alpha (caps 12) decide
+        # the level branch's end (rudder at its limit, tables 50.9-53.9 ft/s).
+        ramps=("elevator", "aileron", "rudder"),
+        ramp_mirror=("aileron", "rudder"),
+        ramp_piece_terms=10,
+        ramp_piece_caps={"Cn.aileron": 12, "Cn.rudder": 12, "Cl.aileron": 12, "CY.rudder": 12},
+        ramp_budgets={
+            "CX.elevator": 2.0,
+            "CZ.elevator": 1.0,
+            "Cm.elevator": 1.2,
+            "CX.aileron": 3.0,
+            "CX.rudder": 3.0,
+            "CY.aileron": 4.0,
+            "CY.rudder": 4.0,
+            "CZ.aileron": 3.0,
+            "CZ.rudder": 3.0,
+            "Cl.aileron": 3.5,
+            "Cl.rudder": 3.5,
+            "Cm.aileron": 3.0,
+            "Cm.rudder": 3.0,
+            "Cn.aileron": 3.5,
+            "Cn.rudder": 3.5,
+        },  # fmt: skip
         part_centers={
             "CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
         },  # the CX bump at 8-14 deg
         piece_terms={
-            **{f"{c}.{e}": 6 for c in COEFFICIENTS["body"] for e in ("aileron", "rudder")},
             **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
-            **{f"{c}.elevator": 20 for c in COEFFICIENTS["body"]},
         },
-        effector_beta_orders={"elevator": 2},
-        # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
-        # (CY up to 2.8). ramps=("aileron", "rudder") fits them as ramps between the table
-        # breakpoints (10 deg aileron, 10/30 deg rudder): measured rms errors CX 4.7, CY 3.5,
-        # CZ 1.7, Cl 4.7, Cm 3.1, Cn 6.1 % (against 21, 44, 3.2, 18, 6.2, 40 % now), but 5974
-        # terms instead of 2659, 1.5x the CPU per RK4 step and about 1.7x the test suite's time
-        # (docs/shipped_models.md, "Next"). Not the shipped default yet: the shipped gtm.yaml is
-        # this plan with ramps=().
-        ramps=(),
         beta_weight=9.0,
         budgets={
             "CX.static": 0.8,
             "CZ.static": 0.3,
             "Cm.static": 0.25,
-            "CX.elevator": 1.0,
-            "CZ.elevator": 0.4,
-            "Cm.elevator": 0.35,
             "CY.static": 1.0,
             "Cl.static": 1.0,
             "Cn.static": 1.0,
@@ -259,7 +279,7 @@ def term_magnitude(comp, env) -> np.ndarray:
     if isinstance(comp, BlendedPolynomialComponent):
         ws = comp.piece_weights(NUMPY, env)
         return sum(w * _abs_terms(p, env) for w, p in zip(ws, comp.pieces, strict=True))
-    raise TypeError(type(comp))
+    return 0.0  # a table component (``build(only=...)`` keeps the reference's own)
 
 
 def _component_dict(comp, box: dict) -> dict:
@@ -301,7 +321,9 @@ def _grid(*axes):
 def _n_terms(comp) -> int:
     if isinstance(comp, PolynomialComponent):
         return len(comp.terms)
-    return sum(len(p) for p in comp.pieces)
+    if isinstance(comp, BlendedPolynomialComponent):
+        return sum(len(p) for p in comp.pieces)
+    return 0  # a table component (``build(only=...)``)
 
 
 def _rms(x) -> float:
@@ -540,6 +562,8 @@ def _box_points(plan: Plan, surfaces, rng: np.random.Generator, n: int) -> dict:
 # surface increments as smooth ramps between the table's deflection breakpoints
 # ------------------------------------------------------------------------------------------
 _RAMP_HOLDS: dict[str, dict[str, tuple[float, float]]] = {}  # component name -> held range
+# a range [m, c - m] held with margin SATURATION_MARGIN * (c - 2 m) approaches 0 and c
+SATURATION_MARGIN_RAMP = SATURATION_MARGIN / (1.0 + 2.0 * SATURATION_MARGIN)
 
 
 def _ramp_box(corner: float) -> tuple[float, float]:
@@ -547,10 +571,8 @@ def _ramp_box(corner: float) -> tuple[float, float]:
     ``[m, corner - m]`` (mirrored for a negative corner), ``m`` the hold margin of
     :func:`~upsetlab.model.aero.components._smooth_hold_expr` (5 % of the range), so the held
     deflection runs from 0 to ``corner`` with both bends rounded symmetrically about them."""
-    from upsetlab.model.aero.components import SATURATION_MARGIN
-
     c = abs(corner)
-    m = SATURATION_MARGIN * c / (1.0 + 2.0 * SATURATION_MARGIN)
+    m = SATURATION_MARGIN_RAMP * c
     return (m, c - m) if corner > 0 else (-c + m, -m)
 
 
@@ -601,15 +623,84 @@ def _ramp_parts(c, ref, plan, tab, e, grid, check):
             out = out - slope(corner, outer)
         return out * abs(corner)
 
+    corners = _ramp_corners(ref, c, e, plan)
+    sign = None
+    if name in plan.ramp_mirror:
+        sign = -1.0 if c in {"CY", "Cl", "Cn", "CC"} else 1.0
+        pos = [k for k in corners if k[0] > 0]
+        neg = {round(k[0], 12): k for k in corners if k[0] < 0}
+        for corner, inner, outer in pos:
+            mirror = neg.get(round(-corner, 12))
+            if mirror is None or (mirror[1], mirror[2]) != (
+                -inner,
+                None if outer is None else -outer,
+            ):
+                raise ValueError(f"{c}.{name}: breakpoints not symmetric at {corner / D:g} deg")
+            z = g(a, b, corner, inner, outer)
+            zm = g(a, -b, *mirror)  # the mirror corner at -beta, times -sign, equals z
+            tol = 1e-9 * max(float(np.max(np.abs(z))), 1e-12)
+            if float(np.max(np.abs(z + sign * zm))) > tol:
+                raise ValueError(f"{c}.{name}: table not mirror-symmetric at {corner / D:g} deg")
+        corners = pos
     parts = []
-    for corner, inner, outer in _ramp_corners(ref, c, e, plan):
-        label = f"{name}{corner / D:+.0f}"
+    for corner, inner, outer in corners:
+        label = f"{name}{corner / D:+.0f}" if sign is None else f"{name}+-{corner / D:.0f}"
         parts.append((label, {"alpha": a, "beta": b, "z": g(a, b, corner, inner, outer)},
                       {"alpha": ca, "beta": cb, "z": g(ca, cb, corner, inner, outer)},
                       ["alpha", "beta"], {"alpha": plan.static_alpha_order,
                                           "beta": plan.ramp_beta_order}, None,
-                      (name, corner)))  # fmt: skip
+                      (name, corner, sign)))  # fmt: skip
     return parts
+
+
+def _ramp_components(comp, surface: str, corner: float, sign: float | None) -> list:
+    """The model's components of one fitted corner: :func:`_with_ramp`, or for a mirrored
+    surface (``sign`` not None) :func:`_mirrored_ramp`."""
+    if sign is None:
+        return [_with_ramp(comp, surface, corner)]
+    return _mirrored_ramp(comp, surface, corner, sign)
+
+
+def _split_pieces(comp, keep) -> list[list]:
+    """The terms of each piece (one list for a polynomial) for which ``keep(term)``."""
+    pieces = [comp.terms] if isinstance(comp, PolynomialComponent) else comp.pieces
+    return [[t for t in p if keep(t)] for p in pieces]
+
+
+def _with_pieces(comp, pieces: list[list], name: str):
+    if isinstance(comp, PolynomialComponent):
+        return comp.model_copy(update={"terms": pieces[0], "name": name})
+    return comp.model_copy(update={"pieces": pieces, "name": name})
+
+
+def _mirrored_ramp(comp, surface: str, corner: float, sign: float) -> list:
+    """Corners ``+-corner`` of a mirror-symmetric table from the fit ``G`` of the positive one.
+
+    The mirror corner is ``G_-(alpha, beta) = -sign G(alpha, -beta)``, so with ``G = E + O``
+    (even and odd in beta) ``G r_+ + G_- r_- = P sat + Q (r_+ - r_-)``, ``sat = r_+ + r_-``
+    the deflection held to ``+-corner``, and ``(P, Q) = (E, O)`` for a lateral coefficient
+    (``sign`` -1), ``(O, E)`` for a longitudinal one. Exact; up to three components.
+    """
+    c = abs(corner)
+    with_sat = 0 if sign < 0 else 1  # beta parity of the terms that go with sat
+
+    def parity(t):
+        return t.powers.get("beta", 0) % 2
+
+    p_pieces = _split_pieces(comp, lambda t: parity(t) == with_sat)
+    q_pieces = _split_pieces(comp, lambda t: parity(t) != with_sat)
+    out = []
+    if any(p_pieces):
+        sat = _with_ramp(_with_pieces(comp, p_pieces, f"{comp.name}sat"), surface, c)
+        mm = SATURATION_MARGIN_RAMP * 2 * c
+        _RAMP_HOLDS[sat.name] = {surface: (-c + mm, c - mm)}
+        out.append(sat)
+    if any(q_pieces):
+        qp = _with_pieces(comp, q_pieces, f"{comp.name}pos")
+        neg = [[t.model_copy(update={"coefficient": -t.coefficient}) for t in p] for p in q_pieces]
+        qn = _with_pieces(comp, neg, f"{comp.name}neg")
+        out += [_with_ramp(qp, surface, c), _with_ramp(qn, surface, -c)]
+    return out
 
 
 def _with_ramp(comp, surface: str, corner: float):
@@ -644,6 +735,9 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     nck = 4000
     a, b = _grid(A, B)
     ca, cb = rng.uniform(a0, a1, nck), rng.uniform(b0, b1, nck)
+    # the ramp corners' (alpha, beta) functions: the table's alpha and beta breakpoints are on
+    # this 1-deg x 2-deg grid (the static part uses 0.5 x 1 deg)
+    grid2, check2 = _grid(Ac, Bc), (ca, cb)
     out = [("static", {"alpha": a, "beta": b, "z": tab(c, alpha=a, beta=b)},
             {"alpha": ca, "beta": cb, "z": tab(c, alpha=ca, beta=cb)},
             ["alpha", "beta"], {"alpha": plan.static_alpha_order, "beta": plan.static_beta_order},
@@ -651,8 +745,8 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     for e in surfaces:
         if e.name not in used:
             continue
-        if e.name in plan.ramps:
-            out.extend(_ramp_parts(c, ref, plan, tab, e, (a, b), (ca, cb)))
+        if e.name in plan.ramps or f"{c}.{e.name}" in plan.ramps:
+            out.extend(_ramp_parts(c, ref, plan, tab, e, grid2, check2))
             continue
         e0, e1 = plan.erange(e)
         E = lin(e0, e1, 2.0 * D)
@@ -681,8 +775,15 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     return out
 
 
-def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[AircraftSpec, dict]:
-    """Identify every coefficient of ``plan``; returns the new spec and fit statistics."""
+def build(
+    plan: Plan, rng: np.random.Generator, verbose: bool = True, only: tuple[str, ...] = ()
+) -> tuple[AircraftSpec, dict]:
+    """Identify every coefficient of ``plan``; returns the new spec and fit statistics.
+
+    ``only``: identify just these coefficients (a short build to iterate on a plan); the
+    others, and the damage increments, are the reference's own (tables), so the file is a
+    diagnostic, not a shipped model.
+    """
     ref = reference_spec(plan)
     tab = TableModel(ref)
     axes = ref.aerodynamics.axes
@@ -694,17 +795,28 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
     stats: dict[str, dict] = {}
     for c in COEFFICIENTS[axes]:
         coef_rms = _rms(tab(c, **_box_points(plan, surfaces, rng, N_CHECK)))
+        if only and c not in only:
+            stats[c] = {"components": {}, "_rms": coef_rms}
+            continue
         comps, detail = [], {}
         for part in _parts(c, ref, plan, tab, uses, surfaces, rng):
             label, data, check, inputs, orders, seed = part[:6]
-            ramp = part[6] if len(part) > 6 else None  # (surface, corner) of a ramp part
-            default = plan.ramp_budget_percent if ramp else plan.budget_percent
+            ramp = part[6] if len(part) > 6 else None  # (surface, corner, mirror sign)
+            default = (
+                plan.ramp_budgets.get(f"{c}.{ramp[0]}", plan.ramp_budget_percent)
+                if ramp
+                else plan.budget_percent
+            )
             budget = plan.budgets.get(f"{c}.{label}", default) / 100 * coef_rms
             fplan = (
                 plan
                 if ramp is None
                 else dataclasses.replace(
-                    plan, max_piece_terms=plan.ramp_piece_terms, part_centers={}
+                    plan,
+                    max_piece_terms=plan.ramp_piece_caps.get(
+                        f"{c}.{ramp[0]}", plan.ramp_piece_terms
+                    ),
+                    part_centers={},
                 )
             )
             share = _rms(check["z"])
@@ -721,28 +833,28 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
                 data = {**data, "_w": wr / wr.mean()}
             comp, err, kind = _fit(data, check, inputs, orders, seed, budget, fplan,
                                    label=f"{c}_{label}")  # fmt: skip
-            if ramp is not None:
-                comp = _with_ramp(comp, *ramp)
-            comps.append(comp)
-            detail[label] = {"kind": kind, "terms": _n_terms(comp),
+            new = [comp] if ramp is None else _ramp_components(comp, *ramp)
+            comps.extend(new)
+            detail[label] = {"kind": kind, "terms": sum(_n_terms(k) for k in new),
                              "error_percent": round(100 * err / coef_rms, 3)}  # fmt: skip
+            nt = sum(_n_terms(k) for k in new)
             if verbose:
                 print(f"    {c} {label:9s} share {100 * share / coef_rms:6.2f} %  {kind:10s} "
-                      f"{_n_terms(comp):3d} terms  error {100 * err / coef_rms:5.2f} %  "
+                      f"{nt:3d} terms  error {100 * err / coef_rms:5.2f} %  "
                       f"({time.perf_counter() - t0:.1f} s)", flush=True)  # fmt: skip
         new_coefs[c] = comps
         stats[c] = {"components": detail, "_rms": coef_rms}
-    damage = _fit_damage(ref, plan, stats, rng, verbose)
+    damage = [] if only else _fit_damage(ref, plan, stats, rng, verbose)
     box = {"alpha": list(plan.alpha), "beta": list(plan.beta), **{k: list(v) for k, v in
            plan.rates.items()}, **{e.name: list(plan.erange(e)) for e in surfaces}}  # fmt: skip
     data = ref.to_dict()
     dbox = {**box, "alpha": list(plan.damage_alpha), "beta": list(plan.damage_beta)}
-    data["damage"] = _damage_dicts(damage, dbox)
+    data["damage"] = _damage_dicts(damage, dbox) if not only else data.get("damage", [])
     data["name"] = plan.name
     data["description"] = plan.description
     data["units"] = {"system": "US", "angles": "rad"}
     aero = data["aerodynamics"]
-    aero["coefficients"] = {}
+    aero["coefficients"] = {c: v for c, v in aero["coefficients"].items() if only and c not in only}
     for c, comps in new_coefs.items():
         aero["coefficients"][c] = [_component_dict(comp, box) for comp in comps]
     data["provenance"] = (
@@ -759,7 +871,7 @@ def build(plan: Plan, rng: np.random.Generator, verbose: bool = True) -> tuple[A
         "box": box,
         "coefficients": stats,
         "damage_terms": n_damage,
-        "damage": evaluate_damage(spec, ref, plan, np.random.default_rng(SEED + 2)),
+        "damage": {} if only else evaluate_damage(spec, ref, plan, np.random.default_rng(SEED + 2)),
     }
 
 
@@ -888,6 +1000,29 @@ def evaluate(spec: AircraftSpec, ref: AircraftSpec, plan: Plan, rng, n: int = N_
     return out
 
 
+def fidelity(spec: AircraftSpec, plan: Plan) -> dict:
+    """Trims (and their eigenvalues) and the level branch in V of ``spec`` against the tables
+    (:mod:`upsetlab.ident.fidelity`, :mod:`upsetlab.bifurcation.fidelity`)."""
+    from upsetlab.bifurcation.fidelity import branch_comparison
+    from upsetlab.ident.fidelity import trim_comparison
+    from upsetlab.model.compiled import compile_model
+
+    ref = f"{plan.name}-tables"
+    model = compile_model(spec)
+    trims = trim_comparison(model, ref).summary()
+    bc = branch_comparison(model, ref)
+    branch = {}
+    for kind, label, key in (("actuator-limit", "thrust max", "thrust limit"),
+                             ("endpoint", "endpoint", "end")):  # fmt: skip
+        pa = [p["mu"] for p in bc.points_a if p["kind"] == kind and p["label"] == label]
+        pb = [p["mu"] for p in bc.points_b if p["kind"] == kind and p["label"] == label]
+        if kind == "endpoint":  # the start (100 ft/s) is an endpoint too: the far end
+            pa, pb = [min(pa)] if pa else [], [min(pb)] if pb else []
+        if pa and pb:
+            branch[key] = (pb[0], pa[0])
+    return {"trims": trims, "branch": branch}
+
+
 def header(plan: Plan, stats: dict, seconds: float) -> str:
     box = stats["box"]
     total = sum(s["terms"] for s in stats["coefficients"].values())
@@ -904,7 +1039,29 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
         *(
             [
                 f"Increments of {', '.join(plan.ramps)}: one part per table breakpoint (label",
-                "surface+-deg): a function of (alpha, beta) times the deflection held to 0..it.",
+                "surface+-deg): a function of (alpha, beta) times the deflection held to 0..it",
+                *(
+                    [
+                        f"({', '.join(plan.ramp_mirror)}: the tables are mirror-symmetric; "
+                        "the positive corner is fitted,",
+                        "the negative one is its mirror image, label surface+-deg).",
+                    ]
+                    if plan.ramp_mirror
+                    else ["."]
+                ),
+                f"Plan: budget {plan.budget_percent:g} % per part (ramp corners "
+                f"{plan.ramp_budget_percent:g} %, caps {plan.ramp_piece_terms} terms per piece),",
+                *textwrap.wrap(
+                    "budgets (%): "
+                    + ", ".join(
+                        f"{k} {v:g}" for k, v in {**plan.budgets, **plan.ramp_budgets}.items()
+                    )
+                    + "; piece caps: "
+                    + ", ".join(f"{k} {v}" for k, v in plan.ramp_piece_caps.items()),
+                    width=96,
+                    initial_indent="  ",
+                    subsequent_indent="  ",
+                ),
             ]
             if plan.ramps
             else []
@@ -937,24 +1094,91 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
                 )
             )
         lines.append(f"  ({stats.get('damage_terms', 0)} terms in all damage increments)")
+    fid = stats.get("fidelity")
+    if fid:
+        t, b = fid["trims"], fid["branch"]
+        lines.append(
+            f"Trims vs the tables ({t['converged']} of {t['cases']} cases trimmed on both, "
+            f"level/climb/turn 52-120 ft/s): max |d alpha| {t['max_d_alpha_deg']:.2f} deg, thrust "
+            f"{t['max_d_power_percent']:.1f} %,"
+        )
+        lines.append(
+            f"  elevator {t['max_d_elevator_deg']:.2f} deg; eigenvalue error |dl|/(|l|+0.05) "
+            f"median {100 * t['eig_err_median']:.1f} %, 90th percentile "
+            f"{100 * t['eig_err_p90']:.1f} %."
+        )
+        lines.append(
+            "Level branch in V from 100 ft/s (tables / model): "
+            + "; ".join(f"{k} {v[0]:.2f} / {v[1]:.2f} ft/s" for k, v in b.items())
+        )
     lines.append(f"Total {total} terms. Mass, geometry, effectors and engines as in the reference")
     lines.append("model; sign conventions and limits as there (see its provenance).")
     return "\n".join(lines)
 
 
+def _option(argv: list[str], flag: str) -> tuple[list[str], list[str]]:
+    """Values of every ``flag VALUE`` in ``argv``, and ``argv`` without them."""
+    values, rest, i = [], [], 0
+    while i < len(argv):
+        if argv[i] == flag:
+            if i + 1 >= len(argv):
+                raise SystemExit(f"{flag}: a value is expected")
+            values.append(argv[i + 1])
+            i += 2
+        else:
+            rest.append(argv[i])
+            i += 1
+    return values, rest
+
+
+def _plan_override(plan: Plan, text: str) -> Plan:
+    """``plan`` with one field replaced: ``FIELD=VALUE``, VALUE a Python literal (numbers in
+    the plan's units: angles in rad; ``deg(x)`` is not parsed)."""
+    import ast
+
+    key, sep, value = text.partition("=")
+    names = {f.name for f in dataclasses.fields(Plan)}
+    if not sep or key not in names:
+        raise SystemExit(f"--set {text!r}: expected FIELD=VALUE with FIELD one of {sorted(names)}")
+    try:
+        val = ast.literal_eval(value)
+    except (ValueError, SyntaxError) as exc:
+        raise SystemExit(f"--set {key}: {value!r} is not a Python literal ({exc})") from None
+    if isinstance(getattr(plan, key), tuple) and isinstance(val, list):
+        val = tuple(val)
+    if isinstance(getattr(plan, key), dict) and isinstance(val, dict):
+        val = {**getattr(plan, key), **val}  # merged into the plan's own entries
+    return dataclasses.replace(plan, **{key: val})
+
+
 def main(argv: list[str]) -> int:
+    """``[NAME...] [--out DIR] [--only CX,CY] [--set FIELD=VALUE]...``
+
+    ``--only``: identify just those coefficients (the others stay the reference's tables,
+    no damage): a short build to iterate on a plan. ``--set``: replace a plan field (dict
+    fields are merged), e.g. ``--set ramp_budget_percent=3.0``. Both write a diagnostic file;
+    use ``--out`` with them.
+    """
     out = OUT
-    if "--out" in argv:
-        i = argv.index("--out")
-        out = Path(argv[i + 1])
-        argv = argv[:i] + argv[i + 2 :]
+    outs, argv = _option(argv, "--out")
+    onlys, argv = _option(argv, "--only")
+    sets, argv = _option(argv, "--set")
+    only = tuple(c for o in onlys for c in o.split(",") if c)
+    if outs:
+        out = Path(outs[-1])
+    elif only or sets:
+        raise SystemExit("--only / --set build diagnostic files: give --out DIR")
     names = argv or list(PLANS)
     for name in names:
         plan = PLANS[name]
+        for text in sets:
+            plan = _plan_override(plan, text)
         rng = np.random.default_rng(SEED)
         t = time.perf_counter()
-        spec, stats = build(plan, rng)
+        spec, stats = build(plan, rng, only=only)
         dt = time.perf_counter() - t
+        if not only:
+            stats["fidelity"] = fidelity(spec, plan)
         path = spec.save(out / f"{name}.yaml", header=header(plan, stats, dt))
         print(f"{name}: wrote {path} in {dt:.1f} s (build time)")
         for c, s in stats["coefficients"].items():

@@ -1,30 +1,43 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF, alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 156 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 7 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
 # nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i).
+# Increments of elevator, aileron, rudder: one part per table breakpoint (label
+# surface+-deg): a function of (alpha, beta) times the deflection held to 0..it
+# (aileron, rudder: the tables are mirror-symmetric; the positive corner is fitted,
+# the negative one is its mirror image, label surface+-deg).
+# Plan: budget 2.5 % per part (ramp corners 1.8 %, caps 10 terms per piece),
+#   budgets (%): CX.static 0.8, CZ.static 0.3, Cm.static 0.25, CY.static 1, Cl.static 1, Cn.static
+#   1, CX.q_hat 1, CZ.q_hat 1, Cm.q_hat 1, CX.elevator 2, CZ.elevator 1, Cm.elevator 1.2,
+#   CX.aileron 3, CX.rudder 3, CY.aileron 4, CY.rudder 4, CZ.aileron 3, CZ.rudder 3, Cl.aileron
+#   3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5, Cn.rudder 3.5; piece caps:
+#   Cn.aileron 12, Cn.rudder 12, Cl.aileron 12, CY.rudder 12
 # Validity box (rad; rates non-dimensional): alpha [-0.08727, 1.484], beta [-0.7854, 0.7854], p_hat [-0.107, 0.107], q_hat [-0.0075, 0.0075], r_hat [-0.112, 0.112], elevator [-0.5236, 0.3491], aileron [-0.3491, 0.3491], rudder [-0.5236, 0.5236]
 # Fit error of each coefficient vs the tables on 20,000 random points of the box
 # (every input varied; rms error, % of the rms coefficient), terms, and conditioning
 # (max sum|terms| / rms coefficient):
-#   CX: 20.41 %, 722 terms, cond 9707  (static:b158, elevator:b414, aileron:p30, rudder:p30, q_hat:b90)
-#   CY: 43.73 %, 155 terms, cond 49818  (static:b42, aileron:p30, rudder:p30, p_hat:b39, r_hat:p14)
-#   CZ: 3.21 %, 533 terms, cond 521  (static:b111, elevator:b356, aileron:b23, rudder:p4, q_hat:b39)
-#   Cl: 17.79 %, 254 terms, cond 4324  (static:b79, aileron:p30, rudder:p30, p_hat:b65, r_hat:b50)
-#   Cm: 6.23 %, 675 terms, cond 2025  (static:b153, elevator:b395, aileron:b57, rudder:p30, q_hat:b40)
-#   Cn: 40.92 %, 320 terms, cond 35746  (static:b118, aileron:b60, rudder:p30, p_hat:b52, r_hat:b60)
+#   CX: 6.44 %, 995 terms, cond 89216  (static:b158, elevator-30:b118, elevator-20:b115, elevator-10:b59, elevator+10:b32, elevator+20:b46, aileron+-10:b116, aileron+-20:b114, rudder+-10:b70, rudder+-30:b77, q_hat:b90)
+#   CY: 4.43 %, 426 terms, cond 159441  (static:b42, aileron+-10:b106, aileron+-20:b106, rudder+-10:b82, rudder+-30:p37, p_hat:b39, r_hat:p14)
+#   CZ: 1.79 %, 535 terms, cond 6824  (static:b111, elevator-30:b74, elevator-20:p19, elevator-10:b40, elevator+10:p10, elevator+20:p9, aileron+-10:b63, aileron+-20:b69, rudder+-10:b61, rudder+-30:b40, q_hat:b39)
+#   Cl: 5.35 %, 550 terms, cond 85065  (static:b79, aileron+-10:b122, aileron+-20:b186, rudder+-10:p22, rudder+-30:p26, p_hat:b65, r_hat:b50)
+#   Cm: 3.81 %, 849 terms, cond 155118  (static:b153, elevator-30:b124, elevator-20:b128, elevator-10:p30, elevator+10:p30, elevator+20:b114, aileron+-10:p49, aileron+-20:b129, rudder+-10:p25, rudder+-30:p27, q_hat:b40)
+#   Cn: 6.40 %, 729 terms, cond 453575  (static:b118, aileron+-10:b130, aileron+-20:b147, rudder+-10:b102, rudder+-30:b120, p_hat:b52, r_hat:b60)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
 #   rudder: CX 6.23 (16.5), CY 8.43 (43.3), CZ 0.98 (1.0), Cl 4.42 (20.4), Cm 3.18 (4.5), Cn 4.30 (80.7)
 #   vertical_tail: CX 7.14 (21.6), CY 6.36 (62.4), CZ 1.38 (1.4), Cl 4.71 (31.8), Cm 4.11 (5.6), Cn 4.56 (119.9)
 #   left_outboard_flap: CX 5.00 (12.8), CY 2.42 (2.4), CZ 1.69 (5.8), Cl 4.15 (35.8), Cm 2.62 (5.8), Cn 3.02 (4.4)
 #   left_wingtip: CX 7.55 (19.3), CY 5.80 (5.8), CZ 2.36 (6.0), Cl 5.55 (60.5), Cm 3.29 (9.3), Cn 3.02 (3.2)
-#   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 3.60 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
+#   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 1.83 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
 #   left_stabilizer: CX 8.95 (17.4), CY 2.75 (2.7), CZ 1.99 (9.0), Cl 3.19 (13.0), Cm 3.48 (57.9), Cn 2.99 (7.0)
-#   (198 terms in all damage increments)
-# Total 2659 terms. Mass, geometry, effectors and engines as in the reference
+#   (199 terms in all damage increments)
+# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 52-120 ft/s): max |d alpha| 1.29 deg, thrust 5.5 %,
+#   elevator 5.39 deg; eigenvalue error |dl|/(|l|+0.05) median 6.4 %, 90th percentile 20.9 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 72.98 ft/s; end 50.94 / 52.54 ft/s
+# Total 4084 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -431,841 +444,248 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: CX_elevator
+      name: CX_elevator-30
       blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.09405309773368019
-          powers: {elevator: 2}
-        - coefficient: 0.20763485511301102
+      - - coefficient: 0.1531011416354416
+          powers: {elevator: 1}
+        - coefficient: 0.46162370719291257
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.8674856170203036
           powers: {beta: 2, elevator: 1}
-        - coefficient: 3.890378288577067
+        - coefficient: -22.630387021168833
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 23.18121066603963
+        - coefficient: -70.00582117701394
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.05769455912272969
-          powers: {elevator: 1}
-        - coefficient: -0.4865036859531515
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.6452766253634525
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.010247375840761231
+        - coefficient: 9.960932958549455
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.044275091441351604
           powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.49328408376621974
-          powers: {elevator: 2}
-        - coefficient: -5.69052051979294
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.08234411792581127
+      - - coefficient: -1.2935910815713456
           powers: {elevator: 1}
-        - coefficient: -0.4346993195474975
+        - coefficient: -0.0545007245715235
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 1.021661099003213
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -17.073377999487445
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -33.5741300265375
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.27540983194371127
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.28414684037319105
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -4.210720838385352
+        - coefficient: -106.6146149177552
           powers: {alpha: 2, elevator: 1}
-      - - coefficient: 0.11498428068621515
-          powers: {elevator: 2}
-        - coefficient: 0.002536435244194727
-          powers: {elevator: 1}
-        - coefficient: 0.43462287132310673
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.14432244389179535
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 5.906874883700765
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.2840305089778239
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 26.9197175998152
-          powers: {elevator: 2}
-        - coefficient: 352.02263393319424
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1726.9914929304098
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 3012.2808228558874
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.23762726581141794
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.809560626004636
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -24.27220956199592
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.21573631860521453
-          powers: {elevator: 1}
-        - coefficient: -2.815800963167758
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.095773042365169
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.23617324513414842
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.13379517949571584
-          powers: {elevator: 2}
-        - coefficient: 0.512341012489061
-          powers: {elevator: 1}
-        - coefficient: 6.303554596082842
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 21.96526802166341
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.506227756602242
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.207000628851571
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -19.230850120978946
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.04100394103087427
+        - coefficient: -0.04567494746119554
           powers: {beta: 1, elevator: 1}
-        - coefficient: 0.10794125853946952
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.2921801494316832
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.1164312242330669
-          powers: {elevator: 2}
-        - coefficient: -0.041666404822776205
-          powers: {elevator: 1}
-        - coefficient: 0.46939568388177416
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.9577798547100453
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.06205610433491636
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.7212010832101897
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.23446771256176896
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.22497089359295
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.1816654145200061
-          powers: {elevator: 2}
-        - coefficient: -0.010833327908267845
-          powers: {elevator: 1}
-        - coefficient: -0.04868920004349454
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.889084766198425
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.16998255032217902
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.35947018710862
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.014591480688186007
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6669324449708095
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -8.268435397582946
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -0.0356074977453547
-          powers: {elevator: 1}
-        - coefficient: 0.75002150454653
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.005353127945243135
-          powers: {elevator: 2}
-        - coefficient: 0.09909700657251279
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.5643838312465808
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.048053701402939436
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.5120204904846287
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -22.101407983291548
-          powers: {alpha: 2, beta: 1, elevator: 2}
-        - coefficient: 134.10925809585538
-          powers: {alpha: 3, beta: 1, elevator: 2}
-        - coefficient: 0.17834050493820033
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.68054629476272
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 22.598442120168933
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -26.375542290186498
-          powers: {elevator: 2}
-        - coefficient: 0.08129122175674518
-          powers: {elevator: 1}
-        - coefficient: -3.8424021515124984
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.3166534348947778
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.1734197352839892
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.5222674797862874
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 416.7446934319976
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -2420.60664873016
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 7106.520809315939
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.11128603710965518
-          powers: {elevator: 2}
-        - coefficient: -0.6293547863925564
-          powers: {elevator: 1}
-        - coefficient: 6.124939508046106
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.46223719768881283
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -8.626947661439722
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 57.3568708451894
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -175.74519154203207
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -67.63642913808387
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -0.09249266664438757
-          powers: {elevator: 1}
-        - coefficient: 0.09692242979370651
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.698655036257888
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -3.4942667413501773
-          powers: {elevator: 2}
-        - coefficient: 31.288645920562857
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -85.52175895881228
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.03151976423210932
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 0.23397216038179555
-          powers: {elevator: 1}
-        - coefficient: -1.1585864133769128
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.8672490953383738
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.6347615686924142
-          powers: {elevator: 2}
-        - coefficient: -7.618892427722335
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.06769829248208264
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.35730476226121294
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.2578051726859061
-          powers: {elevator: 1}
-        - coefficient: 2.0026333533964658
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.6752256943369276
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.821673292750876
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.006932213454098992
-          powers: {elevator: 2}
-        - coefficient: -3.2283900646289307
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -15.183598677230062
-          powers: {elevator: 2}
-        - coefficient: 3.6606981193970776
-          powers: {elevator: 1}
-        - coefficient: -0.15093784408734137
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 43.60240798273463
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -33.80360267594644
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 110.10481494467547
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -127.57919724766155
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.5251016491359465
-          powers: {elevator: 2}
-        - coefficient: 0.012291191422153472
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.4355136591290725
-          powers: {elevator: 1}
-        - coefficient: -20.727565758364772
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.99329351842447
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.868121130396238
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -10.230678915150568
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 158.6440249862799
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -3.430343824330403
-          powers: {elevator: 1}
-        - coefficient: 18.353168955946355
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.022512537030583084
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.720788020145445
-          powers: {elevator: 2}
-        - coefficient: -33.782554001742014
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -15.233090273050623
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 91.38798652470886
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -26.305346247478123
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2721644625489589
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 1.4933189009915406
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -2.0209630768572424
-          powers: {alpha: 2, beta: 1, elevator: 2}
-      - - coefficient: 0.10822952876176574
-          powers: {elevator: 1}
-        - coefficient: 5.313343759736681
-          powers: {elevator: 2}
-        - coefficient: -20.951279495719557
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.41233249318783427
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.2871326855187666
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 14.835028805936151
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 18.866960034844812
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: 0.06868648220807774
-          powers: {elevator: 1}
-        - coefficient: 0.25264545161866164
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.006047330742967633
-          powers: {elevator: 2}
-        - coefficient: -0.18568095387737987
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -1.0067416328100975
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.10890489742008282
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.9491486833160927
-          powers: {elevator: 2}
-        - coefficient: 0.03763089764086148
-          powers: {elevator: 1}
-        - coefficient: 4.303104543260847
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.8277962427113017
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -5.164054898033271
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.01789926840251516
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.02397375988886377
-          powers: {elevator: 2}
-        - coefficient: -0.3348814668278385
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.11275979298298375
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.21970807618996427
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.05936837495202186
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -7.537123447456914
-          powers: {elevator: 1}
-        - coefficient: 30.33670437740316
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -31.600106933570256
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2207956347888529
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 1.032864152043933
+        - coefficient: 0.7364882425054369
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -1.1901458652837957
+        - coefficient: -13.24489146892298
           powers: {alpha: 2, beta: 1, elevator: 1}
-      - - coefficient: 5.9218440666676955
+        - coefficient: -0.6951189248886795
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -4.670083856198919
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 21.424740918944575
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 1.3427372848586514
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -12.387772268788387
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 11.197739642054717
           powers: {elevator: 1}
-        - coefficient: -13.441018284508347
+        - coefficient: -20.416134165187373
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -10.659668661677443
+        - coefficient: 4.957910496152706
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -31.977011703414934
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -218.27257244018446
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 30.22061665511484
+        - coefficient: 1346.738328854865
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -2.6871470799817723
-          powers: {elevator: 2}
-        - coefficient: 0.02618828158055859
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.533827966640571
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 2.2775087626357817
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.503516515418322
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: 0.1471674216486873
-          powers: {elevator: 1}
-        - coefficient: -1.3312805216236645
-          powers: {elevator: 2}
-        - coefficient: -0.08801961425196551
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5015629168439011
+        - coefficient: 0.1364036091505471
           powers: {beta: 2, elevator: 1}
-        - coefficient: -1.7648901240893438
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.322125194746234
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -2.8799611204351363
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: 0.05431201456397123
-          powers: {elevator: 1}
-        - coefficient: -0.03572709294329049
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.05620997510036915
-          powers: {elevator: 2}
-        - coefficient: 0.015488312614451038
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 10.19877694842451
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -37.35142465309598
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 35.187957251736044
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -0.3518737618314627
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.013937579815503616
-          powers: {elevator: 2}
-        - coefficient: -0.16327096760475343
-          powers: {elevator: 1}
-        - coefficient: 0.3342704157725902
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.06035496189364401
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.28214036768064554
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.022807316507538374
+        - coefficient: -0.11137132536132029
           powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.10189734454292376
-          powers: {elevator: 2}
-        - coefficient: 0.2668914573517292
-          powers: {elevator: 1}
-        - coefficient: -0.46235358480617506
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.01241782636470374
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.007845985400835328
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.39017015077540357
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.24202945967062928
+        - coefficient: 2.9423616305513645
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.7804219450290307
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 5.790435512135038
           powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.1840988515235233
-          powers: {elevator: 2}
-        - coefficient: 31.94550408225231
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -102.88519485980096
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 84.39496752774157
+        - coefficient: -18.11811977828629
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 70.14651120652468
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -225.31104561194803
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -7.06442577586878
+        - coefficient: -1.7471195590062236
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -7.791012692909263
           powers: {elevator: 1}
-        - coefficient: 17.96154607733009
+        - coefficient: 0.5693257219557036
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2.0106825990630837
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -28.353263207849764
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -11.662887943042717
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 184.4015016915674
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.15335375715042315
-          powers: {elevator: 1}
-        - coefficient: 0.3141216410403475
-          powers: {elevator: 2}
-        - coefficient: 36.77963831003433
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -120.75054326150358
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 93.7660837857325
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 4.445515839044758
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -15.38635380925555
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 11.526960406539462
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.05772343692168217
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.03463089584001422
-          powers: {elevator: 1}
-        - coefficient: -0.25948004122014967
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.09703464752896299
-          powers: {elevator: 2}
-        - coefficient: 3.0980134106583144
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.036168857712267036
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -4.268363562567811
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.05844984828493646
-          powers: {elevator: 2}
-        - coefficient: -0.21042566311872948
-          powers: {elevator: 1}
-        - coefficient: 0.1233549561832804
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.10482102955320428
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.030413641105736862
+        - coefficient: 2.864336071441972
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -0.6783169781925643
           powers: {beta: 1, elevator: 1}
-        - coefficient: 0.268703556389786
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.09926971289803949
-          powers: {elevator: 2}
-        - coefficient: -0.013031009124290694
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.18203380760299984
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.5655521112311017
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.11314935033433339
-          powers: {elevator: 1}
-        - coefficient: -0.1820364254372793
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.15182483147067788
-          powers: {elevator: 2}
-        - coefficient: -0.35437577357322103
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -10.272483490372592
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -22.138687549586777
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 12.795421049848237
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 27.528766786614536
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.10386328913171486
-          powers: {elevator: 1}
-        - coefficient: -3.2562416937861633
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.1497894398133914
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.2170318451927311
-          powers: {elevator: 2}
-        - coefficient: -2.4435464527343282
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.11107647697669007
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 0.054667128841276544
-          powers: {elevator: 1}
-        - coefficient: -0.26833823657933065
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 6.467181678277164
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.552613409614502
-          powers: {elevator: 2}
-        - coefficient: -7.441634759666635
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.8362986286145814
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 0.0017584765691724237
-          powers: {elevator: 2}
-        - coefficient: -0.18616761293243633
-          powers: {elevator: 1}
-        - coefficient: 0.18735496168541574
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.05699360893441725
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.1982054448175843
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.01671482943980145
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.10088967381002262
-          powers: {elevator: 2}
-        - coefficient: 0.10017677544263424
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.06729516915302947
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.009914256858055479
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.0732414939604038
-          powers: {elevator: 1}
-        - coefficient: -0.09675193322456507
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.1146093097276643
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.6108789140180308
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -11.21989320694916
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 12.819218959682877
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -5.229386894702561
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.1343008549167094
-          powers: {elevator: 2}
-        - coefficient: 6.007005165273287
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -4.964890511127581
-          powers: {elevator: 1}
-        - coefficient: 10.912122189479526
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -6.088690405343276
+        - coefficient: 7.152635431783054
           powers: {alpha: 2, elevator: 1}
-      - - coefficient: 0.12379108130346583
-          powers: {elevator: 1}
-        - coefficient: -2.129835183914243
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.6549039265288975
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -5.992394686497203
-          powers: {elevator: 2}
-        - coefficient: -1.1971301720755132
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 14.40033912943914
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -8.280883072452726
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: 2.4180712800470086
-          powers: {elevator: 2}
-        - coefficient: -0.21875953746489643
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.06474948448548497
-          powers: {elevator: 1}
-        - coefficient: 5.048983948953461
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.804309854098001
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -3.9620768873291725
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.24266751453384483
-          powers: {elevator: 2}
-        - coefficient: -0.21134931880477736
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.29259690417171713
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.030700255803585753
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.06552927458803694
-          powers: {elevator: 1}
-        - coefficient: -0.01713852212404705
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: 0.4518695331860806
-          powers: {elevator: 2}
-        - coefficient: -0.13856102269592713
-          powers: {elevator: 1}
-        - coefficient: 0.11197084794270885
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5127817091784569
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.47792828127804304
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.12203511662143313
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -7.3075401328992715
-          powers: {elevator: 2}
-        - coefficient: 12.409692416448674
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -5.400972930457027
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.6750209952095745
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.3789967806291326
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 3.0403859443897563
-          powers: {elevator: 1}
-        - coefficient: -5.142548070776606
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.155638164373711
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -5.882508209191868
-          powers: {elevator: 1}
-        - coefficient: -4.86355219837075
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.0430973861715254
-          powers: {elevator: 2}
-        - coefficient: -0.32077694924230143
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 11.342117777173488
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -5.30619927794
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1.1774137623719263
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 27.12986315079481
-          powers: {elevator: 2}
-        - coefficient: -0.3672976088204893
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.028575307921157606
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.08928096282688931
-          powers: {elevator: 1}
-        - coefficient: -49.3166875270975
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 22.552291458213823
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.0031633209742049384
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -16.775905483025728
-          powers: {elevator: 2}
-        - coefficient: 0.6545858963142552
-          powers: {elevator: 1}
-        - coefficient: -0.6639871227566877
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.10821531997341921
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.07624129904939615
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 71.96626951015713
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -95.06111607427701
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 39.76415638193817
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.024645076236345164
-          powers: {elevator: 1}
-        - coefficient: -0.03406109898752012
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.277031459539296
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9229432195647185
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.3617897940966605
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.25698682684503105
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -8.806099545838027
-          powers: {elevator: 1}
-        - coefficient: 15.049055723588118
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.3399652873447514
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.544685260326012
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -15.28490955019463
-          powers: {elevator: 2}
-        - coefficient: 26.402774778289587
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -11.649082736604235
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 2.7424120683354567
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -18.097304941991492
-          powers: {elevator: 2}
-        - coefficient: 26.50818763092936
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 8.451944632790308
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -9.365167773458069
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -7.388716585849864
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.11726163955536573
-          powers: {elevator: 1}
-      - - coefficient: -31.42744136741643
-          powers: {elevator: 2}
-        - coefficient: 49.12906040561343
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.04334826917521636
-          powers: {elevator: 1}
-        - coefficient: -0.18904374226773996
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 2.993438663246843
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -19.55731182016064
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.03376259588744221
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -3.751752746236739
-          powers: {elevator: 2}
-        - coefficient: 2.414482508398237
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.24463848315638018
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.26088665695000207
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -126.18917640471207
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 206.33713823450134
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -83.78646155756765
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.565180417036256
-          powers: {elevator: 1}
-        - coefficient: -0.5163353282535649
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -5.6096028636481625
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.8705904697013
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.42380114652616
-          powers: {elevator: 2}
-        - coefficient: 1.1351789333662006
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -3.489652150488727
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 0.11871569300792797
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 1.6634090285986671
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 3.6555895317853957
-          powers: {elevator: 1}
-        - coefficient: 6.94316250666949
-          powers: {elevator: 2}
-        - coefficient: -5.699299860906474
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 3.2189878867293173
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.984312792586931
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -80.93131825580134
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.029365120390658
-          powers: {elevator: 2}
-        - coefficient: 4.3407735509827745
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -6.289499499355724
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.4136296807157775
-          powers: {elevator: 1}
-        - coefficient: 0.6231850796071725
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 109.26238730257087
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -37.535321645842735
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -136.21879993533526
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 187.3989811122534
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -64.21933980311186
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 6.203420572823896
-          powers: {elevator: 2}
-        - coefficient: -4.526016972722482
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.3547380750031689
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.10692993512000674
-          powers: {elevator: 1}
-      - - coefficient: 0.05075746378198455
-          powers: {elevator: 2}
-        - coefficient: 0.21899532542026812
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -26.406369833219728
-          powers: {elevator: 1}
-        - coefficient: 36.908737006435715
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.336382267797415
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.2722791738517847
+        - coefficient: 326.3542230049933
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 538.1668454063155
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -727.0880140896505
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 245.2686551516418
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -0.09977133079904311
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.07664477472285683
+        - coefficient: -2.5912353043033955
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 12.947500883631886
+          powers: {alpha: 1, beta: 3, elevator: 1}
+      - - coefficient: -9.979815016720183
           powers: {elevator: 1}
-        - coefficient: -5.401561367344468
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 5.77516176744025
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -1.148971945158867
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 2.8856807046112283
+        - coefficient: -0.5000681423288436
           powers: {beta: 2, elevator: 1}
-        - coefficient: -2.1742505927762807
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.023605951598531776
+        - coefficient: -4.923410931091491
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 10.398078391368676
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.48122948682938527
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 28.39790426335018
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 22.92396601602193
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 5.261910175955653
           powers: {beta: 1, elevator: 1}
+        - coefficient: -20.507884316964468
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 20.40845039958673
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: -16.044612261306924
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 58.409342634746984
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -54.67620666832416
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -0.4157402745279008
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2.2721556128712503
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.406643153105703
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -13.735131646690231
+          powers: {elevator: 1}
+        - coefficient: 15.314383562427922
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 45.582468131266985
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -59.39207313632904
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -2.168171433080002
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 3.53804393027498
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.017717766373691674
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.04148506680886833
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -1.0503173373690589
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.25877735931571094
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 1.959493801029488
+          powers: {elevator: 1}
+        - coefficient: -0.7017229813332984
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.2079770476325344
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -9.861608134327279
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 28.585945039187674
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2.62806564654076
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -13.968464215470682
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.04635440310750583
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.10020846495592071
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 9.854877785677212
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -25.711628917435302
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 3.19814539778547
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 31.09524165223302
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -109.60354320630385
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.11735318555035223
+          powers: {elevator: 1}
+        - coefficient: 26.902918093910316
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -53.463383882064704
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.20913537818972508
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 128.58448496682058
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -49.5665157564781
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 0.0650444085199236
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.06037359964991969
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.13514825145322445
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.1228306362139572
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 20.904103915400274
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 3.189484257695955
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 0.24239853870242448
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.20459131458085814
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -1.9334242049432961
+          powers: {elevator: 1}
+        - coefficient: 9.933577983855573
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -12.919555156128782
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 3.861928598522972
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.6633404869791115
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 5.049015789954444
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -5.716393294590747
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2.24172472497561
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.047017138836602426
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: 15.216672937419073
+          powers: {elevator: 1}
+        - coefficient: 0.40275199795963823
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.3946762156262961
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -32.734343531201695
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 22.76288364905608
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -4.958352335703076
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -121.93084506049487
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 245.8216019139909
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.5404593161005384
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -165.41920981345316
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 37.1732713769226
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 0.029833839562072532
+          powers: {alpha: 1, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1273,147 +693,1186 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.49979883125292157, -0.02379994434537722]
+      scale: 1.0
+    - kind: blended
+      name: CX_elevator-20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -2.573665843441656
+          powers: {elevator: 1}
+        - coefficient: -19.774804598884028
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.5205809569668132
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 8.482910769523384
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 121.13507117446895
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 28.060853233739852
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 141.45018905731123
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -44.38012449323269
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.0018226154313599587
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: 3.5785154110501725
+          powers: {elevator: 1}
+        - coefficient: 2.9410246741911346
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 27.67003193081918
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -4.868166658956221
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 283.3457919631518
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -9.172682932512396
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -30.794413890487423
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 279.7959573550754
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -3141.328443859192
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -163.26135760876056
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.027804598745261012
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: -12.628075353699412
+          powers: {elevator: 1}
+        - coefficient: 16.388037446890614
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 79.14377494858584
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -578.8521335038192
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 249.66871444148285
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -950.6564877990501
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -23.274838239346778
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 181.9872908975085
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -476.93115190469973
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 61.91062911084775
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -0.0020581634811969183
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.08783164146722162
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: 0.8873220763322879
+          powers: {elevator: 1}
+        - coefficient: 23.24289333001376
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.734146280022259
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -149.8318956021352
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 593.9460171973482
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -508.5817905347238
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 171.66148108942892
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -162.4521829948265
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 6.525291433349477
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -165.34756274669357
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1868.9960457366299
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 3449.9064946996814
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 4.8615144239635075
+          powers: {elevator: 1}
+        - coefficient: -4.555415175068591
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -25.488531603191543
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 47.05384704104067
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -3.4691544623285493
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.9997180928904115
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -23.042321309393028
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -14.795972669561134
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 52.14209845789181
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -47.32890687944421
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.31948307783567215
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 1.4262938927002702
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -1.585302188150259
+          powers: {alpha: 2, beta: 1, elevator: 1}
+      - - coefficient: 8.70463540323824
+          powers: {elevator: 1}
+        - coefficient: 2.63775543988732
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.3301806320656016
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -7.665607008282761
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -8.862953258411633
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.2560381883144702
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -34.29938984945672
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 44.117199287275106
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.01459929605748901
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: 17.320261067142233
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 2.702657602600377
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -104.21524479803927
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 94.12995366906064
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -2.644237798365699
+          powers: {elevator: 1}
+        - coefficient: 0.13917080872217188
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -1.0691080523319003
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 13.611817254782286
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -10.593003280110457
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.8210077051529139
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.1903380417330056
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.272378920173279
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 6.922945526478729
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.05911874749638917
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: 0.02248164818935139
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.027691882480874425
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 1.016424188732492
+          powers: {elevator: 1}
+        - coefficient: -0.5272331219381395
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.3385139287467025
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.7492798165049268
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -3.22854599766928
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.5798468930628462
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.8470018029301607
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 8.981490175077958
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -28.66781336117442
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -21.32388210453487
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 131.5894070803705
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -82.1621654252696
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: -32.488071169762364
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 71.41928906453373
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -32.74628369892632
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 4.252556750243473
+          powers: {elevator: 1}
+        - coefficient: -22.12968775750608
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 28.92322411658525
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.07828431727685786
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -11.31225647965239
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 49.49753105765603
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -90.09549057054623
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 39.932983619664576
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -15.301318628497205
+          powers: {elevator: 1}
+        - coefficient: 34.544442788661314
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -23.970894803819863
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 4.761213393980888
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 13.407635206331896
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -6.047859609715306
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -5.7590822769695045
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.2891478173595345
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.4624386186062878
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.0835622968910802
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
-    - kind: polynomial
-      name: CX_aileron
-      terms:
-      - coefficient: 8.437980848745712
-        powers: {alpha: 6, beta: 2, aileron: 2}
-      - coefficient: -605.1959875251019
-        powers: {alpha: 4, beta: 4, aileron: 4}
-      - coefficient: 0.6273457382807532
-        powers: {alpha: 1, aileron: 2}
-      - coefficient: 8.892717535466574
-        powers: {alpha: 6, aileron: 2}
-      - coefficient: -27.46294947507697
-        powers: {alpha: 5, aileron: 2}
-      - coefficient: -35.91886385649756
-        powers: {alpha: 6, aileron: 4}
-      - coefficient: 17.6805005892267
-        powers: {alpha: 5, beta: 4, aileron: 2}
-      - coefficient: -660.4648176029661
-        powers: {alpha: 5, beta: 2, aileron: 4}
-      - coefficient: -63.20014479849803
-        powers: {alpha: 4, aileron: 4}
-      - coefficient: -4.93892004757885
-        powers: {alpha: 1, aileron: 4}
-      - coefficient: 29.300467860683113
-        powers: {alpha: 4, aileron: 2}
-      - coefficient: -11.531200302990122
-        powers: {alpha: 3, aileron: 2}
-      - coefficient: -2.457420286706994
-        powers: {beta: 4, aileron: 2}
-      - coefficient: -28.213868119613505
-        powers: {alpha: 1, beta: 2, aileron: 4}
-      - coefficient: 220.41388970308017
-        powers: {alpha: 6, beta: 2, aileron: 4}
-      - coefficient: -307.4992183548306
-        powers: {alpha: 6, beta: 4, aileron: 4}
-      - coefficient: 23.990181228745115
-        powers: {alpha: 1, beta: 4, aileron: 4}
-      - coefficient: -0.10240230072042115
-        powers: {alpha: 6, beta: 1, aileron: 3}
-      - coefficient: 886.2736079975131
-        powers: {alpha: 5, beta: 4, aileron: 4}
-      - coefficient: 465.1886974646563
-        powers: {alpha: 4, beta: 2, aileron: 4}
-      - coefficient: 89.4272336091282
-        powers: {alpha: 5, aileron: 4}
-      - coefficient: 15.674092909909664
-        powers: {alpha: 2, aileron: 4}
-      - coefficient: 0.03295748878091336
-        powers: {alpha: 2, beta: 1, aileron: 1}
-      - coefficient: -10.214761098182192
-        powers: {alpha: 4, beta: 2, aileron: 2}
-      - coefficient: -17.270538185838657
-        powers: {alpha: 6, beta: 4, aileron: 2}
-      - coefficient: 2.0460975573105666
-        powers: {alpha: 1, beta: 2, aileron: 2}
-      - coefficient: 17.443084815068428
-        powers: {beta: 4, aileron: 4}
-      - coefficient: 0.6064064934684048
-        powers: {beta: 2, aileron: 2}
-      - coefficient: -4.915391162534726
-        powers: {beta: 2, aileron: 4}
-      - coefficient: -0.03101872011362256
-        powers: {alpha: 1, beta: 1, aileron: 1}
+    - kind: blended
+      name: CX_elevator-10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.19423152049111606
+          powers: {elevator: 1}
+        - coefficient: -0.5459080365920805
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 0.03399577239730665
+          powers: {elevator: 1}
+        - coefficient: -1.563242192020452
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.3071716714578149
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -5.791689812516765
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 0.2712525561353667
+          powers: {elevator: 1}
+        - coefficient: 0.21335851106192402
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.561739278944858
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -8.38801843290256
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2.0674366101303376
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -23.258113737407285
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 30.600692095585945
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.7913406490952846
+          powers: {elevator: 1}
+        - coefficient: 5.9967683462787535
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.40390084017856
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -18.744492445738366
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 0.013613401721499097
+          powers: {elevator: 1}
+        - coefficient: 0.1761450324346941
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 5.180481231218638
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -13.045479039549788
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.07877712766067844
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 0.11065225674616487
+          powers: {elevator: 1}
+        - coefficient: 0.1676806498263905
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 4.701043333036541
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -8.81044071279453
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -0.627776570316749
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -0.0353491031908103
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.10693082437967437
+          powers: {elevator: 1}
+        - coefficient: -2.117149033625544
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.152930907350252
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -3.468363348816491
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -3.22608995374727
+          powers: {elevator: 1}
+        - coefficient: 9.723331159131327
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -9.515669663530668
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 3.124860411917137
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.8480969857515608
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.4627060474156446
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -4.607922979036313
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 35.20785546003483
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -61.173194513745266
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 26.874651952488964
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -3.9467369370770586
+          powers: {elevator: 1}
+        - coefficient: 14.138223719705856
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -15.777979023011136
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.354493055273255
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -14.643163661536672
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 27.12311433642328
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 5.719371190191482
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -12.349997167784235
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -7.295809028592279
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.558912121835764
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 3.3447876610232994
+          powers: {elevator: 1}
+        - coefficient: -6.809930862996741
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.4611624577086832
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 3.3112472265430517
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.9167899610335764
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.3140868066050038
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.6707287903918714
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CX_elevator+10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.06978782189279106
+          powers: {elevator: 1}
+        - coefficient: -0.1263304105707891
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.029834786243270704
+          powers: {elevator: 1}
+        - coefficient: -0.3709806287141177
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.20785237601226203
+          powers: {elevator: 1}
+        - coefficient: -0.7567006933920442
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.04897388524679969
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.061167548984153046
+          powers: {elevator: 1}
+        - coefficient: -3.2009741736688997
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 12.661428524682233
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 0.07291255922421841
+          powers: {elevator: 1}
+        - coefficient: -2.453539813235938
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 4.629464758701228
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.4185776107430721
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.04434632943843089
+          powers: {elevator: 1}
+        - coefficient: 0.8578413202745678
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.04782269201512085
+          powers: {elevator: 1}
+        - coefficient: 0.5112325955405085
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: 0.5224198786192755
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.03910838831732156
+          powers: {elevator: 1}
+        - coefficient: -0.02423388888050365
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.688785095574341
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.9439186942157176
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 1.2224846700521435
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.0753210572940635
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.23603119052620686
+          powers: {elevator: 1}
+        - coefficient: -0.18989779609696922
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.1570646468405956
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.648299539576819
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.1892976027238413
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.11401329072369769
+          powers: {elevator: 1}
+        - coefficient: 0.05196665290037235
+          powers: {alpha: 1, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CX_elevator+20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.06632649492696534
+          powers: {elevator: 1}
+        - coefficient: 0.19312003985041687
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.03501360820701181
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.3987828737527444
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: 0.11286776615859521
+          powers: {elevator: 1}
+        - coefficient: 1.1976916939026818
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.054762139062417586
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.9090553214820819
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -1.8812546955506912
+          powers: {elevator: 1}
+        - coefficient: 13.042293144970555
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -73.7368348340663
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.01937614632898216
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 7.6357453249657725
+          powers: {elevator: 1}
+        - coefficient: -20.259360750118045
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.022661881963761708
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: 1.9897262397687028
+          powers: {elevator: 1}
+        - coefficient: -0.2827923009055651
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 3.7395125255882316
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -31.268200981955868
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 33.715524206629624
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.09647853565217096
+          powers: {elevator: 1}
+        - coefficient: -0.5293581420724818
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: -0.06647059596978144
+          powers: {elevator: 1}
+        - coefficient: -0.6283867720665969
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: -0.056021694157838545
+          powers: {elevator: 1}
+        - coefficient: 0.5347442731315788
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.5363463445118553
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 1.6239969925936262
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1.772476217005337
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.9123377254456824
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -1.2230456483393957
+          powers: {elevator: 1}
+        - coefficient: 0.6969041893696081
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2.5535300320149945
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.6090905469847725
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 1.9629782348939553
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.8382615330644761
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.3521042400554611
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 8.573247067816194
+          powers: {elevator: 1}
+        - coefficient: -15.06300635449933
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 8.374491142219126
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1.4422715519357958
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.03634356933960154
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -107.79502891788637
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 183.23993503093726
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -96.36490529253048
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 14.664544821025228
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: CX_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -0.26493907263118693
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 0.3162258716327905
+          powers: {alpha: 1, beta: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CX_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 1.6385931756900511
+          powers: {aileron: 1}
+        - coefficient: 13.883179623730229
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 32.18329341672547
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.5107608101559865
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 3.598010147858509
+          powers: {aileron: 1}
+        - coefficient: -0.016922060994842534
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.8794636940432574
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -32.159631433120005
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 50.29181375707681
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -40.02234599403035
+          powers: {aileron: 1}
+        - coefficient: 370.4650606993143
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1293.4847718257195
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1863.3190667361152
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.04948312126775633
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -3.0382001062714785
+          powers: {aileron: 1}
+        - coefficient: -0.18430841123352348
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.5368156589137414
+          powers: {aileron: 1}
+      - - coefficient: -10.053332360096556
+          powers: {aileron: 1}
+        - coefficient: 35.92947837911162
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -33.111014069619195
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 16.92681695924021
+          powers: {aileron: 1}
+        - coefficient: -43.573613814851775
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 28.538117494819918
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -29.473048552091786
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -116.30642388431555
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 388.11808995573847
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -434.7406814639705
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 162.81831642991443
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -10.482909259001017
+          powers: {aileron: 1}
+        - coefficient: 13.24016091449869
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 81.26314635100272
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -64.99491257978242
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 13.221269660626236
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 6.5760754426023755
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -9.48018104023012
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 398.7006800455136
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1033.140798233727
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 869.3886093426563
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -236.14025219819575
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 20.7384563820196
+          powers: {aileron: 1}
+        - coefficient: -34.86919368777376
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 14.659252582058583
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -635.5213300905833
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1670.6989603852735
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1433.3588111764002
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 399.87511540897293
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 65.69776946293075
+          powers: {aileron: 1}
+        - coefficient: -139.38294671103674
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 96.90255897220104
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -280.88401498627206
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 418.47422265382426
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1504.0664222116563
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -2855.0370405272165
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 1745.2847124642622
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -337.63155013240805
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -154.87521364300312
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -21.92788925118579
+          powers: {alpha: 3, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
-    - kind: polynomial
-      name: CX_rudder
-      terms:
-      - coefficient: 85.29650399440762
-        powers: {alpha: 6, beta: 2, rudder: 2}
-      - coefficient: -763.1134271126351
-        powers: {alpha: 4, beta: 4, rudder: 4}
-      - coefficient: 4.91394349346228
-        powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: -0.06793444626087607
-        powers: {rudder: 2}
-      - coefficient: -13.788168902564774
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 12.45997922840339
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: -231.95175124777177
-        powers: {alpha: 5, beta: 2, rudder: 2}
-      - coefficient: 338.4835853845893
-        powers: {alpha: 5, beta: 4, rudder: 4}
-      - coefficient: 215.65247459781608
-        powers: {alpha: 4, beta: 2, rudder: 2}
-      - coefficient: 487.00938695036103
-        powers: {alpha: 3, beta: 4, rudder: 4}
-      - coefficient: 363.9230341413355
-        powers: {alpha: 5, beta: 2, rudder: 4}
-      - coefficient: -5.958430090568561
-        powers: {alpha: 6, beta: 1, rudder: 3}
-      - coefficient: -25.783624789869815
-        powers: {alpha: 3, beta: 4, rudder: 2}
-      - coefficient: -187.17773260667096
-        powers: {alpha: 4, beta: 2, rudder: 4}
-      - coefficient: -0.48296830794994616
-        powers: {alpha: 2, beta: 3, rudder: 3}
-      - coefficient: -3.652107164291564
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: 0.04363036600917812
-        powers: {beta: 1, rudder: 1}
-      - coefficient: -172.60003291626768
-        powers: {alpha: 6, beta: 2, rudder: 4}
-      - coefficient: -47.45442668442765
-        powers: {alpha: 6, beta: 4, rudder: 2}
-      - coefficient: -68.95243741999694
-        powers: {alpha: 2, beta: 4, rudder: 4}
-      - coefficient: -85.28471703818173
-        powers: {alpha: 3, beta: 2, rudder: 2}
-      - coefficient: 13.014618900287456
-        powers: {alpha: 5, beta: 1, rudder: 3}
-      - coefficient: -6.984300517513589
-        powers: {alpha: 4, beta: 1, rudder: 3}
-      - coefficient: 74.337544276496
-        powers: {alpha: 5, beta: 4, rudder: 2}
-      - coefficient: 0.6289908672083268
-        powers: {alpha: 1, beta: 3, rudder: 3}
-      - coefficient: 0.23979019344594707
-        powers: {alpha: 1, rudder: 4}
-      - coefficient: 0.027219797476054377
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -0.18372774274885556
-        powers: {alpha: 4, rudder: 4}
-      - coefficient: -0.05376749330667828
-        powers: {beta: 2, rudder: 2}
-      - coefficient: 15.517009291272426
-        powers: {alpha: 2, beta: 2, rudder: 2}
+    - kind: blended
+      name: CX_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -1.6385931756900511
+          powers: {aileron: 1}
+        - coefficient: -13.883179623730229
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -32.18329341672547
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.5107608101559865
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -3.598010147858509
+          powers: {aileron: 1}
+        - coefficient: 0.016922060994842534
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.8794636940432574
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 32.159631433120005
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -50.29181375707681
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 40.02234599403035
+          powers: {aileron: 1}
+        - coefficient: -370.4650606993143
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1293.4847718257195
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1863.3190667361152
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.04948312126775633
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 3.0382001062714785
+          powers: {aileron: 1}
+        - coefficient: 0.18430841123352348
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -0.5368156589137414
+          powers: {aileron: 1}
+      - - coefficient: 10.053332360096556
+          powers: {aileron: 1}
+        - coefficient: -35.92947837911162
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 33.111014069619195
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -16.92681695924021
+          powers: {aileron: 1}
+        - coefficient: 43.573613814851775
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -28.538117494819918
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 29.473048552091786
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 116.30642388431555
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -388.11808995573847
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 434.7406814639705
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -162.81831642991443
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 10.482909259001017
+          powers: {aileron: 1}
+        - coefficient: -13.24016091449869
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -81.26314635100272
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 64.99491257978242
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -13.221269660626236
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -6.5760754426023755
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 9.48018104023012
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -398.7006800455136
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1033.140798233727
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -869.3886093426563
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 236.14025219819575
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -20.7384563820196
+          powers: {aileron: 1}
+        - coefficient: 34.86919368777376
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -14.659252582058583
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 635.5213300905833
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1670.6989603852735
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1433.3588111764002
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -399.87511540897293
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -65.69776946293075
+          powers: {aileron: 1}
+        - coefficient: 139.38294671103674
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -96.90255897220104
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 280.88401498627206
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -418.47422265382426
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1504.0664222116563
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 2855.0370405272165
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -1745.2847124642622
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 337.63155013240805
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 154.87521364300312
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 21.92788925118579
+          powers: {alpha: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CX_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 0.15404936447909678
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -0.23911218040786864
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: CX_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.45482921824913874
+          powers: {aileron: 1}
+        - coefficient: -4.822817842151835
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -14.967365903905948
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.1537277773443052
+          powers: {aileron: 1}
+        - coefficient: -7.009153822390272
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.060832550897016675
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.4513133142455326
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 10.166556892326188
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 4.049728556533557
+          powers: {aileron: 1}
+        - coefficient: -38.16947621066653
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 138.9148381008996
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -202.89485961291695
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 0.22706151108570263
+          powers: {aileron: 1}
+        - coefficient: 0.10798592980085567
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -0.01673280806887285
+          powers: {aileron: 1}
+      - - coefficient: -0.18339740873267063
+          powers: {aileron: 1}
+        - coefficient: 0.33706157382662505
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -2.185063284334348
+          powers: {aileron: 1}
+        - coefficient: 5.724354223281926
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -3.8901586042454865
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.14275300507921157
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 6.0668309140754895
+          powers: {aileron: 1}
+        - coefficient: -13.13335238635971
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 7.113536837277859
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 46.32375008079725
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -152.32390213554987
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 170.68697002965195
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -64.55039993793201
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -290.4685882948331
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 946.4265740509308
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1036.9473440529082
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 381.0037553082044
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -19.303804117605488
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 41.786390453328806
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -22.42953203164682
+          powers: {alpha: 2, beta: 6, aileron: 1}
+      - - coefficient: -395.61329960858495
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1050.8082690313145
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -917.6985635019871
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -13.901410324990676
+          powers: {aileron: 1}
+        - coefficient: 23.570032114907956
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -10.000701182879586
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 593.4502427617962
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1655.8732882216975
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1510.675740514129
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -451.5549022093644
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 263.19126889819506
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 201.70751175287072
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.3981965397226106
+          powers: {aileron: 1}
+        - coefficient: -1538.6244208172616
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 3211.7930906314245
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -2174.4127945041105
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 472.4149098671952
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -319.26927374568436
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2.933115101935398
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.8329131152606568
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 126.13256861155968
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: CX_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.45482921824913874
+          powers: {aileron: 1}
+        - coefficient: 4.822817842151835
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 14.967365903905948
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.1537277773443052
+          powers: {aileron: 1}
+        - coefficient: 7.009153822390272
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.060832550897016675
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.4513133142455326
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -10.166556892326188
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -4.049728556533557
+          powers: {aileron: 1}
+        - coefficient: 38.16947621066653
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -138.9148381008996
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 202.89485961291695
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -0.22706151108570263
+          powers: {aileron: 1}
+        - coefficient: -0.10798592980085567
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.01673280806887285
+          powers: {aileron: 1}
+      - - coefficient: 0.18339740873267063
+          powers: {aileron: 1}
+        - coefficient: -0.33706157382662505
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 2.185063284334348
+          powers: {aileron: 1}
+        - coefficient: -5.724354223281926
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 3.8901586042454865
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.14275300507921157
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -6.0668309140754895
+          powers: {aileron: 1}
+        - coefficient: 13.13335238635971
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -7.113536837277859
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -46.32375008079725
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 152.32390213554987
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -170.68697002965195
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 64.55039993793201
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 290.4685882948331
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -946.4265740509308
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1036.9473440529082
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -381.0037553082044
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 19.303804117605488
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -41.786390453328806
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 22.42953203164682
+          powers: {alpha: 2, beta: 6, aileron: 1}
+      - - coefficient: 395.61329960858495
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1050.8082690313145
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 917.6985635019871
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 13.901410324990676
+          powers: {aileron: 1}
+        - coefficient: -23.570032114907956
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 10.000701182879586
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -593.4502427617962
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1655.8732882216975
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1510.675740514129
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 451.5549022093644
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -263.19126889819506
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -201.70751175287072
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.3981965397226106
+          powers: {aileron: 1}
+        - coefficient: 1538.6244208172616
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -3211.7930906314245
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 2174.4127945041105
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -472.4149098671952
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 319.26927374568436
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 2.933115101935398
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.8329131152606568
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -126.13256861155968
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 86.89169047608944
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -288.6418425488994
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 320.0838753388931
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -118.31337683466326
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: -82.57173265659584
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 230.1062968963885
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -211.42993020225117
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 64.09787926285705
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 25.371714619795064
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -45.64001277602131
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 20.248638807774473
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -1.1375506361931704
+          powers: {beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1421,7 +1880,362 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.03958568660467768
+          powers: {rudder: 1}
+      - - coefficient: 0.03788285602990604
+          powers: {rudder: 1}
+      - - coefficient: 0.06362162466717892
+          powers: {rudder: 1}
+      - - coefficient: 0.038720481106570115
+          powers: {rudder: 1}
+      - - coefficient: 0.029679402669539726
+          powers: {rudder: 1}
+      - - coefficient: 0.02049179751590873
+          powers: {rudder: 1}
+      - - coefficient: 0.016604503169082508
+          powers: {rudder: 1}
+      - - coefficient: 97.89340377651814
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -326.5401047199596
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 363.0195805705352
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -134.4056845005305
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 0.013069125495819947
+          powers: {rudder: 1}
+        - coefficient: -0.016917046547742794
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -448.23870890114114
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 1222.964276556482
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -1103.912146145619
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 329.7754862275464
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 633.7406077795399
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -0.0011825701393929607
+          powers: {rudder: 1}
+        - coefficient: -0.02362363753552947
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -1697.1519057261833
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 1509.400201248099
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -445.82124849012195
+          powers: {alpha: 3, beta: 4, rudder: 1}
+      - - coefficient: 307.4703833597922
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -518.9676510366857
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 218.2579305345392
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -520.688123062046
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 857.3469655836806
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -353.15973697066346
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.03958568660467768
+          powers: {rudder: 1}
+      - - coefficient: -0.03788285602990604
+          powers: {rudder: 1}
+      - - coefficient: -0.06362162466717892
+          powers: {rudder: 1}
+      - - coefficient: -0.038720481106570115
+          powers: {rudder: 1}
+      - - coefficient: -0.029679402669539726
+          powers: {rudder: 1}
+      - - coefficient: -0.02049179751590873
+          powers: {rudder: 1}
+      - - coefficient: -0.016604503169082508
+          powers: {rudder: 1}
+      - - coefficient: -97.89340377651814
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 326.5401047199596
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -363.0195805705352
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 134.4056845005305
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -0.013069125495819947
+          powers: {rudder: 1}
+        - coefficient: 0.016917046547742794
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 448.23870890114114
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -1222.964276556482
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 1103.912146145619
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -329.7754862275464
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -633.7406077795399
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 0.0011825701393929607
+          powers: {rudder: 1}
+        - coefficient: 0.02362363753552947
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 1697.1519057261833
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -1509.400201248099
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: 445.82124849012195
+          powers: {alpha: 3, beta: 4, rudder: 1}
+      - - coefficient: -307.4703833597922
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 518.9676510366857
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -218.2579305345392
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 520.688123062046
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -857.3469655836806
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 353.15973697066346
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-30sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.025759305886819624
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.02670435205804216
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.04177318546454393
+          powers: {beta: 1, rudder: 1}
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -30.682258846260055
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 56.435659012750044
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -25.706814967886437
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 10.190882882451175
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -1.7471906147927658
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -21.89384916995951
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 13.55253526968883
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 6.0259772876993125
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -19.879332876221977
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 21.108477436779232
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -7.272489687181578
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 5.2383643025828635
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -9.343060975576492
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 4.104841095271409
+          powers: {alpha: 2, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-30pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.0501221794951674
+          powers: {rudder: 1}
+      - - coefficient: -0.039424180064067796
+          powers: {rudder: 1}
+      - - coefficient: -0.07106726255127423
+          powers: {rudder: 1}
+      - - coefficient: -0.0006655318975542177
+          powers: {rudder: 1}
+        - coefficient: -0.12707531455503307
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.0002075197898138136
+          powers: {rudder: 1}
+        - coefficient: -0.04967832226031762
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.020267424966193107
+          powers: {rudder: 1}
+      - - coefficient: -0.08281439996968648
+          powers: {rudder: 1}
+        - coefficient: 0.07613128941220991
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.033237087555871216
+          powers: {rudder: 1}
+        - coefficient: 0.025410958721480418
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -221.32785495772077
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 575.6208856977184
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: -498.9659417217549
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: 143.76029450223245
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: 0.05681906080735432
+          powers: {rudder: 1}
+        - coefficient: -0.045473479821079694
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 1.0177150002557958
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -5.174420839481847
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 6.445586766060647
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -2.2795448364644155
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: 0.01154734546214045
+          powers: {rudder: 1}
+        - coefficient: 210.27857624667655
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -317.0579793971077
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: 119.45864894403253
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: -71.95919287623258
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 115.43361169347219
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -53.41174002599861
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 5.430043863176123
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: blended
+      name: CX_rudder+-30neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.0501221794951674
+          powers: {rudder: 1}
+      - - coefficient: 0.039424180064067796
+          powers: {rudder: 1}
+      - - coefficient: 0.07106726255127423
+          powers: {rudder: 1}
+      - - coefficient: 0.0006655318975542177
+          powers: {rudder: 1}
+        - coefficient: 0.12707531455503307
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.0002075197898138136
+          powers: {rudder: 1}
+        - coefficient: 0.04967832226031762
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.020267424966193107
+          powers: {rudder: 1}
+      - - coefficient: 0.08281439996968648
+          powers: {rudder: 1}
+        - coefficient: -0.07613128941220991
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.033237087555871216
+          powers: {rudder: 1}
+        - coefficient: -0.025410958721480418
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 221.32785495772077
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -575.6208856977184
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: 498.9659417217549
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: -143.76029450223245
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: -0.05681906080735432
+          powers: {rudder: 1}
+        - coefficient: 0.045473479821079694
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -1.0177150002557958
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 5.174420839481847
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -6.445586766060647
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 2.2795448364644155
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: -0.01154734546214045
+          powers: {rudder: 1}
+        - coefficient: -210.27857624667655
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 317.0579793971077
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: -119.45864894403253
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: 71.95919287623258
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -115.43361169347219
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 53.41174002599861
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -5.430043863176123
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CX_q_hat
@@ -1717,141 +2531,763 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
-    - kind: polynomial
-      name: CY_aileron
-      terms:
-      - coefficient: -1396.7739447663075
-        powers: {alpha: 6, beta: 1, aileron: 2}
-      - coefficient: -16791.899629518364
-        powers: {alpha: 6, beta: 3, aileron: 4}
-      - coefficient: 12162.954551721852
-        powers: {alpha: 6, beta: 1, aileron: 4}
-      - coefficient: 1969.4706178049737
-        powers: {alpha: 6, beta: 3, aileron: 2}
-      - coefficient: -23.299088195215795
-        powers: {beta: 3, aileron: 4}
-      - coefficient: -41.51130405689735
-        powers: {alpha: 1, beta: 1, aileron: 2}
-      - coefficient: -852.3206754068691
-        powers: {alpha: 1, beta: 3, aileron: 4}
-      - coefficient: 4.5838292721846585
-        powers: {beta: 3, aileron: 2}
-      - coefficient: 366.3526572561144
-        powers: {alpha: 1, beta: 1, aileron: 4}
-      - coefficient: 2202.5672332216545
-        powers: {alpha: 2, beta: 1, aileron: 4}
-      - coefficient: 4932.238373205776
-        powers: {alpha: 5, beta: 1, aileron: 2}
-      - coefficient: -5747.867659532476
-        powers: {alpha: 4, beta: 1, aileron: 2}
-      - coefficient: -42891.343194423345
-        powers: {alpha: 5, beta: 1, aileron: 4}
-      - coefficient: -22095.585332876813
-        powers: {alpha: 3, beta: 1, aileron: 4}
-      - coefficient: -239.98523039107903
-        powers: {alpha: 2, beta: 1, aileron: 2}
-      - coefficient: 50254.63839609654
-        powers: {alpha: 4, beta: 1, aileron: 4}
-      - coefficient: 2496.2421390165455
-        powers: {alpha: 3, beta: 1, aileron: 2}
-      - coefficient: -6682.312798012898
-        powers: {alpha: 5, beta: 3, aileron: 2}
-      - coefficient: 7268.2783184410355
-        powers: {alpha: 4, beta: 3, aileron: 2}
-      - coefficient: 56752.70407290963
-        powers: {alpha: 5, beta: 3, aileron: 4}
-      - coefficient: 22971.996349508103
-        powers: {alpha: 3, beta: 3, aileron: 4}
-      - coefficient: 95.92095918536072
-        powers: {alpha: 1, beta: 3, aileron: 2}
-      - coefficient: -62030.843358549355
-        powers: {alpha: 4, beta: 3, aileron: 4}
-      - coefficient: -2661.1887773192348
-        powers: {alpha: 3, beta: 3, aileron: 2}
-      - coefficient: -0.2094198054344326
-        powers: {alpha: 6, beta: 2, aileron: 3}
-      - coefficient: 0.01613319563738091
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: -0.02195374152305014
-        powers: {aileron: 1}
-      - coefficient: -12.276555291281753
-        powers: {beta: 1, aileron: 4}
-      - coefficient: 1.0060716963338607
-        powers: {beta: 1, aileron: 2}
-      - coefficient: 0.023879779533163264
-        powers: {alpha: 6, beta: 2, aileron: 1}
+    - kind: blended
+      name: CY_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 6.291665538335851
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -3.67790644755742
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 25.928486105758306
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -708.1502606210064
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 11.806628316069693
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -1.1794230514333137
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 0.3657957907361265
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -13.91500471519171
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 60.99503063921121
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -63.84963854509172
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -176.7398240938526
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 757.9259189708073
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1044.8053648523307
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 460.09242674756746
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 699.0292262144486
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1089.769975186476
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 3062.488707879024
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2162.0338150428524
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -1979.9763818264662
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1411.4459507444396
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -137.3614974618513
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 600.2736564675284
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -827.0588255982751
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 365.36706379818247
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 79.61464114277751
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1890.3180171154645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 3715.171472398895
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -1932.0753749488458
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 2125.7435734723886
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -4503.006718297112
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2418.0425643675567
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 2537.1772453995054
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -6020.936209803518
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -3690.331386304713
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 10284.809515004654
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -2450.8830757781234
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 3774.4724493758654
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -1377.0912859944988
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 4579.447938004465
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -1083.213188023239
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -9098.58471028768
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 2520.4229104419524
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 2527.0405382786903
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 4760.657366283161
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -7327.907229653938
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -18300.056267076445
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 38387.26654621558
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -26402.27035422414
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -6848.353719918798
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 5975.610938095609
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -1669.9706367534022
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 2740.664979007769
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 5978.014144954664
+          powers: {alpha: 3, beta: 5, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CY_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -6.291665538335851
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 3.67790644755742
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -25.928486105758306
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 708.1502606210064
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -11.806628316069693
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 1.1794230514333137
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -0.3657957907361265
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: 13.91500471519171
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -60.99503063921121
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 63.84963854509172
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 176.7398240938526
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -757.9259189708073
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1044.8053648523307
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -460.09242674756746
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -699.0292262144486
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1089.769975186476
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -3062.488707879024
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2162.0338150428524
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 1979.9763818264662
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1411.4459507444396
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 137.3614974618513
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -600.2736564675284
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 827.0588255982751
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -365.36706379818247
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -79.61464114277751
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1890.3180171154645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -3715.171472398895
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 1932.0753749488458
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -2125.7435734723886
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 4503.006718297112
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2418.0425643675567
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -2537.1772453995054
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 6020.936209803518
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 3690.331386304713
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -10284.809515004654
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 2450.8830757781234
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -3774.4724493758654
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 1377.0912859944988
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -4579.447938004465
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 1083.213188023239
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 9098.58471028768
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -2520.4229104419524
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -2527.0405382786903
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -4760.657366283161
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 7327.907229653938
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 18300.056267076445
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -38387.26654621558
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 26402.27035422414
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 6848.353719918798
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -5975.610938095609
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 1669.9706367534022
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -2740.664979007769
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -5978.014144954664
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CY_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -0.08071110033519298
+          powers: {aileron: 1}
+      - []
+      - - coefficient: -0.04197488243190166
+          powers: {aileron: 1}
+      - - coefficient: -0.1614592211208332
+          powers: {aileron: 1}
+        - coefficient: 0.14262125462344985
+          powers: {alpha: 1, aileron: 1}
+      - []
+      - []
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: CY_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 61.502185946024134
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 939.578604685925
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 6090.666388371445
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 17700.291109121594
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -50.25493178771357
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 318.0567084830237
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -7.734932660048344
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 2.8609233486799845
+          powers: {beta: 5, aileron: 1}
+      - []
+      - - coefficient: 22.596471081261438
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -70.32044175551384
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 56.400988618020875
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -4.25698519945133
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 7.15556148549798
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 3.732286574682946
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 73.40952370887491
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -376.1464888508982
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 612.1841515983912
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -322.4673068877621
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -4.3548193709959335
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 188.77504206979333
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -502.1700916963226
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 428.2675633445256
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -113.76422687433337
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -559.7809086890406
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -29.727224338303138
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1821.5602695225007
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1916.954638515265
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 659.5269775815366
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 22.738469763253892
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -1424.3807943371542
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 3274.2012479271216
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -2427.7975063080944
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 568.3214002206139
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 2217.2451012393194
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -5647.988006768928
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 4758.496656490282
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -1318.7326326370824
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 865.8190783283684
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1517.5163021676274
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 654.3539598355784
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -780.6371561222587
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 2568.7320897673862
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -2542.976407288196
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -3979.6642351712044
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 6295.771026969958
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 9297.522123562443
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -18719.614067241975
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 12073.375780090215
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -2450.719171268162
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -2476.4360692391406
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 785.2129516761961
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: CY_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -61.502185946024134
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -939.578604685925
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -6090.666388371445
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -17700.291109121594
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 50.25493178771357
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -318.0567084830237
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 7.734932660048344
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -2.8609233486799845
+          powers: {beta: 5, aileron: 1}
+      - []
+      - - coefficient: -22.596471081261438
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 70.32044175551384
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -56.400988618020875
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 4.25698519945133
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -7.15556148549798
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -3.732286574682946
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -73.40952370887491
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 376.1464888508982
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -612.1841515983912
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 322.4673068877621
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 4.3548193709959335
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -188.77504206979333
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 502.1700916963226
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -428.2675633445256
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 113.76422687433337
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 559.7809086890406
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 29.727224338303138
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1821.5602695225007
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1916.954638515265
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -659.5269775815366
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -22.738469763253892
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 1424.3807943371542
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -3274.2012479271216
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 2427.7975063080944
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -568.3214002206139
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -2217.2451012393194
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 5647.988006768928
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -4758.496656490282
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 1318.7326326370824
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -865.8190783283684
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1517.5163021676274
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -654.3539598355784
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 780.6371561222587
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -2568.7320897673862
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 2542.976407288196
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 3979.6642351712044
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -6295.771026969958
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -9297.522123562443
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 18719.614067241975
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -12073.375780090215
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 2450.719171268162
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 2476.4360692391406
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -785.2129516761961
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CY_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.10175648601587771
+          powers: {rudder: 1}
+      - - coefficient: 0.06715353950440364
+          powers: {rudder: 1}
+      - - coefficient: 0.1657223649890365
+          powers: {rudder: 1}
+      - - coefficient: 0.025774428463472655
+          powers: {rudder: 1}
+      - - coefficient: 0.14993735160498495
+          powers: {rudder: 1}
+      - []
+      - []
+      - []
+      - - coefficient: -145.00352586636512
+          powers: {rudder: 1}
+        - coefficient: 378.4431490703303
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -328.41959871217887
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 94.69494838301006
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 633.1801508618565
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -1663.2510018439234
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 1453.7521760955692
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -422.69548265905144
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: 115.60608698456636
+          powers: {rudder: 1}
+        - coefficient: -191.96991799753144
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 79.73091279328025
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 62.70810955716966
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -46.794961134763966
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CY_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 1.0223051184693188
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.7871537153882334
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 61.99804119806325
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -154.26094245938876
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 94.86993038711654
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -220.88028548887138
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 577.119245850479
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -369.0082987222281
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 209.31974357807977
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -566.4528554043452
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 372.38455697406727
+          powers: {alpha: 2, beta: 5, rudder: 1}
+      - - coefficient: 4357.304626236564
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -11560.138385300444
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 10370.169978796888
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -3154.2165689565823
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -459.77906993366537
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 1084.6675733916718
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -876.5340808551414
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -4443.877404284103
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 12215.422183727487
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -11330.442425588413
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 3552.1654745613205
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 247.60141117584072
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 1865.6747643559925
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -310.3814802020497
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 455.00518793628817
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -2414.129130795988
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -161.9292239108069
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -2448.783344170055
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 755.7570200406261
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 3209.3842446048807
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -1012.8026068270381
+          powers: {alpha: 2, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CY_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -1.0223051184693188
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.7871537153882334
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -61.99804119806325
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 154.26094245938876
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -94.86993038711654
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 220.88028548887138
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -577.119245850479
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 369.0082987222281
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -209.31974357807977
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 566.4528554043452
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -372.38455697406727
+          powers: {alpha: 2, beta: 5, rudder: 1}
+      - - coefficient: -4357.304626236564
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 11560.138385300444
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -10370.169978796888
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 3154.2165689565823
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 459.77906993366537
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -1084.6675733916718
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 876.5340808551414
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 4443.877404284103
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -12215.422183727487
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 11330.442425588413
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -3552.1654745613205
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -247.60141117584072
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: -1865.6747643559925
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 310.3814802020497
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -455.00518793628817
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 2414.129130795988
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 161.9292239108069
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 2448.783344170055
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -755.7570200406261
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -3209.3842446048807
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 1012.8026068270381
+          powers: {alpha: 2, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
     - kind: polynomial
-      name: CY_rudder
+      name: CY_rudder+-30sat
       terms:
-      - coefficient: -104.01191387379008
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: 9.520944863987166
+      - coefficient: -3.2578116418405996
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 9.731586993222587
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 7.600165766045659
         powers: {alpha: 6, rudder: 1}
-      - coefficient: -39.90937395311212
-        powers: {alpha: 2, beta: 1, rudder: 4}
-      - coefficient: 94.38589500442745
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -9.565959140779798
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: -28.092341707984705
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: 45.746368339868106
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: 296.5679376131615
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 160.0462533087356
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -34.695773721624015
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: 0.2519786067156951
-        powers: {rudder: 1}
-      - coefficient: -108.99855339245329
-        powers: {alpha: 5, beta: 2, rudder: 3}
-      - coefficient: -399.07834931436486
-        powers: {alpha: 5, beta: 1, rudder: 4}
-      - coefficient: -271.064835058418
-        powers: {alpha: 4, beta: 1, rudder: 2}
-      - coefficient: 266.71993102411415
-        powers: {alpha: 4, beta: 1, rudder: 4}
-      - coefficient: 64.70914369748155
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: -261.58278491830805
-        powers: {alpha: 3, beta: 3, rudder: 4}
-      - coefficient: 81.67612891819181
-        powers: {alpha: 3, beta: 1, rudder: 2}
-      - coefficient: -1.3489201930493293
-        powers: {beta: 2, rudder: 3}
-      - coefficient: -5.430567521171414
-        powers: {alpha: 4, beta: 3, rudder: 2}
-      - coefficient: 934.1572102023439
-        powers: {alpha: 4, beta: 3, rudder: 4}
-      - coefficient: 0.8406906582562889
-        powers: {beta: 3, rudder: 2}
-      - coefficient: 27.730044793664593
-        powers: {alpha: 4, rudder: 1}
-      - coefficient: 20.884074556593003
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: 0.15406554786174476
-        powers: {alpha: 1, rudder: 1}
-      - coefficient: 337.7903163288287
-        powers: {alpha: 6, beta: 3, rudder: 4}
-      - coefficient: -990.6264163069408
-        powers: {alpha: 5, beta: 3, rudder: 4}
-      - coefficient: 0.12249605002452646
+      - coefficient: -22.196318420074864
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: -0.4314684282066055
-        powers: {alpha: 2, beta: 4, rudder: 1}
-      - coefficient: -80.43313216324646
-        powers: {alpha: 4, rudder: 3}
+      - coefficient: 0.2027849452893631
+        powers: {rudder: 1}
+      - coefficient: -4.426330341593881
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 12.542683685830447
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -0.17913329696295435
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -0.06422236724771431
+        powers: {alpha: 1, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1859,7 +3295,87 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: polynomial
+      name: CY_rudder+-30pos
+      terms:
+      - coefficient: -151.5917120648864
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 24.967447964428846
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: -97.84017681910247
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: -27.82522014603687
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: 67.23161235888804
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -23.080764134248152
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -5.7945210552986275
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: 0.20248688239639867
+        powers: {beta: 1, rudder: 1}
+      - coefficient: 17.070404735935394
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: -0.22873736814214454
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 96.18118306394028
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 105.76434791707081
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: 35.08476057707205
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -40.51945107095089
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: polynomial
+      name: CY_rudder+-30neg
+      terms:
+      - coefficient: 151.5917120648864
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -24.967447964428846
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: 97.84017681910247
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 27.82522014603687
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -67.23161235888804
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 23.080764134248152
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 5.7945210552986275
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: -0.20248688239639867
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -17.070404735935394
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: 0.22873736814214454
+        powers: {beta: 3, rudder: 1}
+      - coefficient: -96.18118306394028
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: -105.76434791707081
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -35.08476057707205
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 40.51945107095089
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CY_p_hat
@@ -2229,818 +3745,1071 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: CZ_elevator
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
-      pieces:
-      - - coefficient: -0.5505885532992892
-          powers: {elevator: 1}
-        - coefficient: 1.0300284107716966
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.42117829530447587
-          powers: {elevator: 2}
-        - coefficient: 0.6728399817670756
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.18917777420986795
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.250805739078537
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.24106673877313822
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.45282351150601463
-          powers: {elevator: 1}
-        - coefficient: 0.29097152011145994
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.11308403143726861
-          powers: {elevator: 2}
-        - coefficient: 0.2594535790327959
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.4875352230294373
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.5723535622398419
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.45703068441105626
-          powers: {elevator: 1}
-        - coefficient: 0.2963880055731577
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.06056136442376
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.3239826480047746
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.09563132669389955
-          powers: {elevator: 2}
-        - coefficient: -20.113077737880356
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -173.33987466019448
-          powers: {alpha: 2, beta: 1, elevator: 2}
-        - coefficient: -453.77243036412364
-          powers: {alpha: 3, beta: 1, elevator: 2}
-      - - coefficient: -0.4763882420000806
-          powers: {elevator: 1}
-        - coefficient: 0.1795397176371943
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0689395020011032
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.47686975625481276
-          powers: {elevator: 1}
-        - coefficient: 0.3766652493799412
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.24424998722866625
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.23231572491819916
-          powers: {elevator: 2}
-        - coefficient: 3.0487957060206763
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.43276289791578154
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -1.1960583932796858
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.5904974816798556
-          powers: {elevator: 1}
-        - coefficient: -0.5199306117861835
-          powers: {elevator: 2}
-        - coefficient: 0.44805720528848225
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.02064863685060641
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6296501571418307
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.19278256502970437
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.5262090424049095
-          powers: {elevator: 1}
-        - coefficient: 0.2637524142113962
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.29342740211234986
-          powers: {elevator: 2}
-        - coefficient: 0.10725345093780138
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.2859705979056418
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9387743356419
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -25.393600151542206
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -0.47279137879798055
-          powers: {elevator: 1}
-        - coefficient: 0.3975136362454605
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.6263691982250992
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.34993355645284846
-          powers: {elevator: 2}
-        - coefficient: -5.2012527068055405
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 23.962994707413813
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.668747146794521
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 29.556169682781917
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -374.66206397759305
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -0.456781926641242
-          powers: {elevator: 1}
-        - coefficient: 0.542424783492905
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0925371034458538
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.08379053552654875
-          powers: {elevator: 2}
-        - coefficient: -4.628251352116003
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 44.29923291302232
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -138.7418483761281
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.45392020687831974
-          powers: {elevator: 1}
-        - coefficient: 0.4052438469102322
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.2552744859412883
-          powers: {elevator: 2}
-        - coefficient: 3.295163925051133
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.03137130099398632
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.0068229805700295056
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: -0.9432398141333609
-          powers: {elevator: 1}
-        - coefficient: 1.0825466927941112
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.9865784655104289
-          powers: {elevator: 2}
-        - coefficient: 1.3189546435619057
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.5980162505829268
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.4921297122225814
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.5518103405794585
-          powers: {elevator: 1}
-        - coefficient: 1.3946338968389294
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.6844516743958107
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.054051301252865114
-          powers: {elevator: 2}
-        - coefficient: 1.2910884933687217
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.7527275416358643
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.5253134719890027
-          powers: {elevator: 1}
-        - coefficient: 2.859644297359892
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.31020930680655684
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.9569029770138551
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -6.24184320594922
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.6823127156135466
-          powers: {elevator: 1}
-        - coefficient: 0.10745251771830053
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.4858021927987268
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.6737082102370345
-          powers: {elevator: 1}
-        - coefficient: 0.7861117573426127
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.1227778959150587
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -1.1876200311601686
-          powers: {elevator: 1}
-        - coefficient: 0.47639413536975356
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9338020892678935
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 11.138081161700113
-          powers: {elevator: 2}
-        - coefficient: 0.5323735363898232
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -87.31691858031023
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 222.09149275874086
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -191.386178374277
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -2.40304095399645
-          powers: {elevator: 1}
-        - coefficient: 1.0870126738294508
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.704256535106454
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.2591091621501667
-          powers: {elevator: 2}
-        - coefficient: 2.0771060676830677
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -15.307126795148429
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -0.4769211079295683
-          powers: {elevator: 1}
-        - coefficient: 0.8316459635353513
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.13300376751600526
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -1.1119230589914217
-          powers: {elevator: 1}
-        - coefficient: 1.9606113969960302
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.123872438021525
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.5722953437316615
-          powers: {elevator: 1}
-        - coefficient: 0.5947348619611044
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.9634948104983343
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -5.013127228819854
-          powers: {elevator: 1}
-        - coefficient: 0.7603711290294587
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.3553319308024672
-          powers: {elevator: 2}
-        - coefficient: -4.302720214888953
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 17.088185725038667
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -16.447909342272705
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 27.236415580216153
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -48.81101166378002
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 26.971812539444407
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 3.293424754186866
-          powers: {elevator: 1}
-        - coefficient: 0.7520667234882668
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.31194706722866494
-          powers: {elevator: 2}
-        - coefficient: 1.3417778748350655
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -12.722656630112098
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 11.086230931601959
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 3.7751360034112853
-          powers: {elevator: 1}
-        - coefficient: 0.7006794619884622
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -24.565116388936783
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 50.083501504294375
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -35.393844660072396
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -6.455525431132036
-          powers: {elevator: 2}
-        - coefficient: 49.70777053882256
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -118.47030135802244
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 90.1090701790727
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.26471958022484343
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.0529255529299284
-          powers: {elevator: 1}
-        - coefficient: 1.4257306033351007
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.45891624755127375
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.07315850568644956
-          powers: {elevator: 2}
-        - coefficient: 1.9819660050848347
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.14949341196594776
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.7623973790631152
-          powers: {elevator: 1}
-        - coefficient: 0.7606584263210991
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.7207537444152506
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.34889888765219
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.228287638520277
-          powers: {elevator: 2}
-        - coefficient: -2.1054335421684085
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 2.721603829150241
-          powers: {elevator: 1}
-        - coefficient: 0.5505565072185415
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.18360321375327765
-          powers: {elevator: 2}
-        - coefficient: -7.800692818476
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.922280108408588
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -24.12935444602995
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 71.09259400921475
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -52.11665121673175
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -0.38804050510078036
-          powers: {elevator: 1}
-        - coefficient: 0.41298837055291054
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.0341221218137194
-          powers: {elevator: 2}
-      - - coefficient: 1.2549687556458577
-          powers: {elevator: 1}
-        - coefficient: 0.4059552345200069
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.1239903183748459
-          powers: {elevator: 2}
-        - coefficient: -2.408161459628367
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.8338825957565494
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.4244876006898612
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 1.722880011617233
-          powers: {elevator: 1}
-        - coefficient: -6.2020198724986715
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.5665880661407727
-          powers: {elevator: 2}
-        - coefficient: 5.367588441479805
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -16.27594227875938
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 45.6610338098006
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -32.255650675050276
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 3.226874843127619
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.44114580602941345
-          powers: {elevator: 2}
-        - coefficient: 12.409753285616766
-          powers: {elevator: 1}
-        - coefficient: -42.08140156657062
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 36.48626831791253
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -2.6306598767652414
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.891986092346442
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -15.773051860359024
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 46.59634081299989
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -35.15142594282093
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -0.9822109583980514
-          powers: {elevator: 1}
-        - coefficient: 0.5243955222288063
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.9559702128639076
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.3976773039327977
-          powers: {elevator: 2}
-        - coefficient: 1.899683125290335
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.6488764416938075
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.0270712006594853
-          powers: {elevator: 1}
-        - coefficient: 0.3910644365646407
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -3.831195816114706
-          powers: {elevator: 2}
-        - coefficient: 4.5708385124353414
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.6206350749571816
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.29053020830766363
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2903124011279332
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 5.440651794718313
-          powers: {elevator: 1}
-        - coefficient: 0.4311811817586353
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.35102456068369503
-          powers: {elevator: 2}
-        - coefficient: 0.0935657785461692
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -13.119469862059011
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 7.47746462196941
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -45.505436005943686
-          powers: {elevator: 2}
-        - coefficient: 96.13930264288003
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -27.41073663950263
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -27.509619414160888
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.028664720647156586
-          powers: {elevator: 1}
-        - coefficient: -1.9189824075283146
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.72063003861982
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.05424890398970637
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -34.32362143021939
-          powers: {elevator: 1}
-        - coefficient: 58.36979974344817
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 9.752224192283926
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -37.54925958321235
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -0.30721323005842527
-          powers: {elevator: 2}
-        - coefficient: 0.15324327292866777
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.37371945127376954
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.0207413695374752
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.30037286861750284
-          powers: {elevator: 1}
-        - coefficient: -3.823343152606691
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -9.199217286931594
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.04132829818343106
-          powers: {elevator: 2}
-        - coefficient: 5.089253655882442
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 11.246994251470177
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -2.115506525179169
-          powers: {elevator: 1}
-        - coefficient: -8.825838938238324
-          powers: {elevator: 2}
-        - coefficient: 8.507615317125696
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.47771016573115
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 5.579165985155391
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.6621021306095893
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.37885507669971175
-          powers: {elevator: 1}
-        - coefficient: 0.21991169403355185
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.197137430056581
-          powers: {elevator: 2}
-        - coefficient: 4.831520498989418
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -5.535481794046229
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 6.395995165685608
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 1.632781842324463
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 3.8716305640158923
-          powers: {elevator: 2}
-        - coefficient: -3.6361527116930827
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.02114318359539903
-          powers: {elevator: 1}
-        - coefficient: -2.684234847909492
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 3.194647430869267
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.0547339388972452
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.1656261940946067
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 6.5875985764184355
-          powers: {elevator: 1}
-        - coefficient: -6.668019143291879
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9363392586466406
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 77.54685209929455
-          powers: {elevator: 1}
-        - coefficient: 1.3146609615914555
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -238.19359065308373
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 243.93260024365478
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -83.54460194214799
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 152.28363865122077
-          powers: {elevator: 2}
-        - coefficient: -462.7847450719414
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 471.37753929431744
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -160.84294612553597
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 2.1397818135067217
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 19.681095799477276
-          powers: {elevator: 1}
-        - coefficient: -82.89152603629054
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -63.7846143497614
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 67.74420025836994
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -24.243934638703912
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -1.3184103484826275
-          powers: {elevator: 2}
-        - coefficient: 179.5996962823231
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -124.3380062129603
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 27.291169342451603
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -26.296798038319356
-          powers: {elevator: 2}
-        - coefficient: 43.324216326552985
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -17.79151831957304
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.4194091674822519
-          powers: {elevator: 1}
-        - coefficient: -10.620866401301528
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 13.253115155696033
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.7821410818060358
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.14082145127514498
-          powers: {elevator: 2}
-        - coefficient: 0.4430980903505773
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.04204946261216626
-          powers: {elevator: 1}
-        - coefficient: 0.30088289145592084
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -254.91234763014398
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 732.1954622846436
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -724.4031579670072
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 245.93668273443382
-          powers: {alpha: 3, beta: 2, elevator: 2}
-        - coefficient: -0.644584479536743
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 0.7613690704489614
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.0553351734543557
-          powers: {elevator: 1}
-        - coefficient: 16.824189813037034
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -34.06825407191424
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 15.642484655691002
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -13.638961342741457
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 10.717695490811668
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 10.53951764451426
-          powers: {elevator: 1}
-        - coefficient: 21.119010693953708
-          powers: {elevator: 2}
-        - coefficient: -9.431838164577616
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 5.1838938739221705
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -18.545398924421406
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 10.327276634986728
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 22.015291319790524
-          powers: {elevator: 1}
-        - coefficient: -32.232439642027444
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.0093448568364474
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.425224998388247
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -13.701129266922559
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 1.147255656995529
-          powers: {elevator: 2}
-        - coefficient: 11.57206230793315
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 8.836918651039115
-          powers: {elevator: 2}
-        - coefficient: -14.487127863009277
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -35.010290145485556
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.47003321044194063
-          powers: {elevator: 1}
-        - coefficient: 25.622013726133535
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 6.068298901875858
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -1.119243705814184
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -45.99244509335136
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 36.184469883112
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -3.675709433242095
-          powers: {elevator: 2}
-        - coefficient: 0.05792547932741523
-          powers: {elevator: 1}
-        - coefficient: 0.6991447529628265
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.895325908673164
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -9.591717258603795
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 13.892903685610012
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.021053617742342663
-          powers: {elevator: 1}
-        - coefficient: -4.196468629915806
-          powers: {elevator: 2}
-        - coefficient: 3.3591697641387097
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -1.5345026321355386
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.413677993556014
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 12.384008432855028
-          powers: {elevator: 1}
-        - coefficient: 24.446361123015166
-          powers: {elevator: 2}
-        - coefficient: 9.920523457277621
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 20.317381001753404
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -11.088905239789298
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -21.61226697897542
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.7741968154569975
-          powers: {elevator: 1}
-        - coefficient: -2.842584393746669
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 141.66842954973188
-          powers: {elevator: 2}
-        - coefficient: -211.21836172814378
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 87.01709995426167
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.488582935039207
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 12.711795886961331
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -21.590699323868233
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.5680947362172236
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 3.149247554163175
-          powers: {elevator: 2}
-        - coefficient: -27.868264194286645
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 22.365104475652227
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -2.8534915993654186
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.76756973485868
-          powers: {elevator: 1}
-        - coefficient: 0.3994105456683332
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -55.33120330596085
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.5869106034973816
-          powers: {elevator: 2}
-        - coefficient: -1.1808765172792188
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 39.48499819512819
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.1323094194723416
-          powers: {elevator: 1}
-        - coefficient: 1.5735753501755
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 1.9408677251151565
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.7940875538668482
-          powers: {elevator: 1}
-        - coefficient: -16.01716266965731
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 9.098941062591418
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.651169505696296
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.27006837482290774
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6803629302199645
-          powers: {beta: 1, elevator: 2}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron
+      name: CZ_elevator-30
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.19321534960016984
-          powers: {aileron: 1, beta: 1}
-      - - coefficient: -0.0846946632225774
-          powers: {aileron: 2}
-      - - coefficient: -0.3789550510333749
-          powers: {aileron: 2}
-      - - coefficient: -0.24317476898756846
-          powers: {aileron: 2}
-      - - coefficient: -1.7747357071629988
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: -1.8830247848412398
-          powers: {aileron: 2}
-        - coefficient: 3.4823170096876908
-          powers: {aileron: 2, alpha: 1}
-      - - coefficient: 0.3916520062485014
-          powers: {aileron: 2}
-      - - coefficient: 0.7348064179196812
-          powers: {aileron: 2}
-      - - coefficient: 0.6795429585596908
-          powers: {aileron: 2}
-        - coefficient: -68.59848520968528
-          powers: {aileron: 4, beta: 2}
-        - coefficient: -800.2624429742083
-          powers: {aileron: 4, beta: 4}
-        - coefficient: 825.2446496829484
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: 41.42528539492466
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -47.48513488395787
-          powers: {aileron: 2, alpha: 1, beta: 2}
-        - coefficient: 10.164271923694466
-          powers: {aileron: 2, alpha: 2, beta: 2}
-      - - coefficient: 260.21354907214055
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -12.31267095598232
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 21.886882502741244
-          powers: {aileron: 2}
-        - coefficient: -15.449481828959858
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: -633.624416376511
-          powers: {aileron: 4}
-        - coefficient: 809.7928380408956
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -255.1431652144578
-          powers: {aileron: 4, alpha: 2}
+      - - coefficient: 44.63162993044074
+          powers: {elevator: 1}
+        - coefficient: -1.0167924643779165
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 358.3416576990487
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 867.1216735268368
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1.156288794647758
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -9.523655491022003
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -39.12469188358117
+          powers: {elevator: 1}
+        - coefficient: 465.4313972400008
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.853669040382633
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.2362408165805896
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.9039064765267327
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -7.254951833901161
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -2450.6718286507803
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 6506.475955585773
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 12.507726571517866
+          powers: {elevator: 1}
+        - coefficient: 0.03710704440775559
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.03555551143530226
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -138.80540619068398
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 325.019137294838
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -1.962426052580532
+          powers: {elevator: 1}
+        - coefficient: -1.2321022517655962
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.589121228986765
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -4.659801410198064
+          powers: {elevator: 1}
+        - coefficient: 30.07963102274866
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -47.406774642887385
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 7.011288822339352
+          powers: {elevator: 1}
+        - coefficient: -11.881079264788369
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.49802049512451635
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.9045537342653605
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: 19.47437954359753
+          powers: {elevator: 1}
+        - coefficient: -49.701678277731425
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.31533704361027
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 6.086423253807558
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.8111812217308285
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 22.533646047075603
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -60.329490673094675
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 38.172010543947785
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 31.53842107175876
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -14.921520012096728
+          powers: {elevator: 1}
+        - coefficient: -88.80810808421249
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 33.834795938565826
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -23.768728707658695
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 198.05282579755945
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -130.20940401371791
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 16.91817451587239
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 4.44748807881333
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -3.7564708878133164
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 13.176565807784593
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -15.371509545962192
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 5.96459783346493
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: 38.28941833105832
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -77.65878274085648
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 40.952155191828226
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 23.79670838552621
+          powers: {elevator: 1}
+        - coefficient: -44.50388490378357
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 17.788621604266314
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -20.110399939628866
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -57.66445870694074
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 20.739305469227556
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 104.19380457161019
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -46.504547140727524
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.625400317574069
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.5897891061849229
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: 44.30251607290671
+          powers: {elevator: 1}
+        - coefficient: -56.97973556136994
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -108.0547073658116
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 202.27598080355972
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 81.9382336588962
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -18.869674257793204
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.17185216850079227
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 13.912154753184792
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -11.309864749449645
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -198.31115380570478
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 55.43338822284808
+          powers: {alpha: 3, beta: 4, elevator: 1}
       validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: polynomial
-      name: CZ_rudder
+      name: CZ_elevator-20
       terms:
-      - coefficient: 0.3797160810415536
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -1.7701124079530643
-        powers: {alpha: 5, rudder: 4}
-      - coefficient: 0.024561539628458973
-        powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 0.476069780368865
-        powers: {alpha: 1, rudder: 4}
+      - coefficient: 17.917279689862454
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -104.51361229846663
+        powers: {alpha: 5, beta: 4, elevator: 1}
+      - coefficient: -79.61060514829995
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -0.2315677534193561
+        powers: {elevator: 1}
+      - coefficient: -75.64010681364645
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: 0.13436709978464106
+        powers: {beta: 5, elevator: 1}
+      - coefficient: -41.517335229731934
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: 0.8826139297418184
+        powers: {beta: 4, elevator: 1}
+      - coefficient: -0.09134689238917926
+        powers: {alpha: 4, beta: 1, elevator: 1}
+      - coefficient: 72.2412530505168
+        powers: {alpha: 4, beta: 2, elevator: 1}
+      - coefficient: 115.29051448254741
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -4.207029825601805
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      - coefficient: -0.9478172490970865
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: 23.488863847533775
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: 27.049808112517365
+        powers: {alpha: 6, beta: 4, elevator: 1}
+      - coefficient: 133.56402185182498
+        powers: {alpha: 4, beta: 4, elevator: 1}
+      - coefficient: -49.158759088651706
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: 152.32251698622056
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: -181.46056224191625
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CZ_elevator-10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.01905599267414642
+          powers: {elevator: 1}
+        - coefficient: 0.9934191472868078
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: -0.15198976060207653
+          powers: {elevator: 1}
+        - coefficient: 0.5968867529956392
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: -0.0594880169733593
+          powers: {elevator: 1}
+        - coefficient: 0.4561853294395629
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 0.7675700521190079
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.05905662876484806
+          powers: {elevator: 1}
+      - - coefficient: 0.8285228820293626
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.15789859496886255
+          powers: {elevator: 1}
+      - - coefficient: -0.09884859030290286
+          powers: {elevator: 1}
+        - coefficient: 0.29672646856963925
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 0.2870563317459375
+          powers: {elevator: 1}
+        - coefficient: -0.5536025688079815
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -1.5837992987305067
+          powers: {elevator: 1}
+        - coefficient: 7.199959199294128
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -7.34178535779989
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -3.741635738576357
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.049771137821202
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.773439018737796
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.4037066384771366
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 0.9239194798271539
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 17.07289656628768
+          powers: {elevator: 1}
+        - coefficient: -32.136003696121655
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 9.57024438606111
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -15.73528345295286
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 14.865075330669123
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -49.41312991460754
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 91.67506672587089
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -40.34495486758123
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.20600631839779798
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: -72.37760486764628
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.273842309172123
+          powers: {elevator: 1}
+        - coefficient: -21.903091243394066
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 201.99192106495354
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -9.3434513078029
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -163.01929894527814
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 39.419178505477504
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 10.909524280046876
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.34026740908578046
+          powers: {beta: 1, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: polynomial
+      name: CZ_elevator+10
+      terms:
+      - coefficient: -7.949636074884759
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -1.9991554351762733
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: 3.155093685191348
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: -0.04343903557594143
+        powers: {alpha: 5, beta: 1, elevator: 1}
+      - coefficient: -2.0096079167320013
+        powers: {alpha: 1, beta: 4, elevator: 1}
+      - coefficient: -3.4644872744053647
+        powers: {alpha: 5, beta: 6, elevator: 1}
+      - coefficient: 7.393940241852249
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: -0.48714975446240116
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: 0.3074118583833518
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: 8.34427441164658
+        powers: {alpha: 2, beta: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: polynomial
+      name: CZ_elevator+20
+      terms:
+      - coefficient: -0.4788339342954199
+        powers: {elevator: 1}
+      - coefficient: 0.46748192356840634
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: 0.09388808113961164
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: 0.42870505837021344
+        powers: {beta: 2, elevator: 1}
+      - coefficient: -0.37033974562832617
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: -9.9446186301482
+        powers: {alpha: 7, beta: 6, elevator: 1}
+      - coefficient: -12.287117684376042
+        powers: {alpha: 4, beta: 6, elevator: 1}
+      - coefficient: 20.603530356043876
+        powers: {alpha: 6, beta: 6, elevator: 1}
+      - coefficient: -0.12466432335743889
+        powers: {alpha: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -0.32857634344194253
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -2.0413566662356106
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 3.159363690916593
+          powers: {beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.1221896034232753
+          powers: {aileron: 1}
+      - - coefficient: -0.06430965070303603
+          powers: {aileron: 1}
+      - - coefficient: -0.39391800097785074
+          powers: {aileron: 1}
+      - - coefficient: -0.06347888137106189
+          powers: {aileron: 1}
+      - - coefficient: -0.5729308973683483
+          powers: {aileron: 1}
+      - - coefficient: 140.72035523018116
+          powers: {aileron: 1}
+        - coefficient: -782.1406766439809
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1460.5650979066909
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -916.7838995275938
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 7.463035729471025
+          powers: {aileron: 1}
+        - coefficient: -8.421194386843418
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -1513.7150570281444
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 4899.589667332182
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -5271.687926058563
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 1886.982870528716
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 0.3740519088790882
+          powers: {aileron: 1}
+      - - coefficient: 2.8967416609911725
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 20.973710364985315
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -32.84669188403698
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1.5152527583519246
+          powers: {aileron: 1}
+        - coefficient: -1.219399073732004
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -203.29352765485064
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 441.9761293603479
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -300.4057556782216
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 64.06896404831339
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -20.678729696788636
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 468.0346921765777
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -808.4505733047204
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 443.5184015873665
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -74.96471335215625
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.1221896034232753
+          powers: {aileron: 1}
+      - - coefficient: 0.06430965070303603
+          powers: {aileron: 1}
+      - - coefficient: 0.39391800097785074
+          powers: {aileron: 1}
+      - - coefficient: 0.06347888137106189
+          powers: {aileron: 1}
+      - - coefficient: 0.5729308973683483
+          powers: {aileron: 1}
+      - - coefficient: -140.72035523018116
+          powers: {aileron: 1}
+        - coefficient: 782.1406766439809
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1460.5650979066909
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 916.7838995275938
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -7.463035729471025
+          powers: {aileron: 1}
+        - coefficient: 8.421194386843418
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 1513.7150570281444
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -4899.589667332182
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 5271.687926058563
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -1886.982870528716
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -0.3740519088790882
+          powers: {aileron: 1}
+      - - coefficient: -2.8967416609911725
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -20.973710364985315
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 32.84669188403698
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1.5152527583519246
+          powers: {aileron: 1}
+        - coefficient: 1.219399073732004
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 203.29352765485064
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -441.9761293603479
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 300.4057556782216
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -64.06896404831339
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 20.678729696788636
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -468.0346921765777
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 808.4505733047204
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -443.5184015873665
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 74.96471335215625
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 1.4544553385087635
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1.596590066820044
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -2.1842172939489415
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 2.1091180229910247
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 8.471764072252837
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1.7113789446883303
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -7.547150767808626
+          powers: {beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.07705062100969204
+          powers: {aileron: 1}
+      - - coefficient: 0.014478197556394875
+          powers: {aileron: 1}
+      - - coefficient: 0.11911110622051664
+          powers: {aileron: 1}
+      - - coefficient: 0.8800393164904782
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.846221973071289
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: -0.4390581315726488
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -1.2555123245326645
+          powers: {aileron: 1}
+        - coefficient: 2.461648978804524
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -1.2108489451694138
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 108.66887282008167
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -236.39987021859358
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 127.2061647201733
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -0.39067325497447003
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.05475110956858539
+          powers: {aileron: 1}
+      - - coefficient: -89.51969941316575
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 73.20965719013674
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 791.442436072267
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1937.0346751362597
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1612.4861378818184
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -447.2054768705953
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -5.193135114625389
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.1288025847839421
+          powers: {aileron: 1}
+      - - coefficient: 144.42798017035145
+          powers: {aileron: 1}
+        - coefficient: -284.8389668447439
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 186.8672536564682
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -40.713806345564564
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 52.612662111054185
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -484.6540843241553
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 647.5300705971182
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -204.85762880905276
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -42.20732827728146
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.07705062100969204
+          powers: {aileron: 1}
+      - - coefficient: -0.014478197556394875
+          powers: {aileron: 1}
+      - - coefficient: -0.11911110622051664
+          powers: {aileron: 1}
+      - - coefficient: -0.8800393164904782
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.846221973071289
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: 0.4390581315726488
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 1.2555123245326645
+          powers: {aileron: 1}
+        - coefficient: -2.461648978804524
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 1.2108489451694138
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -108.66887282008167
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 236.39987021859358
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -127.2061647201733
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 0.39067325497447003
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.05475110956858539
+          powers: {aileron: 1}
+      - - coefficient: 89.51969941316575
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -73.20965719013674
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -791.442436072267
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1937.0346751362597
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1612.4861378818184
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 447.2054768705953
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 5.193135114625389
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.1288025847839421
+          powers: {aileron: 1}
+      - - coefficient: -144.42798017035145
+          powers: {aileron: 1}
+        - coefficient: 284.8389668447439
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -186.8672536564682
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 40.713806345564564
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -52.612662111054185
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 484.6540843241553
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -647.5300705971182
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 204.85762880905276
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 42.20732827728146
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - - coefficient: 0.6236468771477663
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -9.707070799934444
+          powers: {alpha: 1, beta: 5, rudder: 1}
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 2780.0957348540487
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -6580.371811018705
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 5194.1550725015095
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -1374.8473667320418
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -1025.307052112509
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 2187.1638777271796
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -1524.6483489804941
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 66.12818431907765
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -94.42686558262483
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 21.36203361804753
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 8.63424730791611
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 350.62869814627254
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: 30.243537402847206
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -4.937439310089497
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -35.00710784420423
+          powers: {beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.022352661955195464
+          powers: {rudder: 1}
+        - coefficient: -2.062541516554085
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -24.33501346366652
+          powers: {alpha: 2, rudder: 1}
+      - []
+      - - coefficient: -0.41770039016290816
+          powers: {rudder: 1}
+        - coefficient: 4.709476899925713
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -1.3487080662588178
+          powers: {rudder: 1}
+      - - coefficient: 19.54999445114005
+          powers: {rudder: 1}
+        - coefficient: -87.8937828178768
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 103.49904599481833
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -4.18901851357553
+          powers: {rudder: 1}
+        - coefficient: 6.2184338792577964
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.13433169092360028
+          powers: {rudder: 1}
+      - - coefficient: 0.12790597862543898
+          powers: {rudder: 1}
+      - - coefficient: 86.36116551270098
+          powers: {rudder: 1}
+        - coefficient: -207.5800458493881
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 165.95086993400722
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -43.946180655032435
+          powers: {alpha: 3, rudder: 1}
+      - - coefficient: 6.143337121126478
+          powers: {rudder: 1}
+        - coefficient: -13.284427372245611
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 6.993968351375008
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 8.772219962933535
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -3.774633077658201
+          powers: {beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.022352661955195464
+          powers: {rudder: 1}
+        - coefficient: 2.062541516554085
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 24.33501346366652
+          powers: {alpha: 2, rudder: 1}
+      - []
+      - - coefficient: 0.41770039016290816
+          powers: {rudder: 1}
+        - coefficient: -4.709476899925713
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 1.3487080662588178
+          powers: {rudder: 1}
+      - - coefficient: -19.54999445114005
+          powers: {rudder: 1}
+        - coefficient: 87.8937828178768
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -103.49904599481833
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: 4.18901851357553
+          powers: {rudder: 1}
+        - coefficient: -6.2184338792577964
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.13433169092360028
+          powers: {rudder: 1}
+      - - coefficient: -0.12790597862543898
+          powers: {rudder: 1}
+      - - coefficient: -86.36116551270098
+          powers: {rudder: 1}
+        - coefficient: 207.5800458493881
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -165.95086993400722
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 43.946180655032435
+          powers: {alpha: 3, rudder: 1}
+      - - coefficient: -6.143337121126478
+          powers: {rudder: 1}
+        - coefficient: 13.284427372245611
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -6.993968351375008
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -8.772219962933535
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 3.774633077658201
+          powers: {beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-30sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - - coefficient: -0.1868366067236938
+          powers: {beta: 3, rudder: 1}
+      - []
+      - []
+      - - coefficient: 0.05940074989917488
+          powers: {beta: 1, rudder: 1}
+      - []
+      - []
+      - []
+      - - coefficient: -112.01807306230936
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 173.40472550716035
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -64.58266861790477
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -23.45184786630579
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 37.91572936021252
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -14.917599410531095
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 104.15699873417505
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -164.1969367900396
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 62.54583197325352
+          powers: {alpha: 2, beta: 3, rudder: 1}
+      - - coefficient: 7.530047077487546
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 1.7988727907283706
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -7.923232351506001
+          powers: {beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-30pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.015966872679100547
+          powers: {rudder: 1}
+        - coefficient: 0.23903409433908984
+          powers: {alpha: 1, rudder: 1}
+      - []
+      - - coefficient: 0.08248213625939675
+          powers: {rudder: 1}
+        - coefficient: -0.5037575672888902
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.002166841534057948
+          powers: {rudder: 1}
+      - []
+      - - coefficient: -0.7313317085150692
+          powers: {rudder: 1}
+        - coefficient: 2.712109783736072
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -2.470039981236794
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -0.006159142794091896
+          powers: {rudder: 1}
+      - - coefficient: -0.03133175186324799
+          powers: {rudder: 1}
+      - []
+      - - coefficient: -2.5918688753907273
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -3.0671480801774447
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 2.455696679389843
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: blended
+      name: CZ_rudder+-30neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.015966872679100547
+          powers: {rudder: 1}
+        - coefficient: -0.23903409433908984
+          powers: {alpha: 1, rudder: 1}
+      - []
+      - - coefficient: -0.08248213625939675
+          powers: {rudder: 1}
+        - coefficient: 0.5037575672888902
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.002166841534057948
+          powers: {rudder: 1}
+      - []
+      - - coefficient: 0.7313317085150692
+          powers: {rudder: 1}
+        - coefficient: -2.712109783736072
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 2.470039981236794
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: 0.006159142794091896
+          powers: {rudder: 1}
+      - - coefficient: 0.03133175186324799
+          powers: {rudder: 1}
+      - []
+      - - coefficient: 2.5918688753907273
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 3.0671480801774447
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -2.455696679389843
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CZ_q_hat
@@ -3307,141 +5076,745 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
-    - kind: polynomial
-      name: Cl_aileron
-      terms:
-      - coefficient: -21.92374526222728
-        powers: {alpha: 6, beta: 1, aileron: 2}
-      - coefficient: 284.47410795668003
-        powers: {alpha: 6, beta: 1, aileron: 4}
-      - coefficient: 32.1321946836569
-        powers: {alpha: 5, beta: 3, aileron: 2}
-      - coefficient: -0.06605675767947557
-        powers: {aileron: 1}
-      - coefficient: 381.0491292758445
-        powers: {alpha: 5, beta: 3, aileron: 4}
-      - coefficient: 0.052499142102466784
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: -0.3226078156158666
-        powers: {alpha: 4, aileron: 3}
-      - coefficient: 0.5079002246928948
-        powers: {beta: 2, aileron: 3}
-      - coefficient: 22.556273961297496
-        powers: {alpha: 3, beta: 1, aileron: 2}
-      - coefficient: -55.49556485275476
-        powers: {alpha: 4, beta: 3, aileron: 2}
-      - coefficient: 22.608317220946248
-        powers: {alpha: 2, beta: 1, aileron: 4}
-      - coefficient: -262.2432999225069
-        powers: {alpha: 4, beta: 3, aileron: 4}
-      - coefficient: -1.2320287680722448
-        powers: {beta: 3, aileron: 2}
-      - coefficient: 78.22772474758841
-        powers: {alpha: 5, beta: 1, aileron: 2}
-      - coefficient: -9.11499552602475
-        powers: {alpha: 6, beta: 3, aileron: 2}
-      - coefficient: -121.79552497562756
-        powers: {alpha: 6, beta: 3, aileron: 4}
-      - coefficient: -381.92885982392045
-        powers: {alpha: 3, beta: 1, aileron: 4}
-      - coefficient: 6.1152366836001155
-        powers: {beta: 3, aileron: 4}
-      - coefficient: -0.17031374942555086
-        powers: {alpha: 3, beta: 2, aileron: 1}
-      - coefficient: 0.5505878968400075
-        powers: {alpha: 5, aileron: 3}
-      - coefficient: 0.1864668437791308
-        powers: {alpha: 1, beta: 2, aileron: 1}
-      - coefficient: -0.267457182354673
-        powers: {alpha: 6, aileron: 3}
-      - coefficient: -0.9093303342674419
-        powers: {alpha: 1, beta: 2, aileron: 3}
-      - coefficient: -78.96474902127973
-        powers: {alpha: 4, beta: 1, aileron: 2}
-      - coefficient: 0.13490398536365408
-        powers: {beta: 1, aileron: 2}
-      - coefficient: 0.6554853990009021
-        powers: {alpha: 5, beta: 2, aileron: 3}
-      - coefficient: -0.46105331719871956
-        powers: {beta: 4, aileron: 3}
-      - coefficient: -997.6409891623985
-        powers: {alpha: 5, beta: 1, aileron: 4}
-      - coefficient: 1072.0844949488303
-        powers: {alpha: 4, beta: 1, aileron: 4}
-      - coefficient: 33.34409808737884
-        powers: {alpha: 3, beta: 3, aileron: 2}
+    - kind: blended
+      name: Cl_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.027909001781084915
+          powers: {aileron: 1}
+      - - coefficient: -0.028705179670292614
+          powers: {aileron: 1}
+        - coefficient: 0.32308500066465246
+          powers: {alpha: 1, aileron: 1}
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 0.051336797974156356
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -0.0509294068067281
+          powers: {aileron: 1}
+        - coefficient: -31.08657407050387
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 99.19517889180885
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -104.90128620224553
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 36.776086695828795
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.05561573871034426
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 2.684493690712303
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -2.1258533903943793
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.24772345917657826
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.025988765157615636
+          powers: {aileron: 1}
+      - - coefficient: -0.18462963696128776
+          powers: {aileron: 1}
+        - coefficient: 1.3863900858380798
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.1712380443648295
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1.3800994784349545
+          powers: {alpha: 1, beta: 2, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: Cl_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 1.6339302799150976
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 21.39430639808367
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 0.23347800707115302
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -2.456214432892543
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 24.164151212481503
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -0.7485380376383175
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -0.8707864763625379
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 6.579427726567994
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -10.428809095526542
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 27.605449758861404
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -37.71553856016685
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 67.43705997887417
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 89.07667336226604
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -170.85399173208106
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: 19.553768604438446
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -6.150543288835023
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -65.50324318918254
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 53.45025984139027
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -27.581249680141728
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 75.29431558833058
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -66.47858231064014
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 18.69223265168019
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 341.92891247673396
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -907.4319267530967
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 770.440415760284
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -205.23715162327494
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -11.666621537716988
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -193.51688279662153
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 449.40471175363217
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -243.97544226467963
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 105.257288741616
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -218.3506198333244
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -219.3528888430777
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 370.62980028552795
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 135.55914686582636
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -21.239172046540972
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 261.25091458956405
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -460.583666627402
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 204.85116135436078
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -138.22798888652503
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -17.53414514623144
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -86.55468488725056
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1245.6092302333893
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -2410.2406861872423
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1604.10213979175
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 118.31456531686096
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -38.39135367737172
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 3175.084351600867
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2059.7727626947362
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 435.9049088585385
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 1526.4868150247837
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -315.98340552294496
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: Cl_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -1.6339302799150976
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -21.39430639808367
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -0.23347800707115302
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 2.456214432892543
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -24.164151212481503
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 0.7485380376383175
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 0.8707864763625379
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -6.579427726567994
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 10.428809095526542
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -27.605449758861404
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 37.71553856016685
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -67.43705997887417
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -89.07667336226604
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 170.85399173208106
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -19.553768604438446
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 6.150543288835023
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 65.50324318918254
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -53.45025984139027
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: 27.581249680141728
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -75.29431558833058
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 66.47858231064014
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -18.69223265168019
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -341.92891247673396
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 907.4319267530967
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -770.440415760284
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 205.23715162327494
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 11.666621537716988
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 193.51688279662153
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -449.40471175363217
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 243.97544226467963
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -105.257288741616
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 218.3506198333244
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 219.3528888430777
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -370.62980028552795
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -135.55914686582636
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 21.239172046540972
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -261.25091458956405
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 460.583666627402
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -204.85116135436078
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 138.22798888652503
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 17.53414514623144
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 86.55468488725056
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -1245.6092302333893
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 2410.2406861872423
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1604.10213979175
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -118.31456531686096
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 38.39135367737172
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -3175.084351600867
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2059.7727626947362
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -435.9049088585385
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -1526.4868150247837
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 315.98340552294496
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: Cl_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.5638585473168648
+          powers: {aileron: 1}
+        - coefficient: -2.580083694359596
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.05567615414212598
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 1.1629273071959914
+          powers: {aileron: 1}
+        - coefficient: 5.035253537097854
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 119.2921128564432
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.002902808299952117
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -6.486804148217805
+          powers: {aileron: 1}
+        - coefficient: 6.587289384694768
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.08691901391743645
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 166.79788576536225
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -549.1049374301992
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -1.604746542959619
+          powers: {aileron: 1}
+        - coefficient: -0.02461637257416019
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 10.406509756962132
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 36.891747440795235
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -134.28161296848103
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -0.893812978794381
+          powers: {aileron: 1}
+        - coefficient: 0.0963871906598738
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 10.494100508845552
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -16.452199584401697
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.34132191368159576
+          powers: {aileron: 1}
+        - coefficient: 0.09578224770561065
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.44704156642636883
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.15086675638368202
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -0.29734986768045957
+          powers: {aileron: 1}
+        - coefficient: 0.3696866036531127
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.0461673824905298
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -4.6261741230959545
+          powers: {aileron: 1}
+        - coefficient: 13.592025234043394
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -13.42211409300238
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -2.6393227180947214
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 5.337667995341427
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2.662184063619287
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 4.434011145310107
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -1.74645140697193
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1.4040434346688435
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.027685560853343137
+          powers: {aileron: 1}
+        - coefficient: 0.14015312544285008
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 1.888132013033438
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 0.14997244482690592
+          powers: {aileron: 1}
+        - coefficient: -7.36310631115473
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 3.6486084095517324
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -0.14268420706884252
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: Cl_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.44262326853074246
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 3.9650453057512873
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 17.501431177082377
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 5.656109209232905
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 19.458055836892562
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -2.6111183204571384
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 50.213814963906
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.18233834656168169
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 5.370456245102008
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -289.4660525764232
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -1.0955012212493624
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 125.52822502387477
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -1.0415472154229781
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 5.097996212891912
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -0.4991119593758467
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -139.08140023710732
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 430.08840059472476
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 1022.047675463769
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -4461.458661480679
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -22.074551012098997
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 364.51464229927427
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1905.4586460709897
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 3681.4471671682227
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 1.8432954234405579
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -4.039409021019014
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 17.868279535249343
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 342.41409970122044
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -709.8207851212263
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -28.41728264137897
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -150.9316961074172
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 387.29361590113166
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 0.8731291514121393
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -1.3828586644343748
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -25.04795997899334
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 35.02778727540596
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -49.341401413861746
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 36.43856869038144
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -2.8791519338093883
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 3.924110525993389
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 16.180573589085242
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -53.254735170660155
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 56.778796631296515
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -19.625670711476918
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -32.97888471777716
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 103.8798470086451
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -104.34622977302108
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 33.430590104810214
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -28.683564702621656
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 57.08208810680673
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -28.611152060588037
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -107.72405138323249
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 251.19194856722137
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 398.71948132592826
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -971.2200140533837
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 772.805834033933
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -189.1639810997449
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 45.149911014775164
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -199.6493450573457
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -341.3153997849082
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 878.2918998627966
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -736.4495707517902
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 200.85850060050575
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -328.2023988218527
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 504.3978110023589
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -194.50677174473222
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 75.5355107567126
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -111.3279432299517
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 358.2019608564295
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 40.62614606763595
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -559.4059379565114
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 219.6165164419346
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: Cl_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.44262326853074246
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -3.9650453057512873
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -17.501431177082377
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -5.656109209232905
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -19.458055836892562
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 2.6111183204571384
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -50.213814963906
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.18233834656168169
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -5.370456245102008
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 289.4660525764232
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 1.0955012212493624
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -125.52822502387477
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 1.0415472154229781
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -5.097996212891912
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 0.4991119593758467
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 139.08140023710732
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -430.08840059472476
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -1022.047675463769
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 4461.458661480679
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 22.074551012098997
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -364.51464229927427
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1905.4586460709897
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -3681.4471671682227
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -1.8432954234405579
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 4.039409021019014
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -17.868279535249343
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -342.41409970122044
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 709.8207851212263
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 28.41728264137897
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 150.9316961074172
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -387.29361590113166
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -0.8731291514121393
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1.3828586644343748
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 25.04795997899334
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -35.02778727540596
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 49.341401413861746
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -36.43856869038144
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 2.8791519338093883
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -3.924110525993389
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -16.180573589085242
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 53.254735170660155
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -56.778796631296515
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 19.625670711476918
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 32.97888471777716
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -103.8798470086451
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 104.34622977302108
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -33.430590104810214
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 28.683564702621656
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -57.08208810680673
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 28.611152060588037
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 107.72405138323249
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -251.19194856722137
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -398.71948132592826
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 971.2200140533837
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -772.805834033933
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 189.1639810997449
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -45.149911014775164
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 199.6493450573457
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 341.3153997849082
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -878.2918998627966
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 736.4495707517902
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -200.85850060050575
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 328.2023988218527
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -504.3978110023589
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 194.50677174473222
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -75.5355107567126
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 111.3279432299517
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -358.2019608564295
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -40.62614606763595
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 559.4059379565114
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -219.6165164419346
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
     - kind: polynomial
-      name: Cl_rudder
+      name: Cl_rudder+-10sat
       terms:
-      - coefficient: 1.8882892301059224
+      - coefficient: 7.878708999370664
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: -17.88262750759873
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: 7.0229866946156125
-        powers: {alpha: 5, beta: 4, rudder: 3}
-      - coefficient: 1.064215982151317
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: -2.386343552390916
-        powers: {alpha: 6, beta: 3, rudder: 2}
-      - coefficient: 0.024344098797176254
-        powers: {rudder: 1}
-      - coefficient: -0.08140373131411993
-        powers: {alpha: 2, rudder: 1}
-      - coefficient: 6.062357828338761
-        powers: {alpha: 4, beta: 4, rudder: 1}
-      - coefficient: -3.3838494197123645
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: -19.787324846749467
-        powers: {alpha: 3, beta: 4, rudder: 3}
-      - coefficient: -2.486503403508434
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 0.25707695939626557
-        powers: {beta: 4, rudder: 3}
-      - coefficient: -1.198740733978003
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 2.673149645877516
-        powers: {alpha: 5, beta: 3, rudder: 2}
-      - coefficient: -0.14456064423414863
+      - coefficient: -0.3967439806241109
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 0.6945961012484266
         powers: {alpha: 6, rudder: 1}
-      - coefficient: 0.6195958225661334
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: -4.096022282490979
+      - coefficient: -10.200070894786155
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: -13.16971286497621
         powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: 6.192931902457665
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: 0.21662963391604417
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -0.989422149678218
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -1.6774080785427288
-        powers: {alpha: 1, beta: 2, rudder: 3}
-      - coefficient: 3.344056376956238
-        powers: {alpha: 6, beta: 3, rudder: 4}
-      - coefficient: -1.635914923353677
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -0.07161974923997398
-        powers: {beta: 2, rudder: 1}
-      - coefficient: 0.44187938732145565
-        powers: {alpha: 1, beta: 2, rudder: 1}
-      - coefficient: 0.31265037778755983
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: -1.637674824357377
-        powers: {alpha: 2, beta: 4, rudder: 1}
-      - coefficient: 10.854424818457439
-        powers: {alpha: 2, beta: 4, rudder: 3}
-      - coefficient: -7.669559953703168
-        powers: {alpha: 3, beta: 3, rudder: 4}
-      - coefficient: 3.2791045410497413
-        powers: {alpha: 2, beta: 3, rudder: 4}
-      - coefficient: 2.0827055603386206
-        powers: {alpha: 4, beta: 1, rudder: 4}
+      - coefficient: -0.29850606638892985
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: 9.920597594444729
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 23.409788455908274
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: 0.009142331595031208
+        powers: {rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -3449,7 +5822,143 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: polynomial
+      name: Cl_rudder+-10pos
+      terms:
+      - coefficient: -3.185717126359313
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 0.2832708378765064
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 3.9163768795563483
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 3.5730224284166687
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -0.35846267629800016
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -4.392253816249992
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: polynomial
+      name: Cl_rudder+-10neg
+      terms:
+      - coefficient: 3.185717126359313
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -0.2832708378765064
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -3.9163768795563483
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -3.5730224284166687
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 0.35846267629800016
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 4.392253816249992
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: polynomial
+      name: Cl_rudder+-30sat
+      terms:
+      - coefficient: 1.6278341985855431
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: 0.01609104860093833
+        powers: {rudder: 1}
+      - coefficient: -2.621717533758326
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: -0.03561769833966241
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.14614310637894906
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -0.2649383521442628
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -1.5858724330277318
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 2.7697766478950645
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -0.03290548363074731
+        powers: {beta: 4, rudder: 1}
+      - coefficient: -1.1238065200791063
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 0.946419968127838
+        powers: {alpha: 3, beta: 4, rudder: 1}
+      - coefficient: 0.1374765748159286
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: polynomial
+      name: Cl_rudder+-30pos
+      terms:
+      - coefficient: -0.005776214535873882
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 4.655280340029907
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -0.7590291693984317
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -1.8008653357205164
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: -2.68879658480635
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 0.6661779107558798
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 0.01085512547944411
+        powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: polynomial
+      name: Cl_rudder+-30neg
+      terms:
+      - coefficient: 0.005776214535873882
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -4.655280340029907
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 0.7590291693984317
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 1.8008653357205164
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: 2.68879658480635
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: -0.6661779107558798
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -0.01085512547944411
+        powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cl_p_hat
@@ -4031,1009 +6540,1390 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: Cm_elevator
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
-      pieces:
-      - - coefficient: -2.0457383833783407
-          powers: {elevator: 1}
-        - coefficient: -1.3771135360981512
-          powers: {elevator: 2}
-        - coefficient: 0.655747650815434
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.15123636657535877
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.1883935674718337
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.9896715910047394
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -2.315064116995563
-          powers: {elevator: 1}
-        - coefficient: -1.5129765098415238
-          powers: {elevator: 2}
-        - coefficient: 0.47250518789770496
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.5439388907834326
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -1.7428681980372247
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.0035607346805848
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -1.8490110927446073
-          powers: {elevator: 1}
-        - coefficient: 0.404516208463221
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -3.3915561053667287
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.30690881383215246
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.3219266764970928
-          powers: {elevator: 2}
-        - coefficient: -0.6329306992884532
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -1.8809030993922233
-          powers: {elevator: 1}
-        - coefficient: 2.3259254765079262
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.08666946988358373
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.7507098026456243
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.10303520709446215
-          powers: {elevator: 2}
-        - coefficient: -1.1274806475492478
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -7.134233309480279
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -39.12740191038353
-          powers: {alpha: 2, beta: 1, elevator: 2}
-      - - coefficient: -1.936346931830392
-          powers: {elevator: 1}
-        - coefficient: 2.788865370007708
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.5412254333154158
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 3.4593060488099994
-          powers: {elevator: 2}
-        - coefficient: 40.107545611463394
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 151.40185323085745
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.8610175612588908
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -2.9420210008509673
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -2.9616592384449922
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -2.5292919293983904
-          powers: {elevator: 1}
-        - coefficient: -2.3105333209355132
-          powers: {elevator: 2}
-        - coefficient: 2.8474771420047036
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.6336428206387519
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.16377400498193315
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 44.79545051961817
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 74.74070988659913
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -0.39429939734256486
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -15.63804792636509
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -1.739301329261499
-          powers: {elevator: 1}
-        - coefficient: -0.9112225622984328
-          powers: {elevator: 2}
-        - coefficient: 0.29356279517969663
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.2662669607633945
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.1743566933243096
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -2.3433596524446325
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 32.56271026123829
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -1.9227294933738297
-          powers: {elevator: 1}
-        - coefficient: 0.37200141581328827
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.9526712826644115
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.45426267209318355
-          powers: {elevator: 2}
-        - coefficient: -6.6297631320201695
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 44.91876402025065
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.5931993191815841
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.23063979517104
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.8266348870417388
-          powers: {elevator: 1}
-        - coefficient: 1.9177763929464537
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.009835458314969653
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.2966220534199846
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.9493135060604085
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 1.9088716864977167
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.8087616033577616
-          powers: {elevator: 1}
-        - coefficient: 1.990292451171303
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.3336066234738319
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.03103610836281199
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 1.2304345647793793
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -3.6541905222960547
-          powers: {elevator: 2}
-        - coefficient: 42.353113703249
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -301.4103231927694
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -1.3959755823747289
-          powers: {elevator: 1}
-        - coefficient: -2.139634692846809
-          powers: {elevator: 2}
-        - coefficient: -3.4233282711862865
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.100831349331885
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 12.555399301129308
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.4666898494638479
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -5.181657032462734
-          powers: {elevator: 1}
-        - coefficient: 24.685926649314663
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -48.304492633342136
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.08578533376358331
-          powers: {elevator: 2}
-        - coefficient: -0.38373486740464935
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.798330707011718
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -2.055554686896127
-          powers: {elevator: 1}
-        - coefficient: 1.5419191916754786
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.193607739249329
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.986635649239178
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2.447300519699506
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.7741174311808963
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 7.101109750799237
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -1.6717764381150444
-          powers: {elevator: 1}
-        - coefficient: 1.0915153887742146
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.489679974485406
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.6285603221483824
-          powers: {elevator: 2}
-        - coefficient: 30.81754815937086
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -66.78051889229029
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 1.261705187331071
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -9.075273467675876
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.8244091954131534
-          powers: {elevator: 1}
-        - coefficient: -0.08063598160370695
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.7063730064795382
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 16.094213201721594
-          powers: {elevator: 2}
-        - coefficient: -96.75647931530506
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 156.88708376819085
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 7.066478836833776
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.11261871706256864
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.5337537948616513
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: -2.4610789144337386
-          powers: {elevator: 1}
-        - coefficient: 0.9737749136968477
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.6848589126292834
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.9805083578162
-          powers: {elevator: 2}
-        - coefficient: 1.8120336232296028
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.376297632175054
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -1.036040081948734
-          powers: {elevator: 1}
-        - coefficient: -0.723037002111414
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.6531784349753
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.02984613251005722
-          powers: {elevator: 2}
-        - coefficient: 1.5269173731072367
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 89.97076850468945
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -131.94001152408612
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -2.2319907604052553
-          powers: {elevator: 1}
-        - coefficient: 1.1547234514436393
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.8551330669718833
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.15486962629819662
-          powers: {elevator: 2}
-        - coefficient: 1.236543898797307
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 22.11210210832435
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -101.24500020651989
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 109.25612306422668
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -4.156650814994662
-          powers: {elevator: 1}
-        - coefficient: 18.0897464877807
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 3.778540105463132
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.2256638635725267
-          powers: {elevator: 2}
-        - coefficient: -30.491356862650644
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -7.2149028607638925
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -9.021499885601273
-          powers: {elevator: 1}
-        - coefficient: 44.74576499408458
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.14886624795633635
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -68.48675595971365
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.441044736901121
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 2.4762408178956696
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -4.055746327749623
-          powers: {elevator: 1}
-        - coefficient: 5.05812138963332
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.7484417063345568
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.255141803410501
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -6.398407209196316
-          powers: {elevator: 2}
-        - coefficient: 10.595212882439034
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -2.1588570744285667
-          powers: {elevator: 1}
-        - coefficient: 1.2940651188577843
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9576731095147806
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.9972159332627277
-          powers: {elevator: 2}
-        - coefficient: 7.084437665016992
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -5.39818149776063
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.7986961030240438
-          powers: {elevator: 1}
-        - coefficient: 1.4446684305360644
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.7589837167315535
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.970077836177746
-          powers: {elevator: 2}
-        - coefficient: -3.909040244965491
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.0856234908719586
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 32.10816494593366
-          powers: {elevator: 1}
-        - coefficient: 1.0576576859543938
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -128.76965820941328
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.24960641347834467
-          powers: {elevator: 2}
-        - coefficient: 128.84018484929032
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.4466883529704895
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 33.78336063549409
-          powers: {elevator: 1}
-        - coefficient: 0.1142726337748387
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -7.179153892694183
-          powers: {elevator: 2}
-        - coefficient: 16.815253104880398
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -126.70822944723572
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 117.44737638999243
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.9554756931943589
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -5.174719411151332
-          powers: {elevator: 1}
-        - coefficient: 6.140647118775811
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.9411090405117335
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.614588271400027
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -9.763438825698186
-          powers: {elevator: 2}
-        - coefficient: 14.090481842643506
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -2.0219560616663848
-          powers: {elevator: 1}
-        - coefficient: 0.9268150158560525
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.3001680380034406
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.4044814486122739
-          powers: {elevator: 2}
-        - coefficient: 10.612100556246448
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -7.588448347060564
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -0.8908850157467627
-          powers: {elevator: 1}
-        - coefficient: 1.2867193282870621
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.864178857694226
-          powers: {elevator: 2}
-        - coefficient: -13.357216535485776
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.43245940229416807
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.7153248784434652
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -17.080455612957415
-          powers: {elevator: 1}
-        - coefficient: 1.012225173890907
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.08826263658454636
-          powers: {elevator: 2}
-        - coefficient: 24.544605343767017
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.20060307960197057
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -1.024933353902433
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -5.996805213589332
-          powers: {elevator: 1}
-        - coefficient: 8.02762126642809
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.9760633051635081
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -28.775650746972374
-          powers: {elevator: 2}
-        - coefficient: 47.60221697743377
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.2148918428584685
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.1741595042128064
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.9604641524356252
-          powers: {elevator: 1}
-        - coefficient: -4.88585111542111
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.21843418810984466
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 6.46753910354659
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -21.606540827068113
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 26.171565325472102
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -8.923361524556197
-          powers: {elevator: 2}
-        - coefficient: 10.860410989043762
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.098376454090921
-          powers: {elevator: 1}
-        - coefficient: -1.713966200869094
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.7537318312522165
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.21230605625709
-          powers: {elevator: 2}
-        - coefficient: 8.01037727869029
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -27.47237714106626
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 15.396713370580583
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -0.15004122914117332
-          powers: {elevator: 1}
-        - coefficient: 1.5459454841261278
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0406627708069516
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 13.615735020968945
-          powers: {elevator: 2}
-        - coefficient: -1.7574052663727349
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -16.069633887562752
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -73.73661933109561
-          powers: {elevator: 1}
-        - coefficient: 0.9202130246837759
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.6580993006621655
-          powers: {elevator: 2}
-        - coefficient: 115.63768439380469
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 42.495827013333255
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -94.07673718088343
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -11.55969260752856
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 17.279578871305727
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.1372089331934352
-          powers: {elevator: 1}
-        - coefficient: 0.33290511832766523
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -222.88968920156364
-          powers: {elevator: 2}
-        - coefficient: 380.4244787967166
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 94.08509362202996
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -284.04036443216694
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -3.7204654765394216
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 5.961471016655341
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -28.887591048816464
-          powers: {elevator: 1}
-        - coefficient: 0.30426350268675406
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 112.13205860930273
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -146.52335639978173
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 63.32508342364121
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -178.83117820041738
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -25.17330412908837
-          powers: {elevator: 2}
-        - coefficient: 124.40650886199992
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -186.59820723469022
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 88.87210986951735
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 441.54849805619386
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -347.97294582027615
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 84.66691653925822
-          powers: {alpha: 3, beta: 2, elevator: 2}
-      - - coefficient: -16.09673115139382
-          powers: {elevator: 1}
-        - coefficient: 2.8633185242353703
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 106.88959432105496
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -183.2161129309599
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 92.69681916600958
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -44.263427649905964
-          powers: {elevator: 2}
-        - coefficient: 7.755770694701109
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 189.68809717506548
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -277.03642063674977
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 132.22664638122973
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -1.0505855005234872
-          powers: {elevator: 1}
-        - coefficient: 3.8760996261454657
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.3509213626926359
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.928387172739968
-          powers: {elevator: 2}
-        - coefficient: -2.704308367326956
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.8046686875902003
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 10.302800082756672
-          powers: {elevator: 1}
-        - coefficient: -6.000907995170572
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -10.90891956027246
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5404971062606255
-          powers: {elevator: 2}
-        - coefficient: 7.933434595655367
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.626500040459694
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -4.858090460842305
-          powers: {elevator: 1}
-        - coefficient: 223.621029768532
-          powers: {elevator: 2}
-        - coefficient: -324.4013221032445
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 6.959120489079211
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 97.23083394937936
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 4.139830076622504
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -10.639645098166415
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 12.597311977345202
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -6.001327888781765
-          powers: {elevator: 1}
-        - coefficient: 2.819153082483752
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9321954554386338
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -15.42592766900119
-          powers: {elevator: 2}
-        - coefficient: 14.026463657231906
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.12609763362880605
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -39.07446435058273
-          powers: {elevator: 1}
-        - coefficient: 56.958367037826626
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.7180800065019104
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -27.353540045409964
-          powers: {elevator: 2}
-        - coefficient: 23.609556786250923
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 4.36749008465665
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -20.515514335752286
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -4.568350373093498
-          powers: {elevator: 1}
-        - coefficient: 3.6392430923376744
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 9.187588519120318
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -168.90061340807202
-          powers: {elevator: 2}
-        - coefficient: 300.89602199811566
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -133.8177615913453
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -7.403016671406192
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 2.7671337380939556
-          powers: {elevator: 1}
-        - coefficient: -2.97936762327599
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 160.44215037595038
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -385.95005731320566
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 817.5216168207603
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -429.1089375972705
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 2.675455008847025
-          powers: {elevator: 2}
-        - coefficient: -2.6823472759125955
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -591.1972665980805
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 668.6276275943118
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -239.6802028284201
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -4.09863360323885
-          powers: {elevator: 1}
-        - coefficient: 0.1819614795367062
-          powers: {elevator: 2}
-        - coefficient: 3.0556015387059094
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.22750611052431724
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.7000226528329474
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -186.49830039783456
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 349.1902525656936
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -161.7767452822952
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 0.5912428759494136
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -10.251149816957465
-          powers: {elevator: 2}
-        - coefficient: 24.751130980255464
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -44.78486590640536
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -5.28452257072948
-          powers: {elevator: 1}
-        - coefficient: 4.18330641108266
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 8.786019445116052
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 20.1942480011286
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -28.72511557423087
-          powers: {elevator: 2}
-        - coefficient: 18.028326539282048
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -11.308329620662008
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 13.260343232641652
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -9.922257133015158
-          powers: {elevator: 1}
-        - coefficient: 7.759409260597308
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 22.961719665786088
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -20.928894300368004
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 9.16194504319411
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -6.537507049518224
-          powers: {elevator: 1}
-        - coefficient: 5.036984561137247
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -480.8391969838123
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 771.4211034632153
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -309.6445242484887
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 1.5109585941719679
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.4774841426542061
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 24.908280305459577
-          powers: {elevator: 1}
-        - coefficient: 399.8236668124489
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -434.4366842075964
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 92.57524909109488
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -40.88533361961603
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 16.456994039301872
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -4.70636352516582
-          powers: {elevator: 1}
-        - coefficient: -2.7866684489170885
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 34.67754691653216
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -26.074607357796054
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 32.325720838608895
-          powers: {elevator: 2}
-        - coefficient: -46.83506944460583
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 17.062117272200073
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 3.269602534859943
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 256.50438457892113
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -433.60504286492767
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 184.6494328618136
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.9316331380147472
-          powers: {elevator: 2}
-        - coefficient: -19.15570100483903
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 15.071341220434427
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.018228502174955176
-          powers: {elevator: 1}
-        - coefficient: -25.718197845600038
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 18.65309493950861
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -41.262360734565725
-          powers: {elevator: 2}
-        - coefficient: 32.492255122122884
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.59266210485421
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.694691327286076
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -12.413545383613098
-          powers: {elevator: 1}
-        - coefficient: 9.697307795616453
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 18.051105294840497
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -14.08639080064385
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 4.381798191849386
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.9144268843693844
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -7.36741686139416
-          powers: {elevator: 1}
-        - coefficient: 5.711070892187423
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 222.18758662428277
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.953832585579372
-          powers: {elevator: 1}
-        - coefficient: 3.451242043864811
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -153.7607576999206
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.1248542655325424
-          powers: {elevator: 2}
-        - coefficient: -5.3075893165939325
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 36.092298319110235
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.053192924961785
-          powers: {elevator: 1}
-        - coefficient: 4.181683747062334
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -53.56934306987776
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 45.11588084275655
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.31193758969094104
-          powers: {elevator: 2}
-        - coefficient: -29.54154510514775
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron
+      name: Cm_elevator-30
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 158.30649742760042
-          powers: {aileron: 2, beta: 4}
-        - coefficient: 1371.2135445382962
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: 8157.286141300858
-          powers: {aileron: 2, alpha: 2, beta: 4}
-        - coefficient: 19442.611896731098
-          powers: {aileron: 2, alpha: 3, beta: 4}
-        - coefficient: 0.04074108518188499
-          powers: {aileron: 2}
-        - coefficient: 9.377389247953262
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: -2.5739864620486976
-          powers: {aileron: 4}
-        - coefficient: -99.68649059368973
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -402.5065864014114
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -6.567588249214848
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: -48.94381692014916
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -49.87769961370218
-          powers: {aileron: 4, beta: 2}
-        - coefficient: 463.4049792034617
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: -51.615315877687166
-          powers: {aileron: 4, beta: 4}
-        - coefficient: 633.9175263603499
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: -2.4641295765010867
-          powers: {aileron: 2}
-        - coefficient: 22.126564316444814
-          powers: {aileron: 4}
-      - - coefficient: -26.23163691819543
-          powers: {aileron: 2, beta: 4}
-        - coefficient: 68.5881120959528
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: -0.42367776361502263
-          powers: {aileron: 2}
-      - - coefficient: -0.13618892667577034
-          powers: {aileron: 2}
-      - - coefficient: -1.3412371826485672
-          powers: {aileron: 2}
-        - coefficient: 11.1473614697198
-          powers: {aileron: 4}
-      - - coefficient: 0.6071790699413138
-          powers: {aileron: 2}
-        - coefficient: 2.6574978638362174
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -5.236415569772968
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: 12.786400943838244
-          powers: {aileron: 4}
-      - - coefficient: 10.54856266495428
-          powers: {aileron: 2}
-        - coefficient: -64.65568260411727
-          powers: {aileron: 4}
-        - coefficient: 5.667344710026204
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -18.60547042060591
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: 113.71771916361303
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -52.233702881956795
-          powers: {aileron: 4, beta: 4}
-      - - coefficient: -4.392932876019961
-          powers: {aileron: 2}
-        - coefficient: 26.739325926291663
-          powers: {aileron: 4}
-        - coefficient: 59.65611185111682
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -74.15457766611185
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: 1037.3100867821083
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -2767.3475121336737
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: 1740.43586685232
-          powers: {aileron: 4, alpha: 2, beta: 4}
-        - coefficient: 8.749039240694731
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: 14.926963740653937
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 1231.9972948031034
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -1089.8166473722479
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: -4.5591330597695965
-          powers: {aileron: 2}
-        - coefficient: 30.619358064383743
-          powers: {aileron: 4}
-        - coefficient: -35.97529368088323
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -3073.613936729039
-          powers: {aileron: 4, beta: 2}
-        - coefficient: 5095.056385296584
-          powers: {aileron: 4, alpha: 1, beta: 2}
-        - coefficient: -2105.7819853595056
-          powers: {aileron: 4, alpha: 2, beta: 2}
-      - - coefficient: -18.039498235308304
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 7.47933218628695
-          powers: {aileron: 2, alpha: 1, beta: 2}
-        - coefficient: -4.336198723475818
-          powers: {aileron: 2}
-        - coefficient: 790.659994907833
-          powers: {aileron: 4, beta: 2}
-        - coefficient: -576.1980065109665
-          powers: {aileron: 4, alpha: 1, beta: 2}
-        - coefficient: 31.977931895609505
-          powers: {aileron: 4}
-        - coefficient: -170.56802433352152
-          powers: {aileron: 4, beta: 4}
+      - - coefficient: 1.9777184850194758
+          powers: {elevator: 1}
+        - coefficient: 0.5344797494298504
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -7.901254851705194
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -338.4275018443603
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -15.192012288210826
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 17.38025019944608
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 5.4046114298397425
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 94.31262884332207
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -10.440892117667833
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -96.36859335654606
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -0.5608142778783364
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.016234576576036747
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 14.820845270847189
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: -143.98612399644418
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -271.71442098627364
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 4.404909799177165
+          powers: {elevator: 1}
+        - coefficient: -0.22379256554141533
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 99.17248922038958
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 20.46569135705675
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -21.596712583661308
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -11.969874899342406
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 14.228883805639683
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -148.06042131679783
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 446.46197129275697
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -255.49553157996652
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 215.8121244276655
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -61.48479699672479
+          powers: {elevator: 1}
+        - coefficient: 446.05476788267646
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1085.1611431728945
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 44.01041248640603
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -690.8829331717337
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -16.04082351732577
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -485.84043240657365
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -30.557314945204112
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 607.8638772293378
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 2589.5723403741304
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -5362.2093187725
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 14.467993972503903
+          powers: {elevator: 1}
+        - coefficient: 343.019641020652
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -155.28881812811102
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 118.0675286918109
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -210.29458174607868
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 628.2696296922551
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -3053.8052941703154
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -1867.000494357554
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -1397.8269757088767
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -4353.6373439151575
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 12227.395524660553
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.07108649986847801
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 4232.47649328414
+          powers: {alpha: 2, beta: 5, elevator: 1}
+      - - coefficient: -45.46354158028735
+          powers: {elevator: 1}
+        - coefficient: 144.26171191840373
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -91.76400795427753
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 76.85717312848213
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -724.9015722484355
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -54.88573258283572
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 2508.103145805132
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.09518987979428055
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 333.0971337472084
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -84.54938796416596
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 142.54241354342022
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -100.22702454188367
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2230.883765780857
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 2392.591820664667
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -65.4076739879642
+          powers: {elevator: 1}
+        - coefficient: 159.7510669723791
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 198.2006092889887
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -215.04268084991594
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -417.60420237845346
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -5.113278413551085
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 5.575990304632967
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -154.22368032759422
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 266.17338446850744
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 320.6149522479117
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 0.8310973151766621
+          powers: {elevator: 1}
+        - coefficient: 27.218854060497804
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.8482979438335352
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.8723137066024966
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -86.94295519032461
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 15.512034975435547
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 105.92157862047907
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -2.7109200152455055
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -117.28284804999873
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 74.82799289500116
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 0.11945906497548987
+          powers: {elevator: 1}
+        - coefficient: -2.3940077098700527
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -96.5928780222973
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 216.1215553738988
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -30.170684476821677
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 31.595186898033585
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -120.3355557264862
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 8.397127120110222
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -22.537186691576093
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 13.372665285036891
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 2.3178337488667546
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -2.0297558199892873
+          powers: {alpha: 1, beta: 3, elevator: 1}
+      - - coefficient: -43.0888039945284
+          powers: {elevator: 1}
+        - coefficient: -0.44184628627190126
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.6931630599443388
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -398.9450470627511
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 841.2461168241625
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -575.4900616928795
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 128.37966830573498
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 85.23190824022308
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -53.5619471924222
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 9.957853275239149
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 304.0901404430452
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -574.4113087992848
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 325.39704283083137
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -48.94748484666223
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -69.06056072142682
+          powers: {elevator: 1}
+        - coefficient: 430.8068558582734
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -0.7754354493817349
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -586.2026464452047
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 173.53128827952705
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -144.40899867285054
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 39.46052371236635
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -185.01902555541216
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 284.5738379652274
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -109.36117045407012
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -87.97745063939136
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 66.30259644021832
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 184.83429568077963
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 9.77618872348202
+          powers: {alpha: 3, beta: 6, elevator: 1}
       validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.49979883125292157, -0.02379994434537722]
+      scale: 1.0
+    - kind: blended
+      name: Cm_elevator-20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -2.922170286220589
+          powers: {elevator: 1}
+        - coefficient: 1.031182262339779
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 9.458049004007684
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 93.00851544696751
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 467.17292698954043
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: -18.100830481107195
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -95.41962798386596
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -11.417728715275203
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -159.65794620627562
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 120.2693853540544
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -412.8674626768465
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 5.817436710525003
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 85.70941707524739
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 498.68667695180477
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -17.211105479902532
+          powers: {elevator: 1}
+        - coefficient: -54.182244979524754
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1939.9653494736478
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -8293.953374592928
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 60348.889552229564
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -194.19133809474093
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 120.31970426443814
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 32.55276124577516
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -441.5100969512383
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -20.537778831095697
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.03436749235534363
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -780.1919595847935
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 10975.082341037925
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -38053.30600991912
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 149.7960113713083
+          powers: {elevator: 1}
+        - coefficient: -0.9368817216310161
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1079.792711238974
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -83.34912142350552
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 64.83285017569288
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -419.61622479670535
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 379.8577014174065
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 1171.515342839247
+          powers: {alpha: 3, beta: 3, elevator: 1}
+        - coefficient: 547.1240917974301
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -356.4352512208964
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2643.7091867434956
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 2633.78257460161
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -242.51452569690463
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 508.62652502078595
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 3.28509513804875
+          powers: {elevator: 1}
+        - coefficient: -115.74142584610145
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 191.47804773860207
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2631.8711767092173
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -332.6878055364213
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 799.2584579223926
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -106.48352137211582
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 227.8343512912012
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -672.5246319755385
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 619.3630906723005
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 6879.382828793399
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -8689.127321498961
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -9213.626829804858
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 21.598934393459785
+          powers: {elevator: 1}
+        - coefficient: -180.79368612534657
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -729.2064774974875
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 727.5888778953068
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 5611.665924286801
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 265.18550555479936
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 331.23335479097165
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 372.26888325503467
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -8851.780005932305
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -11.611430123258453
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 22.87551915015279
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -4450.481584215805
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 5401.6403854587725
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -6.958644573933707
+          powers: {elevator: 1}
+        - coefficient: 3.9463519963416616
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -257.4491943905845
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -69.61068778287826
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1188.808996626313
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 106.26849473191601
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 9.039501852271213
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.1709104942953714
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1247.248145483129
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 5.420317247881152
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -1.0628504910750751
+          powers: {elevator: 1}
+        - coefficient: -8.296304192821669
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 417.08892956907323
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 9.16570336532734
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 26.508712435254925
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -17.554969929863663
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 2.682046198346479
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1041.7393886842483
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 647.5668330945309
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 12.986739519095728
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -17.611547414197066
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -2.0891584026548613
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -10.739657434919538
+          powers: {elevator: 1}
+        - coefficient: -23.342883853014076
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.9458028057341625
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 4.30525415883512
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 20.20577845733222
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.3795334985670404
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 43.399361571568456
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -49.78153887305238
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 17.557550990982396
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -521.5404371893858
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 1398.46170125944
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1197.740913244089
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 320.90675655017066
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: 77.11142872798229
+          powers: {elevator: 1}
+        - coefficient: -188.79642923496473
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 154.96483998504036
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -42.36834691089177
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1011.2068140203645
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2412.9597442916647
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1934.1250807607967
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -492.9725787297654
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1143.962447907006
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -889.8216354029349
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 231.7825431163627
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -521.4338055194602
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 1.8420036666180706
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: -58.57093272489373
+          powers: {elevator: 1}
+        - coefficient: 93.1424443205491
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -36.772287117108405
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1431.4631023619777
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2758.962314707021
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.4244988247425359
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1672.8852679351742
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 306.1395869352919
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 904.09677069203
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1747.09699963928
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1066.970275131476
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -198.69317723060186
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
     - kind: polynomial
-      name: Cm_rudder
+      name: Cm_elevator-10
       terms:
-      - coefficient: -27.492865379825055
+      - coefficient: 2.5328277801838057
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -0.5686991921664114
+        powers: {elevator: 1}
+      - coefficient: 1.1606133575265034
+        powers: {beta: 2, elevator: 1}
+      - coefficient: 54.891336016889646
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -10.380978427987028
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: 2643.836002911091
+        powers: {alpha: 4, beta: 2, elevator: 1}
+      - coefficient: -26.816637904608992
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: 2.13591402716291
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: -38.06303926108578
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: -3.322326222892984
+        powers: {beta: 4, elevator: 1}
+      - coefficient: -4174.812802613075
+        powers: {alpha: 4, beta: 4, elevator: 1}
+      - coefficient: 182.99174855995423
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      - coefficient: 4992.399312930363
+        powers: {alpha: 5, beta: 4, elevator: 1}
+      - coefficient: -1055.121522173517
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: 593.0046378996827
+        powers: {alpha: 7, beta: 4, elevator: 1}
+      - coefficient: 18.185902605614153
+        powers: {alpha: 1, beta: 4, elevator: 1}
+      - coefficient: -262.15420254137115
+        powers: {alpha: 2, beta: 4, elevator: 1}
+      - coefficient: -2793.1537638024997
+        powers: {alpha: 6, beta: 4, elevator: 1}
+      - coefficient: 1626.0910753684118
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: 0.07315524380532981
+        powers: {beta: 1, elevator: 1}
+      - coefficient: -5.426769412366345
+        powers: {alpha: 1, beta: 3, elevator: 1}
+      - coefficient: 10.191031765664482
+        powers: {alpha: 2, beta: 3, elevator: 1}
+      - coefficient: 1.7810638970638832
+        powers: {beta: 5, elevator: 1}
+      - coefficient: -4.6568539199225185
+        powers: {alpha: 3, beta: 3, elevator: 1}
+      - coefficient: -2.4502426727585385
+        powers: {alpha: 1, beta: 5, elevator: 1}
+      - coefficient: 0.19950197371177417
+        powers: {alpha: 7, beta: 5, elevator: 1}
+      - coefficient: 1746.9009221668196
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: 5.245863533435857
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: -3134.873110957019
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: -370.0473248180475
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_elevator+10
+      terms:
+      - coefficient: 0.07253753332700341
+        powers: {alpha: 2, beta: 1, elevator: 1}
+      - coefficient: 314.80522029934644
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: 9.335894562253706
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: 122.08148781679849
+        powers: {alpha: 2, beta: 5, elevator: 1}
+      - coefficient: -1520.2996756474884
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: -1221.5980373003467
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: 3814.252578511797
+        powers: {alpha: 4, beta: 4, elevator: 1}
+      - coefficient: -18.062342472219896
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: -4723.180612037926
+        powers: {alpha: 5, beta: 4, elevator: 1}
+      - coefficient: 207.15326824440172
+        powers: {alpha: 6, beta: 5, elevator: 1}
+      - coefficient: -51.31906866836316
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      - coefficient: 8.980125031312687
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -45.99349983802136
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -0.7929391640031381
+        powers: {beta: 2, elevator: 1}
+      - coefficient: -2.385955949040799
+        powers: {beta: 5, elevator: 1}
+      - coefficient: -0.12089393348535868
+        powers: {alpha: 7, beta: 3, elevator: 1}
+      - coefficient: -469.22322372673966
+        powers: {alpha: 3, beta: 5, elevator: 1}
+      - coefficient: -0.058508336072898945
+        powers: {elevator: 1}
+      - coefficient: -41.654409929557694
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: 68.80412385803041
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: 839.7006302207278
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: -2328.9201886034552
+        powers: {alpha: 4, beta: 2, elevator: 1}
+      - coefficient: 2768.701382294764
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: 32.59733755257244
+        powers: {alpha: 1, beta: 4, elevator: 1}
+      - coefficient: -549.6677354889384
+        powers: {alpha: 7, beta: 4, elevator: 1}
+      - coefficient: 3.7454902329739883
+        powers: {beta: 4, elevator: 1}
+      - coefficient: 2636.647763414655
+        powers: {alpha: 6, beta: 4, elevator: 1}
+      - coefficient: -30.548808624177653
+        powers: {alpha: 7, beta: 5, elevator: 1}
+      - coefficient: 721.0844112454281
+        powers: {alpha: 4, beta: 5, elevator: 1}
+      - coefficient: -549.7759526293337
+        powers: {alpha: 5, beta: 5, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: Cm_elevator+20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -22.326253004477966
+          powers: {elevator: 1}
+        - coefficient: -35.14260759856278
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -30.749778238087536
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 860.5287099372829
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 3579.272294867744
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.4759514111086427
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 12.618916046210915
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 119.28890984102307
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: -1.1416747355174088
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -31.07101122758366
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -6.20421357654656
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -391.31442693902386
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1339.5120564976337
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 20.961092867791397
+          powers: {elevator: 1}
+        - coefficient: 31.419991600823277
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -248.4052010403579
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.10715927784731959
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 1.7762735609949123
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -80.42830238693767
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -352.7424723453643
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 5.515335995176569
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -27.397547994471516
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 2811.033313815929
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -6982.049733806019
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -46.15819954248201
+          powers: {elevator: 1}
+        - coefficient: -0.9828301830787646
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.11045273112600114
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 2.0543498607894417
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.6025088131791032
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -16.433323819514392
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 799.3580305134803
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 84.38424051129529
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1445.6072106921958
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -4469.54309279723
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -6352.970784200602
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 18620.845301216457
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -32.26245148441881
+          powers: {elevator: 1}
+        - coefficient: 18.06379918206568
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 44.799816551559935
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.5214509082275494
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 572.5404450748705
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -738.1814003665978
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 53.592982787166214
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -579.2941482668067
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 2006.8844324927902
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -2222.9105719019603
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -606.0367077929128
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 835.5080144489625
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 6.661869989146022
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -51.08827350385971
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 95.72683298439323
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 3.577484309706173
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: -63.06662827280059
+          powers: {elevator: 1}
+        - coefficient: 129.06325464809487
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 60.54562697625801
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -287.8260542864552
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -15.940654499340337
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 39.954358781892026
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -18.330064412508627
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 42.525901561970265
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 330.4801111915562
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.9051889569201009
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -393.32081129825355
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -45.06106391600113
+          powers: {elevator: 1}
+        - coefficient: 178.6588783511521
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 84.68796097911198
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -542.1513286990372
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 483.3715998816034
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -96.24507240279782
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -8.487051735722162
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 14.027974354559415
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 0.37899792331693694
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 61.88031214112041
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -142.95256648419044
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 33.96569627537795
+          powers: {elevator: 1}
+        - coefficient: 7.707189113283884
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -85.06942519710151
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.18998239372590284
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -8.918451155925293
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 53.493705279306724
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.4451835609631138
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -18.75911679934913
+          powers: {elevator: 1}
+        - coefficient: 18.866527423401035
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.3985943306206345
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 37.52333575226153
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -19.19183457057504
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -41.60481182971285
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 23.517531250552
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 15.515770430988141
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -16.352100039361883
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -18.16448872441909
+          powers: {elevator: 1}
+        - coefficient: 60.292027497196216
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -62.53270722031304
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 20.547930049119486
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1.574314720163564
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 85.45859378970984
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -71.92893464741479
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 151.7292396487607
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -77.14738725797484
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -242.12350481916664
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 211.60330601891928
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -56.97207803218715
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 0.4436584176369799
+          powers: {elevator: 1}
+        - coefficient: 5.292975024373297
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.7840369413649656
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -143.36652438569996
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 20.505045080597757
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -11.382072779769857
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 5.2327787091650775
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.0032453596713034904
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 268.9541557654641
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -162.6835036042108
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 31.801569116343792
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -16.30071739508574
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_aileron+-10sat
+      terms:
+      - coefficient: -0.2524291677442227
+        powers: {alpha: 7, beta: 1, aileron: 1}
+      - coefficient: 1.2465562030835706
+        powers: {alpha: 5, beta: 3, aileron: 1}
+      - coefficient: -1.1706553652903677
+        powers: {alpha: 4, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_aileron+-10pos
+      terms:
+      - coefficient: 1086.309049487118
+        powers: {alpha: 7, beta: 6, aileron: 1}
+      - coefficient: 0.8971512667332068
+        powers: {alpha: 1, aileron: 1}
+      - coefficient: -203.75379809679978
+        powers: {alpha: 7, beta: 4, aileron: 1}
+      - coefficient: 260.98444380982386
+        powers: {alpha: 2, beta: 2, aileron: 1}
+      - coefficient: -302.50568957872514
+        powers: {alpha: 2, beta: 6, aileron: 1}
+      - coefficient: -1256.7338609547717
+        powers: {alpha: 3, beta: 2, aileron: 1}
+      - coefficient: 9154.76880165844
+        powers: {alpha: 5, beta: 6, aileron: 1}
+      - coefficient: -7677.705729426854
+        powers: {alpha: 4, beta: 6, aileron: 1}
+      - coefficient: -37.4402781254241
+        powers: {alpha: 1, beta: 6, aileron: 1}
+      - coefficient: 524.6791131169063
+        powers: {alpha: 6, beta: 4, aileron: 1}
+      - coefficient: -331.2346179970817
+        powers: {alpha: 5, beta: 4, aileron: 1}
+      - coefficient: -30.381866616083286
+        powers: {alpha: 1, beta: 2, aileron: 1}
+      - coefficient: -0.329219677326751
+        powers: {aileron: 1}
+      - coefficient: -3330.795506718383
+        powers: {alpha: 5, beta: 2, aileron: 1}
+      - coefficient: 4.624165742033692
+        powers: {alpha: 5, aileron: 1}
+      - coefficient: 6.41724104584348
+        powers: {beta: 4, aileron: 1}
+      - coefficient: 2886.0270641637394
+        powers: {alpha: 3, beta: 6, aileron: 1}
+      - coefficient: -334.4686281465284
+        powers: {alpha: 7, beta: 2, aileron: 1}
+      - coefficient: 1733.058588455631
+        powers: {alpha: 6, beta: 2, aileron: 1}
+      - coefficient: 2960.1565005267207
+        powers: {alpha: 4, beta: 2, aileron: 1}
+      - coefficient: -2.122089931079277
+        powers: {alpha: 6, aileron: 1}
+      - coefficient: -5109.588052916704
+        powers: {alpha: 6, beta: 6, aileron: 1}
+      - coefficient: -3.9649031808903694
+        powers: {alpha: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_aileron+-10neg
+      terms:
+      - coefficient: -1086.309049487118
+        powers: {alpha: 7, beta: 6, aileron: 1}
+      - coefficient: -0.8971512667332068
+        powers: {alpha: 1, aileron: 1}
+      - coefficient: 203.75379809679978
+        powers: {alpha: 7, beta: 4, aileron: 1}
+      - coefficient: -260.98444380982386
+        powers: {alpha: 2, beta: 2, aileron: 1}
+      - coefficient: 302.50568957872514
+        powers: {alpha: 2, beta: 6, aileron: 1}
+      - coefficient: 1256.7338609547717
+        powers: {alpha: 3, beta: 2, aileron: 1}
+      - coefficient: -9154.76880165844
+        powers: {alpha: 5, beta: 6, aileron: 1}
+      - coefficient: 7677.705729426854
+        powers: {alpha: 4, beta: 6, aileron: 1}
+      - coefficient: 37.4402781254241
+        powers: {alpha: 1, beta: 6, aileron: 1}
+      - coefficient: -524.6791131169063
+        powers: {alpha: 6, beta: 4, aileron: 1}
+      - coefficient: 331.2346179970817
+        powers: {alpha: 5, beta: 4, aileron: 1}
+      - coefficient: 30.381866616083286
+        powers: {alpha: 1, beta: 2, aileron: 1}
+      - coefficient: 0.329219677326751
+        powers: {aileron: 1}
+      - coefficient: 3330.795506718383
+        powers: {alpha: 5, beta: 2, aileron: 1}
+      - coefficient: -4.624165742033692
+        powers: {alpha: 5, aileron: 1}
+      - coefficient: -6.41724104584348
+        powers: {beta: 4, aileron: 1}
+      - coefficient: -2886.0270641637394
+        powers: {alpha: 3, beta: 6, aileron: 1}
+      - coefficient: 334.4686281465284
+        powers: {alpha: 7, beta: 2, aileron: 1}
+      - coefficient: -1733.058588455631
+        powers: {alpha: 6, beta: 2, aileron: 1}
+      - coefficient: -2960.1565005267207
+        powers: {alpha: 4, beta: 2, aileron: 1}
+      - coefficient: 2.122089931079277
+        powers: {alpha: 6, aileron: 1}
+      - coefficient: 5109.588052916704
+        powers: {alpha: 6, beta: 6, aileron: 1}
+      - coefficient: 3.9649031808903694
+        powers: {alpha: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: Cm_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 11.887923167890088
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -22.016130602584244
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 10.128200766496198
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -376.062819868508
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 588.8541110010274
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -226.86466333170245
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 2.230706608023636
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -63.75948671381836
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 41.5069838140883
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: Cm_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -1.5278110509667073
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -32.01456752040003
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -13.185310342784097
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -32.40599004480217
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.13000972311116904
+          powers: {aileron: 1}
+      - - coefficient: 10.684812406451769
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -114.64866078542444
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.10757216395645364
+          powers: {aileron: 1}
+        - coefficient: 1215.5832575676038
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 3.8506250510381324
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -20.71293996872498
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 7.925618453874617
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -45.78635272874293
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      - - coefficient: -0.04601366202034382
+          powers: {aileron: 1}
+        - coefficient: 53.473342982568774
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -231.12482953897592
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 259.96073580375827
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 0.13346360148708003
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.3914703255440586
+          powers: {aileron: 1}
+      - - coefficient: 0.834973608120245
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.7594470142857577
+          powers: {aileron: 1}
+        - coefficient: 5.084606766414617
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 1.7990018456130448
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -14.200613422554406
+          powers: {aileron: 1}
+        - coefficient: 33.51776185459726
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -19.81747930459346
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 43.76746959331355
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -95.51950828370876
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 11.62021266286429
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 42.43800448441519
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -21.124106228531932
+          powers: {aileron: 1}
+        - coefficient: 72.70308998308828
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -191.65723753833146
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 485.8760431324941
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -296.7022214537769
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -82.20421448406172
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 30.648597675394775
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.5674070498972706
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: 1253.20377087031
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -2035.2672594629487
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -874.1970345025021
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1471.3596784779593
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -611.5660292797173
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 11.468993960050298
+          powers: {aileron: 1}
+        - coefficient: -21.600315378773615
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 10.055178313924525
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1385.375213786902
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 3729.7260819750813
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -3324.6449801553667
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 982.9024155751437
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 804.6011863772001
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: -1334.2280068421198
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 3033.029987306581
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2224.4478882167023
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 526.415043177453
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 121.36043699573901
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -306.9466823218766
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 147.45209347679184
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -4.425419646070412
+          powers: {aileron: 1}
+        - coefficient: 3.2869190316747363
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: Cm_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 1.5278110509667073
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 32.01456752040003
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 13.185310342784097
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 32.40599004480217
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.13000972311116904
+          powers: {aileron: 1}
+      - - coefficient: -10.684812406451769
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 114.64866078542444
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.10757216395645364
+          powers: {aileron: 1}
+        - coefficient: -1215.5832575676038
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -3.8506250510381324
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 20.71293996872498
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -7.925618453874617
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 45.78635272874293
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      - - coefficient: 0.04601366202034382
+          powers: {aileron: 1}
+        - coefficient: -53.473342982568774
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 231.12482953897592
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -259.96073580375827
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -0.13346360148708003
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.3914703255440586
+          powers: {aileron: 1}
+      - - coefficient: -0.834973608120245
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.7594470142857577
+          powers: {aileron: 1}
+        - coefficient: -5.084606766414617
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -1.7990018456130448
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 14.200613422554406
+          powers: {aileron: 1}
+        - coefficient: -33.51776185459726
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 19.81747930459346
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -43.76746959331355
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 95.51950828370876
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -11.62021266286429
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -42.43800448441519
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 21.124106228531932
+          powers: {aileron: 1}
+        - coefficient: -72.70308998308828
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 191.65723753833146
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -485.8760431324941
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 296.7022214537769
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 82.20421448406172
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -30.648597675394775
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.5674070498972706
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: -1253.20377087031
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 2035.2672594629487
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 874.1970345025021
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1471.3596784779593
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 611.5660292797173
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -11.468993960050298
+          powers: {aileron: 1}
+        - coefficient: 21.600315378773615
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -10.055178313924525
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1385.375213786902
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -3729.7260819750813
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 3324.6449801553667
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -982.9024155751437
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -804.6011863772001
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: 1334.2280068421198
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -3033.029987306581
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 2224.4478882167023
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -526.415043177453
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -121.36043699573901
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 306.9466823218766
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -147.45209347679184
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 4.425419646070412
+          powers: {aileron: 1}
+        - coefficient: -3.2869190316747363
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-10sat
+      terms:
+      - coefficient: -3.518696526312925
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -1.0144134538495093
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -22.081776423752764
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: 4.245526151216306
         powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 16.951409261847854
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -161.40739053700557
-        powers: {alpha: 2, beta: 4, rudder: 4}
-      - coefficient: -54.973259564385195
-        powers: {alpha: 5, rudder: 2}
-      - coefficient: 80.87954184211237
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 73.83100412955156
-        powers: {alpha: 6, beta: 3, rudder: 3}
-      - coefficient: -2.566870461402456
-        powers: {alpha: 5, beta: 3, rudder: 1}
-      - coefficient: 6.82436015991009
-        powers: {alpha: 2, rudder: 2}
-      - coefficient: 67.247411023403
-        powers: {alpha: 4, rudder: 2}
-      - coefficient: -81.47398526301708
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: -9.923640402926301
-        powers: {alpha: 6, rudder: 4}
-      - coefficient: 13.234377552936795
-        powers: {alpha: 5, rudder: 4}
-      - coefficient: 28.63273472706222
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: -0.1512031628462758
-        powers: {beta: 1, rudder: 1}
-      - coefficient: 191.0326250475976
-        powers: {alpha: 3, beta: 4, rudder: 4}
-      - coefficient: 4.8054948066047745
-        powers: {alpha: 4, beta: 2, rudder: 2}
-      - coefficient: 3.130981915584509
-        powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: 10.983122380814914
-        powers: {alpha: 6, beta: 1, rudder: 3}
-      - coefficient: -37.14428306553671
-        powers: {alpha: 3, rudder: 2}
-      - coefficient: 0.12156034448833986
-        powers: {rudder: 2}
-      - coefficient: -251.31293752864508
-        powers: {alpha: 5, beta: 3, rudder: 3}
-      - coefficient: 254.60827301137596
-        powers: {alpha: 4, beta: 3, rudder: 3}
-      - coefficient: -1.8986151414114616
-        powers: {alpha: 1, beta: 3, rudder: 1}
-      - coefficient: -12.648285404711768
-        powers: {alpha: 5, beta: 1, rudder: 3}
-      - coefficient: 48.07561937535016
-        powers: {alpha: 6, beta: 4, rudder: 2}
-      - coefficient: -97.35095916791666
-        powers: {alpha: 5, beta: 4, rudder: 2}
-      - coefficient: 35.73406225436592
-        powers: {alpha: 3, beta: 4, rudder: 2}
-      - coefficient: 1.4823920341890213
-        powers: {beta: 4, rudder: 2}
-      - coefficient: -72.83982747100316
-        powers: {alpha: 3, beta: 3, rudder: 3}
-      - coefficient: -9.340654008567228
-        powers: {alpha: 6, beta: 2, rudder: 4}
+      - coefficient: 21.06830472921104
+        powers: {alpha: 5, beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5041,7 +7931,161 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-10pos
+      terms:
+      - coefficient: -0.14444821285961115
+        powers: {rudder: 1}
+      - coefficient: 18.56205111872745
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: -20.656552499715207
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 4.790033803556527
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: -5.281105625411789
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: 19.487962844468875
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 23.84069054222765
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -97.19638841271743
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 143.59233949199063
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -89.92461720810611
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-10neg
+      terms:
+      - coefficient: 0.14444821285961115
+        powers: {rudder: 1}
+      - coefficient: -18.56205111872745
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 20.656552499715207
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -4.790033803556527
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 5.281105625411789
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: -19.487962844468875
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -23.84069054222765
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 97.19638841271743
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -143.59233949199063
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 89.92461720810611
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-30sat
+      terms:
+      - coefficient: -0.28987281739288917
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -0.4237256520350745
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 14.360099126924323
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: -20.03503637373232
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: -15.016603164339854
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      - coefficient: 0.5049140036466236
+        powers: {alpha: 1, beta: 1, rudder: 1}
+      - coefficient: 20.948054354687237
+        powers: {alpha: 3, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-30pos
+      terms:
+      - coefficient: -4.930023609280441
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 2.5142349387361103
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 0.14623899506796365
+        powers: {rudder: 1}
+      - coefficient: -37.176270993999346
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -1.4037773909589433
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: -6.993517607389187
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 0.900394514313016
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: -2.3472263324684395
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 22.625913278498384
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 26.351979400845416
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: polynomial
+      name: Cm_rudder+-30neg
+      terms:
+      - coefficient: 4.930023609280441
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -2.5142349387361103
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: -0.14623899506796365
+        powers: {rudder: 1}
+      - coefficient: 37.176270993999346
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 1.4037773909589433
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: 6.993517607389187
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -0.900394514313016
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: 2.3472263324684395
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -22.625913278498384
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -26.351979400845416
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cm_q_hat
@@ -5389,204 +8433,727 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: Cn_aileron
+      name: Cn_aileron+-10sat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 2.8071429641194663
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -16.65937777093553
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -0.24803252754473018
-          powers: {aileron: 2, beta: 1}
-      - - coefficient: 0.6402994549544514
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -1.8818155792359765
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 0.678378824777564
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -5.565129852201733
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 2.214704974993761
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -13.205484730009495
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: -1.345080031283624
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 4.861285816253732
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 12.548691303549244
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -15.45960952628433
-          powers: {aileron: 4, beta: 3}
-        - coefficient: 0.008794998293377094
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -2.829215333905382
           powers: {aileron: 1}
-        - coefficient: -20.487587601006116
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: 56.980165081313274
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -326.6975088801899
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 626.860489025775
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: -401.79812948482567
-          powers: {aileron: 2, alpha: 3, beta: 1}
-      - - coefficient: 122.41581831257962
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -387.11030139228427
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: 336.81732634933127
-          powers: {aileron: 2, alpha: 2, beta: 3}
-        - coefficient: -38.37047600224453
-          powers: {aileron: 2, alpha: 3, beta: 3}
-        - coefficient: 252.81630541328514
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -374.9079652540988
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 304.8928404559818
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -1090.2103888520264
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: 947.3471177407531
-          powers: {aileron: 4, alpha: 2, beta: 1}
-        - coefficient: -66.99676112667727
-          powers: {aileron: 2, beta: 1}
-        - coefficient: 244.32214994409716
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: -240.0956720236357
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: 39.39336513652607
-          powers: {aileron: 2, alpha: 3, beta: 1}
-      - - coefficient: 455.2343631089294
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -976.6959846802455
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 525.418376169892
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: 4579.783494710863
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -10006.388673445777
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 5496.165327485559
-          powers: {aileron: 4, alpha: 2, beta: 3}
-        - coefficient: -3590.3327491120567
-          powers: {aileron: 4, beta: 1}
-        - coefficient: 7711.875298198356
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: -4152.023641290753
-          powers: {aileron: 4, alpha: 2, beta: 1}
-        - coefficient: -682.5305158366439
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 1477.2087139529863
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: -804.1217572190551
-          powers: {aileron: 2, alpha: 2, beta: 3}
-      - - coefficient: -138.51502388750083
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -1683.6592598808109
-          powers: {aileron: 4, beta: 3}
-        - coefficient: 128.66257620994205
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 1554.02032208479
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 1143.702098202723
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -1051.2475175197965
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: 219.92641740522134
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -205.54368873368747
-          powers: {aileron: 2, alpha: 1, beta: 3}
-      - - coefficient: 14.504659838213007
-          powers: {aileron: 2, beta: 1}
-        - coefficient: 1434.6022128993536
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -267.2348605118624
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -56.38755821128202
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 14.189321928896664
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 0.7925988287537153
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: -1153.1275312978257
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 270.02601089890675
-          powers: {aileron: 4, alpha: 2, beta: 3}
+        - coefficient: 4.975403222981411
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -2.186771763833035
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -16.344305767391795
+          powers: {aileron: 1}
+        - coefficient: 24.338418808910596
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -9.101651151025765
+          powers: {alpha: 2, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
       scale: 1.0
-    - kind: polynomial
-      name: Cn_rudder
-      terms:
-      - coefficient: -7.348302245389332
-        powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: 1.0873318514565296
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: -0.1487823753117253
-        powers: {rudder: 1}
-      - coefficient: 15.556881403066697
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 1.9034934847524416
-        powers: {alpha: 6, beta: 4, rudder: 1}
-      - coefficient: -2.412229244626138
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: 87.81976750273688
-        powers: {alpha: 5, beta: 3, rudder: 4}
-      - coefficient: -1.897553632782106
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -0.7915308293685847
-        powers: {alpha: 1, beta: 1, rudder: 2}
-      - coefficient: 0.9238490398813464
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: 12.155641029101355
-        powers: {alpha: 3, beta: 3, rudder: 2}
-      - coefficient: 5.296032489359774
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 3.0083696498099743
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: -8.15142274544836
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: 0.1447780398624329
-        powers: {beta: 2, rudder: 1}
-      - coefficient: 3.9878089246663007
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -1.5913795525594279
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: -10.027146611322502
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: -2.23495381582374
-        powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: -0.3500089055744148
-        powers: {beta: 1, rudder: 4}
-      - coefficient: 4.840490542049819
-        powers: {alpha: 1, beta: 1, rudder: 4}
-      - coefficient: 19.97063486596272
-        powers: {alpha: 6, beta: 3, rudder: 2}
-      - coefficient: -34.6854179856263
-        powers: {alpha: 5, beta: 3, rudder: 2}
-      - coefficient: -3.487270269255703
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: -21.465208569771463
-        powers: {alpha: 2, beta: 3, rudder: 4}
-      - coefficient: -14.978877075702528
-        powers: {alpha: 4, beta: 1, rudder: 4}
-      - coefficient: 0.10404781237681981
-        powers: {rudder: 3}
-      - coefficient: 6.822302419369495
-        powers: {alpha: 3, beta: 2, rudder: 3}
-      - coefficient: 6.48994464974021
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -56.60047763381129
-        powers: {alpha: 6, beta: 3, rudder: 4}
+    - kind: blended
+      name: Cn_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -3.2737777725304835
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -27.587973167979793
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 0.6929785071906193
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 14.102761920883195
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 193.3874518245021
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 4.632260112678624
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -50.26487095826281
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -9.302159434886809
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 37.23675035727967
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -0.13374045474445487
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -0.1639796971977737
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -2.9654333157234842
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 0.4177060982716983
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -1.270627484673521
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -28.24022938924786
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 122.12164830032441
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -124.58204892116746
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: 142.9335617771907
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -418.7731324898807
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 11.183290598810709
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 29.70230004710403
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -123.94537762282704
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 87.02631469936
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -238.04589965058102
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 696.6188671871423
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -512.7475417089832
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 308.59019173972894
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -63.68008748591726
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 182.19256068985595
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -176.4214789037624
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 58.175361820238486
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -86.67588778532487
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -197.13335824222824
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 706.2621630809136
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -428.55217529218845
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 254.45851253892295
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 66.02278748233078
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -994.0527684346672
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 682.4656944746587
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 502.65527292109067
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -1174.4499516911803
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -375.69919437573094
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1330.020314491676
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1363.1117728059423
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 882.7178464255595
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -207.5316426269862
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 418.89916136574806
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -1034.6776458026977
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1634.417919476081
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -629.9064351548786
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 511.3890981049783
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 3539.2745968199283
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -7107.594905016962
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -8437.35243516592
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1401.65441702693
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1236.1373153900743
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 4641.548666845161
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -982.8579936726344
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 18008.561818537233
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -12711.669058793508
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 2967.7314334666776
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -350.6446123994697
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: Cn_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 3.2737777725304835
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 27.587973167979793
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -0.6929785071906193
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -14.102761920883195
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -193.3874518245021
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -4.632260112678624
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 50.26487095826281
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 9.302159434886809
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -37.23675035727967
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 0.13374045474445487
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 0.1639796971977737
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 2.9654333157234842
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -0.4177060982716983
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: 1.270627484673521
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 28.24022938924786
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -122.12164830032441
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 124.58204892116746
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -142.9335617771907
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 418.7731324898807
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -11.183290598810709
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -29.70230004710403
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 123.94537762282704
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -87.02631469936
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 238.04589965058102
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -696.6188671871423
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 512.7475417089832
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -308.59019173972894
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 63.68008748591726
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -182.19256068985595
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 176.4214789037624
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -58.175361820238486
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 86.67588778532487
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 197.13335824222824
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -706.2621630809136
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 428.55217529218845
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -254.45851253892295
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -66.02278748233078
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 994.0527684346672
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -682.4656944746587
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -502.65527292109067
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1174.4499516911803
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 375.69919437573094
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1330.020314491676
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1363.1117728059423
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -882.7178464255595
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 207.5316426269862
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -418.89916136574806
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 1034.6776458026977
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1634.417919476081
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 629.9064351548786
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -511.3890981049783
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -3539.2745968199283
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 7107.594905016962
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 8437.35243516592
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1401.65441702693
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1236.1373153900743
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -4641.548666845161
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 982.8579936726344
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -18008.561818537233
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 12711.669058793508
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -2967.7314334666776
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 350.6446123994697
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: Cn_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - - coefficient: 0.021406418990820793
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.09347131221323526
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.014194894716634874
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.005776095264016548
+          powers: {aileron: 1}
+      - - coefficient: -0.02790999493999831
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.008830788402878188
+          powers: {aileron: 1}
+      - - coefficient: 2.462164094976613
+          powers: {aileron: 1}
+        - coefficient: -4.3358744384426275
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1.908774798294462
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -1.1663094994396943
+          powers: {aileron: 1}
+        - coefficient: 0.8714258617424756
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3173325912716963, 0.3173325912716963]
+      scale: 1.0
+    - kind: blended
+      name: Cn_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 4.037082649165418
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 52.80318816991141
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 250.14371235581572
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 480.5978023969433
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -3.222263731830762
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 34.39854717761841
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.20776885271718804
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.6714956979958007
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -9.52705971349007
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -2.1432239230476955
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 27.59757935432139
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.8983356560569475
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -18.4132906657399
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 74.03626907071728
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -79.0268893467392
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 1.0513960828082198
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1.8495782549385422
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 0.4708045484794676
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 0.3938197157875865
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.6496028813838445
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1.3962233323327469
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -5.022677535952325
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 20.49903079622186
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -22.33204062619177
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 8.788956343889675
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -11.277420328201645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -12.437335882636331
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 33.49101304833281
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -22.760040216111435
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 64.99712985331043
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -217.28124199560943
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 208.03032670235578
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -43.54132595554192
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 47.542493020022086
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -137.31175461731823
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 131.3524134443145
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -41.44253987307773
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -80.36719323052846
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 430.30969067668576
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -644.721033756632
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -51.79823326488645
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -219.34596536484537
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 646.3272444505318
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 296.33025099978096
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -377.9677391468304
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -353.4199689031547
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 857.5683501819002
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -680.2768952281481
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 174.8637079776022
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 926.5970956275705
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -2675.929618080351
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 2500.5197440345214
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -758.8031949547342
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -732.0768247261245
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 2550.3826220517867
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2699.7306812714714
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 898.5387862784287
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -496.0348363363891
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1223.6105539766882
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1001.4644214001081
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 271.3626758302003
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -497.708906025937
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 832.0595896003798
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -347.9458696679671
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 2699.5385692177524
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -5745.947434468679
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 3983.1314597872224
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -890.0287664185513
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.015866629563584814, 0.3331992208352811]
+      scale: 1.0
+    - kind: blended
+      name: Cn_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -4.037082649165418
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -52.80318816991141
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -250.14371235581572
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -480.5978023969433
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 3.222263731830762
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -34.39854717761841
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.20776885271718804
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.6714956979958007
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 9.52705971349007
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 2.1432239230476955
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -27.59757935432139
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.8983356560569475
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 18.4132906657399
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -74.03626907071728
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 79.0268893467392
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -1.0513960828082198
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1.8495782549385422
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -0.4708045484794676
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -0.3938197157875865
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.6496028813838445
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -1.3962233323327469
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 5.022677535952325
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -20.49903079622186
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 22.33204062619177
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -8.788956343889675
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 11.277420328201645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 12.437335882636331
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -33.49101304833281
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 22.760040216111435
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -64.99712985331043
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 217.28124199560943
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -208.03032670235578
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 43.54132595554192
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -47.542493020022086
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 137.31175461731823
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -131.3524134443145
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 41.44253987307773
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 80.36719323052846
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -430.30969067668576
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 644.721033756632
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 51.79823326488645
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 219.34596536484537
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -646.3272444505318
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -296.33025099978096
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 377.9677391468304
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 353.4199689031547
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -857.5683501819002
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 680.2768952281481
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -174.8637079776022
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -926.5970956275705
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 2675.929618080351
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -2500.5197440345214
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 758.8031949547342
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 732.0768247261245
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -2550.3826220517867
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2699.7306812714714
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -898.5387862784287
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 496.0348363363891
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -1223.6105539766882
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1001.4644214001081
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -271.3626758302003
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 497.708906025937
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -832.0595896003798
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 347.9458696679671
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -2699.5385692177524
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 5745.947434468679
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -3983.1314597872224
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 890.0287664185513
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.06558858577562919
+          powers: {rudder: 1}
+        - coefficient: 0.18156442413359564
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -0.05422025365391266
+          powers: {rudder: 1}
+        - coefficient: 0.11932889072225564
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -0.05899877309846746
+          powers: {rudder: 1}
+        - coefficient: 0.17831238423476042
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -0.027625823885752132
+          powers: {rudder: 1}
+      - - coefficient: -0.02880562474033806
+          powers: {rudder: 1}
+      - - coefficient: -0.0196405364872882
+          powers: {rudder: 1}
+      - - coefficient: -0.012439239275075424
+          powers: {rudder: 1}
+      - - coefficient: 1.2713800815932281
+          powers: {rudder: 1}
+        - coefficient: -3.001452994966517
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 1.762799512693355
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.21947330383217686
+          powers: {beta: 4, rudder: 1}
+      - - coefficient: -26.572374622980387
+          powers: {rudder: 1}
+        - coefficient: 62.05795170646586
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -47.86623185903242
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 12.160845562538663
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 45.35213035156658
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -96.63627901473834
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 65.80208396556618
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -14.024932328401416
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: 22.189693580479585
+          powers: {rudder: 1}
+        - coefficient: -35.8702693152228
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 14.60305365524813
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -53.50932309921115
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 86.81931241173635
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -35.589235420278776
+          powers: {alpha: 2, beta: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5594,7 +9161,475 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.18313852062256447
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.158513507134337
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.2295052372169749
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.19062834481346316
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.16538736644307206
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.19325116775375822
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.3188312206603879
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -6.8979612631320935
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 7.913216150268261
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -9.314401749362766
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 37.04578799182481
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -25.22309972212734
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 65.43643017221497
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -42.84943722325148
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 1.4056022304129208
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -50.16472357412105
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 22.789495636568113
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: -773.3321037697586
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 2355.661322545608
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -2346.724879108168
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 109.24050271447268
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -360.95813930835914
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 379.6315362692031
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -128.0692150043041
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 763.5627930983413
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 1009.1491136943083
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -2936.904006813282
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 2831.0822010853517
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -900.7182078185149
+          powers: {alpha: 3, beta: 5, rudder: 1}
+      - - coefficient: 864.457052346516
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -818.4163323198304
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 88.32286173107131
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 137.44155805749074
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -480.2229938562972
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -63.44352672254273
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 323.56189226502676
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 17.778982109582838
+          powers: {alpha: 2, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.18313852062256447
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.158513507134337
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.2295052372169749
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.19062834481346316
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.16538736644307206
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.19325116775375822
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.3188312206603879
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 6.8979612631320935
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -7.913216150268261
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 9.314401749362766
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -37.04578799182481
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 25.22309972212734
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -65.43643017221497
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 42.84943722325148
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -1.4056022304129208
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 50.16472357412105
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -22.789495636568113
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 773.3321037697586
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -2355.661322545608
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 2346.724879108168
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -109.24050271447268
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 360.95813930835914
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -379.6315362692031
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 128.0692150043041
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -763.5627930983413
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -1009.1491136943083
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 2936.904006813282
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -2831.0822010853517
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 900.7182078185149
+          powers: {alpha: 3, beta: 5, rudder: 1}
+      - - coefficient: -864.457052346516
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 818.4163323198304
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -88.32286173107131
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -137.44155805749074
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 480.2229938562972
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 63.44352672254273
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -323.56189226502676
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -17.778982109582838
+          powers: {alpha: 2, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-30sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.10341134124964763
+          powers: {rudder: 1}
+        - coefficient: 0.09564152721222698
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -0.12934457782805991
+          powers: {rudder: 1}
+        - coefficient: 0.0992894468237683
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: 0.23973564664608768
+          powers: {rudder: 1}
+        - coefficient: 0.09013856392235127
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -0.7113908059615308
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 22.658255365302516
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -5.090873568686074
+          powers: {rudder: 1}
+        - coefficient: 16.738451958913355
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 0.16668011751601808
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.19626842430384317
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      - - coefficient: -13.635689164924825
+          powers: {rudder: 1}
+        - coefficient: 52.66434517374801
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.35224251756199115
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.13224482750594863
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -54.17470057557953
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -3.2957485671764792
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 15.147447534585258
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -15.376575057388667
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      - - coefficient: 1.2486198314341268
+          powers: {rudder: 1}
+        - coefficient: -1.8799197937250751
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.11567040976104798
+          powers: {rudder: 1}
+        - coefficient: -0.18023401514002257
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 0.3515322779437142
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -0.48432809486975364
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: 0.0021972763782857566
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -17.46573814201362
+          powers: {rudder: 1}
+        - coefficient: 58.88744007277269
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 18.724528895475036
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -64.00738184063341
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 72.38995205577346
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -27.178920110487123
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -66.13379416714375
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 24.733149678482892
+          powers: {alpha: 3, rudder: 1}
+      - - coefficient: 107.79851038608442
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -285.63182546861236
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 251.73541410582823
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -73.71546790405712
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -159.92289900803223
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 411.60746303481034
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -352.02928626311007
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: 100.03965950957553
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: -4.786869804974703
+          powers: {rudder: 1}
+        - coefficient: 7.612031238044897
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -3.025429542202465
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -26.889615749909765
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 54.32409497435302
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -26.114190263295825
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 37.4936695563168
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -72.06154513500324
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 33.69778000762151
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.4759988869075444, 0.4759988869075444]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-30pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.0587746414381758
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.07769998908550906
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.05418543691356349
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.3967859931958723
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.5181051737663831
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: -0.17203247411387354
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.07010430156294305
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.09392408526972552
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: -0.05639768626035908
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.07526242516756891
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 1.985717410278831
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.2021816325422429
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -5.810834649266878
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 5.339455563021062
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -1.5556037543687178
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -0.17366385046038288
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 414.8440814499643
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -1162.1233042292604
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 1083.122972571103
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -335.41830331697963
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -59.05532272955389
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 172.6376503136644
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -166.6835762246782
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 53.07598506913745
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -436.36666833615146
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 1206.008228348862
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -1112.2008280364803
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 341.86189284240464
+          powers: {alpha: 3, beta: 5, rudder: 1}
+      - - coefficient: 171.94193890514182
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -190.48197657020611
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 140.77370315150227
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -30.68937850120956
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 22.371978015576076
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -126.45576006541644
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02379994434537722, 0.49979883125292157]
+      scale: 1.0
+    - kind: blended
+      name: Cn_rudder+-30neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 0.0587746414381758
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.07769998908550906
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.05418543691356349
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.3967859931958723
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.5181051737663831
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: 0.17203247411387354
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.07010430156294305
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.09392408526972552
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: 0.05639768626035908
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.07526242516756891
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -1.985717410278831
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.2021816325422429
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 5.810834649266878
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -5.339455563021062
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 1.5556037543687178
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 0.17366385046038288
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -414.8440814499643
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 1162.1233042292604
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -1083.122972571103
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 335.41830331697963
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 59.05532272955389
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -172.6376503136644
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 166.6835762246782
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -53.07598506913745
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 436.36666833615146
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -1206.008228348862
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 1112.2008280364803
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -341.86189284240464
+          powers: {alpha: 3, beta: 5, rudder: 1}
+      - - coefficient: -171.94193890514182
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 190.48197657020611
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -140.77370315150227
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 30.68937850120956
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -22.371978015576076
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 126.45576006541644
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cn_p_hat
@@ -6578,6 +10613,17 @@ damage:
       validity:
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation: {}
+      scale: 1.0
+    Cl:
+    - kind: polynomial
+      name: Cl_damage_left_elevator_0
+      terms:
+      - coefficient: -0.021418821583362915
+        powers: {alpha: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
     Cm:
     - kind: polynomial
