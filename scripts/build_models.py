@@ -153,18 +153,19 @@ PLANS = {
         # large at alpha 60-85 deg (CY up to 2.8): no polynomial in the deflection follows them
         # (CY 44 %, Cn 40 % rms error with the former plan). Their tables are mirror-symmetric,
         # so only the positive corners are fitted (ramp_mirror). Per-part budgets and piece caps
-        # below: a total of about 4,000 terms; the lateral corners at high alpha (caps 12) decide
-        # the level branch's end (rudder at its limit, tables 50.9-53.9 ft/s).
+        # below (about 4,200 terms): the lateral corners at high alpha (caps 12) decide the level
+        # branch's end (the rudder at its limit, tables 50.9-53.9 ft/s); the corners the trims
+        # sit on get tighter budgets (``budgets``, by corner label).
         ramps=("elevator", "aileron", "rudder"),
         ramp_mirror=("aileron", "rudder"),
         ramp_piece_terms=10,
-        ramp_piece_caps={"Cn.aileron": 12, "Cn.rudder": 12, "Cl.aileron": 12, "CY.rudder": 12},
+        ramp_piece_caps={"Cn.aileron": 12, "Cn.rudder": 12, "CY.rudder": 12},
         ramp_budgets={
-            "CX.elevator": 2.0,
+            "CX.elevator": 3.0,
             "CZ.elevator": 1.0,
             "Cm.elevator": 1.2,
-            "CX.aileron": 3.0,
-            "CX.rudder": 3.0,
+            "CX.aileron": 4.5,
+            "CX.rudder": 4.5,
             "CY.aileron": 4.0,
             "CY.rudder": 4.0,
             "CZ.aileron": 3.0,
@@ -193,6 +194,13 @@ PLANS = {
             "CX.q_hat": 1.0,
             "CZ.q_hat": 1.0,
             "Cm.q_hat": 1.0,
+            # the corners the trims sit on (elevator 0..-12 deg, aileron -1..-5 deg up to
+            # alpha 31 deg): tighter, so the trims there stay within 0.5 deg of alpha
+            "Cm.elevator-10": 0.6,
+            "Cm.elevator+10": 0.6,
+            "CZ.elevator-10": 0.5,
+            "CZ.elevator+10": 0.6,
+            "Cm.aileron+-10": 1.2,
         },  # fmt: skip
     ),
     "f16": Plan(

@@ -1,6 +1,6 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF, alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 7 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 11 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
@@ -11,19 +11,20 @@
 # the negative one is its mirror image, label surface+-deg).
 # Plan: budget 2.5 % per part (ramp corners 1.8 %, caps 10 terms per piece),
 #   budgets (%): CX.static 0.8, CZ.static 0.3, Cm.static 0.25, CY.static 1, Cl.static 1, Cn.static
-#   1, CX.q_hat 1, CZ.q_hat 1, Cm.q_hat 1, CX.elevator 2, CZ.elevator 1, Cm.elevator 1.2,
-#   CX.aileron 3, CX.rudder 3, CY.aileron 4, CY.rudder 4, CZ.aileron 3, CZ.rudder 3, Cl.aileron
-#   3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5, Cn.rudder 3.5; piece caps:
-#   Cn.aileron 12, Cn.rudder 12, Cl.aileron 12, CY.rudder 12
+#   1, CX.q_hat 1, CZ.q_hat 1, Cm.q_hat 1, Cm.elevator-10 0.6, Cm.elevator+10 0.6, CZ.elevator-10
+#   0.5, CZ.elevator+10 0.6, Cm.aileron+-10 1.2, CX.elevator 3, CZ.elevator 1, Cm.elevator 1.2,
+#   CX.aileron 4.5, CX.rudder 4.5, CY.aileron 4, CY.rudder 4, CZ.aileron 3, CZ.rudder 3,
+#   Cl.aileron 3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5, Cn.rudder 3.5; piece
+#   caps: Cn.aileron 12, Cn.rudder 12, CY.rudder 12
 # Validity box (rad; rates non-dimensional): alpha [-0.08727, 1.484], beta [-0.7854, 0.7854], p_hat [-0.107, 0.107], q_hat [-0.0075, 0.0075], r_hat [-0.112, 0.112], elevator [-0.5236, 0.3491], aileron [-0.3491, 0.3491], rudder [-0.5236, 0.5236]
 # Fit error of each coefficient vs the tables on 20,000 random points of the box
 # (every input varied; rms error, % of the rms coefficient), terms, and conditioning
 # (max sum|terms| / rms coefficient):
-#   CX: 6.44 %, 995 terms, cond 89216  (static:b158, elevator-30:b118, elevator-20:b115, elevator-10:b59, elevator+10:b32, elevator+20:b46, aileron+-10:b116, aileron+-20:b114, rudder+-10:b70, rudder+-30:b77, q_hat:b90)
+#   CX: 7.16 %, 794 terms, cond 87173  (static:b158, elevator-30:b86, elevator-20:b82, elevator-10:b43, elevator+10:b19, elevator+20:p5, aileron+-10:b98, aileron+-20:b88, rudder+-10:b62, rudder+-30:b63, q_hat:b90)
 #   CY: 4.43 %, 426 terms, cond 159441  (static:b42, aileron+-10:b106, aileron+-20:b106, rudder+-10:b82, rudder+-30:p37, p_hat:b39, r_hat:p14)
-#   CZ: 1.79 %, 535 terms, cond 6824  (static:b111, elevator-30:b74, elevator-20:p19, elevator-10:b40, elevator+10:p10, elevator+20:p9, aileron+-10:b63, aileron+-20:b69, rudder+-10:b61, rudder+-30:b40, q_hat:b39)
-#   Cl: 5.35 %, 550 terms, cond 85065  (static:b79, aileron+-10:b122, aileron+-20:b186, rudder+-10:p22, rudder+-30:p26, p_hat:b65, r_hat:b50)
-#   Cm: 3.81 %, 849 terms, cond 155118  (static:b153, elevator-30:b124, elevator-20:b128, elevator-10:p30, elevator+10:p30, elevator+20:b114, aileron+-10:p49, aileron+-20:b129, rudder+-10:p25, rudder+-30:p27, q_hat:b40)
+#   CZ: 1.83 %, 537 terms, cond 8137  (static:b111, elevator-30:b74, elevator-20:p19, elevator-10:p22, elevator+10:p30, elevator+20:p9, aileron+-10:b63, aileron+-20:b69, rudder+-10:b61, rudder+-30:b40, q_hat:b39)
+#   Cl: 5.47 %, 530 terms, cond 16097  (static:b79, aileron+-10:b112, aileron+-20:b176, rudder+-10:p22, rudder+-30:p26, p_hat:b65, r_hat:b50)
+#   Cm: 3.54 %, 1197 terms, cond 24251  (static:b153, elevator-30:b124, elevator-20:b128, elevator-10:b115, elevator+10:b128, elevator+20:b114, aileron+-10:b214, aileron+-20:b129, rudder+-10:p25, rudder+-30:p27, q_hat:b40)
 #   Cn: 6.40 %, 729 terms, cond 453575  (static:b118, aileron+-10:b130, aileron+-20:b147, rudder+-10:b102, rudder+-30:b120, p_hat:b52, r_hat:b60)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
@@ -34,10 +35,10 @@
 #   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 1.83 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
 #   left_stabilizer: CX 8.95 (17.4), CY 2.75 (2.7), CZ 1.99 (9.0), Cl 3.19 (13.0), Cm 3.48 (57.9), Cn 2.99 (7.0)
 #   (199 terms in all damage increments)
-# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 52-120 ft/s): max |d alpha| 1.29 deg, thrust 5.5 %,
-#   elevator 5.39 deg; eigenvalue error |dl|/(|l|+0.05) median 6.4 %, 90th percentile 20.9 %.
-# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 72.98 ft/s; end 50.94 / 52.54 ft/s
-# Total 4084 terms. Mass, geometry, effectors and engines as in the reference
+# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 52-120 ft/s): max |d alpha| 1.15 deg, thrust 5.9 %,
+#   elevator 4.88 deg; eigenvalue error |dl|/(|l|+0.05) median 5.8 %, 90th percentile 20.9 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 72.93 ft/s; end 50.94 / 52.92 ft/s
+# Total 4213 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -450,241 +451,177 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.1531011416354416
+      - - coefficient: 0.14020619081737684
           powers: {elevator: 1}
-        - coefficient: 0.46162370719291257
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1.8674856170203036
+        - coefficient: -0.01094563482251927
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.0345279584027793
           powers: {beta: 2, elevator: 1}
-        - coefficient: -22.630387021168833
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -70.00582117701394
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 9.960932958549455
+        - coefficient: 0.11170269577666127
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.585637849240479
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.044275091441351604
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: -1.2935910815713456
+      - - coefficient: -1.4546747086598633
           powers: {elevator: 1}
-        - coefficient: -0.0545007245715235
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 1.021661099003213
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -17.073377999487445
+        - coefficient: -0.16549691601692232
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.8651982344282773
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -15.867716815053083
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -106.6146149177552
+        - coefficient: -87.14026434437743
           powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.04567494746119554
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.7364882425054369
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -13.24489146892298
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: -0.6951189248886795
+        - coefficient: -1.0026478555522353
           powers: {beta: 6, elevator: 1}
-        - coefficient: -4.670083856198919
+        - coefficient: -9.979285820816356
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 21.424740918944575
+        - coefficient: -124.97819915026189
           powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 1.3427372848586514
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -12.387772268788387
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 11.197739642054717
+      - - coefficient: 13.186645682530374
           powers: {elevator: 1}
-        - coefficient: -20.416134165187373
+        - coefficient: -48.067973358867626
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.957910496152706
+        - coefficient: 10.10273499444686
           powers: {beta: 6, elevator: 1}
-        - coefficient: -31.977011703414934
+        - coefficient: -47.07334198678089
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -218.27257244018446
+        - coefficient: 21.064196735384634
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 1346.738328854865
+        - coefficient: 809.5404824964411
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 0.1364036091505471
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.11137132536132029
+        - coefficient: -0.07097166286371227
           powers: {beta: 1, elevator: 1}
-        - coefficient: 2.9423616305513645
+        - coefficient: 0.44417649419255717
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 0.7804219450290307
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 5.790435512135038
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -18.11811977828629
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -1.7471195590062236
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      - - coefficient: -7.791012692909263
+      - - coefficient: -25.221244503451
           powers: {elevator: 1}
-        - coefficient: 0.5693257219557036
+        - coefficient: 3.6132409418327858
           powers: {beta: 4, elevator: 1}
-        - coefficient: -2.0106825990630837
+        - coefficient: -12.187995686395483
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -28.353263207849764
+        - coefficient: 51.31356781724842
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.864336071441972
+        - coefficient: 2.0415286277736686
           powers: {beta: 6, elevator: 1}
-        - coefficient: -0.6783169781925643
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 7.152635431783054
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 326.3542230049933
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -2.5912353043033955
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 12.947500883631886
-          powers: {alpha: 1, beta: 3, elevator: 1}
-      - - coefficient: -9.979815016720183
+      - - coefficient: 1.397168532984094
           powers: {elevator: 1}
-        - coefficient: -0.5000681423288436
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.923410931091491
+        - coefficient: 1.7155244761631099
           powers: {beta: 6, elevator: 1}
-        - coefficient: 10.398078391368676
+        - coefficient: -5.287679928481108
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 0.48122948682938527
+        - coefficient: -7.712949251580073
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 28.39790426335018
+        - coefficient: 1.6006468543698957
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 22.92396601602193
+        - coefficient: 16.873247993396163
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 5.261910175955653
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -20.507884316964468
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 20.40845039958673
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: -16.044612261306924
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 58.409342634746984
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -54.67620666832416
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: -0.4157402745279008
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 2.2721556128712503
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2.406643153105703
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -13.735131646690231
+      - - coefficient: -0.932230284716861
           powers: {elevator: 1}
-        - coefficient: 15.314383562427922
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 45.582468131266985
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -59.39207313632904
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -2.168171433080002
+        - coefficient: -1.0120887867982915
           powers: {beta: 6, elevator: 1}
-        - coefficient: 3.53804393027498
+        - coefficient: 1.4316366664306261
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2.555954229457196
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.4635860433783017
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.058331849174365895
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.1335275934980103
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: -1.9810546411097225
+          powers: {elevator: 1}
+        - coefficient: 0.28163562085791954
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.07157198884377
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -4.789800182596679
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 0.017717766373691674
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.04148506680886833
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -1.0503173373690589
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 0.25877735931571094
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 1.959493801029488
-          powers: {elevator: 1}
-        - coefficient: -0.7017229813332984
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.2079770476325344
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -9.861608134327279
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 28.585945039187674
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 2.62806564654076
+        - coefficient: 7.877907831742786
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.968464215470682
+        - coefficient: 0.04093713419421554
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.08574825112666724
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -10.217549657690551
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.04635440310750583
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.10020846495592071
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 9.854877785677212
+        - coefficient: 4.476634524703329
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -25.711628917435302
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 3.19814539778547
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 31.09524165223302
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -109.60354320630385
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.11735318555035223
-          powers: {elevator: 1}
-        - coefficient: 26.902918093910316
+        - coefficient: -1.8214429777997914
           powers: {beta: 4, elevator: 1}
-        - coefficient: -53.463383882064704
+      - - coefficient: 23.98986588435975
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -85.19604922834313
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.009848679987188486
+          powers: {elevator: 1}
+        - coefficient: 16.14801714062957
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -30.21987118554075
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.20913537818972508
+        - coefficient: 0.08316554404722541
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 128.58448496682058
+        - coefficient: 101.0135435021402
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -49.5665157564781
+        - coefficient: -39.29605756718336
           powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 0.0650444085199236
+        - coefficient: 0.09499865183095017
           powers: {beta: 1, elevator: 1}
-        - coefficient: -0.06037359964991969
+        - coefficient: -0.09093848027092138
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -0.13514825145322445
+        - coefficient: -0.22082076512507165
           powers: {beta: 3, elevator: 1}
-        - coefficient: 0.1228306362139572
+        - coefficient: 0.21057705963471482
           powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 20.904103915400274
+        - coefficient: 6.48683865065649
           powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 3.189484257695955
+        - coefficient: 5.103591538259856
           powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 0.24239853870242448
+      - - coefficient: 0.23372468235522115
           powers: {beta: 3, elevator: 1}
-        - coefficient: -0.20459131458085814
+        - coefficient: -0.19620090308924118
           powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -1.9334242049432961
+        - coefficient: -0.15540867811480008
           powers: {elevator: 1}
-        - coefficient: 9.933577983855573
+        - coefficient: 5.797052869110767
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -12.919555156128782
+        - coefficient: -9.722516681062466
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 3.861928598522972
+        - coefficient: 3.740931190808029
           powers: {beta: 2, elevator: 1}
-        - coefficient: -2.6633404869791115
+        - coefficient: -2.5664520661277663
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 5.049015789954444
+        - coefficient: 4.228550113373814
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -5.716393294590747
+        - coefficient: -5.53162390693001
           powers: {beta: 4, elevator: 1}
-        - coefficient: 2.24172472497561
+        - coefficient: 2.0939071317830664
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -0.047017138836602426
+        - coefficient: -0.05027663653428403
           powers: {beta: 5, elevator: 1}
-      - - coefficient: 15.216672937419073
+      - - coefficient: 14.70976591712256
           powers: {elevator: 1}
-        - coefficient: 0.40275199795963823
+        - coefficient: 0.3885560955778752
           powers: {beta: 5, elevator: 1}
-        - coefficient: -0.3946762156262961
+        - coefficient: -0.3848900962639741
           powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -32.734343531201695
+        - coefficient: -31.908233798231755
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 22.76288364905608
+        - coefficient: 22.349746158787262
           powers: {alpha: 2, elevator: 1}
-        - coefficient: -4.958352335703076
+        - coefficient: -4.9000387379652794
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -121.93084506049487
+        - coefficient: -123.3349831230215
           powers: {beta: 2, elevator: 1}
-        - coefficient: 245.8216019139909
+        - coefficient: 248.41935801441747
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2.5404593161005384
+        - coefficient: -2.419905911116058
           powers: {beta: 4, elevator: 1}
-        - coefficient: -165.41920981345316
+        - coefficient: -167.02623364504825
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 37.1732713769226
+        - coefficient: 37.506604965144426
           powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 0.029833839562072532
+        - coefficient: -0.05327246689740779
           powers: {alpha: 1, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -702,235 +639,169 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -2.573665843441656
+      - - coefficient: -1.7359262666033617
           powers: {elevator: 1}
-        - coefficient: -19.774804598884028
+        - coefficient: -13.555865292182485
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.5205809569668132
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 8.482910769523384
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 121.13507117446895
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 28.060853233739852
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 141.45018905731123
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -44.38012449323269
+        - coefficient: -30.714668200558464
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.0018226154313599587
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: 3.5785154110501725
+        - coefficient: 13.423285286656498
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 63.403500189954585
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 2.0285441893756246
           powers: {elevator: 1}
-        - coefficient: 2.9410246741911346
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 27.67003193081918
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -4.868166658956221
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 283.3457919631518
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -9.172682932512396
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -30.794413890487423
+        - coefficient: -20.84933590025256
           powers: {beta: 6, elevator: 1}
-        - coefficient: 279.7959573550754
+        - coefficient: 46.74912769182182
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -3141.328443859192
+        - coefficient: -7.657214747254212
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 159.949561222838
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1861.478513195042
           powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -163.26135760876056
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.027804598745261012
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: -12.628075353699412
+      - - coefficient: -5.57176605135626
           powers: {elevator: 1}
-        - coefficient: 16.388037446890614
+        - coefficient: 3.855530294452962
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 79.14377494858584
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -578.8521335038192
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 249.66871444148285
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -950.6564877990501
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -23.274838239346778
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 181.9872908975085
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -476.93115190469973
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 61.91062911084775
+        - coefficient: 83.99001223629358
           powers: {beta: 6, elevator: 1}
-        - coefficient: -0.0020581634811969183
+        - coefficient: -199.63961189151334
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 119.02118801997491
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -358.6399748004795
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.26091407056914234
+          powers: {elevator: 1}
+        - coefficient: 11.516909307482669
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -23.516105979175126
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -168.5995224857206
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 1046.7159185091325
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1831.828866766774
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -1.937303393602597
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.7415129672785565
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.2536959166472639
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.472139252820195
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 1.5504141826879483
+          powers: {elevator: 1}
+        - coefficient: 1.439567499404457
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 79.18325949192173
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -146.49417888109915
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -5.697806072835961
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 5.694320602320457
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.18170258637195408
+          powers: {elevator: 1}
+        - coefficient: 2.1122821061452592
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 10.029907730065219
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -13.849394972766433
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.09419701682823099
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.3525787902475724
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 1.848690500007915
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.1210568718609175
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.3259539769147841
+          powers: {elevator: 1}
+        - coefficient: -2.18078773128462
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 7.323660499984902
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -6.088340167569873
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 8.297153394906857
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.658244297145732
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.06049807886201765
           powers: {beta: 1, elevator: 1}
-        - coefficient: -0.08783164146722162
+        - coefficient: 0.05753064833488225
           powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: 0.8873220763322879
+        - coefficient: -0.467334924314507
           powers: {elevator: 1}
-        - coefficient: 23.24289333001376
+        - coefficient: 1.5078032872154636
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -4.734146280022259
+        - coefficient: -2.021984996714415
           powers: {alpha: 2, elevator: 1}
-        - coefficient: -149.8318956021352
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 593.9460171973482
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -508.5817905347238
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 171.66148108942892
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -162.4521829948265
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 6.525291433349477
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -165.34756274669357
+        - coefficient: 0.8726321735281954
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -1868.9960457366299
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 3449.9064946996814
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 4.8615144239635075
-          powers: {elevator: 1}
-        - coefficient: -4.555415175068591
+        - coefficient: -3.705523509560851
           powers: {beta: 4, elevator: 1}
-        - coefficient: -25.488531603191543
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 47.05384704104067
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -3.4691544623285493
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.9997180928904115
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -23.042321309393028
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -14.795972669561134
+        - coefficient: 2.0423057369908113
           powers: {beta: 2, elevator: 1}
-        - coefficient: 52.14209845789181
+        - coefficient: -3.342009685273454
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -47.32890687944421
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.31948307783567215
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 1.4262938927002702
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -1.585302188150259
-          powers: {alpha: 2, beta: 1, elevator: 1}
-      - - coefficient: 8.70463540323824
-          powers: {elevator: 1}
-        - coefficient: 2.63775543988732
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.3301806320656016
+        - coefficient: 9.562046751272186
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 119.85496952645644
           powers: {beta: 6, elevator: 1}
-        - coefficient: -7.665607008282761
+        - coefficient: -416.37867587833995
           powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -8.862953258411633
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.2560381883144702
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -34.29938984945672
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 44.117199287275106
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -0.01459929605748901
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: 17.320261067142233
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 2.702657602600377
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -104.21524479803927
+        - coefficient: 476.1428097796477
           powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 94.12995366906064
+        - coefficient: -180.09465606770445
           powers: {alpha: 3, beta: 6, elevator: 1}
-        - coefficient: -2.644237798365699
-          powers: {elevator: 1}
-        - coefficient: 0.13917080872217188
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -1.0691080523319003
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 13.611817254782286
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -10.593003280110457
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -1.8210077051529139
+      - - coefficient: -50.28855389534009
           powers: {beta: 4, elevator: 1}
-        - coefficient: 1.1903380417330056
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.272378920173279
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 6.922945526478729
+        - coefficient: 100.25063460224133
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -0.05911874749638917
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: 0.02248164818935139
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.027691882480874425
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 1.016424188732492
-          powers: {elevator: 1}
-        - coefficient: -0.5272331219381395
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.3385139287467025
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.7492798165049268
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -3.22854599766928
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1.5798468930628462
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.8470018029301607
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 8.981490175077958
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -28.66781336117442
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -21.32388210453487
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 131.5894070803705
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -82.1621654252696
-          powers: {alpha: 3, beta: 6, elevator: 1}
-      - - coefficient: -32.488071169762364
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 71.41928906453373
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -32.74628369892632
+        - coefficient: -44.41581121854307
           powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 4.252556750243473
+        - coefficient: 5.003763996502238
           powers: {elevator: 1}
-        - coefficient: -22.12968775750608
+        - coefficient: -23.483700566473328
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 28.92322411658525
+        - coefficient: 29.64570497448579
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.07828431727685786
+        - coefficient: 0.07250766615499601
           powers: {beta: 5, elevator: 1}
-        - coefficient: -11.31225647965239
+        - coefficient: -11.408015977502176
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 49.49753105765603
+        - coefficient: 55.28999660931344
           powers: {beta: 2, elevator: 1}
-        - coefficient: -90.09549057054623
+        - coefficient: -99.52123193123195
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 39.932983619664576
+        - coefficient: 43.76512112872872
           powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -15.301318628497205
+      - - coefficient: -15.714120615649767
           powers: {elevator: 1}
-        - coefficient: 34.544442788661314
+        - coefficient: 35.10508764340217
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -23.970894803819863
+        - coefficient: -24.158486167283975
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 4.761213393980888
+        - coefficient: 4.759314389775117
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 13.407635206331896
+        - coefficient: 14.3291203029309
           powers: {beta: 4, elevator: 1}
-        - coefficient: -6.047859609715306
+        - coefficient: -6.678482391318527
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -5.7590822769695045
+        - coefficient: -6.091617053438244
           powers: {beta: 2, elevator: 1}
-        - coefficient: 4.2891478173595345
+        - coefficient: 4.516854393258614
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.4624386186062878
+        - coefficient: 0.5369353451556763
           powers: {beta: 5, elevator: 1}
-        - coefficient: -0.0835622968910802
+        - coefficient: -0.13521531426150563
           powers: {alpha: 1, beta: 5, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -948,124 +819,92 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.19423152049111606
+      - - coefficient: -0.1049207113765839
           powers: {elevator: 1}
-        - coefficient: -0.5459080365920805
+        - coefficient: 0.0887593950192173
           powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.03399577239730665
+      - - coefficient: -0.0017926177098739524
           powers: {elevator: 1}
-        - coefficient: -1.563242192020452
+        - coefficient: -0.6085150141955061
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.3071716714578149
+      - - coefficient: 0.040082566387761684
+          powers: {elevator: 1}
+        - coefficient: 1.0103251671819147
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.7282887026791303
+          powers: {elevator: 1}
+        - coefficient: 0.3015587494780771
           powers: {beta: 2, elevator: 1}
-        - coefficient: -5.791689812516765
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 0.2712525561353667
-          powers: {elevator: 1}
-        - coefficient: 0.21335851106192402
+        - coefficient: 2.125436320084809
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.561739278944858
+        - coefficient: -2.4673774011963
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 0.06250156992624618
+          powers: {elevator: 1}
+        - coefficient: -0.36010230692785933
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 8.804039579525227
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -23.55468362760727
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 0.11206784281637695
+          powers: {elevator: 1}
+        - coefficient: -0.5914077330426658
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 11.70701556035935
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -20.236522302720484
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.03600563348096828
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.10393398701460281
+          powers: {elevator: 1}
+        - coefficient: -2.1209385839981305
           powers: {beta: 4, elevator: 1}
-        - coefficient: -8.38801843290256
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 2.0674366101303376
+        - coefficient: 6.564191786448581
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -7.800944999174725
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.0727708439640023
+          powers: {elevator: 1}
+        - coefficient: 0.18632792990275077
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.893654075883299
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 5.034539627695362
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -6.130540250520366
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -3.5100303447508523
           powers: {beta: 2, elevator: 1}
-        - coefficient: -23.258113737407285
+        - coefficient: 7.571953288616351
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 30.600692095585945
+        - coefficient: -3.8696309273482137
           powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -0.7913406490952846
+        - coefficient: -10.210179108426637
           powers: {elevator: 1}
-        - coefficient: 5.9967683462787535
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.40390084017856
+        - coefficient: 28.936660980167805
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -18.744492445738366
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 0.013613401721499097
-          powers: {elevator: 1}
-        - coefficient: 0.1761450324346941
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 5.180481231218638
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -13.045479039549788
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.07877712766067844
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.11065225674616487
-          powers: {elevator: 1}
-        - coefficient: 0.1676806498263905
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 4.701043333036541
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -8.81044071279453
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -0.627776570316749
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.0353491031908103
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.10693082437967437
-          powers: {elevator: 1}
-        - coefficient: -2.117149033625544
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.152930907350252
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -3.468363348816491
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: -3.22608995374727
-          powers: {elevator: 1}
-        - coefficient: 9.723331159131327
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -9.515669663530668
+        - coefficient: -27.36282628645045
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 3.124860411917137
+        - coefficient: -2.86524792227794
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 8.722877997819275
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -1.8480969857515608
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.4627060474156446
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -4.607922979036313
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: 35.20785546003483
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -61.173194513745266
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 26.874651952488964
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -3.9467369370770586
-          powers: {elevator: 1}
-        - coefficient: 14.138223719705856
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -15.777979023011136
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -3.354493055273255
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -14.643163661536672
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 27.12311433642328
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 5.719371190191482
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -12.349997167784235
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -7.295809028592279
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.558912121835764
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 3.3447876610232994
-          powers: {elevator: 1}
-        - coefficient: -6.809930862996741
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 3.4611624577086832
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 3.3112472265430517
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.9167899610335764
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.3140868066050038
+      - - coefficient: -0.3634991109474861
           powers: {beta: 5, elevator: 1}
-        - coefficient: 0.6707287903918714
-          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 3.695560905256665
+          powers: {elevator: 1}
+        - coefficient: -7.247091215387617
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.081137286435892
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.596007521956116
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.5385661444059554
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.0241095627530385
+          powers: {alpha: 1, beta: 2, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1082,69 +921,43 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.06978782189279106
+      - - coefficient: 0.05382660411960503
           powers: {elevator: 1}
-        - coefficient: -0.1263304105707891
+      - - coefficient: 0.06098685532713755
+          powers: {elevator: 1}
+      - - coefficient: 0.06698023158547128
+          powers: {elevator: 1}
+      - - coefficient: 0.013453541987143557
+          powers: {elevator: 1}
+      - - coefficient: 0.08510734875811267
+          powers: {elevator: 1}
+      - - coefficient: 0.04095072009532208
+          powers: {elevator: 1}
+        - coefficient: 1.1182081548152152
           powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.029834786243270704
+      - - coefficient: 0.04860781689733157
           powers: {elevator: 1}
-        - coefficient: -0.3709806287141177
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.20785237601226203
-          powers: {elevator: 1}
-        - coefficient: -0.7567006933920442
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.04897388524679969
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.061167548984153046
-          powers: {elevator: 1}
-        - coefficient: -3.2009741736688997
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 12.661428524682233
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: 0.07291255922421841
-          powers: {elevator: 1}
-        - coefficient: -2.453539813235938
+        - coefficient: 0.47595847380487316
           powers: {beta: 4, elevator: 1}
-        - coefficient: 4.629464758701228
+      - - coefficient: 1.8335549088273404
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.4922393775921359
           powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.4185776107430721
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.04434632943843089
+        - coefficient: 0.020062881056261465
           powers: {elevator: 1}
-        - coefficient: 0.8578413202745678
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.04782269201512085
-          powers: {elevator: 1}
-        - coefficient: 0.5112325955405085
-          powers: {beta: 4, elevator: 1}
-      - - coefficient: 0.5224198786192755
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 0.03910838831732156
-          powers: {elevator: 1}
-        - coefficient: -0.02423388888050365
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.688785095574341
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -1.9439186942157176
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: 1.2224846700521435
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1.0753210572940635
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.23603119052620686
-          powers: {elevator: 1}
-        - coefficient: -0.18989779609696922
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.1570646468405956
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1.648299539576819
+      - - coefficient: 1.2925640520197992
           powers: {beta: 2, elevator: 1}
-        - coefficient: -1.1892976027238413
+        - coefficient: -1.0752515805338092
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.11401329072369769
+      - - coefficient: -0.206678622410291
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.9426225981109346
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.3738209775188153
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.2447747390283718
           powers: {elevator: 1}
-        - coefficient: 0.05196665290037235
+        - coefficient: 0.141534461151262
           powers: {alpha: 1, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -1155,105 +968,19 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
-    - kind: blended
+    - kind: polynomial
       name: CX_elevator+20
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.06632649492696534
-          powers: {elevator: 1}
-        - coefficient: 0.19312003985041687
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.03501360820701181
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.3987828737527444
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: 0.11286776615859521
-          powers: {elevator: 1}
-        - coefficient: 1.1976916939026818
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.054762139062417586
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.9090553214820819
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.8812546955506912
-          powers: {elevator: 1}
-        - coefficient: 13.042293144970555
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -73.7368348340663
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.01937614632898216
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 7.6357453249657725
-          powers: {elevator: 1}
-        - coefficient: -20.259360750118045
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.022661881963761708
-          powers: {beta: 4, elevator: 1}
-      - - coefficient: 1.9897262397687028
-          powers: {elevator: 1}
-        - coefficient: -0.2827923009055651
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 3.7395125255882316
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -31.268200981955868
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 33.715524206629624
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.09647853565217096
-          powers: {elevator: 1}
-        - coefficient: -0.5293581420724818
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: -0.06647059596978144
-          powers: {elevator: 1}
-        - coefficient: -0.6283867720665969
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: -0.056021694157838545
-          powers: {elevator: 1}
-        - coefficient: 0.5347442731315788
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1.5363463445118553
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 1.6239969925936262
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -1.772476217005337
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.9123377254456824
-          powers: {alpha: 2, beta: 4, elevator: 1}
-      - - coefficient: -1.2230456483393957
-          powers: {elevator: 1}
-        - coefficient: 0.6969041893696081
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -2.5535300320149945
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 1.6090905469847725
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 1.9629782348939553
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.8382615330644761
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.3521042400554611
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 8.573247067816194
-          powers: {elevator: 1}
-        - coefficient: -15.06300635449933
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 8.374491142219126
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1.4422715519357958
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 0.03634356933960154
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -107.79502891788637
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 183.23993503093726
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -96.36490529253048
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 14.664544821025228
-          powers: {alpha: 3, beta: 6, elevator: 1}
+      terms:
+      - coefficient: -0.0644062787472459
+        powers: {elevator: 1}
+      - coefficient: 0.9302047907989586
+        powers: {alpha: 1, beta: 6, elevator: 1}
+      - coefficient: 3.4688882922341313
+        powers: {alpha: 4, beta: 6, elevator: 1}
+      - coefficient: -0.5745228247729369
+        powers: {alpha: 7, beta: 6, elevator: 1}
+      - coefficient: -4.243202824916971
+        powers: {alpha: 2, beta: 6, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1279,9 +1006,9 @@ aerodynamics:
       - []
       - []
       - []
-      - - coefficient: -0.26493907263118693
+      - - coefficient: -0.2649390726326962
           powers: {beta: 1, aileron: 1}
-        - coefficient: 0.3162258716327905
+        - coefficient: 0.3162258716338566
           powers: {alpha: 1, beta: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1298,119 +1025,101 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 1.6385931756900511
+      - - coefficient: 0.5039407413100839
           powers: {aileron: 1}
-        - coefficient: 13.883179623730229
+        - coefficient: 5.791215753360226
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 32.18329341672547
+        - coefficient: 18.739657639904454
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -0.5107608101559865
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: 3.598010147858509
+      - - coefficient: -0.4454773740276775
           powers: {aileron: 1}
-        - coefficient: -0.016922060994842534
+        - coefficient: -0.25513073435964534
           powers: {beta: 2, aileron: 1}
-        - coefficient: 1.8794636940432574
+        - coefficient: 7.607773267163701
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -32.159631433120005
+        - coefficient: -63.943407244405215
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 50.29181375707681
+        - coefficient: 2.369789276328787
           powers: {alpha: 1, aileron: 1}
-      - - coefficient: -40.02234599403035
+      - - coefficient: 0.7435735100903836
           powers: {aileron: 1}
-        - coefficient: 370.4650606993143
+        - coefficient: -3.7017207458548715
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -1293.4847718257195
+      - - coefficient: 0.23342122530282844
+          powers: {aileron: 1}
+      - - coefficient: -0.080487128968398
+          powers: {aileron: 1}
+      - - coefficient: 1.6386479487639614
+          powers: {aileron: 1}
+        - coefficient: -5.087865178505981
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 3.945808019432661
           powers: {alpha: 2, aileron: 1}
-        - coefficient: 1863.3190667361152
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 0.04948312126775633
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -3.0382001062714785
+      - - coefficient: 0.055540977414181375
           powers: {aileron: 1}
-        - coefficient: -0.18430841123352348
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 0.5368156589137414
-          powers: {aileron: 1}
-      - - coefficient: -10.053332360096556
-          powers: {aileron: 1}
-        - coefficient: 35.92947837911162
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -33.111014069619195
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 16.92681695924021
-          powers: {aileron: 1}
-        - coefficient: -43.573613814851775
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 28.538117494819918
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -29.473048552091786
+      - - coefficient: 6.554833721524138
           powers: {beta: 4, aileron: 1}
-        - coefficient: -116.30642388431555
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 388.11808995573847
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -434.7406814639705
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 162.81831642991443
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -10.482909259001017
-          powers: {aileron: 1}
-        - coefficient: 13.24016091449869
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 81.26314635100272
+        - coefficient: -17.957897797534507
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -64.99491257978242
+        - coefficient: 21.422241361333093
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 13.221269660626236
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 6.5760754426023755
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -9.48018104023012
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: 398.7006800455136
+        - coefficient: -83.46215652232397
           powers: {beta: 2, aileron: 1}
-        - coefficient: -1033.140798233727
+        - coefficient: 261.3792860685905
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 869.3886093426563
+        - coefficient: -274.670670145143
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -236.14025219819575
+        - coefficient: 96.4092218170885
           powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 20.7384563820196
+        - coefficient: 0.3394290045090193
           powers: {aileron: 1}
-        - coefficient: -34.86919368777376
+        - coefficient: -0.38815840638158305
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 14.659252582058583
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -635.5213300905833
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 1670.6989603852735
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1433.3588111764002
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 399.87511540897293
+        - coefficient: -9.788925319601038
           powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: 65.69776946293075
-          powers: {aileron: 1}
-        - coefficient: -139.38294671103674
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 96.90255897220104
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -280.88401498627206
+      - - coefficient: 408.7001571441204
           powers: {beta: 2, aileron: 1}
-        - coefficient: 418.47422265382426
+        - coefficient: -1010.9888771222159
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1504.0664222116563
+        - coefficient: 812.5387640609791
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -209.92593873390692
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 2.902369136041825
+          powers: {aileron: 1}
+        - coefficient: -5.554607936038168
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 2.608725196888144
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -670.1656205123071
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1722.3388345027586
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1447.7765749183864
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 396.0852149807105
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 91.99525400147837
+          powers: {aileron: 1}
+        - coefficient: -174.26359876180808
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 107.50237555690197
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -360.15334171319455
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 527.5022291880292
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1529.8687723268458
           powers: {beta: 6, aileron: 1}
-        - coefficient: -2855.0370405272165
+        - coefficient: -2863.852690442209
           powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 1745.2847124642622
+        - coefficient: 1721.0625909564171
           powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -337.63155013240805
+        - coefficient: -325.19636042733146
           powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -154.87521364300312
+        - coefficient: -192.3656195782259
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -21.92788925118579
+        - coefficient: -21.274280893663448
           powers: {alpha: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1428,119 +1137,101 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -1.6385931756900511
+      - - coefficient: -0.5039407413100839
           powers: {aileron: 1}
-        - coefficient: -13.883179623730229
+        - coefficient: -5.791215753360226
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -32.18329341672547
+        - coefficient: -18.739657639904454
           powers: {alpha: 2, aileron: 1}
-        - coefficient: 0.5107608101559865
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: -3.598010147858509
+      - - coefficient: 0.4454773740276775
           powers: {aileron: 1}
-        - coefficient: 0.016922060994842534
+        - coefficient: 0.25513073435964534
           powers: {beta: 2, aileron: 1}
-        - coefficient: -1.8794636940432574
+        - coefficient: -7.607773267163701
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 32.159631433120005
+        - coefficient: 63.943407244405215
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -50.29181375707681
+        - coefficient: -2.369789276328787
           powers: {alpha: 1, aileron: 1}
-      - - coefficient: 40.02234599403035
+      - - coefficient: -0.7435735100903836
           powers: {aileron: 1}
-        - coefficient: -370.4650606993143
+        - coefficient: 3.7017207458548715
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 1293.4847718257195
+      - - coefficient: -0.23342122530282844
+          powers: {aileron: 1}
+      - - coefficient: 0.080487128968398
+          powers: {aileron: 1}
+      - - coefficient: -1.6386479487639614
+          powers: {aileron: 1}
+        - coefficient: 5.087865178505981
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -3.945808019432661
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -1863.3190667361152
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -0.04948312126775633
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 3.0382001062714785
+      - - coefficient: -0.055540977414181375
           powers: {aileron: 1}
-        - coefficient: 0.18430841123352348
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -0.5368156589137414
-          powers: {aileron: 1}
-      - - coefficient: 10.053332360096556
-          powers: {aileron: 1}
-        - coefficient: -35.92947837911162
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 33.111014069619195
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -16.92681695924021
-          powers: {aileron: 1}
-        - coefficient: 43.573613814851775
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -28.538117494819918
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 29.473048552091786
+      - - coefficient: -6.554833721524138
           powers: {beta: 4, aileron: 1}
-        - coefficient: 116.30642388431555
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -388.11808995573847
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 434.7406814639705
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -162.81831642991443
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 10.482909259001017
-          powers: {aileron: 1}
-        - coefficient: -13.24016091449869
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -81.26314635100272
+        - coefficient: 17.957897797534507
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 64.99491257978242
+        - coefficient: -21.422241361333093
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -13.221269660626236
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -6.5760754426023755
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 9.48018104023012
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -398.7006800455136
+        - coefficient: 83.46215652232397
           powers: {beta: 2, aileron: 1}
-        - coefficient: 1033.140798233727
+        - coefficient: -261.3792860685905
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -869.3886093426563
+        - coefficient: 274.670670145143
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 236.14025219819575
+        - coefficient: -96.4092218170885
           powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -20.7384563820196
+        - coefficient: -0.3394290045090193
           powers: {aileron: 1}
-        - coefficient: 34.86919368777376
+        - coefficient: 0.38815840638158305
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -14.659252582058583
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 635.5213300905833
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -1670.6989603852735
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1433.3588111764002
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -399.87511540897293
+        - coefficient: 9.788925319601038
           powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: -65.69776946293075
-          powers: {aileron: 1}
-        - coefficient: 139.38294671103674
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -96.90255897220104
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 280.88401498627206
+      - - coefficient: -408.7001571441204
           powers: {beta: 2, aileron: 1}
-        - coefficient: -418.47422265382426
+        - coefficient: 1010.9888771222159
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1504.0664222116563
+        - coefficient: -812.5387640609791
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 209.92593873390692
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -2.902369136041825
+          powers: {aileron: 1}
+        - coefficient: 5.554607936038168
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -2.608725196888144
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 670.1656205123071
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1722.3388345027586
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1447.7765749183864
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -396.0852149807105
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -91.99525400147837
+          powers: {aileron: 1}
+        - coefficient: 174.26359876180808
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -107.50237555690197
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 360.15334171319455
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -527.5022291880292
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1529.8687723268458
           powers: {beta: 6, aileron: 1}
-        - coefficient: 2855.0370405272165
+        - coefficient: 2863.852690442209
           powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -1745.2847124642622
+        - coefficient: -1721.0625909564171
           powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 337.63155013240805
+        - coefficient: 325.19636042733146
           powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 154.87521364300312
+        - coefficient: 192.3656195782259
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 21.92788925118579
+        - coefficient: 21.274280893663448
           powers: {alpha: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1567,9 +1258,9 @@ aerodynamics:
       - []
       - []
       - []
-      - - coefficient: 0.15404936447909678
+      - - coefficient: 0.1540493644680139
           powers: {beta: 1, aileron: 1}
-        - coefficient: -0.23911218040786864
+        - coefficient: -0.2391121804000424
           powers: {alpha: 1, beta: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1586,117 +1277,91 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.45482921824913874
+      - - coefficient: -0.8453859693202596
           powers: {aileron: 1}
-        - coefficient: -4.822817842151835
+        - coefficient: -10.146683514322307
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -14.967365903905948
+        - coefficient: -37.55321371198776
           powers: {alpha: 2, aileron: 1}
-      - - coefficient: -0.1537277773443052
+      - - coefficient: 0.6053222668257394
           powers: {aileron: 1}
-        - coefficient: -7.009153822390272
+        - coefficient: -7.168444317392988
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.060832550897016675
+      - - coefficient: 0.5851062596005907
+          powers: {aileron: 1}
+        - coefficient: -1.6595095470459202
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.0027725688944640796
+          powers: {aileron: 1}
+      - - coefficient: -0.019812023622821688
+          powers: {aileron: 1}
+      - - coefficient: -0.011852111810575548
+          powers: {aileron: 1}
+      - - coefficient: -0.05563748992767404
+          powers: {aileron: 1}
+      - - coefficient: 2.576064058565365
+          powers: {aileron: 1}
+        - coefficient: -5.8733086925864
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 3.3274515679226346
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 167.07985471993652
           powers: {beta: 2, aileron: 1}
-        - coefficient: -2.4513133142455326
+        - coefficient: -527.055366312686
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 10.166556892326188
+        - coefficient: 557.7275185588794
           powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: 4.049728556533557
-          powers: {aileron: 1}
-        - coefficient: -38.16947621066653
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 138.9148381008996
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -202.89485961291695
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: 0.22706151108570263
-          powers: {aileron: 1}
-        - coefficient: 0.10798592980085567
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -0.01673280806887285
-          powers: {aileron: 1}
-      - - coefficient: -0.18339740873267063
-          powers: {aileron: 1}
-        - coefficient: 0.33706157382662505
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -2.185063284334348
-          powers: {aileron: 1}
-        - coefficient: 5.724354223281926
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -3.8901586042454865
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 0.14275300507921157
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 6.0668309140754895
-          powers: {aileron: 1}
-        - coefficient: -13.13335238635971
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 7.113536837277859
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 46.32375008079725
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -152.32390213554987
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 170.68697002965195
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -64.55039993793201
+        - coefficient: -197.64291348929368
           powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -290.4685882948331
+        - coefficient: -136.61663246325338
           powers: {beta: 4, aileron: 1}
-        - coefficient: 946.4265740509308
+        - coefficient: 403.4671110590351
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1036.9473440529082
+        - coefficient: -402.06302140608676
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 381.0037553082044
+        - coefficient: 134.96325528176325
           powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -19.303804117605488
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 41.786390453328806
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -22.42953203164682
-          powers: {alpha: 2, beta: 6, aileron: 1}
-      - - coefficient: -395.61329960858495
+      - - coefficient: -356.5937847030551
           powers: {beta: 2, aileron: 1}
-        - coefficient: 1050.8082690313145
+        - coefficient: 954.7568109212666
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -917.6985635019871
+        - coefficient: -838.5063371249579
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -13.901410324990676
+        - coefficient: -10.776062410648708
           powers: {aileron: 1}
-        - coefficient: 23.570032114907956
+        - coefficient: 18.432533298894896
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -10.000701182879586
+        - coefficient: -7.888622066217228
           powers: {alpha: 2, aileron: 1}
-        - coefficient: 593.4502427617962
+        - coefficient: 710.7038334317348
           powers: {beta: 4, aileron: 1}
-        - coefficient: -1655.8732882216975
+        - coefficient: -1895.9863347068188
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1510.675740514129
+        - coefficient: 1668.8966721854351
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -451.5549022093644
+        - coefficient: -484.4714756469731
           powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 263.19126889819506
+        - coefficient: 241.33706430331773
           powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 201.70751175287072
+      - - coefficient: 197.99854760482313
           powers: {beta: 2, aileron: 1}
-        - coefficient: 2.3981965397226106
+        - coefficient: -2.3344931520183776
           powers: {aileron: 1}
-        - coefficient: -1538.6244208172616
+        - coefficient: -1610.8716031017768
           powers: {beta: 6, aileron: 1}
-        - coefficient: 3211.7930906314245
+        - coefficient: 3324.258325773543
           powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -2174.4127945041105
+        - coefficient: -2226.7836058559797
           powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 472.4149098671952
+        - coefficient: 478.7384401162276
           powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -319.26927374568436
+        - coefficient: -314.04564530245653
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -2.933115101935398
+        - coefficient: 3.5905894977191313
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.8329131152606568
+        - coefficient: -1.4151662559445644
           powers: {alpha: 2, aileron: 1}
-        - coefficient: 126.13256861155968
+        - coefficient: 124.2952927492934
           powers: {alpha: 2, beta: 2, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1714,117 +1379,91 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.45482921824913874
+      - - coefficient: 0.8453859693202596
           powers: {aileron: 1}
-        - coefficient: 4.822817842151835
+        - coefficient: 10.146683514322307
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 14.967365903905948
+        - coefficient: 37.55321371198776
           powers: {alpha: 2, aileron: 1}
-      - - coefficient: 0.1537277773443052
+      - - coefficient: -0.6053222668257394
           powers: {aileron: 1}
-        - coefficient: 7.009153822390272
+        - coefficient: 7.168444317392988
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -0.060832550897016675
+      - - coefficient: -0.5851062596005907
+          powers: {aileron: 1}
+        - coefficient: 1.6595095470459202
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.0027725688944640796
+          powers: {aileron: 1}
+      - - coefficient: 0.019812023622821688
+          powers: {aileron: 1}
+      - - coefficient: 0.011852111810575548
+          powers: {aileron: 1}
+      - - coefficient: 0.05563748992767404
+          powers: {aileron: 1}
+      - - coefficient: -2.576064058565365
+          powers: {aileron: 1}
+        - coefficient: 5.8733086925864
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -3.3274515679226346
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -167.07985471993652
           powers: {beta: 2, aileron: 1}
-        - coefficient: 2.4513133142455326
+        - coefficient: 527.055366312686
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -10.166556892326188
+        - coefficient: -557.7275185588794
           powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: -4.049728556533557
-          powers: {aileron: 1}
-        - coefficient: 38.16947621066653
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -138.9148381008996
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 202.89485961291695
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -0.22706151108570263
-          powers: {aileron: 1}
-        - coefficient: -0.10798592980085567
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 0.01673280806887285
-          powers: {aileron: 1}
-      - - coefficient: 0.18339740873267063
-          powers: {aileron: 1}
-        - coefficient: -0.33706157382662505
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 2.185063284334348
-          powers: {aileron: 1}
-        - coefficient: -5.724354223281926
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 3.8901586042454865
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -0.14275300507921157
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -6.0668309140754895
-          powers: {aileron: 1}
-        - coefficient: 13.13335238635971
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -7.113536837277859
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -46.32375008079725
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 152.32390213554987
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -170.68697002965195
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 64.55039993793201
+        - coefficient: 197.64291348929368
           powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 290.4685882948331
+        - coefficient: 136.61663246325338
           powers: {beta: 4, aileron: 1}
-        - coefficient: -946.4265740509308
+        - coefficient: -403.4671110590351
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1036.9473440529082
+        - coefficient: 402.06302140608676
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -381.0037553082044
+        - coefficient: -134.96325528176325
           powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 19.303804117605488
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -41.786390453328806
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 22.42953203164682
-          powers: {alpha: 2, beta: 6, aileron: 1}
-      - - coefficient: 395.61329960858495
+      - - coefficient: 356.5937847030551
           powers: {beta: 2, aileron: 1}
-        - coefficient: -1050.8082690313145
+        - coefficient: -954.7568109212666
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 917.6985635019871
+        - coefficient: 838.5063371249579
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 13.901410324990676
+        - coefficient: 10.776062410648708
           powers: {aileron: 1}
-        - coefficient: -23.570032114907956
+        - coefficient: -18.432533298894896
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 10.000701182879586
+        - coefficient: 7.888622066217228
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -593.4502427617962
+        - coefficient: -710.7038334317348
           powers: {beta: 4, aileron: 1}
-        - coefficient: 1655.8732882216975
+        - coefficient: 1895.9863347068188
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1510.675740514129
+        - coefficient: -1668.8966721854351
           powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 451.5549022093644
+        - coefficient: 484.4714756469731
           powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -263.19126889819506
+        - coefficient: -241.33706430331773
           powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -201.70751175287072
+      - - coefficient: -197.99854760482313
           powers: {beta: 2, aileron: 1}
-        - coefficient: -2.3981965397226106
+        - coefficient: 2.3344931520183776
           powers: {aileron: 1}
-        - coefficient: 1538.6244208172616
+        - coefficient: 1610.8716031017768
           powers: {beta: 6, aileron: 1}
-        - coefficient: -3211.7930906314245
+        - coefficient: -3324.258325773543
           powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 2174.4127945041105
+        - coefficient: 2226.7836058559797
           powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -472.4149098671952
+        - coefficient: -478.7384401162276
           powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 319.26927374568436
+        - coefficient: 314.04564530245653
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 2.933115101935398
+        - coefficient: -3.5905894977191313
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -0.8329131152606568
+        - coefficient: 1.4151662559445644
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -126.13256861155968
+        - coefficient: -124.2952927492934
           powers: {alpha: 2, beta: 2, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
@@ -1849,29 +1488,22 @@ aerodynamics:
       - []
       - []
       - []
-      - - coefficient: 86.89169047608944
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -288.6418425488994
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 320.0838753388931
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -118.31337683466326
-          powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: -82.57173265659584
+      - []
+      - - coefficient: -0.30275198787579183
           powers: {beta: 1, rudder: 1}
-        - coefficient: 230.1062968963885
+        - coefficient: 13.173661953790864
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -211.42993020225117
+        - coefficient: -21.736904492282893
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 64.09787926285705
+        - coefficient: 9.04923941143635
           powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 25.371714619795064
+      - - coefficient: 55.246862003654236
           powers: {beta: 1, rudder: 1}
-        - coefficient: -45.64001277602131
+        - coefficient: -86.52093019718394
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 20.248638807774473
+        - coefficient: 34.23687731114669
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -1.1375506361931704
+        - coefficient: -1.1386443081673743
           powers: {beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -1889,63 +1521,59 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.03958568660467768
+      - - coefficient: 0.03956822701473722
           powers: {rudder: 1}
-      - - coefficient: 0.03788285602990604
+      - - coefficient: 0.03792565830098412
           powers: {rudder: 1}
-      - - coefficient: 0.06362162466717892
+      - - coefficient: 0.06351969797830447
           powers: {rudder: 1}
-      - - coefficient: 0.038720481106570115
+      - - coefficient: 0.03885125699100036
           powers: {rudder: 1}
-      - - coefficient: 0.029679402669539726
+      - - coefficient: 0.029541714009838568
           powers: {rudder: 1}
-      - - coefficient: 0.02049179751590873
+      - - coefficient: 0.02064000008016621
           powers: {rudder: 1}
-      - - coefficient: 0.016604503169082508
+      - - coefficient: 0.016380024389071754
           powers: {rudder: 1}
-      - - coefficient: 97.89340377651814
+      - - coefficient: 99.95291266327062
           powers: {beta: 2, rudder: 1}
-        - coefficient: -326.5401047199596
+        - coefficient: -333.42429624682654
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 363.0195805705352
+        - coefficient: 370.72949536264844
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -134.4056845005305
+        - coefficient: -137.30745504565166
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 0.013069125495819947
-          powers: {rudder: 1}
-        - coefficient: -0.016917046547742794
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -448.23870890114114
+      - - coefficient: -449.52565560429287
           powers: {beta: 2, rudder: 1}
-        - coefficient: 1222.964276556482
+        - coefficient: 1224.4045943556853
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -1103.912146145619
+        - coefficient: -1103.386217710375
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 329.7754862275464
+        - coefficient: 329.0873602325802
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 633.7406077795399
+        - coefficient: 652.3798768473509
           powers: {beta: 4, rudder: 1}
-        - coefficient: -0.0011825701393929607
+        - coefficient: -0.029758123027522777
           powers: {rudder: 1}
-        - coefficient: -0.02362363753552947
+        - coefficient: -0.0003741720994730473
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -1697.1519057261833
+        - coefficient: -1738.792631294956
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 1509.400201248099
+        - coefficient: 1539.6103541749333
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -445.82124849012195
+        - coefficient: -452.87443419355014
           powers: {alpha: 3, beta: 4, rudder: 1}
-      - - coefficient: 307.4703833597922
+      - - coefficient: 314.4792131701099
           powers: {beta: 2, rudder: 1}
-        - coefficient: -518.9676510366857
+        - coefficient: -528.6198149454322
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 218.2579305345392
+        - coefficient: 221.5807786032317
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -520.688123062046
+        - coefficient: -534.1050238571336
           powers: {beta: 4, rudder: 1}
-        - coefficient: 857.3469655836806
+        - coefficient: 875.8544319351103
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -353.15973697066346
+        - coefficient: -359.541131808483
           powers: {alpha: 2, beta: 4, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -1963,63 +1591,59 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.03958568660467768
+      - - coefficient: -0.03956822701473722
           powers: {rudder: 1}
-      - - coefficient: -0.03788285602990604
+      - - coefficient: -0.03792565830098412
           powers: {rudder: 1}
-      - - coefficient: -0.06362162466717892
+      - - coefficient: -0.06351969797830447
           powers: {rudder: 1}
-      - - coefficient: -0.038720481106570115
+      - - coefficient: -0.03885125699100036
           powers: {rudder: 1}
-      - - coefficient: -0.029679402669539726
+      - - coefficient: -0.029541714009838568
           powers: {rudder: 1}
-      - - coefficient: -0.02049179751590873
+      - - coefficient: -0.02064000008016621
           powers: {rudder: 1}
-      - - coefficient: -0.016604503169082508
+      - - coefficient: -0.016380024389071754
           powers: {rudder: 1}
-      - - coefficient: -97.89340377651814
+      - - coefficient: -99.95291266327062
           powers: {beta: 2, rudder: 1}
-        - coefficient: 326.5401047199596
+        - coefficient: 333.42429624682654
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -363.0195805705352
+        - coefficient: -370.72949536264844
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 134.4056845005305
+        - coefficient: 137.30745504565166
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -0.013069125495819947
-          powers: {rudder: 1}
-        - coefficient: 0.016917046547742794
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 448.23870890114114
+      - - coefficient: 449.52565560429287
           powers: {beta: 2, rudder: 1}
-        - coefficient: -1222.964276556482
+        - coefficient: -1224.4045943556853
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 1103.912146145619
+        - coefficient: 1103.386217710375
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -329.7754862275464
+        - coefficient: -329.0873602325802
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -633.7406077795399
+        - coefficient: -652.3798768473509
           powers: {beta: 4, rudder: 1}
-        - coefficient: 0.0011825701393929607
+        - coefficient: 0.029758123027522777
           powers: {rudder: 1}
-        - coefficient: 0.02362363753552947
+        - coefficient: 0.0003741720994730473
           powers: {alpha: 1, rudder: 1}
-        - coefficient: 1697.1519057261833
+        - coefficient: 1738.792631294956
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -1509.400201248099
+        - coefficient: -1539.6103541749333
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 445.82124849012195
+        - coefficient: 452.87443419355014
           powers: {alpha: 3, beta: 4, rudder: 1}
-      - - coefficient: -307.4703833597922
+      - - coefficient: -314.4792131701099
           powers: {beta: 2, rudder: 1}
-        - coefficient: 518.9676510366857
+        - coefficient: 528.6198149454322
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -218.2579305345392
+        - coefficient: -221.5807786032317
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 520.688123062046
+        - coefficient: 534.1050238571336
           powers: {beta: 4, rudder: 1}
-        - coefficient: -857.3469655836806
+        - coefficient: -875.8544319351103
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 353.15973697066346
+        - coefficient: 359.541131808483
           powers: {alpha: 2, beta: 4, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -2037,44 +1661,27 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.025759305886819624
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.02670435205804216
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.04177318546454393
-          powers: {beta: 1, rudder: 1}
       - []
       - []
       - []
       - []
       - []
-      - - coefficient: -30.682258846260055
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 56.435659012750044
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -25.706814967886437
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 10.190882882451175
+      - []
+      - []
+      - []
+      - - coefficient: 12.415054261662775
           powers: {beta: 3, rudder: 1}
-        - coefficient: -1.7471906147927658
+        - coefficient: -28.813886530736983
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -21.89384916995951
+        - coefficient: 21.992669880570308
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 13.55253526968883
+        - coefficient: -5.50355084083911
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 6.0259772876993125
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -19.879332876221977
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 21.108477436779232
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -7.272489687181578
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 5.2383643025828635
+      - - coefficient: 15.778647359634697
           powers: {beta: 5, rudder: 1}
-        - coefficient: -9.343060975576492
+        - coefficient: -23.88295510198594
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 4.104841095271409
+        - coefficient: 9.11911972453398
           powers: {alpha: 2, beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -2092,65 +1699,61 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.0501221794951674
+      - - coefficient: -0.049164699272664494
           powers: {rudder: 1}
-      - - coefficient: -0.039424180064067796
+      - - coefficient: -0.04191575734755269
           powers: {rudder: 1}
-      - - coefficient: -0.07106726255127423
+      - - coefficient: -0.06296011294016447
           powers: {rudder: 1}
-      - - coefficient: -0.0006655318975542177
+      - - coefficient: -0.0394488256884876
           powers: {rudder: 1}
-        - coefficient: -0.12707531455503307
+      - - coefficient: -0.024606726883959002
+          powers: {rudder: 1}
+      - - coefficient: -0.02464360687128916
+          powers: {rudder: 1}
+      - - coefficient: -0.027002235742607787
+          powers: {rudder: 1}
+      - - coefficient: -0.0026115953638916377
+          powers: {rudder: 1}
+        - coefficient: -0.004082827530599877
           powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.0002075197898138136
-          powers: {rudder: 1}
-        - coefficient: -0.04967832226031762
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.020267424966193107
-          powers: {rudder: 1}
-      - - coefficient: -0.08281439996968648
-          powers: {rudder: 1}
-        - coefficient: 0.07613128941220991
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.033237087555871216
-          powers: {rudder: 1}
-        - coefficient: 0.025410958721480418
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -221.32785495772077
+      - - coefficient: -246.99656112288864
           powers: {beta: 6, rudder: 1}
-        - coefficient: 575.6208856977184
+        - coefficient: 620.4779162036615
           powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -498.9659417217549
+        - coefficient: -515.1307300043806
           powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: 143.76029450223245
+        - coefficient: 141.40863664005997
           powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: 0.05681906080735432
-          powers: {rudder: 1}
-        - coefficient: -0.045473479821079694
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 1.0177150002557958
+        - coefficient: 5.624034988652752
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 4.632497976144118
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -24.28877984594728
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: 13.351760770062599
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: -7.7437485548426
           powers: {beta: 2, rudder: 1}
-        - coefficient: -5.174420839481847
+        - coefficient: 13.997008785214783
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 6.445586766060647
+        - coefficient: -6.07810804887096
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -2.2795448364644155
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: 0.01154734546214045
+      - - coefficient: 0.010848578040645363
           powers: {rudder: 1}
-        - coefficient: 210.27857624667655
+        - coefficient: 193.28028696034826
           powers: {beta: 6, rudder: 1}
-        - coefficient: -317.0579793971077
+        - coefficient: -293.6345941127005
           powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 119.45864894403253
+        - coefficient: 111.38606422958345
           powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -71.95919287623258
+        - coefficient: -74.17982441930893
           powers: {beta: 2, rudder: 1}
-        - coefficient: 115.43361169347219
+        - coefficient: 119.49415646421521
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -53.41174002599861
+        - coefficient: -55.86374083964461
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 5.430043863176123
+        - coefficient: 5.919013871241913
           powers: {alpha: 3, beta: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -2168,65 +1771,61 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.0501221794951674
+      - - coefficient: 0.049164699272664494
           powers: {rudder: 1}
-      - - coefficient: 0.039424180064067796
+      - - coefficient: 0.04191575734755269
           powers: {rudder: 1}
-      - - coefficient: 0.07106726255127423
+      - - coefficient: 0.06296011294016447
           powers: {rudder: 1}
-      - - coefficient: 0.0006655318975542177
+      - - coefficient: 0.0394488256884876
           powers: {rudder: 1}
-        - coefficient: 0.12707531455503307
+      - - coefficient: 0.024606726883959002
+          powers: {rudder: 1}
+      - - coefficient: 0.02464360687128916
+          powers: {rudder: 1}
+      - - coefficient: 0.027002235742607787
+          powers: {rudder: 1}
+      - - coefficient: 0.0026115953638916377
+          powers: {rudder: 1}
+        - coefficient: 0.004082827530599877
           powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.0002075197898138136
-          powers: {rudder: 1}
-        - coefficient: 0.04967832226031762
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.020267424966193107
-          powers: {rudder: 1}
-      - - coefficient: 0.08281439996968648
-          powers: {rudder: 1}
-        - coefficient: -0.07613128941220991
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.033237087555871216
-          powers: {rudder: 1}
-        - coefficient: -0.025410958721480418
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 221.32785495772077
+      - - coefficient: 246.99656112288864
           powers: {beta: 6, rudder: 1}
-        - coefficient: -575.6208856977184
+        - coefficient: -620.4779162036615
           powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 498.9659417217549
+        - coefficient: 515.1307300043806
           powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -143.76029450223245
+        - coefficient: -141.40863664005997
           powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: -0.05681906080735432
-          powers: {rudder: 1}
-        - coefficient: 0.045473479821079694
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -1.0177150002557958
+        - coefficient: -5.624034988652752
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -4.632497976144118
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 24.28877984594728
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -13.351760770062599
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: 7.7437485548426
           powers: {beta: 2, rudder: 1}
-        - coefficient: 5.174420839481847
+        - coefficient: -13.997008785214783
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -6.445586766060647
+        - coefficient: 6.07810804887096
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 2.2795448364644155
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -0.01154734546214045
+      - - coefficient: -0.010848578040645363
           powers: {rudder: 1}
-        - coefficient: -210.27857624667655
+        - coefficient: -193.28028696034826
           powers: {beta: 6, rudder: 1}
-        - coefficient: 317.0579793971077
+        - coefficient: 293.6345941127005
           powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -119.45864894403253
+        - coefficient: -111.38606422958345
           powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: 71.95919287623258
+        - coefficient: 74.17982441930893
           powers: {beta: 2, rudder: 1}
-        - coefficient: -115.43361169347219
+        - coefficient: -119.49415646421521
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 53.41174002599861
+        - coefficient: 55.86374083964461
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -5.430043863176123
+        - coefficient: -5.919013871241913
           powers: {alpha: 3, beta: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -3958,93 +3557,53 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
-    - kind: blended
+    - kind: polynomial
       name: CZ_elevator-10
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.01905599267414642
-          powers: {elevator: 1}
-        - coefficient: 0.9934191472868078
-          powers: {beta: 5, elevator: 1}
-      - - coefficient: -0.15198976060207653
-          powers: {elevator: 1}
-        - coefficient: 0.5968867529956392
-          powers: {beta: 3, elevator: 1}
-      - - coefficient: -0.0594880169733593
-          powers: {elevator: 1}
-        - coefficient: 0.4561853294395629
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 0.7675700521190079
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.05905662876484806
-          powers: {elevator: 1}
-      - - coefficient: 0.8285228820293626
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.15789859496886255
-          powers: {elevator: 1}
-      - - coefficient: -0.09884859030290286
-          powers: {elevator: 1}
-        - coefficient: 0.29672646856963925
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 0.2870563317459375
-          powers: {elevator: 1}
-        - coefficient: -0.5536025688079815
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -1.5837992987305067
-          powers: {elevator: 1}
-        - coefficient: 7.199959199294128
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -7.34178535779989
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -3.741635738576357
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.049771137821202
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.773439018737796
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.4037066384771366
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 0.9239194798271539
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 17.07289656628768
-          powers: {elevator: 1}
-        - coefficient: -32.136003696121655
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 9.57024438606111
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -15.73528345295286
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 14.865075330669123
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -49.41312991460754
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 91.67506672587089
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -40.34495486758123
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 0.20600631839779798
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: -72.37760486764628
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.273842309172123
-          powers: {elevator: 1}
-        - coefficient: -21.903091243394066
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 201.99192106495354
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -9.3434513078029
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -163.01929894527814
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 39.419178505477504
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 10.909524280046876
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.34026740908578046
-          powers: {beta: 1, elevator: 1}
+      terms:
+      - coefficient: 45.8587788504413
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -9.552988919309223
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -14.358675742882488
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: 245.82462174705753
+        powers: {alpha: 6, beta: 4, elevator: 1}
+      - coefficient: 0.27591303352742735
+        powers: {alpha: 3, beta: 1, elevator: 1}
+      - coefficient: -49.37977920711609
+        powers: {alpha: 2, beta: 4, elevator: 1}
+      - coefficient: 131.20626182317926
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: -0.09852483959960948
+        powers: {elevator: 1}
+      - coefficient: 53.96006471647138
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: -201.75130900204314
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: 1.5278716741364666
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: 0.1673240071068612
+        powers: {beta: 1, elevator: 1}
+      - coefficient: -0.3481723081753874
+        powers: {alpha: 1, beta: 1, elevator: 1}
+      - coefficient: 0.3630673615639196
+        powers: {beta: 6, elevator: 1}
+      - coefficient: -0.02971470679404575
+        powers: {alpha: 7, beta: 3, elevator: 1}
+      - coefficient: 41.595239823766285
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: -65.28372237620955
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -65.21779016648489
+        powers: {alpha: 7, beta: 4, elevator: 1}
+      - coefficient: -267.1142478063919
+        powers: {alpha: 5, beta: 4, elevator: 1}
+      - coefficient: -110.58743017824797
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: 217.37717509513303
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: 42.76832431093009
+        powers: {alpha: 2, beta: 2, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -4057,26 +3616,66 @@ aerodynamics:
     - kind: polynomial
       name: CZ_elevator+10
       terms:
-      - coefficient: -7.949636074884759
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -1.9991554351762733
+      - coefficient: -23.94648323094866
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      - coefficient: 2.802284300988551
         powers: {alpha: 7, elevator: 1}
-      - coefficient: 3.155093685191348
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: -0.04343903557594143
-        powers: {alpha: 5, beta: 1, elevator: 1}
-      - coefficient: -2.0096079167320013
-        powers: {alpha: 1, beta: 4, elevator: 1}
-      - coefficient: -3.4644872744053647
-        powers: {alpha: 5, beta: 6, elevator: 1}
-      - coefficient: 7.393940241852249
+      - coefficient: -2.783140680919419
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: -0.9274487490433961
+        powers: {alpha: 6, beta: 3, elevator: 1}
+      - coefficient: -0.38411646447322756
+        powers: {beta: 2, elevator: 1}
+      - coefficient: -1.8722976913737253
+        powers: {beta: 5, elevator: 1}
+      - coefficient: -17.4686361057211
         powers: {alpha: 6, elevator: 1}
-      - coefficient: -0.48714975446240116
+      - coefficient: -0.6375374835635721
         powers: {alpha: 1, elevator: 1}
-      - coefficient: 0.3074118583833518
+      - coefficient: -15.060185563654626
         powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: 8.34427441164658
-        powers: {alpha: 2, beta: 6, elevator: 1}
+      - coefficient: -3.1330639919941508
+        powers: {alpha: 3, beta: 3, elevator: 1}
+      - coefficient: 41.24063113776619
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -0.20963456952341736
+        powers: {beta: 1, elevator: 1}
+      - coefficient: 1.4444931730145054
+        powers: {alpha: 2, beta: 1, elevator: 1}
+      - coefficient: 6.0883022806514235
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: 76.46569403622568
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: 92.04065086550692
+        powers: {alpha: 4, beta: 2, elevator: 1}
+      - coefficient: 0.9692534170294248
+        powers: {beta: 3, elevator: 1}
+      - coefficient: -0.8685828105649316
+        powers: {alpha: 3, beta: 1, elevator: 1}
+      - coefficient: -0.3597198285955616
+        powers: {alpha: 1, beta: 1, elevator: 1}
+      - coefficient: 24.443856683638582
+        powers: {alpha: 2, beta: 4, elevator: 1}
+      - coefficient: -0.16439970042774918
+        powers: {alpha: 7, beta: 5, elevator: 1}
+      - coefficient: -7.632639147380266
+        powers: {alpha: 1, beta: 4, elevator: 1}
+      - coefficient: 0.6147029669575779
+        powers: {beta: 4, elevator: 1}
+      - coefficient: -15.473701271462849
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: 2.7500684438192056
+        powers: {alpha: 5, beta: 3, elevator: 1}
+      - coefficient: 0.035202057191156405
+        powers: {elevator: 1}
+      - coefficient: 22.751826733995273
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: -45.84360607545885
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -135.41280284933308
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: 2.4537787679706105
+        powers: {alpha: 1, beta: 5, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5083,46 +4682,42 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.027909001781084915
+      - - coefficient: -0.02790899883721405
           powers: {aileron: 1}
-      - - coefficient: -0.028705179670292614
+      - - coefficient: -0.028705183884207286
           powers: {aileron: 1}
-        - coefficient: 0.32308500066465246
+        - coefficient: 0.32308505071151467
           powers: {alpha: 1, aileron: 1}
       - []
       - []
       - []
       - []
-      - - coefficient: 0.051336797974156356
+      - - coefficient: 0.046199827996917624
           powers: {beta: 2, aileron: 1}
-      - - coefficient: -0.0509294068067281
-          powers: {aileron: 1}
-        - coefficient: -31.08657407050387
+      - - coefficient: -17.54729742384193
           powers: {beta: 2, aileron: 1}
-        - coefficient: 99.19517889180885
+        - coefficient: 55.643866448044015
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -104.90128620224553
+        - coefficient: -57.98294949540189
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 36.776086695828795
+        - coefficient: 19.842300544855085
           powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 0.05561573871034426
+        - coefficient: -0.15081666076513398
+          powers: {aileron: 1}
+        - coefficient: 0.16500626813794544
           powers: {alpha: 1, aileron: 1}
-      - - coefficient: 2.684493690712303
+      - - coefficient: 2.6232518491088004
           powers: {beta: 4, aileron: 1}
-        - coefficient: -2.1258533903943793
+        - coefficient: -2.3748330226468197
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -0.24772345917657826
+      - - coefficient: 0.7252769149129428
           powers: {beta: 2, aileron: 1}
-        - coefficient: 0.025988765157615636
-          powers: {aileron: 1}
-      - - coefficient: -0.18462963696128776
-          powers: {aileron: 1}
-        - coefficient: 1.3863900858380798
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 0.1712380443648295
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -1.3800994784349545
+        - coefficient: -0.9221836127239325
           powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.06365515139910247
+          powers: {aileron: 1}
+        - coefficient: -0.0006075106760369195
+          powers: {alpha: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5139,110 +4734,102 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 1.6339302799150976
+      - - coefficient: 1.632972920724304
           powers: {beta: 5, aileron: 1}
-        - coefficient: 21.39430639808367
+        - coefficient: 21.388591720497434
           powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 0.23347800707115302
+      - - coefficient: 0.23259413918356472
           powers: {beta: 3, aileron: 1}
-        - coefficient: -2.456214432892543
+        - coefficient: -2.453907242896524
           powers: {beta: 5, aileron: 1}
-        - coefficient: 24.164151212481503
+        - coefficient: 24.146318478025158
           powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -0.7485380376383175
+      - - coefficient: -0.7480660567219446
           powers: {beta: 3, aileron: 1}
-      - - coefficient: -0.8707864763625379
+      - - coefficient: -0.8646054771228745
           powers: {beta: 1, aileron: 1}
-        - coefficient: 6.579427726567994
+        - coefficient: 6.528452200298732
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -10.428809095526542
+      - - coefficient: -10.313906069000815
           powers: {beta: 1, aileron: 1}
-        - coefficient: 27.605449758861404
+        - coefficient: 27.27160235527301
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -37.71553856016685
+      - - coefficient: -37.13346089749463
           powers: {beta: 1, aileron: 1}
-        - coefficient: 67.43705997887417
+        - coefficient: 67.47665395865813
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 89.07667336226604
+        - coefficient: 83.20615292523614
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -170.85399173208106
+        - coefficient: -163.4333928232523
           powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: 19.553768604438446
+      - - coefficient: 17.315724203795092
           powers: {beta: 1, aileron: 1}
-        - coefficient: -6.150543288835023
+        - coefficient: -3.8920063056879797
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -65.50324318918254
+        - coefficient: -59.921949962127464
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 53.45025984139027
+        - coefficient: 47.117034054934315
           powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: -27.581249680141728
+      - - coefficient: -18.51574656172025
           powers: {beta: 1, aileron: 1}
-        - coefficient: 75.29431558833058
+        - coefficient: 66.01940315505131
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -66.47858231064014
+        - coefficient: -78.58613045830158
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 18.69223265168019
+        - coefficient: 31.218171606815233
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 341.92891247673396
+        - coefficient: 353.49733922438776
           powers: {beta: 3, aileron: 1}
-        - coefficient: -907.4319267530967
+        - coefficient: -1035.713743261722
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 770.440415760284
+        - coefficient: 1015.5480750670108
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -205.23715162327494
+        - coefficient: -334.929681130521
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -11.666621537716988
+        - coefficient: 22.971226820085977
           powers: {beta: 5, aileron: 1}
-        - coefficient: -193.51688279662153
+        - coefficient: -187.3858507093303
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 449.40471175363217
+        - coefficient: 303.1967936881693
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -243.97544226467963
+        - coefficient: -136.8182588455639
           powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 105.257288741616
+      - - coefficient: 46.94785268045873
           powers: {beta: 1, aileron: 1}
-        - coefficient: -218.3506198333244
+        - coefficient: -108.38585545517164
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -219.3528888430777
+        - coefficient: 43.52244104906581
           powers: {beta: 3, aileron: 1}
-        - coefficient: 370.62980028552795
+        - coefficient: -39.61458532255282
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 135.55914686582636
+        - coefficient: 73.34991740411846
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -21.239172046540972
+        - coefficient: -12.013257302202046
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 261.25091458956405
+        - coefficient: -118.75129327939521
           powers: {beta: 5, aileron: 1}
-        - coefficient: -460.583666627402
+        - coefficient: 169.60362350311263
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 204.85116135436078
+        - coefficient: -56.33251691364019
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -138.22798888652503
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -17.53414514623144
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: -86.55468488725056
+      - - coefficient: -34.922539090774244
           powers: {beta: 1, aileron: 1}
-        - coefficient: 1245.6092302333893
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -2410.2406861872423
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1604.10213979175
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 118.31456531686096
+        - coefficient: 47.75901347225248
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -38.39135367737172
+        - coefficient: -14.288372900632366
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 3175.084351600867
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -2059.7727626947362
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 435.9049088585385
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: 1526.4868150247837
+        - coefficient: 52.548515214956595
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -159.44053869083288
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 120.21595720851766
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -315.98340552294496
+        - coefficient: -25.35320444122879
           powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 80.7321990293475
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -56.98735294592077
+          powers: {alpha: 1, beta: 5, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5259,110 +4846,102 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -1.6339302799150976
+      - - coefficient: -1.632972920724304
           powers: {beta: 5, aileron: 1}
-        - coefficient: -21.39430639808367
+        - coefficient: -21.388591720497434
           powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -0.23347800707115302
+      - - coefficient: -0.23259413918356472
           powers: {beta: 3, aileron: 1}
-        - coefficient: 2.456214432892543
+        - coefficient: 2.453907242896524
           powers: {beta: 5, aileron: 1}
-        - coefficient: -24.164151212481503
+        - coefficient: -24.146318478025158
           powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 0.7485380376383175
+      - - coefficient: 0.7480660567219446
           powers: {beta: 3, aileron: 1}
-      - - coefficient: 0.8707864763625379
+      - - coefficient: 0.8646054771228745
           powers: {beta: 1, aileron: 1}
-        - coefficient: -6.579427726567994
+        - coefficient: -6.528452200298732
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 10.428809095526542
+      - - coefficient: 10.313906069000815
           powers: {beta: 1, aileron: 1}
-        - coefficient: -27.605449758861404
+        - coefficient: -27.27160235527301
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 37.71553856016685
+      - - coefficient: 37.13346089749463
           powers: {beta: 1, aileron: 1}
-        - coefficient: -67.43705997887417
+        - coefficient: -67.47665395865813
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -89.07667336226604
+        - coefficient: -83.20615292523614
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 170.85399173208106
+        - coefficient: 163.4333928232523
           powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: -19.553768604438446
+      - - coefficient: -17.315724203795092
           powers: {beta: 1, aileron: 1}
-        - coefficient: 6.150543288835023
+        - coefficient: 3.8920063056879797
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 65.50324318918254
+        - coefficient: 59.921949962127464
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -53.45025984139027
+        - coefficient: -47.117034054934315
           powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: 27.581249680141728
+      - - coefficient: 18.51574656172025
           powers: {beta: 1, aileron: 1}
-        - coefficient: -75.29431558833058
+        - coefficient: -66.01940315505131
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 66.47858231064014
+        - coefficient: 78.58613045830158
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -18.69223265168019
+        - coefficient: -31.218171606815233
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -341.92891247673396
+        - coefficient: -353.49733922438776
           powers: {beta: 3, aileron: 1}
-        - coefficient: 907.4319267530967
+        - coefficient: 1035.713743261722
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -770.440415760284
+        - coefficient: -1015.5480750670108
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 205.23715162327494
+        - coefficient: 334.929681130521
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 11.666621537716988
+        - coefficient: -22.971226820085977
           powers: {beta: 5, aileron: 1}
-        - coefficient: 193.51688279662153
+        - coefficient: 187.3858507093303
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -449.40471175363217
+        - coefficient: -303.1967936881693
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 243.97544226467963
+        - coefficient: 136.8182588455639
           powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -105.257288741616
+      - - coefficient: -46.94785268045873
           powers: {beta: 1, aileron: 1}
-        - coefficient: 218.3506198333244
+        - coefficient: 108.38585545517164
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 219.3528888430777
+        - coefficient: -43.52244104906581
           powers: {beta: 3, aileron: 1}
-        - coefficient: -370.62980028552795
+        - coefficient: 39.61458532255282
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -135.55914686582636
+        - coefficient: -73.34991740411846
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 21.239172046540972
+        - coefficient: 12.013257302202046
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -261.25091458956405
+        - coefficient: 118.75129327939521
           powers: {beta: 5, aileron: 1}
-        - coefficient: 460.583666627402
+        - coefficient: -169.60362350311263
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -204.85116135436078
+        - coefficient: 56.33251691364019
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 138.22798888652503
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 17.53414514623144
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: 86.55468488725056
+      - - coefficient: 34.922539090774244
           powers: {beta: 1, aileron: 1}
-        - coefficient: -1245.6092302333893
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 2410.2406861872423
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1604.10213979175
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -118.31456531686096
+        - coefficient: -47.75901347225248
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 38.39135367737172
+        - coefficient: 14.288372900632366
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -3175.084351600867
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 2059.7727626947362
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -435.9049088585385
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: -1526.4868150247837
+        - coefficient: -52.548515214956595
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 159.44053869083288
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -120.21595720851766
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 315.98340552294496
+        - coefficient: 25.35320444122879
           powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -80.7321990293475
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 56.98735294592077
+          powers: {alpha: 1, beta: 5, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5379,94 +4958,86 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.5638585473168648
+      - - coefficient: -0.7450934157616134
           powers: {aileron: 1}
-        - coefficient: -2.580083694359596
+        - coefficient: -3.468446229777549
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.05567615414212598
+        - coefficient: 0.0556575528747959
           powers: {beta: 2, aileron: 1}
-      - - coefficient: 1.1629273071959914
+      - - coefficient: 1.481352973077212
           powers: {aileron: 1}
-        - coefficient: 5.035253537097854
+        - coefficient: 5.780537784279664
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 119.2921128564432
+        - coefficient: 156.33827086189086
           powers: {alpha: 2, aileron: 1}
-        - coefficient: 0.002902808299952117
+        - coefficient: 0.002946535911557875
           powers: {beta: 2, aileron: 1}
-      - - coefficient: -6.486804148217805
+      - - coefficient: -7.708940233950305
           powers: {aileron: 1}
-        - coefficient: 6.587289384694768
+        - coefficient: 4.571927090332514
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.08691901391743645
+        - coefficient: 0.08681281931503954
           powers: {beta: 2, aileron: 1}
-        - coefficient: 166.79788576536225
+        - coefficient: 247.48621635172125
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -549.1049374301992
+        - coefficient: -719.1826709089592
           powers: {alpha: 3, aileron: 1}
-      - - coefficient: -1.604746542959619
+      - - coefficient: -5.674111378609188
           powers: {aileron: 1}
-        - coefficient: -0.02461637257416019
+        - coefficient: -0.024450344432181532
           powers: {beta: 2, aileron: 1}
-        - coefficient: 10.406509756962132
+        - coefficient: 16.131593742818392
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 36.891747440795235
+        - coefficient: 98.36108062207006
           powers: {alpha: 2, aileron: 1}
-        - coefficient: -134.28161296848103
+        - coefficient: -274.1913694933149
           powers: {alpha: 3, aileron: 1}
-      - - coefficient: -0.893812978794381
+      - - coefficient: -4.439168783152282
           powers: {aileron: 1}
-        - coefficient: 0.0963871906598738
+        - coefficient: 0.09618645928134775
           powers: {beta: 2, aileron: 1}
-        - coefficient: 10.494100508845552
+        - coefficient: 31.100558218044434
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -16.452199584401697
+        - coefficient: -43.571587120231186
           powers: {alpha: 2, aileron: 1}
-      - - coefficient: 0.34132191368159576
+      - - coefficient: 1.5131848132983483
           powers: {aileron: 1}
-        - coefficient: 0.09578224770561065
+        - coefficient: 0.09604390498346309
           powers: {beta: 2, aileron: 1}
-        - coefficient: -0.44704156642636883
+        - coefficient: -2.195069582168113
           powers: {alpha: 1, aileron: 1}
-        - coefficient: -0.15086675638368202
+        - coefficient: -0.15086669344332979
           powers: {beta: 4, aileron: 1}
-      - - coefficient: -0.29734986768045957
+      - - coefficient: 0.003967699495660046
           powers: {aileron: 1}
-        - coefficient: 0.3696866036531127
+        - coefficient: -0.02190570910837183
           powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.0461673824905298
+        - coefficient: 0.04543965859278147
           powers: {beta: 2, aileron: 1}
-      - - coefficient: -4.6261741230959545
+      - - coefficient: -0.02224140867720673
           powers: {aileron: 1}
-        - coefficient: 13.592025234043394
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -13.42211409300238
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -2.6393227180947214
+        - coefficient: -2.2023436316920417
           powers: {beta: 2, aileron: 1}
-        - coefficient: 5.337667995341427
+        - coefficient: 4.370826608714126
           powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -2.662184063619287
+        - coefficient: -2.1297478035660182
           powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 4.434011145310107
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -1.74645140697193
+      - - coefficient: -1.7961856740409612
           powers: {beta: 4, aileron: 1}
-        - coefficient: 1.4040434346688435
+        - coefficient: 1.4387210708058813
           powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -0.027685560853343137
+        - coefficient: -0.025197522836325835
           powers: {aileron: 1}
-        - coefficient: 0.14015312544285008
+        - coefficient: 0.13980601387182534
           powers: {beta: 2, aileron: 1}
-      - - coefficient: 1.888132013033438
+      - - coefficient: 1.8890777403310766
           powers: {beta: 4, aileron: 1}
-        - coefficient: 0.14997244482690592
+        - coefficient: -0.053226359502792066
           powers: {aileron: 1}
-        - coefficient: -7.36310631115473
+        - coefficient: -6.036240360134081
           powers: {beta: 6, aileron: 1}
-        - coefficient: 3.6486084095517324
+        - coefficient: 2.7145075031339374
           powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -0.14268420706884252
-          powers: {alpha: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5483,148 +5054,142 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: 0.44262326853074246
+      - - coefficient: 0.4918350774125244
           powers: {beta: 1, aileron: 1}
-        - coefficient: 3.9650453057512873
+        - coefficient: 3.724449905578174
           powers: {beta: 5, aileron: 1}
-        - coefficient: 17.501431177082377
+        - coefficient: 16.3622952087602
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 5.656109209232905
+        - coefficient: 6.209652015635158
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 19.458055836892562
+        - coefficient: 21.399365753629027
           powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: -2.6111183204571384
+      - - coefficient: -1.621493280064794
           powers: {beta: 5, aileron: 1}
-        - coefficient: 50.213814963906
+        - coefficient: 55.64342134245472
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -0.18233834656168169
+        - coefficient: -0.20997975809826605
           powers: {beta: 1, aileron: 1}
-        - coefficient: 5.370456245102008
+        - coefficient: 5.9078708337759975
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -289.4660525764232
+        - coefficient: -225.93108300783
           powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -1.0955012212493624
+      - - coefficient: -7.157158955352822
           powers: {beta: 5, aileron: 1}
-        - coefficient: 125.52822502387477
+        - coefficient: 163.18770618875908
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -1.0415472154229781
+        - coefficient: -1.149788183507502
           powers: {beta: 1, aileron: 1}
-        - coefficient: 5.097996212891912
+        - coefficient: 5.582383169683629
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -0.4991119593758467
+      - - coefficient: -0.5324969047672814
           powers: {beta: 1, aileron: 1}
-        - coefficient: -139.08140023710732
+        - coefficient: -149.84148270052006
           powers: {beta: 5, aileron: 1}
-        - coefficient: 430.08840059472476
+        - coefficient: 438.9372108116225
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 1022.047675463769
+        - coefficient: 1175.6087798799858
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -4461.458661480679
+        - coefficient: -4768.09983343127
           powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: -22.074551012098997
+        - coefficient: -22.15202327079912
           powers: {beta: 3, aileron: 1}
-        - coefficient: 364.51464229927427
+        - coefficient: 366.3032189706256
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1905.4586460709897
+        - coefficient: -1915.774210543911
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 3681.4471671682227
+        - coefficient: 3710.074017412371
           powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: 1.8432954234405579
+      - - coefficient: 1.9333282625827322
           powers: {beta: 1, aileron: 1}
-        - coefficient: -4.039409021019014
+        - coefficient: -4.243932829614214
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 17.868279535249343
+        - coefficient: 6.674830522370698
           powers: {beta: 5, aileron: 1}
-        - coefficient: 342.41409970122044
+        - coefficient: 399.68099590615606
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -709.8207851212263
+        - coefficient: -780.3918672619477
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -28.41728264137897
+        - coefficient: -30.845135756216887
           powers: {beta: 3, aileron: 1}
-        - coefficient: -150.9316961074172
+        - coefficient: -143.80982116594492
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 387.29361590113166
+        - coefficient: 381.99803611678294
           powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 0.8731291514121393
+      - - coefficient: 0.9233050079205101
           powers: {beta: 1, aileron: 1}
-        - coefficient: -1.3828586644343748
+        - coefficient: -1.45909744723708
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -25.04795997899334
+        - coefficient: -24.860019658838905
           powers: {beta: 3, aileron: 1}
-        - coefficient: 35.02778727540596
+        - coefficient: 37.203717806141434
           powers: {beta: 5, aileron: 1}
-        - coefficient: -49.341401413861746
+        - coefficient: -52.39880461784382
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 36.43856869038144
+        - coefficient: 36.06901672892298
           powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -2.8791519338093883
+      - - coefficient: -2.495851928746804
           powers: {beta: 3, aileron: 1}
-        - coefficient: 3.924110525993389
+        - coefficient: 3.4215630141575786
           powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 16.180573589085242
+      - - coefficient: 19.160836687322902
           powers: {beta: 1, aileron: 1}
-        - coefficient: -53.254735170660155
+        - coefficient: -63.19820887907276
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 56.778796631296515
+        - coefficient: 67.93259617648461
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -19.625670711476918
+        - coefficient: -23.837789039496563
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -32.97888471777716
+        - coefficient: -39.61470684480525
           powers: {beta: 3, aileron: 1}
-        - coefficient: 103.8798470086451
+        - coefficient: 123.50820791078755
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -104.34622977302108
+        - coefficient: -123.72954815657899
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 33.430590104810214
+        - coefficient: 39.91535926931274
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -28.683564702621656
+        - coefficient: -19.294753481199226
           powers: {beta: 5, aileron: 1}
-        - coefficient: 57.08208810680673
+        - coefficient: 37.210247899385195
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -28.611152060588037
+        - coefficient: -18.203247327701785
           powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -107.72405138323249
+      - - coefficient: -80.28449055331265
           powers: {beta: 1, aileron: 1}
-        - coefficient: 251.19194856722137
+        - coefficient: 187.24248000217838
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 398.71948132592826
+        - coefficient: 17.29222243102713
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 162.98886731308886
           powers: {beta: 3, aileron: 1}
-        - coefficient: -971.2200140533837
+        - coefficient: -396.47472745847
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 772.805834033933
+        - coefficient: 309.63006194491334
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -189.1639810997449
+        - coefficient: -140.2181902335033
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 45.149911014775164
+        - coefficient: 32.90000594713585
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -199.6493450573457
+        - coefficient: -14.925219591906163
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -76.44230288068941
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -341.3153997849082
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 878.2918998627966
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -736.4495707517902
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 200.85850060050575
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -328.2023988218527
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 504.3978110023589
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -194.50677174473222
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 75.5355107567126
+      - - coefficient: 15.565975679039141
           powers: {beta: 1, aileron: 1}
-        - coefficient: -111.3279432299517
+        - coefficient: -27.30237443587554
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 358.2019608564295
+        - coefficient: -145.73921783542593
           powers: {beta: 5, aileron: 1}
-        - coefficient: 40.62614606763595
+        - coefficient: 11.209304687741486
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -559.4059379565114
+        - coefficient: 149.78851231349716
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 219.6165164419346
+        - coefficient: -29.702006268193212
           powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 66.40358681236523
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -49.87640649439948
+          powers: {alpha: 1, beta: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5641,148 +5206,142 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -0.44262326853074246
+      - - coefficient: -0.4918350774125244
           powers: {beta: 1, aileron: 1}
-        - coefficient: -3.9650453057512873
+        - coefficient: -3.724449905578174
           powers: {beta: 5, aileron: 1}
-        - coefficient: -17.501431177082377
+        - coefficient: -16.3622952087602
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -5.656109209232905
+        - coefficient: -6.209652015635158
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -19.458055836892562
+        - coefficient: -21.399365753629027
           powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: 2.6111183204571384
+      - - coefficient: 1.621493280064794
           powers: {beta: 5, aileron: 1}
-        - coefficient: -50.213814963906
+        - coefficient: -55.64342134245472
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 0.18233834656168169
+        - coefficient: 0.20997975809826605
           powers: {beta: 1, aileron: 1}
-        - coefficient: -5.370456245102008
+        - coefficient: -5.9078708337759975
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 289.4660525764232
+        - coefficient: 225.93108300783
           powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 1.0955012212493624
+      - - coefficient: 7.157158955352822
           powers: {beta: 5, aileron: 1}
-        - coefficient: -125.52822502387477
+        - coefficient: -163.18770618875908
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 1.0415472154229781
+        - coefficient: 1.149788183507502
           powers: {beta: 1, aileron: 1}
-        - coefficient: -5.097996212891912
+        - coefficient: -5.582383169683629
           powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 0.4991119593758467
+      - - coefficient: 0.5324969047672814
           powers: {beta: 1, aileron: 1}
-        - coefficient: 139.08140023710732
+        - coefficient: 149.84148270052006
           powers: {beta: 5, aileron: 1}
-        - coefficient: -430.08840059472476
+        - coefficient: -438.9372108116225
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -1022.047675463769
+        - coefficient: -1175.6087798799858
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 4461.458661480679
+        - coefficient: 4768.09983343127
           powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: 22.074551012098997
+        - coefficient: 22.15202327079912
           powers: {beta: 3, aileron: 1}
-        - coefficient: -364.51464229927427
+        - coefficient: -366.3032189706256
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1905.4586460709897
+        - coefficient: 1915.774210543911
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -3681.4471671682227
+        - coefficient: -3710.074017412371
           powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: -1.8432954234405579
+      - - coefficient: -1.9333282625827322
           powers: {beta: 1, aileron: 1}
-        - coefficient: 4.039409021019014
+        - coefficient: 4.243932829614214
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -17.868279535249343
+        - coefficient: -6.674830522370698
           powers: {beta: 5, aileron: 1}
-        - coefficient: -342.41409970122044
+        - coefficient: -399.68099590615606
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 709.8207851212263
+        - coefficient: 780.3918672619477
           powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 28.41728264137897
+        - coefficient: 30.845135756216887
           powers: {beta: 3, aileron: 1}
-        - coefficient: 150.9316961074172
+        - coefficient: 143.80982116594492
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -387.29361590113166
+        - coefficient: -381.99803611678294
           powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -0.8731291514121393
+      - - coefficient: -0.9233050079205101
           powers: {beta: 1, aileron: 1}
-        - coefficient: 1.3828586644343748
+        - coefficient: 1.45909744723708
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 25.04795997899334
+        - coefficient: 24.860019658838905
           powers: {beta: 3, aileron: 1}
-        - coefficient: -35.02778727540596
+        - coefficient: -37.203717806141434
           powers: {beta: 5, aileron: 1}
-        - coefficient: 49.341401413861746
+        - coefficient: 52.39880461784382
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -36.43856869038144
+        - coefficient: -36.06901672892298
           powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 2.8791519338093883
+      - - coefficient: 2.495851928746804
           powers: {beta: 3, aileron: 1}
-        - coefficient: -3.924110525993389
+        - coefficient: -3.4215630141575786
           powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -16.180573589085242
+      - - coefficient: -19.160836687322902
           powers: {beta: 1, aileron: 1}
-        - coefficient: 53.254735170660155
+        - coefficient: 63.19820887907276
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -56.778796631296515
+        - coefficient: -67.93259617648461
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 19.625670711476918
+        - coefficient: 23.837789039496563
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 32.97888471777716
+        - coefficient: 39.61470684480525
           powers: {beta: 3, aileron: 1}
-        - coefficient: -103.8798470086451
+        - coefficient: -123.50820791078755
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 104.34622977302108
+        - coefficient: 123.72954815657899
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -33.430590104810214
+        - coefficient: -39.91535926931274
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 28.683564702621656
+        - coefficient: 19.294753481199226
           powers: {beta: 5, aileron: 1}
-        - coefficient: -57.08208810680673
+        - coefficient: -37.210247899385195
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 28.611152060588037
+        - coefficient: 18.203247327701785
           powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 107.72405138323249
+      - - coefficient: 80.28449055331265
           powers: {beta: 1, aileron: 1}
-        - coefficient: -251.19194856722137
+        - coefficient: -187.24248000217838
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -398.71948132592826
+        - coefficient: -17.29222243102713
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -162.98886731308886
           powers: {beta: 3, aileron: 1}
-        - coefficient: 971.2200140533837
+        - coefficient: 396.47472745847
           powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -772.805834033933
+        - coefficient: -309.63006194491334
           powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 189.1639810997449
+        - coefficient: 140.2181902335033
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -45.149911014775164
+        - coefficient: -32.90000594713585
           powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 199.6493450573457
+        - coefficient: 14.925219591906163
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 76.44230288068941
           powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 341.3153997849082
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -878.2918998627966
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 736.4495707517902
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -200.85850060050575
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 328.2023988218527
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -504.3978110023589
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 194.50677174473222
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -75.5355107567126
+      - - coefficient: -15.565975679039141
           powers: {beta: 1, aileron: 1}
-        - coefficient: 111.3279432299517
+        - coefficient: 27.30237443587554
           powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -358.2019608564295
+        - coefficient: 145.73921783542593
           powers: {beta: 5, aileron: 1}
-        - coefficient: -40.62614606763595
+        - coefficient: -11.209304687741486
           powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 559.4059379565114
+        - coefficient: -149.78851231349716
           powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -219.6165164419346
+        - coefficient: 29.702006268193212
           powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -66.40358681236523
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 49.87640649439948
+          powers: {alpha: 1, beta: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -7075,69 +6634,243 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
-    - kind: polynomial
+    - kind: blended
       name: Cm_elevator-10
-      terms:
-      - coefficient: 2.5328277801838057
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -0.5686991921664114
-        powers: {elevator: 1}
-      - coefficient: 1.1606133575265034
-        powers: {beta: 2, elevator: 1}
-      - coefficient: 54.891336016889646
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -10.380978427987028
-        powers: {alpha: 1, beta: 2, elevator: 1}
-      - coefficient: 2643.836002911091
-        powers: {alpha: 4, beta: 2, elevator: 1}
-      - coefficient: -26.816637904608992
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: 2.13591402716291
-        powers: {alpha: 1, elevator: 1}
-      - coefficient: -38.06303926108578
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: -3.322326222892984
-        powers: {beta: 4, elevator: 1}
-      - coefficient: -4174.812802613075
-        powers: {alpha: 4, beta: 4, elevator: 1}
-      - coefficient: 182.99174855995423
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      - coefficient: 4992.399312930363
-        powers: {alpha: 5, beta: 4, elevator: 1}
-      - coefficient: -1055.121522173517
-        powers: {alpha: 3, beta: 2, elevator: 1}
-      - coefficient: 593.0046378996827
-        powers: {alpha: 7, beta: 4, elevator: 1}
-      - coefficient: 18.185902605614153
-        powers: {alpha: 1, beta: 4, elevator: 1}
-      - coefficient: -262.15420254137115
-        powers: {alpha: 2, beta: 4, elevator: 1}
-      - coefficient: -2793.1537638024997
-        powers: {alpha: 6, beta: 4, elevator: 1}
-      - coefficient: 1626.0910753684118
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: 0.07315524380532981
-        powers: {beta: 1, elevator: 1}
-      - coefficient: -5.426769412366345
-        powers: {alpha: 1, beta: 3, elevator: 1}
-      - coefficient: 10.191031765664482
-        powers: {alpha: 2, beta: 3, elevator: 1}
-      - coefficient: 1.7810638970638832
-        powers: {beta: 5, elevator: 1}
-      - coefficient: -4.6568539199225185
-        powers: {alpha: 3, beta: 3, elevator: 1}
-      - coefficient: -2.4502426727585385
-        powers: {alpha: 1, beta: 5, elevator: 1}
-      - coefficient: 0.19950197371177417
-        powers: {alpha: 7, beta: 5, elevator: 1}
-      - coefficient: 1746.9009221668196
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: 5.245863533435857
-        powers: {alpha: 2, elevator: 1}
-      - coefficient: -3134.873110957019
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: -370.0473248180475
-        powers: {alpha: 7, beta: 2, elevator: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -23.957535990308713
+          powers: {elevator: 1}
+        - coefficient: -1.637267773620723
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -341.4946833441783
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2073.014278579114
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -5219.815511593427
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 44.88677120927777
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -31.57455103872533
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -21.435396701499965
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: 191.38455724331692
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -39.665253754635145
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -146.11374637614833
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 15.886996719908934
+          powers: {elevator: 1}
+        - coefficient: -161.33421179799456
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.723010453644094
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.5583117122865688
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -84.10393247661587
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -137.41308305991765
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -8018.828292911173
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -81.73081909779627
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 36.60439050194867
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -284.55220417167027
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 4427.382617803081
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -286.4430332704941
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 23.479348622312884
+          powers: {elevator: 1}
+        - coefficient: -27.830949111371794
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 428.10594602576833
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -578.5972411854046
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 20.321916033568087
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -92.05857181593706
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -0.33077409030854044
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -614.7231963144823
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 431.59082618085904
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -5609.491895048973
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -105.519135190473
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 31531.170600715268
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 26.657559781771894
+          powers: {elevator: 1}
+        - coefficient: 49.08842835235939
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -334.32624066948273
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -565.1028676624228
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 254.68402476075894
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -965.6085985090818
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 5.838181170958514
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -31.357924331988198
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 2.7420445003006306
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 42.92935139833911
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 993.8166040517334
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 1.1336802927617924
+          powers: {elevator: 1}
+        - coefficient: 312.4887870095309
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 48.27124880386003
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1351.6731258467535
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1493.9395792424627
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.9609020159008707
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 896.9698507175398
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -6.460607171602166
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -233.50122719813876
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -3483.4484885775173
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 3621.067206147557
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: 39.87580696796778
+          powers: {elevator: 1}
+        - coefficient: -36.63367302649991
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -52.78222357552571
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 60.334360405695136
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -108.42866558317381
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 157.70691418970625
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.18919954043795667
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -81.44597761181141
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 108.22004707593767
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 3.4368639074778797
+          powers: {elevator: 1}
+        - coefficient: -17.629282336460825
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 21.417319791148696
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 30.569300129849886
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 13.484847507044911
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -56.80282193232107
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 42.167453557434996
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -361.78809143789306
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 829.3112062862828
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -533.2178111359501
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -0.1800534619285517
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.25418507907913745
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.08440237797075886
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: -6.825100652932087
+          powers: {elevator: 1}
+        - coefficient: -158.39921325710625
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.820297104462793
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 26.10896829529951
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 359.7963983584524
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 349.25544869818276
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -190.46615556138704
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 676.1572297591697
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -783.4342419062486
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 297.9068194957604
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -186.52332629468216
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -759.7378912750655
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 396.56171400626994
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -15.102822824655219
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -26.13369402712921
+          powers: {elevator: 1}
+        - coefficient: 79.50229396257905
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -81.30059206361199
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 350.1103650362374
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -671.3170965500673
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 27.618809755396747
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -470.8640885416703
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 746.0335116441361
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 400.6591155944331
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -69.94668451945088
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -273.538919448013
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -16.533039060512596
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 13.445538962884484
+          powers: {elevator: 1}
+        - coefficient: -30.920168241085893
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 16.090867461235757
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 840.4465425990704
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1240.1116165288279
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -105.62819501698719
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -48.385320783092205
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 254.29451059838505
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -119.0106918738551
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 458.81837256981106
+          powers: {alpha: 2, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -7147,69 +6880,269 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
-    - kind: polynomial
+    - kind: blended
       name: Cm_elevator+10
-      terms:
-      - coefficient: 0.07253753332700341
-        powers: {alpha: 2, beta: 1, elevator: 1}
-      - coefficient: 314.80522029934644
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: 9.335894562253706
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: 122.08148781679849
-        powers: {alpha: 2, beta: 5, elevator: 1}
-      - coefficient: -1520.2996756474884
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: -1221.5980373003467
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: 3814.252578511797
-        powers: {alpha: 4, beta: 4, elevator: 1}
-      - coefficient: -18.062342472219896
-        powers: {alpha: 1, beta: 2, elevator: 1}
-      - coefficient: -4723.180612037926
-        powers: {alpha: 5, beta: 4, elevator: 1}
-      - coefficient: 207.15326824440172
-        powers: {alpha: 6, beta: 5, elevator: 1}
-      - coefficient: -51.31906866836316
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      - coefficient: 8.980125031312687
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -45.99349983802136
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -0.7929391640031381
-        powers: {beta: 2, elevator: 1}
-      - coefficient: -2.385955949040799
-        powers: {beta: 5, elevator: 1}
-      - coefficient: -0.12089393348535868
-        powers: {alpha: 7, beta: 3, elevator: 1}
-      - coefficient: -469.22322372673966
-        powers: {alpha: 3, beta: 5, elevator: 1}
-      - coefficient: -0.058508336072898945
-        powers: {elevator: 1}
-      - coefficient: -41.654409929557694
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: 68.80412385803041
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: 839.7006302207278
-        powers: {alpha: 3, beta: 2, elevator: 1}
-      - coefficient: -2328.9201886034552
-        powers: {alpha: 4, beta: 2, elevator: 1}
-      - coefficient: 2768.701382294764
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: 32.59733755257244
-        powers: {alpha: 1, beta: 4, elevator: 1}
-      - coefficient: -549.6677354889384
-        powers: {alpha: 7, beta: 4, elevator: 1}
-      - coefficient: 3.7454902329739883
-        powers: {beta: 4, elevator: 1}
-      - coefficient: 2636.647763414655
-        powers: {alpha: 6, beta: 4, elevator: 1}
-      - coefficient: -30.548808624177653
-        powers: {alpha: 7, beta: 5, elevator: 1}
-      - coefficient: 721.0844112454281
-        powers: {alpha: 4, beta: 5, elevator: 1}
-      - coefficient: -549.7759526293337
-        powers: {alpha: 5, beta: 5, elevator: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -348.3987479212038
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -5019.740017665299
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -29904.322892366814
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -73905.8880848679
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -2.861717728044949
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 154.21576353305417
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2191.7835830614067
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 12833.455634647198
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 30826.613474769056
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -1.0953790178953733
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -8.719249665781232
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.0408490981468698
+          powers: {elevator: 1}
+      - - coefficient: 0.9382970502310717
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -11.207598441802087
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.002960837113119156
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -2.1701558163544785
+          powers: {elevator: 1}
+        - coefficient: -126.135146661389
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 872.7420636708347
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 288.31183673118704
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1958.697091829141
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -7.652577957802038
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -113.61297404665638
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 6.884584641330144
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -46.17658264081458
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 68.7253338044767
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 535.3251060163193
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 1476.7528596723673
+          powers: {alpha: 2, beta: 6, elevator: 1}
+      - - coefficient: -566.9259188207735
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 4741.095442802606
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 14.967238131187486
+          powers: {elevator: 1}
+        - coefficient: 50.36718474797357
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -244.5180963540882
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -40.33044816129771
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.2118781559868631
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 84.27194763463048
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -15229.432686467853
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 18935.45910176581
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -283.9004960408432
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1253.5926243963563
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -5224.755327166549
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 45.383289431959376
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 30.725724067580202
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -868.1925249232938
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2704.5113391458785
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -101.79187134544667
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -17.67308299498524
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 172.94844174497462
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 57.35580669310126
+          powers: {elevator: 1}
+        - coefficient: 16.381782761529212
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -531.248713025459
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 195.72861673338443
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -922.1763085823748
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 38.21233199129215
+          powers: {elevator: 1}
+        - coefficient: -94.5831925080537
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 75.14558095656419
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -335.5357715917612
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 132.18684010815258
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -15.219137910695178
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 27.684732361143485
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 243.40014191235275
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 17.24168926042983
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -439.62717387303394
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 380.8566112766249
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -26.451719419153786
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 67.64901671577218
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -220.19095059604314
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 391.5464329594795
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 95.02680008352802
+          powers: {elevator: 1}
+        - coefficient: -121.60624184664027
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -273.8999080533103
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -16.61364794489734
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 30.937542514072646
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.407567252006024
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -5.06095518287216
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -23.790637290755132
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 21.981716868483428
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 384.18803489413756
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -433.98311463928496
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 1502.8998373720524
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1651.3822074919665
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 556.4853723875497
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: -30.464145594977367
+          powers: {elevator: 1}
+        - coefficient: 44.60004279953931
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 20.68194817888806
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -38.555011627349145
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 3.7099932709920287
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -30.45049097317293
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -6.169140490237083
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 91.02564135144887
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -5.591472086021806
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -81.34150451021706
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 25.115463711947623
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 6.980992554108338
+          powers: {elevator: 1}
+        - coefficient: 1.2903207761273259
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -17.91857082804123
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 11.618392615803474
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -53.4783680225242
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 117.0860800457797
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -2.845772051510666
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -62.90057358934114
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -1.0991206786589138
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -6.6634155548956375
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.1241134428576514
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -301.962501390126
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 539.7194074767085
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 11.87278697689167
+          powers: {elevator: 1}
+        - coefficient: -36.016941007003275
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 33.01140805398957
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -9.575637630572475
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 528.358623751618
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -936.4335486361363
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -1.540089858837707
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -237.18922594220456
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 406.7203070771714
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: 85.62638146244812
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -66.24815303970493
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -16.627849849207767
+          powers: {elevator: 1}
+        - coefficient: 23.598010380218057
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -8.369452613801469
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1934.5497629168094
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -4246.907817624378
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 3107.26178258802
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -1.4613132323731213
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1541.7467905482695
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3272.6925572650407
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -2378.9987892796216
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 593.4508352816797
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -757.823982349652
+          powers: {alpha: 3, beta: 6, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -7463,15 +7396,45 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [0.015866629563584814, 0.3331992208352811]
       scale: 1.0
-    - kind: polynomial
+    - kind: blended
       name: Cm_aileron+-10sat
-      terms:
-      - coefficient: -0.2524291677442227
-        powers: {alpha: 7, beta: 1, aileron: 1}
-      - coefficient: 1.2465562030835706
-        powers: {alpha: 5, beta: 3, aileron: 1}
-      - coefficient: -1.1706553652903677
-        powers: {alpha: 4, beta: 5, aileron: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -17.10469507229378
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 31.253439082318724
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -14.659899850874389
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 53.472764615901234
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -90.74148107388706
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 39.488542538403166
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -158.51346628302207
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 137.25093112022455
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -20.58715710197076
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -3.033520210439787
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 78.37032683085174
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -49.94647298167094
+          powers: {alpha: 1, beta: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -7481,55 +7444,215 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         aileron: [-0.15866629563584814, 0.15866629563584814]
       scale: 1.0
-    - kind: polynomial
+    - kind: blended
       name: Cm_aileron+-10pos
-      terms:
-      - coefficient: 1086.309049487118
-        powers: {alpha: 7, beta: 6, aileron: 1}
-      - coefficient: 0.8971512667332068
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: -203.75379809679978
-        powers: {alpha: 7, beta: 4, aileron: 1}
-      - coefficient: 260.98444380982386
-        powers: {alpha: 2, beta: 2, aileron: 1}
-      - coefficient: -302.50568957872514
-        powers: {alpha: 2, beta: 6, aileron: 1}
-      - coefficient: -1256.7338609547717
-        powers: {alpha: 3, beta: 2, aileron: 1}
-      - coefficient: 9154.76880165844
-        powers: {alpha: 5, beta: 6, aileron: 1}
-      - coefficient: -7677.705729426854
-        powers: {alpha: 4, beta: 6, aileron: 1}
-      - coefficient: -37.4402781254241
-        powers: {alpha: 1, beta: 6, aileron: 1}
-      - coefficient: 524.6791131169063
-        powers: {alpha: 6, beta: 4, aileron: 1}
-      - coefficient: -331.2346179970817
-        powers: {alpha: 5, beta: 4, aileron: 1}
-      - coefficient: -30.381866616083286
-        powers: {alpha: 1, beta: 2, aileron: 1}
-      - coefficient: -0.329219677326751
-        powers: {aileron: 1}
-      - coefficient: -3330.795506718383
-        powers: {alpha: 5, beta: 2, aileron: 1}
-      - coefficient: 4.624165742033692
-        powers: {alpha: 5, aileron: 1}
-      - coefficient: 6.41724104584348
-        powers: {beta: 4, aileron: 1}
-      - coefficient: 2886.0270641637394
-        powers: {alpha: 3, beta: 6, aileron: 1}
-      - coefficient: -334.4686281465284
-        powers: {alpha: 7, beta: 2, aileron: 1}
-      - coefficient: 1733.058588455631
-        powers: {alpha: 6, beta: 2, aileron: 1}
-      - coefficient: 2960.1565005267207
-        powers: {alpha: 4, beta: 2, aileron: 1}
-      - coefficient: -2.122089931079277
-        powers: {alpha: 6, aileron: 1}
-      - coefficient: -5109.588052916704
-        powers: {alpha: 6, beta: 6, aileron: 1}
-      - coefficient: -3.9649031808903694
-        powers: {alpha: 3, aileron: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -108.31167841071908
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -483.35659382342044
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -0.3068783066153424
+          powers: {aileron: 1}
+        - coefficient: -13.3360098636101
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -164.84751451849397
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -25.46232754581416
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -346.42427836281365
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1643.315203315291
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -2348.6905060166273
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 38.1351394730322
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -200.26510405647875
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -5.807408790567636
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -632.869011335097
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1781.9008345858624
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -16275.366920460989
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.4954269597517236
+          powers: {aileron: 1}
+        - coefficient: 87.5101586543045
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -1509.7962117075324
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 10708.65229774164
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -42008.242622555954
+          powers: {alpha: 3, beta: 6, aileron: 1}
+      - - coefficient: -0.35253105159846027
+          powers: {aileron: 1}
+        - coefficient: -75.74946303695324
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 702.3800919236071
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1576.8599967747627
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 210.28881493981586
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -32.58204061587728
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 174.99304795285056
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -5723.861282217254
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 12433.081828349967
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 47.08509223274593
+          powers: {aileron: 1}
+        - coefficient: 346.82013695573016
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -1879.8708811009378
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 2583.934997674911
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 12.695915272846287
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -16.738044356329347
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -229.3322907331577
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 321.3313128830672
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 316.55778723103964
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -99.29742070048529
+          powers: {aileron: 1}
+        - coefficient: 169.6821658731863
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 595.002831334754
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1322.9002848097352
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -5.075392692319891
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.8069980202143716
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 115.53425715608702
+          powers: {aileron: 1}
+        - coefficient: -139.55089117612025
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -271.13462154686397
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 337.8237832787149
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 146.13556500556606
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -31.97881119825374
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -93.30742613824052
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -703.6515498920304
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1513.8141518168695
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 2042.3133253175497
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 3864.0667723847755
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -4213.464431230679
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -6.758557692327127
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: 23.57294884470161
+          powers: {aileron: 1}
+        - coefficient: -8.203574913360482
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -90.55311413800347
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 78.45916241554579
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -274.56353116086325
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 467.77858054542406
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 569.9046087067705
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -3350.159861993786
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 2380.447155352791
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -312.9914992086409
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1900.3692997025064
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -1346.1501895307626
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -76.94337810957383
+          powers: {aileron: 1}
+        - coefficient: 14.239216690931892
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -18.9754019382696
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 5.163112620320465
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 234.13418569036918
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -242.97540871805123
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 84.8616639669154
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 18.531711274386172
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 495.97399786741613
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1222.8442390646164
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 702.426750868727
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -358.2908862572784
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 805.4426481064572
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -444.864664443518
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -492.1676761604368
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 114.34035314712419
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.8903790789877686
+          powers: {aileron: 1}
+        - coefficient: 741.2326070253328
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1209.6603801645838
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 487.21292229490064
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 738.5913970412552
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -395.3930724988844
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 1211.7751372932535
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2124.8158175008157
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1162.9448744277845
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -185.31193357843492
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -91.42641105123515
+          powers: {aileron: 1}
+        - coefficient: 127.8690638281763
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -45.25903581795635
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -3065.681199926416
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 4403.2134722317205
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -1570.8185864309005
+          powers: {alpha: 2, beta: 6, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -7539,55 +7662,215 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         aileron: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
-    - kind: polynomial
+    - kind: blended
       name: Cm_aileron+-10neg
-      terms:
-      - coefficient: -1086.309049487118
-        powers: {alpha: 7, beta: 6, aileron: 1}
-      - coefficient: -0.8971512667332068
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: 203.75379809679978
-        powers: {alpha: 7, beta: 4, aileron: 1}
-      - coefficient: -260.98444380982386
-        powers: {alpha: 2, beta: 2, aileron: 1}
-      - coefficient: 302.50568957872514
-        powers: {alpha: 2, beta: 6, aileron: 1}
-      - coefficient: 1256.7338609547717
-        powers: {alpha: 3, beta: 2, aileron: 1}
-      - coefficient: -9154.76880165844
-        powers: {alpha: 5, beta: 6, aileron: 1}
-      - coefficient: 7677.705729426854
-        powers: {alpha: 4, beta: 6, aileron: 1}
-      - coefficient: 37.4402781254241
-        powers: {alpha: 1, beta: 6, aileron: 1}
-      - coefficient: -524.6791131169063
-        powers: {alpha: 6, beta: 4, aileron: 1}
-      - coefficient: 331.2346179970817
-        powers: {alpha: 5, beta: 4, aileron: 1}
-      - coefficient: 30.381866616083286
-        powers: {alpha: 1, beta: 2, aileron: 1}
-      - coefficient: 0.329219677326751
-        powers: {aileron: 1}
-      - coefficient: 3330.795506718383
-        powers: {alpha: 5, beta: 2, aileron: 1}
-      - coefficient: -4.624165742033692
-        powers: {alpha: 5, aileron: 1}
-      - coefficient: -6.41724104584348
-        powers: {beta: 4, aileron: 1}
-      - coefficient: -2886.0270641637394
-        powers: {alpha: 3, beta: 6, aileron: 1}
-      - coefficient: 334.4686281465284
-        powers: {alpha: 7, beta: 2, aileron: 1}
-      - coefficient: -1733.058588455631
-        powers: {alpha: 6, beta: 2, aileron: 1}
-      - coefficient: -2960.1565005267207
-        powers: {alpha: 4, beta: 2, aileron: 1}
-      - coefficient: 2.122089931079277
-        powers: {alpha: 6, aileron: 1}
-      - coefficient: 5109.588052916704
-        powers: {alpha: 6, beta: 6, aileron: 1}
-      - coefficient: 3.9649031808903694
-        powers: {alpha: 3, aileron: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: 108.31167841071908
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 483.35659382342044
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 0.3068783066153424
+          powers: {aileron: 1}
+        - coefficient: 13.3360098636101
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 164.84751451849397
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 25.46232754581416
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 346.42427836281365
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1643.315203315291
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 2348.6905060166273
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -38.1351394730322
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 200.26510405647875
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 5.807408790567636
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 632.869011335097
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1781.9008345858624
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 16275.366920460989
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.4954269597517236
+          powers: {aileron: 1}
+        - coefficient: -87.5101586543045
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 1509.7962117075324
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -10708.65229774164
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 42008.242622555954
+          powers: {alpha: 3, beta: 6, aileron: 1}
+      - - coefficient: 0.35253105159846027
+          powers: {aileron: 1}
+        - coefficient: 75.74946303695324
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -702.3800919236071
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1576.8599967747627
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -210.28881493981586
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 32.58204061587728
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -174.99304795285056
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 5723.861282217254
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -12433.081828349967
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -47.08509223274593
+          powers: {aileron: 1}
+        - coefficient: -346.82013695573016
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 1879.8708811009378
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -2583.934997674911
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -12.695915272846287
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 16.738044356329347
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 229.3322907331577
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -321.3313128830672
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -316.55778723103964
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 99.29742070048529
+          powers: {aileron: 1}
+        - coefficient: -169.6821658731863
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -595.002831334754
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1322.9002848097352
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 5.075392692319891
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.8069980202143716
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -115.53425715608702
+          powers: {aileron: 1}
+        - coefficient: 139.55089117612025
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 271.13462154686397
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -337.8237832787149
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -146.13556500556606
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 31.97881119825374
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 93.30742613824052
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 703.6515498920304
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1513.8141518168695
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -2042.3133253175497
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -3864.0667723847755
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 4213.464431230679
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 6.758557692327127
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: -23.57294884470161
+          powers: {aileron: 1}
+        - coefficient: 8.203574913360482
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 90.55311413800347
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -78.45916241554579
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 274.56353116086325
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -467.77858054542406
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -569.9046087067705
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 3350.159861993786
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -2380.447155352791
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 312.9914992086409
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1900.3692997025064
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 1346.1501895307626
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 76.94337810957383
+          powers: {aileron: 1}
+        - coefficient: -14.239216690931892
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 18.9754019382696
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -5.163112620320465
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -234.13418569036918
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 242.97540871805123
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -84.8616639669154
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -18.531711274386172
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -495.97399786741613
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1222.8442390646164
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -702.426750868727
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 358.2908862572784
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -805.4426481064572
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 444.864664443518
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 492.1676761604368
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -114.34035314712419
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 0.8903790789877686
+          powers: {aileron: 1}
+        - coefficient: -741.2326070253328
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1209.6603801645838
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -487.21292229490064
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -738.5913970412552
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 395.3930724988844
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -1211.7751372932535
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2124.8158175008157
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1162.9448744277845
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 185.31193357843492
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 91.42641105123515
+          powers: {aileron: 1}
+        - coefficient: -127.8690638281763
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 45.25903581795635
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 3065.681199926416
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -4403.2134722317205
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 1570.8185864309005
+          powers: {alpha: 2, beta: 6, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
