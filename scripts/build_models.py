@@ -124,6 +124,13 @@ class Plan:
     ramp_mirror: tuple[str, ...] = ()
     ramp_piece_terms: int = 12
     ramp_piece_caps: dict[str, int] = field(default_factory=dict)  # "Cn.rudder": cap per piece
+    # the ramp corners' pieces centred at alpha <= ramp_trim_alpha (where trims and damaged
+    # trims live) get ramp_trim_factors["C.surface"] times the corner's budget: the whole-box
+    # budget is set by the large increments at high alpha, too loose for the trims
+    ramp_trim_alpha: float = -math.inf
+    ramp_trim_factors: dict[str, float] = field(default_factory=dict)  # "Cn.aileron": 0.4
+    trim_alpha_max: float = -math.inf  # set from the two above for ramp parts
+    trim_budget_factor: float = 1.0
     ramp_beta_order: int = 6
 
     def erange(self, e) -> tuple[float, float]:
@@ -146,61 +153,42 @@ PLANS = {
         effector_beta_order=4,
         effector_orders={"elevator": 4, "aileron": 4, "rudder": 4},
         relative_floor={"CX": 0.03},
-        # every surface increment is piecewise linear in the deflection (elevator 10-deg
-        # breakpoints, aileron 10, rudder 10/30): ramps between the table's breakpoints, each
-        # corner a blended function of (alpha, beta) times the deflection held (C2) to
-        # 0..corner (_ramp_parts). Aileron and rudder are V-shaped at zero deflection and very
-        # large at alpha 60-85 deg (CY up to 2.8): no polynomial in the deflection follows them
-        # (CY 44 %, Cn 40 % rms error with the former plan). Their tables are mirror-symmetric,
-        # so only the positive corners are fitted (ramp_mirror). Per-part budgets and piece caps
-        # below (about 4,200 terms): the lateral corners at high alpha (caps 12) decide the level
-        # branch's end (the rudder at its limit, tables 50.9-53.9 ft/s); the corners the trims
-        # sit on get tighter budgets (``budgets``, by corner label).
-        ramps=("elevator", "aileron", "rudder"),
-        ramp_mirror=("aileron", "rudder"),
-        ramp_piece_terms=10,
-        ramp_piece_caps={"Cn.aileron": 12, "Cn.rudder": 12, "CY.rudder": 12},
-        ramp_budgets={
-            "CX.elevator": 3.0,
-            "CZ.elevator": 1.0,
-            "Cm.elevator": 1.2,
-            "CX.aileron": 4.5,
-            "CX.rudder": 4.5,
-            "CY.aileron": 4.0,
-            "CY.rudder": 4.0,
-            "CZ.aileron": 3.0,
-            "CZ.rudder": 3.0,
-            "Cl.aileron": 3.5,
-            "Cl.rudder": 3.5,
-            "Cm.aileron": 3.0,
-            "Cm.rudder": 3.0,
-            "Cn.aileron": 3.5,
-            "Cn.rudder": 3.5,
-        },  # fmt: skip
+        # the elevator increments are piecewise linear in the deflection (10-deg breakpoints):
+        # blended in alpha and the deflection (centres mid-segment). (Doing the same for the
+        # aileron and rudder, tried, cost 40 % more terms for no better trims.)
+        blend2={"elevator": [d * D for d in (-25, -15, -5, 5, 15)]},
+        blend2_width=0.15,
+        blend2_alpha_centers=[d * D for d in (-5, 5, 13, 21, 30, 38, 46, 54, 62, 72, 85)],
         part_centers={
             "CX": [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
         },  # the CX bump at 8-14 deg
         piece_terms={
+            **{f"{c}.{e}": 6 for c in COEFFICIENTS["body"] for e in ("aileron", "rudder")},
             **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
+            **{f"{c}.elevator": 20 for c in COEFFICIENTS["body"]},
         },
+        effector_beta_orders={"elevator": 2},
+        # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
+        # (CY up to 2.8), which no polynomial in the deflection follows: the plan "gtm_ramps"
+        # (below) fits every surface as ramps between the table breakpoints (4213 terms; rms
+        # errors CX 7.2, CY 4.4, CZ 1.8, Cl 5.5, Cm 3.5, Cn 6.4 % against 21, 44, 3.2, 18, 6.2,
+        # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its damaged trims miss
+        # the tables (the damage increments' fits), 1.3x the CPU per RK4 step.
+        ramps=(),
         beta_weight=9.0,
         budgets={
             "CX.static": 0.8,
             "CZ.static": 0.3,
             "Cm.static": 0.25,
+            "CX.elevator": 1.0,
+            "CZ.elevator": 0.4,
+            "Cm.elevator": 0.35,
             "CY.static": 1.0,
             "Cl.static": 1.0,
             "Cn.static": 1.0,
             "CX.q_hat": 1.0,
             "CZ.q_hat": 1.0,
             "Cm.q_hat": 1.0,
-            # the corners the trims sit on (elevator 0..-12 deg, aileron -1..-5 deg up to
-            # alpha 31 deg): tighter, so the trims there stay within 0.5 deg of alpha
-            "Cm.elevator-10": 0.6,
-            "Cm.elevator+10": 0.6,
-            "CZ.elevator-10": 0.5,
-            "CZ.elevator+10": 0.6,
-            "Cm.aileron+-10": 1.2,
         },  # fmt: skip
     ),
     "f16": Plan(
@@ -237,6 +225,63 @@ PLANS = {
         },  # fmt: skip
     ),
 }
+
+# Every surface increment as ramps between the table's deflection breakpoints (_ramp_parts). Not
+# the shipped gtm (docs/shipped_models.md, "Next"); build it with
+#     python scripts/build_models.py gtm_ramps --out DIR
+PLANS["gtm_ramps"] = dataclasses.replace(
+    PLANS["gtm"],
+    name="gtm_ramps",
+    description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF "
+    "(surface increments as ramps between the table breakpoints)",
+    # every surface increment is piecewise linear in the deflection (elevator 10-deg
+    # breakpoints, aileron 10, rudder 10/30): ramps between the table's breakpoints, each
+    # corner a blended function of (alpha, beta) times the deflection held (C2) to
+    # 0..corner (_ramp_parts). Aileron and rudder are V-shaped at zero deflection and very
+    # large at alpha 60-85 deg (CY up to 2.8): no polynomial in the deflection follows them
+    # (CY 44 %, Cn 40 % rms error with the former plan). Their tables are mirror-symmetric,
+    # so only the positive corners are fitted (ramp_mirror). Per-part budgets and piece caps
+    # below (about 4,200 terms): the lateral corners at high alpha (caps 12) decide the level
+    # branch's end (the rudder at its limit, tables 50.9-53.9 ft/s); the corners the trims
+    # sit on get tighter budgets (``budgets``, by corner label).
+    ramps=("elevator", "aileron", "rudder"),
+    ramp_mirror=("aileron", "rudder"),
+    ramp_piece_terms=10,
+    ramp_piece_caps={"Cn.aileron": 12, "Cn.rudder": 12, "CY.rudder": 12},
+    ramp_budgets={
+        "CX.elevator": 3.0,
+        "CZ.elevator": 1.0,
+        "Cm.elevator": 1.2,
+        "CX.aileron": 4.5,
+        "CX.rudder": 4.5,
+        "CY.aileron": 4.0,
+        "CY.rudder": 4.0,
+        "CZ.aileron": 3.0,
+        "CZ.rudder": 3.0,
+        "Cl.aileron": 3.5,
+        "Cl.rudder": 3.5,
+        "Cm.aileron": 3.0,
+        "Cm.rudder": 3.0,
+        "Cn.aileron": 3.5,
+        "Cn.rudder": 3.5,
+    },  # fmt: skip
+    blend2={},  # the elevator is a ramp too
+    piece_terms={
+        **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
+    },
+    effector_beta_orders={},
+    budgets={
+        **{k: v for k, v in PLANS["gtm"].budgets.items() if ".elevator" not in k},
+        # the corners the trims sit on (elevator 0..-12 deg, aileron -1..-5 deg up to
+        # alpha 31 deg): tighter, so the trims there stay within 0.5 deg of alpha
+        "Cm.elevator-10": 0.6,
+        "Cm.elevator+10": 0.6,
+        "CZ.elevator-10": 0.5,
+        "CZ.elevator+10": 0.6,
+        "Cm.aileron+-10": 1.2,
+    },
+)
+SHIPPED = ("gtm", "f16")  # written into the package (src/upsetlab/model/builtin)
 
 
 def reference_spec(plan: Plan) -> AircraftSpec:
@@ -412,7 +457,8 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
         sub = {k: v[sel] for k, v in data.items()}
         sub["alpha"] = sub["alpha"] - c  # centred variable
         cap = plan.piece_terms.get(label.replace("_", ".", 1), plan.max_piece_terms)
-        res = _mof_budget(sub, inputs, local, seed, budget, cap, plan)
+        scale = plan.trim_budget_factor if c <= plan.trim_alpha_max else 1.0
+        res = _mof_budget(sub, inputs, local, seed, budget * scale, cap, plan)
         pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
     comp = _blended_component(centers, width, pieces, label)
     # joint refit, regularized towards the local fits
@@ -574,12 +620,20 @@ _RAMP_HOLDS: dict[str, dict[str, tuple[float, float]]] = {}  # component name ->
 SATURATION_MARGIN_RAMP = SATURATION_MARGIN / (1.0 + 2.0 * SATURATION_MARGIN)
 
 
-def _ramp_box(corner: float) -> tuple[float, float]:
+def _ramp_box(corner: float, edge: bool = False) -> tuple[float, float]:
     """Hold range of the ramp from 0 to ``corner``: its inputs are held (C2, tanh) to
     ``[m, corner - m]`` (mirrored for a negative corner), ``m`` the hold margin of
     :func:`~upsetlab.model.aero.components._smooth_hold_expr` (5 % of the range), so the held
-    deflection runs from 0 to ``corner`` with both bends rounded symmetrically about them."""
+    deflection runs from 0 to ``corner`` with both bends rounded symmetrically about them.
+
+    At the ``edge`` of the surface's range the outer bend is put beyond it (``[m', corner]``,
+    the held deflection approaching ``corner + 5 %`` past the limit): the increment is the
+    table's up to the full deflection, which trims at a limit (the wingtip-damage trim with the
+    aileron at -20 deg, the slowest level trims near -30 deg of elevator) use."""
     c = abs(corner)
+    if edge:
+        lo = SATURATION_MARGIN * c / (1.0 + SATURATION_MARGIN)
+        return (lo, c) if corner > 0 else (-c, -lo)
     m = SATURATION_MARGIN_RAMP * c
     return (m, c - m) if corner > 0 else (-c + m, -m)
 
@@ -657,16 +711,16 @@ def _ramp_parts(c, ref, plan, tab, e, grid, check):
                       {"alpha": ca, "beta": cb, "z": g(ca, cb, corner, inner, outer)},
                       ["alpha", "beta"], {"alpha": plan.static_alpha_order,
                                           "beta": plan.ramp_beta_order}, None,
-                      (name, corner, sign)))  # fmt: skip
+                      (name, corner, sign, outer is None)))  # fmt: skip
     return parts
 
 
-def _ramp_components(comp, surface: str, corner: float, sign: float | None) -> list:
+def _ramp_components(comp, surface: str, corner: float, sign: float | None, edge: bool) -> list:
     """The model's components of one fitted corner: :func:`_with_ramp`, or for a mirrored
     surface (``sign`` not None) :func:`_mirrored_ramp`."""
     if sign is None:
-        return [_with_ramp(comp, surface, corner)]
-    return _mirrored_ramp(comp, surface, corner, sign)
+        return [_with_ramp(comp, surface, corner, edge)]
+    return _mirrored_ramp(comp, surface, corner, sign, edge)
 
 
 def _split_pieces(comp, keep) -> list[list]:
@@ -681,7 +735,7 @@ def _with_pieces(comp, pieces: list[list], name: str):
     return comp.model_copy(update={"pieces": pieces, "name": name})
 
 
-def _mirrored_ramp(comp, surface: str, corner: float, sign: float) -> list:
+def _mirrored_ramp(comp, surface: str, corner: float, sign: float, edge: bool) -> list:
     """Corners ``+-corner`` of a mirror-symmetric table from the fit ``G`` of the positive one.
 
     The mirror corner is ``G_-(alpha, beta) = -sign G(alpha, -beta)``, so with ``G = E + O``
@@ -700,18 +754,18 @@ def _mirrored_ramp(comp, surface: str, corner: float, sign: float) -> list:
     out = []
     if any(p_pieces):
         sat = _with_ramp(_with_pieces(comp, p_pieces, f"{comp.name}sat"), surface, c)
-        mm = SATURATION_MARGIN_RAMP * 2 * c
+        mm = 0.0 if edge else SATURATION_MARGIN_RAMP * 2 * c  # as _ramp_box
         _RAMP_HOLDS[sat.name] = {surface: (-c + mm, c - mm)}
         out.append(sat)
     if any(q_pieces):
         qp = _with_pieces(comp, q_pieces, f"{comp.name}pos")
         neg = [[t.model_copy(update={"coefficient": -t.coefficient}) for t in p] for p in q_pieces]
         qn = _with_pieces(comp, neg, f"{comp.name}neg")
-        out += [_with_ramp(qp, surface, c), _with_ramp(qn, surface, -c)]
+        out += [_with_ramp(qp, surface, c, edge), _with_ramp(qn, surface, -c, edge)]
     return out
 
 
-def _with_ramp(comp, surface: str, corner: float):
+def _with_ramp(comp, surface: str, corner: float, edge: bool = False):
     """``comp * r(e)``: every term times the deflection (held to the ramp's range), divided by
     ``|corner|`` (``comp`` was fitted to ``G * |corner|``)."""
     k = 1.0 / abs(corner)
@@ -724,7 +778,7 @@ def _with_ramp(comp, surface: str, corner: float):
         out = comp.model_copy(update={"terms": terms(comp.terms)})
     else:
         out = comp.model_copy(update={"pieces": [terms(p) for p in comp.pieces]})
-    _RAMP_HOLDS[out.name] = {surface: _ramp_box(corner)}
+    _RAMP_HOLDS[out.name] = {surface: _ramp_box(corner, edge)}
     return out
 
 
@@ -809,7 +863,7 @@ def build(
         comps, detail = [], {}
         for part in _parts(c, ref, plan, tab, uses, surfaces, rng):
             label, data, check, inputs, orders, seed = part[:6]
-            ramp = part[6] if len(part) > 6 else None  # (surface, corner, mirror sign)
+            ramp = part[6] if len(part) > 6 else None  # (surface, corner, mirror sign, edge)
             default = (
                 plan.ramp_budgets.get(f"{c}.{ramp[0]}", plan.ramp_budget_percent)
                 if ramp
@@ -825,6 +879,8 @@ def build(
                         f"{c}.{ramp[0]}", plan.ramp_piece_terms
                     ),
                     part_centers={},
+                    trim_alpha_max=plan.ramp_trim_alpha,
+                    trim_budget_factor=plan.ramp_trim_factors.get(f"{c}.{ramp[0]}", 1.0),
                 )
             )
             share = _rms(check["z"])
@@ -1015,20 +1071,26 @@ def fidelity(spec: AircraftSpec, plan: Plan) -> dict:
     from upsetlab.ident.fidelity import trim_comparison
     from upsetlab.model.compiled import compile_model
 
-    ref = f"{plan.name}-tables"
+    ref = compile_model(reference_spec(plan))
     model = compile_model(spec)
-    trims = trim_comparison(model, ref).summary()
+    tc = trim_comparison(model, ref)
+    trims = tc.summary()
+    speeds = [r["V"] for r in tc.converged_rows()]
+    trims.update(power=tc.power, v_min=min(speeds), v_max=max(speeds))
     bc = branch_comparison(model, ref)
+    lower = 40.0 if "thrust" in ref.controls else 120.0  # branch_comparison's default range
     branch = {}
     for kind, label, key in (("actuator-limit", "thrust max", "thrust limit"),
                              ("endpoint", "endpoint", "end")):  # fmt: skip
         pa = [p["mu"] for p in bc.points_a if p["kind"] == kind and p["label"] == label]
         pb = [p["mu"] for p in bc.points_b if p["kind"] == kind and p["label"] == label]
-        if kind == "endpoint":  # the start (100 ft/s) is an endpoint too: the far end
+        if kind == "endpoint":  # the start is an endpoint too: the far end, if short of the range
             pa, pb = [min(pa)] if pa else [], [min(pb)] if pb else []
+            if pa and pb and min(pa[0], pb[0]) <= lower + 1e-6:
+                continue
         if pa and pb:
             branch[key] = (pb[0], pa[0])
-    return {"trims": trims, "branch": branch}
+    return {"trims": trims, "branch": branch, "start": float(bc.motion["V"])}
 
 
 def header(plan: Plan, stats: dict, seconds: float) -> str:
@@ -1107,18 +1169,19 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
         t, b = fid["trims"], fid["branch"]
         lines.append(
             f"Trims vs the tables ({t['converged']} of {t['cases']} cases trimmed on both, "
-            f"level/climb/turn 52-120 ft/s): max |d alpha| {t['max_d_alpha_deg']:.2f} deg, thrust "
-            f"{t['max_d_power_percent']:.1f} %,"
+            f"level/climb/turn {t['v_min']:g}-{t['v_max']:g} ft/s): max |d alpha| "
+            f"{t['max_d_alpha_deg']:.2f} deg, {t['power']} {t['max_d_power_percent']:.1f} %,"
         )
         lines.append(
             f"  elevator {t['max_d_elevator_deg']:.2f} deg; eigenvalue error |dl|/(|l|+0.05) "
             f"median {100 * t['eig_err_median']:.1f} %, 90th percentile "
             f"{100 * t['eig_err_p90']:.1f} %."
         )
-        lines.append(
-            "Level branch in V from 100 ft/s (tables / model): "
-            + "; ".join(f"{k} {v[0]:.2f} / {v[1]:.2f} ft/s" for k, v in b.items())
-        )
+        if b:
+            lines.append(
+                f"Level branch in V from {fid['start']:g} ft/s (tables / model): "
+                + "; ".join(f"{k} {v[0]:.2f} / {v[1]:.2f} ft/s" for k, v in b.items())
+            )
     lines.append(f"Total {total} terms. Mass, geometry, effectors and engines as in the reference")
     lines.append("model; sign conventions and limits as there (see its provenance).")
     return "\n".join(lines)
@@ -1176,7 +1239,14 @@ def main(argv: list[str]) -> int:
         out = Path(outs[-1])
     elif only or sets:
         raise SystemExit("--only / --set build diagnostic files: give --out DIR")
-    names = argv or list(PLANS)
+    names = argv or list(SHIPPED)
+    unknown = [n for n in names if n not in PLANS]
+    if unknown:
+        raise SystemExit(f"{unknown[0]}: no such plan (expected one of {sorted(PLANS)})")
+    if not outs and any(n not in SHIPPED for n in names):
+        raise SystemExit(
+            "a plan that is not a shipped model builds a diagnostic file: give --out DIR"
+        )
     for name in names:
         plan = PLANS[name]
         for text in sets:

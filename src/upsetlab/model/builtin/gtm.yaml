@@ -1,44 +1,30 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF, alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 11 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 156 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
 # nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i).
-# Increments of elevator, aileron, rudder: one part per table breakpoint (label
-# surface+-deg): a function of (alpha, beta) times the deflection held to 0..it
-# (aileron, rudder: the tables are mirror-symmetric; the positive corner is fitted,
-# the negative one is its mirror image, label surface+-deg).
-# Plan: budget 2.5 % per part (ramp corners 1.8 %, caps 10 terms per piece),
-#   budgets (%): CX.static 0.8, CZ.static 0.3, Cm.static 0.25, CY.static 1, Cl.static 1, Cn.static
-#   1, CX.q_hat 1, CZ.q_hat 1, Cm.q_hat 1, Cm.elevator-10 0.6, Cm.elevator+10 0.6, CZ.elevator-10
-#   0.5, CZ.elevator+10 0.6, Cm.aileron+-10 1.2, CX.elevator 3, CZ.elevator 1, Cm.elevator 1.2,
-#   CX.aileron 4.5, CX.rudder 4.5, CY.aileron 4, CY.rudder 4, CZ.aileron 3, CZ.rudder 3,
-#   Cl.aileron 3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5, Cn.rudder 3.5; piece
-#   caps: Cn.aileron 12, Cn.rudder 12, CY.rudder 12
 # Validity box (rad; rates non-dimensional): alpha [-0.08727, 1.484], beta [-0.7854, 0.7854], p_hat [-0.107, 0.107], q_hat [-0.0075, 0.0075], r_hat [-0.112, 0.112], elevator [-0.5236, 0.3491], aileron [-0.3491, 0.3491], rudder [-0.5236, 0.5236]
 # Fit error of each coefficient vs the tables on 20,000 random points of the box
 # (every input varied; rms error, % of the rms coefficient), terms, and conditioning
 # (max sum|terms| / rms coefficient):
-#   CX: 7.16 %, 794 terms, cond 87173  (static:b158, elevator-30:b86, elevator-20:b82, elevator-10:b43, elevator+10:b19, elevator+20:p5, aileron+-10:b98, aileron+-20:b88, rudder+-10:b62, rudder+-30:b63, q_hat:b90)
-#   CY: 4.43 %, 426 terms, cond 159441  (static:b42, aileron+-10:b106, aileron+-20:b106, rudder+-10:b82, rudder+-30:p37, p_hat:b39, r_hat:p14)
-#   CZ: 1.83 %, 537 terms, cond 8137  (static:b111, elevator-30:b74, elevator-20:p19, elevator-10:p22, elevator+10:p30, elevator+20:p9, aileron+-10:b63, aileron+-20:b69, rudder+-10:b61, rudder+-30:b40, q_hat:b39)
-#   Cl: 5.47 %, 530 terms, cond 16097  (static:b79, aileron+-10:b112, aileron+-20:b176, rudder+-10:p22, rudder+-30:p26, p_hat:b65, r_hat:b50)
-#   Cm: 3.54 %, 1197 terms, cond 24251  (static:b153, elevator-30:b124, elevator-20:b128, elevator-10:b115, elevator+10:b128, elevator+20:b114, aileron+-10:b214, aileron+-20:b129, rudder+-10:p25, rudder+-30:p27, q_hat:b40)
-#   Cn: 6.40 %, 729 terms, cond 453575  (static:b118, aileron+-10:b130, aileron+-20:b147, rudder+-10:b102, rudder+-30:b120, p_hat:b52, r_hat:b60)
+#   CX: 20.41 %, 722 terms, cond 9707  (static:b158, elevator:b414, aileron:p30, rudder:p30, q_hat:b90)
+#   CY: 43.73 %, 155 terms, cond 49818  (static:b42, aileron:p30, rudder:p30, p_hat:b39, r_hat:p14)
+#   CZ: 3.21 %, 533 terms, cond 521  (static:b111, elevator:b356, aileron:b23, rudder:p4, q_hat:b39)
+#   Cl: 17.79 %, 254 terms, cond 4324  (static:b79, aileron:p30, rudder:p30, p_hat:b65, r_hat:b50)
+#   Cm: 6.23 %, 675 terms, cond 2025  (static:b153, elevator:b395, aileron:b57, rudder:p30, q_hat:b40)
+#   Cn: 40.92 %, 320 terms, cond 35746  (static:b118, aileron:b60, rudder:p30, p_hat:b52, r_hat:b60)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
 #   rudder: CX 6.23 (16.5), CY 8.43 (43.3), CZ 0.98 (1.0), Cl 4.42 (20.4), Cm 3.18 (4.5), Cn 4.30 (80.7)
 #   vertical_tail: CX 7.14 (21.6), CY 6.36 (62.4), CZ 1.38 (1.4), Cl 4.71 (31.8), Cm 4.11 (5.6), Cn 4.56 (119.9)
 #   left_outboard_flap: CX 5.00 (12.8), CY 2.42 (2.4), CZ 1.69 (5.8), Cl 4.15 (35.8), Cm 2.62 (5.8), Cn 3.02 (4.4)
 #   left_wingtip: CX 7.55 (19.3), CY 5.80 (5.8), CZ 2.36 (6.0), Cl 5.55 (60.5), Cm 3.29 (9.3), Cn 3.02 (3.2)
-#   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 1.83 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
+#   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 3.60 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
 #   left_stabilizer: CX 8.95 (17.4), CY 2.75 (2.7), CZ 1.99 (9.0), Cl 3.19 (13.0), Cm 3.48 (57.9), Cn 2.99 (7.0)
-#   (199 terms in all damage increments)
-# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 52-120 ft/s): max |d alpha| 1.15 deg, thrust 5.9 %,
-#   elevator 4.88 deg; eigenvalue error |dl|/(|l|+0.05) median 5.8 %, 90th percentile 20.9 %.
-# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 72.93 ft/s; end 50.94 / 52.92 ft/s
-# Total 4213 terms. Mass, geometry, effectors and engines as in the reference
+#   (198 terms in all damage increments)
+# Total 2659 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -445,466 +431,841 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: CX_elevator-30
+      name: CX_elevator
       blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
+        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
+        1.4835298641951802]
+      width: 0.07853981633974483
       pieces:
-      - - coefficient: 0.14020619081737684
-          powers: {elevator: 1}
-        - coefficient: -0.01094563482251927
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.0345279584027793
+      - - coefficient: -0.09405309773368019
+          powers: {elevator: 2}
+        - coefficient: 0.20763485511301102
           powers: {beta: 2, elevator: 1}
-        - coefficient: 0.11170269577666127
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.585637849240479
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: -1.4546747086598633
-          powers: {elevator: 1}
-        - coefficient: -0.16549691601692232
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.8651982344282773
+        - coefficient: 3.890378288577067
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -15.867716815053083
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -87.14026434437743
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1.0026478555522353
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -9.979285820816356
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -124.97819915026189
-          powers: {alpha: 2, beta: 6, elevator: 1}
-      - - coefficient: 13.186645682530374
-          powers: {elevator: 1}
-        - coefficient: -48.067973358867626
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 10.10273499444686
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -47.07334198678089
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 21.064196735384634
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 809.5404824964411
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -0.07097166286371227
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.44417649419255717
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: -25.221244503451
-          powers: {elevator: 1}
-        - coefficient: 3.6132409418327858
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -12.187995686395483
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 51.31356781724842
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.0415286277736686
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 1.397168532984094
-          powers: {elevator: 1}
-        - coefficient: 1.7155244761631099
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -5.287679928481108
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -7.712949251580073
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.6006468543698957
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 16.873247993396163
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.932230284716861
-          powers: {elevator: 1}
-        - coefficient: -1.0120887867982915
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 1.4316366664306261
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -2.555954229457196
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 1.4635860433783017
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.058331849174365895
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.1335275934980103
-          powers: {beta: 3, elevator: 1}
-      - - coefficient: -1.9810546411097225
-          powers: {elevator: 1}
-        - coefficient: 0.28163562085791954
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.07157198884377
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -4.789800182596679
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 7.877907831742786
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.04093713419421554
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.08574825112666724
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -10.217549657690551
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 4.476634524703329
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -1.8214429777997914
-          powers: {beta: 4, elevator: 1}
-      - - coefficient: 23.98986588435975
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -85.19604922834313
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.009848679987188486
-          powers: {elevator: 1}
-        - coefficient: 16.14801714062957
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -30.21987118554075
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.08316554404722541
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 101.0135435021402
+        - coefficient: 23.18121066603963
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -39.29605756718336
+        - coefficient: -0.05769455912272969
+          powers: {elevator: 1}
+        - coefficient: -0.4865036859531515
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.6452766253634525
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.010247375840761231
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: -0.49328408376621974
+          powers: {elevator: 2}
+        - coefficient: -5.69052051979294
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.08234411792581127
+          powers: {elevator: 1}
+        - coefficient: -0.4346993195474975
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -33.5741300265375
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -0.27540983194371127
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.28414684037319105
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -4.210720838385352
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 0.11498428068621515
+          powers: {elevator: 2}
+        - coefficient: 0.002536435244194727
+          powers: {elevator: 1}
+        - coefficient: 0.43462287132310673
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.14432244389179535
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 5.906874883700765
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -0.2840305089778239
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: 26.9197175998152
+          powers: {elevator: 2}
+        - coefficient: 352.02263393319424
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 1726.9914929304098
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 3012.2808228558874
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: -0.23762726581141794
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.809560626004636
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -24.27220956199592
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.21573631860521453
+          powers: {elevator: 1}
+        - coefficient: -2.815800963167758
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -13.095773042365169
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.23617324513414842
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -0.13379517949571584
+          powers: {elevator: 2}
+        - coefficient: 0.512341012489061
+          powers: {elevator: 1}
+        - coefficient: 6.303554596082842
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 21.96526802166341
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.506227756602242
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -6.207000628851571
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -19.230850120978946
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.04100394103087427
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.10794125853946952
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 0.2921801494316832
+          powers: {alpha: 1, beta: 1, elevator: 2}
+      - - coefficient: -0.1164312242330669
+          powers: {elevator: 2}
+        - coefficient: -0.041666404822776205
+          powers: {elevator: 1}
+        - coefficient: 0.46939568388177416
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.9577798547100453
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.06205610433491636
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.7212010832101897
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.23446771256176896
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -4.22497089359295
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 0.1816654145200061
+          powers: {elevator: 2}
+        - coefficient: -0.010833327908267845
+          powers: {elevator: 1}
+        - coefficient: -0.04868920004349454
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.889084766198425
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.16998255032217902
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.35947018710862
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.014591480688186007
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.6669324449708095
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -8.268435397582946
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -0.0356074977453547
+          powers: {elevator: 1}
+        - coefficient: 0.75002150454653
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.005353127945243135
+          powers: {elevator: 2}
+        - coefficient: 0.09909700657251279
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.5643838312465808
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.048053701402939436
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -0.5120204904846287
+          powers: {alpha: 1, beta: 1, elevator: 2}
+        - coefficient: -22.101407983291548
+          powers: {alpha: 2, beta: 1, elevator: 2}
+        - coefficient: 134.10925809585538
+          powers: {alpha: 3, beta: 1, elevator: 2}
+        - coefficient: 0.17834050493820033
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -4.68054629476272
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 22.598442120168933
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: -26.375542290186498
+          powers: {elevator: 2}
+        - coefficient: 0.08129122175674518
+          powers: {elevator: 1}
+        - coefficient: -3.8424021515124984
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.3166534348947778
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.1734197352839892
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.5222674797862874
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 416.7446934319976
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -2420.60664873016
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 7106.520809315939
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: -0.11128603710965518
+          powers: {elevator: 2}
+        - coefficient: -0.6293547863925564
+          powers: {elevator: 1}
+        - coefficient: 6.124939508046106
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.46223719768881283
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -8.626947661439722
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 57.3568708451894
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -175.74519154203207
           powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 0.09499865183095017
+        - coefficient: -67.63642913808387
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.09249266664438757
+          powers: {elevator: 1}
+        - coefficient: 0.09692242979370651
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 4.698655036257888
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.4942667413501773
+          powers: {elevator: 2}
+        - coefficient: 31.288645920562857
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -85.52175895881228
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -0.03151976423210932
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 0.23397216038179555
+          powers: {elevator: 1}
+        - coefficient: -1.1585864133769128
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.8672490953383738
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.6347615686924142
+          powers: {elevator: 2}
+        - coefficient: -7.618892427722335
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.06769829248208264
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.35730476226121294
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -0.2578051726859061
+          powers: {elevator: 1}
+        - coefficient: 2.0026333533964658
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.6752256943369276
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.821673292750876
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.006932213454098992
+          powers: {elevator: 2}
+        - coefficient: -3.2283900646289307
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -15.183598677230062
+          powers: {elevator: 2}
+        - coefficient: 3.6606981193970776
+          powers: {elevator: 1}
+        - coefficient: -0.15093784408734137
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 43.60240798273463
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -33.80360267594644
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 110.10481494467547
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -127.57919724766155
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.5251016491359465
+          powers: {elevator: 2}
+        - coefficient: 0.012291191422153472
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.4355136591290725
+          powers: {elevator: 1}
+        - coefficient: -20.727565758364772
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.99329351842447
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -4.868121130396238
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -10.230678915150568
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 158.6440249862799
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -3.430343824330403
+          powers: {elevator: 1}
+        - coefficient: 18.353168955946355
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.022512537030583084
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.720788020145445
+          powers: {elevator: 2}
+        - coefficient: -33.782554001742014
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -15.233090273050623
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 91.38798652470886
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: -26.305346247478123
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.2721644625489589
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 1.4933189009915406
+          powers: {alpha: 1, beta: 1, elevator: 2}
+        - coefficient: -2.0209630768572424
+          powers: {alpha: 2, beta: 1, elevator: 2}
+      - - coefficient: 0.10822952876176574
+          powers: {elevator: 1}
+        - coefficient: 5.313343759736681
+          powers: {elevator: 2}
+        - coefficient: -20.951279495719557
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.41233249318783427
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.2871326855187666
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 14.835028805936151
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 18.866960034844812
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: 0.06868648220807774
+          powers: {elevator: 1}
+        - coefficient: 0.25264545161866164
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.006047330742967633
+          powers: {elevator: 2}
+        - coefficient: -0.18568095387737987
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -1.0067416328100975
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.10890489742008282
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -1.9491486833160927
+          powers: {elevator: 2}
+        - coefficient: 0.03763089764086148
+          powers: {elevator: 1}
+        - coefficient: 4.303104543260847
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 1.8277962427113017
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -5.164054898033271
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.01789926840251516
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -0.02397375988886377
+          powers: {elevator: 2}
+        - coefficient: -0.3348814668278385
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.11275979298298375
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.21970807618996427
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.05936837495202186
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -7.537123447456914
+          powers: {elevator: 1}
+        - coefficient: 30.33670437740316
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -31.600106933570256
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.2207956347888529
           powers: {beta: 1, elevator: 1}
-        - coefficient: -0.09093848027092138
+        - coefficient: 1.032864152043933
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -0.22082076512507165
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 0.21057705963471482
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 6.48683865065649
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 5.103591538259856
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 0.23372468235522115
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -0.19620090308924118
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -0.15540867811480008
+        - coefficient: -1.1901458652837957
+          powers: {alpha: 2, beta: 1, elevator: 1}
+      - - coefficient: 5.9218440666676955
           powers: {elevator: 1}
-        - coefficient: 5.797052869110767
+        - coefficient: -13.441018284508347
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -9.722516681062466
+        - coefficient: -10.659668661677443
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 3.740931190808029
+        - coefficient: 30.22061665511484
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -2.6871470799817723
+          powers: {elevator: 2}
+        - coefficient: 0.02618828158055859
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 4.533827966640571
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 2.2775087626357817
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -4.503516515418322
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: 0.1471674216486873
+          powers: {elevator: 1}
+        - coefficient: -1.3312805216236645
+          powers: {elevator: 2}
+        - coefficient: -0.08801961425196551
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.5015629168439011
           powers: {beta: 2, elevator: 1}
-        - coefficient: -2.5664520661277663
+        - coefficient: -1.7648901240893438
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 4.322125194746234
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -2.8799611204351363
+          powers: {alpha: 2, elevator: 2}
+      - - coefficient: 0.05431201456397123
+          powers: {elevator: 1}
+        - coefficient: -0.03572709294329049
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.05620997510036915
+          powers: {elevator: 2}
+        - coefficient: 0.015488312614451038
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 10.19877694842451
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -37.35142465309598
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 35.187957251736044
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: -0.3518737618314627
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 4.228550113373814
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -5.53162390693001
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 2.0939071317830664
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -0.05027663653428403
-          powers: {beta: 5, elevator: 1}
-      - - coefficient: 14.70976591712256
+      - - coefficient: -0.013937579815503616
+          powers: {elevator: 2}
+        - coefficient: -0.16327096760475343
           powers: {elevator: 1}
-        - coefficient: 0.3885560955778752
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -0.3848900962639741
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -31.908233798231755
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 22.349746158787262
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -4.9000387379652794
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -123.3349831230215
+        - coefficient: 0.3342704157725902
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.06035496189364401
           powers: {beta: 2, elevator: 1}
-        - coefficient: 248.41935801441747
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2.419905911116058
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -167.02623364504825
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 37.506604965144426
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -0.05327246689740779
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.49979883125292157, -0.02379994434537722]
-      scale: 1.0
-    - kind: blended
-      name: CX_elevator-20
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -1.7359262666033617
-          powers: {elevator: 1}
-        - coefficient: -13.555865292182485
+        - coefficient: 0.28214036768064554
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -30.714668200558464
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 13.423285286656498
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 63.403500189954585
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: 2.0285441893756246
-          powers: {elevator: 1}
-        - coefficient: -20.84933590025256
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 46.74912769182182
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -7.657214747254212
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 159.949561222838
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1861.478513195042
-          powers: {alpha: 2, beta: 6, elevator: 1}
-      - - coefficient: -5.57176605135626
-          powers: {elevator: 1}
-        - coefficient: 3.855530294452962
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 83.99001223629358
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -199.63961189151334
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 119.02118801997491
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -358.6399748004795
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.26091407056914234
-          powers: {elevator: 1}
-        - coefficient: 11.516909307482669
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -23.516105979175126
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -168.5995224857206
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 1046.7159185091325
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -1831.828866766774
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -1.937303393602597
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.7415129672785565
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.2536959166472639
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.472139252820195
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: 1.5504141826879483
-          powers: {elevator: 1}
-        - coefficient: 1.439567499404457
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 79.18325949192173
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -146.49417888109915
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -5.697806072835961
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 5.694320602320457
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -0.18170258637195408
-          powers: {elevator: 1}
-        - coefficient: 2.1122821061452592
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 10.029907730065219
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -13.849394972766433
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 0.09419701682823099
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.3525787902475724
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 1.848690500007915
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -3.1210568718609175
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.3259539769147841
-          powers: {elevator: 1}
-        - coefficient: -2.18078773128462
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 7.323660499984902
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -6.088340167569873
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 8.297153394906857
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -3.658244297145732
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.06049807886201765
+        - coefficient: -0.022807316507538374
           powers: {beta: 1, elevator: 1}
-        - coefficient: 0.05753064833488225
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -0.467334924314507
+      - - coefficient: -0.10189734454292376
+          powers: {elevator: 2}
+        - coefficient: 0.2668914573517292
           powers: {elevator: 1}
-        - coefficient: 1.5078032872154636
+        - coefficient: -0.46235358480617506
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.021984996714415
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.8726321735281954
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -3.705523509560851
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 2.0423057369908113
+        - coefficient: -0.01241782636470374
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.007845985400835328
           powers: {beta: 2, elevator: 1}
-        - coefficient: -3.342009685273454
+        - coefficient: -0.39017015077540357
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.24202945967062928
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 9.562046751272186
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 119.85496952645644
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -416.37867587833995
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 476.1428097796477
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -180.09465606770445
-          powers: {alpha: 3, beta: 6, elevator: 1}
-      - - coefficient: -50.28855389534009
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 100.25063460224133
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -44.41581121854307
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 5.003763996502238
-          powers: {elevator: 1}
-        - coefficient: -23.483700566473328
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 29.64570497448579
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.07250766615499601
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -11.408015977502176
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 55.28999660931344
+      - - coefficient: -0.1840988515235233
+          powers: {elevator: 2}
+        - coefficient: 31.94550408225231
           powers: {beta: 2, elevator: 1}
-        - coefficient: -99.52123193123195
+        - coefficient: -102.88519485980096
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 43.76512112872872
+        - coefficient: 84.39496752774157
           powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -15.714120615649767
+        - coefficient: 70.14651120652468
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -225.31104561194803
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -7.06442577586878
           powers: {elevator: 1}
-        - coefficient: 35.10508764340217
+        - coefficient: 17.96154607733009
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -24.158486167283975
+        - coefficient: -11.662887943042717
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 4.759314389775117
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 14.3291203029309
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -6.678482391318527
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -6.091617053438244
+        - coefficient: 184.4015016915674
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: 0.15335375715042315
+          powers: {elevator: 1}
+        - coefficient: 0.3141216410403475
+          powers: {elevator: 2}
+        - coefficient: 36.77963831003433
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -120.75054326150358
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 93.7660837857325
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 4.445515839044758
           powers: {beta: 2, elevator: 1}
-        - coefficient: 4.516854393258614
+        - coefficient: -15.38635380925555
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.5369353451556763
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -0.13521531426150563
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CX_elevator-10
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.1049207113765839
-          powers: {elevator: 1}
-        - coefficient: 0.0887593950192173
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.0017926177098739524
-          powers: {elevator: 1}
-        - coefficient: -0.6085150141955061
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.040082566387761684
-          powers: {elevator: 1}
-        - coefficient: 1.0103251671819147
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.7282887026791303
-          powers: {elevator: 1}
-        - coefficient: 0.3015587494780771
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.125436320084809
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.4673774011963
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 0.06250156992624618
-          powers: {elevator: 1}
-        - coefficient: -0.36010230692785933
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.804039579525227
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -23.55468362760727
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: 0.11206784281637695
-          powers: {elevator: 1}
-        - coefficient: -0.5914077330426658
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 11.70701556035935
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -20.236522302720484
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: -0.03600563348096828
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.10393398701460281
-          powers: {elevator: 1}
-        - coefficient: -2.1209385839981305
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 6.564191786448581
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -7.800944999174725
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: -0.0727708439640023
-          powers: {elevator: 1}
-        - coefficient: 0.18632792990275077
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.893654075883299
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 5.034539627695362
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -6.130540250520366
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: -3.5100303447508523
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 7.571953288616351
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -3.8696309273482137
+        - coefficient: 11.526960406539462
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -10.210179108426637
-          powers: {elevator: 1}
-        - coefficient: 28.936660980167805
+        - coefficient: -0.05772343692168217
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -27.36282628645045
+      - - coefficient: 0.03463089584001422
+          powers: {elevator: 1}
+        - coefficient: -0.25948004122014967
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.09703464752896299
+          powers: {elevator: 2}
+        - coefficient: 3.0980134106583144
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.036168857712267036
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.268363562567811
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 0.05844984828493646
+          powers: {elevator: 2}
+        - coefficient: -0.21042566311872948
+          powers: {elevator: 1}
+        - coefficient: 0.1233549561832804
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.10482102955320428
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.030413641105736862
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.268703556389786
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.09926971289803949
+          powers: {elevator: 2}
+        - coefficient: -0.013031009124290694
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.18203380760299984
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.5655521112311017
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.11314935033433339
+          powers: {elevator: 1}
+        - coefficient: -0.1820364254372793
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 0.15182483147067788
+          powers: {elevator: 2}
+        - coefficient: -0.35437577357322103
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -10.272483490372592
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -22.138687549586777
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 12.795421049848237
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 27.528766786614536
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 0.10386328913171486
+          powers: {elevator: 1}
+        - coefficient: -3.2562416937861633
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.1497894398133914
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.2170318451927311
+          powers: {elevator: 2}
+        - coefficient: -2.4435464527343282
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.11107647697669007
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: 0.054667128841276544
+          powers: {elevator: 1}
+        - coefficient: -0.26833823657933065
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 6.467181678277164
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.552613409614502
+          powers: {elevator: 2}
+        - coefficient: -7.441634759666635
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -0.8362986286145814
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: 0.0017584765691724237
+          powers: {elevator: 2}
+        - coefficient: -0.18616761293243633
+          powers: {elevator: 1}
+        - coefficient: 0.18735496168541574
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.05699360893441725
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.1982054448175843
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.01671482943980145
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: -0.10088967381002262
+          powers: {elevator: 2}
+        - coefficient: 0.10017677544263424
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.06729516915302947
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.009914256858055479
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.0732414939604038
+          powers: {elevator: 1}
+        - coefficient: -0.09675193322456507
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.1146093097276643
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.6108789140180308
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -11.21989320694916
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 12.819218959682877
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -5.229386894702561
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.1343008549167094
+          powers: {elevator: 2}
+        - coefficient: 6.007005165273287
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -4.964890511127581
+          powers: {elevator: 1}
+        - coefficient: 10.912122189479526
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -6.088690405343276
           powers: {alpha: 2, elevator: 1}
-        - coefficient: -2.86524792227794
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 8.722877997819275
+      - - coefficient: 0.12379108130346583
+          powers: {elevator: 1}
+        - coefficient: -2.129835183914243
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.6549039265288975
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -5.992394686497203
+          powers: {elevator: 2}
+        - coefficient: -1.1971301720755132
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 14.40033912943914
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -8.280883072452726
+          powers: {alpha: 2, elevator: 2}
+      - - coefficient: 2.4180712800470086
+          powers: {elevator: 2}
+        - coefficient: -0.21875953746489643
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.06474948448548497
+          powers: {elevator: 1}
+        - coefficient: 5.048983948953461
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.804309854098001
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -3.9620768873291725
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 0.24266751453384483
+          powers: {elevator: 2}
+        - coefficient: -0.21134931880477736
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.29259690417171713
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.030700255803585753
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.06552927458803694
+          powers: {elevator: 1}
+        - coefficient: -0.01713852212404705
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: 0.4518695331860806
+          powers: {elevator: 2}
+        - coefficient: -0.13856102269592713
+          powers: {elevator: 1}
+        - coefficient: 0.11197084794270885
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.5127817091784569
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.47792828127804304
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.12203511662143313
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -7.3075401328992715
+          powers: {elevator: 2}
+        - coefficient: 12.409692416448674
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -5.400972930457027
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 0.6750209952095745
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.3789967806291326
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 3.0403859443897563
+          powers: {elevator: 1}
+        - coefficient: -5.142548070776606
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.155638164373711
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -5.882508209191868
+          powers: {elevator: 1}
+        - coefficient: -4.86355219837075
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.0430973861715254
+          powers: {elevator: 2}
+        - coefficient: -0.32077694924230143
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 11.342117777173488
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -5.30619927794
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1.1774137623719263
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 27.12986315079481
+          powers: {elevator: 2}
+        - coefficient: -0.3672976088204893
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.028575307921157606
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.08928096282688931
+          powers: {elevator: 1}
+        - coefficient: -49.3166875270975
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 22.552291458213823
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -0.0031633209742049384
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -16.775905483025728
+          powers: {elevator: 2}
+        - coefficient: 0.6545858963142552
+          powers: {elevator: 1}
+        - coefficient: -0.6639871227566877
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.10821531997341921
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.07624129904939615
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 71.96626951015713
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -95.06111607427701
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 39.76415638193817
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: -0.024645076236345164
+          powers: {elevator: 1}
+        - coefficient: -0.03406109898752012
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.277031459539296
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.9229432195647185
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.3617897940966605
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.25698682684503105
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -8.806099545838027
+          powers: {elevator: 1}
+        - coefficient: 15.049055723588118
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.3399652873447514
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -6.544685260326012
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -15.28490955019463
+          powers: {elevator: 2}
+        - coefficient: 26.402774778289587
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -11.649082736604235
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 2.7424120683354567
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -18.097304941991492
+          powers: {elevator: 2}
+        - coefficient: 26.50818763092936
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 8.451944632790308
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -9.365167773458069
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -7.388716585849864
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.11726163955536573
+          powers: {elevator: 1}
+      - - coefficient: -31.42744136741643
+          powers: {elevator: 2}
+        - coefficient: 49.12906040561343
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.04334826917521636
+          powers: {elevator: 1}
+        - coefficient: -0.18904374226773996
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 2.993438663246843
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -19.55731182016064
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -0.03376259588744221
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -3.751752746236739
+          powers: {elevator: 2}
+        - coefficient: 2.414482508398237
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.24463848315638018
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.26088665695000207
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -126.18917640471207
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 206.33713823450134
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -83.78646155756765
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: 0.565180417036256
+          powers: {elevator: 1}
+        - coefficient: -0.5163353282535649
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -5.6096028636481625
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 8.8705904697013
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.42380114652616
+          powers: {elevator: 2}
+        - coefficient: 1.1351789333662006
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -3.489652150488727
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.11871569300792797
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: 1.6634090285986671
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.6555895317853957
+          powers: {elevator: 1}
+        - coefficient: 6.94316250666949
+          powers: {elevator: 2}
+        - coefficient: -5.699299860906474
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 3.2189878867293173
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.984312792586931
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -80.93131825580134
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.029365120390658
+          powers: {elevator: 2}
+        - coefficient: 4.3407735509827745
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -6.289499499355724
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.4136296807157775
+          powers: {elevator: 1}
+        - coefficient: 0.6231850796071725
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 109.26238730257087
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -37.535321645842735
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -136.21879993533526
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 187.3989811122534
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -64.21933980311186
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 6.203420572823896
+          powers: {elevator: 2}
+        - coefficient: -4.526016972722482
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.3547380750031689
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.10692993512000674
+          powers: {elevator: 1}
+      - - coefficient: 0.05075746378198455
+          powers: {elevator: 2}
+        - coefficient: 0.21899532542026812
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -26.406369833219728
+          powers: {elevator: 1}
+        - coefficient: 36.908737006435715
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -13.336382267797415
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.2722791738517847
           powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.3634991109474861
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 3.695560905256665
-          powers: {elevator: 1}
-        - coefficient: -7.247091215387617
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.081137286435892
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.596007521956116
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.5385661444059554
+        - coefficient: 538.1668454063155
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -727.0880140896505
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 245.2686551516418
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: -0.09977133079904311
           powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0241095627530385
+      - - coefficient: -0.07664477472285683
+          powers: {elevator: 1}
+        - coefficient: -5.401561367344468
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 5.77516176744025
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -1.148971945158867
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 2.8856807046112283
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.1742505927762807
           powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.023605951598531776
+          powers: {beta: 1, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -912,599 +1273,147 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: CX_elevator+10
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.05382660411960503
-          powers: {elevator: 1}
-      - - coefficient: 0.06098685532713755
-          powers: {elevator: 1}
-      - - coefficient: 0.06698023158547128
-          powers: {elevator: 1}
-      - - coefficient: 0.013453541987143557
-          powers: {elevator: 1}
-      - - coefficient: 0.08510734875811267
-          powers: {elevator: 1}
-      - - coefficient: 0.04095072009532208
-          powers: {elevator: 1}
-        - coefficient: 1.1182081548152152
-          powers: {beta: 6, elevator: 1}
-      - - coefficient: 0.04860781689733157
-          powers: {elevator: 1}
-        - coefficient: 0.47595847380487316
-          powers: {beta: 4, elevator: 1}
-      - - coefficient: 1.8335549088273404
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1.4922393775921359
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 0.020062881056261465
-          powers: {elevator: 1}
-      - - coefficient: 1.2925640520197992
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0752515805338092
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.206678622410291
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1.9426225981109346
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.3738209775188153
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.2447747390283718
-          powers: {elevator: 1}
-        - coefficient: 0.141534461151262
-          powers: {alpha: 1, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.007933314781792407, 0.16659961041764054]
+      blend_input_2: elevator
+      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
+        0.2617993877991494]
+      width_2: 0.02617993877991494
       scale: 1.0
     - kind: polynomial
-      name: CX_elevator+20
+      name: CX_aileron
       terms:
-      - coefficient: -0.0644062787472459
-        powers: {elevator: 1}
-      - coefficient: 0.9302047907989586
-        powers: {alpha: 1, beta: 6, elevator: 1}
-      - coefficient: 3.4688882922341313
-        powers: {alpha: 4, beta: 6, elevator: 1}
-      - coefficient: -0.5745228247729369
-        powers: {alpha: 7, beta: 6, elevator: 1}
-      - coefficient: -4.243202824916971
-        powers: {alpha: 2, beta: 6, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: CX_aileron+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -0.2649390726326962
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 0.3162258716338566
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        aileron: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CX_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.5039407413100839
-          powers: {aileron: 1}
-        - coefficient: 5.791215753360226
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 18.739657639904454
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -0.4454773740276775
-          powers: {aileron: 1}
-        - coefficient: -0.25513073435964534
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 7.607773267163701
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -63.943407244405215
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 2.369789276328787
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 0.7435735100903836
-          powers: {aileron: 1}
-        - coefficient: -3.7017207458548715
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 0.23342122530282844
-          powers: {aileron: 1}
-      - - coefficient: -0.080487128968398
-          powers: {aileron: 1}
-      - - coefficient: 1.6386479487639614
-          powers: {aileron: 1}
-        - coefficient: -5.087865178505981
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 3.945808019432661
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 0.055540977414181375
-          powers: {aileron: 1}
-      - - coefficient: 6.554833721524138
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -17.957897797534507
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 21.422241361333093
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -83.46215652232397
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 261.3792860685905
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -274.670670145143
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 96.4092218170885
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 0.3394290045090193
-          powers: {aileron: 1}
-        - coefficient: -0.38815840638158305
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -9.788925319601038
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: 408.7001571441204
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -1010.9888771222159
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 812.5387640609791
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -209.92593873390692
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 2.902369136041825
-          powers: {aileron: 1}
-        - coefficient: -5.554607936038168
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 2.608725196888144
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -670.1656205123071
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 1722.3388345027586
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1447.7765749183864
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 396.0852149807105
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: 91.99525400147837
-          powers: {aileron: 1}
-        - coefficient: -174.26359876180808
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 107.50237555690197
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -360.15334171319455
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 527.5022291880292
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1529.8687723268458
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -2863.852690442209
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 1721.0625909564171
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -325.19636042733146
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -192.3656195782259
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -21.274280893663448
-          powers: {alpha: 3, aileron: 1}
+      - coefficient: 8.437980848745712
+        powers: {alpha: 6, beta: 2, aileron: 2}
+      - coefficient: -605.1959875251019
+        powers: {alpha: 4, beta: 4, aileron: 4}
+      - coefficient: 0.6273457382807532
+        powers: {alpha: 1, aileron: 2}
+      - coefficient: 8.892717535466574
+        powers: {alpha: 6, aileron: 2}
+      - coefficient: -27.46294947507697
+        powers: {alpha: 5, aileron: 2}
+      - coefficient: -35.91886385649756
+        powers: {alpha: 6, aileron: 4}
+      - coefficient: 17.6805005892267
+        powers: {alpha: 5, beta: 4, aileron: 2}
+      - coefficient: -660.4648176029661
+        powers: {alpha: 5, beta: 2, aileron: 4}
+      - coefficient: -63.20014479849803
+        powers: {alpha: 4, aileron: 4}
+      - coefficient: -4.93892004757885
+        powers: {alpha: 1, aileron: 4}
+      - coefficient: 29.300467860683113
+        powers: {alpha: 4, aileron: 2}
+      - coefficient: -11.531200302990122
+        powers: {alpha: 3, aileron: 2}
+      - coefficient: -2.457420286706994
+        powers: {beta: 4, aileron: 2}
+      - coefficient: -28.213868119613505
+        powers: {alpha: 1, beta: 2, aileron: 4}
+      - coefficient: 220.41388970308017
+        powers: {alpha: 6, beta: 2, aileron: 4}
+      - coefficient: -307.4992183548306
+        powers: {alpha: 6, beta: 4, aileron: 4}
+      - coefficient: 23.990181228745115
+        powers: {alpha: 1, beta: 4, aileron: 4}
+      - coefficient: -0.10240230072042115
+        powers: {alpha: 6, beta: 1, aileron: 3}
+      - coefficient: 886.2736079975131
+        powers: {alpha: 5, beta: 4, aileron: 4}
+      - coefficient: 465.1886974646563
+        powers: {alpha: 4, beta: 2, aileron: 4}
+      - coefficient: 89.4272336091282
+        powers: {alpha: 5, aileron: 4}
+      - coefficient: 15.674092909909664
+        powers: {alpha: 2, aileron: 4}
+      - coefficient: 0.03295748878091336
+        powers: {alpha: 2, beta: 1, aileron: 1}
+      - coefficient: -10.214761098182192
+        powers: {alpha: 4, beta: 2, aileron: 2}
+      - coefficient: -17.270538185838657
+        powers: {alpha: 6, beta: 4, aileron: 2}
+      - coefficient: 2.0460975573105666
+        powers: {alpha: 1, beta: 2, aileron: 2}
+      - coefficient: 17.443084815068428
+        powers: {beta: 4, aileron: 4}
+      - coefficient: 0.6064064934684048
+        powers: {beta: 2, aileron: 2}
+      - coefficient: -4.915391162534726
+        powers: {beta: 2, aileron: 4}
+      - coefficient: -0.03101872011362256
+        powers: {alpha: 1, beta: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CX_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.5039407413100839
-          powers: {aileron: 1}
-        - coefficient: -5.791215753360226
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -18.739657639904454
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 0.4454773740276775
-          powers: {aileron: 1}
-        - coefficient: 0.25513073435964534
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -7.607773267163701
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 63.943407244405215
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -2.369789276328787
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -0.7435735100903836
-          powers: {aileron: 1}
-        - coefficient: 3.7017207458548715
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -0.23342122530282844
-          powers: {aileron: 1}
-      - - coefficient: 0.080487128968398
-          powers: {aileron: 1}
-      - - coefficient: -1.6386479487639614
-          powers: {aileron: 1}
-        - coefficient: 5.087865178505981
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -3.945808019432661
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -0.055540977414181375
-          powers: {aileron: 1}
-      - - coefficient: -6.554833721524138
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 17.957897797534507
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -21.422241361333093
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 83.46215652232397
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -261.3792860685905
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 274.670670145143
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -96.4092218170885
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -0.3394290045090193
-          powers: {aileron: 1}
-        - coefficient: 0.38815840638158305
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 9.788925319601038
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: -408.7001571441204
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 1010.9888771222159
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -812.5387640609791
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 209.92593873390692
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -2.902369136041825
-          powers: {aileron: 1}
-        - coefficient: 5.554607936038168
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -2.608725196888144
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 670.1656205123071
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -1722.3388345027586
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1447.7765749183864
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -396.0852149807105
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: -91.99525400147837
-          powers: {aileron: 1}
-        - coefficient: 174.26359876180808
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -107.50237555690197
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 360.15334171319455
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -527.5022291880292
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1529.8687723268458
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 2863.852690442209
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -1721.0625909564171
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 325.19636042733146
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 192.3656195782259
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 21.274280893663448
-          powers: {alpha: 3, aileron: 1}
-      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
-    - kind: blended
-      name: CX_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 0.1540493644680139
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -0.2391121804000424
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: CX_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.8453859693202596
-          powers: {aileron: 1}
-        - coefficient: -10.146683514322307
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -37.55321371198776
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 0.6053222668257394
-          powers: {aileron: 1}
-        - coefficient: -7.168444317392988
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 0.5851062596005907
-          powers: {aileron: 1}
-        - coefficient: -1.6595095470459202
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -0.0027725688944640796
-          powers: {aileron: 1}
-      - - coefficient: -0.019812023622821688
-          powers: {aileron: 1}
-      - - coefficient: -0.011852111810575548
-          powers: {aileron: 1}
-      - - coefficient: -0.05563748992767404
-          powers: {aileron: 1}
-      - - coefficient: 2.576064058565365
-          powers: {aileron: 1}
-        - coefficient: -5.8733086925864
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 3.3274515679226346
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 167.07985471993652
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -527.055366312686
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 557.7275185588794
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -197.64291348929368
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -136.61663246325338
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 403.4671110590351
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -402.06302140608676
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 134.96325528176325
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: -356.5937847030551
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 954.7568109212666
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -838.5063371249579
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -10.776062410648708
-          powers: {aileron: 1}
-        - coefficient: 18.432533298894896
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -7.888622066217228
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 710.7038334317348
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -1895.9863347068188
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1668.8966721854351
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -484.4714756469731
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 241.33706430331773
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 197.99854760482313
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -2.3344931520183776
-          powers: {aileron: 1}
-        - coefficient: -1610.8716031017768
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 3324.258325773543
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -2226.7836058559797
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 478.7384401162276
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -314.04564530245653
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 3.5905894977191313
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -1.4151662559445644
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 124.2952927492934
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: CX_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.8453859693202596
-          powers: {aileron: 1}
-        - coefficient: 10.146683514322307
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 37.55321371198776
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -0.6053222668257394
-          powers: {aileron: 1}
-        - coefficient: 7.168444317392988
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -0.5851062596005907
-          powers: {aileron: 1}
-        - coefficient: 1.6595095470459202
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 0.0027725688944640796
-          powers: {aileron: 1}
-      - - coefficient: 0.019812023622821688
-          powers: {aileron: 1}
-      - - coefficient: 0.011852111810575548
-          powers: {aileron: 1}
-      - - coefficient: 0.05563748992767404
-          powers: {aileron: 1}
-      - - coefficient: -2.576064058565365
-          powers: {aileron: 1}
-        - coefficient: 5.8733086925864
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -3.3274515679226346
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -167.07985471993652
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 527.055366312686
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -557.7275185588794
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 197.64291348929368
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 136.61663246325338
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -403.4671110590351
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 402.06302140608676
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -134.96325528176325
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: 356.5937847030551
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -954.7568109212666
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 838.5063371249579
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 10.776062410648708
-          powers: {aileron: 1}
-        - coefficient: -18.432533298894896
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 7.888622066217228
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -710.7038334317348
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 1895.9863347068188
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1668.8966721854351
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 484.4714756469731
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -241.33706430331773
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -197.99854760482313
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 2.3344931520183776
-          powers: {aileron: 1}
-        - coefficient: 1610.8716031017768
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -3324.258325773543
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 2226.7836058559797
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -478.7384401162276
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 314.04564530245653
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -3.5905894977191313
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 1.4151662559445644
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -124.2952927492934
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -0.30275198787579183
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 13.173661953790864
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -21.736904492282893
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 9.04923941143635
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 55.246862003654236
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -86.52093019718394
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 34.23687731114669
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -1.1386443081673743
-          powers: {beta: 5, rudder: 1}
+    - kind: polynomial
+      name: CX_rudder
+      terms:
+      - coefficient: 85.29650399440762
+        powers: {alpha: 6, beta: 2, rudder: 2}
+      - coefficient: -763.1134271126351
+        powers: {alpha: 4, beta: 4, rudder: 4}
+      - coefficient: 4.91394349346228
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: -0.06793444626087607
+        powers: {rudder: 2}
+      - coefficient: -13.788168902564774
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 12.45997922840339
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -231.95175124777177
+        powers: {alpha: 5, beta: 2, rudder: 2}
+      - coefficient: 338.4835853845893
+        powers: {alpha: 5, beta: 4, rudder: 4}
+      - coefficient: 215.65247459781608
+        powers: {alpha: 4, beta: 2, rudder: 2}
+      - coefficient: 487.00938695036103
+        powers: {alpha: 3, beta: 4, rudder: 4}
+      - coefficient: 363.9230341413355
+        powers: {alpha: 5, beta: 2, rudder: 4}
+      - coefficient: -5.958430090568561
+        powers: {alpha: 6, beta: 1, rudder: 3}
+      - coefficient: -25.783624789869815
+        powers: {alpha: 3, beta: 4, rudder: 2}
+      - coefficient: -187.17773260667096
+        powers: {alpha: 4, beta: 2, rudder: 4}
+      - coefficient: -0.48296830794994616
+        powers: {alpha: 2, beta: 3, rudder: 3}
+      - coefficient: -3.652107164291564
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: 0.04363036600917812
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -172.60003291626768
+        powers: {alpha: 6, beta: 2, rudder: 4}
+      - coefficient: -47.45442668442765
+        powers: {alpha: 6, beta: 4, rudder: 2}
+      - coefficient: -68.95243741999694
+        powers: {alpha: 2, beta: 4, rudder: 4}
+      - coefficient: -85.28471703818173
+        powers: {alpha: 3, beta: 2, rudder: 2}
+      - coefficient: 13.014618900287456
+        powers: {alpha: 5, beta: 1, rudder: 3}
+      - coefficient: -6.984300517513589
+        powers: {alpha: 4, beta: 1, rudder: 3}
+      - coefficient: 74.337544276496
+        powers: {alpha: 5, beta: 4, rudder: 2}
+      - coefficient: 0.6289908672083268
+        powers: {alpha: 1, beta: 3, rudder: 3}
+      - coefficient: 0.23979019344594707
+        powers: {alpha: 1, rudder: 4}
+      - coefficient: 0.027219797476054377
+        powers: {alpha: 6, rudder: 2}
+      - coefficient: -0.18372774274885556
+        powers: {alpha: 4, rudder: 4}
+      - coefficient: -0.05376749330667828
+        powers: {beta: 2, rudder: 2}
+      - coefficient: 15.517009291272426
+        powers: {alpha: 2, beta: 2, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1512,329 +1421,7 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.03956822701473722
-          powers: {rudder: 1}
-      - - coefficient: 0.03792565830098412
-          powers: {rudder: 1}
-      - - coefficient: 0.06351969797830447
-          powers: {rudder: 1}
-      - - coefficient: 0.03885125699100036
-          powers: {rudder: 1}
-      - - coefficient: 0.029541714009838568
-          powers: {rudder: 1}
-      - - coefficient: 0.02064000008016621
-          powers: {rudder: 1}
-      - - coefficient: 0.016380024389071754
-          powers: {rudder: 1}
-      - - coefficient: 99.95291266327062
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -333.42429624682654
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 370.72949536264844
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -137.30745504565166
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -449.52565560429287
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 1224.4045943556853
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -1103.386217710375
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 329.0873602325802
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 652.3798768473509
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -0.029758123027522777
-          powers: {rudder: 1}
-        - coefficient: -0.0003741720994730473
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -1738.792631294956
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 1539.6103541749333
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -452.87443419355014
-          powers: {alpha: 3, beta: 4, rudder: 1}
-      - - coefficient: 314.4792131701099
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -528.6198149454322
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 221.5807786032317
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -534.1050238571336
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 875.8544319351103
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -359.541131808483
-          powers: {alpha: 2, beta: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.03956822701473722
-          powers: {rudder: 1}
-      - - coefficient: -0.03792565830098412
-          powers: {rudder: 1}
-      - - coefficient: -0.06351969797830447
-          powers: {rudder: 1}
-      - - coefficient: -0.03885125699100036
-          powers: {rudder: 1}
-      - - coefficient: -0.029541714009838568
-          powers: {rudder: 1}
-      - - coefficient: -0.02064000008016621
-          powers: {rudder: 1}
-      - - coefficient: -0.016380024389071754
-          powers: {rudder: 1}
-      - - coefficient: -99.95291266327062
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 333.42429624682654
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -370.72949536264844
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 137.30745504565166
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: 449.52565560429287
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -1224.4045943556853
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 1103.386217710375
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -329.0873602325802
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -652.3798768473509
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.029758123027522777
-          powers: {rudder: 1}
-        - coefficient: 0.0003741720994730473
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 1738.792631294956
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -1539.6103541749333
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 452.87443419355014
-          powers: {alpha: 3, beta: 4, rudder: 1}
-      - - coefficient: -314.4792131701099
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 528.6198149454322
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -221.5807786032317
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 534.1050238571336
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -875.8544319351103
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 359.541131808483
-          powers: {alpha: 2, beta: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-30sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 12.415054261662775
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -28.813886530736983
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 21.992669880570308
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -5.50355084083911
-          powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: 15.778647359634697
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -23.88295510198594
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 9.11911972453398
-          powers: {alpha: 2, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-30pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.049164699272664494
-          powers: {rudder: 1}
-      - - coefficient: -0.04191575734755269
-          powers: {rudder: 1}
-      - - coefficient: -0.06296011294016447
-          powers: {rudder: 1}
-      - - coefficient: -0.0394488256884876
-          powers: {rudder: 1}
-      - - coefficient: -0.024606726883959002
-          powers: {rudder: 1}
-      - - coefficient: -0.02464360687128916
-          powers: {rudder: 1}
-      - - coefficient: -0.027002235742607787
-          powers: {rudder: 1}
-      - - coefficient: -0.0026115953638916377
-          powers: {rudder: 1}
-        - coefficient: -0.004082827530599877
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -246.99656112288864
-          powers: {beta: 6, rudder: 1}
-        - coefficient: 620.4779162036615
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -515.1307300043806
-          powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: 141.40863664005997
-          powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: 5.624034988652752
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 4.632497976144118
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -24.28877984594728
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 13.351760770062599
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -7.7437485548426
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 13.997008785214783
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -6.07810804887096
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: 0.010848578040645363
-          powers: {rudder: 1}
-        - coefficient: 193.28028696034826
-          powers: {beta: 6, rudder: 1}
-        - coefficient: -293.6345941127005
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 111.38606422958345
-          powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -74.17982441930893
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 119.49415646421521
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -55.86374083964461
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 5.919013871241913
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: blended
-      name: CX_rudder+-30neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.049164699272664494
-          powers: {rudder: 1}
-      - - coefficient: 0.04191575734755269
-          powers: {rudder: 1}
-      - - coefficient: 0.06296011294016447
-          powers: {rudder: 1}
-      - - coefficient: 0.0394488256884876
-          powers: {rudder: 1}
-      - - coefficient: 0.024606726883959002
-          powers: {rudder: 1}
-      - - coefficient: 0.02464360687128916
-          powers: {rudder: 1}
-      - - coefficient: 0.027002235742607787
-          powers: {rudder: 1}
-      - - coefficient: 0.0026115953638916377
-          powers: {rudder: 1}
-        - coefficient: 0.004082827530599877
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 246.99656112288864
-          powers: {beta: 6, rudder: 1}
-        - coefficient: -620.4779162036615
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 515.1307300043806
-          powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -141.40863664005997
-          powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: -5.624034988652752
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -4.632497976144118
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 24.28877984594728
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -13.351760770062599
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: 7.7437485548426
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -13.997008785214783
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 6.07810804887096
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -0.010848578040645363
-          powers: {rudder: 1}
-        - coefficient: -193.28028696034826
-          powers: {beta: 6, rudder: 1}
-        - coefficient: 293.6345941127005
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -111.38606422958345
-          powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: 74.17982441930893
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -119.49415646421521
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 55.86374083964461
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -5.919013871241913
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CX_q_hat
@@ -2130,763 +1717,141 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
-    - kind: blended
-      name: CY_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 6.291665538335851
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: -3.67790644755742
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 25.928486105758306
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -708.1502606210064
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 11.806628316069693
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: -1.1794230514333137
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: 0.3657957907361265
-          powers: {beta: 1, aileron: 1}
-      - - coefficient: -13.91500471519171
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 60.99503063921121
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -63.84963854509172
-          powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: -176.7398240938526
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 757.9259189708073
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -1044.8053648523307
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 460.09242674756746
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 699.0292262144486
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1089.769975186476
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 3062.488707879024
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -2162.0338150428524
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -1979.9763818264662
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1411.4459507444396
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -137.3614974618513
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 600.2736564675284
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -827.0588255982751
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 365.36706379818247
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 79.61464114277751
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1890.3180171154645
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 3715.171472398895
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -1932.0753749488458
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 2125.7435734723886
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -4503.006718297112
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 2418.0425643675567
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 2537.1772453995054
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -6020.936209803518
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -3690.331386304713
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 10284.809515004654
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -2450.8830757781234
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 3774.4724493758654
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -1377.0912859944988
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 4579.447938004465
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -1083.213188023239
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -9098.58471028768
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 2520.4229104419524
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: 2527.0405382786903
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 4760.657366283161
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -7327.907229653938
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -18300.056267076445
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 38387.26654621558
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -26402.27035422414
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -6848.353719918798
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 5975.610938095609
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -1669.9706367534022
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 2740.664979007769
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 5978.014144954664
-          powers: {alpha: 3, beta: 5, aileron: 1}
+    - kind: polynomial
+      name: CY_aileron
+      terms:
+      - coefficient: -1396.7739447663075
+        powers: {alpha: 6, beta: 1, aileron: 2}
+      - coefficient: -16791.899629518364
+        powers: {alpha: 6, beta: 3, aileron: 4}
+      - coefficient: 12162.954551721852
+        powers: {alpha: 6, beta: 1, aileron: 4}
+      - coefficient: 1969.4706178049737
+        powers: {alpha: 6, beta: 3, aileron: 2}
+      - coefficient: -23.299088195215795
+        powers: {beta: 3, aileron: 4}
+      - coefficient: -41.51130405689735
+        powers: {alpha: 1, beta: 1, aileron: 2}
+      - coefficient: -852.3206754068691
+        powers: {alpha: 1, beta: 3, aileron: 4}
+      - coefficient: 4.5838292721846585
+        powers: {beta: 3, aileron: 2}
+      - coefficient: 366.3526572561144
+        powers: {alpha: 1, beta: 1, aileron: 4}
+      - coefficient: 2202.5672332216545
+        powers: {alpha: 2, beta: 1, aileron: 4}
+      - coefficient: 4932.238373205776
+        powers: {alpha: 5, beta: 1, aileron: 2}
+      - coefficient: -5747.867659532476
+        powers: {alpha: 4, beta: 1, aileron: 2}
+      - coefficient: -42891.343194423345
+        powers: {alpha: 5, beta: 1, aileron: 4}
+      - coefficient: -22095.585332876813
+        powers: {alpha: 3, beta: 1, aileron: 4}
+      - coefficient: -239.98523039107903
+        powers: {alpha: 2, beta: 1, aileron: 2}
+      - coefficient: 50254.63839609654
+        powers: {alpha: 4, beta: 1, aileron: 4}
+      - coefficient: 2496.2421390165455
+        powers: {alpha: 3, beta: 1, aileron: 2}
+      - coefficient: -6682.312798012898
+        powers: {alpha: 5, beta: 3, aileron: 2}
+      - coefficient: 7268.2783184410355
+        powers: {alpha: 4, beta: 3, aileron: 2}
+      - coefficient: 56752.70407290963
+        powers: {alpha: 5, beta: 3, aileron: 4}
+      - coefficient: 22971.996349508103
+        powers: {alpha: 3, beta: 3, aileron: 4}
+      - coefficient: 95.92095918536072
+        powers: {alpha: 1, beta: 3, aileron: 2}
+      - coefficient: -62030.843358549355
+        powers: {alpha: 4, beta: 3, aileron: 4}
+      - coefficient: -2661.1887773192348
+        powers: {alpha: 3, beta: 3, aileron: 2}
+      - coefficient: -0.2094198054344326
+        powers: {alpha: 6, beta: 2, aileron: 3}
+      - coefficient: 0.01613319563738091
+        powers: {alpha: 1, aileron: 1}
+      - coefficient: -0.02195374152305014
+        powers: {aileron: 1}
+      - coefficient: -12.276555291281753
+        powers: {beta: 1, aileron: 4}
+      - coefficient: 1.0060716963338607
+        powers: {beta: 1, aileron: 2}
+      - coefficient: 0.023879779533163264
+        powers: {alpha: 6, beta: 2, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CY_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -6.291665538335851
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: 3.67790644755742
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -25.928486105758306
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 708.1502606210064
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -11.806628316069693
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: 1.1794230514333137
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: -0.3657957907361265
-          powers: {beta: 1, aileron: 1}
-      - - coefficient: 13.91500471519171
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -60.99503063921121
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 63.84963854509172
-          powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: 176.7398240938526
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -757.9259189708073
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 1044.8053648523307
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -460.09242674756746
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -699.0292262144486
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 1089.769975186476
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -3062.488707879024
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 2162.0338150428524
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 1979.9763818264662
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1411.4459507444396
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 137.3614974618513
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -600.2736564675284
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 827.0588255982751
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -365.36706379818247
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -79.61464114277751
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 1890.3180171154645
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -3715.171472398895
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 1932.0753749488458
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -2125.7435734723886
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 4503.006718297112
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -2418.0425643675567
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -2537.1772453995054
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 6020.936209803518
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 3690.331386304713
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -10284.809515004654
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 2450.8830757781234
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -3774.4724493758654
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 1377.0912859944988
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -4579.447938004465
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 1083.213188023239
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 9098.58471028768
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -2520.4229104419524
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: -2527.0405382786903
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -4760.657366283161
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 7327.907229653938
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 18300.056267076445
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -38387.26654621558
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 26402.27035422414
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 6848.353719918798
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -5975.610938095609
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 1669.9706367534022
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -2740.664979007769
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -5978.014144954664
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: CY_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -0.08071110033519298
-          powers: {aileron: 1}
-      - []
-      - - coefficient: -0.04197488243190166
-          powers: {aileron: 1}
-      - - coefficient: -0.1614592211208332
-          powers: {aileron: 1}
-        - coefficient: 0.14262125462344985
-          powers: {alpha: 1, aileron: 1}
-      - []
-      - []
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: CY_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 61.502185946024134
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 939.578604685925
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 6090.666388371445
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 17700.291109121594
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -50.25493178771357
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 318.0567084830237
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -7.734932660048344
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: 2.8609233486799845
-          powers: {beta: 5, aileron: 1}
-      - []
-      - - coefficient: 22.596471081261438
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -70.32044175551384
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 56.400988618020875
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -4.25698519945133
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 7.15556148549798
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 3.732286574682946
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 73.40952370887491
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -376.1464888508982
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 612.1841515983912
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -322.4673068877621
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -4.3548193709959335
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: 188.77504206979333
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -502.1700916963226
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 428.2675633445256
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -113.76422687433337
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -559.7809086890406
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -29.727224338303138
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 1821.5602695225007
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1916.954638515265
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 659.5269775815366
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 22.738469763253892
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -1424.3807943371542
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 3274.2012479271216
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -2427.7975063080944
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 568.3214002206139
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 2217.2451012393194
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -5647.988006768928
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 4758.496656490282
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -1318.7326326370824
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 865.8190783283684
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -1517.5163021676274
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 654.3539598355784
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -780.6371561222587
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 2568.7320897673862
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -2542.976407288196
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -3979.6642351712044
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 6295.771026969958
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 9297.522123562443
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -18719.614067241975
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 12073.375780090215
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -2450.719171268162
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: -2476.4360692391406
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 785.2129516761961
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: CY_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -61.502185946024134
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -939.578604685925
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -6090.666388371445
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -17700.291109121594
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 50.25493178771357
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -318.0567084830237
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 7.734932660048344
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: -2.8609233486799845
-          powers: {beta: 5, aileron: 1}
-      - []
-      - - coefficient: -22.596471081261438
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 70.32044175551384
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -56.400988618020875
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 4.25698519945133
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -7.15556148549798
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -3.732286574682946
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -73.40952370887491
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 376.1464888508982
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -612.1841515983912
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 322.4673068877621
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 4.3548193709959335
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: -188.77504206979333
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 502.1700916963226
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -428.2675633445256
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 113.76422687433337
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 559.7809086890406
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 29.727224338303138
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -1821.5602695225007
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1916.954638515265
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -659.5269775815366
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -22.738469763253892
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 1424.3807943371542
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -3274.2012479271216
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 2427.7975063080944
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -568.3214002206139
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -2217.2451012393194
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 5647.988006768928
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -4758.496656490282
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 1318.7326326370824
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -865.8190783283684
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 1517.5163021676274
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -654.3539598355784
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 780.6371561222587
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -2568.7320897673862
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 2542.976407288196
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 3979.6642351712044
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -6295.771026969958
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -9297.522123562443
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 18719.614067241975
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -12073.375780090215
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 2450.719171268162
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: 2476.4360692391406
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -785.2129516761961
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CY_rudder+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.10175648601587771
-          powers: {rudder: 1}
-      - - coefficient: 0.06715353950440364
-          powers: {rudder: 1}
-      - - coefficient: 0.1657223649890365
-          powers: {rudder: 1}
-      - - coefficient: 0.025774428463472655
-          powers: {rudder: 1}
-      - - coefficient: 0.14993735160498495
-          powers: {rudder: 1}
-      - []
-      - []
-      - []
-      - - coefficient: -145.00352586636512
-          powers: {rudder: 1}
-        - coefficient: 378.4431490703303
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -328.41959871217887
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 94.69494838301006
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: 633.1801508618565
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -1663.2510018439234
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 1453.7521760955692
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -422.69548265905144
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: 115.60608698456636
-          powers: {rudder: 1}
-        - coefficient: -191.96991799753144
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 79.73091279328025
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 62.70810955716966
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -46.794961134763966
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CY_rudder+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 1.0223051184693188
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.7871537153882334
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 61.99804119806325
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -154.26094245938876
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 94.86993038711654
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -220.88028548887138
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 577.119245850479
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -369.0082987222281
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 209.31974357807977
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -566.4528554043452
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 372.38455697406727
-          powers: {alpha: 2, beta: 5, rudder: 1}
-      - - coefficient: 4357.304626236564
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -11560.138385300444
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 10370.169978796888
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -3154.2165689565823
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -459.77906993366537
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 1084.6675733916718
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -876.5340808551414
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -4443.877404284103
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 12215.422183727487
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -11330.442425588413
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 3552.1654745613205
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 247.60141117584072
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 1865.6747643559925
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -310.3814802020497
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 455.00518793628817
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -2414.129130795988
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -161.9292239108069
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -2448.783344170055
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 755.7570200406261
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 3209.3842446048807
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -1012.8026068270381
-          powers: {alpha: 2, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CY_rudder+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -1.0223051184693188
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.7871537153882334
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -61.99804119806325
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 154.26094245938876
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -94.86993038711654
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 220.88028548887138
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -577.119245850479
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 369.0082987222281
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -209.31974357807977
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 566.4528554043452
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -372.38455697406727
-          powers: {alpha: 2, beta: 5, rudder: 1}
-      - - coefficient: -4357.304626236564
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 11560.138385300444
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -10370.169978796888
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 3154.2165689565823
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 459.77906993366537
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -1084.6675733916718
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 876.5340808551414
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 4443.877404284103
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -12215.422183727487
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 11330.442425588413
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -3552.1654745613205
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -247.60141117584072
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: -1865.6747643559925
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 310.3814802020497
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -455.00518793628817
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 2414.129130795988
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 161.9292239108069
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 2448.783344170055
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -755.7570200406261
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -3209.3842446048807
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 1012.8026068270381
-          powers: {alpha: 2, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
     - kind: polynomial
-      name: CY_rudder+-30sat
+      name: CY_rudder
       terms:
-      - coefficient: -3.2578116418405996
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: 9.731586993222587
-        powers: {alpha: 7, beta: 2, rudder: 1}
-      - coefficient: 7.600165766045659
+      - coefficient: -104.01191387379008
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: 9.520944863987166
         powers: {alpha: 6, rudder: 1}
-      - coefficient: -22.196318420074864
-        powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: 0.2027849452893631
-        powers: {rudder: 1}
-      - coefficient: -4.426330341593881
+      - coefficient: -39.90937395311212
+        powers: {alpha: 2, beta: 1, rudder: 4}
+      - coefficient: 94.38589500442745
+        powers: {alpha: 5, rudder: 3}
+      - coefficient: -9.565959140779798
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -28.092341707984705
         powers: {alpha: 5, rudder: 1}
-      - coefficient: 12.542683685830447
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: -0.17913329696295435
-        powers: {beta: 2, rudder: 1}
-      - coefficient: -0.06422236724771431
+      - coefficient: 45.746368339868106
+        powers: {alpha: 6, beta: 2, rudder: 3}
+      - coefficient: 296.5679376131615
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 160.0462533087356
+        powers: {alpha: 6, beta: 1, rudder: 4}
+      - coefficient: -34.695773721624015
+        powers: {alpha: 6, rudder: 3}
+      - coefficient: 0.2519786067156951
+        powers: {rudder: 1}
+      - coefficient: -108.99855339245329
+        powers: {alpha: 5, beta: 2, rudder: 3}
+      - coefficient: -399.07834931436486
+        powers: {alpha: 5, beta: 1, rudder: 4}
+      - coefficient: -271.064835058418
+        powers: {alpha: 4, beta: 1, rudder: 2}
+      - coefficient: 266.71993102411415
+        powers: {alpha: 4, beta: 1, rudder: 4}
+      - coefficient: 64.70914369748155
+        powers: {alpha: 4, beta: 2, rudder: 3}
+      - coefficient: -261.58278491830805
+        powers: {alpha: 3, beta: 3, rudder: 4}
+      - coefficient: 81.67612891819181
+        powers: {alpha: 3, beta: 1, rudder: 2}
+      - coefficient: -1.3489201930493293
+        powers: {beta: 2, rudder: 3}
+      - coefficient: -5.430567521171414
+        powers: {alpha: 4, beta: 3, rudder: 2}
+      - coefficient: 934.1572102023439
+        powers: {alpha: 4, beta: 3, rudder: 4}
+      - coefficient: 0.8406906582562889
+        powers: {beta: 3, rudder: 2}
+      - coefficient: 27.730044793664593
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: 20.884074556593003
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: 0.15406554786174476
         powers: {alpha: 1, rudder: 1}
+      - coefficient: 337.7903163288287
+        powers: {alpha: 6, beta: 3, rudder: 4}
+      - coefficient: -990.6264163069408
+        powers: {alpha: 5, beta: 3, rudder: 4}
+      - coefficient: 0.12249605002452646
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -0.4314684282066055
+        powers: {alpha: 2, beta: 4, rudder: 1}
+      - coefficient: -80.43313216324646
+        powers: {alpha: 4, rudder: 3}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -2894,87 +1859,7 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: polynomial
-      name: CY_rudder+-30pos
-      terms:
-      - coefficient: -151.5917120648864
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 24.967447964428846
-        powers: {alpha: 4, beta: 3, rudder: 1}
-      - coefficient: -97.84017681910247
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      - coefficient: -27.82522014603687
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: 67.23161235888804
-        powers: {alpha: 5, beta: 5, rudder: 1}
-      - coefficient: -23.080764134248152
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: -5.7945210552986275
-        powers: {alpha: 2, beta: 5, rudder: 1}
-      - coefficient: 0.20248688239639867
-        powers: {beta: 1, rudder: 1}
-      - coefficient: 17.070404735935394
-        powers: {alpha: 2, beta: 3, rudder: 1}
-      - coefficient: -0.22873736814214454
-        powers: {beta: 3, rudder: 1}
-      - coefficient: 96.18118306394028
-        powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 105.76434791707081
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: 35.08476057707205
-        powers: {alpha: 7, beta: 5, rudder: 1}
-      - coefficient: -40.51945107095089
-        powers: {alpha: 3, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: polynomial
-      name: CY_rudder+-30neg
-      terms:
-      - coefficient: 151.5917120648864
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: -24.967447964428846
-        powers: {alpha: 4, beta: 3, rudder: 1}
-      - coefficient: 97.84017681910247
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      - coefficient: 27.82522014603687
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: -67.23161235888804
-        powers: {alpha: 5, beta: 5, rudder: 1}
-      - coefficient: 23.080764134248152
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: 5.7945210552986275
-        powers: {alpha: 2, beta: 5, rudder: 1}
-      - coefficient: -0.20248688239639867
-        powers: {beta: 1, rudder: 1}
-      - coefficient: -17.070404735935394
-        powers: {alpha: 2, beta: 3, rudder: 1}
-      - coefficient: 0.22873736814214454
-        powers: {beta: 3, rudder: 1}
-      - coefficient: -96.18118306394028
-        powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: -105.76434791707081
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: -35.08476057707205
-        powers: {alpha: 7, beta: 5, rudder: 1}
-      - coefficient: 40.51945107095089
-        powers: {alpha: 3, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CY_p_hat
@@ -3344,160 +2229,725 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: CZ_elevator-30
+      name: CZ_elevator
       blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
+        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
+        1.4835298641951802]
+      width: 0.07853981633974483
       pieces:
-      - - coefficient: 44.63162993044074
+      - - coefficient: -0.5505885532992892
           powers: {elevator: 1}
-        - coefficient: -1.0167924643779165
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 358.3416576990487
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 867.1216735268368
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1.156288794647758
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -9.523655491022003
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      - - coefficient: -39.12469188358117
-          powers: {elevator: 1}
-        - coefficient: 465.4313972400008
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.853669040382633
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -1.2362408165805896
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 0.9039064765267327
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -7.254951833901161
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -2450.6718286507803
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 6506.475955585773
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: 12.507726571517866
-          powers: {elevator: 1}
-        - coefficient: 0.03710704440775559
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 0.03555551143530226
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -138.80540619068398
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 325.019137294838
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -1.962426052580532
-          powers: {elevator: 1}
-        - coefficient: -1.2321022517655962
+        - coefficient: 1.0300284107716966
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.42117829530447587
+          powers: {elevator: 2}
+        - coefficient: 0.6728399817670756
           powers: {beta: 2, elevator: 1}
-        - coefficient: 3.589121228986765
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -4.659801410198064
-          powers: {elevator: 1}
-        - coefficient: 30.07963102274866
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -47.406774642887385
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 7.011288822339352
-          powers: {elevator: 1}
-        - coefficient: -11.881079264788369
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.49802049512451635
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.9045537342653605
-          powers: {beta: 4, elevator: 1}
-      - - coefficient: 19.47437954359753
-          powers: {elevator: 1}
-        - coefficient: -49.701678277731425
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -4.31533704361027
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 6.086423253807558
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 0.8111812217308285
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 22.533646047075603
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -60.329490673094675
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 38.172010543947785
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 31.53842107175876
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -14.921520012096728
-          powers: {elevator: 1}
-        - coefficient: -88.80810808421249
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 33.834795938565826
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -23.768728707658695
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 198.05282579755945
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -130.20940401371791
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 16.91817451587239
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 4.44748807881333
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -3.7564708878133164
+        - coefficient: 0.18917777420986795
           powers: {beta: 1, elevator: 1}
-        - coefficient: 13.176565807784593
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -15.371509545962192
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: 5.96459783346493
-          powers: {alpha: 3, beta: 1, elevator: 1}
-        - coefficient: 38.28941833105832
+        - coefficient: 0.250805739078537
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -0.24106673877313822
+          powers: {alpha: 1, beta: 1, elevator: 2}
+      - - coefficient: -0.45282351150601463
+          powers: {elevator: 1}
+        - coefficient: 0.29097152011145994
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.11308403143726861
+          powers: {elevator: 2}
+        - coefficient: 0.2594535790327959
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.4875352230294373
           powers: {beta: 2, elevator: 1}
-        - coefficient: -77.65878274085648
+        - coefficient: 0.5723535622398419
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -0.45703068441105626
+          powers: {elevator: 1}
+        - coefficient: 0.2963880055731577
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.06056136442376
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -0.3239826480047746
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.09563132669389955
+          powers: {elevator: 2}
+        - coefficient: -20.113077737880356
+          powers: {alpha: 1, beta: 1, elevator: 2}
+        - coefficient: -173.33987466019448
+          powers: {alpha: 2, beta: 1, elevator: 2}
+        - coefficient: -453.77243036412364
+          powers: {alpha: 3, beta: 1, elevator: 2}
+      - - coefficient: -0.4763882420000806
+          powers: {elevator: 1}
+        - coefficient: 0.1795397176371943
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.0689395020011032
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -0.47686975625481276
+          powers: {elevator: 1}
+        - coefficient: 0.3766652493799412
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.24424998722866625
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.23231572491819916
+          powers: {elevator: 2}
+        - coefficient: 3.0487957060206763
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.43276289791578154
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -1.1960583932796858
+          powers: {alpha: 1, beta: 1, elevator: 2}
+      - - coefficient: -0.5904974816798556
+          powers: {elevator: 1}
+        - coefficient: -0.5199306117861835
+          powers: {elevator: 2}
+        - coefficient: 0.44805720528848225
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.02064863685060641
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.6296501571418307
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.19278256502970437
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -0.5262090424049095
+          powers: {elevator: 1}
+        - coefficient: 0.2637524142113962
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.29342740211234986
+          powers: {elevator: 2}
+        - coefficient: 0.10725345093780138
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.2859705979056418
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.9387743356419
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 40.952155191828226
+        - coefficient: -25.393600151542206
           powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 23.79670838552621
+      - - coefficient: -0.47279137879798055
           powers: {elevator: 1}
-        - coefficient: -44.50388490378357
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 17.788621604266314
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -20.110399939628866
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -57.66445870694074
+        - coefficient: 0.3975136362454605
           powers: {beta: 2, elevator: 1}
-        - coefficient: 20.739305469227556
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 104.19380457161019
+        - coefficient: -0.6263691982250992
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 0.34993355645284846
+          powers: {elevator: 2}
+        - coefficient: -5.2012527068055405
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 23.962994707413813
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -4.668747146794521
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -46.504547140727524
+        - coefficient: 29.556169682781917
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.625400317574069
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.5897891061849229
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: 44.30251607290671
+        - coefficient: -374.66206397759305
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -0.456781926641242
           powers: {elevator: 1}
-        - coefficient: -56.97973556136994
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -108.0547073658116
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 202.27598080355972
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 81.9382336588962
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -18.869674257793204
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 0.17185216850079227
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 13.912154753184792
+        - coefficient: 0.542424783492905
           powers: {beta: 2, elevator: 1}
-        - coefficient: -11.309864749449645
+        - coefficient: -1.0925371034458538
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 0.08379053552654875
+          powers: {elevator: 2}
+        - coefficient: -4.628251352116003
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 44.29923291302232
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -138.7418483761281
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: -0.45392020687831974
+          powers: {elevator: 1}
+        - coefficient: 0.4052438469102322
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.2552744859412883
+          powers: {elevator: 2}
+        - coefficient: 3.295163925051133
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.03137130099398632
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.0068229805700295056
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: -0.9432398141333609
+          powers: {elevator: 1}
+        - coefficient: 1.0825466927941112
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.9865784655104289
+          powers: {elevator: 2}
+        - coefficient: 1.3189546435619057
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.5980162505829268
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.4921297122225814
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -198.31115380570478
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 55.43338822284808
-          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -0.5518103405794585
+          powers: {elevator: 1}
+        - coefficient: 1.3946338968389294
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.6844516743958107
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.054051301252865114
+          powers: {elevator: 2}
+        - coefficient: 1.2910884933687217
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -1.7527275416358643
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.5253134719890027
+          powers: {elevator: 1}
+        - coefficient: 2.859644297359892
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.31020930680655684
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.9569029770138551
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -6.24184320594922
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.6823127156135466
+          powers: {elevator: 1}
+        - coefficient: 0.10745251771830053
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.4858021927987268
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.6737082102370345
+          powers: {elevator: 1}
+        - coefficient: 0.7861117573426127
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.1227778959150587
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -1.1876200311601686
+          powers: {elevator: 1}
+        - coefficient: 0.47639413536975356
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.9338020892678935
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 11.138081161700113
+          powers: {elevator: 2}
+        - coefficient: 0.5323735363898232
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -87.31691858031023
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 222.09149275874086
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -191.386178374277
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: -2.40304095399645
+          powers: {elevator: 1}
+        - coefficient: 1.0870126738294508
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.704256535106454
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.2591091621501667
+          powers: {elevator: 2}
+        - coefficient: 2.0771060676830677
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -15.307126795148429
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.4769211079295683
+          powers: {elevator: 1}
+        - coefficient: 0.8316459635353513
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.13300376751600526
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -1.1119230589914217
+          powers: {elevator: 1}
+        - coefficient: 1.9606113969960302
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.123872438021525
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -0.5722953437316615
+          powers: {elevator: 1}
+        - coefficient: 0.5947348619611044
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.9634948104983343
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -5.013127228819854
+          powers: {elevator: 1}
+        - coefficient: 0.7603711290294587
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.3553319308024672
+          powers: {elevator: 2}
+        - coefficient: -4.302720214888953
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 17.088185725038667
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -16.447909342272705
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 27.236415580216153
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -48.81101166378002
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 26.971812539444407
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 3.293424754186866
+          powers: {elevator: 1}
+        - coefficient: 0.7520667234882668
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.31194706722866494
+          powers: {elevator: 2}
+        - coefficient: 1.3417778748350655
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -12.722656630112098
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 11.086230931601959
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 3.7751360034112853
+          powers: {elevator: 1}
+        - coefficient: 0.7006794619884622
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -24.565116388936783
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 50.083501504294375
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -35.393844660072396
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -6.455525431132036
+          powers: {elevator: 2}
+        - coefficient: 49.70777053882256
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -118.47030135802244
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 90.1090701790727
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: -0.26471958022484343
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -1.0529255529299284
+          powers: {elevator: 1}
+        - coefficient: 1.4257306033351007
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.45891624755127375
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.07315850568644956
+          powers: {elevator: 2}
+        - coefficient: 1.9819660050848347
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.14949341196594776
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -0.7623973790631152
+          powers: {elevator: 1}
+        - coefficient: 0.7606584263210991
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.7207537444152506
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.34889888765219
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.228287638520277
+          powers: {elevator: 2}
+        - coefficient: -2.1054335421684085
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: 2.721603829150241
+          powers: {elevator: 1}
+        - coefficient: 0.5505565072185415
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.18360321375327765
+          powers: {elevator: 2}
+        - coefficient: -7.800692818476
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 4.922280108408588
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -24.12935444602995
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 71.09259400921475
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -52.11665121673175
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: -0.38804050510078036
+          powers: {elevator: 1}
+        - coefficient: 0.41298837055291054
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.0341221218137194
+          powers: {elevator: 2}
+      - - coefficient: 1.2549687556458577
+          powers: {elevator: 1}
+        - coefficient: 0.4059552345200069
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.1239903183748459
+          powers: {elevator: 2}
+        - coefficient: -2.408161459628367
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.8338825957565494
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.4244876006898612
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: 1.722880011617233
+          powers: {elevator: 1}
+        - coefficient: -6.2020198724986715
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.5665880661407727
+          powers: {elevator: 2}
+        - coefficient: 5.367588441479805
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -16.27594227875938
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 45.6610338098006
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -32.255650675050276
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 3.226874843127619
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -0.44114580602941345
+          powers: {elevator: 2}
+        - coefficient: 12.409753285616766
+          powers: {elevator: 1}
+        - coefficient: -42.08140156657062
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 36.48626831791253
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -2.6306598767652414
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 4.891986092346442
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -15.773051860359024
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 46.59634081299989
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -35.15142594282093
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.9822109583980514
+          powers: {elevator: 1}
+        - coefficient: 0.5243955222288063
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.9559702128639076
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.3976773039327977
+          powers: {elevator: 2}
+        - coefficient: 1.899683125290335
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.6488764416938075
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -1.0270712006594853
+          powers: {elevator: 1}
+        - coefficient: 0.3910644365646407
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.831195816114706
+          powers: {elevator: 2}
+        - coefficient: 4.5708385124353414
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.6206350749571816
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.29053020830766363
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.2903124011279332
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: 5.440651794718313
+          powers: {elevator: 1}
+        - coefficient: 0.4311811817586353
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.35102456068369503
+          powers: {elevator: 2}
+        - coefficient: 0.0935657785461692
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -13.119469862059011
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 7.47746462196941
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -45.505436005943686
+          powers: {elevator: 2}
+        - coefficient: 96.13930264288003
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -27.41073663950263
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -27.509619414160888
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: -0.028664720647156586
+          powers: {elevator: 1}
+        - coefficient: -1.9189824075283146
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.72063003861982
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.05424890398970637
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -34.32362143021939
+          powers: {elevator: 1}
+        - coefficient: 58.36979974344817
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 9.752224192283926
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -37.54925958321235
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.30721323005842527
+          powers: {elevator: 2}
+        - coefficient: 0.15324327292866777
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.37371945127376954
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.0207413695374752
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -0.30037286861750284
+          powers: {elevator: 1}
+        - coefficient: -3.823343152606691
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -9.199217286931594
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.04132829818343106
+          powers: {elevator: 2}
+        - coefficient: 5.089253655882442
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 11.246994251470177
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -2.115506525179169
+          powers: {elevator: 1}
+        - coefficient: -8.825838938238324
+          powers: {elevator: 2}
+        - coefficient: 8.507615317125696
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -4.47771016573115
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 5.579165985155391
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.6621021306095893
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.37885507669971175
+          powers: {elevator: 1}
+        - coefficient: 0.21991169403355185
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.197137430056581
+          powers: {elevator: 2}
+        - coefficient: 4.831520498989418
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -5.535481794046229
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 6.395995165685608
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 1.632781842324463
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 3.8716305640158923
+          powers: {elevator: 2}
+        - coefficient: -3.6361527116930827
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.02114318359539903
+          powers: {elevator: 1}
+        - coefficient: -2.684234847909492
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.194647430869267
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -1.0547339388972452
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.1656261940946067
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 6.5875985764184355
+          powers: {elevator: 1}
+        - coefficient: -6.668019143291879
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.9363392586466406
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 77.54685209929455
+          powers: {elevator: 1}
+        - coefficient: 1.3146609615914555
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -238.19359065308373
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 243.93260024365478
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -83.54460194214799
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 152.28363865122077
+          powers: {elevator: 2}
+        - coefficient: -462.7847450719414
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 471.37753929431744
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -160.84294612553597
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: 2.1397818135067217
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: 19.681095799477276
+          powers: {elevator: 1}
+        - coefficient: -82.89152603629054
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -63.7846143497614
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 67.74420025836994
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -24.243934638703912
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.3184103484826275
+          powers: {elevator: 2}
+        - coefficient: 179.5996962823231
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -124.3380062129603
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 27.291169342451603
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -26.296798038319356
+          powers: {elevator: 2}
+        - coefficient: 43.324216326552985
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -17.79151831957304
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -0.4194091674822519
+          powers: {elevator: 1}
+        - coefficient: -10.620866401301528
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 13.253115155696033
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.7821410818060358
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -0.14082145127514498
+          powers: {elevator: 2}
+        - coefficient: 0.4430980903505773
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.04204946261216626
+          powers: {elevator: 1}
+        - coefficient: 0.30088289145592084
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -254.91234763014398
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 732.1954622846436
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -724.4031579670072
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 245.93668273443382
+          powers: {alpha: 3, beta: 2, elevator: 2}
+        - coefficient: -0.644584479536743
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: 0.7613690704489614
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.0553351734543557
+          powers: {elevator: 1}
+        - coefficient: 16.824189813037034
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -34.06825407191424
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 15.642484655691002
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -13.638961342741457
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 10.717695490811668
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: 10.53951764451426
+          powers: {elevator: 1}
+        - coefficient: 21.119010693953708
+          powers: {elevator: 2}
+        - coefficient: -9.431838164577616
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 5.1838938739221705
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -18.545398924421406
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 10.327276634986728
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: 22.015291319790524
+          powers: {elevator: 1}
+        - coefficient: -32.232439642027444
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.0093448568364474
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 8.425224998388247
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -13.701129266922559
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 1.147255656995529
+          powers: {elevator: 2}
+        - coefficient: 11.57206230793315
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 8.836918651039115
+          powers: {elevator: 2}
+        - coefficient: -14.487127863009277
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -35.010290145485556
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.47003321044194063
+          powers: {elevator: 1}
+        - coefficient: 25.622013726133535
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 6.068298901875858
+          powers: {alpha: 2, elevator: 2}
+      - - coefficient: -1.119243705814184
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -45.99244509335136
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 36.184469883112
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -3.675709433242095
+          powers: {elevator: 2}
+        - coefficient: 0.05792547932741523
+          powers: {elevator: 1}
+        - coefficient: 0.6991447529628265
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.895325908673164
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -9.591717258603795
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 13.892903685610012
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.021053617742342663
+          powers: {elevator: 1}
+        - coefficient: -4.196468629915806
+          powers: {elevator: 2}
+        - coefficient: 3.3591697641387097
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -1.5345026321355386
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -4.413677993556014
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 12.384008432855028
+          powers: {elevator: 1}
+        - coefficient: 24.446361123015166
+          powers: {elevator: 2}
+        - coefficient: 9.920523457277621
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 20.317381001753404
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -11.088905239789298
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -21.61226697897542
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -0.7741968154569975
+          powers: {elevator: 1}
+        - coefficient: -2.842584393746669
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 141.66842954973188
+          powers: {elevator: 2}
+        - coefficient: -211.21836172814378
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 87.01709995426167
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -4.488582935039207
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: 12.711795886961331
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -21.590699323868233
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.5680947362172236
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 3.149247554163175
+          powers: {elevator: 2}
+        - coefficient: -27.868264194286645
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 22.365104475652227
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -2.8534915993654186
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.76756973485868
+          powers: {elevator: 1}
+        - coefficient: 0.3994105456683332
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -55.33120330596085
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -0.5869106034973816
+          powers: {elevator: 2}
+        - coefficient: -1.1808765172792188
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 39.48499819512819
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.1323094194723416
+          powers: {elevator: 1}
+        - coefficient: 1.5735753501755
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 1.9408677251151565
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.7940875538668482
+          powers: {elevator: 1}
+        - coefficient: -16.01716266965731
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 9.098941062591418
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.651169505696296
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.27006837482290774
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.6803629302199645
+          powers: {beta: 1, elevator: 2}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -3505,910 +2955,92 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.49979883125292157, -0.02379994434537722]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      blend_input_2: elevator
+      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
+        0.2617993877991494]
+      width_2: 0.02617993877991494
+      scale: 1.0
+    - kind: blended
+      name: CZ_aileron
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      width: 0.08726646259971647
+      pieces:
+      - - coefficient: -0.19321534960016984
+          powers: {aileron: 1, beta: 1}
+      - - coefficient: -0.0846946632225774
+          powers: {aileron: 2}
+      - - coefficient: -0.3789550510333749
+          powers: {aileron: 2}
+      - - coefficient: -0.24317476898756846
+          powers: {aileron: 2}
+      - - coefficient: -1.7747357071629988
+          powers: {aileron: 2, beta: 2}
+      - - coefficient: -1.8830247848412398
+          powers: {aileron: 2}
+        - coefficient: 3.4823170096876908
+          powers: {aileron: 2, alpha: 1}
+      - - coefficient: 0.3916520062485014
+          powers: {aileron: 2}
+      - - coefficient: 0.7348064179196812
+          powers: {aileron: 2}
+      - - coefficient: 0.6795429585596908
+          powers: {aileron: 2}
+        - coefficient: -68.59848520968528
+          powers: {aileron: 4, beta: 2}
+        - coefficient: -800.2624429742083
+          powers: {aileron: 4, beta: 4}
+        - coefficient: 825.2446496829484
+          powers: {aileron: 4, alpha: 1, beta: 4}
+        - coefficient: 41.42528539492466
+          powers: {aileron: 2, beta: 2}
+        - coefficient: -47.48513488395787
+          powers: {aileron: 2, alpha: 1, beta: 2}
+        - coefficient: 10.164271923694466
+          powers: {aileron: 2, alpha: 2, beta: 2}
+      - - coefficient: 260.21354907214055
+          powers: {aileron: 4, beta: 4}
+        - coefficient: -12.31267095598232
+          powers: {aileron: 2, beta: 2}
+        - coefficient: 21.886882502741244
+          powers: {aileron: 2}
+        - coefficient: -15.449481828959858
+          powers: {aileron: 2, alpha: 1}
+        - coefficient: -633.624416376511
+          powers: {aileron: 4}
+        - coefficient: 809.7928380408956
+          powers: {aileron: 4, alpha: 1}
+        - coefficient: -255.1431652144578
+          powers: {aileron: 4, alpha: 2}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: polynomial
-      name: CZ_elevator-20
+      name: CZ_rudder
       terms:
-      - coefficient: 17.917279689862454
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -104.51361229846663
-        powers: {alpha: 5, beta: 4, elevator: 1}
-      - coefficient: -79.61060514829995
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -0.2315677534193561
-        powers: {elevator: 1}
-      - coefficient: -75.64010681364645
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: 0.13436709978464106
-        powers: {beta: 5, elevator: 1}
-      - coefficient: -41.517335229731934
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: 0.8826139297418184
-        powers: {beta: 4, elevator: 1}
-      - coefficient: -0.09134689238917926
-        powers: {alpha: 4, beta: 1, elevator: 1}
-      - coefficient: 72.2412530505168
-        powers: {alpha: 4, beta: 2, elevator: 1}
-      - coefficient: 115.29051448254741
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -4.207029825601805
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      - coefficient: -0.9478172490970865
-        powers: {alpha: 1, elevator: 1}
-      - coefficient: 23.488863847533775
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: 27.049808112517365
-        powers: {alpha: 6, beta: 4, elevator: 1}
-      - coefficient: 133.56402185182498
-        powers: {alpha: 4, beta: 4, elevator: 1}
-      - coefficient: -49.158759088651706
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: 152.32251698622056
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: -181.46056224191625
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: polynomial
-      name: CZ_elevator-10
-      terms:
-      - coefficient: 45.8587788504413
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -9.552988919309223
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -14.358675742882488
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: 245.82462174705753
-        powers: {alpha: 6, beta: 4, elevator: 1}
-      - coefficient: 0.27591303352742735
-        powers: {alpha: 3, beta: 1, elevator: 1}
-      - coefficient: -49.37977920711609
-        powers: {alpha: 2, beta: 4, elevator: 1}
-      - coefficient: 131.20626182317926
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: -0.09852483959960948
-        powers: {elevator: 1}
-      - coefficient: 53.96006471647138
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: -201.75130900204314
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: 1.5278716741364666
-        powers: {alpha: 2, elevator: 1}
-      - coefficient: 0.1673240071068612
-        powers: {beta: 1, elevator: 1}
-      - coefficient: -0.3481723081753874
-        powers: {alpha: 1, beta: 1, elevator: 1}
-      - coefficient: 0.3630673615639196
-        powers: {beta: 6, elevator: 1}
-      - coefficient: -0.02971470679404575
-        powers: {alpha: 7, beta: 3, elevator: 1}
-      - coefficient: 41.595239823766285
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: -65.28372237620955
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -65.21779016648489
-        powers: {alpha: 7, beta: 4, elevator: 1}
-      - coefficient: -267.1142478063919
-        powers: {alpha: 5, beta: 4, elevator: 1}
-      - coefficient: -110.58743017824797
-        powers: {alpha: 3, beta: 2, elevator: 1}
-      - coefficient: 217.37717509513303
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: 42.76832431093009
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: polynomial
-      name: CZ_elevator+10
-      terms:
-      - coefficient: -23.94648323094866
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      - coefficient: 2.802284300988551
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -2.783140680919419
-        powers: {alpha: 2, elevator: 1}
-      - coefficient: -0.9274487490433961
-        powers: {alpha: 6, beta: 3, elevator: 1}
-      - coefficient: -0.38411646447322756
-        powers: {beta: 2, elevator: 1}
-      - coefficient: -1.8722976913737253
-        powers: {beta: 5, elevator: 1}
-      - coefficient: -17.4686361057211
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: -0.6375374835635721
-        powers: {alpha: 1, elevator: 1}
-      - coefficient: -15.060185563654626
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: -3.1330639919941508
-        powers: {alpha: 3, beta: 3, elevator: 1}
-      - coefficient: 41.24063113776619
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -0.20963456952341736
-        powers: {beta: 1, elevator: 1}
-      - coefficient: 1.4444931730145054
-        powers: {alpha: 2, beta: 1, elevator: 1}
-      - coefficient: 6.0883022806514235
-        powers: {alpha: 1, beta: 2, elevator: 1}
-      - coefficient: 76.46569403622568
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: 92.04065086550692
-        powers: {alpha: 4, beta: 2, elevator: 1}
-      - coefficient: 0.9692534170294248
-        powers: {beta: 3, elevator: 1}
-      - coefficient: -0.8685828105649316
-        powers: {alpha: 3, beta: 1, elevator: 1}
-      - coefficient: -0.3597198285955616
-        powers: {alpha: 1, beta: 1, elevator: 1}
-      - coefficient: 24.443856683638582
-        powers: {alpha: 2, beta: 4, elevator: 1}
-      - coefficient: -0.16439970042774918
-        powers: {alpha: 7, beta: 5, elevator: 1}
-      - coefficient: -7.632639147380266
-        powers: {alpha: 1, beta: 4, elevator: 1}
-      - coefficient: 0.6147029669575779
-        powers: {beta: 4, elevator: 1}
-      - coefficient: -15.473701271462849
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: 2.7500684438192056
-        powers: {alpha: 5, beta: 3, elevator: 1}
-      - coefficient: 0.035202057191156405
-        powers: {elevator: 1}
-      - coefficient: 22.751826733995273
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: -45.84360607545885
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -135.41280284933308
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: 2.4537787679706105
-        powers: {alpha: 1, beta: 5, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: polynomial
-      name: CZ_elevator+20
-      terms:
-      - coefficient: -0.4788339342954199
-        powers: {elevator: 1}
-      - coefficient: 0.46748192356840634
-        powers: {alpha: 1, elevator: 1}
-      - coefficient: 0.09388808113961164
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: 0.42870505837021344
-        powers: {beta: 2, elevator: 1}
-      - coefficient: -0.37033974562832617
-        powers: {alpha: 3, beta: 2, elevator: 1}
-      - coefficient: -9.9446186301482
-        powers: {alpha: 7, beta: 6, elevator: 1}
-      - coefficient: -12.287117684376042
-        powers: {alpha: 4, beta: 6, elevator: 1}
-      - coefficient: 20.603530356043876
-        powers: {alpha: 6, beta: 6, elevator: 1}
-      - coefficient: -0.12466432335743889
-        powers: {alpha: 6, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -0.32857634344194253
-          powers: {beta: 1, aileron: 1}
-      - - coefficient: -2.0413566662356106
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 3.159363690916593
-          powers: {beta: 3, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.1221896034232753
-          powers: {aileron: 1}
-      - - coefficient: -0.06430965070303603
-          powers: {aileron: 1}
-      - - coefficient: -0.39391800097785074
-          powers: {aileron: 1}
-      - - coefficient: -0.06347888137106189
-          powers: {aileron: 1}
-      - - coefficient: -0.5729308973683483
-          powers: {aileron: 1}
-      - - coefficient: 140.72035523018116
-          powers: {aileron: 1}
-        - coefficient: -782.1406766439809
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 1460.5650979066909
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -916.7838995275938
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: 7.463035729471025
-          powers: {aileron: 1}
-        - coefficient: -8.421194386843418
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -1513.7150570281444
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 4899.589667332182
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -5271.687926058563
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 1886.982870528716
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 0.3740519088790882
-          powers: {aileron: 1}
-      - - coefficient: 2.8967416609911725
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 20.973710364985315
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -32.84669188403698
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1.5152527583519246
-          powers: {aileron: 1}
-        - coefficient: -1.219399073732004
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -203.29352765485064
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 441.9761293603479
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -300.4057556782216
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 64.06896404831339
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -20.678729696788636
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 468.0346921765777
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -808.4505733047204
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 443.5184015873665
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -74.96471335215625
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.1221896034232753
-          powers: {aileron: 1}
-      - - coefficient: 0.06430965070303603
-          powers: {aileron: 1}
-      - - coefficient: 0.39391800097785074
-          powers: {aileron: 1}
-      - - coefficient: 0.06347888137106189
-          powers: {aileron: 1}
-      - - coefficient: 0.5729308973683483
-          powers: {aileron: 1}
-      - - coefficient: -140.72035523018116
-          powers: {aileron: 1}
-        - coefficient: 782.1406766439809
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -1460.5650979066909
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 916.7838995275938
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -7.463035729471025
-          powers: {aileron: 1}
-        - coefficient: 8.421194386843418
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 1513.7150570281444
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -4899.589667332182
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 5271.687926058563
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -1886.982870528716
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -0.3740519088790882
-          powers: {aileron: 1}
-      - - coefficient: -2.8967416609911725
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -20.973710364985315
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 32.84669188403698
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1.5152527583519246
-          powers: {aileron: 1}
-        - coefficient: 1.219399073732004
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 203.29352765485064
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -441.9761293603479
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 300.4057556782216
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -64.06896404831339
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 20.678729696788636
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -468.0346921765777
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 808.4505733047204
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -443.5184015873665
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 74.96471335215625
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 1.4544553385087635
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1.596590066820044
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -2.1842172939489415
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 2.1091180229910247
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 8.471764072252837
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 1.7113789446883303
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -7.547150767808626
-          powers: {beta: 3, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.07705062100969204
-          powers: {aileron: 1}
-      - - coefficient: 0.014478197556394875
-          powers: {aileron: 1}
-      - - coefficient: 0.11911110622051664
-          powers: {aileron: 1}
-      - - coefficient: 0.8800393164904782
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -2.846221973071289
-          powers: {alpha: 1, beta: 2, aileron: 1}
-      - - coefficient: -0.4390581315726488
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -1.2555123245326645
-          powers: {aileron: 1}
-        - coefficient: 2.461648978804524
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -1.2108489451694138
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: 108.66887282008167
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -236.39987021859358
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 127.2061647201733
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -0.39067325497447003
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 0.05475110956858539
-          powers: {aileron: 1}
-      - - coefficient: -89.51969941316575
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 73.20965719013674
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 791.442436072267
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -1937.0346751362597
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1612.4861378818184
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -447.2054768705953
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -5.193135114625389
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 0.1288025847839421
-          powers: {aileron: 1}
-      - - coefficient: 144.42798017035145
-          powers: {aileron: 1}
-        - coefficient: -284.8389668447439
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 186.8672536564682
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -40.713806345564564
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 52.612662111054185
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -484.6540843241553
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 647.5300705971182
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -204.85762880905276
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -42.20732827728146
-          powers: {alpha: 1, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.07705062100969204
-          powers: {aileron: 1}
-      - - coefficient: -0.014478197556394875
-          powers: {aileron: 1}
-      - - coefficient: -0.11911110622051664
-          powers: {aileron: 1}
-      - - coefficient: -0.8800393164904782
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 2.846221973071289
-          powers: {alpha: 1, beta: 2, aileron: 1}
-      - - coefficient: 0.4390581315726488
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 1.2555123245326645
-          powers: {aileron: 1}
-        - coefficient: -2.461648978804524
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 1.2108489451694138
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: -108.66887282008167
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 236.39987021859358
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -127.2061647201733
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 0.39067325497447003
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -0.05475110956858539
-          powers: {aileron: 1}
-      - - coefficient: 89.51969941316575
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -73.20965719013674
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -791.442436072267
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 1937.0346751362597
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1612.4861378818184
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 447.2054768705953
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 5.193135114625389
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -0.1288025847839421
-          powers: {aileron: 1}
-      - - coefficient: -144.42798017035145
-          powers: {aileron: 1}
-        - coefficient: 284.8389668447439
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -186.8672536564682
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 40.713806345564564
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -52.612662111054185
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 484.6540843241553
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -647.5300705971182
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 204.85762880905276
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 42.20732827728146
-          powers: {alpha: 1, beta: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - - coefficient: 0.6236468771477663
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -9.707070799934444
-          powers: {alpha: 1, beta: 5, rudder: 1}
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 2780.0957348540487
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -6580.371811018705
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 5194.1550725015095
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -1374.8473667320418
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -1025.307052112509
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 2187.1638777271796
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -1524.6483489804941
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 66.12818431907765
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -94.42686558262483
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 21.36203361804753
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 8.63424730791611
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 350.62869814627254
-          powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: 30.243537402847206
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -4.937439310089497
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -35.00710784420423
-          powers: {beta: 5, rudder: 1}
+      - coefficient: 0.3797160810415536
+        powers: {alpha: 6, rudder: 2}
+      - coefficient: -1.7701124079530643
+        powers: {alpha: 5, rudder: 4}
+      - coefficient: 0.024561539628458973
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 0.476069780368865
+        powers: {alpha: 1, rudder: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.022352661955195464
-          powers: {rudder: 1}
-        - coefficient: -2.062541516554085
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -24.33501346366652
-          powers: {alpha: 2, rudder: 1}
-      - []
-      - - coefficient: -0.41770039016290816
-          powers: {rudder: 1}
-        - coefficient: 4.709476899925713
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -1.3487080662588178
-          powers: {rudder: 1}
-      - - coefficient: 19.54999445114005
-          powers: {rudder: 1}
-        - coefficient: -87.8937828178768
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 103.49904599481833
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -4.18901851357553
-          powers: {rudder: 1}
-        - coefficient: 6.2184338792577964
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.13433169092360028
-          powers: {rudder: 1}
-      - - coefficient: 0.12790597862543898
-          powers: {rudder: 1}
-      - - coefficient: 86.36116551270098
-          powers: {rudder: 1}
-        - coefficient: -207.5800458493881
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 165.95086993400722
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -43.946180655032435
-          powers: {alpha: 3, rudder: 1}
-      - - coefficient: 6.143337121126478
-          powers: {rudder: 1}
-        - coefficient: -13.284427372245611
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 6.993968351375008
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 8.772219962933535
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -3.774633077658201
-          powers: {beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.022352661955195464
-          powers: {rudder: 1}
-        - coefficient: 2.062541516554085
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 24.33501346366652
-          powers: {alpha: 2, rudder: 1}
-      - []
-      - - coefficient: 0.41770039016290816
-          powers: {rudder: 1}
-        - coefficient: -4.709476899925713
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 1.3487080662588178
-          powers: {rudder: 1}
-      - - coefficient: -19.54999445114005
-          powers: {rudder: 1}
-        - coefficient: 87.8937828178768
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -103.49904599481833
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: 4.18901851357553
-          powers: {rudder: 1}
-        - coefficient: -6.2184338792577964
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.13433169092360028
-          powers: {rudder: 1}
-      - - coefficient: -0.12790597862543898
-          powers: {rudder: 1}
-      - - coefficient: -86.36116551270098
-          powers: {rudder: 1}
-        - coefficient: 207.5800458493881
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -165.95086993400722
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 43.946180655032435
-          powers: {alpha: 3, rudder: 1}
-      - - coefficient: -6.143337121126478
-          powers: {rudder: 1}
-        - coefficient: 13.284427372245611
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -6.993968351375008
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -8.772219962933535
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 3.774633077658201
-          powers: {beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-30sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - - coefficient: -0.1868366067236938
-          powers: {beta: 3, rudder: 1}
-      - []
-      - []
-      - - coefficient: 0.05940074989917488
-          powers: {beta: 1, rudder: 1}
-      - []
-      - []
-      - []
-      - - coefficient: -112.01807306230936
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 173.40472550716035
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -64.58266861790477
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -23.45184786630579
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 37.91572936021252
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -14.917599410531095
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 104.15699873417505
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -164.1969367900396
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 62.54583197325352
-          powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: 7.530047077487546
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 1.7988727907283706
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -7.923232351506001
-          powers: {beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-30pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.015966872679100547
-          powers: {rudder: 1}
-        - coefficient: 0.23903409433908984
-          powers: {alpha: 1, rudder: 1}
-      - []
-      - - coefficient: 0.08248213625939675
-          powers: {rudder: 1}
-        - coefficient: -0.5037575672888902
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.002166841534057948
-          powers: {rudder: 1}
-      - []
-      - - coefficient: -0.7313317085150692
-          powers: {rudder: 1}
-        - coefficient: 2.712109783736072
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -2.470039981236794
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -0.006159142794091896
-          powers: {rudder: 1}
-      - - coefficient: -0.03133175186324799
-          powers: {rudder: 1}
-      - []
-      - - coefficient: -2.5918688753907273
-          powers: {beta: 6, rudder: 1}
-        - coefficient: -3.0671480801774447
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 2.455696679389843
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: blended
-      name: CZ_rudder+-30neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.015966872679100547
-          powers: {rudder: 1}
-        - coefficient: -0.23903409433908984
-          powers: {alpha: 1, rudder: 1}
-      - []
-      - - coefficient: -0.08248213625939675
-          powers: {rudder: 1}
-        - coefficient: 0.5037575672888902
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.002166841534057948
-          powers: {rudder: 1}
-      - []
-      - - coefficient: 0.7313317085150692
-          powers: {rudder: 1}
-        - coefficient: -2.712109783736072
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 2.470039981236794
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: 0.006159142794091896
-          powers: {rudder: 1}
-      - - coefficient: 0.03133175186324799
-          powers: {rudder: 1}
-      - []
-      - - coefficient: 2.5918688753907273
-          powers: {beta: 6, rudder: 1}
-        - coefficient: 3.0671480801774447
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -2.455696679389843
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: CZ_q_hat
@@ -4675,789 +3307,141 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.02790899883721405
-          powers: {aileron: 1}
-      - - coefficient: -0.028705183884207286
-          powers: {aileron: 1}
-        - coefficient: 0.32308505071151467
-          powers: {alpha: 1, aileron: 1}
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 0.046199827996917624
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -17.54729742384193
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 55.643866448044015
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -57.98294949540189
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 19.842300544855085
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -0.15081666076513398
-          powers: {aileron: 1}
-        - coefficient: 0.16500626813794544
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 2.6232518491088004
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -2.3748330226468197
-          powers: {alpha: 1, beta: 4, aileron: 1}
-      - - coefficient: 0.7252769149129428
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -0.9221836127239325
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 0.06365515139910247
-          powers: {aileron: 1}
-        - coefficient: -0.0006075106760369195
-          powers: {alpha: 1, aileron: 1}
+    - kind: polynomial
+      name: Cl_aileron
+      terms:
+      - coefficient: -21.92374526222728
+        powers: {alpha: 6, beta: 1, aileron: 2}
+      - coefficient: 284.47410795668003
+        powers: {alpha: 6, beta: 1, aileron: 4}
+      - coefficient: 32.1321946836569
+        powers: {alpha: 5, beta: 3, aileron: 2}
+      - coefficient: -0.06605675767947557
+        powers: {aileron: 1}
+      - coefficient: 381.0491292758445
+        powers: {alpha: 5, beta: 3, aileron: 4}
+      - coefficient: 0.052499142102466784
+        powers: {alpha: 1, aileron: 1}
+      - coefficient: -0.3226078156158666
+        powers: {alpha: 4, aileron: 3}
+      - coefficient: 0.5079002246928948
+        powers: {beta: 2, aileron: 3}
+      - coefficient: 22.556273961297496
+        powers: {alpha: 3, beta: 1, aileron: 2}
+      - coefficient: -55.49556485275476
+        powers: {alpha: 4, beta: 3, aileron: 2}
+      - coefficient: 22.608317220946248
+        powers: {alpha: 2, beta: 1, aileron: 4}
+      - coefficient: -262.2432999225069
+        powers: {alpha: 4, beta: 3, aileron: 4}
+      - coefficient: -1.2320287680722448
+        powers: {beta: 3, aileron: 2}
+      - coefficient: 78.22772474758841
+        powers: {alpha: 5, beta: 1, aileron: 2}
+      - coefficient: -9.11499552602475
+        powers: {alpha: 6, beta: 3, aileron: 2}
+      - coefficient: -121.79552497562756
+        powers: {alpha: 6, beta: 3, aileron: 4}
+      - coefficient: -381.92885982392045
+        powers: {alpha: 3, beta: 1, aileron: 4}
+      - coefficient: 6.1152366836001155
+        powers: {beta: 3, aileron: 4}
+      - coefficient: -0.17031374942555086
+        powers: {alpha: 3, beta: 2, aileron: 1}
+      - coefficient: 0.5505878968400075
+        powers: {alpha: 5, aileron: 3}
+      - coefficient: 0.1864668437791308
+        powers: {alpha: 1, beta: 2, aileron: 1}
+      - coefficient: -0.267457182354673
+        powers: {alpha: 6, aileron: 3}
+      - coefficient: -0.9093303342674419
+        powers: {alpha: 1, beta: 2, aileron: 3}
+      - coefficient: -78.96474902127973
+        powers: {alpha: 4, beta: 1, aileron: 2}
+      - coefficient: 0.13490398536365408
+        powers: {beta: 1, aileron: 2}
+      - coefficient: 0.6554853990009021
+        powers: {alpha: 5, beta: 2, aileron: 3}
+      - coefficient: -0.46105331719871956
+        powers: {beta: 4, aileron: 3}
+      - coefficient: -997.6409891623985
+        powers: {alpha: 5, beta: 1, aileron: 4}
+      - coefficient: 1072.0844949488303
+        powers: {alpha: 4, beta: 1, aileron: 4}
+      - coefficient: 33.34409808737884
+        powers: {alpha: 3, beta: 3, aileron: 2}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 1.632972920724304
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 21.388591720497434
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 0.23259413918356472
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -2.453907242896524
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 24.146318478025158
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -0.7480660567219446
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: -0.8646054771228745
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 6.528452200298732
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -10.313906069000815
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 27.27160235527301
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -37.13346089749463
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 67.47665395865813
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 83.20615292523614
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -163.4333928232523
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: 17.315724203795092
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -3.8920063056879797
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -59.921949962127464
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 47.117034054934315
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: -18.51574656172025
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 66.01940315505131
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -78.58613045830158
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 31.218171606815233
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 353.49733922438776
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1035.713743261722
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1015.5480750670108
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -334.929681130521
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 22.971226820085977
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -187.3858507093303
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 303.1967936881693
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -136.8182588455639
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 46.94785268045873
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -108.38585545517164
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 43.52244104906581
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -39.61458532255282
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 73.34991740411846
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -12.013257302202046
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -118.75129327939521
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 169.60362350311263
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -56.33251691364019
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -34.922539090774244
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 47.75901347225248
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -14.288372900632366
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 52.548515214956595
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -159.44053869083288
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 120.21595720851766
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -25.35320444122879
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 80.7321990293475
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -56.98735294592077
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -1.632972920724304
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -21.388591720497434
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -0.23259413918356472
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 2.453907242896524
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -24.146318478025158
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 0.7480660567219446
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: 0.8646054771228745
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -6.528452200298732
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 10.313906069000815
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -27.27160235527301
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 37.13346089749463
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -67.47665395865813
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -83.20615292523614
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 163.4333928232523
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: -17.315724203795092
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 3.8920063056879797
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 59.921949962127464
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -47.117034054934315
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: 18.51574656172025
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -66.01940315505131
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 78.58613045830158
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -31.218171606815233
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -353.49733922438776
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 1035.713743261722
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1015.5480750670108
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 334.929681130521
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -22.971226820085977
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 187.3858507093303
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -303.1967936881693
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 136.8182588455639
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -46.94785268045873
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 108.38585545517164
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -43.52244104906581
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 39.61458532255282
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -73.34991740411846
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 12.013257302202046
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 118.75129327939521
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -169.60362350311263
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 56.33251691364019
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 34.922539090774244
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -47.75901347225248
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 14.288372900632366
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -52.548515214956595
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 159.44053869083288
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -120.21595720851766
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 25.35320444122879
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -80.7321990293475
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 56.98735294592077
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.7450934157616134
-          powers: {aileron: 1}
-        - coefficient: -3.468446229777549
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.0556575528747959
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 1.481352973077212
-          powers: {aileron: 1}
-        - coefficient: 5.780537784279664
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 156.33827086189086
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 0.002946535911557875
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -7.708940233950305
-          powers: {aileron: 1}
-        - coefficient: 4.571927090332514
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.08681281931503954
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 247.48621635172125
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -719.1826709089592
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -5.674111378609188
-          powers: {aileron: 1}
-        - coefficient: -0.024450344432181532
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 16.131593742818392
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 98.36108062207006
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -274.1913694933149
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -4.439168783152282
-          powers: {aileron: 1}
-        - coefficient: 0.09618645928134775
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 31.100558218044434
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -43.571587120231186
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 1.5131848132983483
-          powers: {aileron: 1}
-        - coefficient: 0.09604390498346309
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -2.195069582168113
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -0.15086669344332979
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: 0.003967699495660046
-          powers: {aileron: 1}
-        - coefficient: -0.02190570910837183
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 0.04543965859278147
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: -0.02224140867720673
-          powers: {aileron: 1}
-        - coefficient: -2.2023436316920417
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 4.370826608714126
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -2.1297478035660182
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: -1.7961856740409612
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 1.4387210708058813
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -0.025197522836325835
-          powers: {aileron: 1}
-        - coefficient: 0.13980601387182534
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 1.8890777403310766
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -0.053226359502792066
-          powers: {aileron: 1}
-        - coefficient: -6.036240360134081
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 2.7145075031339374
-          powers: {alpha: 1, beta: 6, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.4918350774125244
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 3.724449905578174
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 16.3622952087602
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 6.209652015635158
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 21.399365753629027
-          powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: -1.621493280064794
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 55.64342134245472
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -0.20997975809826605
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 5.9078708337759975
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -225.93108300783
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -7.157158955352822
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 163.18770618875908
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -1.149788183507502
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 5.582383169683629
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: -0.5324969047672814
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -149.84148270052006
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 438.9372108116225
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 1175.6087798799858
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -4768.09983343127
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: -22.15202327079912
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 366.3032189706256
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1915.774210543911
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 3710.074017412371
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: 1.9333282625827322
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -4.243932829614214
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 6.674830522370698
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 399.68099590615606
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -780.3918672619477
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -30.845135756216887
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -143.80982116594492
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 381.99803611678294
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 0.9233050079205101
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -1.45909744723708
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -24.860019658838905
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 37.203717806141434
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -52.39880461784382
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 36.06901672892298
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -2.495851928746804
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 3.4215630141575786
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 19.160836687322902
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -63.19820887907276
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 67.93259617648461
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -23.837789039496563
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -39.61470684480525
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 123.50820791078755
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -123.72954815657899
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 39.91535926931274
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -19.294753481199226
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 37.210247899385195
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -18.203247327701785
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -80.28449055331265
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 187.24248000217838
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 17.29222243102713
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 162.98886731308886
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -396.47472745847
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 309.63006194491334
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -140.2181902335033
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 32.90000594713585
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -14.925219591906163
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -76.44230288068941
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: 15.565975679039141
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -27.30237443587554
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -145.73921783542593
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 11.209304687741486
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 149.78851231349716
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -29.702006268193212
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 66.40358681236523
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -49.87640649439948
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: Cl_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.4918350774125244
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -3.724449905578174
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -16.3622952087602
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -6.209652015635158
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -21.399365753629027
-          powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: 1.621493280064794
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -55.64342134245472
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 0.20997975809826605
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -5.9078708337759975
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 225.93108300783
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 7.157158955352822
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -163.18770618875908
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 1.149788183507502
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -5.582383169683629
-          powers: {alpha: 1, beta: 1, aileron: 1}
-      - - coefficient: 0.5324969047672814
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 149.84148270052006
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -438.9372108116225
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -1175.6087798799858
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 4768.09983343127
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: 22.15202327079912
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -366.3032189706256
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1915.774210543911
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -3710.074017412371
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: -1.9333282625827322
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 4.243932829614214
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -6.674830522370698
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -399.68099590615606
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 780.3918672619477
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 30.845135756216887
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 143.80982116594492
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -381.99803611678294
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -0.9233050079205101
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 1.45909744723708
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 24.860019658838905
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -37.203717806141434
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 52.39880461784382
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -36.06901672892298
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 2.495851928746804
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -3.4215630141575786
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -19.160836687322902
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 63.19820887907276
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -67.93259617648461
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 23.837789039496563
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 39.61470684480525
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -123.50820791078755
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 123.72954815657899
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -39.91535926931274
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 19.294753481199226
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -37.210247899385195
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 18.203247327701785
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 80.28449055331265
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -187.24248000217838
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -17.29222243102713
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -162.98886731308886
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 396.47472745847
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -309.63006194491334
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 140.2181902335033
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -32.90000594713585
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 14.925219591906163
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 76.44230288068941
-          powers: {alpha: 3, beta: 3, aileron: 1}
-      - - coefficient: -15.565975679039141
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 27.30237443587554
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 145.73921783542593
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -11.209304687741486
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -149.78851231349716
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 29.702006268193212
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -66.40358681236523
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 49.87640649439948
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
     - kind: polynomial
-      name: Cl_rudder+-10sat
+      name: Cl_rudder
       terms:
-      - coefficient: 7.878708999370664
-        powers: {alpha: 7, beta: 2, rudder: 1}
-      - coefficient: -17.88262750759873
+      - coefficient: 1.8882892301059224
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: -0.3967439806241109
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: 0.6945961012484266
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: -10.200070894786155
-        powers: {alpha: 7, beta: 4, rudder: 1}
-      - coefficient: -13.16971286497621
-        powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: -0.29850606638892985
-        powers: {alpha: 4, rudder: 1}
-      - coefficient: 9.920597594444729
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 23.409788455908274
-        powers: {alpha: 6, beta: 4, rudder: 1}
-      - coefficient: 0.009142331595031208
+      - coefficient: 7.0229866946156125
+        powers: {alpha: 5, beta: 4, rudder: 3}
+      - coefficient: 1.064215982151317
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: -2.386343552390916
+        powers: {alpha: 6, beta: 3, rudder: 2}
+      - coefficient: 0.024344098797176254
         powers: {rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: polynomial
-      name: Cl_rudder+-10pos
-      terms:
-      - coefficient: -3.185717126359313
-        powers: {alpha: 7, beta: 3, rudder: 1}
-      - coefficient: 0.2832708378765064
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: 3.9163768795563483
-        powers: {alpha: 7, beta: 5, rudder: 1}
-      - coefficient: 3.5730224284166687
-        powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: -0.35846267629800016
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: -4.392253816249992
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: polynomial
-      name: Cl_rudder+-10neg
-      terms:
-      - coefficient: 3.185717126359313
-        powers: {alpha: 7, beta: 3, rudder: 1}
-      - coefficient: -0.2832708378765064
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: -3.9163768795563483
-        powers: {alpha: 7, beta: 5, rudder: 1}
-      - coefficient: -3.5730224284166687
-        powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: 0.35846267629800016
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 4.392253816249992
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: polynomial
-      name: Cl_rudder+-30sat
-      terms:
-      - coefficient: 1.6278341985855431
-        powers: {alpha: 7, beta: 4, rudder: 1}
-      - coefficient: 0.01609104860093833
-        powers: {rudder: 1}
-      - coefficient: -2.621717533758326
-        powers: {alpha: 6, beta: 4, rudder: 1}
-      - coefficient: -0.03561769833966241
+      - coefficient: -0.08140373131411993
         powers: {alpha: 2, rudder: 1}
-      - coefficient: 0.14614310637894906
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: -0.2649383521442628
+      - coefficient: 6.062357828338761
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: -3.3838494197123645
+        powers: {alpha: 6, beta: 2, rudder: 3}
+      - coefficient: -19.787324846749467
+        powers: {alpha: 3, beta: 4, rudder: 3}
+      - coefficient: -2.486503403508434
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 0.25707695939626557
+        powers: {beta: 4, rudder: 3}
+      - coefficient: -1.198740733978003
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 2.673149645877516
+        powers: {alpha: 5, beta: 3, rudder: 2}
+      - coefficient: -0.14456064423414863
         powers: {alpha: 6, rudder: 1}
-      - coefficient: -1.5858724330277318
-        powers: {alpha: 7, beta: 2, rudder: 1}
-      - coefficient: 2.7697766478950645
-        powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: -0.03290548363074731
-        powers: {beta: 4, rudder: 1}
-      - coefficient: -1.1238065200791063
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: 0.946419968127838
-        powers: {alpha: 3, beta: 4, rudder: 1}
-      - coefficient: 0.1374765748159286
-        powers: {alpha: 4, rudder: 1}
+      - coefficient: 0.6195958225661334
+        powers: {alpha: 6, rudder: 3}
+      - coefficient: -4.096022282490979
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: 6.192931902457665
+        powers: {alpha: 4, beta: 2, rudder: 3}
+      - coefficient: 0.21662963391604417
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -0.989422149678218
+        powers: {alpha: 5, rudder: 3}
+      - coefficient: -1.6774080785427288
+        powers: {alpha: 1, beta: 2, rudder: 3}
+      - coefficient: 3.344056376956238
+        powers: {alpha: 6, beta: 3, rudder: 4}
+      - coefficient: -1.635914923353677
+        powers: {alpha: 6, beta: 1, rudder: 4}
+      - coefficient: -0.07161974923997398
+        powers: {beta: 2, rudder: 1}
+      - coefficient: 0.44187938732145565
+        powers: {alpha: 1, beta: 2, rudder: 1}
+      - coefficient: 0.31265037778755983
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: -1.637674824357377
+        powers: {alpha: 2, beta: 4, rudder: 1}
+      - coefficient: 10.854424818457439
+        powers: {alpha: 2, beta: 4, rudder: 3}
+      - coefficient: -7.669559953703168
+        powers: {alpha: 3, beta: 3, rudder: 4}
+      - coefficient: 3.2791045410497413
+        powers: {alpha: 2, beta: 3, rudder: 4}
+      - coefficient: 2.0827055603386206
+        powers: {alpha: 4, beta: 1, rudder: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5465,59 +3449,7 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: polynomial
-      name: Cl_rudder+-30pos
-      terms:
-      - coefficient: -0.005776214535873882
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: 4.655280340029907
-        powers: {alpha: 5, beta: 5, rudder: 1}
-      - coefficient: -0.7590291693984317
-        powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: -1.8008653357205164
-        powers: {alpha: 4, beta: 5, rudder: 1}
-      - coefficient: -2.68879658480635
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      - coefficient: 0.6661779107558798
-        powers: {alpha: 7, beta: 3, rudder: 1}
-      - coefficient: 0.01085512547944411
-        powers: {beta: 1, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: polynomial
-      name: Cl_rudder+-30neg
-      terms:
-      - coefficient: 0.005776214535873882
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: -4.655280340029907
-        powers: {alpha: 5, beta: 5, rudder: 1}
-      - coefficient: 0.7590291693984317
-        powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: 1.8008653357205164
-        powers: {alpha: 4, beta: 5, rudder: 1}
-      - coefficient: 2.68879658480635
-        powers: {alpha: 6, beta: 5, rudder: 1}
-      - coefficient: -0.6661779107558798
-        powers: {alpha: 7, beta: 3, rudder: 1}
-      - coefficient: -0.01085512547944411
-        powers: {beta: 1, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cl_p_hat
@@ -6099,260 +4031,803 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: Cm_elevator-30
+      name: Cm_elevator
       blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
+        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
+        1.4835298641951802]
+      width: 0.07853981633974483
       pieces:
-      - - coefficient: 1.9777184850194758
+      - - coefficient: -2.0457383833783407
           powers: {elevator: 1}
-        - coefficient: 0.5344797494298504
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -7.901254851705194
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -338.4275018443603
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -15.192012288210826
+        - coefficient: -1.3771135360981512
+          powers: {elevator: 2}
+        - coefficient: 0.655747650815434
           powers: {beta: 2, elevator: 1}
-        - coefficient: 17.38025019944608
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 5.4046114298397425
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 94.31262884332207
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -10.440892117667833
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -96.36859335654606
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -0.5608142778783364
+        - coefficient: 0.15123636657535877
           powers: {beta: 1, elevator: 1}
-        - coefficient: -0.016234576576036747
+        - coefficient: -0.1883935674718337
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.9896715910047394
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -2.315064116995563
+          powers: {elevator: 1}
+        - coefficient: -1.5129765098415238
+          powers: {elevator: 2}
+        - coefficient: 0.47250518789770496
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.5439388907834326
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -1.7428681980372247
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.0035607346805848
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -1.8490110927446073
+          powers: {elevator: 1}
+        - coefficient: 0.404516208463221
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.3915561053667287
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -0.30690881383215246
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.3219266764970928
+          powers: {elevator: 2}
+        - coefficient: -0.6329306992884532
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -1.8809030993922233
+          powers: {elevator: 1}
+        - coefficient: 2.3259254765079262
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.08666946988358373
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.7507098026456243
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -0.10303520709446215
+          powers: {elevator: 2}
+        - coefficient: -1.1274806475492478
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -7.134233309480279
+          powers: {alpha: 1, beta: 1, elevator: 2}
+        - coefficient: -39.12740191038353
+          powers: {alpha: 2, beta: 1, elevator: 2}
+      - - coefficient: -1.936346931830392
+          powers: {elevator: 1}
+        - coefficient: 2.788865370007708
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.5412254333154158
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 3.4593060488099994
+          powers: {elevator: 2}
+        - coefficient: 40.107545611463394
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 151.40185323085745
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 0.8610175612588908
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -2.9420210008509673
+          powers: {alpha: 1, beta: 1, elevator: 2}
+        - coefficient: -2.9616592384449922
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -2.5292919293983904
+          powers: {elevator: 1}
+        - coefficient: -2.3105333209355132
+          powers: {elevator: 2}
+        - coefficient: 2.8474771420047036
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 1.6336428206387519
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.16377400498193315
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 44.79545051961817
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 74.74070988659913
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -0.39429939734256486
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -15.63804792636509
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -1.739301329261499
+          powers: {elevator: 1}
+        - coefficient: -0.9112225622984328
+          powers: {elevator: 2}
+        - coefficient: 0.29356279517969663
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.2662669607633945
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.1743566933243096
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -2.3433596524446325
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 32.56271026123829
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -1.9227294933738297
+          powers: {elevator: 1}
+        - coefficient: 0.37200141581328827
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.9526712826644115
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 0.45426267209318355
+          powers: {elevator: 2}
+        - coefficient: -6.6297631320201695
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 44.91876402025065
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 0.5931993191815841
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.23063979517104
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -1.8266348870417388
+          powers: {elevator: 1}
+        - coefficient: 1.9177763929464537
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.009835458314969653
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.2966220534199846
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -1.9493135060604085
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 1.9088716864977167
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -1.8087616033577616
+          powers: {elevator: 1}
+        - coefficient: 1.990292451171303
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.3336066234738319
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.03103610836281199
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 1.2304345647793793
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -3.6541905222960547
+          powers: {elevator: 2}
+        - coefficient: 42.353113703249
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -301.4103231927694
+          powers: {alpha: 2, elevator: 2}
+      - - coefficient: -1.3959755823747289
+          powers: {elevator: 1}
+        - coefficient: -2.139634692846809
+          powers: {elevator: 2}
+        - coefficient: -3.4233282711862865
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.100831349331885
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 12.555399301129308
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.4666898494638479
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -5.181657032462734
+          powers: {elevator: 1}
+        - coefficient: 24.685926649314663
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -48.304492633342136
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.08578533376358331
+          powers: {elevator: 2}
+        - coefficient: -0.38373486740464935
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.798330707011718
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -2.055554686896127
+          powers: {elevator: 1}
+        - coefficient: 1.5419191916754786
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.193607739249329
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.986635649239178
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.447300519699506
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -1.7741174311808963
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 7.101109750799237
+          powers: {alpha: 1, beta: 1, elevator: 2}
+      - - coefficient: -1.6717764381150444
+          powers: {elevator: 1}
+        - coefficient: 1.0915153887742146
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.489679974485406
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.6285603221483824
+          powers: {elevator: 2}
+        - coefficient: 30.81754815937086
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -66.78051889229029
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 1.261705187331071
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -9.075273467675876
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -1.8244091954131534
+          powers: {elevator: 1}
+        - coefficient: -0.08063598160370695
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.7063730064795382
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 16.094213201721594
+          powers: {elevator: 2}
+        - coefficient: -96.75647931530506
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 156.88708376819085
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 7.066478836833776
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.11261871706256864
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.5337537948616513
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 14.820845270847189
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: -143.98612399644418
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -271.71442098627364
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 4.404909799177165
+      - - coefficient: -2.4610789144337386
           powers: {elevator: 1}
-        - coefficient: -0.22379256554141533
+        - coefficient: 0.9737749136968477
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.6848589126292834
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.9805083578162
+          powers: {elevator: 2}
+        - coefficient: 1.8120336232296028
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.376297632175054
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -1.036040081948734
+          powers: {elevator: 1}
+        - coefficient: -0.723037002111414
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -13.6531784349753
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 0.02984613251005722
+          powers: {elevator: 2}
+        - coefficient: 1.5269173731072367
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 89.97076850468945
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -131.94001152408612
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: -2.2319907604052553
+          powers: {elevator: 1}
+        - coefficient: 1.1547234514436393
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.8551330669718833
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.15486962629819662
+          powers: {elevator: 2}
+        - coefficient: 1.236543898797307
+          powers: {beta: 1, elevator: 2}
+        - coefficient: 22.11210210832435
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -101.24500020651989
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 109.25612306422668
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: -4.156650814994662
+          powers: {elevator: 1}
+        - coefficient: 18.0897464877807
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.778540105463132
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.2256638635725267
+          powers: {elevator: 2}
+        - coefficient: -30.491356862650644
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -7.2149028607638925
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -9.021499885601273
+          powers: {elevator: 1}
+        - coefficient: 44.74576499408458
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.14886624795633635
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -68.48675595971365
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.441044736901121
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 2.4762408178956696
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -4.055746327749623
+          powers: {elevator: 1}
+        - coefficient: 5.05812138963332
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.7484417063345568
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.255141803410501
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -6.398407209196316
+          powers: {elevator: 2}
+        - coefficient: 10.595212882439034
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -2.1588570744285667
+          powers: {elevator: 1}
+        - coefficient: 1.2940651188577843
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.9576731095147806
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.9972159332627277
+          powers: {elevator: 2}
+        - coefficient: 7.084437665016992
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -5.39818149776063
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -1.7986961030240438
+          powers: {elevator: 1}
+        - coefficient: 1.4446684305360644
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.7589837167315535
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.970077836177746
+          powers: {elevator: 2}
+        - coefficient: -3.909040244965491
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 1.0856234908719586
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: 32.10816494593366
+          powers: {elevator: 1}
+        - coefficient: 1.0576576859543938
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -128.76965820941328
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.24960641347834467
+          powers: {elevator: 2}
+        - coefficient: 128.84018484929032
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.4466883529704895
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: 33.78336063549409
+          powers: {elevator: 1}
+        - coefficient: 0.1142726337748387
           powers: {beta: 1, elevator: 1}
-        - coefficient: 99.17248922038958
+        - coefficient: -7.179153892694183
+          powers: {elevator: 2}
+        - coefficient: 16.815253104880398
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -126.70822944723572
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 20.46569135705675
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -21.596712583661308
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -11.969874899342406
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 14.228883805639683
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -148.06042131679783
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 446.46197129275697
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: -255.49553157996652
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 215.8121244276655
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: -61.48479699672479
-          powers: {elevator: 1}
-        - coefficient: 446.05476788267646
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1085.1611431728945
+        - coefficient: 117.44737638999243
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 44.01041248640603
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -690.8829331717337
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -16.04082351732577
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -485.84043240657365
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -30.557314945204112
+        - coefficient: 0.9554756931943589
           powers: {beta: 2, elevator: 1}
-        - coefficient: 607.8638772293378
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 2589.5723403741304
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -5362.2093187725
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 14.467993972503903
+      - - coefficient: -5.174719411151332
           powers: {elevator: 1}
-        - coefficient: 343.019641020652
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -155.28881812811102
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 118.0675286918109
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -210.29458174607868
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 628.2696296922551
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -3053.8052941703154
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -1867.000494357554
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -1397.8269757088767
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -4353.6373439151575
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 12227.395524660553
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 0.07108649986847801
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 4232.47649328414
-          powers: {alpha: 2, beta: 5, elevator: 1}
-      - - coefficient: -45.46354158028735
-          powers: {elevator: 1}
-        - coefficient: 144.26171191840373
+        - coefficient: 6.140647118775811
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -91.76400795427753
+        - coefficient: 4.9411090405117335
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -6.614588271400027
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -9.763438825698186
+          powers: {elevator: 2}
+        - coefficient: 14.090481842643506
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -2.0219560616663848
+          powers: {elevator: 1}
+        - coefficient: 0.9268150158560525
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.3001680380034406
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.4044814486122739
+          powers: {elevator: 2}
+        - coefficient: 10.612100556246448
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -7.588448347060564
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -0.8908850157467627
+          powers: {elevator: 1}
+        - coefficient: 1.2867193282870621
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 8.864178857694226
+          powers: {elevator: 2}
+        - coefficient: -13.357216535485776
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -0.43245940229416807
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.7153248784434652
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -17.080455612957415
+          powers: {elevator: 1}
+        - coefficient: 1.012225173890907
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.08826263658454636
+          powers: {elevator: 2}
+        - coefficient: 24.544605343767017
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.20060307960197057
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -1.024933353902433
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -5.996805213589332
+          powers: {elevator: 1}
+        - coefficient: 8.02762126642809
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.9760633051635081
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 76.85717312848213
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -724.9015722484355
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -54.88573258283572
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 2508.103145805132
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 0.09518987979428055
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 333.0971337472084
+        - coefficient: -28.775650746972374
+          powers: {elevator: 2}
+        - coefficient: 47.60221697743377
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 1.2148918428584685
           powers: {beta: 2, elevator: 1}
-        - coefficient: -84.54938796416596
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 142.54241354342022
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -100.22702454188367
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2230.883765780857
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 2392.591820664667
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -65.4076739879642
+        - coefficient: 0.1741595042128064
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -0.9604641524356252
           powers: {elevator: 1}
-        - coefficient: 159.7510669723791
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 198.2006092889887
+        - coefficient: -4.88585111542111
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -215.04268084991594
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -417.60420237845346
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -5.113278413551085
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 5.575990304632967
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -154.22368032759422
+        - coefficient: -0.21843418810984466
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 6.46753910354659
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 266.17338446850744
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 320.6149522479117
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: 0.8310973151766621
+        - coefficient: -21.606540827068113
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 26.171565325472102
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -8.923361524556197
+          powers: {elevator: 2}
+        - coefficient: 10.860410989043762
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -0.098376454090921
           powers: {elevator: 1}
-        - coefficient: 27.218854060497804
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.8482979438335352
+        - coefficient: -1.713966200869094
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.8723137066024966
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -86.94295519032461
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 15.512034975435547
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 105.92157862047907
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -2.7109200152455055
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -117.28284804999873
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 74.82799289500116
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 0.11945906497548987
+        - coefficient: 2.7537318312522165
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.21230605625709
+          powers: {elevator: 2}
+        - coefficient: 8.01037727869029
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -27.47237714106626
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 15.396713370580583
+          powers: {alpha: 2, elevator: 2}
+      - - coefficient: -0.15004122914117332
           powers: {elevator: 1}
-        - coefficient: -2.3940077098700527
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -96.5928780222973
+        - coefficient: 1.5459454841261278
           powers: {beta: 2, elevator: 1}
-        - coefficient: 216.1215553738988
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -30.170684476821677
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 31.595186898033585
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -120.3355557264862
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 8.397127120110222
+        - coefficient: -1.0406627708069516
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -22.537186691576093
+        - coefficient: 13.615735020968945
+          powers: {elevator: 2}
+        - coefficient: -1.7574052663727349
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -16.069633887562752
+          powers: {alpha: 1, elevator: 2}
+      - - coefficient: -73.73661933109561
+          powers: {elevator: 1}
+        - coefficient: 0.9202130246837759
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.6580993006621655
+          powers: {elevator: 2}
+        - coefficient: 115.63768439380469
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 42.495827013333255
           powers: {alpha: 2, elevator: 1}
-        - coefficient: 13.372665285036891
+        - coefficient: -94.07673718088343
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 2.3178337488667546
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -2.0297558199892873
-          powers: {alpha: 1, beta: 3, elevator: 1}
-      - - coefficient: -43.0888039945284
+        - coefficient: -11.55969260752856
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 17.279578871305727
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -1.1372089331934352
           powers: {elevator: 1}
-        - coefficient: -0.44184628627190126
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -1.6931630599443388
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -398.9450470627511
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 841.2461168241625
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -575.4900616928795
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 128.37966830573498
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 85.23190824022308
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -53.5619471924222
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 9.957853275239149
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 304.0901404430452
+        - coefficient: 0.33290511832766523
+          powers: {beta: 1, elevator: 2}
+        - coefficient: -222.88968920156364
+          powers: {elevator: 2}
+        - coefficient: 380.4244787967166
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 94.08509362202996
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -284.04036443216694
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: -3.7204654765394216
           powers: {beta: 2, elevator: 1}
-        - coefficient: -574.4113087992848
+        - coefficient: 5.961471016655341
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 325.39704283083137
+      - - coefficient: -28.887591048816464
+          powers: {elevator: 1}
+        - coefficient: 0.30426350268675406
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 112.13205860930273
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -146.52335639978173
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 63.32508342364121
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -178.83117820041738
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -25.17330412908837
+          powers: {elevator: 2}
+        - coefficient: 124.40650886199992
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -186.59820723469022
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 88.87210986951735
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: 441.54849805619386
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -347.97294582027615
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 84.66691653925822
+          powers: {alpha: 3, beta: 2, elevator: 2}
+      - - coefficient: -16.09673115139382
+          powers: {elevator: 1}
+        - coefficient: 2.8633185242353703
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 106.88959432105496
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -183.2161129309599
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 92.69681916600958
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -44.263427649905964
+          powers: {elevator: 2}
+        - coefficient: 7.755770694701109
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 189.68809717506548
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -277.03642063674977
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 132.22664638122973
+          powers: {alpha: 3, elevator: 2}
+      - - coefficient: -1.0505855005234872
+          powers: {elevator: 1}
+        - coefficient: 3.8760996261454657
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.3509213626926359
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.928387172739968
+          powers: {elevator: 2}
+        - coefficient: -2.704308367326956
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.8046686875902003
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 10.302800082756672
+          powers: {elevator: 1}
+        - coefficient: -6.000907995170572
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -10.90891956027246
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.5404971062606255
+          powers: {elevator: 2}
+        - coefficient: 7.933434595655367
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.626500040459694
+          powers: {beta: 2, elevator: 2}
+      - - coefficient: -4.858090460842305
+          powers: {elevator: 1}
+        - coefficient: 223.621029768532
+          powers: {elevator: 2}
+        - coefficient: -324.4013221032445
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 6.959120489079211
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 97.23083394937936
+          powers: {alpha: 3, elevator: 2}
+        - coefficient: 4.139830076622504
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -10.639645098166415
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 12.597311977345202
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -6.001327888781765
+          powers: {elevator: 1}
+        - coefficient: 2.819153082483752
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.9321954554386338
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -15.42592766900119
+          powers: {elevator: 2}
+        - coefficient: 14.026463657231906
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 0.12609763362880605
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -39.07446435058273
+          powers: {elevator: 1}
+        - coefficient: 56.958367037826626
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.7180800065019104
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -27.353540045409964
+          powers: {elevator: 2}
+        - coefficient: 23.609556786250923
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 4.36749008465665
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -20.515514335752286
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -4.568350373093498
+          powers: {elevator: 1}
+        - coefficient: 3.6392430923376744
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 9.187588519120318
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -168.90061340807202
+          powers: {elevator: 2}
+        - coefficient: 300.89602199811566
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -133.8177615913453
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: -7.403016671406192
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 2.7671337380939556
+          powers: {elevator: 1}
+        - coefficient: -2.97936762327599
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 160.44215037595038
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -385.95005731320566
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 817.5216168207603
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -429.1089375972705
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 2.675455008847025
+          powers: {elevator: 2}
+        - coefficient: -2.6823472759125955
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -591.1972665980805
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 668.6276275943118
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -48.94748484666223
+        - coefficient: -239.6802028284201
           powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -69.06056072142682
+      - - coefficient: -4.09863360323885
           powers: {elevator: 1}
-        - coefficient: 430.8068558582734
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -0.7754354493817349
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -586.2026464452047
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 173.53128827952705
+        - coefficient: 0.1819614795367062
+          powers: {elevator: 2}
+        - coefficient: 3.0556015387059094
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -144.40899867285054
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 39.46052371236635
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -185.01902555541216
+        - coefficient: -0.22750611052431724
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -2.7000226528329474
           powers: {beta: 2, elevator: 1}
-        - coefficient: 284.5738379652274
+        - coefficient: -186.49830039783456
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -109.36117045407012
+        - coefficient: 349.1902525656936
           powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -87.97745063939136
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 66.30259644021832
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 184.83429568077963
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 9.77618872348202
-          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -161.7767452822952
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 0.5912428759494136
+          powers: {beta: 1, elevator: 2}
+      - - coefficient: -10.251149816957465
+          powers: {elevator: 2}
+        - coefficient: 24.751130980255464
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -44.78486590640536
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -5.28452257072948
+          powers: {elevator: 1}
+        - coefficient: 4.18330641108266
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 8.786019445116052
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 20.1942480011286
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -28.72511557423087
+          powers: {elevator: 2}
+        - coefficient: 18.028326539282048
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -11.308329620662008
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 13.260343232641652
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -9.922257133015158
+          powers: {elevator: 1}
+        - coefficient: 7.759409260597308
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 22.961719665786088
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -20.928894300368004
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 9.16194504319411
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -6.537507049518224
+          powers: {elevator: 1}
+        - coefficient: 5.036984561137247
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -480.8391969838123
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 771.4211034632153
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -309.6445242484887
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: 1.5109585941719679
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.4774841426542061
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 24.908280305459577
+          powers: {elevator: 1}
+        - coefficient: 399.8236668124489
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -434.4366842075964
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 92.57524909109488
+          powers: {alpha: 2, beta: 2, elevator: 2}
+        - coefficient: -40.88533361961603
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 16.456994039301872
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -4.70636352516582
+          powers: {elevator: 1}
+        - coefficient: -2.7866684489170885
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 34.67754691653216
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -26.074607357796054
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 32.325720838608895
+          powers: {elevator: 2}
+        - coefficient: -46.83506944460583
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: 17.062117272200073
+          powers: {alpha: 2, elevator: 2}
+        - coefficient: 3.269602534859943
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 256.50438457892113
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -433.60504286492767
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 184.6494328618136
+          powers: {alpha: 2, beta: 2, elevator: 2}
+      - - coefficient: 0.9316331380147472
+          powers: {elevator: 2}
+        - coefficient: -19.15570100483903
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 15.071341220434427
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.018228502174955176
+          powers: {elevator: 1}
+        - coefficient: -25.718197845600038
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 18.65309493950861
+          powers: {alpha: 1, beta: 2, elevator: 2}
+      - - coefficient: -41.262360734565725
+          powers: {elevator: 2}
+        - coefficient: 32.492255122122884
+          powers: {alpha: 1, elevator: 2}
+        - coefficient: -4.59266210485421
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.694691327286076
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -12.413545383613098
+          powers: {elevator: 1}
+        - coefficient: 9.697307795616453
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 18.051105294840497
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -14.08639080064385
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 4.381798191849386
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.9144268843693844
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -7.36741686139416
+          powers: {elevator: 1}
+        - coefficient: 5.711070892187423
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 222.18758662428277
+          powers: {beta: 2, elevator: 2}
+        - coefficient: -4.953832585579372
+          powers: {elevator: 1}
+        - coefficient: 3.451242043864811
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -153.7607576999206
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: -0.1248542655325424
+          powers: {elevator: 2}
+        - coefficient: -5.3075893165939325
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 36.092298319110235
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -6.053192924961785
+          powers: {elevator: 1}
+        - coefficient: 4.181683747062334
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -53.56934306987776
+          powers: {beta: 2, elevator: 2}
+        - coefficient: 45.11588084275655
+          powers: {alpha: 1, beta: 2, elevator: 2}
+        - coefficient: 0.31193758969094104
+          powers: {elevator: 2}
+        - coefficient: -29.54154510514775
+          powers: {alpha: 1, beta: 2, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -6360,1853 +4835,205 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.49979883125292157, -0.02379994434537722]
-      scale: 1.0
-    - kind: blended
-      name: Cm_elevator-20
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -2.922170286220589
-          powers: {elevator: 1}
-        - coefficient: 1.031182262339779
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 9.458049004007684
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 93.00851544696751
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: 467.17292698954043
-          powers: {alpha: 3, beta: 1, elevator: 1}
-        - coefficient: -18.100830481107195
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -95.41962798386596
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -11.417728715275203
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -159.65794620627562
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 120.2693853540544
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -412.8674626768465
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 5.817436710525003
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 85.70941707524739
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 498.68667695180477
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: -17.211105479902532
-          powers: {elevator: 1}
-        - coefficient: -54.182244979524754
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1939.9653494736478
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -8293.953374592928
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 60348.889552229564
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: -194.19133809474093
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 120.31970426443814
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 32.55276124577516
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -441.5100969512383
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -20.537778831095697
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -0.03436749235534363
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -780.1919595847935
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 10975.082341037925
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -38053.30600991912
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 149.7960113713083
-          powers: {elevator: 1}
-        - coefficient: -0.9368817216310161
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -1079.792711238974
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -83.34912142350552
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 64.83285017569288
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -419.61622479670535
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 379.8577014174065
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: 1171.515342839247
-          powers: {alpha: 3, beta: 3, elevator: 1}
-        - coefficient: 547.1240917974301
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -356.4352512208964
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2643.7091867434956
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 2633.78257460161
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -242.51452569690463
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 508.62652502078595
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: 3.28509513804875
-          powers: {elevator: 1}
-        - coefficient: -115.74142584610145
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 191.47804773860207
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 2631.8711767092173
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -332.6878055364213
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 799.2584579223926
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -106.48352137211582
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 227.8343512912012
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -672.5246319755385
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 619.3630906723005
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 6879.382828793399
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -8689.127321498961
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -9213.626829804858
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 21.598934393459785
-          powers: {elevator: 1}
-        - coefficient: -180.79368612534657
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -729.2064774974875
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 727.5888778953068
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 5611.665924286801
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 265.18550555479936
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 331.23335479097165
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 372.26888325503467
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -8851.780005932305
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -11.611430123258453
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 22.87551915015279
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -4450.481584215805
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 5401.6403854587725
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: -6.958644573933707
-          powers: {elevator: 1}
-        - coefficient: 3.9463519963416616
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -257.4491943905845
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -69.61068778287826
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1188.808996626313
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 106.26849473191601
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 9.039501852271213
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -3.1709104942953714
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -1247.248145483129
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 5.420317247881152
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      - - coefficient: -1.0628504910750751
-          powers: {elevator: 1}
-        - coefficient: -8.296304192821669
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 417.08892956907323
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 9.16570336532734
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 26.508712435254925
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -17.554969929863663
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 2.682046198346479
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -1041.7393886842483
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 647.5668330945309
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 12.986739519095728
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -17.611547414197066
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -2.0891584026548613
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      - - coefficient: -10.739657434919538
-          powers: {elevator: 1}
-        - coefficient: -23.342883853014076
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.9458028057341625
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 4.30525415883512
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 20.20577845733222
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.3795334985670404
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 43.399361571568456
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -49.78153887305238
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 17.557550990982396
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -521.5404371893858
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 1398.46170125944
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -1197.740913244089
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 320.90675655017066
-          powers: {alpha: 3, beta: 6, elevator: 1}
-      - - coefficient: 77.11142872798229
-          powers: {elevator: 1}
-        - coefficient: -188.79642923496473
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 154.96483998504036
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -42.36834691089177
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 1011.2068140203645
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -2412.9597442916647
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 1934.1250807607967
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -492.9725787297654
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1143.962447907006
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -889.8216354029349
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 231.7825431163627
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -521.4338055194602
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 1.8420036666180706
-          powers: {beta: 5, elevator: 1}
-      - - coefficient: -58.57093272489373
-          powers: {elevator: 1}
-        - coefficient: 93.1424443205491
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -36.772287117108405
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1431.4631023619777
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 2758.962314707021
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 1.4244988247425359
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -1672.8852679351742
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 306.1395869352919
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: 904.09677069203
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1747.09699963928
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1066.970275131476
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -198.69317723060186
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.3331992208352811, -0.015866629563584814]
+      blend_input_2: elevator
+      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
+        0.2617993877991494]
+      width_2: 0.02617993877991494
       scale: 1.0
     - kind: blended
-      name: Cm_elevator-10
+      name: Cm_aileron
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - - coefficient: -23.957535990308713
-          powers: {elevator: 1}
-        - coefficient: -1.637267773620723
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -341.4946833441783
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2073.014278579114
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -5219.815511593427
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 44.88677120927777
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -31.57455103872533
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -21.435396701499965
-          powers: {alpha: 2, beta: 5, elevator: 1}
-        - coefficient: 191.38455724331692
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -39.665253754635145
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -146.11374637614833
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: 15.886996719908934
-          powers: {elevator: 1}
-        - coefficient: -161.33421179799456
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 3.723010453644094
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 0.5583117122865688
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -84.10393247661587
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -137.41308305991765
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -8018.828292911173
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -81.73081909779627
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 36.60439050194867
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -284.55220417167027
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 4427.382617803081
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -286.4430332704941
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 23.479348622312884
-          powers: {elevator: 1}
-        - coefficient: -27.830949111371794
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 428.10594602576833
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -578.5972411854046
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 20.321916033568087
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -92.05857181593706
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -0.33077409030854044
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -614.7231963144823
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 431.59082618085904
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -5609.491895048973
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -105.519135190473
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 31531.170600715268
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 26.657559781771894
-          powers: {elevator: 1}
-        - coefficient: 49.08842835235939
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -334.32624066948273
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -565.1028676624228
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 254.68402476075894
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -965.6085985090818
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 5.838181170958514
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -31.357924331988198
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 2.7420445003006306
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 42.92935139833911
-          powers: {alpha: 2, beta: 1, elevator: 1}
-        - coefficient: 993.8166040517334
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 1.1336802927617924
-          powers: {elevator: 1}
-        - coefficient: 312.4887870095309
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 48.27124880386003
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1351.6731258467535
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1493.9395792424627
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.9609020159008707
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 896.9698507175398
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -6.460607171602166
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -233.50122719813876
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -3483.4484885775173
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 3621.067206147557
-          powers: {alpha: 2, beta: 4, elevator: 1}
-      - - coefficient: 39.87580696796778
-          powers: {elevator: 1}
-        - coefficient: -36.63367302649991
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -52.78222357552571
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 60.334360405695136
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -108.42866558317381
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 157.70691418970625
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -0.18919954043795667
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -81.44597761181141
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 108.22004707593767
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: 3.4368639074778797
-          powers: {elevator: 1}
-        - coefficient: -17.629282336460825
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 21.417319791148696
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 30.569300129849886
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 13.484847507044911
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -56.80282193232107
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 42.167453557434996
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -361.78809143789306
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 829.3112062862828
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -533.2178111359501
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: -0.1800534619285517
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.25418507907913745
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -0.08440237797075886
-          powers: {beta: 3, elevator: 1}
-      - - coefficient: -6.825100652932087
-          powers: {elevator: 1}
-        - coefficient: -158.39921325710625
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.820297104462793
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 26.10896829529951
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 359.7963983584524
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 349.25544869818276
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -190.46615556138704
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 676.1572297591697
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -783.4342419062486
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 297.9068194957604
-          powers: {alpha: 3, beta: 6, elevator: 1}
-        - coefficient: -186.52332629468216
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -759.7378912750655
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 396.56171400626994
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -15.102822824655219
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -26.13369402712921
-          powers: {elevator: 1}
-        - coefficient: 79.50229396257905
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -81.30059206361199
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 350.1103650362374
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -671.3170965500673
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 27.618809755396747
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -470.8640885416703
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 746.0335116441361
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 400.6591155944331
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -69.94668451945088
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -273.538919448013
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -16.533039060512596
-          powers: {alpha: 3, beta: 4, elevator: 1}
-      - - coefficient: 13.445538962884484
-          powers: {elevator: 1}
-        - coefficient: -30.920168241085893
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 16.090867461235757
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 840.4465425990704
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1240.1116165288279
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -105.62819501698719
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -48.385320783092205
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 254.29451059838505
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -119.0106918738551
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 458.81837256981106
-          powers: {alpha: 2, beta: 4, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: Cm_elevator+10
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -348.3987479212038
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -5019.740017665299
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -29904.322892366814
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -73905.8880848679
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: -2.861717728044949
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 154.21576353305417
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2191.7835830614067
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 12833.455634647198
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 30826.613474769056
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -1.0953790178953733
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -8.719249665781232
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 0.0408490981468698
-          powers: {elevator: 1}
-      - - coefficient: 0.9382970502310717
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -11.207598441802087
-          powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: 0.002960837113119156
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -2.1701558163544785
-          powers: {elevator: 1}
-        - coefficient: -126.135146661389
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 872.7420636708347
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 288.31183673118704
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -1958.697091829141
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -7.652577957802038
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -113.61297404665638
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 6.884584641330144
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -46.17658264081458
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: 68.7253338044767
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 535.3251060163193
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 1476.7528596723673
-          powers: {alpha: 2, beta: 6, elevator: 1}
-      - - coefficient: -566.9259188207735
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 4741.095442802606
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 14.967238131187486
-          powers: {elevator: 1}
-        - coefficient: 50.36718474797357
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -244.5180963540882
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -40.33044816129771
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.2118781559868631
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 84.27194763463048
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -15229.432686467853
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 18935.45910176581
-          powers: {alpha: 3, beta: 6, elevator: 1}
-        - coefficient: -283.9004960408432
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1253.5926243963563
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -5224.755327166549
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: 45.383289431959376
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 30.725724067580202
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -868.1925249232938
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 2704.5113391458785
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -101.79187134544667
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -17.67308299498524
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 172.94844174497462
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 57.35580669310126
-          powers: {elevator: 1}
-        - coefficient: 16.381782761529212
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -531.248713025459
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: 195.72861673338443
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -922.1763085823748
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 38.21233199129215
-          powers: {elevator: 1}
-        - coefficient: -94.5831925080537
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 75.14558095656419
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -335.5357715917612
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 132.18684010815258
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -15.219137910695178
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 27.684732361143485
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 243.40014191235275
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 17.24168926042983
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -439.62717387303394
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 380.8566112766249
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: -26.451719419153786
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 67.64901671577218
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -220.19095059604314
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 391.5464329594795
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      - - coefficient: 95.02680008352802
-          powers: {elevator: 1}
-        - coefficient: -121.60624184664027
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -273.8999080533103
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -16.61364794489734
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 30.937542514072646
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.407567252006024
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -5.06095518287216
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -23.790637290755132
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 21.981716868483428
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 384.18803489413756
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -433.98311463928496
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 1502.8998373720524
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -1651.3822074919665
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: 556.4853723875497
-          powers: {alpha: 3, beta: 6, elevator: 1}
-      - - coefficient: -30.464145594977367
-          powers: {elevator: 1}
-        - coefficient: 44.60004279953931
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 20.68194817888806
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -38.555011627349145
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 3.7099932709920287
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -30.45049097317293
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.169140490237083
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 91.02564135144887
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -5.591472086021806
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -81.34150451021706
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 25.115463711947623
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 6.980992554108338
-          powers: {elevator: 1}
-        - coefficient: 1.2903207761273259
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -17.91857082804123
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 11.618392615803474
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -53.4783680225242
-          powers: {beta: 6, elevator: 1}
-        - coefficient: 117.0860800457797
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -2.845772051510666
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: -62.90057358934114
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -1.0991206786589138
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -6.6634155548956375
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3.1241134428576514
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -301.962501390126
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 539.7194074767085
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 11.87278697689167
-          powers: {elevator: 1}
-        - coefficient: -36.016941007003275
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 33.01140805398957
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -9.575637630572475
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 528.358623751618
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -936.4335486361363
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -1.540089858837707
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -237.18922594220456
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 406.7203070771714
-          powers: {alpha: 2, beta: 4, elevator: 1}
-      - - coefficient: 85.62638146244812
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -66.24815303970493
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -16.627849849207767
-          powers: {elevator: 1}
-        - coefficient: 23.598010380218057
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -8.369452613801469
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1934.5497629168094
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -4246.907817624378
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 3107.26178258802
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -1.4613132323731213
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -1541.7467905482695
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 3272.6925572650407
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -2378.9987892796216
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: 593.4508352816797
-          powers: {alpha: 3, beta: 4, elevator: 1}
-        - coefficient: -757.823982349652
-          powers: {alpha: 3, beta: 6, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: Cm_elevator+20
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -22.326253004477966
-          powers: {elevator: 1}
-        - coefficient: -35.14260759856278
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -30.749778238087536
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 860.5287099372829
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 3579.272294867744
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 0.4759514111086427
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 12.618916046210915
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 119.28890984102307
-          powers: {alpha: 2, beta: 5, elevator: 1}
-        - coefficient: -1.1416747355174088
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -31.07101122758366
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: -6.20421357654656
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -391.31442693902386
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1339.5120564976337
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 20.961092867791397
-          powers: {elevator: 1}
-        - coefficient: 31.419991600823277
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -248.4052010403579
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.10715927784731959
-          powers: {beta: 3, elevator: 1}
-        - coefficient: 1.7762735609949123
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -80.42830238693767
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -352.7424723453643
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 5.515335995176569
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: -27.397547994471516
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: 2811.033313815929
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -6982.049733806019
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -46.15819954248201
-          powers: {elevator: 1}
-        - coefficient: -0.9828301830787646
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.11045273112600114
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 2.0543498607894417
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 1.6025088131791032
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -16.433323819514392
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 799.3580305134803
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 84.38424051129529
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1445.6072106921958
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -4469.54309279723
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -6352.970784200602
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 18620.845301216457
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -32.26245148441881
-          powers: {elevator: 1}
-        - coefficient: 18.06379918206568
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 44.799816551559935
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.5214509082275494
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 572.5404450748705
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -738.1814003665978
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 53.592982787166214
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -579.2941482668067
-          powers: {alpha: 1, beta: 6, elevator: 1}
-        - coefficient: 2006.8844324927902
-          powers: {alpha: 2, beta: 6, elevator: 1}
-        - coefficient: -2222.9105719019603
-          powers: {alpha: 3, beta: 6, elevator: 1}
-        - coefficient: -606.0367077929128
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 835.5080144489625
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 6.661869989146022
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -51.08827350385971
-          powers: {alpha: 1, beta: 3, elevator: 1}
-        - coefficient: 95.72683298439323
-          powers: {alpha: 2, beta: 3, elevator: 1}
-        - coefficient: 3.577484309706173
-          powers: {beta: 5, elevator: 1}
-      - - coefficient: -63.06662827280059
-          powers: {elevator: 1}
-        - coefficient: 129.06325464809487
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 60.54562697625801
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -287.8260542864552
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -15.940654499340337
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 39.954358781892026
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -18.330064412508627
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 42.525901561970265
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 330.4801111915562
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.9051889569201009
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -393.32081129825355
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -45.06106391600113
-          powers: {elevator: 1}
-        - coefficient: 178.6588783511521
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 84.68796097911198
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -542.1513286990372
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 483.3715998816034
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -96.24507240279782
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -8.487051735722162
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 14.027974354559415
-          powers: {alpha: 1, beta: 5, elevator: 1}
-        - coefficient: 0.37899792331693694
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 61.88031214112041
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -142.95256648419044
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: 33.96569627537795
-          powers: {elevator: 1}
-        - coefficient: 7.707189113283884
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -85.06942519710151
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.18998239372590284
-          powers: {beta: 5, elevator: 1}
-        - coefficient: -8.918451155925293
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: 53.493705279306724
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.4451835609631138
-          powers: {alpha: 1, beta: 5, elevator: 1}
-      - - coefficient: -18.75911679934913
-          powers: {elevator: 1}
-        - coefficient: 18.866527423401035
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.3985943306206345
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 37.52333575226153
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -19.19183457057504
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -41.60481182971285
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 23.517531250552
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 15.515770430988141
-          powers: {beta: 6, elevator: 1}
-        - coefficient: -16.352100039361883
-          powers: {alpha: 1, beta: 6, elevator: 1}
-      - - coefficient: -18.16448872441909
-          powers: {elevator: 1}
-        - coefficient: 60.292027497196216
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -62.53270722031304
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 20.547930049119486
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 1.574314720163564
-          powers: {beta: 5, elevator: 1}
-        - coefficient: 85.45859378970984
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -71.92893464741479
-          powers: {beta: 4, elevator: 1}
-        - coefficient: 151.7292396487607
-          powers: {alpha: 1, beta: 4, elevator: 1}
-        - coefficient: -77.14738725797484
-          powers: {alpha: 2, beta: 4, elevator: 1}
-        - coefficient: -242.12350481916664
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 211.60330601891928
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -56.97207803218715
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 0.4436584176369799
-          powers: {elevator: 1}
-        - coefficient: 5.292975024373297
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.7840369413649656
-          powers: {beta: 3, elevator: 1}
-        - coefficient: -143.36652438569996
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 20.505045080597757
-          powers: {beta: 4, elevator: 1}
-        - coefficient: -11.382072779769857
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 5.2327787091650775
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -0.0032453596713034904
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 268.9541557654641
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -162.6835036042108
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 31.801569116343792
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -16.30071739508574
-          powers: {alpha: 1, beta: 4, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -17.10469507229378
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 31.253439082318724
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -14.659899850874389
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 53.472764615901234
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -90.74148107388706
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 39.488542538403166
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -158.51346628302207
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 137.25093112022455
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -20.58715710197076
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -3.033520210439787
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 78.37032683085174
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -49.94647298167094
-          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 158.30649742760042
+          powers: {aileron: 2, beta: 4}
+        - coefficient: 1371.2135445382962
+          powers: {aileron: 2, alpha: 1, beta: 4}
+        - coefficient: 8157.286141300858
+          powers: {aileron: 2, alpha: 2, beta: 4}
+        - coefficient: 19442.611896731098
+          powers: {aileron: 2, alpha: 3, beta: 4}
+        - coefficient: 0.04074108518188499
+          powers: {aileron: 2}
+        - coefficient: 9.377389247953262
+          powers: {aileron: 2, alpha: 1}
+        - coefficient: -2.5739864620486976
+          powers: {aileron: 4}
+        - coefficient: -99.68649059368973
+          powers: {aileron: 4, alpha: 1}
+        - coefficient: -402.5065864014114
+          powers: {aileron: 4, beta: 4}
+        - coefficient: -6.567588249214848
+          powers: {aileron: 2, beta: 2}
+      - - coefficient: -48.94381692014916
+          powers: {aileron: 2, beta: 4}
+        - coefficient: -49.87769961370218
+          powers: {aileron: 4, beta: 2}
+        - coefficient: 463.4049792034617
+          powers: {aileron: 2, alpha: 1, beta: 4}
+        - coefficient: -51.615315877687166
+          powers: {aileron: 4, beta: 4}
+        - coefficient: 633.9175263603499
+          powers: {aileron: 4, alpha: 1, beta: 4}
+        - coefficient: -2.4641295765010867
+          powers: {aileron: 2}
+        - coefficient: 22.126564316444814
+          powers: {aileron: 4}
+      - - coefficient: -26.23163691819543
+          powers: {aileron: 2, beta: 4}
+        - coefficient: 68.5881120959528
+          powers: {aileron: 2, alpha: 1, beta: 4}
+        - coefficient: -0.42367776361502263
+          powers: {aileron: 2}
+      - - coefficient: -0.13618892667577034
+          powers: {aileron: 2}
+      - - coefficient: -1.3412371826485672
+          powers: {aileron: 2}
+        - coefficient: 11.1473614697198
+          powers: {aileron: 4}
+      - - coefficient: 0.6071790699413138
+          powers: {aileron: 2}
+        - coefficient: 2.6574978638362174
+          powers: {aileron: 2, beta: 2}
+        - coefficient: -5.236415569772968
+          powers: {aileron: 2, alpha: 1}
+        - coefficient: 12.786400943838244
+          powers: {aileron: 4}
+      - - coefficient: 10.54856266495428
+          powers: {aileron: 2}
+        - coefficient: -64.65568260411727
+          powers: {aileron: 4}
+        - coefficient: 5.667344710026204
+          powers: {aileron: 2, beta: 2}
+        - coefficient: -18.60547042060591
+          powers: {aileron: 2, alpha: 1}
+        - coefficient: 113.71771916361303
+          powers: {aileron: 4, alpha: 1}
+        - coefficient: -52.233702881956795
+          powers: {aileron: 4, beta: 4}
+      - - coefficient: -4.392932876019961
+          powers: {aileron: 2}
+        - coefficient: 26.739325926291663
+          powers: {aileron: 4}
+        - coefficient: 59.65611185111682
+          powers: {aileron: 2, beta: 4}
+        - coefficient: -74.15457766611185
+          powers: {aileron: 2, alpha: 1, beta: 4}
+        - coefficient: 1037.3100867821083
+          powers: {aileron: 4, beta: 4}
+        - coefficient: -2767.3475121336737
+          powers: {aileron: 4, alpha: 1, beta: 4}
+        - coefficient: 1740.43586685232
+          powers: {aileron: 4, alpha: 2, beta: 4}
+        - coefficient: 8.749039240694731
+          powers: {aileron: 2, beta: 2}
+      - - coefficient: 14.926963740653937
+          powers: {aileron: 2, beta: 2}
+        - coefficient: 1231.9972948031034
+          powers: {aileron: 4, beta: 4}
+        - coefficient: -1089.8166473722479
+          powers: {aileron: 4, alpha: 1, beta: 4}
+        - coefficient: -4.5591330597695965
+          powers: {aileron: 2}
+        - coefficient: 30.619358064383743
+          powers: {aileron: 4}
+        - coefficient: -35.97529368088323
+          powers: {aileron: 2, beta: 4}
+        - coefficient: -3073.613936729039
+          powers: {aileron: 4, beta: 2}
+        - coefficient: 5095.056385296584
+          powers: {aileron: 4, alpha: 1, beta: 2}
+        - coefficient: -2105.7819853595056
+          powers: {aileron: 4, alpha: 2, beta: 2}
+      - - coefficient: -18.039498235308304
+          powers: {aileron: 2, beta: 2}
+        - coefficient: 7.47933218628695
+          powers: {aileron: 2, alpha: 1, beta: 2}
+        - coefficient: -4.336198723475818
+          powers: {aileron: 2}
+        - coefficient: 790.659994907833
+          powers: {aileron: 4, beta: 2}
+        - coefficient: -576.1980065109665
+          powers: {aileron: 4, alpha: 1, beta: 2}
+        - coefficient: 31.977931895609505
+          powers: {aileron: 4}
+        - coefficient: -170.56802433352152
+          powers: {aileron: 4, beta: 4}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -108.31167841071908
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -483.35659382342044
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -0.3068783066153424
-          powers: {aileron: 1}
-        - coefficient: -13.3360098636101
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -164.84751451849397
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -25.46232754581416
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -346.42427836281365
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1643.315203315291
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -2348.6905060166273
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 38.1351394730322
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -200.26510405647875
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -5.807408790567636
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -632.869011335097
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1781.9008345858624
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -16275.366920460989
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -0.4954269597517236
-          powers: {aileron: 1}
-        - coefficient: 87.5101586543045
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -1509.7962117075324
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 10708.65229774164
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -42008.242622555954
-          powers: {alpha: 3, beta: 6, aileron: 1}
-      - - coefficient: -0.35253105159846027
-          powers: {aileron: 1}
-        - coefficient: -75.74946303695324
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 702.3800919236071
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1576.8599967747627
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 210.28881493981586
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -32.58204061587728
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 174.99304795285056
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -5723.861282217254
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 12433.081828349967
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 47.08509223274593
-          powers: {aileron: 1}
-        - coefficient: 346.82013695573016
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -1879.8708811009378
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 2583.934997674911
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 12.695915272846287
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -16.738044356329347
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -229.3322907331577
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 321.3313128830672
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 316.55778723103964
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: -99.29742070048529
-          powers: {aileron: 1}
-        - coefficient: 169.6821658731863
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 595.002831334754
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -1322.9002848097352
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -5.075392692319891
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 1.8069980202143716
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: 115.53425715608702
-          powers: {aileron: 1}
-        - coefficient: -139.55089117612025
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -271.13462154686397
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 337.8237832787149
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 146.13556500556606
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -31.97881119825374
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -93.30742613824052
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -703.6515498920304
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1513.8141518168695
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 2042.3133253175497
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 3864.0667723847755
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -4213.464431230679
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -6.758557692327127
-          powers: {beta: 6, aileron: 1}
-      - - coefficient: 23.57294884470161
-          powers: {aileron: 1}
-        - coefficient: -8.203574913360482
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -90.55311413800347
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 78.45916241554579
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -274.56353116086325
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 467.77858054542406
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 569.9046087067705
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -3350.159861993786
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 2380.447155352791
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -312.9914992086409
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1900.3692997025064
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -1346.1501895307626
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -76.94337810957383
-          powers: {aileron: 1}
-        - coefficient: 14.239216690931892
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -18.9754019382696
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 5.163112620320465
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 234.13418569036918
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -242.97540871805123
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 84.8616639669154
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 18.531711274386172
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 495.97399786741613
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -1222.8442390646164
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 702.426750868727
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: -358.2908862572784
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 805.4426481064572
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -444.864664443518
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: -492.1676761604368
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 114.34035314712419
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -0.8903790789877686
-          powers: {aileron: 1}
-        - coefficient: 741.2326070253328
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -1209.6603801645838
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 487.21292229490064
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 738.5913970412552
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -395.3930724988844
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: 1211.7751372932535
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -2124.8158175008157
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1162.9448744277845
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -185.31193357843492
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -91.42641105123515
-          powers: {aileron: 1}
-        - coefficient: 127.8690638281763
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -45.25903581795635
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -3065.681199926416
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 4403.2134722317205
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -1570.8185864309005
-          powers: {alpha: 2, beta: 6, aileron: 1}
-      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 108.31167841071908
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 483.35659382342044
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 0.3068783066153424
-          powers: {aileron: 1}
-        - coefficient: 13.3360098636101
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 164.84751451849397
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 25.46232754581416
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 346.42427836281365
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1643.315203315291
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 2348.6905060166273
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -38.1351394730322
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 200.26510405647875
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 5.807408790567636
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 632.869011335097
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 1781.9008345858624
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 16275.366920460989
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 0.4954269597517236
-          powers: {aileron: 1}
-        - coefficient: -87.5101586543045
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 1509.7962117075324
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -10708.65229774164
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 42008.242622555954
-          powers: {alpha: 3, beta: 6, aileron: 1}
-      - - coefficient: 0.35253105159846027
-          powers: {aileron: 1}
-        - coefficient: 75.74946303695324
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -702.3800919236071
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1576.8599967747627
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -210.28881493981586
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 32.58204061587728
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -174.99304795285056
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 5723.861282217254
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -12433.081828349967
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: -47.08509223274593
-          powers: {aileron: 1}
-        - coefficient: -346.82013695573016
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 1879.8708811009378
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -2583.934997674911
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -12.695915272846287
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 16.738044356329347
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 229.3322907331577
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -321.3313128830672
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -316.55778723103964
-          powers: {alpha: 3, aileron: 1}
-      - - coefficient: 99.29742070048529
-          powers: {aileron: 1}
-        - coefficient: -169.6821658731863
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -595.002831334754
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 1322.9002848097352
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 5.075392692319891
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -1.8069980202143716
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: -115.53425715608702
-          powers: {aileron: 1}
-        - coefficient: 139.55089117612025
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 271.13462154686397
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -337.8237832787149
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -146.13556500556606
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 31.97881119825374
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 93.30742613824052
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 703.6515498920304
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1513.8141518168695
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -2042.3133253175497
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -3864.0667723847755
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 4213.464431230679
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 6.758557692327127
-          powers: {beta: 6, aileron: 1}
-      - - coefficient: -23.57294884470161
-          powers: {aileron: 1}
-        - coefficient: 8.203574913360482
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 90.55311413800347
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -78.45916241554579
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 274.56353116086325
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -467.77858054542406
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -569.9046087067705
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 3350.159861993786
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -2380.447155352791
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 312.9914992086409
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1900.3692997025064
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 1346.1501895307626
-          powers: {alpha: 3, beta: 2, aileron: 1}
-      - - coefficient: 76.94337810957383
-          powers: {aileron: 1}
-        - coefficient: -14.239216690931892
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 18.9754019382696
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -5.163112620320465
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -234.13418569036918
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 242.97540871805123
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -84.8616639669154
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -18.531711274386172
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -495.97399786741613
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 1222.8442390646164
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -702.426750868727
-          powers: {alpha: 3, beta: 4, aileron: 1}
-        - coefficient: 358.2908862572784
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -805.4426481064572
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 444.864664443518
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: 492.1676761604368
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -114.34035314712419
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 0.8903790789877686
-          powers: {aileron: 1}
-        - coefficient: -741.2326070253328
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 1209.6603801645838
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -487.21292229490064
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -738.5913970412552
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 395.3930724988844
-          powers: {alpha: 3, beta: 4, aileron: 1}
-      - - coefficient: -1211.7751372932535
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 2124.8158175008157
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -1162.9448744277845
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 185.31193357843492
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 91.42641105123515
-          powers: {aileron: 1}
-        - coefficient: -127.8690638281763
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 45.25903581795635
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 3065.681199926416
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -4403.2134722317205
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 1570.8185864309005
-          powers: {alpha: 2, beta: 6, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: 11.887923167890088
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -22.016130602584244
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 10.128200766496198
-          powers: {alpha: 2, beta: 1, aileron: 1}
-      - - coefficient: -376.062819868508
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 588.8541110010274
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -226.86466333170245
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 2.230706608023636
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -63.75948671381836
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 41.5069838140883
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -1.5278110509667073
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -32.01456752040003
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -13.185310342784097
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -32.40599004480217
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 0.13000972311116904
-          powers: {aileron: 1}
-      - - coefficient: 10.684812406451769
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -114.64866078542444
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 0.10757216395645364
-          powers: {aileron: 1}
-        - coefficient: 1215.5832575676038
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 3.8506250510381324
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: -20.71293996872498
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 7.925618453874617
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -45.78635272874293
-          powers: {alpha: 1, beta: 6, aileron: 1}
-      - - coefficient: -0.04601366202034382
-          powers: {aileron: 1}
-        - coefficient: 53.473342982568774
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -231.12482953897592
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 259.96073580375827
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: 0.13346360148708003
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 0.3914703255440586
-          powers: {aileron: 1}
-      - - coefficient: 0.834973608120245
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -2.7594470142857577
-          powers: {aileron: 1}
-        - coefficient: 5.084606766414617
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: 1.7990018456130448
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -14.200613422554406
-          powers: {aileron: 1}
-        - coefficient: 33.51776185459726
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -19.81747930459346
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: 43.76746959331355
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -95.51950828370876
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 11.62021266286429
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 42.43800448441519
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -21.124106228531932
-          powers: {aileron: 1}
-        - coefficient: 72.70308998308828
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -191.65723753833146
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 485.8760431324941
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -296.7022214537769
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -82.20421448406172
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 30.648597675394775
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: -0.5674070498972706
-          powers: {beta: 6, aileron: 1}
-      - - coefficient: 1253.20377087031
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -2035.2672594629487
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -874.1970345025021
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 1471.3596784779593
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -611.5660292797173
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 11.468993960050298
-          powers: {aileron: 1}
-        - coefficient: -21.600315378773615
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 10.055178313924525
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -1385.375213786902
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 3729.7260819750813
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: -3324.6449801553667
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: 982.9024155751437
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: 804.6011863772001
-          powers: {alpha: 2, beta: 4, aileron: 1}
-      - - coefficient: -1334.2280068421198
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 3033.029987306581
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -2224.4478882167023
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: 526.415043177453
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 121.36043699573901
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -306.9466823218766
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 147.45209347679184
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: -4.425419646070412
-          powers: {aileron: 1}
-        - coefficient: 3.2869190316747363
-          powers: {alpha: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 1.5278110509667073
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 32.01456752040003
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 13.185310342784097
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 32.40599004480217
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -0.13000972311116904
-          powers: {aileron: 1}
-      - - coefficient: -10.684812406451769
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 114.64866078542444
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -0.10757216395645364
-          powers: {aileron: 1}
-        - coefficient: -1215.5832575676038
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -3.8506250510381324
-          powers: {beta: 4, aileron: 1}
-      - - coefficient: 20.71293996872498
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -7.925618453874617
-          powers: {beta: 6, aileron: 1}
-        - coefficient: 45.78635272874293
-          powers: {alpha: 1, beta: 6, aileron: 1}
-      - - coefficient: 0.04601366202034382
-          powers: {aileron: 1}
-        - coefficient: -53.473342982568774
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 231.12482953897592
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -259.96073580375827
-          powers: {alpha: 2, beta: 2, aileron: 1}
-      - - coefficient: -0.13346360148708003
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -0.3914703255440586
-          powers: {aileron: 1}
-      - - coefficient: -0.834973608120245
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 2.7594470142857577
-          powers: {aileron: 1}
-        - coefficient: -5.084606766414617
-          powers: {alpha: 1, aileron: 1}
-      - - coefficient: -1.7990018456130448
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 14.200613422554406
-          powers: {aileron: 1}
-        - coefficient: -33.51776185459726
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 19.81747930459346
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -43.76746959331355
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 95.51950828370876
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: -11.62021266286429
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -42.43800448441519
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: 21.124106228531932
-          powers: {aileron: 1}
-        - coefficient: -72.70308998308828
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 191.65723753833146
-          powers: {beta: 4, aileron: 1}
-        - coefficient: -485.8760431324941
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 296.7022214537769
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 82.20421448406172
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: -30.648597675394775
-          powers: {alpha: 3, aileron: 1}
-        - coefficient: 0.5674070498972706
-          powers: {beta: 6, aileron: 1}
-      - - coefficient: -1253.20377087031
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 2035.2672594629487
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: 874.1970345025021
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -1471.3596784779593
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 611.5660292797173
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -11.468993960050298
-          powers: {aileron: 1}
-        - coefficient: 21.600315378773615
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -10.055178313924525
-          powers: {alpha: 2, aileron: 1}
-        - coefficient: 1385.375213786902
-          powers: {beta: 6, aileron: 1}
-        - coefficient: -3729.7260819750813
-          powers: {alpha: 1, beta: 6, aileron: 1}
-        - coefficient: 3324.6449801553667
-          powers: {alpha: 2, beta: 6, aileron: 1}
-        - coefficient: -982.9024155751437
-          powers: {alpha: 3, beta: 6, aileron: 1}
-        - coefficient: -804.6011863772001
-          powers: {alpha: 2, beta: 4, aileron: 1}
-      - - coefficient: 1334.2280068421198
-          powers: {beta: 2, aileron: 1}
-        - coefficient: -3033.029987306581
-          powers: {alpha: 1, beta: 2, aileron: 1}
-        - coefficient: 2224.4478882167023
-          powers: {alpha: 2, beta: 2, aileron: 1}
-        - coefficient: -526.415043177453
-          powers: {alpha: 3, beta: 2, aileron: 1}
-        - coefficient: -121.36043699573901
-          powers: {beta: 4, aileron: 1}
-        - coefficient: 306.9466823218766
-          powers: {alpha: 1, beta: 4, aileron: 1}
-        - coefficient: -147.45209347679184
-          powers: {alpha: 2, beta: 4, aileron: 1}
-        - coefficient: 4.425419646070412
-          powers: {aileron: 1}
-        - coefficient: -3.2869190316747363
-          powers: {alpha: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
       scale: 1.0
     - kind: polynomial
-      name: Cm_rudder+-10sat
+      name: Cm_rudder
       terms:
-      - coefficient: -3.518696526312925
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: -1.0144134538495093
-        powers: {alpha: 7, beta: 3, rudder: 1}
-      - coefficient: -22.081776423752764
-        powers: {alpha: 4, beta: 5, rudder: 1}
-      - coefficient: 4.245526151216306
+      - coefficient: -27.492865379825055
         powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 21.06830472921104
-        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 16.951409261847854
+        powers: {alpha: 6, rudder: 2}
+      - coefficient: -161.40739053700557
+        powers: {alpha: 2, beta: 4, rudder: 4}
+      - coefficient: -54.973259564385195
+        powers: {alpha: 5, rudder: 2}
+      - coefficient: 80.87954184211237
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 73.83100412955156
+        powers: {alpha: 6, beta: 3, rudder: 3}
+      - coefficient: -2.566870461402456
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: 6.82436015991009
+        powers: {alpha: 2, rudder: 2}
+      - coefficient: 67.247411023403
+        powers: {alpha: 4, rudder: 2}
+      - coefficient: -81.47398526301708
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -9.923640402926301
+        powers: {alpha: 6, rudder: 4}
+      - coefficient: 13.234377552936795
+        powers: {alpha: 5, rudder: 4}
+      - coefficient: 28.63273472706222
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -0.1512031628462758
+        powers: {beta: 1, rudder: 1}
+      - coefficient: 191.0326250475976
+        powers: {alpha: 3, beta: 4, rudder: 4}
+      - coefficient: 4.8054948066047745
+        powers: {alpha: 4, beta: 2, rudder: 2}
+      - coefficient: 3.130981915584509
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 10.983122380814914
+        powers: {alpha: 6, beta: 1, rudder: 3}
+      - coefficient: -37.14428306553671
+        powers: {alpha: 3, rudder: 2}
+      - coefficient: 0.12156034448833986
+        powers: {rudder: 2}
+      - coefficient: -251.31293752864508
+        powers: {alpha: 5, beta: 3, rudder: 3}
+      - coefficient: 254.60827301137596
+        powers: {alpha: 4, beta: 3, rudder: 3}
+      - coefficient: -1.8986151414114616
+        powers: {alpha: 1, beta: 3, rudder: 1}
+      - coefficient: -12.648285404711768
+        powers: {alpha: 5, beta: 1, rudder: 3}
+      - coefficient: 48.07561937535016
+        powers: {alpha: 6, beta: 4, rudder: 2}
+      - coefficient: -97.35095916791666
+        powers: {alpha: 5, beta: 4, rudder: 2}
+      - coefficient: 35.73406225436592
+        powers: {alpha: 3, beta: 4, rudder: 2}
+      - coefficient: 1.4823920341890213
+        powers: {beta: 4, rudder: 2}
+      - coefficient: -72.83982747100316
+        powers: {alpha: 3, beta: 3, rudder: 3}
+      - coefficient: -9.340654008567228
+        powers: {alpha: 6, beta: 2, rudder: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -8214,161 +5041,7 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: polynomial
-      name: Cm_rudder+-10pos
-      terms:
-      - coefficient: -0.14444821285961115
-        powers: {rudder: 1}
-      - coefficient: 18.56205111872745
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: -20.656552499715207
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 4.790033803556527
-        powers: {alpha: 7, beta: 2, rudder: 1}
-      - coefficient: -5.281105625411789
-        powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: 19.487962844468875
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: 23.84069054222765
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: -97.19638841271743
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: 143.59233949199063
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -89.92461720810611
-        powers: {alpha: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: polynomial
-      name: Cm_rudder+-10neg
-      terms:
-      - coefficient: 0.14444821285961115
-        powers: {rudder: 1}
-      - coefficient: -18.56205111872745
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: 20.656552499715207
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: -4.790033803556527
-        powers: {alpha: 7, beta: 2, rudder: 1}
-      - coefficient: 5.281105625411789
-        powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: -19.487962844468875
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: -23.84069054222765
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: 97.19638841271743
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: -143.59233949199063
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: 89.92461720810611
-        powers: {alpha: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: polynomial
-      name: Cm_rudder+-30sat
-      terms:
-      - coefficient: -0.28987281739288917
-        powers: {alpha: 7, beta: 1, rudder: 1}
-      - coefficient: -0.4237256520350745
-        powers: {beta: 3, rudder: 1}
-      - coefficient: 14.360099126924323
-        powers: {alpha: 4, beta: 3, rudder: 1}
-      - coefficient: -20.03503637373232
-        powers: {alpha: 4, beta: 5, rudder: 1}
-      - coefficient: -15.016603164339854
-        powers: {alpha: 3, beta: 3, rudder: 1}
-      - coefficient: 0.5049140036466236
-        powers: {alpha: 1, beta: 1, rudder: 1}
-      - coefficient: 20.948054354687237
-        powers: {alpha: 3, beta: 5, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: polynomial
-      name: Cm_rudder+-30pos
-      terms:
-      - coefficient: -4.930023609280441
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: 2.5142349387361103
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: 0.14623899506796365
-        powers: {rudder: 1}
-      - coefficient: -37.176270993999346
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -1.4037773909589433
-        powers: {alpha: 4, beta: 4, rudder: 1}
-      - coefficient: -6.993517607389187
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: 0.900394514313016
-        powers: {alpha: 7, beta: 4, rudder: 1}
-      - coefficient: -2.3472263324684395
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 22.625913278498384
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: 26.351979400845416
-        powers: {alpha: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: polynomial
-      name: Cm_rudder+-30neg
-      terms:
-      - coefficient: 4.930023609280441
-        powers: {alpha: 7, rudder: 1}
-      - coefficient: -2.5142349387361103
-        powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: -0.14623899506796365
-        powers: {rudder: 1}
-      - coefficient: 37.176270993999346
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: 1.4037773909589433
-        powers: {alpha: 4, beta: 4, rudder: 1}
-      - coefficient: 6.993517607389187
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: -0.900394514313016
-        powers: {alpha: 7, beta: 4, rudder: 1}
-      - coefficient: 2.3472263324684395
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: -22.625913278498384
-        powers: {alpha: 6, rudder: 1}
-      - coefficient: -26.351979400845416
-        powers: {alpha: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cm_q_hat
@@ -8716,727 +5389,204 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
     - kind: blended
-      name: Cn_aileron+-10sat
+      name: Cn_aileron
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       width: 0.08726646259971647
       pieces:
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - []
-      - - coefficient: -2.829215333905382
+      - - coefficient: 2.8071429641194663
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -16.65937777093553
+          powers: {aileron: 4, beta: 3}
+        - coefficient: -0.24803252754473018
+          powers: {aileron: 2, beta: 1}
+      - - coefficient: 0.6402994549544514
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -1.8818155792359765
+          powers: {aileron: 4, beta: 3}
+      - - coefficient: 0.678378824777564
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -5.565129852201733
+          powers: {aileron: 4, beta: 3}
+      - - coefficient: 2.214704974993761
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -13.205484730009495
+          powers: {aileron: 4, beta: 3}
+      - - coefficient: -1.345080031283624
+          powers: {aileron: 2, beta: 3}
+        - coefficient: 4.861285816253732
+          powers: {aileron: 4, beta: 3}
+      - - coefficient: 12.548691303549244
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -15.45960952628433
+          powers: {aileron: 4, beta: 3}
+        - coefficient: 0.008794998293377094
           powers: {aileron: 1}
-        - coefficient: 4.975403222981411
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -2.186771763833035
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -16.344305767391795
-          powers: {aileron: 1}
-        - coefficient: 24.338418808910596
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: -9.101651151025765
-          powers: {alpha: 2, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        aileron: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: Cn_aileron+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -3.2737777725304835
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -27.587973167979793
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 0.6929785071906193
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 14.102761920883195
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 193.3874518245021
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 4.632260112678624
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -50.26487095826281
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -9.302159434886809
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 37.23675035727967
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -0.13374045474445487
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -0.1639796971977737
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -2.9654333157234842
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 0.4177060982716983
-          powers: {beta: 1, aileron: 1}
-      - - coefficient: -1.270627484673521
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -28.24022938924786
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 122.12164830032441
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -124.58204892116746
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: 142.9335617771907
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -418.7731324898807
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 11.183290598810709
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 29.70230004710403
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -123.94537762282704
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 87.02631469936
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -238.04589965058102
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 696.6188671871423
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -512.7475417089832
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 308.59019173972894
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -63.68008748591726
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 182.19256068985595
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -176.4214789037624
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 58.175361820238486
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -86.67588778532487
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -197.13335824222824
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 706.2621630809136
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -428.55217529218845
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 254.45851253892295
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 66.02278748233078
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -994.0527684346672
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 682.4656944746587
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 502.65527292109067
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -1174.4499516911803
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -375.69919437573094
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 1330.020314491676
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -1363.1117728059423
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 882.7178464255595
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -207.5316426269862
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 418.89916136574806
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -1034.6776458026977
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 1634.417919476081
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -629.9064351548786
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: 511.3890981049783
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 3539.2745968199283
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -7107.594905016962
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -8437.35243516592
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -1401.65441702693
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 1236.1373153900743
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 4641.548666845161
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -982.8579936726344
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 18008.561818537233
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -12711.669058793508
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 2967.7314334666776
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: -350.6446123994697
-          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -20.487587601006116
+          powers: {aileron: 2, alpha: 1, beta: 3}
+        - coefficient: 56.980165081313274
+          powers: {aileron: 2, beta: 1}
+        - coefficient: -326.6975088801899
+          powers: {aileron: 2, alpha: 1, beta: 1}
+        - coefficient: 626.860489025775
+          powers: {aileron: 2, alpha: 2, beta: 1}
+        - coefficient: -401.79812948482567
+          powers: {aileron: 2, alpha: 3, beta: 1}
+      - - coefficient: 122.41581831257962
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -387.11030139228427
+          powers: {aileron: 2, alpha: 1, beta: 3}
+        - coefficient: 336.81732634933127
+          powers: {aileron: 2, alpha: 2, beta: 3}
+        - coefficient: -38.37047600224453
+          powers: {aileron: 2, alpha: 3, beta: 3}
+        - coefficient: 252.81630541328514
+          powers: {aileron: 4, beta: 3}
+        - coefficient: -374.9079652540988
+          powers: {aileron: 4, alpha: 1, beta: 3}
+        - coefficient: 304.8928404559818
+          powers: {aileron: 4, beta: 1}
+        - coefficient: -1090.2103888520264
+          powers: {aileron: 4, alpha: 1, beta: 1}
+        - coefficient: 947.3471177407531
+          powers: {aileron: 4, alpha: 2, beta: 1}
+        - coefficient: -66.99676112667727
+          powers: {aileron: 2, beta: 1}
+        - coefficient: 244.32214994409716
+          powers: {aileron: 2, alpha: 1, beta: 1}
+        - coefficient: -240.0956720236357
+          powers: {aileron: 2, alpha: 2, beta: 1}
+        - coefficient: 39.39336513652607
+          powers: {aileron: 2, alpha: 3, beta: 1}
+      - - coefficient: 455.2343631089294
+          powers: {aileron: 2, beta: 1}
+        - coefficient: -976.6959846802455
+          powers: {aileron: 2, alpha: 1, beta: 1}
+        - coefficient: 525.418376169892
+          powers: {aileron: 2, alpha: 2, beta: 1}
+        - coefficient: 4579.783494710863
+          powers: {aileron: 4, beta: 3}
+        - coefficient: -10006.388673445777
+          powers: {aileron: 4, alpha: 1, beta: 3}
+        - coefficient: 5496.165327485559
+          powers: {aileron: 4, alpha: 2, beta: 3}
+        - coefficient: -3590.3327491120567
+          powers: {aileron: 4, beta: 1}
+        - coefficient: 7711.875298198356
+          powers: {aileron: 4, alpha: 1, beta: 1}
+        - coefficient: -4152.023641290753
+          powers: {aileron: 4, alpha: 2, beta: 1}
+        - coefficient: -682.5305158366439
+          powers: {aileron: 2, beta: 3}
+        - coefficient: 1477.2087139529863
+          powers: {aileron: 2, alpha: 1, beta: 3}
+        - coefficient: -804.1217572190551
+          powers: {aileron: 2, alpha: 2, beta: 3}
+      - - coefficient: -138.51502388750083
+          powers: {aileron: 2, beta: 1}
+        - coefficient: -1683.6592598808109
+          powers: {aileron: 4, beta: 3}
+        - coefficient: 128.66257620994205
+          powers: {aileron: 2, alpha: 1, beta: 1}
+        - coefficient: 1554.02032208479
+          powers: {aileron: 4, alpha: 1, beta: 3}
+        - coefficient: 1143.702098202723
+          powers: {aileron: 4, beta: 1}
+        - coefficient: -1051.2475175197965
+          powers: {aileron: 4, alpha: 1, beta: 1}
+        - coefficient: 219.92641740522134
+          powers: {aileron: 2, beta: 3}
+        - coefficient: -205.54368873368747
+          powers: {aileron: 2, alpha: 1, beta: 3}
+      - - coefficient: 14.504659838213007
+          powers: {aileron: 2, beta: 1}
+        - coefficient: 1434.6022128993536
+          powers: {aileron: 4, beta: 3}
+        - coefficient: -267.2348605118624
+          powers: {aileron: 4, beta: 1}
+        - coefficient: -56.38755821128202
+          powers: {aileron: 2, beta: 3}
+        - coefficient: 14.189321928896664
+          powers: {aileron: 2, alpha: 1, beta: 1}
+        - coefficient: 0.7925988287537153
+          powers: {aileron: 2, alpha: 2, beta: 1}
+        - coefficient: -1153.1275312978257
+          powers: {aileron: 4, alpha: 1, beta: 3}
+        - coefficient: 270.02601089890675
+          powers: {aileron: 4, alpha: 2, beta: 3}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: Cn_aileron+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 3.2737777725304835
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 27.587973167979793
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: -0.6929785071906193
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -14.102761920883195
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -193.3874518245021
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -4.632260112678624
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 50.26487095826281
-          powers: {alpha: 1, beta: 5, aileron: 1}
-      - - coefficient: 9.302159434886809
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -37.23675035727967
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 0.13374045474445487
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 0.1639796971977737
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 2.9654333157234842
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -0.4177060982716983
-          powers: {beta: 1, aileron: 1}
-      - - coefficient: 1.270627484673521
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 28.24022938924786
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -122.12164830032441
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 124.58204892116746
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      - - coefficient: -142.9335617771907
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 418.7731324898807
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -11.183290598810709
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -29.70230004710403
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 123.94537762282704
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -87.02631469936
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 238.04589965058102
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -696.6188671871423
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 512.7475417089832
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -308.59019173972894
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 63.68008748591726
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -182.19256068985595
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 176.4214789037624
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -58.175361820238486
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 86.67588778532487
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 197.13335824222824
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -706.2621630809136
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 428.55217529218845
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -254.45851253892295
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -66.02278748233078
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 994.0527684346672
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -682.4656944746587
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -502.65527292109067
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 1174.4499516911803
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 375.69919437573094
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1330.020314491676
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 1363.1117728059423
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -882.7178464255595
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 207.5316426269862
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -418.89916136574806
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 1034.6776458026977
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -1634.417919476081
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 629.9064351548786
-          powers: {alpha: 2, beta: 5, aileron: 1}
-      - - coefficient: -511.3890981049783
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -3539.2745968199283
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 7107.594905016962
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 8437.35243516592
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 1401.65441702693
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -1236.1373153900743
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -4641.548666845161
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 982.8579936726344
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -18008.561818537233
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 12711.669058793508
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -2967.7314334666776
-          powers: {alpha: 3, beta: 5, aileron: 1}
-        - coefficient: 350.6446123994697
-          powers: {alpha: 3, beta: 1, aileron: 1}
-      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
-    - kind: blended
-      name: Cn_aileron+-20sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - []
-      - []
-      - []
-      - - coefficient: 0.021406418990820793
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 0.09347131221323526
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 0.014194894716634874
-          powers: {beta: 2, aileron: 1}
-      - - coefficient: 0.005776095264016548
-          powers: {aileron: 1}
-      - - coefficient: -0.02790999493999831
-          powers: {beta: 2, aileron: 1}
-        - coefficient: 0.008830788402878188
-          powers: {aileron: 1}
-      - - coefficient: 2.462164094976613
-          powers: {aileron: 1}
-        - coefficient: -4.3358744384426275
-          powers: {alpha: 1, aileron: 1}
-        - coefficient: 1.908774798294462
-          powers: {alpha: 2, aileron: 1}
-      - - coefficient: -1.1663094994396943
-          powers: {aileron: 1}
-        - coefficient: 0.8714258617424756
-          powers: {alpha: 1, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3173325912716963, 0.3173325912716963]
-      scale: 1.0
-    - kind: blended
-      name: Cn_aileron+-20pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 4.037082649165418
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 52.80318816991141
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 250.14371235581572
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 480.5978023969433
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -3.222263731830762
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 34.39854717761841
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 0.20776885271718804
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 0.6714956979958007
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -9.52705971349007
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -2.1432239230476955
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 27.59757935432139
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -0.8983356560569475
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: -18.4132906657399
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 74.03626907071728
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -79.0268893467392
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 1.0513960828082198
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -1.8495782549385422
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: 0.4708045484794676
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: 0.3938197157875865
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -0.6496028813838445
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 1.3962233323327469
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -5.022677535952325
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 20.49903079622186
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -22.33204062619177
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 8.788956343889675
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -11.277420328201645
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -12.437335882636331
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 33.49101304833281
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -22.760040216111435
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 64.99712985331043
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -217.28124199560943
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 208.03032670235578
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -43.54132595554192
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 47.542493020022086
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -137.31175461731823
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 131.3524134443145
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -41.44253987307773
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -80.36719323052846
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 430.30969067668576
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -644.721033756632
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -51.79823326488645
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -219.34596536484537
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 646.3272444505318
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 296.33025099978096
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -377.9677391468304
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -353.4199689031547
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 857.5683501819002
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -680.2768952281481
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 174.8637079776022
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 926.5970956275705
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -2675.929618080351
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 2500.5197440345214
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -758.8031949547342
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: -732.0768247261245
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 2550.3826220517867
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -2699.7306812714714
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 898.5387862784287
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -496.0348363363891
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 1223.6105539766882
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -1001.4644214001081
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 271.3626758302003
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -497.708906025937
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 832.0595896003798
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -347.9458696679671
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 2699.5385692177524
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -5745.947434468679
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 3983.1314597872224
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -890.0287664185513
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [0.015866629563584814, 0.3331992208352811]
-      scale: 1.0
-    - kind: blended
-      name: Cn_aileron+-20neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -4.037082649165418
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -52.80318816991141
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -250.14371235581572
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -480.5978023969433
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 3.222263731830762
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -34.39854717761841
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -0.20776885271718804
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -0.6714956979958007
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 9.52705971349007
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: 2.1432239230476955
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -27.59757935432139
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 0.8983356560569475
-          powers: {beta: 3, aileron: 1}
-      - - coefficient: 18.4132906657399
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -74.03626907071728
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 79.0268893467392
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -1.0513960828082198
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 1.8495782549385422
-          powers: {alpha: 1, beta: 3, aileron: 1}
-      - - coefficient: -0.4708045484794676
-          powers: {beta: 5, aileron: 1}
-      - - coefficient: -0.3938197157875865
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 0.6496028813838445
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -1.3962233323327469
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 5.022677535952325
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -20.49903079622186
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 22.33204062619177
-          powers: {alpha: 2, beta: 3, aileron: 1}
-      - - coefficient: -8.788956343889675
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 11.277420328201645
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 12.437335882636331
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -33.49101304833281
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 22.760040216111435
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -64.99712985331043
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 217.28124199560943
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -208.03032670235578
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 43.54132595554192
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: -47.542493020022086
-          powers: {beta: 1, aileron: 1}
-        - coefficient: 137.31175461731823
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: -131.3524134443145
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: 41.44253987307773
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 80.36719323052846
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -430.30969067668576
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 644.721033756632
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 51.79823326488645
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 219.34596536484537
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -646.3272444505318
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -296.33025099978096
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 377.9677391468304
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 353.4199689031547
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -857.5683501819002
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 680.2768952281481
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -174.8637079776022
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: -926.5970956275705
-          powers: {beta: 3, aileron: 1}
-        - coefficient: 2675.929618080351
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: -2500.5197440345214
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: 758.8031949547342
-          powers: {alpha: 3, beta: 3, aileron: 1}
-        - coefficient: 732.0768247261245
-          powers: {beta: 5, aileron: 1}
-        - coefficient: -2550.3826220517867
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: 2699.7306812714714
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: -898.5387862784287
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      - - coefficient: 496.0348363363891
-          powers: {beta: 1, aileron: 1}
-        - coefficient: -1223.6105539766882
-          powers: {alpha: 1, beta: 1, aileron: 1}
-        - coefficient: 1001.4644214001081
-          powers: {alpha: 2, beta: 1, aileron: 1}
-        - coefficient: -271.3626758302003
-          powers: {alpha: 3, beta: 1, aileron: 1}
-        - coefficient: 497.708906025937
-          powers: {beta: 3, aileron: 1}
-        - coefficient: -832.0595896003798
-          powers: {alpha: 1, beta: 3, aileron: 1}
-        - coefficient: 347.9458696679671
-          powers: {alpha: 2, beta: 3, aileron: 1}
-        - coefficient: -2699.5385692177524
-          powers: {beta: 5, aileron: 1}
-        - coefficient: 5745.947434468679
-          powers: {alpha: 1, beta: 5, aileron: 1}
-        - coefficient: -3983.1314597872224
-          powers: {alpha: 2, beta: 5, aileron: 1}
-        - coefficient: 890.0287664185513
-          powers: {alpha: 3, beta: 5, aileron: 1}
-      validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        aileron: [-0.3331992208352811, -0.015866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-10sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.06558858577562919
-          powers: {rudder: 1}
-        - coefficient: 0.18156442413359564
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.05422025365391266
-          powers: {rudder: 1}
-        - coefficient: 0.11932889072225564
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.05899877309846746
-          powers: {rudder: 1}
-        - coefficient: 0.17831238423476042
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.027625823885752132
-          powers: {rudder: 1}
-      - - coefficient: -0.02880562474033806
-          powers: {rudder: 1}
-      - - coefficient: -0.0196405364872882
-          powers: {rudder: 1}
-      - - coefficient: -0.012439239275075424
-          powers: {rudder: 1}
-      - - coefficient: 1.2713800815932281
-          powers: {rudder: 1}
-        - coefficient: -3.001452994966517
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 1.762799512693355
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.21947330383217686
-          powers: {beta: 4, rudder: 1}
-      - - coefficient: -26.572374622980387
-          powers: {rudder: 1}
-        - coefficient: 62.05795170646586
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -47.86623185903242
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 12.160845562538663
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: 45.35213035156658
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -96.63627901473834
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 65.80208396556618
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -14.024932328401416
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: 22.189693580479585
-          powers: {rudder: 1}
-        - coefficient: -35.8702693152228
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 14.60305365524813
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -53.50932309921115
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 86.81931241173635
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -35.589235420278776
-          powers: {alpha: 2, beta: 2, rudder: 1}
+    - kind: polynomial
+      name: Cn_rudder
+      terms:
+      - coefficient: -7.348302245389332
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: 1.0873318514565296
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -0.1487823753117253
+        powers: {rudder: 1}
+      - coefficient: 15.556881403066697
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 1.9034934847524416
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: -2.412229244626138
+        powers: {alpha: 6, rudder: 3}
+      - coefficient: 87.81976750273688
+        powers: {alpha: 5, beta: 3, rudder: 4}
+      - coefficient: -1.897553632782106
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -0.7915308293685847
+        powers: {alpha: 1, beta: 1, rudder: 2}
+      - coefficient: 0.9238490398813464
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 12.155641029101355
+        powers: {alpha: 3, beta: 3, rudder: 2}
+      - coefficient: 5.296032489359774
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 3.0083696498099743
+        powers: {alpha: 6, beta: 2, rudder: 3}
+      - coefficient: -8.15142274544836
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 0.1447780398624329
+        powers: {beta: 2, rudder: 1}
+      - coefficient: 3.9878089246663007
+        powers: {alpha: 5, rudder: 3}
+      - coefficient: -1.5913795525594279
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: -10.027146611322502
+        powers: {alpha: 4, beta: 2, rudder: 3}
+      - coefficient: -2.23495381582374
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: -0.3500089055744148
+        powers: {beta: 1, rudder: 4}
+      - coefficient: 4.840490542049819
+        powers: {alpha: 1, beta: 1, rudder: 4}
+      - coefficient: 19.97063486596272
+        powers: {alpha: 6, beta: 3, rudder: 2}
+      - coefficient: -34.6854179856263
+        powers: {alpha: 5, beta: 3, rudder: 2}
+      - coefficient: -3.487270269255703
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: -21.465208569771463
+        powers: {alpha: 2, beta: 3, rudder: 4}
+      - coefficient: -14.978877075702528
+        powers: {alpha: 4, beta: 1, rudder: 4}
+      - coefficient: 0.10404781237681981
+        powers: {rudder: 3}
+      - coefficient: 6.822302419369495
+        powers: {alpha: 3, beta: 2, rudder: 3}
+      - coefficient: 6.48994464974021
+        powers: {alpha: 6, beta: 1, rudder: 4}
+      - coefficient: -56.60047763381129
+        powers: {alpha: 6, beta: 3, rudder: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -9444,475 +5594,7 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.15866629563584814, 0.15866629563584814]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-10pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.18313852062256447
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.158513507134337
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.2295052372169749
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.19062834481346316
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.16538736644307206
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.19325116775375822
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.3188312206603879
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -6.8979612631320935
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 7.913216150268261
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -9.314401749362766
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 37.04578799182481
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -25.22309972212734
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 65.43643017221497
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -42.84943722325148
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 1.4056022304129208
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -50.16472357412105
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 22.789495636568113
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: -773.3321037697586
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 2355.661322545608
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -2346.724879108168
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 109.24050271447268
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -360.95813930835914
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 379.6315362692031
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -128.0692150043041
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 763.5627930983413
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 1009.1491136943083
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -2936.904006813282
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 2831.0822010853517
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -900.7182078185149
-          powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: 864.457052346516
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -818.4163323198304
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 88.32286173107131
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 137.44155805749074
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -480.2229938562972
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -63.44352672254273
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 323.56189226502676
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 17.778982109582838
-          powers: {alpha: 2, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.007933314781792407, 0.16659961041764054]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-10neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.18313852062256447
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.158513507134337
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.2295052372169749
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.19062834481346316
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.16538736644307206
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.19325116775375822
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.3188312206603879
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 6.8979612631320935
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -7.913216150268261
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 9.314401749362766
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -37.04578799182481
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 25.22309972212734
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -65.43643017221497
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 42.84943722325148
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -1.4056022304129208
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 50.16472357412105
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -22.789495636568113
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 773.3321037697586
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -2355.661322545608
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 2346.724879108168
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -109.24050271447268
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 360.95813930835914
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -379.6315362692031
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 128.0692150043041
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -763.5627930983413
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -1009.1491136943083
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 2936.904006813282
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -2831.0822010853517
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 900.7182078185149
-          powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: -864.457052346516
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 818.4163323198304
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -88.32286173107131
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -137.44155805749074
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 480.2229938562972
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 63.44352672254273
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -323.56189226502676
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -17.778982109582838
-          powers: {alpha: 2, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.16659961041764054, -0.007933314781792407]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-30sat
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.10341134124964763
-          powers: {rudder: 1}
-        - coefficient: 0.09564152721222698
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.12934457782805991
-          powers: {rudder: 1}
-        - coefficient: 0.0992894468237683
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: 0.23973564664608768
-          powers: {rudder: 1}
-        - coefficient: 0.09013856392235127
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -0.7113908059615308
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 22.658255365302516
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -5.090873568686074
-          powers: {rudder: 1}
-        - coefficient: 16.738451958913355
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 0.16668011751601808
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.19626842430384317
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      - - coefficient: -13.635689164924825
-          powers: {rudder: 1}
-        - coefficient: 52.66434517374801
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.35224251756199115
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.13224482750594863
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -54.17470057557953
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -3.2957485671764792
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 15.147447534585258
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -15.376575057388667
-          powers: {alpha: 2, beta: 4, rudder: 1}
-      - - coefficient: 1.2486198314341268
-          powers: {rudder: 1}
-        - coefficient: -1.8799197937250751
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 0.11567040976104798
-          powers: {rudder: 1}
-        - coefficient: -0.18023401514002257
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 0.3515322779437142
-          powers: {beta: 6, rudder: 1}
-        - coefficient: -0.48432809486975364
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 0.0021972763782857566
-          powers: {beta: 2, rudder: 1}
-      - - coefficient: -17.46573814201362
-          powers: {rudder: 1}
-        - coefficient: 58.88744007277269
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 18.724528895475036
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -64.00738184063341
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 72.38995205577346
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -27.178920110487123
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -66.13379416714375
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 24.733149678482892
-          powers: {alpha: 3, rudder: 1}
-      - - coefficient: 107.79851038608442
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -285.63182546861236
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 251.73541410582823
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -73.71546790405712
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -159.92289900803223
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 411.60746303481034
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -352.02928626311007
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 100.03965950957553
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -4.786869804974703
-          powers: {rudder: 1}
-        - coefficient: 7.612031238044897
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -3.025429542202465
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -26.889615749909765
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 54.32409497435302
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -26.114190263295825
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 37.4936695563168
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -72.06154513500324
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 33.69778000762151
-          powers: {alpha: 2, beta: 4, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.4759988869075444, 0.4759988869075444]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-30pos
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: -0.0587746414381758
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.07769998908550906
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.05418543691356349
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.3967859931958723
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.5181051737663831
-          powers: {beta: 5, rudder: 1}
-      - - coefficient: -0.17203247411387354
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.07010430156294305
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.09392408526972552
-          powers: {alpha: 1, beta: 1, rudder: 1}
-      - - coefficient: -0.05639768626035908
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.07526242516756891
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 1.985717410278831
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.2021816325422429
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -5.810834649266878
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 5.339455563021062
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -1.5556037543687178
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -0.17366385046038288
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 414.8440814499643
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -1162.1233042292604
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 1083.122972571103
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -335.41830331697963
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -59.05532272955389
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 172.6376503136644
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -166.6835762246782
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 53.07598506913745
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -436.36666833615146
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 1206.008228348862
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -1112.2008280364803
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 341.86189284240464
-          powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: 171.94193890514182
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -190.48197657020611
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 140.77370315150227
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -30.68937850120956
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 22.371978015576076
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -126.45576006541644
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [0.02379994434537722, 0.49979883125292157]
-      scale: 1.0
-    - kind: blended
-      name: Cn_rudder+-30neg
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
-        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
-      pieces:
-      - - coefficient: 0.0587746414381758
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.07769998908550906
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.05418543691356349
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.3967859931958723
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.5181051737663831
-          powers: {beta: 5, rudder: 1}
-      - - coefficient: 0.17203247411387354
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.07010430156294305
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.09392408526972552
-          powers: {alpha: 1, beta: 1, rudder: 1}
-      - - coefficient: 0.05639768626035908
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.07526242516756891
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -1.985717410278831
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.2021816325422429
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 5.810834649266878
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -5.339455563021062
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 1.5556037543687178
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 0.17366385046038288
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -414.8440814499643
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 1162.1233042292604
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -1083.122972571103
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 335.41830331697963
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 59.05532272955389
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -172.6376503136644
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 166.6835762246782
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -53.07598506913745
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 436.36666833615146
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -1206.008228348862
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 1112.2008280364803
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -341.86189284240464
-          powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: -171.94193890514182
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 190.48197657020611
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -140.77370315150227
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 30.68937850120956
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -22.371978015576076
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 126.45576006541644
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.5235987755982988, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        rudder: [-0.49979883125292157, -0.02379994434537722]
       scale: 1.0
     - kind: blended
       name: Cn_p_hat
@@ -10896,17 +6578,6 @@ damage:
       validity:
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation: {}
-      scale: 1.0
-    Cl:
-    - kind: polynomial
-      name: Cl_damage_left_elevator_0
-      terms:
-      - coefficient: -0.021418821583362915
-        powers: {alpha: 3}
-      validity:
-        alpha: [-0.08726646259971647, 0.5235987755982988]
-      saturation:
-        alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
     Cm:
     - kind: polynomial
