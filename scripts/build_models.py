@@ -109,6 +109,10 @@ class Plan:
     damage_beta: tuple[float, float] = (-15 * D, 15 * D)
     damage_budget_percent: float = 1.5
     damage_max_terms: int = 10  # plain polynomials (every term costs in f, A, B)
+    # the damage budgets' reference: the base coefficient's rms over the whole box ("box") or
+    # over the damage box ("damage": the lateral coefficients are far larger at high alpha, so
+    # 1.5 % of the whole box's CY rms drops the wingtip's CY increment that its trim needs)
+    damage_budget_reference: str = "box"
     part_centers: dict[str, list[float]] = field(default_factory=dict)  # "CX": denser centers
     # surfaces whose increments are identified as smooth ramps between the table's deflection
     # breakpoints (see _ramp_parts): budget per corner (% of the coefficient's rms) and the
@@ -270,6 +274,14 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
     },
     effector_beta_orders={},
+    # the aileron pieces below alpha 33 deg of CY at 0.3 of the corner budget: the damaged
+    # trim with the left wingtip off (aileron held at -20 deg, sideslip -7.7 deg) is set by CY
+    ramp_trim_alpha=33 * D,
+    ramp_trim_factors={"CY.aileron": 0.3},
+    # damage budgets against the damage box's rms (the wingtip's CY increment is kept), up to
+    # 16 terms per component
+    damage_budget_reference="damage",
+    damage_max_terms=16,
     budgets={
         **{k: v for k, v in PLANS["gtm"].budgets.items() if ".elevator" not in k},
         # the corners the trims sit on (elevator 0..-12 deg, aileron -1..-5 deg up to
@@ -971,10 +983,18 @@ def _fit_damage(ref: AircraftSpec, plan: Plan, stats: dict, rng, verbose: bool) 
                                 blend_centers=[0.0], part_centers={}, blend2={},
                                 force_blend=())  # fmt: skip
     out = []
+    rms_damage = {}
+    if plan.damage_budget_reference == "damage":
+        tab = TableModel(ref)
+        pts = _box_points(dplan, surfaces, np.random.default_rng(SEED + 3), N_CHECK)
+        rms_damage = {c: _rms(tab(c, **pts)) for c in stats}
+    elif plan.damage_budget_reference != "box":
+        raise ValueError(f"damage_budget_reference: {plan.damage_budget_reference!r} "
+                         "(expected 'box' or 'damage')")  # fmt: skip
     for case in ref.damage:
         coefs: dict[str, list] = {}
         for c, comps in case.coefficients.items():
-            coef_rms = stats[c]["_rms"]
+            coef_rms = rms_damage.get(c, stats[c]["_rms"])
             budget = plan.damage_budget_percent / 100 * coef_rms
             fitted = []
             for k, comp in enumerate(comps):
