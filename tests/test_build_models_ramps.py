@@ -1,0 +1,88 @@
+"""scripts/build_models.py's surface ramps: the mirrored corners (``_mirrored_ramp``) and the
+held ramp ranges (``_ramp_box``) against the piecewise-linear functions they stand for."""
+
+from __future__ import annotations
+
+import importlib.util
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from upsetlab.model.aero import Monomial, PolynomialComponent
+from upsetlab.model.aero.components import SATURATION_MARGIN
+from upsetlab.model.backend import NUMPY
+
+SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "build_models.py"
+
+
+@pytest.fixture(scope="module")
+def bm():
+    spec = importlib.util.spec_from_file_location("build_models_under_test", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod  # dataclasses look their module up while the script runs
+    try:
+        spec.loader.exec_module(mod)
+        yield mod
+    finally:
+        sys.modules.pop(spec.name, None)
+
+
+def _held(comp, bm):
+    """The component as the model file has it (the ramp's surface held to its range)."""
+    box = {"alpha": [-0.1, 1.5], "beta": [-0.8, 0.8], "aileron": [-0.35, 0.35]}
+    return PolynomialComponent.model_validate(bm._component_dict(comp, box))
+
+
+def _g(alpha, beta):
+    return 0.3 + 0.5 * alpha - 0.8 * beta + 1.2 * alpha * beta - 0.4 * beta**2 + 0.7 * beta**3
+
+
+G_TERMS = [(0.3, {}), (0.5, {"alpha": 1}), (-0.8, {"beta": 1}), (1.2, {"alpha": 1, "beta": 1}),
+           (-0.4, {"beta": 2}), (0.7, {"beta": 3})]  # fmt: skip
+
+
+@pytest.mark.parametrize(("coef", "sign"), [("CY", -1.0), ("CZ", 1.0)])
+@pytest.mark.parametrize("edge", [False, True])
+def test_mirrored_corners_are_the_two_table_ramps(bm, coef, sign, edge):
+    """``P sat + Q (r+ - r-)`` equals ``G r+ + G_- r-`` with the exact ramps ``r+ = clamp(e, 0,
+    c)``, ``r- = clamp(e, -c, 0)`` and the mirror corner ``G_-(alpha, beta) = -sign G(alpha,
+    -beta)``, wherever the held deflections are off their rounded bends (about 0.05 c wide)."""
+    c = math.radians(10.0)
+    fit = PolynomialComponent(
+        name=f"{coef}_aileron+-10",
+        terms=[Monomial(coefficient=k * c, powers=p) for k, p in G_TERMS],
+    )  # fitted to G * |c|; fmt: skip
+    comps = [_held(k, bm) for k in bm._mirrored_ramp(fit, "aileron", c, sign, edge)]
+    assert len(comps) == 3  # both beta parities are present
+    rng = np.random.default_rng(1)
+    n = 400
+    a, b = rng.uniform(-0.1, 1.5, n), rng.uniform(-0.8, 0.8, n)
+    m = 0.06 * c  # the bends' half-width, with margin
+    e = rng.uniform(3 * m, c - 3 * m, n) * np.where(np.arange(n) % 2, 1.0, -1.0)
+    if edge:  # the edge corner's outer bend is beyond the range: exact up to the limit
+        e[:5], e[5:10] = -c, c
+    env = {"alpha": a, "beta": b, "aileron": e}
+    model = sum(np.broadcast_to(k.evaluate(NUMPY, env), (n,)) for k in comps)
+    exact = _g(a, b) * np.clip(e, 0.0, c) + (-sign) * _g(a, -b) * np.clip(e, -c, 0.0)
+    if not edge:
+        keep = np.abs(np.abs(e) - c) > 3 * m  # the inner corner is rounded about c itself
+        model, exact = model[keep], exact[keep]
+    # the held ramp of the other sign is within 2 m exp(-4) of zero here
+    assert np.max(np.abs(model - exact)) <= 2e-3 * c * np.max(np.abs(_g(a, b)))
+
+
+def test_ramp_box_asymptotes(bm):
+    """The held ramp runs from 0 to the corner: the hold's asymptotes ``lo - M w`` and
+    ``hi + M w`` (``w = hi - lo``, ``M`` the margin) are 0 and the corner (inner corner), and
+    for an edge corner the held deflection is the identity up to the corner."""
+    c = 0.35
+    lo, hi = bm._ramp_box(c)
+    w = hi - lo
+    assert lo - SATURATION_MARGIN * w == pytest.approx(0.0, abs=1e-15)
+    assert hi + SATURATION_MARGIN * w == pytest.approx(c, rel=1e-14)
+    lo, hi = bm._ramp_box(-c, edge=True)
+    assert lo == -c  # identity down to the limit
+    assert hi + SATURATION_MARGIN * (hi - lo) == pytest.approx(0.0, abs=1e-15)
