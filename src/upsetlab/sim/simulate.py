@@ -249,11 +249,21 @@ def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -
 
 
 def _rk4_step(sysm: System) -> ca.Function:
-    x, p = sysm.x_sym, sysm.p_sym
-    u0 = ca.SX.sym("u0", sysm.nu)
-    uh = ca.SX.sym("uh", sysm.nu)
-    u1 = ca.SX.sym("u1", sysm.nu)
-    h = ca.SX.sym("h")
+    """``x+ = rk4(x, u0, u_half, u1, p, h)``: four calls of one ``f`` (not four inlined copies).
+
+    The step is an MX function calling the SX function ``f``; the generated C has ``f`` once,
+    called four times. The arithmetic is the same as the four inlined copies (the same
+    operations in the same order: the states agree bit for bit), but the machine code of a
+    step is a quarter the size: the large models' steps are bound by fetching their
+    straight-line code, and this runs them 1.2-1.35x faster (``benchmarks/foundation.py
+    --step``).
+    """
+    nx, nu, n_p = sysm.x_sym.numel(), sysm.u_sym.numel(), sysm.p_sym.numel()
+    x, p = ca.MX.sym("x", nx), ca.MX.sym("p", n_p)
+    u0 = ca.MX.sym("u0", nu)
+    uh = ca.MX.sym("uh", nu)
+    u1 = ca.MX.sym("u1", nu)
+    h = ca.MX.sym("h")
     f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
     k1 = f(x, u0, p)
     k2 = f(x + 0.5 * h * k1, uh, p)
