@@ -112,6 +112,19 @@ def _plain_model(name: str):
         components.eval_polynomial, blended.eval_polynomial, compiled._cse = saved
 
 
+def _step_instructions(step) -> int:
+    """CasADi instructions one RK4 step executes: its own and those of the functions it calls
+    (the step calls ``f`` four times)."""
+    if not step.is_a("MXFunction"):
+        return step.n_instructions()
+    n = step.n_instructions()
+    for k in range(step.n_instructions()):
+        node = step.instruction_MX(k)
+        if node.is_call():
+            n += node.which_function().n_instructions() - 1
+    return n
+
+
 def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     import casadi as ca
 
@@ -131,8 +144,8 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     st_vm = rk4_step_function(model, jit=False)[0]
     st_plain = rk4_step_function(plain, jit=False)[0]
     rows.append(("CasADi instructions of f", f"{n_f}", "", f"plain {n_fp} ({n_fp / n_f:.2f}x)"))
-    rows.append(("instructions per RK4 step", f"{st_vm.n_instructions()}", "",
-                 f"plain {st_plain.n_instructions()}"))  # fmt: skip
+    rows.append(("instructions per RK4 step (4 calls of f)", f"{_step_instructions(st_vm)}", "",
+                 f"plain {_step_instructions(st_plain)}"))  # fmt: skip
     x0, u0 = CASES[name]
     init = {**x0, "theta": x0["alpha"]}
     with tempfile.TemporaryDirectory() as cache:
@@ -322,6 +335,7 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
     import casadi as ca
 
     from upsetlab.catalog import load_model
+    from upsetlab.model.compiled import FastCall
     from upsetlab.sim.simulate import rk4_step_function
 
     n = 6000
@@ -345,12 +359,12 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
                 x = np.array([xd.get(k, 0.0) for k in s.states])
                 u = np.array([u0.get(k, 0.0) for k in s.controls])[:, None].repeat(n, axis=1)
                 pr = np.asarray(s.nominal, dtype=float)[:, None].repeat(n, axis=1)
-                chunk = step.mapaccum("chunk", n)
-                args = (x, u, u, u, pr, np.full(n, 0.01))
+                chunk = FastCall(step.mapaccum("chunk", n))  # as simulate calls it
+                args = (x, u, u, u, pr, 0.01)
                 chunk(*args)
                 calls[name] = (chunk, args)
                 size = len(src.dump()) // 1024
-                rows.append([name, f"{n_f} / {vm.n_instructions()}",
+                rows.append([name, f"{n_f} / {_step_instructions(vm)}",
                              f"{size} KB, {t_build:.1f} s ({path})"])  # fmt: skip
         finally:
             os.environ.pop("UPSETLAB_CACHE_DIR", None)

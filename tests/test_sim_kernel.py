@@ -127,3 +127,39 @@ def test_sources_without_lookups_are_left_alone():
     cg.add(ca.Function("plain", [x], [ca.sin(x[0]) * x[1]]))
     src = cg.dump()
     assert specialize_interpolants(src) == src
+
+
+def test_inlined_fmax_fmin_equal_the_vm_on_ties_zeros_and_nans(jit_cache):
+    from upsetlab.sim.jit import compiled_function
+
+    a, b = ca.SX.sym("a"), ca.SX.sym("b")
+    fn = ca.Function("mm", [a, b], [ca.vertcat(ca.fmax(a, b), ca.fmin(a, b), ca.fmax(a, b) * a)])
+    compiled, info = compiled_function(fn)
+    assert info.path == "jit", info
+    special = [0.0, -0.0, 1.0, -1.0, np.inf, -np.inf, np.nan, 1e-310, -2.5]
+    pairs = np.array([(x, y) for x in special for y in special]).T
+    got = np.array(compiled.map(pairs.shape[1])(pairs[0], pairs[1]))
+    want = np.array(fn.map(pairs.shape[1])(pairs[0], pairs[1]))
+    # NaN where the VM gives NaN; elsewhere the same values (a tie of -0 and +0 may give
+    # either zero: C99 leaves it open, and the VM and glibc differ there)
+    assert np.array_equal(np.isnan(got), np.isnan(want))
+    ok = ~np.isnan(want)
+    assert np.array_equal(got[ok], want[ok])
+    # the sign of zero as the C library's fmax/fmin gives it (what the C code called before)
+    import ctypes
+    import ctypes.util
+    import platform
+
+    libm = ctypes.util.find_library("m")
+    if libm is None or platform.machine() != "x86_64":
+        return
+    lib = ctypes.CDLL(libm)
+    for name in ("fmax", "fmin"):
+        getattr(lib, name).restype = ctypes.c_double
+        getattr(lib, name).argtypes = [ctypes.c_double, ctypes.c_double]
+    c_max = np.array([lib.fmax(x, y) for x, y in pairs.T])
+    c_min = np.array([lib.fmin(x, y) for x, y in pairs.T])
+    for row, ref in ((0, c_max), (1, c_min)):
+        keep = ~np.isnan(ref)
+        assert np.array_equal(got[row][keep], ref[keep])
+        assert np.array_equal(np.signbit(got[row][keep]), np.signbit(ref[keep]))

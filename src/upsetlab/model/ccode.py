@@ -1,24 +1,30 @@
-"""Specialized C for CasADi's linear interpolants in generated code (same arithmetic, faster).
+"""Faster C from CasADi's code generator, with the same arithmetic (:func:`specialize`).
 
-CasADi generates every linear table lookup as a call of its generic N-D routine
-``casadi_interpn(res, ndim, grid, offset, values, x, lookup_mode, m, iw, w)``: a loop over the
-dimensions finds the cells (``casadi_low``) and the weights, then a loop over the ``2^ndim``
-corners (``casadi_flip``) calls ``casadi_interpn_interpolate``, which rebuilds the corner's
-coefficient and offset and adds ``m`` products. With ``ndim`` and ``m`` unknown to the compiler,
-these loops run generically and dominate the compiled step of the table models.
+Two rewrites of the generated source, each leaving every floating-point operation and its
+order as it was, so that the compiled functions give the numbers of the CasADi virtual
+machine bit for bit (``tests/test_sim_kernel.py``):
 
-:func:`specialize_interpolants` rewrites each such call into a call of a routine specialized
-to its ``(ndim, m)``: the same operations in the same order (the same ``casadi_low``, the same
-weights ``alpha = (x - g[j]) / (g[j+1] - g[j])``, the corners in ``casadi_flip``'s order with
-the coefficient multiplied up in the same order, the outputs accumulated from zero in the same
-order), so the results are bit for bit those of the generic routine and of the CasADi virtual
-machine; only the loop bounds are constants, which lets the compiler unroll and vectorize them
-(the routines ask GCC for ``-O3``; elementwise vector code does the same IEEE operations, and
-without ``-mfma`` nothing is contracted). ``benchmarks/foundation.py --step``: 1.8-1.9x on the
-RK4 step of ``gtm-tables`` and ``f16-tables``.
-
-The rewrite applies only when the generated source holds CasADi's routine exactly as this
-module reproduces it (:data:`_GENERIC`); another CasADi version's code is left as it is.
+* **Linear table lookups.** CasADi generates each one as a call of its generic N-D routine
+  ``casadi_interpn(res, ndim, grid, offset, values, x, lookup_mode, m, iw, w)``: a loop over the
+  dimensions finds the cells (``casadi_low``) and the weights, then a loop over the ``2^ndim``
+  corners (``casadi_flip``) calls ``casadi_interpn_interpolate``, which rebuilds the corner's
+  coefficient and offset and adds ``m`` products. With ``ndim`` and ``m`` unknown to the
+  compiler these loops run generically and dominate the steps of the table models. Each call
+  becomes a call of a routine specialized to its ``(ndim, m)``: the same ``casadi_low``, the
+  same weights ``alpha = (x - g[j]) / (g[j+1] - g[j])``, the corners in ``casadi_flip``'s order
+  with the coefficient multiplied up in the same order, the outputs accumulated from zero in
+  the same order; only the loop bounds are constants, so the compiler unrolls and vectorizes
+  them (the routines ask GCC for ``-O3``: elementwise vector code does the same IEEE
+  operations, and without ``-mfma`` nothing is contracted). 1.8-1.9x on the RK4 steps of
+  ``gtm-tables`` and ``f16-tables``. Applied only when the source holds CasADi's routine as
+  reproduced here (:data:`_GENERIC`); another CasADi version's code is left as it is.
+* **Helpers that can be inlined.** CasADi's helpers (``casadi_fmax``, ``casadi_sq``, ...) are
+  defined with external linkage, so in a shared library every use is a call through the PLT
+  (about 80 per ``f`` of the GTM); they are made ``static``. ``casadi_fmax(x, y)`` calls the C
+  library's ``fmax``; it becomes ``(x > y || y != y) ? x : y`` (and ``fmin`` the mirror image),
+  which is what glibc's x86-64 ``fmax`` computes for every non-signalling input (``maxsd``:
+  the second operand on ties, the other operand when one is NaN) and the value C99 requires
+  elsewhere (there a tie of ``-0`` and ``+0`` may give the other zero). 1.1x on the GTM step.
 """
 
 from __future__ import annotations
@@ -86,12 +92,26 @@ _ATTR = (
 )
 
 
+_HELPER = re.compile(r"^(casadi_real|casadi_int|void) (casadi_\w+)\(", re.MULTILINE)
+_FMAX = ("  return fmax(x, y);", "  return (x>y || y!=y) ? x : y;")
+_FMIN = ("  return fmin(x, y);", "  return (x<y || y!=y) ? x : y;")
+
+
+def specialize(src: str) -> str:
+    """``src`` (C from :class:`casadi.CodeGenerator`) with both rewrites of the module
+    docstring: the same arithmetic, faster."""
+    src = _HELPER.sub(r"static \1 \2(", src)
+    for old, new in (_FMAX, _FMIN):
+        src = src.replace(old, new)
+    return specialize_interpolants(src)
+
+
 def specialize_interpolants(src: str) -> str:
     """``src`` (C from :class:`casadi.CodeGenerator`) with its ``casadi_interpn`` calls
     replaced by routines specialized to their dimension and output count (see the module
     docstring); unchanged when there are none or CasADi's routine is not the expected one."""
     kinds = sorted({(int(mt.group(1)), int(mt.group(6))) for mt in _CALL.finditer(src)})
-    head = src.find("void casadi_interpn(")
+    head = src.find("void casadi_interpn(")  # (static or not)
     if not kinds or head < 0 or not all(line in src for line in _GENERIC):
         return src
     end = src.find("\n}\n", head)
@@ -111,4 +131,4 @@ def specialize_interpolants(src: str) -> str:
     return src[:end] + routines + body
 
 
-__all__ = ["specialize_interpolants"]
+__all__ = ["specialize", "specialize_interpolants"]

@@ -9,8 +9,9 @@ name made of the SHA-256 of
   equations or of the integrator gives another key, so a stale library is never loaded),
 * the CasADi version, the compiler command and its flags, and a format number.
 
-The generated C goes through :func:`upsetlab.model.ccode.specialize_interpolants` (linear table
-lookups specialized to their dimension and output count: the same operations, faster).
+The generated C goes through :func:`upsetlab.model.ccode.specialize` (linear table lookups
+specialized to their dimension and output count, helpers that can be inlined: the same
+operations in the same order, faster).
 
 A second process (or a second call) finds the library and loads it in well under a
 millisecond; a cold build takes about 0.2-0.6 s per model (``-O1``). Builds are written to a
@@ -46,9 +47,9 @@ from pathlib import Path
 
 import casadi as ca
 
-from upsetlab.model.ccode import specialize_interpolants
+from upsetlab.model.ccode import specialize
 
-FORMAT = 2  # bump when the build recipe changes (2: specialized interpolants, model/ccode.py)
+FORMAT = 2  # bump when the build recipe changes (2: model/ccode.py rewrites the C)
 FLAGS = ("-O1", "-fPIC", "-shared")
 _OFF = {"0", "never", "off", "false", "no"}
 MAX_LIBRARIES = 200  # the cache keeps the most recent builds (each 0.1-0.5 MB)
@@ -165,7 +166,7 @@ def _build(fn: ca.Function, cc: list[str], key: str, folder: Path, lib: Path):
             src = Path(tmp) / f"{fn.name()}.c"
             cg = ca.CodeGenerator(src.name)
             cg.add(fn)
-            src.write_text(specialize_interpolants(cg.dump()))
+            src.write_text(specialize(cg.dump()))
             obj = Path(tmp) / lib.name
             proc = subprocess.Popen(
                 [*cc, *FLAGS, str(src), "-o", str(obj), "-lm"],
