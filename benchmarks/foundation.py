@@ -26,7 +26,8 @@ disturbed system (its cost over the calm run is the disturbed path's own); the o
 other trajectories (the start is not a trim), which changes the cost of table lookups a little.
 
 ``--step`` prints only the kernel of the default simulation: the compiled RK4 step of every
-model in one process (instructions, size of the generated C, cold build, CPU time per step).
+model in one process (instructions, size of the generated C, cold build, CPU time per step),
+against the kernel as it was built before (``f`` inlined four times, CasADi's C unmodified).
 
 A last table times MOF identification (``benchmarks/identification.py``'s problem) and a
 series of trims with BLAS at its default threads and limited to one (:mod:`upsetlab._threads`)
@@ -323,20 +324,55 @@ def bench_threads() -> list[tuple[str, str, str, str]]:
     return rows
 
 
+def _inlined_step(sysm):
+    """The RK4 step as built before this kernel: one SX expression, ``f`` inlined four times."""
+    import casadi as ca
+
+    x, p = sysm.x_sym, sysm.p_sym
+    u0, uh, u1 = (ca.SX.sym(n, sysm.nu) for n in ("u0", "uh", "u1"))
+    h = ca.SX.sym("h")
+    f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
+    k1 = f(x, u0, p)
+    k2 = f(x + 0.5 * h * k1, uh, p)
+    k3 = f(x + 0.5 * h * k2, uh, p)
+    k4 = f(x + h * k3, u1, p)
+    xn = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return ca.Function("rk4_before", [x, u0, uh, u1, p, h], [xn])
+
+
+def _build_as_generated(fn, folder: str):
+    """``fn`` compiled from CasADi's C as generated (no ``model/ccode.py`` rewrite)."""
+    import casadi as ca
+
+    from upsetlab.model.native import FLAGS, compiler_command
+
+    folder = tempfile.mkdtemp(dir=folder)  # one file name per build (dlopen keeps paths)
+    src = Path(folder) / f"{fn.name()}.c"
+    cg = ca.CodeGenerator(src.name)
+    cg.add(fn)
+    src.write_text(cg.dump())
+    lib = Path(folder) / f"{fn.name()}.so"
+    subprocess.run([*compiler_command(), *FLAGS, str(src), "-o", str(lib), "-lm"], check=True)
+    return ca.external(fn.name(), str(lib))
+
+
 def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
     """The kernel of the default simulation: one compiled RK4 step, all models in one process.
 
-    Per model: CasADi instructions of ``f`` and of the step, the size of the generated C, the
-    cold C build (empty cache) and the CPU time per step of a chunk of 6000 steps (the 60 s at
-    100 Hz of the simulation table, without anything around it), best of 9 rounds taken in
-    turn over the models (a loaded machine slows them alike), with the ratio to the first
-    model. ``x real time`` is the kernel's bound on the 100 Hz simulation (h = 0.01 s per step).
+    Per model: CasADi instructions of ``f`` and of the step (four calls of ``f``), the size of
+    the generated C, the cold C build (empty cache) and the CPU time per step of a chunk of
+    6000 steps (the 60 s at 100 Hz of the simulation table, called as ``simulate`` calls it,
+    without anything around it), best of 9 rounds taken in turn over the models (a loaded
+    machine slows them alike). The peer is the kernel as it was built before (``f`` inlined
+    four times in one SX step, CasADi's C as generated, same flags), rebuilt in this run; its
+    states are compared with the kernel's after the 6000 steps. ``x real time`` is the
+    kernel's bound on the 100 Hz simulation (h = 0.01 s per step).
     """
     import casadi as ca
 
     from upsetlab.catalog import load_model
     from upsetlab.model.compiled import FastCall
-    from upsetlab.sim.simulate import rk4_step_function
+    from upsetlab.sim.simulate import initial_state, rk4_step_function
 
     n = 6000
     rows, calls = [], {}
@@ -353,32 +389,35 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
                 t = time.perf_counter()
                 step, path, _reason = rk4_step_function(model)
                 t_build = time.perf_counter() - t
+                before = _build_as_generated(_inlined_step(s), cache)
                 x0, u0 = CASES.get(name, CASES["gtm"])  # a spec file: the GTM trim
-                xd = {"theta": x0["alpha"], "h": x0["h"], "u": x0["V"] * math.cos(x0["alpha"]),
-                      "w": x0["V"] * math.sin(x0["alpha"])}  # fmt: skip
-                x = np.array([xd.get(k, 0.0) for k in s.states])
+                x = initial_state(model, {**x0, "theta": x0["alpha"]}, u0)
                 u = np.array([u0.get(k, 0.0) for k in s.controls])[:, None].repeat(n, axis=1)
                 pr = np.asarray(s.nominal, dtype=float)[:, None].repeat(n, axis=1)
-                chunk = FastCall(step.mapaccum("chunk", n))  # as simulate calls it
                 args = (x, u, u, u, pr, 0.01)
-                chunk(*args)
-                calls[name] = (chunk, args)
+                chunk = FastCall(step.mapaccum("chunk", n))  # as simulate calls it
+                peer = FastCall(before.mapaccum("chunk", n))
+                xa, xb = chunk(*args)[0][:, -1], peer(*args)[0][:, -1]
+                same = np.max(np.abs(xa - xb) / np.maximum(1.0, np.abs(xb)))
+                calls[name] = (chunk, peer, args)
                 size = len(src.dump()) // 1024
                 rows.append([name, f"{n_f} / {_step_instructions(vm)}",
-                             f"{size} KB, {t_build:.1f} s ({path})"])  # fmt: skip
+                             f"{size} KB, {t_build:.1f} s ({path})", same])  # fmt: skip
         finally:
             os.environ.pop("UPSETLAB_CACHE_DIR", None)
-    best = dict.fromkeys(calls, math.inf)
+    best = {k: [math.inf, math.inf] for k in calls}
     for _ in range(9):
-        for name, (chunk, args) in calls.items():
-            t = time.process_time()
-            chunk(*args)
-            best[name] = min(best[name], (time.process_time() - t) / n)
-    peer = best[names[0]]
+        for name, (chunk, peer, args) in calls.items():
+            for j, fn in enumerate((chunk, peer)):
+                t = time.process_time()
+                fn(*args)
+                best[name][j] = min(best[name][j], (time.process_time() - t) / n)
     return [(f"{name}: instructions f / RK4 step", ins, f"C {c}",
-             f"{best[name] * 1e6:.2f} us CPU per step = {0.01 / best[name]:.0f}x real time "
-             f"(kernel); {best[name] / peer:.2f}x {names[0]}")
-            for name, ins, c in rows]  # fmt: skip
+             f"{best[name][0] * 1e6:.2f} us CPU per step = {0.01 / best[name][0]:.0f}x real "
+             f"time (kernel); before {best[name][1] * 1e6:.2f} us, "
+             f"{best[name][1] / best[name][0]:.2f}x faster; states after 6000 steps differ "
+             f"by {same:.1e}")
+            for name, ins, c, same in rows]  # fmt: skip
 
 
 def main(argv: list[str] | None = None) -> int:
