@@ -145,8 +145,8 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     st_vm = rk4_step_function(model, jit=False)[0]
     st_plain = rk4_step_function(plain, jit=False)[0]
     rows.append(("CasADi instructions of f", f"{n_f}", "", f"plain {n_fp} ({n_fp / n_f:.2f}x)"))
-    rows.append(("instructions per RK4 step (4 calls of f)", f"{_step_instructions(st_vm)}", "",
-                 f"plain {_step_instructions(st_plain)}"))  # fmt: skip
+    rows.append(("instructions per RK4 step (VM)", f"{st_vm.n_instructions()}", "",
+                 f"plain {st_plain.n_instructions()}"))  # fmt: skip
     x0, u0 = CASES[name]
     init = {**x0, "theta": x0["alpha"]}
     with tempfile.TemporaryDirectory() as cache:
@@ -372,7 +372,7 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
 
     from upsetlab.catalog import load_model
     from upsetlab.model.compiled import FastCall
-    from upsetlab.sim.simulate import initial_state, rk4_step_function
+    from upsetlab.sim.simulate import _stepper, initial_state, rk4_step_function
 
     n = 6000
     rows, calls = [], {}
@@ -383,9 +383,9 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
                 model = load_model(name)
                 s = model.sim
                 n_f = ca.Function("f", [s.x_sym, s.u_sym, s.p_sym], [s.f_expr]).n_instructions()
-                vm = rk4_step_function(model, jit=False)[0]
+                kernel = _stepper(model).kernel  # what is compiled: f called four times
                 src = ca.CodeGenerator("step.c")
-                src.add(vm)
+                src.add(kernel)
                 t = time.perf_counter()
                 step, path, _reason = rk4_step_function(model)
                 t_build = time.perf_counter() - t
@@ -401,7 +401,7 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
                 same = np.max(np.abs(xa - xb) / np.maximum(1.0, np.abs(xb)))
                 calls[name] = (chunk, peer, args)
                 size = len(src.dump()) // 1024
-                rows.append([name, f"{n_f} / {_step_instructions(vm)}",
+                rows.append([name, f"{n_f} / {_step_instructions(kernel)}",
                              f"{size} KB, {t_build:.1f} s ({path})", same])  # fmt: skip
         finally:
             os.environ.pop("UPSETLAB_CACHE_DIR", None)

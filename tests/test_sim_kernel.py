@@ -1,6 +1,6 @@
-"""The default simulation kernel: the compiled RK4 step gives the numbers of the reference
-evaluation (four inlined copies of ``f`` on the CasADi VM, the step before the speed work) and
-of ``jit=False``; the specialized table lookups equal CasADi's generic ones bit for bit."""
+"""The default simulation kernel: the compiled RK4 step (``f`` called four times, C rewritten by
+``model/ccode.py``) gives the numbers of ``jit=False`` (``f`` inlined four times on the CasADi
+VM, the step as it was before); the specialized table lookups equal CasADi's generic ones."""
 
 from __future__ import annotations
 
@@ -39,24 +39,9 @@ def jit_cache(tmp_path_factory):
     mp.undo()
 
 
-def _inlined_step(sysm) -> ca.Function:
-    """The RK4 step as it was built before: one SX expression with four inlined copies of f."""
-    x, p = sysm.x_sym, sysm.p_sym
-    u0, uh, u1 = (ca.SX.sym(n, sysm.nu) for n in ("u0", "uh", "u1"))
-    h = ca.SX.sym("h")
-    f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
-    k1 = f(x, u0, p)
-    k2 = f(x + 0.5 * h * k1, uh, p)
-    k3 = f(x + 0.5 * h * k2, uh, p)
-    k4 = f(x + h * k3, u1, p)
-    return ca.Function(
-        "rk4_ref", [x, u0, uh, u1, p, h], [x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)]
-    )
-
-
 @pytest.mark.filterwarnings("ignore::upsetlab.errors.UpsetlabWarning")  # f16 departs (flagged)
 @pytest.mark.parametrize("name", list(CASES))
-def test_default_60_s_run_equals_the_reference_step_and_the_vm(name, jit_cache):
+def test_default_60_s_run_equals_the_vm_run(name, jit_cache):
     from upsetlab.sim import simulate
 
     if "-tables" in name:
@@ -65,27 +50,19 @@ def test_default_60_s_run_equals_the_reference_step_and_the_vm(name, jit_cache):
         require_refdata()
     model = load_model(name)
     init, u0 = CASES[name]
-    a = simulate(model, init, u0, 60.0)  # the default: compiled C
-    assert a.integrator["path"] == "jit", a.integrator
-    # the full steps (a run that reaches the ground ends with the located contact point)
-    n = a.time.size - 1 if a.status == 0 else a.time.size - 2
-    assert n > 4000 and np.allclose(a.time[1 : n + 1], 0.01 * np.arange(1, n + 1))
-    s = model.sim
-    x0 = np.array([a.states[k][0] for k in s.states])
-    U = np.array([[u0.get(k, 0.0)] for k in s.controls]).repeat(n, axis=1)
-    P = np.repeat(s.param_vector()[:, None], n, axis=1)
-    ref = np.array(_inlined_step(s).mapaccum("ref", n)(x0, U, U, U, P, 0.01)).T
-    X = np.column_stack([a.states[k][1 : n + 1] for k in s.states])
-    scale = np.maximum(1.0, np.max(np.abs(ref), axis=0))
+    a = simulate(model, init, u0, 60.0)  # the default: the compiled kernel
+    b = simulate(model, init, u0, 60.0, jit=False)  # f inlined four times, on the VM
+    assert a.integrator["path"] == "jit" and b.integrator["path"] == "vm"
+    assert a.time.size == b.time.size and a.time.size > 5000  # (gtm lands at 54.3 s)
+    assert a.stop_reason == b.stop_reason
+    X = np.column_stack([a.states[k] for k in model.sim.states])
+    Xb = np.column_stack([b.states[k] for k in model.sim.states])
+    scale = np.maximum(1.0, np.max(np.abs(Xb), axis=0))
     # the same IEEE operations in the same order (f called four times instead of inlined,
-    # tables through the specialized lookups): equal to round-off; a 1e-15 change of the
-    # start grows to ~1e-9 over these 60 s, so a larger difference would show a real change
-    assert np.max(np.abs(X - ref) / scale) <= 1e-12
-    if name in ("gtm-tables", "f16-tables"):  # cheap on the VM: the jit=False path too
-        b = simulate(model, init, u0, 60.0, jit=False)
-        assert b.integrator["path"] == "vm"
-        Xb = np.column_stack([b.states[k][1 : n + 1] for k in s.states])
-        assert np.max(np.abs(X - Xb) / scale) <= 1e-12
+    # tables through the specialized lookups, fmax written out): equal to round-off (here bit
+    # for bit); a 1e-15 change of the start grows to ~1e-9 over these 60 s, so any change of
+    # the arithmetic would show
+    assert np.max(np.abs(X - Xb) / scale) <= 1e-12
 
 
 def test_specialized_lookups_equal_casadis_generic_ones(jit_cache):

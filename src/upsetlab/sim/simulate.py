@@ -248,22 +248,23 @@ def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -
     return g
 
 
-def _rk4_step(sysm: System) -> ca.Function:
-    """``x+ = rk4(x, u0, u_half, u1, p, h)``: four calls of one ``f`` (not four inlined copies).
+def _rk4_step(sysm: System, *, calls: bool = False) -> ca.Function:
+    """``x+ = rk4(x, u0, u_half, u1, p, h)``.
 
-    The step is an MX function calling the SX function ``f``; the generated C has ``f`` once,
-    called four times. The arithmetic is the same as the four inlined copies (the same
-    operations in the same order: the states agree bit for bit), but the machine code of a
-    step is a quarter the size: the large models' steps are bound by fetching their
-    straight-line code, and this runs them 1.2-1.35x faster (``benchmarks/foundation.py
-    --step``).
+    ``calls=False``: one SX expression with ``f`` inlined four times (what the CasADi VM runs
+    fastest). ``calls=True``: an MX function that calls the SX function ``f`` four times (what
+    is compiled to C: the C has ``f`` once, called four times). Both do the same operations in
+    the same order (the states agree bit for bit); the second's machine code is a quarter the
+    size, and the large models' steps are bound by fetching their straight-line code: it runs
+    them 1.2-1.35x faster (``benchmarks/foundation.py --step``).
     """
+    sym = ca.MX.sym if calls else ca.SX.sym
     nx, nu, n_p = sysm.x_sym.numel(), sysm.u_sym.numel(), sysm.p_sym.numel()
-    x, p = ca.MX.sym("x", nx), ca.MX.sym("p", n_p)
-    u0 = ca.MX.sym("u0", nu)
-    uh = ca.MX.sym("uh", nu)
-    u1 = ca.MX.sym("u1", nu)
-    h = ca.MX.sym("h")
+    x, p = (sym("x", nx), sym("p", n_p)) if calls else (sysm.x_sym, sysm.p_sym)
+    u0 = sym("u0", nu)
+    uh = sym("uh", nu)
+    u1 = sym("u1", nu)
+    h = sym("h")
     f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
     k1 = f(x, u0, p)
     k2 = f(x + 0.5 * h * k1, uh, p)
@@ -276,13 +277,15 @@ def _rk4_step(sysm: System) -> ca.Function:
 class _Stepper:
     """RK4 chunks of one system (cached on it): compiled C when available, else the CasADi VM.
 
-    The RK4 step is one CasADi function; :func:`upsetlab.sim.jit.compiled_function` builds
-    its C twin once per content (cached across processes). Chunks of ``n`` steps are a
-    ``mapaccum`` of the step (no Python in the step loop).
+    The RK4 step is one CasADi function (``step``, run by the VM); the C twin that
+    :func:`upsetlab.sim.jit.compiled_function` builds once per content (cached across
+    processes) is made from ``kernel``, the same step calling ``f`` four times. Chunks of
+    ``n`` steps are a ``mapaccum`` of the step (no Python in the step loop).
     """
 
     def __init__(self, sysm: System) -> None:
         self.step = _rk4_step(sysm)
+        self.kernel = _rk4_step(sysm, calls=True)
         self.chunks: dict[tuple[int, str], FastCall] = {}
         self._jit: tuple[ca.Function | None, Any] | None = None
 
@@ -299,7 +302,7 @@ class _Stepper:
         if jit is False:
             return self.step, "vm", "VM requested (jit=False)"
         if self._jit is None or (self._jit[0] is None and jit):
-            self._jit = compiled_function(self.step)
+            self._jit = compiled_function(self.kernel)
         fn, info = self._jit
         if fn is None:
             if jit:
