@@ -216,7 +216,12 @@ def _complete_controls(model: CompiledModel, controls: Mapping[str, Any]) -> dic
 def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.ndarray]:
     if isinstance(spec, int | float) and not isinstance(spec, bool):
         value = float(spec)
-        return lambda t: np.full(np.shape(t), value)
+
+        def constant(t):
+            return np.full(np.shape(t), value)
+
+        constant.value = value  # type: ignore[attr-defined]  # (the RK4 loop samples it once)
+        return constant
     if isinstance(spec, tuple) and len(spec) == 2:
         ts, vs = np.asarray(spec[0], dtype=float), np.asarray(spec[1], dtype=float)
         if ts.ndim != 1 or ts.shape != vs.shape or ts.size < 1 or np.any(np.diff(ts) <= 0):
@@ -478,6 +483,9 @@ def simulate(
             return np.zeros((0, t.size))
         pairs = zip(model.controls, samplers, strict=True)
         return np.stack([_sample(n, s, t) for n, s in pairs], axis=0)
+
+    if all(hasattr(s, "value") for s in samplers):  # constant commands: the same every chunk
+        u_at.constant = True  # type: ignore[attr-defined]
 
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
@@ -743,10 +751,15 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     evlog: list[dict[str, Any]] = []
     prev_g = [_event_value(e, j, 0.0, x0) for j, e in enumerate(events)]
     P = np.repeat(p[:, None], size, axis=1)
+    # constant commands (the default run): sampled once, not three times per chunk
+    constant = u_at(np.arange(size) * dt) if getattr(u_at, "constant", False) else None
     while done < n_steps:
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
-        U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        if constant is None:
+            U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        else:
+            U0 = Uh = U1 = constant
         # (a one-step chunk comes back as a vector: one column, nx x 1)
         if dist is None:
             Xc = _columns(fn(x, U0, Uh, U1, P, dt)[0], x.size).T[:n]  # n x nx
