@@ -279,6 +279,10 @@ def _rk4_step(sysm: System, *, calls: bool = False) -> ca.Function:
     return ca.Function("rk4", [x, u0, uh, u1, p, h], [xn])
 
 
+#: Steps per call of the default ``chunk_steps``; a chunk of this size is compiled with its loop.
+COMPILED_CHUNK = 500
+
+
 class _Stepper:
     """RK4 chunks of one system (cached on it): compiled C when available, else the CasADi VM.
 
@@ -293,6 +297,7 @@ class _Stepper:
         self.kernel = _rk4_step(sysm, calls=True)
         self.chunks: dict[tuple[int, str], FastCall] = {}
         self._jit: tuple[ca.Function | None, Any] | None = None
+        self._loops: dict[int, tuple[FastCall, str] | None] = {}  # compiled chunks by size
 
     def step_function(self, jit: bool | None) -> tuple[ca.Function, str, str]:
         """``(step, path, reason)``: ``jit=None`` compiled if possible, True required, False VM.
@@ -316,6 +321,20 @@ class _Stepper:
         return fn, "jit", info.reason
 
     def chunk(self, n: int, jit: bool | None = None) -> tuple[FastCall, str, str]:
+        """``n`` steps in one call. A chunk of :data:`COMPILED_CHUNK` steps (every run of at
+        least that many steps) is its own compiled library, the loop over the steps in C;
+        other sizes loop in CasADi over the compiled step (about 0.2 us more per step)."""
+        if jit is not False and n == COMPILED_CHUNK:
+            hit = self._loops.get(n)
+            if hit is None:
+                from upsetlab.sim.jit import compiled_function
+
+                fn, info = compiled_function(self.kernel.mapaccum("rk4_chunk", n))
+                hit = (FastCall(fn), info.reason) if fn is not None else None
+                if hit is not None or not jit:  # (jit=True: the step decides below)
+                    self._loops[n] = hit
+            if hit is not None:
+                return hit[0], "jit", hit[1]
         step, path, reason = self.step_function(jit)
         key = (n, path)
         if key not in self.chunks:
@@ -384,7 +403,7 @@ def simulate(
     rtol: float = 1e-8,
     atol: float = 1e-8,
     progress: Callable[[float], None] | None = None,
-    chunk_steps: int = 500,
+    chunk_steps: int = COMPILED_CHUNK,
     jit: bool | None = None,
     wind: Any = None,
     gusts: Any = None,
