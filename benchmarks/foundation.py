@@ -360,19 +360,20 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
     """The kernel of the default simulation: one compiled RK4 step, all models in one process.
 
     Per model: CasADi instructions of ``f`` and of the step (four calls of ``f``), the size of
-    the generated C, the cold C build (empty cache) and the CPU time per step of a chunk of
-    6000 steps (the 60 s at 100 Hz of the simulation table, called as ``simulate`` calls it,
-    without anything around it), best of 9 rounds taken in turn over the models (a loaded
-    machine slows them alike). The peer is the kernel as it was built before (``f`` inlined
-    four times in one SX step, CasADi's C as generated, same flags), rebuilt in this run; its
-    states are compared with the kernel's after the 6000 steps. ``x real time`` is the
+    the generated C, the cold C build (empty cache) and the CPU time per step of 6000 steps
+    (the 60 s at 100 Hz of the simulation table) in the compiled chunks of 500 steps that
+    ``simulate`` calls, without anything around them, best of 9 rounds taken in turn over the
+    models (a loaded machine slows them alike). The peer is the kernel as it was built before
+    (``f`` inlined four times in one SX step, CasADi's C as generated, same flags, CasADi's
+    loop over the steps), rebuilt in this run; its states are compared with the kernel's
+    after the 6000 steps. ``x real time`` is the
     kernel's bound on the 100 Hz simulation (h = 0.01 s per step).
     """
     import casadi as ca
 
     from upsetlab.catalog import load_model
     from upsetlab.model.compiled import FastCall
-    from upsetlab.sim.simulate import _stepper, initial_state, rk4_step_function
+    from upsetlab.sim.simulate import COMPILED_CHUNK, _stepper, initial_state
 
     n = 6000
     rows, calls = [], {}
@@ -387,17 +388,20 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
                 src = ca.CodeGenerator("step.c")
                 src.add(kernel)
                 t = time.perf_counter()
-                step, path, _reason = rk4_step_function(model)
+                chunk, path, _reason = _stepper(model).chunk(COMPILED_CHUNK)  # as simulate
                 t_build = time.perf_counter() - t
                 before = _build_as_generated(_inlined_step(s), cache)
                 x0, u0 = CASES.get(name, CASES["gtm"])  # a spec file: the GTM trim
                 x = initial_state(model, {**x0, "theta": x0["alpha"]}, u0)
-                u = np.array([u0.get(k, 0.0) for k in s.controls])[:, None].repeat(n, axis=1)
-                pr = np.asarray(s.nominal, dtype=float)[:, None].repeat(n, axis=1)
+                m = COMPILED_CHUNK
+                u = np.array([u0.get(k, 0.0) for k in s.controls])[:, None].repeat(m, axis=1)
+                pr = np.asarray(s.nominal, dtype=float)[:, None].repeat(m, axis=1)
                 args = (x, u, u, u, pr, 0.01)
-                chunk = FastCall(step.mapaccum("chunk", n))  # as simulate calls it
-                peer = FastCall(before.mapaccum("chunk", n))
-                xa, xb = chunk(*args)[0][:, -1], peer(*args)[0][:, -1]
+                peer = FastCall(before.mapaccum("chunk", m))  # the loop in CasADi, as before
+                xa, xb = x, x
+                for _ in range(n // m):
+                    xa = chunk(xa, *args[1:])[0][:, -1]
+                    xb = peer(xb, *args[1:])[0][:, -1]
                 same = np.max(np.abs(xa - xb) / np.maximum(1.0, np.abs(xb)))
                 calls[name] = (chunk, peer, args)
                 size = len(src.dump()) // 1024
@@ -410,7 +414,8 @@ def bench_step(names: list[str]) -> list[tuple[str, str, str, str]]:
         for name, (chunk, peer, args) in calls.items():
             for j, fn in enumerate((chunk, peer)):
                 t = time.process_time()
-                fn(*args)
+                for _ in range(n // COMPILED_CHUNK):
+                    fn(*args)
                 best[name][j] = min(best[name][j], (time.process_time() - t) / n)
     return [(f"{name}: instructions f / RK4 step", ins, f"C {c}",
              f"{best[name][0] * 1e6:.2f} us CPU per step = {0.01 / best[name][0]:.0f}x real "
