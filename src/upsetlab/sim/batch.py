@@ -37,6 +37,7 @@ from upsetlab.sim.simulate import (
     SimulationResult,
     _control_sampler,
     initial_state,
+    rk4_chunk_function,
     rk4_step_function,
 )
 
@@ -314,7 +315,12 @@ def simulate_batch(
         runs = np.arange(r0, min(r0 + block, n_runs))
         nb = runs.size
         if nb not in fns:
-            chunk = step if stepwise else step.mapaccum("rk4_chunk", size)
+            loop = None if stepwise or path != "jit" else rk4_chunk_function(
+                model, size, jit, disturbed=dists is not None)  # fmt: skip
+            if stepwise:
+                chunk = step
+            else:
+                chunk = loop if loop is not None else step.mapaccum("rk4_chunk", size)
             mapped = chunk.map(nb, "serial") if threads == 1 else chunk.map(nb, "thread", threads)
             fns[nb] = FastCall(mapped)
         fn = fns[nb]

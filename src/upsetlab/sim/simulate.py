@@ -297,7 +297,7 @@ class _Stepper:
         self.kernel = _rk4_step(sysm, calls=True)
         self.chunks: dict[tuple[int, str], FastCall] = {}
         self._jit: tuple[ca.Function | None, Any] | None = None
-        self._loops: dict[int, tuple[FastCall, str] | None] = {}  # compiled chunks by size
+        self._loops: dict[int, tuple[FastCall, str, ca.Function] | None] = {}  # compiled chunks
 
     def step_function(self, jit: bool | None) -> tuple[ca.Function, str, str]:
         """``(step, path, reason)``: ``jit=None`` compiled if possible, True required, False VM.
@@ -330,7 +330,7 @@ class _Stepper:
                 from upsetlab.sim.jit import compiled_function
 
                 fn, info = compiled_function(self.kernel.mapaccum("rk4_chunk", n))
-                hit = (FastCall(fn), info.reason) if fn is not None else None
+                hit = (FastCall(fn), info.reason, fn) if fn is not None else None
                 if hit is not None or not jit:  # (jit=True: the step decides below)
                     self._loops[n] = hit
             if hit is not None:
@@ -375,6 +375,20 @@ def rk4_step_function(
     if disturbed:
         return _system_stepper(model.sim_disturbed).step_function(jit)
     return _stepper(model).step_function(jit)
+
+
+def rk4_chunk_function(
+    model: CompiledModel, n: int, jit: bool | None = None, *, disturbed: bool = False
+) -> ca.Function | None:
+    """The compiled chunk of ``n`` RK4 steps (the loop in C) if there is one: ``n`` is
+    :data:`COMPILED_CHUNK` and the compiled path is on and available; else None (use
+    ``rk4_step_function(...)[0].mapaccum(n)``). Same inputs as the step's ``mapaccum``."""
+    if jit is False or n != COMPILED_CHUNK:
+        return None
+    st = _system_stepper(model.sim_disturbed) if disturbed else _stepper(model)
+    st.chunk(n, None)
+    hit = st._loops.get(n)
+    return None if hit is None else hit[2]
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
