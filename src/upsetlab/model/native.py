@@ -14,7 +14,8 @@ specialized to their dimension and output count, helpers that can be inlined: th
 operations in the same order, faster).
 
 A second process (or a second call) finds the library and loads it in well under a
-millisecond; a cold build takes about 0.2-0.6 s per model (``-O1``). Builds are written to a
+millisecond; a cold build takes about 0.2-1 s per model (``-O1``; the simulation kernel
+``-O2``, :func:`kernel_flags`). Builds are written to a
 temporary file and renamed into place, so concurrent processes never load half a file.
 
 Environment:
@@ -36,6 +37,7 @@ from __future__ import annotations
 import atexit
 import hashlib
 import os
+import platform
 import shlex
 import shutil
 import subprocess
@@ -50,7 +52,7 @@ import casadi as ca
 from upsetlab.model.ccode import specialize
 
 FORMAT = 2  # bump when the build recipe changes (2: model/ccode.py rewrites the C)
-FLAGS = ("-O1", "-fPIC", "-shared")
+FLAGS = ("-O1", "-fPIC", "-shared")  # the default (Jacobians: large sources, quick builds)
 _OFF = {"0", "never", "off", "false", "no"}
 MAX_LIBRARIES = 200  # the cache keeps the most recent builds (each 0.1-0.5 MB)
 
@@ -104,11 +106,35 @@ def compiler_command() -> list[str] | None:
     return None
 
 
-def content_key(fn: ca.Function, cc: list[str]) -> str:
+def kernel_flags() -> tuple[str, ...]:
+    """Compiler flags of the simulation kernel (the RK4 step and its chunks): ``-O2``, and
+    ``-mavx`` where the processor has AVX (x86-64 Linux, the ``avx`` flag in
+    ``/proc/cpuinfo``): VEX encoding, a tenth smaller code for the same scalar IEEE operations
+    (no ``-mfma``, so nothing is contracted; no ``-ffast-math``). About 1.1x on the GTM step
+    against ``-O1``; the states are the same bits (``tests/test_sim_kernel.py``)."""
+    global _KERNEL_FLAGS
+    if _KERNEL_FLAGS is None:
+        extra: tuple[str, ...] = ()
+        if platform.system() == "Linux" and platform.machine() in ("x86_64", "AMD64"):
+            try:
+                info = Path("/proc/cpuinfo").read_text()
+            except OSError:
+                info = ""
+            flags = next((ln for ln in info.splitlines() if ln.startswith("flags")), "")
+            if " avx " in f" {flags.split(':', 1)[-1]} ":
+                extra = ("-mavx",)
+        _KERNEL_FLAGS = ("-O2", *extra, "-fPIC", "-shared")
+    return _KERNEL_FLAGS
+
+
+_KERNEL_FLAGS: tuple[str, ...] | None = None
+
+
+def content_key(fn: ca.Function, cc: list[str], flags: tuple[str, ...] = FLAGS) -> str:
     """SHA-256 of the function's serialization, the CasADi version and the build recipe."""
     h = hashlib.sha256()
     h.update(fn.serialize().encode())
-    h.update(f"|casadi {ca.__version__}|{' '.join(cc)}|{' '.join(FLAGS)}|{FORMAT}".encode())
+    h.update(f"|casadi {ca.__version__}|{' '.join(cc)}|{' '.join(flags)}|{FORMAT}".encode())
     return h.hexdigest()
 
 
@@ -116,7 +142,7 @@ _LOADED: dict[str, ca.Function] = {}
 
 
 def compiled_function(
-    fn: ca.Function, *, build: bool = True
+    fn: ca.Function, *, build: bool = True, flags: tuple[str, ...] = FLAGS
 ) -> tuple[ca.Function | None, BuildInfo]:
     """The C-compiled twin of ``fn`` (same inputs and outputs), from the cache or built now.
 
@@ -126,6 +152,9 @@ def compiled_function(
         A CasADi function that supports code generation (SX functions, interpolants).
     build
         Compile when the cache has no library (default); ``False`` only looks in the cache.
+    flags
+        Compiler flags (:data:`FLAGS` by default; the simulation kernel uses
+        :func:`kernel_flags`); part of the content key.
 
     Returns
     -------
@@ -138,7 +167,7 @@ def compiled_function(
     cc = compiler_command()
     if cc is None:
         return None, BuildInfo("vm", "no C compiler found ($CC, cc, gcc, clang): CasADi VM")
-    key = content_key(fn, cc)
+    key = content_key(fn, cc, flags)
     if key in _LOADED:
         return _LOADED[key], BuildInfo("jit", "library already loaded in this process")
     folder = cache_dir()
@@ -152,13 +181,16 @@ def compiled_function(
             pass
     if not build:
         return None, BuildInfo("vm", "no cached library (build not requested)")
-    return _build(fn, cc, key, folder, lib)
+    return _build(fn, cc, key, folder, lib, flags)
 
 
 _RUNNING: set[subprocess.Popen] = set()  # compiler processes of builds in progress
 
 
-def _build(fn: ca.Function, cc: list[str], key: str, folder: Path, lib: Path):
+def _build(
+    fn: ca.Function, cc: list[str], key: str, folder: Path, lib: Path,
+    flags: tuple[str, ...] = FLAGS,
+):  # fmt: skip
     t0 = time.perf_counter()
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -169,7 +201,7 @@ def _build(fn: ca.Function, cc: list[str], key: str, folder: Path, lib: Path):
             src.write_text(specialize(cg.dump()))
             obj = Path(tmp) / lib.name
             proc = subprocess.Popen(
-                [*cc, *FLAGS, str(src), "-o", str(obj), "-lm"],
+                [*cc, *flags, str(src), "-o", str(obj), "-lm"],
                 stdout=subprocess.PIPE,
                 stderr=subprocess.PIPE,
                 text=True,
@@ -267,4 +299,5 @@ __all__ = [
     "compiler_command",
     "content_key",
     "jit_enabled",
+    "kernel_flags",
 ]

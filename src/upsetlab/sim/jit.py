@@ -17,6 +17,7 @@ from upsetlab.model.native import (
     compiler_command,
     content_key,
     jit_enabled,
+    kernel_flags,
 )
 
 __all__ = [
@@ -29,4 +30,5 @@ __all__ = [
     "compiler_command",
     "content_key",
     "jit_enabled",
+    "kernel_flags",
 ]

@@ -307,12 +307,12 @@ class _Stepper:
         InputError
             ``jit=True`` and no compiled step can be built (the reason is in the message).
         """
-        from upsetlab.sim.jit import compiled_function
+        from upsetlab.sim.jit import compiled_function, kernel_flags
 
         if jit is False:
             return self.step, "vm", "VM requested (jit=False)"
         if self._jit is None or (self._jit[0] is None and jit):
-            self._jit = compiled_function(self.kernel)
+            self._jit = compiled_function(self.kernel, flags=kernel_flags())
         fn, info = self._jit
         if fn is None:
             if jit:
@@ -327,9 +327,10 @@ class _Stepper:
         if jit is not False and n == COMPILED_CHUNK:
             hit = self._loops.get(n)
             if hit is None:
-                from upsetlab.sim.jit import compiled_function
+                from upsetlab.sim.jit import compiled_function, kernel_flags
 
-                fn, info = compiled_function(self.kernel.mapaccum("rk4_chunk", n))
+                chunk = self.kernel.mapaccum("rk4_chunk", n)
+                fn, info = compiled_function(chunk, flags=kernel_flags())
                 hit = (FastCall(fn), info.reason, fn) if fn is not None else None
                 if hit is not None or not jit:  # (jit=True: the step decides below)
                     self._loops[n] = hit
