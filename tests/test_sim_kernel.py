@@ -140,3 +140,12 @@ def test_inlined_fmax_fmin_equal_the_vm_on_ties_zeros_and_nans(jit_cache):
         keep = ~np.isnan(ref)
         assert np.array_equal(got[row][keep], ref[keep])
         assert np.array_equal(np.signbit(got[row][keep]), np.signbit(ref[keep]))
+
+
+def test_kernel_flags_keep_ieee_arithmetic():
+    from upsetlab.model.native import kernel_flags
+
+    flags = kernel_flags()
+    assert "-O2" in flags and "-fPIC" in flags
+    # fused multiply-adds or fast-math would change the numbers (no longer the VM's)
+    assert not any("fma" in f or "fast-math" in f or f.startswith("-march") for f in flags)
