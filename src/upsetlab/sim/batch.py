@@ -301,12 +301,18 @@ def simulate_batch(
     n_steps = int(round(duration / dt))
     if abs(n_steps * dt - duration) > 1e-9 * max(1.0, duration):
         n_steps = int(math.ceil(duration / dt))
-    step, path, why = rk4_step_function(model, jit, disturbed=dists is not None)
+    size = max(1, min(chunk_steps, n_steps))
+    # the compiled chunk (the loop in C) when the chunks have its size, else the step
+    loop = None if stepwise else rk4_chunk_function(model, size, jit, disturbed=dists is not None)
+    if loop is not None:
+        step, path, why = loop[0], "jit", loop[1]
+    else:
+        step, path, why = rk4_step_function(model, jit, disturbed=dists is not None)
     # runs in blocks, each block advanced a chunk of steps per call: a map over the block's
     # runs of the step accumulated over the chunk (each run's steps in a row: the tables and
-    # the code stay in cache as for one run); memory bounded (~1M doubles per input)
-    size = max(1, min(chunk_steps, n_steps))
-    block = max(1, min(n_runs, 1_000_000 // (max(1, sysm.n_p) * size)))
+    # the code stay in cache as for one run); ~100k doubles per input (a block of 1M doubles
+    # streamed its parameters from memory at every step: 0.87x the loop of single runs)
+    block = max(1, min(n_runs, 100_000 // (max(1, sysm.n_p) * size)))
     T = n_steps + 1
     Xall = np.empty((n_runs, T, sysm.nx))
     Xall[:, 0] = X0
@@ -315,12 +321,10 @@ def simulate_batch(
         runs = np.arange(r0, min(r0 + block, n_runs))
         nb = runs.size
         if nb not in fns:
-            loop = None if stepwise or path != "jit" else rk4_chunk_function(
-                model, size, jit, disturbed=dists is not None)  # fmt: skip
-            if stepwise:
-                chunk = step
+            if stepwise or loop is not None:
+                chunk = step  # one step at a time, or the compiled chunk itself
             else:
-                chunk = loop if loop is not None else step.mapaccum("rk4_chunk", size)
+                chunk = step.mapaccum("rk4_chunk", size)
             mapped = chunk.map(nb, "serial") if threads == 1 else chunk.map(nb, "thread", threads)
             fns[nb] = FastCall(mapped)
         fn = fns[nb]

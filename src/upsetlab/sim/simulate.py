@@ -380,16 +380,17 @@ def rk4_step_function(
 
 def rk4_chunk_function(
     model: CompiledModel, n: int, jit: bool | None = None, *, disturbed: bool = False
-) -> ca.Function | None:
-    """The compiled chunk of ``n`` RK4 steps (the loop in C) if there is one: ``n`` is
-    :data:`COMPILED_CHUNK` and the compiled path is on and available; else None (use
-    ``rk4_step_function(...)[0].mapaccum(n)``). Same inputs as the step's ``mapaccum``."""
+) -> tuple[ca.Function, str] | None:
+    """``(chunk, reason)``: the compiled chunk of ``n`` RK4 steps (the loop in C) if there is
+    one (``n`` is :data:`COMPILED_CHUNK` and the compiled path is on and available), else None
+    (use ``rk4_step_function(...)[0].mapaccum(n)``). Same inputs as the step's ``mapaccum``."""
     if jit is False or n != COMPILED_CHUNK:
         return None
     st = _system_stepper(model.sim_disturbed) if disturbed else _stepper(model)
-    st.chunk(n, None)
+    if n not in st._loops:
+        st.chunk(n, None)
     hit = st._loops.get(n)
-    return None if hit is None else hit[2]
+    return None if hit is None else (hit[2], hit[1])
 
 
 def _stepper(model: CompiledModel) -> _Stepper:
