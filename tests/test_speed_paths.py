@@ -165,9 +165,12 @@ def test_a_new_process_loads_the_cached_library(jit_cache):
     import sys
     from pathlib import Path
 
+    from upsetlab.model.compiled import compile_model
     from upsetlab.sim import simulate
 
-    simulate(load_model("gtm"), GTM_INIT, {"thrust": 5.9}, 0.1)  # built here if not yet
+    # built into this cache folder here if not yet (a model of its own: the catalog's may hold
+    # a step loaded from another folder; the 10 s run above built the 500-step chunk only)
+    simulate(compile_model(load_spec("gtm")), GTM_INIT, {"thrust": 5.9}, 0.1)
     code = (
         "from upsetlab.catalog import load_model; from upsetlab.sim import simulate; "
         "r = simulate(load_model('gtm'), {'V': 100.0, 'alpha': 0.169, 'h': 3000.0}, "
