@@ -216,7 +216,12 @@ def _complete_controls(model: CompiledModel, controls: Mapping[str, Any]) -> dic
 def _control_sampler(name: str, spec: ControlSpec) -> Callable[[np.ndarray], np.ndarray]:
     if isinstance(spec, int | float) and not isinstance(spec, bool):
         value = float(spec)
-        return lambda t: np.full(np.shape(t), value)
+
+        def constant(t):
+            return np.full(np.shape(t), value)
+
+        constant.value = value  # type: ignore[attr-defined]  # (the RK4 loop samples it once)
+        return constant
     if isinstance(spec, tuple) and len(spec) == 2:
         ts, vs = np.asarray(spec[0], dtype=float), np.asarray(spec[1], dtype=float)
         if ts.ndim != 1 or ts.shape != vs.shape or ts.size < 1 or np.any(np.diff(ts) <= 0):
@@ -248,12 +253,23 @@ def _event_value(e: Callable[[float, np.ndarray], float], j: int, t: float, x) -
     return g
 
 
-def _rk4_step(sysm: System) -> ca.Function:
-    x, p = sysm.x_sym, sysm.p_sym
-    u0 = ca.SX.sym("u0", sysm.nu)
-    uh = ca.SX.sym("uh", sysm.nu)
-    u1 = ca.SX.sym("u1", sysm.nu)
-    h = ca.SX.sym("h")
+def _rk4_step(sysm: System, *, calls: bool = False) -> ca.Function:
+    """``x+ = rk4(x, u0, u_half, u1, p, h)``.
+
+    ``calls=False``: one SX expression with ``f`` inlined four times (what the CasADi VM runs
+    fastest). ``calls=True``: an MX function that calls the SX function ``f`` four times (what
+    is compiled to C: the C has ``f`` once, called four times). Both do the same operations in
+    the same order (the states agree bit for bit); the second's machine code is a quarter the
+    size, and the large models' steps are bound by fetching their straight-line code: it runs
+    them 1.2-1.35x faster (``benchmarks/foundation.py --step``).
+    """
+    sym = ca.MX.sym if calls else ca.SX.sym
+    nx, nu, n_p = sysm.x_sym.numel(), sysm.u_sym.numel(), sysm.p_sym.numel()
+    x, p = (sym("x", nx), sym("p", n_p)) if calls else (sysm.x_sym, sysm.p_sym)
+    u0 = sym("u0", nu)
+    uh = sym("uh", nu)
+    u1 = sym("u1", nu)
+    h = sym("h")
     f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
     k1 = f(x, u0, p)
     k2 = f(x + 0.5 * h * k1, uh, p)
@@ -263,18 +279,25 @@ def _rk4_step(sysm: System) -> ca.Function:
     return ca.Function("rk4", [x, u0, uh, u1, p, h], [xn])
 
 
+#: Steps per call of the default ``chunk_steps``; a chunk of this size is compiled with its loop.
+COMPILED_CHUNK = 500
+
+
 class _Stepper:
     """RK4 chunks of one system (cached on it): compiled C when available, else the CasADi VM.
 
-    The RK4 step is one CasADi function; :func:`upsetlab.sim.jit.compiled_function` builds
-    its C twin once per content (cached across processes). Chunks of ``n`` steps are a
-    ``mapaccum`` of the step (no Python in the step loop).
+    The RK4 step is one CasADi function (``step``, run by the VM); the C twin that
+    :func:`upsetlab.sim.jit.compiled_function` builds once per content (cached across
+    processes) is made from ``kernel``, the same step calling ``f`` four times. Chunks of
+    ``n`` steps are a ``mapaccum`` of the step (no Python in the step loop).
     """
 
     def __init__(self, sysm: System) -> None:
         self.step = _rk4_step(sysm)
+        self.kernel = _rk4_step(sysm, calls=True)
         self.chunks: dict[tuple[int, str], FastCall] = {}
         self._jit: tuple[ca.Function | None, Any] | None = None
+        self._loops: dict[int, tuple[FastCall, str, ca.Function] | None] = {}  # compiled chunks
 
     def step_function(self, jit: bool | None) -> tuple[ca.Function, str, str]:
         """``(step, path, reason)``: ``jit=None`` compiled if possible, True required, False VM.
@@ -284,12 +307,12 @@ class _Stepper:
         InputError
             ``jit=True`` and no compiled step can be built (the reason is in the message).
         """
-        from upsetlab.sim.jit import compiled_function
+        from upsetlab.sim.jit import compiled_function, kernel_flags
 
         if jit is False:
             return self.step, "vm", "VM requested (jit=False)"
         if self._jit is None or (self._jit[0] is None and jit):
-            self._jit = compiled_function(self.step)
+            self._jit = compiled_function(self.kernel, flags=kernel_flags())
         fn, info = self._jit
         if fn is None:
             if jit:
@@ -298,6 +321,21 @@ class _Stepper:
         return fn, "jit", info.reason
 
     def chunk(self, n: int, jit: bool | None = None) -> tuple[FastCall, str, str]:
+        """``n`` steps in one call. A chunk of :data:`COMPILED_CHUNK` steps (every run of at
+        least that many steps) is its own compiled library, the loop over the steps in C;
+        other sizes loop in CasADi over the compiled step (about 0.2 us more per step)."""
+        if jit is not False and n == COMPILED_CHUNK:
+            hit = self._loops.get(n)
+            if hit is None:
+                from upsetlab.sim.jit import compiled_function, kernel_flags
+
+                chunk = self.kernel.mapaccum("rk4_chunk", n)
+                fn, info = compiled_function(chunk, flags=kernel_flags())
+                hit = (FastCall(fn), info.reason, fn) if fn is not None else None
+                if hit is not None or not jit:  # (jit=True: the step decides below)
+                    self._loops[n] = hit
+            if hit is not None:
+                return hit[0], "jit", hit[1]
         step, path, reason = self.step_function(jit)
         key = (n, path)
         if key not in self.chunks:
@@ -340,6 +378,21 @@ def rk4_step_function(
     return _stepper(model).step_function(jit)
 
 
+def rk4_chunk_function(
+    model: CompiledModel, n: int, jit: bool | None = None, *, disturbed: bool = False
+) -> tuple[ca.Function, str] | None:
+    """``(chunk, reason)``: the compiled chunk of ``n`` RK4 steps (the loop in C) if there is
+    one (``n`` is :data:`COMPILED_CHUNK` and the compiled path is on and available), else None
+    (use ``rk4_step_function(...)[0].mapaccum(n)``). Same inputs as the step's ``mapaccum``."""
+    if jit is False or n != COMPILED_CHUNK:
+        return None
+    st = _system_stepper(model.sim_disturbed) if disturbed else _stepper(model)
+    if n not in st._loops:
+        st.chunk(n, None)
+    hit = st._loops.get(n)
+    return None if hit is None else (hit[2], hit[1])
+
+
 def _stepper(model: CompiledModel) -> _Stepper:
     return _system_stepper(model.sim)
 
@@ -366,7 +419,7 @@ def simulate(
     rtol: float = 1e-8,
     atol: float = 1e-8,
     progress: Callable[[float], None] | None = None,
-    chunk_steps: int = 500,
+    chunk_steps: int = COMPILED_CHUNK,
     jit: bool | None = None,
     wind: Any = None,
     gusts: Any = None,
@@ -465,6 +518,9 @@ def simulate(
             return np.zeros((0, t.size))
         pairs = zip(model.controls, samplers, strict=True)
         return np.stack([_sample(n, s, t) for n, s in pairs], axis=0)
+
+    if all(hasattr(s, "value") for s in samplers):  # constant commands: the same every chunk
+        u_at.constant = True  # type: ignore[attr-defined]
 
     wall0 = _time.perf_counter()
     ih = sysm.index_x["h"]
@@ -730,10 +786,15 @@ def _run_rk4(model, x0, u_at, p, duration, dt, events, stop_at_ground, ih, progr
     evlog: list[dict[str, Any]] = []
     prev_g = [_event_value(e, j, 0.0, x0) for j, e in enumerate(events)]
     P = np.repeat(p[:, None], size, axis=1)
+    # constant commands (the default run): sampled once, not three times per chunk
+    constant = u_at(np.arange(size) * dt) if getattr(u_at, "constant", False) else None
     while done < n_steps:
         n = min(size, n_steps - done)
         tk = (done + np.arange(size)) * dt
-        U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        if constant is None:
+            U0, Uh, U1 = u_at(tk), u_at(tk + 0.5 * dt), u_at(tk + dt)
+        else:
+            U0 = Uh = U1 = constant
         # (a one-step chunk comes back as a vector: one column, nx x 1)
         if dist is None:
             Xc = _columns(fn(x, U0, Uh, U1, P, dt)[0], x.size).T[:n]  # n x nx
