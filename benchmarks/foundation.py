@@ -66,15 +66,18 @@ name, x0, u0 = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
 from upsetlab.catalog import load_model
 from upsetlab.sim import simulate
 model = load_model(name)
-init = {**x0, "theta": x0["alpha"]}
+from upsetlab.analysis import level, trim
+tr = trim(model, level(x0["V"], x0["h"]))  # the run flies its 60 s from the level trim
+init, u0 = tr.sim_state(), dict(tr.controls)
 t = time.perf_counter(); first = simulate(model, init, u0, 1.0); t_first = time.perf_counter() - t
 best = cpu = 1e9
 for _ in range(5):
     t, c = time.perf_counter(), time.process_time()
-    simulate(model, init, u0, 60.0)
+    res = simulate(model, init, u0, 60.0)
     best = min(best, time.perf_counter() - t)
     cpu = min(cpu, time.process_time() - c)
-print(json.dumps({"first": t_first, "run60": best, "cpu60": cpu, "integrator": first.integrator}))
+print(json.dumps({"first": t_first, "run60": best, "cpu60": cpu, "integrator": first.integrator,
+                  "t_end": float(res.time[-1]), "message": res.message}))
 """
 
 
@@ -126,6 +129,19 @@ def _step_instructions(step) -> int:
     return n
 
 
+def _trimmed(model, name: str) -> tuple[dict, dict, dict]:
+    """The case with the level trim at its speed and altitude: (case, controls, initial
+    state), so that every timed run flies its whole time (from the rounded values the sea-level
+    trims flown at 3000 ft descended to the ground in 54 s, and the F-16 tumbled)."""
+    from upsetlab.analysis import level, trim
+
+    x0, _ = CASES[name]
+    tr = trim(model, level(x0["V"], x0["h"]))
+    a = float(tr.outputs["alpha"])
+    x0 = {**x0, "alpha": a}
+    return x0, dict(tr.controls), {**x0, "theta": a}
+
+
 def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     import casadi as ca
 
@@ -147,17 +163,19 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     rows.append(("CasADi instructions of f", f"{n_f}", "", f"plain {n_fp} ({n_fp / n_f:.2f}x)"))
     rows.append(("instructions per RK4 step (VM)", f"{st_vm.n_instructions()}", "",
                  f"plain {st_plain.n_instructions()}"))  # fmt: skip
-    x0, u0 = CASES[name]
-    init = {**x0, "theta": x0["alpha"]}
+    x0, u0, init = _trimmed(model, name)
     with tempfile.TemporaryDirectory() as cache:
         cold = _child(name, cache)
         warm = _child(name, cache)
     rows.append(("default simulate, cold cache: first 1 s run", f"{cold['first']:.2f} s", "",
                  f"{cold['integrator']['path']}: {cold['integrator']['reason'][:38]}"))  # fmt: skip
-    rows.append(("default simulate 60 s, warm cache (new process)", f"{warm['run60'] * 1e3:.1f} ms",
-                 ">= 2000x", f"{60.0 / warm['run60']:.0f}x real time, "
-                             f"{60.0 / warm['cpu60']:.0f}x per CPU s "
-                             f"({warm['integrator']['path']})"))  # fmt: skip
+    # x real time = simulated time (the run's own end: 60 s from the trim) / wall time
+    t_end = warm["t_end"]
+    rows.append(("default simulate 60 s from the trim, warm cache (new process)",
+                 f"{warm['run60'] * 1e3:.1f} ms", ">= 2000x",
+                 f"{t_end / warm['run60']:.0f}x real time, "
+                 f"{t_end / warm['cpu60']:.0f}x per CPU s ({warm['integrator']['path']}; "
+                 f"{t_end:.1f} s simulated: {warm['message']})"))  # fmt: skip
     simulate(model, init, u0, 1.0, jit=False)
     t_vm = best_of(lambda: simulate(model, init, u0, 60.0, jit=False), repeat=3)
     rows.append(("simulate 60 s, CasADi VM (jit=False)", f"{t_vm * 1e3:.1f} ms", "",
@@ -229,8 +247,7 @@ def bench_wind(name: str) -> list[tuple[str, str, str, str]]:
     from upsetlab.sim import simulate
 
     model = load_model(name)
-    x0, u0 = CASES[name]
-    init = {**x0, "theta": x0["alpha"]}
+    x0, u0, init = _trimmed(model, name)
     simulate(model, init, u0, 1.0)
     t_calm = best_cpu(lambda: simulate(model, init, u0, 60.0))
     t = time.perf_counter()
