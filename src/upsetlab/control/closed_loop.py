@@ -15,8 +15,10 @@ are :class:`~upsetlab.model.compiled.System` objects of the same kind as the air
 :func:`upsetlab.sim.simulate` (which needs ``.sim``, ``.controls``, ``.name``), the generic
 continuation engine and linearization apply unchanged. In ``sim`` the commands go through the
 aircraft's effector position and rate limits (clamps and rate-limited actuators of the
-simulation system) and the integrators have back-calculation anti-windup on position
-saturation: ``xi' = e + (1/T_t) M^{-1} (sat(u) - u)``, ``M = du/dxi``. ``steady`` is the smooth
+simulation system) and the integrators have back-calculation anti-windup
+``xi' = e + (1/T_t) M^{-1} (sat(u) - u)``, ``M = du/dxi``, where ``sat(u)`` is the command the
+effector can follow now: within its position limits and, for a rate-limited actuator, within
+the band its rate limit lets the actuator state reach (:meth:`ClosedLoopModel._realizable`). ``steady`` is the smooth
 law without saturation (limit crossings are reported as events instead), which is what the
 equilibrium and bifurcation analysis needs.
 """
@@ -293,8 +295,7 @@ class ClosedLoopModel:
         if steady:
             xidot = e
         else:
-            lims = [reg.limits.get(n, (-math.inf, math.inf)) for n in reg.free]
-            sat = ca.vertcat(*[ca.fmin(ca.fmax(uf[j], lo), hi) for j, (lo, hi) in enumerate(lims)])
+            sat = self._realizable(ac, xa, uf)
             M = ca.jacobian(uf, xi)
             tt = float(reg.antiwindup.get("time_constant", 1.0))
             xidot = em + ca.solve(M, sat - uf) / tt
@@ -323,6 +324,33 @@ class ClosedLoopModel:
                                              names, _numpy_equations(fn_f, fn_y, names),
                                              ca.Function("fy", [x, zin, p], [f, y]), self),
         )  # fmt: skip
+
+    def _realizable(self, ac: System, xa, uf):
+        """The commands the effectors can follow now: position limits, and rate limits.
+
+        A first-order actuator ``a' = clamp((clamp(u) - a) / tau, -R, R)`` moves as under the
+        command ``a + tau a'``, i.e. ``u`` clamped to ``[a - R tau, a + R tau]`` and to the
+        position limits; a second-order one (rate command ``wn / (2 zeta) (u - a)``) likewise
+        with ``2 zeta / wn`` for ``tau``. The back-calculation drives the integrators towards
+        this command, so they do not integrate what a rate-saturated surface cannot do.
+        """
+        reg = self.regulator
+        mode = reg.antiwindup.get("saturation", "position")
+        eff = {e.name: e for e in self.aircraft.spec.effectors}
+        out = []
+        for j, n in enumerate(reg.free):
+            lo, hi = reg.limits.get(n, (-math.inf, math.inf))
+            e = eff.get(n)
+            key = f"{n}_actuator"
+            if mode == "rate" and e is not None and e.rate_limit is not None and key in ac.index_x:
+                a = xa[ac.index_x[key]]
+                tau = (e.time_constant if e.natural_frequency is None
+                       else 2.0 * e.damping / e.natural_frequency)  # fmt: skip
+                band = float(e.rate_limit) * float(tau)
+                lo = ca.fmax(lo, a - band)
+                hi = ca.fmin(hi, a + band)
+            out.append(ca.fmin(ca.fmax(uf[j], lo), hi))
+        return ca.vertcat(*out)
 
     # -- equilibria --------------------------------------------------------------------------
     def _reduced(self):

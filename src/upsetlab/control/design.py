@@ -166,6 +166,7 @@ def design_regulator(
     method: str = "lqi",
     weights: Mapping[str, Any] | None = None,
     antiwindup_time: float = 0.3,
+    antiwindup_saturation: str = "rate",
     ndi_bandwidth: float | None = None,
 ) -> ScheduledRegulator:
     """Design a gain-scheduled regulator of ``regulate`` over ``schedule``.
@@ -195,6 +196,12 @@ def design_regulator(
         Overrides of :data:`DEFAULT_WEIGHTS` (LQI).
     antiwindup_time
         Back-calculation time constant of the integrators, s.
+    antiwindup_saturation
+        What the back-calculation compares the command with: ``"rate"`` (default) the
+        command the effector can follow now, within its position limits and, for an
+        effector with a rate-limited actuator, within what the rate limit lets the actuator
+        state reach; ``"position"`` the position limits only (see
+        :meth:`~upsetlab.control.closed_loop.ClosedLoopModel` and docs/control.md).
     ndi_bandwidth
         NDI: bandwidth of the regulated outputs, rad/s (default 1.0).
 
@@ -214,6 +221,9 @@ def design_regulator(
     t0 = time.perf_counter()
     if method not in ("lqi", "ndi"):
         raise InputError(f"method: {method!r} is not 'lqi' or 'ndi'")
+    if antiwindup_saturation not in ("rate", "position"):
+        raise InputError(f"antiwindup_saturation: {antiwindup_saturation!r} is not 'rate' or "
+                         "'position'")  # fmt: skip
     failure = failure or Failure()
     wts = _weights(weights)
     reg = {canonical(k): float(v) for k, v in regulate.items()}
@@ -332,7 +342,8 @@ def design_regulator(
         schedule_kind=kind, w=sched_w, x_star=X, u_star=U, Kx=Kx, Ki=Ki, failure=failure,
         params=prm_used, altitude=float(altitude), heading=0.0, limits=limits,
         weights=wts if method == "lqi" else {"bandwidth": ndi_bandwidth or 1.0},
-        antiwindup={"method": "back-calculation", "time_constant": float(antiwindup_time)},
+        antiwindup={"method": "back-calculation", "time_constant": float(antiwindup_time),
+                    "saturation": antiwindup_saturation},
         points=pts, excluded=excluded, warnings=warn,
     )  # fmt: skip
     out.design_seconds = time.perf_counter() - t0

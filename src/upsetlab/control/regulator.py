@@ -72,7 +72,10 @@ class ScheduledRegulator:
     params
         Model parameter vector names -> values used at design (altitude, failure).
     weights, antiwindup
-        Design weights; anti-windup method (``"back-calculation"``) and its time constant.
+        Design weights; anti-windup method (``"back-calculation"``), its time constant and
+        ``"saturation"``: ``"rate"`` (back-calculation on the command the actuator can follow
+        within its position and rate limits) or ``"position"`` (position limits only; also
+        what a stored regulator without the entry means).
     points
         Per design point: numbers (gain norm, conditioning of J, closed-loop eigenvalues...).
     excluded
