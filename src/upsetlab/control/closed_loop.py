@@ -18,9 +18,9 @@ aircraft's effector position and rate limits (clamps and rate-limited actuators 
 simulation system) and the integrators have back-calculation anti-windup
 ``xi' = e + (1/T_t) M^{-1} (sat(u) - u)``, ``M = du/dxi``, where ``sat(u)`` is the command the
 effector can follow now: within its position limits and, for a rate-limited actuator, within
-the band its rate limit lets the actuator state reach (:meth:`ClosedLoopModel._realizable`). ``steady`` is the smooth
-law without saturation (limit crossings are reported as events instead), which is what the
-equilibrium and bifurcation analysis needs.
+the band its rate limit lets the actuator state reach (:meth:`ClosedLoopModel._realizable`).
+``steady`` is the smooth law without saturation (limit crossings are reported as events
+instead), which is what the equilibrium and bifurcation analysis needs.
 """
 
 from __future__ import annotations
