@@ -2,10 +2,11 @@
 # t = 3 s the regulator of upsetlab.control (LQ with integral action, scheduled in V) is
 # designed for the stuck aileron and engaged: it holds V, gamma and psi_dot with thrust,
 # elevator and rudder, and the aircraft settles to the impaired trim (bank -2.5 deg,
-# sideslip -3.1 deg, rudder -4.5 deg at 100 ft/s). The integrator weight is softened
-# (integral_time 5 s against the default 2 s): with the default gains, engaged after the 1 s
-# roll-off (bank -32 deg), the rudder saturates and the loop falls into a limit cycle
-# (docs/scenarios.md).
+# sideslip -3.1 deg, rudder -4.5 deg at 100 ft/s). Default design weights: the
+# back-calculation anti-windup works on the command the rate-limited rudder can follow, so
+# the rate-saturated rudder after the 1 s roll-off (bank -32 deg) does not wind the
+# integrators up (with position-only back-calculation this run falls into a limit cycle;
+# docs/scenarios.md).
 schema: upsetlab.scenario/1
 name: gtm-aileron-stuck-regulated
 aircraft: {model: gtm}
@@ -14,7 +15,6 @@ initial:
 controller:
   regulate: {V: 100, gamma: 0, psi_dot: 0}
   schedule: {V: "90:120:7"}
-  weights: {integral_time: 5}
 timeline:
   - {at: 2.0, stuck: {aileron: 5deg}}
   - {at: 3.0, engage: {}}
