@@ -83,12 +83,39 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     # against the 1000 ft trim too: density 0.1 % higher, bank/sideslip/rudder move < 0.1 %
     ref0 = _cli_trim(capsys, 1000.0)
     assert final["phi"] == pytest.approx(ref0["state"]["phi"], rel=0.02)
-    # reported: altitude lost (measured 8.4 ft) and time in effector saturation (the rudder
-    # at its limit for 0.05 s right after engagement)
+    # reported: altitude lost (measured 7.9 ft, default design weights) and time in effector
+    # saturation (the rudder, rate-saturated for about 4 s after engagement: 0.33 s at its
+    # position limit by the metric)
     m = res.metrics
     assert 1.0 < m.altitude_lost < 50.0
     assert m.saturation_time["rudder"] > 0.0 and m.saturation_time["aileron"] == 0.0
     assert m.recovered and m.passed
+
+
+def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
+    stuck_regulated, monkeypatch
+):
+    """The same run with the back-calculation on position saturation only (as before the
+    rate-aware anti-windup): the rate-saturated rudder winds the integrators up and the loop
+    falls into a limit cycle (measured: psi_dot +-0.68 rad/s, rudder command -163..+112 deg,
+    bank -17..-10 deg in the last 5 s; not recovered). Reference: the default run above, which
+    recovers, and the scenario's own recovery criterion."""
+    import functools
+
+    import upsetlab.control as uc
+    from upsetlab.scenario import engage
+
+    monkeypatch.setattr(uc, "design_regulator", functools.partial(
+        uc.design_regulator, antiwindup_saturation="position"))  # fmt: skip
+    monkeypatch.setattr(engage, "_REGULATORS", {})  # not the default design from the cache
+    res = _run(EXAMPLES / "gtm_aileron_stuck_regulated.yaml")
+    assert not res.metrics.recovered and stuck_regulated.metrics.recovered
+    last = res.time > res.time[-1] - 5.0
+    # a sustained oscillation, not a slow settling: psi_dot swings by more than 0.3 rad/s and
+    # the rudder command leaves its +-30 deg range on both sides in the last 5 s
+    assert np.ptp(res["psi_dot"][last]) > 0.6
+    assert res["rudder_cmd"][last].min() < -30 * DEG < 30 * DEG < res["rudder_cmd"][last].max()
+    assert np.max(np.abs(stuck_regulated["psi_dot"][stuck_regulated.time > 28.0])) < 1e-6
 
 
 def test_without_control_the_same_failure_reaches_the_ground():
