@@ -3,7 +3,8 @@
 The GTM's surfaces have first-order actuators ``a' = clamp((clamp(u) - a) / tau, -R, R)``
 (rudder and elevator: tau = 0.0318 s, R = 300 deg/s): such an actuator moves as it would under
 the command ``u`` clamped to ``[a - R tau, a + R tau]``, so that band (within the position
-limits) is what the back-calculation compares the command with by default. Reference here: the
+limits) is what the back-calculation compares the command with by default, resetting at the
+actuator's own time constant ``tau``. Reference here: the
 formula evaluated with NumPy from the loop's own outputs (commands, errors), the schedule's
 ``Ki`` and the model's effector data, not from the CasADi expression under test.
 """
@@ -40,10 +41,12 @@ def test_back_calculation_uses_the_rate_limited_band(gtm, stuck_regulator, stuck
     f = s.jacobians(x, zr, p)[0]
     y = dict(zip(s.outputs, s.output_vector(x, zr, p).tolist(), strict=True))
     xidot = np.array([f[s.index_x[n]] for n in stuck_loop.integrator_names])
-    # reference: xi' = e + Ki^-1 (sat(u) - u) / T_t with sat the realizable command
+    # reference: xi' = e + Ki^-1 T^-1 (sat(u) - u), sat the realizable command, T the
+    # actuator's time constant for a rate-limited surface, T_t for thrust (no actuator state)
     eff = {e.name: e for e in gtm.spec.effectors}
     u = np.array([y[f"{n}_cmd"] for n in reg.free])
-    sat = []
+    tt = reg.antiwindup["time_constant"]
+    sat, tts = [], []
     for n, un in zip(reg.free, u, strict=True):
         lo, hi = reg.limits[n]
         v = min(max(un, lo), hi)
@@ -52,12 +55,15 @@ def test_back_calculation_uses_the_rate_limited_band(gtm, stuck_regulator, stuck
             a = x[s.index_x[key]]
             band = eff[n].rate_limit * eff[n].time_constant
             v = min(max(v, a - band), a + band)
+            tts.append(eff[n].time_constant)  # reset at the actuator's own speed
+        else:
+            tts.append(tt)
         sat.append(v)
     sat = np.array(sat)
+    assert tts == [tt, eff["elevator"].time_constant, eff["rudder"].time_constant]
     e = np.array([y[f"e_{k}"] for k in reg.regulated])
     Ki = reg.scheduled(100.0)["Ki"]
-    tt = reg.antiwindup["time_constant"]
-    want = e + np.linalg.solve(Ki, sat - u) / tt
+    want = e + np.linalg.solve(Ki, (sat - u) / np.array(tts))
     # the case binds the rudder's rate band only: 9.5 deg of band against 20 deg of lag
     j = reg.free.index("rudder")
     assert abs(sat[j] - u[j]) > np.radians(5.0)

@@ -295,10 +295,9 @@ class ClosedLoopModel:
         if steady:
             xidot = e
         else:
-            sat = self._realizable(ac, xa, uf)
+            sat, tts = self._realizable(ac, xa, uf)
             M = ca.jacobian(uf, xi)
-            tt = float(reg.antiwindup.get("time_constant", 1.0))
-            xidot = em + ca.solve(M, sat - uf) / tt
+            xidot = em + ca.solve(M, (sat - uf) / ca.DM(tts))
         f = ca.vertcat(fa, xidot)
         y = ca.vertcat(ya, u[:n_eff], e) if disturbed else ca.vertcat(ya, u, e)
         states = tuple(ac.states) + self.integrator_names
@@ -325,32 +324,41 @@ class ClosedLoopModel:
                                              ca.Function("fy", [x, zin, p], [f, y]), self),
         )  # fmt: skip
 
-    def _realizable(self, ac: System, xa, uf):
-        """The commands the effectors can follow now: position limits, and rate limits.
+    def _realizable(self, ac: System, xa, uf) -> tuple[Any, list[float]]:
+        """The commands the effectors can follow now, and the back-calculation time constants.
 
-        A first-order actuator ``a' = clamp((clamp(u) - a) / tau, -R, R)`` moves as under the
-        command ``a + tau a'``, i.e. ``u`` clamped to ``[a - R tau, a + R tau]`` and to the
-        position limits; a second-order one (rate command ``wn / (2 zeta) (u - a)``) likewise
-        with ``2 zeta / wn`` for ``tau``. The back-calculation drives the integrators towards
-        this command, so they do not integrate what a rate-saturated surface cannot do.
+        ``"position"`` (``antiwindup["saturation"]``): the position limits, every effector
+        with the time constant ``T_t = antiwindup["time_constant"]``. ``"rate"`` (the design's
+        default): a first-order actuator ``a' = clamp((clamp(u) - a) / tau, -R, R)`` moves as
+        under the command ``a + tau a'``, i.e. ``u`` clamped to ``[a - R tau, a + R tau]`` and
+        to the position limits (a second-order one, rate command ``wn / (2 zeta) (u - a)``,
+        likewise with ``2 zeta / wn`` for ``tau``), and the back-calculation of that effector
+        acts with the actuator's own time constant ``tau``: the integrators are kept consistent
+        with the command the surface can follow as fast as the surface itself moves (a slower
+        reset lets them wind up through the rate-saturated swings of a loop crossing over near
+        ``1 / tau``). Effectors without a rate-limited actuator state keep ``T_t``.
         """
         reg = self.regulator
         mode = reg.antiwindup.get("saturation", "position")
+        tt = float(reg.antiwindup.get("time_constant", 1.0))
         eff = {e.name: e for e in self.aircraft.spec.effectors}
-        out = []
+        out, tts = [], []
         for j, n in enumerate(reg.free):
             lo, hi = reg.limits.get(n, (-math.inf, math.inf))
             e = eff.get(n)
             key = f"{n}_actuator"
+            t_j = tt
             if mode == "rate" and e is not None and e.rate_limit is not None and key in ac.index_x:
                 a = xa[ac.index_x[key]]
-                tau = (e.time_constant if e.natural_frequency is None
-                       else 2.0 * e.damping / e.natural_frequency)  # fmt: skip
-                band = float(e.rate_limit) * float(tau)
+                tau = float(e.time_constant if e.natural_frequency is None
+                            else 2.0 * e.damping / e.natural_frequency)  # fmt: skip
+                band = float(e.rate_limit) * tau
                 lo = ca.fmax(lo, a - band)
                 hi = ca.fmin(hi, a + band)
+                t_j = tau
             out.append(ca.fmin(ca.fmax(uf[j], lo), hi))
-        return ca.vertcat(*out)
+            tts.append(t_j)
+        return ca.vertcat(*out), tts
 
     # -- equilibria --------------------------------------------------------------------------
     def _reduced(self):
