@@ -83,12 +83,15 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     # against the 1000 ft trim too: density 0.1 % higher, bank/sideslip/rudder move < 0.1 %
     ref0 = _cli_trim(capsys, 1000.0)
     assert final["phi"] == pytest.approx(ref0["state"]["phi"], rel=0.02)
-    # reported: altitude lost (measured 7.9 ft, default design weights) and time in effector
-    # saturation (the rudder, rate-saturated for about 4 s after engagement: 0.33 s at its
-    # position limit by the metric)
+    # reported: altitude lost (measured 7.5 ft, default design) and time in effector
+    # saturation: the rudder command leaves the +-30 deg range right after engagement (to
+    # -164 deg) while the rate-limited surface follows at 300 deg/s without reaching its
+    # limit (0 s saturated by the metric: the back-calculation resets the integrators to what
+    # the actuator can follow)
     m = res.metrics
     assert 1.0 < m.altitude_lost < 50.0
-    assert m.saturation_time["rudder"] > 0.0 and m.saturation_time["aileron"] == 0.0
+    assert np.nanmin(ch["rudder_cmd"]) < -30 * DEG
+    assert m.saturation_time["rudder"] < 0.1 and m.saturation_time["aileron"] == 0.0
     assert m.recovered and m.passed
 
 
@@ -202,7 +205,14 @@ def test_transport_delay_margin_agrees_with_the_linear_margins():
     ok, bad = _near_trim(0.02), _near_trim(0.03)
     assert ok["V"][-1] == pytest.approx(102.0, abs=0.05)  # the step is followed
     assert np.max(np.abs(ok["phi"])) < 3 * DEG  # measured 1.74 deg
-    assert np.max(np.abs(bad["phi"])) > 20 * DEG  # measured 49 deg: a divergent oscillation
+    # 0.03 s: the linear loop is unstable; the oscillation grows until the rudder's rate band
+    # binds and the rate-aware back-calculation holds it there, a rudder limit cycle of
+    # 41.5 deg peak to peak that does not decay (with position-only back-calculation it
+    # diverged, bank 49 deg); at 0.02 s the rudder's swing decays (7.95 deg over 1-3 s,
+    # 1.46 deg over 6.5-8 s)
+    late_ok, late_bad = ok.time > 6.5, bad.time > 6.5
+    assert np.ptp(ok["rudder_actuator"][late_ok]) < 3 * DEG
+    assert np.ptp(bad["rudder_actuator"][late_bad]) > 20 * DEG
     # before engagement nothing differs; the delay acts from the first closed-loop step
     assert ok.time[0] == bad.time[0] == 0.0
 
