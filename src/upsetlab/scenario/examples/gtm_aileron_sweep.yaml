@@ -11,7 +11,6 @@ initial:
 controller:
   regulate: {V: 100, gamma: 0, psi_dot: 0}
   schedule: {aileron.position: [-8deg, -6deg, -4deg, -2deg, 0deg, 2deg, 4deg, 6deg, 8deg]}
-  weights: {integral_time: 5}
   altitude: 1000
 sensors:
   noise: {phi: 0.1deg, theta: 0.1deg, p: 0.2deg/s, q: 0.2deg/s, r: 0.2deg/s, u: 0.2}
