@@ -74,8 +74,9 @@ class ScheduledRegulator:
     weights, antiwindup
         Design weights; anti-windup method (``"back-calculation"``), its time constant and
         ``"saturation"``: ``"rate"`` (back-calculation on the command the actuator can follow
-        within its position and rate limits) or ``"position"`` (position limits only; also
-        what a stored regulator without the entry means).
+        within its position and rate limits, reset at the actuator's time constant) or
+        ``"position"`` (position limits only; also what a stored regulator without the entry
+        means).
     points
         Per design point: numbers (gain norm, conditioning of J, closed-loop eigenvalues...).
     excluded
