@@ -342,19 +342,11 @@ def bench_threads() -> list[tuple[str, str, str, str]]:
 
 
 def _inlined_step(sysm):
-    """The RK4 step as built before this kernel: one SX expression, ``f`` inlined four times."""
-    import casadi as ca
+    """The RK4 step as built before this kernel: one SX expression, ``f`` inlined four times
+    (what the CasADi VM still runs)."""
+    from upsetlab.sim.simulate import _rk4_step
 
-    x, p = sysm.x_sym, sysm.p_sym
-    u0, uh, u1 = (ca.SX.sym(n, sysm.nu) for n in ("u0", "uh", "u1"))
-    h = ca.SX.sym("h")
-    f = ca.Function("f", [sysm.x_sym, sysm.u_sym, sysm.p_sym], [sysm.f_expr])
-    k1 = f(x, u0, p)
-    k2 = f(x + 0.5 * h * k1, uh, p)
-    k3 = f(x + 0.5 * h * k2, uh, p)
-    k4 = f(x + h * k3, u1, p)
-    xn = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("rk4_before", [x, u0, uh, u1, p, h], [xn])
+    return _rk4_step(sysm, calls=False)
 
 
 def _build_as_generated(fn, folder: str):
