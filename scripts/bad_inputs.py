@@ -136,6 +136,7 @@ def _spec_files(d: Path) -> list[tuple]:
         state={"mode": "degraded", "effectiveness": 2.0}))  # fmt: skip
     mutate("rate_neg", "rate_limit", lambda s: s["effectors"][1].update(rate_limit=-1.0))
     mutate("min_airspeed_0", "min_airspeed", lambda s: s["aerodynamics"].update(min_airspeed=0))
+    _more_spec_files(d, base, put, mutate)
     big = d / "big.yaml"
     with open(big, "wb") as f:  # sparse: cheap to make, huge to read
         f.truncate(3 * 2**30)
@@ -153,6 +154,418 @@ def _spec_files(d: Path) -> list[tuple]:
     os.symlink(link, link)
     out.append(("spec.symlink_loop", str(link), ""))
     return out
+
+
+def _more_spec_files(d: Path, base: dict, put, mutate) -> None:
+    """Bad spec files the first campaign did not cover: tables, polynomials, sections."""
+    T = {"kind": "table", "name": "t", "inputs": ["alpha"], "breakpoints": [[0.0, 0.1, 0.2]],
+         "values": [0.0, 0.01, 0.02]}  # fmt: skip
+
+    def table(**kw):
+        return lambda s: s["aerodynamics"]["coefficients"]["CX"].append({**T, **kw})
+
+    mutate("table_nonmonotone", "breakpoints", table(breakpoints=[[0.0, 0.2, 0.1]]))
+    mutate("table_nan", "values", table(values=[0.0, float("nan"), 0.0]))
+    mutate("table_shape", "shape", table(values=[0.0, 1.0]))
+    mutate("table_str_value", "values", table(values=[0.0, "x", 0.0]))
+    mutate("table_input_unknown", "wingspan", table(inputs=["wingspan"]))
+    mutate("table_2axes_1input", "breakpoints", table(breakpoints=[[0.0, 0.1, 0.2], [0, 1]]))
+    mutate("table_huge", "values", table(breakpoints=[list(range(200_000))],
+                                         values=[0.0] * 200_000))  # fmt: skip
+    mutate("table_interp", "interpolation", table(interpolation="cubic"))
+    mutate("poly_power_neg", "powers", lambda s: s["aerodynamics"]["coefficients"]["CY"][1][
+        "terms"].append({"coefficient": 1.0, "powers": {"alpha": -1}}))  # fmt: skip
+    mutate("poly_power_float", "powers", lambda s: s["aerodynamics"]["coefficients"]["CY"][1][
+        "terms"].append({"coefficient": 1.0, "powers": {"alpha": 1.5}}))  # fmt: skip
+    mutate("poly_coef_nan", "coefficient", lambda s: s["aerodynamics"]["coefficients"]["CY"][1][
+        "terms"].append({"coefficient": float("nan"), "powers": {"alpha": 1}}))  # fmt: skip
+    mutate("poly_input_unknown", "flaps", lambda s: s["aerodynamics"]["coefficients"]["CY"][1][
+        "terms"].append({"coefficient": 1.0, "powers": {"flaps": 1}}))  # fmt: skip
+    mutate("blend_width_zero", "width", lambda s: s["aerodynamics"]["coefficients"]["CX"][0]
+           .update(width=0.0))  # fmt: skip
+    def reverse_centers(s):
+        b = s["aerodynamics"]["coefficients"]["CX"][0]
+        b["centers"] = b["centers"][::-1]
+
+    mutate("blend_centers_order", "centers", reverse_centers)
+    mutate("blend_pieces_short", "pieces", lambda s: s["aerodynamics"]["coefficients"]["CX"][0]
+           ["pieces"].pop())  # fmt: skip
+    mutate("coef_not_list", "CX", lambda s: s["aerodynamics"]["coefficients"].update(CX=5))
+    mutate("kind_unknown", "kind", lambda s: s["aerodynamics"]["coefficients"]["CX"].append(
+        {"kind": "neural"}))  # fmt: skip
+    mutate("no_mass", "mass", lambda s: s.pop("mass"))
+    mutate("no_geometry", "geometry", lambda s: s.pop("geometry"))
+    mutate("no_aero", "aerodynamics", lambda s: s.pop("aerodynamics"))
+    mutate("cbar_neg", "cbar", lambda s: s["geometry"].update(cbar=-0.9))
+    mutate("S_str", "S", lambda s: s["geometry"].update(S="big"))
+    mutate("cg_nan", "cg", lambda s: s["mass"].update(cg=[0.0, float("nan"), 0.0]))
+    mutate("cg_str", "cg", lambda s: s["mass"].update(cg="middle"))
+    mutate("inertia_list", "inertia", lambda s: s["mass"].update(inertia=[1, 2, 3]))
+    mutate("eff_min_nan", "min", lambda s: s["effectors"][1].update(min=float("nan")))
+    mutate("eff_unit_bad", "unit", lambda s: s["effectors"][1].update(unit="banana"))
+    mutate("eff_not_list", "effectors", lambda s: s.update(effectors={"elevator": 1}))
+    mutate("eff_no_name", "name", lambda s: s["effectors"][1].pop("name"))
+    mutate("eff_name_unicode", "name", lambda s: s["effectors"][1].update(name="élévateur"))
+    mutate("tau_neg", "time_constant", lambda s: s["effectors"][1].update(time_constant=-0.1))
+    mutate("engine_pos_short", "position", lambda s: s["engines"][0].update(position=[1.0, 2.0]))
+    mutate("engine_fraction", "fraction", lambda s: s["engines"][0]["thrust"].update(
+        fraction=-0.5))  # fmt: skip
+    mutate("engine_control_bad", "control", lambda s: s["engines"][0]["thrust"].update(
+        control="afterburner"))  # fmt: skip
+    mutate("engine_dup", "engine_left", lambda s: s["engines"][1].update(name="engine_left"))
+    mutate("damage_fraction", "fraction", lambda s: s["damage"][0].update(fraction=2.0))
+    mutate("damage_coef_bad", "CQ", lambda s: s["damage"][0]["coefficients"].update(CQ=[]))
+    mutate("validity_reversed", "validity", lambda s: s["damage"][0]["coefficients"]["CX"][1][
+        "validity"].update(alpha=[0.5, -0.1]))  # fmt: skip
+    mutate("name_empty", "name", lambda s: s.update(name=""))
+    mutate("description_list", "description", lambda s: s.update(description=["a", "b"]))
+    mutate("angles_bad", "angles", lambda s: s["units"].update(angles="grad"))
+    mutate("min_airspeed_nan", "min_airspeed", lambda s: s["aerodynamics"].update(
+        min_airspeed=float("nan")))  # fmt: skip
+    put("json_trailing", '{"schema": "upsetlab.aircraft/1", "name": "x",}', "line")
+    put("yaml_anchor_self", "a: &a [*a]\n", "")
+
+
+def _more_cases(d: Path, cli, api) -> None:
+    """Cases of the second campaign: commands, files and API calls the first did not try."""
+    db = ["--db", str(d / "store.sqlite")]
+    trim = ["trim", "gtm"]
+    # -- trim / linearize: number spellings ---------------------------------------------------
+    for v, why in [
+        ("\u2212100", "unicode minus"),
+        ("100e", "exponent"),
+        ("1e1e1", "two e"),
+        ("nankt", "nan kt"),
+        ("infkt", "inf kt"),
+        ("100 kt kt", "two units"),
+        ("100 m/s/s", "accel"),
+        ("-0", "minus zero"),
+        ("100 ft/min", "fpm"),
+    ]:
+        cli(f"trim2.speed.{why}", [*trim, "--speed", v], hint="--speed")
+    cli("trim2.speed_fullwidth", [*trim, "--speed", "\uff11\uff10\uff10"], "ok")
+    for v, hint in [("damage.rudder=2", "damage.rudder"), ("damage.rudder=-0.5", "damage.rudder"),
+                    ("damage.bogus=0.5", "damage.bogus"), ("elevator.effectiveness=nan",
+                    "effectiveness"), ("mass=inf", "mass"), ("Izz=-1e-9", "Izz")]:  # fmt: skip
+        cli(f"trim2.set.{v}", [*trim, "--speed", "100", "--set", v], hint=hint)
+    cli("trim2.stuck_current", [*trim, "--speed", "100", "--stuck", "aileron=current"],
+        hint="aileron")  # fmt: skip
+    cli("trim2.stuck_rate", [*trim, "--speed", "100", "--stuck", "aileron=5deg/s"], hint="aileron")
+    cli("trim2.bank_nan", [*trim, "--speed", "100", "--bank", "nan"], hint="--bank")
+    cli("trim2.sideslip_inf", [*trim, "--speed", "100", "--sideslip", "inf"], hint="--sideslip")
+    cli("linearize2.outputs_empty", ["linearize", "gtm", "--speed", "100", "--outputs", ",,"],
+        hint="--outputs")  # fmt: skip
+    cli("linearize2.write_fifo", ["linearize", "gtm", "--speed", "100", SAVE,
+                                  str(d / "fifo.yaml")], hint=SAVE)  # fmt: skip
+    # -- simulate ---------------------------------------------------------------------------
+    sim = ["simulate", "gtm", "--initial", "V=100,alpha=0.05,theta=0.05,h=1000"]
+    cli("sim2.controls_rate", [*sim, "--duration", "1", "--controls", "elevator=5deg/s"],
+        hint="elevator")  # fmt: skip
+    cli("sim2.controls_empty_value", [*sim, "--duration", "1", "--controls", "elevator="],
+        hint="elevator")  # fmt: skip
+    cli("sim2.duration_unit", [*sim, "--duration", "10deg"], hint="duration")
+    cli("sim2.dt_unit", [*sim, "--duration", "1", "--dt", "5ft"], hint="dt")
+    cli("sim2.initial_unicode", ["simulate", "gtm", "--initial", "V=100,\u03b1=0.1",
+                                 "--duration", "1"], hint="initial")  # fmt: skip
+    cli("sim2.initial_p_absurd", ["simulate", "gtm", "--initial", "V=100,h=1000,p=1e6",
+                                  "--duration", "1"], hint="p")  # fmt: skip
+    # -- continue / envelope -----------------------------------------------------------------
+    cli("continue2.from_huge", ["continue", "gtm", "--param", "V", "--from", "1e400", "--to",
+                                "60"], hint="--from")  # fmt: skip
+    cli("continue2.param_empty", ["continue", "gtm", "--param", "", "--from", "1", "--to", "2"],
+        hint="param")  # fmt: skip
+    env = ["envelope", "gtm", "--method", "grid"]
+    cli("envelope2.grid_upper", [*env, "--grid", "3X3", "--x-range", "80,100"], "ok")
+    cli("envelope2.x_range_3", [*env, "--grid", "3x3", "--x-range", "60,80,100"],
+        hint="--x-range")  # fmt: skip
+    cli("envelope2.x_range_semicolon", [*env, "--grid", "3x3", "--x-range", "60;100"],
+        hint="--x-range")  # fmt: skip
+    cli("envelope2.grid_one", [*env, "--grid", "1x1"], hint="--grid")
+    # -- identify: CSV contents --------------------------------------------------------------
+    csvs = {
+        "const_input": ("alpha,CZ\n" + "0.5,1\n0.5,2\n0.5,3\n0.5,4\n" * 5, "alpha"),
+        "text_cell": (
+            "alpha,CZ\n" + "".join(f"{i},{i}\n" for i in range(20)) + "x,1\n",
+            "alpha",
+        ),  # fmt: skip
+        "inf_cell": (
+            "alpha,CZ\n" + "".join(f"{i},{i}\n" for i in range(20)) + "inf,1\n",
+            "alpha",
+        ),  # fmt: skip
+        "bom": ("\ufeffalpha,CZ\n" + "".join(f"{i / 10},{i}\n" for i in range(20)), "ok"),
+        "semicolon": ("alpha;CZ\n" + "".join(f"{i};{i}\n" for i in range(20)), "alpha"),
+        "empty_cell": (
+            "alpha,CZ\n" + "".join(f"{i},{i}\n" for i in range(20)) + ",1\n",
+            "alpha",
+        ),  # fmt: skip
+        "no_target": ("alpha,CX\n" + "".join(f"{i},{i}\n" for i in range(20)), "CZ"),
+        "few_rows": ("alpha,CZ\n0,1\n1,2\n2,3\n", "rows"),
+        "empty_header": (",\n1,2\n3,4\n", ""),
+        "quoted": ("alpha,CZ\n" + "".join(f'"{i}","{i * 2}"\n' for i in range(20)), "ok"),
+    }
+    for name, (text, hint) in csvs.items():
+        f = d / f"c2_{name}.csv"
+        f.write_text(text, encoding="utf-8")
+        cli(f"identify2.csv.{name}", ["identify", str(f), "--target", "CZ", "--inputs", "alpha",
+                                      "--max-order", "2"],
+            "ok" if hint == "ok" else "refuse", "" if hint == "ok" else hint)  # fmt: skip
+    wcsv = d / "c2_weights.csv"
+    wcsv.write_text("alpha,CZ,w\n" + "".join(f"{i / 10},{i},-1\n" for i in range(20)))
+    cli("identify2.weights_neg", ["identify", str(wcsv), "--target", "CZ", "--inputs", "alpha",
+                                  "--max-order", "2", "--weights", "w"], hint="w")  # fmt: skip
+    # -- models / schema / compare / export / import -----------------------------------------
+    cli("models2.show_dir_slash", ["models", "show", str(d) + "/"], hint="")
+    cli("models2.show_spaces", ["models", "show", "   "], hint="model")
+    cli("models2.show_nul", ["models", "show", "gtm\x00"], hint="model")
+    cli("schema2.extra_arg", ["schema", "extra"], hint="")
+    cli("compare2.points_zero", ["compare", "gtm", "gtm", "--points", "0", "--no-branch"],
+        hint="--points")  # fmt: skip
+    cli("compare2.points_neg", ["compare", "gtm", "gtm", "--points", "-5", "--no-branch"],
+        hint="--points")  # fmt: skip
+    cli("compare2.points_huge", ["compare", "gtm", "gtm", "--points", str(10**12),
+                                 "--no-branch"], hint="--points")  # fmt: skip
+    cli("compare2.plot_file", ["compare", "gtm", "gtm", "--points", "100", "--no-branch",
+                               "--plot", str(d / "data.csv")], hint="--plot")  # fmt: skip
+    cli("compare2.model_missing", ["compare", "gtm", "nosuch", "--points", "100"], hint="nosuch")
+    ex = ["export", "gtm"]
+    cli("export2.to_bogus", [*ex, "--to", "excel", "--out", str(d / "x.xls")], hint="--to")
+    cli("export2.out_missing_dir", [*ex, "--to", "daveml", "--out", str(d / "no" / "x.dml")],
+        hint="--out")  # fmt: skip
+    cli("export2.out_ext", [*ex, "--to", "daveml", "--out", str(d / "x.fmu")], hint="--out")
+    cli("export2.mat_speed_text", [*ex, "--to", "mat", "--out", str(d / "x.mat"), "--speed",
+                                   "fast"], hint="--speed")  # fmt: skip
+    cli("export2.mat_speed_nan", [*ex, "--to", "mat", "--out", str(d / "x.mat"), "--speed",
+                                  "100,nan"], hint="--speed")  # fmt: skip
+    cli("export2.mat_speed_neg", [*ex, "--to", "mat", "--out", str(d / "x.mat"), "--speed",
+                                  "-100"], hint="--speed")  # fmt: skip
+    cli("export2.altitude_huge", [*ex, "--to", "mat", "--out", str(d / "x.mat"), "--speed",
+                                  "100", "--altitude", "1e7"], hint="--altitude")  # fmt: skip
+    cli("export2.system_bogus", [*ex, "--to", "c", "--out", str(d / "cdir"), "--system", "x"],
+        hint="--system")  # fmt: skip
+    cli("export2.opt_inject", [*ex, "--to", "fmu", "--out", str(d / "x.fmu"), "--speed", "100",
+                               "--opt", "-O1;rm -rf /"], hint="--opt")  # fmt: skip
+    cli("export2.closed_loop_missing", [*ex, "--to", "fmu", "--out", str(d / "y.fmu"),
+                                        "--closed-loop", str(d / "none.yaml")],
+        hint="exist")  # fmt: skip
+    bomb = d / "bomb.dml"
+    bomb.write_text('<?xml version="1.0"?>\n<!DOCTYPE l [<!ENTITY a "aaaaaaaaaa">'
+                    + "".join(f'<!ENTITY a{i} "' + f"&a{i - 1};" * 10 + '">'
+                              for i in range(1, 10)).replace("&a0;", "&a;")
+                    + ']>\n<DAVEfunc>&a9;</DAVEfunc>\n')  # fmt: skip
+    cli("import2.xml_bomb", ["import", str(bomb), "--out", str(d / "imp.yaml")], hint="")
+    xxe = d / "xxe.dml"
+    xxe.write_text('<?xml version="1.0"?>\n<!DOCTYPE l [<!ENTITY e SYSTEM "file:///etc/passwd">]>'
+                   "\n<DAVEfunc>&e;</DAVEfunc>\n")  # fmt: skip
+    cli("import2.xxe", ["import", str(xxe), "--out", str(d / "imp.yaml")], hint="")
+    notxml = d / "notxml.dml"
+    notxml.write_text("schema: upsetlab.aircraft/1\n")
+    cli("import2.not_xml", ["import", str(notxml), "--out", str(d / "imp.yaml")], hint="")
+    cli("import2.missing", ["import", str(d / "none.dml"), "--out", str(d / "imp.yaml")],
+        hint="exist")  # fmt: skip
+    cli("import2.out_ext", ["import", str(notxml), "--out", str(d / "imp.txt")], hint="--out")
+    # -- db ----------------------------------------------------------------------------------
+    notdb = d / "notdb.sqlite"
+    notdb.write_text("this is not a database\n" * 100)
+    cli("db2.not_sqlite", ["db", "list", "--db", str(notdb)], hint="")
+    cli("db2.dir", ["db", "list", "--db", str(d)], hint="--db")
+    cli("db2.scheme", ["db", "list", "--db", "mysql://u@localhost/x"], hint="--db")
+    cli("db2.limit_neg", ["db", "list", *db, "--limit", "-1"], hint="--limit")
+    cli("db2.since_bad", ["db", "list", *db, "--since", "yesterday"], hint="--since")
+    cli("db2.param_bad", ["db", "list", *db, "--param", "V=a..b"], hint="--param")
+    cli("db2.show_missing", ["db", "show", "ffffffff", *db], hint="ffffffff")
+    cli("db2.import_missing", ["db", "import", str(d / "none.zip"), *db], hint="exist")
+    cli("db2.import_bad_zip", ["db", "import", str(d / "data.csv"), *db], hint="")
+    # -- scenario run and sweep -------------------------------------------------------------
+    sbase = {"schema": "upsetlab.scenario/1", "name": "s", "aircraft": {"model": "gtm"},
+             "initial": {"trim": {"V": 100, "altitude": 1000}},
+             "timeline": [{"at": 0.5, "stuck": {"aileron": "5deg"}}],
+             "end": {"duration": 1.0, "dt": 0.01}}  # fmt: skip
+
+    def scen(name, hint, fn, expect="refuse"):
+        data = json.loads(json.dumps(sbase))
+        fn(data)
+        p = d / f"scen_{name}.yaml"
+        p.write_text(yaml.safe_dump(data, sort_keys=False))
+        cli(f"scenario.{name}", ["scenario", "run", str(p)], expect, hint)
+        return p
+
+    ok_scen = scen("ok", "", lambda s: None, "ok")
+    scen("timeline_map", "timeline", lambda s: s.update(timeline={"at": 1}))
+    scen("at_neg", "at", lambda s: s["timeline"][0].update(at=-1))
+    scen("at_text", "at", lambda s: s["timeline"][0].update(at="soon"))
+    scen("at_late", "at", lambda s: s["timeline"][0].update(at=5.0))
+    scen("stuck_unknown", "flap", lambda s: s["timeline"][0].update(stuck={"flap": "5deg"}))
+    scen("stuck_length", "aileron", lambda s: s["timeline"][0].update(stuck={"aileron": "5ft"}))
+    scen("stuck_beyond", "aileron", lambda s: s["timeline"][0].update(stuck={"aileron": "80deg"}))
+    scen("command_unknown", "flap", lambda s: s["timeline"].append(
+        {"at": 0.2, "command": {"flap": {"step": "2deg"}}}))  # fmt: skip
+    scen("command_length", "elevator", lambda s: s["timeline"].append(
+        {"at": 0.2, "command": {"elevator": {"step": "2ft"}}}))  # fmt: skip
+    scen("command_text", "elevator", lambda s: s["timeline"].append(
+        {"at": 0.2, "command": {"elevator": {"step": "lots"}}}))  # fmt: skip
+    scen("lost_unknown", "wing", lambda s: s["timeline"].append({"at": 0.2, "lost": ["wing"]}))
+    scen("engine_out_unknown", "engine_3", lambda s: s["timeline"].append(
+        {"at": 0.2, "engine_out": ["engine_3"]}))  # fmt: skip
+    scen("set_unknown", "wingspan", lambda s: s["timeline"].append(
+        {"at": 0.2, "set": {"wingspan": 3}}))  # fmt: skip
+    scen("set_mass_neg", "mass", lambda s: s["timeline"].append({"at": 0.2, "set": {"mass": -1}}))
+    scen("effectiveness_2", "effectiveness", lambda s: s["timeline"].append(
+        {"at": 0.2, "effectiveness": {"elevator": 2}}))  # fmt: skip
+    scen("events_out_of_order", "", lambda s: s["timeline"].insert(
+        0, {"at": 0.8, "lost": ["rudder"]}), "ok")  # fmt: skip
+    scen("two_actions", "exactly one", lambda s: s["timeline"][0].update(lost=["rudder"]))
+    scen("no_end", "end", lambda s: s.pop("end"))
+    scen("dt_zero", "dt", lambda s: s["end"].update(dt=0))
+    scen("duration_nan", "duration", lambda s: s["end"].update(duration=float("nan")))
+    scen("V_neg", "V", lambda s: s["initial"]["trim"].update(V=-100))
+    scen("V_angle", "V", lambda s: s["initial"]["trim"].update(V="5deg"))
+    scen("alt_low", "altitude", lambda s: s["initial"]["trim"].update(altitude=-1e6))
+    scen("upset_unknown", "upset", lambda s: s["initial"].update(upset="barrel-roll"))
+    scen("model_missing", "nosuch", lambda s: s["aircraft"].update(model="nosuch"))
+    scen("aircraft_set_neg", "mass", lambda s: s["aircraft"].update(set={"mass": -1}))
+    scen("aircraft_stuck_unknown", "flap", lambda s: s["aircraft"].update(stuck={"flap": 0.1}))
+    scen("initial_controls_unknown", "flap", lambda s: s["initial"].update(
+        controls={"flap": 0.1}))  # fmt: skip
+    scen("initial_controls_text", "elevator", lambda s: s["initial"].update(
+        controls={"elevator": "lots"}))  # fmt: skip
+    scen("nz_reversed", "n_z_range", lambda s: s.update(
+        metrics={"pass": {"n_z_range": [3.0, -1.0]}}))  # fmt: skip
+    scen("wind_kind", "kind", lambda s: s.update(disturbances={"wind": {"kind": "tornado"}}))
+    scen("seed_neg", "seed", lambda s: s.update(seed=-1))
+    cli("scenario.dir", ["scenario", "run", str(d)], hint="regular")
+    cli("scenario.empty", ["scenario", "run", str(d / "empty.yaml")], hint="")
+    cli("scenario.aircraft_spec", ["scenario", "run", str(d / "mass_neg.yaml")], hint="schema")
+    cli("scenario.plot_ext", ["scenario", "run", str(ok_scen), "--plot", str(d / "p.bmp2")],
+        hint="--plot")  # fmt: skip
+    cli("scenario.html_dir", ["scenario", "run", str(ok_scen), "--html", str(d / "no" / "a.html")],
+        hint="--html")  # fmt: skip
+    sw = ["sweep", str(ok_scen), "--scheduler", "none"]
+    for v, hint in [("initial.trim.V=1:2", "initial.trim.V"), ("initial.trim.V=80:100:0",
+                    "initial.trim.V"), ("=1:2:3", "--vary"), ("initial.trim.V=uniform(100,80)",
+                    "initial.trim.V"), ("initial.trim.V=normal(90,-1)", "initial.trim.V"),
+                    ("initial.trim.V=80:100:100000000", "initial.trim.V"),
+                    ("bogus.path=1:2:3", "bogus"), ("initial.trim.V=a,b", "initial.trim.V"),
+                    ("initial.trim.V=nan:100:3", "initial.trim.V")]:  # fmt: skip
+        cli(f"sweep.vary.{v}", [*sw, "--vary", v], hint=hint)
+    cli("sweep.samples_neg", [*sw, "--vary", "initial.trim.V=uniform(80,100)", "--samples",
+                              "-3"], hint="--samples")  # fmt: skip
+    cli("sweep.workers_zero", [*sw, "--vary", "initial.trim.V=80,90", "--workers", "0"],
+        hint="--workers")  # fmt: skip
+    cli("sweep.out_ext", [*sw, "--vary", "initial.trim.V=80,90", "--out", str(d / "r.xlsx")],
+        hint="--out")  # fmt: skip
+    # -- control design / analyze ------------------------------------------------------------
+    cd = ["control", "design", "gtm"]
+    for args, hint in [(["--schedule", "V=120:80:9"], "--schedule"),
+                       (["--schedule", "V=80:120:0"], "--schedule"),
+                       (["--schedule", "V=80:120:100000"], "--schedule"),
+                       (["--schedule", "bogus=1:2:3"], "bogus"),
+                       (["--schedule", "V"], "--schedule"),
+                       (["--method", "pid"], "--method"),
+                       (["--regulate", "bogus"], "bogus"),
+                       (["--weaken", "elevator=2"], "elevator"),
+                       (["--weaken", "elevator=-1"], "elevator"),
+                       (["--damage", "rudder=1.5"], "rudder"),
+                       (["--damage", "bogus=0.3"], "bogus"),
+                       (["--lost", "bogus"], "bogus"),
+                       (["--engine-out", "engine_3"], "engine_3"),
+                       (["--altitude", "nan"], "--altitude"),
+                       (["--out", str(d / "c.txt")], "--out"),
+                       (["--mat", str(d / "no" / "c.mat")], "--mat")]:  # fmt: skip
+        cli("control.design." + "_".join(args)[:60].replace("/", ""), [*cd, *args], hint=hint)
+    cli("control.analyze.missing", ["control", "analyze", str(d / "none.yaml")], hint="exist")
+    cli("control.analyze.spec_file", ["control", "analyze", str(d / "mass_neg.yaml")], hint="")
+    cli("control.analyze.empty", ["control", "analyze", str(d / "empty.yaml")], hint="")
+    # -- API: wrong types and shapes ---------------------------------------------------------
+    L = "ul.level(100, 0)"
+    for code, hint in [
+        ("ul.trim(cm, None)", "motion"),
+        (f"ul.trim(cm, {L}, params=[1, 2])", "params"),
+        (f"ul.trim(cm, {L}, params={{'mass': None}})", "mass"),
+        (f"ul.trim(cm, {L}, params={{'mass': np.array([1.0, 2.0])}})", "mass"),
+        (f"ul.trim(cm, {L}, stuck={{'aileron': '5deg'}})", "aileron"),
+        (f"ul.trim(cm, {L}, stuck={{'aileron': float('nan')}})", "aileron"),
+        (f"ul.trim(cm, {L}, stuck={{'flap': 0.1}})", "flap"),
+        (f"ul.trim(cm, {L}, initial_guess=np.zeros(3))", "initial_guess"),
+        (f"ul.trim(cm, {L}, method=None)", "method"),
+        (f"ul.trim(cm, {L}, options={{'bogus': 1}})", "bogus"),
+        ("ul.trim(None, ul.level(100, 0))", "model"),
+        ("ul.level(float('inf'))", "V"),
+        ("ul.level(100, altitude=None)", "altitude"),
+        ("ul.turn(100, 0.1, bank=0.2)", "bank"),
+        ("ul.climb(100, float('nan'))", "gamma"),
+        ("ul.sideslip(100, 3.0)", "beta"),
+        ("ul.simulate(cm, np.zeros(3), duration=1)", "initial"),
+        ("ul.simulate(cm, np.full(12, np.nan), duration=1)", "initial"),
+        ("ul.simulate(cm, {'V': np.array([100.0, 90.0])}, duration=1)", "V"),
+        ("ul.simulate(cm, {'V': 100, 'h': 1000}, [1, 2], duration=1)", "controls"),
+        (
+            "ul.simulate(cm, {'V': 100, 'h': 1000}, {'elevator': np.zeros(5)}, duration=1)",
+            "elevator",
+        ),
+        (
+            "ul.simulate(cm, {'V': 100, 'h': 1000}, {'elevator': ([0, 1], [0])}, duration=1)",
+            "elevator",
+        ),
+        (
+            "ul.simulate(cm, {'V': 100, 'h': 1000}, {'elevator': ([1, 0], [0, 0])}, duration=1)",
+            "elevator",
+        ),
+        ("ul.simulate(cm, {'V': 100, 'h': 1000}, duration=None)", "duration"),
+        ("ul.simulate(cm, {'V': 100, 'h': 1000}, duration=1, dt=None)", "dt"),
+        ("ul.simulate(cm, {'V': 100, 'h': 1000}, duration=1, params={'mass': '5'})", "mass"),
+        ("ul.simulate(cm, {'V': 100, 'h': 1000}, duration=1, events=[5])", "event"),
+        ("ul.simulate(None, {'V': 100, 'h': 1000}, duration=1)", "model"),
+        ("ul.linearize(cm, np.zeros(3), np.zeros(2))", "x"),
+        ("ul.linearize(cm, None, None)", "x"),
+        ("ul.envelope(cm, x='bogus', grid=(3, 3), method='grid')", "bogus"),
+        ("ul.envelope(cm, x_range=(60.0,), grid=(3, 3), method='grid')", "x_range"),
+        ("ul.envelope(cm, x_range=(110.0, 60.0), grid=(3, 3), method='grid')", "x_range"),
+        ("ul.envelope(cm, grid=None, method='grid')", "grid"),
+        ("ul.envelope(cm, grid=(3,), method='grid')", "grid"),
+        ("ul.envelope(cm, grid=(3, 3), method=None)", "method"),
+        ("ul.envelope(cm, grid=(3, 3), method='grid', stuck={'flap': 0.1})", "flap"),
+        ("ul.mof({'a': np.linspace(0, 1, 50)}, 'z', ['a'], 2)", "z"),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', ['b'], 2)", "b"),
+        ("ul.mof({'a': np.linspace(0, 1, 50)}, np.ones(7), ['a'], 2)", "target"),
+        (
+            "ul.mof({'a': np.r_[np.nan, np.linspace(0, 1, 49)], 'z': np.ones(50)}, 'z', ['a'], 2)",
+            "a",
+        ),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', [], 2)", "inputs"),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', 'a', 2)", "inputs"),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', ['a'], {'b': 2})", "b"),
+        (
+            "ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', ['a'], 2, method='bogus')",
+            "method",
+        ),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(40)}, 'z', ['a'], 2)", "z"),
+        ("ul.design_regulator(cm, {'V': 100}, None)", "schedule"),
+        ("ul.design_regulator(cm, {'bogus': 1.0}, {'V': [90.0, 100.0]})", "bogus"),
+        ("ul.design_regulator(cm, {'V': 100.0}, {'V': []})", "schedule"),
+        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, method='pid')", "method"),
+        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, altitude=float('nan'))", "altitude"),
+        (
+            "ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, antiwindup_time=-1)",
+            "antiwindup_time",
+        ),
+        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, weights={'bogus': 1})", "bogus"),
+        (f"ul.continue_trim(cm, {L}, None, (60.0, 100.0))", "parameter"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 80.0, 100.0))", "mu_range"),
+        (f"ul.continue_trim(cm, {L}, 'V', '60,100')", "mu_range"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 100.0), direction=5)", "direction"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 100.0), method='bogus')", "method"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 100.0), free=['bogus'])", "bogus"),
+        ("ul.load_model(None)", "model"),
+        ("ul.load_model(123)", "model"),
+        ("ul.load_model('')", "model"),
+        ("ul.load_spec('gtm\\x00')", "model"),
+        ("ul.Failure(stuck={'aileron': 'x'})", "aileron"),
+        ("ul.Failure(weakened={'elevator': 2.0})", "elevator"),
+    ]:
+        api("api2." + code[3:70], code, hint=hint)
+    U = "__import__('upsetlab.model.units', fromlist=['x']).parse_quantity({t!r}, field='q')"
+    for t in ("5 d\u00e9g", "5e", "--5", "0x10", "5deg/", "/s", "5 deg/s/s", "1e-400deg"):
+        api(f"api2.units.{t}", U.format(t=t), hint="q")
 
 
 def cases(d: Path) -> list[dict]:
@@ -519,6 +932,7 @@ def cases(d: Path) -> list[dict]:
         ("5 deg deg", ""),
     ]:
         api(f"api.units.{t}{k}", U.format(t=t, k=k), hint="expected" if "bogus" in k else "q")
+    _more_cases(d, cli, api)
     return C
 
 
@@ -646,7 +1060,11 @@ def _vsize() -> int:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--only", default="", help="run only cases whose id starts with this")
+    ap.add_argument(
+        "--only",
+        default="",
+        help="run only cases whose id starts with this (comma-separated prefixes)",
+    )
     ap.add_argument("-v", "--verbose", action="store_true", help="print every case")
     ap.add_argument("--json", default="", help="write the outcomes to this JSON file")
     a = ap.parse_args(argv)
@@ -661,7 +1079,8 @@ def main(argv: list[str] | None = None) -> int:
 
     ns = {"ul": ul, "np": np, "cm": cm}
     with tempfile.TemporaryDirectory(prefix="upsetlab-bad-") as tmp:
-        all_cases = [c for c in cases(Path(tmp)) if c["id"].startswith(a.only)]
+        prefixes = tuple(a.only.split(","))
+        all_cases = [c for c in cases(Path(tmp)) if c["id"].startswith(prefixes)]
         limit = _vsize() + MEMORY_EXTRA
         results = []
         for c in all_cases:

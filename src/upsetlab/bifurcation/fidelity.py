@@ -208,6 +208,9 @@ def compare_models(
     """All comparisons of ``model_a`` against the reference ``model_b``."""
     import time
 
+    from upsetlab.model.inputs import MAX_COMPARE_POINTS, check_count
+
+    check_count(n_points, "n_points", low=1, high=MAX_COMPARE_POINTS)
     t0 = time.perf_counter()
     a, b = _model(model_a), _model(model_b)
     coefs = coefficient_errors(a, b, box=box, n_points=n_points)

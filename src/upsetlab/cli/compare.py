@@ -63,8 +63,11 @@ def register(app: typer.Typer) -> None:
         from upsetlab.bifurcation.fidelity import compare_models
         from upsetlab.errors import InputError
 
-        if points < 100:
-            raise InputError(f"--points: {points} (expected at least 100)")
+        from upsetlab.model.inputs import MAX_COMPARE_POINTS, check_count, check_output_folder
+
+        check_count(points, "--points", low=100, high=MAX_COMPARE_POINTS)
+        if plot is not None:
+            check_output_folder(plot, "--plot")
         if tag and not save:
             raise InputError("--tag: give --save too (tags label a saved result)")
         rep = compare_models(model_a, model_b, n_points=points, branch=not no_branch)

@@ -78,6 +78,9 @@ def run_continuation(
     from upsetlab.analysis.variables import canonical
     from upsetlab.model.inputs import check_parameter_range, parameter_dimension
 
+    if not param.strip():
+        raise InputError("--param: '' is empty (expected a parameter name such as V, gamma, "
+                         "mass or aileron.position)")  # fmt: skip
     if from_ is None or to is None:
         raise InputError("--from and --to: both ends of the parameter range are required")
     spec, params = spec_and_params(model, stuck, set_, damage)

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from upsetlab.errors import InputError
+from upsetlab.errors import InputError, UpsetlabWarning
 
 DataLike = pd.DataFrame | Mapping[str, Any]
 
@@ -156,8 +156,8 @@ def prepare_data(
 ) -> CleanData:
     """Validate and clean identification data.
 
-    Rows where the target, any input or the weight is NaN or infinite are dropped with a
-    :class:`UserWarning` giving the count.
+    Rows where the target, any input or the weight is NaN or infinite are dropped with an
+    :class:`~upsetlab.errors.UpsetlabWarning` (a ``UserWarning``) giving the count.
 
     Parameters
     ----------
@@ -226,7 +226,7 @@ def prepare_data(
         bad = [nm for nm, col in [*x.items(), (tname, z)] if not np.isfinite(col).all()]
         warnings.warn(
             f"dropped {dropped} of {n} rows with NaN or infinite values (in {', '.join(bad)})",
-            UserWarning,
+            UpsetlabWarning,
             stacklevel=3,
         )
         if not ok.any():

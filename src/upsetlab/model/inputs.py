@@ -438,6 +438,10 @@ def check_output_folder(path: str | Path, field: str) -> Path:
 
 
 # -- resource requests ------------------------------------------------------------------------
+#: Random points of a model comparison's box (each point evaluates both models' coefficients).
+MAX_COMPARE_POINTS = 1_000_000
+
+
 def check_count(value: Any, field: str, *, low: int = 1, high: int) -> int:
     """An integer in ``[low, high]`` (bools, floats with a fraction and strings refused)."""
     ok = isinstance(value, int | np.integer) and not isinstance(value, bool)
@@ -483,6 +487,8 @@ def _domain(name: str, atmosphere: str | None = None) -> tuple[float, float, boo
         which = (f"the {atmosphere} atmosphere's" if atmosphere in ATMOSPHERE_RANGE_FT
                  else "the atmosphere models'")  # fmt: skip
         return lo, hi, False, False, f"an altitude within {which} range [{lo:.6g}, {hi:.6g}] ft"
+    if name.startswith("damage."):  # the spec's DamageFraction: 0 intact .. 1 fully damaged
+        return 0.0, 1.0, False, False, "a damage fraction in [0, 1]"
     key = name.rsplit(".", 1)[-1] if "." in name else name
     if "." in name and key in ("effectiveness", "stuck", "factor"):
         return _DOMAINS[key]
