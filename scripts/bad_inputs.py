@@ -38,6 +38,7 @@ import yaml
 TIMEOUT_S = 40
 #: The option of ``linearize`` that writes A, B, C, D (``--save`` before the store landed).
 SAVE = os.environ.get("UPSETLAB_BAD_INPUTS_WRITE", "--write")
+OK = "<valid>"  # the hint of a spec file that is valid (a control case)
 MEMORY_EXTRA = 1536 * 2**20  # bytes of address space a case may add to the parent's
 
 EXPECT_WORDS = (
@@ -170,7 +171,8 @@ def _more_spec_files(d: Path, base: dict, put, mutate) -> None:
     mutate("table_str_value", "values", table(values=[0.0, "x", 0.0]))
     mutate("table_input_unknown", "wingspan", table(inputs=["wingspan"]))
     mutate("table_2axes_1input", "breakpoints", table(breakpoints=[[0.0, 0.1, 0.2], [0, 1]]))
-    mutate("table_huge", "values", table(breakpoints=[list(range(200_000))],
+    # a large 1-D table is valid data (files are bounded to MAX_SPEC_BYTES and 1e6 nodes)
+    mutate("table_huge", OK, table(breakpoints=[list(range(200_000))],
                                          values=[0.0] * 200_000))  # fmt: skip
     mutate("table_interp", "interpolation", table(interpolation="cubic"))
     mutate("poly_power_neg", "powers", lambda s: s["aerodynamics"]["coefficients"]["CY"][1][
@@ -183,6 +185,7 @@ def _more_spec_files(d: Path, base: dict, put, mutate) -> None:
         "terms"].append({"coefficient": 1.0, "powers": {"flaps": 1}}))  # fmt: skip
     mutate("blend_width_zero", "width", lambda s: s["aerodynamics"]["coefficients"]["CX"][0]
            .update(width=0.0))  # fmt: skip
+
     def reverse_centers(s):
         b = s["aerodynamics"]["coefficients"]["CX"][0]
         b["centers"] = b["centers"][::-1]
@@ -195,7 +198,8 @@ def _more_spec_files(d: Path, base: dict, put, mutate) -> None:
         {"kind": "neural"}))  # fmt: skip
     mutate("no_mass", "mass", lambda s: s.pop("mass"))
     mutate("no_geometry", "geometry", lambda s: s.pop("geometry"))
-    mutate("no_aero", "aerodynamics", lambda s: s.pop("aerodynamics"))
+    # no aerodynamics is the spec's documented default (a body in ballistic flight)
+    mutate("no_aero", OK, lambda s: s.pop("aerodynamics"))
     mutate("cbar_neg", "cbar", lambda s: s["geometry"].update(cbar=-0.9))
     mutate("S_str", "S", lambda s: s["geometry"].update(S="big"))
     mutate("cg_nan", "cg", lambda s: s["mass"].update(cg=[0.0, float("nan"), 0.0]))
@@ -222,7 +226,7 @@ def _more_spec_files(d: Path, base: dict, put, mutate) -> None:
     mutate("angles_bad", "angles", lambda s: s["units"].update(angles="grad"))
     mutate("min_airspeed_nan", "min_airspeed", lambda s: s["aerodynamics"].update(
         min_airspeed=float("nan")))  # fmt: skip
-    put("json_trailing", '{"schema": "upsetlab.aircraft/1", "name": "x",}', "line")
+    put("json_trailing", '{"schema": "upsetlab.aircraft/1", "name": "x",}', "mass")  # YAML flow
     put("yaml_anchor_self", "a: &a [*a]\n", "")
 
 
@@ -243,7 +247,7 @@ def _more_cases(d: Path, cli, api) -> None:
         ("100 ft/min", "fpm"),
     ]:
         cli(f"trim2.speed.{why}", [*trim, "--speed", v], hint="--speed")
-    cli("trim2.speed_fullwidth", [*trim, "--speed", "\uff11\uff10\uff10"], "ok")
+    cli("trim2.speed_fullwidth", [*trim, "--speed", "\uff11\uff10\uff10"], hint="--speed")
     for v, hint in [("damage.rudder=2", "damage.rudder"), ("damage.rudder=-0.5", "damage.rudder"),
                     ("damage.bogus=0.5", "damage.bogus"), ("elevator.effectiveness=nan",
                     "effectiveness"), ("mass=inf", "mass"), ("Izz=-1e-9", "Izz")]:  # fmt: skip
@@ -366,9 +370,10 @@ def _more_cases(d: Path, cli, api) -> None:
     # -- db ----------------------------------------------------------------------------------
     notdb = d / "notdb.sqlite"
     notdb.write_text("this is not a database\n" * 100)
+    cli("db2.init", ["db", "init", *db], "ok")
     cli("db2.not_sqlite", ["db", "list", "--db", str(notdb)], hint="")
-    cli("db2.dir", ["db", "list", "--db", str(d)], hint="--db")
-    cli("db2.scheme", ["db", "list", "--db", "mysql://u@localhost/x"], hint="--db")
+    cli("db2.dir", ["db", "list", "--db", str(d)], hint="database")
+    cli("db2.scheme", ["db", "list", "--db", "mysql://u@localhost/x"], hint="database url")
     cli("db2.limit_neg", ["db", "list", *db, "--limit", "-1"], hint="--limit")
     cli("db2.since_bad", ["db", "list", *db, "--since", "yesterday"], hint="--since")
     cli("db2.param_bad", ["db", "list", *db, "--param", "V=a..b"], hint="--param")
@@ -439,7 +444,9 @@ def _more_cases(d: Path, cli, api) -> None:
         hint="--plot")  # fmt: skip
     cli("scenario.html_dir", ["scenario", "run", str(ok_scen), "--html", str(d / "no" / "a.html")],
         hint="--html")  # fmt: skip
-    sw = ["sweep", str(ok_scen), "--scheduler", "none"]
+    sw = ["sweep", str(ok_scen)]
+    cli("sweep.scheduler_bad", [*sw, "--vary", "initial.trim.V=80,90", "--scheduler", "none"],
+        hint="scheduler")  # fmt: skip
     for v, hint in [("initial.trim.V=1:2", "initial.trim.V"), ("initial.trim.V=80:100:0",
                     "initial.trim.V"), ("=1:2:3", "--vary"), ("initial.trim.V=uniform(100,80)",
                     "initial.trim.V"), ("initial.trim.V=normal(90,-1)", "initial.trim.V"),
@@ -454,8 +461,9 @@ def _more_cases(d: Path, cli, api) -> None:
     cli("sweep.out_ext", [*sw, "--vary", "initial.trim.V=80,90", "--out", str(d / "r.xlsx")],
         hint="--out")  # fmt: skip
     # -- control design / analyze ------------------------------------------------------------
-    cd = ["control", "design", "gtm"]
-    for args, hint in [(["--schedule", "V=120:80:9"], "--schedule"),
+    cd = ["control", "design", "gtm", "--regulate", "V,gamma,psi_dot,beta", "--schedule",
+          "V=90:100:2"]  # fmt: skip
+    for args, hint in [
                        (["--schedule", "V=80:120:0"], "--schedule"),
                        (["--schedule", "V=80:120:100000"], "--schedule"),
                        (["--schedule", "bogus=1:2:3"], "bogus"),
@@ -532,7 +540,7 @@ def _more_cases(d: Path, cli, api) -> None:
             "a",
         ),
         ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', [], 2)", "inputs"),
-        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', 'a', 2)", "inputs"),
+        ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', 'a', 2)", "ok"),
         ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', ['a'], {'b': 2})", "b"),
         (
             "ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(50)}, 'z', ['a'], 2, method='bogus')",
@@ -541,14 +549,14 @@ def _more_cases(d: Path, cli, api) -> None:
         ("ul.mof({'a': np.linspace(0, 1, 50), 'z': np.ones(40)}, 'z', ['a'], 2)", "z"),
         ("ul.design_regulator(cm, {'V': 100}, None)", "schedule"),
         ("ul.design_regulator(cm, {'bogus': 1.0}, {'V': [90.0, 100.0]})", "bogus"),
-        ("ul.design_regulator(cm, {'V': 100.0}, {'V': []})", "schedule"),
-        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, method='pid')", "method"),
-        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, altitude=float('nan'))", "altitude"),
+        ("ul.design_regulator(cm, R4, {'V': []})", "schedule"),
+        ("ul.design_regulator(cm, R4, {'V': [90.0]}, method='pid')", "method"),
+        ("ul.design_regulator(cm, R4, {'V': [90.0]}, altitude=float('nan'))", "altitude"),
         (
-            "ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, antiwindup_time=-1)",
+            "ul.design_regulator(cm, R4, {'V': [90.0]}, antiwindup_time=-1)",
             "antiwindup_time",
         ),
-        ("ul.design_regulator(cm, {'V': 100.0}, {'V': [90.0]}, weights={'bogus': 1})", "bogus"),
+        ("ul.design_regulator(cm, R4, {'V': [90.0]}, weights={'bogus': 1})", "bogus"),
         (f"ul.continue_trim(cm, {L}, None, (60.0, 100.0))", "parameter"),
         (f"ul.continue_trim(cm, {L}, 'V', (60.0, 80.0, 100.0))", "mu_range"),
         (f"ul.continue_trim(cm, {L}, 'V', '60,100')", "mu_range"),
@@ -562,10 +570,11 @@ def _more_cases(d: Path, cli, api) -> None:
         ("ul.Failure(stuck={'aileron': 'x'})", "aileron"),
         ("ul.Failure(weakened={'elevator': 2.0})", "elevator"),
     ]:
-        api("api2." + code[3:70], code, hint=hint)
+        api("api2." + code[3:70], code, *(("ok", "") if hint == "ok" else ("refuse", hint)))
     U = "__import__('upsetlab.model.units', fromlist=['x']).parse_quantity({t!r}, field='q')"
-    for t in ("5 d\u00e9g", "5e", "--5", "0x10", "5deg/", "/s", "5 deg/s/s", "1e-400deg"):
+    for t in ("5 d\u00e9g", "5e", "--5", "0x10", "5deg/", "/s", "5 deg/s/s"):
         api(f"api2.units.{t}", U.format(t=t), hint="q")
+    api("api2.units.underflow", U.format(t="1e-400deg"), "ok")  # 0 rad: tiny, not wrong
 
 
 def cases(d: Path) -> list[dict]:
@@ -579,8 +588,9 @@ def cases(d: Path) -> list[dict]:
         C.append({"id": cid, "kind": "api", "code": code, "expect": expect, "hint": hint})
 
     for cid, path, hint in _spec_files(d):
-        cli(cid + ".cli", ["models", "show", path, "--json"], hint=hint)
-        api(cid + ".api", f"ul.AircraftSpec.load({path!r})", hint=hint)
+        exp, hint = ("ok", "") if hint == OK else ("refuse", hint)
+        cli(cid + ".cli", ["models", "show", path, "--json"], exp, hint=hint)
+        api(cid + ".api", f"ul.AircraftSpec.load({path!r})", exp, hint=hint)
     # -- trim: quantities of the wrong kind, absurd values ----------------------------------
     trim = ["trim", "gtm"]
     cli("trim.ok", [*trim, "--speed", "100"], "ok")
@@ -1077,7 +1087,8 @@ def main(argv: list[str] | None = None) -> int:
     cm = load_model("gtm")  # compiled once, inherited by every child
     import upsetlab.cli  # noqa: F401 - imported once here
 
-    ns = {"ul": ul, "np": np, "cm": cm}
+    R4 = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0, "beta": 0.0}  # a square regulated set
+    ns = {"ul": ul, "np": np, "cm": cm, "R4": R4}
     with tempfile.TemporaryDirectory(prefix="upsetlab-bad-") as tmp:
         prefixes = tuple(a.only.split(","))
         all_cases = [c for c in cases(Path(tmp)) if c["id"].startswith(prefixes)]

@@ -635,3 +635,125 @@ def test_motion_set_points_are_numbers_not_text(value):
         level(value)
     with pytest.raises(InputError, match=r"phi: .* is a "):  # bank is the regulated phi
         turn(100.0, bank=value)
+
+
+# -- the second campaign (scripts/bad_inputs.py, ids api2.*, scenario.*, ...) ---------------------
+@pytest.mark.parametrize("kw, match", [
+    # once: TypeError / ValueError from dict() and float() deep in the trim
+    ({"params": [1, 2]}, ("params", "[1, 2]", "not a mapping")),
+    ({"params": {"mass": None}}, ("params mass", "None", "not a number")),
+    ({"params": {"mass": np.array([1.0, 2.0])}}, ("params mass", "not a number")),
+    ({"stuck": {"aileron": "5deg"}}, ("stuck aileron", "'5deg'", "not a number")),
+    ({"stuck": (1, 2)}, ("stuck", "not a mapping")),
+])  # fmt: skip
+def test_params_and_stuck_of_the_wrong_type_are_input_errors(gtm, kw, match):
+    import upsetlab as ul
+
+    with pytest.raises(InputError) as err:
+        ul.trim(gtm, ul.level(100.0, 0.0), **kw)
+    for m in match:
+        assert m in str(err.value)
+    # a 0-d array is a number (what NumPy reductions return)
+    assert I.check_number(np.array(2.5), "x") == 2.5
+
+
+def test_a_model_that_is_not_compiled_is_named(gtm):
+    import upsetlab as ul
+
+    for call in (lambda: ul.trim(None, ul.level(100.0)),
+                 lambda: ul.simulate("gtm", {"V": 100.0, "h": 1000.0}, duration=1.0),
+                 lambda: ul.continue_trim(None, ul.level(100.0), "V", (60.0, 100.0))):  # fmt: skip
+        with pytest.raises(InputError, match=r"^model: .* is not a CompiledModel \(expected"):
+            call()
+    with pytest.raises(InputError, match=r"^controls: \[1, 2\] is not a mapping"):
+        ul.simulate(gtm, {"V": 100.0, "h": 1000.0}, [1, 2], duration=1.0)
+
+
+@pytest.mark.parametrize("rng, match", [
+    ((60.0, 80.0, 100.0), "has 3 values (expected two"),
+    ("60,100", "is not a pair"),
+    ((100.0, 60.0), "is not an interval"),
+    ((60.0, float("nan")), "is not an interval"),
+])  # fmt: skip
+def test_continuation_range_must_be_a_pair(gtm, rng, match):
+    import upsetlab as ul
+
+    with pytest.raises(InputError, match=re.escape(match)) as err:
+        ul.continue_trim(gtm, ul.level(100.0), "V", rng)
+    assert str(err.value).startswith("mu_range: ")
+    with pytest.raises(InputError, match=r"^parameter: None is not a name"):
+        ul.continue_trim(gtm, ul.level(100.0), None, (60.0, 100.0))
+
+
+def test_steady_motion_angles_beyond_90_deg_are_refused():
+    import upsetlab as ul
+
+    # sideslip 3 rad (172 deg: flying backwards) was accepted and trimmed
+    with pytest.raises(InputError, match=r"^beta: 3 rad is beyond 90 deg \(expected \|beta\| <"):
+        ul.sideslip(100.0, 3.0)
+    with pytest.raises(InputError, match=r"^gamma: -1.6 rad is beyond 90 deg"):
+        ul.climb(100.0, -1.6)
+    assert ul.climb(100.0, -math.pi / 2).regulate["gamma"] == -math.pi / 2  # a vertical dive
+
+
+def test_damage_fractions_are_in_0_1():
+    # --set damage.rudder=2 once extrapolated the damage increments to twice the damage
+    want = r"damage.rudder: 2 is outside .*damage fraction in \[0, 1\]"
+    with pytest.raises(InputError, match=want):
+        I.check_parameter("damage.rudder", 2.0)
+    with pytest.raises(InputError, match="damage fraction"):
+        I.check_parameter_range("damage.rudder", -0.5, 1.0)
+    assert I.check_parameter("damage.rudder", 1.0) == 1.0
+
+
+def test_linearize_vectors_of_the_wrong_size_say_what_is_expected(gtm):
+    import upsetlab as ul
+
+    with pytest.raises(InputError, match=r"x has 3 values \(expected 9, one per state"):
+        ul.linearize(gtm, np.zeros(3), np.zeros(4))
+    with pytest.raises(InputError, match=r"x is None \(expected the state and control vectors"):
+        ul.linearize(gtm, None, None)
+
+
+def test_regulator_design_entry_checks(gtm):
+    import upsetlab as ul
+
+    reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0, "beta": 0.0}
+    with pytest.raises(InputError, match=r"^antiwindup_time: -1 \(expected a positive"):
+        ul.design_regulator(gtm, reg, {"V": [90.0]}, antiwindup_time=-1)
+    with pytest.raises(InputError, match=r"^schedule V: \[\] \(expected one or more finite"):
+        ul.design_regulator(gtm, reg, {"V": []})
+    with pytest.raises(InputError, match=r"^regulate: \[.V.\] is not a mapping"):
+        ul.design_regulator(gtm, ["V"], {"V": [90.0]})
+
+
+def test_dropped_rows_are_an_upsetlab_warning_and_lengths_name_the_target():
+    import upsetlab as ul
+    from upsetlab.errors import UpsetlabWarning
+
+    a = np.linspace(0.0, 1.0, 50)
+    z = 1.0 + 2.0 * a
+    a[3] = np.inf  # once a UserWarning the CLI did not print: the row went silently
+    with pytest.warns(UpsetlabWarning, match=r"dropped 1 of 50 rows .*\(in a\)"):
+        res = ul.mof({"a": a, "z": z}, "z", ["a"], 1)
+    assert res.n_points == 49
+    with pytest.raises(InputError, match=r"^a: 50 values but the target 'z' has 40"):
+        ul.mof({"a": a, "z": np.ones(40)}, "z", ["a"], 1)
+
+
+def test_comparison_points_are_bounded_before_any_work():
+    from upsetlab.bifurcation.fidelity import compare_models
+
+    # 10^12 points once asked NumPy for 7 TiB (a MemoryError)
+    with pytest.raises(InputError, match=r"^n_points: 1000000000000 is outside 1\.\.1000000"):
+        compare_models("gtm", "gtm", n_points=10**12)
+
+
+def test_store_path_that_is_a_folder_is_refused(tmp_path):
+    from upsetlab.store import StoreError
+    from upsetlab.store.engine import check_sqlite_file
+
+    # once an IsADirectoryError from open()
+    with pytest.raises(StoreError, match=r"is a folder \(expected an SQLite file\)"):
+        check_sqlite_file(tmp_path)
+    assert issubclass(StoreError, UpsetlabError)

@@ -66,10 +66,12 @@ def stuck_overrides(model: CompiledModel, stuck: Mapping[str, float] | None) -> 
     InputError
         For an unknown effector or a position outside its limits.
     """
+    from upsetlab.model.inputs import check_mapping, check_number
+
     out: dict[str, float] = {}
-    for name, pos in (stuck or {}).items():
+    for name, pos in check_mapping(stuck, "stuck").items():
         eff = _effector(model, name, "stuck")
-        pos = float(pos)
+        pos = check_number(pos, f"stuck {name}")
         if not math.isfinite(pos):
             raise InputError(f"stuck {name}: {pos} is not a finite position")
         if not eff.min <= pos <= eff.max:
@@ -132,11 +134,14 @@ class Equilibrium:
         stuck: Mapping[str, float] | None = None,
         free: Sequence[str] | None = None,
     ) -> None:
+        from upsetlab.model.inputs import check_mapping, check_model
+
+        check_model(model)
         self.model = model
         self.motion = motion
         sysm = model.steady
         self.system = sysm
-        overrides = dict(params or {})
+        overrides = check_mapping(params, "params")
         if "altitude" in overrides:
             raise InputError("params: give the altitude in the motion (altitude=...), not params")
         overrides.update(stuck_overrides(model, stuck))

@@ -235,12 +235,17 @@ def linearize(
     if system not in ("steady", "sim"):
         raise InputError(f"system: {system!r} is not 'steady' or 'sim'")
     sysm = model.steady if system == "steady" else model.sim
+    if x is None or u is None:
+        raise InputError(f"linearize: {'x' if x is None else 'u'} is None (expected the state "
+                         "and control vectors of a trim, e.g. TrimResult.x and .u)")  # fmt: skip
     x = np.asarray(x, dtype=float).ravel()
     u = np.asarray(u, dtype=float).ravel()
     p = sysm.nominal if p is None else np.asarray(p, dtype=float).ravel()
     for vec, n, what in ((x, sysm.nx, "x"), (u, sysm.nu, "u"), (p, sysm.n_p, "p")):
         if vec.size != n:
-            raise InputError(f"linearize: {what} has {vec.size} values, the system has {n}")
+            raise InputError(f"linearize: {what} has {vec.size} values (expected {n}, one per "
+                             f"{ {'x': 'state', 'u': 'control', 'p': 'parameter'}[what]} of the "
+                             f"{system} system)")  # fmt: skip
     names = []
     for o in outputs or DEFAULT_OUTPUTS:
         key = o if o in sysm.index_y else ALIASES.get(o.lower().replace(" ", "_"), o)

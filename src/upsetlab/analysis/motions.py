@@ -106,7 +106,13 @@ class SteadyMotion:
                 raise InputError(f"regulate: {name!r} and {key!r} name the same variable")
             reg[key] = _finite(f"regulate {name}", value)
         if "V" in reg and not reg["V"] > 0:
-            raise InputError(f"V: {reg['V']} ft/s is not a positive airspeed")
+            raise InputError(f"V: {reg['V']} ft/s is not a positive airspeed (expected V > 0)")
+        for key, open_ in (("gamma", False), ("beta", True)):  # steady flight, not backwards
+            if key in reg and (
+                abs(reg[key]) > math.pi / 2 or (open_ and abs(reg[key]) == math.pi / 2)
+            ):
+                raise InputError(f"{key}: {reg[key]:.6g} rad is beyond 90 deg (expected "
+                                 f"|{key}| {'<' if open_ else '<='} pi/2 rad)")  # fmt: skip
         object.__setattr__(self, "regulate", reg)
         object.__setattr__(self, "free", None if free is None else tuple(free))
         fx = {str(k): _finite(f"fixed {k}", v) for k, v in (fixed or {}).items()}

@@ -424,10 +424,12 @@ def continue_trim(
     from upsetlab.continuation import ContinuationOptions, ContinuationProblem, continuation
 
     t0 = time.perf_counter()
-    lo, hi = (float(v) for v in mu_range)
-    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-        raise InputError(f"mu_range: {mu_range!r} is not an interval (low < high)")
-    stuck = dict(stuck or {})
+    from upsetlab.model.inputs import check_interval, check_mapping, check_model, check_name
+
+    check_model(model)
+    check_name(parameter, "parameter")
+    lo, hi = check_interval(mu_range, "mu_range")
+    stuck = check_mapping(stuck, "stuck")
     F, y_names, eq = equilibrium_function(
         model, motion, free, parameter, params=params, stuck=stuck
     )

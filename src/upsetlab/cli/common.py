@@ -178,6 +178,20 @@ def spec_and_params(model: str, stuck: str, set_: str, damage: str = ""):
     return apply_modifications(spec, stuck, set_, damage)
 
 
+def name_list(text: str | None, field: str) -> list[str] | None:
+    """Comma-separated names: ``None`` for no text, refused when the text names nothing
+    (``",,"``) or repeats a name."""
+    if text is None or not text.strip():
+        return None
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    if not names:
+        raise InputError(f"{field}: {text!r} names nothing (expected comma-separated names)")
+    for i, n in enumerate(names):
+        if n in names[:i]:
+            raise InputError(f"{field}: {n!r} is given twice (expected each name once)")
+    return names
+
+
 def output_path(path, field: str, suffixes) -> None:
     """Refuse an output path before the work starts (missing folder, unknown extension)."""
     from upsetlab.model.inputs import check_output_path

@@ -62,7 +62,6 @@ def register(app: typer.Typer) -> None:
 
         from upsetlab.bifurcation.fidelity import compare_models
         from upsetlab.errors import InputError
-
         from upsetlab.model.inputs import MAX_COMPARE_POINTS, check_count, check_output_folder
 
         check_count(points, "--points", low=100, high=MAX_COMPARE_POINTS)

@@ -17,11 +17,15 @@ from upsetlab.cli.common import (
     TagOpt,
     command_inputs,
     echo_json,
+    output_path,
     quantity,
     save_results,
     store_models,
 )
 from upsetlab.errors import InputError
+
+#: Largest number of design points of a schedule (as in scenario files' ``lo:hi:n``).
+MAX_SCHEDULE_POINTS = 200
 
 
 def _schedule(text: str) -> tuple[str, list[float]]:
@@ -37,12 +41,13 @@ def _schedule(text: str) -> tuple[str, list[float]]:
             raise InputError(f"--schedule: {rest!r} is not START:STOP:COUNT")
         a = quantity(parts[0], "--schedule start")
         b = quantity(parts[1], "--schedule stop")
+        from upsetlab.model.inputs import check_count
+
         try:
             n = int(parts[2])
         except ValueError:
             raise InputError(f"--schedule: count {parts[2]!r} is not an integer") from None
-        if n < 1:
-            raise InputError(f"--schedule: count {n} must be at least 1")
+        check_count(n, "--schedule count", low=1, high=MAX_SCHEDULE_POINTS)
         return name, np.linspace(a, b, n).tolist()
     return name, [quantity(v, "--schedule value") for v in rest.split(";") if v.strip()]
 
@@ -90,6 +95,10 @@ def register(app: typer.Typer) -> None:
         from upsetlab.control import Failure, design_regulator
         from upsetlab.modifications import parse_assignments
 
+        if method not in ("lqi", "ndi"):
+            raise InputError(f"--method: {method!r} is not lqi or ndi (expected one of them)")
+        output_path(out, "--out", (".yaml", ".yml"))
+        output_path(mat, "--mat", (".mat",))
         store_models(db)
         name, values = _schedule(schedule)
         reg: dict[str, float] = {}
@@ -114,8 +123,24 @@ def register(app: typer.Typer) -> None:
             params=params,
         )
         cm = load_model(model)
+        from upsetlab.analysis.variables import canonical
+        from upsetlab.model.inputs import check_parameter
+
+        def key(n: str) -> str:
+            try:
+                return canonical(n)
+            except InputError:
+                return n
+
+        if key(name) not in {key(k) for k in reg} and name not in cm.steady.params:
+            raise InputError(f"--schedule: {name!r} is neither a regulated variable "
+                             f"({', '.join(reg)}) nor a parameter of {cm.name!r} (expected one "
+                             "of them, e.g. V or aileron.position)")  # fmt: skip
+
+        h = check_parameter("altitude", quantity(altitude, "--altitude", "length") or 0.0,
+                            field="--altitude", atmosphere=cm.spec.atmosphere.model)  # fmt: skip
         ctrl = design_regulator(cm, reg, (name, values), failure=failure, method=method,
-                                altitude=quantity(altitude, "--altitude") or 0.0)  # fmt: skip
+                                altitude=h)  # fmt: skip
         save_results(save, tag, db, [ctrl], model=model, spec=cm.spec, inputs=opts)
         if out is not None:
             ctrl.save(out)

@@ -98,6 +98,9 @@ def list_cmd(
     debug: DebugOpt = False,
 ) -> None:
     """List stored results (newest first) or models."""
+    from upsetlab.model.inputs import check_count
+
+    check_count(limit, "--limit", low=1, high=10**6)
     with _open(db, create=False) as st:
         if models:
             recs = st.models(name=model, tag=tag[0] if tag else None)

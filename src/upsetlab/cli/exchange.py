@@ -21,13 +21,45 @@ def _start_point(cm, speed: str | None, altitude: str):
     from upsetlab.cli.common import quantity
     from upsetlab.errors import ConvergenceError
 
-    V = quantity(speed, "speed")
-    h = quantity(altitude, "altitude") or 0.0
+    V = quantity(speed, "--speed", "velocity")
+    h = quantity(altitude, "--altitude", "length") or 0.0
     t = trim(cm, level(V, altitude=h))
     if not t.converged:
         raise ConvergenceError(f"--speed {speed}: level-flight trim did not converge ({t.message})")
     x, u, p = t.point
     return t, sim_state_at(cm, x, u, p), u
+
+
+#: Output files of the single-file targets (c and simulink write a folder).
+OUT_SUFFIXES = {"daveml": (".dml", ".xml"), "fmu": (".fmu",), "mat": (".mat",)}
+
+
+def _check_export_options(cm, to: str, out: Path, speed: str | None, altitude: str) -> None:
+    """Refuse bad --to/--out/--speed/--altitude before any work (trims, compilers)."""
+    from upsetlab import plugins
+    from upsetlab.cli.common import quantity
+    from upsetlab.errors import InputError
+    from upsetlab.model.inputs import (
+        MAX_AIRSPEED,
+        check_output_folder,
+        check_output_path,
+        check_parameter,
+    )
+
+    exporters = plugins.exporters()
+    if to not in (*BUILTIN_TARGETS, *exporters):
+        raise InputError(f"--to: {to!r} is not one of {', '.join((*BUILTIN_TARGETS, *exporters))}")
+    if to in OUT_SUFFIXES:
+        check_output_path(out, "--out", OUT_SUFFIXES[to])
+    elif to in ("c", "simulink"):
+        check_output_folder(out, "--out")
+    h = quantity(altitude, "--altitude", "length") or 0.0
+    check_parameter("altitude", h, field="--altitude", atmosphere=cm.spec.atmosphere.model)
+    for s in speed.split(",") if speed is not None else []:
+        V = quantity(s.strip(), "--speed", "velocity")
+        if V is None or not 0 < V <= MAX_AIRSPEED:
+            raise InputError(f"--speed: {s.strip()!r} (expected comma-separated airspeeds in "
+                             f"(0, {MAX_AIRSPEED:g}] ft/s)")  # fmt: skip
 
 
 def _closed_loop(cm, path: str):
@@ -96,6 +128,7 @@ def register(app: typer.Typer) -> None:
         from upsetlab.errors import InputError
 
         cm = load_model(model)
+        _check_export_options(cm, to, out, speed, altitude)
         if system not in ("sim", "steady"):
             raise InputError(f"--system: {system!r} is not 'sim' or 'steady'")
         sysm = cm.sim if system == "sim" else cm.steady
@@ -179,7 +212,12 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Import a DAVE-ML (AIAA S-119) model into an aircraft spec (checkData run first)."""
         from upsetlab.exchange.daveml import read_daveml, spec_from_daveml
+        from upsetlab.model.inputs import check_output_path, read_bytes
 
+        check_output_path(out, "--out", (".yaml", ".yml", ".json"))
+        for path, field in ((file, "file"), (inertia, "--inertia")):
+            if path is not None:  # a regular file of bounded size (lxml would block on a FIFO)
+                read_bytes(path, what=f"DAVE-ML {field}")
         spec = spec_from_daveml(file, inertia=inertia, name=name, check=check)
         spec.save(out, header=f"Imported from DAVE-ML {file.name} by upsetlab import.")
         res = read_daveml(file).check(raise_on_failure=False) if check else None

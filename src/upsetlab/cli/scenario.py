@@ -103,9 +103,18 @@ def register(app: typer.Typer) -> None:
         output_path(out, "--out", (".parquet",))
         if workers is not None and workers < 1:
             raise InputError(f"--workers: {workers} is not a positive whole number")
+        from upsetlab.model.inputs import check_count
+        from upsetlab.scenario.sweep import MAX_CASES
+
+        check_count(samples, "--samples", low=0, high=MAX_CASES)
         grid, sample = {}, {}
         for item in vary:
-            kind, part = parse_vary(item)
+            try:
+                kind, part = parse_vary(item)
+            except InputError as exc:  # name the option and the item
+                msg = str(exc)
+                raise InputError(msg if msg.startswith("--vary") else f"--vary {item!r}: {msg}"
+                                 ) from None  # fmt: skip
             target = grid if kind == "grid" else sample
             dup = set(part) & (set(grid) | set(sample))
             if dup:

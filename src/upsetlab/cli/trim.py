@@ -34,6 +34,7 @@ from upsetlab.cli.common import (
     command_inputs,
     compile_spec,
     echo_json,
+    name_list,
     output_path,
     save_results,
     spec_and_params,
@@ -130,15 +131,12 @@ def register(app: typer.Typer) -> None:
         from upsetlab.analysis.lpv import lpv_family
 
         output_path(write, "--write", (".npz", ".mat"))
+        outs = name_list(outputs, "--outputs")
 
         res = _run_trim(model, speed or None, altitude, gamma, turn_rate, bank, sideslip, stuck,
                         regulate, set_, method, coordination, damage)  # fmt: skip
         if not res.converged:
             raise InputError(f"linearize: the trim did not converge ({res.message})")
-        outs = [s.strip() for s in outputs.split(",") if s.strip()] or None
-        for i, o in enumerate(outs or []):
-            if o in outs[:i]:  # type: ignore[index]
-                raise InputError(f"--outputs: {o!r} is given twice (expected each output once)")
         lin = res.linearize(outputs=outs)
         if write is not None:
             lpv_family(res.model, [res], outputs=outs).save(write)

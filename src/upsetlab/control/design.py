@@ -61,7 +61,7 @@ def parse_schedule(schedule: Any) -> tuple[str, np.ndarray]:
         raise InputError(f"schedule: {schedule!r} is not (variable, values)") from None
     vals = np.unique(np.asarray(values, dtype=float).ravel())
     if vals.size < 1 or not np.all(np.isfinite(vals)):
-        raise InputError(f"schedule {name}: {values!r} are not finite values")
+        raise InputError(f"schedule {name}: {values!r} (expected one or more finite values)")
     return str(name), vals
 
 
@@ -214,6 +214,11 @@ def design_regulator(
     t0 = time.perf_counter()
     if method not in ("lqi", "ndi"):
         raise InputError(f"method: {method!r} is not 'lqi' or 'ndi'")
+    from upsetlab.model.inputs import check_mapping, check_model, check_real
+
+    check_model(model)
+    regulate = check_mapping(regulate, "regulate")
+    check_real(antiwindup_time, "antiwindup_time", positive=True)
     failure = failure or Failure()
     wts = _weights(weights)
     reg = {canonical(k): float(v) for k, v in regulate.items()}

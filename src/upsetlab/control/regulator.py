@@ -227,7 +227,8 @@ class ScheduledRegulator:
     def from_dict(cls, d: Mapping[str, Any]) -> ScheduledRegulator:
         """Rebuild from :meth:`to_dict` data (a YAML file's content)."""
         if not isinstance(d, Mapping):
-            raise InputError("controller: the file does not hold a mapping")
+            raise InputError(f"controller: {type(d).__name__} at the top level (expected a "
+                             "mapping, as written by upsetlab control design --out)")  # fmt: skip
         if d.get("schema") != SCHEMA:
             raise InputError(f"controller: schema {d.get('schema')!r} is not {SCHEMA!r}")
         need = ("model", "method", "regulated", "setpoints", "free", "controls", "u_given",

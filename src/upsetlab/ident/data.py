@@ -208,7 +208,8 @@ def prepare_data(
     for name, col in [*x.items(), ("target", z), *([("weights", w)] if w is not None else [])]:
         if len(col) != n:
             raise InputError(
-                f"{name}: {len(col)} values but the target has {n} (expected equal lengths)"
+                f"{name}: {len(col)} values but the target {tname!r} has {n} "
+                "(expected equal lengths)"
             )
     if n == 0:
         raise InputError("data: no rows")

@@ -153,11 +153,11 @@ class System:
             For an unknown parameter name (the message lists the known ones), a value that is
             not a number, or one outside its domain.
         """
-        from upsetlab.model.inputs import check_parameters
+        from upsetlab.model.inputs import check_mapping, check_number, check_parameters
 
         p = self.nominal.copy()
         changed: dict[str, float] = {}
-        for name, value in {**(overrides or {}), **kw}.items():
+        for name, value in {**check_mapping(overrides, "params"), **kw}.items():
             if name not in self.index_p:
                 from upsetlab.model.inputs import compact_names
 
@@ -165,10 +165,8 @@ class System:
                     f"params: {name!r} is not a parameter of this model "
                     f"(expected one of {compact_names(self.params)})"
                 )
-            if isinstance(value, str | bytes | bool):
-                raise InputError(f"params {name}: {value!r} is not a number (expected a float)")
             i = self.index_p[name]
-            p[i] = float(value)
+            p[i] = check_number(value, f"params {name}")
             # nominal values were validated with the spec; the altitude of a steady motion is
             # flagged by the atmosphere's own guard (a warning: air data held at the boundary)
             if p[i] != self.nominal[i] and name != "altitude":

@@ -455,6 +455,65 @@ def check_count(value: Any, field: str, *, low: int = 1, high: int) -> int:
     return v
 
 
+def _shown(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def check_number(value: Any, field: str) -> float:
+    """A real number (Python or NumPy scalar, or a 0-d array) as a float; finiteness is the
+    caller's check. Bools, strings, ``None``, sequences and arrays of other sizes are refused."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, bool | np.bool_) or not isinstance(
+        value, int | float | np.integer | np.floating
+    ):
+        raise InputError(f"{field}: {_shown(value)} is not a number (expected a real number)")
+    return float(value)
+
+
+def check_mapping(value: Any, field: str) -> dict[str, Any]:
+    """A mapping of names (``None``: empty) as a dict; anything else refused in one line."""
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise InputError(f"{field}: {_shown(value)} is not a mapping (expected {{name: value}})")
+    for k in value:
+        if not isinstance(k, str):
+            raise InputError(f"{field}: key {_shown(k)} is not a name (expected text keys)")
+    return dict(value)
+
+
+def check_interval(value: Any, field: str) -> tuple[float, float]:
+    """Two finite real numbers ``(low, high)`` with ``low < high``."""
+    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence | np.ndarray):
+        raise InputError(f"{field}: {_shown(value)} is not a pair (expected (low, high))")
+    if len(value) != 2:
+        raise InputError(f"{field}: {_shown(value)} has {len(value)} values "
+                         "(expected two: (low, high))")  # fmt: skip
+    lo, hi = (check_number(v, field) for v in value)
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"{field}: {_shown(value)} is not an interval (expected finite "
+                         "low < high)")  # fmt: skip
+    return lo, hi
+
+
+def check_name(value: Any, field: str) -> str:
+    """A non-empty name (text)."""
+    if not isinstance(value, str) or not value.strip():
+        raise InputError(f"{field}: {_shown(value)} is not a name (expected non-empty text)")
+    return value
+
+
+def check_model(model: Any, field: str = "model") -> None:
+    """A compiled model (what :func:`upsetlab.load_model` returns)."""
+    from upsetlab.model.compiled import CompiledModel
+
+    if not isinstance(model, CompiledModel):
+        raise InputError(f"{field}: {_shown(model)} is not a CompiledModel (expected "
+                         "ul.load_model('gtm') or ul.compile_model(spec))")  # fmt: skip
+
+
 def check_real(value: Any, field: str, *, positive: bool = False) -> float:
     """A finite real number (bools and strings refused), optionally > 0."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
@@ -688,6 +747,11 @@ def compact_names(names: Sequence[str] | Mapping[str, object]) -> str:
 
 
 __all__ = [
+    "check_interval",
+    "check_name",
+    "check_mapping",
+    "check_model",
+    "check_number",
     "ALTITUDE_RANGE_FT",
     "ATMOSPHERE_RANGE_FT",
     "FLIGHT_DIMENSIONS",

@@ -698,6 +698,8 @@ def format_validation_error(exc: ValidationError) -> str:
     msg = e["msg"]
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, ") :]
+    if e.get("type") == "extra_forbidden":  # pydantic's "Extra inputs are not permitted"
+        msg = "unknown field (expected one of the schema's fields; check the spelling)"
     value = e.get("input")
     shown = "" if isinstance(value, dict | list) else f" (got {_short(value)})"
     more = f" [+{len(errors) - 1} more error(s)]" if len(errors) > 1 else ""

@@ -53,6 +53,18 @@ def resolve_path(data: dict[str, Any], name: str) -> list[str | int]:
     return path
 
 
+def _get_path(data: Any, path: list[str | int], default: Any) -> Any:
+    node = data
+    for key in path:
+        if isinstance(node, dict) and key in node:
+            node = node[key]
+        elif isinstance(node, list) and isinstance(key, int) and key < len(node):
+            node = node[key]
+        else:
+            return default
+    return node
+
+
 def set_path(data: dict[str, Any], path: list[str | int], value: Any) -> None:
     node: Any = data
     for key in path[:-1]:
@@ -70,8 +82,12 @@ class ScenarioCase:
         self.controllers = dict(controllers or {})  # regulators named by ``store:`` ids
         self.data = scenario.to_dict()
         self.paths = {n: resolve_path(self.data, n) for n in names}
-        # one check up front: every varied path accepts a value of the base scenario's kind
-        Scenario.from_dict(self.data, source="scenario")
+        # one check up front: every varied path is a field of a scenario (a path that does
+        # not exist yet gets a number, as most varied fields take), with a value of its kind
+        probe = copy.deepcopy(self.data)
+        for path in self.paths.values():
+            set_path(probe, path, _get_path(self.data, path, 0.0))
+        Scenario.from_dict(probe, source="sweep variables")
 
     def scenario(self, values: dict[str, Any], seed: int) -> Scenario:
         """The scenario of one case."""

@@ -119,8 +119,53 @@ def _check_names(model, names, what: str, field_: str) -> None:
              "parameter": model.sim.params}[what]  # fmt: skip
     for n in names:
         if n not in valid:
-            raise InputError(f"{field_}: {n!r} is not a{'n' if what[0] == 'e' else ''} {what} of "
-                             f"{model.name!r} (expected one of {', '.join(valid)})")  # fmt: skip
+            from upsetlab.model.inputs import compact_names
+
+            article = "an" if what[0] == "e" else "a"
+            raise InputError(f"{field_}: {n!r} is not {article} {what} of {model.name!r} "
+                             f"(expected one of {compact_names(valid)})")  # fmt: skip
+
+
+def _check_timeline(model, sc: Scenario) -> None:
+    """Every name and value of ``aircraft.stuck`` and the timeline, checked before the run
+    starts (a bad event late in a long run is refused at once, not when it is reached)."""
+    from upsetlab.model.inputs import check_parameters
+
+    def within(name: str, pos: float, field_: str) -> None:
+        e = model.spec.effector(name)
+        if not e.min <= pos <= e.max:
+            raise InputError(f"{field_}: position {pos:.6g} is beyond the limits of {name} "
+                             f"(expected a position in [{e.min:.6g}, {e.max:.6g}])")  # fmt: skip
+
+    for name, pos in sc.aircraft.stuck.items():
+        _check_names(model, [name], "effector", f"aircraft.stuck.{name}")
+        within(name, pos, f"aircraft.stuck.{name}")
+    for ev in sc.timeline:
+        where = f"timeline {ev.action} at t={ev.at}"
+        if ev.stuck is not None:
+            _check_names(model, ev.stuck, "effector", where)
+            for name, pos in ev.stuck.items():
+                if pos != "current":
+                    within(name, float(pos), f"{where} {name}")
+        elif ev.effectiveness is not None or ev.lost is not None:
+            _check_names(model, ev.effectiveness or ev.lost, "effector", where)
+        elif ev.engine_out is not None:
+            _check_names(model, ev.engine_out, "engine", where)
+        elif ev.set is not None:
+            _check_names(model, ev.set, "parameter", where)
+            check_parameters(ev.set, field=where)
+        for name, cmd in (ev.command or {}).items():
+            if name not in model.controls:
+                _check_setpoint_name(model, name)
+                continue
+            f = f"timeline command {name}"
+            ramp, doublet = getattr(cmd, "ramp", None), getattr(cmd, "doublet", None)
+            parts = (("step", getattr(cmd, "step", None)), ("value", getattr(cmd, "value", None)),
+                     ("ramp.to", getattr(ramp, "to", None)),
+                     ("doublet.amplitude", getattr(doublet, "amplitude", None)))  # fmt: skip
+            for part, v in parts:
+                if v is not None:
+                    _effector_value(model, name, v, f"{f}.{part}")
 
 
 def _effector_value(model, name: str, value: Any, field_: str) -> float:
@@ -133,7 +178,7 @@ def _effector_value(model, name: str, value: Any, field_: str) -> float:
     v, dim = parse_quantity(str(value), field=field_)
     want = {"angle": "angle", "force": "force", "none": "none"}.get(e.unit, e.unit)
     if dim is not None and dim != want:
-        raise InputError(f"{field_}: {value!r} is a {dim}, {name} takes a {want} value")
+        raise InputError(f"{field_}: {value!r} is a {dim} (expected {name}'s unit: {want})")
     return v
 
 
@@ -281,8 +326,8 @@ def run_scenario(
     wall0 = time.perf_counter()
     model, params = _model(sc)
     _check_names(model, params, "parameter", "aircraft.set")
+    _check_timeline(model, sc)
     for name, pos in sc.aircraft.stuck.items():
-        _check_names(model, [name], "effector", f"aircraft.stuck.{name}")
         params[f"{name}.stuck"], params[f"{name}.position"] = 1.0, pos
     x, base, tr_info = _initial(model, sc, params)
     dist = scenario_disturbances(sc, model, x)  # wind and gusts: inputs of the equations

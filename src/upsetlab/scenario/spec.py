@@ -384,6 +384,13 @@ class PassSpec(_Strict):
     n_z_range: tuple[Finite, Finite] | None = None
     no_ground_contact: bool = True
 
+    @model_validator(mode="after")
+    def _nz_interval(self) -> PassSpec:
+        if self.n_z_range is not None and not self.n_z_range[0] < self.n_z_range[1]:
+            lo, hi = self.n_z_range
+            raise ValueError(f"n_z_range: [{lo}, {hi}] is empty (expected low < high)")
+        return self
+
 
 class MetricsSpec(_Strict):
     """When the upset starts (default: the first failure event, else 0) and the criteria."""

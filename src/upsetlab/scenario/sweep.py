@@ -317,8 +317,9 @@ def run_sweep(
         else:
             try:
                 client = Client(mode, timeout=connect_timeout)
-            except OSError as exc:
-                raise InputError(f"scheduler: cannot reach {mode!r} ({exc})") from None
+            except (OSError, ValueError, TypeError) as exc:  # unreachable, or not an address
+                raise InputError(f"scheduler: cannot reach {mode!r} ({exc}; expected 'local' or "
+                                 "a Dask address such as tcp://host:8786)") from None  # fmt: skip
             workers = max(1, len(client.scheduler_info().get("workers", {})))
         try:
             size = batch_size or max(1, math.ceil(len(rows) / (4 * workers)))

@@ -425,14 +425,16 @@ def simulate(
     """
     import time as _time
 
+    from upsetlab.model.inputs import check_mapping, check_model
     from upsetlab.sim.disturbances import disturbance_inputs
 
+    check_model(model)
     duration, dt, chunk_steps, events = _check_run_request(
         model, duration, dt, method, rtol, atol, chunk_steps, events
     )
     if isinstance(initial, Mapping):
         _check_initial(model, initial)
-    controls = dict(controls or {})
+    controls = check_mapping(controls, "controls")
     unknown = set(controls) - set(model.controls)
     if unknown:
         raise InputError(

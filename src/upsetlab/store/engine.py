@@ -93,6 +93,9 @@ def check_sqlite_file(path: Path) -> None:
         if not path.parent.is_dir():
             raise StoreError(f"database {str(path)!r}: folder {str(path.parent)!r} does not exist")
         return
+    if not path.is_file():  # a folder, a device, a FIFO (open() would fail or block)
+        kind = "a folder" if path.is_dir() else "not a regular file"
+        raise StoreError(f"database {str(path)!r} is {kind} (expected an SQLite file)")
     size = path.stat().st_size
     if size == 0:
         return
