@@ -127,3 +127,99 @@ def test_a_run_that_goes_non_finite_does_not_exit_0(capsys):
                        "--duration", "50")  # fmt: skip
     assert code == 1
     assert "warning: simulation: non-finite state" in err
+
+
+# -- the second campaign: commands the first did not try ------------------------------------------
+def _scenario(tmp_path, **change):
+    import yaml
+
+    data = {"schema": "upsetlab.scenario/1", "name": "s", "aircraft": {"model": "gtm"},
+            "initial": {"trim": {"V": 100, "altitude": 1000}},
+            "timeline": [{"at": 0.5, "stuck": {"aileron": "5deg"}}],
+            "end": {"duration": 1.0, "dt": 0.01}}  # fmt: skip
+    data.update(change)
+    p = tmp_path / "s.yaml"
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+def test_option_checks_come_before_the_work(capsys, tmp_path):
+    # each of these once ran (a trim, a compiler, a store) before failing, or did not fail
+    dml = tmp_path / "m.dml"
+    dml.write_text("<DAVEfunc/>")
+    for args, match in [
+        (("linearize", "gtm", "--speed", "100", "--outputs", ",,"), ("--outputs", "names nothing")),
+        (("continue", "gtm", "--param", "", "--from", "1", "--to", "2"), ("--param", "empty")),
+        (("compare", "gtm", "gtm", "--points", str(10**12)), ("--points", "outside 100..")),
+        (("compare", "gtm", "gtm", "--plot", str(dml)), ("--plot", "is a file")),
+        (("export", "gtm", "--to", "daveml", "--out", str(tmp_path / "no" / "x.dml")),
+         ("--out", "does not exist")),
+        (("export", "gtm", "--to", "daveml", "--out", str(tmp_path / "x.fmu")),
+         ("--out", "'.fmu'", ".dml")),
+        (("export", "gtm", "--to", "mat", "--out", str(tmp_path / "x.mat"), "--speed", "-100"),
+         ("--speed", "'-100'", "expected comma-separated airspeeds")),
+        (("export", "gtm", "--to", "mat", "--out", str(tmp_path / "x.mat"), "--speed", "fast"),
+         ("--speed", "'fast'")),
+        (("export", "gtm", "--to", "mat", "--out", str(tmp_path / "x.mat"), "--speed", "100",
+          "--altitude", "1e7"), ("--altitude", "atmosphere")),
+        (("import", str(dml), "--out", str(tmp_path / "m.txt")), ("--out", "'.txt'")),
+        (("import", str(tmp_path / "none.dml"), "--out", str(tmp_path / "m.yaml")),
+         ("none.dml", "does not exist")),
+        (("db", "list", "--db", str(tmp_path)), ("database", "is a folder", "expected")),
+        (("db", "list", "--db", str(tmp_path / "s.sqlite"), "--limit", "-1"),
+         ("--limit", "-1", "outside 1..")),
+        (("control", "design", "gtm", "--schedule", "V=80:120:0"),
+         ("--schedule count", "outside 1..200")),
+        (("control", "design", "gtm", "--method", "pid"), ("--method", "'pid'", "lqi or ndi")),
+        (("control", "design", "gtm", "--out", str(tmp_path / "c.txt")), ("--out", "'.txt'")),
+        (("control", "design", "gtm", "--regulate", "V,gamma,psi_dot,beta", "--schedule",
+          "bogus=1:2:3"), ("--schedule", "'bogus'", "neither a regulated variable")),
+    ]:  # fmt: skip
+        refused(capsys, *args, match=match)
+
+
+def test_csv_rows_dropped_for_non_finite_values_are_reported(capsys, tmp_path):
+    f = tmp_path / "d.csv"
+    f.write_text("alpha,CZ\n" + "".join(f"{i / 10},{i}\n" for i in range(20)) + "inf,1\n")
+    code, _, err = run(capsys, "identify", str(f), "--target", "CZ", "--inputs", "alpha",
+                       "--max-order", "1")  # fmt: skip
+    assert code == 0
+    assert "warning: dropped 1 of 21 rows with NaN or infinite values (in alpha)" in err
+
+
+def test_scenario_events_are_checked_before_the_run(capsys, tmp_path):
+    # a stuck position beyond the limits was applied as given (80 deg of aileron)
+    p = _scenario(tmp_path, timeline=[{"at": 0.5, "stuck": {"aileron": "80deg"}}])
+    refused(
+        capsys,
+        "scenario",
+        "run",
+        str(p),
+        match=("timeline stuck at t=0.5 aileron", "position 1.39626", "expected a position"),
+    )
+    p = _scenario(tmp_path, timeline=[{"at": 0.5, "set": {"wingspan": 3}}])
+    line = refused(capsys, "scenario", "run", str(p), match=("'wingspan'", "expected one of"))
+    assert len(line) < 500  # the parameters listed compactly
+    p = _scenario(tmp_path, timeline=[{"at": 0.2, "command": {"elevator": {"step": "2ft"}}}])
+    refused(
+        capsys,
+        "scenario",
+        "run",
+        str(p),
+        match=("elevator.step", "'2ft' is a length", "expected elevator's unit: angle"),
+    )
+    p = _scenario(tmp_path, metrics={"pass": {"n_z_range": [3.0, -1.0]}})
+    refused(capsys, "scenario", "run", str(p), match=("n_z_range", "expected low < high"))
+
+
+def test_sweep_options_name_the_option(capsys, tmp_path):
+    p = _scenario(tmp_path)
+    refused(capsys, "sweep", str(p), "--vary", "=1:2:3", match=("--vary", "'=1:2:3'"))
+    refused(capsys, "sweep", str(p), "--vary", "initial.trim.V=uniform(80,100)", "--samples",
+            "-3", match=("--samples", "-3", "outside 0.."))  # fmt: skip
+    # a path that is no field of a scenario once ran every case with the value ignored
+    refused(capsys, "sweep", str(p), "--vary", "bogus.path=1:2:3",
+            match=("'bogus'", "unknown field"))  # fmt: skip
+    # an address that is not one once gave a ValueError from distributed
+    refused(capsys, "sweep", str(p), "--vary", "initial.trim.V=80,90", "--scheduler", "none",
+            match=("scheduler", "'none'", "expected 'local' or a Dask address"))  # fmt: skip
