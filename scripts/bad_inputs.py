@@ -571,6 +571,42 @@ def _more_cases(d: Path, cli, api) -> None:
         ("ul.Failure(weakened={'elevator': 2.0})", "elevator"),
     ]:
         api("api2." + code[3:70], code, *(("ok", "") if hint == "ok" else ("refuse", hint)))
+    S2 = "ul.simulate(cm, {'V': 100, 'h': 1000}, duration=1"
+    for code, hint in [
+        (S2 + ", params=[1, 2])", "params"),
+        (S2 + ", params={'mass': None})", "mass"),
+        (S2 + ", params={'mass': np.array([1.0, 2.0])})", "mass"),
+        (S2 + ", params={1: 2.0})", "params"),
+        ("ul.envelope(cm, grid=(3, 3), method='grid', params=[1])", "params"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 100.0), params=[1])", "params"),
+        (f"ul.continue_trim(cm, {L}, 'V', (60.0, 100.0), stuck=['aileron'])", "stuck"),
+        ("ul.turn(100, bank=1e308)", "bank"),
+        (f"ul.trim(cm, {L}, initial_guess={{'bogus': 1}})", "initial_guess"),
+        ("ul.Failure(lost='rudder')", "lost"),
+    ]:
+        api("api3." + code[3:70], code, hint=hint)
+    data_csv = str(d / "data.csv")
+    for args, hint in [
+        ([*trim, "--speed", "100", "--set", "mass=1\nweight=2"], "mass"),
+        ([*trim, "--speed", "100", "--regulate", ",,"], "--regulate"),
+        (["identify", data_csv, "--target", "", "--inputs", "alpha", "--max-order", "2"],
+         "target"),
+        (["identify", data_csv, "--target", "CZ", "--inputs", ",,", "--max-order", "2"],
+         "--inputs"),
+        (["identify", data_csv, "--target", "CZ", "--inputs", "alpha", "--max-order", ""],
+         "max-order"),
+        (["models", "show", "gtm\nname"], "model"),
+        (["envelope", "gtm", "--method", "grid", "--grid", "3x3", "--x", "mass"], "mass"),
+    ]:  # fmt: skip
+        cli("cli3." + "_".join(args)[:60].replace("/", ""), args, hint=hint)
+    cli("cli3.speed_newline", [*trim, "--speed", "100\n"], "ok")  # whitespace around a number
+    scen("state_h_angle", "h", lambda s: s["initial"].update(state={"h": "5deg"}))
+    scen("sensor_noise_neg", "noise", lambda s: s.update(sensors={"noise": {"q": -1.0}}))
+    scen("engage_nothing", "engage", lambda s: s["timeline"].append({"at": 0.2, "engage": {}}))
+    scen("disengage_first", "disengage", lambda s: s["timeline"].append(
+        {"at": 0.2, "disengage": {}}))  # fmt: skip
+    scen("dt_not_divisor", "dt", lambda s: s["end"].update(dt=0.03))
+    scen("timeline_huge_at", "at", lambda s: s["timeline"][0].update(at=1e300))
     U = "__import__('upsetlab.model.units', fromlist=['x']).parse_quantity({t!r}, field='q')"
     for t in ("5 d\u00e9g", "5e", "--5", "0x10", "5deg/", "/s", "5 deg/s/s"):
         api(f"api2.units.{t}", U.format(t=t), hint="q")

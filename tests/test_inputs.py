@@ -757,3 +757,18 @@ def test_store_path_that_is_a_folder_is_refused(tmp_path):
     with pytest.raises(StoreError, match=r"is a folder \(expected an SQLite file\)"):
         check_sqlite_file(tmp_path)
     assert issubclass(StoreError, UpsetlabError)
+
+
+def test_simulation_params_and_failure_names_of_the_wrong_type(gtm):
+    import upsetlab as ul
+
+    with pytest.raises(InputError, match=r"^params: \[1, 2\] is not a mapping"):
+        ul.simulate(gtm, {"V": 100.0, "h": 1000.0}, duration=1.0, params=[1, 2])
+    with pytest.raises(InputError, match=r"^params: key 1 is not a name"):
+        ul.simulate(gtm, {"V": 100.0, "h": 1000.0}, duration=1.0, params={1: 2.0})
+    # lost='rudder' was taken letter by letter: effectors 'r', 'u', 'd', ...
+    with pytest.raises(InputError, match=r"^failure.lost: 'rudder' is not a list of names"):
+        ul.Failure(lost="rudder")
+    assert ul.Failure(lost=["rudder"]).lost == ("rudder",)
+    with pytest.raises(InputError, match=r"^phi \(bank\): 1e\+308 rad is beyond 180 deg"):
+        ul.turn(100.0, bank=1e308)

@@ -223,3 +223,16 @@ def test_sweep_options_name_the_option(capsys, tmp_path):
     # an address that is not one once gave a ValueError from distributed
     refused(capsys, "sweep", str(p), "--vary", "initial.trim.V=80,90", "--scheduler", "none",
             match=("scheduler", "'none'", "expected 'local' or a Dask address"))  # fmt: skip
+
+
+def test_regulate_that_names_nothing_and_disengage_first(capsys, tmp_path):
+    refused(capsys, "trim", "gtm", "--speed", "100", "--regulate", ",,",
+            match=("--regulate", "names nothing"))  # fmt: skip
+    p = _scenario(tmp_path, timeline=[{"at": 0.2, "disengage": {}}])
+    refused(
+        capsys,
+        "scenario",
+        "run",
+        str(p),
+        match=("disengage without an engaged controller", "expected an engage event"),
+    )

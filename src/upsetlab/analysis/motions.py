@@ -107,6 +107,9 @@ class SteadyMotion:
             reg[key] = _finite(f"regulate {name}", value)
         if "V" in reg and not reg["V"] > 0:
             raise InputError(f"V: {reg['V']} ft/s is not a positive airspeed (expected V > 0)")
+        if "phi" in reg and abs(reg["phi"]) > math.pi:  # 1e308 rad is no bank angle
+            raise InputError(f"phi (bank): {reg['phi']:.6g} rad is beyond 180 deg "
+                             "(expected |phi| <= pi)")  # fmt: skip
         for key, open_ in (("gamma", False), ("beta", True)):  # steady flight, not backwards
             if key in reg and (
                 abs(reg[key]) > math.pi / 2 or (open_ and abs(reg[key]) == math.pi / 2)

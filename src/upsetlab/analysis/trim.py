@@ -387,8 +387,8 @@ def _guess_from(eq: Equilibrium, g: Any) -> np.ndarray:
                 u[sysm.index_u[k]] = float(v)
             else:
                 raise InputError(
-                    f"initial_guess: {k!r} is neither a state ({', '.join(sysm.states)}, V, "
-                    f"alpha, beta) nor an effector ({', '.join(sysm.controls)})"
+                    f"initial_guess: {k!r} is neither a state nor an effector (expected one of "
+                    f"{', '.join(sysm.states)}, V, alpha, beta or {', '.join(sysm.controls)})"
                 )
         return eq.pack(x, u)
     y = np.asarray(g, dtype=float).ravel()

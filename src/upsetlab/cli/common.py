@@ -87,6 +87,8 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
     _bounded(sb, "--sideslip", -half * 0.999, half * 0.999, "a sideslip within +-90 deg, in rad")
     if coordination not in ("beta", "n_y"):
         raise InputError(f"--coordination: {coordination!r} is unknown (expected beta or n_y)")
+    if regulate.strip() and not regulate.replace(",", "").strip():
+        raise InputError(f"--regulate: {regulate!r} names nothing (expected e.g. V,gamma,psi_dot)")
     if regulate.strip():
         given = {"V": V, "gamma": g, "psi_dot": tr, "phi": ph, "beta": sb}
         reg: dict[str, float] = {}

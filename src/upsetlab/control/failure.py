@@ -43,6 +43,11 @@ class Failure:
     params: Mapping[str, float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
+        for what in ("lost", "engines_out"):  # a bare name would be taken letter by letter
+            names = getattr(self, what)
+            if isinstance(names, str) or not isinstance(names, Sequence | set | frozenset):
+                raise InputError(f"failure.{what}: {names!r} is not a list of names (expected "
+                                 f"e.g. [{names!r}])")  # fmt: skip
         for what, mapping in (("stuck", self.stuck), ("weakened", self.weakened),
                               ("params", self.params)):  # fmt: skip
             for k, v in mapping.items():

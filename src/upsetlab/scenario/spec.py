@@ -526,7 +526,8 @@ class Scenario(_Strict):
                 engaged = True
             elif ev.reconfigure is not None or ev.disengage is not None:
                 if not engaged:
-                    raise ValueError(f"{where}: {ev.action} without an engaged controller")
+                    raise ValueError(f"{where}: {ev.action} without an engaged controller "
+                                     "(expected an engage event before it)")  # fmt: skip
                 engaged = ev.disengage is None
 
     def to_dict(self) -> dict[str, Any]:

@@ -435,6 +435,7 @@ def simulate(
     if isinstance(initial, Mapping):
         _check_initial(model, initial)
     controls = check_mapping(controls, "controls")
+    params = None if params is None else check_mapping(params, "params")
     unknown = set(controls) - set(model.controls)
     if unknown:
         raise InputError(
