@@ -134,7 +134,8 @@ class Equilibrium:
         stuck: Mapping[str, float] | None = None,
         free: Sequence[str] | None = None,
     ) -> None:
-        from upsetlab.model.inputs import check_mapping, check_model
+        from upsetlab.model.compiled import check_model
+        from upsetlab.model.inputs import check_mapping
 
         check_model(model)
         self.model = model

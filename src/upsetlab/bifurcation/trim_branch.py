@@ -424,7 +424,8 @@ def continue_trim(
     from upsetlab.continuation import ContinuationOptions, ContinuationProblem, continuation
 
     t0 = time.perf_counter()
-    from upsetlab.model.inputs import check_interval, check_mapping, check_model, check_name
+    from upsetlab.model.compiled import check_model
+    from upsetlab.model.inputs import check_interval, check_mapping, check_name
 
     check_model(model)
     check_name(parameter, "parameter")

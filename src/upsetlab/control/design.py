@@ -214,7 +214,8 @@ def design_regulator(
     t0 = time.perf_counter()
     if method not in ("lqi", "ndi"):
         raise InputError(f"method: {method!r} is not 'lqi' or 'ndi'")
-    from upsetlab.model.inputs import check_mapping, check_model, check_real
+    from upsetlab.model.compiled import check_model
+    from upsetlab.model.inputs import check_mapping, check_real
 
     check_model(model)
     regulate = check_mapping(regulate, "regulate")

@@ -452,3 +452,12 @@ def _latex_name(n: str) -> str:
     if n in greek:
         return "\\" + n
     return n.replace(".", "_")
+
+
+def check_model(model: Any, field: str = "model") -> None:
+    """Refuse anything but a compiled model (what :func:`upsetlab.load_model` returns)."""
+    from upsetlab.model.inputs import _shown
+
+    if not isinstance(model, CompiledModel):
+        raise InputError(f"{field}: {_shown(model)} is not a CompiledModel (expected "
+                         "ul.load_model('gtm') or ul.compile_model(spec))")  # fmt: skip

@@ -505,15 +505,6 @@ def check_name(value: Any, field: str) -> str:
     return value
 
 
-def check_model(model: Any, field: str = "model") -> None:
-    """A compiled model (what :func:`upsetlab.load_model` returns)."""
-    from upsetlab.model.compiled import CompiledModel
-
-    if not isinstance(model, CompiledModel):
-        raise InputError(f"{field}: {_shown(model)} is not a CompiledModel (expected "
-                         "ul.load_model('gtm') or ul.compile_model(spec))")  # fmt: skip
-
-
 def check_real(value: Any, field: str, *, positive: bool = False) -> float:
     """A finite real number (bools and strings refused), optionally > 0."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
@@ -750,7 +741,6 @@ __all__ = [
     "check_interval",
     "check_name",
     "check_mapping",
-    "check_model",
     "check_number",
     "ALTITUDE_RANGE_FT",
     "ATMOSPHERE_RANGE_FT",

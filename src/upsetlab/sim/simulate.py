@@ -425,7 +425,8 @@ def simulate(
     """
     import time as _time
 
-    from upsetlab.model.inputs import check_mapping, check_model
+    from upsetlab.model.compiled import check_model
+    from upsetlab.model.inputs import check_mapping
     from upsetlab.sim.disturbances import disturbance_inputs
 
     check_model(model)
