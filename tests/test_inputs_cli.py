@@ -236,3 +236,15 @@ def test_regulate_that_names_nothing_and_disengage_first(capsys, tmp_path):
         str(p),
         match=("disengage without an engaged controller", "expected an engage event"),
     )
+
+
+def test_scenario_trim_altitude_outside_the_atmosphere_is_refused(capsys, tmp_path):
+    # once only flagged (air data held at the boundary) and run, where `trim` refuses it
+    p = _scenario(tmp_path, initial={"trim": {"V": 100, "altitude": -1e6}})
+    refused(
+        capsys,
+        "scenario",
+        "run",
+        str(p),
+        match=("initial.trim.altitude", "-1e+06", "us1976 atmosphere's range"),
+    )

@@ -129,7 +129,11 @@ def _check_names(model, names, what: str, field_: str) -> None:
 def _check_timeline(model, sc: Scenario) -> None:
     """Every name and value of ``aircraft.stuck`` and the timeline, checked before the run
     starts (a bad event late in a long run is refused at once, not when it is reached)."""
-    from upsetlab.model.inputs import check_parameters
+    from upsetlab.model.inputs import check_parameter, check_parameters
+
+    if sc.initial.trim is not None:  # a trim below the atmosphere was only flagged
+        check_parameter("altitude", sc.initial.trim.altitude, field="initial.trim.altitude",
+                        atmosphere=model.spec.atmosphere.model, steady=True)  # fmt: skip
 
     def within(name: str, pos: float, field_: str) -> None:
         e = model.spec.effector(name)
