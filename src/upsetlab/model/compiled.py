@@ -454,10 +454,13 @@ def _latex_name(n: str) -> str:
     return n.replace(".", "_")
 
 
-def check_model(model: Any, field: str = "model") -> None:
-    """Refuse anything but a compiled model (what :func:`upsetlab.load_model` returns)."""
+def check_model(
+    model: Any, field: str = "model", needs: tuple[str, ...] = ("steady", "sim", "controls")
+) -> None:
+    """Refuse anything but a compiled model (what :func:`upsetlab.load_model` returns) or an
+    object with its systems ``needs`` (a closed loop, a sensed model)."""
     from upsetlab.model.inputs import _shown
 
-    if not isinstance(model, CompiledModel):
+    if not isinstance(model, CompiledModel) and not all(hasattr(model, a) for a in needs):
         raise InputError(f"{field}: {_shown(model)} is not a CompiledModel (expected "
                          "ul.load_model('gtm') or ul.compile_model(spec))")  # fmt: skip

@@ -429,7 +429,7 @@ def simulate(
     from upsetlab.model.inputs import check_mapping
     from upsetlab.sim.disturbances import disturbance_inputs
 
-    check_model(model)
+    check_model(model, needs=("sim", "controls"))
     duration, dt, chunk_steps, events = _check_run_request(
         model, duration, dt, method, rtol, atol, chunk_steps, events
     )
