@@ -13,8 +13,11 @@ once) with a wall-clock timeout and an address-space limit, through the CLI in-p
 ``misleading`` refused, but the message does not name the field or is not one line
 ``hang``       timeout or memory blow-up
 
-Run: ``PYTHONPATH=src python scripts/bad_inputs.py [--only PREFIX] [-v]``. Prints the count by
-class and the cases that are not ``clear``/``flagged``/``ok``.
+Run: ``PYTHONPATH=src python scripts/bad_inputs.py [--only PREFIX[,PREFIX...]] [-v]``. Prints
+the count by class and the cases that are not ``clear``/``flagged``/``ok``. The second campaign
+(``_more_cases``, ``_more_spec_files``) adds the commands, files and API calls the first did not
+try: scenario/sweep/control/export/import/db/compare, CSV contents, spec tables and
+polynomials, and API arguments of the wrong type or shape.
 """
 
 from __future__ import annotations
