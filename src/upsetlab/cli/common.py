@@ -87,6 +87,8 @@ def build_motion(speed, altitude, gamma, turn_rate, bank, sideslip, regulate, co
     _bounded(sb, "--sideslip", -half * 0.999, half * 0.999, "a sideslip within +-90 deg, in rad")
     if coordination not in ("beta", "n_y"):
         raise InputError(f"--coordination: {coordination!r} is unknown (expected beta or n_y)")
+    if regulate.strip() and not regulate.replace(",", "").strip():
+        raise InputError(f"--regulate: {regulate!r} names nothing (expected e.g. V,gamma,psi_dot)")
     if regulate.strip():
         given = {"V": V, "gamma": g, "psi_dot": tr, "phi": ph, "beta": sb}
         reg: dict[str, float] = {}
@@ -176,6 +178,20 @@ def spec_and_params(model: str, stuck: str, set_: str, damage: str = ""):
                 f"[{e.min:.6g}, {e.max:.6g}]{unit}"
             )
     return apply_modifications(spec, stuck, set_, damage)
+
+
+def name_list(text: str | None, field: str) -> list[str] | None:
+    """Comma-separated names: ``None`` for no text, refused when the text names nothing
+    (``",,"``) or repeats a name."""
+    if text is None or not text.strip():
+        return None
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    if not names:
+        raise InputError(f"{field}: {text!r} names nothing (expected comma-separated names)")
+    for i, n in enumerate(names):
+        if n in names[:i]:
+            raise InputError(f"{field}: {n!r} is given twice (expected each name once)")
+    return names
 
 
 def output_path(path, field: str, suffixes) -> None:

@@ -61,7 +61,7 @@ def parse_schedule(schedule: Any) -> tuple[str, np.ndarray]:
         raise InputError(f"schedule: {schedule!r} is not (variable, values)") from None
     vals = np.unique(np.asarray(values, dtype=float).ravel())
     if vals.size < 1 or not np.all(np.isfinite(vals)):
-        raise InputError(f"schedule {name}: {values!r} are not finite values")
+        raise InputError(f"schedule {name}: {values!r} (expected one or more finite values)")
     return str(name), vals
 
 
@@ -224,6 +224,12 @@ def design_regulator(
     if antiwindup_saturation not in ("rate", "position"):
         raise InputError(f"antiwindup_saturation: {antiwindup_saturation!r} is not 'rate' or "
                          "'position'")  # fmt: skip
+    from upsetlab.model.compiled import check_model
+    from upsetlab.model.inputs import check_mapping, check_real
+
+    check_model(model)
+    regulate = check_mapping(regulate, "regulate")
+    check_real(antiwindup_time, "antiwindup_time", positive=True)
     failure = failure or Failure()
     wts = _weights(weights)
     reg = {canonical(k): float(v) for k, v in regulate.items()}

@@ -438,6 +438,10 @@ def check_output_folder(path: str | Path, field: str) -> Path:
 
 
 # -- resource requests ------------------------------------------------------------------------
+#: Random points of a model comparison's box (each point evaluates both models' coefficients).
+MAX_COMPARE_POINTS = 1_000_000
+
+
 def check_count(value: Any, field: str, *, low: int = 1, high: int) -> int:
     """An integer in ``[low, high]`` (bools, floats with a fraction and strings refused)."""
     ok = isinstance(value, int | np.integer) and not isinstance(value, bool)
@@ -449,6 +453,56 @@ def check_count(value: Any, field: str, *, low: int = 1, high: int) -> int:
     if not low <= v <= high:
         raise InputError(f"{field}: {v} is outside {low}..{high} (expected a count in that range)")
     return v
+
+
+def _shown(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def check_number(value: Any, field: str) -> float:
+    """A real number (Python or NumPy scalar, or a 0-d array) as a float; finiteness is the
+    caller's check. Bools, strings, ``None``, sequences and arrays of other sizes are refused."""
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        value = value[()]
+    if isinstance(value, bool | np.bool_) or not isinstance(
+        value, int | float | np.integer | np.floating
+    ):
+        raise InputError(f"{field}: {_shown(value)} is not a number (expected a real number)")
+    return float(value)
+
+
+def check_mapping(value: Any, field: str) -> dict[str, Any]:
+    """A mapping of names (``None``: empty) as a dict; anything else refused in one line."""
+    if value is None:
+        return {}
+    if not isinstance(value, Mapping):
+        raise InputError(f"{field}: {_shown(value)} is not a mapping (expected {{name: value}})")
+    for k in value:
+        if not isinstance(k, str):
+            raise InputError(f"{field}: key {_shown(k)} is not a name (expected text keys)")
+    return dict(value)
+
+
+def check_interval(value: Any, field: str) -> tuple[float, float]:
+    """Two finite real numbers ``(low, high)`` with ``low < high``."""
+    if isinstance(value, str | bytes | Mapping) or not isinstance(value, Sequence | np.ndarray):
+        raise InputError(f"{field}: {_shown(value)} is not a pair (expected (low, high))")
+    if len(value) != 2:
+        raise InputError(f"{field}: {_shown(value)} has {len(value)} values "
+                         "(expected two: (low, high))")  # fmt: skip
+    lo, hi = (check_number(v, field) for v in value)
+    if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+        raise InputError(f"{field}: {_shown(value)} is not an interval (expected finite "
+                         "low < high)")  # fmt: skip
+    return lo, hi
+
+
+def check_name(value: Any, field: str) -> str:
+    """A non-empty name (text)."""
+    if not isinstance(value, str) or not value.strip():
+        raise InputError(f"{field}: {_shown(value)} is not a name (expected non-empty text)")
+    return value
 
 
 def check_real(value: Any, field: str, *, positive: bool = False) -> float:
@@ -483,6 +537,8 @@ def _domain(name: str, atmosphere: str | None = None) -> tuple[float, float, boo
         which = (f"the {atmosphere} atmosphere's" if atmosphere in ATMOSPHERE_RANGE_FT
                  else "the atmosphere models'")  # fmt: skip
         return lo, hi, False, False, f"an altitude within {which} range [{lo:.6g}, {hi:.6g}] ft"
+    if name.startswith("damage."):  # the spec's DamageFraction: 0 intact .. 1 fully damaged
+        return 0.0, 1.0, False, False, "a damage fraction in [0, 1]"
     key = name.rsplit(".", 1)[-1] if "." in name else name
     if "." in name and key in ("effectiveness", "stuck", "factor"):
         return _DOMAINS[key]
@@ -682,6 +738,10 @@ def compact_names(names: Sequence[str] | Mapping[str, object]) -> str:
 
 
 __all__ = [
+    "check_interval",
+    "check_name",
+    "check_mapping",
+    "check_number",
     "ALTITUDE_RANGE_FT",
     "ATMOSPHERE_RANGE_FT",
     "FLIGHT_DIMENSIONS",

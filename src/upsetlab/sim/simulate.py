@@ -478,14 +478,18 @@ def simulate(
     """
     import time as _time
 
+    from upsetlab.model.compiled import check_model
+    from upsetlab.model.inputs import check_mapping
     from upsetlab.sim.disturbances import disturbance_inputs
 
+    check_model(model, needs=("sim", "controls"))
     duration, dt, chunk_steps, events = _check_run_request(
         model, duration, dt, method, rtol, atol, chunk_steps, events
     )
     if isinstance(initial, Mapping):
         _check_initial(model, initial)
-    controls = dict(controls or {})
+    controls = check_mapping(controls, "controls")
+    params = None if params is None else check_mapping(params, "params")
     unknown = set(controls) - set(model.controls)
     if unknown:
         raise InputError(
