@@ -59,3 +59,17 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, args):
     code, _, err = run(capsys, "control", "design", "gtm", *flat)
     assert code == 2
     assert err.startswith("error: ") and err.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    ("extra", "regulated"),
+    [((), ["V", "gamma", "psi_dot", "beta"]),
+     (("--stuck", "aileron=5deg"), ["V", "gamma", "psi_dot"])],
+)  # fmt: skip
+def test_default_regulated_set_matches_the_free_effectors(capsys, extra, regulated):
+    """Without --regulate as many variables as free effectors (the paper's p = r): the normal
+    GTM's four, three with a stuck surface."""
+    code, out, err = run(capsys, "control", "design", "gtm", *extra, "--schedule", "V=95:105:3",
+                         "--json")  # fmt: skip
+    assert code == 0, err
+    assert json.loads(out)["regulated"] == regulated

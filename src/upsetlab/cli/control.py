@@ -65,9 +65,10 @@ def register(app: typer.Typer) -> None:
             str,
             typer.Option(
                 "--regulate",
-                help="Regulated variables, e.g. V,gamma,psi_dot (set points inline: gamma=0.05)",
+                help="Regulated variables, e.g. V,gamma,psi_dot (set points inline: "
+                "gamma=0.05); default V,gamma,psi_dot, and beta when four effectors are free",
             ),  # fmt: skip
-        ] = "V,gamma,psi_dot",
+        ] = "",
         schedule: Annotated[
             str, typer.Option("--schedule", help="Scheduling variable and values: V=60:120:13")
         ] = "V=80:120:9",
@@ -101,6 +102,12 @@ def register(app: typer.Typer) -> None:
         output_path(mat, "--mat", (".mat",))
         store_models(db)
         name, values = _schedule(schedule)
+        lost_names = [s.strip() for s in lost.split(",") if s.strip()]
+        if not regulate.strip():  # as many regulated variables as free effectors (p = r)
+            n_free = len(load_model(model).spec.effectors) - len(
+                set(parse_assignments(stuck, "--stuck")) | set(lost_names)
+            )
+            regulate = "V,gamma,psi_dot,beta" if n_free >= 4 else "V,gamma,psi_dot"
         reg: dict[str, float] = {}
         for item in (s.strip() for s in regulate.split(",")):
             if not item:
@@ -118,7 +125,7 @@ def register(app: typer.Typer) -> None:
         failure = Failure(
             stuck=parse_assignments(stuck, "--stuck"),
             weakened=parse_assignments(weaken, "--weaken"),
-            lost=[s.strip() for s in lost.split(",") if s.strip()],
+            lost=lost_names,
             engines_out=[s.strip() for s in engine_out.split(",") if s.strip()],
             params=params,
         )
