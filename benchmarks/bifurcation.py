@@ -62,7 +62,7 @@ def main(model_name: str = "gtm") -> list[dict]:
                  "target": None, "result": "problem, derivatives, Hopf system built"})  # fmt: skip
     rows.append({"case": "continue_trim 4 steps, second call", "seconds": t_second,
                  "target": 0.1, "result": f"{t_first / t_second:.1f}x less (cached)"})  # fmt: skip
-    help_s = min(_timed(lambda: subprocess.run([sys.executable, "-m", "upsetlab", "--help"],
+    help_s = min(_timed(lambda: subprocess.run([sys.executable, "-m", "upsetlab.cli", "--help"],
                                                capture_output=True, check=True))
                  for _ in range(3))  # fmt: skip
     bare = min(_timed(lambda: subprocess.run([sys.executable, "-c", "pass"], check=True))
@@ -95,7 +95,7 @@ def main(model_name: str = "gtm") -> list[dict]:
     with tempfile.TemporaryDirectory() as out:
         t = time.perf_counter()
         proc = subprocess.run(
-            [sys.executable, "-m", "upsetlab", "demo", "--out", out, "--model", model_name],
+            [sys.executable, "-m", "upsetlab.cli", "demo", "--out", out, "--model", model_name],
             capture_output=True, text=True, check=False,
         )  # fmt: skip
         dt = time.perf_counter() - t

@@ -42,7 +42,6 @@ LAYERS = {
     "plugins": 10,
     "cli": 11,
     "ui": 11,
-    "__main__": 12,
 }
 
 

@@ -73,7 +73,7 @@ def run_cli(args, *sites):
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT / "src"), *map(str, sites)])
     env["COLUMNS"] = "200"
-    return subprocess.run([sys.executable, "-m", "upsetlab", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "upsetlab.cli", *args], capture_output=True,
                           text=True, env=env, timeout=300)  # fmt: skip
 
 

@@ -71,7 +71,7 @@ def test_oversized_upload_refused(app_server):
 
 def test_non_local_bind_without_token_gets_a_generated_one(tmp_path):
     port = free_port()
-    srv = start(["-m", "upsetlab", "ui", "--host", "0.0.0.0", "--port", str(port),
+    srv = start(["-m", "upsetlab.cli", "ui", "--host", "0.0.0.0", "--port", str(port),
                  "--db", f"sqlite:///{tmp_path / 's.sqlite'}"])  # fmt: skip
     try:
         assert any("generated an access token" in line for line in srv.stderr)

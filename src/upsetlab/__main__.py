@@ -1,5 +1,0 @@
-"""``python -m upsetlab``: the command-line interface."""
-
-from upsetlab.cli import main
-
-main()
