@@ -295,16 +295,24 @@ def auto_setup() -> tuple[list[str] | None, dict[str, str], str]:
     return cmd, dict(os.environ, AUTO_DIR=auto_dir), f"AUTO_DIR={auto_dir}, CLUI: {cmd[0]}"
 
 
+def write_auto_run(d: str, run: tuple) -> str:
+    """Write the Fortran model, its constants file and a CLUI script of one peer run into
+    folder ``d``; returns the constants file's path (the executable's standard input)."""
+    _, model, par, icp, uz, dsmax = run[:6]
+    with open(os.path.join(d, f"{model}.f90"), "w") as fh:
+        fh.write(auto_sources(model, par))
+    cfile = os.path.join(d, f"c.{model}")
+    with open(cfile, "w") as fh:
+        fh.write(auto_constants(model, par, icp, uz, dsmax))
+    with open(os.path.join(d, "run.auto"), "w") as fh:
+        fh.write(f"run(e='{model}', c='{model}')\n")
+    return cfile
+
+
 def run_auto(cmd: list[str], env: dict[str, str], run: tuple, refs: dict) -> dict:
-    problem, model, par, icp, uz, dsmax = run[:6]
+    model = run[1]
     with tempfile.TemporaryDirectory(prefix=f"upsetlab_auto_{model}_") as d:
-        with open(os.path.join(d, f"{model}.f90"), "w") as fh:
-            fh.write(auto_sources(model, par))
-        cfile = os.path.join(d, f"c.{model}")
-        with open(cfile, "w") as fh:
-            fh.write(auto_constants(model, par, icp, uz, dsmax))
-        with open(os.path.join(d, "run.auto"), "w") as fh:
-            fh.write(f"run(e='{model}', c='{model}')\n")
+        cfile = write_auto_run(d, run)
 
         def clui() -> float:
             t = time.perf_counter()
@@ -530,15 +538,9 @@ def _auto_ab_exe() -> tuple[object, str] | None:
     if cmd is None:
         return None
     run = next(r for r in PEER_RUNS if r[0] == "ab p2=17")
-    _, model, par, icp, uz, dsmax = run[:6]
+    model = run[1]
     d = tempfile.mkdtemp(prefix="upsetlab_auto_ab_")
-    with open(os.path.join(d, f"{model}.f90"), "w") as fh:
-        fh.write(auto_sources(model, par))
-    cfile = os.path.join(d, f"c.{model}")
-    with open(cfile, "w") as fh:
-        fh.write(auto_constants(model, par, icp, uz, dsmax))
-    with open(os.path.join(d, "run.auto"), "w") as fh:
-        fh.write(f"run(e='{model}', c='{model}')\n")
+    cfile = write_auto_run(d, run)
     p = subprocess.run(cmd + ["run.auto"], cwd=d, env=env, capture_output=True, text=True,
                        timeout=300)  # fmt: skip
     exe = os.path.join(d, f"{model}.exe")
