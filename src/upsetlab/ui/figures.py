@@ -505,26 +505,10 @@ def schedule_figure(regulator: Mapping[str, Any], margins: Sequence[Mapping] | N
     )
     if margins:
         mw = [m["w"] * kw for m in margins]
-        fig.add_trace(
-            go.Scatter(
-                x=mw,
-                y=[m["min_gain_margin_db"] for m in margins],
-                mode="lines+markers",
-                name="gain margin (dB)",
-            ),
-            row=4,
-            col=1,
-        )
-        fig.add_trace(
-            go.Scatter(
-                x=mw,
-                y=[m["min_phase_margin_deg"] for m in margins],
-                mode="lines+markers",
-                name="phase margin (deg)",
-            ),
-            row=4,
-            col=1,
-        )
+        for key, label in (("min_gain_margin_db", "gain margin (dB)"),
+                           ("min_phase_margin_deg", "phase margin (deg)")):  # fmt: skip
+            fig.add_trace(go.Scatter(x=mw, y=[m[key] for m in margins], mode="lines+markers",
+                                     name=label), row=4, col=1)  # fmt: skip
     ex = regulator.get("excluded", [])
     if ex:
         fig.add_trace(go.Scatter(
@@ -621,9 +605,6 @@ def closed_loop_figure(branch: Mapping[str, Any], variables: Sequence[str] = ("t
 
 
 # -- scenario runs ------------------------------------------------------------------------------
-DEFAULT_CHANNELS = ("V", "alpha", "beta", "phi", "theta", "h", "n_z")
-
-
 def time_history_figure(
     run: Mapping[str, Any],
     channels: Sequence[str] | None = None,
@@ -635,14 +616,10 @@ def time_history_figure(
     one panel per channel sharing the time axis, the events as vertical lines with what
     happened on hover, the regions beyond ``limits`` (internal units) shaded."""
     go = _go()
+    from upsetlab.viz.timehistory import channel_names
+
     ch = run.get("channels", {})
-    names = list(channels) if channels else [c for c in DEFAULT_CHANNELS if c in ch]
-    missing = [n for n in names if n not in ch]
-    if missing:
-        raise InputError(f"channels: {', '.join(missing)} not in the run "
-                         f"(channels: {', '.join(sorted(ch))})")  # fmt: skip
-    if not names:
-        raise InputError("channels: nothing to plot")
+    names = channel_names(ch, channels, "the run")
     t = np.asarray(run.get("time", []), dtype=float)
     limits = {k: tuple(v) for k, v in (limits or {}).items()}
     fig = _subplots(len(names))

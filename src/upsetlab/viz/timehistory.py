@@ -16,6 +16,21 @@ RATES = {"p", "q", "r", "psi_dot", "phi_dot", "theta_dot"}
 DEFAULT = ("V", "alpha", "beta", "phi", "theta", "h", "n_z")
 
 
+def channel_names(
+    available: Mapping[str, Any] | Sequence[str], channels: Sequence[str] | None, where: str
+) -> list[str]:
+    """The channels to plot: ``channels`` (each must be among ``available``), or the
+    :data:`DEFAULT` ones the run has. ``where`` names the run in the error."""
+    names = list(channels) if channels else [c for c in DEFAULT if c in available]
+    missing = [n for n in names if n not in available]
+    if missing:
+        raise InputError(f"channels: {', '.join(missing)} not in {where} "
+                         f"(channels: {', '.join(sorted(available))})")  # fmt: skip
+    if not names:
+        raise InputError("channels: nothing to plot")
+    return names
+
+
 def _label(name: str) -> tuple[float, str]:
     if name in ANGLES:
         return 180.0 / math.pi, f"{name}, deg"
@@ -60,13 +75,7 @@ def plot_time_histories(
     import matplotlib.pyplot as plt
 
     ch = result.channels
-    names = list(channels) if channels else [c for c in DEFAULT if c in ch]
-    missing = [n for n in names if n not in ch]
-    if missing:
-        raise InputError(f"channels: {', '.join(missing)} not in the result "
-                         f"(channels: {', '.join(sorted(ch))})")  # fmt: skip
-    if not names:
-        raise InputError("channels: nothing to plot")
+    names = channel_names(ch, channels, "the result")
     t = np.asarray(result.time, dtype=float)
     fig, axes = plt.subplots(len(names), 1, sharex=True, figsize=(9, 1.6 * len(names) + 0.8),
                              squeeze=False)  # fmt: skip
@@ -98,4 +107,4 @@ def plot_time_histories(
     return fig
 
 
-__all__ = ["plot_time_histories"]
+__all__ = ["DEFAULT", "channel_names", "plot_time_histories"]

@@ -11,8 +11,7 @@ from upsetlab.ui.forms import failed, field, run_controls, table
 from upsetlab.ui.registry import page
 from upsetlab.ui.tasks.analysis import MAX_SCENARIO_BYTES, example_scenarios, scenario_job
 from upsetlab.ui.widgets import job_panel, note, plot, testid
-
-DEFAULT_CHANNELS = ["V", "alpha", "beta", "phi", "theta", "h", "n_z"]
+from upsetlab.viz.timehistory import DEFAULT
 
 
 def viewer(html_text: str, *, height: int = 560):
@@ -101,7 +100,7 @@ def build(ctx: UiContext) -> None:
             chans = sorted(run_data["channels"])
             pick_ch = testid(
                 ui.select(chans, multiple=True, label="channels",
-                          value=[c for c in DEFAULT_CHANNELS if c in chans])
+                          value=[c for c in DEFAULT if c in chans])
                 .props("dense outlined use-chips").classes("w-full"),
                 "scn-channels",
             )  # fmt: skip
