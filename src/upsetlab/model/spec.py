@@ -735,6 +735,15 @@ def _scaled(value: Any, k: float) -> Any:
     return value  # leave wrong types for the validator to report
 
 
+def _scale_in(section: Any, factors: dict[str, float]) -> None:
+    """Scale the given keys of a spec section in place (a section that is not a mapping, or a
+    missing key, is left for the validator)."""
+    if isinstance(section, dict):
+        for key, f in factors.items():
+            if key in section:
+                section[key] = _scaled(section[key], f)
+
+
 def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
     """Convert a raw spec mapping from its declared units to internal units (US, rad)."""
     units = data.get("units") or {}
@@ -758,14 +767,8 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
             mass["inertia"] = {n: _scaled(v, k("inertia")) for n, v in mass["inertia"].items()}
         if "cg" in mass:
             mass["cg"] = _scaled(mass["cg"], k("length"))
-    geo = d.get("geometry")
-    if isinstance(geo, dict):
-        for n in ("S",):
-            if n in geo:
-                geo[n] = _scaled(geo[n], k("area"))
-        for n in ("b", "cbar", "moment_reference", "mac_leading_edge_x"):
-            if n in geo:
-                geo[n] = _scaled(geo[n], k("length"))
+    _scale_in(d.get("geometry"), {"S": k("area"), **dict.fromkeys(
+        ("b", "cbar", "moment_reference", "mac_leading_edge_x"), k("length"))})  # fmt: skip
     eff_units: dict[str, str] = {}
     for e in d.get("effectors") or []:
         if not isinstance(e, dict):
@@ -784,33 +787,16 @@ def _to_internal_units(data: dict[str, Any]) -> dict[str, Any]:
     for eng in d.get("engines") or []:
         if not isinstance(eng, dict):
             continue
-        if "position" in eng:
-            eng["position"] = _scaled(eng["position"], k("length"))
-        if "orientation" in eng:
-            eng["orientation"] = _scaled(eng["orientation"], k("angle"))
-        if "angular_momentum" in eng:
-            eng["angular_momentum"] = _scaled(eng["angular_momentum"], k("angular_momentum"))
+        _scale_in(eng, {"position": k("length"), "orientation": k("angle"),
+                        "angular_momentum": k("angular_momentum")})  # fmt: skip
         th = eng.get("thrust")
         if isinstance(th, dict) and th.get("kind") == "table":
             th["altitude"] = _scaled(th.get("altitude"), k("length"))
             th["thrust"] = _scaled(th.get("thrust"), k("force"))
-    rot = d.get("earth_rotation")
-    if isinstance(rot, dict) and "latitude" in rot:
-        rot["latitude"] = _scaled(rot["latitude"], k("angle"))
-    earth = d.get("earth")
-    if isinstance(earth, dict):
-        if "a" in earth:
-            earth["a"] = _scaled(earth["a"], k("length"))
-        if "latitude" in earth:
-            earth["latitude"] = _scaled(earth["latitude"], k("angle"))
-    grav = d.get("gravity")
-    if isinstance(grav, dict):
-        if "g" in grav:
-            grav["g"] = _scaled(grav["g"], k("acceleration"))
-        if "radius" in grav:
-            grav["radius"] = _scaled(grav["radius"], k("length"))
-        if "mu" in grav:
-            grav["mu"] = _scaled(grav["mu"], k("length") ** 3)
+    _scale_in(d.get("earth_rotation"), {"latitude": k("angle")})
+    _scale_in(d.get("earth"), {"a": k("length"), "latitude": k("angle")})
+    _scale_in(d.get("gravity"), {"g": k("acceleration"), "radius": k("length"),
+                                 "mu": k("length") ** 3})  # fmt: skip
     aero = d.get("aerodynamics")
     if isinstance(aero, dict):
         if "min_airspeed" in aero:
