@@ -548,34 +548,47 @@ class Tracker:
             "n_unstable": [self.nunst[i], self.nunst[i + 1]],
             "n_unstable_complex": [self.ncplx[i], self.ncplx[i + 1]],
         }
-        why = "no complex pair at either end of the step"
-        for fr in dict.fromkeys(starts):
+
+        def attempt(fr: float, target: complex | None) -> tuple[Any, str]:
+            """Newton on the Hopf system from the point at fraction ``fr`` of the step and the
+            eigenpair nearest ``target`` (None: the upper pair nearest the axis)."""
             z0 = za + fr * (zb - za)
             _, J = p.FJ(z0)
             A = p.A(z0, J)
             if issparse(A):
-                # the pair nearest the axis at the nearer end, refined by shift-invert there
-                wk = wa[ka] if (fr <= 0.5 and ka >= 0) or kb < 0 else wb[kb]
-                lam, q = eig_near(A, 1j * abs(wk.imag))
+                if target is None:  # the pair nearest the axis at the nearer end
+                    wk = wa[ka] if (fr <= 0.5 and ka >= 0) or kb < 0 else wb[kb]
+                    target = 1j * abs(wk.imag)
+                lam, q = eig_near(A, target)  # refined by shift-invert there
                 if lam.imag == 0:
-                    continue
+                    return None, ""
                 om0, q0 = abs(lam.imag), (q if lam.imag > 0 else np.conj(q))
             else:
                 w, V = np.linalg.eig(A)
-                cand = np.where(w.imag > 0)[0]
-                if cand.size == 0:
-                    continue
-                k = int(cand[np.argmin(np.abs(w.real[cand]))])
+                if target is None:
+                    cand = np.where(w.imag > 0)[0]
+                    if cand.size == 0:
+                        return None, ""
+                    k = int(cand[np.argmin(np.abs(w.real[cand]))])
+                else:
+                    k = int(np.argmin(np.abs(w - target)))
+                    if w[k].imag <= 0:
+                        return None, ""
                 om0, q0 = float(w[k].imag), V[:, k]
             sp = locate_hopf(p, z0, om0, q0, self.wz, self.opts, i)
             if sp is None:
-                why = "the Hopf Newton solve did not converge (or omega went to 0)"
-                continue
+                return None, "the Hopf Newton solve did not converge (or omega went to 0)"
             if not self._between(i, np.concatenate([sp.y, [sp.mu]])):
-                why = f"the Hopf Newton solve converged outside the step (mu={sp.mu:.10g})"
-                continue
+                return None, f"the Hopf Newton solve converged outside the step (mu={sp.mu:.10g})"
             sp.data.update(counts)
-            return sp
+            return sp, ""
+
+        why = "no complex pair at either end of the step"
+        for fr in dict.fromkeys(starts):
+            sp, reason = attempt(fr, None)
+            if sp is not None:
+                return sp
+            why = reason or why
         # the pair nearest the axis need not be the one that crosses it (another pair may
         # stay near it on one side): try the pairs whose real part changes sign over the
         # step, each matched to the pair of nearest frequency at the other end
@@ -584,24 +597,8 @@ class Tracker:
                 continue  # tried above
             fr = float(np.clip(wka.real / (wka.real - wkb.real), 0.0, 1.0))
             for f in dict.fromkeys((fr, 0.0, 1.0)):
-                target = wka + f * (wkb - wka)
-                z0 = za + f * (zb - za)
-                _, J = p.FJ(z0)
-                A = p.A(z0, J)
-                if issparse(A):
-                    lam, q = eig_near(A, target)
-                    if lam.imag == 0:
-                        continue
-                    om0, q0 = abs(lam.imag), (q if lam.imag > 0 else np.conj(q))
-                else:
-                    w, V = np.linalg.eig(A)
-                    k = int(np.argmin(np.abs(w - target)))
-                    if w[k].imag <= 0:
-                        continue
-                    om0, q0 = float(w[k].imag), V[:, k]
-                sp = locate_hopf(p, z0, om0, q0, self.wz, self.opts, i)
-                if sp is not None and self._between(i, np.concatenate([sp.y, [sp.mu]])):
-                    sp.data.update(counts)
+                sp, _ = attempt(f, wka + f * (wkb - wka))
+                if sp is not None:
                     return sp
         z0 = 0.5 * (za + zb)
         da, db = np.prod(wa).real, np.prod(wb).real
