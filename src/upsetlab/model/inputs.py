@@ -460,7 +460,7 @@ def _shown(value: Any, limit: int = 60) -> str:
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
-def check_number(value: Any, field: str) -> float:
+def check_number(value: Any, field: str, expected: str = "a real number") -> float:
     """A real number (Python or NumPy scalar, or a 0-d array) as a float; finiteness is the
     caller's check. Bools, strings, ``None``, sequences and arrays of other sizes are refused."""
     if isinstance(value, np.ndarray) and value.ndim == 0:
@@ -468,7 +468,7 @@ def check_number(value: Any, field: str) -> float:
     if isinstance(value, bool | np.bool_) or not isinstance(
         value, int | float | np.integer | np.floating
     ):
-        raise InputError(f"{field}: {_shown(value)} is not a number (expected a real number)")
+        raise InputError(f"{field}: {_shown(value)} is not a number (expected {expected})")
     return float(value)
 
 
@@ -507,9 +507,7 @@ def check_name(value: Any, field: str) -> str:
 
 def check_real(value: Any, field: str, *, positive: bool = False) -> float:
     """A finite real number (bools and strings refused), optionally > 0."""
-    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise InputError(f"{field}: {value!r} is not a number (expected a finite real number)")
-    v = float(value)
+    v = check_number(value, field, "a finite real number")
     if not math.isfinite(v) or (positive and v <= 0):
         want = "a positive finite number" if positive else "a finite number"
         raise InputError(f"{field}: {value!r} (expected {want})")
