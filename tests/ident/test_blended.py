@@ -213,3 +213,108 @@ def test_in_aircraft_spec_with_degree_units():
         rtol=1e-12,
         atol=1e-14,
     )
+
+
+def _centered(widths=None) -> BlendedPolynomialComponent:
+    """Pieces in alpha - c_i, one width per center (dense centers 8, 10, 12: narrow)."""
+    centers = [0.0, 8.0, 10.0, 12.0, 30.0]
+    pieces = [
+        [{"coefficient": 0.1, "powers": {"alpha": 1}}, {"coefficient": 0.3, "powers": {}}],
+        [{"coefficient": 1.1, "powers": {}}, {"coefficient": -0.02, "powers": {"alpha": 2}}],
+        [{"coefficient": 1.2, "powers": {}}, {"coefficient": 0.01, "powers": {"alpha": 3}}],
+        [{"coefficient": 1.0, "powers": {"alpha": 1, "de": 1}},
+         {"coefficient": 0.9, "powers": {}}],
+        [{"coefficient": 0.7, "powers": {}}, {"coefficient": 1e-4, "powers": {"alpha": 4}}],
+    ]  # fmt: skip
+    return BlendedPolynomialComponent(
+        blend_input="alpha", centers=centers, widths=widths or [4.0, 1.0, 1.0, 1.0, 9.0],
+        centered=True, pieces=pieces,
+    )  # fmt: skip
+
+
+def _direct(comp, a, de):
+    """The definition, term by term: Gaussian weights normalized, pieces in alpha - c_i."""
+    a = np.asarray(a, dtype=float)
+    g = np.array([np.exp(-((a - c) ** 2) / (2 * s**2)) for c, s in
+                  zip(comp.centers, comp.widths, strict=True)])  # fmt: skip
+    w = g / g.sum(axis=0)
+    out = 0.0
+    for wi, c, piece in zip(w, comp.centers, comp.pieces, strict=True):
+        p = sum(m.coefficient * (a - c) ** m.powers.get("alpha", 0) * de ** m.powers.get("de", 0)
+                for m in piece)  # fmt: skip
+        out = out + wi * p
+    return out
+
+
+def test_centered_and_widths_follow_the_definition():
+    comp = _centered()
+    a = np.linspace(-10.0, 45.0, 551)  # the direct Gaussians stay representable here
+    f = ca.Function("f", *(lambda x, d: ([x, d], [comp.evaluate(CASADI, {"alpha": x, "de": d})]))(
+        ca.SX.sym("a"), ca.SX.sym("d")))  # fmt: skip
+    for de in (-3.0, 0.0, 2.0):
+        want = _direct(comp, a, de)
+        # the shifted soft-max vs the direct quotient: rounding of O(1) values only
+        got = comp.evaluate(NUMPY, {"alpha": a, "de": de})
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(np.asarray(f(a, de)).ravel(), got, rtol=0, atol=1e-13)
+    w = np.array(comp.weights(NUMPY, np.array([-1e5, 10.0, 1e5])))
+    assert np.all(np.isfinite(w)) and np.allclose(w.sum(axis=0), 1.0, rtol=0, atol=1e-15)
+    # far out the widest Gaussian wins (9 at 30 on both sides), whatever the distance
+    assert w[-1, 0] == pytest.approx(1.0) and w[-1, -1] == pytest.approx(1.0)
+    # at 10 the narrow neighbours (gap 2, width 1) each weigh exp(-2) of the centre piece
+    assert w[2, 1] / w[1, 1] == pytest.approx(np.exp(2.0), rel=1e-12)
+
+
+def test_centered_equals_its_raw_expansion():
+    import sympy as sp
+
+    comp = _centered()
+    x, d = sp.Symbol("alpha"), sp.Symbol("de")
+    expr = comp.evaluate(SYMPY, {"alpha": x, "de": d})
+    # the same component with every piece expanded into raw powers of alpha
+    raw = []
+    for c, piece in zip(comp.centers, comp.pieces, strict=True):
+        p = sum(m.coefficient * (x - c) ** m.powers.get("alpha", 0) * d ** m.powers.get("de", 0)
+                for m in piece)  # fmt: skip
+        poly = sp.Poly(sp.expand(p), x, d)
+        raw.append([{"coefficient": float(v), "powers": {"alpha": i, "de": j}}
+                    for (i, j), v in poly.terms()])  # fmt: skip
+    expanded = BlendedPolynomialComponent.model_validate(
+        {**comp.model_dump(), "centered": False, "pieces": raw}
+    )
+    for a in (-4.0, 9.0, 10.5, 25.0):
+        want = float(expanded.evaluate(NUMPY, {"alpha": a, "de": 1.5}))
+        # rounding: the raw coefficients carry c^k magnitudes (30^4 ~ 1e6 times 1e-4)
+        assert float(comp.evaluate(NUMPY, {"alpha": a, "de": 1.5})) == pytest.approx(
+            want, rel=1e-11, abs=1e-11
+        )
+        assert float(expr.subs({x: a, d: 1.5})) == pytest.approx(want, rel=1e-11, abs=1e-11)
+
+
+def test_centered_converted_units():
+    comp = _centered()
+    k = {"alpha": np.pi / 180.0, "de": np.pi / 180.0}
+    conv = comp.converted(k)
+    assert conv.centered and conv.widths == pytest.approx([s * k["alpha"] for s in comp.widths])
+    a = np.linspace(-8.0, 40.0, 97)
+    np.testing.assert_allclose(
+        conv.evaluate(NUMPY, {"alpha": a * k["alpha"], "de": 2.0 * k["de"]}),
+        comp.evaluate(NUMPY, {"alpha": a, "de": 2.0}),
+        rtol=1e-12, atol=1e-13,
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "change, match",
+    [
+        ({"width": 2.0}, "give exactly one"),
+        ({"widths": None}, "give exactly one"),
+        ({"widths": [1.0, 2.0]}, "2 widths for 5 centers"),
+        ({"widths": [1.0, 2.0, 0.0, 1.0, 1.0]}, "greater than 0"),
+    ],
+)
+def test_widths_validation(change, match):
+    raw = _centered().model_dump()
+    raw.update(change)
+    with pytest.raises(pydantic.ValidationError, match=match):
+        BlendedPolynomialComponent.model_validate(raw)
