@@ -85,6 +85,9 @@ class Plan:
     effector_beta_order: int = 3  # beta exponent in the surface increments
     effector_beta_orders: dict[str, int] = field(default_factory=dict)  # per surface
     rate_order: int = 3  # exponent of the rate in the rate increments (1: linear tables)
+    # the rate parts' training grid also holds the table's rate breakpoints and midpoints (a
+    # 21-point grid over the box misses the GTM's bends at +-0.009, where trims sit)
+    rate_breakpoint_grid: bool = False
     piece_terms: dict[str, int] = field(default_factory=dict)  # "CY.aileron": cap per piece
     force_blend: tuple[str, ...] = ()  # coefficients whose parts are always blended
     # trims and small-perturbation dynamics live near beta = 0: weight there (least squares
@@ -100,6 +103,13 @@ class Plan:
     blend2: dict[str, list[float]] = field(default_factory=dict)
     blend2_width: float = 0.3
     blend_width: float = 0.5  # alpha blends: Gaussian width as a fraction of the spacing
+    # alpha blends: the width of each piece from its own neighbours' spacing (dense centres at
+    # a sharp bump get narrow weights) instead of one width from the mean spacing
+    local_widths: bool = False
+    # alpha blends: pieces kept as polynomials in alpha - c_i (``centered`` components) instead
+    # of expanded into raw powers of alpha (up to four raw terms per selected term, with
+    # cancelling coefficients)
+    centered: bool = False
     blend2_alpha_centers: list[float] = field(default_factory=list)
     blend2_piece_terms: int = 6
     # damage increments: identified where damaged flight is analysed (trims, continuation in
@@ -174,10 +184,10 @@ PLANS = {
         effector_beta_orders={"elevator": 2},
         # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
         # (CY up to 2.8), which no polynomial in the deflection follows: the plan "gtm_ramps"
-        # (below) fits every surface as ramps between the table breakpoints (4213 terms; rms
-        # errors CX 7.2, CY 4.4, CZ 1.8, Cl 5.5, Cm 3.5, Cn 6.4 % against 21, 44, 3.2, 18, 6.2,
-        # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its damaged trims miss
-        # the tables (the damage increments' fits), 1.3x the CPU per RK4 step.
+        # (below) fits every surface as ramps between the table breakpoints (4177 terms; rms
+        # errors CX 7.0, CY 4.6, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.3 % against 21, 44, 3.2, 18, 6.2,
+        # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its post-stall trims
+        # miss the tables' elevator and thrust, 1.6x the CPU per RK4 step.
         ramps=(),
         beta_weight=9.0,
         budgets={
@@ -270,8 +280,17 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         "Cn.rudder": 3.5,
     },  # fmt: skip
     blend2={},  # the elevator is a ramp too
+    # the rate tables are piecewise linear in the rate (14 breakpoints) and strongly nonlinear
+    # at alpha 36-50 deg: order 7 on a grid holding the breakpoints (Cl rms error in p_hat
+    # 2.5 -> 0.4 %, in r_hat 3.3 -> 1.4 %); the lateral rate pieces up to 10 terms
+    rate_order=7,
+    rate_breakpoint_grid=True,
+    # pieces as polynomials in alpha - c_i, each weight as wide as its own neighbours' gaps
+    centered=True,
+    local_widths=True,
     piece_terms={
         **{f"{c}.{r}": 6 for c in COEFFICIENTS["body"] for r in ("p_hat", "q_hat", "r_hat")},
+        **{f"{c}.{r}": 10 for c in ("Cl", "Cn") for r in ("p_hat", "r_hat")},
     },
     effector_beta_orders={},
     # the aileron pieces below alpha 33 deg of CY at 0.3 of the corner budget: the damaged
@@ -290,7 +309,29 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         "Cm.elevator+10": 0.6,
         "CZ.elevator-10": 0.5,
         "CZ.elevator+10": 0.6,
-        "Cm.aileron+-10": 1.2,
+        # the trims at 52-72 ft/s are post-stall (alpha 33-56 deg, elevator -20..-30 deg) and
+        # sensitive: a constant Cl offset of 0.001 (1.3 % of its rms) moves their elevator by
+        # up to 4 deg, a CZ offset of 0.01 their thrust by up to 16 %. Tighter budgets on the
+        # corners and the static parts they sit on
+        "CZ.static": 0.15,
+        "Cm.static": 0.12,
+        "CZ.elevator-20": 0.5,
+        "CZ.elevator-30": 0.5,
+        "Cm.elevator-20": 0.35,
+        "Cm.elevator-30": 0.4,
+        "CZ.aileron+-10": 0.35,
+        "CZ.aileron+-20": 0.8,
+        "Cm.aileron+-10": 0.6,
+        "Cm.aileron+-20": 1.0,
+        "Cl.aileron+-10": 2.0,
+        "Cl.aileron+-20": 3.0,
+        "CZ.rudder+-10": 0.6,
+        "Cm.rudder+-10": 1.0,
+        "Cn.rudder+-10": 2.5,
+        "Cn.rudder+-30": 2.0,
+        "Cn.aileron+-10": 2.5,
+        "Cn.aileron+-20": 2.5,
+        **{f"{c}.{r}": 1.0 for c in ("Cl", "Cn") for r in ("p_hat", "r_hat")},
     },
 )
 SHIPPED = ("gtm", "f16")  # written into the package (src/upsetlab/model/builtin)
@@ -343,7 +384,14 @@ def term_magnitude(comp, env) -> np.ndarray:
         return _abs_terms(comp.terms, env)
     if isinstance(comp, BlendedPolynomialComponent):
         ws = comp.piece_weights(NUMPY, env)
-        return sum(w * _abs_terms(p, env) for w, p in zip(ws, comp.pieces, strict=True))
+        n2 = len(comp.centers_2 or [None])
+        out = 0.0
+        for i, (w, p) in enumerate(zip(ws, comp.pieces, strict=True)):
+            local = env
+            if comp.centered:
+                local = {**env, comp.blend_input: env[comp.blend_input] - comp.centers[i // n2]}
+            out = out + w * _abs_terms(p, local)
+        return out
     return 0.0  # a table component (``build(only=...)`` keeps the reference's own)
 
 
@@ -453,11 +501,21 @@ def _columns(x: dict, keys: list[tuple]) -> np.ndarray:
     return a
 
 
+def _blend_widths(centers: list[float], plan: Plan) -> float | list[float]:
+    """The Gaussian width(s) of an alpha blend: ``blend_width`` times the mean spacing, or
+    (``local_widths``) times the mean of each centre's gaps to its neighbours."""
+    if not plan.local_widths:
+        return plan.blend_width * (centers[-1] - centers[0]) / (len(centers) - 1)
+    gaps = np.diff(centers)
+    near = np.concatenate([gaps[:1], 0.5 * (gaps[1:] + gaps[:-1]), gaps[-1:]])
+    return [float(plan.blend_width * g) for g in near]
+
+
 def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     """Gaussian-blended pieces in alpha, each fitted in alpha - c_i, joint ridge refit."""
     coef = label.split("_")[0]
     centers = list(plan.part_centers.get(label, plan.part_centers.get(coef, plan.blend_centers)))
-    width = plan.blend_width * (centers[-1] - centers[0]) / (len(centers) - 1)
+    width = _blend_widths(centers, plan)
     a = data["alpha"]
     local = dict(orders)
     local["alpha"] = min(orders["alpha"], plan.piece_alpha_order)
@@ -471,14 +529,19 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
         cap = plan.piece_terms.get(label.replace("_", ".", 1), plan.max_piece_terms)
         scale = plan.trim_budget_factor if c <= plan.trim_alpha_max else 1.0
         res = _mof_budget(sub, inputs, local, seed, budget * scale, cap, plan)
-        pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
-    comp = _blended_component(centers, width, pieces, label)
+        if plan.centered:
+            terms = [tuple(sorted(t.items())) for t in res.terms]
+            pieces.append({k: float(b) for k, b in zip(terms, res.coefficients, strict=True)})
+        else:
+            pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
+    comp = _blended_component(centers, width, pieces, label, plan.centered)
     # joint refit, regularized towards the local fits
     ws = comp.weights(NUMPY, a)
     blocks, x0, index = [], [], []
     for i, piece in enumerate(pieces):
         keys = list(piece)
-        blocks.append(_columns(data, keys) * np.broadcast_to(ws[i], a.shape)[:, None])
+        xd = {**data, "alpha": a - centers[i]} if plan.centered else data
+        blocks.append(_columns(xd, keys) * np.broadcast_to(ws[i], a.shape)[:, None])
         x0.extend(piece[k] for k in keys)
         index.extend((i, k) for k in keys)
     mat = np.hstack(blocks)
@@ -498,7 +561,7 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     x = np.linalg.solve(lhs, rhs) / scale
     for (i, k), v in zip(index, x, strict=True):
         pieces[i][k] = float(v)
-    return _blended_component(centers, width, pieces, label)
+    return _blended_component(centers, width, pieces, label, plan.centered)
 
 
 def _blended2(data, inputs, orders, seed, budget, plan: Plan, label: str, e2: str):
@@ -571,12 +634,14 @@ def _blended2(data, inputs, orders, seed, budget, plan: Plan, label: str, e2: st
     )  # fmt: skip
 
 
-def _blended_component(centers, width, pieces, label) -> BlendedPolynomialComponent:
+def _blended_component(centers, width, pieces, label, centered=False):
+    widths = {"widths": width} if isinstance(width, list) else {"width": float(width)}
     return BlendedPolynomialComponent(
         name=label,
         blend_input="alpha",
         centers=[float(c) for c in centers],
-        width=float(width),
+        centered=centered,
+        **widths,
         pieces=[
             [Monomial(coefficient=v, powers=dict(k)) for k, v in p.items() if v != 0.0]
             for p in pieces
@@ -650,17 +715,22 @@ def _ramp_box(corner: float, edge: bool = False) -> tuple[float, float]:
     return (m, c - m) if corner > 0 else (-c + m, -m)
 
 
+def _table_breakpoints(ref: AircraftSpec, c: str, name: str, lo: float, hi: float) -> np.ndarray:
+    """The breakpoints in ``name`` of the tables of coefficient ``c`` within [lo, hi], with 0
+    and both ends."""
+    bps = {lo, hi, 0.0}
+    for comp in ref.aerodynamics.coefficients.get(c, []):
+        if getattr(comp, "inputs", None) and name in comp.inputs:
+            bps |= {float(x) for x in comp.breakpoints[comp.inputs.index(name)]
+                    if lo - 1e-12 <= x <= hi + 1e-12}  # fmt: skip
+    return np.array(sorted(bps))
+
+
 def _ramp_corners(ref: AircraftSpec, c: str, e, plan: Plan) -> list[tuple]:
     """``(corner, inner, outer)`` breakpoints of the table of surface ``e`` in coefficient ``c``:
     every non-zero breakpoint within the validity range, its neighbour towards 0, and its
     neighbour away from 0 (None at the range's edge)."""
-    lo, hi = plan.erange(e)
-    bps = {lo, hi, 0.0}
-    for comp in ref.aerodynamics.coefficients.get(c, []):
-        if getattr(comp, "inputs", None) and e.name in comp.inputs:
-            bps |= {float(x) for x in comp.breakpoints[comp.inputs.index(e.name)]
-                    if lo - 1e-12 <= x <= hi + 1e-12}  # fmt: skip
-    bp = sorted(bps)
+    bp = list(_table_breakpoints(ref, c, e.name, *plan.erange(e)))
     out = []
     for i, x in enumerate(bp):
         if abs(x) < 1e-12:
@@ -840,6 +910,9 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
         if r not in used:
             continue
         R = np.linspace(r0, r1, 21)
+        if plan.rate_breakpoint_grid:
+            bp = _table_breakpoints(ref, c, r, r0, r1)
+            R = np.union1d(R, np.concatenate([bp, 0.5 * (bp[1:] + bp[:-1])]))
         a, rr = _grid(A, R)
         z = tab(c, alpha=a, **{r: rr}) - tab(c, alpha=a)
         ca, cr = rng.uniform(a0, a1, nck), rng.uniform(r0, r1, nck)

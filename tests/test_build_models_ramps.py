@@ -1,8 +1,10 @@
 """scripts/build_models.py's surface ramps: the mirrored corners (``_mirrored_ramp``) and the
-held ramp ranges (``_ramp_box``) against the piecewise-linear functions they stand for."""
+held ramp ranges (``_ramp_box``) against the piecewise-linear functions they stand for; its
+alpha blends (``_blended``) with centred pieces and per-centre widths."""
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import math
 import sys
@@ -86,3 +88,53 @@ def test_ramp_box_asymptotes(bm):
     lo, hi = bm._ramp_box(-c, edge=True)
     assert lo == -c  # identity down to the limit
     assert hi + SATURATION_MARGIN * (hi - lo) == pytest.approx(0.0, abs=1e-15)
+
+
+# centres dense at a sharp bend (alpha 0.3 rad), sparse elsewhere, as the GTM's CX/Cm centres
+CENTERS = [-0.1, 0.1, 0.2, 0.25, 0.3, 0.35, 0.4, 0.6, 0.9, 1.2, 1.5]
+
+
+def _bend(alpha, beta):
+    return np.tanh(8 * (alpha - 0.3)) * (1 + 0.5 * beta**2) + 0.3 * np.sin(5 * alpha) * beta
+
+
+def test_local_widths_follow_the_neighbours(bm):
+    """``local_widths``: each centre's width is ``blend_width`` times the mean of its gaps to
+    its neighbours (the end centres: their one gap); on uniform centres, the uniform width."""
+    plan = dataclasses.replace(bm.PLANS["gtm"], local_widths=True, blend_width=0.5)
+    w = bm._blend_widths(CENTERS, plan)
+    assert w[0] == pytest.approx(0.5 * 0.2, rel=1e-14)
+    assert w[4] == pytest.approx(0.5 * 0.05, rel=1e-14)  # 0.3: gaps 0.05 and 0.05
+    assert w[7] == pytest.approx(0.5 * 0.5 * (0.2 + 0.3), rel=1e-14)
+    assert w[-1] == pytest.approx(0.5 * 0.3, rel=1e-14)
+    uniform = list(np.linspace(0.0, 1.0, 6))
+    ref = bm._blend_widths(uniform, dataclasses.replace(plan, local_widths=False))
+    assert bm._blend_widths(uniform, plan) == pytest.approx([ref] * 6, rel=1e-12)
+
+
+@pytest.mark.parametrize(("centered", "local"), [(False, False), (True, False), (True, True)])
+def test_blended_fit_meets_its_budget(bm, centered, local):
+    """A tanh bend and a beta-odd sine, blended in alpha (cubic pieces): on held-out points the
+    fit is within its training budget (0.002, 0.2 % of the function's rms ~1), whether the
+    pieces are centred or expanded and the widths uniform or local; centred pieces store
+    each selected term once (fewer terms than the raw expansion of the same selection)."""
+    rng = np.random.default_rng(0)
+    a, b = rng.uniform(-0.1, 1.5, 4000), rng.uniform(-0.6, 0.6, 4000)
+    data = {"alpha": a, "beta": b, "z": _bend(a, b)}
+    plans = {
+        c: dataclasses.replace(bm.PLANS["gtm"], blend_centers=CENTERS, centered=c,
+                               local_widths=local and c, beta_weight=0.0, part_centers={})
+        for c in (False, centered)
+    }  # fmt: skip
+    orders = {"alpha": 3, "beta": 2}
+    comps = {c: bm._blended(data, ["alpha", "beta"], orders, None, 0.002, p, "CZ_static")
+             for c, p in plans.items()}  # fmt: skip
+    comp = comps[centered]
+    assert comp.centered is centered
+    assert (comp.widths is not None) is (local and centered)
+    at, bt = rng.uniform(-0.1, 1.5, 2000), rng.uniform(-0.6, 0.6, 2000)
+    pred = comp.evaluate(NUMPY, {"alpha": at, "beta": bt})
+    assert np.sqrt(np.mean((pred - _bend(at, bt)) ** 2)) <= 0.002
+    if centered:
+        n = {c: sum(len(p) for p in k.pieces) for c, k in comps.items()}
+        assert n[True] < n[False]
