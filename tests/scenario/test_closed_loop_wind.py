@@ -172,11 +172,12 @@ def test_dryden_turbulence_with_the_regulator_is_reproducible_and_holds_airspeed
     sigma_u = float(np.std(a.channels["u_g"]))
     # moderate turbulence at 1000 ft: u_g rms 3.9 ft/s over these 30 s. The airspeed follows
     # a gust at once (the aircraft cannot), so the loop can only take out the slow part:
-    # measured |V - 100| <= 3.17 ft/s, rms 1.08 ft/s (open loop: 9.2 and 3.5 ft/s)
+    # measured |V - 100| <= 3.37 ft/s, rms 1.11 ft/s (open loop, trim controls held: 38.5
+    # and 18.2 ft/s)
     assert 3.0 < sigma_u < 5.0
     assert np.max(np.abs(dV)) < 5.0
     assert np.std(dV) < 0.5 * sigma_u
-    assert np.ptp(a.channels["h"]) < 20.0  # measured 12 ft (open loop 94 ft)
+    assert np.ptp(a.channels["h"]) < 20.0  # measured 13 ft (open loop 236 ft)
 
 
 def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
@@ -210,14 +211,14 @@ def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
 def test_microburst_with_the_regulator_engaged_against_open_loop():
     open_ = _quiet(run_scenario, EXAMPLES / "gtm_microburst.yaml")
     reg = _quiet(run_scenario, EXAMPLES / "gtm_microburst_regulated.yaml")
-    assert open_.stop_reason.startswith("ground contact at t=19.0")  # (seed 1, turbulence)
+    assert open_.stop_reason.startswith("ground contact at t=22.2")  # (seed 1, turbulence)
     assert reg.stop_reason == "end time reached"
     lost = reg.metrics.to_dict()["altitude_lost"]
-    # measured 12.3 ft (lowest 287.7 ft at 17.8 s); the open loop loses all 300 ft
+    # measured 13.0 ft (lowest 287.0 ft at 15.6 s); the open loop loses all 300 ft
     assert 5.0 < lost < 20.0
     assert reg.success  # the example's criterion: at most 50 ft lost
     V = reg.channels["V"]
-    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.5..103.4 (open loop 77.7 at worst)
+    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.8..103.0 (open loop 80.6 at worst)
     # the batched runner flies the same disturbances: equal to the single runs
     files = ("gtm_microburst.yaml", "gtm_microburst_regulated.yaml")
     b_open, b_reg = _quiet(run_scenarios, [Scenario.load(EXAMPLES / f) for f in files])

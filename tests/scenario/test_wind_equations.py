@@ -311,7 +311,10 @@ def test_scenario_wind_and_turbulence_are_inputs_of_the_run(gtm):
     g = DrydenTurbulence("light", wingspan=gtm.spec.geometry.b).generate(
         10.01, 0.01, 100.0, 1000.0, seed=7
     )
-    np.testing.assert_array_equal(a["w_g"], g["w_g"][: a.time.size])
+    # the run's filters are those of its trimmed airspeed, 100 ft/s to an ulp or so: the
+    # record is continuous in the airspeed (5.5e-11 ft/s for one ulp, measured; the gusts'
+    # rms is 1.6 ft/s), so it agrees to 1e-9
+    np.testing.assert_allclose(a["w_g"], g["w_g"][: a.time.size], rtol=0, atol=1e-9)
     assert np.std(a["alpha"] - calm["alpha"]) > 1e-3  # the gusts move the air data
 
 

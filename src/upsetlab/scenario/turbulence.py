@@ -201,7 +201,11 @@ def _filters(par: DrydenParameters, V: float, b: float) -> list[tuple[np.ndarray
 
 
 def _discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-    """``exp(A dt)`` and the Cholesky factor of the exact noise covariance (Van Loan)."""
+    """``exp(A dt)`` and the symmetric square root of the exact noise covariance (Van Loan).
+
+    The symmetric root ``U sqrt(w) U^T`` is continuous in the covariance; ``U sqrt(w)`` alone
+    is not (eigh's eigenvector signs flip with an ulp of airspeed, and the record with them).
+    """
     n = A.shape[0]
     M = np.zeros((2 * n, 2 * n))
     M[:n, :n] = -A
@@ -212,7 +216,7 @@ def _discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np
     Q = Phi @ E[:n, n:]
     Q = 0.5 * (Q + Q.T)
     w, U = np.linalg.eigh(Q)
-    return Phi, U * np.sqrt(np.clip(w, 0.0, None))
+    return Phi, (U * np.sqrt(np.clip(w, 0.0, None))) @ U.T
 
 
 @dataclass
@@ -307,8 +311,12 @@ class DrydenTurbulence:
         for A, B, C in _filters(par, float(airspeed), float(self.wingspan)):
             Phi, Lq = _discretize(A, B, dt)
             P = _stationary_covariance(A, B)
+            # the symmetric square root of P: continuous in P (a factor U sqrt(w) alone
+            # depends on the signs eigh gives the eigenvectors, which an ulp of airspeed
+            # can flip)
             wP, UP = np.linalg.eigh(P)
-            x0 = (UP * np.sqrt(np.clip(wP, 0.0, None))) @ rng.standard_normal(A.shape[0])
+            root = (UP * np.sqrt(np.clip(wP, 0.0, None))) @ UP.T
+            x0 = root @ rng.standard_normal(A.shape[0])
             noise = rng.standard_normal((n, A.shape[0]))
             out.append(_propagate(Phi, Lq, C, x0, noise))
         u, vr, wq, p = out

@@ -1,8 +1,8 @@
 # GTM in level flight at 100 ft/s and 300 ft flies into a microburst (Oseguera-Bowles, peak
 # outflow 15 ft/s, radius 600 ft, centred 1500 ft ahead) in light Dryden turbulence, with a
 # 5 ft/s wind from the west. Open loop: the growing headwind first raises the airspeed, the
-# downdraft and the tailwind then take it away (down to 78 ft/s) and the aircraft reaches the
-# ground at t = 19.0 s (seed 1).
+# downdraft and the tailwind then take it away (down to 81 ft/s) and the aircraft reaches the
+# ground at t = 22.2 s (seed 1).
 schema: upsetlab.scenario/1
 name: gtm-microburst-open-loop
 aircraft: {model: gtm}
