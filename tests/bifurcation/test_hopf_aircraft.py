@@ -27,6 +27,10 @@ def gtm():
     return load_model("gtm")
 
 
+def _level(mu):  # the level motion of the branches in V
+    return level(mu, 0.0)
+
+
 @pytest.fixture(scope="module")
 def level_branch(gtm):
     return continue_trim(
@@ -34,28 +38,50 @@ def level_branch(gtm):
     )
 
 
-def check_hopf_properties(tb):
-    """The acceptance of issue 10 on one trim branch; returns the Hopf points."""
-    br = tb.branch
+# either side of a located Hopf point, in the branch parameter: far below the branch's steps
+# (0.05-0.5 ft/s), where other eigenvalue events can share a step with the crossing (at 77.24
+# ft/s a real root crosses and meets another within the same step), and far above the
+# point's Newton tolerance
+SIDE = 1e-3
+
+
+def _unstable_at(model, motion, sp, mu):
+    """The unstable counts of the open-loop eigenvalues (eight states) of the trim at mu,
+    on the branch of the special point ``sp`` (trimmed from it)."""
+    from upsetlab.analysis.trim import trim
+
+    tr = trim(model, motion(mu), initial_guess={**sp.state, **sp.controls})
+    assert tr.converged, (mu, tr.message)
+    assert abs(tr.outputs["alpha"] - sp.outputs["alpha"]) < 1e-3  # the same branch
+    keep = [model.steady.index_x[n] for n in UNKNOWN_STATES]
+    _, A, _ = model.steady.jacobians(tr.x, tr.u, tr.p)
+    return count_unstable(np.linalg.eigvals(np.asarray(A)[np.ix_(keep, keep)]))
+
+
+def check_hopf_properties(tb, model, motion):
+    """The acceptance of issue 10 on one trim branch; returns the Hopf points.
+
+    ``motion(mu)``: the branch's steady motion at parameter value ``mu``.
+    """
     hopf = [sp for sp in tb.special_points if sp.kind == "hopf"]
-    for sp, raw in zip(hopf, br.points("hopf"), strict=True):
+    for sp in hopf:
         assert sp.converged and sp.info["located"]
         assert sp.info["omega"] > 0
         l1 = sp.info["l1"]
         assert l1 is not None and np.isfinite(l1) and l1 != 0
         assert sp.info["criticality"] == ("supercritical" if l1 < 0 else "subcritical")
-        # the open-loop eigenvalues (eight states) either side of the located point
-        before = count_unstable(br.eigenvalues[raw.index])
-        after = count_unstable(br.eigenvalues[raw.index + 1])
-        assert abs(after[0] - before[0]) == 2, (sp.mu, before, after)
+        # one complex pair crosses: the unstable count changes by two across the point
+        below, above = (_unstable_at(model, motion, sp, sp.mu + d) for d in (-SIDE, SIDE))
+        assert abs(above[0] - below[0]) == 2, (sp.mu, below, above)
+        assert abs(above[1] - below[1]) == 2, (sp.mu, below, above)
     for sp in tb.special_points:
         if sp.kind == "stability-change":
             assert not sp.converged and sp.info["located"] is False
     return hopf
 
 
-def test_gtm_level_branch_hopf_points(level_branch):
-    hopf = check_hopf_properties(level_branch)
+def test_gtm_level_branch_hopf_points(gtm, level_branch):
+    hopf = check_hopf_properties(level_branch, gtm, _level)
     # current shipped gtm (identified over alpha -5..85 deg): the phugoid-like pair crosses at
     # 92.77 ft/s (omega 0.48, hard), two pairs at 77.24 and 73.09 (hard) and 57.96 ft/s (soft);
     # measured with ds_max 0.05 (arclength), 8 digits
@@ -105,7 +131,7 @@ def test_methods_agree_on_hopf_points(gtm, level_branch):
             options={"ds_max": 0.05},
         )  # fmt: skip
         assert tb.success, tb.stop_reason
-        got = {round(sp.mu, 4): sp.info["l1"] for sp in check_hopf_properties(tb)}
+        got = {round(sp.mu, 4): sp.info["l1"] for sp in check_hopf_properties(tb, gtm, _level)}
         assert got.keys() == ref.keys()
         for k in ref:
             assert got[k] == pytest.approx(ref[k], rel=1e-8)  # same point to Newton tolerance
@@ -149,7 +175,7 @@ def test_gtm_tables_hopf_properties(gtm_tables):
         gtm_tables, level(100.0, 0.0), "V", (60.0, 100.0), direction=-1,
         options={"ds_max": 0.05, "max_steps": 200},
     )  # fmt: skip
-    check_hopf_properties(tb)
+    check_hopf_properties(tb, gtm_tables, _level)
 
 
 def test_subcritical_hopf_in_simulation(gtm):
@@ -171,7 +197,7 @@ def test_subcritical_hopf_in_simulation(gtm):
     # the turn's other subcritical points (psi_dot -0.1..-0.2 rad/s, below 98 ft/s) have an
     # unstable real (spiral-like) root, as level flight does
     tb = continue_trim(gtm, turn(105.0, -0.1), "V", (100.0, 120.0), options={"ds_max": 0.05})
-    (h,) = check_hopf_properties(tb)
+    (h,) = check_hopf_properties(tb, gtm, lambda mu: turn(mu, -0.1))
     assert h.info["criticality"] == "subcritical"
     om, l1 = h.info["omega"], h.info["l1"]
     s = gtm.steady
