@@ -102,9 +102,13 @@ def test_aircraft_inversion_structure(gtm, stuck_regulator):
     # V, gamma, psi_dot each depend on the controls in their first derivative
     assert st.relative_degrees == [1, 1, 1] and not st.singular
     # zero dynamics (8 - 3 = 5 eigenvalues) = the transmission zeros of (A, B, C)
+    from upsetlab.ident.fidelity import pair_eigenvalues
+
     lin = tr.regulator_system()
-    z = np.sort_complex(lin.zeros())
-    np.testing.assert_allclose(np.sort_complex(st.zero_dynamics), z, rtol=1e-6, atol=1e-9)
+    # paired by nearest value (sorting orders a conjugate pair by the round-off of its real
+    # parts, which differ in the 14th digit between the two computations)
+    zd, z = pair_eigenvalues(st.zero_dynamics, lin.zeros())
+    np.testing.assert_allclose(zd, z, rtol=1e-6, atol=1e-9)
     # elevator -> flight path is non-minimum phase: a real zero near +19 1/s; inverting
     # gamma with relative degree one would make it a closed-loop pole (so LQI is the law)
     assert st.zero_dynamics_stable is False
