@@ -231,8 +231,10 @@ def version_of(rev: str | None) -> str:
 
 def check_schema(eng: sa.Engine, url: str, *, create: bool, upgrade_ok: bool) -> str:
     """Check (and if allowed initialise or upgrade) the schema; returns the revision."""
-    with eng.connect() as conn:
-        rev, ours = current_revision(conn)
+    # retried like every transaction: a first open's connection switches a new file to WAL,
+    # which needs the file alone and fails at once ("database is locked", without the busy
+    # wait) while another process holds it, as concurrent first opens do
+    rev, ours = read(eng, current_revision)
     if not ours:
         raise StoreError(
             f"database {_safe(url)} is not an upsetlab store (it has other tables and no "
