@@ -103,6 +103,16 @@ def start_app(db: Path, *, upload_limit: int = UPLOAD_LIMIT, extra=("ui_testapp"
     return start(["-c", code])
 
 
+def displayed(page, testid: str) -> str:
+    """The text the element ``testid`` shows: for a select, its displayed value. NiceGUI 4's
+    Quasar puts a select's attributes on its focus-target ``<input>`` (the value is that
+    input's), NiceGUI 3's on the wrapper (the value is its text)."""
+    el = page.get_by_test_id(testid)
+    if el.evaluate("e => e.tagName") == "INPUT":
+        return el.input_value()
+    return el.inner_text()
+
+
 def goto(page, url: str) -> None:
     """Open ``url`` and wait for NiceGUI's websocket handshake (events sent before it, such as
     typing into a field right after the load, would be lost)."""

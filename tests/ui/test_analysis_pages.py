@@ -18,7 +18,7 @@ import os
 
 import numpy as np
 import pytest
-from server import goto
+from server import displayed, goto
 
 from browser import artifact_dir, browser_page
 
@@ -78,7 +78,7 @@ def test_trim_page_trims_a_stored_model_and_saves(app_server, page, tmp_path):
     with Store(f"sqlite:///{app_server.db}") as st:
         st.save_model(load_spec("gtm"), name="ui_stored_gtm")
     goto(page, _url(app_server, "/trim?model=ui_stored_gtm"))
-    assert "ui_stored_gtm (store)" in page.get_by_test_id("model").inner_text()
+    assert "ui_stored_gtm (store)" in displayed(page, "model")
     page.get_by_test_id("trim-motion").click()
     page.get_by_role("option", name="coordinated turn").click()
     _fill(page, "trim-V", "105")
@@ -130,7 +130,7 @@ def _plot_traces(page, testid: str) -> list[dict]:
 def test_continuation_page_draws_the_diagram_and_diagnoses_the_fold(app_server, page, tmp_path):
     shots = artifact_dir(tmp_path)
     goto(page, _url(app_server, "/continuation?model=gtm"))
-    assert page.get_by_test_id("cont-parameter").inner_text().strip().endswith("V")
+    assert displayed(page, "cont-parameter").strip().endswith("V")
     _fill(page, "cont-from", "100")
     _fill(page, "cont-to", "90")
     page.get_by_test_id("cont-impairments").click()

@@ -18,7 +18,7 @@ import os
 
 import numpy as np
 import pytest
-from server import goto
+from server import displayed, goto
 
 from browser import artifact_dir
 
@@ -119,7 +119,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         page.get_by_test_id("tab-identify").click()
         page.get_by_test_id("csv-upload").locator("input[type=file]").set_input_files(str(data))
         page.get_by_test_id("csv-info").get_by_text(f"{n_rows} rows").wait_for(timeout=20000)
-        assert page.get_by_test_id("mof-target").inner_text().strip().endswith("Cm_elevator")
+        assert displayed(page, "mof-target").strip().endswith("Cm_elevator")
         _fill(page, "mof-order", 2)
         page.get_by_test_id("mof-run").click()
         page.get_by_test_id("mof-terms").wait_for(timeout=TIMEOUT)
@@ -196,7 +196,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
 
         # -- the trim page on the saved model: level flight at 100 ft/s ---------------------------
         goto(page, _url(app_server, f"/trim?model={NAME}"))
-        assert f"{NAME} (store)" in page.get_by_test_id("model").inner_text()
+        assert f"{NAME} (store)" in displayed(page, "model")
         assert _field(page, "trim-V").input_value() == "100"
         page.get_by_test_id("trim-run").click()
         page.get_by_test_id("trim-summary").wait_for(timeout=TIMEOUT)
@@ -213,7 +213,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
 
         # -- the continuation page: V from 100 down to 85 ft/s ------------------------------------
         goto(page, _url(app_server, f"/continuation?model={NAME}"))
-        assert page.get_by_test_id("cont-parameter").inner_text().strip().endswith("V")
+        assert displayed(page, "cont-parameter").strip().endswith("V")
         _fill(page, "cont-from", f"{V_FROM:g}")
         _fill(page, "cont-to", f"{V_TO:g}")
         page.get_by_test_id("cont-run").click()
