@@ -184,8 +184,8 @@ PLANS = {
         effector_beta_orders={"elevator": 2},
         # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
         # (CY up to 2.8), which no polynomial in the deflection follows: the plan "gtm_ramps"
-        # (below) fits every surface as ramps between the table breakpoints (4177 terms; rms
-        # errors CX 7.0, CY 4.6, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.3 % against 21, 44, 3.2, 18, 6.2,
+        # (below) fits every surface as ramps between the table breakpoints (4263 terms; rms
+        # errors CX 7.0, CY 3.5, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.3 % against 21, 44, 3.2, 18, 6.2,
         # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its post-stall trims
         # miss the tables' elevator and thrust, 1.6x the CPU per RK4 step.
         ramps=(),
@@ -332,6 +332,13 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         "Cn.aileron+-10": 2.5,
         "Cn.aileron+-20": 2.5,
         **{f"{c}.{r}": 1.0 for c in ("Cl", "Cn") for r in ("p_hat", "r_hat")},
+        # the pitch-rate parts at a trim's small q_hat (the turn at 96 ft/s: Cm's q part
+        # 0.0018 off, 13 % of the table's Cm_q there) and the CY rate parts (CY 4.6 -> 3.5 %)
+        "Cm.q_hat": 0.3,
+        "CZ.q_hat": 0.3,
+        "CX.q_hat": 0.5,
+        "CY.p_hat": 1.0,
+        "CY.r_hat": 1.0,
     },
 )
 SHIPPED = ("gtm", "f16")  # written into the package (src/upsetlab/model/builtin)
