@@ -391,14 +391,8 @@ def term_magnitude(comp, env) -> np.ndarray:
         return _abs_terms(comp.terms, env)
     if isinstance(comp, BlendedPolynomialComponent):
         ws = comp.piece_weights(NUMPY, env)
-        n2 = len(comp.centers_2 or [None])
-        out = 0.0
-        for i, (w, p) in enumerate(zip(ws, comp.pieces, strict=True)):
-            local = env
-            if comp.centered:
-                local = {**env, comp.blend_input: env[comp.blend_input] - comp.centers[i // n2]}
-            out = out + w * _abs_terms(p, local)
-        return out
+        return sum(w * _abs_terms(p, comp.piece_env(NUMPY, env, i))
+                   for i, (w, p) in enumerate(zip(ws, comp.pieces, strict=True)))  # fmt: skip
     return 0.0  # a table component (``build(only=...)`` keeps the reference's own)
 
 
@@ -547,7 +541,7 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     blocks, x0, index = [], [], []
     for i, piece in enumerate(pieces):
         keys = list(piece)
-        xd = {**data, "alpha": a - centers[i]} if plan.centered else data
+        xd = comp.piece_env(NUMPY, data, i)
         blocks.append(_columns(xd, keys) * np.broadcast_to(ws[i], a.shape)[:, None])
         x0.extend(piece[k] for k in keys)
         index.extend((i, k) for k in keys)

@@ -53,9 +53,7 @@ def _unstable_at(model, motion, sp, mu):
     tr = trim(model, motion(mu), initial_guess={**sp.state, **sp.controls})
     assert tr.converged, (mu, tr.message)
     assert abs(tr.outputs["alpha"] - sp.outputs["alpha"]) < 1e-3  # the same branch
-    keep = [model.steady.index_x[n] for n in UNKNOWN_STATES]
-    _, A, _ = model.steady.jacobians(tr.x, tr.u, tr.p)
-    return count_unstable(np.linalg.eigvals(np.asarray(A)[np.ix_(keep, keep)]))
+    return count_unstable(tr.eigenvalues)
 
 
 def check_hopf_properties(tb, model, motion):

@@ -203,8 +203,7 @@ def _filters(par: DrydenParameters, V: float, b: float) -> list[tuple[np.ndarray
 def _discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
     """``exp(A dt)`` and the symmetric square root of the exact noise covariance (Van Loan).
 
-    The symmetric root ``U sqrt(w) U^T`` is continuous in the covariance; ``U sqrt(w)`` alone
-    is not (eigh's eigenvector signs flip with an ulp of airspeed, and the record with them).
+    The symmetric root is continuous in the covariance (:func:`_symmetric_root`).
     """
     n = A.shape[0]
     M = np.zeros((2 * n, 2 * n))
@@ -215,8 +214,15 @@ def _discretize(A: np.ndarray, B: np.ndarray, dt: float) -> tuple[np.ndarray, np
     Phi = E[n:, n:].T
     Q = Phi @ E[:n, n:]
     Q = 0.5 * (Q + Q.T)
-    w, U = np.linalg.eigh(Q)
-    return Phi, (U * np.sqrt(np.clip(w, 0.0, None))) @ U.T
+    return Phi, _symmetric_root(Q)
+
+
+def _symmetric_root(S: np.ndarray) -> np.ndarray:
+    """``U sqrt(w) U^T`` of a symmetric positive semi-definite ``S``: continuous in ``S``, unlike
+    ``U sqrt(w)`` alone, whose columns take the signs eigh gives the eigenvectors (an ulp of
+    airspeed can flip them, and the gust record with them)."""
+    w, U = np.linalg.eigh(S)
+    return (U * np.sqrt(np.clip(w, 0.0, None))) @ U.T
 
 
 @dataclass
@@ -311,12 +317,7 @@ class DrydenTurbulence:
         for A, B, C in _filters(par, float(airspeed), float(self.wingspan)):
             Phi, Lq = _discretize(A, B, dt)
             P = _stationary_covariance(A, B)
-            # the symmetric square root of P: continuous in P (a factor U sqrt(w) alone
-            # depends on the signs eigh gives the eigenvectors, which an ulp of airspeed
-            # can flip)
-            wP, UP = np.linalg.eigh(P)
-            root = (UP * np.sqrt(np.clip(wP, 0.0, None))) @ UP.T
-            x0 = root @ rng.standard_normal(A.shape[0])
+            x0 = _symmetric_root(P) @ rng.standard_normal(A.shape[0])
             noise = rng.standard_normal((n, A.shape[0]))
             out.append(_propagate(Phi, Lq, C, x0, noise))
         u, vr, wq, p = out

@@ -138,17 +138,21 @@ class BlendedPolynomialComponent(_Strict):
         vs = gaussian_weights(ops, env[self.blend_input_2], self.centers_2, self.width_2)
         return [w * v for w in ws for v in vs]
 
+    def piece_env(self, ops, env: dict[str, Any], i: int) -> dict[str, Any]:
+        """The inputs piece ``i`` is a polynomial in: ``env``, or with ``centered`` the blend
+        input minus the piece's own center."""
+        if not self.centered:
+            return env
+        n2 = len(self.centers_2) if self.centers_2 is not None else 1
+        a = self.blend_input
+        return {**env, a: env[a] - ops.const(self.centers[i // n2])}
+
     def evaluate(self, ops, env: dict[str, Any]):
         env = _held_env(ops, env, self.saturation)
         ws = self.piece_weights(ops, env)
-        n2 = len(self.centers_2) if self.centers_2 is not None else 1
         value = None
         for i, (w, piece) in enumerate(zip(ws, self.pieces, strict=True)):
-            local = env
-            if self.centered:
-                a = self.blend_input
-                local = {**env, a: env[a] - ops.const(self.centers[i // n2])}
-            term = w * eval_polynomial(ops, local, piece)
+            term = w * eval_polynomial(ops, self.piece_env(ops, env, i), piece)
             value = term if value is None else value + term
         return value if self.scale == 1.0 else self.scale * value
 
