@@ -51,6 +51,7 @@ class BlendedMOFResult:
     n_points: int = 0
     input_ranges: dict[str, tuple[float, float]] = field(default_factory=dict)
     joint_refit: bool = True
+    blend: str = "gaussian"
 
     def to_component(
         self, name: str = "", validity: Mapping[str, Sequence[float]] | str | None = "data"
@@ -64,11 +65,14 @@ class BlendedMOFResult:
             box = None
         else:
             box = {n: [float(v) for v in b] for n, b in validity.items()}
+        weights: dict[str, Any] = {"blend": "compact"}
+        if self.blend != "compact":
+            weights = {"width": float(self.width)}
         return BlendedPolynomialComponent(
             name=name,
             blend_input=self.blend_input,
             centers=[float(c) for c in self.centers],
-            width=float(self.width),
+            **weights,
             pieces=[
                 [
                     Monomial(coefficient=float(c), powers={k: int(e) for k, e in t.items()})
@@ -105,6 +109,7 @@ class BlendedMOFResult:
             "width": float(self.width),
             "subspaces": [[float(a), float(b)] for a, b in self.subspaces],
             "joint_refit": self.joint_refit,
+            "blend": self.blend,
             "pieces": [
                 [
                     {
@@ -144,14 +149,16 @@ class BlendedMOFResult:
         return "\n".join(lines)
 
 
-def _blend_weights(a: np.ndarray, centers: Sequence[float], width: float) -> np.ndarray:
+def _blend_weights(
+    a: np.ndarray, centers: Sequence[float], width: float, blend: str = "gaussian"
+) -> np.ndarray:
     from upsetlab.model.backend import NUMPY
 
     comp = BlendedPolynomialComponent(
         blend_input="a",
         centers=[float(c) for c in centers],
-        width=float(width),
         pieces=[[] for _ in centers],
+        **({"blend": "compact"} if blend == "compact" else {"width": float(width)}),
     )
     ws = comp.weights(NUMPY, np.asarray(a, dtype=float))
     return np.column_stack([np.broadcast_to(w, a.shape) for w in ws])
@@ -169,6 +176,7 @@ def mof_blended(
     width: float | None = None,
     *,
     joint_refit: bool = True,
+    blend: str = "gaussian",
     weights: str | Sequence[float] | np.ndarray | None = None,
     min_points: int | None = None,
     **mof_kwargs: Any,
@@ -191,6 +199,10 @@ def mof_blended(
         Standard deviation of the Gaussian weights (default: half the mean breakpoint spacing).
     joint_refit
         Re-estimate all piece coefficients together by least squares of the blended model.
+    blend
+        ``"gaussian"`` (the paper's normalized Gaussian weights) or ``"compact"`` (C-infinity
+        weights of compact support, two pieces at a time, no ``width``; see
+        :class:`~upsetlab.model.aero.blended.BlendedPolynomialComponent`).
     weights
         Optional point weights (as for :func:`mof`).
     min_points
@@ -206,6 +218,8 @@ def mof_blended(
         raise InputError(f"breakpoints: {bps} is not strictly increasing")
     if not overlap >= 0:
         raise InputError(f"overlap: {overlap!r} (expected >= 0)")
+    if blend not in ("gaussian", "compact"):
+        raise InputError(f"blend: {blend!r} (expected 'gaussian' or 'compact')")
     inputs = [inputs] if isinstance(inputs, str) else list(inputs)
     all_inputs = inputs + ([blend_input] if blend_input not in inputs else [])
     clean = prepare_data(data, target, all_inputs, weights)
@@ -249,7 +263,7 @@ def mof_blended(
     piece_terms = [list(p.terms) for p in pieces]
     piece_coefs = [np.asarray(p.coefficients, dtype=float) for p in pieces]
     piece_ses = [np.asarray(p.standard_errors, dtype=float) for p in pieces]
-    wts = _blend_weights(a, bps, width)
+    wts = _blend_weights(a, bps, width, blend)
     sw = None if w is None else np.sqrt(w)
     if joint_refit:
         blocks = []
@@ -292,6 +306,7 @@ def mof_blended(
         n_points=n,
         input_ranges={nm: (float(v.min()), float(v.max())) for nm, v in clean.x.items()},
         joint_refit=joint_refit,
+        blend=blend,
     )
     yhat = result.predict(clean.x)
     resid = z - yhat

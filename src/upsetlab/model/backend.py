@@ -40,10 +40,10 @@ def bspline_degrees(breakpoints: Sequence[Sequence[float]]) -> list[int]:
     return [3 if len(b) >= 4 else 1 for b in breakpoints]
 
 
-def _grid_entry(item) -> tuple[Sequence[np.ndarray], np.ndarray, str, str]:
+def _grid_entry(item) -> tuple[Sequence[np.ndarray], np.ndarray, str, str, Any]:
     if len(item) == 2:
-        return item[0], item[1], "linear", "clamp"
-    return item[0], item[1], item[2], item[3]
+        return item[0], item[1], "linear", "clamp", None
+    return item[0], item[1], item[2], item[3], (item[4] if len(item) > 4 else None)
 
 
 class Backend:
@@ -80,13 +80,15 @@ class CasadiBackend(Backend):
         """Register tables so that equal grids share one lookup.
 
         Each item is ``(breakpoints, values)`` or ``(breakpoints, values, interpolation,
-        extrapolation)``; tables share a lookup when grid, interpolation and extrapolation agree.
+        extrapolation[, group])``; tables share a lookup when grid, interpolation, extrapolation
+        and the optional ``group`` tag agree (a tag keeps tables on equal grids but of different
+        inputs - the compact blends' piece indices - in separate lookups).
         """
         by_grid: dict[tuple, list[np.ndarray]] = {}
         aliases: dict[tuple, list[np.ndarray]] = {}  # equal contents: one output, many arrays
         for item in grids:
-            bps, vals, interp, extrap = _grid_entry(item)
-            key = (tuple(tuple(float(v) for v in b) for b in bps), interp, extrap)
+            bps, vals, interp, extrap, tag = _grid_entry(item)
+            key = (tuple(tuple(float(v) for v in b) for b in bps), interp, extrap, tag)
             members = by_grid.setdefault(key, [])
             same = next(
                 (m for m in members if m.shape == vals.shape and np.array_equal(m, vals)), None
@@ -97,7 +99,7 @@ class CasadiBackend(Backend):
             elif all(a is not vals for a in aliases[(key, id(same))]):
                 aliases[(key, id(same))].append(vals)
         for key, members in by_grid.items():
-            grid, interp, extrap = key
+            grid, interp, extrap, _ = key
             gi = len(self._groups)
             f = self._interpolant(f"tables_{gi}", grid, members, interp)
             self._groups.append((f, grid, interp, extrap))

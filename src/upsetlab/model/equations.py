@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from upsetlab.model.aero import TableComponent
+from upsetlab.model.aero import BlendedPolynomialComponent, TableComponent
 from upsetlab.model.atmosphere import air_data
 from upsetlab.model.earth import j2_gravity_ned, wgs84_terms
 from upsetlab.model.spec import (
@@ -316,9 +316,10 @@ class AircraftEquations:
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
 
     def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray, str, str]]:
-        """``(breakpoints, values, interpolation, extrapolation)`` of every aerodynamic table.
+        """``(breakpoints, values, interpolation, extrapolation[, group])`` of every aerodynamic
+        table, and of the coefficient tables of the compact blends.
 
-        (For grouped lookups: equal grids with equal modes share one interpolant.)
+        (For grouped lookups: equal grids with equal modes and group share one interpolant.)
         """
         grids = []
         groups = [self.spec.aerodynamics.coefficients]
@@ -328,6 +329,8 @@ class AircraftEquations:
                 for comp in comps:
                     if isinstance(comp, TableComponent):
                         grids.append(comp.lookup)
+                    elif isinstance(comp, BlendedPolynomialComponent):
+                        grids.extend(comp.lookup_tables())
         return grids
 
     # -- pieces ---------------------------------------------------------------------------------

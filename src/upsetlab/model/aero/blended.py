@@ -27,13 +27,41 @@ Numerically the weights are the soft-max of ``u_i = ((a - cbar)(c_i - cbar) - (c
 ``u_i = -(a - c_i)^2 / (2 s_i^2)``), shifted by ``max_i u_i`` in the numeric backends so that
 nothing overflows or underflows far from the centers. The shift does not change the value
 (nor, analytically, any derivative).
+
+``blend="compact"`` replaces the Gaussians with weights of compact support: between two
+neighbouring centers ``c_k <= a <= c_{k+1}`` only pieces ``k`` and ``k + 1`` count,
+
+.. math::
+
+    w_k = 1 - \\sigma(t), \\quad w_{k+1} = \\sigma(t), \\quad t = \\frac{a - c_k}{c_{k+1} - c_k},
+    \\qquad \\sigma(t) = \\frac{\\phi(t)}{\\phi(t) + \\phi(1 - t)}, \\quad \\phi(t) = e^{-1/t}
+
+(and the end pieces alone beyond the end centers). ``sigma`` is the standard C-infinity step:
+all its derivatives vanish at ``t = 0`` and ``t = 1``, so the weights are again a C-infinity
+partition of unity. The difference is cost: at any ``a`` two pieces count, not all of them.
+The CasADi backend uses that. Written in raw powers of ``a``, the blend is
+
+.. math::
+
+    f = \\sum_j m_j(x) \\sum_p A_{jp}(u') a^p, \\qquad u' = k + \\sigma(t),
+
+with ``m_j`` the monomials in the other inputs, ``A_jp`` the coefficients of the pieces
+interpolated linearly between the piece indices, and ``u'`` the warped piece index (in cell
+``k`` the linear interpolation at ``k + sigma(t)`` is exactly ``(1 - sigma) A_k + sigma A_{k+1}``;
+it is smooth because ``sigma``'s derivatives vanish at the breakpoints, where the
+interpolation's slope jumps). All the coefficients of a model that share the centers are one
+interpolation lookup. The other backends sum the weighted pieces as written above; the tests
+check that the two forms agree. In floating point, ``phi`` is evaluated at ``max(t, 0.002)``
+(``phi(0.002) = 7e-218``; below 1/745 it underflows to 0 and its derivative to 0/0).
 """
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, model_validator
+import numpy as np
+from pydantic import Field, PrivateAttr, model_validator
 
 from upsetlab.model.aero.components import (
     FiniteFloat,
@@ -65,6 +93,11 @@ class BlendedPolynomialComponent(_Strict):
     ``i * len(centers_2) + j`` belongs to ``(centers[i], centers_2[j])``). This follows a
     table that is piecewise linear in two inputs (a control surface's effectiveness between
     its breakpoints) with local polynomials instead of one global one.
+
+    ``blend="compact"`` uses the C-infinity weights of compact support of the module docstring
+    instead of Gaussians (then no ``width``, ``widths`` nor ``width_2``): only the two pieces
+    around the blend input count, which makes large models much cheaper to evaluate.
+    ``hold`` is the shape of the saturation hold (as for ``PolynomialComponent``).
     """
 
     kind: Literal["blended"] = "blended"
@@ -85,15 +118,33 @@ class BlendedPolynomialComponent(_Strict):
     centers_2: list[FiniteFloat] | None = None
     width_2: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = None
     scale: FiniteFloat = 1.0
+    blend: Literal["gaussian", "compact"] = "gaussian"
+    hold: Literal["tanh", "rational"] = "tanh"
+    _lookup_columns: Any = PrivateAttr(default=None)
 
     @model_validator(mode="after")
     def _check(self) -> BlendedPolynomialComponent:
+        if self.blend == "compact":
+            for label in ("width", "widths", "width_2"):
+                if getattr(self, label) is not None:
+                    raise ValueError(
+                        f"{label}: {getattr(self, label)!r} is not used by blend 'compact' (its "
+                        "weights follow from the centers; expected no width)"
+                    )
+            if (self.blend_input_2 is None) != (self.centers_2 is None):
+                raise ValueError(
+                    "blend_input_2, centers_2: give both (a second blend input) or neither"
+                )
         second = (self.blend_input_2, self.centers_2, self.width_2)
-        if any(v is not None for v in second) and any(v is None for v in second):
+        if (
+            self.blend == "gaussian"
+            and any(v is not None for v in second)
+            and any(v is None for v in second)
+        ):
             raise ValueError(
                 "blend_input_2, centers_2, width_2: give all three (a second blend input) or none"
             )
-        if (self.width is None) == (self.widths is None):
+        if self.blend == "gaussian" and (self.width is None) == (self.widths is None):
             raise ValueError(
                 "width, widths: give exactly one (one Gaussian width for all centers, or one "
                 "per center)"
@@ -127,7 +178,10 @@ class BlendedPolynomialComponent(_Strict):
         return names | set(self.validity or {}) | set(self.saturation or {})
 
     def weights(self, ops, a) -> list[Any]:
-        """The normalized Gaussian weights ``w_i(a)`` of the first blend input."""
+        """The weights ``w_i(a)`` of the first blend input (normalized Gaussians, or the
+        compact ones of ``blend="compact"``)."""
+        if self.blend == "compact":
+            return compact_weights(ops, a, self.centers)
         return gaussian_weights(ops, a, self.centers, self.widths or self.width)
 
     def piece_weights(self, ops, env: dict[str, Any]) -> list[Any]:
@@ -135,8 +189,43 @@ class BlendedPolynomialComponent(_Strict):
         ws = self.weights(ops, env[self.blend_input])
         if self.blend_input_2 is None:
             return ws
-        vs = gaussian_weights(ops, env[self.blend_input_2], self.centers_2, self.width_2)
+        if self.blend == "compact":
+            vs = compact_weights(ops, env[self.blend_input_2], self.centers_2)
+        else:
+            vs = gaussian_weights(ops, env[self.blend_input_2], self.centers_2, self.width_2)
         return [w * v for w in ws for v in vs]
+
+    def _lookup_form(self) -> bool:
+        return self.blend == "compact" and self.blend_input_2 is None and len(self.centers) > 1
+
+    def lookup_columns(self) -> list[tuple[tuple[tuple[str, int], ...], int, np.ndarray]]:
+        """The compact blend in raw powers: ``(other powers, power of the blend input,
+        coefficient of each piece)`` for every monomial of any piece (see the module
+        docstring). Built once per component; the arrays are the tables of its lookup."""
+        if self._lookup_columns is None:
+            a = self.blend_input
+            n = len(self.centers)
+            cols: dict[tuple, np.ndarray] = {}
+            for i, piece in enumerate(self.pieces):
+                shift = self.centers[i] if self.centered else 0.0
+                for t in piece:
+                    rest = tuple(sorted((k, e) for k, e in t.powers.items() if k != a and e))
+                    e = int(t.powers.get(a, 0))
+                    for p in range(e + 1):  # (a - c)^e = sum_p C(e, p) a^p (-c)^(e - p)
+                        c = t.coefficient * math.comb(e, p) * (-shift) ** (e - p)
+                        if c != 0.0 or p == e:
+                            cols.setdefault((rest, p), np.zeros(n))[i] += c
+            self._lookup_columns = [(r, p, v) for (r, p), v in sorted(cols.items())]
+        return self._lookup_columns
+
+    def lookup_tables(self) -> list[tuple]:
+        """``(breakpoints, values, interpolation, extrapolation, group)`` of the compact
+        blend's coefficient tables (none for Gaussian blends), for grouped lookups."""
+        if not self._lookup_form():
+            return []
+        grid = [np.arange(len(self.centers), dtype=float)]
+        tag = ("compact", tuple(self.centers))
+        return [(grid, v, "linear", "clamp", tag) for _, _, v in self.lookup_columns()]
 
     def piece_env(self, ops, env: dict[str, Any], i: int) -> dict[str, Any]:
         """The inputs piece ``i`` is a polynomial in: ``env``, or with ``centered`` the blend
@@ -148,13 +237,37 @@ class BlendedPolynomialComponent(_Strict):
         return {**env, a: env[a] - ops.const(self.centers[i // n2])}
 
     def evaluate(self, ops, env: dict[str, Any]):
-        env = _held_env(ops, env, self.saturation)
+        env = _held_env(ops, env, self.saturation, self.hold)
+        if self._lookup_form() and getattr(ops, "name", "") == "casadi":
+            value = self._evaluate_lookup(ops, env)
+            return value if self.scale == 1.0 else self.scale * value
         ws = self.piece_weights(ops, env)
         value = None
         for i, (w, piece) in enumerate(zip(ws, self.pieces, strict=True)):
             term = w * eval_polynomial(ops, self.piece_env(ops, env, i), piece)
             value = term if value is None else value + term
         return value if self.scale == 1.0 else self.scale * value
+
+    def _evaluate_lookup(self, ops, env: dict[str, Any]):
+        """The compact blend as one grouped lookup of its coefficients (CasADi)."""
+        a = env[self.blend_input]
+        u = compact_index(ops, a, self.centers)
+        grid = [np.arange(len(self.centers), dtype=float)]
+        by_rest: dict[tuple, list[tuple[int, Any]]] = {}
+        for rest, p, values in self.lookup_columns():
+            coef = ops.table(f"{self.name}_compact", grid, values, [u], "linear", "clamp")
+            by_rest.setdefault(rest, []).append((p, coef))
+        value = None
+        for rest, coefs in by_rest.items():
+            g = None  # Horner in the blend input
+            for p in range(max(p for p, _ in coefs), -1, -1):
+                c = next((c for q, c in coefs if q == p), None)
+                g = c if g is None else (g * a if c is None else g * a + c)
+            for name, e in rest:
+                x = env[name]
+                g = g * (x if e == 1 else x**e)
+            value = g if value is None else value + g
+        return ops.const(0.0) if value is None else value
 
     def converted(self, k: dict[str, float]) -> BlendedPolynomialComponent:
         kb = k.get(self.blend_input, 1.0)
@@ -169,7 +282,9 @@ class BlendedPolynomialComponent(_Strict):
             order2 = sorted(range(n2), key=lambda j: c2[j])
             extra = {"blend_input_2": self.blend_input_2, "centers_2": [c2[j] for j in order2],
                      "width_2": self.width_2 * abs(k2)}  # fmt: skip
-        if self.widths is not None:
+        if self.blend == "compact":
+            extra.pop("width_2", None)
+        elif self.widths is not None:
             extra["widths"] = [self.widths[i] * abs(kb) for i in order]
         else:
             extra["width"] = self.width * abs(kb)
@@ -182,6 +297,8 @@ class BlendedPolynomialComponent(_Strict):
             validity=_convert_box(self.validity, k),
             saturation=_convert_box(self.saturation, k),
             scale=self.scale,
+            blend=self.blend,
+            hold=self.hold,
             **extra,
         )
 
@@ -222,4 +339,65 @@ def _gaussian_weights(ops, a, centers: list[float], width: float | list[float]) 
     return [e / total for e in es]
 
 
-__all__ = ["BlendedPolynomialComponent", "gaussian_weights"]
+COMPACT_FLOOR = 0.002  # phi(t) evaluated at max(t, COMPACT_FLOOR): see the module docstring
+
+
+def smooth_step(ops, t):
+    """The C-infinity step ``phi(t) / (phi(t) + phi(1 - t))``, ``phi(t) = exp(-1/t)``, for
+    ``t`` in [0, 1] (0 at 0, 1 at 1, every derivative 0 at both ends; ``1 - s(t) = s(1 - t)``)."""
+    lo = ops.const(COMPACT_FLOOR)
+    p = ops.exp(-1.0 / ops.fmax(t, lo))
+    q = ops.exp(-1.0 / ops.fmax(1.0 - t, lo))
+    return p / (p + q)
+
+
+def _cells(ops, a, centers: list[float]) -> list[Any]:
+    """``t_j = clamp((a - c_j) / (c_{j+1} - c_j), 0, 1)`` for each cell between centers."""
+    out = []
+    for c0, c1 in zip(centers, centers[1:], strict=False):
+        h = c1 - c0
+        out.append(ops.clamp(a * ops.const(1.0 / h) - ops.const(c0 / h), 0.0, 1.0))
+    return out
+
+
+def compact_weights(ops, a, centers: list[float]) -> list[Any]:
+    """The compact C-infinity partition of unity of ``blend="compact"`` (see the module
+    docstring): ``w_i = s(t_{i-1}) (1 - s(t_i))``, the end factors 1."""
+    key = ("compact", tuple(centers))
+    return _memo(ops, key, a, lambda: _compact_weights(ops, a, centers))
+
+
+def _compact_weights(ops, a, centers: list[float]) -> list[Any]:
+    if len(centers) == 1:
+        return [ops.const(1.0)]
+    steps = [smooth_step(ops, t) for t in _cells(ops, a, centers)]
+    out = []
+    for i in range(len(centers)):
+        rise = steps[i - 1] if i > 0 else None
+        fall = 1.0 - steps[i] if i < len(steps) else None
+        out.append(fall if rise is None else (rise if fall is None else rise * fall))
+    return out
+
+
+def compact_index(ops, a, centers: list[float]):
+    """The warped piece index ``u' = k + s(t)`` of the lookup form (CasADi; ``floor``)."""
+    key = ("compact-index", tuple(centers))
+
+    def make():
+        ts = _cells(ops, a, centers)
+        u = ts[0]
+        for t in ts[1:]:
+            u = u + t  # the piecewise-linear index of a, in [0, n - 1]
+        k = ops.ca.fmin(ops.ca.floor(u), float(len(centers) - 2))
+        return k + smooth_step(ops, u - k)
+
+    return _memo(ops, key, a, make)
+
+
+__all__ = [
+    "BlendedPolynomialComponent",
+    "compact_index",
+    "compact_weights",
+    "gaussian_weights",
+    "smooth_step",
+]

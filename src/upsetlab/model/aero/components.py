@@ -108,8 +108,33 @@ def _memo(ops, key: tuple, x, make):
     return memo[full][1]
 
 
-def _smooth_hold(ops, x, lo: float, hi: float):
+HOLDS = ("tanh", "rational")
+
+
+def _smooth_hold(ops, x, lo: float, hi: float, hold: str = "tanh"):
+    if hold == "rational":
+        return _memo(ops, ("hold-r", lo, hi), x, lambda: _rational_hold_expr(ops, x, lo, hi))
     return _memo(ops, ("hold", lo, hi), x, lambda: _smooth_hold_expr(ops, x, lo, hi))
+
+
+def _rational_hold_expr(ops, x, lo: float, hi: float):
+    """``x`` held to ``[lo - m, hi + m]`` like :func:`_smooth_hold_expr`, with
+    ``g(z) = 1 - 1 / (1 + z + z^2 + z^3 + z^4)`` in place of ``tanh(z)``.
+
+    ``g(z) = z - z^5 + ...`` (``1 / Q = (1 - z) / (1 - z^5)``): four continuous derivatives
+    at the edge (tanh: two), increasing, below 1, about as sharp a knee (``g(2) = 0.968``,
+    ``tanh(2) = 0.964``), and no ``exp``: a division and a few products.
+    """
+    m = SATURATION_MARGIN * (hi - lo)
+    over = ops.fmax(x - ops.const(hi), ops.const(0.0))
+    under = ops.fmin(x - ops.const(lo), ops.const(0.0))
+    one = ops.const(1.0)
+
+    def g(z):
+        return one - one / (one + z * (one + z * (one + z * (one + z))))
+
+    zo, zu = over * ops.const(1.0 / m), under * ops.const(-1.0 / m)
+    return x - over - under + ops.const(m) * (g(zo) - g(zu))
 
 
 def _smooth_hold_expr(ops, x, lo: float, hi: float):
@@ -134,13 +159,13 @@ def _smooth_hold_expr(ops, x, lo: float, hi: float):
     )
 
 
-def _held_env(ops, env: dict[str, Any], saturation) -> dict[str, Any]:
+def _held_env(ops, env: dict[str, Any], saturation, hold: str = "tanh") -> dict[str, Any]:
     if not saturation:
         return env
     out = dict(env)
     for name, (lo, hi) in saturation.items():
         if name in out:
-            out[name] = _smooth_hold(ops, out[name], lo, hi)
+            out[name] = _smooth_hold(ops, out[name], lo, hi, hold)
     return out
 
 
@@ -164,6 +189,8 @@ class PolynomialComponent(_Strict):
     smoothly before the polynomial is evaluated: the identity inside, beyond an edge
     ``high + m tanh((x - high) / m)`` with ``m = 0.05 (high - low)`` (C2, bounded), so the
     polynomial never extrapolates more than 5 % of the width of the box and cannot blow up.
+    ``hold="rational"`` uses ``high + m g((x - high) / m)``, ``g(z) = 1 - 1 / (1 + z + z^2 +
+    z^3 + z^4)`` instead (C4, the same bound, no ``exp``: cheaper where many boxes are held).
     """
 
     kind: Literal["polynomial"] = "polynomial"
@@ -176,6 +203,7 @@ class PolynomialComponent(_Strict):
         dict[str, Annotated[list[FiniteFloat], Field(min_length=2, max_length=2)]] | None
     ) = None
     scale: FiniteFloat = 1.0
+    hold: Literal["tanh", "rational"] = "tanh"
 
     @model_validator(mode="after")
     def _check(self) -> PolynomialComponent:
@@ -187,7 +215,8 @@ class PolynomialComponent(_Strict):
         return names | set(self.validity or {}) | set(self.saturation or {})
 
     def evaluate(self, ops, env: dict[str, Any]):
-        value = eval_polynomial(ops, _held_env(ops, env, self.saturation), self.terms)
+        env = _held_env(ops, env, self.saturation, self.hold)
+        value = eval_polynomial(ops, env, self.terms)
         return value if self.scale == 1.0 else self.scale * value
 
     def converted(self, k: dict[str, float]) -> PolynomialComponent:
@@ -197,6 +226,7 @@ class PolynomialComponent(_Strict):
             validity=_convert_box(self.validity, k),
             saturation=_convert_box(self.saturation, k),
             scale=self.scale,
+            hold=self.hold,
         )
 
 
