@@ -110,6 +110,13 @@ class Plan:
     # of expanded into raw powers of alpha (up to four raw terms per selected term, with
     # cancelling coefficients)
     centered: bool = False
+    # alpha blends: "gaussian" (normalized Gaussian weights of width blend_width) or "compact"
+    # (C-infinity weights of compact support: only the two pieces around alpha count, so a
+    # model of many pieces costs little more to evaluate than one of few)
+    blend: str = "gaussian"
+    # the shape of the smooth holds (inputs to the box, ramps to their corner): "tanh", or
+    # "rational" (C4, no exp: a ramp model holds dozens of ranges, two exp each per f)
+    hold: str = "tanh"
     blend2_alpha_centers: list[float] = field(default_factory=list)
     blend2_piece_terms: int = 6
     # damage increments: identified where damaged flight is analysed (trims, continuation in
@@ -340,7 +347,21 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         "CY.p_hat": 1.0,
         "CY.r_hat": 1.0,
     },
+    # the deflection holds of the ~25 ramp ranges without exp (two per range per f): the
+    # compiled RK4 step 9.74 -> 7.06 us (gtm 4.81 us in the same run); the fit is the same
+    # (the hold shape enters only the rounded bends), CX 6.83 -> 6.98 % rms, trims unchanged
+    hold="rational",
 )
+# gtm_ramps with compact blend weights: two pieces evaluated at any alpha, all the model's
+# piece coefficients one interpolation per center set (docs/shipped_models.md). Compiled step
+# 5.68 us against gtm_ramps' 7.06 and the shipped gtm's 4.81 us (one run); the fit is a little
+# less close (trims: alpha 0.58 deg, thrust 8.3 %). Build with
+#     python scripts/build_models.py gtm_compact --out DIR
+PLANS["gtm_compact"] = dataclasses.replace(
+    PLANS["gtm_ramps"], name="gtm_compact", blend="compact",
+    description=PLANS["gtm_ramps"].description.replace("breakpoints)", "breakpoints, compact "
+                                                       "blend weights)"),
+)  # fmt: skip
 SHIPPED = ("gtm", "f16")  # written into the package (src/upsetlab/model/builtin)
 
 
@@ -396,17 +417,19 @@ def term_magnitude(comp, env) -> np.ndarray:
     return 0.0  # a table component (``build(only=...)`` keeps the reference's own)
 
 
-def _component_dict(comp, box: dict) -> dict:
+def _component_dict(comp, box: dict, hold: str = "tanh") -> dict:
     """A fitted component with its validity box and the inputs it holds to the box.
 
     A ramp component (:func:`_ramp_component`) holds its surface to the ramp's own range.
+    ``hold``: the shape of the hold (``Plan.hold``).
     """
     validity = {k: box[k] for k in sorted(comp.input_names()) if k in box}
     held = {k: v for k, v in validity.items() if k in _nonlinear_inputs(comp)}
     held.update({k: list(v) for k, v in _RAMP_HOLDS.get(comp.name, {}).items()})
-    return comp.model_copy(update={"validity": validity, "saturation": held}).model_dump(
-        mode="json", exclude_none=True
-    )
+    update = {"validity": validity, "saturation": held}
+    if held and hold != "tanh":
+        update["hold"] = hold
+    return comp.model_copy(update=update).model_dump(mode="json", exclude_none=True)
 
 
 def _nonlinear_inputs(comp) -> set[str]:
@@ -535,7 +558,7 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
             pieces.append({k: float(b) for k, b in zip(terms, res.coefficients, strict=True)})
         else:
             pieces.append(_expand_shift(res.terms, res.coefficients, "alpha", c))
-    comp = _blended_component(centers, width, pieces, label, plan.centered)
+    comp = _blended_component(centers, width, pieces, label, plan.centered, plan.blend)
     # joint refit, regularized towards the local fits
     ws = comp.weights(NUMPY, a)
     blocks, x0, index = [], [], []
@@ -562,7 +585,7 @@ def _blended(data, inputs, orders, seed, budget, plan: Plan, label: str):
     x = np.linalg.solve(lhs, rhs) / scale
     for (i, k), v in zip(index, x, strict=True):
         pieces[i][k] = float(v)
-    return _blended_component(centers, width, pieces, label, plan.centered)
+    return _blended_component(centers, width, pieces, label, plan.centered, plan.blend)
 
 
 def _blended2(data, inputs, orders, seed, budget, plan: Plan, label: str, e2: str):
@@ -635,8 +658,11 @@ def _blended2(data, inputs, orders, seed, budget, plan: Plan, label: str, e2: st
     )  # fmt: skip
 
 
-def _blended_component(centers, width, pieces, label, centered=False):
-    widths = {"widths": width} if isinstance(width, list) else {"width": float(width)}
+def _blended_component(centers, width, pieces, label, centered=False, blend="gaussian"):
+    if blend == "compact":
+        widths = {"blend": "compact"}
+    else:
+        widths = {"widths": width} if isinstance(width, list) else {"width": float(width)}
     return BlendedPolynomialComponent(
         name=label,
         blend_input="alpha",
@@ -999,14 +1025,14 @@ def build(
            plan.rates.items()}, **{e.name: list(plan.erange(e)) for e in surfaces}}  # fmt: skip
     data = ref.to_dict()
     dbox = {**box, "alpha": list(plan.damage_alpha), "beta": list(plan.damage_beta)}
-    data["damage"] = _damage_dicts(damage, dbox) if not only else data.get("damage", [])
+    data["damage"] = _damage_dicts(damage, dbox, plan.hold) if not only else data.get("damage", [])
     data["name"] = plan.name
     data["description"] = plan.description
     data["units"] = {"system": "US", "angles": "rad"}
     aero = data["aerodynamics"]
     aero["coefficients"] = {c: v for c, v in aero["coefficients"].items() if only and c not in only}
     for c, comps in new_coefs.items():
-        aero["coefficients"][c] = [_component_dict(comp, box) for comp in comps]
+        aero["coefficients"][c] = [_component_dict(comp, box, plan.hold) for comp in comps]
     data["provenance"] = (
         f"Identified by upsetlab scripts/build_models.py from the reference model "
         f"'{ref.name}' ({ref.provenance.splitlines()[0] if ref.provenance else ''})"
@@ -1103,12 +1129,12 @@ def _fit_damage(ref: AircraftSpec, plan: Plan, stats: dict, rng, verbose: bool) 
     return out
 
 
-def _damage_dicts(damage: list[dict], box: dict) -> list[dict]:
+def _damage_dicts(damage: list[dict], box: dict, hold: str = "tanh") -> list[dict]:
     out = []
     for case in damage:
         coefs = {}
         for c, comps in case["coefficients"].items():
-            coefs[c] = [_component_dict(comp, box) for comp in comps]
+            coefs[c] = [_component_dict(comp, box, hold) for comp in comps]
         out.append({**case, "coefficients": coefs})
     return out
 
