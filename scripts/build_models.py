@@ -114,6 +114,10 @@ class Plan:
     # (C-infinity weights of compact support: only the two pieces around alpha count, so a
     # model of many pieces costs little more to evaluate than one of few)
     blend: str = "gaussian"
+    # training grids' alpha steps (deg): static parts, and the surface parts and ramp corners.
+    # The GTM's tables have breakpoints every 1 deg at -5..30 deg: a compact blend fitted only
+    # there can swing between them (its pieces may differ where no point holds them)
+    alpha_steps: tuple[float, float] = (0.5, 1.0)
     # the shape of the smooth holds (inputs to the box, ramps to their corner): "tanh", or
     # "rational" (C4, no exp: a ramp model holds dozens of ranges, two exp each per f)
     hold: str = "tanh"
@@ -191,10 +195,11 @@ PLANS = {
         effector_beta_orders={"elevator": 2},
         # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
         # (CY up to 2.8), which no polynomial in the deflection follows: the plan "gtm_ramps"
-        # (below) fits every surface as ramps between the table breakpoints (4263 terms; rms
-        # errors CX 7.0, CY 3.5, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.3 % against 21, 44, 3.2, 18, 6.2,
+        # (below) fits every surface as ramps between the table breakpoints (4259 terms; rms
+        # errors CX 7.0, CY 3.5, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.4 % against 21, 44, 3.2, 18, 6.2,
         # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its post-stall trims
-        # miss the tables' elevator and thrust, 1.6x the CPU per RK4 step.
+        # miss the tables' elevator and thrust, 1.46x the CPU per RK4 step (gtm_compact:
+        # 1.03x, a little less close).
         ramps=(),
         beta_weight=9.0,
         budgets={
@@ -347,15 +352,19 @@ PLANS["gtm_ramps"] = dataclasses.replace(
         "CY.p_hat": 1.0,
         "CY.r_hat": 1.0,
     },
+    # static parts on a 0.25-deg alpha grid (the tables' breakpoints and their midpoints at
+    # -5..30 deg): eigenvalue error 90th percentile 17.4 -> 14.9 %, and a compact blend fitted
+    # on the 0.5-deg grid swings by +-0.006 in CX between the 1-deg breakpoints
+    alpha_steps=(0.25, 1.0),
     # the deflection holds of the ~25 ramp ranges without exp (two per range per f): the
     # compiled RK4 step 9.74 -> 7.06 us (gtm 4.81 us in the same run); the fit is the same
-    # (the hold shape enters only the rounded bends), CX 6.83 -> 6.98 % rms, trims unchanged
+    # (the hold shape enters only the rounded bends; header CX 6.83 -> 6.98 %), trims unchanged
     hold="rational",
 )
 # gtm_ramps with compact blend weights: two pieces evaluated at any alpha, all the model's
 # piece coefficients one interpolation per center set (docs/shipped_models.md). Compiled step
-# 5.68 us against gtm_ramps' 7.06 and the shipped gtm's 4.81 us (one run); the fit is a little
-# less close (trims: alpha 0.58 deg, thrust 8.3 %). Build with
+# 1.03x the shipped gtm's (gtm_ramps 1.46x, one run); the fit is a little less close (trims:
+# alpha 0.58 deg, thrust 6.8 %, the left-wingtip damage trim 1.1 deg of sideslip off). Build:
 #     python scripts/build_models.py gtm_compact --out DIR
 PLANS["gtm_compact"] = dataclasses.replace(
     PLANS["gtm_ramps"], name="gtm_compact", blend="compact",
@@ -899,7 +908,7 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     def lin(lo, hi, step):
         return np.linspace(lo, hi, int(round((hi - lo) / step)) + 1)
 
-    A, Ac = lin(a0, a1, 0.5 * D), lin(a0, a1, 1.0 * D)
+    A, Ac = lin(a0, a1, plan.alpha_steps[0] * D), lin(a0, a1, plan.alpha_steps[1] * D)
     B, Bc = lin(b0, b1, 1.0 * D), lin(b0, b1, 2.0 * D)
     lat = c in {"CY", "Cl", "Cn", "CC"}
     used = uses.get(c, set())
@@ -907,7 +916,7 @@ def _parts(c, ref, plan, tab, uses, surfaces, rng):
     a, b = _grid(A, B)
     ca, cb = rng.uniform(a0, a1, nck), rng.uniform(b0, b1, nck)
     # the ramp corners' (alpha, beta) functions: the table's alpha and beta breakpoints are on
-    # this 1-deg x 2-deg grid (the static part uses 0.5 x 1 deg)
+    # this 1-deg x 2-deg grid (the static part uses 0.5 x 1 deg; ``alpha_steps``)
     grid2, check2 = _grid(Ac, Bc), (ca, cb)
     out = [("static", {"alpha": a, "beta": b, "z": tab(c, alpha=a, beta=b)},
             {"alpha": ca, "beta": cb, "z": tab(c, alpha=ca, beta=cb)},

@@ -112,25 +112,31 @@ def test_local_widths_follow_the_neighbours(bm):
     assert bm._blend_widths(uniform, plan) == pytest.approx([ref] * 6, rel=1e-12)
 
 
-@pytest.mark.parametrize(("centered", "local"), [(False, False), (True, False), (True, True)])
-def test_blended_fit_meets_its_budget(bm, centered, local):
+@pytest.mark.parametrize(
+    ("centered", "local", "blend"),
+    [(False, False, "gaussian"), (True, False, "gaussian"), (True, True, "gaussian"),
+     (True, False, "compact")],
+)  # fmt: skip
+def test_blended_fit_meets_its_budget(bm, centered, local, blend):
     """A tanh bend and a beta-odd sine, blended in alpha (cubic pieces): on held-out points the
     fit is within its training budget (0.002, 0.2 % of the function's rms ~1), whether the
     pieces are centred or expanded and the widths uniform or local; centred pieces store
-    each selected term once (fewer terms than the raw expansion of the same selection)."""
+    each selected term once (fewer terms than the raw expansion of the same selection). With
+    compact weights (two pieces at a time) the same budget holds."""
     rng = np.random.default_rng(0)
     a, b = rng.uniform(-0.1, 1.5, 4000), rng.uniform(-0.6, 0.6, 4000)
     data = {"alpha": a, "beta": b, "z": _bend(a, b)}
     plans = {
         c: dataclasses.replace(bm.PLANS["gtm"], blend_centers=CENTERS, centered=c,
-                               local_widths=local and c, beta_weight=0.0, part_centers={})
+                               local_widths=local and c, beta_weight=0.0, part_centers={},
+                               blend=blend)
         for c in (False, centered)
     }  # fmt: skip
     orders = {"alpha": 3, "beta": 2}
     comps = {c: bm._blended(data, ["alpha", "beta"], orders, None, 0.002, p, "CZ_static")
              for c, p in plans.items()}  # fmt: skip
     comp = comps[centered]
-    assert comp.centered is centered
+    assert comp.centered is centered and comp.blend == blend
     assert (comp.widths is not None) is (local and centered)
     at, bt = rng.uniform(-0.1, 1.5, 2000), rng.uniform(-0.6, 0.6, 2000)
     pred = comp.evaluate(NUMPY, {"alpha": at, "beta": bt})
@@ -138,3 +144,17 @@ def test_blended_fit_meets_its_budget(bm, centered, local):
     if centered:
         n = {c: sum(len(p) for p in k.pieces) for c, k in comps.items()}
         assert n[True] < n[False]
+
+
+def test_plan_hold_reaches_the_held_components(bm):
+    """``Plan.hold`` is the hold of every component that holds an input (``_component_dict``);
+    components that hold nothing keep the default."""
+    box = {"alpha": [-0.1, 1.5], "beta": [-0.8, 0.8]}
+    cubic = PolynomialComponent(name="CZ_static", terms=[
+        Monomial(coefficient=1.0, powers={"alpha": 3})])  # fmt: skip
+    linear = PolynomialComponent(name="CZ_q_hat", terms=[
+        Monomial(coefficient=1.0, powers={"q_hat": 1})])  # fmt: skip
+    held = PolynomialComponent.model_validate(bm._component_dict(cubic, box, "rational"))
+    assert held.hold == "rational" and held.saturation == {"alpha": [-0.1, 1.5]}
+    free = PolynomialComponent.model_validate(bm._component_dict(linear, box, "rational"))
+    assert free.hold == "tanh" and not free.saturation
