@@ -75,6 +75,8 @@ def test_horner_derivatives_equal_plain_derivatives(name):
     worst = 0.0
     for _label, terms in _polynomials(spec):
         names, env = _points(spec, terms, 20, rng)
+        if not names:
+            continue  # a constant (a blend piece can be one): no derivative to compare
         xs = ca.SX.sym("x", len(names))
         sym = {k: xs[i] for i, k in enumerate(names)}
         lean, plain = eval_polynomial(CASADI, sym, terms), eval_plain(CASADI, sym, terms)
