@@ -74,3 +74,18 @@ def test_gtm_degenerate_direction_stops_without_table_events(gtm_tables):
     assert len(br) < 120
     # the last point is just past the edge: the rudder moved a step beyond -45 deg, nothing else
     assert math.degrees(br.controls["rudder"][-1]) < -45.0
+
+
+@pytest.mark.parametrize("method", ["nrs", "natural"])
+def test_parameter_stepping_methods_stop_with_the_same_reason(gtm_tables, method):
+    """The paper's method (NRS) and natural steps cannot step along the rudder at fixed V:
+    their steps fail at the last point before 50.94 ft/s. The reason is the dead direction
+    (probed along the tangent just beyond that point), as for the arclength methods, instead
+    of a failed corrector or a 'fold'."""
+    br = continue_trim(gtm_tables, level(100.0), "V", (30.0, 130.0), direction=-1,
+                       stop_at_table_edges=False, method=method)  # fmt: skip
+    assert br.stop_reason.startswith("degenerate direction at V=50.9"), br.stop_reason
+    assert "runs along rudder" in br.stop_reason
+    assert br.mu[-1] == pytest.approx(50.94, abs=0.01)  # the tables' own end (50.9396)
+    lim = [p for p in br.special_points if p.kind == "actuator-limit" and "thrust" in p.label()]
+    assert lim and lim[0].mu == pytest.approx(73.08, abs=0.05)

@@ -36,6 +36,46 @@ def correct_fixed_mu(
     return res
 
 
+def dead_direction_stop(
+    tracker: Tracker, z: np.ndarray, J, opts, t: np.ndarray | None = None, ds: float = 0.0
+) -> str | None:
+    """Why the steps from ``z`` fail, if it is a direction ``F`` no longer depends on.
+
+    Natural steps fail where ``F_y`` is singular: at a fold, or where the equations stop
+    depending on an unknown (an effector beyond the range of every table it enters, or held by
+    a saturation). The options' ``stop_check`` is asked about the near-null direction of
+    ``F_y`` (its last right singular vector) at ``z`` and, with the tangent ``t`` and a step
+    ``ds``, at ``z + k ds t`` for k = 1, 2, 4 (the branch may reach such a range just beyond
+    the last point). If it names such unknowns, the stop is requested with its reason, which is
+    returned; else ``None`` (a genuine failure).
+    """
+    check = getattr(opts, "stop_check", None)
+    problem = tracker.problem
+    n = problem.n
+    if check is None or n > 400:
+        return None
+    probes = [(z, J)]
+    if t is not None and ds > 0:
+        probes += [(z + k * ds * t, None) for k in (1.0, 2.0, 4.0)]
+    for zp, Jp in probes:
+        if Jp is None:
+            try:
+                Jp = problem.FJ(zp)[1]
+            except Exception:  # noqa: BLE001 - a probe outside the model's domain
+                continue
+        Fy = Jp.toarray() if hasattr(Jp, "toarray") else np.asarray(Jp)
+        Fy = Fy[:, :n]
+        if not np.all(np.isfinite(Fy)):
+            continue
+        tn = np.zeros(n + 1)
+        tn[:n] = np.linalg.svd(Fy)[2][-1]
+        reason = check(zp[:n].copy(), float(z[n]), tn)  # reported at the branch's last point
+        if reason:
+            tracker.stop_requested = str(reason)
+            return str(reason)
+    return None
+
+
 def finish_at_range_end(
     tracker: Tracker,
     z_prev: np.ndarray,

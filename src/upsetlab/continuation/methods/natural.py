@@ -16,7 +16,7 @@ from ..context import RunContext
 from ..core import tangent
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
-from ._common import correct_fixed_mu
+from ._common import correct_fixed_mu, dead_direction_stop
 
 __all__ = ["run_natural", "natural_step"]
 
@@ -70,6 +70,7 @@ def run_natural(ctx: RunContext) -> Branch:
     if t[n] * d < 0:
         t = -t
     dmu = dmu_max
+    Jz = ctx.J0  # the Jacobian at the last accepted point
     for _ in range(int(opts.max_steps)):
         if tracker.stop_requested:
             return tracker.stop()
@@ -83,6 +84,8 @@ def run_natural(ctx: RunContext) -> Branch:
                 break
             dmu = dmu / 2
             if dmu < dmu_min:
+                if dead_direction_stop(tracker, z, Jz, opts, t, float(opts.ds)):
+                    return tracker.stop()
                 why = "Jacobian singular" if "singular" in msg else msg
                 return tracker.result(
                     f"fold: no solution beyond mu={z[n]:.10g}, natural-parameter Newton "
@@ -90,7 +93,7 @@ def run_natural(ctx: RunContext) -> Branch:
                     BranchStatus.FOLD_NOT_PASSED,
                 )
         tracker.add(zn, J, tn, det, step, nit)
-        z, t = zn, tn
+        z, t, Jz = zn, tn, J
         if nit <= 3:
             dmu = min(2 * dmu, dmu_max)
     return tracker.result(f"max_steps reached ({opts.max_steps})", BranchStatus.MAX_STEPS)

@@ -24,6 +24,7 @@ from ..normal_forms import fold_coefficients
 from ..options import ContinuationOptions
 from ..problem import ContinuationProblem
 from ..special import locate_nrs, scaled_fy
+from ._common import dead_direction_stop
 from .natural import natural_step
 
 __all__ = ["run_nrs", "least_real_eigen", "nrs_march"]
@@ -192,6 +193,8 @@ def run_nrs(ctx: RunContext) -> Branch:
         if zn is None:
             out = nrs_march(problem, z, t, J, wz, opts, tracker, d_last)
             if isinstance(out, str):
+                if dead_direction_stop(tracker, z, J, opts, t, d_last):
+                    return tracker.stop()
                 return tracker.result(
                     f"{out} (after natural steps failed at mu={z[n]:.10g})",
                     BranchStatus.METHOD_FAILED,
