@@ -156,3 +156,37 @@ def test_wind_axes_model_round_trips(refdata, tmp_path):
         a = sum(comp.evaluate(NUMPY, env) for comp in comps)
         b = sum(comp.evaluate(NUMPY, env) for comp in back.coefficients[c])
         assert np.max(np.abs(a - b)) < 1e-15, c
+
+
+def test_compact_blend_and_rational_hold_round_trip(tmp_path):
+    """A compact blend (``blend: compact``) with a rational hold, added to the shipped gtm,
+    goes through DAVE-ML as its weighted-sum form and comes back equal (the CasADi model
+    evaluates the lookup form; tests/ident/test_compact_blend.py checks the two agree)."""
+    from upsetlab.model.aero import BlendedPolynomialComponent, Monomial
+
+    spec = load_spec("gtm")
+    rng = np.random.default_rng(4)
+    centers = [-0.1, 0.2, 0.5, 0.9, 1.4]
+    comp = BlendedPolynomialComponent(
+        name="CZ_compact", blend_input="alpha", centers=centers, blend="compact",
+        centered=True, hold="rational", saturation={"beta": [-0.5, 0.5]},
+        pieces=[[Monomial(coefficient=float(rng.normal()), powers=p)
+                 for p in ({}, {"alpha": 2}, {"alpha": 1, "beta": 2})] for _ in centers],
+    )  # fmt: skip
+    coefs = dict(spec.aerodynamics.coefficients)
+    coefs["CZ"] = [*coefs["CZ"], comp]
+    spec = spec.model_copy(
+        update={"aerodynamics": spec.aerodynamics.model_copy(update={"coefficients": coefs})}
+    )
+    dave = read_daveml(export_daveml(spec, tmp_path / "gtm_compact.dml"))
+    assert dave.check().success
+    back = spec.aerodynamics.model_validate(
+        import_aero(dave, span=spec.geometry.b, chord=spec.geometry.cbar)["aerodynamics"]
+    )
+    env = {"alpha": rng.uniform(-0.4, 1.7, 3000), "beta": rng.uniform(-0.9, 0.9, 3000)}
+    names = sorted({n for c in back.coefficients["CZ"] for n in c.input_names()})
+    ranges = _input_ranges(spec, names)
+    env.update({n: rng.uniform(*ranges[n], 3000) for n in names if n not in env})
+    a = sum(c.evaluate(NUMPY, env) for c in spec.aerodynamics.coefficients["CZ"])
+    b = sum(c.evaluate(NUMPY, env) for c in back.coefficients["CZ"])
+    assert np.max(np.abs(a - b) / (1.0 + np.abs(a))) < 1e-12  # as the shipped round trip
