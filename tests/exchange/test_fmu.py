@@ -166,3 +166,22 @@ def test_regulator_closed_loop_fmu_from_the_cli(tmp_path, capsys):
     err = max(np.max(np.abs(res[n] - traj[:, i])) for i, n in enumerate(s.states))
     assert traj[-1, s.index_x["u"]] - traj[0, s.index_x["u"]] > 0.5  # it speeds up
     assert err < 1e-9, err
+
+
+def test_gtm_fmu_outputs_named_like_inputs_are_renamed(tmp_path):
+    """The GTM has an input ``thrust`` (the command) and an output ``thrust`` (the engines'
+    actual thrust): the FMU named both ``thrust`` and FMPy refused it. The output is now
+    ``thrust_out``, at the output's place in ``y``."""
+    from upsetlab.catalog import load_model
+
+    s = load_model("gtm").sim
+    fmu = export_fmu(s, tmp_path / "gtm.fmu", x0={"u": 100.0}, u0={"thrust": 6.0},
+                     kind="source")  # fmt: skip
+    assert validate_fmu(str(fmu.path)) == []
+    md = read_model_description(str(fmu.path))  # validates the names (raised before)
+    by_name = {v.name: v for v in md.modelVariables}
+    assert by_name["thrust"].causality == "input" and by_name["thrust"].start == "6.0"
+    assert by_name["thrust_out"].causality == "output"
+    outs = [v.name for v in md.modelVariables if v.causality == "output"]
+    kept = [n for n in s.outputs if n not in s.states]
+    assert outs[len(s.states) :] == [n + "_out" if n in s.controls else n for n in kept]

@@ -13,7 +13,9 @@ source FMU includes) and ``modelDescription.xml`` into an ``.fmu`` archive:
 Variables: the states (outputs, with start values ``x0``), their derivatives, the inputs
 (``u``: effector commands of an aircraft, set points of a closed loop), the parameters
 (``p``, with their nominal values; fixed) and the outputs ``y`` of the system (air data; an
-output whose name is also a state is left out, it is that state).
+output whose name is also a state is left out, it is that state; an output named like an
+input or a parameter is named with the suffix ``_out``, since FMI variable names are unique:
+the GTM's ``thrust`` output, the engines' actual thrust, next to its ``thrust`` command).
 
 Any object with the System interface works (names, ``nominal``, CasADi functions of
 ``(x, u, p)``; see :func:`upsetlab.exchange.codegen.system_functions`).
@@ -144,9 +146,11 @@ def model_description(system: Any, model_identifier: str, guid: str, x0: np.ndar
         var.append(_scalar(2 * nx + nu + i, n, "parameter", "fixed", pinfo.get(n, ""), "exact",
                            float(system.nominal[i])))  # fmt: skip
     base_y = 2 * nx + nu + n_p
+    taken = set(controls) | set(params)
     for j, k in enumerate(output_index):
         desc = odesc.get(outputs[k], "")
-        var.append(_scalar(base_y + j, outputs[k], "output", "continuous", desc, "calculated"))
+        name = outputs[k] + "_out" if outputs[k] in taken else outputs[k]
+        var.append(_scalar(base_y + j, name, "output", "continuous", desc, "calculated"))
     # ModelStructure indices are 1-based positions in ModelVariables
     # positions: states 1..nx, der nx+1..2nx, inputs, params, outputs
     out_pos = list(range(1, nx + 1)) + [base_y + j + 1 for j in range(len(output_index))]
