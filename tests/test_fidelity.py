@@ -27,6 +27,31 @@ def test_pairing_by_assignment():
         pair_eigenvalues(la[:3], lb)
 
 
+def test_special_points_pair_one_to_one():
+    """Six stability changes of the reference and one of the model (as gtm_compact against
+    gtm-tables): the model's point is the partner of the nearest reference point only; the
+    others have none. Endpoints are not paired; kinds and labels never mix."""
+    from upsetlab.bifurcation.fidelity import pair_points
+
+    def pt(kind, mu, label=None):
+        return {"kind": kind, "label": label or kind, "mu": mu, "alpha": math.radians(mu / 10)}
+
+    b = [pt("endpoint", 100.0), *(pt("stability-change", m) for m in
+         (92.13, 76.83, 73.03, 70.74)), pt("actuator-limit", 73.08, "thrust max")]  # fmt: skip
+    a = [pt("stability-change", 77.05), pt("actuator-limit", 73.28, "thrust max"),
+         pt("actuator-limit", 76.9, "rudder min")]  # fmt: skip
+    pairs = pair_points(a, b)
+    assert [p["mu_b"] for p in pairs] == [92.13, 76.83, 73.03, 70.74, 73.08]
+    assert [p["mu_a"] for p in pairs] == [None, 77.05, None, None, 73.28]
+    assert pairs[1]["d_mu"] == pytest.approx(0.22)
+    assert pairs[4]["d_alpha_deg"] == pytest.approx(0.02)
+    # two and two: the assignment of least total distance, which keeps the order (greedy
+    # closest-first would pair 51 with 50.9 and leave 50 with 52.5)
+    b2 = [pt("fold", 50.0), pt("fold", 51.0)]
+    a2 = [pt("fold", 50.9), pt("fold", 52.5)]
+    assert [p["mu_a"] for p in pair_points(a2, b2)] == [50.9, 52.5]
+
+
 def test_model_against_itself_is_exact():
     ce = coefficient_errors("gtm", "gtm", n_points=500)
     assert all(r["rms_error"] == 0.0 and r["max_error"] == 0.0 for r in ce.rows)

@@ -15,6 +15,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from upsetlab.ident.fidelity import (
     CoefficientErrors,
     TrimComparison,
@@ -31,8 +33,9 @@ class BranchComparison:
     """Special points of the same trim continuation on two models.
 
     ``points_a``, ``points_b``: ``{kind, label, mu, alpha, stable}`` per special point;
-    ``pairs``: each point of ``b`` (the reference) with the nearest point of ``a`` of the same
-    kind and label (``None`` if ``a`` has none), and the differences.
+    ``pairs``: each point of ``b`` (the reference) with a point of ``a`` of the same kind and
+    label, one to one, closest first (``None`` if none is left; :func:`pair_points`), and the
+    differences.
     """
 
     model_a: str
@@ -136,12 +139,45 @@ def branch_comparison(
             br = continue_trim(m, _motion(case), parameter, mu_range, method="arclength",
                                direction=-1, options=opts)  # fmt: skip
         branches[tag], pts[tag], stops[tag] = br, _points(br), br.stop_reason
+    return BranchComparison(a.name, b.name, parameter, case, pts["a"], pts["b"],
+                            pair_points(pts["a"], pts["b"]), stops["a"], stops["b"],
+                            branches)  # fmt: skip
+
+
+def pair_points(points_a: list[dict[str, Any]], points_b: list[dict[str, Any]]) -> list[dict]:
+    """Each special point of ``b`` (endpoints aside) with one of ``a`` of the same kind and
+    label, one to one: per kind and label the assignment of least total ``|d mu|``
+    (``scipy.optimize.linear_sum_assignment``; on a line it keeps the points' order), so a
+    point of ``a`` is never the partner of two points of ``b`` (``None`` for the points of
+    the more numerous side that are left).
+
+    Parameters
+    ----------
+    points_a, points_b
+        ``{kind, label, mu, alpha, ...}`` per special point (``_points`` of a branch).
+    """
+    from scipy.optimize import linear_sum_assignment
+
+    groups: dict[tuple, tuple[list[int], list[int]]] = {}
+    for i, pb in enumerate(points_b):
+        if pb["kind"] != "endpoint":
+            groups.setdefault((pb["kind"], pb["label"]), ([], []))[0].append(i)
+    for j, pa in enumerate(points_a):
+        key = (pa["kind"], pa["label"])
+        if key in groups:
+            groups[key][1].append(j)
+    match: dict[int, int] = {}
+    for ib, ja in groups.values():
+        if ib and ja:
+            cost = np.abs(np.subtract.outer([points_b[i]["mu"] for i in ib],
+                                            [points_a[j]["mu"] for j in ja]))  # fmt: skip
+            for r, c in zip(*linear_sum_assignment(cost), strict=True):
+                match[ib[r]] = ja[c]
     pairs = []
-    for pb in pts["b"]:
+    for i, pb in enumerate(points_b):
         if pb["kind"] == "endpoint":
             continue
-        cands = [p for p in pts["a"] if p["kind"] == pb["kind"] and p["label"] == pb["label"]]
-        pa = min(cands, key=lambda p: abs(p["mu"] - pb["mu"])) if cands else None
+        pa = points_a[match[i]] if i in match else None
         pairs.append({
             "kind": pb["kind"], "label": pb["label"], "mu_b": pb["mu"], "alpha_b": pb["alpha"],
             "mu_a": None if pa is None else pa["mu"],
@@ -149,8 +185,7 @@ def branch_comparison(
             "d_mu": None if pa is None else pa["mu"] - pb["mu"],
             "d_alpha_deg": None if pa is None else math.degrees(pa["alpha"] - pb["alpha"]),
         })  # fmt: skip
-    return BranchComparison(a.name, b.name, parameter, case, pts["a"], pts["b"], pairs,
-                            stops["a"], stops["b"], branches)  # fmt: skip
+    return pairs
 
 
 # ------------------------------------------------------------------------------------------
@@ -219,4 +254,10 @@ def compare_models(
     return FidelityReport(a.name, b.name, coefs, trims, br, time.perf_counter() - t0)
 
 
-__all__ = ["BranchComparison", "FidelityReport", "branch_comparison", "compare_models"]
+__all__ = [
+    "BranchComparison",
+    "FidelityReport",
+    "branch_comparison",
+    "compare_models",
+    "pair_points",
+]
