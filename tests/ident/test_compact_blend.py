@@ -204,3 +204,17 @@ def test_mof_blended_compact_follows_a_kink_and_round_trips():
     assert blend.to_dict()["blend"] == "compact"
     with pytest.raises(Exception, match="blend: 'box'"):
         mof_blended(data, "CL", ["alpha"], 2, breakpoints=[0.0, 20.0], blend="box")
+
+
+def test_lookup_columns_follow_a_copy_with_other_pieces():
+    """``model_copy`` keeps private attributes: the cached columns must not outlive the
+    pieces they were built from."""
+    comp = _component(False)
+    first = comp.lookup_columns()
+    doubled = [[Monomial(coefficient=2 * t.coefficient, powers=dict(t.powers)) for t in p]
+               for p in comp.pieces]  # fmt: skip
+    other = comp.model_copy(update={"pieces": doubled})
+    for (r0, p0, v0), (r1, p1, v1) in zip(first, other.lookup_columns(), strict=True):
+        assert (r0, p0) == (r1, p1)
+        np.testing.assert_array_equal(v1, 2 * v0)
+    assert comp.model_copy().lookup_columns() is first  # same pieces: the same tables

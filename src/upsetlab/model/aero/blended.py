@@ -201,8 +201,10 @@ class BlendedPolynomialComponent(_Strict):
     def lookup_columns(self) -> list[tuple[tuple[tuple[str, int], ...], int, np.ndarray]]:
         """The compact blend in raw powers: ``(other powers, power of the blend input,
         coefficient of each piece)`` for every monomial of any piece (see the module
-        docstring). Built once per component; the arrays are the tables of its lookup."""
-        if self._lookup_columns is None:
+        docstring). Built once per component (again if ``pieces`` is another list, as after
+        ``model_copy(update={"pieces": ...})``); the arrays are the tables of its lookup."""
+        cached = self._lookup_columns
+        if cached is None or cached[0] is not self.pieces:
             a = self.blend_input
             n = len(self.centers)
             cols: dict[tuple, np.ndarray] = {}
@@ -215,8 +217,9 @@ class BlendedPolynomialComponent(_Strict):
                         c = t.coefficient * math.comb(e, p) * (-shift) ** (e - p)
                         if c != 0.0 or p == e:
                             cols.setdefault((rest, p), np.zeros(n))[i] += c
-            self._lookup_columns = [(r, p, v) for (r, p), v in sorted(cols.items())]
-        return self._lookup_columns
+            cached = (self.pieces, [(r, p, v) for (r, p), v in sorted(cols.items())])
+            self._lookup_columns = cached
+        return cached[1]
 
     def lookup_tables(self) -> list[tuple]:
         """``(breakpoints, values, interpolation, extrapolation, group)`` of the compact
