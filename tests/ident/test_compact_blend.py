@@ -201,7 +201,7 @@ def test_mof_blended_compact_follows_a_kink_and_round_trips():
     assert err_blend < 0.25 * err_single  # as the Gaussian blend there (margin 4)
     comp = blend.to_component("CL")
     assert comp.blend == "compact" and comp.width is None
-    assert blend.to_dict()["blend"] == "compact"
+    assert blend.to_dict()["blend"] == "compact" and "(compact weights)" in blend.summary()
     with pytest.raises(Exception, match="blend: 'box'"):
         mof_blended(data, "CL", ["alpha"], 2, breakpoints=[0.0, 20.0], blend="box")
 

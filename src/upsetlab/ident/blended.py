@@ -137,7 +137,9 @@ class BlendedMOFResult:
         """Text table of the pieces."""
         lines = [
             f"Blended MOF model of {self.target!r}: {len(self.centers)} pieces in "
-            f"{self.blend_input} (width {self.width:g}), R^2 = {self.r2:.6f}, fit error = "
+            f"{self.blend_input} ("
+            + ("compact weights" if self.blend == "compact" else f"width {self.width:g}")
+            + f"), R^2 = {self.r2:.6f}, fit error = "
             f"{self.fit_error_percent:.3f} % of rms"
         ]
         for c, (lo, hi), terms, coefs in zip(

@@ -108,9 +108,6 @@ def _memo(ops, key: tuple, x, make):
     return memo[full][1]
 
 
-HOLDS = ("tanh", "rational")
-
-
 def _smooth_hold(ops, x, lo: float, hi: float, hold: str = "tanh"):
     if hold == "rational":
         return _memo(ops, ("hold-r", lo, hi), x, lambda: _rational_hold_expr(ops, x, lo, hi))
