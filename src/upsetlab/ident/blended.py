@@ -65,14 +65,11 @@ class BlendedMOFResult:
             box = None
         else:
             box = {n: [float(v) for v in b] for n, b in validity.items()}
-        weights: dict[str, Any] = {"blend": "compact"}
-        if self.blend != "compact":
-            weights = {"width": float(self.width)}
         return BlendedPolynomialComponent(
             name=name,
             blend_input=self.blend_input,
             centers=[float(c) for c in self.centers],
-            **weights,
+            **_weight_fields(self.blend, self.width),
             pieces=[
                 [
                     Monomial(coefficient=float(c), powers={k: int(e) for k, e in t.items()})
@@ -151,6 +148,11 @@ class BlendedMOFResult:
         return "\n".join(lines)
 
 
+def _weight_fields(blend: str, width: float) -> dict[str, Any]:
+    """The component fields of the weights: compact ones have no width."""
+    return {"blend": "compact"} if blend == "compact" else {"width": float(width)}
+
+
 def _blend_weights(
     a: np.ndarray, centers: Sequence[float], width: float, blend: str = "gaussian"
 ) -> np.ndarray:
@@ -160,7 +162,7 @@ def _blend_weights(
         blend_input="a",
         centers=[float(c) for c in centers],
         pieces=[[] for _ in centers],
-        **({"blend": "compact"} if blend == "compact" else {"width": float(width)}),
+        **_weight_fields(blend, width),
     )
     ws = comp.weights(NUMPY, np.asarray(a, dtype=float))
     return np.column_stack([np.broadcast_to(w, a.shape) for w in ws])

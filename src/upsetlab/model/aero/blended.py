@@ -71,6 +71,7 @@ from upsetlab.model.aero.components import (
     _convert_terms,
     _held_env,
     _memo,
+    _power,
     _Strict,
 )
 from upsetlab.model.aero.polyeval import eval_polynomial
@@ -226,9 +227,12 @@ class BlendedPolynomialComponent(_Strict):
         blend's coefficient tables (none for Gaussian blends), for grouped lookups."""
         if not self._lookup_form():
             return []
-        grid = [np.arange(len(self.centers), dtype=float)]
-        tag = ("compact", tuple(self.centers))
+        grid, tag = self._index_grid(), ("compact", tuple(self.centers))
         return [(grid, v, "linear", "clamp", tag) for _, _, v in self.lookup_columns()]
+
+    def _index_grid(self) -> list[np.ndarray]:
+        """The lookup's breakpoints: the piece indices ``0 .. n - 1``."""
+        return [np.arange(len(self.centers), dtype=float)]
 
     def piece_env(self, ops, env: dict[str, Any], i: int) -> dict[str, Any]:
         """The inputs piece ``i`` is a polynomial in: ``env``, or with ``centered`` the blend
@@ -243,32 +247,30 @@ class BlendedPolynomialComponent(_Strict):
         env = _held_env(ops, env, self.saturation, self.hold)
         if self._lookup_form() and getattr(ops, "name", "") == "casadi":
             value = self._evaluate_lookup(ops, env)
-            return value if self.scale == 1.0 else self.scale * value
-        ws = self.piece_weights(ops, env)
-        value = None
-        for i, (w, piece) in enumerate(zip(ws, self.pieces, strict=True)):
-            term = w * eval_polynomial(ops, self.piece_env(ops, env, i), piece)
-            value = term if value is None else value + term
+        else:
+            value = None
+            for i, (w, piece) in enumerate(zip(self.piece_weights(ops, env), self.pieces,
+                                               strict=True)):  # fmt: skip
+                term = w * eval_polynomial(ops, self.piece_env(ops, env, i), piece)
+                value = term if value is None else value + term
         return value if self.scale == 1.0 else self.scale * value
 
     def _evaluate_lookup(self, ops, env: dict[str, Any]):
         """The compact blend as one grouped lookup of its coefficients (CasADi)."""
         a = env[self.blend_input]
         u = compact_index(ops, a, self.centers)
-        grid = [np.arange(len(self.centers), dtype=float)]
-        by_rest: dict[tuple, list[tuple[int, Any]]] = {}
+        by_rest: dict[tuple, dict[int, Any]] = {}
         for rest, p, values in self.lookup_columns():
-            coef = ops.table(f"{self.name}_compact", grid, values, [u], "linear", "clamp")
-            by_rest.setdefault(rest, []).append((p, coef))
+            coef = ops.table(f"{self.name}_compact", self._index_grid(), values, [u])
+            by_rest.setdefault(rest, {})[p] = coef
         value = None
         for rest, coefs in by_rest.items():
             g = None  # Horner in the blend input
-            for p in range(max(p for p, _ in coefs), -1, -1):
-                c = next((c for q, c in coefs if q == p), None)
+            for p in range(max(coefs), -1, -1):
+                c = coefs.get(p)
                 g = c if g is None else (g * a if c is None else g * a + c)
             for name, e in rest:
-                x = env[name]
-                g = g * (x if e == 1 else x**e)
+                g = g * _power(ops, env[name], e)
             value = g if value is None else value + g
         return ops.const(0.0) if value is None else value
 

@@ -109,51 +109,36 @@ def _memo(ops, key: tuple, x, make):
 
 
 def _smooth_hold(ops, x, lo: float, hi: float, hold: str = "tanh"):
-    if hold == "rational":
-        return _memo(ops, ("hold-r", lo, hi), x, lambda: _rational_hold_expr(ops, x, lo, hi))
-    return _memo(ops, ("hold", lo, hi), x, lambda: _smooth_hold_expr(ops, x, lo, hi))
+    key = ("hold-r" if hold == "rational" else "hold", lo, hi)
+    return _memo(ops, key, x, lambda: _smooth_hold_expr(ops, x, lo, hi, hold))
 
 
-def _rational_hold_expr(ops, x, lo: float, hi: float):
-    """``x`` held to ``[lo - m, hi + m]`` like :func:`_smooth_hold_expr`, with
-    ``g(z) = 1 - 1 / (1 + z + z^2 + z^3 + z^4)`` in place of ``tanh(z)``.
-
-    ``g(z) = z - z^5 + ...`` (``1 / Q = (1 - z) / (1 - z^5)``): four continuous derivatives
-    at the edge (tanh: two), increasing, below 1, about as sharp a knee (``g(2) = 0.968``,
-    ``tanh(2) = 0.964``), and no ``exp``: a division and a few products.
-    """
-    m = SATURATION_MARGIN * (hi - lo)
-    over = ops.fmax(x - ops.const(hi), ops.const(0.0))
-    under = ops.fmin(x - ops.const(lo), ops.const(0.0))
-    one = ops.const(1.0)
-
-    def g(z):
-        return one - one / (one + z * (one + z * (one + z * (one + z))))
-
-    zo, zu = over * ops.const(1.0 / m), under * ops.const(-1.0 / m)
-    return x - over - under + ops.const(m) * (g(zo) - g(zu))
-
-
-def _smooth_hold_expr(ops, x, lo: float, hi: float):
+def _smooth_hold_expr(ops, x, lo: float, hi: float, hold: str = "tanh"):
     """``x`` held smoothly to ``[lo - m, hi + m]``, ``m = SATURATION_MARGIN * (hi - lo)``.
 
-    The identity on ``[lo, hi]``; beyond an edge ``hi + m tanh((x - hi) / m)`` (and the mirror
-    image below ``lo``): continuous with two continuous derivatives, bounded, monotone.
-    ``tanh`` is written with ``exp`` of a non-positive argument (no overflow).
+    The identity on ``[lo, hi]``; beyond an edge ``hi + m g((x - hi) / m)`` (and the mirror
+    image below ``lo``), bounded and monotone, with the shape ``g`` of ``hold``:
+
+    * ``"tanh"``: ``g = tanh``, two continuous derivatives at the edge; written with ``exp`` of
+      a non-positive argument (no overflow);
+    * ``"rational"``: ``g(z) = 1 - 1 / (1 + z + z^2 + z^3 + z^4) = z - z^5 + ...``
+      (``1 / Q = (1 - z) / (1 - z^5)``): four continuous derivatives, about as sharp a knee
+      (``g(2) = 0.968``, ``tanh(2) = 0.964``), and no ``exp``: a division and a few products.
     """
     m = SATURATION_MARGIN * (hi - lo)
     over = ops.fmax(x - ops.const(hi), ops.const(0.0))
     under = ops.fmin(x - ops.const(lo), ops.const(0.0))
-    eo = ops.exp(over * ops.const(-2.0 / m))
-    eu = ops.exp(under * ops.const(2.0 / m))
     one = ops.const(1.0)
-    return (
-        x
-        - over
-        - under
-        + ops.const(m) * (one - eo) / (one + eo)
-        - ops.const(m) * (one - eu) / (one + eu)
-    )
+
+    def bend(d):
+        """``m g(d / m)`` for a distance ``d >= 0`` beyond an edge."""
+        if hold == "rational":
+            z = d * ops.const(1.0 / m)
+            return ops.const(m) * (one - one / (one + z * (one + z * (one + z * (one + z)))))
+        e = ops.exp(d * ops.const(-2.0 / m))
+        return ops.const(m) * (one - e) / (one + e)
+
+    return x - over - under + bend(over) - bend(-under)
 
 
 def _held_env(ops, env: dict[str, Any], saturation, hold: str = "tanh") -> dict[str, Any]:
