@@ -164,10 +164,14 @@ class Plan:
 
 
 PLANS = {
-    "gtm": Plan(
-        name="gtm",
+    # the gtm shipped until stop 20: Gaussian blends, surfaces as polynomials in the deflection.
+    # Kept as the base of the ramp plans and for comparison; build it with
+    #     python scripts/build_models.py gtm_gauss --out DIR
+    "gtm_gauss": Plan(
+        name="gtm_gauss",
         loader="gtm_designsim",
-        description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF",
+        description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF "
+        "(surfaces as polynomials in the deflection, Gaussian blends)",
         alpha=(-5 * D, 85 * D),
         beta=(-45 * D, 45 * D),
         rates={"p_hat": (-0.107, 0.107), "q_hat": (-0.0075, 0.0075), "r_hat": (-0.112, 0.112)},
@@ -194,12 +198,10 @@ PLANS = {
         },
         effector_beta_orders={"elevator": 2},
         # aileron and rudder are V-shaped at zero deflection and very large at alpha 60-85 deg
-        # (CY up to 2.8), which no polynomial in the deflection follows: the plan "gtm_ramps"
-        # (below) fits every surface as ramps between the table breakpoints (4259 terms; rms
-        # errors CX 7.0, CY 3.5, CZ 1.1, Cl 4.5, Cm 2.5, Cn 5.4 % against 21, 44, 3.2, 18, 6.2,
-        # 40 % here). Not shipped yet (docs/shipped_models.md, "Next"): its post-stall trims
-        # miss the tables' elevator and thrust, 1.46x the CPU per RK4 step (gtm_compact:
-        # 1.03x, a little less close).
+        # (CY up to 2.8), which no polynomial in the deflection follows: the plans "gtm_ramps"
+        # and "gtm" (below) fit every surface as ramps between the table breakpoints (rms
+        # errors CX 7.6, CY 4.3, CZ 1.2, Cl 5.7, Cm 2.8, Cn 6.4 % against 21, 44, 3.2, 18, 6.2,
+        # 40 % here; docs/shipped_models.md).
         ramps=(),
         beta_weight=9.0,
         budgets={
@@ -252,11 +254,12 @@ PLANS = {
     ),
 }
 
-# Every surface increment as ramps between the table's deflection breakpoints (_ramp_parts). Not
-# the shipped gtm (docs/shipped_models.md, "Next"); build it with
+# Every surface increment as ramps between the table's deflection breakpoints (_ramp_parts), with
+# Gaussian blend weights: the closest fit, at 1.46x the shipped gtm's CPU per RK4 step (all its
+# pieces count at every alpha). Build it with
 #     python scripts/build_models.py gtm_ramps --out DIR
 PLANS["gtm_ramps"] = dataclasses.replace(
-    PLANS["gtm"],
+    PLANS["gtm_gauss"],
     name="gtm_ramps",
     description="NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF "
     "(surface increments as ramps between the table breakpoints)",
@@ -314,7 +317,7 @@ PLANS["gtm_ramps"] = dataclasses.replace(
     damage_budget_reference="damage",
     damage_max_terms=16,
     budgets={
-        **{k: v for k, v in PLANS["gtm"].budgets.items() if ".elevator" not in k},
+        **{k: v for k, v in PLANS["gtm_gauss"].budgets.items() if ".elevator" not in k},
         # the corners the trims sit on (elevator 0..-12 deg, aileron -1..-5 deg up to
         # alpha 31 deg): tighter, so the trims there stay within 0.5 deg of alpha
         "Cm.elevator-10": 0.6,
@@ -361,13 +364,13 @@ PLANS["gtm_ramps"] = dataclasses.replace(
     # (the hold shape enters only the rounded bends; header CX 6.83 -> 6.98 %), trims unchanged
     hold="rational",
 )
-# gtm_ramps with compact blend weights: two pieces evaluated at any alpha, all the model's
-# piece coefficients one interpolation per center set (docs/shipped_models.md). Compiled step
-# 1.03x the shipped gtm's (gtm_ramps 1.46x, one run); the fit is a little less close (trims:
-# alpha 0.58 deg, thrust 6.8 %, the left-wingtip damage trim 1.1 deg of sideslip off). Build:
-#     python scripts/build_models.py gtm_compact --out DIR
-PLANS["gtm_compact"] = dataclasses.replace(
-    PLANS["gtm_ramps"], name="gtm_compact", blend="compact",
+# The shipped gtm: gtm_ramps with compact blend weights (two pieces evaluated at any alpha, all
+# the model's piece coefficients one interpolation per centre set; docs/shipped_models.md) and
+# up to 30 terms per damage increment (the left wingtip's Cl(alpha, beta) needs them: its damaged
+# trim's sideslip 1.14 -> 0.51 deg). CasADi instructions per f about 0.7x those of gtm_gauss;
+# the fit a little less close than gtm_ramps (trims: alpha 0.58 deg, thrust 6.8 %).
+PLANS["gtm"] = dataclasses.replace(
+    PLANS["gtm_ramps"], name="gtm", blend="compact", damage_max_terms=30,
     description=PLANS["gtm_ramps"].description.replace("breakpoints)", "breakpoints, compact "
                                                        "blend weights)"),
 )  # fmt: skip
@@ -1222,6 +1225,17 @@ def fidelity(spec: AircraftSpec, plan: Plan) -> dict:
     return {"trims": trims, "branch": branch, "start": float(bc.motion["V"])}
 
 
+_BLEND_WORDS = {
+    "gaussian": [
+        "nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i)."
+    ],
+    "compact": [
+        "nonlinear for one polynomial are blended in alpha with weights of compact support (two",
+        "pieces count at any alpha; pieces fitted in alpha-c_i).",
+    ],
+}
+
+
 def header(plan: Plan, stats: dict, seconds: float) -> str:
     box = stats["box"]
     total = sum(s["terms"] for s in stats["coefficients"].values())
@@ -1234,7 +1248,7 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
         f"Identified from the reference table model '{plan.name}-tables' (data in ../shared/data,",
         "not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward",
         "selection, fewest terms meeting an error budget per part); parts the stall makes too",
-        "nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i).",
+        *_BLEND_WORDS[plan.blend],
         *(
             [
                 f"Increments of {', '.join(plan.ramps)}: one part per table breakpoint (label",

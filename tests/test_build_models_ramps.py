@@ -101,7 +101,7 @@ def _bend(alpha, beta):
 def test_local_widths_follow_the_neighbours(bm):
     """``local_widths``: each centre's width is ``blend_width`` times the mean of its gaps to
     its neighbours (the end centres: their one gap); on uniform centres, the uniform width."""
-    plan = dataclasses.replace(bm.PLANS["gtm"], local_widths=True, blend_width=0.5)
+    plan = dataclasses.replace(bm.PLANS["gtm_gauss"], local_widths=True, blend_width=0.5)
     w = bm._blend_widths(CENTERS, plan)
     assert w[0] == pytest.approx(0.5 * 0.2, rel=1e-14)
     assert w[4] == pytest.approx(0.5 * 0.05, rel=1e-14)  # 0.3: gaps 0.05 and 0.05
@@ -127,7 +127,7 @@ def test_blended_fit_meets_its_budget(bm, centered, local, blend):
     a, b = rng.uniform(-0.1, 1.5, 4000), rng.uniform(-0.6, 0.6, 4000)
     data = {"alpha": a, "beta": b, "z": _bend(a, b)}
     plans = {
-        c: dataclasses.replace(bm.PLANS["gtm"], blend_centers=CENTERS, centered=c,
+        c: dataclasses.replace(bm.PLANS["gtm_gauss"], blend_centers=CENTERS, centered=c,
                                local_widths=local and c, beta_weight=0.0, part_centers={},
                                blend=blend)
         for c in (False, centered)

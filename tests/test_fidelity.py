@@ -28,7 +28,7 @@ def test_pairing_by_assignment():
 
 
 def test_special_points_pair_one_to_one():
-    """Six stability changes of the reference and one of the model (as gtm_compact against
+    """Six stability changes of the reference and one of the model (as a ramp GTM against
     gtm-tables): the model's point is the partner of the nearest reference point only; the
     others have none. Endpoints are not paired; kinds and labels never mix."""
     from upsetlab.bifurcation.fidelity import pair_points

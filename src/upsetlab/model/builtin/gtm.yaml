@@ -1,34 +1,54 @@
-# NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF, alpha -5..85 deg, beta +-45 deg
+# NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF (surface increments as ramps between the table breakpoints, compact blend weights), alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 156 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 22 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
-# nonlinear for one polynomial are Gaussian-blended in alpha (pieces fitted in alpha-c_i).
+# nonlinear for one polynomial are blended in alpha with weights of compact support (two
+# pieces count at any alpha; pieces fitted in alpha-c_i).
+# Increments of elevator, aileron, rudder: one part per table breakpoint (label
+# surface+-deg): a function of (alpha, beta) times the deflection held to 0..it
+# (aileron, rudder: the tables are mirror-symmetric; the positive corner is fitted,
+# the negative one is its mirror image, label surface+-deg).
+# Plan: budget 2.5 % per part (ramp corners 1.8 %, caps 10 terms per piece),
+#   budgets (%): CX.static 0.8, CZ.static 0.15, Cm.static 0.12, CY.static 1, Cl.static 1,
+#   Cn.static 1, CX.q_hat 0.5, CZ.q_hat 0.3, Cm.q_hat 0.3, Cm.elevator-10 0.6, Cm.elevator+10 0.6,
+#   CZ.elevator-10 0.5, CZ.elevator+10 0.6, CZ.elevator-20 0.5, CZ.elevator-30 0.5, Cm.elevator-20
+#   0.35, Cm.elevator-30 0.4, CZ.aileron+-10 0.35, CZ.aileron+-20 0.8, Cm.aileron+-10 0.6,
+#   Cm.aileron+-20 1, Cl.aileron+-10 2, Cl.aileron+-20 3, CZ.rudder+-10 0.6, Cm.rudder+-10 1,
+#   Cn.rudder+-10 2.5, Cn.rudder+-30 2, Cn.aileron+-10 2.5, Cn.aileron+-20 2.5, Cl.p_hat 1,
+#   Cl.r_hat 1, Cn.p_hat 1, Cn.r_hat 1, CY.p_hat 1, CY.r_hat 1, CX.elevator 3, CZ.elevator 1,
+#   Cm.elevator 1.2, CX.aileron 4.5, CX.rudder 4.5, CY.aileron 4, CY.rudder 4, CZ.aileron 3,
+#   CZ.rudder 3, Cl.aileron 3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5,
+#   Cn.rudder 3.5; piece caps: Cn.aileron 12, Cn.rudder 12, CY.rudder 12
 # Validity box (rad; rates non-dimensional): alpha [-0.08727, 1.484], beta [-0.7854, 0.7854], p_hat [-0.107, 0.107], q_hat [-0.0075, 0.0075], r_hat [-0.112, 0.112], elevator [-0.5236, 0.3491], aileron [-0.3491, 0.3491], rudder [-0.5236, 0.5236]
 # Fit error of each coefficient vs the tables on 20,000 random points of the box
 # (every input varied; rms error, % of the rms coefficient), terms, and conditioning
 # (max sum|terms| / rms coefficient):
-#   CX: 20.41 %, 722 terms, cond 9707  (static:b158, elevator:b414, aileron:p30, rudder:p30, q_hat:b90)
-#   CY: 43.73 %, 155 terms, cond 49818  (static:b42, aileron:p30, rudder:p30, p_hat:b39, r_hat:p14)
-#   CZ: 3.21 %, 533 terms, cond 521  (static:b111, elevator:b356, aileron:b23, rudder:p4, q_hat:b39)
-#   Cl: 17.79 %, 254 terms, cond 4324  (static:b79, aileron:p30, rudder:p30, p_hat:b65, r_hat:b50)
-#   Cm: 6.23 %, 675 terms, cond 2025  (static:b153, elevator:b395, aileron:b57, rudder:p30, q_hat:b40)
-#   Cn: 40.92 %, 320 terms, cond 35746  (static:b118, aileron:b60, rudder:p30, p_hat:b52, r_hat:b60)
+#   CX: 7.60 %, 651 terms, cond 375  (static:b140, elevator-30:b68, elevator-20:b69, elevator-10:b37, elevator+10:b17, elevator+20:p5, aileron+-10:b70, aileron+-20:b66, rudder+-10:b49, rudder+-30:b49, q_hat:b81)
+#   CY: 4.26 %, 460 terms, cond 6227  (static:b41, aileron+-10:b122, aileron+-20:b127, rudder+-10:b59, rudder+-30:p37, p_hat:b33, r_hat:b41)
+#   CZ: 1.19 %, 767 terms, cond 5823  (static:b132, elevator-30:b89, elevator-20:b84, elevator-10:p22, elevator+10:p30, elevator+20:p9, aileron+-10:b158, aileron+-20:b124, rudder+-10:p47, rudder+-30:b27, q_hat:b45)
+#   Cl: 5.69 %, 453 terms, cond 77674  (static:b73, aileron+-10:b132, aileron+-20:p47, rudder+-10:p22, rudder+-30:p26, p_hat:b77, r_hat:b76)
+#   Cm: 2.75 %, 1102 terms, cond 18183  (static:b140, elevator-30:b100, elevator-20:b100, elevator-10:b98, elevator+10:b98, elevator+20:b89, aileron+-10:b188, aileron+-20:b174, rudder+-10:p48, rudder+-30:p27, q_hat:b40)
+#   Cn: 6.38 %, 645 terms, cond 182169  (static:b107, aileron+-10:b137, aileron+-20:b132, rudder+-10:p46, rudder+-30:p47, p_hat:b91, r_hat:b85)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
-#   rudder: CX 6.23 (16.5), CY 8.43 (43.3), CZ 0.98 (1.0), Cl 4.42 (20.4), Cm 3.18 (4.5), Cn 4.30 (80.7)
-#   vertical_tail: CX 7.14 (21.6), CY 6.36 (62.4), CZ 1.38 (1.4), Cl 4.71 (31.8), Cm 4.11 (5.6), Cn 4.56 (119.9)
-#   left_outboard_flap: CX 5.00 (12.8), CY 2.42 (2.4), CZ 1.69 (5.8), Cl 4.15 (35.8), Cm 2.62 (5.8), Cn 3.02 (4.4)
-#   left_wingtip: CX 7.55 (19.3), CY 5.80 (5.8), CZ 2.36 (6.0), Cl 5.55 (60.5), Cm 3.29 (9.3), Cn 3.02 (3.2)
-#   left_elevator: CX 17.08 (22.0), CY 1.63 (1.6), CZ 2.41 (5.7), Cl 3.60 (3.6), Cm 3.15 (37.7), Cn 2.06 (4.2)
-#   left_stabilizer: CX 8.95 (17.4), CY 2.75 (2.7), CZ 1.99 (9.0), Cl 3.19 (13.0), Cm 3.48 (57.9), Cn 2.99 (7.0)
-#   (198 terms in all damage increments)
-# Total 2659 terms. Mass, geometry, effectors and engines as in the reference
+#   rudder: CX 2.95 (16.5), CY 5.58 (43.3), CZ 0.98 (1.0), Cl 2.60 (20.4), Cm 1.46 (4.5), Cn 3.07 (80.7)
+#   vertical_tail: CX 2.61 (21.6), CY 2.33 (62.4), CZ 1.38 (1.4), Cl 2.38 (31.8), Cm 1.85 (5.6), Cn 3.36 (119.9)
+#   left_outboard_flap: CX 2.85 (12.8), CY 1.52 (2.4), CZ 1.43 (5.8), Cl 2.13 (35.8), Cm 1.41 (5.8), Cn 1.74 (4.4)
+#   left_wingtip: CX 5.15 (19.3), CY 2.00 (5.8), CZ 1.44 (6.0), Cl 3.39 (60.5), Cm 2.20 (9.3), Cn 2.02 (3.2)
+#   left_elevator: CX 14.92 (22.0), CY 1.09 (1.6), CZ 1.85 (5.7), Cl 1.42 (3.6), Cm 2.04 (37.7), Cn 1.29 (4.2)
+#   left_stabilizer: CX 4.47 (17.4), CY 1.17 (2.7), CZ 1.99 (9.0), Cl 1.46 (13.0), Cm 2.11 (57.9), Cn 1.55 (7.0)
+#   (842 terms in all damage increments)
+# Trims vs the tables (39 of 40 cases trimmed on both, level/climb/turn 52-120 ft/s): max |d alpha| 0.58 deg, thrust 6.8 %,
+#   elevator 2.20 deg; eigenvalue error |dl|/(|l|+0.05) median 4.1 %, 90th percentile 15.4 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.28 ft/s; end 50.94 / 49.67 ft/s
+# Total 4078 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
-description: NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF
+description: NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF (surface increments
+  as ramps between the table breakpoints, compact blend weights)
 provenance: 'Identified by upsetlab scripts/build_models.py from the reference model ''gtm_tables'' (gtm_t2/T2_polynomial_aerodatabase.mat
   and gtm_t2/gtm_t2_parameters.txt (nasa/GTM_DesignSim, NOSA 1.3, LAR-17625). Elevator: dC3_ele at stab
   = 0 for all four segments together; aileron: right table plus left by mirror symmetry; rudder: positive
@@ -105,323 +125,287 @@ aerodynamics:
       centers: [-0.08726646259971647, 0.03490658503988659, 0.10471975511965978, 0.13962634015954636, 0.17453292519943295,
         0.20943951023931956, 0.24434609527920614, 0.2792526803190927, 0.33161255787892263, 0.4188790204786391,
         0.5235987755982988, 0.6981317007977318, 0.9599310885968813, 1.2217304763960306, 1.4835298641951802]
-      width: 0.05609986881410345
+      centered: true
       pieces:
-      - - coefficient: -3.186985293481646
+      - - coefficient: -0.017587507685272747
           powers: {}
-        - coefficient: 1.6869629195348272
+        - coefficient: 0.05155354469483211
           powers: {beta: 2}
-        - coefficient: -53.9828943307485
-          powers: {alpha: 1}
-        - coefficient: -341.3808722777918
-          powers: {alpha: 2}
-        - coefficient: -802.3896939711541
+        - coefficient: 41.440366182044116
           powers: {alpha: 3}
-        - coefficient: 11.131056556431334
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 11.27381630677583
-          powers: {beta: 4}
-        - coefficient: 139.96008131872225
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 500.427228611966
-          powers: {alpha: 2, beta: 4}
-      - - coefficient: 1.8763413314951227
-          powers: {}
-        - coefficient: 2.155140169125866
-          powers: {beta: 2}
-        - coefficient: -2.4028518449623077
-          powers: {alpha: 1}
-        - coefficient: 435.53635964324343
+        - coefficient: -3.783397860406816
           powers: {alpha: 2}
-        - coefficient: 104.98694079338956
+        - coefficient: 0.38850637909010427
           powers: {alpha: 1, beta: 2}
-        - coefficient: 717.8432735359378
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 0.20858163315025188
-          powers: {beta: 4}
-        - coefficient: 249.068598978267
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 376.0764413916258
+        - coefficient: -2.7571017042533446
           powers: {alpha: 2, beta: 4}
-        - coefficient: 18282.912929068527
+        - coefficient: -0.06848910950957027
+          powers: {alpha: 1}
+      - - coefficient: -0.02285780506816671
+          powers: {}
+        - coefficient: 0.1061077714797081
+          powers: {beta: 2}
+        - coefficient: 0.2656147802421347
+          powers: {alpha: 1}
+        - coefficient: 2.623284558616535
+          powers: {alpha: 2}
+        - coefficient: -4.424490798618007
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -0.5724440268943346
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -0.05486930832285965
+          powers: {beta: 4}
+        - coefficient: -12.248020234142107
           powers: {alpha: 3, beta: 4}
-        - coefficient: -132.54887598087407
-          powers: {alpha: 3}
-        - coefficient: -0.13881109963011143
-          powers: {beta: 1}
-        - coefficient: 1.7770431280204197
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 44.26495535020576
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 218.85370127876897
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 8846.994752591148
-          powers: {alpha: 3, beta: 2}
-      - - coefficient: -3.030444200689623
-          powers: {}
-        - coefficient: -10.695181083595847
-          powers: {alpha: 1}
-        - coefficient: -9.565929042859326
-          powers: {beta: 2}
-        - coefficient: 746.2348160031713
-          powers: {alpha: 2}
-        - coefficient: -81.03644897130837
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -896.64903673753
-          powers: {alpha: 3}
-        - coefficient: -16.398061589138795
-          powers: {beta: 4}
-        - coefficient: -100.42765008397978
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 2720.760031458212
+        - coefficient: 0.6038984422703471
           powers: {alpha: 2, beta: 4}
-        - coefficient: 1949.7666676680544
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 1.0408166807608468
-          powers: {beta: 1}
-        - coefficient: -5.761719492214708
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 383.7306621568781
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 1757.5870330749233
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 5402.733134269035
+        - coefficient: 0.88021300513823
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 7.029126679551183
           powers: {alpha: 3, beta: 2}
-        - coefficient: 3314.6555037992043
+        - coefficient: -0.014225357854594861
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -0.23594070889915317
+          powers: {alpha: 3, beta: 1}
+        - coefficient: -22.80050461153234
+          powers: {alpha: 3}
+      - - coefficient: 0.4902732012192013
+          powers: {alpha: 1}
+        - coefficient: 0.05501134781363022
+          powers: {beta: 2}
+        - coefficient: 13.0225698500383
+          powers: {alpha: 2}
+        - coefficient: -0.9150014933624688
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 150.9000515712084
+          powers: {alpha: 3}
+        - coefficient: 7.0100702586202965
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -0.0004014173439043752
+          powers: {}
+        - coefficient: -0.032887677637983365
+          powers: {beta: 4}
+        - coefficient: 0.0023819021530467705
+          powers: {beta: 1}
+        - coefficient: 0.05832586830260332
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -6.840385079266777
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 0.7310898565915125
+          powers: {alpha: 3, beta: 1}
+        - coefficient: -276.02082941645267
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 614.1237087119575
           powers: {alpha: 3, beta: 4}
-      - - coefficient: -2.3369447024301624
+      - - coefficient: 0.028768865048033842
           powers: {}
-        - coefficient: -40.91810932115869
+        - coefficient: 0.849549214958503
           powers: {alpha: 1}
-        - coefficient: -9.64744160980028
-          powers: {beta: 2}
-        - coefficient: -113.6984910233778
+        - coefficient: -1.6706666166615898
           powers: {alpha: 1, beta: 2}
-        - coefficient: -416.9646790596722
+        - coefficient: -15.428263528179535
           powers: {alpha: 2}
-        - coefficient: -2.0692877848128624
+        - coefficient: 0.00375353755503717
           powers: {beta: 1}
-        - coefficient: 2097.2679726318147
-          powers: {alpha: 3}
-        - coefficient: -15.044585144067817
+        - coefficient: -0.027198582338331143
           powers: {beta: 4}
-        - coefficient: -1448.193168592035
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 1340.7265121203332
-          powers: {alpha: 3, beta: 2}
-        - coefficient: -67.90513146850294
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -190.58635602054406
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -566.595846359897
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -8.82618064918553
-          powers: {beta: 3}
-        - coefficient: -72.01489225942476
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -259.79733459856436
+        - coefficient: -27.50271551663247
           powers: {alpha: 2, beta: 3}
-      - - coefficient: 1.0345463048088888
-          powers: {}
-        - coefficient: 24.76749666146488
-          powers: {alpha: 1}
-        - coefficient: 268.6021947836366
-          powers: {alpha: 2}
-        - coefficient: -0.869884793041096
-          powers: {beta: 2}
-        - coefficient: -1631.9203808500686
+        - coefficient: -1071.1664066450928
           powers: {alpha: 3}
-        - coefficient: 112.57994305205945
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 777.0995107239825
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 3.4292395587035487
-          powers: {beta: 1}
-        - coefficient: 52.69080592278532
-          powers: {beta: 3}
-        - coefficient: 75.34220964391555
+        - coefficient: 0.21129261132947585
           powers: {alpha: 1, beta: 1}
-        - coefficient: -132.1281150876385
+        - coefficient: -0.42111914369886616
           powers: {alpha: 1, beta: 3}
-        - coefficient: -10.155553344711974
-          powers: {beta: 4}
-        - coefficient: 59.336951316009525
+        - coefficient: 10.445111431019235
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 1104.6733322488112
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 0.613656570623705
           powers: {alpha: 1, beta: 4}
-        - coefficient: 356.9929609427618
+        - coefficient: 0.01294531596005066
+          powers: {beta: 2}
+      - - coefficient: 0.06196240487960069
+          powers: {}
+        - coefficient: 0.5941534314279315
+          powers: {alpha: 1}
+        - coefficient: -19.52339922238087
+          powers: {alpha: 2}
+        - coefficient: -0.04811296649103572
+          powers: {beta: 2}
+        - coefficient: -391.86908715583553
+          powers: {alpha: 3}
+        - coefficient: -10.130504349287827
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -0.6319120580769146
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 0.01398179282850886
+          powers: {beta: 1}
+        - coefficient: -0.02237123826405455
+          powers: {beta: 3}
+        - coefficient: 0.45072472404674835
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.9001862750557702
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 48.82752973872215
           powers: {alpha: 2, beta: 4}
-        - coefficient: -1013.5932344559376
+        - coefficient: 1065.7810148495996
           powers: {alpha: 3, beta: 2}
-        - coefficient: 385.10123179164117
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -2501.6752777476795
+        - coefficient: -259.806847088105
           powers: {alpha: 3, beta: 1}
-      - - coefficient: -5.62141877523101
+      - - coefficient: 0.050142018203902565
           powers: {}
-        - coefficient: 11.970836664915561
+        - coefficient: -0.8718429493485034
           powers: {alpha: 1}
-        - coefficient: -3.5239919229738588
-          powers: {beta: 2}
-        - coefficient: -119.2687674505187
+        - coefficient: 35.22439630631762
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -0.02634254774841011
+          powers: {beta: 4}
+        - coefficient: -4.470191304887846
+          powers: {alpha: 2}
+        - coefficient: 319.1359976215367
+          powers: {alpha: 3}
+        - coefficient: 1.2717258554148227
           powers: {alpha: 1, beta: 2}
-        - coefficient: -126.02660371365354
+        - coefficient: 0.027965409398817184
+          powers: {beta: 1}
+        - coefficient: -0.0500790094880347
+          powers: {beta: 3}
+        - coefficient: -5.612296140014781
           powers: {alpha: 2, beta: 2}
-        - coefficient: 1006.7458082405198
-          powers: {alpha: 3, beta: 2}
-        - coefficient: -9.88639009081767
-          powers: {beta: 4}
-        - coefficient: -157.7208316668988
-          powers: {alpha: 2}
-        - coefficient: 1039.556200932665
-          powers: {alpha: 3}
-        - coefficient: -2.007321940123123
-          powers: {beta: 1}
-        - coefficient: -16.187916287026017
-          powers: {beta: 3}
-        - coefficient: 68.66426910726294
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 260.61547008162796
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -25.97134988623723
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -6.560053156146602
+        - coefficient: -0.2042848062898846
           powers: {alpha: 1, beta: 1}
-        - coefficient: 165.14809484026466
-          powers: {alpha: 2, beta: 1}
-      - - coefficient: 3.15279874772767
-          powers: {}
-        - coefficient: 2.4942683333511266
-          powers: {alpha: 1}
-        - coefficient: 4.783881118811774
+        - coefficient: -2539.689910543909
+          powers: {alpha: 3, beta: 6}
+        - coefficient: -0.017917498352394205
           powers: {beta: 2}
-        - coefficient: 22.118917387262613
+        - coefficient: -24.419772920797765
+          powers: {alpha: 2, beta: 1}
+      - - coefficient: 0.02321924014337519
+          powers: {}
+        - coefficient: -0.58117617899984
+          powers: {alpha: 1}
+        - coefficient: 1.3322576090792055
           powers: {alpha: 1, beta: 2}
-        - coefficient: -62.955598811960265
+        - coefficient: 4.069195218268801
           powers: {alpha: 2}
-        - coefficient: 14.93679647513734
-          powers: {beta: 4}
-        - coefficient: -55.23489800989911
+        - coefficient: -1.0439439032721154
           powers: {alpha: 1, beta: 4}
-        - coefficient: 1.4437146946489547
-          powers: {beta: 1}
-        - coefficient: -21.612531847984616
+        - coefficient: 0.04843388871625123
+          powers: {beta: 2}
+        - coefficient: -0.07956538913675526
+          powers: {beta: 4}
+        - coefficient: -0.14250008700648065
           powers: {alpha: 1, beta: 1}
-        - coefficient: 31.387502704745057
+        - coefficient: 6.295107263422819
           powers: {alpha: 2, beta: 1}
-        - coefficient: -26.817756096852783
-          powers: {beta: 3}
-        - coefficient: 44.26572937549321
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 9.878025471191268
-          powers: {alpha: 2, beta: 3}
-      - - coefficient: -10.800199249256448
+        - coefficient: 0.272546443149775
+          powers: {alpha: 1, beta: 5}
+      - - coefficient: 0.12278690472828122
           powers: {beta: 2}
-        - coefficient: -4.318539220593422
-          powers: {}
-        - coefficient: -7.990419102736
+        - coefficient: -0.3792281954765438
           powers: {alpha: 1}
-        - coefficient: 3.3713432765685822
+        - coefficient: 0.004477827656031509
+          powers: {}
+        - coefficient: -0.16051411263356213
           powers: {beta: 4}
-        - coefficient: 16.003474305560573
+        - coefficient: 0.782628292629238
           powers: {alpha: 1, beta: 2}
-        - coefficient: 61.10790254975874
+        - coefficient: 3.855824212457713
           powers: {alpha: 2}
-      - - coefficient: 5.31180505045062
+      - - coefficient: 0.14333115544507002
           powers: {beta: 2}
-        - coefficient: 2.3420088548163456
-          powers: {}
-        - coefficient: -9.44512855142064
+        - coefficient: -0.06431445107393244
           powers: {alpha: 1}
-        - coefficient: -10.172882265891152
+        - coefficient: -0.008232073841228585
+          powers: {}
+        - coefficient: 1.2362110348707402
           powers: {alpha: 2}
-        - coefficient: -0.6827467055436728
+        - coefficient: -0.14682355641051514
           powers: {beta: 4}
-        - coefficient: 42.28814820116224
+        - coefficient: -4.001997534269564
           powers: {alpha: 3}
-        - coefficient: 0.07928060707175205
-          powers: {beta: 6}
-        - coefficient: -0.16021845745454705
+        - coefficient: 0.7713533023424501
           powers: {alpha: 1, beta: 6}
-        - coefficient: -22.334757360988306
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 26.642873787814754
+        - coefficient: -4.8536328727823514
           powers: {alpha: 2, beta: 2}
-      - - coefficient: -0.08984544072959616
+      - - coefficient: 0.09376592640197974
           powers: {beta: 2}
-        - coefficient: -0.20231978979782633
+        - coefficient: -0.007037593279724542
           powers: {}
-        - coefficient: 0.12607525600581543
+        - coefficient: -0.05498001958076755
           powers: {beta: 4}
-        - coefficient: 0.37120238558154584
+        - coefficient: 0.04517099701091729
           powers: {alpha: 1}
-        - coefficient: 0.23645749001604008
+        - coefficient: -0.6947678485033815
           powers: {alpha: 1, beta: 2}
-        - coefficient: -0.18267349396467536
+        - coefficient: 1.1634928428548579
           powers: {alpha: 1, beta: 4}
-      - - coefficient: 0.07190658320330616
+      - - coefficient: 0.06975333238998613
           powers: {beta: 2}
-        - coefficient: -0.031178724917751827
+        - coefficient: -0.004353332184925086
           powers: {}
-        - coefficient: 0.047487341047351424
+        - coefficient: 0.014464398038644844
           powers: {alpha: 1}
-        - coefficient: 0.03639782874886696
-          powers: {beta: 4}
-        - coefficient: -0.12405494433562499
+        - coefficient: -0.11258867527966407
           powers: {alpha: 1, beta: 4}
-      - - coefficient: -0.24061837673696163
-          powers: {}
-        - coefficient: 0.9846722537869937
-          powers: {alpha: 1}
-        - coefficient: -1.405437202324481
-          powers: {alpha: 2}
-        - coefficient: 0.703856623441366
+        - coefficient: -0.02444847544709919
+          powers: {beta: 4}
+      - - coefficient: 0.4321444130718651
           powers: {alpha: 3}
-        - coefficient: 0.1689860509186558
+        - coefficient: 0.0841792048635933
           powers: {beta: 2}
-        - coefficient: -0.12098834992143
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -0.0916407662180623
-          powers: {beta: 4}
-      - - coefficient: 0.8420744107416605
+        - coefficient: 0.001232133348222522
           powers: {}
-        - coefficient: -2.797654089913178
+        - coefficient: 0.04986212800250119
           powers: {alpha: 1}
-        - coefficient: 0.4147501867001865
-          powers: {beta: 2}
-        - coefficient: -0.4031043063550393
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 2.998038120597675
+        - coefficient: 0.20185180020925433
           powers: {alpha: 2}
-        - coefficient: -0.4563753765088012
-          powers: {beta: 4}
-        - coefficient: 0.437709141546864
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -1.0057466194981255
-          powers: {alpha: 3}
-      - - coefficient: -0.26085939591709784
-          powers: {}
-        - coefficient: 0.6849353478590561
-          powers: {alpha: 1}
-        - coefficient: 0.18850911761268416
-          powers: {beta: 2}
-        - coefficient: -0.1919201413912896
+        - coefficient: -0.12135927256878482
           powers: {alpha: 1, beta: 2}
-        - coefficient: -0.5979251274381958
+        - coefficient: -0.09106167692145749
+          powers: {beta: 4}
+      - - coefficient: 0.029450566022081688
+          powers: {}
+        - coefficient: 0.1772114170754829
+          powers: {alpha: 1}
+        - coefficient: -0.3808451749064564
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 0.05202803460279899
           powers: {alpha: 2}
-        - coefficient: 0.21233438764291243
-          powers: {alpha: 3}
-        - coefficient: -0.11171032777462803
-          powers: {beta: 4}
-        - coefficient: 0.11874527978740965
-          powers: {alpha: 1, beta: 4}
-      - - coefficient: -0.21719032889370726
-          powers: {}
-        - coefficient: 0.22984345422613767
-          powers: {alpha: 1}
-        - coefficient: 0.20326287000912188
-          powers: {beta: 2}
-        - coefficient: -0.19745769313344558
+        - coefficient: -0.438813889160847
           powers: {alpha: 1, beta: 2}
-        - coefficient: 0.02559360322842272
+        - coefficient: 0.4770013051444814
+          powers: {alpha: 1, beta: 4}
+        - coefficient: -0.723554001513811
+          powers: {alpha: 3}
+        - coefficient: 0.027707703422305805
+          powers: {beta: 2}
+        - coefficient: -0.03246278790136638
+          powers: {beta: 4}
+      - - coefficient: 0.07010575243076039
+          powers: {}
+        - coefficient: 0.18393503655113044
+          powers: {alpha: 1}
+        - coefficient: -0.028556476237085345
+          powers: {beta: 2}
+        - coefficient: -0.19496901178850864
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 0.25734059076245225
+          powers: {alpha: 2}
+        - coefficient: -0.25452977688183753
+          powers: {alpha: 3}
+        - coefficient: 0.08199382038443526
+          powers: {alpha: 1, beta: 4}
+      - - coefficient: 0.12414106497709615
+          powers: {}
+        - coefficient: 0.24205554730198822
+          powers: {alpha: 1}
+        - coefficient: -0.0937805485682856
+          powers: {beta: 2}
+        - coefficient: -0.20055789031496113
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 0.03322527497203025
           powers: {beta: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -430,842 +414,151 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
-      name: CX_elevator
+      name: CX_elevator-30
       blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
       pieces:
-      - - coefficient: -0.09405309773368019
-          powers: {elevator: 2}
-        - coefficient: 0.20763485511301102
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 3.890378288577067
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 23.18121066603963
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.05769455912272969
+      - - coefficient: 0.08206040377374091
           powers: {elevator: 1}
-        - coefficient: -0.4865036859531515
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.6452766253634525
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.010247375840761231
+        - coefficient: -0.010483961267349929
           powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.49328408376621974
-          powers: {elevator: 2}
-        - coefficient: -5.69052051979294
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.08234411792581127
-          powers: {elevator: 1}
-        - coefficient: -0.4346993195474975
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -33.5741300265375
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.27540983194371127
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.28414684037319105
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -4.210720838385352
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 0.11498428068621515
-          powers: {elevator: 2}
-        - coefficient: 0.002536435244194727
-          powers: {elevator: 1}
-        - coefficient: 0.43462287132310673
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.14432244389179535
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 5.906874883700765
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.2840305089778239
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 26.9197175998152
-          powers: {elevator: 2}
-        - coefficient: 352.02263393319424
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1726.9914929304098
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 3012.2808228558874
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.23762726581141794
+        - coefficient: -0.10504620651113473
           powers: {beta: 2, elevator: 1}
-        - coefficient: -4.809560626004636
+        - coefficient: 1.506969434061799
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 0.0818429996451326
+          powers: {elevator: 1}
+        - coefficient: 0.4693971784536136
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -24.27220956199592
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.21573631860521453
-          powers: {elevator: 1}
-        - coefficient: -2.815800963167758
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.095773042365169
+        - coefficient: 1.642663190548112
           powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.23617324513414842
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.13379517949571584
-          powers: {elevator: 2}
-        - coefficient: 0.512341012489061
-          powers: {elevator: 1}
-        - coefficient: 6.303554596082842
+        - coefficient: 0.01412155145868885
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 21.96526802166341
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.506227756602242
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.207000628851571
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -19.230850120978946
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.04100394103087427
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.10794125853946952
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.2921801494316832
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.1164312242330669
-          powers: {elevator: 2}
-        - coefficient: -0.041666404822776205
+        - coefficient: 0.1786832180504396
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -2.65786038177526
+          powers: {alpha: 2, beta: 6, elevator: 1}
+      - - coefficient: 0.05147788033497633
           powers: {elevator: 1}
-        - coefficient: 0.46939568388177416
+        - coefficient: -0.387790938945073
           powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.9577798547100453
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.06205610433491636
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.7212010832101897
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.23446771256176896
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.22497089359295
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.1816654145200061
-          powers: {elevator: 2}
-        - coefficient: -0.010833327908267845
-          powers: {elevator: 1}
-        - coefficient: -0.04868920004349454
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.889084766198425
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.16998255032217902
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.35947018710862
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.014591480688186007
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6669324449708095
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -8.268435397582946
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -0.0356074977453547
-          powers: {elevator: 1}
-        - coefficient: 0.75002150454653
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.005353127945243135
-          powers: {elevator: 2}
-        - coefficient: 0.09909700657251279
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.5643838312465808
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.048053701402939436
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.5120204904846287
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -22.101407983291548
-          powers: {alpha: 2, beta: 1, elevator: 2}
-        - coefficient: 134.10925809585538
-          powers: {alpha: 3, beta: 1, elevator: 2}
-        - coefficient: 0.17834050493820033
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.68054629476272
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 22.598442120168933
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -26.375542290186498
-          powers: {elevator: 2}
-        - coefficient: 0.08129122175674518
-          powers: {elevator: 1}
-        - coefficient: -3.8424021515124984
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.3166534348947778
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.1734197352839892
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.5222674797862874
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 416.7446934319976
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -2420.60664873016
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 7106.520809315939
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.11128603710965518
-          powers: {elevator: 2}
-        - coefficient: -0.6293547863925564
-          powers: {elevator: 1}
-        - coefficient: 6.124939508046106
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.46223719768881283
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -8.626947661439722
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 57.3568708451894
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -175.74519154203207
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -67.63642913808387
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -0.09249266664438757
-          powers: {elevator: 1}
-        - coefficient: 0.09692242979370651
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.698655036257888
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -3.4942667413501773
-          powers: {elevator: 2}
-        - coefficient: 31.288645920562857
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -85.52175895881228
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.03151976423210932
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 0.23397216038179555
-          powers: {elevator: 1}
-        - coefficient: -1.1585864133769128
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.8672490953383738
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.6347615686924142
-          powers: {elevator: 2}
-        - coefficient: -7.618892427722335
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.06769829248208264
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.35730476226121294
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.2578051726859061
-          powers: {elevator: 1}
-        - coefficient: 2.0026333533964658
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.6752256943369276
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.821673292750876
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.006932213454098992
-          powers: {elevator: 2}
-        - coefficient: -3.2283900646289307
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -15.183598677230062
-          powers: {elevator: 2}
-        - coefficient: 3.6606981193970776
-          powers: {elevator: 1}
-        - coefficient: -0.15093784408734137
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 43.60240798273463
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -33.80360267594644
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 110.10481494467547
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -127.57919724766155
+        - coefficient: -1.5900043355109825
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 70.15847589601799
           powers: {alpha: 3, elevator: 1}
-      - - coefficient: -0.5251016491359465
-          powers: {elevator: 2}
-        - coefficient: 0.012291191422153472
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.4355136591290725
-          powers: {elevator: 1}
-        - coefficient: -20.727565758364772
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.99329351842447
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.868121130396238
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -10.230678915150568
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 158.6440249862799
-          powers: {alpha: 3, elevator: 1}
-      - - coefficient: -3.430343824330403
-          powers: {elevator: 1}
-        - coefficient: 18.353168955946355
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.022512537030583084
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.720788020145445
-          powers: {elevator: 2}
-        - coefficient: -33.782554001742014
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -15.233090273050623
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 91.38798652470886
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -26.305346247478123
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2721644625489589
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 1.4933189009915406
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -2.0209630768572424
-          powers: {alpha: 2, beta: 1, elevator: 2}
-      - - coefficient: 0.10822952876176574
-          powers: {elevator: 1}
-        - coefficient: 5.313343759736681
-          powers: {elevator: 2}
-        - coefficient: -20.951279495719557
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.41233249318783427
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.2871326855187666
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 14.835028805936151
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 18.866960034844812
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: 0.06868648220807774
-          powers: {elevator: 1}
-        - coefficient: 0.25264545161866164
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.006047330742967633
-          powers: {elevator: 2}
-        - coefficient: -0.18568095387737987
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -1.0067416328100975
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.10890489742008282
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.9491486833160927
-          powers: {elevator: 2}
-        - coefficient: 0.03763089764086148
-          powers: {elevator: 1}
-        - coefficient: 4.303104543260847
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.8277962427113017
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -5.164054898033271
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.01789926840251516
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.02397375988886377
-          powers: {elevator: 2}
-        - coefficient: -0.3348814668278385
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.11275979298298375
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.21970807618996427
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.05936837495202186
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -7.537123447456914
-          powers: {elevator: 1}
-        - coefficient: 30.33670437740316
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -31.600106933570256
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2207956347888529
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 1.032864152043933
+        - coefficient: 0.17193404476479157
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 0.3583360894644241
           powers: {alpha: 1, beta: 1, elevator: 1}
-        - coefficient: -1.1901458652837957
-          powers: {alpha: 2, beta: 1, elevator: 1}
-      - - coefficient: 5.9218440666676955
+      - - coefficient: 0.04408873716219302
           powers: {elevator: 1}
-        - coefficient: -13.441018284508347
+        - coefficient: -2.248501912108142
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.07957225903178285
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -10.659668661677443
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 30.22061665511484
+        - coefficient: -0.15938688613228705
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.06104215689670654
+          powers: {elevator: 1}
+        - coefficient: -0.6981758809009834
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -3.463711470027153
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1.3522302960528927
           powers: {alpha: 3, elevator: 1}
-        - coefficient: -2.6871470799817723
-          powers: {elevator: 2}
-        - coefficient: 0.02618828158055859
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.533827966640571
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 2.2775087626357817
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.503516515418322
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: 0.1471674216486873
+      - - coefficient: 0.06443938104051589
           powers: {elevator: 1}
-        - coefficient: -1.3312805216236645
-          powers: {elevator: 2}
-        - coefficient: -0.08801961425196551
+        - coefficient: -1.0734946140478132
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.7130670891929554
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.1564776262956697
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5015629168439011
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.7648901240893438
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.322125194746234
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -2.8799611204351363
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: 0.05431201456397123
-          powers: {elevator: 1}
-        - coefficient: -0.03572709294329049
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.05620997510036915
-          powers: {elevator: 2}
-        - coefficient: 0.015488312614451038
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 10.19877694842451
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -37.35142465309598
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 35.187957251736044
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -0.3518737618314627
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.013937579815503616
-          powers: {elevator: 2}
-        - coefficient: -0.16327096760475343
-          powers: {elevator: 1}
-        - coefficient: 0.3342704157725902
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.06035496189364401
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.28214036768064554
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.022807316507538374
+        - coefficient: 0.045846896135033614
           powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.10189734454292376
-          powers: {elevator: 2}
-        - coefficient: 0.2668914573517292
+        - coefficient: -0.09995641234740775
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: 0.07992655725470862
           powers: {elevator: 1}
-        - coefficient: -0.46235358480617506
+        - coefficient: 0.18790171687688134
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.6504534639913624
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -0.02723992390908532
           powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.01241782636470374
+        - coefficient: 0.04395352041736838
           powers: {beta: 1, elevator: 1}
-        - coefficient: 0.007845985400835328
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.39017015077540357
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.24202945967062928
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.1840988515235233
-          powers: {elevator: 2}
-        - coefficient: 31.94550408225231
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -102.88519485980096
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 84.39496752774157
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 70.14651120652468
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -225.31104561194803
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -7.06442577586878
-          powers: {elevator: 1}
-        - coefficient: 17.96154607733009
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -11.662887943042717
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 184.4015016915674
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.15335375715042315
-          powers: {elevator: 1}
-        - coefficient: 0.3141216410403475
-          powers: {elevator: 2}
-        - coefficient: 36.77963831003433
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -120.75054326150358
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 93.7660837857325
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 4.445515839044758
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -15.38635380925555
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 11.526960406539462
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -0.05772343692168217
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.03463089584001422
-          powers: {elevator: 1}
-        - coefficient: -0.25948004122014967
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.09703464752896299
-          powers: {elevator: 2}
-        - coefficient: 3.0980134106583144
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.036168857712267036
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -4.268363562567811
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.05844984828493646
-          powers: {elevator: 2}
-        - coefficient: -0.21042566311872948
-          powers: {elevator: 1}
-        - coefficient: 0.1233549561832804
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.10482102955320428
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.030413641105736862
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.268703556389786
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.09926971289803949
-          powers: {elevator: 2}
-        - coefficient: -0.013031009124290694
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.18203380760299984
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.5655521112311017
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.11314935033433339
-          powers: {elevator: 1}
-        - coefficient: -0.1820364254372793
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 0.15182483147067788
-          powers: {elevator: 2}
-        - coefficient: -0.35437577357322103
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -10.272483490372592
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -22.138687549586777
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 12.795421049848237
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 27.528766786614536
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.10386328913171486
-          powers: {elevator: 1}
-        - coefficient: -3.2562416937861633
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.1497894398133914
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.2170318451927311
-          powers: {elevator: 2}
-        - coefficient: -2.4435464527343282
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.11107647697669007
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 0.054667128841276544
-          powers: {elevator: 1}
-        - coefficient: -0.26833823657933065
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 6.467181678277164
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.552613409614502
-          powers: {elevator: 2}
-        - coefficient: -7.441634759666635
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.8362986286145814
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 0.0017584765691724237
-          powers: {elevator: 2}
-        - coefficient: -0.18616761293243633
-          powers: {elevator: 1}
-        - coefficient: 0.18735496168541574
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.05699360893441725
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.1982054448175843
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.01671482943980145
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: -0.10088967381002262
-          powers: {elevator: 2}
-        - coefficient: 0.10017677544263424
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.06729516915302947
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.009914256858055479
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.0732414939604038
-          powers: {elevator: 1}
-        - coefficient: -0.09675193322456507
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.1146093097276643
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.6108789140180308
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -11.21989320694916
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 12.819218959682877
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -5.229386894702561
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.1343008549167094
-          powers: {elevator: 2}
-        - coefficient: 6.007005165273287
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -4.964890511127581
-          powers: {elevator: 1}
-        - coefficient: 10.912122189479526
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -6.088690405343276
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 0.12379108130346583
-          powers: {elevator: 1}
-        - coefficient: -2.129835183914243
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.6549039265288975
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -5.992394686497203
-          powers: {elevator: 2}
-        - coefficient: -1.1971301720755132
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 14.40033912943914
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -8.280883072452726
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: 2.4180712800470086
-          powers: {elevator: 2}
-        - coefficient: -0.21875953746489643
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.06474948448548497
-          powers: {elevator: 1}
-        - coefficient: 5.048983948953461
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.804309854098001
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -3.9620768873291725
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 0.24266751453384483
-          powers: {elevator: 2}
-        - coefficient: -0.21134931880477736
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.29259690417171713
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.030700255803585753
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.06552927458803694
-          powers: {elevator: 1}
-        - coefficient: -0.01713852212404705
-          powers: {beta: 1, elevator: 1}
-      - - coefficient: 0.4518695331860806
-          powers: {elevator: 2}
-        - coefficient: -0.13856102269592713
-          powers: {elevator: 1}
-        - coefficient: 0.11197084794270885
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5127817091784569
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.47792828127804304
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.12203511662143313
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -7.3075401328992715
-          powers: {elevator: 2}
-        - coefficient: 12.409692416448674
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -5.400972930457027
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.6750209952095745
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.3789967806291326
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 3.0403859443897563
-          powers: {elevator: 1}
-        - coefficient: -5.142548070776606
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.155638164373711
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -5.882508209191868
-          powers: {elevator: 1}
-        - coefficient: -4.86355219837075
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.0430973861715254
-          powers: {elevator: 2}
-        - coefficient: -0.32077694924230143
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 11.342117777173488
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -5.30619927794
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -1.1774137623719263
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 27.12986315079481
-          powers: {elevator: 2}
-        - coefficient: -0.3672976088204893
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.028575307921157606
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.08928096282688931
-          powers: {elevator: 1}
-        - coefficient: -49.3166875270975
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 22.552291458213823
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.0031633209742049384
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -16.775905483025728
-          powers: {elevator: 2}
-        - coefficient: 0.6545858963142552
-          powers: {elevator: 1}
-        - coefficient: -0.6639871227566877
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.10821531997341921
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.07624129904939615
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 71.96626951015713
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -95.06111607427701
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 39.76415638193817
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.024645076236345164
-          powers: {elevator: 1}
-        - coefficient: -0.03406109898752012
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -2.277031459539296
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9229432195647185
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.3617897940966605
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.25698682684503105
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -8.806099545838027
-          powers: {elevator: 1}
-        - coefficient: 15.049055723588118
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.3399652873447514
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.544685260326012
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -15.28490955019463
-          powers: {elevator: 2}
-        - coefficient: 26.402774778289587
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -11.649082736604235
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 2.7424120683354567
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -18.097304941991492
-          powers: {elevator: 2}
-        - coefficient: 26.50818763092936
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 8.451944632790308
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -9.365167773458069
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -7.388716585849864
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.11726163955536573
-          powers: {elevator: 1}
-      - - coefficient: -31.42744136741643
-          powers: {elevator: 2}
-        - coefficient: 49.12906040561343
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.04334826917521636
-          powers: {elevator: 1}
-        - coefficient: -0.18904374226773996
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 2.993438663246843
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -19.55731182016064
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.03376259588744221
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -3.751752746236739
-          powers: {elevator: 2}
-        - coefficient: 2.414482508398237
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.24463848315638018
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.26088665695000207
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -126.18917640471207
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 206.33713823450134
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -83.78646155756765
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.565180417036256
-          powers: {elevator: 1}
-        - coefficient: -0.5163353282535649
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -5.6096028636481625
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.8705904697013
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.42380114652616
-          powers: {elevator: 2}
-        - coefficient: 1.1351789333662006
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -3.489652150488727
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 0.11871569300792797
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 1.6634090285986671
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 3.6555895317853957
-          powers: {elevator: 1}
-        - coefficient: 6.94316250666949
-          powers: {elevator: 2}
-        - coefficient: -5.699299860906474
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 3.2189878867293173
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.984312792586931
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -80.93131825580134
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.029365120390658
-          powers: {elevator: 2}
-        - coefficient: 4.3407735509827745
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -6.289499499355724
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.4136296807157775
-          powers: {elevator: 1}
-        - coefficient: 0.6231850796071725
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 109.26238730257087
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -37.535321645842735
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -136.21879993533526
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 187.3989811122534
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -64.21933980311186
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 6.203420572823896
-          powers: {elevator: 2}
-        - coefficient: -4.526016972722482
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.3547380750031689
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.10692993512000674
-          powers: {elevator: 1}
-      - - coefficient: 0.05075746378198455
-          powers: {elevator: 2}
-        - coefficient: 0.21899532542026812
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -26.406369833219728
-          powers: {elevator: 1}
-        - coefficient: 36.908737006435715
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.336382267797415
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.2722791738517847
+        - coefficient: -0.09528677958648267
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 5.571259941680674
           powers: {alpha: 3, elevator: 1}
-        - coefficient: 538.1668454063155
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -727.0880140896505
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 245.2686551516418
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -0.09977133079904311
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.07664477472285683
-          powers: {elevator: 1}
-        - coefficient: -5.401561367344468
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 5.77516176744025
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -1.148971945158867
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 2.8856807046112283
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.1742505927762807
+        - coefficient: -1.2829241548744388
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: 1.373962288444907
           powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.023605951598531776
-          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.09179602487403114
+          powers: {elevator: 1}
+        - coefficient: -5.687747505101754
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.11819321321917269
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -102.98932575257417
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -0.09875476708252691
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.21050625605324885
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 0.5124756657706955
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.285063947246946
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 234.82258735590213
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -0.1894689676993837
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 0.100615961509231
+          powers: {elevator: 1}
+        - coefficient: 0.49324636040404535
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.277948103528679
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1.7409240358801026
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.5997981170961559
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -3.029629094688926
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.6713286263523807
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.9206971743329142
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.04758083429815503
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: 0.5666973428526457
+          powers: {elevator: 1}
+        - coefficient: -0.34396701168135163
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 2.040176822245661
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -28.712179626748902
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.8307071551428022
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.3726532963038074
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 14.649520625927948
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.18099041464462406
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 123.46654182425615
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 1.0206975544919676
+          powers: {alpha: 1, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1273,147 +566,914 @@ aerodynamics:
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
+        elevator: [-0.5235987755982988, -0.02493327502849042]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_elevator-20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.03412608692057491
+          powers: {elevator: 1}
+        - coefficient: -0.2580326401540928
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.3204920221208356
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.6188003812754718
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -7.1284336733911475
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.05596867352494636
+          powers: {elevator: 1}
+        - coefficient: -3.303992267636463
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1.4029591648154964
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.2616125694580708
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -8.616274595060403
+          powers: {alpha: 2, beta: 6, elevator: 1}
+      - - coefficient: -0.03713191341725403
+          powers: {elevator: 1}
+        - coefficient: 0.19506975071675034
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 4.1545039200862925
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -82.02050009486265
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.0751261950262667
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 10.85121310683029
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -49.01157744336544
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 6.155764131741899
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.02639219411725844
+          powers: {elevator: 1}
+        - coefficient: -0.5006981259774104
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.11972203615549416
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -33.09646250264938
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.08455284121446513
+          powers: {elevator: 1}
+        - coefficient: 0.9705374859088334
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 7.726834399245467
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.044962517558190356
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.3559487184756795
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.09232081847459017
+          powers: {elevator: 1}
+        - coefficient: 1.8355177864851029
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 8.229416467295808
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -0.33677983259641603
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.20869295293171167
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -2.136188963084538
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.11740150163818308
+          powers: {elevator: 1}
+        - coefficient: 7.75728501478838
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -3.87169432173577
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 3.011868951819157
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.4237089221096689
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.4178728490170794
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: 0.034528381087437554
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.11579643441322396
+          powers: {elevator: 1}
+        - coefficient: -0.11123185689332762
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -13.123123516816293
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.6710663031251858
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 4.948040916643311
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.0252165444225476
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.641257697836713
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 10.273879233597205
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 85.96372679645211
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: -50.98158727713289
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -0.18130027697571346
+          powers: {elevator: 1}
+        - coefficient: -1.3029259507580366
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -7.254712453195253
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.06457561046043447
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -15.119622041698175
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 6.060320821786607
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2.5903924653482315
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.1505635327108927
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 31.02612287611716
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: 47.48132668602588
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.2559616147451427
+          powers: {elevator: 1}
+        - coefficient: -4.540212386665633
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 4.268481534560957
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -2.228702866991322
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 4.592247270124167
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.7541125231394111
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.33120742956759364
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.4834144708846182
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.3143877926298432
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_elevator-10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.08599149285138458
+          powers: {elevator: 1}
+        - coefficient: 0.5075989618478969
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 0.32005713072314895
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.024820995886252004
+          powers: {elevator: 1}
+      - - coefficient: 0.15673347058100076
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: 0.044343008146770085
+          powers: {elevator: 1}
+        - coefficient: -0.20993124148261422
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.3774963701562393
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.2369287426154507
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 0.09985514318075982
+          powers: {elevator: 1}
+        - coefficient: -0.49250431026466085
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -8.769654880696505
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 0.10888276415692366
+          powers: {elevator: 1}
+        - coefficient: -0.6674622083153823
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -7.697203081479872
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.11902109435476722
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.10320021200883471
+          powers: {elevator: 1}
+        - coefficient: -1.642808126481484
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -4.196635846222911
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 0.17092976898851178
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.10460321085556144
+          powers: {elevator: 1}
+        - coefficient: -2.3294878830848655
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -5.586772560604986
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.21701904909743439
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.17367798681531463
+          powers: {elevator: 1}
+        - coefficient: 0.8299699449466842
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.6733707277916383
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -2.845081395880387
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.4660887625357564
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 9.857137464168682
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.36961177765704917
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.858100942796589
+          powers: {elevator: 1}
+        - coefficient: 3.3832653861576434
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.0689920518167493
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.2589772982599077
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.4083061546753863
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.9697435161579184
+          powers: {beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_elevator+10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.055511379538653975
+          powers: {elevator: 1}
+      - - coefficient: 0.06097524338157335
+          powers: {elevator: 1}
+      - - coefficient: 0.053064228112463356
+          powers: {elevator: 1}
+      - - coefficient: 0.04093435749452264
+          powers: {elevator: 1}
+      - - coefficient: 0.06428234020877495
+          powers: {elevator: 1}
+      - - coefficient: 0.05017973100937637
+          powers: {elevator: 1}
+        - coefficient: 0.8841634291417195
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: 0.04518265790093714
+          powers: {elevator: 1}
+        - coefficient: 0.5135774454913905
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: 0.428800774656041
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.254931014328415
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.021992971063344913
+          powers: {elevator: 1}
+      - - coefficient: -1.0286306785184458
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.36639117013484246
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.339288474404778
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.0389783772633296
+          powers: {elevator: 1}
+        - coefficient: 0.14191383228476875
+          powers: {alpha: 1, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: CX_aileron
+      name: CX_elevator+20
       terms:
-      - coefficient: 8.437980848745712
-        powers: {alpha: 6, beta: 2, aileron: 2}
-      - coefficient: -605.1959875251019
-        powers: {alpha: 4, beta: 4, aileron: 4}
-      - coefficient: 0.6273457382807532
-        powers: {alpha: 1, aileron: 2}
-      - coefficient: 8.892717535466574
-        powers: {alpha: 6, aileron: 2}
-      - coefficient: -27.46294947507697
-        powers: {alpha: 5, aileron: 2}
-      - coefficient: -35.91886385649756
-        powers: {alpha: 6, aileron: 4}
-      - coefficient: 17.6805005892267
-        powers: {alpha: 5, beta: 4, aileron: 2}
-      - coefficient: -660.4648176029661
-        powers: {alpha: 5, beta: 2, aileron: 4}
-      - coefficient: -63.20014479849803
-        powers: {alpha: 4, aileron: 4}
-      - coefficient: -4.93892004757885
-        powers: {alpha: 1, aileron: 4}
-      - coefficient: 29.300467860683113
-        powers: {alpha: 4, aileron: 2}
-      - coefficient: -11.531200302990122
-        powers: {alpha: 3, aileron: 2}
-      - coefficient: -2.457420286706994
-        powers: {beta: 4, aileron: 2}
-      - coefficient: -28.213868119613505
-        powers: {alpha: 1, beta: 2, aileron: 4}
-      - coefficient: 220.41388970308017
-        powers: {alpha: 6, beta: 2, aileron: 4}
-      - coefficient: -307.4992183548306
-        powers: {alpha: 6, beta: 4, aileron: 4}
-      - coefficient: 23.990181228745115
-        powers: {alpha: 1, beta: 4, aileron: 4}
-      - coefficient: -0.10240230072042115
-        powers: {alpha: 6, beta: 1, aileron: 3}
-      - coefficient: 886.2736079975131
-        powers: {alpha: 5, beta: 4, aileron: 4}
-      - coefficient: 465.1886974646563
-        powers: {alpha: 4, beta: 2, aileron: 4}
-      - coefficient: 89.4272336091282
-        powers: {alpha: 5, aileron: 4}
-      - coefficient: 15.674092909909664
-        powers: {alpha: 2, aileron: 4}
-      - coefficient: 0.03295748878091336
-        powers: {alpha: 2, beta: 1, aileron: 1}
-      - coefficient: -10.214761098182192
-        powers: {alpha: 4, beta: 2, aileron: 2}
-      - coefficient: -17.270538185838657
-        powers: {alpha: 6, beta: 4, aileron: 2}
-      - coefficient: 2.0460975573105666
-        powers: {alpha: 1, beta: 2, aileron: 2}
-      - coefficient: 17.443084815068428
-        powers: {beta: 4, aileron: 4}
-      - coefficient: 0.6064064934684048
-        powers: {beta: 2, aileron: 2}
-      - coefficient: -4.915391162534726
-        powers: {beta: 2, aileron: 4}
-      - coefficient: -0.03101872011362256
-        powers: {alpha: 1, beta: 1, aileron: 1}
+      - coefficient: -0.0644062787472459
+        powers: {elevator: 1}
+      - coefficient: 0.9302047907989586
+        powers: {alpha: 1, beta: 6, elevator: 1}
+      - coefficient: 3.4688882922341313
+        powers: {alpha: 4, beta: 6, elevator: 1}
+      - coefficient: -0.5745228247729369
+        powers: {alpha: 7, beta: 6, elevator: 1}
+      - coefficient: -4.243202824916971
+        powers: {alpha: 2, beta: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 0.2518527752014073
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 0.20240618718289294
+          powers: {beta: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 9.181936435875098
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.06786413631084441
+          powers: {aileron: 1}
+        - coefficient: -59.23475509867213
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.7122937106445965
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.05813234178980078
+          powers: {aileron: 1}
+        - coefficient: -0.8493970463948869
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.02281437618600621
+          powers: {aileron: 1}
+      - - coefficient: 0.02299087773634767
+          powers: {aileron: 1}
+      - - coefficient: 1.2864132706400866
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.046114044500600325
+          powers: {aileron: 1}
+      - - coefficient: 110.01379436596793
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 258.5480516678766
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -20.93542081144167
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.2149704852079934
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.26464808005893375
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 47.55986258815049
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 31.139634480339392
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 2.2578135211554913
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -186.61722271784407
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.2512382117849405
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -6.023720241761663
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 77.31018236587664
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -2.885219824655219
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -169.6798652996307
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 475.1641360326096
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -40.06168998395675
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: 0.5161500726561598
+          powers: {aileron: 1}
+        - coefficient: -30.973217919152354
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -14.728201052527192
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -630.8272872932828
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -32.78154993060053
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 27.50733272291687
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -212.28516263527084
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 4.760477821791842
+          powers: {beta: 6, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
-    - kind: polynomial
-      name: CX_rudder
-      terms:
-      - coefficient: 85.29650399440762
-        powers: {alpha: 6, beta: 2, rudder: 2}
-      - coefficient: -763.1134271126351
-        powers: {alpha: 4, beta: 4, rudder: 4}
-      - coefficient: 4.91394349346228
-        powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: -0.06793444626087607
-        powers: {rudder: 2}
-      - coefficient: -13.788168902564774
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 12.45997922840339
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: -231.95175124777177
-        powers: {alpha: 5, beta: 2, rudder: 2}
-      - coefficient: 338.4835853845893
-        powers: {alpha: 5, beta: 4, rudder: 4}
-      - coefficient: 215.65247459781608
-        powers: {alpha: 4, beta: 2, rudder: 2}
-      - coefficient: 487.00938695036103
-        powers: {alpha: 3, beta: 4, rudder: 4}
-      - coefficient: 363.9230341413355
-        powers: {alpha: 5, beta: 2, rudder: 4}
-      - coefficient: -5.958430090568561
-        powers: {alpha: 6, beta: 1, rudder: 3}
-      - coefficient: -25.783624789869815
-        powers: {alpha: 3, beta: 4, rudder: 2}
-      - coefficient: -187.17773260667096
-        powers: {alpha: 4, beta: 2, rudder: 4}
-      - coefficient: -0.48296830794994616
-        powers: {alpha: 2, beta: 3, rudder: 3}
-      - coefficient: -3.652107164291564
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: 0.04363036600917812
-        powers: {beta: 1, rudder: 1}
-      - coefficient: -172.60003291626768
-        powers: {alpha: 6, beta: 2, rudder: 4}
-      - coefficient: -47.45442668442765
-        powers: {alpha: 6, beta: 4, rudder: 2}
-      - coefficient: -68.95243741999694
-        powers: {alpha: 2, beta: 4, rudder: 4}
-      - coefficient: -85.28471703818173
-        powers: {alpha: 3, beta: 2, rudder: 2}
-      - coefficient: 13.014618900287456
-        powers: {alpha: 5, beta: 1, rudder: 3}
-      - coefficient: -6.984300517513589
-        powers: {alpha: 4, beta: 1, rudder: 3}
-      - coefficient: 74.337544276496
-        powers: {alpha: 5, beta: 4, rudder: 2}
-      - coefficient: 0.6289908672083268
-        powers: {alpha: 1, beta: 3, rudder: 3}
-      - coefficient: 0.23979019344594707
-        powers: {alpha: 1, rudder: 4}
-      - coefficient: 0.027219797476054377
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -0.18372774274885556
-        powers: {alpha: 4, rudder: 4}
-      - coefficient: -0.05376749330667828
-        powers: {beta: 2, rudder: 2}
-      - coefficient: 15.517009291272426
-        powers: {alpha: 2, beta: 2, rudder: 2}
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -9.181936435875098
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.06786413631084441
+          powers: {aileron: 1}
+        - coefficient: 59.23475509867213
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.7122937106445965
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.05813234178980078
+          powers: {aileron: 1}
+        - coefficient: 0.8493970463948869
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.02281437618600621
+          powers: {aileron: 1}
+      - - coefficient: -0.02299087773634767
+          powers: {aileron: 1}
+      - - coefficient: -1.2864132706400866
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.046114044500600325
+          powers: {aileron: 1}
+      - - coefficient: -110.01379436596793
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -258.5480516678766
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 20.93542081144167
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.2149704852079934
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.26464808005893375
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -47.55986258815049
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -31.139634480339392
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2.2578135211554913
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 186.61722271784407
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.2512382117849405
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 6.023720241761663
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -77.31018236587664
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 2.885219824655219
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 169.6798652996307
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -475.1641360326096
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 40.06168998395675
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: -0.5161500726561598
+          powers: {aileron: 1}
+        - coefficient: 30.973217919152354
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 14.728201052527192
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 630.8272872932828
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 32.78154993060053
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -27.50733272291687
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 212.28516263527084
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -4.760477821791842
+          powers: {beta: 6, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -0.17625170398897722
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -0.19913470794756952
+          powers: {beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -2.4569289010691775
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.03809815164938505
+          powers: {aileron: 1}
+        - coefficient: -0.36541277454905574
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.02630056921085495
+          powers: {aileron: 1}
+        - coefficient: 0.4743252818709025
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.010885234547976077
+          powers: {aileron: 1}
+      - - coefficient: -0.01644715327437979
+          powers: {aileron: 1}
+      - - coefficient: -0.01889018444030032
+          powers: {aileron: 1}
+      - - coefficient: -0.04120352289257027
+          powers: {aileron: 1}
+      - - coefficient: 0.5222544049153148
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -721.107879765476
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -2.7259736155483116
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.30574314215650844
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1282.8693040768303
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -1.2996558587323668
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 131.269292315928
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -6.41425018908014
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -869.1068344192737
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 24.74805995315952
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -202.0396432155921
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 641.320957219185
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.41060630748287946
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -17.526035373663866
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1.5227125056979618
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 5.511895298881844
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.09922601589162446
+          powers: {aileron: 1}
+        - coefficient: 147.2013275933961
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 46.71189434854041
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.11957820309586119
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -16.943949556451503
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -36.908951959133674
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -122.78508975082967
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 2.4569289010691775
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.03809815164938505
+          powers: {aileron: 1}
+        - coefficient: 0.36541277454905574
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.02630056921085495
+          powers: {aileron: 1}
+        - coefficient: -0.4743252818709025
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.010885234547976077
+          powers: {aileron: 1}
+      - - coefficient: 0.01644715327437979
+          powers: {aileron: 1}
+      - - coefficient: 0.01889018444030032
+          powers: {aileron: 1}
+      - - coefficient: 0.04120352289257027
+          powers: {aileron: 1}
+      - - coefficient: -0.5222544049153148
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 721.107879765476
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 2.7259736155483116
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.30574314215650844
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1282.8693040768303
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 1.2996558587323668
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -131.269292315928
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 6.41425018908014
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 869.1068344192737
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -24.74805995315952
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 202.0396432155921
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -641.320957219185
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.41060630748287946
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 17.526035373663866
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1.5227125056979618
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -5.511895298881844
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.09922601589162446
+          powers: {aileron: 1}
+        - coefficient: -147.2013275933961
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -46.71189434854041
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.11957820309586119
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 16.943949556451503
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 36.908951959133674
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 122.78508975082967
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 14.733770977785744
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 45.43548076135091
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -0.15325292103617022
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 2.2258113967006667
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 13.778161606951036
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 15.070775408633507
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -1.1621735167089375
+          powers: {beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.03922170738972069
+          powers: {rudder: 1}
+      - - coefficient: 0.04398204077194971
+          powers: {rudder: 1}
+      - - coefficient: 0.05379471579507101
+          powers: {rudder: 1}
+      - - coefficient: 0.0419318066741122
+          powers: {rudder: 1}
+      - - coefficient: 0.030897474448707475
+          powers: {rudder: 1}
+      - - coefficient: 0.021513330099787172
+          powers: {rudder: 1}
+      - - coefficient: 0.017501641611449584
+          powers: {rudder: 1}
+      - - coefficient: -75.52545822803826
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: 121.30167913851733
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 670.9999161470733
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 0.6526373331829525
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -0.03752711188636773
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -133.7226168038698
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -0.7503000610139126
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -911.9604341461903
+          powers: {alpha: 3, beta: 4, rudder: 1}
+      - - coefficient: 17.8207693263874
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 119.47573926343449
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 37.23727839892615
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -25.910479719935225
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -180.39744663823453
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -156.09863432609964
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.03922170738972069
+          powers: {rudder: 1}
+      - - coefficient: -0.04398204077194971
+          powers: {rudder: 1}
+      - - coefficient: -0.05379471579507101
+          powers: {rudder: 1}
+      - - coefficient: -0.0419318066741122
+          powers: {rudder: 1}
+      - - coefficient: -0.030897474448707475
+          powers: {rudder: 1}
+      - - coefficient: -0.021513330099787172
+          powers: {rudder: 1}
+      - - coefficient: -0.017501641611449584
+          powers: {rudder: 1}
+      - - coefficient: 75.52545822803826
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: -121.30167913851733
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -670.9999161470733
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -0.6526373331829525
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 0.03752711188636773
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 133.7226168038698
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: 0.7503000610139126
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 911.9604341461903
+          powers: {alpha: 3, beta: 4, rudder: 1}
+      - - coefficient: -17.8207693263874
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -119.47573926343449
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -37.23727839892615
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 25.910479719935225
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 180.39744663823453
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 156.09863432609964
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-30sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 1.5552927355951929
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 3.6723890811450555
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: 0.42016166853883347
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 3.43157701833275
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 11.246197592905038
+          powers: {alpha: 2, beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1423,194 +1483,302 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-30pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.047343309943748295
+          powers: {rudder: 1}
+      - - coefficient: -0.047513567760890885
+          powers: {rudder: 1}
+      - - coefficient: -0.05448078540365387
+          powers: {rudder: 1}
+      - - coefficient: -0.04144142712403694
+          powers: {rudder: 1}
+      - - coefficient: -0.028509025604843707
+          powers: {rudder: 1}
+      - - coefficient: -0.02471262125153974
+          powers: {rudder: 1}
+      - - coefficient: -0.02543123775399144
+          powers: {rudder: 1}
+      - - coefficient: 0.013041989178742847
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.008141749298916357
+          powers: {rudder: 1}
+      - - coefficient: 123.65306172624975
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: 7.854999101384815
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: -0.6545404953750356
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -50.036167163983144
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: 0.15345108173072683
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -4.176776074998108
+          powers: {alpha: 2, beta: 2, rudder: 1}
+      - - coefficient: 0.010052740996793047
+          powers: {rudder: 1}
+        - coefficient: 101.85096995309775
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: 33.44317106102841
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: 2.7266855185438903
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -4.634991727412602
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 51.08280811792386
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -0.482378247973183
+          powers: {beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CX_rudder+-30neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.047343309943748295
+          powers: {rudder: 1}
+      - - coefficient: 0.047513567760890885
+          powers: {rudder: 1}
+      - - coefficient: 0.05448078540365387
+          powers: {rudder: 1}
+      - - coefficient: 0.04144142712403694
+          powers: {rudder: 1}
+      - - coefficient: 0.028509025604843707
+          powers: {rudder: 1}
+      - - coefficient: 0.02471262125153974
+          powers: {rudder: 1}
+      - - coefficient: 0.02543123775399144
+          powers: {rudder: 1}
+      - - coefficient: -0.013041989178742847
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 0.008141749298916357
+          powers: {rudder: 1}
+      - - coefficient: -123.65306172624975
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: -7.854999101384815
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: 0.6545404953750356
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 50.036167163983144
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: -0.15345108173072683
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 4.176776074998108
+          powers: {alpha: 2, beta: 2, rudder: 1}
+      - - coefficient: -0.010052740996793047
+          powers: {rudder: 1}
+        - coefficient: -101.85096995309775
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: -33.44317106102841
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: -2.7266855185438903
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 4.634991727412602
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -51.08280811792386
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 0.482378247973183
+          powers: {beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
       name: CX_q_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.03490658503988659, 0.10471975511965978, 0.13962634015954636, 0.17453292519943295,
         0.20943951023931956, 0.24434609527920614, 0.2792526803190927, 0.33161255787892263, 0.4188790204786391,
         0.5235987755982988, 0.6981317007977318, 0.9599310885968813, 1.2217304763960306, 1.4835298641951802]
-      width: 0.05609986881410345
+      centered: true
       pieces:
-      - - coefficient: 33522.720024041344
+      - - coefficient: 106.27268275230675
           powers: {q_hat: 2}
-        - coefficient: 662459.4436219743
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 4903400.361219956
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: 13566919.373331146
-          powers: {alpha: 3, q_hat: 2}
-        - coefficient: -19.114561426579
-          powers: {q_hat: 1}
-        - coefficient: -113.01207534452942
-          powers: {alpha: 1, q_hat: 1}
-      - - coefficient: -9.149649268375668
-          powers: {q_hat: 1}
-        - coefficient: -707.4003685146109
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -2265.2414044328243
-          powers: {alpha: 2, q_hat: 1}
-        - coefficient: 8245.402841923293
-          powers: {q_hat: 2}
-        - coefficient: 691359.0134928307
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 1013900.2752482776
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -75765.5266122742
+        - coefficient: -8191.619752898604
           powers: {alpha: 3, q_hat: 1}
-      - - coefficient: 62.68428950337044
+        - coefficient: -1.2903001683439124
           powers: {q_hat: 1}
-        - coefficient: 346.81958290673174
+        - coefficient: 9.843914806419992
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: -88778.0590988336
-          powers: {q_hat: 2}
-        - coefficient: -68460.85637929698
+        - coefficient: 1885.9730648865961
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: -10702.122107891546
-          powers: {alpha: 2, q_hat: 1}
-        - coefficient: 22629.75204297621
-          powers: {alpha: 3, q_hat: 1}
-        - coefficient: 11242541.880172076
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -104202900.72362565
+        - coefficient: 88295.23231311403
           powers: {alpha: 3, q_hat: 2}
-      - - coefficient: 91.58733759827726
-          powers: {q_hat: 1}
-        - coefficient: 1608.666785240652
+      - - coefficient: 19.650540525648797
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: -34738.80812931795
-          powers: {q_hat: 2}
-        - coefficient: -71125.95438565317
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 3687566.4817302595
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -498527.4399588012
-          powers: {q_hat: 3}
-      - - coefficient: -279.3896462639024
-          powers: {q_hat: 1}
-        - coefficient: 84829.01655784357
-          powers: {q_hat: 2}
-        - coefficient: 305286.9290882989
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 2486745.7579954765
-          powers: {q_hat: 3}
-        - coefficient: -37811106.777764246
-          powers: {alpha: 1, q_hat: 3}
-        - coefficient: 1247782.825709225
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -32882579.190298032
-          powers: {alpha: 3, q_hat: 2}
-      - - coefficient: 157.92588397662848
-          powers: {q_hat: 1}
-        - coefficient: -8014.216583883997
-          powers: {q_hat: 2}
-        - coefficient: 177571.3760993881
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 2050846.131460427
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -2272.776276434721
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: 21374.090633496417
+        - coefficient: 1241.7357511597331
           powers: {alpha: 2, q_hat: 1}
-        - coefficient: -54062.0943151732
+        - coefficient: -2031.1571232378128
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: 221.3242246286031
+          powers: {q_hat: 2}
+        - coefficient: -38366.09666239405
+          powers: {alpha: 2, q_hat: 2}
+        - coefficient: 8223.242683665323
           powers: {alpha: 3, q_hat: 1}
-        - coefficient: 2171194.26955519
+      - - coefficient: 3.9508581603475363
+          powers: {q_hat: 1}
+        - coefficient: 88.20410135929093
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -8675.480650328192
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: -3347158.8209640426
+          powers: {q_hat: 4}
+        - coefficient: 13163.475251465057
+          powers: {alpha: 3, q_hat: 1}
+        - coefficient: -946422.3209870877
+          powers: {alpha: 3, q_hat: 2}
+      - - coefficient: 8.062460535306851
+          powers: {q_hat: 1}
+        - coefficient: 64.32522646404945
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -9406975.94478943
+          powers: {q_hat: 4}
+        - coefficient: 13640984230.914621
+          powers: {alpha: 2, q_hat: 4}
+        - coefficient: -49702.5939472782
           powers: {q_hat: 3}
-        - coefficient: 59931015.62520959
-          powers: {alpha: 1, q_hat: 3}
-        - coefficient: -387266798.9625347
-          powers: {alpha: 2, q_hat: 3}
-        - coefficient: 182382486.3438549
+        - coefficient: 93415653.77383658
+          powers: {alpha: 1, q_hat: 4}
+      - - coefficient: 8.471251245768807
+          powers: {q_hat: 1}
+        - coefficient: 16675.134267380978
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: 349.83925146706747
+          powers: {q_hat: 2}
+        - coefficient: -39594.70757003027
+          powers: {q_hat: 3}
+        - coefficient: -4857903.560419092
+          powers: {q_hat: 4}
+        - coefficient: 2408229813.028035
           powers: {alpha: 3, q_hat: 3}
-      - - coefficient: -182.07582953396093
+      - - coefficient: 7.196050160436852
           powers: {q_hat: 1}
-        - coefficient: 51714.81343664285
+        - coefficient: 699.5013330546813
           powers: {q_hat: 2}
-        - coefficient: -269.1320682319843
+        - coefficient: 11074.22014072826
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: -59.96730511213457
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: 3702028.775294116
-          powers: {q_hat: 3}
-        - coefficient: 26089770.828093495
-          powers: {alpha: 1, q_hat: 3}
-        - coefficient: 93072.94604892256
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: -1063642.2574983172
+        - coefficient: -229780.54398025217
           powers: {alpha: 2, q_hat: 2}
-      - - coefficient: 731.89419086757
+        - coefficient: 1494363.1934642394
+          powers: {alpha: 1, q_hat: 3}
+      - - coefficient: 6.078474704106244
           powers: {q_hat: 1}
-        - coefficient: -39003.97065836563
+        - coefficient: 851.9108558963492
           powers: {q_hat: 2}
-        - coefficient: -1800.2994624247478
+        - coefficient: -71.58295922072045
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: -19830.574021290035
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: -5806742.223663708
-          powers: {q_hat: 3}
-        - coefficient: 533042.4549420408
-          powers: {alpha: 2, q_hat: 2}
-      - - coefficient: 8133570.351275401
-          powers: {q_hat: 3}
-        - coefficient: 7578.654507322472
-          powers: {q_hat: 2}
-        - coefficient: -19937423.49619093
+        - coefficient: 1148143.992822837
           powers: {alpha: 1, q_hat: 3}
-        - coefficient: -63822.58986043508
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 58347.25160844405
+        - coefficient: -150259.08900114006
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: 18.83302355862937
+        - coefficient: -4658327059.344233
+          powers: {alpha: 2, q_hat: 4}
+      - - coefficient: 2.740848567082203
           powers: {q_hat: 1}
-      - - coefficient: 32214.424798088276
+        - coefficient: 446.626793520827
           powers: {q_hat: 2}
-        - coefficient: 3475403.5622804346
-          powers: {q_hat: 3}
-        - coefficient: -12719547.160758978
-          powers: {alpha: 1, q_hat: 3}
-        - coefficient: -133241.60466055814
+        - coefficient: -37.95250724968418
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -6555.186442004503
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: 138082.38134500108
+        - coefficient: 45172.58434472405
+          powers: {q_hat: 3}
+        - coefficient: 6122730.750604069
+          powers: {q_hat: 4}
+      - - coefficient: 0.7683574684625691
+          powers: {q_hat: 1}
+        - coefficient: 318.8657626389318
+          powers: {q_hat: 2}
+        - coefficient: -18.161326002860214
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -6676.696680830998
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: 42599.35773849245
+          powers: {q_hat: 3}
+        - coefficient: -22697.301855589147
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: 10770.635626755764
+      - - coefficient: 101.31091650885524
+          powers: {q_hat: 2}
+        - coefficient: 12500.31979446506
+          powers: {q_hat: 3}
+        - coefficient: -130255.3442705518
+          powers: {alpha: 1, q_hat: 3}
+        - coefficient: -724103.4616958431
           powers: {alpha: 3, q_hat: 2}
-        - coefficient: 11887234.216657406
+        - coefficient: -337714.0259844297
           powers: {alpha: 2, q_hat: 3}
-      - - coefficient: -28.350367590132144
-          powers: {q_hat: 1}
-        - coefficient: 99.89283972752594
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -88.68728756432307
+        - coefficient: 46663.4582677687
+          powers: {alpha: 2, q_hat: 2}
+      - - coefficient: -21.954087015931268
           powers: {alpha: 2, q_hat: 1}
-        - coefficient: -9890.477691710787
+        - coefficient: 33.442052412677405
           powers: {q_hat: 2}
-        - coefficient: 28397.587629635822
+        - coefficient: -1226.7210305892138
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: -11575.345735402694
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: -14430.993507440391
+        - coefficient: -1067.8472855306745
           powers: {alpha: 3, q_hat: 2}
-      - - coefficient: 6944.547806110467
-          powers: {q_hat: 2}
-        - coefficient: -28866.87491688886
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 39397.41845653584
+        - coefficient: -6283.943812142772
+          powers: {alpha: 1, q_hat: 3}
+      - - coefficient: 3492.7065326535585
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: 0.42911490459265983
+        - coefficient: 0.46204795085082
           powers: {q_hat: 1}
-        - coefficient: -17567.416844027975
-          powers: {alpha: 3, q_hat: 2}
-      - - coefficient: -5108.436717758692
-          powers: {q_hat: 2}
-        - coefficient: 0.11623562091850016
-          powers: {q_hat: 1}
-        - coefficient: 16007.430995591805
+        - coefficient: 618.0193954660624
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: -16324.485803548218
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: 5535.803611550051
+        - coefficient: -18584.11753335858
           powers: {alpha: 3, q_hat: 2}
-      - - coefficient: 110.57245185574631
+        - coefficient: -3.9963673133703597
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: 2.273701308422857
+          powers: {alpha: 1, q_hat: 1}
+      - - coefficient: 122.82921210509639
           powers: {q_hat: 2}
-      - - coefficient: 110.86882953121562
+        - coefficient: 0.05177480596357706
+          powers: {q_hat: 1}
+        - coefficient: 47.16617469689925
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: 0.01703088022126759
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: 2471475.800797031
+          powers: {alpha: 3, q_hat: 3}
+        - coefficient: -1233.437443722009
+          powers: {alpha: 2, q_hat: 2}
+      - - coefficient: 212.3560486464711
           powers: {q_hat: 2}
+        - coefficient: -2304230.9413636043
+          powers: {q_hat: 4}
+      - - coefficient: 191.82170062287895
+          powers: {q_hat: 2}
+        - coefficient: -1853185.5392205252
+          powers: {q_hat: 4}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         q_hat: [-0.0075, 0.0075]
@@ -1618,98 +1786,98 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         q_hat: [-0.0075, 0.0075]
       scale: 1.0
+      blend: compact
+      hold: rational
     CY:
     - kind: blended
       name: CY_static
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -0.9854015106834877
+      - - coefficient: -0.9842901043469354
           powers: {beta: 1}
-      - - coefficient: -0.9863563800008192
+      - - coefficient: -1.0094023722563041
           powers: {beta: 1}
-      - - coefficient: -1.120192537288504
+      - - coefficient: -1.0132411455484982
           powers: {beta: 1}
-      - - coefficient: -0.5640980930562193
+      - - coefficient: -1.0012224232145885
           powers: {beta: 1}
-        - coefficient: -1.1739113869205506
+        - coefficient: -0.387618533430402
           powers: {alpha: 1, beta: 1}
-      - - coefficient: -1.372259297415347
+      - - coefficient: -1.0398448645502136
           powers: {beta: 1}
-        - coefficient: 1.026447379715332
+        - coefficient: -0.30707586825910327
           powers: {alpha: 1, beta: 1}
-      - - coefficient: -1.883301191922723
+      - - coefficient: -1.1165081115711948
           powers: {beta: 1}
-        - coefficient: 1.2705790094662732
+        - coefficient: -0.37141583047243076
           powers: {alpha: 1, beta: 1}
-      - - coefficient: -3.051504573140608
+      - - coefficient: -1.1412374727727659
           powers: {beta: 1}
-        - coefficient: 4.574038170544453
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -2.7484732142032198
+        - coefficient: 3.0116536448924536
           powers: {alpha: 2, beta: 1}
-      - - coefficient: 13.096340794873994
+        - coefficient: 0.1721548338939064
+          powers: {alpha: 1, beta: 1}
+      - - coefficient: -1.0200941186009322
           powers: {beta: 1}
-        - coefficient: -51.92059367549684
-          powers: {beta: 3}
-        - coefficient: 186.0426969113844
+        - coefficient: -0.15177690526475496
           powers: {alpha: 1, beta: 3}
-        - coefficient: -46.75668488656406
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 51.01728760489417
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -18.345653337865716
+        - coefficient: -0.004972754653014942
+          powers: {beta: 3}
+        - coefficient: -61.532226571367836
           powers: {alpha: 3, beta: 1}
-        - coefficient: 86.8697455012283
-          powers: {beta: 5}
-        - coefficient: -312.7097640374102
+        - coefficient: -0.07347571796154162
           powers: {alpha: 1, beta: 5}
-        - coefficient: -221.0374025114437
-          powers: {alpha: 2, beta: 3}
-        - coefficient: 87.11313679065485
+        - coefficient: 323.54046234382247
           powers: {alpha: 3, beta: 3}
-        - coefficient: 373.22564311784583
-          powers: {alpha: 2, beta: 5}
-        - coefficient: -147.76406655197715
+        - coefficient: 0.8522782986216244
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -421.3848315035953
           powers: {alpha: 3, beta: 5}
-      - - coefficient: -26.973708638021037
-          powers: {beta: 1}
-        - coefficient: 65.34391458240088
-          powers: {beta: 3}
-        - coefficient: -24.151402156037484
-          powers: {beta: 5}
-        - coefficient: 65.6256623390412
-          powers: {alpha: 1, beta: 5}
-        - coefficient: 61.86609375986691
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -156.4276265280867
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -39.026203227964764
+        - coefficient: -43.757715602394896
           powers: {alpha: 2, beta: 5}
-        - coefficient: -46.04778598488281
+        - coefficient: -6.010392749789446
           powers: {alpha: 2, beta: 1}
-        - coefficient: 107.6392243455723
+        - coefficient: 31.824283749029743
           powers: {alpha: 2, beta: 3}
-        - coefficient: 10.249464401338175
-          powers: {alpha: 3, beta: 1}
-        - coefficient: -17.820664439917298
-          powers: {alpha: 3, beta: 3}
-      - - coefficient: 7.4257098766292495
+      - - coefficient: -1.2777284426975632
           powers: {beta: 1}
-        - coefficient: -34.16164420633824
+        - coefficient: 1.5570839567257482
           powers: {beta: 3}
-        - coefficient: 38.47721467128548
-          powers: {beta: 5}
-        - coefficient: -33.01377716029486
+        - coefficient: -26.906593213898336
           powers: {alpha: 1, beta: 5}
-        - coefficient: -9.260583989322168
+        - coefficient: -1.329419178807948
+          powers: {beta: 5}
+        - coefficient: -4.395351395551439
           powers: {alpha: 1, beta: 1}
-        - coefficient: 1.6849263147543718
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 29.677905011492896
+        - coefficient: 24.40697349123211
           powers: {alpha: 1, beta: 3}
+        - coefficient: 31.36541605825457
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -4.4688023832265875
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -29.99207924098187
+          powers: {alpha: 2, beta: 5}
+        - coefficient: 6.501576222000055
+          powers: {alpha: 3, beta: 1}
+        - coefficient: -3.6737496133675283
+          powers: {alpha: 3, beta: 3}
+      - - coefficient: -2.605321510210084
+          powers: {beta: 1}
+        - coefficient: 9.864067014522606
+          powers: {beta: 3}
+        - coefficient: -32.55193592928471
+          powers: {alpha: 1, beta: 5}
+        - coefficient: -10.495089018246341
+          powers: {beta: 5}
+        - coefficient: -0.8937546147276071
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 29.342056204755963
+          powers: {alpha: 1, beta: 3}
+        - coefficient: -4.329908999860057
+          powers: {alpha: 1, beta: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1717,141 +1885,828 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
-    - kind: polynomial
-      name: CY_aileron
-      terms:
-      - coefficient: -1396.7739447663075
-        powers: {alpha: 6, beta: 1, aileron: 2}
-      - coefficient: -16791.899629518364
-        powers: {alpha: 6, beta: 3, aileron: 4}
-      - coefficient: 12162.954551721852
-        powers: {alpha: 6, beta: 1, aileron: 4}
-      - coefficient: 1969.4706178049737
-        powers: {alpha: 6, beta: 3, aileron: 2}
-      - coefficient: -23.299088195215795
-        powers: {beta: 3, aileron: 4}
-      - coefficient: -41.51130405689735
-        powers: {alpha: 1, beta: 1, aileron: 2}
-      - coefficient: -852.3206754068691
-        powers: {alpha: 1, beta: 3, aileron: 4}
-      - coefficient: 4.5838292721846585
-        powers: {beta: 3, aileron: 2}
-      - coefficient: 366.3526572561144
-        powers: {alpha: 1, beta: 1, aileron: 4}
-      - coefficient: 2202.5672332216545
-        powers: {alpha: 2, beta: 1, aileron: 4}
-      - coefficient: 4932.238373205776
-        powers: {alpha: 5, beta: 1, aileron: 2}
-      - coefficient: -5747.867659532476
-        powers: {alpha: 4, beta: 1, aileron: 2}
-      - coefficient: -42891.343194423345
-        powers: {alpha: 5, beta: 1, aileron: 4}
-      - coefficient: -22095.585332876813
-        powers: {alpha: 3, beta: 1, aileron: 4}
-      - coefficient: -239.98523039107903
-        powers: {alpha: 2, beta: 1, aileron: 2}
-      - coefficient: 50254.63839609654
-        powers: {alpha: 4, beta: 1, aileron: 4}
-      - coefficient: 2496.2421390165455
-        powers: {alpha: 3, beta: 1, aileron: 2}
-      - coefficient: -6682.312798012898
-        powers: {alpha: 5, beta: 3, aileron: 2}
-      - coefficient: 7268.2783184410355
-        powers: {alpha: 4, beta: 3, aileron: 2}
-      - coefficient: 56752.70407290963
-        powers: {alpha: 5, beta: 3, aileron: 4}
-      - coefficient: 22971.996349508103
-        powers: {alpha: 3, beta: 3, aileron: 4}
-      - coefficient: 95.92095918536072
-        powers: {alpha: 1, beta: 3, aileron: 2}
-      - coefficient: -62030.843358549355
-        powers: {alpha: 4, beta: 3, aileron: 4}
-      - coefficient: -2661.1887773192348
-        powers: {alpha: 3, beta: 3, aileron: 2}
-      - coefficient: -0.2094198054344326
-        powers: {alpha: 6, beta: 2, aileron: 3}
-      - coefficient: 0.01613319563738091
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: -0.02195374152305014
-        powers: {aileron: 1}
-      - coefficient: -12.276555291281753
-        powers: {beta: 1, aileron: 4}
-      - coefficient: 1.0060716963338607
-        powers: {beta: 1, aileron: 2}
-      - coefficient: 0.023879779533163264
-        powers: {alpha: 6, beta: 2, aileron: 1}
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 0.02859722136905984
+          powers: {aileron: 1}
+      - - coefficient: 0.032606878363895385
+          powers: {aileron: 1}
+      - []
+      - []
+      - []
+      - []
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 3.454774508476755
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -29.89294259460071
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 282.5174305289606
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -5.080628933775666
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 0.7120677280694164
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 26.7514317783527
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 334.2099847353756
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 0.5710468834761232
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1710.204183790342
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -12.62202372084818
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 2.4030459898772216
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 4.2594618537892845
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -27.122755362712507
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 12.373976984278881
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -172.8091410494112
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 634.9073005577327
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -3.867103249300749
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -79.79103231457803
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 0.31816629704652394
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -98.73547011330275
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -3346.696400073488
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -5.767508937279632
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 3.5291335036507605
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -15.67099693797295
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1.3496204976376929
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -560.2930301503783
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 1.7949655684735268
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -305.48570859782575
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 223.6881155775094
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -7.0614388973933515
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 2488.966831745372
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 429.72982459164854
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -4551.937617154572
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -14.847980264429273
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 691.2305883769897
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 28.858089281639426
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 21.452211693402713
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -801.2645789160234
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -124.7301817505307
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 163.95857576348072
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 31.233919199439633
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 268.2632119929589
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -88.5804211794952
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -600.4074742752427
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -878.1191114128899
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -1364.680592520816
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 430.9190271766399
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 90.81952964106863
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 521.0393378599053
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 3250.0587912819124
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 67.36452145399059
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 480.19208740806806
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 4697.926898009172
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -6311.391416390844
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -85.69451106990923
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1201.9838302008025
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 68.97561686098325
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -250.93851544443876
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -109.71155770597763
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 16939.450800391285
+          powers: {alpha: 3, beta: 5, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -3.454774508476755
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 29.89294259460071
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -282.5174305289606
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 5.080628933775666
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -0.7120677280694164
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -26.7514317783527
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -334.2099847353756
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -0.5710468834761232
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -1710.204183790342
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 12.62202372084818
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -2.4030459898772216
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -4.2594618537892845
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 27.122755362712507
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -12.373976984278881
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 172.8091410494112
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -634.9073005577327
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 3.867103249300749
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 79.79103231457803
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -0.31816629704652394
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 98.73547011330275
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 3346.696400073488
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 5.767508937279632
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -3.5291335036507605
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 15.67099693797295
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1.3496204976376929
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 560.2930301503783
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -1.7949655684735268
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 305.48570859782575
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -223.6881155775094
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 7.0614388973933515
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -2488.966831745372
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -429.72982459164854
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 4551.937617154572
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 14.847980264429273
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -691.2305883769897
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -28.858089281639426
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -21.452211693402713
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 801.2645789160234
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 124.7301817505307
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -163.95857576348072
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -31.233919199439633
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -268.2632119929589
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 88.5804211794952
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 600.4074742752427
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 878.1191114128899
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 1364.680592520816
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -430.9190271766399
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -90.81952964106863
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -521.0393378599053
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -3250.0587912819124
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -67.36452145399059
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -480.19208740806806
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -4697.926898009172
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 6311.391416390844
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 85.69451106990923
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 1201.9838302008025
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -68.97561686098325
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 250.93851544443876
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 109.71155770597763
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -16939.450800391285
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.10903466763140492
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.02511748063766536
+          powers: {aileron: 1}
+      - - coefficient: -0.02647309054335723
+          powers: {aileron: 1}
+      - - coefficient: -0.045600843238470704
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.025042329518409415
+          powers: {aileron: 1}
+      - - coefficient: -0.039524405771366115
+          powers: {aileron: 1}
+      - - coefficient: -0.029540458702048373
+          powers: {aileron: 1}
+        - coefficient: 1.4623900344850773
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: -0.03533789282979461
+          powers: {aileron: 1}
+      - - coefficient: -0.028381571505948777
+          powers: {aileron: 1}
+        - coefficient: 0.18906094303330695
+          powers: {alpha: 1, aileron: 1}
+      - []
+      - []
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -2503.0155977243853
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -0.5129872394676553
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 286.41883643999364
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 10.157248529988426
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.8816508596138993
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 50.51383393995789
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 0.6678991738009431
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -13.186833252684849
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2034.4270547407118
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -16.185299046761646
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.04467330719803768
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 0.2950998320779544
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -236.7604708619978
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 6.4827529548278875
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 1.2025095186319743
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.14360728229139744
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -9.86862309398894
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 11.851173188087246
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -23.045791525193305
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 674.591865043891
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -78.21348204961133
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 0.8802786768823654
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 165.92369396711257
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.08865194864725896
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 2.721048745100128
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1.1482730331092816
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 4.061961684386324
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 4.724622635526972
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -11.767609802092052
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -5.106211982233055
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -937.1683644933381
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -116.654109463118
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 6.1697397641557625
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -7.428585249130113
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.0321291161495974
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 811.9437798857421
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 7.515471085565054
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -16.632659335156568
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -8.334178132896108
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -79.49011114172512
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1668.9187473016495
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 183.96411287977787
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -4106.197376078839
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 130.6770411549908
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -14.18860847063612
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1107.4976027478547
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 1438.0483739250071
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 13.32699276018071
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -3.1235649366013187
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 217.51806895391084
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -969.462069046266
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -561.3248433959213
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -90.05250456533197
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 178.94362655281574
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 97.85813329310655
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 106.71762967911782
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 921.2288994372042
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2333.382199643915
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 2503.0155977243853
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 0.5129872394676553
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -286.41883643999364
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -10.157248529988426
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.8816508596138993
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -50.51383393995789
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -0.6678991738009431
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 13.186833252684849
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2034.4270547407118
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 16.185299046761646
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.04467330719803768
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -0.2950998320779544
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 236.7604708619978
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -6.4827529548278875
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -1.2025095186319743
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.14360728229139744
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 9.86862309398894
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -11.851173188087246
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 23.045791525193305
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -674.591865043891
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 78.21348204961133
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -0.8802786768823654
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -165.92369396711257
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.08865194864725896
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -2.721048745100128
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1.1482730331092816
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -4.061961684386324
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -4.724622635526972
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 11.767609802092052
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 5.106211982233055
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 937.1683644933381
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 116.654109463118
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -6.1697397641557625
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 7.428585249130113
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.0321291161495974
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -811.9437798857421
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -7.515471085565054
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 16.632659335156568
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: 8.334178132896108
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 79.49011114172512
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1668.9187473016495
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -183.96411287977787
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 4106.197376078839
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -130.6770411549908
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 14.18860847063612
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1107.4976027478547
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -1438.0483739250071
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -13.32699276018071
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 3.1235649366013187
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -217.51806895391084
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 969.462069046266
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 561.3248433959213
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 90.05250456533197
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -178.94362655281574
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -97.85813329310655
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -106.71762967911782
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -921.2288994372042
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2333.382199643915
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_rudder+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.09164994945183022
+          powers: {rudder: 1}
+      - - coefficient: 0.09426213682379042
+          powers: {rudder: 1}
+      - - coefficient: 0.10859061218825626
+          powers: {rudder: 1}
+      - - coefficient: 0.09313677372911094
+          powers: {rudder: 1}
+      - - coefficient: 0.09030628047615391
+          powers: {rudder: 1}
+      - []
+      - []
+      - []
+      - - coefficient: 323.00128289364505
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 45.38787313229858
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.16494549687877236
+          powers: {rudder: 1}
+        - coefficient: -384.42360473485655
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -30.264105286233207
+          powers: {alpha: 2, beta: 2, rudder: 1}
+      - - coefficient: 6.247722197018006
+          powers: {rudder: 1}
+        - coefficient: 40.1600263054477
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -25.00175050793525
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -6.745764359127254
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -46.759685060002354
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_rudder+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: 0.7786460407637512
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 0.7596931603851348
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -167.33448555835184
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 1172.1501215902945
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -1330.6791510472603
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -2.551286613365748
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 35.4209806864599
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -43.6787852948482
+          powers: {alpha: 1, beta: 5, rudder: 1}
+      - - coefficient: 13041.408311508947
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 7.254061617127307
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -159.23701322365307
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -30.823274888167045
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 35.1881466630486
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -16868.01352227139
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -2449.1120047778095
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: -92.34768546340837
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -59.088533671668046
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 104.96272293032882
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 591.1162693909638
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -3390.4637327904616
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 4670.348338171639
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 6.242411220918457
+          powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CY_rudder+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -0.7786460407637512
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: -0.7596931603851348
+          powers: {beta: 3, rudder: 1}
+      - - coefficient: 167.33448555835184
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -1172.1501215902945
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 1330.6791510472603
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 2.551286613365748
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -35.4209806864599
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 43.6787852948482
+          powers: {alpha: 1, beta: 5, rudder: 1}
+      - - coefficient: -13041.408311508947
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -7.254061617127307
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 159.23701322365307
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 30.823274888167045
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -35.1881466630486
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 16868.01352227139
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 2449.1120047778095
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 92.34768546340837
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 59.088533671668046
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -104.96272293032882
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -591.1162693909638
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 3390.4637327904616
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -4670.348338171639
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -6.242411220918457
+          powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: CY_rudder
+      name: CY_rudder+-30sat
       terms:
-      - coefficient: -104.01191387379008
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: 9.520944863987166
+      - coefficient: -3.2578116418405996
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 9.731586993222587
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 7.600165766045659
         powers: {alpha: 6, rudder: 1}
-      - coefficient: -39.90937395311212
-        powers: {alpha: 2, beta: 1, rudder: 4}
-      - coefficient: 94.38589500442745
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -9.565959140779798
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: -28.092341707984705
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: 45.746368339868106
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: 296.5679376131615
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 160.0462533087356
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -34.695773721624015
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: 0.2519786067156951
-        powers: {rudder: 1}
-      - coefficient: -108.99855339245329
-        powers: {alpha: 5, beta: 2, rudder: 3}
-      - coefficient: -399.07834931436486
-        powers: {alpha: 5, beta: 1, rudder: 4}
-      - coefficient: -271.064835058418
-        powers: {alpha: 4, beta: 1, rudder: 2}
-      - coefficient: 266.71993102411415
-        powers: {alpha: 4, beta: 1, rudder: 4}
-      - coefficient: 64.70914369748155
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: -261.58278491830805
-        powers: {alpha: 3, beta: 3, rudder: 4}
-      - coefficient: 81.67612891819181
-        powers: {alpha: 3, beta: 1, rudder: 2}
-      - coefficient: -1.3489201930493293
-        powers: {beta: 2, rudder: 3}
-      - coefficient: -5.430567521171414
-        powers: {alpha: 4, beta: 3, rudder: 2}
-      - coefficient: 934.1572102023439
-        powers: {alpha: 4, beta: 3, rudder: 4}
-      - coefficient: 0.8406906582562889
-        powers: {beta: 3, rudder: 2}
-      - coefficient: 27.730044793664593
-        powers: {alpha: 4, rudder: 1}
-      - coefficient: 20.884074556593003
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: 0.15406554786174476
-        powers: {alpha: 1, rudder: 1}
-      - coefficient: 337.7903163288287
-        powers: {alpha: 6, beta: 3, rudder: 4}
-      - coefficient: -990.6264163069408
-        powers: {alpha: 5, beta: 3, rudder: 4}
-      - coefficient: 0.12249605002452646
+      - coefficient: -22.196318420074864
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: -0.4314684282066055
-        powers: {alpha: 2, beta: 4, rudder: 1}
-      - coefficient: -80.43313216324646
-        powers: {alpha: 4, rudder: 3}
+      - coefficient: 0.2027849452893631
+        powers: {rudder: 1}
+      - coefficient: -4.426330341593881
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 12.542683685830447
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -0.17913329696295435
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -0.06422236724771431
+        powers: {alpha: 1, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -1861,91 +2716,162 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CY_rudder+-30pos
+      terms:
+      - coefficient: -151.5917120648864
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 24.967447964428846
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: -97.84017681910247
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: -27.82522014603687
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: 67.23161235888804
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -23.080764134248152
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -5.7945210552986275
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: 0.20248688239639867
+        powers: {beta: 1, rudder: 1}
+      - coefficient: 17.070404735935394
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: -0.22873736814214454
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 96.18118306394028
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 105.76434791707081
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: 35.08476057707205
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -40.51945107095089
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CY_rudder+-30neg
+      terms:
+      - coefficient: 151.5917120648864
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -24.967447964428846
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: 97.84017681910247
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 27.82522014603687
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -67.23161235888804
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 23.080764134248152
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 5.7945210552986275
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: -0.20248688239639867
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -17.070404735935394
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: 0.22873736814214454
+        powers: {beta: 3, rudder: 1}
+      - coefficient: -96.18118306394028
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: -105.76434791707081
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -35.08476057707205
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 40.51945107095089
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      hold: rational
     - kind: blended
       name: CY_p_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -0.9769572810229132
-          powers: {p_hat: 1}
-        - coefficient: -26.53078702287466
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -320.24781332589237
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -1535.4280379840359
+      - - coefficient: 23.238120826864474
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: -2.382929787405374
-          powers: {p_hat: 3}
-        - coefficient: 42.00148593859683
+      - - coefficient: 105.66723328926726
           powers: {alpha: 1, p_hat: 3}
-      - - coefficient: 2.4960544317659705
-          powers: {p_hat: 1}
-        - coefficient: -98.90232731528793
+      - - coefficient: -0.7848903880408739
           powers: {alpha: 1, p_hat: 1}
-      - - coefficient: 115.09277039565339
-          powers: {p_hat: 1}
-        - coefficient: -569.3463649122303
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 779.8722190513005
+      - - coefficient: 6.642650807370859
           powers: {alpha: 2, p_hat: 1}
-      - - coefficient: -4.988799787950485
+      - - coefficient: -0.27705553327943827
           powers: {p_hat: 1}
-      - - coefficient: 9.77332441618453
-          powers: {p_hat: 1}
-        - coefficient: -16.572433240283498
-          powers: {alpha: 1, p_hat: 1}
-      - - coefficient: 39.39439334561066
-          powers: {p_hat: 1}
-        - coefficient: -103.69062047934602
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 69.75516880682666
+        - coefficient: -1.0633038823336856
           powers: {alpha: 2, p_hat: 1}
-      - - coefficient: -51.136959550873435
-          powers: {p_hat: 1}
-        - coefficient: 131.4555551386021
+      - - coefficient: 3.002505740500239
           powers: {alpha: 1, p_hat: 1}
-        - coefficient: -1238.9992066579107
-          powers: {p_hat: 3}
-        - coefficient: 1339.2790960608845
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: -95.71397666776974
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: 14.097663698591536
-          powers: {alpha: 3, p_hat: 1}
-      - - coefficient: 154.7076721298032
+        - coefficient: -4915.215835480885
+          powers: {alpha: 1, p_hat: 5}
+        - coefficient: -48726.80453857937
+          powers: {p_hat: 7}
+      - - coefficient: 0.6261082465277714
           powers: {p_hat: 1}
-        - coefficient: -345.95718683495676
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 252.49164649698724
+        - coefficient: -56.80762361795185
           powers: {alpha: 2, p_hat: 1}
-        - coefficient: -60.17541759210288
-          powers: {alpha: 3, p_hat: 1}
-        - coefficient: -14074.227625765483
-          powers: {p_hat: 3}
-        - coefficient: 36772.66895930464
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: -31946.132600511646
+        - coefficient: -4330.731816971246
+          powers: {p_hat: 5}
+        - coefficient: 5810.637634984252
           powers: {alpha: 2, p_hat: 3}
-        - coefficient: 9265.299329757669
-          powers: {alpha: 3, p_hat: 3}
-      - - coefficient: 43710.53445357437
-          powers: {p_hat: 3}
-        - coefficient: -3.475161692849508
-          powers: {p_hat: 1}
-        - coefficient: 2.262715131739107
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -102058.43296905184
+        - coefficient: 191.97603001100512
           powers: {alpha: 1, p_hat: 3}
-        - coefficient: -7.43077450369386
+        - coefficient: -0.9586806957368255
           powers: {p_hat: 2}
-        - coefficient: 5.162407675364081
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: 78968.52160087942
+      - - coefficient: -11.257957277120195
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: 5479263.001396682
+          powers: {alpha: 3, p_hat: 5}
+        - coefficient: 937.3361113269251
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: -300.765840575294
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: -0.31271417157028397
+          powers: {p_hat: 1}
+        - coefficient: 35.62313135348098
+          powers: {p_hat: 3}
+      - - coefficient: 158.77878441637108
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 19364.375705546572
           powers: {alpha: 2, p_hat: 3}
-        - coefficient: -20208.33137318826
+        - coefficient: -1.1139318063904553
+          powers: {p_hat: 1}
+        - coefficient: 91.03518396233844
+          powers: {p_hat: 3}
+        - coefficient: -2004168.6101257927
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: 61927919.78330324
+          powers: {alpha: 3, p_hat: 7}
+      - - coefficient: -46239.460707062135
+          powers: {p_hat: 5}
+        - coefficient: -11619454.978740431
+          powers: {alpha: 1, p_hat: 7}
+        - coefficient: -11953.235696859
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: -42382.3980610785
           powers: {alpha: 3, p_hat: 3}
+        - coefficient: 741.6072430153622
+          powers: {p_hat: 3}
+        - coefficient: -1.7034559635009354
+          powers: {p_hat: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
@@ -1953,37 +2879,97 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
       scale: 1.0
-    - kind: polynomial
+      blend: compact
+      hold: rational
+    - kind: blended
       name: CY_r_hat
-      terms:
-      - coefficient: 450.8362726947574
-        powers: {alpha: 1, r_hat: 3}
-      - coefficient: 26.0033849247916
-        powers: {r_hat: 3}
-      - coefficient: -401.9055298360842
-        powers: {alpha: 5, r_hat: 1}
-      - coefficient: -3.5182224432772737
-        powers: {alpha: 1, r_hat: 1}
-      - coefficient: 90.47077905797487
-        powers: {alpha: 6, r_hat: 1}
-      - coefficient: 104.97110602790615
-        powers: {alpha: 2, r_hat: 1}
-      - coefficient: 643.2392122935739
-        powers: {alpha: 4, r_hat: 1}
-      - coefficient: -434.1053743642125
-        powers: {alpha: 3, r_hat: 1}
-      - coefficient: 32411.121108304807
-        powers: {alpha: 3, r_hat: 3}
-      - coefficient: 0.3913110393521569
-        powers: {r_hat: 1}
-      - coefficient: -6290.327121343434
-        powers: {alpha: 6, r_hat: 3}
-      - coefficient: -46295.872078640845
-        powers: {alpha: 4, r_hat: 3}
-      - coefficient: 28353.788867717085
-        powers: {alpha: 5, r_hat: 3}
-      - coefficient: -8670.861006801206
-        powers: {alpha: 2, r_hat: 3}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.7263940078890097
+          powers: {r_hat: 1}
+        - coefficient: 132.5960532027422
+          powers: {r_hat: 4}
+      - - coefficient: 0.796964270103473
+          powers: {r_hat: 1}
+        - coefficient: 141.28356194056153
+          powers: {r_hat: 4}
+      - - coefficient: 0.8980486205466259
+          powers: {r_hat: 1}
+      - - coefficient: 0.9584180603286124
+          powers: {r_hat: 1}
+        - coefficient: -216.18025239772177
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -15.504841379090276
+          powers: {r_hat: 3}
+      - - coefficient: -2.626283143063482
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: 0.9305790975241689
+          powers: {r_hat: 1}
+        - coefficient: -25.09561685761735
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 34.94152152214308
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -48.29436929838956
+          powers: {r_hat: 3}
+        - coefficient: 1341.8018133643388
+          powers: {alpha: 2, r_hat: 3}
+      - - coefficient: -9.335917355239168
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -0.7147339075252552
+          powers: {r_hat: 1}
+        - coefficient: 372.2978136670592
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: 1179.6033272892032
+          powers: {alpha: 2, r_hat: 3}
+        - coefficient: 34.68170014112613
+          powers: {r_hat: 3}
+        - coefficient: 55.869942629220176
+          powers: {alpha: 3, r_hat: 1}
+      - - coefficient: -2.3772994518747432
+          powers: {r_hat: 1}
+        - coefficient: 152.4424298308182
+          powers: {r_hat: 3}
+        - coefficient: 24.342418125705372
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: -6.81969105981962
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -2536.5331275751228
+          powers: {alpha: 2, r_hat: 3}
+        - coefficient: 526.3256574703211
+          powers: {alpha: 1, r_hat: 3}
+      - - coefficient: -0.8031254018005687
+          powers: {r_hat: 1}
+        - coefficient: 17.49931963317251
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -1446.5535887196954
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -190.12983868017082
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: 613.8553933183324
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: 13.337700063455312
+          powers: {alpha: 2, r_hat: 1}
+      - - coefficient: -8814.417952980479
+          powers: {r_hat: 5}
+        - coefficient: 101.16365807138713
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: -15067.202160387544
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: -7.578108048410297
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 0.527518985089052
+          powers: {r_hat: 1}
+        - coefficient: 13231931.588512272
+          powers: {alpha: 2, r_hat: 7}
+      - - coefficient: 817146.9103632624
+          powers: {r_hat: 7}
+        - coefficient: 0.6517600052101703
+          powers: {r_hat: 1}
+        - coefficient: -18918.327655006407
+          powers: {r_hat: 5}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
@@ -1991,236 +2977,280 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      blend: compact
+      hold: rational
     CZ:
     - kind: blended
       name: CZ_static
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -54.58445955972736
-          powers: {beta: 4}
-        - coefficient: -268.4687998691167
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 39.361653561304585
-          powers: {alpha: 2, beta: 4}
-        - coefficient: 1.3274977855938597
-          powers: {}
-        - coefficient: -1.1184972687667876
-          powers: {alpha: 1}
-        - coefficient: -13.58352705029236
-          powers: {beta: 2}
-        - coefficient: -391.2240191368095
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -2702.0151163571277
-          powers: {alpha: 2, beta: 2}
-        - coefficient: -5430.085458640679
-          powers: {alpha: 3, beta: 2}
-      - - coefficient: 3.0197042655431687
-          powers: {}
-        - coefficient: 83.92647926539665
-          powers: {alpha: 1}
-        - coefficient: 11.573019226745792
-          powers: {beta: 2}
-        - coefficient: 144.38896975856215
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 0.5107961653495842
-          powers: {beta: 6}
-        - coefficient: 301.013908717742
-          powers: {alpha: 2}
-        - coefficient: 2905.4455216277247
+      - - coefficient: -175.4354667481624
           powers: {alpha: 3}
-        - coefficient: 51.85479816483512
-          powers: {beta: 4}
-        - coefficient: -693.2908958853513
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -1881.218992428377
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 11794.096676960815
-          powers: {alpha: 3, beta: 2}
-        - coefficient: 7.117610232147592
-          powers: {alpha: 1, beta: 6}
-        - coefficient: 5457.54191806752
-          powers: {alpha: 2, beta: 4}
-        - coefficient: -15627.743008751175
+        - coefficient: 0.41082943498394725
+          powers: {}
+        - coefficient: -5.590266939970615
+          powers: {alpha: 1}
+        - coefficient: -1043.2835155929977
           powers: {alpha: 3, beta: 4}
-      - - coefficient: -33.37119979495075
-          powers: {}
-        - coefficient: -13.821885653365117
-          powers: {alpha: 1}
-        - coefficient: -10.167162656219876
+        - coefficient: -0.8423484599215729
           powers: {beta: 2}
-        - coefficient: 834.4411021812435
-          powers: {alpha: 2}
-        - coefficient: -65.03735383926968
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -12.175109163510374
-          powers: {alpha: 2, beta: 2}
-        - coefficient: -33.67190502337023
-          powers: {beta: 4}
-        - coefficient: 71.24299434529831
+        - coefficient: -8.409155079146318
           powers: {alpha: 1, beta: 4}
-        - coefficient: -1171.6276515040672
-          powers: {alpha: 3}
-        - coefficient: 1027.4077046328719
+        - coefficient: 951.2263914254739
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 1.1606311136322571
+          powers: {beta: 4}
+        - coefficient: 8.532999203456418
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 30.547517568486562
+          powers: {alpha: 2}
+        - coefficient: -233.28590693881839
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 338.4705485966584
           powers: {alpha: 2, beta: 4}
-        - coefficient: -4.675799641707881
+      - - coefficient: -4.9701183919235685
+          powers: {alpha: 1}
+        - coefficient: -0.37668551242774384
+          powers: {}
+        - coefficient: 3.999862520988012
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -0.03409906500502438
           powers: {beta: 6}
-        - coefficient: 41.085120458825266
+        - coefficient: 1.3783375651069558
+          powers: {alpha: 2}
+        - coefficient: 113.34513055466677
+          powers: {alpha: 3}
+        - coefficient: -0.7677753281548458
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 0.6646947005793041
+          powers: {beta: 4}
+        - coefficient: -773.4736354321785
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 0.842866695804931
           powers: {alpha: 1, beta: 6}
-        - coefficient: -77.15341123074829
+        - coefficient: -0.07554128055167256
+          powers: {beta: 2}
+        - coefficient: -2.389084609718975
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 4.714144864340403
+          powers: {alpha: 2, beta: 4}
+        - coefficient: 1063.1450251438418
+          powers: {alpha: 3, beta: 4}
+      - - coefficient: -0.8974861071333197
+          powers: {}
+        - coefficient: -2.4320140503311976
+          powers: {alpha: 1}
+        - coefficient: 0.6160542077320783
+          powers: {beta: 2}
+        - coefficient: 21.389129954077074
+          powers: {alpha: 2}
+        - coefficient: 2.051956133041485
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -47.69736431479836
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -3.261300716286931
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 0.029868368972312022
+          powers: {beta: 4}
+        - coefficient: 63.06578980915907
+          powers: {alpha: 2, beta: 4}
+        - coefficient: 14.712401198107699
+          powers: {alpha: 3}
+        - coefficient: -50.764032477410176
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 210.7513523454205
+          powers: {alpha: 3, beta: 4}
+        - coefficient: 0.08394880908588619
+          powers: {alpha: 1, beta: 6}
+        - coefficient: -17.97503418202751
           powers: {alpha: 2, beta: 6}
-        - coefficient: 1300.8330867343366
-          powers: {alpha: 3, beta: 2}
-        - coefficient: -3330.332324211876
-          powers: {alpha: 3, beta: 4}
-      - - coefficient: -20.478459093894003
+      - - coefficient: -1.0511219554748685
           powers: {}
-        - coefficient: -3.3060143726926583
+        - coefficient: -1.134675856526803
           powers: {alpha: 1}
-        - coefficient: -4.152827144131369
+        - coefficient: 0.610727508339201
           powers: {beta: 2}
-        - coefficient: -12.046373513696038
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -95.23350231315433
+        - coefficient: 19.322084218053167
           powers: {alpha: 2, beta: 2}
-        - coefficient: 229.0168629019707
-          powers: {alpha: 2}
-        - coefficient: -128.39304030879526
+        - coefficient: -29.913338518210626
           powers: {alpha: 3}
-        - coefficient: 382.2018131585187
-          powers: {alpha: 3, beta: 2}
-        - coefficient: 2.244941224337037
-          powers: {beta: 4}
-        - coefficient: 16.03030869041863
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 41.747079849994996
-          powers: {alpha: 2, beta: 4}
-        - coefficient: -132.62018295571534
-          powers: {alpha: 3, beta: 4}
-        - coefficient: -11.935197294077001
-          powers: {beta: 6}
-        - coefficient: 81.11085891187814
-          powers: {alpha: 1, beta: 6}
-        - coefficient: -186.0529004240392
+        - coefficient: 11.71157700109046
           powers: {alpha: 2, beta: 6}
-        - coefficient: 146.36439418676483
+        - coefficient: -5.480939466160287
+          powers: {alpha: 2}
+        - coefficient: 13.734967569590737
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 57.599781899010885
+          powers: {alpha: 3, beta: 4}
+        - coefficient: -18.503691707786814
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -0.013795188524766208
+          powers: {beta: 4}
+        - coefficient: 0.256583361370104
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 0.006749889190592414
+          powers: {beta: 6}
+        - coefficient: -196.11080907176526
           powers: {alpha: 3, beta: 6}
-      - - coefficient: -26.513890133019284
+      - - coefficient: -1.2306506183558064
           powers: {}
-        - coefficient: 0.14023939142858047
+        - coefficient: 0.7340078390994009
           powers: {beta: 2}
-        - coefficient: 27.770540895166878
+        - coefficient: -1.5737993785904925
           powers: {alpha: 1}
-        - coefficient: -22.808327822623458
+        - coefficient: 1.6361209781766988
           powers: {alpha: 1, beta: 2}
-        - coefficient: 41.76797137261749
+        - coefficient: -1.5338308073918339
           powers: {alpha: 2, beta: 2}
-        - coefficient: 130.8825880252559
-          powers: {alpha: 2}
-        - coefficient: -187.27630849280425
+        - coefficient: -39.47420096498158
           powers: {alpha: 3}
-      - - coefficient: -10.071858520438447
-          powers: {}
-        - coefficient: 10.089766827743397
-          powers: {beta: 2}
-        - coefficient: 30.66709724097154
-          powers: {alpha: 1}
-        - coefficient: -34.43392958799535
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -27.12335867256423
-          powers: {alpha: 2}
-        - coefficient: 32.479793415133635
-          powers: {alpha: 2, beta: 2}
-      - - coefficient: 1.2843563374435005
-          powers: {}
-        - coefficient: -6.626143604081537
-          powers: {beta: 2}
-        - coefficient: -5.582011440636114
-          powers: {alpha: 1}
-        - coefficient: 2.339242882070614
-          powers: {alpha: 2}
-        - coefficient: 17.982242570713016
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -10.327044484998385
-          powers: {alpha: 2, beta: 2}
-      - - coefficient: 4.887955124008543
-          powers: {}
-        - coefficient: -9.373544188107568
-          powers: {beta: 2}
-        - coefficient: -14.720662131936693
-          powers: {alpha: 1}
-        - coefficient: 23.75871041219926
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 9.596521585866297
-          powers: {alpha: 2}
-        - coefficient: -14.895288789824436
-          powers: {alpha: 2, beta: 2}
-        - coefficient: -1.5698530466977942
-          powers: {alpha: 3}
-        - coefficient: -1.7601564355821568
-          powers: {beta: 1}
-        - coefficient: 6.080186575147448
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -6.985224764461677
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 2.669402990173614
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 1.5674061749660209
+        - coefficient: 72.89110551148482
           powers: {alpha: 3, beta: 2}
-        - coefficient: -0.03349205907544559
+        - coefficient: 3.2506062995300775
+          powers: {alpha: 2}
+        - coefficient: -0.01859276772859886
           powers: {beta: 4}
-        - coefficient: 0.023277958351340656
+        - coefficient: 0.012736453600983967
           powers: {beta: 6}
-      - - coefficient: -4.591782092932597
-          powers: {}
-        - coefficient: 1.3365719809381509
-          powers: {beta: 2}
-        - coefficient: 6.551716043388842
-          powers: {alpha: 1}
-        - coefficient: 0.5760609798266815
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -1.0515639553883795
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 2.049880453895829
-          powers: {beta: 1}
-        - coefficient: -5.933157053639147
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 0.08075740994400203
-          powers: {alpha: 3, beta: 2}
-        - coefficient: 5.482540388457297
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -1.6286039727917456
-          powers: {alpha: 3, beta: 1}
-        - coefficient: -4.892969625861174
-          powers: {alpha: 2}
-        - coefficient: 1.100874167438316
-          powers: {alpha: 3}
-        - coefficient: 0.0037879630764629554
-          powers: {beta: 4}
-        - coefficient: -0.008574064324241841
+        - coefficient: -0.13293274517859804
           powers: {alpha: 1, beta: 4}
-      - - coefficient: -2.6873803672086605
+        - coefficient: -0.02849564237848535
+          powers: {alpha: 1, beta: 6}
+        - coefficient: 5.9641386396640375
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -43.391886951720984
+          powers: {alpha: 3, beta: 4}
+      - - coefficient: -1.4285806341618257
           powers: {}
-        - coefficient: -2.848019450038331
+        - coefficient: 1.0212982872103307
           powers: {beta: 2}
-        - coefficient: 6.4569548544119355
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 4.621459124458151
+        - coefficient: -1.2224197350312604
           powers: {alpha: 1}
-        - coefficient: -5.192749653061539
+        - coefficient: 1.1682531907630347
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 4.858295165520142
           powers: {alpha: 2}
-        - coefficient: 1.620552799723924
-          powers: {alpha: 3}
-        - coefficient: -0.9482660391714174
-          powers: {beta: 1}
-        - coefficient: -3.0382869713045357
+        - coefficient: -15.497329032997719
           powers: {alpha: 2, beta: 2}
-        - coefficient: 1.3879221280065233
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -0.48882851109436687
+        - coefficient: -49.23466827505869
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 18.685163836251437
+          powers: {alpha: 3}
+        - coefficient: -0.023561395512818332
+          powers: {beta: 4}
+        - coefficient: 0.016026919371514365
+          powers: {beta: 6}
+        - coefficient: -0.010513237532517629
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 0.08334933651625873
+          powers: {alpha: 2, beta: 6}
+        - coefficient: 0.003637760186788816
+          powers: {alpha: 1, beta: 6}
+        - coefficient: -0.5806233310461226
+          powers: {alpha: 2, beta: 4}
+      - - coefficient: -1.6199525384322933
+          powers: {}
+        - coefficient: 1.1445755681890086
+          powers: {beta: 2}
+        - coefficient: -0.9234922491828246
+          powers: {alpha: 1}
+        - coefficient: -3.719323607986572
+          powers: {alpha: 2}
+        - coefficient: 10.825678006812087
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 0.18383442889783716
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 14.673643289803328
+          powers: {alpha: 3}
+        - coefficient: -50.17879239993385
+          powers: {alpha: 3, beta: 2}
+        - coefficient: -0.027023801753125923
+          powers: {beta: 4}
+        - coefficient: 0.01816982432269367
+          powers: {beta: 6}
+        - coefficient: 0.3509900333006134
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -1.62713747565884
+          powers: {alpha: 3, beta: 4}
+        - coefficient: -0.09146249434271254
+          powers: {alpha: 2, beta: 6}
+        - coefficient: -1.122711597552151
+          powers: {alpha: 3, beta: 6}
+      - - coefficient: -1.783501860680146
+          powers: {}
+        - coefficient: 1.0998721302024608
+          powers: {beta: 2}
+        - coefficient: -0.6593535653471649
+          powers: {alpha: 1}
+        - coefficient: -0.4359102444839875
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 3.0566396817136217
+          powers: {alpha: 2}
+        - coefficient: -8.784934675739866
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -15.636737696669513
+          powers: {alpha: 3}
+        - coefficient: 4.970223388276832
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 39.294307762255805
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 0.7166628394208251
           powers: {alpha: 2, beta: 1}
+        - coefficient: 0.012215113875980123
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.026676053851571103
+          powers: {beta: 4}
+        - coefficient: -0.0005551690889843404
+          powers: {beta: 1}
+        - coefficient: 0.018757451859473803
+          powers: {beta: 6}
+      - - coefficient: -1.8644761350375199
+          powers: {}
+        - coefficient: 0.6695854204924735
+          powers: {beta: 2}
+        - coefficient: -0.5275668826529498
+          powers: {alpha: 1}
+        - coefficient: -1.3568781060504782
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -1.832205014539423
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 0.009650453097374317
+          powers: {beta: 1}
+        - coefficient: 0.1781440359921688
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -1.8000583631766118
+          powers: {alpha: 3}
+        - coefficient: 1.1641563090647256
+          powers: {alpha: 3, beta: 1}
+        - coefficient: -0.48792948280206316
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 3.013816270519821
+          powers: {alpha: 3, beta: 2}
+        - coefficient: 0.3984221715388064
+          powers: {alpha: 2}
+        - coefficient: -0.007116221059470944
+          powers: {beta: 4}
+        - coefficient: 0.0014064170272260782
+          powers: {alpha: 1, beta: 4}
+      - - coefficient: -1.9703897145335914
+          powers: {}
+        - coefficient: -2.3170347661032964
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -0.18004670471097003
+          powers: {alpha: 1}
+        - coefficient: 0.036467020932357506
+          powers: {beta: 1}
+        - coefficient: 0.04812144527581704
+          powers: {beta: 2}
+        - coefficient: 0.945109351736073
+          powers: {alpha: 2}
+        - coefficient: -0.27463322173776167
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 15.590642165627887
+          powers: {alpha: 3, beta: 2}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -2228,904 +3258,1577 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
-      name: CZ_elevator
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
-      pieces:
-      - - coefficient: -0.5505885532992892
-          powers: {elevator: 1}
-        - coefficient: 1.0300284107716966
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.42117829530447587
-          powers: {elevator: 2}
-        - coefficient: 0.6728399817670756
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.18917777420986795
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.250805739078537
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.24106673877313822
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.45282351150601463
-          powers: {elevator: 1}
-        - coefficient: 0.29097152011145994
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.11308403143726861
-          powers: {elevator: 2}
-        - coefficient: 0.2594535790327959
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.4875352230294373
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.5723535622398419
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.45703068441105626
-          powers: {elevator: 1}
-        - coefficient: 0.2963880055731577
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.06056136442376
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.3239826480047746
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.09563132669389955
-          powers: {elevator: 2}
-        - coefficient: -20.113077737880356
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -173.33987466019448
-          powers: {alpha: 2, beta: 1, elevator: 2}
-        - coefficient: -453.77243036412364
-          powers: {alpha: 3, beta: 1, elevator: 2}
-      - - coefficient: -0.4763882420000806
-          powers: {elevator: 1}
-        - coefficient: 0.1795397176371943
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0689395020011032
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.47686975625481276
-          powers: {elevator: 1}
-        - coefficient: 0.3766652493799412
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.24424998722866625
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.23231572491819916
-          powers: {elevator: 2}
-        - coefficient: 3.0487957060206763
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.43276289791578154
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -1.1960583932796858
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -0.5904974816798556
-          powers: {elevator: 1}
-        - coefficient: -0.5199306117861835
-          powers: {elevator: 2}
-        - coefficient: 0.44805720528848225
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.02064863685060641
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6296501571418307
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.19278256502970437
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.5262090424049095
-          powers: {elevator: 1}
-        - coefficient: 0.2637524142113962
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.29342740211234986
-          powers: {elevator: 2}
-        - coefficient: 0.10725345093780138
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.2859705979056418
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9387743356419
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -25.393600151542206
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -0.47279137879798055
-          powers: {elevator: 1}
-        - coefficient: 0.3975136362454605
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.6263691982250992
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.34993355645284846
-          powers: {elevator: 2}
-        - coefficient: -5.2012527068055405
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 23.962994707413813
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.668747146794521
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 29.556169682781917
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -374.66206397759305
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -0.456781926641242
-          powers: {elevator: 1}
-        - coefficient: 0.542424783492905
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0925371034458538
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.08379053552654875
-          powers: {elevator: 2}
-        - coefficient: -4.628251352116003
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 44.29923291302232
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -138.7418483761281
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -0.45392020687831974
-          powers: {elevator: 1}
-        - coefficient: 0.4052438469102322
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.2552744859412883
-          powers: {elevator: 2}
-        - coefficient: 3.295163925051133
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.03137130099398632
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.0068229805700295056
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: -0.9432398141333609
-          powers: {elevator: 1}
-        - coefficient: 1.0825466927941112
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.9865784655104289
-          powers: {elevator: 2}
-        - coefficient: 1.3189546435619057
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.5980162505829268
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.4921297122225814
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.5518103405794585
-          powers: {elevator: 1}
-        - coefficient: 1.3946338968389294
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.6844516743958107
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.054051301252865114
-          powers: {elevator: 2}
-        - coefficient: 1.2910884933687217
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.7527275416358643
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.5253134719890027
-          powers: {elevator: 1}
-        - coefficient: 2.859644297359892
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.31020930680655684
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.9569029770138551
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -6.24184320594922
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -0.6823127156135466
-          powers: {elevator: 1}
-        - coefficient: 0.10745251771830053
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.4858021927987268
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.6737082102370345
-          powers: {elevator: 1}
-        - coefficient: 0.7861117573426127
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.1227778959150587
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -1.1876200311601686
-          powers: {elevator: 1}
-        - coefficient: 0.47639413536975356
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.9338020892678935
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 11.138081161700113
-          powers: {elevator: 2}
-        - coefficient: 0.5323735363898232
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -87.31691858031023
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 222.09149275874086
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -191.386178374277
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -2.40304095399645
-          powers: {elevator: 1}
-        - coefficient: 1.0870126738294508
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.704256535106454
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.2591091621501667
-          powers: {elevator: 2}
-        - coefficient: 2.0771060676830677
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -15.307126795148429
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -0.4769211079295683
-          powers: {elevator: 1}
-        - coefficient: 0.8316459635353513
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.13300376751600526
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -1.1119230589914217
-          powers: {elevator: 1}
-        - coefficient: 1.9606113969960302
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.123872438021525
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.5722953437316615
-          powers: {elevator: 1}
-        - coefficient: 0.5947348619611044
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.9634948104983343
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -5.013127228819854
-          powers: {elevator: 1}
-        - coefficient: 0.7603711290294587
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.3553319308024672
-          powers: {elevator: 2}
-        - coefficient: -4.302720214888953
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 17.088185725038667
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -16.447909342272705
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 27.236415580216153
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -48.81101166378002
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 26.971812539444407
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: 3.293424754186866
-          powers: {elevator: 1}
-        - coefficient: 0.7520667234882668
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.31194706722866494
-          powers: {elevator: 2}
-        - coefficient: 1.3417778748350655
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -12.722656630112098
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 11.086230931601959
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 3.7751360034112853
-          powers: {elevator: 1}
-        - coefficient: 0.7006794619884622
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -24.565116388936783
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 50.083501504294375
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -35.393844660072396
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -6.455525431132036
-          powers: {elevator: 2}
-        - coefficient: 49.70777053882256
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -118.47030135802244
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 90.1090701790727
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.26471958022484343
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.0529255529299284
-          powers: {elevator: 1}
-        - coefficient: 1.4257306033351007
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.45891624755127375
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.07315850568644956
-          powers: {elevator: 2}
-        - coefficient: 1.9819660050848347
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.14949341196594776
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.7623973790631152
-          powers: {elevator: 1}
-        - coefficient: 0.7606584263210991
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.7207537444152506
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.34889888765219
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.228287638520277
-          powers: {elevator: 2}
-        - coefficient: -2.1054335421684085
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: 2.721603829150241
-          powers: {elevator: 1}
-        - coefficient: 0.5505565072185415
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.18360321375327765
-          powers: {elevator: 2}
-        - coefficient: -7.800692818476
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.922280108408588
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -24.12935444602995
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 71.09259400921475
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -52.11665121673175
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -0.38804050510078036
-          powers: {elevator: 1}
-        - coefficient: 0.41298837055291054
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.0341221218137194
-          powers: {elevator: 2}
-      - - coefficient: 1.2549687556458577
-          powers: {elevator: 1}
-        - coefficient: 0.4059552345200069
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.1239903183748459
-          powers: {elevator: 2}
-        - coefficient: -2.408161459628367
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.8338825957565494
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.4244876006898612
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 1.722880011617233
-          powers: {elevator: 1}
-        - coefficient: -6.2020198724986715
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.5665880661407727
-          powers: {elevator: 2}
-        - coefficient: 5.367588441479805
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -16.27594227875938
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 45.6610338098006
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -32.255650675050276
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 3.226874843127619
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.44114580602941345
-          powers: {elevator: 2}
-        - coefficient: 12.409753285616766
-          powers: {elevator: 1}
-        - coefficient: -42.08140156657062
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 36.48626831791253
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -2.6306598767652414
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 4.891986092346442
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -15.773051860359024
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 46.59634081299989
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -35.15142594282093
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -0.9822109583980514
-          powers: {elevator: 1}
-        - coefficient: 0.5243955222288063
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.9559702128639076
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.3976773039327977
-          powers: {elevator: 2}
-        - coefficient: 1.899683125290335
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.6488764416938075
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.0270712006594853
-          powers: {elevator: 1}
-        - coefficient: 0.3910644365646407
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -3.831195816114706
-          powers: {elevator: 2}
-        - coefficient: 4.5708385124353414
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.6206350749571816
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.29053020830766363
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -0.2903124011279332
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 5.440651794718313
-          powers: {elevator: 1}
-        - coefficient: 0.4311811817586353
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.35102456068369503
-          powers: {elevator: 2}
-        - coefficient: 0.0935657785461692
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -13.119469862059011
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 7.47746462196941
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -45.505436005943686
-          powers: {elevator: 2}
-        - coefficient: 96.13930264288003
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -27.41073663950263
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -27.509619414160888
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -0.028664720647156586
-          powers: {elevator: 1}
-        - coefficient: -1.9189824075283146
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.72063003861982
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.05424890398970637
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -34.32362143021939
-          powers: {elevator: 1}
-        - coefficient: 58.36979974344817
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 9.752224192283926
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -37.54925958321235
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -0.30721323005842527
-          powers: {elevator: 2}
-        - coefficient: 0.15324327292866777
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.37371945127376954
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.0207413695374752
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -0.30037286861750284
-          powers: {elevator: 1}
-        - coefficient: -3.823343152606691
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -9.199217286931594
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.04132829818343106
-          powers: {elevator: 2}
-        - coefficient: 5.089253655882442
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 11.246994251470177
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -2.115506525179169
-          powers: {elevator: 1}
-        - coefficient: -8.825838938238324
-          powers: {elevator: 2}
-        - coefficient: 8.507615317125696
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.47771016573115
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 5.579165985155391
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 1.6621021306095893
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: -0.37885507669971175
-          powers: {elevator: 1}
-        - coefficient: 0.21991169403355185
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.197137430056581
-          powers: {elevator: 2}
-        - coefficient: 4.831520498989418
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -5.535481794046229
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 6.395995165685608
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 1.632781842324463
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 3.8716305640158923
-          powers: {elevator: 2}
-        - coefficient: -3.6361527116930827
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.02114318359539903
-          powers: {elevator: 1}
-        - coefficient: -2.684234847909492
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 3.194647430869267
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.0547339388972452
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -2.1656261940946067
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 6.5875985764184355
-          powers: {elevator: 1}
-        - coefficient: -6.668019143291879
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9363392586466406
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 77.54685209929455
-          powers: {elevator: 1}
-        - coefficient: 1.3146609615914555
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -238.19359065308373
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 243.93260024365478
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -83.54460194214799
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: 152.28363865122077
-          powers: {elevator: 2}
-        - coefficient: -462.7847450719414
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 471.37753929431744
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -160.84294612553597
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 2.1397818135067217
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 19.681095799477276
-          powers: {elevator: 1}
-        - coefficient: -82.89152603629054
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -63.7846143497614
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 67.74420025836994
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -24.243934638703912
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -1.3184103484826275
-          powers: {elevator: 2}
-        - coefficient: 179.5996962823231
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -124.3380062129603
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 27.291169342451603
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -26.296798038319356
-          powers: {elevator: 2}
-        - coefficient: 43.324216326552985
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -17.79151831957304
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -0.4194091674822519
-          powers: {elevator: 1}
-        - coefficient: -10.620866401301528
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 13.253115155696033
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.7821410818060358
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -0.14082145127514498
-          powers: {elevator: 2}
-        - coefficient: 0.4430980903505773
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.04204946261216626
-          powers: {elevator: 1}
-        - coefficient: 0.30088289145592084
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -254.91234763014398
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 732.1954622846436
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -724.4031579670072
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 245.93668273443382
-          powers: {alpha: 3, beta: 2, elevator: 2}
-        - coefficient: -0.644584479536743
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 0.7613690704489614
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.0553351734543557
-          powers: {elevator: 1}
-        - coefficient: 16.824189813037034
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -34.06825407191424
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 15.642484655691002
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -13.638961342741457
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 10.717695490811668
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: 10.53951764451426
-          powers: {elevator: 1}
-        - coefficient: 21.119010693953708
-          powers: {elevator: 2}
-        - coefficient: -9.431838164577616
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 5.1838938739221705
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -18.545398924421406
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 10.327276634986728
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: 22.015291319790524
-          powers: {elevator: 1}
-        - coefficient: -32.232439642027444
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.0093448568364474
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.425224998388247
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -13.701129266922559
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 1.147255656995529
-          powers: {elevator: 2}
-        - coefficient: 11.57206230793315
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: 8.836918651039115
-          powers: {elevator: 2}
-        - coefficient: -14.487127863009277
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -35.010290145485556
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.47003321044194063
-          powers: {elevator: 1}
-        - coefficient: 25.622013726133535
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 6.068298901875858
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -1.119243705814184
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -45.99244509335136
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 36.184469883112
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -3.675709433242095
-          powers: {elevator: 2}
-        - coefficient: 0.05792547932741523
-          powers: {elevator: 1}
-        - coefficient: 0.6991447529628265
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.895325908673164
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -9.591717258603795
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 13.892903685610012
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.021053617742342663
-          powers: {elevator: 1}
-        - coefficient: -4.196468629915806
-          powers: {elevator: 2}
-        - coefficient: 3.3591697641387097
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -1.5345026321355386
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.413677993556014
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: 12.384008432855028
-          powers: {elevator: 1}
-        - coefficient: 24.446361123015166
-          powers: {elevator: 2}
-        - coefficient: 9.920523457277621
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 20.317381001753404
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -11.088905239789298
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -21.61226697897542
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.7741968154569975
-          powers: {elevator: 1}
-        - coefficient: -2.842584393746669
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 141.66842954973188
-          powers: {elevator: 2}
-        - coefficient: -211.21836172814378
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 87.01709995426167
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -4.488582935039207
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 12.711795886961331
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -21.590699323868233
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.5680947362172236
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 3.149247554163175
-          powers: {elevator: 2}
-        - coefficient: -27.868264194286645
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 22.365104475652227
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -2.8534915993654186
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.76756973485868
-          powers: {elevator: 1}
-        - coefficient: 0.3994105456683332
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -55.33120330596085
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -0.5869106034973816
-          powers: {elevator: 2}
-        - coefficient: -1.1808765172792188
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 39.48499819512819
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.1323094194723416
-          powers: {elevator: 1}
-        - coefficient: 1.5735753501755
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 1.9408677251151565
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.7940875538668482
-          powers: {elevator: 1}
-        - coefficient: -16.01716266965731
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 9.098941062591418
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.651169505696296
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.27006837482290774
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.6803629302199645
-          powers: {beta: 1, elevator: 2}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
-      scale: 1.0
-    - kind: blended
-      name: CZ_aileron
+      name: CZ_elevator-30
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -0.19321534960016984
-          powers: {aileron: 1, beta: 1}
-      - - coefficient: -0.0846946632225774
-          powers: {aileron: 2}
-      - - coefficient: -0.3789550510333749
-          powers: {aileron: 2}
-      - - coefficient: -0.24317476898756846
-          powers: {aileron: 2}
-      - - coefficient: -1.7747357071629988
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: -1.8830247848412398
-          powers: {aileron: 2}
-        - coefficient: 3.4823170096876908
-          powers: {aileron: 2, alpha: 1}
-      - - coefficient: 0.3916520062485014
-          powers: {aileron: 2}
-      - - coefficient: 0.7348064179196812
-          powers: {aileron: 2}
-      - - coefficient: 0.6795429585596908
-          powers: {aileron: 2}
-        - coefficient: -68.59848520968528
-          powers: {aileron: 4, beta: 2}
-        - coefficient: -800.2624429742083
-          powers: {aileron: 4, beta: 4}
-        - coefficient: 825.2446496829484
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: 41.42528539492466
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -47.48513488395787
-          powers: {aileron: 2, alpha: 1, beta: 2}
-        - coefficient: 10.164271923694466
-          powers: {aileron: 2, alpha: 2, beta: 2}
-      - - coefficient: 260.21354907214055
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -12.31267095598232
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 21.886882502741244
-          powers: {aileron: 2}
-        - coefficient: -15.449481828959858
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: -633.624416376511
-          powers: {aileron: 4}
-        - coefficient: 809.7928380408956
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -255.1431652144578
-          powers: {aileron: 4, alpha: 2}
+      - - coefficient: -0.16859887147653516
+          powers: {elevator: 1}
+        - coefficient: -1.1454446542325907
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 5.705385070972383
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -71.659786464695
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 48.03034121537637
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -5.353590618118761
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 1.7535435538903514
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -13.37148176658759
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 48.985899555651535
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: -94.93486683328335
+          powers: {alpha: 2, beta: 3, elevator: 1}
+      - - coefficient: -0.09867453517421369
+          powers: {elevator: 1}
+        - coefficient: 1.1808306197267815
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.798307904989208
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -0.6083770297375548
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -2.909780284602904
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -33.22408736603751
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 73.38294751414129
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 0.5415349838333087
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.308297727674635
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -196.95063387746578
+          powers: {alpha: 3, beta: 5, elevator: 1}
+      - - coefficient: -0.010905687114120358
+          powers: {elevator: 1}
+        - coefficient: -0.21015986829072
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -4.980969441787933
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -19.89768069371491
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.1808179789401715
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 12.719178186362232
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -575.9235234617923
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: 4.7915977865277535
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.20589694541535394
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 18.064212945962492
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -0.05132542625505296
+          powers: {elevator: 1}
+        - coefficient: -0.052234688677100585
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.0889208822340124
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.4216872162589225
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.03052642865149055
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.7368905678741151
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 10.997280981738129
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -899.7195200489716
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -0.03941922450379683
+          powers: {elevator: 1}
+        - coefficient: -9.271003486369295
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 33.445883975438946
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 65.16766778722655
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -31.88361444322061
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -0.11961399231714892
+          powers: {elevator: 1}
+        - coefficient: -1.318264136507138
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.504107623954875
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.7063038584154885
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 5.734463719817853
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -7.844494342564776
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -7.180642545019135
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.26926516335484124
+          powers: {elevator: 1}
+        - coefficient: -1.0048347895651486
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -10.263584790497942
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.8463412179641435
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.231581998907354
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -14.573411962045473
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 6.999586608739524
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 4.771795729014403
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -29.11495235132285
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -0.35700723968576875
+          powers: {elevator: 1}
+        - coefficient: -3.378682535102968
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2.1749485399995496
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -247.62012976701504
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 38.58408970001964
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 9.974676170064779
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: 0.10624121280113659
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.4081280889822536
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -8.167836075364132
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -7.40145683083453
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 5.204571990317306
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -17.610398760969
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.5282776880557912
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.746564858362344
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -17.695183905658595
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.17528661531879344
+          powers: {elevator: 1}
+        - coefficient: -8.306578014687997
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -6.111365484667595
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.0787355222159867
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.4637297923740125
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: 2.725594251683455
+          powers: {elevator: 1}
+        - coefficient: -12.506738848600149
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 10.467083381390864
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -27.26299966763719
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -52.71663424387681
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.17071528031870292
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -2.816469970429444
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -9.153606831981648
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 163.731577749569
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.6859362040930058
+          powers: {alpha: 2, beta: 1, elevator: 1}
       validity:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, -0.02493327502849042]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_elevator-20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.2268586154464138
+          powers: {elevator: 1}
+        - coefficient: 1.1483833477709435
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2.182811000882615
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -187.76320241407782
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -2.1896780226076014
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.5892972874248018
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 3.2892924705369193
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 540.5467007387329
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: -2.034343856713511
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.26015766756701175
+          powers: {beta: 1, elevator: 1}
+      - - coefficient: -0.2769133918804515
+          powers: {elevator: 1}
+        - coefficient: -1.779369152427137
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.7467586796509946
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.4685707452398455
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 69.5755795721318
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 321.51254419830633
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -0.5005691743700106
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 4.693776297426404
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 57.19085946477997
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: -2384.919701256211
+          powers: {alpha: 3, beta: 5, elevator: 1}
+      - - coefficient: -0.3636747849765286
+          powers: {elevator: 1}
+        - coefficient: 0.5386147622758586
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 20.674591069292212
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.4128721768077597
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.10044210122080957
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -3.426190535740496
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 4.860832839049961
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -14.20023486247765
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: -0.16857086852183698
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.30670667032047294
+          powers: {elevator: 1}
+        - coefficient: 1.2556044593164601
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.388298154645663
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.1506704980703012
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.15170624728283547
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -3.8712042353735328
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 140.73508528979343
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.2311591734434025
+          powers: {elevator: 1}
+        - coefficient: 0.7137899647700299
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.15497772267151524
+          powers: {elevator: 1}
+        - coefficient: 1.0217513921321562
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 270.87031190552955
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 7.995461509144971
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -130.74243690141097
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 2.2379368544200258
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: 1.9827510616888824
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 215.92004878083156
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 25.523100033098068
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -20.348987280944844
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 1.5418299791279855
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.027728685773847263
+          powers: {elevator: 1}
+        - coefficient: -11.891058955795955
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.597297911834253
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -12.432278153430302
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 57.87499263408938
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: 6.613897062906899
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 25.195806998013715
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -55.72735084498894
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -6.202696942132735
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.2501022287336208
+          powers: {elevator: 1}
+        - coefficient: 0.12013733899195539
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.303571713956979
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -18.056860524285014
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 144.71088425861376
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -7.368611776875498
+          powers: {alpha: 2, beta: 1, elevator: 1}
+      - - coefficient: -9.0296425654391
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -20.8489994699159
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.9430865370287205
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 37.91203796483861
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.5231972598103308
+          powers: {elevator: 1}
+        - coefficient: 80.71556089421345
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 10.526385192419133
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 13.343679757691282
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.16378813409220408
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -2.0136274692936325
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -5.092012973040925
+          powers: {elevator: 1}
+        - coefficient: 43.73404501047388
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -21.590838788573002
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 141.54053487494437
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -27.53065711444227
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.330174484473456
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 124.2372620449067
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -21.095066255290554
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -99.88400283750673
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -0.7094840015629515
+          powers: {alpha: 2, beta: 1, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: CZ_rudder
+      name: CZ_elevator-10
       terms:
-      - coefficient: 0.3797160810415536
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -1.7701124079530643
-        powers: {alpha: 5, rudder: 4}
-      - coefficient: 0.024561539628458973
+      - coefficient: 45.8587788504413
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -9.552988919309223
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -14.358675742882488
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: 245.82462174705753
+        powers: {alpha: 6, beta: 4, elevator: 1}
+      - coefficient: 0.27591303352742735
+        powers: {alpha: 3, beta: 1, elevator: 1}
+      - coefficient: -49.37977920711609
+        powers: {alpha: 2, beta: 4, elevator: 1}
+      - coefficient: 131.20626182317926
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: -0.09852483959960948
+        powers: {elevator: 1}
+      - coefficient: 53.96006471647138
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: -201.75130900204314
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: 1.5278716741364666
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: 0.1673240071068612
+        powers: {beta: 1, elevator: 1}
+      - coefficient: -0.3481723081753874
+        powers: {alpha: 1, beta: 1, elevator: 1}
+      - coefficient: 0.3630673615639196
+        powers: {beta: 6, elevator: 1}
+      - coefficient: -0.02971470679404575
+        powers: {alpha: 7, beta: 3, elevator: 1}
+      - coefficient: 41.595239823766285
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: -65.28372237620955
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -65.21779016648489
+        powers: {alpha: 7, beta: 4, elevator: 1}
+      - coefficient: -267.1142478063919
+        powers: {alpha: 5, beta: 4, elevator: 1}
+      - coefficient: -110.58743017824797
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: 217.37717509513303
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: 42.76832431093009
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CZ_elevator+10
+      terms:
+      - coefficient: -23.94648323094866
+        powers: {alpha: 2, beta: 2, elevator: 1}
+      - coefficient: 2.802284300988551
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: -2.783140680919419
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: -0.9274487490433961
+        powers: {alpha: 6, beta: 3, elevator: 1}
+      - coefficient: -0.38411646447322756
+        powers: {beta: 2, elevator: 1}
+      - coefficient: -1.8722976913737253
+        powers: {beta: 5, elevator: 1}
+      - coefficient: -17.4686361057211
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: -0.6375374835635721
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: -15.060185563654626
+        powers: {alpha: 7, beta: 2, elevator: 1}
+      - coefficient: -3.1330639919941508
+        powers: {alpha: 3, beta: 3, elevator: 1}
+      - coefficient: 41.24063113776619
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -0.20963456952341736
+        powers: {beta: 1, elevator: 1}
+      - coefficient: 1.4444931730145054
+        powers: {alpha: 2, beta: 1, elevator: 1}
+      - coefficient: 6.0883022806514235
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: 76.46569403622568
+        powers: {alpha: 6, beta: 2, elevator: 1}
+      - coefficient: 92.04065086550692
+        powers: {alpha: 4, beta: 2, elevator: 1}
+      - coefficient: 0.9692534170294248
+        powers: {beta: 3, elevator: 1}
+      - coefficient: -0.8685828105649316
+        powers: {alpha: 3, beta: 1, elevator: 1}
+      - coefficient: -0.3597198285955616
+        powers: {alpha: 1, beta: 1, elevator: 1}
+      - coefficient: 24.443856683638582
+        powers: {alpha: 2, beta: 4, elevator: 1}
+      - coefficient: -0.16439970042774918
+        powers: {alpha: 7, beta: 5, elevator: 1}
+      - coefficient: -7.632639147380266
+        powers: {alpha: 1, beta: 4, elevator: 1}
+      - coefficient: 0.6147029669575779
+        powers: {beta: 4, elevator: 1}
+      - coefficient: -15.473701271462849
+        powers: {alpha: 3, beta: 4, elevator: 1}
+      - coefficient: 2.7500684438192056
+        powers: {alpha: 5, beta: 3, elevator: 1}
+      - coefficient: 0.035202057191156405
+        powers: {elevator: 1}
+      - coefficient: 22.751826733995273
+        powers: {alpha: 3, elevator: 1}
+      - coefficient: -45.84360607545885
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: -135.41280284933308
+        powers: {alpha: 5, beta: 2, elevator: 1}
+      - coefficient: 2.4537787679706105
+        powers: {alpha: 1, beta: 5, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CZ_elevator+20
+      terms:
+      - coefficient: -0.4788339342954199
+        powers: {elevator: 1}
+      - coefficient: 0.46748192356840634
+        powers: {alpha: 1, elevator: 1}
+      - coefficient: 0.09388808113961164
+        powers: {alpha: 7, elevator: 1}
+      - coefficient: 0.42870505837021344
+        powers: {beta: 2, elevator: 1}
+      - coefficient: -0.37033974562832617
+        powers: {alpha: 3, beta: 2, elevator: 1}
+      - coefficient: -9.9446186301482
+        powers: {alpha: 7, beta: 6, elevator: 1}
+      - coefficient: -12.287117684376042
+        powers: {alpha: 4, beta: 6, elevator: 1}
+      - coefficient: 20.603530356043876
+        powers: {alpha: 6, beta: 6, elevator: 1}
+      - coefficient: -0.12466432335743889
+        powers: {alpha: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - []
+      - - coefficient: 0.1622412586817562
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 0.07305716493982978
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: 0.013799372813698956
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 0.08703228980533823
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 2.5689365902119006
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 0.030293496422739236
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1.321355925424432
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 79.8198838591116
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -46.63267155124453
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -0.7073507043201464
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -6.992832749515424
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1.0862957610560322
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 11.523411729718594
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      - - coefficient: -10.67117772082018
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -2.979915164002791
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 10.681674416073784
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 58.43960880959993
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -141.1460175728688
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.2377824903751847
+          powers: {aileron: 1}
+        - coefficient: 1.554644973023707
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -7.5665247811618075
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.62970589243243
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -98.77528379232406
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.6551109439237469
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 102.56266056176932
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -0.17322039615782
+          powers: {aileron: 1}
+        - coefficient: -10.740203867505972
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.2662226313625663
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 14.843673906883863
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1238.7464077059772
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -2.8735251015810115
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.17994789705935088
+          powers: {aileron: 1}
+        - coefficient: -9.66764446241285
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1.1293812384794966
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 270.0706149585998
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 814.7842030595522
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.7261595600922213
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 97.53217985612747
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 1.3044594065545043
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -370.6059234475329
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: -0.14554925024490478
+          powers: {aileron: 1}
+        - coefficient: 23.47668579700584
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -1946.7688218985927
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 0.21434657322319234
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.3324981865954751
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 56.25155410216618
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 409.87706067380753
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -24.39437208439524
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: -0.08902035942696396
+          powers: {aileron: 1}
+        - coefficient: -45.68261137738444
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -66.59415651476444
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.7845194610128661
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -17.919626753999466
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.9936597148099314
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 193.72039725689268
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.027676468079899666
+          powers: {aileron: 1}
+        - coefficient: -3.3218773223696085
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 85.94629866769968
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.3402493662839054
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 2.784531578030587
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 37.123417590911906
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: 4.385833684843703
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.058930960637848896
+          powers: {aileron: 1}
+        - coefficient: -4.191600478841099
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 2.478801509647308
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -240.39679953872303
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 709.9297930408434
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -93.35730419143464
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.22775453451624353
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 0.3123005565784844
+          powers: {aileron: 1}
+        - coefficient: -108.06058020371258
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -3.8431599660079785
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1650.0498752929363
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 2081.119059603206
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 0.2247857003482239
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.5012537368410876
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -18.722111473569278
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      - - coefficient: -14.520726794301442
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -51.56060983132306
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.7129477275324498
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -261.12015407850896
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.08712058034228488
+          powers: {aileron: 1}
+        - coefficient: 4.421129790011236
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -843.1049566139995
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -19.941906147431133
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 4.886638404441931
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.2859203342004778
+          powers: {aileron: 1}
+        - coefficient: -0.5884173201967192
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.2377824903751847
+          powers: {aileron: 1}
+        - coefficient: -1.554644973023707
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 7.5665247811618075
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.62970589243243
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 98.77528379232406
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.6551109439237469
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -102.56266056176932
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 0.17322039615782
+          powers: {aileron: 1}
+        - coefficient: 10.740203867505972
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.2662226313625663
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -14.843673906883863
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1238.7464077059772
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 2.8735251015810115
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.17994789705935088
+          powers: {aileron: 1}
+        - coefficient: 9.66764446241285
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1.1293812384794966
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -270.0706149585998
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -814.7842030595522
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.7261595600922213
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -97.53217985612747
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -1.3044594065545043
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 370.6059234475329
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: 0.14554925024490478
+          powers: {aileron: 1}
+        - coefficient: -23.47668579700584
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 1946.7688218985927
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -0.21434657322319234
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.3324981865954751
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -56.25155410216618
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -409.87706067380753
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 24.39437208439524
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: 0.08902035942696396
+          powers: {aileron: 1}
+        - coefficient: 45.68261137738444
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 66.59415651476444
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.7845194610128661
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 17.919626753999466
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.9936597148099314
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -193.72039725689268
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.027676468079899666
+          powers: {aileron: 1}
+        - coefficient: 3.3218773223696085
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -85.94629866769968
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.3402493662839054
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -2.784531578030587
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -37.123417590911906
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: -4.385833684843703
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.058930960637848896
+          powers: {aileron: 1}
+        - coefficient: 4.191600478841099
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2.478801509647308
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 240.39679953872303
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -709.9297930408434
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 93.35730419143464
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.22775453451624353
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -0.3123005565784844
+          powers: {aileron: 1}
+        - coefficient: 108.06058020371258
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 3.8431599660079785
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1650.0498752929363
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -2081.119059603206
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -0.2247857003482239
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.5012537368410876
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 18.722111473569278
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      - - coefficient: 14.520726794301442
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 51.56060983132306
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 0.7129477275324498
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 261.12015407850896
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.08712058034228488
+          powers: {aileron: 1}
+        - coefficient: -4.421129790011236
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 843.1049566139995
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 19.941906147431133
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -4.886638404441931
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.2859203342004778
+          powers: {aileron: 1}
+        - coefficient: 0.5884173201967192
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.13922018642692793
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -0.09683568741219882
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -0.03973663260597958
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 1.2115137607816622
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - []
+      - []
+      - - coefficient: -0.05884774956016874
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -0.11858867733686078
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 21.05681761319072
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -1.2030268080541084
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 2.053912073237504
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 0.30421317090075634
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -0.42001907826962903
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 8.639007342136686
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1.7361420851275853
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -7.697611888152998
+          powers: {beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.13372905452637932
+          powers: {aileron: 1}
+        - coefficient: -0.7559451115589723
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 12.613119018107904
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -113.8016633403116
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 0.05536373710045953
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.06166873369330362
+          powers: {aileron: 1}
+        - coefficient: 1253.2498263875195
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.11053316060972035
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 80.05931756790388
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -3275.944373920278
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 0.05250532259178503
+          powers: {aileron: 1}
+        - coefficient: -40.12971027069242
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 0.15425360635783344
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -8.93274010025019
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 2690.731526681287
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 0.035618350279704815
+          powers: {aileron: 1}
+        - coefficient: -0.1772270616983973
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -0.354807962257456
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -6.1784451034477454
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 1.5020288213588509
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -2.8295619830145378
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.07510857169002368
+          powers: {aileron: 1}
+        - coefficient: -0.3148775994501034
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -195.13301348904275
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 0.37355541189205343
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 0.1640791430440101
+          powers: {aileron: 1}
+        - coefficient: 1.0833060733151558
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.7466653206785843
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.771977506206249
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -329.4183264783946
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -2.105664299481133
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 103.42826888009267
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -6.677822287269006
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -0.5959272636430913
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -146.46988146076941
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -0.5859466219731707
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.04819187952359342
+          powers: {aileron: 1}
+        - coefficient: 450.42762526379283
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 6.086761801910718
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1495.6510866647593
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -0.4843844028210579
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 80.35070641831864
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 69.96757419210267
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -367.38134784780436
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 112.72486316345284
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -4.817703906462976
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.12365265407219193
+          powers: {aileron: 1}
+        - coefficient: 14.003211127908155
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -298.4108896367935
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -6.521462328602156
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -8.461134958063827
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -317.0583063904504
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -72.73186386134299
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 22.393615712432474
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -22.349298975650715
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.13372905452637932
+          powers: {aileron: 1}
+        - coefficient: 0.7559451115589723
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -12.613119018107904
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 113.8016633403116
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -0.05536373710045953
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -0.06166873369330362
+          powers: {aileron: 1}
+        - coefficient: -1253.2498263875195
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.11053316060972035
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -80.05931756790388
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 3275.944373920278
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -0.05250532259178503
+          powers: {aileron: 1}
+        - coefficient: 40.12971027069242
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -0.15425360635783344
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 8.93274010025019
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -2690.731526681287
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -0.035618350279704815
+          powers: {aileron: 1}
+        - coefficient: 0.1772270616983973
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 0.354807962257456
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 6.1784451034477454
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -1.5020288213588509
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 2.8295619830145378
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.07510857169002368
+          powers: {aileron: 1}
+        - coefficient: 0.3148775994501034
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 195.13301348904275
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -0.37355541189205343
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -0.1640791430440101
+          powers: {aileron: 1}
+        - coefficient: -1.0833060733151558
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.7466653206785843
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.771977506206249
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 329.4183264783946
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 2.105664299481133
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -103.42826888009267
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 6.677822287269006
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 0.5959272636430913
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 146.46988146076941
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 0.5859466219731707
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.04819187952359342
+          powers: {aileron: 1}
+        - coefficient: -450.42762526379283
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -6.086761801910718
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1495.6510866647593
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 0.4843844028210579
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -80.35070641831864
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -69.96757419210267
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 367.38134784780436
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -112.72486316345284
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 4.817703906462976
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.12365265407219193
+          powers: {aileron: 1}
+        - coefficient: -14.003211127908155
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 298.4108896367935
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 6.521462328602156
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 8.461134958063827
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 317.0583063904504
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 72.73186386134299
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -22.393615712432474
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 22.349298975650715
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: polynomial
+      name: CZ_rudder+-10sat
+      terms:
+      - coefficient: -31.96114004836693
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -40.74937441346419
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 46.39479678851839
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 55.70847571605589
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -30.988199720751208
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: 6.119977677847023
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: 9.832589422743423
         powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 0.476069780368865
-        powers: {alpha: 1, rudder: 4}
+      - coefficient: 95.64661108738831
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -68.0852073724228
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: 4.738934168530266
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: -131.3535091340171
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 87.84510829471002
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -3.231576579559306
+        powers: {alpha: 1, beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CZ_rudder+-10pos
+      terms:
+      - coefficient: -5.883477468633047
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 297.67125245290913
+        powers: {alpha: 5, beta: 6, rudder: 1}
+      - coefficient: -0.41829882788808986
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -0.3065398437087915
+        powers: {alpha: 1, rudder: 1}
+      - coefficient: 34.79559919651073
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -35.930915195412176
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -45.754152786969584
+        powers: {alpha: 2, beta: 6, rudder: 1}
+      - coefficient: 208.18607925394926
+        powers: {alpha: 3, beta: 6, rudder: 1}
+      - coefficient: -83.9803441515123
+        powers: {alpha: 6, beta: 6, rudder: 1}
+      - coefficient: 1.078492094370269
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: -0.14396329357398002
+        powers: {beta: 2, rudder: 1}
+      - coefficient: 0.6715467524180677
+        powers: {beta: 6, rudder: 1}
+      - coefficient: -377.6650407204192
+        powers: {alpha: 4, beta: 6, rudder: 1}
+      - coefficient: 74.4451016692397
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: 7.689672300345033
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: -74.53693285138885
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -0.03759610852329684
+        powers: {rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CZ_rudder+-10neg
+      terms:
+      - coefficient: 5.883477468633047
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -297.67125245290913
+        powers: {alpha: 5, beta: 6, rudder: 1}
+      - coefficient: 0.41829882788808986
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: 0.3065398437087915
+        powers: {alpha: 1, rudder: 1}
+      - coefficient: -34.79559919651073
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 35.930915195412176
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 45.754152786969584
+        powers: {alpha: 2, beta: 6, rudder: 1}
+      - coefficient: -208.18607925394926
+        powers: {alpha: 3, beta: 6, rudder: 1}
+      - coefficient: 83.9803441515123
+        powers: {alpha: 6, beta: 6, rudder: 1}
+      - coefficient: -1.078492094370269
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: 0.14396329357398002
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -0.6715467524180677
+        powers: {beta: 6, rudder: 1}
+      - coefficient: 377.6650407204192
+        powers: {alpha: 4, beta: 6, rudder: 1}
+      - coefficient: -74.4451016692397
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -7.689672300345033
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 74.53693285138885
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 0.03759610852329684
+        powers: {rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      hold: rational
+    - kind: blended
+      name: CZ_rudder+-30sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - - coefficient: -0.10621917287571674
+          powers: {beta: 3, rudder: 1}
+      - []
+      - []
+      - - coefficient: 0.03768660357223315
+          powers: {beta: 1, rudder: 1}
+      - []
+      - []
+      - []
+      - - coefficient: 18.999140209086665
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 156.2945153102277
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 25.28473266588754
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -137.8094780341446
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 2.17677183831997
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -14.470630427344787
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 7.064635438834213
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 1.7352225142920574
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -7.550391653038183
+          powers: {beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_rudder+-30pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.11964278888976415
+          powers: {alpha: 1, rudder: 1}
+      - []
+      - - coefficient: -0.02994342761370216
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -0.019010457187256382
+          powers: {rudder: 1}
+      - []
+      - - coefficient: 1.6078335126102101
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -0.016755024062226523
+          powers: {rudder: 1}
+      - - coefficient: -0.027752410871904394
+          powers: {rudder: 1}
+      - []
+      - - coefficient: -1.1084877138583882
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 0.11950600457657251
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: CZ_rudder+-30neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.11964278888976415
+          powers: {alpha: 1, rudder: 1}
+      - []
+      - - coefficient: 0.02994342761370216
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: 0.019010457187256382
+          powers: {rudder: 1}
+      - []
+      - - coefficient: -1.6078335126102101
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: 0.016755024062226523
+          powers: {rudder: 1}
+      - - coefficient: 0.027752410871904394
+          powers: {rudder: 1}
+      - []
+      - - coefficient: 1.1084877138583882
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -0.11950600457657251
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
       name: CZ_q_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 2209.2519208051963
+      - - coefficient: -24.904966372671804
           powers: {q_hat: 1}
-        - coefficient: 902.2145442149855
-          powers: {q_hat: 2}
-        - coefficient: 22986.111277052172
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: 86875.72153301173
-          powers: {alpha: 2, q_hat: 1}
-        - coefficient: 108591.75941361877
+        - coefficient: 23198813.206428356
+          powers: {q_hat: 4}
+        - coefficient: -12095.23007387584
           powers: {alpha: 3, q_hat: 1}
-      - - coefficient: -1915.2844373417195
-          powers: {q_hat: 1}
-        - coefficient: 18158.106595385023
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: 2827.313773385341
-          powers: {q_hat: 2}
-        - coefficient: -84345.55746957133
+        - coefficient: 2282.6183410587123
           powers: {alpha: 2, q_hat: 1}
-        - coefficient: 18870.971136116983
+        - coefficient: 4201.7737890382705
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: 102270.39985123982
+      - - coefficient: -25.98973500263448
+          powers: {q_hat: 1}
+        - coefficient: -143.68034819412316
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: 33586935.45283411
+          powers: {q_hat: 4}
+        - coefficient: -2282.333688157243
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: -59267750858244.66
+          powers: {alpha: 2, q_hat: 6}
+        - coefficient: -109919539.78400576
+          powers: {alpha: 1, q_hat: 4}
+      - - coefficient: -48.925086057434974
+          powers: {q_hat: 1}
+        - coefficient: -52.42243995201513
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: 2526.4558381716083
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: -9895.682115153988
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: 226.8660510831265
+          powers: {q_hat: 2}
+        - coefficient: 1977631983.6597798
+          powers: {alpha: 2, q_hat: 4}
+      - - coefficient: -45.69898444499793
+          powers: {q_hat: 1}
+        - coefficient: 99.3082722739649
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -346.5760851239431
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: 11095.87886845556
+          powers: {alpha: 3, q_hat: 1}
+      - - coefficient: -34.950634714838436
+          powers: {q_hat: 1}
+        - coefficient: 90.08639208034562
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: 21963.4812081918
           powers: {alpha: 2, q_hat: 2}
-      - - coefficient: 182.09576641395697
-          powers: {q_hat: 1}
-        - coefficient: 4895.109050173734
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -25692.322086622436
+        - coefficient: 3154.0008233498584
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: -534.2831434156394
           powers: {alpha: 2, q_hat: 1}
-        - coefficient: -8332.277791775972
+        - coefficient: 75.8898630798918
           powers: {q_hat: 2}
-        - coefficient: 26248.70197554081
-          powers: {alpha: 1, q_hat: 2}
-      - - coefficient: 699.1407721760414
+      - - coefficient: -32.7847186212593
           powers: {q_hat: 1}
-        - coefficient: -839.6469748246884
-          powers: {alpha: 1, q_hat: 1}
-      - - coefficient: -943.8236350854011
-          powers: {q_hat: 1}
-        - coefficient: -21561.5940059161
+        - coefficient: 1907.5485361872938
           powers: {q_hat: 2}
-        - coefficient: 131578.55449095924
+        - coefficient: 5389.705928124531
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: -218466.1415441296
+        - coefficient: -27381.529116761554
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: 2870.129903591035
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -1837.3952502130583
+        - coefficient: 63.346395343697104
           powers: {alpha: 2, q_hat: 1}
-      - - coefficient: -900.6030663292605
+        - coefficient: -35.15334274451746
+          powers: {alpha: 1, q_hat: 1}
+      - - coefficient: -38.15576527365168
           powers: {q_hat: 1}
-        - coefficient: 82075.9851334193
+        - coefficient: 1529.3951216126313
           powers: {q_hat: 2}
-        - coefficient: -218695.51712646606
+        - coefficient: -14.604834246839788
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: -833.7124036114737
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: 151263.43984387853
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: 2583.1772308321606
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -1956.4231628974749
+        - coefficient: 55.52654011455502
           powers: {alpha: 2, q_hat: 1}
-      - - coefficient: -17.683595011063748
+      - - coefficient: -39.853084022197926
           powers: {q_hat: 1}
-        - coefficient: 1418.1532863558762
+        - coefficient: 1137.2294825367694
           powers: {q_hat: 2}
-        - coefficient: -24.58755509121027
-          powers: {alpha: 1, q_hat: 1}
-      - - coefficient: -39.798337109721025
+        - coefficient: 156.87218140751992
+          powers: {alpha: 1, q_hat: 2}
+      - - coefficient: -39.836841563927905
           powers: {q_hat: 1}
-        - coefficient: 1119.6452266204108
+        - coefficient: 1144.4270984604764
           powers: {q_hat: 2}
-      - - coefficient: -39.84250375443184
+      - - coefficient: -39.83878797620564
           powers: {q_hat: 1}
-        - coefficient: 1147.19361429521
-          powers: {q_hat: 2}
-      - - coefficient: -39.83761149645947
-          powers: {q_hat: 1}
-        - coefficient: 1143.2085666199287
+        - coefficient: 1145.8612741430363
           powers: {q_hat: 2}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -3134,171 +4837,161 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         q_hat: [-0.0075, 0.0075]
       scale: 1.0
+      blend: compact
+      hold: rational
     Cl:
     - kind: blended
       name: Cl_static
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 0.49994845934116794
+      - - coefficient: -0.1023357416978869
           powers: {beta: 1}
-        - coefficient: 0.06315272090697509
+        - coefficient: 0.15403295314130813
           powers: {beta: 3}
-        - coefficient: 1.889553613387721
+        - coefficient: -0.2507089510091031
           powers: {alpha: 1, beta: 1}
-      - - coefficient: 0.1460262975610459
+      - - coefficient: -0.14237660425678308
           powers: {beta: 1}
-        - coefficient: 4.504654737305656
+        - coefficient: 0.16089645158508187
           powers: {beta: 3}
-        - coefficient: 56.31440694372671
+        - coefficient: 0.04895811943059511
           powers: {alpha: 1, beta: 3}
-        - coefficient: 23.179197460344003
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 44.68538980350829
+        - coefficient: 0.8047639338293869
           powers: {alpha: 2, beta: 1}
-        - coefficient: -1.7443818452147257
-          powers: {beta: 5}
-        - coefficient: -25.725757252993162
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -100.96041807134637
+        - coefficient: -4.555928585526559
           powers: {alpha: 2, beta: 5}
-        - coefficient: 281.9447441406691
+        - coefficient: 1.598081236240399
           powers: {alpha: 2, beta: 3}
-        - coefficient: 977.2147557410888
+        - coefficient: -0.18348107570783537
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.056440983077916576
+          powers: {alpha: 1, beta: 5}
+        - coefficient: 9.647012576044595
           powers: {alpha: 3, beta: 1}
-        - coefficient: 292.39358317751186
+        - coefficient: -30.47391285649299
           powers: {alpha: 3, beta: 5}
-      - - coefficient: -6.44376461572588
+      - - coefficient: -0.14672658813652648
           powers: {beta: 1}
-        - coefficient: -12.206432469615399
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -34.87470066687585
+        - coefficient: 0.322510522418173
           powers: {beta: 3}
-        - coefficient: 87.45956890286251
+        - coefficient: 0.7746773276823252
+          powers: {alpha: 1, beta: 1}
+        - coefficient: 0.1894992467101107
           powers: {alpha: 1, beta: 3}
-        - coefficient: 139.92164112815092
+        - coefficient: 11.655034078803642
           powers: {alpha: 2, beta: 1}
-        - coefficient: 13.75202097827642
-          powers: {beta: 5}
-        - coefficient: -30.338966594993753
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -511.4861566535315
+        - coefficient: 71.15789845494976
           powers: {alpha: 2, beta: 5}
-        - coefficient: 704.9789177091815
+        - coefficient: -0.35983522952430497
+          powers: {beta: 5}
+        - coefficient: -59.12680231866026
           powers: {alpha: 2, beta: 3}
-        - coefficient: 185.0109053234647
+        - coefficient: -10.52163504687233
           powers: {alpha: 3, beta: 1}
-        - coefficient: -3550.5248846744826
+        - coefficient: -237.83176540036536
           powers: {alpha: 3, beta: 3}
-        - coefficient: 1528.8759653371098
-          powers: {alpha: 3, beta: 5}
-        - coefficient: -3.7436688659201845e-14
-          powers: {beta: 4}
-        - coefficient: 7.322940740853503e-14
-          powers: {beta: 6}
-      - - coefficient: -5.740828777887616
-          powers: {beta: 1}
-        - coefficient: 10.14778847956253
-          powers: {beta: 5}
-        - coefficient: -5.263301985358699
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 5.744696409692918
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 8.010614532024112
-          powers: {beta: 3}
-        - coefficient: 40.859934808645136
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -4.00878625712324
+        - coefficient: -3.509057272703413
           powers: {alpha: 1, beta: 5}
-        - coefficient: -121.07879940220839
-          powers: {alpha: 2, beta: 5}
-        - coefficient: -114.56782649334038
+        - coefficient: 526.1625882755957
           powers: {alpha: 3, beta: 5}
-        - coefficient: 110.20055689150963
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 130.42629513442998
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -529.8138208402395
-          powers: {alpha: 3, beta: 3}
-        - coefficient: -3.2395622479832104e-14
-          powers: {beta: 4}
-        - coefficient: 1.508236467852365e-14
+        - coefficient: -8.651669652667942e-17
           powers: {beta: 2}
-      - - coefficient: -5.761071940018271
+        - coefficient: 1.9629596530745698e-16
+          powers: {beta: 4}
+      - - coefficient: -0.01316381507353875
           powers: {beta: 3}
-        - coefficient: 22.057414026326047
-          powers: {beta: 5}
-        - coefficient: -16.369363468970715
+        - coefficient: -0.030580104459078567
+          powers: {beta: 1}
+        - coefficient: -8.124345855307277
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 0.38704923413960163
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -1.3066228900953445
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 30.817988502395025
+          powers: {alpha: 2, beta: 3}
+        - coefficient: 1.084764646210121
           powers: {alpha: 1, beta: 5}
-        - coefficient: -37.63420787781403
+        - coefficient: -0.1713251654930132
+          powers: {beta: 5}
+        - coefficient: -28.264395237123562
           powers: {alpha: 2, beta: 5}
-        - coefficient: -44.28355468972536
-          powers: {alpha: 3, beta: 5}
-        - coefficient: -3.418858374473161
-          powers: {beta: 1}
-        - coefficient: 1.559964744989877
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 8.789841945913457
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 18.68442940915069
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 13.899581687018921
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -47.50986071673155
+        - coefficient: 88.04839593080493
           powers: {alpha: 3, beta: 3}
-      - - coefficient: -2.124560210450038
-          powers: {beta: 1}
-        - coefficient: 6.375794690309821
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -2.1836333383481157
-          powers: {beta: 3}
-        - coefficient: -10.236477948616834
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 23.265932454677884
-          powers: {beta: 5}
-        - coefficient: -6.747557452133865
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 2.314558418869543
+        - coefficient: -50.29993677267355
           powers: {alpha: 3, beta: 1}
-        - coefficient: -16.00308984302707
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -98.95792011826524
+      - - coefficient: -0.27594581062528745
+          powers: {beta: 3}
+        - coefficient: 186.81618605632488
+          powers: {alpha: 3, beta: 5}
+        - coefficient: 3.6449433630980654
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 29.727395274141415
           powers: {alpha: 2, beta: 5}
-        - coefficient: 111.08457677696661
-          powers: {alpha: 3, beta: 5}
-        - coefficient: 49.05937956356978
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -44.535053366147075
-          powers: {alpha: 3, beta: 3}
-      - - coefficient: 0.9477415610926714
-          powers: {beta: 1}
-        - coefficient: -2.5199389696386736
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -1.3271531479829715
-          powers: {beta: 3}
-        - coefficient: 3.487499560274374
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 1.3264537117467134
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -2.2146209459329063
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -0.6216663371662321
+        - coefficient: 0.12692865477933
           powers: {beta: 5}
-        - coefficient: 0.6465169458450699
+        - coefficient: -84.83938288083114
+          powers: {alpha: 3, beta: 3}
+        - coefficient: -2.095992699455786
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 3.2741482217987925
           powers: {alpha: 1, beta: 5}
-        - coefficient: 0.14247099669970772
+        - coefficient: -23.59152605886443
+          powers: {alpha: 2, beta: 3}
+        - coefficient: 0.008509683780808018
+          powers: {beta: 1}
+      - - coefficient: -0.04731389113044349
+          powers: {beta: 1}
+        - coefficient: -0.6304202340076024
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.3168516778080334
+          powers: {beta: 3}
+        - coefficient: 0.9127999003186003
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 0.2967099994589502
+          powers: {beta: 5}
+        - coefficient: -1.7996039652901596
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 27.01472497289011
           powers: {alpha: 3, beta: 1}
-      - - coefficient: -0.1349438154454853
+        - coefficient: 146.1597079505899
+          powers: {alpha: 3, beta: 5}
+        - coefficient: 16.36160373594215
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -22.86050771139656
+          powers: {alpha: 2, beta: 5}
+        - coefficient: -118.63876337581183
+          powers: {alpha: 3, beta: 3}
+      - - coefficient: -0.13199616009605036
           powers: {beta: 1}
-        - coefficient: -0.028076179994175648
+        - coefficient: -0.3013346235944413
           powers: {alpha: 1, beta: 1}
-      - - coefficient: -0.13696059413721842
+        - coefficient: -0.07368791378507998
+          powers: {beta: 3}
+        - coefficient: 1.1343561747918671
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 0.7829660265670738
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -1.834519851894264
+          powers: {alpha: 2, beta: 3}
+        - coefficient: 0.08611119974815
+          powers: {beta: 5}
+        - coefficient: -1.164340914197651
+          powers: {alpha: 1, beta: 5}
+        - coefficient: 0.7585879269422068
+          powers: {alpha: 3, beta: 1}
+      - - coefficient: -0.1598341084150181
           powers: {beta: 1}
-        - coefficient: -0.028855278547830963
+        - coefficient: -0.048290762083517146
           powers: {alpha: 1, beta: 1}
-      - - coefficient: -0.17578605204626807
+      - - coefficient: -0.17099629907497385
+          powers: {beta: 1}
+        - coefficient: -0.03147597941455515
+          powers: {alpha: 1, beta: 1}
+      - - coefficient: -0.17573094682224918
           powers: {beta: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -3307,141 +5000,569 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cl_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.03395192123296766
+          powers: {aileron: 1}
+        - coefficient: 2.173417726773064
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.30412015358886846
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.009135486831869856
+          powers: {aileron: 1}
+      - - coefficient: 6.27584497059334
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.1292402298251762
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 2.0604008449479343
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.023506425871494603
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.003125394253272927
+          powers: {aileron: 1}
+      - - coefficient: 0.03144991501421233
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.003907039973118132
+          powers: {aileron: 1}
+        - coefficient: -0.08371974433246349
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 0.05029179635248024
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.11835988901776495
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: -47.16473460134489
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.12387204303463116
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -2.4520352457172145
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.17620928144678452
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -0.7916324870374526
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.06223378606647444
+          powers: {aileron: 1}
+        - coefficient: -0.6391907666090079
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.023916994226714734
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cl_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.8301450456589516
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 5.472296202442894
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 39.76783009743511
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: -33.83567979320618
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 2.205640968154672
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.11634042829289139
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.2534846848235702
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -0.0998731583674034
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -680.4578118372781
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -4.460374376345921
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 1.4419472364456398
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 0.25399403174358404
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -0.17381883410642288
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 72.81823118829463
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -16.341984686670738
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -131.2352646076268
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 12.089436077702153
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 0.6637779614010079
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -0.791349760686273
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.4830696126954909
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 0.11364859968280397
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -8.864832238916858
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -797.8602773508848
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -0.08313513649794808
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 18.868811006614763
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -1.5085828487569517
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -0.18597155577645227
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 99.5883074676991
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 0.6930107364096444
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -245.12719004565346
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -20.43966418429481
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 192.01636995816452
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -0.6255539770510238
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 176.9532724297826
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 44.91500935454527
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 1234.8691167430243
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -0.11110564882509817
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 0.529458937711645
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -3138.815321225634
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -1.4848514322314947
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -121.81397838069228
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 1.642665702346324
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 13.274416788050097
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -3.860053809720631
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -15.625122650203183
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -40.636445326170794
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -178.20953760664037
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 3.381287180580646
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 232.50975637370775
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: 4.8012353391848155
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 115.24399396465442
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 13.201265157715499
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -4.689468278954851
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 906.2472370304373
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -5.661037806486088
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cl_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.8301450456589516
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -5.472296202442894
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -39.76783009743511
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      - - coefficient: 33.83567979320618
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -2.205640968154672
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.11634042829289139
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.2534846848235702
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: 0.0998731583674034
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 680.4578118372781
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 4.460374376345921
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -1.4419472364456398
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -0.25399403174358404
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 0.17381883410642288
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -72.81823118829463
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 16.341984686670738
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 131.2352646076268
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -12.089436077702153
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -0.6637779614010079
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 0.791349760686273
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.4830696126954909
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -0.11364859968280397
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 8.864832238916858
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 797.8602773508848
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 0.08313513649794808
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -18.868811006614763
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 1.5085828487569517
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 0.18597155577645227
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -99.5883074676991
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -0.6930107364096444
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 245.12719004565346
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 20.43966418429481
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -192.01636995816452
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 0.6255539770510238
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -176.9532724297826
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -44.91500935454527
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -1234.8691167430243
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 0.11110564882509817
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -0.529458937711645
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 3138.815321225634
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 1.4848514322314947
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 121.81397838069228
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -1.642665702346324
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -13.274416788050097
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 3.860053809720631
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 15.625122650203183
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 40.636445326170794
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 178.20953760664037
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -3.381287180580646
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -232.50975637370775
+          powers: {alpha: 2, beta: 5, aileron: 1}
+      - - coefficient: -4.8012353391848155
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -115.24399396465442
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -13.201265157715499
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 4.689468278954851
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -906.2472370304373
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 5.661037806486088
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: Cl_aileron
+      name: Cl_aileron+-20sat
       terms:
-      - coefficient: -21.92374526222728
-        powers: {alpha: 6, beta: 1, aileron: 2}
-      - coefficient: 284.47410795668003
-        powers: {alpha: 6, beta: 1, aileron: 4}
-      - coefficient: 32.1321946836569
-        powers: {alpha: 5, beta: 3, aileron: 2}
-      - coefficient: -0.06605675767947557
+      - coefficient: -0.06150239013908565
         powers: {aileron: 1}
-      - coefficient: 381.0491292758445
-        powers: {alpha: 5, beta: 3, aileron: 4}
-      - coefficient: 0.052499142102466784
-        powers: {alpha: 1, aileron: 1}
-      - coefficient: -0.3226078156158666
-        powers: {alpha: 4, aileron: 3}
-      - coefficient: 0.5079002246928948
-        powers: {beta: 2, aileron: 3}
-      - coefficient: 22.556273961297496
-        powers: {alpha: 3, beta: 1, aileron: 2}
-      - coefficient: -55.49556485275476
-        powers: {alpha: 4, beta: 3, aileron: 2}
-      - coefficient: 22.608317220946248
-        powers: {alpha: 2, beta: 1, aileron: 4}
-      - coefficient: -262.2432999225069
-        powers: {alpha: 4, beta: 3, aileron: 4}
-      - coefficient: -1.2320287680722448
-        powers: {beta: 3, aileron: 2}
-      - coefficient: 78.22772474758841
-        powers: {alpha: 5, beta: 1, aileron: 2}
-      - coefficient: -9.11499552602475
-        powers: {alpha: 6, beta: 3, aileron: 2}
-      - coefficient: -121.79552497562756
-        powers: {alpha: 6, beta: 3, aileron: 4}
-      - coefficient: -381.92885982392045
-        powers: {alpha: 3, beta: 1, aileron: 4}
-      - coefficient: 6.1152366836001155
-        powers: {beta: 3, aileron: 4}
-      - coefficient: -0.17031374942555086
+      - coefficient: 0.3443595356703244
         powers: {alpha: 3, beta: 2, aileron: 1}
-      - coefficient: 0.5505878968400075
-        powers: {alpha: 5, aileron: 3}
-      - coefficient: 0.1864668437791308
-        powers: {alpha: 1, beta: 2, aileron: 1}
-      - coefficient: -0.267457182354673
-        powers: {alpha: 6, aileron: 3}
-      - coefficient: -0.9093303342674419
-        powers: {alpha: 1, beta: 2, aileron: 3}
-      - coefficient: -78.96474902127973
-        powers: {alpha: 4, beta: 1, aileron: 2}
-      - coefficient: 0.13490398536365408
-        powers: {beta: 1, aileron: 2}
-      - coefficient: 0.6554853990009021
-        powers: {alpha: 5, beta: 2, aileron: 3}
-      - coefficient: -0.46105331719871956
-        powers: {beta: 4, aileron: 3}
-      - coefficient: -997.6409891623985
-        powers: {alpha: 5, beta: 1, aileron: 4}
-      - coefficient: 1072.0844949488303
-        powers: {alpha: 4, beta: 1, aileron: 4}
-      - coefficient: 33.34409808737884
-        powers: {alpha: 3, beta: 3, aileron: 2}
+      - coefficient: -1.1627792215354562
+        powers: {alpha: 7, aileron: 1}
+      - coefficient: -0.13162816616877354
+        powers: {alpha: 1, aileron: 1}
+      - coefficient: 6.066917434235347
+        powers: {alpha: 6, aileron: 1}
+      - coefficient: -0.7487560472133228
+        powers: {alpha: 7, beta: 2, aileron: 1}
+      - coefficient: 0.03449273707146645
+        powers: {beta: 2, aileron: 1}
+      - coefficient: 1.789180942856626
+        powers: {alpha: 2, aileron: 1}
+      - coefficient: -2.02838527342457
+        powers: {alpha: 5, beta: 2, aileron: 1}
+      - coefficient: -6.901294489775206
+        powers: {alpha: 3, aileron: 1}
+      - coefficient: 12.917174997161196
+        powers: {alpha: 4, aileron: 1}
+      - coefficient: 2.4129248221519406
+        powers: {alpha: 6, beta: 2, aileron: 1}
+      - coefficient: -12.535487659460658
+        powers: {alpha: 5, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
-        aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
       scale: 1.0
+      hold: rational
     - kind: polynomial
-      name: Cl_rudder
+      name: Cl_aileron+-20pos
       terms:
-      - coefficient: 1.8882892301059224
+      - coefficient: -57.4100882055455
+        powers: {alpha: 6, beta: 1, aileron: 1}
+      - coefficient: 271.8024998450177
+        powers: {alpha: 4, beta: 3, aileron: 1}
+      - coefficient: 16.848457044749484
+        powers: {alpha: 7, beta: 1, aileron: 1}
+      - coefficient: 64.41620763542113
+        powers: {alpha: 5, beta: 1, aileron: 1}
+      - coefficient: -24.359221486829455
+        powers: {alpha: 4, beta: 1, aileron: 1}
+      - coefficient: -276.8401883531062
+        powers: {alpha: 4, beta: 5, aileron: 1}
+      - coefficient: -93.43725603121275
+        powers: {alpha: 7, beta: 3, aileron: 1}
+      - coefficient: 559.1906320421103
+        powers: {alpha: 5, beta: 5, aileron: 1}
+      - coefficient: -46.274999414175326
+        powers: {alpha: 3, beta: 3, aileron: 1}
+      - coefficient: -3.835760099647188
+        powers: {alpha: 1, beta: 5, aileron: 1}
+      - coefficient: 353.87273065580905
+        powers: {alpha: 6, beta: 3, aileron: 1}
+      - coefficient: 111.78560999197292
+        powers: {alpha: 7, beta: 5, aileron: 1}
+      - coefficient: 31.30240323184667
+        powers: {alpha: 2, beta: 5, aileron: 1}
+      - coefficient: -481.48151650759655
+        powers: {alpha: 5, beta: 3, aileron: 1}
+      - coefficient: -4.38420160756653
+        powers: {alpha: 2, beta: 3, aileron: 1}
+      - coefficient: -421.66622353319883
+        powers: {alpha: 6, beta: 5, aileron: 1}
+      - coefficient: 0.48866437369877613
+        powers: {alpha: 1, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_aileron+-20neg
+      terms:
+      - coefficient: 57.4100882055455
+        powers: {alpha: 6, beta: 1, aileron: 1}
+      - coefficient: -271.8024998450177
+        powers: {alpha: 4, beta: 3, aileron: 1}
+      - coefficient: -16.848457044749484
+        powers: {alpha: 7, beta: 1, aileron: 1}
+      - coefficient: -64.41620763542113
+        powers: {alpha: 5, beta: 1, aileron: 1}
+      - coefficient: 24.359221486829455
+        powers: {alpha: 4, beta: 1, aileron: 1}
+      - coefficient: 276.8401883531062
+        powers: {alpha: 4, beta: 5, aileron: 1}
+      - coefficient: 93.43725603121275
+        powers: {alpha: 7, beta: 3, aileron: 1}
+      - coefficient: -559.1906320421103
+        powers: {alpha: 5, beta: 5, aileron: 1}
+      - coefficient: 46.274999414175326
+        powers: {alpha: 3, beta: 3, aileron: 1}
+      - coefficient: 3.835760099647188
+        powers: {alpha: 1, beta: 5, aileron: 1}
+      - coefficient: -353.87273065580905
+        powers: {alpha: 6, beta: 3, aileron: 1}
+      - coefficient: -111.78560999197292
+        powers: {alpha: 7, beta: 5, aileron: 1}
+      - coefficient: -31.30240323184667
+        powers: {alpha: 2, beta: 5, aileron: 1}
+      - coefficient: 481.48151650759655
+        powers: {alpha: 5, beta: 3, aileron: 1}
+      - coefficient: 4.38420160756653
+        powers: {alpha: 2, beta: 3, aileron: 1}
+      - coefficient: 421.66622353319883
+        powers: {alpha: 6, beta: 5, aileron: 1}
+      - coefficient: -0.48866437369877613
+        powers: {alpha: 1, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-10sat
+      terms:
+      - coefficient: 7.878708999370664
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: -17.88262750759873
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: 7.0229866946156125
-        powers: {alpha: 5, beta: 4, rudder: 3}
-      - coefficient: 1.064215982151317
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: -2.386343552390916
-        powers: {alpha: 6, beta: 3, rudder: 2}
-      - coefficient: 0.024344098797176254
-        powers: {rudder: 1}
-      - coefficient: -0.08140373131411993
-        powers: {alpha: 2, rudder: 1}
-      - coefficient: 6.062357828338761
-        powers: {alpha: 4, beta: 4, rudder: 1}
-      - coefficient: -3.3838494197123645
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: -19.787324846749467
-        powers: {alpha: 3, beta: 4, rudder: 3}
-      - coefficient: -2.486503403508434
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 0.25707695939626557
-        powers: {beta: 4, rudder: 3}
-      - coefficient: -1.198740733978003
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 2.673149645877516
-        powers: {alpha: 5, beta: 3, rudder: 2}
-      - coefficient: -0.14456064423414863
+      - coefficient: -0.3967439806241109
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 0.6945961012484266
         powers: {alpha: 6, rudder: 1}
-      - coefficient: 0.6195958225661334
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: -4.096022282490979
+      - coefficient: -10.200070894786155
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: -13.16971286497621
         powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: 6.192931902457665
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: 0.21662963391604417
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -0.989422149678218
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -1.6774080785427288
-        powers: {alpha: 1, beta: 2, rudder: 3}
-      - coefficient: 3.344056376956238
-        powers: {alpha: 6, beta: 3, rudder: 4}
-      - coefficient: -1.635914923353677
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -0.07161974923997398
-        powers: {beta: 2, rudder: 1}
-      - coefficient: 0.44187938732145565
-        powers: {alpha: 1, beta: 2, rudder: 1}
-      - coefficient: 0.31265037778755983
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: -1.637674824357377
-        powers: {alpha: 2, beta: 4, rudder: 1}
-      - coefficient: 10.854424818457439
-        powers: {alpha: 2, beta: 4, rudder: 3}
-      - coefficient: -7.669559953703168
-        powers: {alpha: 3, beta: 3, rudder: 4}
-      - coefficient: 3.2791045410497413
-        powers: {alpha: 2, beta: 3, rudder: 4}
-      - coefficient: 2.0827055603386206
-        powers: {alpha: 4, beta: 1, rudder: 4}
+      - coefficient: -0.29850606638892985
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: 9.920597594444729
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 23.409788455908274
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: 0.009142331595031208
+        powers: {rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-10pos
+      terms:
+      - coefficient: -3.185717126359313
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 0.2832708378765064
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 3.9163768795563483
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 3.5730224284166687
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -0.35846267629800016
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -4.392253816249992
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-10neg
+      terms:
+      - coefficient: 3.185717126359313
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -0.2832708378765064
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -3.9163768795563483
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -3.5730224284166687
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 0.35846267629800016
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 4.392253816249992
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-30sat
+      terms:
+      - coefficient: 1.6278341985855431
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: 0.01609104860093833
+        powers: {rudder: 1}
+      - coefficient: -2.621717533758326
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: -0.03561769833966241
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.14614310637894906
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -0.2649383521442628
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -1.5858724330277318
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 2.7697766478950645
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -0.03290548363074731
+        powers: {beta: 4, rudder: 1}
+      - coefficient: -1.1238065200791063
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 0.946419968127838
+        powers: {alpha: 3, beta: 4, rudder: 1}
+      - coefficient: 0.1374765748159286
+        powers: {alpha: 4, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -3451,143 +5572,222 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-30pos
+      terms:
+      - coefficient: -0.005776214535873882
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 4.655280340029907
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -0.7590291693984317
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -1.8008653357205164
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: -2.68879658480635
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 0.6661779107558798
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 0.01085512547944411
+        powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cl_rudder+-30neg
+      terms:
+      - coefficient: 0.005776214535873882
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -4.655280340029907
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 0.7590291693984317
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 1.8008653357205164
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: 2.68879658480635
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: -0.6661779107558798
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -0.01085512547944411
+        powers: {beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      hold: rational
     - kind: blended
       name: Cl_p_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -0.9378690020544658
+      - - coefficient: -0.34042730582422537
           powers: {p_hat: 1}
-      - - coefficient: 3.963138028758572
+      - - coefficient: -0.3558751812341674
           powers: {p_hat: 1}
-        - coefficient: 65.15765755965613
+        - coefficient: 0.5243966709076578
           powers: {alpha: 1, p_hat: 1}
-        - coefficient: 580.5005248879221
+        - coefficient: 8.747201733510446
           powers: {alpha: 2, p_hat: 1}
-      - - coefficient: -30.82036812269679
-          powers: {p_hat: 1}
-        - coefficient: -100.68850172799077
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 2126.4688110172137
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -6481.604659962844
+        - coefficient: 65.10292561385249
           powers: {alpha: 3, p_hat: 1}
-        - coefficient: -0.23407521146300828
-          powers: {p_hat: 3}
-        - coefficient: 7.534201279103745
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: -61.233651327026685
+        - coefficient: -8.137832410847856e-05
           powers: {alpha: 2, p_hat: 3}
-        - coefficient: 142.4855237257908
-          powers: {alpha: 3, p_hat: 3}
-      - - coefficient: -29.377604650526184
-          powers: {p_hat: 1}
-        - coefficient: 149.03284501132796
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 566.3214734622197
+        - coefficient: -0.8700583417254849
+          powers: {alpha: 2, p_hat: 7}
+        - coefficient: 0.016090026357380414
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: 1.0708949022248724e-07
+          powers: {p_hat: 3}
+        - coefficient: -1.3771815962814889e-05
+          powers: {p_hat: 5}
+        - coefficient: 0.0005159551590302587
+          powers: {p_hat: 7}
+      - - coefficient: -35.34948981762671
           powers: {alpha: 2, p_hat: 1}
-        - coefficient: -1811.3912813259726
+        - coefficient: 3.709005410990398
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: -0.04978277686521715
+          powers: {p_hat: 1}
+        - coefficient: -380.4165474409644
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: -23.09276386485388
+        - coefficient: 0.005721264316583921
+          powers: {p_hat: 7}
+        - coefficient: -0.00013757973618385816
+          powers: {p_hat: 5}
+        - coefficient: 1.0199933655243004e-06
+          powers: {p_hat: 3}
+        - coefficient: -0.00020226296537530038
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: 0.9290295116988156
+          powers: {alpha: 2, p_hat: 7}
+        - coefficient: -0.0005769010577107297
+          powers: {alpha: 3, p_hat: 3}
+      - - coefficient: -0.09996164448522428
           powers: {p_hat: 1}
-        - coefficient: 62.91616370859744
+        - coefficient: -1.501718685080044
           powers: {alpha: 1, p_hat: 1}
-        - coefficient: 226.53024110515452
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -535.6067778086773
+        - coefficient: 97.73406535442055
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: 20.686221482680615
-          powers: {p_hat: 1}
-        - coefficient: -1.9670641543820253
-          powers: {p_hat: 2}
-        - coefficient: -30.790255786150023
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -71.3339835578818
-          powers: {p_hat: 3}
-        - coefficient: 312.8369743429351
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: -345.09678425383987
-          powers: {alpha: 2, p_hat: 3}
-        - coefficient: 4.356091375740053
-          powers: {alpha: 1, p_hat: 2}
-      - - coefficient: 6.440621733429466
-          powers: {p_hat: 1}
-        - coefficient: 5.678730045748379
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -44.031524151519186
+        - coefficient: -13.767710614254938
           powers: {alpha: 2, p_hat: 1}
-        - coefficient: 33.82147017433446
+        - coefficient: -1.1969462713195372e-05
+          powers: {p_hat: 5}
+        - coefficient: 9.119331605802682e-08
+          powers: {p_hat: 3}
+        - coefficient: 0.0005018933586627474
+          powers: {p_hat: 7}
+        - coefficient: -0.000245907305564085
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: 0.04617009204418317
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: -2.331456180156847
+          powers: {alpha: 2, p_hat: 7}
+      - - coefficient: -0.2411624611792217
+          powers: {p_hat: 1}
+        - coefficient: 16.26954428694186
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: -109.14525946801196
           powers: {alpha: 3, p_hat: 1}
-        - coefficient: -9.096517724855298
-          powers: {p_hat: 2}
-        - coefficient: 440.1203967652459
-          powers: {p_hat: 3}
-        - coefficient: -1475.9344898956865
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: 1633.9642363128144
-          powers: {alpha: 2, p_hat: 3}
-        - coefficient: -619.0857850773099
-          powers: {alpha: 3, p_hat: 3}
-        - coefficient: 25.249497046734415
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: -16.636550753468928
-          powers: {alpha: 2, p_hat: 2}
-      - - coefficient: 198.01279654366152
-          powers: {p_hat: 3}
-        - coefficient: -4.412560933409574
-          powers: {p_hat: 1}
-        - coefficient: 7.87651356610837
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 0.9006552488753309
-          powers: {p_hat: 2}
-        - coefficient: -0.7600466670501592
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: -3.420836910124279
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -592.0300965596873
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: 546.9699901749036
-          powers: {alpha: 2, p_hat: 3}
-        - coefficient: -168.41085812732706
-          powers: {alpha: 3, p_hat: 3}
-      - - coefficient: -1.4071293033819026
-          powers: {p_hat: 1}
-        - coefficient: 2.124722277170485
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -0.5542858717454472
-          powers: {p_hat: 3}
-        - coefficient: -0.659048489353555
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -15.851943045985967
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: 0.4977488079637118
-          powers: {p_hat: 2}
-        - coefficient: -0.40217814103458105
-          powers: {alpha: 1, p_hat: 2}
-      - - coefficient: -2.802441820254323
-          powers: {p_hat: 1}
-        - coefficient: 218.34673183785992
-          powers: {p_hat: 3}
-        - coefficient: 4.034107956166167
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -1.313423570227143
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -401.2242172951716
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: 222.20867729267994
-          powers: {alpha: 2, p_hat: 3}
-        - coefficient: -41.065006606864884
-          powers: {alpha: 3, p_hat: 3}
-        - coefficient: 12.479249806016394
-          powers: {p_hat: 2}
-        - coefficient: -20.842007736537628
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: 10.901967180210796
-          powers: {alpha: 2, p_hat: 2}
-        - coefficient: -1.6994481331206794
+        - coefficient: -64.87525647978275
           powers: {alpha: 3, p_hat: 2}
+        - coefficient: -3.949753056191499
+          powers: {alpha: 2, p_hat: 2}
+      - - coefficient: -0.14372075522628877
+          powers: {p_hat: 1}
+        - coefficient: 0.3228502163656805
+          powers: {p_hat: 2}
+        - coefficient: 1.6081319179916442
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: -3265561.526106757
+          powers: {alpha: 1, p_hat: 7}
+        - coefficient: 3.267158404190007
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: -12.238831637750955
+          powers: {p_hat: 3}
+        - coefficient: 847.0961804631507
+          powers: {p_hat: 5}
+        - coefficient: -773.6290952869001
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: -641.3747550775186
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 82287.07823421845
+          powers: {alpha: 1, p_hat: 5}
+      - - coefficient: -67.6860718507194
+          powers: {p_hat: 3}
+        - coefficient: 4216.844668035892
+          powers: {p_hat: 5}
+        - coefficient: 14428.867680162746
+          powers: {alpha: 1, p_hat: 5}
+        - coefficient: 0.5481743700935281
+          powers: {p_hat: 2}
+        - coefficient: 0.04869507540138133
+          powers: {p_hat: 1}
+        - coefficient: 289878.2534705703
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: -10.07098108093137
+          powers: {alpha: 2, p_hat: 2}
+        - coefficient: -22527547.39484531
+          powers: {alpha: 2, p_hat: 7}
+        - coefficient: 0.7326523443328711
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: -249.80130937179206
+          powers: {alpha: 1, p_hat: 3}
+      - - coefficient: -115.12122491982468
+          powers: {p_hat: 3}
+        - coefficient: 0.6033956424666016
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: 0.22874733607622041
+          powers: {p_hat: 1}
+        - coefficient: 12481.298112431099
+          powers: {p_hat: 5}
+        - coefficient: 0.17702015359255036
+          powers: {p_hat: 2}
+        - coefficient: -0.39101009960731026
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: -443332.6462597492
+          powers: {p_hat: 7}
+        - coefficient: 583.7939452729574
+          powers: {alpha: 3, p_hat: 3}
+        - coefficient: -42.8070858522843
+          powers: {alpha: 2, p_hat: 3}
+      - - coefficient: 0.5576898872541636
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: 0.4008166121317764
+          powers: {p_hat: 1}
+        - coefficient: -124.5975577749747
+          powers: {p_hat: 3}
+        - coefficient: 12847.97092788156
+          powers: {p_hat: 5}
+        - coefficient: -441032.9268395632
+          powers: {p_hat: 7}
+        - coefficient: -0.4714262241060187
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: -10.185776138475081
+          powers: {alpha: 1, p_hat: 3}
+      - - coefficient: 0.5269664401133498
+          powers: {p_hat: 1}
+        - coefficient: -138.85500140849217
+          powers: {p_hat: 3}
+        - coefficient: 14402.055483224814
+          powers: {p_hat: 5}
+        - coefficient: -1.688350703932258
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: -495845.02904398204
+          powers: {p_hat: 7}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
@@ -3595,113 +5795,167 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
       name: Cl_r_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 0.420757784768378
-          powers: {r_hat: 1}
-        - coefficient: 3.8992095634419988
+      - - coefficient: 1.5585534885384484
           powers: {alpha: 1, r_hat: 1}
-      - - coefficient: 9.18264282455224
+      - - coefficient: 0.13071403180855887
           powers: {r_hat: 1}
-        - coefficient: 91.38406696455493
+        - coefficient: 0.8218353422211864
           powers: {alpha: 1, r_hat: 1}
-        - coefficient: 323.02333261307575
+        - coefficient: -8.849971925320757
           powers: {alpha: 2, r_hat: 1}
-      - - coefficient: -76.461963938605
+      - - coefficient: 0.33667347022237104
           powers: {r_hat: 1}
-        - coefficient: 522.0437351442357
+        - coefficient: 1.3960744706003936
           powers: {alpha: 1, r_hat: 1}
-        - coefficient: -1062.884113591336
+        - coefficient: -15.958505041576759
           powers: {alpha: 2, r_hat: 1}
-      - - coefficient: -7.36452534580831
-          powers: {r_hat: 1}
-        - coefficient: 65.93857055582293
-          powers: {alpha: 1, r_hat: 1}
-      - - coefficient: -59.65717276388593
-          powers: {r_hat: 1}
-        - coefficient: 164.6877693496818
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: -55.79901447307844
-          powers: {alpha: 2, r_hat: 1}
-      - - coefficient: -93.77913339775516
-          powers: {r_hat: 1}
-        - coefficient: 157.21989886393447
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 2006.9710298237699
-          powers: {r_hat: 3}
-        - coefficient: -14078.120457181129
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 33006.40553452505
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -26029.232286934006
-          powers: {alpha: 3, r_hat: 3}
-        - coefficient: 225.93518940530453
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -401.11788627984413
+        - coefficient: -149.99598075445115
           powers: {alpha: 3, r_hat: 1}
-      - - coefficient: 51.76426773058928
+        - coefficient: 0.005545389597210262
+          powers: {r_hat: 7}
+        - coefficient: -0.0001286227975182928
+          powers: {r_hat: 5}
+        - coefficient: -0.0005405124677252823
+          powers: {alpha: 2, r_hat: 3}
+        - coefficient: 0.07921884662000456
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: -3.4154196217546695
+          powers: {alpha: 2, r_hat: 7}
+        - coefficient: 8.776013571111235e-07
+          powers: {r_hat: 3}
+      - - coefficient: 0.38449680074082043
           powers: {r_hat: 1}
-        - coefficient: -63.9543683639362
+        - coefficient: 0.24645759453965144
           powers: {alpha: 1, r_hat: 1}
-        - coefficient: -72.96859433537101
+      - - coefficient: 0.4379985288995606
+          powers: {r_hat: 1}
+        - coefficient: -1.4097773940416618
           powers: {alpha: 2, r_hat: 1}
-        - coefficient: 93.31180287855852
+        - coefficient: 0.16938167079400823
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: 18120.972730257257
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: -2000142.0927943871
+          powers: {alpha: 3, r_hat: 5}
+        - coefficient: -61.48865944412782
           powers: {alpha: 3, r_hat: 1}
-        - coefficient: 5906.245167166718
-          powers: {r_hat: 3}
-        - coefficient: -13829.586512452734
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 8045.319566171349
+        - coefficient: -30391041.662897572
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: -332159.2936618629
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: 8559005.247924825
+          powers: {alpha: 2, r_hat: 7}
+        - coefficient: 2145.8988722182607
           powers: {alpha: 2, r_hat: 3}
-      - - coefficient: -1612.9879750115965
-          powers: {r_hat: 3}
-        - coefficient: 6077.47596930726
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: -7072.956336631371
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: 2491.0346766822618
-          powers: {alpha: 3, r_hat: 3}
-        - coefficient: -35.732509791287114
+      - - coefficient: 0.19042979320134468
           powers: {r_hat: 1}
-        - coefficient: 71.42712455967052
+        - coefficient: -2.263579159422823
           powers: {alpha: 1, r_hat: 1}
-        - coefficient: -35.89892008054182
-          powers: {alpha: 2, r_hat: 1}
-      - - coefficient: 3847.5299919308613
-          powers: {r_hat: 3}
-        - coefficient: -9517.095377496453
+        - coefficient: 895312637.76411
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: 523.0548786200897
           powers: {alpha: 1, r_hat: 3}
-        - coefficient: 7584.589075179088
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -2017.4141181778677
+        - coefficient: -36493.770896374626
+          powers: {alpha: 1, r_hat: 5}
+        - coefficient: -5072.987508637815
+          powers: {r_hat: 5}
+        - coefficient: 77242.23675011062
           powers: {alpha: 3, r_hat: 3}
-        - coefficient: 13.738500860103807
-          powers: {r_hat: 1}
-        - coefficient: -25.00476942492453
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 13.355826077708262
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -1.7659207624521662
-          powers: {alpha: 3, r_hat: 1}
-      - - coefficient: -203.7492513565591
+        - coefficient: -18744141.854507197
+          powers: {alpha: 3, r_hat: 5}
+        - coefficient: 199854.2324341156
+          powers: {r_hat: 7}
+        - coefficient: 37.31926896300086
           powers: {r_hat: 3}
-        - coefficient: -8.823424667390428
-          powers: {r_hat: 1}
-        - coefficient: 306.52889400729146
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 11.95688759406313
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: -4.101226343531799
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -325.2749087632133
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: 100.09926352704221
+      - - coefficient: 9133.128143249822
           powers: {alpha: 3, r_hat: 3}
+        - coefficient: -1.0466811989360716
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: 119323.31981889525
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: 6795727.809338361
+          powers: {alpha: 1, r_hat: 7}
+        - coefficient: 614.3211109445105
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -1158.4852930241993
+          powers: {alpha: 2, r_hat: 3}
+        - coefficient: 546040.9123369114
+          powers: {r_hat: 7}
+        - coefficient: 100.38425613296191
+          powers: {r_hat: 3}
+        - coefficient: -14833.196346426628
+          powers: {r_hat: 5}
+        - coefficient: -158545.27412890276
+          powers: {alpha: 1, r_hat: 5}
+      - - coefficient: 91.93567096849434
+          powers: {r_hat: 3}
+        - coefficient: -916.6565076076531
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -26132398.14674896
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: -2.542830733926783
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 0.6223520467924932
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: 16471.83195936059
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: 1695908.4255008653
+          powers: {alpha: 1, r_hat: 7}
+        - coefficient: -0.3001750328282512
+          powers: {r_hat: 1}
+        - coefficient: -25654.792133258536
+          powers: {r_hat: 5}
+        - coefficient: 1109055.8841052668
+          powers: {r_hat: 7}
+      - - coefficient: -13.292719852427663
+          powers: {r_hat: 3}
+        - coefficient: 2379.557291985035
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: -481.19029297587537
+          powers: {alpha: 2, r_hat: 3}
+        - coefficient: -0.2418439934785503
+          powers: {r_hat: 1}
+        - coefficient: 834073.5038497851
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: 9086.814423505839
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: 0.004738648688979254
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: 0.1314428233216297
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 1168945.3455809024
+          powers: {r_hat: 7}
+        - coefficient: -23453.158022131065
+          powers: {r_hat: 5}
+      - - coefficient: -12.535568600867062
+          powers: {r_hat: 3}
+        - coefficient: -0.24420357109825014
+          powers: {r_hat: 1}
+        - coefficient: 1183697.513371259
+          powers: {r_hat: 7}
+        - coefficient: -23675.06361705675
+          powers: {r_hat: 5}
+        - coefficient: -0.035820493774772956
+          powers: {r_hat: 2}
+        - coefficient: 7.386219967279219
+          powers: {r_hat: 4}
+        - coefficient: -364.11725184480514
+          powers: {r_hat: 6}
+        - coefficient: -1008602.3077253514
+          powers: {alpha: 2, r_hat: 7}
+        - coefficient: -21915.52606428713
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: -208152.80103023277
+          powers: {alpha: 3, r_hat: 5}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
@@ -3709,319 +5963,295 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      blend: compact
+      hold: rational
     Cm:
     - kind: blended
       name: Cm_static
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -9.0559729978099
-          powers: {beta: 2}
-        - coefficient: -24.78642779917158
+      - - coefficient: 1.4956661572493826
           powers: {alpha: 1, beta: 2}
-        - coefficient: -11.32940078319114
+        - coefficient: 0.3128076454182343
           powers: {}
-        - coefficient: -108.41800288351264
+        - coefficient: -1.7588210311998478
           powers: {alpha: 1}
-        - coefficient: 3.53880138769894
-          powers: {beta: 4}
-        - coefficient: -295.6445806671323
-          powers: {alpha: 2}
-      - - coefficient: 13.678395677188059
-          powers: {}
-        - coefficient: -42.78995379883586
-          powers: {alpha: 1}
-        - coefficient: -14.875059614518374
+        - coefficient: -0.9902904738581232
           powers: {beta: 2}
-        - coefficient: 15.072265177784447
+        - coefficient: 0.606674005786446
           powers: {beta: 4}
-        - coefficient: 936.8355604899056
+        - coefficient: -0.8245479971308642
           powers: {alpha: 2}
-        - coefficient: -480.6362676572268
-          powers: {alpha: 1, beta: 2}
-        - coefficient: 352.4694421890542
+        - coefficient: 3.1814798773619786
           powers: {alpha: 1, beta: 4}
-        - coefficient: -1709.8474651893466
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 1751.699937381104
-          powers: {alpha: 2, beta: 4}
-        - coefficient: 1735.2051642314495
+        - coefficient: -23.80216941114657
           powers: {alpha: 3}
-        - coefficient: -16882.487130638987
-          powers: {alpha: 3, beta: 2}
-        - coefficient: 12814.906103131772
-          powers: {alpha: 3, beta: 4}
-        - coefficient: 42.41025317549237
+        - coefficient: -0.038342010709025924
           powers: {beta: 6}
-        - coefficient: 504.9033443200665
+        - coefficient: 834.9779786814473
+          powers: {alpha: 3, beta: 2}
+        - coefficient: -96.56302004837417
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 277.3367681495483
+          powers: {alpha: 3, beta: 4}
+        - coefficient: -111.50694183476611
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -0.44557986348123674
           powers: {alpha: 1, beta: 6}
-        - coefficient: 2806.0958015408605
-          powers: {alpha: 2, beta: 6}
-        - coefficient: 9323.990357647168
+      - - coefficient: -1.6246678980270446
+          powers: {alpha: 1}
+        - coefficient: -1.0854503095593153
+          powers: {beta: 2}
+        - coefficient: 0.04505496064869116
+          powers: {}
+        - coefficient: 0.7086691681779472
+          powers: {beta: 4}
+        - coefficient: 2.932927289889335
+          powers: {alpha: 2}
+        - coefficient: -0.4421369106702179
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 1.0827642918864129
+          powers: {alpha: 1, beta: 4}
+        - coefficient: -20.111764356312563
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 57.67523518823101
+          powers: {alpha: 2, beta: 4}
+        - coefficient: 12.10996077809159
+          powers: {alpha: 3}
+        - coefficient: -420.54149483680493
+          powers: {alpha: 3, beta: 2}
+        - coefficient: -14.103056052905158
+          powers: {alpha: 3, beta: 4}
+        - coefficient: -0.05083720802476972
+          powers: {beta: 6}
+        - coefficient: -74.42471136509812
           powers: {alpha: 3, beta: 6}
-      - - coefficient: -30.689785988222482
-          powers: {}
-        - coefficient: -21.917857876463938
-          powers: {alpha: 1}
-        - coefficient: 160.09679717499546
+      - - coefficient: -1.7094378149829292
           powers: {beta: 2}
-        - coefficient: -131.1795641387207
+        - coefficient: -0.9524003140836514
+          powers: {alpha: 1}
+        - coefficient: -0.09619084692062704
+          powers: {}
+        - coefficient: 1.903253143064344
           powers: {beta: 4}
-        - coefficient: 860.3205077079314
+        - coefficient: -0.9008419057001609
           powers: {alpha: 2}
-        - coefficient: -336.60974202754466
-          powers: {beta: 6}
-        - coefficient: 1534.2396104715217
+        - coefficient: -1.3750105263617893
           powers: {alpha: 1, beta: 6}
-        - coefficient: 159.69216254764015
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -4454.303149800385
+        - coefficient: -76.8225747534559
           powers: {alpha: 2, beta: 2}
-        - coefficient: -102.25846008815515
+        - coefficient: 18.278579128624877
           powers: {alpha: 3}
-        - coefficient: -153.64077283197923
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 3644.431066013665
+        - coefficient: 175.077135511231
           powers: {alpha: 2, beta: 4}
-        - coefficient: -2536.4060156307874
+        - coefficient: -1183.6377240133702
           powers: {alpha: 3, beta: 2}
-        - coefficient: 4533.610557127885
+        - coefficient: -12.194594135672867
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -0.12003417388376535
+          powers: {beta: 6}
+        - coefficient: 22.838315803989993
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 2576.350163519494
           powers: {alpha: 3, beta: 4}
-      - - coefficient: -34.32703943033763
+      - - coefficient: -0.3745808946710993
           powers: {}
-        - coefficient: -29.907938789202824
+        - coefficient: -3.1447208380069274
           powers: {alpha: 1}
-        - coefficient: 194.41287037716174
+        - coefficient: -1.2242663031955054
           powers: {beta: 2}
-        - coefficient: 219.02306065000425
+        - coefficient: 15.117002589916602
           powers: {alpha: 1, beta: 2}
-        - coefficient: -160.6779616535872
+        - coefficient: 1.612427047800286
           powers: {beta: 4}
-        - coefficient: 163.57391705274634
-          powers: {alpha: 2}
-        - coefficient: 575.4953057919413
+        - coefficient: -34.1560987899669
           powers: {alpha: 3}
-        - coefficient: -303.9099094300256
-          powers: {beta: 6}
-        - coefficient: 820.833911680602
-          powers: {alpha: 1, beta: 6}
-        - coefficient: -245.50238516863104
+        - coefficient: -20.70015219359632
           powers: {alpha: 1, beta: 4}
-        - coefficient: -346.8175791002994
-          powers: {alpha: 2, beta: 2}
-        - coefficient: -5029.356504953706
+        - coefficient: 11.257099976256399
+          powers: {alpha: 2}
+        - coefficient: -983.1454206991417
           powers: {alpha: 3, beta: 2}
-        - coefficient: -509.05542600764073
+        - coefficient: 38.27646618013354
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -125.61488479528238
           powers: {alpha: 2, beta: 4}
-        - coefficient: 6562.950224425232
+        - coefficient: 2232.390104111273
           powers: {alpha: 3, beta: 4}
-      - - coefficient: -35.69597592188077
-          powers: {}
-        - coefficient: 0.32479194000474393
-          powers: {alpha: 1}
-        - coefficient: 158.08664687957048
-          powers: {beta: 2}
-        - coefficient: 153.60711271124396
-          powers: {alpha: 2}
-        - coefficient: 77.94824862631114
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -68.70046810790316
-          powers: {beta: 4}
-        - coefficient: -201.72126136080504
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -464.9843649373407
-          powers: {alpha: 2, beta: 2}
-        - coefficient: -151.34269774775976
-          powers: {alpha: 2, beta: 4}
-        - coefficient: -30.539660210502248
-          powers: {alpha: 3}
-        - coefficient: -136.8023344381341
+        - coefficient: -0.10105284899923637
           powers: {beta: 6}
-        - coefficient: 276.4868641281325
+        - coefficient: 0.8527615540362953
           powers: {alpha: 1, beta: 6}
-        - coefficient: -592.2412703582523
+      - - coefficient: -0.5988153825867795
+          powers: {}
+        - coefficient: -1.6732531468171778
+          powers: {alpha: 1}
+        - coefficient: -0.3777106854914121
+          powers: {beta: 2}
+        - coefficient: 9.095530740270016
+          powers: {alpha: 2}
+        - coefficient: 7.706955968238905
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 0.4425389512113079
+          powers: {beta: 4}
+        - coefficient: -11.419912840456734
+          powers: {alpha: 1, beta: 4}
+        - coefficient: -130.18147778254192
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 225.64441547794567
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -54.98552588279914
+          powers: {alpha: 3}
+        - coefficient: 0.7709261566689974
+          powers: {alpha: 1, beta: 6}
+        - coefficient: 1045.899987531019
           powers: {alpha: 3, beta: 2}
-        - coefficient: 1583.3300632538915
+        - coefficient: -1970.7347405214953
           powers: {alpha: 3, beta: 4}
-      - - coefficient: -34.13818408628204
-          powers: {}
-        - coefficient: 32.16443187705766
-          powers: {alpha: 1}
-        - coefficient: 132.77023784788926
-          powers: {beta: 2}
-        - coefficient: 122.98821021718864
-          powers: {alpha: 2}
-        - coefficient: -151.48973796429536
-          powers: {alpha: 3}
-        - coefficient: -62.30603161054053
-          powers: {beta: 4}
-        - coefficient: -47.4521689800189
+        - coefficient: -0.03950513456141123
           powers: {beta: 6}
-        - coefficient: 6.618940584578704
+      - - coefficient: -0.6757805798086322
+          powers: {}
+        - coefficient: -0.23564150750021667
+          powers: {alpha: 1}
+        - coefficient: -0.2480211470935877
+          powers: {beta: 2}
+        - coefficient: 3.117194426627719
+          powers: {alpha: 2}
+        - coefficient: -19.382738453235675
+          powers: {alpha: 3}
+        - coefficient: 0.10297884109071158
+          powers: {beta: 4}
+        - coefficient: 1.0284054624340222
           powers: {alpha: 1, beta: 6}
-        - coefficient: -91.43244724825804
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -446.626693169391
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 445.2071866057268
+        - coefficient: 111.36358224481634
           powers: {alpha: 3, beta: 2}
-        - coefficient: -19.206023287679585
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 174.2230168089256
-          powers: {alpha: 2, beta: 4}
-        - coefficient: 251.29814417533436
-          powers: {alpha: 2, beta: 6}
-        - coefficient: -237.63450505708894
-          powers: {alpha: 3, beta: 6}
-        - coefficient: -0.7276320414827658
-          powers: {beta: 5}
-        - coefficient: 4.498778843383397
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -9.044940112422518
+        - coefficient: -15.57898145800551
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 2.0973703825998857
           powers: {alpha: 2, beta: 5}
-        - coefficient: 5.7928637970645
+        - coefficient: 25.016243502386537
           powers: {alpha: 3, beta: 5}
-      - - coefficient: 6.80395817302093
-          powers: {}
-        - coefficient: -5.820739054269119
-          powers: {alpha: 1}
-        - coefficient: 14.981704595532081
-          powers: {beta: 2}
-        - coefficient: -29.21477336167237
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -17.98243003933624
-          powers: {alpha: 2}
-        - coefficient: -133.39773610074946
-          powers: {beta: 4}
-        - coefficient: 316.4666609067877
+        - coefficient: -2.0449053964059
           powers: {alpha: 1, beta: 4}
-        - coefficient: -188.80315328269705
+        - coefficient: -122.22991909833178
+          powers: {alpha: 3, beta: 6}
+        - coefficient: 26.670900278849356
           powers: {alpha: 2, beta: 4}
-        - coefficient: 1.6019506813858204
-          powers: {beta: 5}
-        - coefficient: -3.145994045257106
-          powers: {alpha: 1, beta: 5}
-        - coefficient: 1.101613321880871
+      - - coefficient: -0.7472320563052239
+          powers: {}
+        - coefficient: -0.515714982005504
+          powers: {alpha: 1}
+        - coefficient: -0.19003076090831814
+          powers: {beta: 2}
+        - coefficient: 0.5487800176944085
+          powers: {alpha: 1, beta: 2}
+        - coefficient: -1.436602471586815
+          powers: {alpha: 2}
+        - coefficient: -2.379416254625183
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -3.258115779297652
           powers: {alpha: 2, beta: 5}
-        - coefficient: 17.267146694099672
+        - coefficient: 13.36276443919
           powers: {alpha: 3}
-        - coefficient: 7.061463100978487
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 6.712315742856189
-          powers: {alpha: 3, beta: 2}
-        - coefficient: 4.086294367765348
-          powers: {beta: 3}
-        - coefficient: -17.080553599694607
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 22.997404125744627
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -9.839200681923597
-          powers: {alpha: 3, beta: 3}
-      - - coefficient: -6.622179858191258
-          powers: {}
-        - coefficient: 12.640187734978628
-          powers: {alpha: 1}
-        - coefficient: -1.672200681732007
-          powers: {beta: 1}
-        - coefficient: 3.680265297115835
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -2.019359808207335
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -7.011667093621979
-          powers: {alpha: 2}
-        - coefficient: -18.98908295918525
-          powers: {beta: 2}
-        - coefficient: -0.17111109322376344
+        - coefficient: -0.42726648137133383
+          powers: {alpha: 1, beta: 5}
+        - coefficient: -0.08029651260673044
           powers: {beta: 5}
-        - coefficient: 84.60489377086937
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -113.8039720069666
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 48.18310557689293
+        - coefficient: -35.714596777320644
           powers: {alpha: 3, beta: 2}
-        - coefficient: 31.463620996740207
+        - coefficient: -0.0011978777844507337
           powers: {beta: 4}
-        - coefficient: -88.24780874187776
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 78.70591080697412
+        - coefficient: 0.022567636011795005
+          powers: {beta: 3}
+        - coefficient: 19.123598189620388
+          powers: {alpha: 3, beta: 3}
+      - - coefficient: -0.8942110865257097
+          powers: {}
+        - coefficient: -0.991206059084015
+          powers: {alpha: 1}
+        - coefficient: 0.38525864435533386
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -1.1326666866210533
+          powers: {alpha: 2}
+        - coefficient: -0.07087995668004535
+          powers: {beta: 2}
+        - coefficient: -0.14962106045361828
+          powers: {beta: 5}
+        - coefficient: -7.231173617629829
+          powers: {alpha: 2, beta: 2}
+        - coefficient: 26.97321030466192
+          powers: {alpha: 3, beta: 2}
+        - coefficient: -0.042123360823406945
+          powers: {alpha: 1, beta: 1}
+        - coefficient: 37.210968974190344
           powers: {alpha: 2, beta: 4}
-        - coefficient: -21.36996255481875
+        - coefficient: -1.583183262203474
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 14.001111469601764
           powers: {alpha: 3, beta: 4}
-      - - coefficient: 1.0390300533607213
-          powers: {}
-        - coefficient: 2.094067524622862
-          powers: {alpha: 1}
-        - coefficient: -0.1827574329868848
-          powers: {beta: 4}
-        - coefficient: 0.21745478335819168
+        - coefficient: 5.812608957639718
           powers: {alpha: 1, beta: 4}
-        - coefficient: -21.185860270539393
-          powers: {beta: 2}
-        - coefficient: 31.274230744784166
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -11.695359576953123
+        - coefficient: 0.1639507716536816
+          powers: {beta: 4}
+      - - coefficient: -1.1606556077867105
+          powers: {}
+        - coefficient: -1.453889587061444
+          powers: {alpha: 1}
+        - coefficient: 2.06148993789945
+          powers: {beta: 4}
+        - coefficient: 3.4492411788349857
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 20.28280989602954
           powers: {alpha: 2, beta: 2}
-        - coefficient: -0.009341462469303872
+        - coefficient: -0.5215582237700036
+          powers: {beta: 2}
+        - coefficient: -0.06898026541054894
           powers: {beta: 5}
-        - coefficient: 1.38593336877022
-          powers: {alpha: 2, beta: 4}
-        - coefficient: -18.025038876366207
-          powers: {beta: 3}
-        - coefficient: 47.502436584247405
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -41.94495958921316
-          powers: {alpha: 2, beta: 3}
-        - coefficient: 12.375679408292324
-          powers: {alpha: 3, beta: 3}
-        - coefficient: 3.739193046341159
-          powers: {beta: 1}
-        - coefficient: -6.905350257914885
-          powers: {alpha: 2}
-        - coefficient: 3.0185487138440483
-          powers: {alpha: 3}
-        - coefficient: -6.0341111717263445
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 2.3986742517230373
-          powers: {alpha: 2, beta: 1}
-      - - coefficient: 25.22415156580623
-          powers: {}
-        - coefficient: 2.5549203044214805
-          powers: {beta: 4}
-        - coefficient: -59.47591269248833
-          powers: {alpha: 1}
-        - coefficient: 0.7004626755012638
-          powers: {alpha: 1, beta: 4}
-        - coefficient: -69.2940957576942
-          powers: {beta: 2}
-        - coefficient: 156.32077847404096
+        - coefficient: 2.8695362975913086
           powers: {alpha: 1, beta: 2}
-        - coefficient: 11.421699006773014
-          powers: {beta: 1}
-        - coefficient: -21.629979902989625
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -120.86337777628611
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 13.140964789050336
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -2.527377276157132
-          powers: {alpha: 3, beta: 1}
-        - coefficient: -0.672890471618447
+        - coefficient: -39.322592610100635
           powers: {alpha: 2, beta: 4}
-        - coefficient: 45.0260993592924
-          powers: {alpha: 2}
-        - coefficient: -11.51254865085603
+        - coefficient: 10.47951903563193
+          powers: {alpha: 3, beta: 3}
+        - coefficient: -0.04845448264731743
+          powers: {beta: 1}
+        - coefficient: 6.320760865515736
           powers: {alpha: 3}
-        - coefficient: 31.918483192034206
+        - coefficient: -0.306368064092992
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -0.26404113334431767
+          powers: {alpha: 1, beta: 1}
+      - - coefficient: -1.5021163515274047
+          powers: {}
+        - coefficient: 2.147795391388988
+          powers: {beta: 4}
+        - coefficient: -1.9048899478928372
+          powers: {alpha: 1}
+        - coefficient: 1.742641440449171
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 6.8801416342641755
+          powers: {alpha: 1, beta: 2}
+        - coefficient: 0.5439821632000756
+          powers: {alpha: 1, beta: 1}
+        - coefficient: 0.8054841747220733
+          powers: {beta: 2}
+        - coefficient: -11.693609680228956
+          powers: {alpha: 2, beta: 2}
+        - coefficient: -23.9507372274337
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 58.2319960853666
+          powers: {alpha: 2, beta: 4}
+        - coefficient: -31.520149856719534
+          powers: {alpha: 3}
+        - coefficient: -6.380385234959405
+          powers: {alpha: 2}
+        - coefficient: 69.14365656264293
           powers: {alpha: 3, beta: 2}
-        - coefficient: -6.296104133852702
-          powers: {beta: 3}
-        - coefficient: 6.419933617417924
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 0.05353883658254342
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -1.0260465805178114
+        - coefficient: -6.386240121009509
           powers: {alpha: 3, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -4030,1010 +6260,2064 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
-      name: Cm_elevator
-      blend_input: alpha
-      centers: [-0.08726646259971647, 0.08726646259971647, 0.22689280275926285, 0.3665191429188092, 0.5235987755982988,
-        0.6632251157578453, 0.8028514559173916, 0.9424777960769379, 1.0821041362364843, 1.2566370614359172,
-        1.4835298641951802]
-      width: 0.07853981633974483
-      pieces:
-      - - coefficient: -2.0457383833783407
-          powers: {elevator: 1}
-        - coefficient: -1.3771135360981512
-          powers: {elevator: 2}
-        - coefficient: 0.655747650815434
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.15123636657535877
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -0.1883935674718337
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.9896715910047394
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -2.315064116995563
-          powers: {elevator: 1}
-        - coefficient: -1.5129765098415238
-          powers: {elevator: 2}
-        - coefficient: 0.47250518789770496
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.5439388907834326
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -1.7428681980372247
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.0035607346805848
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -1.8490110927446073
-          powers: {elevator: 1}
-        - coefficient: 0.404516208463221
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -3.3915561053667287
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.30690881383215246
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.3219266764970928
-          powers: {elevator: 2}
-        - coefficient: -0.6329306992884532
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -1.8809030993922233
-          powers: {elevator: 1}
-        - coefficient: 2.3259254765079262
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.08666946988358373
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.7507098026456243
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -0.10303520709446215
-          powers: {elevator: 2}
-        - coefficient: -1.1274806475492478
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -7.134233309480279
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -39.12740191038353
-          powers: {alpha: 2, beta: 1, elevator: 2}
-      - - coefficient: -1.936346931830392
-          powers: {elevator: 1}
-        - coefficient: 2.788865370007708
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.5412254333154158
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 3.4593060488099994
-          powers: {elevator: 2}
-        - coefficient: 40.107545611463394
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 151.40185323085745
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.8610175612588908
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -2.9420210008509673
-          powers: {alpha: 1, beta: 1, elevator: 2}
-        - coefficient: -2.9616592384449922
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -2.5292919293983904
-          powers: {elevator: 1}
-        - coefficient: -2.3105333209355132
-          powers: {elevator: 2}
-        - coefficient: 2.8474771420047036
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 1.6336428206387519
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.16377400498193315
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 44.79545051961817
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 74.74070988659913
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: -0.39429939734256486
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -15.63804792636509
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -1.739301329261499
-          powers: {elevator: 1}
-        - coefficient: -0.9112225622984328
-          powers: {elevator: 2}
-        - coefficient: 0.29356279517969663
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.2662669607633945
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 0.1743566933243096
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -2.3433596524446325
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 32.56271026123829
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -1.9227294933738297
-          powers: {elevator: 1}
-        - coefficient: 0.37200141581328827
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.9526712826644115
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 0.45426267209318355
-          powers: {elevator: 2}
-        - coefficient: -6.6297631320201695
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 44.91876402025065
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 0.5931993191815841
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.23063979517104
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -1.8266348870417388
-          powers: {elevator: 1}
-        - coefficient: 1.9177763929464537
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.009835458314969653
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.2966220534199846
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.9493135060604085
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 1.9088716864977167
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -1.8087616033577616
-          powers: {elevator: 1}
-        - coefficient: 1.990292451171303
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.3336066234738319
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.03103610836281199
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 1.2304345647793793
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -3.6541905222960547
-          powers: {elevator: 2}
-        - coefficient: 42.353113703249
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -301.4103231927694
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -1.3959755823747289
-          powers: {elevator: 1}
-        - coefficient: -2.139634692846809
-          powers: {elevator: 2}
-        - coefficient: -3.4233282711862865
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.100831349331885
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 12.555399301129308
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.4666898494638479
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -5.181657032462734
-          powers: {elevator: 1}
-        - coefficient: 24.685926649314663
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -48.304492633342136
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.08578533376358331
-          powers: {elevator: 2}
-        - coefficient: -0.38373486740464935
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.798330707011718
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -2.055554686896127
-          powers: {elevator: 1}
-        - coefficient: 1.5419191916754786
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.193607739249329
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.986635649239178
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -2.447300519699506
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -1.7741174311808963
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 7.101109750799237
-          powers: {alpha: 1, beta: 1, elevator: 2}
-      - - coefficient: -1.6717764381150444
-          powers: {elevator: 1}
-        - coefficient: 1.0915153887742146
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.489679974485406
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -3.6285603221483824
-          powers: {elevator: 2}
-        - coefficient: 30.81754815937086
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -66.78051889229029
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 1.261705187331071
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -9.075273467675876
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.8244091954131534
-          powers: {elevator: 1}
-        - coefficient: -0.08063598160370695
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.7063730064795382
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 16.094213201721594
-          powers: {elevator: 2}
-        - coefficient: -96.75647931530506
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 156.88708376819085
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 7.066478836833776
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.11261871706256864
-          powers: {beta: 1, elevator: 1}
-        - coefficient: 0.5337537948616513
-          powers: {alpha: 1, beta: 1, elevator: 1}
-      - - coefficient: -2.4610789144337386
-          powers: {elevator: 1}
-        - coefficient: 0.9737749136968477
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.6848589126292834
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.9805083578162
-          powers: {elevator: 2}
-        - coefficient: 1.8120336232296028
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 2.376297632175054
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -1.036040081948734
-          powers: {elevator: 1}
-        - coefficient: -0.723037002111414
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -13.6531784349753
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 0.02984613251005722
-          powers: {elevator: 2}
-        - coefficient: 1.5269173731072367
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 89.97076850468945
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -131.94001152408612
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -2.2319907604052553
-          powers: {elevator: 1}
-        - coefficient: 1.1547234514436393
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 1.8551330669718833
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 0.15486962629819662
-          powers: {elevator: 2}
-        - coefficient: 1.236543898797307
-          powers: {beta: 1, elevator: 2}
-        - coefficient: 22.11210210832435
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -101.24500020651989
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 109.25612306422668
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: -4.156650814994662
-          powers: {elevator: 1}
-        - coefficient: 18.0897464877807
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 3.778540105463132
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.2256638635725267
-          powers: {elevator: 2}
-        - coefficient: -30.491356862650644
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -7.2149028607638925
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -9.021499885601273
-          powers: {elevator: 1}
-        - coefficient: 44.74576499408458
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.14886624795633635
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -68.48675595971365
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.441044736901121
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 2.4762408178956696
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -4.055746327749623
-          powers: {elevator: 1}
-        - coefficient: 5.05812138963332
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.7484417063345568
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -4.255141803410501
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -6.398407209196316
-          powers: {elevator: 2}
-        - coefficient: 10.595212882439034
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -2.1588570744285667
-          powers: {elevator: 1}
-        - coefficient: 1.2940651188577843
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9576731095147806
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.9972159332627277
-          powers: {elevator: 2}
-        - coefficient: 7.084437665016992
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -5.39818149776063
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.7986961030240438
-          powers: {elevator: 1}
-        - coefficient: 1.4446684305360644
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.7589837167315535
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.970077836177746
-          powers: {elevator: 2}
-        - coefficient: -3.909040244965491
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.0856234908719586
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 32.10816494593366
-          powers: {elevator: 1}
-        - coefficient: 1.0576576859543938
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -128.76965820941328
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.24960641347834467
-          powers: {elevator: 2}
-        - coefficient: 128.84018484929032
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 1.4466883529704895
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: 33.78336063549409
-          powers: {elevator: 1}
-        - coefficient: 0.1142726337748387
-          powers: {beta: 1, elevator: 1}
-        - coefficient: -7.179153892694183
-          powers: {elevator: 2}
-        - coefficient: 16.815253104880398
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -126.70822944723572
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 117.44737638999243
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 0.9554756931943589
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -5.174719411151332
-          powers: {elevator: 1}
-        - coefficient: 6.140647118775811
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 4.9411090405117335
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.614588271400027
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -9.763438825698186
-          powers: {elevator: 2}
-        - coefficient: 14.090481842643506
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -2.0219560616663848
-          powers: {elevator: 1}
-        - coefficient: 0.9268150158560525
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.3001680380034406
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.4044814486122739
-          powers: {elevator: 2}
-        - coefficient: 10.612100556246448
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -7.588448347060564
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -0.8908850157467627
-          powers: {elevator: 1}
-        - coefficient: 1.2867193282870621
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 8.864178857694226
-          powers: {elevator: 2}
-        - coefficient: -13.357216535485776
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -0.43245940229416807
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.7153248784434652
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -17.080455612957415
-          powers: {elevator: 1}
-        - coefficient: 1.012225173890907
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.08826263658454636
-          powers: {elevator: 2}
-        - coefficient: 24.544605343767017
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.20060307960197057
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -1.024933353902433
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -5.996805213589332
-          powers: {elevator: 1}
-        - coefficient: 8.02762126642809
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -1.9760633051635081
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -28.775650746972374
-          powers: {elevator: 2}
-        - coefficient: 47.60221697743377
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 1.2148918428584685
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.1741595042128064
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -0.9604641524356252
-          powers: {elevator: 1}
-        - coefficient: -4.88585111542111
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.21843418810984466
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 6.46753910354659
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -21.606540827068113
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 26.171565325472102
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -8.923361524556197
-          powers: {elevator: 2}
-        - coefficient: 10.860410989043762
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -0.098376454090921
-          powers: {elevator: 1}
-        - coefficient: -1.713966200869094
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 2.7537318312522165
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 10.21230605625709
-          powers: {elevator: 2}
-        - coefficient: 8.01037727869029
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -27.47237714106626
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 15.396713370580583
-          powers: {alpha: 2, elevator: 2}
-      - - coefficient: -0.15004122914117332
-          powers: {elevator: 1}
-        - coefficient: 1.5459454841261278
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.0406627708069516
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 13.615735020968945
-          powers: {elevator: 2}
-        - coefficient: -1.7574052663727349
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -16.069633887562752
-          powers: {alpha: 1, elevator: 2}
-      - - coefficient: -73.73661933109561
-          powers: {elevator: 1}
-        - coefficient: 0.9202130246837759
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.6580993006621655
-          powers: {elevator: 2}
-        - coefficient: 115.63768439380469
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 42.495827013333255
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -94.07673718088343
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -11.55969260752856
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 17.279578871305727
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -1.1372089331934352
-          powers: {elevator: 1}
-        - coefficient: 0.33290511832766523
-          powers: {beta: 1, elevator: 2}
-        - coefficient: -222.88968920156364
-          powers: {elevator: 2}
-        - coefficient: 380.4244787967166
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 94.08509362202996
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -284.04036443216694
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: -3.7204654765394216
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 5.961471016655341
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -28.887591048816464
-          powers: {elevator: 1}
-        - coefficient: 0.30426350268675406
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 112.13205860930273
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -146.52335639978173
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 63.32508342364121
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -178.83117820041738
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -25.17330412908837
-          powers: {elevator: 2}
-        - coefficient: 124.40650886199992
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -186.59820723469022
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 88.87210986951735
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 441.54849805619386
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -347.97294582027615
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 84.66691653925822
-          powers: {alpha: 3, beta: 2, elevator: 2}
-      - - coefficient: -16.09673115139382
-          powers: {elevator: 1}
-        - coefficient: 2.8633185242353703
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 106.88959432105496
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -183.2161129309599
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: 92.69681916600958
-          powers: {alpha: 3, elevator: 1}
-        - coefficient: -44.263427649905964
-          powers: {elevator: 2}
-        - coefficient: 7.755770694701109
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 189.68809717506548
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -277.03642063674977
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 132.22664638122973
-          powers: {alpha: 3, elevator: 2}
-      - - coefficient: -1.0505855005234872
-          powers: {elevator: 1}
-        - coefficient: 3.8760996261454657
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 0.3509213626926359
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.928387172739968
-          powers: {elevator: 2}
-        - coefficient: -2.704308367326956
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.8046686875902003
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 10.302800082756672
-          powers: {elevator: 1}
-        - coefficient: -6.000907995170572
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -10.90891956027246
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.5404971062606255
-          powers: {elevator: 2}
-        - coefficient: 7.933434595655367
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -1.626500040459694
-          powers: {beta: 2, elevator: 2}
-      - - coefficient: -4.858090460842305
-          powers: {elevator: 1}
-        - coefficient: 223.621029768532
-          powers: {elevator: 2}
-        - coefficient: -324.4013221032445
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 6.959120489079211
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 97.23083394937936
-          powers: {alpha: 3, elevator: 2}
-        - coefficient: 4.139830076622504
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -10.639645098166415
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 12.597311977345202
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: -6.001327888781765
-          powers: {elevator: 1}
-        - coefficient: 2.819153082483752
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.9321954554386338
-          powers: {alpha: 2, elevator: 1}
-        - coefficient: -15.42592766900119
-          powers: {elevator: 2}
-        - coefficient: 14.026463657231906
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 0.12609763362880605
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: -39.07446435058273
-          powers: {elevator: 1}
-        - coefficient: 56.958367037826626
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 1.7180800065019104
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -27.353540045409964
-          powers: {elevator: 2}
-        - coefficient: 23.609556786250923
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 4.36749008465665
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -20.515514335752286
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -4.568350373093498
-          powers: {elevator: 1}
-        - coefficient: 3.6392430923376744
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 9.187588519120318
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -168.90061340807202
-          powers: {elevator: 2}
-        - coefficient: 300.89602199811566
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -133.8177615913453
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: -7.403016671406192
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 2.7671337380939556
-          powers: {elevator: 1}
-        - coefficient: -2.97936762327599
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 160.44215037595038
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -385.95005731320566
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 817.5216168207603
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -429.1089375972705
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 2.675455008847025
-          powers: {elevator: 2}
-        - coefficient: -2.6823472759125955
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -591.1972665980805
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 668.6276275943118
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -239.6802028284201
-          powers: {alpha: 3, beta: 2, elevator: 1}
-      - - coefficient: -4.09863360323885
-          powers: {elevator: 1}
-        - coefficient: 0.1819614795367062
-          powers: {elevator: 2}
-        - coefficient: 3.0556015387059094
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -0.22750611052431724
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -2.7000226528329474
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -186.49830039783456
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 349.1902525656936
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: -161.7767452822952
-          powers: {alpha: 3, beta: 2, elevator: 1}
-        - coefficient: 0.5912428759494136
-          powers: {beta: 1, elevator: 2}
-      - - coefficient: -10.251149816957465
-          powers: {elevator: 2}
-        - coefficient: 24.751130980255464
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -44.78486590640536
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -5.28452257072948
-          powers: {elevator: 1}
-        - coefficient: 4.18330641108266
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 8.786019445116052
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 20.1942480011286
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -28.72511557423087
-          powers: {elevator: 2}
-        - coefficient: 18.028326539282048
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -11.308329620662008
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 13.260343232641652
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -9.922257133015158
-          powers: {elevator: 1}
-        - coefficient: 7.759409260597308
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 22.961719665786088
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -20.928894300368004
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: 9.16194504319411
-          powers: {alpha: 2, beta: 2, elevator: 1}
-      - - coefficient: -6.537507049518224
-          powers: {elevator: 1}
-        - coefficient: 5.036984561137247
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -480.8391969838123
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 771.4211034632153
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -309.6445242484887
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: 1.5109585941719679
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -0.4774841426542061
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      - - coefficient: 24.908280305459577
-          powers: {elevator: 1}
-        - coefficient: 399.8236668124489
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -434.4366842075964
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 92.57524909109488
-          powers: {alpha: 2, beta: 2, elevator: 2}
-        - coefficient: -40.88533361961603
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 16.456994039301872
-          powers: {alpha: 2, elevator: 1}
-      - - coefficient: -4.70636352516582
-          powers: {elevator: 1}
-        - coefficient: -2.7866684489170885
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 34.67754691653216
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -26.074607357796054
-          powers: {alpha: 2, beta: 2, elevator: 1}
-        - coefficient: 32.325720838608895
-          powers: {elevator: 2}
-        - coefficient: -46.83506944460583
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: 17.062117272200073
-          powers: {alpha: 2, elevator: 2}
-        - coefficient: 3.269602534859943
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: 256.50438457892113
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -433.60504286492767
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 184.6494328618136
-          powers: {alpha: 2, beta: 2, elevator: 2}
-      - - coefficient: 0.9316331380147472
-          powers: {elevator: 2}
-        - coefficient: -19.15570100483903
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 15.071341220434427
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -0.018228502174955176
-          powers: {elevator: 1}
-        - coefficient: -25.718197845600038
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 18.65309493950861
-          powers: {alpha: 1, beta: 2, elevator: 2}
-      - - coefficient: -41.262360734565725
-          powers: {elevator: 2}
-        - coefficient: 32.492255122122884
-          powers: {alpha: 1, elevator: 2}
-        - coefficient: -4.59266210485421
-          powers: {beta: 2, elevator: 1}
-        - coefficient: 4.694691327286076
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -12.413545383613098
-          powers: {elevator: 1}
-        - coefficient: 9.697307795616453
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 18.051105294840497
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -14.08639080064385
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 4.381798191849386
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -1.9144268843693844
-          powers: {alpha: 1, beta: 2, elevator: 1}
-        - coefficient: -7.36741686139416
-          powers: {elevator: 1}
-        - coefficient: 5.711070892187423
-          powers: {alpha: 1, elevator: 1}
-      - - coefficient: 222.18758662428277
-          powers: {beta: 2, elevator: 2}
-        - coefficient: -4.953832585579372
-          powers: {elevator: 1}
-        - coefficient: 3.451242043864811
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -153.7607576999206
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: -0.1248542655325424
-          powers: {elevator: 2}
-        - coefficient: -5.3075893165939325
-          powers: {beta: 2, elevator: 1}
-      - - coefficient: 36.092298319110235
-          powers: {beta: 2, elevator: 1}
-        - coefficient: -6.053192924961785
-          powers: {elevator: 1}
-        - coefficient: 4.181683747062334
-          powers: {alpha: 1, elevator: 1}
-        - coefficient: -53.56934306987776
-          powers: {beta: 2, elevator: 2}
-        - coefficient: 45.11588084275655
-          powers: {alpha: 1, beta: 2, elevator: 2}
-        - coefficient: 0.31193758969094104
-          powers: {elevator: 2}
-        - coefficient: -29.54154510514775
-          powers: {alpha: 1, beta: 2, elevator: 1}
-      validity:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      saturation:
-        alpha: [-0.08726646259971647, 1.4835298641951802]
-        beta: [-0.7853981633974483, 0.7853981633974483]
-        elevator: [-0.5235987755982988, 0.3490658503988659]
-      blend_input_2: elevator
-      centers_2: [-0.4363323129985824, -0.2617993877991494, -0.08726646259971647, 0.08726646259971647,
-        0.2617993877991494]
-      width_2: 0.02617993877991494
-      scale: 1.0
-    - kind: blended
-      name: Cm_aileron
+      name: Cm_elevator-30
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 158.30649742760042
-          powers: {aileron: 2, beta: 4}
-        - coefficient: 1371.2135445382962
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: 8157.286141300858
-          powers: {aileron: 2, alpha: 2, beta: 4}
-        - coefficient: 19442.611896731098
-          powers: {aileron: 2, alpha: 3, beta: 4}
-        - coefficient: 0.04074108518188499
-          powers: {aileron: 2}
-        - coefficient: 9.377389247953262
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: -2.5739864620486976
-          powers: {aileron: 4}
-        - coefficient: -99.68649059368973
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -402.5065864014114
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -6.567588249214848
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: -48.94381692014916
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -49.87769961370218
-          powers: {aileron: 4, beta: 2}
-        - coefficient: 463.4049792034617
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: -51.615315877687166
-          powers: {aileron: 4, beta: 4}
-        - coefficient: 633.9175263603499
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: -2.4641295765010867
-          powers: {aileron: 2}
-        - coefficient: 22.126564316444814
-          powers: {aileron: 4}
-      - - coefficient: -26.23163691819543
-          powers: {aileron: 2, beta: 4}
-        - coefficient: 68.5881120959528
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: -0.42367776361502263
-          powers: {aileron: 2}
-      - - coefficient: -0.13618892667577034
-          powers: {aileron: 2}
-      - - coefficient: -1.3412371826485672
-          powers: {aileron: 2}
-        - coefficient: 11.1473614697198
-          powers: {aileron: 4}
-      - - coefficient: 0.6071790699413138
-          powers: {aileron: 2}
-        - coefficient: 2.6574978638362174
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -5.236415569772968
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: 12.786400943838244
-          powers: {aileron: 4}
-      - - coefficient: 10.54856266495428
-          powers: {aileron: 2}
-        - coefficient: -64.65568260411727
-          powers: {aileron: 4}
-        - coefficient: 5.667344710026204
-          powers: {aileron: 2, beta: 2}
-        - coefficient: -18.60547042060591
-          powers: {aileron: 2, alpha: 1}
-        - coefficient: 113.71771916361303
-          powers: {aileron: 4, alpha: 1}
-        - coefficient: -52.233702881956795
-          powers: {aileron: 4, beta: 4}
-      - - coefficient: -4.392932876019961
-          powers: {aileron: 2}
-        - coefficient: 26.739325926291663
-          powers: {aileron: 4}
-        - coefficient: 59.65611185111682
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -74.15457766611185
-          powers: {aileron: 2, alpha: 1, beta: 4}
-        - coefficient: 1037.3100867821083
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -2767.3475121336737
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: 1740.43586685232
-          powers: {aileron: 4, alpha: 2, beta: 4}
-        - coefficient: 8.749039240694731
-          powers: {aileron: 2, beta: 2}
-      - - coefficient: 14.926963740653937
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 1231.9972948031034
-          powers: {aileron: 4, beta: 4}
-        - coefficient: -1089.8166473722479
-          powers: {aileron: 4, alpha: 1, beta: 4}
-        - coefficient: -4.5591330597695965
-          powers: {aileron: 2}
-        - coefficient: 30.619358064383743
-          powers: {aileron: 4}
-        - coefficient: -35.97529368088323
-          powers: {aileron: 2, beta: 4}
-        - coefficient: -3073.613936729039
-          powers: {aileron: 4, beta: 2}
-        - coefficient: 5095.056385296584
-          powers: {aileron: 4, alpha: 1, beta: 2}
-        - coefficient: -2105.7819853595056
-          powers: {aileron: 4, alpha: 2, beta: 2}
-      - - coefficient: -18.039498235308304
-          powers: {aileron: 2, beta: 2}
-        - coefficient: 7.47933218628695
-          powers: {aileron: 2, alpha: 1, beta: 2}
-        - coefficient: -4.336198723475818
-          powers: {aileron: 2}
-        - coefficient: 790.659994907833
-          powers: {aileron: 4, beta: 2}
-        - coefficient: -576.1980065109665
-          powers: {aileron: 4, alpha: 1, beta: 2}
-        - coefficient: 31.977931895609505
-          powers: {aileron: 4}
-        - coefficient: -170.56802433352152
-          powers: {aileron: 4, beta: 4}
+      - - coefficient: -0.8461961307195255
+          powers: {elevator: 1}
+        - coefficient: -249.69757758485355
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 2.5422494581833237
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.2329508457916116
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -79.30174383402135
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -5.99521929165216
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 44.323907162023865
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -0.1358136693213313
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -73.43994902077893
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 110.10409493244488
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.5845135870330405
+          powers: {elevator: 1}
+        - coefficient: -0.20300221306914815
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 1.5812311386323656
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 2.0259790636214294
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.5218943018586732
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -5.317196961561809
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 154.90404178740343
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -5.778136316000228
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 7.847746197468745
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.5603610826316952
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: -0.3589406955304651
+          powers: {elevator: 1}
+        - coefficient: -23.50345666874002
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.9242838442206378
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 19.985011447727125
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -0.6401989841730708
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 64.34036788104828
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -34.921284248447975
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 408.6465526449463
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -1.3796657160813208
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -123.18621673195038
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.33562502058515226
+          powers: {elevator: 1}
+        - coefficient: 14.989276914706421
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.1728230999604405
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -14.831962190297881
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 8.806676896546008
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 0.896454122214481
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1218.1752195156173
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 2078.4928612931953
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.1462886461861751
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -90.49429756320886
+          powers: {alpha: 2, beta: 5, elevator: 1}
+      - - coefficient: -0.3234720450456483
+          powers: {elevator: 1}
+        - coefficient: -1.8620431322126891
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 6995.948212634728
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.19781406274053268
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.07273359604836589
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.6136710748717419
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.6945427299561266
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.94797935337199
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -5.813882998347088
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -2343.628268411767
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -0.6330289065041713
+          powers: {elevator: 1}
+        - coefficient: 2.987879659840567
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.3018793980943584
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.048954023382155
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.9717228148095277
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -3.207047762563011
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -0.5330529969787599
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 7.506807083952725
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -82.83791456361855
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 6.750554973529144
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -0.7880865977838114
+          powers: {elevator: 1}
+        - coefficient: 3.5120072024113727
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.4574974868599157
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.0612149738478571
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -4.815269884184504
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -20.244695501600514
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 34.54155064664546
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -2.0728502231755983
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -229.64280294329208
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 20.336482897111217
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.8132913183279038
+          powers: {elevator: 1}
+        - coefficient: -1.6404241823678893
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.45614259396930407
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.534343698970301
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 3.0106809230364164
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2.848480326751926
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.7345129392575905
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -25.92708231949671
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.9215654477181285
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -1.5931909936302115
+          powers: {alpha: 1, beta: 3, elevator: 1}
+      - - coefficient: -0.7449302810474554
+          powers: {elevator: 1}
+        - coefficient: 1.933075389393635
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.7237243538843487
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -547.4042442268644
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -0.4801860363510264
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -53.08353059407962
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 16.95382807531246
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 384.49034410061
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -0.09879098334325111
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.9627234176810422
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.7073272493651216
+          powers: {elevator: 1}
+        - coefficient: 7.526351525979058
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -0.7700342665076272
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 58.07556503522082
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 129.66639191012857
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 4.465655523609194
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 38.61986405478854
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -28.793859528355267
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -17.307958437157055
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -1511.1062692372232
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_elevator-20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.39655312074492277
+          powers: {elevator: 1}
+        - coefficient: 12.710214257219299
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: -3.9111165738241875
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.648301478259531
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 72.59369374862132
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 9.101725108505367
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 29.34956077397942
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -43.62464395042852
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 0.16520364506256807
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -52.790048224551036
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -0.9624202892099372
+          powers: {elevator: 1}
+        - coefficient: -10875.862499706787
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -2.7018993261684257
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.1174399644034207
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 4.976649653975158
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 6.93304732882856
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 32.82143057578317
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -2.7308314007019114
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.337603750198322
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 6125.813465648885
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -1.2150624640211458
+          powers: {elevator: 1}
+        - coefficient: 4.637788391495781
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.645278475087346
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.3530062565061602
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1123.0281436643725
+          powers: {alpha: 3, beta: 3, elevator: 1}
+        - coefficient: -7.5210336634614565
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 37.65922745044811
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -16.589546705549
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.46050132127742455
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -68.99249666374278
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -1.2877092660858962
+          powers: {elevator: 1}
+        - coefficient: 121.38664570923686
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 54.34312893184742
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.9901838524476747
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.8919592786420327
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -14.06896395566408
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -6.226464998427769
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2038.5787778250533
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 2438.173787048691
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -198.8947256786086
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.9847150875532534
+          powers: {elevator: 1}
+        - coefficient: 2.501129436753306
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 199.46461299543483
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -28.978453759358626
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.7223095983403391
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.643107514411502
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.43870470254659855
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2021.8395298746136
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 1.5061449592822267
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -6186.200328288246
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -0.20861807756896747
+          powers: {elevator: 1}
+        - coefficient: 3.679692650318951
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -4.168974415865391
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 5.977618289373427
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -15.355815403945485
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 17.137006663359898
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 22.711153968338838
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.6979680075257333
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -111.54320502109847
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 2.355239649845053
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: 3.0421169171749347
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -6.260427161001876
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.3487136944311547
+          powers: {elevator: 1}
+        - coefficient: 8.488201800310076
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 96.28639911469922
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1.1355022914432173
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -12.140144223780053
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 88.91854895854009
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -22.929147394874335
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 0.36560694381998415
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: 0.6162167722769689
+          powers: {elevator: 1}
+        - coefficient: -3.7056512830653534
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.8452109019106342
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 4.207389311818622
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 3.3785858458332436
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 2.0057365809361873
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -5.533800374594026
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 97.63497811839328
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -2.089671940259668
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 675.3509957712121
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: -65.1449528099195
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.49242459543697165
+          powers: {elevator: 1}
+        - coefficient: -12.140567386363752
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -51.55724586320489
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 419.7807058765803
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -384.87581984385747
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 1.8668107012292845
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 25.469614578862828
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.45868104618646605
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.1731962924468544
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: -15.055182036810487
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.3128355970643852
+          powers: {elevator: 1}
+        - coefficient: -14.744893203473321
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -170.8245531039402
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.4092569716824364
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 2328.83012246118
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 11.667675917960784
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -20.60138331370218
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 99.96985128433194
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -903.0807116321305
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.3331992208352811, -0.015866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_elevator-10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.7023076236011645
+          powers: {elevator: 1}
+        - coefficient: 2.6733994154646563
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 69.51966105350742
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -491.6150611481616
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 3.609730176837032
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -53.68247202680563
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: -31.137306756634754
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 51.65061084635126
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -7.256313225634545
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: -0.3568162025090318
+          powers: {elevator: 1}
+        - coefficient: 2.638895966324932
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.621204568105308
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -2.262853640179524
+          powers: {beta: 6, elevator: 1}
+        - coefficient: 116.56795015135987
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -13.134643084424969
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -157.7185669378989
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 32.20917452497155
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -17.25483085517868
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -19.00164034464979
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.2279641147884256
+          powers: {elevator: 1}
+        - coefficient: 0.8721010165271879
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 7.038794361070049
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -10.551735592619533
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 0.1396797999473108
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -124.96916069469839
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -24.76030378980328
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 1.4789847292985572
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.650937702348448
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -830.490536135953
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -2.3568665775089443
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.537092694606353
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 16.156620021051353
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.06743780807990964
+          powers: {elevator: 1}
+        - coefficient: -2.153171235237929
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.22911152399246587
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.8180630742058984
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.6880930697759504
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 20.106716917940048
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: -9.369200682713707
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -0.17142553108599146
+          powers: {elevator: 1}
+        - coefficient: 0.46787599555028764
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.1329553910170334
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -34.83351946492088
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.41141557030028963
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.8504775739808261
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 318.1004300354551
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 70.83734282131503
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 0.19422125731476964
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -3.3293673264901336
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.48787722821848317
+          powers: {elevator: 1}
+        - coefficient: 2.7357404601578557
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.7747829226132
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 13.590242604347914
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -19.566110039169818
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -2.029906989739362
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.2962489594363039
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -19.371236904987196
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -83.34115350729371
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.6798077775111834
+          powers: {elevator: 1}
+        - coefficient: 4.867489705133473
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -4.791265448439221
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 8.863734932206908
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.2820140205417294
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -21.35557260139566
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -694.7709158268075
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 0.09753023664452233
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.07189137384785989
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 12.736523982662991
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.7155168985371066
+          powers: {elevator: 1}
+        - coefficient: 5.562309028927084
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.4411784447914866
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.6261090390289142
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -5.5103672520400915
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -5.065598007729259
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1214.7153524303048
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -87.06065257537108
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 199.5372166733298
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -55.709962970470606
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: 3.5985523415607
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 22.936419532544658
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.6277730542854085
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -15.553101855254955
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 48.91991096452758
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 26.21582404116675
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.1694816831097445
+          powers: {elevator: 1}
+        - coefficient: -29.738664890616256
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -200.18513341276568
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 593.1221776461484
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: 2.995065904253015
+          powers: {elevator: 1}
+        - coefficient: 16.832631938217887
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 6.878906814850267
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 119.63214067219614
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -6.36838691505403
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -262.9369395470895
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -80.63219690796028
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 10.566756948189322
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -155.59439457595937
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 129.66995746269555
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_elevator+10
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -19468.479812501897
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -1.7829630523889977
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -560.7197078868251
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 1090.506218632848
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 1.8596889062893283
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 10256.659020819601
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -0.8459278426121504
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -0.059876007679861655
+          powers: {elevator: 1}
+      - - coefficient: -2.553691946298604
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -1.0753314871913504
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.03648606109833801
+          powers: {elevator: 1}
+        - coefficient: 9.719106533378062
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.1924409722174643
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -20.140861796350578
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 15.164464732903193
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 63.5804780316191
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 5.883926604151806
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -58.50359814008554
+          powers: {alpha: 2, beta: 6, elevator: 1}
+      - - coefficient: -39.53148946388242
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -0.03235531221147925
+          powers: {elevator: 1}
+        - coefficient: 17.307064641005937
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -0.046140900588780384
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -2.485351667113228
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.12560945247775926
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 5.206717133908176
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1571.9350182924088
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: 0.8420642787748696
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 588.7946152791184
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -1.268832990482593
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 95.74555521154576
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 1.4808874861000267
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 17.208958806414316
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 6.149923858800975
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -0.05467644134761326
+          powers: {elevator: 1}
+        - coefficient: 0.8874608673334659
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -72.10937628093231
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -24.582138047836686
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -34.376571979061296
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -0.003315475259938494
+          powers: {elevator: 1}
+        - coefficient: -3.327226926687077
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -34.81908407543461
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.41385281704790516
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.9857000616865551
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -8.092320971669464
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 398.5479974127878
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 5.2328305774319155
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: 18.238364494225646
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -32.50193631231841
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: -0.30093167179406477
+          powers: {elevator: 1}
+        - coefficient: -0.6979091329629497
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.8249326280630198
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 2.4821377638477045
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.8726459355568768
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -7.458804474446106
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -2.816396786143929
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -5.680520121629535
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -99.54798662976648
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 914.2152940830146
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      - - coefficient: -0.536730703647926
+          powers: {elevator: 1}
+        - coefficient: -1.793933552608522
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -81.14787639916798
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.948570970571702
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.27520518954423406
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 2.956529727244851
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.4281550411336106
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 4.454195528904216
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -5.83453337635041
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 148.78742804750908
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -0.6065523956742728
+          powers: {elevator: 1}
+        - coefficient: -1.446932583195073
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 1.9355032147781204
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 12.518595234894375
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.3296988211623524
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -1.9517831911268835
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -74.572922694121
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: -47.11576495661007
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -5.541358436833321
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 2.8865081975846203
+          powers: {beta: 2, elevator: 1}
+      - - coefficient: 4.439207254459035
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -18.123225683194608
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 34.5986050377971
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1.3919784484062545
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 19.35980917797578
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -1.5595823291606254
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.3703066473572672
+          powers: {elevator: 1}
+        - coefficient: -183.5949528733486
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -10.049898966133316
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 311.6624381058482
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -12.129048458995868
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -49.1363337363887
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -5.983724730042496
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -97.0730188620446
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 3.923186250863963
+          powers: {beta: 6, elevator: 1}
+        - coefficient: -1.453622786393268
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 131.43141623812187
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 2411.1253279220623
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: 11.028863014968831
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -5216.184785212108
+          powers: {alpha: 3, beta: 6, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_elevator+20
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -1.7648259557349188
+          powers: {elevator: 1}
+        - coefficient: 0.6881655706858107
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 138.50146451034817
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -55.784484144591616
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: -30.579163309331857
+          powers: {alpha: 2, beta: 6, elevator: 1}
+        - coefficient: 21.842595307161165
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 2.5980964231423376
+          powers: {beta: 6, elevator: 1}
+      - - coefficient: -1.731520696094344
+          powers: {elevator: 1}
+        - coefficient: 2.3275701583500594
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.1110580456334949
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.43597725382874414
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -1.7808692705045377
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -23.76111015746772
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 11.816059596240354
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -28.076812658139584
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -169.5113128777084
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -19.386797308818434
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -1.617281130775302
+          powers: {elevator: 1}
+        - coefficient: 2.8304877012264202
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.07143343528566597
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -2.6877825060766267
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -8.566574172233688
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 5.187926527831031
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 30.65428870569852
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -83.52513452588845
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1121.8060698581592
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -1.394844736245458
+          powers: {elevator: 1}
+        - coefficient: 3.0055996954746558
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.788736276591337
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -2.2631795907977468
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -493.8339000092288
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -5807.436448233705
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -152.04881230355386
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -3.239658792659891
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 25.648810205781437
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -0.43567476365330765
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: -1.0966802708408414
+          powers: {elevator: 1}
+        - coefficient: 1.750638251677171
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.717284824305538
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -12.526285110220796
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 11.511000161613225
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 5.926555064239739
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 38.474797313846715
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.033215232128924604
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.0750743252195591
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -234.52900614872095
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.7264616629619561
+          powers: {elevator: 1}
+        - coefficient: 0.5527486864169626
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.8057322919960606
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 117.97104542985912
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 0.4829497392493633
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 3.8096211933665356
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 1.4034266744879367
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.5923341527595736
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 88.37546694237867
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.44716446724682907
+          powers: {elevator: 1}
+        - coefficient: 1.6282014836757353
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.3002803147330484
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.0021258893235183
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -6.911543773014145
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -8.886293174741608
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.2486054037847978
+          powers: {alpha: 1, beta: 5, elevator: 1}
+      - - coefficient: -0.34640934971391724
+          powers: {elevator: 1}
+        - coefficient: 0.4889087310125123
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 1.377445094824505
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.0024455376444821367
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 1.785707923906666
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 14.484695443947574
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -4.775733787426548
+          powers: {alpha: 1, beta: 6, elevator: 1}
+      - - coefficient: -0.3585326525360358
+          powers: {elevator: 1}
+        - coefficient: 0.14689039681857755
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 1.5751858378880035
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 5.333490210724323
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.083247617695611
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -79.24597875920684
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -22.349636866002644
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 14.612014894221275
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.7887677578382783
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -27.061322245928107
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      - - coefficient: 6.342280959205393
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.7817116636170408
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 1.5710133796302221
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.9225802436488273
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 73.43877741010576
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.3289411458598928
+          powers: {elevator: 1}
+        - coefficient: -0.0026926251283455284
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -61.77836492415594
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 23.996031488373365
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -20.1126790585244
+          powers: {alpha: 1, beta: 4, elevator: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [-0.5235987755982988, 0.3490658503988659]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        elevator: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-10sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 31.973113914894018
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 0.3970048613624658
+          powers: {beta: 5, aileron: 1}
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - []
+      - - coefficient: -2.769368434140819
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -95.94811737186589
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 200.30176555043099
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -317.71990102582566
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -1.8485935570248282
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -47.893267386226164
+          powers: {alpha: 1, beta: 3, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.2335964249528986
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -0.3259693642314825
+          powers: {aileron: 1}
+        - coefficient: 8.428183824656962
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1440.4506538780977
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -46.088164307096015
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 3.449150461266648
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 712.8132710723412
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -70.19073221613867
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 120.2289567310309
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -0.2799639505584504
+          powers: {aileron: 1}
+        - coefficient: 4.018995211936432
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 156.1742681951312
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 3807.0851181295848
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -1.086823369771784
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -775.9763438265993
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -87.43628671922748
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -12.31868374149795
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: -0.1501590203495573
+          powers: {aileron: 1}
+        - coefficient: -6350.112755141816
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -2.023083513986891
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 3.048717573419535
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 2.2844253958844205
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -9.244407358286717
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 72.89221799873516
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 2.6244959252084787
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -309.0519118771393
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -21.99431399857837
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -0.1750668755632457
+          powers: {aileron: 1}
+        - coefficient: 17.7781335768973
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 4.10613632583918
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -1.9895226489509712
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.255136110952991
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 275.94819972372125
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 1860.7517083359328
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 3.915165737579639
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 14.327092415387746
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -39.162660452623555
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: -0.2668362893936215
+          powers: {aileron: 1}
+        - coefficient: -138.94219822046162
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.7184721996492913
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.8728569002022671
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -86.20157545652741
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -12.704739610056922
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: 1.6685631248235435
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -39.449881678496105
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 36.40483232303381
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: -0.30550278089131366
+          powers: {aileron: 1}
+        - coefficient: -623.254185057692
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.9240398795984003
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 6.164582239928248
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -1.2283125332728728
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1.3738617143471643
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1533.9239479536166
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -3409.076438235851
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 4.502665931480667
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -3.70895672512105
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: -0.4448487306324349
+          powers: {aileron: 1}
+        - coefficient: -8.020907664164852
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 151.1649117383507
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 22.253361178669397
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1.6899063878571923
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -2.948526601269976
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 5610.5856085804635
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 68.3127207574296
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -113.95781662672809
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -3862.9252153177886
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -0.9079811303263547
+          powers: {aileron: 1}
+        - coefficient: -331.9895387374787
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 195.35226530206145
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 223.99482625930628
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -12.374080653738718
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -11.00428382929803
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 2.81954117788687
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 195.74405271939415
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -4.176684384604042
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 12.268883070754352
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: 94.79100736854278
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 23.494340500972932
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -0.8914021576244541
+          powers: {aileron: 1}
+        - coefficient: 144.42094998884915
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -131.42798328241636
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 351.70603083483144
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -8.41162693558285
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -1225.5563107843325
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -3.7561475321181077
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1621.1114737850583
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -1.2156017124025307
+          powers: {aileron: 1}
+        - coefficient: 95.80101417903758
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 15.774051196258993
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -354.70709145931403
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.2335964249528986
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.3259693642314825
+          powers: {aileron: 1}
+        - coefficient: -8.428183824656962
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1440.4506538780977
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 46.088164307096015
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -3.449150461266648
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -712.8132710723412
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 70.19073221613867
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -120.2289567310309
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 0.2799639505584504
+          powers: {aileron: 1}
+        - coefficient: -4.018995211936432
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -156.1742681951312
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -3807.0851181295848
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 1.086823369771784
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 775.9763438265993
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 87.43628671922748
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 12.31868374149795
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.1501590203495573
+          powers: {aileron: 1}
+        - coefficient: 6350.112755141816
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 2.023083513986891
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -3.048717573419535
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -2.2844253958844205
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 9.244407358286717
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -72.89221799873516
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -2.6244959252084787
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 309.0519118771393
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 21.99431399857837
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 0.1750668755632457
+          powers: {aileron: 1}
+        - coefficient: -17.7781335768973
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -4.10613632583918
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 1.9895226489509712
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.255136110952991
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -275.94819972372125
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -1860.7517083359328
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -3.915165737579639
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -14.327092415387746
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 39.162660452623555
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: 0.2668362893936215
+          powers: {aileron: 1}
+        - coefficient: 138.94219822046162
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.7184721996492913
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.8728569002022671
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 86.20157545652741
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 12.704739610056922
+          powers: {alpha: 1, beta: 6, aileron: 1}
+        - coefficient: -1.6685631248235435
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 39.449881678496105
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -36.40483232303381
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 0.30550278089131366
+          powers: {aileron: 1}
+        - coefficient: 623.254185057692
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.9240398795984003
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -6.164582239928248
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 1.2283125332728728
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1.3738617143471643
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1533.9239479536166
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 3409.076438235851
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -4.502665931480667
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 3.70895672512105
+          powers: {beta: 6, aileron: 1}
+      - - coefficient: 0.4448487306324349
+          powers: {aileron: 1}
+        - coefficient: 8.020907664164852
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -151.1649117383507
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -22.253361178669397
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1.6899063878571923
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 2.948526601269976
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -5610.5856085804635
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -68.3127207574296
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 113.95781662672809
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 3862.9252153177886
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 0.9079811303263547
+          powers: {aileron: 1}
+        - coefficient: 331.9895387374787
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -195.35226530206145
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -223.99482625930628
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 12.374080653738718
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 11.00428382929803
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -2.81954117788687
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -195.74405271939415
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 4.176684384604042
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -12.268883070754352
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      - - coefficient: -94.79100736854278
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -23.494340500972932
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 0.8914021576244541
+          powers: {aileron: 1}
+        - coefficient: -144.42094998884915
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 131.42798328241636
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -351.70603083483144
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 8.41162693558285
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 1225.5563107843325
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 3.7561475321181077
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1621.1114737850583
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 1.2156017124025307
+          powers: {aileron: 1}
+        - coefficient: -95.80101417903758
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -15.774051196258993
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 354.70709145931403
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - - coefficient: 0.061272138946076214
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -0.5730517421531246
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - - coefficient: -0.5181490484990268
+          powers: {alpha: 1, beta: 1, aileron: 1}
+      - []
+      - []
+      - []
+      - - coefficient: 2.4975667326858257
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 21.807116690418944
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 38.05184069930721
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 1.4544818595089954
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 32.207115680717834
+          powers: {alpha: 1, beta: 3, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 367.59757217394434
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -2.989768823602238
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.2771697002512512
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.11680883628785964
+          powers: {aileron: 1}
+        - coefficient: 49.91245314065645
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -8.130089590680242
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: 14.727713694824988
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.07874892489430908
+          powers: {aileron: 1}
+        - coefficient: 254.2589169979656
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 2.889104711208086
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -0.4925001645692337
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -15.423621514049891
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: -0.6987435002475967
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -944.4638879029875
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: 0.7488037871054052
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -61.64351111710819
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -3069.7382693393774
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 99.88274714897224
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -1.1119429889157624
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -172.18866942165624
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 8.553241447705508
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 446.7551677829408
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: 16.294144577110806
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: 0.05582597587546869
+          powers: {aileron: 1}
+        - coefficient: 0.5412465282679131
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 1.4601427357841927
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -1169.0022739356805
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -21.159220832505042
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -1.204789087066556
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 300.493178054162
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: 0.28536612741975925
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.10354924073863096
+          powers: {aileron: 1}
+        - coefficient: -11.666958887669894
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.8062316805870846
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 5.177554714033972
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -44.45208267664651
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.04348486850901005
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 520.1063563035163
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: 1.769913348924804
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.8728680429526761
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 3.5143946014627154
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -0.059973255247986065
+          powers: {aileron: 1}
+        - coefficient: 142.62321040831264
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -160.54977314747606
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 201.8348149435026
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -3.9321402128324867
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 25.23719754305618
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1.74883059576931
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: 1.804577053880619
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -0.12546391245025812
+          powers: {aileron: 1}
+        - coefficient: -10.692964404616081
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.36502640674362674
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 814.6000942212811
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 54.79033605587283
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -33.88621498636396
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 3.3021902626692974
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -67.99316616433872
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -1261.56886932382
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: -685.1217993364444
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -0.6514219281708633
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -440.55253093408044
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 68.92636497205285
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.0019046964687252858
+          powers: {aileron: 1}
+        - coefficient: 169.2199538700157
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 2.9136481308127444
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 5.267512931369611
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -47.353909735412564
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 24.861723235688395
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: -100.6098458938936
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -28.65403450423663
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -683.8679039670227
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: 14.788280171006617
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 1634.3550611098162
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: 1262.1295070051146
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 10.836026348301871
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 3.0152286844062064
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: 897.2187372818429
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 335.6385004267155
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -179.9506466839636
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 0.5755842999124041
+          powers: {aileron: 1}
+        - coefficient: -16.222324554112596
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 5.740080305005153
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 313.5632414706858
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cm_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -367.59757217394434
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 2.989768823602238
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.2771697002512512
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.11680883628785964
+          powers: {aileron: 1}
+        - coefficient: -49.91245314065645
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 8.130089590680242
+          powers: {alpha: 3, aileron: 1}
+      - - coefficient: -14.727713694824988
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.07874892489430908
+          powers: {aileron: 1}
+        - coefficient: -254.2589169979656
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -2.889104711208086
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 0.4925001645692337
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 15.423621514049891
+          powers: {alpha: 3, beta: 4, aileron: 1}
+        - coefficient: 0.6987435002475967
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 944.4638879029875
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: -0.7488037871054052
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 61.64351111710819
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 3069.7382693393774
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -99.88274714897224
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 1.1119429889157624
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 172.18866942165624
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -8.553241447705508
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -446.7551677829408
+          powers: {alpha: 2, beta: 6, aileron: 1}
+        - coefficient: -16.294144577110806
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: -0.05582597587546869
+          powers: {aileron: 1}
+        - coefficient: -0.5412465282679131
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -1.4601427357841927
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 1169.0022739356805
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 21.159220832505042
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 1.204789087066556
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -300.493178054162
+          powers: {alpha: 2, beta: 4, aileron: 1}
+      - - coefficient: -0.28536612741975925
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.10354924073863096
+          powers: {aileron: 1}
+        - coefficient: 11.666958887669894
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 0.8062316805870846
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -5.177554714033972
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: 44.45208267664651
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.04348486850901005
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -520.1063563035163
+          powers: {alpha: 3, beta: 2, aileron: 1}
+      - - coefficient: -1.769913348924804
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.8728680429526761
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -3.5143946014627154
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 0.059973255247986065
+          powers: {aileron: 1}
+        - coefficient: -142.62321040831264
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 160.54977314747606
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -201.8348149435026
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 3.9321402128324867
+          powers: {beta: 4, aileron: 1}
+        - coefficient: -25.23719754305618
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1.74883059576931
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: -1.804577053880619
+          powers: {beta: 6, aileron: 1}
+        - coefficient: 0.12546391245025812
+          powers: {aileron: 1}
+        - coefficient: 10.692964404616081
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.36502640674362674
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -814.6000942212811
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -54.79033605587283
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 33.88621498636396
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -3.3021902626692974
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 67.99316616433872
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 1261.56886932382
+          powers: {alpha: 3, beta: 4, aileron: 1}
+      - - coefficient: 685.1217993364444
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: 0.6514219281708633
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 440.55253093408044
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -68.92636497205285
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: -0.0019046964687252858
+          powers: {aileron: 1}
+        - coefficient: -169.2199538700157
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -2.9136481308127444
+          powers: {beta: 6, aileron: 1}
+        - coefficient: -5.267512931369611
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: 47.353909735412564
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -24.861723235688395
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: 100.6098458938936
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: 28.65403450423663
+          powers: {beta: 4, aileron: 1}
+        - coefficient: 683.8679039670227
+          powers: {alpha: 2, beta: 2, aileron: 1}
+        - coefficient: -14.788280171006617
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -1634.3550611098162
+          powers: {alpha: 3, beta: 6, aileron: 1}
+        - coefficient: -1262.1295070051146
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: -10.836026348301871
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -3.0152286844062064
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -897.2187372818429
+          powers: {alpha: 3, beta: 2, aileron: 1}
+        - coefficient: -335.6385004267155
+          powers: {alpha: 2, beta: 4, aileron: 1}
+        - coefficient: 179.9506466839636
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.5755842999124041
+          powers: {aileron: 1}
+        - coefficient: 16.222324554112596
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -5.740080305005153
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: -313.5632414706858
+          powers: {alpha: 1, beta: 4, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: Cm_rudder
+      name: Cm_rudder+-10sat
       terms:
-      - coefficient: -27.492865379825055
+      - coefficient: 16.542409469963236
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 0.3457626081404589
+        powers: {beta: 5, rudder: 1}
+      - coefficient: -114.36646517240807
         powers: {alpha: 6, beta: 1, rudder: 1}
-      - coefficient: 16.951409261847854
-        powers: {alpha: 6, rudder: 2}
-      - coefficient: -161.40739053700557
-        powers: {alpha: 2, beta: 4, rudder: 4}
-      - coefficient: -54.973259564385195
-        powers: {alpha: 5, rudder: 2}
-      - coefficient: 80.87954184211237
-        powers: {alpha: 5, beta: 1, rudder: 1}
-      - coefficient: 73.83100412955156
-        powers: {alpha: 6, beta: 3, rudder: 3}
-      - coefficient: -2.566870461402456
-        powers: {alpha: 5, beta: 3, rudder: 1}
-      - coefficient: 6.82436015991009
-        powers: {alpha: 2, rudder: 2}
-      - coefficient: 67.247411023403
-        powers: {alpha: 4, rudder: 2}
-      - coefficient: -81.47398526301708
-        powers: {alpha: 4, beta: 1, rudder: 1}
-      - coefficient: -9.923640402926301
-        powers: {alpha: 6, rudder: 4}
-      - coefficient: 13.234377552936795
-        powers: {alpha: 5, rudder: 4}
-      - coefficient: 28.63273472706222
-        powers: {alpha: 3, beta: 1, rudder: 1}
-      - coefficient: -0.1512031628462758
-        powers: {beta: 1, rudder: 1}
-      - coefficient: 191.0326250475976
-        powers: {alpha: 3, beta: 4, rudder: 4}
-      - coefficient: 4.8054948066047745
-        powers: {alpha: 4, beta: 2, rudder: 2}
-      - coefficient: 3.130981915584509
+      - coefficient: -26.438424123587446
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -4.082281559581291
         powers: {alpha: 6, beta: 3, rudder: 1}
-      - coefficient: 10.983122380814914
-        powers: {alpha: 6, beta: 1, rudder: 3}
-      - coefficient: -37.14428306553671
-        powers: {alpha: 3, rudder: 2}
-      - coefficient: 0.12156034448833986
-        powers: {rudder: 2}
-      - coefficient: -251.31293752864508
-        powers: {alpha: 5, beta: 3, rudder: 3}
-      - coefficient: 254.60827301137596
-        powers: {alpha: 4, beta: 3, rudder: 3}
-      - coefficient: -1.8986151414114616
+      - coefficient: 255.2127321305873
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 22.701961591098563
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 8.422285974596901
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      - coefficient: -245.31115706981134
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -2.779383663821881
         powers: {alpha: 1, beta: 3, rudder: 1}
-      - coefficient: -12.648285404711768
-        powers: {alpha: 5, beta: 1, rudder: 3}
-      - coefficient: 48.07561937535016
-        powers: {alpha: 6, beta: 4, rudder: 2}
-      - coefficient: -97.35095916791666
-        powers: {alpha: 5, beta: 4, rudder: 2}
-      - coefficient: 35.73406225436592
-        powers: {alpha: 3, beta: 4, rudder: 2}
-      - coefficient: 1.4823920341890213
-        powers: {beta: 4, rudder: 2}
-      - coefficient: -72.83982747100316
-        powers: {alpha: 3, beta: 3, rudder: 3}
-      - coefficient: -9.340654008567228
-        powers: {alpha: 6, beta: 2, rudder: 4}
+      - coefficient: 101.46751010164982
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -13.624267294724882
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cm_rudder+-10pos
+      terms:
+      - coefficient: -113.6558427947336
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: -0.14293393684176325
+        powers: {rudder: 1}
+      - coefficient: 25.728110988251995
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: 2.7310077328520648
+        powers: {beta: 6, rudder: 1}
+      - coefficient: -91.08429388333181
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 67.93980010709109
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: -4.9496120099668905
+        powers: {alpha: 1, beta: 4, rudder: 1}
+      - coefficient: 40.719419149231896
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -178.21880155452763
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 293.2908148926625
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -221.81290950175168
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: 74.11883712593482
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 404.79789180033043
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -189.8002957063026
+        powers: {alpha: 3, beta: 2, rudder: 1}
+      - coefficient: -677.4529358788276
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 530.4826569909013
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: -8.308163167209374
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 44.18568976839914
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cm_rudder+-10neg
+      terms:
+      - coefficient: 113.6558427947336
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: 0.14293393684176325
+        powers: {rudder: 1}
+      - coefficient: -25.728110988251995
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: -2.7310077328520648
+        powers: {beta: 6, rudder: 1}
+      - coefficient: 91.08429388333181
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: -67.93980010709109
+        powers: {alpha: 5, beta: 4, rudder: 1}
+      - coefficient: 4.9496120099668905
+        powers: {alpha: 1, beta: 4, rudder: 1}
+      - coefficient: -40.719419149231896
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 178.21880155452763
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -293.2908148926625
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 221.81290950175168
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -74.11883712593482
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -404.79789180033043
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: 189.8002957063026
+        powers: {alpha: 3, beta: 2, rudder: 1}
+      - coefficient: 677.4529358788276
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -530.4826569909013
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 8.308163167209374
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: -44.18568976839914
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cm_rudder+-30sat
+      terms:
+      - coefficient: -0.28987281739288917
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -0.4237256520350745
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 14.360099126924323
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      - coefficient: -20.03503637373232
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: -15.016603164339854
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      - coefficient: 0.5049140036466236
+        powers: {alpha: 1, beta: 1, rudder: 1}
+      - coefficient: 20.948054354687237
+        powers: {alpha: 3, beta: 5, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5043,92 +8327,159 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cm_rudder+-30pos
+      terms:
+      - coefficient: -4.930023609280441
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 2.5142349387361103
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 0.14623899506796365
+        powers: {rudder: 1}
+      - coefficient: -37.176270993999346
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -1.4037773909589433
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: -6.993517607389187
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: 0.900394514313016
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: -2.3472263324684395
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 22.625913278498384
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 26.351979400845416
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cm_rudder+-30neg
+      terms:
+      - coefficient: 4.930023609280441
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: -2.5142349387361103
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: -0.14623899506796365
+        powers: {rudder: 1}
+      - coefficient: 37.176270993999346
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 1.4037773909589433
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: 6.993517607389187
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -0.900394514313016
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: 2.3472263324684395
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -22.625913278498384
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: -26.351979400845416
+        powers: {alpha: 4, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      hold: rational
     - kind: blended
       name: Cm_q_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -14.78063045945237
+      - - coefficient: -47.85149847093315
           powers: {q_hat: 1}
-        - coefficient: 215.54779186663998
+        - coefficient: 31.66136263234245
           powers: {alpha: 1, q_hat: 1}
-      - - coefficient: 11.680619216969626
+      - - coefficient: -41.65810296462844
           powers: {q_hat: 1}
-        - coefficient: 1097.2513962742025
+        - coefficient: 40.86741365157895
           powers: {alpha: 1, q_hat: 1}
-      - - coefficient: -701.6284646618151
-          powers: {q_hat: 1}
-        - coefficient: 46934.54039570669
-          powers: {q_hat: 2}
-        - coefficient: 387772.9517529339
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 1786719.8064021997
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: 5132.202897348672
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -11235.212366264204
-          powers: {alpha: 2, q_hat: 1}
-        - coefficient: 12988.397212659518
-          powers: {q_hat: 3}
-        - coefficient: 3599106.1530234674
+        - coefficient: 9345.765833400663
           powers: {alpha: 1, q_hat: 3}
-        - coefficient: -47931001.14069078
-          powers: {alpha: 2, q_hat: 3}
-        - coefficient: 109482498.13464366
+        - coefficient: -783494.1727805173
+          powers: {q_hat: 4}
+        - coefficient: -14655198.319514038
+          powers: {alpha: 1, q_hat: 4}
+        - coefficient: -2192.1470301835984
+          powers: {q_hat: 3}
+      - - coefficient: -29.057753233636088
+          powers: {q_hat: 1}
+        - coefficient: 4870.444317045175
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: -178297.0624019975
+          powers: {alpha: 2, q_hat: 2}
+        - coefficient: -2249.9966366969497
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: -175353.26082785026
+          powers: {q_hat: 3}
+        - coefficient: -652615226.2111614
           powers: {alpha: 3, q_hat: 3}
-      - - coefficient: -371.17628540463113
+      - - coefficient: -43.023885428004625
           powers: {q_hat: 1}
-        - coefficient: -1352343.920269386
+        - coefficient: 3417.1170764158833
           powers: {q_hat: 2}
-        - coefficient: 2383.6784834541745
+        - coefficient: -171.36163675384626
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: 6965116.228645474
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: -10372324.122304324
+        - coefficient: -172586.5781828978
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: -2415.631774725633
-          powers: {alpha: 2, q_hat: 1}
-        - coefficient: -20233.676979286665
+        - coefficient: 9772.642594750432
+          powers: {alpha: 1, q_hat: 2}
+        - coefficient: -28257.14818856628
           powers: {alpha: 3, q_hat: 1}
-      - - coefficient: 2891.52049806623
+      - - coefficient: -52.71595285187699
           powers: {q_hat: 1}
-        - coefficient: 99226.79645958677
+        - coefficient: 1045.6077856737993
           powers: {q_hat: 2}
-        - coefficient: 763518.8113033457
+        - coefficient: -23300.39022915665
           powers: {alpha: 1, q_hat: 2}
-        - coefficient: -3638.1541215992625
-          powers: {alpha: 1, q_hat: 1}
-        - coefficient: -16638.02638909695
+        - coefficient: 2189.561808335619
           powers: {alpha: 2, q_hat: 1}
-        - coefficient: -2773981.455583516
-          powers: {alpha: 2, q_hat: 2}
-        - coefficient: 1853496.9936671068
+        - coefficient: 1622250.752640525
           powers: {alpha: 3, q_hat: 2}
-        - coefficient: 27603.834601773593
+        - coefficient: -14448.586997462044
           powers: {alpha: 3, q_hat: 1}
-      - - coefficient: -526.9785701783677
+      - - coefficient: -42.42210413331013
           powers: {q_hat: 1}
-        - coefficient: 673.9844952297478
+        - coefficient: 43.382910757592455
           powers: {alpha: 1, q_hat: 1}
-        - coefficient: 287657.09402380063
-          powers: {q_hat: 2}
-        - coefficient: -988824.031973617
-          powers: {alpha: 1, q_hat: 2}
-        - coefficient: 1117016.8950350552
+        - coefficient: 2741.978242719052
+          powers: {alpha: 3, q_hat: 1}
+        - coefficient: 9989.293072740189
           powers: {alpha: 2, q_hat: 2}
-        - coefficient: -410755.91181337077
+        - coefficient: -522.873560394065
+          powers: {alpha: 2, q_hat: 1}
+        - coefficient: -126263.75823863636
           powers: {alpha: 3, q_hat: 2}
-      - - coefficient: -67.44021736372831
+      - - coefficient: -35.71569770979668
           powers: {q_hat: 1}
-        - coefficient: 37.97703988854696
+        - coefficient: 8.799414680825967
           powers: {alpha: 1, q_hat: 1}
-      - - coefficient: -32.57935058038439
+        - coefficient: -15.79107832248522
+          powers: {alpha: 2, q_hat: 1}
+      - - coefficient: -32.55438520115099
           powers: {q_hat: 1}
-      - - coefficient: -32.586305143147186
+        - coefficient: -1.7451554413600792
+          powers: {alpha: 1, q_hat: 1}
+        - coefficient: 13.661557000603219
+          powers: {alpha: 2, q_hat: 1}
+      - - coefficient: -32.587274785565604
           powers: {q_hat: 1}
-      - - coefficient: -32.58295104165542
+      - - coefficient: -32.58265299367904
           powers: {q_hat: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -5137,250 +8488,230 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         q_hat: [-0.0075, 0.0075]
       scale: 1.0
+      blend: compact
+      hold: rational
     Cn:
     - kind: blended
       name: Cn_static
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 0.2117397167601235
+      - - coefficient: 0.22188757287584487
           powers: {beta: 1}
-        - coefficient: -0.2348978078899685
+        - coefficient: -0.21191852631044136
           powers: {beta: 3}
-      - - coefficient: 0.0035785713910892803
+      - - coefficient: 0.21723457247356714
           powers: {beta: 1}
-        - coefficient: -0.6321283074041815
+        - coefficient: -0.2107582222733915
           powers: {beta: 3}
-        - coefficient: -1.2232176728034443
+        - coefficient: -0.07318954600087266
           powers: {alpha: 1, beta: 1}
-        - coefficient: 1.4039878701557367
-          powers: {beta: 5}
-        - coefficient: 13.58049068179699
+        - coefficient: 0.20228452938667968
           powers: {alpha: 1, beta: 5}
-        - coefficient: 6.760628888215882
+        - coefficient: -0.429706255519789
           powers: {alpha: 2, beta: 1}
-        - coefficient: 69.87809236839037
+        - coefficient: 2.1035625433772203
           powers: {alpha: 2, beta: 5}
-      - - coefficient: 2.3191078895365353
+      - - coefficient: 0.18978425240746352
           powers: {beta: 1}
-        - coefficient: 1.981070566219834
+        - coefficient: -0.20339768740372316
           powers: {beta: 3}
-        - coefficient: -16.251779209827447
+        - coefficient: 0.0014301090603440348
           powers: {alpha: 1, beta: 1}
-        - coefficient: -88.19260667645365
+        - coefficient: -3.1292442353668086
           powers: {alpha: 1, beta: 3}
-        - coefficient: 83.72432357365683
+        - coefficient: 8.36695135079431
           powers: {alpha: 2, beta: 1}
-        - coefficient: 444.40675288158246
+        - coefficient: -67.643656521924
           powers: {alpha: 2, beta: 3}
-        - coefficient: 207.93904995502277
+        - coefficient: 0.06563435060264114
+          powers: {beta: 5}
+        - coefficient: 55.73789450259419
           powers: {alpha: 3, beta: 1}
-        - coefficient: -11.703334237366164
-          powers: {beta: 5}
-        - coefficient: 79.12201863189601
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -335.0278594888833
+        - coefficient: 87.98472424878909
           powers: {alpha: 2, beta: 5}
-        - coefficient: 1368.572612967714
-          powers: {alpha: 3, beta: 5}
-        - coefficient: -3229.746302233652
-          powers: {alpha: 3, beta: 3}
-        - coefficient: 8.297243103146751e-14
-          powers: {beta: 4}
-        - coefficient: -1.5682137706961247e-13
-          powers: {beta: 6}
-      - - coefficient: -7.402652336603797
-          powers: {beta: 1}
-        - coefficient: -7.787569098481021
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 39.73364802502708
-          powers: {beta: 3}
-        - coefficient: 60.29577542873456
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 6.828386250561536
-          powers: {beta: 5}
-        - coefficient: -39.05376297609479
+        - coefficient: 5.195000408238802
           powers: {alpha: 1, beta: 5}
-        - coefficient: 43.604938243851
+        - coefficient: 334.1398203872098
+          powers: {alpha: 3, beta: 5}
+        - coefficient: -297.1411874394432
+          powers: {alpha: 3, beta: 3}
+        - coefficient: 3.0301242059874944e-12
+          powers: {alpha: 3, beta: 4}
+        - coefficient: -5.8744650459885445e-12
+          powers: {alpha: 3, beta: 6}
+      - - coefficient: 0.10138255800799778
+          powers: {beta: 1}
+        - coefficient: -0.23695186429863352
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.24316961451194563
+          powers: {alpha: 1, beta: 3}
+        - coefficient: -0.008705220841903954
+          powers: {beta: 3}
+        - coefficient: 1.0258697172381992
+          powers: {alpha: 1, beta: 5}
+        - coefficient: -0.037711033304880265
           powers: {alpha: 2, beta: 1}
-        - coefficient: -384.7725781209218
+        - coefficient: -28.218144555755526
           powers: {alpha: 2, beta: 5}
-        - coefficient: -66.22701631082825
+        - coefficient: 19.068334229173022
           powers: {alpha: 2, beta: 3}
-        - coefficient: 100.16244758430456
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 1142.0718545752482
-          powers: {alpha: 3, beta: 5}
-        - coefficient: -1013.3319395829475
-          powers: {alpha: 3, beta: 3}
-        - coefficient: -1.5405510632764474e-13
-          powers: {beta: 4}
-        - coefficient: 2.920605218556089e-13
-          powers: {beta: 6}
-      - - coefficient: -7.3633435964568825
-          powers: {beta: 1}
-        - coefficient: 8.901394066298742
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 30.308799744812823
-          powers: {beta: 3}
-        - coefficient: -19.397938814624627
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 17.806648377818973
+        - coefficient: -0.0019291385049470119
           powers: {beta: 5}
-        - coefficient: -23.46839332861009
-          powers: {alpha: 1, beta: 5}
-        - coefficient: 30.48968564738894
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -273.69844530709565
-          powers: {alpha: 2, beta: 5}
-        - coefficient: 469.4654889357487
-          powers: {alpha: 3, beta: 5}
-        - coefficient: 3.4717072230897696
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 11.243693153122361
+        - coefficient: -43.76444548454237
           powers: {alpha: 3, beta: 1}
-        - coefficient: -192.30753794932284
-          powers: {alpha: 3, beta: 3}
-      - - coefficient: 10.910707662713252
-          powers: {beta: 3}
-        - coefficient: -1.5913370069318442
-          powers: {beta: 1}
-        - coefficient: -1.7285601931307892
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 18.929966497190648
-          powers: {beta: 5}
-        - coefficient: 11.537103068400313
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -7.096834635978473
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -12.488984034393406
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -24.907357355626754
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -107.39944635960352
-          powers: {alpha: 2, beta: 5}
-        - coefficient: 157.36066920363652
+        - coefficient: -275.4184569589922
           powers: {alpha: 3, beta: 5}
-        - coefficient: -8.546363352180041
-          powers: {alpha: 3, beta: 1}
-      - - coefficient: 9.629141189462
-          powers: {beta: 3}
-        - coefficient: -18.785356114794723
-          powers: {beta: 5}
-        - coefficient: 34.90532622871593
-          powers: {alpha: 1, beta: 5}
-        - coefficient: -22.160348413988636
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 11.892343046445891
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -0.07475443781144511
-          powers: {beta: 1}
-        - coefficient: 1.8192039108871685
+        - coefficient: 245.84597870454112
           powers: {alpha: 3, beta: 3}
-        - coefficient: -4.734836836906082
-          powers: {alpha: 2, beta: 5}
-        - coefficient: 0.06251007715756185
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -13.237565480349025
-          powers: {alpha: 3, beta: 5}
-      - - coefficient: 27.051627528702603
-          powers: {beta: 5}
-        - coefficient: 3.0166933380995187
-          powers: {beta: 1}
-        - coefficient: -8.909018022515133
-          powers: {alpha: 1, beta: 1}
-        - coefficient: 8.788932747480017
-          powers: {alpha: 2, beta: 1}
-        - coefficient: -2.9225130570358395
-          powers: {alpha: 3, beta: 1}
-        - coefficient: -22.77655584306827
-          powers: {beta: 3}
-        - coefficient: 52.03718142142152
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -33.17056637753853
-          powers: {alpha: 2, beta: 3}
-        - coefficient: 4.092322096133068
-          powers: {alpha: 3, beta: 3}
-        - coefficient: -56.086641609205806
-          powers: {alpha: 1, beta: 5}
-        - coefficient: 27.246958906072923
-          powers: {alpha: 2, beta: 5}
-        - coefficient: 1.6995126751422067
-          powers: {alpha: 3, beta: 5}
-        - coefficient: -3.888317279630768e-10
-          powers: {beta: 2}
-        - coefficient: 8.111305126196228e-10
-          powers: {alpha: 1, beta: 2}
-        - coefficient: -4.2039713836818735e-10
-          powers: {alpha: 2, beta: 2}
-        - coefficient: 6.306165407122575e-10
-          powers: {beta: 4}
-        - coefficient: -1.305138909672372e-09
-          powers: {alpha: 1, beta: 4}
-        - coefficient: 6.704277422664166e-10
-          powers: {alpha: 2, beta: 4}
-      - - coefficient: -1.8142293355910204
-          powers: {beta: 5}
-        - coefficient: -63.18560254750639
-          powers: {alpha: 1, beta: 5}
-        - coefficient: 112.98383882244397
-          powers: {alpha: 2, beta: 5}
-        - coefficient: -8.953828294956468
-          powers: {beta: 1}
-        - coefficient: 15.761354583760163
-          powers: {alpha: 1, beta: 1}
-        - coefficient: -6.563734996133247
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 20.46190723971456
-          powers: {beta: 3}
-        - coefficient: 1.2227917560819141
-          powers: {alpha: 1, beta: 3}
-        - coefficient: -48.633266872464255
-          powers: {alpha: 2, beta: 3}
-        - coefficient: -49.14271172683295
-          powers: {alpha: 3, beta: 5}
-        - coefficient: 27.956417864000358
-          powers: {alpha: 3, beta: 3}
-        - coefficient: -0.35353669323564807
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 1.9641836406723339e-10
-          powers: {beta: 6}
-        - coefficient: -1.6564710520038912e-10
+        - coefficient: -1.9580493811793628e-14
           powers: {alpha: 1, beta: 6}
-        - coefficient: -9.19550770077159e-11
-          powers: {beta: 4}
-        - coefficient: 7.80155323934468e-11
+        - coefficient: 1.0306119607232252e-14
           powers: {alpha: 1, beta: 4}
-      - - coefficient: -365.73185356560236
-          powers: {beta: 5}
-        - coefficient: -45.274647476167786
+      - - coefficient: 0.025736439963491186
           powers: {beta: 1}
-        - coefficient: 298.83811989613855
-          powers: {beta: 3}
-        - coefficient: -689.7911201962714
-          powers: {alpha: 1, beta: 3}
-        - coefficient: 106.79110453532344
+        - coefficient: -0.8778770535556922
           powers: {alpha: 1, beta: 1}
-        - coefficient: -82.51666757869707
-          powers: {alpha: 2, beta: 1}
-        - coefficient: 835.0204019117274
+        - coefficient: 0.2786119579109347
+          powers: {beta: 3}
+        - coefficient: 3.3247925138073375
+          powers: {alpha: 1, beta: 3}
+        - coefficient: -0.28305533516606407
+          powers: {beta: 5}
+        - coefficient: -3.0013181238120707
           powers: {alpha: 1, beta: 5}
-        - coefficient: -623.8791737620845
-          powers: {alpha: 2, beta: 5}
-        - coefficient: 521.2616133989159
+        - coefficient: -14.266915790251613
           powers: {alpha: 2, beta: 3}
-        - coefficient: -128.29766590634554
-          powers: {alpha: 3, beta: 3}
-        - coefficient: 20.76624051618273
-          powers: {alpha: 3, beta: 1}
-        - coefficient: 151.86201187934782
+        - coefficient: -110.69724806904131
           powers: {alpha: 3, beta: 5}
-        - coefficient: 1.8955014684605704e-12
-          powers: {beta: 4}
-        - coefficient: -8.53329934671574e-13
+        - coefficient: 20.316737484854805
+          powers: {alpha: 2, beta: 5}
+        - coefficient: -29.798299640658005
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 144.3797031397754
+          powers: {alpha: 3, beta: 3}
+      - - coefficient: 0.3649062957196187
+          powers: {beta: 3}
+        - coefficient: -0.14626669356176394
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.30553154039293684
+          powers: {beta: 5}
+        - coefficient: -0.03388419283018974
+          powers: {beta: 1}
+        - coefficient: 2.765820667697639
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -1.3716856019717176
+          powers: {alpha: 2, beta: 3}
+        - coefficient: 85.11418565526837
+          powers: {alpha: 3, beta: 5}
+        - coefficient: -14.980973603315405
+          powers: {alpha: 3, beta: 1}
+        - coefficient: -8.26288528544886
+          powers: {alpha: 2, beta: 5}
+      - - coefficient: 0.20097751638421996
+          powers: {beta: 3}
+        - coefficient: -0.11136120952327046
+          powers: {alpha: 1, beta: 5}
+        - coefficient: 2.817044074515083
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -0.01699380341325359
+          powers: {beta: 1}
+        - coefficient: -0.1306581321691257
+          powers: {beta: 5}
+        - coefficient: 49.89532204654661
+          powers: {alpha: 3, beta: 3}
+        - coefficient: -5.073793750233582
+          powers: {alpha: 2, beta: 5}
+        - coefficient: -0.0046314135663516436
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -90.32098787203056
+          powers: {alpha: 3, beta: 5}
+      - - coefficient: -0.2703453682791284
+          powers: {beta: 5}
+        - coefficient: -8.640742170541612
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 3.840534791617412
+          powers: {alpha: 3, beta: 3}
+        - coefficient: -0.8758062868103957
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -9.668501413776015
+          powers: {alpha: 2, beta: 3}
+        - coefficient: 0.28864910615807005
+          powers: {beta: 3}
+        - coefficient: -0.2069449774524637
+          powers: {alpha: 1, beta: 1}
+        - coefficient: -0.7791829434656585
+          powers: {alpha: 1, beta: 5}
+        - coefficient: -0.022850693289365863
+          powers: {beta: 1}
+        - coefficient: 20.038049112095923
+          powers: {alpha: 2, beta: 5}
+        - coefficient: 0.8303646425195076
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 13.512061224461933
+          powers: {alpha: 3, beta: 5}
+        - coefficient: -1.374883749507679e-15
+          powers: {alpha: 1, beta: 6}
+        - coefficient: -9.795075736271366e-18
           powers: {beta: 2}
+      - - coefficient: -59.225456350150104
+          powers: {alpha: 2, beta: 5}
+        - coefficient: -5.05162874745269
+          powers: {alpha: 2, beta: 1}
+        - coefficient: 44.85856777812505
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -218.0957385100329
+          powers: {alpha: 3, beta: 5}
+        - coefficient: -1.2357394205769616
+          powers: {alpha: 1, beta: 1}
+        - coefficient: 3.588392383148523
+          powers: {alpha: 1, beta: 3}
+        - coefficient: -2.205570599591702
+          powers: {alpha: 1, beta: 5}
+        - coefficient: 0.22781692210125307
+          powers: {beta: 5}
+        - coefficient: -0.08528746783610416
+          powers: {beta: 1}
+        - coefficient: 151.51923499748023
+          powers: {alpha: 3, beta: 3}
+        - coefficient: 0.12033931036357076
+          powers: {beta: 3}
+        - coefficient: -8.280915331677532
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 1.0211434489584906e-15
+          powers: {alpha: 1, beta: 4}
+        - coefficient: 4.217535612842434e-14
+          powers: {alpha: 2, beta: 6}
+      - - coefficient: -4.159448604524194
+          powers: {beta: 5}
+        - coefficient: -0.651417231466327
+          powers: {beta: 1}
+        - coefficient: 3.8205946577541336
+          powers: {beta: 3}
+        - coefficient: 5.652966672231621
+          powers: {alpha: 1, beta: 3}
+        - coefficient: 18.176794006129676
+          powers: {alpha: 2, beta: 1}
+        - coefficient: -7.576509685971668
+          powers: {alpha: 1, beta: 5}
+        - coefficient: -0.5797526106867297
+          powers: {alpha: 1, beta: 1}
+        - coefficient: 188.00585786005914
+          powers: {alpha: 2, beta: 5}
+        - coefficient: -146.35815609616307
+          powers: {alpha: 2, beta: 3}
+        - coefficient: -532.65112351079
+          powers: {alpha: 3, beta: 3}
+        - coefficient: 73.40215940071491
+          powers: {alpha: 3, beta: 1}
+        - coefficient: 687.4251624211407
+          powers: {alpha: 3, beta: 5}
+        - coefficient: 2.4293508942263443e-16
+          powers: {beta: 4}
+        - coefficient: 1.223773482512395e-14
+          powers: {alpha: 1, beta: 6}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5388,205 +8719,820 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
-      name: Cn_aileron
+      name: Cn_aileron+-10sat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 2.8071429641194663
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -16.65937777093553
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -0.24803252754473018
-          powers: {aileron: 2, beta: 1}
-      - - coefficient: 0.6402994549544514
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -1.8818155792359765
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 0.678378824777564
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -5.565129852201733
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 2.214704974993761
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -13.205484730009495
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: -1.345080031283624
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 4.861285816253732
-          powers: {aileron: 4, beta: 3}
-      - - coefficient: 12.548691303549244
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -15.45960952628433
-          powers: {aileron: 4, beta: 3}
-        - coefficient: 0.008794998293377094
+      - []
+      - []
+      - []
+      - - coefficient: -0.17009692216810204
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.02020536612347451
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: -0.058541086379029036
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.011062319004004548
           powers: {aileron: 1}
-        - coefficient: -20.487587601006116
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: 56.980165081313274
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -326.6975088801899
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 626.860489025775
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: -401.79812948482567
-          powers: {aileron: 2, alpha: 3, beta: 1}
-      - - coefficient: 122.41581831257962
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -387.11030139228427
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: 336.81732634933127
-          powers: {aileron: 2, alpha: 2, beta: 3}
-        - coefficient: -38.37047600224453
-          powers: {aileron: 2, alpha: 3, beta: 3}
-        - coefficient: 252.81630541328514
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -374.9079652540988
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 304.8928404559818
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -1090.2103888520264
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: 947.3471177407531
-          powers: {aileron: 4, alpha: 2, beta: 1}
-        - coefficient: -66.99676112667727
-          powers: {aileron: 2, beta: 1}
-        - coefficient: 244.32214994409716
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: -240.0956720236357
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: 39.39336513652607
-          powers: {aileron: 2, alpha: 3, beta: 1}
-      - - coefficient: 455.2343631089294
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -976.6959846802455
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 525.418376169892
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: 4579.783494710863
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -10006.388673445777
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 5496.165327485559
-          powers: {aileron: 4, alpha: 2, beta: 3}
-        - coefficient: -3590.3327491120567
-          powers: {aileron: 4, beta: 1}
-        - coefficient: 7711.875298198356
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: -4152.023641290753
-          powers: {aileron: 4, alpha: 2, beta: 1}
-        - coefficient: -682.5305158366439
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 1477.2087139529863
-          powers: {aileron: 2, alpha: 1, beta: 3}
-        - coefficient: -804.1217572190551
-          powers: {aileron: 2, alpha: 2, beta: 3}
-      - - coefficient: -138.51502388750083
-          powers: {aileron: 2, beta: 1}
-        - coefficient: -1683.6592598808109
-          powers: {aileron: 4, beta: 3}
-        - coefficient: 128.66257620994205
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 1554.02032208479
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 1143.702098202723
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -1051.2475175197965
-          powers: {aileron: 4, alpha: 1, beta: 1}
-        - coefficient: 219.92641740522134
-          powers: {aileron: 2, beta: 3}
-        - coefficient: -205.54368873368747
-          powers: {aileron: 2, alpha: 1, beta: 3}
-      - - coefficient: 14.504659838213007
-          powers: {aileron: 2, beta: 1}
-        - coefficient: 1434.6022128993536
-          powers: {aileron: 4, beta: 3}
-        - coefficient: -267.2348605118624
-          powers: {aileron: 4, beta: 1}
-        - coefficient: -56.38755821128202
-          powers: {aileron: 2, beta: 3}
-        - coefficient: 14.189321928896664
-          powers: {aileron: 2, alpha: 1, beta: 1}
-        - coefficient: 0.7925988287537153
-          powers: {aileron: 2, alpha: 2, beta: 1}
-        - coefficient: -1153.1275312978257
-          powers: {aileron: 4, alpha: 1, beta: 3}
-        - coefficient: 270.02601089890675
-          powers: {aileron: 4, alpha: 2, beta: 3}
+        - coefficient: -0.21732648354532458
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.3516499000138855
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: -0.09496498743762592
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 0.5066128416212566
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - []
+      - - coefficient: -1.9474363153535874
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.15194643814428976
+          powers: {alpha: 1, aileron: 1}
+      - - coefficient: -11.11010376218142
+          powers: {alpha: 2, aileron: 1}
+        - coefficient: -0.2713742289494215
+          powers: {aileron: 1}
+        - coefficient: -2.840076153258034
+          powers: {alpha: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
       saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cn_aileron+-10pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 0.8893801214100714
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -2.378946988313017
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 39.734600687700166
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -6.522869834307025
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 601.1497972124182
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 0.6568421251329175
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 4.004729518342746
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -0.9585093206861364
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -857.223256597679
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -3.008020590776743
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 509.9146680981349
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -19.786538058394253
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.45775135338994405
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.5156226757622311
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 0.44910693764025905
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.8542295426866446
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -13.6664172239485
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -152.24552461301323
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -2.5556447935745292
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -0.9690024902742072
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.6048735167577716
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: 0.6645364197843018
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -366.58513045105565
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -3406.5016406127543
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -307.08079146004445
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.18511783209456398
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -19.86845086307514
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 191.93415635789034
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -2.0463428011958045
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -0.8920360602264557
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 2351.5913523696486
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -151.70422048037494
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 76.85934426339027
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 4023.43007929905
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -2.438200961160649
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -7022.090085615391
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -148.83774444005937
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 110.52373150196219
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 6.850263560397922
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -34.05664136094401
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 40.405974469776645
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 2.3891012215996557
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.22368603827129224
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: 5.269303664351615
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 34.703015641119144
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -17.78150758633293
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -43.48578240646645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 218.22636266191085
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -43.897918842454835
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 222.2268153102707
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 19.113960800576212
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -275.7236198877025
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -20.073762579952174
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 7.8796254547602524
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 105.86444744638368
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -6.097267697736487
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -351.8450636650776
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 4729.882312097374
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -43.06714295168324
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -1791.8205175525466
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 1111.2448742482497
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -2111.043585086816
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cn_aileron+-10neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.8893801214100714
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 2.378946988313017
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -39.734600687700166
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 6.522869834307025
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -601.1497972124182
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: -0.6568421251329175
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -4.004729518342746
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 0.9585093206861364
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 857.223256597679
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 3.008020590776743
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -509.9146680981349
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 19.786538058394253
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.45775135338994405
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.5156226757622311
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -0.44910693764025905
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.8542295426866446
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 13.6664172239485
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 152.24552461301323
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 2.5556447935745292
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 0.9690024902742072
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.6048735167577716
+          powers: {beta: 3, aileron: 1}
+      - - coefficient: -0.6645364197843018
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 366.58513045105565
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 3406.5016406127543
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 307.08079146004445
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.18511783209456398
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 19.86845086307514
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -191.93415635789034
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 2.0463428011958045
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 0.8920360602264557
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -2351.5913523696486
+          powers: {alpha: 3, beta: 3, aileron: 1}
+      - - coefficient: 151.70422048037494
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -76.85934426339027
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -4023.43007929905
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 2.438200961160649
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 7022.090085615391
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 148.83774444005937
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -110.52373150196219
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -6.850263560397922
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 34.05664136094401
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -40.405974469776645
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -2.3891012215996557
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.22368603827129224
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -5.269303664351615
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -34.703015641119144
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 17.78150758633293
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 43.48578240646645
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -218.22636266191085
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 43.897918842454835
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -222.2268153102707
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -19.113960800576212
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 275.7236198877025
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 20.073762579952174
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -7.8796254547602524
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -105.86444744638368
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 6.097267697736487
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 351.8450636650776
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -4729.882312097374
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 43.06714295168324
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 1791.8205175525466
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -1111.2448742482497
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 2111.043585086816
+          powers: {alpha: 3, beta: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cn_aileron+-20sat
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - []
+      - []
+      - - coefficient: 5.389241985189635
+          powers: {alpha: 2, beta: 2, aileron: 1}
+      - - coefficient: 0.029693531906188845
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.2405656654192992
+          powers: {alpha: 1, beta: 2, aileron: 1}
+      - - coefficient: 0.0632952946514663
+          powers: {beta: 2, aileron: 1}
+      - - coefficient: 0.0912395829541656
+          powers: {beta: 2, aileron: 1}
+        - coefficient: -0.08723428230580368
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -0.13487018513392626
+          powers: {beta: 4, aileron: 1}
+      - - coefficient: 15.851499225423357
+          powers: {alpha: 3, aileron: 1}
+        - coefficient: 0.004769046591181361
+          powers: {aileron: 1}
+        - coefficient: -1.866023089826548
+          powers: {alpha: 1, beta: 2, aileron: 1}
+        - coefficient: -0.012285475306188537
+          powers: {alpha: 1, aileron: 1}
+        - coefficient: 6.911384225529015
+          powers: {alpha: 1, beta: 4, aileron: 1}
+        - coefficient: -7.068783327258443
+          powers: {alpha: 1, beta: 6, aileron: 1}
+      - - coefficient: -0.022966992554496312
+          powers: {beta: 2, aileron: 1}
+        - coefficient: 0.0048536776846079925
+          powers: {aileron: 1}
+      - - coefficient: 2.1842717660112365
+          powers: {alpha: 2, aileron: 1}
+      - - coefficient: 0.1188509062158188
+          powers: {aileron: 1}
+        - coefficient: 0.661204333696116
+          powers: {alpha: 1, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cn_aileron+-20pos
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: 3.6200818598477102
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.20445542911793785
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 6.357063836970764
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -3.0035791070330835
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 0.1565066783562298
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -20.879439586436057
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -2.485173293942787
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.6193117876824306
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.31287206187913913
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -409.9172325565286
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 5.7437732110466735
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: 10.899905229131644
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.29764031146745534
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 9.714242409572563
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 0.18265148083820515
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.3330967581677985
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 0.22712943818027576
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 1.0282466271292807
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 3.839233778200469
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -0.39931612659886967
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: 0.2819227852566233
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.9569697186992305
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 57.02081283964735
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -3.371347368248823
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 3.6635909883112783
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.008611254390919112
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: 92.09011837626399
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 15.661223172208967
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 0.3060897150686701
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.7484451262192308
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -256.959711569012
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 387.5716201098158
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 0.011552124666738875
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -3.2100634208580625
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -2761.9173605027436
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 4860.839318075669
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: -1.5450428819683606
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -15.037341731958618
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -8.486184823765894
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 494.947944151839
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -2828.080184788135
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 3095.328647107494
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: 14.601940579892423
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 116.88476303956588
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -278.79176910330744
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: 4.562796810984557
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -6.026642732653392
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: 1.0381961419913077
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 35.7572098740145
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 62.86298637678924
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: 434.66435310649547
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -170.59046403541382
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -28.690244511815845
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 91.1351196691888
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 35.27541134835158
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 180.0681561292822
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -534.581118706332
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [0.016622183352326948, 0.3490658503988659]
+      scale: 1.0
+      blend: compact
+      hold: rational
+    - kind: blended
+      name: Cn_aileron+-20neg
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -3.6200818598477102
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 0.20445542911793785
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -6.357063836970764
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 3.0035791070330835
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -0.1565066783562298
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 20.879439586436057
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: 2.485173293942787
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.6193117876824306
+          powers: {beta: 5, aileron: 1}
+        - coefficient: 0.31287206187913913
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 409.9172325565286
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -5.7437732110466735
+          powers: {alpha: 2, beta: 1, aileron: 1}
+      - - coefficient: -10.899905229131644
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.29764031146745534
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -9.714242409572563
+          powers: {alpha: 2, beta: 3, aileron: 1}
+      - - coefficient: -0.18265148083820515
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -0.3330967581677985
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -0.22712943818027576
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -1.0282466271292807
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -3.839233778200469
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 0.39931612659886967
+          powers: {alpha: 1, beta: 5, aileron: 1}
+      - - coefficient: -0.2819227852566233
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 0.9569697186992305
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -57.02081283964735
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: 3.371347368248823
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -3.6635909883112783
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: -0.008611254390919112
+          powers: {beta: 1, aileron: 1}
+      - - coefficient: -92.09011837626399
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: -15.661223172208967
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -0.3060897150686701
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -0.7484451262192308
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 256.959711569012
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -387.5716201098158
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -0.011552124666738875
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 3.2100634208580625
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 2761.9173605027436
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -4860.839318075669
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      - - coefficient: 1.5450428819683606
+          powers: {beta: 1, aileron: 1}
+        - coefficient: 15.037341731958618
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: 8.486184823765894
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -494.947944151839
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 2828.080184788135
+          powers: {alpha: 3, beta: 3, aileron: 1}
+        - coefficient: -3095.328647107494
+          powers: {alpha: 3, beta: 5, aileron: 1}
+        - coefficient: -14.601940579892423
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: -116.88476303956588
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: 278.79176910330744
+          powers: {alpha: 2, beta: 5, aileron: 1}
+        - coefficient: -4.562796810984557
+          powers: {beta: 3, aileron: 1}
+        - coefficient: 6.026642732653392
+          powers: {beta: 5, aileron: 1}
+      - - coefficient: -1.0381961419913077
+          powers: {beta: 1, aileron: 1}
+        - coefficient: -35.7572098740145
+          powers: {alpha: 1, beta: 1, aileron: 1}
+        - coefficient: -62.86298637678924
+          powers: {alpha: 2, beta: 1, aileron: 1}
+        - coefficient: -434.66435310649547
+          powers: {alpha: 3, beta: 1, aileron: 1}
+        - coefficient: 170.59046403541382
+          powers: {alpha: 1, beta: 3, aileron: 1}
+        - coefficient: 28.690244511815845
+          powers: {beta: 3, aileron: 1}
+        - coefficient: -91.1351196691888
+          powers: {alpha: 2, beta: 3, aileron: 1}
+        - coefficient: -35.27541134835158
+          powers: {beta: 5, aileron: 1}
+        - coefficient: -180.0681561292822
+          powers: {alpha: 1, beta: 5, aileron: 1}
+        - coefficient: 534.581118706332
+          powers: {alpha: 3, beta: 5, aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        aileron: [-0.3490658503988659, -0.016622183352326948]
+      scale: 1.0
+      blend: compact
+      hold: rational
     - kind: polynomial
-      name: Cn_rudder
+      name: Cn_rudder+-10sat
       terms:
-      - coefficient: -7.348302245389332
+      - coefficient: 2.859396604958243
+        powers: {alpha: 7, rudder: 1}
+      - coefficient: 21.84700455100754
         powers: {alpha: 6, beta: 2, rudder: 1}
-      - coefficient: 1.0873318514565296
+      - coefficient: -8.551836459419762
         powers: {alpha: 6, rudder: 1}
-      - coefficient: -0.1487823753117253
-        powers: {rudder: 1}
-      - coefficient: 15.556881403066697
-        powers: {alpha: 5, beta: 2, rudder: 1}
-      - coefficient: 1.9034934847524416
-        powers: {alpha: 6, beta: 4, rudder: 1}
-      - coefficient: -2.412229244626138
-        powers: {alpha: 6, rudder: 3}
-      - coefficient: 87.81976750273688
-        powers: {alpha: 5, beta: 3, rudder: 4}
-      - coefficient: -1.897553632782106
+      - coefficient: -7.303100558492947
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: 8.418412321463794
         powers: {alpha: 5, rudder: 1}
-      - coefficient: -0.7915308293685847
-        powers: {alpha: 1, beta: 1, rudder: 2}
-      - coefficient: 0.9238490398813464
-        powers: {alpha: 3, rudder: 1}
-      - coefficient: 12.155641029101355
-        powers: {alpha: 3, beta: 3, rudder: 2}
-      - coefficient: 5.296032489359774
-        powers: {alpha: 5, beta: 1, rudder: 2}
-      - coefficient: 3.0083696498099743
-        powers: {alpha: 6, beta: 2, rudder: 3}
-      - coefficient: -8.15142274544836
+      - coefficient: -0.06342665911882457
+        powers: {rudder: 1}
+      - coefficient: 7.470151177012875
         powers: {alpha: 4, beta: 2, rudder: 1}
-      - coefficient: 0.1447780398624329
+      - coefficient: -0.3736821952415587
+        powers: {alpha: 1, beta: 2, rudder: 1}
+      - coefficient: -21.886138944134007
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 0.27228540199320755
         powers: {beta: 2, rudder: 1}
-      - coefficient: 3.9878089246663007
-        powers: {alpha: 5, rudder: 3}
-      - coefficient: -1.5913795525594279
-        powers: {alpha: 3, rudder: 3}
-      - coefficient: -10.027146611322502
-        powers: {alpha: 4, beta: 2, rudder: 3}
-      - coefficient: -2.23495381582374
-        powers: {alpha: 5, beta: 4, rudder: 1}
-      - coefficient: -0.3500089055744148
-        powers: {beta: 1, rudder: 4}
-      - coefficient: 4.840490542049819
-        powers: {alpha: 1, beta: 1, rudder: 4}
-      - coefficient: 19.97063486596272
-        powers: {alpha: 6, beta: 3, rudder: 2}
-      - coefficient: -34.6854179856263
-        powers: {alpha: 5, beta: 3, rudder: 2}
-      - coefficient: -3.487270269255703
-        powers: {alpha: 6, beta: 1, rudder: 2}
-      - coefficient: -21.465208569771463
-        powers: {alpha: 2, beta: 3, rudder: 4}
-      - coefficient: -14.978877075702528
-        powers: {alpha: 4, beta: 1, rudder: 4}
-      - coefficient: 0.10404781237681981
-        powers: {rudder: 3}
-      - coefficient: 6.822302419369495
-        powers: {alpha: 3, beta: 2, rudder: 3}
-      - coefficient: 6.48994464974021
-        powers: {alpha: 6, beta: 1, rudder: 4}
-      - coefficient: -56.60047763381129
-        powers: {alpha: 6, beta: 3, rudder: 4}
+      - coefficient: 0.10399821075073376
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: -2.768828789170545
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -0.23654129334842253
+        powers: {beta: 4, rudder: 1}
+      - coefficient: 0.10035269169336664
+        powers: {alpha: 1, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.15866629563584814, 0.15866629563584814]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cn_rudder+-10pos
+      terms:
+      - coefficient: 156.05540329623005
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -445.51159225146176
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -26.213459171555954
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -4.956639942797245
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: -450.9841671151676
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -180.14628193585435
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 74.93731070293174
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 33.73899154456793
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: 0.1816461049735504
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 142.95080664354282
+        powers: {alpha: 3, beta: 5, rudder: 1}
+      - coefficient: 372.03989749709837
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: -44.30902707590833
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: -60.648176854046056
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -112.39647170123337
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      - coefficient: 17.23030227335576
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: 528.2315820312874
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.007933314781792407, 0.16659961041764054]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cn_rudder+-10neg
+      terms:
+      - coefficient: -156.05540329623005
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 445.51159225146176
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 26.213459171555954
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 4.956639942797245
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: 450.9841671151676
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 180.14628193585435
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -74.93731070293174
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: -33.73899154456793
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: -0.1816461049735504
+        powers: {beta: 3, rudder: 1}
+      - coefficient: -142.95080664354282
+        powers: {alpha: 3, beta: 5, rudder: 1}
+      - coefficient: -372.03989749709837
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: 44.30902707590833
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: 60.648176854046056
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 112.39647170123337
+        powers: {alpha: 3, beta: 3, rudder: 1}
+      - coefficient: -17.23030227335576
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -528.2315820312874
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.16659961041764054, -0.007933314781792407]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cn_rudder+-30sat
+      terms:
+      - coefficient: -0.1089114743140402
+        powers: {rudder: 1}
+      - coefficient: -1.4109340163422568
+        powers: {alpha: 7, beta: 2, rudder: 1}
+      - coefficient: -0.08651058155892229
+        powers: {alpha: 1, rudder: 1}
+      - coefficient: 2.3594489078881065
+        powers: {alpha: 7, beta: 4, rudder: 1}
+      - coefficient: 1.2446315199158857
+        powers: {alpha: 4, beta: 4, rudder: 1}
+      - coefficient: -0.5675983964843985
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 1.7653986743945251
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 0.08634616128610216
+        powers: {beta: 2, rudder: 1}
+      - coefficient: 5.255497030450797
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: -3.6973189315229256
+        powers: {alpha: 6, beta: 4, rudder: 1}
+      - coefficient: 0.6017705578916381
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: -1.614920805433355
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -3.8813600313984526
+        powers: {alpha: 4, beta: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -5596,117 +9542,290 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cn_rudder+-30pos
+      terms:
+      - coefficient: 11.421360409785592
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: -74.82548335914267
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: 14.46636328260775
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: -287.0388191682528
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: -0.0917237878539672
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -51.15216985663263
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 261.18389919373215
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: 82.37920907376603
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: -11.128757557748093
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: 2.5893639552923635
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: 0.05754998184631706
+        powers: {beta: 3, rudder: 1}
+      - coefficient: -154.91759459814588
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: 348.12454407858525
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: 63.265995672450835
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: -317.76138382760087
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: -29.1271609861239
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: 142.54859609540918
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [0.02493327502849042, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: Cn_rudder+-30neg
+      terms:
+      - coefficient: -11.421360409785592
+        powers: {alpha: 2, beta: 5, rudder: 1}
+      - coefficient: 74.82548335914267
+        powers: {alpha: 7, beta: 3, rudder: 1}
+      - coefficient: -14.46636328260775
+        powers: {alpha: 7, beta: 1, rudder: 1}
+      - coefficient: 287.0388191682528
+        powers: {alpha: 6, beta: 5, rudder: 1}
+      - coefficient: 0.0917237878539672
+        powers: {beta: 1, rudder: 1}
+      - coefficient: 51.15216985663263
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: -261.18389919373215
+        powers: {alpha: 6, beta: 3, rudder: 1}
+      - coefficient: -82.37920907376603
+        powers: {alpha: 7, beta: 5, rudder: 1}
+      - coefficient: 11.128757557748093
+        powers: {alpha: 2, beta: 3, rudder: 1}
+      - coefficient: -2.5893639552923635
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: -0.05754998184631706
+        powers: {beta: 3, rudder: 1}
+      - coefficient: 154.91759459814588
+        powers: {alpha: 4, beta: 5, rudder: 1}
+      - coefficient: -348.12454407858525
+        powers: {alpha: 5, beta: 5, rudder: 1}
+      - coefficient: -63.265995672450835
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 317.76138382760087
+        powers: {alpha: 5, beta: 3, rudder: 1}
+      - coefficient: 29.1271609861239
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: -142.54859609540918
+        powers: {alpha: 4, beta: 3, rudder: 1}
+      validity:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 1.4835298641951802]
+        beta: [-0.7853981633974483, 0.7853981633974483]
+        rudder: [-0.5235987755982988, -0.02493327502849042]
+      scale: 1.0
+      hold: rational
     - kind: blended
       name: Cn_p_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: 77.98830796630581
-          powers: {p_hat: 1}
-        - coefficient: 927.9110253782121
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 3992.3866885393013
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: 5931.199744157409
+      - - coefficient: 154.42676705588426
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: -93.32244290047164
+      - - coefficient: -0.039510695912667794
           powers: {p_hat: 1}
-        - coefficient: 93.38099202108579
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -4485.206266486111
+        - coefficient: -20.473587556173154
           powers: {alpha: 2, p_hat: 1}
-        - coefficient: -18160.057224741337
+        - coefficient: -100.05260986869182
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: 230.60207411771566
-          powers: {p_hat: 1}
-        - coefficient: 194.4953599405717
+        - coefficient: -0.5998986098164603
           powers: {alpha: 1, p_hat: 1}
-        - coefficient: -5576.074426846958
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: 11775.696267158013
-          powers: {alpha: 3, p_hat: 1}
-        - coefficient: 4.665113397768071
+        - coefficient: -4.957467112011969
           powers: {p_hat: 3}
-        - coefficient: -143.46002682957035
+        - coefficient: -18.713779277709328
           powers: {alpha: 1, p_hat: 3}
-        - coefficient: 462.29241905442814
-          powers: {alpha: 2, p_hat: 3}
-      - - coefficient: -20.060301707953105
-          powers: {p_hat: 1}
-      - - coefficient: 2.0812659755281793
-          powers: {p_hat: 1}
-      - - coefficient: -7.2613300053478955
-          powers: {p_hat: 1}
-        - coefficient: -15.311476105761217
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 118.46108693481963
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -125.94525299012659
-          powers: {alpha: 3, p_hat: 1}
-        - coefficient: 27.6028173317022
-          powers: {p_hat: 2}
-        - coefficient: -98.3979618093123
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: 85.94830667371815
-          powers: {alpha: 2, p_hat: 2}
-        - coefficient: 1.2966403998450398
-          powers: {p_hat: 3}
-      - - coefficient: 4.966285447091343
-          powers: {p_hat: 1}
-        - coefficient: 27.245350043336312
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: -90.75743887268824
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: 61.649745312485
-          powers: {alpha: 3, p_hat: 1}
-        - coefficient: 17.16216770589038
-          powers: {p_hat: 3}
-      - - coefficient: -2830.4847114961435
-          powers: {p_hat: 3}
-        - coefficient: 7739.267143111508
-          powers: {alpha: 1, p_hat: 3}
-        - coefficient: -6958.636056796444
-          powers: {alpha: 2, p_hat: 3}
-        - coefficient: 2055.669334269076
+        - coefficient: 3525.226256903276
           powers: {alpha: 3, p_hat: 3}
-        - coefficient: -0.1663104584894065
-          powers: {p_hat: 1}
-        - coefficient: 0.13834214148901505
-          powers: {p_hat: 2}
-      - - coefficient: 6.199103150160221
-          powers: {p_hat: 1}
-        - coefficient: -11.921684956425777
+        - coefficient: 401.0537736472838
+          powers: {p_hat: 5}
+        - coefficient: 4.1017382875292006
+          powers: {alpha: 1, p_hat: 4}
+        - coefficient: 37.56378943576917
+          powers: {alpha: 2, p_hat: 4}
+      - - coefficient: 0.3973063237094513
           powers: {alpha: 1, p_hat: 1}
-        - coefficient: 19.311561036088495
-          powers: {p_hat: 3}
-        - coefficient: 29.750067242648807
-          powers: {p_hat: 2}
-        - coefficient: -55.37132638195355
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: 25.536092796537005
-          powers: {alpha: 2, p_hat: 2}
-        - coefficient: 5.669039552364097
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -0.08963950364783985
+        - coefficient: -406.98301236017085
           powers: {alpha: 3, p_hat: 1}
-      - - coefficient: 22.514425115357493
-          powers: {p_hat: 3}
-        - coefficient: 181.640869807076
+        - coefficient: -24.424184350242633
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 0.07347881909355693
           powers: {p_hat: 1}
-        - coefficient: -415.7519088207657
-          powers: {alpha: 1, p_hat: 1}
-        - coefficient: 316.78660260802627
-          powers: {alpha: 2, p_hat: 1}
-        - coefficient: -80.22599471898123
-          powers: {alpha: 3, p_hat: 1}
-        - coefficient: -207.1694030673663
-          powers: {p_hat: 2}
-        - coefficient: 307.0644521540652
-          powers: {alpha: 1, p_hat: 2}
-        - coefficient: -112.15817919946778
+        - coefficient: -2.771910566561827
+          powers: {p_hat: 3}
+        - coefficient: 64508.384532144104
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: 153.39702145841696
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 187348.27846276274
+          powers: {alpha: 3, p_hat: 5}
+        - coefficient: 6.462110237093982
+          powers: {p_hat: 4}
+        - coefficient: -611.6987362314414
+          powers: {alpha: 2, p_hat: 4}
+      - - coefficient: 0.018275279778020265
+          powers: {p_hat: 1}
+        - coefficient: 33.418379191633946
           powers: {alpha: 2, p_hat: 2}
+        - coefficient: 17.79982423770896
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 23955.74440557544
+          powers: {alpha: 3, p_hat: 3}
+        - coefficient: 1.1257663034016077
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: 9.555344871188163
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 5.886294236905828
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: -326104.58510869456
+          powers: {alpha: 3, p_hat: 5}
+        - coefficient: -90026.4774851671
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: -28.133993688044775
+          powers: {alpha: 1, p_hat: 4}
+      - - coefficient: 1.3744549021357202
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: 24487.398535210603
+          powers: {p_hat: 7}
+        - coefficient: -9.982386325166695
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 148.9617763980878
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: -150.55316111705574
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: -9076.696487042322
+          powers: {alpha: 1, p_hat: 5}
+        - coefficient: -87.18398239797753
+          powers: {alpha: 2, p_hat: 2}
+        - coefficient: 0.3085244902992945
+          powers: {p_hat: 2}
+        - coefficient: 8.666281735209466
+          powers: {p_hat: 3}
+        - coefficient: -885.8508554615603
+          powers: {p_hat: 5}
+      - - coefficient: -1.853126655012866
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: 88.49931327448138
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 18.01110600357379
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 27.51476387949891
+          powers: {p_hat: 3}
+        - coefficient: -950290.2344376013
+          powers: {alpha: 3, p_hat: 5}
+        - coefficient: 35.962228143289714
+          powers: {alpha: 2, p_hat: 2}
+        - coefficient: -0.32814586706485305
+          powers: {p_hat: 2}
+        - coefficient: -0.06869321785635724
+          powers: {p_hat: 1}
+        - coefficient: -1875.6973257404366
+          powers: {p_hat: 5}
+        - coefficient: 182.58710242717152
+          powers: {alpha: 3, p_hat: 1}
+      - - coefficient: -0.19910433766422655
+          powers: {p_hat: 1}
+        - coefficient: 43.095425494114835
+          powers: {p_hat: 3}
+        - coefficient: -30.32167334961612
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: -22.309276460147753
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 0.4977232611401664
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: -2496.790377400385
+          powers: {p_hat: 5}
+        - coefficient: 2.379607540857567
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: -92.876167709001
+          powers: {alpha: 3, p_hat: 2}
+        - coefficient: -1012.2300590728557
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: 14408386.296467245
+          powers: {alpha: 2, p_hat: 7}
+      - - coefficient: -0.048102577730271906
+          powers: {p_hat: 1}
+        - coefficient: -100557.19572623039
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: -103.55812360244725
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: 4553.197503442929
+          powers: {alpha: 1, p_hat: 5}
+        - coefficient: 16560.751602515422
+          powers: {alpha: 3, p_hat: 3}
+        - coefficient: -4.871429365292785
+          powers: {alpha: 1, p_hat: 2}
+        - coefficient: 620634.3051497904
+          powers: {alpha: 3, p_hat: 6}
+        - coefficient: 1295.9385349661509
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: 21.855798021184416
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: -0.7888708547144195
+          powers: {alpha: 1, p_hat: 1}
+      - - coefficient: 0.2923501805913412
+          powers: {alpha: 1, p_hat: 1}
+        - coefficient: -7.7200308366195305
+          powers: {alpha: 2, p_hat: 1}
+        - coefficient: 40030.134364607096
+          powers: {alpha: 1, p_hat: 6}
+        - coefficient: 561078.8490374112
+          powers: {alpha: 2, p_hat: 6}
+        - coefficient: 150.2911323100685
+          powers: {alpha: 3, p_hat: 1}
+        - coefficient: 523.8863110619058
+          powers: {p_hat: 5}
+        - coefficient: 113.26995828211429
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: 165.16087832881672
+          powers: {p_hat: 6}
+        - coefficient: -1287029.5161632614
+          powers: {alpha: 3, p_hat: 6}
+        - coefficient: 12111.454809871842
+          powers: {p_hat: 7}
+      - - coefficient: 90.14923556751357
+          powers: {p_hat: 3}
+        - coefficient: -11870.93354871736
+          powers: {alpha: 2, p_hat: 3}
+        - coefficient: 17886.17032043516
+          powers: {p_hat: 6}
+        - coefficient: -1923169.5699028678
+          powers: {alpha: 2, p_hat: 6}
+        - coefficient: -5917.566894224727
+          powers: {p_hat: 5}
+        - coefficient: -337986.47400958836
+          powers: {alpha: 1, p_hat: 6}
+        - coefficient: -905.4108238298833
+          powers: {alpha: 1, p_hat: 3}
+        - coefficient: -32831.11422298691
+          powers: {alpha: 3, p_hat: 3}
+        - coefficient: 90952.35942999944
+          powers: {alpha: 2, p_hat: 5}
+        - coefficient: -2896384.5609101006
+          powers: {alpha: 3, p_hat: 6}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
@@ -5714,133 +9833,185 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         p_hat: [-0.107, 0.107]
       scale: 1.0
+      blend: compact
+      hold: rational
     - kind: blended
       name: Cn_r_hat
       blend_input: alpha
       centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
-      width: 0.08726646259971647
+      centered: true
       pieces:
-      - - coefficient: -0.3595059208727365
+      - - coefficient: -0.3692948291930954
           powers: {r_hat: 1}
-        - coefficient: 33.48694379165277
+        - coefficient: 29.32493153914169
           powers: {r_hat: 3}
-        - coefficient: -0.8592181188652516
+        - coefficient: -83.59030621676948
+          powers: {r_hat: 4}
+        - coefficient: -12.054066836108982
+          powers: {alpha: 1, r_hat: 3}
+      - - coefficient: -0.3857047732189272
+          powers: {r_hat: 1}
+        - coefficient: 25.964504131046432
+          powers: {r_hat: 3}
+        - coefficient: -86.57026729961842
+          powers: {r_hat: 4}
+        - coefficient: -42.58967168763364
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: 72113.71720761943
+          powers: {alpha: 3, r_hat: 4}
+        - coefficient: 461370.9420114345
+          powers: {alpha: 2, r_hat: 6}
+        - coefficient: -15.312771821278945
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: -4940563.464747928
+          powers: {alpha: 2, r_hat: 7}
+      - - coefficient: -0.4088023740253572
+          powers: {r_hat: 1}
+        - coefficient: 21.037436237339673
+          powers: {r_hat: 3}
+        - coefficient: -187.7975590977483
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -62.148288100604105
+          powers: {r_hat: 4}
+        - coefficient: 944.2538252117632
+          powers: {alpha: 1, r_hat: 4}
+        - coefficient: 1620.2820026755853
+          powers: {r_hat: 6}
+        - coefficient: -0.7713480800518855
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -9508.457905610683
+          powers: {alpha: 3, r_hat: 4}
+        - coefficient: 156.824291941241
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: 10508.749265324039
+          powers: {alpha: 1, r_hat: 5}
+      - - coefficient: -0.4379421557472392
+          powers: {r_hat: 1}
+        - coefficient: 15.268363619833043
+          powers: {r_hat: 3}
+        - coefficient: 3.954911115153505
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: -5.960599683891732
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: 83521.72023703676
+          powers: {alpha: 3, r_hat: 4}
+        - coefficient: -5106.0343342577125
+          powers: {alpha: 2, r_hat: 4}
+        - coefficient: 0.3260749778019329
+          powers: {alpha: 1, r_hat: 1}
+      - - coefficient: -0.3264980335308933
+          powers: {r_hat: 1}
+        - coefficient: 107.90832984913119
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: 683.3394296551724
+          powers: {r_hat: 5}
+        - coefficient: -3956.9530630731456
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: 2854.583729124693
+          powers: {alpha: 1, r_hat: 5}
+        - coefficient: -424.2313410383848
+          powers: {alpha: 2, r_hat: 3}
+      - - coefficient: -0.17771558338283094
+          powers: {r_hat: 1}
+        - coefficient: 1530.2271326809228
+          powers: {r_hat: 5}
+        - coefficient: -144.84608842741093
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: -26.737788517297883
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 902893.8110268747
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: 24337.09785591206
+          powers: {alpha: 3, r_hat: 3}
+        - coefficient: 2.767777164405415
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -371.71341934310084
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: -60391652.61563619
+          powers: {alpha: 2, r_hat: 7}
+        - coefficient: -16.313063043356124
+          powers: {r_hat: 3}
+      - - coefficient: -0.39813882452046956
+          powers: {r_hat: 1}
+        - coefficient: 23.929609887049924
+          powers: {r_hat: 3}
+        - coefficient: -5.835182733217145
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -75.02101167332673
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: 571.4192792562019
+          powers: {alpha: 1, r_hat: 3}
+        - coefficient: 4355121.89113436
+          powers: {alpha: 3, r_hat: 5}
+        - coefficient: 3.173080863507507
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: -0.19101700912879252
           powers: {r_hat: 2}
-      - - coefficient: -0.33109336635003606
+        - coefficient: -667106.9051964779
+          powers: {alpha: 1, r_hat: 7}
+        - coefficient: -305508904.0021488
+          powers: {alpha: 3, r_hat: 7}
+      - - coefficient: -0.6819435157459862
           powers: {r_hat: 1}
-        - coefficient: 56.5504466131002
+        - coefficient: 120.9076203207214
           powers: {r_hat: 3}
-        - coefficient: -0.720445089125481
+        - coefficient: 18.242303864536417
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 415680.85302820767
+          powers: {r_hat: 7}
+        - coefficient: -1661901.449233572
+          powers: {alpha: 1, r_hat: 7}
+        - coefficient: 2.224551152998788
+          powers: {alpha: 1, r_hat: 1}
+        - coefficient: -94.75857245388333
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: 79824615.21210161
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: -11903.67863036869
+          powers: {r_hat: 5}
+        - coefficient: -1915.1712972476562
+          powers: {alpha: 2, r_hat: 3}
+      - - coefficient: -0.4431329674711158
+          powers: {r_hat: 1}
+        - coefficient: 1.9365698960578692
+          powers: {alpha: 3, r_hat: 1}
+        - coefficient: -3995.065480172123
+          powers: {alpha: 3, r_hat: 5}
+        - coefficient: 977801.1956739823
+          powers: {r_hat: 7}
+        - coefficient: 176.47421731287102
+          powers: {r_hat: 3}
+        - coefficient: -25479.381585892537
+          powers: {r_hat: 5}
+        - coefficient: -0.35009187783348766
+          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 1302.883397697661
+          powers: {alpha: 2, r_hat: 5}
+        - coefficient: 14.243961838300322
+          powers: {alpha: 3, r_hat: 2}
+        - coefficient: -1.9664245163523417
+          powers: {alpha: 2, r_hat: 2}
+      - - coefficient: -0.428988396096319
+          powers: {r_hat: 1}
+        - coefficient: 913562.7366945196
+          powers: {r_hat: 7}
+        - coefficient: 166.70160094137574
+          powers: {r_hat: 3}
+        - coefficient: -23986.253527432327
+          powers: {r_hat: 5}
+        - coefficient: -0.07989619118485398
           powers: {r_hat: 2}
-        - coefficient: 455.8005971738703
-          powers: {alpha: 1, r_hat: 3}
-      - - coefficient: -1.2376723935035285
-          powers: {r_hat: 1}
-        - coefficient: -226.71634090866735
-          powers: {r_hat: 3}
-        - coefficient: 2361.005154358087
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: -1.6708108274745093
-          powers: {r_hat: 2}
-        - coefficient: 5.8884815426631905
-          powers: {alpha: 1, r_hat: 2}
-      - - coefficient: 14.919753170282728
-          powers: {r_hat: 1}
-        - coefficient: -1223.2491821731512
-          powers: {r_hat: 3}
-        - coefficient: -120.16376794186799
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 324.7352553901255
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: 3759.9661261382744
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 2433.6525269574486
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -11886.21421639877
-          powers: {alpha: 3, r_hat: 3}
-      - - coefficient: -64.06773461197831
-          powers: {r_hat: 1}
-        - coefficient: 104.49357293031186
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 291.7757728412836
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -537.5203507304952
-          powers: {alpha: 3, r_hat: 1}
-        - coefficient: -24.872585543630617
-          powers: {r_hat: 3}
-      - - coefficient: -16.4170856724027
-          powers: {r_hat: 1}
-        - coefficient: 26.77004938483264
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 94.52969997930226
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -157.17168344085553
-          powers: {alpha: 3, r_hat: 1}
-        - coefficient: 2270.876157359382
-          powers: {r_hat: 3}
-        - coefficient: -8028.712091289537
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 7268.212725853271
-          powers: {alpha: 2, r_hat: 3}
-      - - coefficient: 10.699094666258633
-          powers: {r_hat: 1}
-        - coefficient: 705.2714702538314
-          powers: {r_hat: 3}
-        - coefficient: 58.32989581870476
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: -191.71262293058547
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: 127.79007832734337
-          powers: {alpha: 3, r_hat: 1}
-        - coefficient: -7675.90858207793
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 15850.148211532305
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -9174.665304773403
-          powers: {alpha: 3, r_hat: 3}
-      - - coefficient: -0.25207879463528565
-          powers: {r_hat: 1}
-        - coefficient: 506.9121753931978
-          powers: {r_hat: 3}
-        - coefficient: -19.831162398376296
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 34.173938387241
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: -506.5467909399568
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: -14.375154811856486
-          powers: {alpha: 3, r_hat: 1}
-      - - coefficient: -23.84512313925735
-          powers: {r_hat: 1}
-        - coefficient: 2695.1663189477254
-          powers: {r_hat: 3}
-        - coefficient: 55.51746249614051
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: -43.19603157261616
-          powers: {alpha: 2, r_hat: 1}
-        - coefficient: 11.197739309907307
-          powers: {alpha: 3, r_hat: 1}
-        - coefficient: -6178.103174040541
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: 4679.881197351494
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -1178.169297230041
-          powers: {alpha: 3, r_hat: 3}
-      - - coefficient: -174.67353026661493
-          powers: {r_hat: 3}
-        - coefficient: 0.24236653107607017
-          powers: {r_hat: 1}
-        - coefficient: 181.59687034291775
-          powers: {alpha: 1, r_hat: 3}
-        - coefficient: -24.608322211246215
-          powers: {alpha: 2, r_hat: 3}
-        - coefficient: -17.513323862034948
-          powers: {alpha: 3, r_hat: 3}
-        - coefficient: -0.4461655193403285
-          powers: {alpha: 1, r_hat: 1}
-        - coefficient: 0.15814350993612
-          powers: {alpha: 2, r_hat: 1}
+        - coefficient: 15.990012387963528
+          powers: {r_hat: 4}
+        - coefficient: -788.256969375079
+          powers: {r_hat: 6}
+        - coefficient: -317796.45897586585
+          powers: {alpha: 2, r_hat: 7}
+        - coefficient: -1480556.2746457022
+          powers: {alpha: 3, r_hat: 7}
+        - coefficient: -11647.002478224991
+          powers: {alpha: 1, r_hat: 7}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
@@ -5848,6 +10019,8 @@ aerodynamics:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      blend: compact
+      hold: rational
   min_airspeed: 1.0
 gravity: {model: constant, g: 32.174}
 atmosphere: {model: us1976}
@@ -5861,67 +10034,223 @@ damage:
     - kind: polynomial
       name: CX_damage_rudder_0
       terms:
-      - coefficient: -0.004039901214521355
+      - coefficient: -0.0036238240784720903
         powers: {}
-      validity: {}
-      saturation: {}
+      - coefficient: -0.15405876082908562
+        powers: {alpha: 2}
+      - coefficient: 15.943895018083001
+        powers: {alpha: 6}
+      - coefficient: 0.0826320154783315
+        powers: {alpha: 3}
+      - coefficient: -18.095443917959553
+        powers: {alpha: 5}
+      - coefficient: -0.10024201137255712
+        powers: {beta: 2}
+      - coefficient: 5.541033818934207
+        powers: {alpha: 4}
+      - coefficient: 1.0876768212308974
+        powers: {beta: 4}
+      - coefficient: 0.5052714400330284
+        powers: {alpha: 1, beta: 2}
+      - coefficient: 7.1357397737627695
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -9.137961084031438
+        powers: {alpha: 1, beta: 4}
+      - coefficient: -65.71362201927275
+        powers: {alpha: 2, beta: 4}
+      - coefficient: -0.00238105325142692
+        powers: {alpha: 1}
+      - coefficient: -832.7274907013727
+        powers: {alpha: 6, beta: 2}
+      - coefficient: 317.9305914287569
+        powers: {alpha: 3, beta: 4}
+      - coefficient: 904.177412165254
+        powers: {alpha: 5, beta: 2}
+      - coefficient: -258.9519512665474
+        powers: {alpha: 4, beta: 2}
+      - coefficient: 1299.1684866807773
+        powers: {alpha: 4, beta: 4}
+      - coefficient: 6774.472787529016
+        powers: {alpha: 6, beta: 4}
+      - coefficient: -6621.134144426219
+        powers: {alpha: 5, beta: 4}
+      - coefficient: -8.002553613761483
+        powers: {alpha: 3, beta: 2}
+      - coefficient: -8.825729171073334e-14
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -5.632821912431473e-17
+        powers: {beta: 1}
+      - coefficient: 2.255560646081153e-15
+        powers: {beta: 3}
+      - coefficient: 4.350416809232747e-12
+        powers: {alpha: 6, beta: 3}
+      - coefficient: 2.760587228757125e-16
+        powers: {alpha: 1, beta: 1}
+      - coefficient: 2.7015669858242243e-14
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -3.1162016840942303e-14
+        powers: {alpha: 1, beta: 3}
+      - coefficient: 9.685378451035383e-13
+        powers: {alpha: 3, beta: 3}
+      - coefficient: -2.6881542421586154e-12
+        powers: {alpha: 4, beta: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_rudder_1
       terms:
-      - coefficient: 0.0685295578003831
+      - coefficient: 0.0815836056593728
         powers: {rudder: 2}
-      - coefficient: -0.1525286683277378
+      - coefficient: -1.1325805943887077
         powers: {alpha: 2, rudder: 2}
+      - coefficient: -0.05514663606610461
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -4.909690381012862
+        powers: {alpha: 2, beta: 1, rudder: 3}
+      - coefficient: -26.98208745877033
+        powers: {alpha: 6, rudder: 2}
+      - coefficient: 13.201215840203924
+        powers: {alpha: 3, rudder: 2}
+      - coefficient: 463.93009112814286
+        powers: {alpha: 6, beta: 1, rudder: 3}
+      - coefficient: 0.7424667280763828
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: -190.75612967516398
+        powers: {alpha: 6, rudder: 4}
+      - coefficient: -0.15076988919153425
+        powers: {alpha: 1, rudder: 2}
+      - coefficient: 0.379349767762427
+        powers: {alpha: 1, rudder: 4}
+      - coefficient: -0.061223256917300656
+        powers: {rudder: 4}
+      - coefficient: -8.862594183575727
+        powers: {alpha: 3, beta: 2, rudder: 2}
+      - coefficient: 163.58199368055827
+        powers: {alpha: 5, rudder: 4}
+      - coefficient: -29.543372152532655
+        powers: {alpha: 3, rudder: 4}
+      - coefficient: -1.3652100217709178
+        powers: {alpha: 1, beta: 3, rudder: 3}
+      - coefficient: 5.805719294078433
+        powers: {alpha: 5, beta: 2, rudder: 2}
+      - coefficient: 23.453797532503575
+        powers: {alpha: 4, beta: 2, rudder: 4}
+      - coefficient: -45.67516777367944
+        powers: {alpha: 4, rudder: 2}
+      - coefficient: 5.500820482701709
+        powers: {alpha: 2, rudder: 4}
+      - coefficient: 79.47727987301101
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 0.07444532133364064
+        powers: {beta: 1, rudder: 3}
+      - coefficient: -0.027270566485328867
+        powers: {alpha: 1, beta: 1, rudder: 1}
+      - coefficient: 62.432331461612065
+        powers: {alpha: 5, rudder: 2}
+      - coefficient: -55.95291650275745
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 4.223511486463032
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -563.8301483808705
+        powers: {alpha: 5, beta: 1, rudder: 3}
+      - coefficient: 2.182329968782937
+        powers: {alpha: 2, beta: 2, rudder: 2}
+      - coefficient: -36.29658736352674
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: 186.82635729815223
+        powers: {alpha: 4, beta: 1, rudder: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     CY:
     - kind: polynomial
       name: CY_damage_rudder_0
       terms:
-      - coefficient: 0.09550454049691101
+      - coefficient: 0.10704830858078723
         powers: {beta: 1}
+      - coefficient: -1.437174268066761
+        powers: {alpha: 3, beta: 1}
+      - coefficient: 1.012100284469068
+        powers: {beta: 3}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CY_damage_rudder_1
       terms:
-      - coefficient: -0.1959982054868094
+      - coefficient: -0.21926224064640457
         powers: {r_hat: 1}
+      - coefficient: -377.479159746594
+        powers: {alpha: 6, r_hat: 1}
+      - coefficient: 4.230541006990618
+        powers: {r_hat: 3}
+      - coefficient: 271.7468620334184
+        powers: {alpha: 5, r_hat: 1}
+      - coefficient: -19.223681059424134
+        powers: {alpha: 3, r_hat: 1}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        r_hat: [-0.112, 0.112]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CY_damage_rudder_2
       terms:
-      - coefficient: -0.22282731939760303
+      - coefficient: -0.22282731939759512
         powers: {r_hat: 1}
-      - coefficient: 3363.1293269084567
+      - coefficient: 3363.129326908339
         powers: {alpha: 6, r_hat: 1}
-      - coefficient: 1832.1187712170054
+      - coefficient: 1832.1187712169399
         powers: {alpha: 4, r_hat: 1}
       - coefficient: 1.986445425479115
         powers: {alpha: 1, r_hat: 1}
-      - coefficient: -4325.830031626331
+      - coefficient: -4325.8300316261875
         powers: {alpha: 5, r_hat: 1}
-      - coefficient: -251.97894923173655
+      - coefficient: -251.9789492317219
         powers: {alpha: 3, r_hat: 1}
-      - coefficient: -6.125194409215527
+      - coefficient: -6.125194409217076
         powers: {alpha: 2, r_hat: 1}
-      - coefficient: 3.4801904451028225e-13
-        powers: {alpha: 6, r_hat: 2}
-      - coefficient: 2.2885664131300607e-11
-        powers: {alpha: 6, r_hat: 3}
-      - coefficient: -5.856832372011857e-13
-        powers: {alpha: 2, r_hat: 3}
+      - coefficient: 2.8748808285750916e-10
+        powers: {r_hat: 5}
+      - coefficient: -2.1639715292536897e-12
+        powers: {r_hat: 3}
+      - coefficient: -1.51114121331468e-08
+        powers: {r_hat: 7}
+      - coefficient: 1.656618922700333e-06
+        powers: {alpha: 6, r_hat: 5}
+      - coefficient: -1.5476288249514873e-05
+        powers: {alpha: 3, r_hat: 7}
+      - coefficient: 1.7849170083754215e-08
+        powers: {alpha: 2, r_hat: 5}
+      - coefficient: 6.922792319705895e-05
+        powers: {alpha: 4, r_hat: 7}
+      - coefficient: -6.327609998540073e-05
+        powers: {alpha: 5, r_hat: 7}
+      - coefficient: -2.672399442614402e-05
+        powers: {alpha: 6, r_hat: 7}
+      - coefficient: -9.681378000573255e-07
+        powers: {alpha: 5, r_hat: 5}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
@@ -5929,29 +10258,71 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CY_damage_rudder_3
       terms:
-      - coefficient: -0.2692682731721652
+      - coefficient: -0.3084686527963266
         powers: {rudder: 1}
-      - coefficient: 0.5741047232907046
+      - coefficient: -0.9010730488820645
         powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.2534043297244492
+        powers: {rudder: 3}
+      - coefficient: -472.2471086727647
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 184.0073174286574
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 0.7297625756143863
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -5.527916886602113
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -0.26508632644279134
+        powers: {beta: 1, rudder: 2}
+      - coefficient: 0.4862327452253057
+        powers: {alpha: 1, beta: 1, rudder: 2}
+      - coefficient: -0.958826727304357
+        powers: {beta: 2, rudder: 3}
+      - coefficient: -231.64991066447237
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 86.97693106715636
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -1.0642069173591713
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: -3.7329576278642294
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: 460.8489690911669
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: 114.79290737231157
+        powers: {alpha: 6, beta: 2, rudder: 3}
+      - coefficient: -14.94062182494388
+        powers: {alpha: 1, beta: 3, rudder: 4}
+      - coefficient: 122.00025464735906
+        powers: {alpha: 4, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cl:
     - kind: polynomial
       name: Cl_damage_rudder_0
       terms:
-      - coefficient: 0.010894160260300484
+      - coefficient: 0.016093429740045618
         powers: {beta: 1}
+      - coefficient: -0.3823972015284951
+        powers: {alpha: 4, beta: 1}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_rudder_1
       terms:
@@ -5961,41 +10332,85 @@ damage:
         r_hat: [-0.112, 0.112]
       saturation: {}
       scale: 1.0
+      hold: tanh
     - kind: polynomial
       name: Cl_damage_rudder_2
       terms:
-      - coefficient: -0.022102643580237155
+      - coefficient: -0.027703807601425
         powers: {rudder: 1}
-      - coefficient: 0.1635731058957124
+      - coefficient: -0.04906057159459038
         powers: {alpha: 2, rudder: 3}
+      - coefficient: -0.07108427272456595
+        powers: {beta: 1, rudder: 2}
+      - coefficient: -87.14165096268596
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: 0.04431724787066038
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.025823207556505752
+        powers: {rudder: 3}
+      - coefficient: 61.5667365381508
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 0.18488786778828895
+        powers: {beta: 1, rudder: 4}
+      - coefficient: 0.06675769514896991
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -0.28367866494245725
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: -4.157694675246737
+        powers: {alpha: 3, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_rudder_1
       terms:
-      - coefficient: -0.13260023970456658
+      - coefficient: -0.17703769214273368
         powers: {rudder: 2}
+      - coefficient: -2.7594607807520766
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: 0.5522254298133491
+        powers: {alpha: 2, rudder: 2}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_rudder_0
       terms:
-      - coefficient: -0.06201345585413664
+      - coefficient: -0.05149596420325694
         powers: {beta: 1}
-      - coefficient: 0.31002476684313596
+      - coefficient: -1.3080181535890891
         powers: {alpha: 2, beta: 1}
-      - coefficient: -0.44440278112771947
+      - coefficient: -0.6413233288309316
         powers: {beta: 3}
+      - coefficient: 742.8633129007911
+        powers: {alpha: 6, beta: 3}
+      - coefficient: 3.4006119034277673
+        powers: {alpha: 3, beta: 1}
+      - coefficient: 24.65574723297423
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -533.8614689620641
+        powers: {alpha: 5, beta: 3}
+      - coefficient: -4.228364789228671
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 0.10465148883204178
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -2.8019928676689436
+        powers: {alpha: 1, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6003,46 +10418,93 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cn_damage_rudder_1
       terms:
       - coefficient: 0.12306999567538683
         powers: {r_hat: 1}
-      - coefficient: -8.247485628877119
+      - coefficient: -8.824470768902303
         powers: {r_hat: 3}
-      - coefficient: 10.46870496951511
+      - coefficient: 18.46514814877979
         powers: {alpha: 1, r_hat: 3}
-      - coefficient: 0.1269434428011187
-        powers: {r_hat: 2}
+      - coefficient: 26.1855663897027
+        powers: {r_hat: 4}
+      - coefficient: -63.464646207731896
+        powers: {alpha: 1, r_hat: 4}
+      - coefficient: -85.87259975612251
+        powers: {alpha: 4, r_hat: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
       saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cn_damage_rudder_2
       terms:
-      - coefficient: 0.1571578400894276
+      - coefficient: 0.15867771750304335
         powers: {rudder: 1}
-      - coefficient: 0.31510557066810607
+      - coefficient: 0.47507073157838775
         powers: {alpha: 2, rudder: 1}
-      - coefficient: -0.11891949772907791
+      - coefficient: -0.12658767295061157
         powers: {rudder: 3}
-      - coefficient: 0.14299921961215825
+      - coefficient: 0.2099907682211444
         powers: {beta: 1, rudder: 2}
-      - coefficient: -0.7709494321500641
+      - coefficient: 2.1783074182882793
         powers: {alpha: 2, beta: 1, rudder: 2}
-      - coefficient: -0.2713262889649007
+      - coefficient: -0.3715776470300633
         powers: {beta: 2, rudder: 1}
-      - coefficient: 1.5506874731318137
-        powers: {alpha: 2, beta: 2, rudder: 1}
-      - coefficient: 5.458326859886345
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -2.701327967621396
+      - coefficient: -1.0933694883175322
+        powers: {alpha: 1, beta: 2, rudder: 3}
+      - coefficient: -143.38986989586007
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 8.202804895638687
         powers: {alpha: 3, rudder: 1}
-      - coefficient: 0.13666051535770696
+      - coefficient: 0.15270150943759392
         powers: {alpha: 1, rudder: 3}
+      - coefficient: 188.72813883207306
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -77.55546889123556
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -0.07997471078242553
+        powers: {alpha: 1, rudder: 1}
+      - coefficient: -2.99975305594732
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: -0.3381256474470346
+        powers: {beta: 1, rudder: 4}
+      - coefficient: -635.4365556039409
+        powers: {alpha: 6, beta: 1, rudder: 4}
+      - coefficient: 0.6294599310405354
+        powers: {beta: 2, rudder: 3}
+      - coefficient: 959.959814350252
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -71.28564256859
+        powers: {alpha: 3, beta: 2, rudder: 1}
+      - coefficient: -7.460405576459465
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: 119.56530603319214
+        powers: {alpha: 6, rudder: 3}
+      - coefficient: -54.52671462007155
+        powers: {alpha: 4, beta: 1, rudder: 2}
+      - coefficient: 0.9018646020364651
+        powers: {alpha: 1, beta: 2, rudder: 1}
+      - coefficient: -1306.2425536059704
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 567.0348943762195
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 387.12706483148645
+        powers: {alpha: 5, beta: 1, rudder: 4}
+      - coefficient: -148.39332195961592
+        powers: {alpha: 5, rudder: 3}
+      - coefficient: 59.088457071046655
+        powers: {alpha: 4, rudder: 3}
+      - coefficient: -7.122433926291417
+        powers: {alpha: 2, beta: 1, rudder: 4}
+      - coefficient: 83.72792657688746
+        powers: {alpha: 5, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6052,6 +10514,7 @@ damage:
         beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
 - name: vertical_tail
   description: 'Vertical Tail Off (DesignSim dC6_damage case 2): bas, ddscale and ddinc increments; surfaces
     lost: rudder; mass/cg/inertia changes of DamageModels_T2.m not included'
@@ -6061,141 +10524,351 @@ damage:
     - kind: polynomial
       name: CX_damage_vertical_tail_0
       terms:
-      - coefficient: -1.2613260287510752
+      - coefficient: 1.9006525426874834
         powers: {beta: 4}
+      - coefficient: -0.36997739275381075
+        powers: {alpha: 1, beta: 2}
+      - coefficient: -0.2415333237729384
+        powers: {beta: 2}
+      - coefficient: 0.0018311543758688725
+        powers: {}
+      - coefficient: 2.923132188873105
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -10.826889732282051
+        powers: {alpha: 2, beta: 4}
+      - coefficient: -2.4720514038896066
+        powers: {alpha: 3, beta: 2}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_vertical_tail_1
       terms:
-      - coefficient: 0.0685295578003831
+      - coefficient: 0.0815836056593728
         powers: {rudder: 2}
-      - coefficient: -0.1525286683277378
+      - coefficient: -1.1325805943887077
         powers: {alpha: 2, rudder: 2}
+      - coefficient: -0.05514663606610461
+        powers: {beta: 1, rudder: 1}
+      - coefficient: -4.909690381012862
+        powers: {alpha: 2, beta: 1, rudder: 3}
+      - coefficient: -26.98208745877033
+        powers: {alpha: 6, rudder: 2}
+      - coefficient: 13.201215840203924
+        powers: {alpha: 3, rudder: 2}
+      - coefficient: 463.93009112814286
+        powers: {alpha: 6, beta: 1, rudder: 3}
+      - coefficient: 0.7424667280763828
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: -190.75612967516398
+        powers: {alpha: 6, rudder: 4}
+      - coefficient: -0.15076988919153425
+        powers: {alpha: 1, rudder: 2}
+      - coefficient: 0.379349767762427
+        powers: {alpha: 1, rudder: 4}
+      - coefficient: -0.061223256917300656
+        powers: {rudder: 4}
+      - coefficient: -8.862594183575727
+        powers: {alpha: 3, beta: 2, rudder: 2}
+      - coefficient: 163.58199368055827
+        powers: {alpha: 5, rudder: 4}
+      - coefficient: -29.543372152532655
+        powers: {alpha: 3, rudder: 4}
+      - coefficient: -1.3652100217709178
+        powers: {alpha: 1, beta: 3, rudder: 3}
+      - coefficient: 5.805719294078433
+        powers: {alpha: 5, beta: 2, rudder: 2}
+      - coefficient: 23.453797532503575
+        powers: {alpha: 4, beta: 2, rudder: 4}
+      - coefficient: -45.67516777367944
+        powers: {alpha: 4, rudder: 2}
+      - coefficient: 5.500820482701709
+        powers: {alpha: 2, rudder: 4}
+      - coefficient: 79.47727987301101
+        powers: {alpha: 5, beta: 1, rudder: 1}
+      - coefficient: 0.07444532133364064
+        powers: {beta: 1, rudder: 3}
+      - coefficient: -0.027270566485328867
+        powers: {alpha: 1, beta: 1, rudder: 1}
+      - coefficient: 62.432331461612065
+        powers: {alpha: 5, rudder: 2}
+      - coefficient: -55.95291650275745
+        powers: {alpha: 6, beta: 1, rudder: 1}
+      - coefficient: 4.223511486463032
+        powers: {alpha: 3, beta: 1, rudder: 1}
+      - coefficient: -563.8301483808705
+        powers: {alpha: 5, beta: 1, rudder: 3}
+      - coefficient: 2.182329968782937
+        powers: {alpha: 2, beta: 2, rudder: 2}
+      - coefficient: -36.29658736352674
+        powers: {alpha: 4, beta: 1, rudder: 1}
+      - coefficient: 186.82635729815223
+        powers: {alpha: 4, beta: 1, rudder: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     CY:
     - kind: polynomial
       name: CY_damage_vertical_tail_0
       terms:
-      - coefficient: 0.647681982762446
+      - coefficient: 0.6468541272253271
         powers: {beta: 1}
-      - coefficient: -2.139159537956333
+      - coefficient: -3.0784026262071533
         powers: {alpha: 2, beta: 1}
+      - coefficient: -288.4132961363515
+        powers: {alpha: 4, beta: 3}
+      - coefficient: 674.339254046558
+        powers: {alpha: 5, beta: 3}
+      - coefficient: 0.32799558466712914
+        powers: {alpha: 1, beta: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CY_damage_vertical_tail_1
       terms:
-      - coefficient: -0.7134350395571339
+      - coefficient: -0.5936877664635306
         powers: {r_hat: 1}
-      - coefficient: 29.349019876488118
-        powers: {alpha: 6, r_hat: 1}
+      - coefficient: 26.83730002961572
+        powers: {alpha: 5, r_hat: 1}
+      - coefficient: -0.9205481732793817
+        powers: {alpha: 1, r_hat: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CY_damage_vertical_tail_2
       terms:
-      - coefficient: -0.2692682731721652
+      - coefficient: -0.3084686527963266
         powers: {rudder: 1}
-      - coefficient: 0.5741047232907046
+      - coefficient: -0.9010730488820645
         powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.2534043297244492
+        powers: {rudder: 3}
+      - coefficient: -472.2471086727647
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 184.0073174286574
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 0.7297625756143863
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -5.527916886602113
+        powers: {alpha: 3, rudder: 1}
+      - coefficient: -0.26508632644279134
+        powers: {beta: 1, rudder: 2}
+      - coefficient: 0.4862327452253057
+        powers: {alpha: 1, beta: 1, rudder: 2}
+      - coefficient: -0.958826727304357
+        powers: {beta: 2, rudder: 3}
+      - coefficient: -231.64991066447237
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: 86.97693106715636
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -1.0642069173591713
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: -3.7329576278642294
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: 460.8489690911669
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: 114.79290737231157
+        powers: {alpha: 6, beta: 2, rudder: 3}
+      - coefficient: -14.94062182494388
+        powers: {alpha: 1, beta: 3, rudder: 4}
+      - coefficient: 122.00025464735906
+        powers: {alpha: 4, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+        rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cl:
     - kind: polynomial
       name: Cl_damage_vertical_tail_0
       terms:
-      - coefficient: 0.06401347079025495
+      - coefficient: 0.07004365040410247
         powers: {beta: 1}
-      - coefficient: -0.1730204888864433
+      - coefficient: -0.2136850875376567
         powers: {alpha: 2, beta: 1}
+      - coefficient: -0.2113339048820301
+        powers: {beta: 3}
+      - coefficient: 0.5956863291294087
+        powers: {alpha: 1, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_vertical_tail_1
       terms:
-      - coefficient: -0.05024164460609484
+      - coefficient: -0.049454753761008316
         powers: {r_hat: 1}
+      - coefficient: -0.17223200133407443
+        powers: {alpha: 1, r_hat: 1}
+      - coefficient: -5.95588086389149
+        powers: {alpha: 3, r_hat: 1}
+      - coefficient: 11.013537073197227
+        powers: {alpha: 5, r_hat: 1}
+      - coefficient: 1.993221691143076
+        powers: {alpha: 2, r_hat: 1}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_vertical_tail_2
       terms:
-      - coefficient: -0.022102643580237155
+      - coefficient: -0.027703807601425
         powers: {rudder: 1}
-      - coefficient: 0.1635731058957124
+      - coefficient: -0.04906057159459038
         powers: {alpha: 2, rudder: 3}
+      - coefficient: -0.07108427272456595
+        powers: {beta: 1, rudder: 2}
+      - coefficient: -87.14165096268596
+        powers: {alpha: 6, beta: 1, rudder: 2}
+      - coefficient: 0.04431724787066038
+        powers: {alpha: 2, rudder: 1}
+      - coefficient: 0.025823207556505752
+        powers: {rudder: 3}
+      - coefficient: 61.5667365381508
+        powers: {alpha: 5, beta: 1, rudder: 2}
+      - coefficient: 0.18488786778828895
+        powers: {beta: 1, rudder: 4}
+      - coefficient: 0.06675769514896991
+        powers: {beta: 2, rudder: 1}
+      - coefficient: -0.28367866494245725
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: -4.157694675246737
+        powers: {alpha: 3, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_vertical_tail_0
       terms:
-      - coefficient: 0.022501774823964
+      - coefficient: 0.02789496815286693
         powers: {}
-      validity: {}
-      saturation: {}
+      - coefficient: -0.11971353410030128
+        powers: {alpha: 2}
+      - coefficient: 0.3664017927390123
+        powers: {beta: 2}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cm_damage_vertical_tail_1
       terms:
-      - coefficient: -0.13260023970456658
+      - coefficient: -0.17703769214273368
         powers: {rudder: 2}
+      - coefficient: -2.7594607807520766
+        powers: {alpha: 2, beta: 1, rudder: 1}
+      - coefficient: 0.5522254298133491
+        powers: {alpha: 2, rudder: 2}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_vertical_tail_0
       terms:
-      - coefficient: -0.3263504428563258
+      - coefficient: -0.3281591149395932
         powers: {beta: 1}
-      - coefficient: -395.0163656936879
-        powers: {alpha: 5, beta: 1}
-      - coefficient: -91.4666136802351
+      - coefficient: 0.31930022936710856
+        powers: {alpha: 2, beta: 1}
+      - coefficient: -1861.6358821668678
         powers: {alpha: 6, beta: 3}
-      - coefficient: -16.771841701568427
-        powers: {alpha: 3, beta: 1}
-      - coefficient: 158.12090809546882
-        powers: {alpha: 4, beta: 1}
-      - coefficient: 309.21587078305305
+      - coefficient: 3262.355662620952
+        powers: {alpha: 5, beta: 3}
+      - coefficient: 0.18860684717559828
+        powers: {alpha: 1, beta: 1}
+      - coefficient: 351.5093465614596
         powers: {alpha: 6, beta: 1}
-      - coefficient: 0.3085833362936885
+      - coefficient: 0.30219230203954917
         powers: {beta: 3}
+      - coefficient: -32.19551121687262
+        powers: {alpha: 3, beta: 1}
+      - coefficient: -1963.0702417997366
+        powers: {alpha: 4, beta: 3}
+      - coefficient: 398.3771471992642
+        powers: {alpha: 3, beta: 3}
+      - coefficient: 6.665270925300942
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -488.73278087528746
+        powers: {alpha: 5, beta: 1}
+      - coefficient: 222.51886133790725
+        powers: {alpha: 4, beta: 1}
+      - coefficient: -6.164448850285764
+        powers: {alpha: 1, beta: 3}
+      - coefficient: -2.4811763583326626e-10
+        powers: {alpha: 4, beta: 4}
+      - coefficient: 6.000751480780509e-11
+        powers: {alpha: 3, beta: 4}
+      - coefficient: -4.408213439544159e-12
+        powers: {alpha: 2, beta: 4}
+      - coefficient: 3.962110835520851e-10
+        powers: {alpha: 5, beta: 4}
+      - coefficient: -2.0729959237319085e-10
+        powers: {alpha: 6, beta: 4}
+      - coefficient: -4.914554877994895e-14
+        powers: {alpha: 1, beta: 4}
+      - coefficient: 9.125647184031123e-15
+        powers: {beta: 4}
+      - coefficient: -1.187065662917038e-11
+        powers: {alpha: 6, beta: 2}
+      - coefficient: -2.1735189112401405e-12
+        powers: {alpha: 4, beta: 2}
+      - coefficient: 1.0260374430789693e-11
+        powers: {alpha: 5, beta: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6203,29 +10876,54 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cn_damage_vertical_tail_1
       terms:
-      - coefficient: 0.3154674635358827
+      - coefficient: 0.3237365899314061
         powers: {r_hat: 1}
-      - coefficient: -22.936831525241953
+      - coefficient: -13.241496958553979
         powers: {r_hat: 3}
-      - coefficient: 28.34111231344811
+      - coefficient: 44.60547121743617
         powers: {alpha: 1, r_hat: 3}
-      - coefficient: -58.23811013377275
-        powers: {alpha: 5, r_hat: 1}
-      - coefficient: 0.765080684541992
+      - coefficient: -527.3106869909312
+        powers: {alpha: 6, r_hat: 3}
+      - coefficient: 139.66513726318902
+        powers: {r_hat: 4}
+      - coefficient: -0.15027879838338398
         powers: {r_hat: 2}
-      - coefficient: 271.34155296112675
-        powers: {alpha: 4, r_hat: 2}
-      - coefficient: 79.83423624273355
+      - coefficient: -114.00149214140215
         powers: {alpha: 6, r_hat: 1}
-      - coefficient: 2.065494110662388
-        powers: {alpha: 2, r_hat: 1}
-      - coefficient: -334.9171613587117
-        powers: {alpha: 6, r_hat: 2}
-      - coefficient: -99.69307985942942
-        powers: {alpha: 3, r_hat: 2}
+      - coefficient: -0.12568595344800929
+        powers: {alpha: 1, r_hat: 1}
+      - coefficient: 73249.13201045335
+        powers: {alpha: 6, r_hat: 4}
+      - coefficient: 0.27809407022218124
+        powers: {alpha: 1, r_hat: 2}
+      - coefficient: -149148.92120345874
+        powers: {alpha: 5, r_hat: 4}
+      - coefficient: 63.94019547599308
+        powers: {alpha: 2, r_hat: 3}
+      - coefficient: 230.90823413905989
+        powers: {alpha: 5, r_hat: 1}
+      - coefficient: 30.972552773150852
+        powers: {alpha: 3, r_hat: 1}
+      - coefficient: -149.56949676719307
+        powers: {alpha: 4, r_hat: 1}
+      - coefficient: 148094.66881518046
+        powers: {r_hat: 7}
+      - coefficient: -2148.8545837612915
+        powers: {alpha: 1, r_hat: 5}
+      - coefficient: -2584.8347270489053
+        powers: {r_hat: 5}
+      - coefficient: -4679.755309536609
+        powers: {r_hat: 6}
+      - coefficient: 10049.613503519993
+        powers: {alpha: 1, r_hat: 6}
+      - coefficient: -22369.98156188577
+        powers: {alpha: 3, r_hat: 4}
+      - coefficient: 98746.49791607542
+        powers: {alpha: 4, r_hat: 4}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
@@ -6233,29 +10931,70 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         r_hat: [-0.112, 0.112]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cn_damage_vertical_tail_2
       terms:
-      - coefficient: 0.1571578400894276
+      - coefficient: 0.15867771750304335
         powers: {rudder: 1}
-      - coefficient: 0.31510557066810607
+      - coefficient: 0.47507073157838775
         powers: {alpha: 2, rudder: 1}
-      - coefficient: -0.11891949772907791
+      - coefficient: -0.12658767295061157
         powers: {rudder: 3}
-      - coefficient: 0.14299921961215825
+      - coefficient: 0.2099907682211444
         powers: {beta: 1, rudder: 2}
-      - coefficient: -0.7709494321500641
+      - coefficient: 2.1783074182882793
         powers: {alpha: 2, beta: 1, rudder: 2}
-      - coefficient: -0.2713262889649007
+      - coefficient: -0.3715776470300633
         powers: {beta: 2, rudder: 1}
-      - coefficient: 1.5506874731318137
-        powers: {alpha: 2, beta: 2, rudder: 1}
-      - coefficient: 5.458326859886345
-        powers: {alpha: 5, rudder: 1}
-      - coefficient: -2.701327967621396
+      - coefficient: -1.0933694883175322
+        powers: {alpha: 1, beta: 2, rudder: 3}
+      - coefficient: -143.38986989586007
+        powers: {alpha: 6, rudder: 1}
+      - coefficient: 8.202804895638687
         powers: {alpha: 3, rudder: 1}
-      - coefficient: 0.13666051535770696
+      - coefficient: 0.15270150943759392
         powers: {alpha: 1, rudder: 3}
+      - coefficient: 188.72813883207306
+        powers: {alpha: 5, rudder: 1}
+      - coefficient: -77.55546889123556
+        powers: {alpha: 4, rudder: 1}
+      - coefficient: -0.07997471078242553
+        powers: {alpha: 1, rudder: 1}
+      - coefficient: -2.99975305594732
+        powers: {alpha: 2, beta: 2, rudder: 1}
+      - coefficient: -0.3381256474470346
+        powers: {beta: 1, rudder: 4}
+      - coefficient: -635.4365556039409
+        powers: {alpha: 6, beta: 1, rudder: 4}
+      - coefficient: 0.6294599310405354
+        powers: {beta: 2, rudder: 3}
+      - coefficient: 959.959814350252
+        powers: {alpha: 6, beta: 2, rudder: 1}
+      - coefficient: -71.28564256859
+        powers: {alpha: 3, beta: 2, rudder: 1}
+      - coefficient: -7.460405576459465
+        powers: {alpha: 3, rudder: 3}
+      - coefficient: 119.56530603319214
+        powers: {alpha: 6, rudder: 3}
+      - coefficient: -54.52671462007155
+        powers: {alpha: 4, beta: 1, rudder: 2}
+      - coefficient: 0.9018646020364651
+        powers: {alpha: 1, beta: 2, rudder: 1}
+      - coefficient: -1306.2425536059704
+        powers: {alpha: 5, beta: 2, rudder: 1}
+      - coefficient: 567.0348943762195
+        powers: {alpha: 4, beta: 2, rudder: 1}
+      - coefficient: 387.12706483148645
+        powers: {alpha: 5, beta: 1, rudder: 4}
+      - coefficient: -148.39332195961592
+        powers: {alpha: 5, rudder: 3}
+      - coefficient: 59.088457071046655
+        powers: {alpha: 4, rudder: 3}
+      - coefficient: -7.122433926291417
+        powers: {alpha: 2, beta: 1, rudder: 4}
+      - coefficient: 83.72792657688746
+        powers: {alpha: 5, beta: 1, rudder: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6265,6 +11004,7 @@ damage:
         beta: [-0.2617993877991494, 0.2617993877991494]
         rudder: [-0.5235987755982988, 0.5235987755982988]
       scale: 1.0
+      hold: rational
 - name: left_outboard_flap
   description: 'Left Outboard Flap Off (DesignSim dC6_damage case 3): bas, ddscale and ddinc increments;
     mass/cg/inertia changes of DamageModels_T2.m not included'
@@ -6274,43 +11014,162 @@ damage:
     - kind: polynomial
       name: CX_damage_left_outboard_flap_0
       terms:
-      - coefficient: -0.0036631483745529947
+      - coefficient: -0.0028650256082253323
         powers: {}
-      - coefficient: 1.6001844040474185
+      - coefficient: -157.24621193485459
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 0.3588331377089719
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 0.0014850133994907691
+        powers: {beta: 1}
+      - coefficient: 193.42159919206557
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -0.028243276976721434
+        powers: {alpha: 2}
+      - coefficient: -0.060698975271534054
+        powers: {alpha: 1}
+      - coefficient: 4.8700278596302535
+        powers: {alpha: 3}
+      - coefficient: -32.88554615361043
+        powers: {alpha: 6}
+      - coefficient: -25.304112929910527
+        powers: {alpha: 4}
+      - coefficient: 48.74297942172743
+        powers: {alpha: 5}
+      - coefficient: -74.3360720507663
         powers: {alpha: 4, beta: 1}
-      - coefficient: -0.7028396395347196
+      - coefficient: 3422.055660002156
+        powers: {alpha: 6, beta: 3}
+      - coefficient: -0.039543822260876625
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -4546.096856922521
+        powers: {alpha: 5, beta: 3}
+      - coefficient: 2.0095810490019606
+        powers: {alpha: 1, beta: 3}
+      - coefficient: -0.18620744155958147
+        powers: {beta: 4}
+      - coefficient: 593.1514927225641
+        powers: {alpha: 6, beta: 2}
+      - coefficient: -782.1888879581677
+        powers: {alpha: 5, beta: 2}
+      - coefficient: 0.5947752849877828
+        powers: {alpha: 1, beta: 2}
+      - coefficient: -63.49944966722927
+        powers: {alpha: 3, beta: 2}
+      - coefficient: 363.2099023047343
+        powers: {alpha: 4, beta: 2}
+      - coefficient: -366.57496596092204
+        powers: {alpha: 6, beta: 4}
+      - coefficient: 171.23206446216477
+        powers: {alpha: 5, beta: 4}
+      - coefficient: 0.04470016037447035
+        powers: {beta: 3}
+      - coefficient: 1960.6295411586295
+        powers: {alpha: 4, beta: 3}
+      - coefficient: -11.731640779303786
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -258.3851299762163
+        powers: {alpha: 3, beta: 3}
+      - coefficient: 8.067159683550376
         powers: {alpha: 3, beta: 1}
+      - coefficient: 0.6001429768655846
+        powers: {alpha: 2, beta: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
+    CY:
+    - kind: polynomial
+      name: CY_damage_left_outboard_flap_0
+      terms:
+      - coefficient: -0.003324810803659718
+        powers: {}
+      validity: {}
+      saturation: {}
+      scale: 1.0
+      hold: tanh
     CZ:
     - kind: polynomial
       name: CZ_damage_left_outboard_flap_0
       terms:
       - coefficient: 0.051337226866241294
         powers: {}
-      validity: {}
+      - coefficient: 0.19826723509482033
+        powers: {alpha: 1, beta: 1}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       saturation: {}
       scale: 1.0
+      hold: tanh
     Cl:
     - kind: polynomial
       name: Cl_damage_left_outboard_flap_0
       terms:
-      - coefficient: -0.009031230179575274
+      - coefficient: -0.009248182827574968
         powers: {}
-      - coefficient: 0.007790734461635922
-        powers: {beta: 1}
-      - coefficient: -0.043986665290633165
+      - coefficient: -19.34527131909502
+        powers: {alpha: 6}
+      - coefficient: -0.06280904360308912
         powers: {alpha: 1}
-      - coefficient: 0.09600917771318272
+      - coefficient: 0.10069391070645438
         powers: {alpha: 2}
-      - coefficient: -0.060615856529975295
+      - coefficient: 0.036847853214363575
         powers: {alpha: 1, beta: 1}
-      - coefficient: 25.596341609358724
+      - coefficient: 0.03367662246986979
+        powers: {beta: 2}
+      - coefficient: 0.00732303713276972
+        powers: {beta: 1}
+      - coefficient: -2359.488598646018
         powers: {alpha: 6, beta: 3}
+      - coefficient: -12.689740456613935
+        powers: {alpha: 4}
+      - coefficient: 2684.799840864014
+        powers: {alpha: 5, beta: 3}
+      - coefficient: -0.26937016657686425
+        powers: {beta: 4}
+      - coefficient: -0.5219555071805054
+        powers: {alpha: 1, beta: 3}
+      - coefficient: 175.69616931934186
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -208.03549768984996
+        powers: {alpha: 5, beta: 1}
+      - coefficient: 26.952659241147813
+        powers: {alpha: 5}
+      - coefficient: 2.093452374275019
+        powers: {alpha: 3}
+      - coefficient: 0.2563150687728151
+        powers: {alpha: 1, beta: 2}
+      - coefficient: -12.730752302035567
+        powers: {alpha: 3, beta: 2}
+      - coefficient: 93.08041213149083
+        powers: {alpha: 4, beta: 2}
+      - coefficient: -0.01618592476519092
+        powers: {beta: 3}
+      - coefficient: 17.023391286697112
+        powers: {alpha: 4, beta: 4}
+      - coefficient: -248.9114340966384
+        powers: {alpha: 5, beta: 2}
+      - coefficient: 4.4574207131756305
+        powers: {alpha: 2, beta: 3}
+      - coefficient: 82.0801628853325
+        powers: {alpha: 4, beta: 1}
+      - coefficient: -10.966130388202787
+        powers: {alpha: 3, beta: 1}
+      - coefficient: -962.9452257552085
+        powers: {alpha: 4, beta: 3}
+      - coefficient: 101.23300775808161
+        powers: {alpha: 3, beta: 3}
+      - coefficient: -0.1955152777194324
+        powers: {alpha: 2, beta: 1}
+      - coefficient: -1.797068180805644
+        powers: {alpha: 1, beta: 4}
+      - coefficient: 219.15203608304648
+        powers: {alpha: 6, beta: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6318,40 +11177,76 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_left_outboard_flap_1
       terms:
-      - coefficient: 0.016815164961873214
+      - coefficient: 0.021629145365556178
         powers: {p_hat: 1}
+      - coefficient: -0.1914582857371583
+        powers: {alpha: 1, p_hat: 1}
+      - coefficient: 0.5891409624650261
+        powers: {alpha: 2, p_hat: 1}
+      - coefficient: -3.802454201107006
+        powers: {alpha: 6, p_hat: 1}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         p_hat: [-0.107, 0.107]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_left_outboard_flap_0
       terms:
-      - coefficient: 0.02662223016342401
+      - coefficient: 0.028045010422757057
         powers: {}
-      - coefficient: 0.08402350068450387
+      - coefficient: 0.052441627589880836
         powers: {beta: 1}
+      - coefficient: -2.043539560457452
+        powers: {alpha: 3, beta: 1}
+      - coefficient: 0.1243545769687701
+        powers: {alpha: 1}
+      - coefficient: -0.4625746611177175
+        powers: {beta: 2}
+      - coefficient: -0.3112819190146021
+        powers: {alpha: 2}
+      - coefficient: 1.9856839274272622
+        powers: {alpha: 2, beta: 2}
+      - coefficient: 0.44355956210170816
+        powers: {alpha: 1, beta: 1}
       validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
-      saturation: {}
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_left_outboard_flap_0
       terms:
-      - coefficient: -0.0019749013119908935
+      - coefficient: -0.001723700085642364
         powers: {}
-      - coefficient: 0.013530610660465786
+      - coefficient: 0.022552984631884713
         powers: {alpha: 2}
+      - coefficient: 11.860411909264071
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -5.373768924085338
+        powers: {alpha: 5, beta: 1}
+      - coefficient: 0.004102650471759427
+        powers: {beta: 1}
+      - coefficient: -0.004479290398979603
+        powers: {alpha: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
 - name: left_wingtip
   description: 'Left Wingtip(25%) Off (DesignSim dC6_damage case 4): bas, ddscale and ddinc increments;
     surfaces lost: left aileron; mass/cg/inertia changes of DamageModels_T2.m not included'
@@ -6361,22 +11256,66 @@ damage:
     - kind: polynomial
       name: CX_damage_left_wingtip_0
       terms:
-      - coefficient: -0.0011889745774633304
+      - coefficient: -0.0004041821377376992
         powers: {}
-      - coefficient: 3.9971588708902055
+      - coefficient: 5.419658420132329
         powers: {alpha: 3}
-      - coefficient: -0.052875951410702296
+      - coefficient: -0.061300940509698684
         powers: {alpha: 1}
-      - coefficient: -10.85590934761399
+      - coefficient: -17.0183729747504
         powers: {alpha: 4}
-      - coefficient: 8.921901178088307
+      - coefficient: 19.501499080694124
         powers: {alpha: 5}
-      - coefficient: -0.29838318302993005
+      - coefficient: -0.3786342771174539
         powers: {alpha: 2}
-      - coefficient: -0.032915712131189497
+      - coefficient: -0.15433550864341009
         powers: {beta: 2}
-      - coefficient: -0.15888675193533564
+      - coefficient: -8.014183495152198
         powers: {alpha: 4, beta: 1}
+      - coefficient: 0.00126367276362329
+        powers: {beta: 1}
+      - coefficient: 20.60497843001816
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 0.6616031244999014
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 1.8085895536148218
+        powers: {beta: 4}
+      - coefficient: 266.42923382965824
+        powers: {alpha: 4, beta: 3}
+      - coefficient: -6.40535345008899
+        powers: {alpha: 6}
+      - coefficient: -0.015790628257020003
+        powers: {beta: 3}
+      - coefficient: 966.3318961480543
+        powers: {alpha: 5, beta: 2}
+      - coefficient: -16973.386737658013
+        powers: {alpha: 5, beta: 4}
+      - coefficient: -455.1064733493942
+        powers: {alpha: 6, beta: 3}
+      - coefficient: -0.007122768999620125
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -3.480133320740049
+        powers: {alpha: 2, beta: 3}
+      - coefficient: 0.788074727029415
+        powers: {alpha: 1, beta: 3}
+      - coefficient: -70.52532251483758
+        powers: {alpha: 3, beta: 3}
+      - coefficient: 1.447827643608922
+        powers: {alpha: 1, beta: 4}
+      - coefficient: -990.4637508519731
+        powers: {alpha: 6, beta: 2}
+      - coefficient: -211.25430246563548
+        powers: {alpha: 4, beta: 2}
+      - coefficient: 10.686551850442704
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -32.012822715367186
+        powers: {alpha: 3, beta: 2}
+      - coefficient: 16133.839978095373
+        powers: {alpha: 6, beta: 4}
+      - coefficient: 4867.831622391364
+        powers: {alpha: 4, beta: 4}
+      - coefficient: -116.75513875233484
+        powers: {alpha: 2, beta: 4}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6384,18 +11323,107 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_left_wingtip_1
       terms:
-      - coefficient: -0.31280356525655306
+      - coefficient: 0.28590774356047993
         powers: {alpha: 1, aileron: 2, beta: 1}
+      - coefficient: 325.6868090823202
+        powers: {alpha: 6, aileron: 2}
+      - coefficient: -0.018008989607777706
+        powers: {aileron: 2}
+      - coefficient: 0.24102520645185974
+        powers: {aileron: 4}
+      - coefficient: -1033.661490119721
+        powers: {alpha: 6, aileron: 4}
+      - coefficient: -278.4241606252811
+        powers: {alpha: 5, aileron: 2}
+      - coefficient: -0.7048802565019386
+        powers: {alpha: 1, aileron: 2}
+      - coefficient: 44.24646344570916
+        powers: {alpha: 4, aileron: 1}
+      - coefficient: -6.944396672447847
+        powers: {alpha: 2, aileron: 2}
+      - coefficient: 1038.2236320111374
+        powers: {alpha: 4, aileron: 4}
+      - coefficient: 7.143040248740092
+        powers: {alpha: 1, aileron: 4}
+      - coefficient: -516.449590833692
+        powers: {alpha: 3, aileron: 4}
+      - coefficient: -0.13040033530002051
+        powers: {aileron: 2, beta: 1}
+      - coefficient: 1.1193506391683503
+        powers: {aileron: 4, beta: 1}
+      - coefficient: -1.950860420048923
+        powers: {aileron: 4, beta: 2}
+      - coefficient: 139.49471347543974
+        powers: {alpha: 5, aileron: 2, beta: 2}
+      - coefficient: -0.038968602009016924
+        powers: {alpha: 1, aileron: 3}
+      - coefficient: 0.014186543774445132
+        powers: {alpha: 1, aileron: 1, beta: 1}
+      - coefficient: 47.9663197696289
+        powers: {alpha: 2, aileron: 4}
+      - coefficient: 45.88755271224486
+        powers: {alpha: 3, aileron: 2}
+      - coefficient: 30.894846875235324
+        powers: {alpha: 2, aileron: 2, beta: 2}
+      - coefficient: -103.19136474945353
+        powers: {alpha: 3, aileron: 2, beta: 2}
+      - coefficient: -49.55657101325711
+        powers: {alpha: 5, aileron: 2, beta: 1}
+      - coefficient: -4.336825598527734
+        powers: {alpha: 2, aileron: 2, beta: 1}
+      - coefficient: 38.42381643605935
+        powers: {alpha: 4, aileron: 2, beta: 1}
+      - coefficient: -8.21038020860232
+        powers: {alpha: 3, aileron: 1}
+      - coefficient: 57.050874858509935
+        powers: {alpha: 6, aileron: 1}
+      - coefficient: -85.68933602238184
+        powers: {alpha: 5, aileron: 1}
+      - coefficient: 241.47321956139785
+        powers: {alpha: 5, aileron: 4, beta: 2}
+      - coefficient: 0.09867656291629459
+        powers: {alpha: 1, aileron: 1}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         aileron: [-0.3490658503988659, 0.3490658503988659]
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
+    CY:
+    - kind: polynomial
+      name: CY_damage_left_wingtip_0
+      terms:
+      - coefficient: -0.05614974692983532
+        powers: {alpha: 1}
+      - coefficient: 0.08752522827910227
+        powers: {alpha: 2}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CY_damage_left_wingtip_1
+      terms:
+      - coefficient: -0.04550718702685364
+        powers: {aileron: 2}
+      - coefficient: 0.009923336722118358
+        powers: {aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      saturation:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      scale: 1.0
+      hold: rational
     CZ:
     - kind: polynomial
       name: CZ_damage_left_wingtip_0
@@ -6409,30 +11437,81 @@ damage:
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CZ_damage_left_wingtip_1
+      terms:
+      - coefficient: -0.08319766839834875
+        powers: {aileron: 1}
+      validity:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
+      saturation: {}
+      scale: 1.0
+      hold: tanh
     Cl:
     - kind: polynomial
       name: Cl_damage_left_wingtip_0
       terms:
-      - coefficient: -0.1919876772365673
+      - coefficient: -0.19742654998667233
         powers: {alpha: 1}
-      - coefficient: -0.07632469874539967
+      - coefficient: -0.09749960849315639
         powers: {alpha: 2}
-      - coefficient: 11.738602917753763
-        powers: {alpha: 5}
-      - coefficient: 0.0007301769262781573
+      - coefficient: -0.05849808925482092
+        powers: {beta: 3}
+      - coefficient: 0.0008165261453288108
         powers: {}
-      - coefficient: 0.027360962889106503
-        powers: {alpha: 1, beta: 1}
-      - coefficient: 4.800035433167311
+      - coefficient: 9.07940553818673
+        powers: {alpha: 6}
+      - coefficient: 4.661140150448476
         powers: {alpha: 3}
-      - coefficient: 0.008901450086280877
+      - coefficient: 0.012488625644872674
         powers: {beta: 1}
-      - coefficient: -0.13952257036877255
+      - coefficient: -0.9716798435307068
         powers: {alpha: 2, beta: 1}
-      - coefficient: -14.008969945323368
+      - coefficient: -10.822480275688653
         powers: {alpha: 4}
-      - coefficient: 15.146383017617113
+      - coefficient: -1241.543425556325
         powers: {alpha: 6, beta: 3}
+      - coefficient: 0.08146712022391643
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -1030.6657009526702
+        powers: {alpha: 6, beta: 2}
+      - coefficient: -323.5465236432125
+        powers: {alpha: 4, beta: 2}
+      - coefficient: 0.7006628201659927
+        powers: {alpha: 1, beta: 2}
+      - coefficient: -557.1892419954137
+        powers: {alpha: 3, beta: 4}
+      - coefficient: -407.5263433294005
+        powers: {alpha: 4, beta: 3}
+      - coefficient: -2.9870389721591732
+        powers: {alpha: 3, beta: 1}
+      - coefficient: 17257.37817456596
+        powers: {alpha: 6, beta: 4}
+      - coefficient: 7224.163550247167
+        powers: {alpha: 4, beta: 4}
+      - coefficient: 1.6047248315253864
+        powers: {alpha: 5}
+      - coefficient: 10.307394656370608
+        powers: {alpha: 2, beta: 3}
+      - coefficient: 45.49911563620471
+        powers: {alpha: 4, beta: 1}
+      - coefficient: 109.75765248435674
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -128.26457484344664
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -20353.739243533808
+        powers: {alpha: 5, beta: 4}
+      - coefficient: 1122.0413954737326
+        powers: {alpha: 5, beta: 2}
+      - coefficient: 4.185837521157871
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -67.461447395498
+        powers: {alpha: 2, beta: 4}
+      - coefficient: -0.010074925321677091
+        powers: {beta: 2}
+      - coefficient: 1362.6911602331202
+        powers: {alpha: 5, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6440,45 +11519,131 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_left_wingtip_1
       terms:
-      - coefficient: 0.10331959563739697
+      - coefficient: 0.10093371583334462
         powers: {p_hat: 1}
-      - coefficient: 279.6685772939976
-        powers: {alpha: 6, p_hat: 1}
-      - coefficient: -345.7214873589781
-        powers: {alpha: 5, p_hat: 1}
-      - coefficient: -4.662019599183627
+      - coefficient: 0.3361150787713065
+        powers: {alpha: 1, p_hat: 1}
+      - coefficient: -26.304004634775712
+        powers: {alpha: 3, p_hat: 1}
+      - coefficient: -5.29370723414534
         powers: {alpha: 2, p_hat: 1}
-      - coefficient: 120.57505090696593
+      - coefficient: 287.51714473406173
         powers: {alpha: 4, p_hat: 1}
+      - coefficient: 545.3984185177028
+        powers: {alpha: 6, p_hat: 1}
+      - coefficient: -707.6162263465898
+        powers: {alpha: 5, p_hat: 1}
+      - coefficient: -127.48431850844739
+        powers: {alpha: 6, p_hat: 2}
+      - coefficient: 141.20326228583787
+        powers: {alpha: 5, p_hat: 2}
+      - coefficient: -50.723105538479174
+        powers: {alpha: 4, p_hat: 2}
+      - coefficient: 0.2555537574309736
+        powers: {alpha: 2, p_hat: 2}
+      - coefficient: -0.0002062041899398625
+        powers: {p_hat: 2}
+      - coefficient: -0.04415268508929142
+        powers: {alpha: 1, p_hat: 2}
+      - coefficient: 5.529240713705147
+        powers: {alpha: 3, p_hat: 2}
+      - coefficient: 106228.31153573519
+        powers: {alpha: 6, p_hat: 6}
+      - coefficient: -518.8928252294791
+        powers: {alpha: 4, p_hat: 4}
+      - coefficient: -0.45167801161133536
+        powers: {alpha: 1, p_hat: 4}
+      - coefficient: -117659.83694258836
+        powers: {alpha: 5, p_hat: 6}
+      - coefficient: 1444.496723830853
+        powers: {alpha: 5, p_hat: 4}
+      - coefficient: 36.79091849790202
+        powers: {alpha: 1, p_hat: 6}
+      - coefficient: 2.6142920555985856
+        powers: {alpha: 2, p_hat: 4}
+      - coefficient: -212.94418434610054
+        powers: {alpha: 2, p_hat: 6}
+      - coefficient: 56.56363699177323
+        powers: {alpha: 3, p_hat: 4}
+      - coefficient: -4607.326691001236
+        powers: {alpha: 3, p_hat: 6}
+      - coefficient: -1304.1531588289104
+        powers: {alpha: 6, p_hat: 4}
+      - coefficient: 42265.82463979975
+        powers: {alpha: 4, p_hat: 6}
+      - coefficient: 0.17182288403387017
+        powers: {p_hat: 6}
+      - coefficient: -0.0021094504363364055
+        powers: {p_hat: 4}
+      - coefficient: -1.5348453483508338e-08
+        powers: {alpha: 6, p_hat: 7}
+      - coefficient: 1.9574276008712438e-11
+        powers: {alpha: 5, p_hat: 5}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         p_hat: [-0.107, 0.107]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        p_hat: [-0.107, 0.107]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cl_damage_left_wingtip_2
       terms:
-      - coefficient: 0.03526839496675552
+      - coefficient: 0.04030403352012825
         powers: {aileron: 1}
-      - coefficient: -0.3066905885020249
-        powers: {alpha: 2, aileron: 1}
-      - coefficient: 0.5151290934904111
-        powers: {alpha: 3, aileron: 1}
-      - coefficient: -0.08113818580625426
-        powers: {alpha: 1, aileron: 2}
-      - coefficient: 0.023296307629237758
+      - coefficient: 4.520931801159127
+        powers: {alpha: 6, aileron: 3}
+      - coefficient: -0.07454555466104977
+        powers: {aileron: 4}
+      - coefficient: -0.928318694548351
+        powers: {alpha: 2, aileron: 3}
+      - coefficient: 0.03588131773137461
         powers: {aileron: 2}
+      - coefficient: -8.442653712780917
+        powers: {alpha: 5, aileron: 1}
+      - coefficient: -0.559809004612465
+        powers: {alpha: 2, aileron: 1}
+      - coefficient: 6.163597286214109
+        powers: {alpha: 4, aileron: 1}
+      - coefficient: -26.22689352131182
+        powers: {alpha: 6, aileron: 4}
+      - coefficient: -0.04058017304790807
+        powers: {aileron: 2, beta: 1}
+      - coefficient: -0.026525301804334333
+        powers: {aileron: 1, beta: 1}
+      - coefficient: 0.08524344075959898
+        powers: {alpha: 1, aileron: 1, beta: 1}
+      - coefficient: -0.4592382857084262
+        powers: {alpha: 2, aileron: 1, beta: 2}
+      - coefficient: 2.0876895852285764
+        powers: {alpha: 3, aileron: 2, beta: 2}
+      - coefficient: -1.2349426116852082
+        powers: {alpha: 2, aileron: 2}
+      - coefficient: 2.0402007950000867
+        powers: {alpha: 3, aileron: 2}
+      - coefficient: 2.245011394593594
+        powers: {alpha: 2, aileron: 4}
+      - coefficient: -100.19038833330397
+        powers: {alpha: 5, aileron: 3, beta: 3}
+      - coefficient: 0.45450483558512833
+        powers: {alpha: 1, aileron: 3}
+      - coefficient: -0.04590084147020202
+        powers: {aileron: 3}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         aileron: [-0.3490658503988659, 0.3490658503988659]
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_left_wingtip_0
@@ -6492,29 +11657,48 @@ damage:
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cm_damage_left_wingtip_1
       terms:
-      - coefficient: -0.06612543297788409
+      - coefficient: -0.0661254329778841
         powers: {aileron: 1}
+      - coefficient: 0.5062019586999624
+        powers: {aileron: 2}
+      - coefficient: -3.67557234172614
+        powers: {aileron: 4}
       validity:
         aileron: [-0.3490658503988659, 0.3490658503988659]
-      saturation: {}
+      saturation:
+        aileron: [-0.3490658503988659, 0.3490658503988659]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_left_wingtip_0
       terms:
-      - coefficient: 0.052745858650670434
+      - coefficient: 0.08016600706272103
         powers: {alpha: 2, beta: 1}
-      - coefficient: 0.03114998936414032
-        powers: {alpha: 5}
+      - coefficient: 2.1113453362868593
+        powers: {alpha: 6}
+      - coefficient: -0.5770905055902977
+        powers: {alpha: 3, beta: 2}
+      - coefficient: -0.8090633885866199
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -1.7757202978266031
+        powers: {alpha: 4}
+      - coefficient: -0.020900826410448835
+        powers: {alpha: 1}
+      - coefficient: 0.7206730980457146
+        powers: {alpha: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
 - name: left_elevator
   description: 'Left Elevator Off (DesignSim dC6_damage case 5): bas, ddscale and ddinc increments; surfaces
     lost: left elevator segments; mass/cg/inertia changes of DamageModels_T2.m not included'
@@ -6524,26 +11708,66 @@ damage:
     - kind: polynomial
       name: CX_damage_left_elevator_0
       terms:
-      - coefficient: -0.0012403719808674256
+      - coefficient: -0.0003428891986511759
         powers: {}
-      - coefficient: 110.70818606929988
-        powers: {alpha: 2, beta: 4}
-      - coefficient: 3.473351675376691
-        powers: {alpha: 1, beta: 2}
-      - coefficient: 29.494053683619153
+      - coefficient: -7.9826092112820906
+        powers: {alpha: 3}
+      - coefficient: 0.053437507459323776
+        powers: {alpha: 1}
+      - coefficient: 87.95915615665494
         powers: {alpha: 4}
-      - coefficient: -0.9058148300629472
+      - coefficient: -1.091593410640603
         powers: {alpha: 2}
-      - coefficient: 77.11741492100982
+      - coefficient: 185.298424967076
         powers: {alpha: 6}
-      - coefficient: -90.42487659140635
+      - coefficient: -228.9926445857424
         powers: {alpha: 5}
-      - coefficient: 55.56405386800954
+      - coefficient: -0.28862428378895266
+        powers: {beta: 2}
+      - coefficient: 3.6883045250669992
+        powers: {beta: 4}
+      - coefficient: -6841.833029361869
+        powers: {alpha: 4, beta: 2}
+      - coefficient: -4.794701416127753
+        powers: {alpha: 1, beta: 2}
+      - coefficient: 17406.747065398184
         powers: {alpha: 5, beta: 2}
-      - coefficient: -50.010442832576395
+      - coefficient: 88754.11511575688
+        powers: {alpha: 4, beta: 4}
+      - coefficient: 62.475607213693905
         powers: {alpha: 1, beta: 4}
-      - coefficient: -29.01535568380728
+      - coefficient: 179950.76863785664
+        powers: {alpha: 6, beta: 4}
+      - coefficient: 78.69021745475153
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -13921.74404349071
+        powers: {alpha: 6, beta: 2}
+      - coefficient: 675.5018448348758
         powers: {alpha: 3, beta: 2}
+      - coefficient: -225272.71883363227
+        powers: {alpha: 5, beta: 4}
+      - coefficient: -1006.0664037965971
+        powers: {alpha: 2, beta: 4}
+      - coefficient: -8845.31683502561
+        powers: {alpha: 3, beta: 4}
+      - coefficient: 0.002871394561099966
+        powers: {beta: 1}
+      - coefficient: 0.19234174906594492
+        powers: {alpha: 2, beta: 1}
+      - coefficient: -0.02917741618451997
+        powers: {beta: 3}
+      - coefficient: -45.79746968883521
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 2.774701082533456
+        powers: {alpha: 3, beta: 1}
+      - coefficient: 58.16280287462977
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -23.76409476656154
+        powers: {alpha: 4, beta: 1}
+      - coefficient: -0.028304212506791188
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -0.03238676031671591
+        powers: {alpha: 1, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6551,25 +11775,139 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
+    - kind: polynomial
+      name: CX_damage_left_elevator_1
+      terms:
+      - coefficient: 352818.9796341584
+        powers: {alpha: 6, q_hat: 2}
+      - coefficient: -508132.1028763753
+        powers: {alpha: 5, q_hat: 2}
+      - coefficient: 2061.3396382650626
+        powers: {alpha: 6, q_hat: 1}
+      - coefficient: 260.9474142031702
+        powers: {alpha: 1, q_hat: 2}
+      - coefficient: 1102.75748500228
+        powers: {alpha: 4, q_hat: 1}
+      - coefficient: 249032.50789087793
+        powers: {alpha: 4, q_hat: 2}
+      - coefficient: -13.844228157088406
+        powers: {alpha: 2, q_hat: 1}
+      - coefficient: -2690.6712108986494
+        powers: {alpha: 5, q_hat: 1}
+      - coefficient: -108.80156690282826
+        powers: {alpha: 3, q_hat: 1}
+      - coefficient: -42760.97014136585
+        powers: {alpha: 3, q_hat: 2}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        q_hat: [-0.0075, 0.0075]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        q_hat: [-0.0075, 0.0075]
+      scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_left_elevator_2
       terms:
-      - coefficient: 0.029629385573182152
+      - coefficient: 0.013844711285175686
         powers: {elevator: 2}
-      - coefficient: 1.0614242647249261
-        powers: {alpha: 2, elevator: 3}
-      - coefficient: 1.3656576822405597
+      - coefficient: -0.05108733806939034
+        powers: {alpha: 1, elevator: 2}
+      - coefficient: -5.078127819891627
         powers: {alpha: 2, elevator: 4}
-      - coefficient: -0.04604497460000886
+      - coefficient: -0.11810378601423131
         powers: {alpha: 1, elevator: 1}
+      - coefficient: -0.2614406299077944
+        powers: {alpha: 2, elevator: 3}
+      - coefficient: 0.007788839077378445
+        powers: {elevator: 1}
+      - coefficient: -0.2646453057201435
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: 0.37489238977647366
+        powers: {alpha: 1, elevator: 3}
+      - coefficient: 0.1529662381866838
+        powers: {elevator: 4}
+      - coefficient: 0.06333021865876841
+        powers: {beta: 1, elevator: 2}
+      - coefficient: 0.22355182352315184
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: 31.131522107656362
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: 0.45394448758111233
+        powers: {alpha: 1, beta: 1, elevator: 4}
+      - coefficient: -68.57813694535685
+        powers: {alpha: 6, elevator: 4}
+      - coefficient: 0.30901233323794475
+        powers: {alpha: 1, elevator: 4}
+      - coefficient: 97.3950356265245
+        powers: {alpha: 6, elevator: 2}
+      - coefficient: 0.43804149959181804
+        powers: {alpha: 2, elevator: 2}
+      - coefficient: 0.006946300793788381
+        powers: {beta: 1, elevator: 1}
+      - coefficient: -92.98394201474837
+        powers: {alpha: 5, elevator: 2}
+      - coefficient: 34.13105542470978
+        powers: {alpha: 4, elevator: 4}
+      - coefficient: -38.3182004144849
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -0.14653795613386503
+        powers: {alpha: 2, beta: 1, elevator: 2}
+      - coefficient: -0.34601576250053123
+        powers: {beta: 1, elevator: 4}
+      - coefficient: -0.08017091044544779
+        powers: {beta: 1, elevator: 3}
+      - coefficient: 0.013457905817994286
+        powers: {elevator: 3}
+      - coefficient: -4.235250302746537
+        powers: {alpha: 4, beta: 2, elevator: 2}
+      - coefficient: -3.0793067679001243
+        powers: {alpha: 2, beta: 2, elevator: 3}
+      - coefficient: 13.057965864314935
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: 21.33245381933186
+        powers: {alpha: 4, elevator: 2}
+      - coefficient: 0.017178445333501827
+        powers: {alpha: 1, beta: 1, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       scale: 1.0
+      hold: rational
+    CY:
+    - kind: polynomial
+      name: CY_damage_left_elevator_0
+      terms:
+      - coefficient: -5.9159232039336676
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 12.660945881462844
+        powers: {alpha: 3, beta: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      scale: 1.0
+      hold: rational
     CZ:
+    - kind: polynomial
+      name: CZ_damage_left_elevator_0
+      terms:
+      - coefficient: 0.27864891169195866
+        powers: {alpha: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+      scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CZ_damage_left_elevator_2
       terms:
@@ -6579,21 +11917,61 @@ damage:
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation: {}
       scale: 1.0
+      hold: tanh
+    Cl:
+    - kind: polynomial
+      name: Cl_damage_left_elevator_0
+      terms:
+      - coefficient: -0.509942848157307
+        powers: {alpha: 4}
+      - coefficient: -2.5740156636908025
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -5.089721762430678
+        powers: {alpha: 5, beta: 2}
+      - coefficient: -2.456964547071165
+        powers: {alpha: 6}
+      - coefficient: 2.1501320345441526
+        powers: {alpha: 5}
+      - coefficient: 0.955865916403278
+        powers: {alpha: 5, beta: 1}
+      - coefficient: 11.924432945930562
+        powers: {alpha: 6, beta: 2}
+      - coefficient: 6.594377429336628
+        powers: {alpha: 6, beta: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_left_elevator_0
       terms:
-      - coefficient: 4.349141504933681
-        powers: {alpha: 3}
-      - coefficient: -0.03511495761875846
+      - coefficient: -11.63798634569322
+        powers: {alpha: 5}
+      - coefficient: -0.04105092783904931
         powers: {}
-      - coefficient: -6.39682269558437
+      - coefficient: 7.161235711030746
         powers: {alpha: 4}
+      - coefficient: 0.1303575346630042
+        powers: {alpha: 1}
+      - coefficient: 0.08263790556676595
+        powers: {beta: 1}
+      - coefficient: -0.5851289339958661
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 0.17600044476412957
+        powers: {beta: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cm_damage_left_elevator_1
       terms:
@@ -6603,35 +11981,56 @@ damage:
         q_hat: [-0.0075, 0.0075]
       saturation: {}
       scale: 1.0
+      hold: tanh
     - kind: polynomial
       name: Cm_damage_left_elevator_2
       terms:
-      - coefficient: 0.9443296550915323
+      - coefficient: 0.9444004017151519
         powers: {elevator: 1}
-      - coefficient: -0.7532691593524379
+      - coefficient: -0.6708438265995442
         powers: {elevator: 3}
-      - coefficient: -0.6423640985648725
-        powers: {alpha: 1, elevator: 2}
-      - coefficient: 0.7052338397851615
+      - coefficient: -0.5005378488842492
+        powers: {beta: 2, elevator: 1}
+      - coefficient: 0.6674336630971623
         powers: {elevator: 4}
-      - coefficient: -1.4404828682253492
+      - coefficient: -1.5511886178069945
         powers: {alpha: 2, elevator: 1}
+      - coefficient: 2.783304147681064
+        powers: {alpha: 1, elevator: 4}
+      - coefficient: -0.9972165504847073
+        powers: {alpha: 1, elevator: 2}
+      - coefficient: 6.7930546903083435
+        powers: {alpha: 4, elevator: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_left_elevator_0
       terms:
-      - coefficient: -0.0015191050419501224
+      - coefficient: -0.0022243226816780533
         powers: {}
-      validity: {}
-      saturation: {}
+      - coefficient: 0.02797989003041054
+        powers: {alpha: 3}
+      - coefficient: -2.0809717903615046
+        powers: {alpha: 4, beta: 2}
+      - coefficient: 26.272847962300304
+        powers: {alpha: 4, beta: 4}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
 - name: left_stabilizer
   description: 'Left Stabilizer Off (DesignSim dC6_damage case 6): bas, ddscale and ddinc increments;
     surfaces lost: left elevator segments; mass/cg/inertia changes of DamageModels_T2.m not included'
@@ -6641,30 +12040,137 @@ damage:
     - kind: polynomial
       name: CX_damage_left_stabilizer_0
       terms:
-      - coefficient: -0.003595628429921425
+      - coefficient: -0.0023090707092634395
         powers: {}
-      - coefficient: -0.02877924424494805
+      - coefficient: 2.2056117580373464
         powers: {alpha: 3}
+      - coefficient: 14.403791506182936
+        powers: {alpha: 3, beta: 1}
+      - coefficient: -0.15538837677616596
+        powers: {beta: 2}
+      - coefficient: 0.4087094768243787
+        powers: {alpha: 1, beta: 2}
+      - coefficient: 1.5371666395406964
+        powers: {beta: 4}
+      - coefficient: -3.469517050992442
+        powers: {alpha: 1, beta: 4}
+      - coefficient: -16.440471968189495
+        powers: {alpha: 6}
+      - coefficient: 0.003069232985147899
+        powers: {alpha: 1}
+      - coefficient: -0.15760621135625733
+        powers: {alpha: 2}
+      - coefficient: 1.7292488965498276
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -155.23691339935513
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 0.47326830146341387
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 1.77543049344136
+        powers: {alpha: 1, beta: 3}
+      - coefficient: 432.8254596985885
+        powers: {alpha: 6, beta: 2}
+      - coefficient: -221.94577774543032
+        powers: {alpha: 3, beta: 3}
+      - coefficient: -11.383573293607068
+        powers: {alpha: 4}
+      - coefficient: 23.217455419385583
+        powers: {alpha: 5}
+      - coefficient: 2189.1959854139864
+        powers: {alpha: 6, beta: 3}
+      - coefficient: -4.223343409471699
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -0.1461357663173967
+        powers: {alpha: 1, beta: 1}
+      - coefficient: 216.31595368430297
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -99.2034238567824
+        powers: {alpha: 4, beta: 1}
+      - coefficient: 0.003957252661414596
+        powers: {beta: 1}
+      - coefficient: -0.07649320774086049
+        powers: {beta: 3}
+      - coefficient: 280.03380955131126
+        powers: {alpha: 4, beta: 2}
+      - coefficient: -597.9279695236387
+        powers: {alpha: 5, beta: 2}
+      - coefficient: -48.207841493919084
+        powers: {alpha: 3, beta: 2}
+      - coefficient: 1437.2364123111172
+        powers: {alpha: 4, beta: 3}
+      - coefficient: -3076.7288635837363
+        powers: {alpha: 5, beta: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_left_stabilizer_1
       terms:
-      - coefficient: -66.22511324616872
-        powers: {alpha: 2, q_hat: 1}
-      - coefficient: -2484.676088266225
-        powers: {alpha: 2, q_hat: 2}
-      - coefficient: 4015.143443334841
+      - coefficient: 0.11171387915046685
+        powers: {q_hat: 1}
+      - coefficient: 890.2821154870142
+        powers: {alpha: 1, q_hat: 2}
+      - coefficient: 11089.26971542803
         powers: {alpha: 6, q_hat: 1}
-      - coefficient: -5021.452715781702
-        powers: {alpha: 5, q_hat: 1}
-      - coefficient: 1771.6748839357153
+      - coefficient: 1.4257656523062194
+        powers: {alpha: 1, q_hat: 1}
+      - coefficient: 5162.637924361248
         powers: {alpha: 4, q_hat: 1}
-      - coefficient: 4777.7212914303755
+      - coefficient: -121410.90063154687
         powers: {alpha: 3, q_hat: 2}
+      - coefficient: -74.74453630536573
+        powers: {alpha: 2, q_hat: 1}
+      - coefficient: -13625.130118653244
+        powers: {alpha: 5, q_hat: 1}
+      - coefficient: -418.90807947791757
+        powers: {alpha: 3, q_hat: 1}
+      - coefficient: -3498.0632457627016
+        powers: {alpha: 2, q_hat: 2}
+      - coefficient: 1351664.552502364
+        powers: {alpha: 6, q_hat: 2}
+      - coefficient: 823267.0688513147
+        powers: {alpha: 4, q_hat: 2}
+      - coefficient: -1824881.5578023554
+        powers: {alpha: 5, q_hat: 2}
+      - coefficient: 427078.0974161337
+        powers: {alpha: 2, q_hat: 3}
+      - coefficient: -7435098.183903718
+        powers: {alpha: 4, q_hat: 3}
+      - coefficient: -752.6071335330595
+        powers: {q_hat: 3}
+      - coefficient: -54451753.79848931
+        powers: {alpha: 6, q_hat: 3}
+      - coefficient: 48713739.67638956
+        powers: {alpha: 5, q_hat: 3}
+      - coefficient: 23083324654.492542
+        powers: {alpha: 1, q_hat: 6}
+      - coefficient: 2544540659.5296073
+        powers: {alpha: 6, q_hat: 5}
+      - coefficient: 51310.20518565155
+        powers: {alpha: 1, q_hat: 3}
+      - coefficient: -2650804.8055553264
+        powers: {alpha: 3, q_hat: 3}
+      - coefficient: -65185.16211955263
+        powers: {q_hat: 4}
+      - coefficient: 537210503630.1056
+        powers: {alpha: 2, q_hat: 6}
+      - coefficient: -1662093693812.6455
+        powers: {alpha: 3, q_hat: 6}
+      - coefficient: -74949520812278.58
+        powers: {alpha: 6, q_hat: 6}
+      - coefficient: 72468461636807.34
+        powers: {alpha: 5, q_hat: 6}
+      - coefficient: -722128117.3659146
+        powers: {alpha: 1, q_hat: 5}
+      - coefficient: 6519189365608.0625
+        powers: {alpha: 1, q_hat: 7}
+      - coefficient: -16446425665125.71
+        powers: {alpha: 4, q_hat: 6}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         q_hat: [-0.0075, 0.0075]
@@ -6672,24 +12178,97 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         q_hat: [-0.0075, 0.0075]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CX_damage_left_stabilizer_2
       terms:
-      - coefficient: 0.029629385573182152
+      - coefficient: 0.013844711285175686
         powers: {elevator: 2}
-      - coefficient: 1.0614242647249261
-        powers: {alpha: 2, elevator: 3}
-      - coefficient: 1.3656576822405597
+      - coefficient: -0.05108733806939034
+        powers: {alpha: 1, elevator: 2}
+      - coefficient: -5.078127819891627
         powers: {alpha: 2, elevator: 4}
-      - coefficient: -0.04604497460000886
+      - coefficient: -0.11810378601423131
         powers: {alpha: 1, elevator: 1}
+      - coefficient: -0.2614406299077944
+        powers: {alpha: 2, elevator: 3}
+      - coefficient: 0.007788839077378445
+        powers: {elevator: 1}
+      - coefficient: -0.2646453057201435
+        powers: {alpha: 2, elevator: 1}
+      - coefficient: 0.37489238977647366
+        powers: {alpha: 1, elevator: 3}
+      - coefficient: 0.1529662381866838
+        powers: {elevator: 4}
+      - coefficient: 0.06333021865876841
+        powers: {beta: 1, elevator: 2}
+      - coefficient: 0.22355182352315184
+        powers: {alpha: 1, beta: 2, elevator: 1}
+      - coefficient: 31.131522107656362
+        powers: {alpha: 6, elevator: 1}
+      - coefficient: 0.45394448758111233
+        powers: {alpha: 1, beta: 1, elevator: 4}
+      - coefficient: -68.57813694535685
+        powers: {alpha: 6, elevator: 4}
+      - coefficient: 0.30901233323794475
+        powers: {alpha: 1, elevator: 4}
+      - coefficient: 97.3950356265245
+        powers: {alpha: 6, elevator: 2}
+      - coefficient: 0.43804149959181804
+        powers: {alpha: 2, elevator: 2}
+      - coefficient: 0.006946300793788381
+        powers: {beta: 1, elevator: 1}
+      - coefficient: -92.98394201474837
+        powers: {alpha: 5, elevator: 2}
+      - coefficient: 34.13105542470978
+        powers: {alpha: 4, elevator: 4}
+      - coefficient: -38.3182004144849
+        powers: {alpha: 5, elevator: 1}
+      - coefficient: -0.14653795613386503
+        powers: {alpha: 2, beta: 1, elevator: 2}
+      - coefficient: -0.34601576250053123
+        powers: {beta: 1, elevator: 4}
+      - coefficient: -0.08017091044544779
+        powers: {beta: 1, elevator: 3}
+      - coefficient: 0.013457905817994286
+        powers: {elevator: 3}
+      - coefficient: -4.235250302746537
+        powers: {alpha: 4, beta: 2, elevator: 2}
+      - coefficient: -3.0793067679001243
+        powers: {alpha: 2, beta: 2, elevator: 3}
+      - coefficient: 13.057965864314935
+        powers: {alpha: 4, elevator: 1}
+      - coefficient: 21.33245381933186
+        powers: {alpha: 4, elevator: 2}
+      - coefficient: 0.017178445333501827
+        powers: {alpha: 1, beta: 1, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       scale: 1.0
+      hold: rational
+    CY:
+    - kind: polynomial
+      name: CY_damage_left_stabilizer_0
+      terms:
+      - coefficient: 0.021182005892501438
+        powers: {alpha: 1}
+      - coefficient: -0.0043974603528430046
+        powers: {}
+      - coefficient: 0.33988754304501523
+        powers: {beta: 3}
+      validity:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      scale: 1.0
+      hold: rational
     CZ:
     - kind: polynomial
       name: CZ_damage_left_stabilizer_0
@@ -6705,6 +12284,7 @@ damage:
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: CZ_damage_left_stabilizer_1
       terms:
@@ -6714,6 +12294,7 @@ damage:
         q_hat: [-0.0075, 0.0075]
       saturation: {}
       scale: 1.0
+      hold: tanh
     - kind: polynomial
       name: CZ_damage_left_stabilizer_2
       terms:
@@ -6723,40 +12304,111 @@ damage:
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation: {}
       scale: 1.0
+      hold: tanh
     Cl:
     - kind: polynomial
       name: Cl_damage_left_stabilizer_0
       terms:
-      - coefficient: -0.01483294383701553
+      - coefficient: -0.01846158071301827
         powers: {alpha: 1}
+      - coefficient: 0.0003738890896734545
+        powers: {}
+      - coefficient: 5.832980122113602
+        powers: {alpha: 3, beta: 2}
+      - coefficient: -12.56581614206646
+        powers: {alpha: 3, beta: 4}
+      - coefficient: 0.04928208054587084
+        powers: {alpha: 2}
+      - coefficient: -2.508247932927275
+        powers: {alpha: 6, beta: 1}
+      - coefficient: 0.1134321073554676
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 1.1938966532339153
+        powers: {alpha: 5}
+      - coefficient: -0.7870820146417161
+        powers: {alpha: 4}
+      - coefficient: 0.020613850192043256
+        powers: {beta: 2}
+      - coefficient: 31.901831166716043
+        powers: {alpha: 6, beta: 3}
+      - coefficient: -1.4182803494181162
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -1.6662591016741708
+        powers: {alpha: 2, beta: 2}
+      - coefficient: -12.634082137604384
+        powers: {alpha: 6, beta: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
-      saturation: {}
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     Cm:
     - kind: polynomial
       name: Cm_damage_left_stabilizer_0
       terms:
-      - coefficient: 13.60701037034876
-        powers: {alpha: 6, beta: 1}
-      - coefficient: -0.16114127175271947
+      - coefficient: -2.2548656071895716
+        powers: {alpha: 2}
+      - coefficient: -0.15325251426930095
         powers: {}
-      - coefficient: 1.0523268258641088
+      - coefficient: 1.3934789574849116
         powers: {alpha: 1}
-      - coefficient: -26.101566736639633
-        powers: {alpha: 5}
-      - coefficient: 2.4930793476929938
+      - coefficient: 494.64160026791694
+        powers: {alpha: 6}
+      - coefficient: 2.4478352543659123
         powers: {beta: 3}
-      - coefficient: -1.4177787390448113
+      - coefficient: -0.9830677864866434
         powers: {alpha: 1, beta: 1}
-      - coefficient: 0.28014406659282803
+      - coefficient: 0.2689284708617336
         powers: {beta: 1}
-      - coefficient: 14.616420672428083
-        powers: {alpha: 4}
-      - coefficient: 0.9774389789393817
+      - coefficient: -30.539924750765497
+        powers: {alpha: 3}
+      - coefficient: 0.4360120137119022
         powers: {beta: 2}
-      - coefficient: -7.093575879424496
+      - coefficient: 630.1093482417818
+        powers: {alpha: 3, beta: 2}
+      - coefficient: -1469.278838199112
+        powers: {alpha: 6, beta: 1}
+      - coefficient: -652.0404275928577
+        powers: {alpha: 5}
+      - coefficient: 271.0341666041902
+        powers: {alpha: 4}
+      - coefficient: -11058.596003153809
+        powers: {alpha: 6, beta: 2}
+      - coefficient: 85.36770745070048
         powers: {alpha: 2, beta: 2}
+      - coefficient: 6.218753866218673
+        powers: {alpha: 2, beta: 1}
+      - coefficient: 1511.8531493582034
+        powers: {alpha: 5, beta: 1}
+      - coefficient: -227.63336912658656
+        powers: {alpha: 2, beta: 4}
+      - coefficient: 14478.432595100925
+        powers: {alpha: 5, beta: 2}
+      - coefficient: 24365.075715657047
+        powers: {alpha: 6, beta: 3}
+      - coefficient: -8.891380345484151
+        powers: {alpha: 1, beta: 2}
+      - coefficient: -6024.365756086116
+        powers: {alpha: 4, beta: 2}
+      - coefficient: -28660.681142773454
+        powers: {alpha: 5, beta: 3}
+      - coefficient: 10699.315204830064
+        powers: {alpha: 4, beta: 3}
+      - coefficient: -117.07565543486376
+        powers: {alpha: 2, beta: 3}
+      - coefficient: -413.3759677789668
+        powers: {alpha: 4, beta: 1}
+      - coefficient: 14.757450447067306
+        powers: {alpha: 1, beta: 3}
+      - coefficient: -1048.642777222706
+        powers: {alpha: 3, beta: 3}
+      - coefficient: 3.265009610561945
+        powers: {beta: 4}
+      - coefficient: 461.2472152225222
+        powers: {alpha: 3, beta: 4}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
@@ -6764,19 +12416,34 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cm_damage_left_stabilizer_1
       terms:
-      - coefficient: 24.183357257089792
+      - coefficient: 25.053070535605126
         powers: {q_hat: 1}
-      - coefficient: 196.28750451792106
-        powers: {q_hat: 2}
-      - coefficient: -10.495867896482354
-        powers: {alpha: 1, q_hat: 1}
-      - coefficient: 70587.22073236744
-        powers: {alpha: 4, q_hat: 2}
-      - coefficient: -18184.440475553864
+      - coefficient: 24724894.24495911
+        powers: {alpha: 1, q_hat: 4}
+      - coefficient: -242047527.2911535
+        powers: {alpha: 4, q_hat: 4}
+      - coefficient: -8237792.230673814
+        powers: {alpha: 6, q_hat: 2}
+      - coefficient: 30196.215623931563
         powers: {alpha: 2, q_hat: 2}
+      - coefficient: 8588794.856537545
+        powers: {alpha: 5, q_hat: 2}
+      - coefficient: -2349847.6652102973
+        powers: {alpha: 4, q_hat: 2}
+      - coefficient: -172.47552971671627
+        powers: {alpha: 2, q_hat: 1}
+      - coefficient: 26149.025091401712
+        powers: {alpha: 6, q_hat: 1}
+      - coefficient: -1348.6091321555348
+        powers: {alpha: 3, q_hat: 1}
+      - coefficient: -34044.14210571277
+        powers: {alpha: 5, q_hat: 1}
+      - coefficient: 13757.919159454612
+        powers: {alpha: 4, q_hat: 1}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         q_hat: [-0.0075, 0.0075]
@@ -6784,35 +12451,59 @@ damage:
         alpha: [-0.08726646259971647, 0.5235987755982988]
         q_hat: [-0.0075, 0.0075]
       scale: 1.0
+      hold: rational
     - kind: polynomial
       name: Cm_damage_left_stabilizer_2
       terms:
-      - coefficient: 0.9443296550915323
+      - coefficient: 0.9444004017151519
         powers: {elevator: 1}
-      - coefficient: -0.7532691593524379
+      - coefficient: -0.6708438265995442
         powers: {elevator: 3}
-      - coefficient: -0.6423640985648725
-        powers: {alpha: 1, elevator: 2}
-      - coefficient: 0.7052338397851615
+      - coefficient: -0.5005378488842492
+        powers: {beta: 2, elevator: 1}
+      - coefficient: 0.6674336630971623
         powers: {elevator: 4}
-      - coefficient: -1.4404828682253492
+      - coefficient: -1.5511886178069945
         powers: {alpha: 2, elevator: 1}
+      - coefficient: 2.783304147681064
+        powers: {alpha: 1, elevator: 4}
+      - coefficient: -0.9972165504847073
+        powers: {alpha: 1, elevator: 2}
+      - coefficient: 6.7930546903083435
+        powers: {alpha: 4, elevator: 3}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       saturation:
         alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
         elevator: [-0.5235987755982988, 0.3490658503988659]
       scale: 1.0
+      hold: rational
     Cn:
     - kind: polynomial
       name: Cn_damage_left_stabilizer_0
       terms:
-      - coefficient: -0.011998355874500226
+      - coefficient: -0.007993824616610403
         powers: {alpha: 1}
-      - coefficient: 0.0009635647650298174
+      - coefficient: 0.0015980767704737806
         powers: {}
+      - coefficient: 0.14659437543239637
+        powers: {alpha: 4}
+      - coefficient: -0.1723408491589487
+        powers: {beta: 3}
+      - coefficient: -0.0211952032762597
+        powers: {beta: 2}
+      - coefficient: 0.013588332220947855
+        powers: {alpha: 1, beta: 1}
+      - coefficient: -0.040463143000074184
+        powers: {alpha: 2}
       validity:
         alpha: [-0.08726646259971647, 0.5235987755982988]
-      saturation: {}
+        beta: [-0.2617993877991494, 0.2617993877991494]
+      saturation:
+        alpha: [-0.08726646259971647, 0.5235987755982988]
+        beta: [-0.2617993877991494, 0.2617993877991494]
       scale: 1.0
+      hold: rational
