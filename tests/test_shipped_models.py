@@ -84,7 +84,9 @@ def test_loads_and_is_polynomial(name):
     assert kinds <= {"polynomial", "blended"}  # identified model, not a copy of the tables
     nterms = sum(len(c.terms) if c.kind == "polynomial" else sum(len(p) for p in c.pieces)
                  for comps in spec.aerodynamics.coefficients.values() for c in comps)  # fmt: skip
-    assert nterms < 3000
+    # measured gtm 4078 (its compact blend has nonzero weight on two pieces at any alpha),
+    # f16 1704; bounds ~10-15 % above guard the model's size against a careless rebuild
+    assert nterms < {"gtm": 4500, "f16": 2000}[name]
     box = _box(spec)
     for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "elevator", "aileron", "rudder"):
         assert k in box
@@ -117,11 +119,11 @@ def test_header(name):
 
 # rms errors over the whole identified box, % of the tables' rms. F-16: measured (4,000 points
 # here) CX 0.55, CY 1.10, CZ 0.13, Cl 4.11, Cm 0.64, Cn 4.96, bounds ~10-40 % above. GTM: the
-# issue-9 target of 3 % is NOT met (docs/shipped_models.md: the aileron and rudder increments
-# at high alpha and sideslip); measured CX 18.3, CY 43.8, CZ 3.19, Cl 17.6, Cm 5.95, Cn 41.1;
-# these bounds (~5-10 % above) only guard against a worse rebuild.
+# issue-9 target of 3 % is met by CZ and Cm only (docs/shipped_models.md: the surface
+# increments at high alpha and sideslip); measured CX 7.80, CY 4.24, CZ 1.20, Cl 5.73,
+# Cm 2.63, Cn 6.47; these bounds (~8 % above) only guard against a worse rebuild.
 FIT_LIMITS = {
-    "gtm": {"CX": 20.0, "CY": 46.0, "CZ": 3.5, "Cl": 19.0, "Cm": 6.5, "Cn": 43.0},
+    "gtm": {"CX": 8.4, "CY": 4.6, "CZ": 1.3, "Cl": 6.2, "Cm": 2.85, "Cn": 7.0},
     "f16": {"CX": 0.7, "CY": 1.3, "CZ": 0.2, "Cl": 4.5, "Cm": 0.8, "Cn": 5.5},
 }
 
@@ -141,8 +143,9 @@ def test_fit_error_per_coefficient(name):
 @pytest.mark.parametrize("name", NAMES)
 def test_conditioning(name):
     """Rounding noise of each coefficient, u * sum|terms| (u = eps/2, the unit roundoff), is
-    below 1e-11 of the coefficient's rms everywhere in the box (cancellation of at most about
-    4.5 of float64's 16 digits; measured max sum|terms| / rms: 1.1e4, F-16 Cn)."""
+    below 1e-10 of the coefficient's rms everywhere in the box (cancellation of at most about
+    5.5 of float64's 16 digits; measured max sum|terms| / rms: GTM Cn 2.6e5, the other GTM
+    coefficients 5.7e3-8.0e4, F-16 9.8e3 (Cn))."""
     spec = _spec(name)
     box = _box(spec)
     n = 5000
@@ -151,7 +154,7 @@ def test_conditioning(name):
         z = _coef(spec, c, env)
         mag = sum(_magnitude(k, env) for k in spec.aerodynamics.coefficients[c])
         rms = math.sqrt(np.mean(z**2))
-        assert np.max(mag) * np.finfo(float).eps / 2 < 1e-11 * rms, c
+        assert np.max(mag) * np.finfo(float).eps / 2 < 1e-10 * rms, c
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -238,9 +241,9 @@ def test_gtm_trims_vs_tables():
     tc = _trim_family("gtm")
     s = tc.summary()
     assert s["converged"] == s["cases"] == 16
-    # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: met for alpha <= 31 deg in
-    # alpha (max 0.36 deg measured), not above (alpha 37-56 deg: up to 1.56 deg alpha, 6.7 deg
-    # elevator) nor for the thrust at 96-116 ft/s (up to 6.5 %); regression bounds below
+    # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: thrust met on all 16 (max
+    # 2.81 % measured); alpha and elevator met for alpha <= 31 deg (0.22 deg, 0.53 deg), not
+    # above (alpha 37-56 deg: up to 0.55 deg alpha, 2.1 deg elevator in the 66 ft/s turn)
     low = [r for r in tc.rows if math.degrees(r["alpha_b"]) <= 31.0]
     assert len(low) >= 9
     assert max(abs(r["d_alpha_deg"]) for r in low) <= 0.5
@@ -250,13 +253,13 @@ def test_gtm_trims_vs_tables():
     assert s["max_d_elevator_deg"] <= GTM_TRIM["elevator_deg"], s
 
 
-# measured on these 16 trims: alpha 1.56 deg, thrust 6.50 %, elevator 6.68 deg (1.09 deg for
-# alpha <= 31 deg); bounds ~10 % above (targets 0.5 deg, 3 %, 1 deg: see the docstring)
-GTM_TRIM = {"alpha_deg": 1.75, "thrust_percent": 7.2, "elevator_deg": 7.3,
-            "elevator_low_deg": 1.2}  # fmt: skip
-# measured median 10.0 %, 90th percentile 24.9 % on these trims (40 trims, docs: 6.8 %, 22 %);
-# targets 5 % and 15 % not met
-GTM_EIG = {"median": 0.11, "p90": 0.27}
+# measured on these 16 trims: alpha 0.548 deg, thrust 2.81 %, elevator 2.11 deg (0.53 deg for
+# alpha <= 31 deg); bounds ~10-20 % above, the thrust's is its 3 % target
+GTM_TRIM = {"alpha_deg": 0.65, "thrust_percent": 3.0, "elevator_deg": 2.5,
+            "elevator_low_deg": 0.65}  # fmt: skip
+# measured median 3.7 %, 90th percentile 13.9 % on these trims (40 trims, docs: 4.1 %,
+# 15.4 %); the targets 5 % and 15 % are the bounds
+GTM_EIG = {"median": 0.05, "p90": 0.15}
 
 
 def test_gtm_eigenvalues_vs_tables():
@@ -270,8 +273,9 @@ def test_gtm_eigenvalues_vs_tables():
 
 
 def test_gtm_level_branch_special_points():
-    """The tables' level-flight branch in V: thrust limit ~73.1 ft/s (alpha ~33 deg) and the
-    fold ~50.9 ft/s (alpha ~57.6 deg); the model reproduces both within 1.5 ft/s."""
+    """The tables' level-flight branch in V: thrust limit ~73.1 ft/s (alpha ~31 deg) and its
+    end ~50.9 ft/s (alpha ~57.6 deg); the model's thrust limit within 1.5 ft/s and its branch
+    past the tables' end."""
     from upsetlab.bifurcation.fidelity import branch_comparison
     from upsetlab.reference import require_refdata
 
@@ -279,11 +283,12 @@ def test_gtm_level_branch_special_points():
     bc = branch_comparison("gtm", "gtm-tables")
     thrust = bc.pair("actuator-limit", "thrust max")
     assert thrust is not None and thrust["mu_b"] == pytest.approx(73.1, abs=0.3)
-    # measured 72.63 vs 73.08 ft/s
+    # measured 73.28 vs 73.08 ft/s
     assert thrust["mu_a"] is not None and abs(thrust["d_mu"]) <= 1.5, thrust
-    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is now where the rudder leaves its table
-    # (honest table stop), not a fold; the model has no fold there (its branch continues to
-    # 45.6 ft/s): the fold target is not met (docs/shipped_models.md)
+    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is where the rudder leaves its table (an
+    # honest table stop), not a fold; the model has no fold there: its rudder reaches its limit
+    # at 50.17 ft/s (alpha 58.2 deg) and the branch stops at 49.67 ft/s, where its direction
+    # runs along the held rudder (docs/shipped_models.md)
     end = [p for p in bc.points_b if p["kind"] == "table-range"]
     assert end and end[0]["mu"] == pytest.approx(50.94, abs=0.3)
     assert math.degrees(end[0]["alpha"]) == pytest.approx(57.6, abs=0.5)
@@ -416,9 +421,10 @@ def test_gtm_damaged_trims_vs_tables():
             assert d <= DMG["surface_deg"], (case, sname, d)
 
 
-# measured on the shipped gtm: alpha <= 1.21 deg (left wingtip; others <= 0.56), bank and
-# sideslip <= 0.64 deg, surfaces <= 1.29 deg (rudder, left wingtip); a margin of ~20 %
-DMG = {"alpha_deg": 1.5, "angle_deg": 0.8, "surface_deg": 1.5}
+# measured on the shipped gtm: alpha <= 0.43 deg (left elevator), bank <= 0.30 deg and
+# sideslip <= 0.51 deg (left wingtip), surfaces <= 1.86 deg (left wingtip; the others
+# <= 0.85 deg); a margin of ~20-30 %
+DMG = {"alpha_deg": 0.55, "angle_deg": 0.65, "surface_deg": 2.2}
 
 
 def test_models_list_shows_shipped(capsys):

@@ -48,7 +48,7 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
     a = env.agreement
     # every node farther than one grid spacing from all curves is on the side the curves say
     # (exact: a node that far from a boundary has no reason to be misclassified); at least
-    # half the nodes are that far (measured 172-234 of 315: in V-psi_dot the thrust limit
+    # half the nodes are that far (measured 172-281 of 315: in V-psi_dot the thrust limit
     # winds through the box), so the check is not vacuous
     assert a["nodes_far"] > 0.5 * a["nodes"]
     assert a["disagreeing_far_nodes"] == []
@@ -64,13 +64,21 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
 
 
 def test_boundaries_of_the_four_envelopes(envelopes):
-    # the gtm identified over alpha -5..85 deg has no fold within its limits in these boxes:
-    # slow flight ends where the thrust needed reaches the engines' maximum, steep descents
-    # where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast climbs
+    # nominal: the gtm identified over alpha -5..85 deg has no fold within its limits in these
+    # boxes: slow flight ends where the thrust needed reaches the engines' maximum, steep
+    # descents where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast
+    # climbs (measured on the shipped gtm, 0b67737; the rudder's minimum is traced but bounds
+    # nothing)
     assert _labels(envelopes["V-gamma", False]) == {"thrust max", "thrust min", "elevator min"}
-    assert _labels(envelopes["V-gamma", True]) == {"thrust max", "thrust min", "elevator min"}
     assert _labels(envelopes["V-psi_dot", False]) == {"thrust max"}
-    assert _labels(envelopes["V-psi_dot", True]) == {"thrust max"}
+    # aileron stuck at +5 deg: the surface folds (92.27 ft/s at gamma = 0) and beyond its
+    # narrow S the model's trims run into large sideslip and the rudder's -30 deg limit
+    # (90.07 ft/s); the fold bounds both envelopes. The tables' stuck branch instead returns
+    # to small sideslip and flies on to the thrust limit (73.75 ft/s): these stuck boundaries
+    # are the model's, a fidelity defect recorded in docs/shipped_models.md (issue 9)
+    assert _labels(envelopes["V-gamma", True]) == {"fold", "rudder min", "thrust max",
+                                                   "thrust min"}  # fmt: skip
+    assert _labels(envelopes["V-psi_dot", True]) == {"fold"}
 
 
 def _crossing_speeds(env, label, yv):
@@ -87,24 +95,31 @@ def _crossing_speeds(env, label, yv):
     return sorted(out)
 
 
-@pytest.mark.parametrize("stuck", [False, True])
-def test_thrust_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck):
-    """Level flight's minimum speed: the thrust-max curve at gamma = 0 is the actuator-limit
-    event of the one-parameter branch (72.635 ft/s; stuck aileron 73.582 ft/s, where the
-    sideslip and rudder it needs add drag)."""
+@pytest.mark.parametrize(
+    ("stuck", "label", "limit"),
+    [(False, "thrust max", 73.2766), (True, "rudder min", 90.0687)],
+)
+def test_slow_flight_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck, label,
+                                                             limit):  # fmt: skip
+    """Level flight's minimum speed: the limit curve at gamma = 0 is the actuator-limit event
+    of the one-parameter branch (nominal: the thrust, 73.2766 ft/s; aileron stuck at +5 deg:
+    the rudder, 90.0687 ft/s, below the stuck surface's fold; values as measured on the
+    shipped gtm, 0b67737)."""
     env = envelopes["V-gamma", stuck]
     reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0}
     if not stuck:
         reg["beta"] = 0.0
     br = continue_trim(gtm, SteadyMotion(regulate=reg), "V", (70.0, 100.0), direction=-1,
                        stuck=STUCK if stuck else None)  # fmt: skip
-    lim = [sp.mu for sp in br.special_points
-           if sp.kind == "actuator-limit" and sp.info["effector"] == "thrust"]  # fmt: skip
-    v = _crossing_speeds(env, "thrust max", 0.0)
+    effector, bound = label.split()
+    lim = [sp.mu for sp in br.special_points if sp.kind == "actuator-limit"
+           and sp.info["effector"] == effector and sp.info["bound"] == bound]  # fmt: skip
+    v = _crossing_speeds(env, label, 0.0)
     assert len(lim) == 1 and len(v) == 1
     # the curve is a polyline of converged limit points ~0.5 ft/s apart: chord error << 0.05
     assert v[0] == pytest.approx(lim[0], abs=0.05)
-    assert lim[0] == pytest.approx(73.582 if stuck else 72.635, abs=1e-3)  # as measured
+    # located by Newton on the limit condition to ~1e-8: 1e-3 absorbs platform round-off
+    assert lim[0] == pytest.approx(limit, abs=1e-3)
 
 
 def test_fold_curve_matches_one_parameter_fold():
@@ -196,7 +211,7 @@ def test_cli_envelope_json(capsys, tmp_path):
 @pytest.fixture(scope="module")
 def open_loop(gtm):
     # the nominal gtm is open-loop stable only above a real (spiral-like) root's crossing
-    # through zero; the lightly damped pairs cross (Hopf curves) where that root is unstable
+    # through zero, and in fast climbs below a lightly damped pair's crossing (Hopf curve)
     return envelope(gtm, "V", "gamma", (85.0, 110.0), (-0.2, 0.2), grid=(13, 11),
                     stability="open-loop")  # fmt: skip
 
@@ -222,14 +237,20 @@ def test_open_loop_stability_curves_agree_with_grid(open_loop):
     assert a["disagreeing_far_nodes"] == []
     assert a["curve_points"] > 20 and a["curve_points_between"] == a["curve_points"]
     assert a["edges_covered"] == a["edges_changed"] > 0
-    # both kinds are traced; on the gtm identified over alpha -5..85 deg the Hopf curves lie
-    # inside the region where the real root is unstable, so only the real crossing bounds the
-    # stable region (bounds nothing: not active), and the node agreement above checks that a
-    # Hopf crossing moves the unstable count by two there, not the feasibility
+    # both kinds are traced (shipped gtm, 0b67737): the real (spiral-like) root crosses at
+    # 100.70 ft/s at gamma = 0 and bounds the stable region from below; of the two Hopf
+    # curves, the one of 86-98.6 ft/s lies where the real root is unstable (bounds nothing),
+    # the other (97.47 ft/s at gamma = 0) runs to 110 ft/s in climbs and bounds the stable
+    # region there (from gamma 0.045 at 102.6 ft/s); the node agreement above checks that a
+    # Hopf crossing moves the unstable count by two, and the feasibility only where it bounds
     kinds = {c["crossing"] for c in env.curves if c["kind"] == "stability"}
     assert kinds == {"hopf", "real-eigenvalue"}
     active = {c["crossing"] for c in env.curves if c["kind"] == "stability" and any(c["active"])}
-    assert active == {"real-eigenvalue"}
+    assert active == {"hopf", "real-eigenvalue"}
+    for c in env.curves:
+        if c["kind"] == "stability" and c["crossing"] == "hopf" and any(c["active"]):
+            p = np.asarray(c["points"])[np.flatnonzero(c["active"])]
+            assert np.all(p[:, 0] > 100.0) and np.all(p[:, 1] > 0.0)  # fast climbs only
     assert "ok" in set(env.grid["reason"]) and "unstable" in set(env.grid["reason"])
     d = env.to_dict()
     json.dumps(d, allow_nan=False)

@@ -39,8 +39,8 @@ def level_branch(gtm):
 
 
 # either side of a located Hopf point, in the branch parameter: far below the branch's steps
-# (0.05-0.5 ft/s), where other eigenvalue events can share a step with the crossing (at 77.24
-# ft/s a real root crosses and meets another within the same step), and far above the
+# (0.05-1.2 ft/s), where other eigenvalue events can share a step with the crossing (near 77
+# ft/s a real root crosses and a pair within the same step), and far above the
 # point's Newton tolerance
 SIDE = 1e-3
 
@@ -80,21 +80,24 @@ def check_hopf_properties(tb, model, motion):
 
 def test_gtm_level_branch_hopf_points(gtm, level_branch):
     hopf = check_hopf_properties(level_branch, gtm, _level)
-    # current shipped gtm (identified over alpha -5..85 deg): the phugoid-like pair crosses at
-    # 92.77 ft/s (omega 0.48, hard), two pairs at 77.24 and 73.09 (hard) and 57.96 ft/s (soft);
-    # measured with ds_max 0.05 (arclength), 8 digits
+    # current shipped gtm (0b67737, identified over alpha -5..85 deg): the phugoid-like pair
+    # crosses at 97.47 ft/s (omega 0.42, hard) and back at 91.75 ft/s (hard); below, near
+    # stall and past the thrust limit (73.28 ft/s), pairs cross at 75.61, 74.15 (omega 1.18),
+    # 72.30 (the one soft point, where the trim is briefly stable), 71.32, 65.21 and
+    # 61.21 ft/s; measured with ds_max 0.05 (arclength), 8 digits
     mus = sorted(sp.mu for sp in hopf)
-    assert mus == pytest.approx([57.957948, 73.090241, 77.239642, 92.769113], abs=1e-5)
+    assert mus == pytest.approx([61.214087, 65.209180, 71.316761, 72.298554, 74.147070,
+                                 75.613709, 91.752809, 97.471784], abs=1e-5)  # fmt: skip
     by_mu = {round(sp.mu): sp for sp in hopf}
     # l1 from exact CasADi derivatives at the located point: 1e-3 relative covers the point's
     # Newton tolerance propagated through the third derivatives
-    assert by_mu[93].info["l1"] == pytest.approx(2.7537e-4, rel=1e-3)
-    assert by_mu[77].info["l1"] == pytest.approx(6.1186e-3, rel=1e-3)
-    assert by_mu[73].info["l1"] == pytest.approx(7.0357e-3, rel=1e-3)
-    assert by_mu[58].info["l1"] == pytest.approx(-1.2374e-3, rel=1e-3)
+    l1s = {97: 3.7330e-4, 92: 4.4556e-3, 76: 9.2083e-3, 74: 1.36404e-2, 72: -1.9415e-3,
+           71: 4.7763e-2, 65: 2.2219e-2, 61: 2.3641e-2}  # fmt: skip
+    for key, l1 in l1s.items():
+        assert by_mu[key].info["l1"] == pytest.approx(l1, rel=1e-3), key
     # brackets where the unstable complex count changes by two with the unstable count
     # unchanged are collisions of unstable eigenvalues (pair <-> two real roots, here at
-    # 56.8-55.7, 53.6-52.7, 49.8-49.1 and 47.9-47.5 ft/s): never Hopf points
+    # 58.8-57.9, 57.9-57.0 and 49.9-49.7 ft/s): never Hopf points
     br = level_branch.branch
     counts = [count_unstable(e) for e in br.eigenvalues]
     for k in range(len(counts) - 1):
@@ -113,23 +116,25 @@ def test_methods_agree_on_hopf_points(gtm, level_branch):
     """kwatny-chang and nrs locate the same Hopf points with the same l1 (all three
     methods use one detection, on their own points).
 
-    Compared on 60-100 ft/s: below, towards the elevator's identified box (end at 45.6 ft/s),
-    nrs stops with a failed corrector and, with its own larger steps there, leaves the 73.09
-    bracket unlocated (a stability-change) on the 40-100 range.
+    Compared above 73 ft/s (the four points 97.47, 91.75, 75.61, 74.15 ft/s): in the step
+    of 71.8-70.6 ft/s two pairs cross (unstable count 0 -> 4), each method locates one of them
+    on its own steps (arclength 71.3168, kwatny-chang 71.3673 ft/s), and near 77 ft/s each
+    leaves its own unlocated bracket (a stability-change, 77.05-77.61 ft/s).
     """
     ref = {
         round(sp.mu, 4): sp.info["l1"]
         for sp in level_branch.special_points
-        if sp.kind == "hopf" and sp.mu > 60.0
+        if sp.kind == "hopf" and sp.mu > 73.0
     }
-    assert len(ref) == 3
+    assert len(ref) == 4
     for method in ("kwatny-chang", "nrs"):
         tb = continue_trim(
             gtm, level(100.0, 0.0), "V", (60.0, 100.0), method=method, direction=-1,
             options={"ds_max": 0.05},
         )  # fmt: skip
         assert tb.success, tb.stop_reason
-        got = {round(sp.mu, 4): sp.info["l1"] for sp in check_hopf_properties(tb, gtm, _level)}
+        got = {round(sp.mu, 4): sp.info["l1"] for sp in check_hopf_properties(tb, gtm, _level)
+               if sp.mu > 73.0}  # fmt: skip
         assert got.keys() == ref.keys()
         for k in ref:
             assert got[k] == pytest.approx(ref[k], rel=1e-8)  # same point to Newton tolerance
@@ -186,15 +191,17 @@ def test_subcritical_hopf_in_simulation(gtm):
     there, and it takes over within a minute. The sim has altitude as a state (the density
     gradient gives a small beta_eff the steady model does not have), so both beta_eff and
     the slope are fitted: the slope matches omega l1 to 25 % (higher-order terms at r of
-    1.5-8 and the altitude coupling; measured 8 %).
+    1-2.5 and the altitude coupling; measured 8 %, beta_eff 7e-8 1/s).
     """
     from upsetlab.analysis.trim import trim
     from upsetlab.sim.simulate import simulate
 
-    # shipped gtm: one Hopf point on 100-120 ft/s, 109.04 ft/s, omega 0.363, l1 = +2.09e-4;
-    # the turn's other subcritical points (psi_dot -0.1..-0.2 rad/s, below 98 ft/s) have an
-    # unstable real (spiral-like) root, as level flight does
-    tb = continue_trim(gtm, turn(105.0, -0.1), "V", (100.0, 120.0), options={"ds_max": 0.05})
+    # shipped gtm (0b67737): on this turn pairs cross at 101.60 (soft) and 104.10 ft/s (hard:
+    # omega 0.358, l1 = +6.54e-4), with every other mode stable at both; between them the
+    # trim is stable. The turn's hard points below 98 ft/s have an unstable real
+    # (spiral-like) root, as level flight does, and the one at 116.78 ft/s is too weak
+    # (omega l1 = 7.6e-6) to grow measurably in a run of 600 s
+    tb = continue_trim(gtm, turn(103.0, -0.1), "V", (102.5, 110.0), options={"ds_max": 0.05})
     (h,) = check_hopf_properties(tb, gtm, lambda mu: turn(mu, -0.1))
     assert h.info["criticality"] == "subcritical"
     om, l1 = h.info["omega"], h.info["l1"]
@@ -209,7 +216,9 @@ def test_subcritical_hopf_in_simulation(gtm):
     iu = UNKNOWN_STATES.index("u")
     period = 2 * np.pi / om
     rows = []
-    for r0 in (1.5, 3.0):  # from r0 = 4 the sim leaves this cycle's basin within 600 s
+    # measured: r 1.00 -> 1.19 and 1.50 -> 2.52 in 600 s; from r0 = 2 it grows tenfold,
+    # beyond the reach of the normal form's cubic term
+    for r0 in (1.0, 1.5):
         x0 = tr.sim_state().copy()
         for i, n in enumerate(UNKNOWN_STATES):
             x0[gtm.sim.index_x[n]] += 2 * r0 * np.real(q)[i]  # x = z q + conj(z q), |z| = r0

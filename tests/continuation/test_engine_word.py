@@ -206,8 +206,11 @@ def test_nrs_passes_the_smooth_gtm_fold():
 
     The shipped gtm (identified over alpha -5..85 deg) has no level-flight fold above its
     thrust limit; with the aileron stuck at +5 deg (regulating V, gamma, psi_dot with thrust,
-    elevator, rudder) its branch folds at 91.60 ft/s and turns back at 91.85 ft/s (a narrow S,
-    both smooth folds of the polynomial model; docs/bifurcation.md).
+    elevator, rudder) its branch folds at 92.27 ft/s and turns back at 92.72 ft/s (a narrow S,
+    both smooth folds of the polynomial model; docs/bifurcation.md), then reaches the rudder's
+    -30 deg limit at 90.07 ft/s. Below about 87.4 ft/s the rudder it needs lies beyond its
+    identified box, where the model holds it and the branch ends (arclength: a degenerate
+    direction; nrs: a failed corrector), so the range stops at 88 ft/s.
     """
     import math
 
@@ -220,10 +223,10 @@ def test_nrs_passes_the_smooth_gtm_fold():
     stuck = {"aileron": math.radians(5.0)}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        tb = continue_trim(cm, motion, "V", (85.0, 100.0), method="nrs", direction=-1, stuck=stuck)
+        tb = continue_trim(cm, motion, "V", (88.0, 100.0), method="nrs", direction=-1, stuck=stuck)
     assert tb.success and tb.status == BranchStatus.REACHED_END, tb.stop_reason
     assert "not smooth" not in tb.stop_reason
     folds = [sp.mu for sp in tb.special_points if sp.kind == "fold"]
-    # the arclength values (measured 91.5976672651318, 91.84997959296685; nrs agrees to 2e-12):
+    # the arclength values (measured 92.27144398577212, 92.72068330420203; nrs agrees to 2e-14):
     # both located by the same fold Newton, so 1e-7 is the located points' tolerance
-    assert folds == pytest.approx([91.59766727, 91.84997959], abs=1e-7)
+    assert folds == pytest.approx([92.27144399, 92.72068330], abs=1e-7)

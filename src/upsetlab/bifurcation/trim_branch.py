@@ -644,7 +644,8 @@ def _degenerate_direction_check(
         return (
             f"degenerate direction at {parameter}={mu:.10g}: the branch runs along {which}, "
             "on which the equations no longer "
-            "depend (their columns of DF vanish, e.g. beyond the range of a clamped table)"
+            "depend (their columns of DF vanish, e.g. beyond the range of a clamped table "
+            "or of an input held to its validity box)"
         )
 
     return check
