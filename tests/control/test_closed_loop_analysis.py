@@ -82,39 +82,49 @@ def test_closed_loop_branch_meets_saturation_where_the_trims_reach_the_limits(gt
           if sp.kind == "actuator-limit"}  # fmt: skip
     cl_sat = {(sp["info"]["effector"], sp["info"]["bound"]): sp["mu"]
               for sp in br.special_points if sp["kind"] == "saturation"}  # fmt: skip
-    # on the new gtm the level branch from 100 down to 70 reaches full thrust at 72.635 ft/s
-    # and no other limit (the fold now lies below 50 ft/s)
+    # the level branch from 100 down to 70 reaches full thrust at 73.2766 ft/s and no other
+    # limit (measured on the shipped gtm, 0b67737; continued further it meets no fold above
+    # 50 ft/s, where the rudder reaches its minimum)
     assert set(cl_sat) == set(ol) == {("thrust", "max")}
     for k, mu in ol.items():
         assert cl_sat[k] == pytest.approx(mu, rel=1e-9)  # same point, located to 1e-12
-        assert mu == pytest.approx(72.635, abs=1e-3)
+        # 1e-3: the limit is located by Newton to 1e-12, the tolerance only absorbs round-off
+        assert mu == pytest.approx(73.2766, abs=1e-3)
     # no fold in this range, open or closed loop (same equations)
     assert not [sp for sp in ob.special_points if sp.kind == "fold"]
     assert not [sp for sp in br.special_points if sp["kind"] == "fold"]
     np.testing.assert_allclose(br.det_ratio, 1.0, rtol=1e-7)
     assert not br.within_limits.all() and br.within_limits[0]
-    assert np.all(br.within_limits[br.mu > 72.64]) and not np.any(br.within_limits[br.mu < 72.63])
+    # within the limits above the thrust limit, beyond them below it
+    assert np.all(br.within_limits[br.mu > 73.28]) and not np.any(br.within_limits[br.mu < 73.27])
 
 
 def test_closed_loop_envelope_in_speed_and_flight_path(stuck_loop):
-    V = np.array([88.0, 91.0, 94.0, 100.0, 110.0])
+    V = np.array([88.0, 92.0, 94.0, 100.0, 110.0])
     gam = np.array([-0.05, 0.0, 0.05])
     env = closed_loop_envelope(stuck_loop, "V", V, "gamma", gam)
-    # open-loop folds of the impaired aircraft: V = 92.50, 91.60, 90.56 ft/s at gamma = -0.05,
-    # 0, +0.05 (continue_trim). Above them the regulated aircraft is usable on the scheduled
-    # sheet: V >= 94 everywhere, and V = 91 at gamma = +0.05
+    # open-loop folds of the impaired aircraft: V = 93.15, 92.27, 91.26 ft/s at gamma = -0.05,
+    # 0, +0.05 (continue_trim on the shipped gtm, 0b67737). Above them the regulated aircraft
+    # is usable on the scheduled sheet: V >= 94 everywhere, and V = 92 at gamma = +0.05 only
     assert np.all(env.status[:, 2:] == 0) and env.status[2, 1] == 0
     assert np.all(env.max_real[:, 2:] < 0)
-    # below the fold there is no equilibrium on the scheduled sheet: Newton from x*(w) fails
-    for Vb, gb in ((88.0, -0.05), (91.0, -0.05), (88.0, 0.0), (91.0, 0.0), (88.0, 0.05)):
+    # below the fold there is no equilibrium on the scheduled sheet: Newton from x*(w) fails ...
+    for Vb, gb in ((88.0, -0.05), (92.0, -0.05), (92.0, 0.0)):
         with pytest.raises(ConvergenceError, match="did not converge"):
             stuck_loop.equilibrium({"V": Vb, "gamma": gb})
-    # the grid, warm-started along each row, follows the branch past the fold onto its
-    # post-stall sheet (inside the identified range, alpha <= 85 deg, since the rebuild):
-    # there beyond the effector limits (2) or not reached (3) at gamma <= 0, and usable
-    # (0) at V = 88, gamma = +0.05 (measured)
-    assert env.status[:2, :2].tolist() == [[2, 3], [2, 2]] and env.status[2, 0] == 0
-    assert env.usable_fraction == pytest.approx(11 / 15)
+    # ... or, at 88 ft/s, lands on the post-stall sheet past the S of the two folds: measured
+    # alpha 18.21 and 17.07 deg (11.84 on the scheduled sheet at 94, gamma = 0); 0.01 deg: the
+    # values are quoted to 0.01 deg, Newton converges them to 1e-10
+    for gb, alpha in ((0.0, 18.21), (0.05, 17.07)):
+        e = stuck_loop.equilibrium({"V": 88.0, "gamma": gb})
+        assert math.degrees(e.outputs["alpha"]) == pytest.approx(alpha, abs=0.01)
+        assert not e.within_limits
+    # the grid, warm-started along each row, follows the branch past the fold onto that sheet:
+    # there beyond the effector limits (2: the rudder, -32.6 and -30.9 deg against its -30) at
+    # gamma = 0 and +0.05, not reached (3) at gamma = -0.05 (measured; the table model gtm-tables
+    # trims that sheet with less rudder: -25.4 deg at 88 ft/s, gamma = 0)
+    assert env.status[:, :2].tolist() == [[3, 3], [2, 3], [2, 0]]
+    assert env.usable_fraction == pytest.approx(10 / 15)
 
 
 def test_schedule_on_the_stuck_position(gtm):

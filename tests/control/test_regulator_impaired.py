@@ -25,12 +25,13 @@ from upsetlab.errors import InputError
 
 def test_schedule_keeps_the_open_loop_envelope(gtm, stuck_regulator):
     reg = stuck_regulator
-    # the schedule is the trim family above the fold at 91.5977 (continue_trim, below)
+    # the schedule is the trim family above the fold at 92.2714 (continue_trim, below; measured
+    # on the shipped gtm, 0b67737)
     assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
     reasons = {e["w"]: e["reason"] for e in reg.excluded}
     assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
     for r in reasons.values():
-        assert r.startswith("beyond the fold") and "V = 91.5977" in r
+        assert r.startswith("beyond the fold") and "V = 92.2714" in r
         assert "transmission-zero-at-origin" in r
     assert reg.free == ("thrust", "elevator", "rudder")
     assert reg.status == 1 and reg.warnings
@@ -61,8 +62,8 @@ def test_closed_loop_is_stable_over_the_schedule(stuck_loop):
     rep = schedule_report(stuck_loop)  # design points and midpoints
     assert rep.converged.all() and rep.within_limits.all()
     assert rep.stable.all()
-    # slowest closed-loop mode: measured -0.82 .. -1.47 1/s on the current gtm (-1.00 at
-    # 95); the margin 0.3 is what "stable" means here with room for a model rebuild
+    # slowest closed-loop mode: measured -0.80 .. -1.31 1/s on the shipped gtm (0b67737; -0.89
+    # at 95); the margin 0.3 is what "stable" means here with room for a model rebuild
     assert rep.max_real.max() < -0.3
 
 
@@ -73,10 +74,11 @@ def _open_loop_folds(gtm):
 
 
 def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
-    # the new gtm's branch folds twice in a tight S (91.5977 down, 91.8500 back down): the
-    # fold where the family above ends and the turn onto the post-stall sheet
+    # the branch folds twice in a tight S (92.2714 down, 92.7207 back down; measured on the
+    # shipped gtm, 0b67737, located by Newton to 1e-8, so 4 decimals are exact): the fold where
+    # the family above ends and the turn onto the post-stall sheet
     ol = _open_loop_folds(gtm)
-    assert [round(f.mu, 4) for f in ol] == [91.5977, 91.85]
+    assert [round(f.mu, 4) for f in ol] == [92.2714, 92.7207]
     assert all(f.diagnosis["primary"] == "transmission-zero-at-origin" for f in ol)
     # any gains: the default weights and a very different weighting
     heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
@@ -116,7 +118,7 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     ch, t = r.channels, r.time
     assert r.stop_reason == "end time reached"
     # 1 % of V*: the overshoot stays inside it all along, and from 1 s after the step
-    # everything does (measured: V from 0.38 s, psi_dot from 0.22 s, gamma always)
+    # everything does (measured: V from 0.39 s, gamma and psi_dot always)
     assert ch["V"].max() < 1.01 * 105.0
     assert np.all(np.abs(ch["gamma"]) < 0.01)
     late = t > 2.0
@@ -125,7 +127,8 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     assert np.all(np.abs(ch["gamma"][late]) < 0.01)
     assert np.all(np.abs(ch["psi_dot"][late]) < 0.01)
     assert abs(ch["V"][-1] - 105.0) < 1e-4
-    # the step saturates thrust (30.63 lbf) for a while: the anti-windup lets it recover
+    # the step's thrust command goes beyond full thrust (30.63 lbf; measured peak 30.76 lbf):
+    # the anti-windup lets it recover
     assert ch["thrust_cmd"].max() > 30.63
 
 
@@ -150,7 +153,8 @@ def test_bad_input_is_refused(gtm):
                          failure=Failure(stuck=STUCK))  # fmt: skip
     with pytest.raises(InputError, match="schedule"):
         design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
-    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.58)
+    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.56 on the
+    # post-stall sheet, continue_trim)
     with pytest.raises(InputError, match="no value admits"):
         design_regulator(gtm, REG3, ("V", [60.0, 65.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="weakened"):
@@ -172,25 +176,26 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
         x0 = cl.sim_state(cl.equilibrium({"V": 100.0}))
         r = simulate(cl, x0, {"V_ref": ref}, 30.0, dt=0.01)
         ch = r.channels
-        # the 10 % step holds thrust at its 30.63 lbf limit for about half a second
+        # the 10 % step holds thrust at its 30.63 lbf limit (measured 0.42 s with back-
+        # calculation, 0.71 s without)
         assert np.sum(ch["thrust_cmd"] > 30.6304) * 0.01 > 0.3
         assert abs(ch["V"][-1] - 110.0) < 1e-3
         peaks[tt] = ch["V"].max() - 110.0
-    # measured: 1.30 ft/s overshoot with back-calculation, 3.19 without
+    # measured: 1.33 ft/s overshoot with back-calculation, 3.17 without
     assert peaks[0.3] < 0.6 * peaks[1e9]
 
 
 def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
     # the paper's "increasing difficulty to regulate" as numbers along the schedule
-    V = [91.61, 91.65, 91.8, 92.0, 92.5, 93.0, 94.0, 96.0, 100.0]
+    V = [92.28, 92.32, 92.45, 92.65, 93.0, 93.5, 94.0, 96.0, 100.0]
     reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
-    assert reg.w.tolist() == V  # all admissible: just above the fold at 91.5977
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.2714
     sig = np.array([p["sigma_min_J"] for p in reg.points])
     gain = np.array([p["gain_norm_scaled"] for p in reg.points])
     slow = np.array([p["slowest"] for p in reg.points])
-    # measured: sigma_min(J)/sigma_max 2.0e-5 at 91.61 .. 8.9e-4 at 96 (8.8e-4 at 100: it
-    # peaks near 97 and is monotone only towards the fold); scaled |K| 65 .. 23;
-    # slowest closed-loop eigenvalue -0.086 .. -1.47 1/s
+    # measured on the shipped gtm (0b67737): sigma_min(J)/sigma_max 1.4e-5 at 92.28 .. 7.9e-4
+    # at 96 (8.4e-4 at 100: it peaks near 98 and is monotone only towards the fold); scaled
+    # |K| 65 .. 24; slowest closed-loop eigenvalue -0.074 .. -1.23 1/s
     near = np.asarray(V) <= 96.0
     assert np.all(np.diff(sig[near]) > 0) and sig[0] < 0.05 * sig[near][-1]
     assert np.all(np.diff(gain) < 0) and gain[0] > 2 * gain[-1]

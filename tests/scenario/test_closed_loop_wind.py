@@ -208,20 +208,37 @@ def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
     assert np.max(np.abs(res.channels["V"] - 100.0)) < 2.0  # light gusts, 1 s (measured 0.6)
 
 
+def _stronger_burst(file: str, max_outflow: str = "20 ft/s") -> Scenario:
+    """An example microburst scenario with the burst's peak outflow raised from 15 to 20 ft/s.
+
+    At the examples' 15 ft/s the open-loop rebuilt gtm pulls out of the dive 15.3 ft above
+    the ground (at 23.2 s) and reaches the end of the run, while the table model gtm-tables
+    flown through the same scenario reaches the ground at 21.7 s: the polynomial's dive is
+    milder than the tables' (a fidelity gap of the model). At 20 ft/s neither model survives
+    it open loop (gtm 21.8 s, tables 20.7 s) and the regulated loop still does on both.
+    """
+    d = Scenario.load(EXAMPLES / file).to_dict()
+    (burst,) = [w for w in d["disturbances"]["wind"] if w["kind"] == "microburst"]
+    burst["max_outflow"] = max_outflow
+    return Scenario.model_validate(d)
+
+
 def test_microburst_with_the_regulator_engaged_against_open_loop():
-    open_ = _quiet(run_scenario, EXAMPLES / "gtm_microburst.yaml")
-    reg = _quiet(run_scenario, EXAMPLES / "gtm_microburst_regulated.yaml")
-    assert open_.stop_reason.startswith("ground contact at t=22.2")  # (seed 1, turbulence)
+    scs = [_stronger_burst(f) for f in ("gtm_microburst.yaml", "gtm_microburst_regulated.yaml")]
+    open_ = _quiet(run_scenario, scs[0])
+    reg = _quiet(run_scenario, scs[1])
+    # (seed 1, turbulence; the tables in the same scenario: ground contact at t = 20.7 s)
+    assert open_.stop_reason.startswith("ground contact at t=21.8")
     assert reg.stop_reason == "end time reached"
     lost = reg.metrics.to_dict()["altitude_lost"]
-    # measured 13.0 ft (lowest 287.0 ft at 15.6 s); the open loop loses all 300 ft
+    # measured 14.2 ft (lowest 285.8 ft at 15.6 s; the tables 14.0 ft); the open loop loses
+    # all 300 ft
     assert 5.0 < lost < 20.0
     assert reg.success  # the example's criterion: at most 50 ft lost
     V = reg.channels["V"]
-    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.8..103.0 (open loop 80.6 at worst)
+    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.3..103.2 (open loop 79.7 at worst)
     # the batched runner flies the same disturbances: equal to the single runs
-    files = ("gtm_microburst.yaml", "gtm_microburst_regulated.yaml")
-    b_open, b_reg = _quiet(run_scenarios, [Scenario.load(EXAMPLES / f) for f in files])
+    b_open, b_reg = _quiet(run_scenarios, scs)
     for single, batched in ((open_, b_open), (reg, b_reg)):
         assert batched.stop_reason == single.stop_reason
         for k in ("V", "h", "wind_D", "u_g"):

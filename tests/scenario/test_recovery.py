@@ -123,10 +123,14 @@ def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
 
 def test_without_control_the_same_failure_reaches_the_ground():
     """The open-loop twin of the run above (examples/scenarios/gtm_aileron_stuck.yaml):
-    ground contact at t = 11.36 s (measured; the bound is the roll-off-and-dive time scale)."""
+    ground contact at t = 11.49 s (measured; the table model gtm-tables flown through the same
+    scenario: 11.32 s, the gtm of before the rebuild 11.36 s)."""
     res = _run(EXAMPLES / "gtm_aileron_stuck.yaml")
     assert res.stop_reason.startswith("ground contact at t=")
-    assert float(res.time[-1]) == pytest.approx(11.36, abs=0.05)  # RK4 at 0.01 s, located
+    # the contact is located within the step and the run is step-converged (dt 0.005 s gives
+    # the same time to 1e-7 s); 0.05 s is under a third of the 0.17 s between this model and
+    # the tables, so it still tells a change of the aerodynamics from rounding
+    assert float(res.time[-1]) == pytest.approx(11.49, abs=0.05)
     assert "engaged" not in res.channels
 
 
@@ -183,7 +187,7 @@ def test_sensor_noise_is_seeded_and_the_loop_still_settles(stuck_regulated):
     assert a.metrics.recovered
 
 
-def _near_trim(delay: float):
+def _near_trim(delay: float, dt: float = 0.01):
     """Regulator engaged at the trim (aileron stuck at 0), a 2 ft/s step of V* at 1 s."""
     data = {
         "aircraft": {"model": "gtm"}, "initial": {"trim": {"V": 100, "altitude": 1000}},
@@ -191,25 +195,32 @@ def _near_trim(delay: float):
                        "schedule": {"V": "90:120:7"}, "weights": {"integral_time": 5}},
         "timeline": [{"at": 0.0, "stuck": {"aileron": "0deg"}}, {"at": 0.0, "engage": {}},
                      {"at": 1.0, "command": {"V": {"step": 2}}}],
-        "end": {"duration": 8.0, "dt": 0.01}, "sensors": {"delay": delay},
+        "end": {"duration": 8.0, "dt": dt}, "sensors": {"delay": delay},
     }  # fmt: skip
     return _run(Scenario.from_dict(data))
 
 
 def test_transport_delay_margin_agrees_with_the_linear_margins():
-    """A transport delay on the measurements: 0.02 s is tolerated, 0.03 s destabilizes the
-    lateral loop. Independent reference: the loop-at-a-time margins of the design (python-
-    control, rigid body) are 75.5 deg at 33.6 rad/s on the rudder loop, a delay margin of
-    0.039 s, which the simulated 0.032 s first-order actuators (48 deg of lag at that
-    frequency) reduce to about 0.015-0.025 s."""
-    ok, bad = _near_trim(0.02), _near_trim(0.03)
-    assert ok["V"][-1] == pytest.approx(102.0, abs=0.05)  # the step is followed
-    assert np.max(np.abs(ok["phi"])) < 3 * DEG  # measured 1.74 deg
-    # 0.03 s: the linear loop is unstable; the oscillation grows until the rudder's rate band
-    # binds and the rate-aware back-calculation holds it there, a rudder limit cycle of
-    # 41.5 deg peak to peak that does not decay (with position-only back-calculation it
-    # diverged, bank 49 deg); at 0.02 s the rudder's swing decays (7.95 deg over 1-3 s,
-    # 1.46 deg over 6.5-8 s)
+    """A transport delay on the measurements: 0.015 s is tolerated, 0.025 s destabilizes the
+    lateral loop. Independent reference: the loop-at-a-time margins of the design at 100 ft/s
+    (python-control, rigid body) are 76.1 deg at 35.6 rad/s on the rudder loop and 87.9 deg
+    at 38.2 rad/s on the elevator, delay margins of 0.037 and 0.040 s; with the simulated
+    0.032 s first-order actuators in the loops (48 deg of lag at 35 rad/s) the linear delay
+    margin of a delay on all measurements is 0.0197 s (the rudder loop, at 27.4 rad/s; an
+    8th-order Pade delay puts the closed-loop pair across the axis between 0.0175 and
+    0.020 s). Simulated at dt 0.001 s: 0.019 s still decays, 0.020 s grows. The cases sit
+    0.005 s either side of the margin (dt 0.005 s makes them whole steps): a quarter of it,
+    well clear of the 1 ms to which the simulation and the linear loop agree. (The gtm of
+    before the rebuild had 0.0209 s, so 0.02 s was tolerated there; the tables gtm-tables
+    have 0.0180 s and at 0.02 s a 25 deg rudder limit cycle.)"""
+    ok, bad = _near_trim(0.015, dt=0.005), _near_trim(0.025, dt=0.005)
+    assert ok["V"][-1] == pytest.approx(102.0, abs=0.05)  # the step is followed (101.999)
+    assert np.max(np.abs(ok["phi"])) < 3 * DEG  # measured 1.68 deg
+    # 0.025 s: the linear loop is unstable; the oscillation grows until the rudder's rate
+    # limit (300 deg/s) binds and the rate-aware back-calculation holds it there, a rudder
+    # limit cycle of 31.4 deg peak to peak that does not decay (with position-only
+    # back-calculation the rudder swings over its full +-30 deg and the bank reaches 31 deg by
+    # 8 s); at 0.015 s the rudder's swing decays (2.60 deg over 1-3 s, 2e-4 deg over 6.5-8 s)
     late_ok, late_bad = ok.time > 6.5, bad.time > 6.5
     assert np.ptp(ok["rudder_actuator"][late_ok]) < 3 * DEG
     assert np.ptp(bad["rudder_actuator"][late_bad]) > 20 * DEG

@@ -4,11 +4,15 @@ whose elevator increment of Cm is identified by MOF from an uploaded CSV of data
 the store, trimmed in level flight on the trim page, continued in V on the continuation page
 with the bifurcation diagram drawn and a Hopf point's diagnosis read from the page.
 
-The "measured" data are a known polynomial: the beta-free terms of gtm's ``Cm_elevator``
-piece centred at alpha = 5 deg (``-2.315 de - 1.513 de^2 - 1.743 alpha de``, radians), on a
-grid over gtm's data box. The identified model therefore differs from gtm (its pitch control
-is that one piece everywhere): the trim and the special points are checked against the
-library run on the spec the store holds, and the Hopf point is found with the library first.
+gtm's elevator increment of Cm is five parts since 0b67737 (ramps between the table's
+deflection breakpoints, ``Cm_elevator-30`` .. ``Cm_elevator+20``): the wizard removes all five
+and adds the identified polynomial in their place. The "measured" data are a known
+polynomial: the beta-free terms of the former gtm's (plan ``gtm_gauss`` of
+scripts/build_models.py, shipped until 0b67737) ``Cm_elevator`` piece centred at
+alpha = 5 deg (``-2.315 de - 1.513 de^2 - 1.743 alpha de``, radians), on a grid over gtm's
+data box. The identified model therefore differs from gtm (its pitch control is that one
+polynomial everywhere): the trim and the special points are checked against the library run
+on the spec the store holds, and the Hopf point is found with the library first.
 """
 
 from __future__ import annotations
@@ -27,16 +31,21 @@ NAME = "e2e_gtm_fit"  # the new model's name (not a built-in one)
 V_FROM, V_TO = 100.0, 85.0  # ft/s: the continuation's range (the library finds a Hopf point in it)
 
 
-def _known_terms() -> dict[tuple, float]:
-    """The polynomial the data come from: gtm's Cm_elevator piece at alpha = 5 deg, its terms
-    without beta (internal units, rad)."""
-    from upsetlab.catalog import load_spec
+# The polynomial the data come from (internal units, rad): the former gtm's Cm_elevator piece
+# at alpha = 5 deg, its terms without beta, as that gtm.yaml (0b67737^) held them
+KNOWN = {
+    (("elevator", 1),): -2.315064116995563,
+    (("elevator", 2),): -1.5129765098415238,
+    (("alpha", 1), ("elevator", 1)): -1.7428681980372247,
+}
 
-    comp = next(c for c in load_spec("gtm").aerodynamics.coefficients["Cm"]
-                if c.name == "Cm_elevator")  # fmt: skip
-    assert math.degrees(comp.centers[1]) == pytest.approx(5.0)
-    return {tuple(sorted(t.powers.items())): t.coefficient for t in comp.pieces[1]
-            if "beta" not in t.powers}  # fmt: skip
+
+def _elevator_parts(spec) -> list[str]:
+    """The names of gtm's elevator increment of Cm: the components right after Cm_static."""
+    names = [c.name for c in spec.aerodynamics.coefficients["Cm"]]
+    parts = [n for n in names if n.startswith("Cm_elevator")]
+    assert parts and names[1 : 1 + len(parts)] == parts, names
+    return parts
 
 
 def _write_csv(path, known: dict[tuple, float]) -> int:
@@ -91,10 +100,12 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
     from upsetlab.store import Store
 
     shots = artifact_dir(tmp_path)
-    known = _known_terms()
+    known = KNOWN
     data = tmp_path / "cm_elevator.csv"
     n_rows = _write_csv(data, known)
     gtm = load_spec("gtm")
+    parts = _elevator_parts(gtm)
+    n_kept = len(gtm.aerodynamics.coefficients["Cm"]) - len(parts)
     with new_page(width=1200, height=1000) as page:
         errors: list[str] = []
         page.on("pageerror", lambda e: errors.append(str(e)))
@@ -107,9 +118,10 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         page.get_by_test_id("next-aerodynamics").wait_for()
         page.get_by_test_id("coefficient").click()
         page.get_by_role("option", name="Cm", exact=True).click()
-        cm_rows = page.get_by_test_id("component-Cm-1")
-        cm_rows.get_by_text("Cm_elevator").wait_for()
-        page.get_by_test_id("remove-component-Cm-1").click()  # the piece to identify
+        # the parts to identify: each removal moves the next one up to row 1
+        for name in parts:
+            page.get_by_test_id("component-Cm-1").get_by_text(name).wait_for()
+            page.get_by_test_id("remove-component-Cm-1").click()
         page.get_by_test_id("component-Cm-1").get_by_text("Cm_aileron").wait_for()
         assert (
             page.get_by_test_id("component-Cm-0").inner_text()
@@ -137,7 +149,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
             # (the table prints 10 significant digits)
             assert found[label] == pytest.approx(known[key], rel=1e-8), label
         page.get_by_test_id("mof-add").click()
-        page.get_by_test_id("component-Cm-4").get_by_text("Cm_mof, 3 terms").wait_for()
+        page.get_by_test_id(f"component-Cm-{n_kept}").get_by_text("Cm_mof, 3 terms").wait_for()
         page.get_by_test_id("step-aerodynamics").screenshot(
             path=os.path.join(shots, "e2e_wizard_identify.png")
         )
@@ -149,7 +161,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         status.get_by_text("saved").wait_for()
         assert status.inner_text() == f"saved {NAME} version 1 to the store"
 
-        # -- the stored model: gtm's other coefficients kept, Cm_elevator replaced ----------------
+        # -- the stored model: gtm's other coefficients kept, the elevator's parts replaced ------
         with Store(f"sqlite:///{app_server.db}") as st:
             spec = st.load_model(NAME)
         coefs, ref = spec.aerodynamics.coefficients, gtm.aerodynamics.coefficients
@@ -158,7 +170,8 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
             if name != "Cm":
                 assert [c.model_dump() for c in coefs[name]] == [c.model_dump()
                                                                  for c in ref[name]]  # fmt: skip
-        kept = [c for c in ref["Cm"] if c.name != "Cm_elevator"]
+        kept = [c for c in ref["Cm"] if c.name not in parts]
+        assert len(kept) == n_kept and len(coefs["Cm"]) == n_kept + 1
         assert [c.model_dump() for c in coefs["Cm"][:-1]] == [c.model_dump() for c in kept]
         new = coefs["Cm"][-1]
         assert new.kind == "polynomial" and new.name == "Cm_mof"
@@ -174,8 +187,9 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         lib = trim(model, level(V_FROM))
         assert lib.converged
         # the identified pitch control is not gtm's: its level trim at 100 ft/s needs
-        # -2.191 deg of elevator (computed once with the library), this model -1.544 deg
-        assert abs(math.degrees(lib.controls["elevator"]) - (-2.191)) > 0.3
+        # -2.141 deg of elevator (computed once with the library on the shipped gtm, 0b67737),
+        # this model -1.509 deg
+        assert abs(math.degrees(lib.controls["elevator"]) - (-2.141)) > 0.3
         branch = continue_trim(model, level(V_FROM), "V", (V_TO, V_FROM), direction=-1,
                                start=V_FROM, options={"max_steps": 400})  # fmt: skip
         hopfs = [sp for sp in branch.to_dict()["special_points"] if sp["kind"] == "hopf"]
