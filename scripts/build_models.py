@@ -365,12 +365,19 @@ PLANS["gtm_ramps"] = dataclasses.replace(
     hold="rational",
 )
 # The shipped gtm: gtm_ramps with compact blend weights (two pieces evaluated at any alpha, all
-# the model's piece coefficients one interpolation per centre set; docs/shipped_models.md) and
-# up to 30 terms per damage increment (the left wingtip's Cl(alpha, beta) needs them: its damaged
-# trim's sideslip 1.14 -> 0.51 deg). CasADi instructions per f about 0.7x those of gtm_gauss;
-# the fit a little less close than gtm_ramps (trims: alpha 0.58 deg, thrust 6.8 %).
+# the model's piece coefficients one interpolation per centre set; docs/shipped_models.md), up
+# to 30 terms per damage increment (the left wingtip's Cl(alpha, beta) needs them: its damaged
+# trim's sideslip 1.14 -> 0.51 deg), and Cn's rudder corners blended in alpha (up to 20 terms
+# per piece, half the corner budget below alpha 33 deg). As single polynomials over alpha
+# -5..85 deg those corners left Cn 0.002-0.003 low at alpha 13-17 deg and sideslip -7..-25 deg:
+# the stuck-aileron branch then ran into the rudder limit below its S (90 ft/s) where the
+# tables' returns to small sideslip and flies to the thrust limit (73.75 ft/s); blended, Cn
+# 6.4 -> 4.1 % rms (its rudder part 5.4 -> 2.0 %) and the branch as the tables' (73.58 ft/s).
 PLANS["gtm"] = dataclasses.replace(
     PLANS["gtm_ramps"], name="gtm", blend="compact", damage_max_terms=30,
+    force_blend=("Cn",),
+    ramp_piece_caps={**PLANS["gtm_ramps"].ramp_piece_caps, "Cn.rudder": 20},
+    ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.5},
     description=PLANS["gtm_ramps"].description.replace("breakpoints)", "breakpoints, compact "
                                                        "blend weights)"),
 )  # fmt: skip
@@ -1270,7 +1277,19 @@ def header(plan: Plan, stats: dict, seconds: float) -> str:
                         f"{k} {v:g}" for k, v in {**plan.budgets, **plan.ramp_budgets}.items()
                     )
                     + "; piece caps: "
-                    + ", ".join(f"{k} {v}" for k, v in plan.ramp_piece_caps.items()),
+                    + ", ".join(f"{k} {v}" for k, v in plan.ramp_piece_caps.items())
+                    + (
+                        f"; below alpha {math.degrees(plan.ramp_trim_alpha):g} deg, of the "
+                        "corner budget: "
+                        + ", ".join(f"{k} {v:g}" for k, v in plan.ramp_trim_factors.items())
+                        if plan.ramp_trim_factors
+                        else ""
+                    )
+                    + (
+                        "; always blended in alpha: " + ", ".join(plan.force_blend)
+                        if plan.force_blend
+                        else ""
+                    ),
                     width=96,
                     initial_indent="  ",
                     subsequent_indent="  ",
