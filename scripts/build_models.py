@@ -368,16 +368,18 @@ PLANS["gtm_ramps"] = dataclasses.replace(
 # the model's piece coefficients one interpolation per centre set; docs/shipped_models.md), up
 # to 30 terms per damage increment (the left wingtip's Cl(alpha, beta) needs them: its damaged
 # trim's sideslip 1.14 -> 0.51 deg), and Cn's rudder corners blended in alpha (up to 20 terms
-# per piece, half the corner budget below alpha 33 deg). As single polynomials over alpha
+# per piece, 0.7 of the corner budget below alpha 33 deg). As single polynomials over alpha
 # -5..85 deg those corners left Cn 0.002-0.003 low at alpha 13-17 deg and sideslip -7..-25 deg:
 # the stuck-aileron branch then ran into the rudder limit below its S (90 ft/s) where the
 # tables' returns to small sideslip and flies to the thrust limit (73.75 ft/s); blended, Cn
-# 6.4 -> 4.1 % rms (its rudder part 5.4 -> 2.0 %) and the branch as the tables' (73.58 ft/s).
+# 6.4 -> 4.2 % rms and the branch as the tables': an S of two folds (92.25, 92.66 ft/s; tables
+# 92.30, 92.55), then the thrust limit (73.57 ft/s). At 0.5 of the budget (Cn 4.1 %) the S
+# has a second, tiny S inside it (folds 0.01-0.03 ft/s apart), at 0.35 as well.
 PLANS["gtm"] = dataclasses.replace(
     PLANS["gtm_ramps"], name="gtm", blend="compact", damage_max_terms=30,
     force_blend=("Cn",),
     ramp_piece_caps={**PLANS["gtm_ramps"].ramp_piece_caps, "Cn.rudder": 20},
-    ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.5},
+    ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.7},
     description=PLANS["gtm_ramps"].description.replace("breakpoints)", "breakpoints, compact "
                                                        "blend weights)"),
 )  # fmt: skip

@@ -1,6 +1,6 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF (surface increments as ramps between the table breakpoints, compact blend weights), alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 14 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 56 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
@@ -21,7 +21,7 @@
 #   Cm.elevator 1.2, CX.aileron 4.5, CX.rudder 4.5, CY.aileron 4, CY.rudder 4, CZ.aileron 3,
 #   CZ.rudder 3, Cl.aileron 3.5, Cl.rudder 3.5, Cm.aileron 3, Cm.rudder 3, Cn.aileron 3.5,
 #   Cn.rudder 3.5; piece caps: Cn.aileron 12, Cn.rudder 20, CY.rudder 12; below alpha 33 deg, of
-#   the corner budget: CY.aileron 0.3, Cn.rudder 0.5; always blended in alpha: Cn
+#   the corner budget: CY.aileron 0.3, Cn.rudder 0.7; always blended in alpha: Cn
 # Validity box (rad; rates non-dimensional): alpha [-0.08727, 1.484], beta [-0.7854, 0.7854], p_hat [-0.107, 0.107], q_hat [-0.0075, 0.0075], r_hat [-0.112, 0.112], elevator [-0.5236, 0.3491], aileron [-0.3491, 0.3491], rudder [-0.5236, 0.5236]
 # Fit error of each coefficient vs the tables on 20,000 random points of the box
 # (every input varied; rms error, % of the rms coefficient), terms, and conditioning
@@ -31,7 +31,7 @@
 #   CZ: 1.19 %, 767 terms, cond 5823  (static:b132, elevator-30:b89, elevator-20:b84, elevator-10:p22, elevator+10:p30, elevator+20:p9, aileron+-10:b158, aileron+-20:b124, rudder+-10:p47, rudder+-30:b27, q_hat:b45)
 #   Cl: 5.69 %, 453 terms, cond 77674  (static:b73, aileron+-10:b132, aileron+-20:p47, rudder+-10:p22, rudder+-30:p26, p_hat:b77, r_hat:b76)
 #   Cm: 2.75 %, 1102 terms, cond 18183  (static:b140, elevator-30:b100, elevator-20:b100, elevator-10:b98, elevator+10:b98, elevator+20:b89, aileron+-10:b188, aileron+-20:b174, rudder+-10:p48, rudder+-30:p27, q_hat:b40)
-#   Cn: 4.12 %, 930 terms, cond 2017  (static:b107, aileron+-10:b137, aileron+-20:b132, rudder+-10:b160, rudder+-30:b218, p_hat:b91, r_hat:b85)
+#   Cn: 4.20 %, 879 terms, cond 2017  (static:b107, aileron+-10:b137, aileron+-20:b132, rudder+-10:b136, rudder+-30:b191, p_hat:b91, r_hat:b85)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
 #   rudder: CX 2.95 (16.5), CY 5.58 (43.3), CZ 0.98 (1.0), Cl 2.60 (20.4), Cm 1.46 (4.5), Cn 3.07 (80.7)
@@ -42,9 +42,9 @@
 #   left_stabilizer: CX 4.47 (17.4), CY 1.17 (2.7), CZ 1.99 (9.0), Cl 1.46 (13.0), Cm 2.11 (57.9), Cn 1.55 (7.0)
 #   (842 terms in all damage increments)
 # Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 56-120 ft/s): max |d alpha| 0.52 deg, thrust 7.0 %,
-#   elevator 1.50 deg; eigenvalue error |dl|/(|l|+0.05) median 4.0 %, 90th percentile 15.8 %.
-# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.30 ft/s; end 50.94 / 53.04 ft/s
-# Total 4363 terms. Mass, geometry, effectors and engines as in the reference
+#   elevator 1.50 deg; eigenvalue error |dl|/(|l|+0.05) median 3.9 %, 90th percentile 16.0 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.30 ft/s; end 50.94 / 52.98 ft/s
+# Total 4312 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -9381,105 +9381,97 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.06778149435963832
+      - - coefficient: -0.06772811219702833
           powers: {rudder: 1}
-        - coefficient: 0.37316769976443465
+        - coefficient: 0.37243488662324137
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.4234171722100571
+        - coefficient: -0.4226929712276326
           powers: {beta: 4, rudder: 1}
-      - - coefficient: -0.06094746923332228
+      - - coefficient: -0.06120852558240375
           powers: {rudder: 1}
-        - coefficient: 0.3076502950450192
+        - coefficient: 0.3112339926020704
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.33874680987436856
+        - coefficient: -0.342288391217855
           powers: {beta: 4, rudder: 1}
-      - - coefficient: -0.050880522850581415
+      - - coefficient: -0.05116164826165205
           powers: {rudder: 1}
-        - coefficient: 0.2550173561644188
+        - coefficient: 0.257536164667057
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.3023093601609584
+        - coefficient: -0.30456999065214574
           powers: {beta: 4, rudder: 1}
-        - coefficient: 0.06760633674527135
+        - coefficient: 0.022095973840167874
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.674181206792047
+      - - coefficient: -0.04038467369977009
+          powers: {rudder: 1}
+        - coefficient: 0.12792698930907986
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -0.13989568852549594
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 0.15011251837365183
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.5549657506366804
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 0.5919829815679472
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -1.0890734196246046
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -0.04062405481634309
+      - - coefficient: -0.029753854497981055
           powers: {rudder: 1}
-        - coefficient: 0.13282589323982794
+        - coefficient: 0.03298381459411348
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.1434541791296684
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.16967304893165536
+      - - coefficient: -0.020555237392417616
+          powers: {rudder: 1}
+        - coefficient: 0.09717794167707032
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.7059108056403597
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      - - coefficient: -0.029837899052693604
+      - - coefficient: -0.011988947258795683
           powers: {rudder: 1}
-        - coefficient: 0.033642024818035125
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 3.22088569195721
+        - coefficient: 12.185012661800211
           powers: {alpha: 3, rudder: 1}
-      - - coefficient: -0.020670176874829853
-          powers: {rudder: 1}
-        - coefficient: 0.10479279723126633
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.011991184593237737
-          powers: {rudder: 1}
-        - coefficient: 12.951107236502702
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -0.9300669959123032
+        - coefficient: -0.9336526746366283
           powers: {alpha: 1, beta: 6, rudder: 1}
-      - - coefficient: -1.3940031923420158
+      - - coefficient: -1.332468083512811
           powers: {alpha: 2, rudder: 1}
-        - coefficient: 0.0011670103973373583
+        - coefficient: 0.001092328809771318
           powers: {beta: 2, rudder: 1}
-        - coefficient: 87.46505434493932
+        - coefficient: 87.14659480758067
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -62.42473301008241
+        - coefficient: -62.31330539826575
           powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: 0.1708078288893587
+        - coefficient: 0.16936651772802638
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -46.448086729231925
+        - coefficient: -46.448110816735685
           powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -0.33914732679790366
+        - coefficient: -0.338986869022076
           powers: {beta: 6, rudder: 1}
-        - coefficient: 22.819969734231833
+        - coefficient: 22.809675231808697
           powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: 60.003907586987616
+      - - coefficient: 60.148348876144325
           powers: {alpha: 3, rudder: 1}
-        - coefficient: 9.236312661001842
+        - coefficient: 9.203904999242337
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -48.77229462947421
+        - coefficient: -48.73236367866206
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -90.12060491542589
+        - coefficient: -90.2191121693561
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -0.025519167613159935
+        - coefficient: -0.025499116154231477
           powers: {rudder: 1}
-        - coefficient: -345.94391001819366
+        - coefficient: -345.8755110434001
           powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: 0.01844367432738238
+        - coefficient: 0.018344032772276017
           powers: {beta: 6, rudder: 1}
-        - coefficient: -0.353220651962553
+        - coefficient: -0.3530370905446817
           powers: {alpha: 1, beta: 2, rudder: 1}
-      - - coefficient: 1.1242276096925214
+      - - coefficient: 1.1242253392018051
           powers: {rudder: 1}
-        - coefficient: 6.9422249834497185
+        - coefficient: 6.941651074794226
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -1.830229633577071
+        - coefficient: -1.8513019324428852
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -3.6623987572141967
+        - coefficient: -3.6623968452891873
           powers: {beta: 2, rudder: 1}
-        - coefficient: -14.34691509197111
+        - coefficient: -14.34946745314006
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 92.93788513484154
+        - coefficient: 92.88998196456345
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 1.3292285149271903
+        - coefficient: 1.3291874520963776
           powers: {beta: 4, rudder: 1}
-        - coefficient: 57.50878812644732
+        - coefficient: 57.32317015385465
           powers: {alpha: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -9499,115 +9491,95 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: 0.1768295652736625
+      - - coefficient: 0.17654763234723653
           powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.1767927785582729
+      - - coefficient: 0.17817152336993688
           powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.29870523099168417
+      - - coefficient: 0.20442470015456785
           powers: {beta: 3, rudder: 1}
-        - coefficient: 11.314652406845768
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -0.022966745540475626
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.09602692810687961
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -3.2382048882902383
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: 0.8780766817836276
+      - - coefficient: 0.19463736413959334
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.9849731082093548
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.08793767049606557
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.3602622249304598
+      - - coefficient: 0.17917331450872942
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.2679669613960698
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.021757301782176053
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.6376103153538544
+      - - coefficient: 0.20534549397432644
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.46234219653692643
+        - coefficient: 0.5341113346110471
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.6057155544040868
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.05993727825461164
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.25801661151548533
+      - - coefficient: 0.2602176858246301
           powers: {beta: 3, rudder: 1}
-        - coefficient: -5.060064631768185
+        - coefficient: -9.278741843331613
           powers: {alpha: 2, beta: 5, rudder: 1}
-      - - coefficient: 7.186131490098227
+      - - coefficient: 7.1665164039997755
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 2.515945446642102
+        - coefficient: 2.5159453046676497
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -9.808561706262024
+        - coefficient: -9.813973685970359
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.1091713242335578
+        - coefficient: 0.10917132313144412
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.3814806782718703
+        - coefficient: -0.3812690281261833
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.5429855239211886
+        - coefficient: 0.541158867836792
           powers: {beta: 5, rudder: 1}
-        - coefficient: -22.61267784940981
+        - coefficient: -19.842648240219567
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -1.2489828957138251
+        - coefficient: -1.2489837024160126
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 2.8794732110931154
+        - coefficient: 2.7629512474925346
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -75.41429885871419
+        - coefficient: -75.4142920769722
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 352.350010016002
+        - coefficient: 354.48921979499096
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -438.04181811289504
+        - coefficient: -451.8437304513621
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: 167.94928344974073
+      - - coefficient: 167.80813835943968
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 5.287056191050481
+        - coefficient: 5.287267239352322
           powers: {beta: 5, rudder: 1}
-        - coefficient: 179.67617351283278
+        - coefficient: 178.99261673952716
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 1.4500441641253732
+        - coefficient: 1.450044171208896
           powers: {beta: 1, rudder: 1}
-        - coefficient: -25.09914952065848
+        - coefficient: -25.099153594181214
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -172.10364290311276
+        - coefficient: -172.20329512372808
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -6.389399708409757
+        - coefficient: -6.389325439059678
           powers: {beta: 3, rudder: 1}
-        - coefficient: -22.21734282293093
+        - coefficient: -22.24187755885573
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -0.05894319368395023
+        - coefficient: -0.0589928029905487
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -242.2189741199449
+        - coefficient: -234.60948096577073
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -1.2923534673957817
+        - coefficient: -1.2923533425249558
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 11.518468630035523
+        - coefficient: 11.524793631937515
           powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -577.5944911767939
+      - - coefficient: -577.7281595013437
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -6.1328351376149834
+        - coefficient: -6.132835126290306
           powers: {beta: 1, rudder: 1}
-        - coefficient: -4669.684179908292
+        - coefficient: -4682.631445863228
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 40.83265941671347
+        - coefficient: 40.832740207983825
           powers: {beta: 3, rudder: 1}
-        - coefficient: -86.28467718129718
+        - coefficient: -86.28467538945505
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 3320.589549680006
+        - coefficient: 3322.217521016043
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -49.609089414680994
+        - coefficient: -49.6095659794183
           powers: {beta: 5, rudder: 1}
-        - coefficient: 507.51179476948124
+        - coefficient: 507.53393588958465
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -498.03697130873695
+        - coefficient: -498.0368456748859
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -1969.684217933645
+        - coefficient: -1973.372404240002
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -292.77697353822873
+        - coefficient: -292.7769326849543
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 1671.309883882044
+        - coefficient: 1671.8954541592339
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -9627,115 +9599,95 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.1768295652736625
+      - - coefficient: -0.17654763234723653
           powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.1767927785582729
+      - - coefficient: -0.17817152336993688
           powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.29870523099168417
+      - - coefficient: -0.20442470015456785
           powers: {beta: 3, rudder: 1}
-        - coefficient: -11.314652406845768
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 0.022966745540475626
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.09602692810687961
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 3.2382048882902383
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: -0.8780766817836276
+      - - coefficient: -0.19463736413959334
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.9849731082093548
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.08793767049606557
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.3602622249304598
+      - - coefficient: -0.17917331450872942
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.2679669613960698
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.021757301782176053
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.6376103153538544
+      - - coefficient: -0.20534549397432644
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.46234219653692643
+        - coefficient: -0.5341113346110471
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.6057155544040868
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.05993727825461164
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.25801661151548533
+      - - coefficient: -0.2602176858246301
           powers: {beta: 3, rudder: 1}
-        - coefficient: 5.060064631768185
+        - coefficient: 9.278741843331613
           powers: {alpha: 2, beta: 5, rudder: 1}
-      - - coefficient: -7.186131490098227
+      - - coefficient: -7.1665164039997755
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -2.515945446642102
+        - coefficient: -2.5159453046676497
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 9.808561706262024
+        - coefficient: 9.813973685970359
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.1091713242335578
+        - coefficient: -0.10917132313144412
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.3814806782718703
+        - coefficient: 0.3812690281261833
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.5429855239211886
+        - coefficient: -0.541158867836792
           powers: {beta: 5, rudder: 1}
-        - coefficient: 22.61267784940981
+        - coefficient: 19.842648240219567
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 1.2489828957138251
+        - coefficient: 1.2489837024160126
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -2.8794732110931154
+        - coefficient: -2.7629512474925346
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 75.41429885871419
+        - coefficient: 75.4142920769722
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -352.350010016002
+        - coefficient: -354.48921979499096
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 438.04181811289504
+        - coefficient: 451.8437304513621
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: -167.94928344974073
+      - - coefficient: -167.80813835943968
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -5.287056191050481
+        - coefficient: -5.287267239352322
           powers: {beta: 5, rudder: 1}
-        - coefficient: -179.67617351283278
+        - coefficient: -178.99261673952716
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -1.4500441641253732
+        - coefficient: -1.450044171208896
           powers: {beta: 1, rudder: 1}
-        - coefficient: 25.09914952065848
+        - coefficient: 25.099153594181214
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 172.10364290311276
+        - coefficient: 172.20329512372808
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 6.389399708409757
+        - coefficient: 6.389325439059678
           powers: {beta: 3, rudder: 1}
-        - coefficient: 22.21734282293093
+        - coefficient: 22.24187755885573
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 0.05894319368395023
+        - coefficient: 0.0589928029905487
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 242.2189741199449
+        - coefficient: 234.60948096577073
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 1.2923534673957817
+        - coefficient: 1.2923533425249558
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -11.518468630035523
+        - coefficient: -11.524793631937515
           powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 577.5944911767939
+      - - coefficient: 577.7281595013437
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 6.1328351376149834
+        - coefficient: 6.132835126290306
           powers: {beta: 1, rudder: 1}
-        - coefficient: 4669.684179908292
+        - coefficient: 4682.631445863228
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -40.83265941671347
+        - coefficient: -40.832740207983825
           powers: {beta: 3, rudder: 1}
-        - coefficient: 86.28467718129718
+        - coefficient: 86.28467538945505
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -3320.589549680006
+        - coefficient: -3322.217521016043
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 49.609089414680994
+        - coefficient: 49.6095659794183
           powers: {beta: 5, rudder: 1}
-        - coefficient: -507.51179476948124
+        - coefficient: -507.53393588958465
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 498.03697130873695
+        - coefficient: 498.0368456748859
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 1969.684217933645
+        - coefficient: 1973.372404240002
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 292.77697353822873
+        - coefficient: 292.7769326849543
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -1671.309883882044
+        - coefficient: -1671.8954541592339
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -9755,169 +9707,151 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.10529111624979189
+      - - coefficient: -0.10553270555060841
           powers: {rudder: 1}
-        - coefficient: 0.09614807089853665
+        - coefficient: 0.0962776502398845
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.2779447931197267
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -0.10889337049579743
+      - - coefficient: -0.10832787695808432
           powers: {rudder: 1}
-        - coefficient: 0.12105659895579732
+        - coefficient: 0.09837476632238429
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.04219697531611089
+        - coefficient: -0.029527982739740444
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.0461907062232181
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -1.070952466360581
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -0.11270662099639012
+      - - coefficient: -0.11278022864383651
           powers: {rudder: 1}
-        - coefficient: 0.1416851951882234
+        - coefficient: 0.14508004411813435
           powers: {beta: 2, rudder: 1}
-        - coefficient: 0.04885207396460113
+        - coefficient: 0.0407700953992325
           powers: {alpha: 1, rudder: 1}
-        - coefficient: 1.826697844443674
+        - coefficient: 1.6113500783278834
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.4414378223018116
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: 8.129189877226109
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -0.07055796116212704
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -7.48317265277179
+        - coefficient: -4.605832790746494
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -62.493863691669326
+        - coefficient: -0.0779546038011395
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 11.818434655738256
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -47.20190098719489
           powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -0.09432527903748099
+      - - coefficient: -0.09356766359234632
           powers: {rudder: 1}
-        - coefficient: 0.35009328915921967
+        - coefficient: 0.3619672185984707
           powers: {alpha: 1, rudder: 1}
-        - coefficient: 0.09450891119657846
+        - coefficient: 0.06447411131392311
           powers: {beta: 2, rudder: 1}
-        - coefficient: -1.3591576076638605
+        - coefficient: -1.8989056898899075
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 0.8210645537919431
+        - coefficient: 1.9705614621947405
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -0.012314220682160938
+        - coefficient: -0.5128752312761607
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -2.271391767926402
+        - coefficient: -17.057730972438446
           powers: {alpha: 3, rudder: 1}
-        - coefficient: -329.0155591469679
+        - coefficient: -0.16008163959820687
           powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -10.61977280822034
+        - coefficient: -1.4381837315117587
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 24.95275876284128
+      - - coefficient: -0.058792388536932604
+          powers: {rudder: 1}
+        - coefficient: 0.19109210520600017
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.3297251344105443
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -0.06891201525345042
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -21.492008784402348
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 571.0576935492711
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -0.06255090249056353
+        - coefficient: -0.11858517552989818
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.20797100418014253
           powers: {beta: 4, rudder: 1}
-      - - coefficient: -0.05877177344926754
+        - coefficient: 15.992465974526548
+          powers: {alpha: 2, beta: 2, rudder: 1}
+      - - coefficient: -0.043837986306523316
           powers: {rudder: 1}
-        - coefficient: 0.19365585153867648
+        - coefficient: 0.036982175966481984
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.4460244856920446
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -0.8971960142302339
+        - coefficient: -1.22878922666161
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -27.878972852304507
+        - coefficient: -0.07284588646892744
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.12198460214917917
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 0.8549248236017457
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -1.357428384056082
+          powers: {alpha: 1, beta: 4, rudder: 1}
+      - - coefficient: -0.03937380514083747
+          powers: {rudder: 1}
+        - coefficient: 0.12443717637529884
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.5538158406460492
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -8.43109463575205e-05
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 2.4517212671092667
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -5.912585147645178
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -19.348656211067887
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 3.5316349469420936
+          powers: {alpha: 3, rudder: 1}
+      - - coefficient: -0.008721051281506917
+          powers: {rudder: 1}
+        - coefficient: 0.04729676716468535
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -139.26752469250974
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 15.215263794989552
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 2.6652048912906148
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -1.954868632537419
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.05402842983872822
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 151.12293505780298
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: -1.3660540706570992
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 0.7515975268472822
+          powers: {alpha: 1, beta: 2, rudder: 1}
+      - - coefficient: -19.74525577367485
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -80.07502883785773
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 23.579790806072186
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -0.11465617482515231
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.20031770320794232
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 19.33370252546615
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 0.20623779964776243
-          powers: {alpha: 1, beta: 4, rudder: 1}
-      - - coefficient: -0.04390868719960777
-          powers: {rudder: 1}
-        - coefficient: 0.03110008022808675
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.9246713128836748
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.07458955732923414
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.12551033337640116
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.908168475016278
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -1.4638053155784296
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -5.5367426313578
-          powers: {alpha: 3, rudder: 1}
-      - - coefficient: -0.03936922998586234
-          powers: {rudder: 1}
-        - coefficient: 0.11909996612280231
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.5596601856416343
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -5.8541653242528464e-05
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 2.618091402292817
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -5.950409445034785
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -19.24058177203429
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 3.3903918201712515
-          powers: {alpha: 3, rudder: 1}
-      - - coefficient: -0.00868627577734025
-          powers: {rudder: 1}
-        - coefficient: 0.04852628908815442
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -139.2593718362436
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 15.4366709151439
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: 2.6994656905548484
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -2.019176956704791
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.05406476804628159
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 150.6612705786299
+        - coefficient: 140.73319637180018
           powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -1.366798210724946
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 0.7519365987611777
-          powers: {alpha: 1, beta: 2, rudder: 1}
-      - - coefficient: -19.772711276364202
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -79.99782384836476
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 23.636442843493697
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: 140.67346947637637
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -1.2832737597226809
+        - coefficient: -1.2998689649601307
           powers: {alpha: 2, rudder: 1}
-        - coefficient: 0.17263416994961098
+        - coefficient: 0.172615548998255
           powers: {beta: 2, rudder: 1}
-        - coefficient: -16.858565637324087
+        - coefficient: -16.78611827862301
           powers: {alpha: 3, rudder: 1}
-        - coefficient: -0.005948283822454647
+        - coefficient: -0.005926962757828982
           powers: {rudder: 1}
-        - coefficient: -0.15081830729823098
+        - coefficient: -0.15077713406565596
           powers: {beta: 6, rudder: 1}
-      - - coefficient: -3.009894374406087
+      - - coefficient: -3.0099094548434473
           powers: {beta: 2, rudder: 1}
-        - coefficient: -18.388438729303882
+        - coefficient: -18.390116954224503
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -25.548993088594198
+        - coefficient: -25.575104297419504
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 3.6150279175887787
+        - coefficient: 3.6150447935223258
           powers: {beta: 4, rudder: 1}
-        - coefficient: 19.8272738821782
+        - coefficient: 19.830426852634204
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 12.128889414857468
+        - coefficient: 12.196819774439977
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -0.08816096422570152
+        - coefficient: -0.08814850272958923
           powers: {rudder: 1}
-        - coefficient: -0.21493768179118902
+        - coefficient: -0.2138679603771175
           powers: {alpha: 1, rudder: 1}
-        - coefficient: 7.02436844793123
+        - coefficient: 7.036253092801309
           powers: {alpha: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -9937,141 +9871,123 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.07432935745006772
+      - - coefficient: -0.07325813478095834
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.05361836004136435
+        - coefficient: 0.05462341228014646
           powers: {beta: 5, rudder: 1}
-      - - coefficient: -0.0770032315672949
+      - - coefficient: -0.07471395933523936
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.03902962715230135
+        - coefficient: 0.03411459092771243
           powers: {beta: 5, rudder: 1}
-        - coefficient: 1.1368103453540244
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: -0.04565439504325745
+      - - coefficient: -0.04208097954826975
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.8862848348664325
+        - coefficient: 0.739417177400433
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -4.528401521679494
+        - coefficient: -3.4967832117609805
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -112.82544984832373
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -0.11451195873859069
+        - coefficient: -0.12306570983039199
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.16264703033104977
+        - coefficient: 0.16439297878339248
           powers: {beta: 5, rudder: 1}
-        - coefficient: 5.251649369896167
+        - coefficient: 3.8563480819460856
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 569.8054494151781
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -577.5685415218888
+      - - coefficient: -0.2539421262737191
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.26450912638861085
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.06518857569544086
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.27043281664177055
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -0.26605755336067866
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.011865801308469835
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.23182465768540642
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.021102072316514762
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.27908977128232926
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.10861587925011135
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 0.03556244316426304
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.252705408356833
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: -0.044860388087153064
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.043185664892074725
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -1.3510812333335496
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -0.23853950544492186
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 1.1724449903066536
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -0.05884170413606306
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.1240909759041467
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -664.3001970114583
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: -0.27317951441331245
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.30290082507430666
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.18776885344541622
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.5989441316966939
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -16.027421771763247
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 5.433842951263034
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -4.035203487251669
-          powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: -0.25765515268574274
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.042164181182597876
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.22156969200606472
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.019354080093586596
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.28073678644823874
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.863696351534302
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.03520581059856264
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.2553959967217347
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.19437828265453608
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -1.4689944924406357
+        - coefficient: 1.81121242789509
           powers: {alpha: 1, beta: 5, rudder: 1}
-      - - coefficient: -0.049303415572112444
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.03485288391614268
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -2.1351246609075947
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -0.23437686836088042
+        - coefficient: 0.007679575157298683
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 1.578902731678883
+        - coefficient: -0.8824777988401403
           powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -0.05893544172705899
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.12733037309673326
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -700.7639295898613
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 1.8506034518106533
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 0.00842141380202726
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.9051982373895249
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 354.1557664485881
+        - coefficient: 334.8050921328645
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -0.12387580238974491
+        - coefficient: -0.11807205028022617
           powers: {beta: 5, rudder: 1}
-        - coefficient: -52.31787926138474
+        - coefficient: -56.915756856742114
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 26.604287651832564
+        - coefficient: 29.028425965661576
           powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: -97.06712736302576
+      - - coefficient: -96.74073641749712
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -87.00993286969455
+        - coefficient: -84.46368225547866
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -29.626199117479068
+        - coefficient: -28.92154343605137
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 260.43716777032444
+        - coefficient: 253.21867024878813
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 9.519814725181522
+        - coefficient: 9.550037960175272
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 141.37953690507487
+        - coefficient: 140.6769436990702
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -0.2045602622738058
+        - coefficient: -0.20466198544663264
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.5087156486804434
+        - coefficient: 0.509372418788505
           powers: {beta: 3, rudder: 1}
-        - coefficient: 0.7047034794045862
+        - coefficient: 0.6976907808907911
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -1.9204872414583982
+        - coefficient: -1.908007494377527
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.1876915781041162
+        - coefficient: -0.1885940983124835
           powers: {beta: 5, rudder: 1}
-      - - coefficient: -16.222304464837084
+      - - coefficient: -16.22147407306612
           powers: {beta: 3, rudder: 1}
-        - coefficient: 174.63900509985817
+        - coefficient: 174.65225401471778
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 282.1110409576899
+        - coefficient: 284.0653683520792
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 2.6101123662475865
+        - coefficient: 2.609928946691026
           powers: {beta: 1, rudder: 1}
-        - coefficient: 30.21558946955413
+        - coefficient: 30.187002642488963
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -344.3435279253314
+        - coefficient: -339.80986270096236
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 18.963108905382025
+        - coefficient: 18.962165076614703
           powers: {beta: 5, rudder: 1}
-        - coefficient: -161.41551782149014
+        - coefficient: -161.37129903169884
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 176.35167231953847
+        - coefficient: 173.83667487127948
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -382.77863698601465
+        - coefficient: -382.66375964798834
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 106.91183472155078
+        - coefficient: 106.2692093545868
           powers: {alpha: 2, beta: 1, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -10091,141 +10007,123 @@ aerodynamics:
         0.5585053606381855, 0.7330382858376184, 0.9424777960769379, 1.1868238913561442, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: 0.07432935745006772
+      - - coefficient: 0.07325813478095834
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.05361836004136435
+        - coefficient: -0.05462341228014646
           powers: {beta: 5, rudder: 1}
-      - - coefficient: 0.0770032315672949
+      - - coefficient: 0.07471395933523936
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.03902962715230135
+        - coefficient: -0.03411459092771243
           powers: {beta: 5, rudder: 1}
-        - coefficient: -1.1368103453540244
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: 0.04565439504325745
+      - - coefficient: 0.04208097954826975
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.8862848348664325
+        - coefficient: -0.739417177400433
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 4.528401521679494
+        - coefficient: 3.4967832117609805
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 112.82544984832373
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 0.11451195873859069
+        - coefficient: 0.12306570983039199
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.16264703033104977
+        - coefficient: -0.16439297878339248
           powers: {beta: 5, rudder: 1}
-        - coefficient: -5.251649369896167
+        - coefficient: -3.8563480819460856
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -569.8054494151781
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 577.5685415218888
+      - - coefficient: 0.2539421262737191
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.26450912638861085
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.06518857569544086
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.27043281664177055
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 0.26605755336067866
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.011865801308469835
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.23182465768540642
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.021102072316514762
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.27908977128232926
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.10861587925011135
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -0.03556244316426304
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.252705408356833
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: 0.044860388087153064
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.043185664892074725
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 1.3510812333335496
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 0.23853950544492186
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -1.1724449903066536
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 0.05884170413606306
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.1240909759041467
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 664.3001970114583
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: 0.27317951441331245
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.30290082507430666
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.18776885344541622
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.5989441316966939
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 16.027421771763247
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -5.433842951263034
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 4.035203487251669
-          powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: 0.25765515268574274
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.042164181182597876
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.22156969200606472
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.019354080093586596
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.28073678644823874
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.863696351534302
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.03520581059856264
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.2553959967217347
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.19437828265453608
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 1.4689944924406357
+        - coefficient: -1.81121242789509
           powers: {alpha: 1, beta: 5, rudder: 1}
-      - - coefficient: 0.049303415572112444
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.03485288391614268
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 2.1351246609075947
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 0.23437686836088042
+        - coefficient: -0.007679575157298683
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -1.578902731678883
+        - coefficient: 0.8824777988401403
           powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 0.05893544172705899
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.12733037309673326
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 700.7639295898613
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -1.8506034518106533
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -0.00842141380202726
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.9051982373895249
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -354.1557664485881
+        - coefficient: -334.8050921328645
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 0.12387580238974491
+        - coefficient: 0.11807205028022617
           powers: {beta: 5, rudder: 1}
-        - coefficient: 52.31787926138474
+        - coefficient: 56.915756856742114
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -26.604287651832564
+        - coefficient: -29.028425965661576
           powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: 97.06712736302576
+      - - coefficient: 96.74073641749712
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 87.00993286969455
+        - coefficient: 84.46368225547866
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 29.626199117479068
+        - coefficient: 28.92154343605137
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -260.43716777032444
+        - coefficient: -253.21867024878813
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -9.519814725181522
+        - coefficient: -9.550037960175272
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -141.37953690507487
+        - coefficient: -140.6769436990702
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 0.2045602622738058
+        - coefficient: 0.20466198544663264
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.5087156486804434
+        - coefficient: -0.509372418788505
           powers: {beta: 3, rudder: 1}
-        - coefficient: -0.7047034794045862
+        - coefficient: -0.6976907808907911
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 1.9204872414583982
+        - coefficient: 1.908007494377527
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.1876915781041162
+        - coefficient: 0.1885940983124835
           powers: {beta: 5, rudder: 1}
-      - - coefficient: 16.222304464837084
+      - - coefficient: 16.22147407306612
           powers: {beta: 3, rudder: 1}
-        - coefficient: -174.63900509985817
+        - coefficient: -174.65225401471778
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -282.1110409576899
+        - coefficient: -284.0653683520792
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -2.6101123662475865
+        - coefficient: -2.609928946691026
           powers: {beta: 1, rudder: 1}
-        - coefficient: -30.21558946955413
+        - coefficient: -30.187002642488963
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 344.3435279253314
+        - coefficient: 339.80986270096236
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -18.963108905382025
+        - coefficient: -18.962165076614703
           powers: {beta: 5, rudder: 1}
-        - coefficient: 161.41551782149014
+        - coefficient: 161.37129903169884
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -176.35167231953847
+        - coefficient: -173.83667487127948
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 382.77863698601465
+        - coefficient: 382.66375964798834
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -106.91183472155078
+        - coefficient: -106.2692093545868
           powers: {alpha: 2, beta: 1, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
