@@ -84,9 +84,9 @@ def test_loads_and_is_polynomial(name):
     assert kinds <= {"polynomial", "blended"}  # identified model, not a copy of the tables
     nterms = sum(len(c.terms) if c.kind == "polynomial" else sum(len(p) for p in c.pieces)
                  for comps in spec.aerodynamics.coefficients.values() for c in comps)  # fmt: skip
-    # measured gtm 4078 (its compact blend has nonzero weight on two pieces at any alpha),
+    # measured gtm 4312 (its compact blend has nonzero weight on two pieces at any alpha),
     # f16 1704; bounds ~10-15 % above guard the model's size against a careless rebuild
-    assert nterms < {"gtm": 4500, "f16": 2000}[name]
+    assert nterms < {"gtm": 4800, "f16": 2000}[name]
     box = _box(spec)
     for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "elevator", "aileron", "rudder"):
         assert k in box
@@ -121,9 +121,9 @@ def test_header(name):
 # here) CX 0.55, CY 1.10, CZ 0.13, Cl 4.11, Cm 0.64, Cn 4.96, bounds ~10-40 % above. GTM: the
 # issue-9 target of 3 % is met by CZ and Cm only (docs/shipped_models.md: the surface
 # increments at high alpha and sideslip); measured CX 7.80, CY 4.24, CZ 1.20, Cl 5.73,
-# Cm 2.63, Cn 6.47; these bounds (~8 % above) only guard against a worse rebuild.
+# Cm 2.63, Cn 4.22; these bounds (~8 % above) only guard against a worse rebuild.
 FIT_LIMITS = {
-    "gtm": {"CX": 8.4, "CY": 4.6, "CZ": 1.3, "Cl": 6.2, "Cm": 2.85, "Cn": 7.0},
+    "gtm": {"CX": 8.4, "CY": 4.6, "CZ": 1.3, "Cl": 6.2, "Cm": 2.85, "Cn": 4.6},
     "f16": {"CX": 0.7, "CY": 1.3, "CZ": 0.2, "Cl": 4.5, "Cm": 0.8, "Cn": 5.5},
 }
 
@@ -144,7 +144,7 @@ def test_fit_error_per_coefficient(name):
 def test_conditioning(name):
     """Rounding noise of each coefficient, u * sum|terms| (u = eps/2, the unit roundoff), is
     below 1e-10 of the coefficient's rms everywhere in the box (cancellation of at most about
-    5.5 of float64's 16 digits; measured max sum|terms| / rms: GTM Cn 2.6e5, the other GTM
+    5.5 of float64's 16 digits; measured max sum|terms| / rms: GTM Cn 2.8e5, the other GTM
     coefficients 5.7e3-8.0e4, F-16 9.8e3 (Cn))."""
     spec = _spec(name)
     box = _box(spec)
@@ -216,8 +216,11 @@ def _trim(model, speed):
     return res
 
 
+# level flight down to 54 ft/s: the tables' own level trim at 52 ft/s needs rudder -40.7 deg
+# and aileron -21.0 deg, beyond the actuators' limits (+-30, +-20 deg) and the model's
+# identified box, which cannot hold it (the model holds its inputs to the box: no trim there)
 GTM_CASES = (
-    [{"kind": "level", "V": v} for v in (120.0, 100.0, 90.0, 80.0, 72.0, 64.0, 57.0, 52.0)]
+    [{"kind": "level", "V": v} for v in (120.0, 100.0, 90.0, 80.0, 72.0, 64.0, 57.0, 54.0)]
     + [{"kind": "climb", "V": v, "gamma": math.radians(3.0)} for v in (110.0, 90.0, 75.0, 62.0)]
     + [{"kind": "turn", "V": v, "bank": math.radians(30.0)} for v in (110.0, 90.0, 75.0, 66.0)]
 )
@@ -234,16 +237,15 @@ def _trim_family(name: str):
 
 
 def test_gtm_trims_vs_tables():
-    """16 trims 52-120 ft/s (level, 3-deg climb, 30-deg-bank turn; alpha 6-56 deg)."""
+    """16 trims 54-120 ft/s (level, 3-deg climb, 30-deg-bank turn; alpha 6-54 deg)."""
     from upsetlab.reference import require_refdata
 
     require_refdata()
     tc = _trim_family("gtm")
     s = tc.summary()
     assert s["converged"] == s["cases"] == 16
-    # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: thrust met on all 16 (max
-    # 2.81 % measured); alpha and elevator met for alpha <= 31 deg (0.22 deg, 0.53 deg), not
-    # above (alpha 37-56 deg: up to 0.55 deg alpha, 2.1 deg elevator in the 66 ft/s turn)
+    # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: all met on these 16 (shipped
+    # gtm, b8e2279: max 0.24 deg, 2.82 %, 0.97 deg; for alpha <= 31 deg 0.22 and 0.53 deg)
     low = [r for r in tc.rows if math.degrees(r["alpha_b"]) <= 31.0]
     assert len(low) >= 9
     assert max(abs(r["d_alpha_deg"]) for r in low) <= 0.5
@@ -251,14 +253,19 @@ def test_gtm_trims_vs_tables():
     assert s["max_d_alpha_deg"] <= GTM_TRIM["alpha_deg"], s
     assert s["max_d_power_percent"] <= GTM_TRIM["thrust_percent"], s
     assert s["max_d_elevator_deg"] <= GTM_TRIM["elevator_deg"], s
+    # no target for the lateral controls: past the stall (level 54-57 ft/s, alpha 50-54 deg)
+    # the trims balance small lateral moments with large aileron and rudder; measured 3.93
+    # deg of aileron (54 ft/s) and 5.03 deg of rudder (57 ft/s), bounds ~10 % above
+    assert s["max_d_aileron_deg"] <= GTM_TRIM["aileron_deg"], s
+    assert s["max_d_rudder_deg"] <= GTM_TRIM["rudder_deg"], s
 
 
-# measured on these 16 trims: alpha 0.548 deg, thrust 2.81 %, elevator 2.11 deg (0.53 deg for
-# alpha <= 31 deg); bounds ~10-20 % above, the thrust's is its 3 % target
-GTM_TRIM = {"alpha_deg": 0.65, "thrust_percent": 3.0, "elevator_deg": 2.5,
-            "elevator_low_deg": 0.65}  # fmt: skip
-# measured median 3.7 %, 90th percentile 13.9 % on these trims (40 trims, docs: 4.1 %,
-# 15.4 %); the targets 5 % and 15 % are the bounds
+# the issue-9 targets are the bounds of alpha, thrust and elevator (measured: see the test);
+# elevator up to alpha 31 deg measured 0.53 deg, bound ~20 % above
+GTM_TRIM = {"alpha_deg": 0.5, "thrust_percent": 3.0, "elevator_deg": 1.0,
+            "elevator_low_deg": 0.65, "aileron_deg": 4.3, "rudder_deg": 5.5}  # fmt: skip
+# measured median 3.9 %, 90th percentile 14.8 % on these trims (40 trims, docs: 3.9 %,
+# 16.0 %); the targets 5 % and 15 % are the bounds
 GTM_EIG = {"median": 0.05, "p90": 0.15}
 
 
@@ -273,9 +280,9 @@ def test_gtm_eigenvalues_vs_tables():
 
 
 def test_gtm_level_branch_special_points():
-    """The tables' level-flight branch in V: thrust limit ~73.1 ft/s (alpha ~31 deg) and its
-    end ~50.9 ft/s (alpha ~57.6 deg); the model's thrust limit within 1.5 ft/s and its branch
-    past the tables' end."""
+    """The tables' level-flight branch in V: thrust limit ~73.1 ft/s (alpha ~31 deg), rudder
+    limit ~53.9 ft/s (alpha ~54 deg) and its end ~50.9 ft/s where the rudder leaves its table;
+    the model's two limits within 1.5 ft/s and its branch ending at its rudder's box."""
     from upsetlab.bifurcation.fidelity import branch_comparison
     from upsetlab.reference import require_refdata
 
@@ -283,16 +290,23 @@ def test_gtm_level_branch_special_points():
     bc = branch_comparison("gtm", "gtm-tables")
     thrust = bc.pair("actuator-limit", "thrust max")
     assert thrust is not None and thrust["mu_b"] == pytest.approx(73.1, abs=0.3)
-    # measured 73.28 vs 73.08 ft/s
+    # measured 73.30 vs 73.08 ft/s
     assert thrust["mu_a"] is not None and abs(thrust["d_mu"]) <= 1.5, thrust
-    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is where the rudder leaves its table (an
-    # honest table stop), not a fold; the model has no fold there: its rudder reaches its limit
-    # at 50.17 ft/s (alpha 58.2 deg) and the branch stops at 49.67 ft/s, where its direction
-    # runs along the held rudder (docs/shipped_models.md)
+    rudder = bc.pair("actuator-limit", "rudder min")
+    assert rudder is not None and rudder["mu_b"] == pytest.approx(53.86, abs=0.3)
+    # measured 53.80 vs 53.86 ft/s
+    assert rudder["mu_a"] is not None and abs(rudder["d_mu"]) <= 1.5, rudder
+    # the tables' end near 50.9 ft/s (alpha 57.6 deg) is where the rudder needed leaves its
+    # table (-45 deg, an honest table stop), not a fold; the model's box holds the rudder to
+    # its actuator range (+-30 deg), so its branch ends soon after the rudder limit, where the
+    # rudder needed lies beyond the box (measured 52.98 ft/s, a degenerate direction along
+    # the rudder); neither has a fold (docs/shipped_models.md)
     end = [p for p in bc.points_b if p["kind"] == "table-range"]
     assert end and end[0]["mu"] == pytest.approx(50.94, abs=0.3)
     assert math.degrees(end[0]["alpha"]) == pytest.approx(57.6, abs=0.5)
-    assert min(p["mu"] for p in bc.points_a) < 50.0
+    assert "degenerate direction" in bc.stop_a and "rudder" in bc.stop_a, bc.stop_a
+    assert rudder["mu_a"] - 1.5 < min(p["mu"] for p in bc.points_a) < rudder["mu_a"]
+    assert not [p for p in bc.points_a if p["kind"] == "fold"]
 
 
 def test_f16_trims_vs_tables():
@@ -421,10 +435,10 @@ def test_gtm_damaged_trims_vs_tables():
             assert d <= DMG["surface_deg"], (case, sname, d)
 
 
-# measured on the shipped gtm: alpha <= 0.43 deg (left elevator), bank <= 0.30 deg and
-# sideslip <= 0.51 deg (left wingtip), surfaces <= 1.86 deg (left wingtip; the others
-# <= 0.85 deg); a margin of ~20-30 %
-DMG = {"alpha_deg": 0.55, "angle_deg": 0.65, "surface_deg": 2.2}
+# measured on the shipped gtm (b8e2279): alpha <= 0.43 deg (left elevator), bank <= 0.33 deg
+# and sideslip <= 0.43 deg (left wingtip), surfaces <= 1.37 deg (the wingtip's rudder; the
+# others <= 0.83 deg); a margin of ~20-30 %
+DMG = {"alpha_deg": 0.55, "angle_deg": 0.55, "surface_deg": 1.7}
 
 
 def test_models_list_shows_shipped(capsys):

@@ -42,6 +42,24 @@ def _labels(env):
     return {c["label"] for c in env.curves if any(c["active"])}
 
 
+def _active_points(env):
+    return [(c["label"], x, y) for c in env.curves
+            for (x, y), act in zip(c["points"], c["active"], strict=True) if act]  # fmt: skip
+
+
+def _between(env, x, y):
+    """Whether the grid cells around (x, y), one spacing each way, mix feasible and
+    infeasible nodes (the criterion of the envelope's agreement figures)."""
+    xs, ys = np.asarray(env.grid["xs"]), np.asarray(env.grid["ys"])
+    f = np.asarray(env.grid["feasible"], dtype=bool).reshape(ys.size, xs.size)
+    gx = (x - xs[0]) / (xs[1] - xs[0])
+    gy = (y - ys[0]) / (ys[1] - ys[0])
+    i = int(min(max(math.floor(gx), 0), xs.size - 2))
+    j = int(min(max(math.floor(gy), 0), ys.size - 2))
+    blk = f[max(j - 1, 0) : j + 3, max(i - 1, 0) : i + 3]
+    return bool(blk.any() and not blk.all())
+
+
 @pytest.mark.parametrize(("plane", "stuck"), CASES)
 def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
     env = envelopes[plane, stuck]
@@ -52,9 +70,18 @@ def test_continuation_boundary_agrees_with_grid(envelopes, plane, stuck):
     # winds through the box), so the check is not vacuous
     assert a["nodes_far"] > 0.5 * a["nodes"]
     assert a["disagreeing_far_nodes"] == []
-    # every active curve point lies between feasible and infeasible nodes (within one spacing)
+    # every active curve point lies between feasible and infeasible nodes (within one spacing),
+    # except on the narrow S of the stuck aileron (V-gamma: two folds 0.4 ft/s apart at
+    # gamma = 0, the grid 3 ft/s apart): nodes on either side lie on the sheets before and
+    # after the S, both usable, so the grid cannot see it (as the tables' S: docs); measured
+    # there 89 of the 394 active points, all of them on the fold curves
     assert a["curve_points"] > 20
-    assert a["curve_points_between"] == a["curve_points"]
+    s_band = (plane, stuck) == ("V-gamma", True)
+    if not s_band:
+        assert a["curve_points_between"] == a["curve_points"]
+    not_between = [lab for lab, x, y in _active_points(env) if not _between(env, x, y)]
+    assert len(not_between) == a["curve_points"] - a["curve_points_between"]
+    assert set(not_between) <= ({"fold"} if s_band else set())
     # every grid edge where the feasibility changes has a boundary curve within one spacing
     assert a["edges_covered"] == a["edges_changed"] > 0
     # the region is neither empty nor the whole box
@@ -67,16 +94,19 @@ def test_boundaries_of_the_four_envelopes(envelopes):
     # nominal: the gtm identified over alpha -5..85 deg has no fold within its limits in these
     # boxes: slow flight ends where the thrust needed reaches the engines' maximum, steep
     # descents where it reaches the minimum, and (V-gamma) the elevator's minimum in steep fast
-    # climbs (measured on the shipped gtm, 0b67737; the rudder's minimum is traced but bounds
+    # climbs (measured on the shipped gtm, b8e2279; the rudder's minimum is traced but bounds
     # nothing)
     assert _labels(envelopes["V-gamma", False]) == {"thrust max", "thrust min", "elevator min"}
     assert _labels(envelopes["V-psi_dot", False]) == {"thrust max"}
-    # aileron stuck at +5 deg: the surface folds (92.27 ft/s at gamma = 0) and beyond its
-    # narrow S the model's trims run into large sideslip and the rudder's -30 deg limit
-    # (90.07 ft/s); the fold bounds both envelopes. The tables' stuck branch instead returns
-    # to small sideslip and flies on to the thrust limit (73.75 ft/s): these stuck boundaries
-    # are the model's, a fidelity defect recorded in docs/shipped_models.md (issue 9)
-    assert _labels(envelopes["V-gamma", True]) == {"fold", "rudder min", "thrust max",
+    # aileron stuck at +5 deg: the surface has a narrow S (folds 92.25 and 92.66 ft/s at
+    # gamma = 0, as the tables' 92.30 and 92.55), past which the trims return to small
+    # sideslip and fly on to the thrust limit (73.57 ft/s; tables 73.75). In V-gamma the
+    # fold bounds the region where the grid cannot see it (see above) and the limits bound
+    # the rest. In V-psi_dot the grid's Newton, started from its neighbours, does not reach
+    # the sheet past the S (no trim below 92 ft/s even at psi_dot = 0, where the level
+    # branch goes on to 73.57 ft/s): the fold bounds what the grid finds, a limit of the grid
+    # method at a narrow S (docs/bifurcation.md)
+    assert _labels(envelopes["V-gamma", True]) == {"fold", "elevator min", "thrust max",
                                                    "thrust min"}  # fmt: skip
     assert _labels(envelopes["V-psi_dot", True]) == {"fold"}
 
@@ -97,14 +127,14 @@ def _crossing_speeds(env, label, yv):
 
 @pytest.mark.parametrize(
     ("stuck", "label", "limit"),
-    [(False, "thrust max", 73.2766), (True, "rudder min", 90.0687)],
+    [(False, "thrust max", 73.2981), (True, "thrust max", 73.5712)],
 )
 def test_slow_flight_limit_curve_matches_one_parameter_limit(gtm, envelopes, stuck, label,
                                                              limit):  # fmt: skip
     """Level flight's minimum speed: the limit curve at gamma = 0 is the actuator-limit event
-    of the one-parameter branch (nominal: the thrust, 73.2766 ft/s; aileron stuck at +5 deg:
-    the rudder, 90.0687 ft/s, below the stuck surface's fold; values as measured on the
-    shipped gtm, 0b67737)."""
+    of the one-parameter branch (nominal 73.2981 ft/s; aileron stuck at +5 deg 73.5712 ft/s,
+    below the stuck surface's S, where the sideslip and rudder it needs add drag; values as
+    measured on the shipped gtm, b8e2279)."""
     env = envelopes["V-gamma", stuck]
     reg = {"V": 100.0, "gamma": 0.0, "psi_dot": 0.0}
     if not stuck:
@@ -237,8 +267,8 @@ def test_open_loop_stability_curves_agree_with_grid(open_loop):
     assert a["disagreeing_far_nodes"] == []
     assert a["curve_points"] > 20 and a["curve_points_between"] == a["curve_points"]
     assert a["edges_covered"] == a["edges_changed"] > 0
-    # both kinds are traced (shipped gtm, 0b67737): the real (spiral-like) root crosses at
-    # 100.70 ft/s at gamma = 0 and bounds the stable region from below; of the two Hopf
+    # both kinds are traced (shipped gtm, b8e2279): the real (spiral-like) root crosses at
+    # 100.68 ft/s at gamma = 0 and bounds the stable region from below; of the two Hopf
     # curves, the one of 86-98.6 ft/s lies where the real root is unstable (bounds nothing),
     # the other (97.47 ft/s at gamma = 0) runs to 110 ft/s in climbs and bounds the stable
     # region there (from gamma 0.045 at 102.6 ft/s); the node agreement above checks that a

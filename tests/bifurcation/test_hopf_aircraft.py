@@ -80,24 +80,24 @@ def check_hopf_properties(tb, model, motion):
 
 def test_gtm_level_branch_hopf_points(gtm, level_branch):
     hopf = check_hopf_properties(level_branch, gtm, _level)
-    # current shipped gtm (0b67737, identified over alpha -5..85 deg): the phugoid-like pair
+    # current shipped gtm (b8e2279, identified over alpha -5..85 deg): the phugoid-like pair
     # crosses at 97.47 ft/s (omega 0.42, hard) and back at 91.75 ft/s (hard); below, near
-    # stall and past the thrust limit (73.28 ft/s), pairs cross at 75.61, 74.15 (omega 1.18),
-    # 72.30 (the one soft point, where the trim is briefly stable), 71.32, 65.21 and
-    # 61.21 ft/s; measured with ds_max 0.05 (arclength), 8 digits
+    # stall and past the thrust limit (73.30 ft/s), pairs cross at 75.62, 74.19 (omega 1.17),
+    # 72.37 (the one soft point, where the trim is briefly stable), 71.33, 65.17 and
+    # 61.03 ft/s; measured with ds_max 0.05 (arclength), 8 digits
     mus = sorted(sp.mu for sp in hopf)
-    assert mus == pytest.approx([61.214087, 65.209180, 71.316761, 72.298554, 74.147070,
-                                 75.613709, 91.752809, 97.471784], abs=1e-5)  # fmt: skip
+    assert mus == pytest.approx([61.032944, 65.168557, 71.325479, 72.372838, 74.193177,
+                                 75.619936, 91.752966, 97.471867], abs=1e-5)  # fmt: skip
     by_mu = {round(sp.mu): sp for sp in hopf}
     # l1 from exact CasADi derivatives at the located point: 1e-3 relative covers the point's
     # Newton tolerance propagated through the third derivatives
-    l1s = {97: 3.7330e-4, 92: 4.4556e-3, 76: 9.2083e-3, 74: 1.36404e-2, 72: -1.9415e-3,
-           71: 4.7763e-2, 65: 2.2219e-2, 61: 2.3641e-2}  # fmt: skip
+    l1s = {97: 3.8478e-4, 92: 4.4537e-3, 76: 8.9840e-3, 74: 1.39005e-2, 72: -2.5438e-3,
+           71: 4.9107e-2, 65: 4.6639e-2, 61: 2.3152e-2}  # fmt: skip
     for key, l1 in l1s.items():
         assert by_mu[key].info["l1"] == pytest.approx(l1, rel=1e-3), key
     # brackets where the unstable complex count changes by two with the unstable count
     # unchanged are collisions of unstable eigenvalues (pair <-> two real roots, here at
-    # 58.8-57.9, 57.9-57.0 and 49.9-49.7 ft/s): never Hopf points
+    # 57.8-56.9 and 56.9-56.4 ft/s): never Hopf points
     br = level_branch.branch
     counts = [count_unstable(e) for e in br.eigenvalues]
     for k in range(len(counts) - 1):
@@ -116,10 +116,10 @@ def test_methods_agree_on_hopf_points(gtm, level_branch):
     """kwatny-chang and nrs locate the same Hopf points with the same l1 (all three
     methods use one detection, on their own points).
 
-    Compared above 73 ft/s (the four points 97.47, 91.75, 75.61, 74.15 ft/s): in the step
-    of 71.8-70.6 ft/s two pairs cross (unstable count 0 -> 4), each method locates one of them
-    on its own steps (arclength 71.3168, kwatny-chang 71.3673 ft/s), and near 77 ft/s each
-    leaves its own unlocated bracket (a stability-change, 77.05-77.61 ft/s).
+    Compared above 73 ft/s (the four points 97.47, 91.75, 75.62, 74.19 ft/s): in the step
+    of 71.8-70.7 ft/s two pairs cross (unstable count 0 -> 4), each method locates one of them
+    on its own steps (arclength 71.3255, kwatny-chang 71.3419 ft/s), and near 77 ft/s each
+    leaves its own unlocated bracket (a stability-change, 77.07-77.62 ft/s).
     """
     ref = {
         round(sp.mu, 4): sp.info["l1"]
@@ -191,16 +191,16 @@ def test_subcritical_hopf_in_simulation(gtm):
     there, and it takes over within a minute. The sim has altitude as a state (the density
     gradient gives a small beta_eff the steady model does not have), so both beta_eff and
     the slope are fitted: the slope matches omega l1 to 25 % (higher-order terms at r of
-    1-2.5 and the altitude coupling; measured 8 %, beta_eff 7e-8 1/s).
+    1-3.6 and the altitude coupling; measured 1.7 %, beta_eff 1.5e-5 1/s).
     """
     from upsetlab.analysis.trim import trim
     from upsetlab.sim.simulate import simulate
 
-    # shipped gtm (0b67737): on this turn pairs cross at 101.60 (soft) and 104.10 ft/s (hard:
-    # omega 0.358, l1 = +6.54e-4), with every other mode stable at both; between them the
+    # shipped gtm (b8e2279): on this turn a pair crosses at 101.70 (soft) and 104.00 ft/s (hard:
+    # omega 0.358, l1 = +8.71e-4), with every other mode stable at both; between them the
     # trim is stable. The turn's hard points below 98 ft/s have an unstable real
-    # (spiral-like) root, as level flight does, and the one at 116.78 ft/s is too weak
-    # (omega l1 = 7.6e-6) to grow measurably in a run of 600 s
+    # (spiral-like) root, as level flight does, and the one at 116.88 ft/s is too weak
+    # (omega l1 = 7.8e-6) to grow measurably in a run of 600 s
     tb = continue_trim(gtm, turn(103.0, -0.1), "V", (102.5, 110.0), options={"ds_max": 0.05})
     (h,) = check_hopf_properties(tb, gtm, lambda mu: turn(mu, -0.1))
     assert h.info["criticality"] == "subcritical"
@@ -216,8 +216,8 @@ def test_subcritical_hopf_in_simulation(gtm):
     iu = UNKNOWN_STATES.index("u")
     period = 2 * np.pi / om
     rows = []
-    # measured: r 1.00 -> 1.19 and 1.50 -> 2.52 in 600 s; from r0 = 2 it grows tenfold,
-    # beyond the reach of the normal form's cubic term
+    # measured: r 1.00 -> 1.27 and 1.50 -> 3.63 in 600 s; from r0 = 2 the run leaves the
+    # normal form's reach (its envelope falls to 0.57: higher-order terms take over)
     for r0 in (1.0, 1.5):
         x0 = tr.sim_state().copy()
         for i, n in enumerate(UNKNOWN_STATES):

@@ -206,11 +206,8 @@ def test_nrs_passes_the_smooth_gtm_fold():
 
     The shipped gtm (identified over alpha -5..85 deg) has no level-flight fold above its
     thrust limit; with the aileron stuck at +5 deg (regulating V, gamma, psi_dot with thrust,
-    elevator, rudder) its branch folds at 92.27 ft/s and turns back at 92.72 ft/s (a narrow S,
-    both smooth folds of the polynomial model; docs/bifurcation.md), then reaches the rudder's
-    -30 deg limit at 90.07 ft/s. Below about 87.4 ft/s the rudder it needs lies beyond its
-    identified box, where the model holds it and the branch ends (arclength: a degenerate
-    direction; nrs: a failed corrector), so the range stops at 88 ft/s.
+    elevator, rudder) its branch folds at 92.25 ft/s and turns back at 92.66 ft/s (a narrow S,
+    both smooth folds of the polynomial model, as the tables' 92.30/92.55; docs/bifurcation.md).
     """
     import math
 
@@ -223,10 +220,10 @@ def test_nrs_passes_the_smooth_gtm_fold():
     stuck = {"aileron": math.radians(5.0)}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        tb = continue_trim(cm, motion, "V", (88.0, 100.0), method="nrs", direction=-1, stuck=stuck)
+        tb = continue_trim(cm, motion, "V", (85.0, 100.0), method="nrs", direction=-1, stuck=stuck)
     assert tb.success and tb.status == BranchStatus.REACHED_END, tb.stop_reason
     assert "not smooth" not in tb.stop_reason
     folds = [sp.mu for sp in tb.special_points if sp.kind == "fold"]
-    # the arclength values (measured 92.27144398577212, 92.72068330420203; nrs agrees to 2e-14):
+    # the arclength values (measured 92.2487675215214, 92.65781528785857; nrs agrees to 5e-14):
     # both located by the same fold Newton, so 1e-7 is the located points' tolerance
-    assert folds == pytest.approx([92.27144399, 92.72068330], abs=1e-7)
+    assert folds == pytest.approx([92.24876752, 92.65781529], abs=1e-7)
