@@ -25,20 +25,22 @@ from upsetlab.errors import InputError
 
 def test_schedule_keeps_the_open_loop_envelope(gtm, stuck_regulator):
     reg = stuck_regulator
-    # the schedule is the trim family above the fold at 92.2714 (continue_trim, below; measured
-    # on the shipped gtm, 0b67737)
+    # the schedule is the trim family above the fold at 92.2488 (continue_trim, below; measured
+    # on the shipped gtm, b8e2279)
     assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
     reasons = {e["w"]: e["reason"] for e in reg.excluded}
     assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
     for r in reasons.values():
-        assert r.startswith("beyond the fold") and "V = 92.2714" in r
+        assert r.startswith("beyond the fold") and "V = 92.2488" in r
         assert "transmission-zero-at-origin" in r
     assert reg.free == ("thrust", "elevator", "rudder")
     assert reg.status == 1 and reg.warnings
-    # below the fold the warm-started trims jump to the post-stall sheet (alpha 17-25 deg at
-    # 90-80 ft/s; 11.3 deg at 95 above it), which on its own admits regulators: refused above
-    # only because x*(w) is not one smooth family across the fold (the former schedule
-    # interpolated gains between the two sheets)
+    # below the fold the warm-started trims jump to the post-stall sheet (measured alpha 16.6,
+    # 20.7, 24.6 deg at 90, 85, 80 ft/s, rudder -26.6, -26.6, -17.9 deg; 11.3 deg at 95 above
+    # it), which on its own admits regulators: refused above only because x*(w) is not one
+    # smooth family across the fold (the former schedule interpolated gains between the two
+    # sheets). The gtm of 0b67737 refused 85 and 90 here, its rudder beyond -30 deg (Cn fit
+    # error; gtm-tables trims that sheet inside the limit, as this gtm does since 110addf)
     low = design_regulator(gtm, REG3, ("V", [80.0, 85.0, 90.0]), failure=Failure(stuck=STUCK))
     assert low.w.tolist() == [80.0, 85.0, 90.0] and not low.excluded
     alpha = np.degrees(np.arctan2(low.x_star[:, 8], low.x_star[:, 6]))
@@ -62,7 +64,7 @@ def test_closed_loop_is_stable_over_the_schedule(stuck_loop):
     rep = schedule_report(stuck_loop)  # design points and midpoints
     assert rep.converged.all() and rep.within_limits.all()
     assert rep.stable.all()
-    # slowest closed-loop mode: measured -0.80 .. -1.31 1/s on the shipped gtm (0b67737; -0.89
+    # slowest closed-loop mode: measured -0.80 .. -1.32 1/s on the shipped gtm (b8e2279; -0.90
     # at 95); the margin 0.3 is what "stable" means here with room for a model rebuild
     assert rep.max_real.max() < -0.3
 
@@ -74,11 +76,11 @@ def _open_loop_folds(gtm):
 
 
 def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
-    # the branch folds twice in a tight S (92.2714 down, 92.7207 back down; measured on the
-    # shipped gtm, 0b67737, located by Newton to 1e-8, so 4 decimals are exact): the fold where
-    # the family above ends and the turn onto the post-stall sheet
+    # the branch folds twice in a tight S (92.2488 down, 92.6578 back down; measured on the
+    # shipped gtm, b8e2279, located by Newton to 1e-8, so 4 decimals are exact; gtm-tables
+    # 92.30, 92.55): the fold where the family above ends and the turn onto the post-stall sheet
     ol = _open_loop_folds(gtm)
-    assert [round(f.mu, 4) for f in ol] == [92.2714, 92.7207]
+    assert [round(f.mu, 4) for f in ol] == [92.2488, 92.6578]
     assert all(f.diagnosis["primary"] == "transmission-zero-at-origin" for f in ol)
     # any gains: the default weights and a very different weighting
     heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
@@ -153,8 +155,8 @@ def test_bad_input_is_refused(gtm):
                          failure=Failure(stuck=STUCK))  # fmt: skip
     with pytest.raises(InputError, match="schedule"):
         design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
-    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.56 on the
-    # post-stall sheet, continue_trim)
+    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.57 on the
+    # post-stall sheet, continue_trim on the shipped gtm, b8e2279; gtm-tables 73.75)
     with pytest.raises(InputError, match="no value admits"):
         design_regulator(gtm, REG3, ("V", [60.0, 65.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="weakened"):
@@ -187,16 +189,25 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
 
 def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
     # the paper's "increasing difficulty to regulate" as numbers along the schedule
-    V = [92.28, 92.32, 92.45, 92.65, 93.0, 93.5, 94.0, 96.0, 100.0]
+    V = [92.255, 92.28, 92.30, 92.34, 92.45, 92.65, 93.0, 93.5, 94.0, 96.0, 100.0]
     reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
-    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.2714
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.2488
     sig = np.array([p["sigma_min_J"] for p in reg.points])
     gain = np.array([p["gain_norm_scaled"] for p in reg.points])
     slow = np.array([p["slowest"] for p in reg.points])
-    # measured on the shipped gtm (0b67737): sigma_min(J)/sigma_max 1.4e-5 at 92.28 .. 7.9e-4
+    # measured on the shipped gtm (b8e2279): sigma_min(J)/sigma_max 1.1e-5 at 92.255 .. 8.0e-4
     # at 96 (8.4e-4 at 100: it peaks near 98 and is monotone only towards the fold); scaled
-    # |K| 65 .. 24; slowest closed-loop eigenvalue -0.074 .. -1.23 1/s
-    near = np.asarray(V) <= 96.0
-    assert np.all(np.diff(sig[near]) > 0) and sig[0] < 0.05 * sig[near][-1]
-    assert np.all(np.diff(gain) < 0) and gain[0] > 2 * gain[-1]
-    assert slow[0] > -0.2 and np.all(np.diff(slow) < 0) and np.all(slow < 0)
+    # |K| 65 .. 24; slowest closed-loop eigenvalue -0.061 .. -1.24 1/s. Except at 92.30: there
+    # the branch has an inflection where dV/ds nearly vanishes without changing sign (what is
+    # left of 110addf's second S inside this one; gtm-tables folds at 92.30), so J is nearly
+    # singular in a dip 0.01 ft/s wide (3.9e-6 at 92.30, 2.2e-5 at 92.295, 1.7e-5 at 92.305)
+    dip = V.index(92.30)
+    rest = np.arange(len(V)) != dip
+    s, g, sl = sig[rest], gain[rest], slow[rest]
+    near = np.asarray(V)[rest] <= 96.0
+    assert np.all(np.diff(s[near]) > 0) and s[0] < 0.05 * s[near][-1]
+    assert np.all(np.diff(g) < 0) and g[0] > 2 * g[-1]
+    assert sl[0] > -0.2 and np.all(np.diff(sl) < 0) and np.all(sl < 0)
+    # in the dip it is harder to regulate than just above the fold (measured: slowest -0.018
+    # against -0.061 1/s, scaled |K| 66.4 against 65.0)
+    assert sig[dip] < sig[0] and slow[dip] > slow[0] and gain[dip] > gain[0]

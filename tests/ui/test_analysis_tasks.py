@@ -1,7 +1,7 @@
 """The analysis pages' work without a browser: form values -> results -> plotly figures, tables.
 
 Numbers are checked against the library called directly and against values measured on the
-shipped gtm (0b67737; the stuck-aileron GTM folds at 92.2714 ft/s).
+shipped gtm (b8e2279; the stuck-aileron GTM folds at 92.2488 ft/s).
 """
 
 from __future__ import annotations
@@ -90,7 +90,7 @@ def test_stuck_effector_drops_beta_and_ipopt_mode_imposes_limits():
 
 
 def test_held_effector_trim_is_a_level_trim_of_another_speed():
-    # hold the thrust of the 100 ft/s level trim (5.7014 lbf) and regulate gamma = psi_dot =
+    # hold the thrust of the 100 ft/s level trim (5.7015 lbf) and regulate gamma = psi_dot =
     # beta = 0 only: Newton lands on the other level equilibrium with that thrust (the front
     # side of the thrust curve); the level trim at that speed must need the same thrust
     t100 = A.run_trim({"model": "gtm", "V": "100"})["trim"]["controls"]["thrust"]
@@ -98,9 +98,9 @@ def test_held_effector_trim_is_a_level_trim_of_another_speed():
                        "regulate": "gamma=0,psi_dot=0,beta=0"})["trim"]  # fmt: skip
     assert held["converged"] and held["held"] == ["thrust"]
     V = held["outputs"]["V"]
-    # not the 100 ft/s trim: measured 106.6904 ft/s on the shipped gtm (0b67737); 1e-3: Newton
+    # not the 100 ft/s trim: measured 106.6902 ft/s on the shipped gtm (b8e2279); 1e-3: Newton
     # converges to 1e-10 scaled, the tolerance only absorbs platform round-off
-    assert V == pytest.approx(106.6904, abs=1e-3)
+    assert V == pytest.approx(106.6902, abs=1e-3)
     again = A.run_trim({"model": "gtm", "V": repr(V)})["trim"]
     assert again["controls"]["thrust"] == pytest.approx(t100, rel=1e-8)  # both to 1e-10 scaled
     assert again["controls"]["elevator"] == pytest.approx(held["controls"]["elevator"], abs=1e-8)
@@ -144,19 +144,25 @@ def test_continuation_finds_the_folds_with_their_diagnosis(stuck_branch):
     out, seen = stuck_branch
     rows = figures.special_point_rows(out["branch"])
     folds = [r for r in rows if r["kind"] == "fold"]
-    # measured on the shipped gtm (0b67737): the narrow S of two folds at 92.2714 and 92.7207
-    # (located by Newton to 1e-8, so 4 decimals are exact)
-    assert [round(r["mu"], 4) for r in folds] == [92.2714, 92.7207]
+    # measured on the shipped gtm (b8e2279): the narrow S of two folds at 92.2488 and 92.6578
+    # (located by Newton to 1e-8, so 4 decimals are exact; gtm-tables 92.30, 92.55)
+    assert [round(r["mu"], 4) for r in folds] == [92.2488, 92.6578]
     assert all(r["label"] == "fold (transmission-zero-at-origin)" for r in folds)
     assert folds[0]["diagnosis"].startswith("a transmission zero at the origin")
-    # four Hopf points above the folds (measured): an oscillation of 0.41 rad/s goes unstable at
-    # 98.3850 (subcritical) and recovers at 93.3675 (0.65 rad/s), where the table model
-    # gtm-tables changes stability too (98.38, 93.37); then a 4.0-4.4 rad/s pair goes unstable
-    # and back between 92.5267 and 92.3719, just above the fold (gtm-tables has no such pair).
+    # above the folds (measured): an oscillation of 0.42 rad/s goes unstable at 98.2174 and
+    # recovers at 93.1109 (0.66 rad/s), both supercritical, where the table model gtm-tables
+    # changes stability too (98.38, 93.37); then a 4.4 rad/s pair goes unstable at 92.53, not
+    # located (the Hopf Newton solve fails: a "stability change" row), and back at 92.3168
+    # (subcritical), just above the fold (gtm-tables has no such pair).
     # 1e-3: each Hopf point is located by Newton to 1e-8, this only absorbs round-off
     hopf = [r for r in rows if r["kind"] == "hopf"]
-    assert [r["mu"] for r in hopf] == pytest.approx([98.3850, 93.3675, 92.5267, 92.3719], abs=1e-3)
-    assert [r["label"] for r in hopf] == ["Hopf (subcritical)"] + ["Hopf (supercritical)"] * 3
+    assert [r["mu"] for r in hopf] == pytest.approx([98.2174, 93.1109, 92.3168], abs=1e-3)
+    assert [r["label"] for r in hopf] == ["Hopf (supercritical)"] * 2 + ["Hopf (subcritical)"]
+    # not located, it is reported at the midpoint of the step that brackets it: measured 92.5295;
+    # 0.01: quoted to two decimals (where the step falls is the step control's, not a root's)
+    changes = [r for r in rows if r["kind"] == "stability-change"]
+    assert [r["mu"] for r in changes] == pytest.approx([92.53], abs=0.01)
+    assert [r["located"] for r in changes] == [False]
     # progress is reported along the run, increasing, ending near 1
     assert len(seen) > 5 and seen == sorted(seen) and seen[-1] > 0.9
 
@@ -216,13 +222,13 @@ def test_control_design_refuses_beyond_the_fold_and_gives_margins():
     rows = figures.regulator_rows(reg, out["margins"])
     refused = [r for r in rows if r["status"] == "refused"]
     assert [r["w"] for r in refused] == ["90"]
-    assert "beyond the fold" in refused[0]["reason"] and "92.2714" in refused[0]["reason"]
-    # measured on the shipped gtm (0b67737): gain margin 26.58 dB, phase margin 67.07 deg at
-    # 95 ft/s, the worst of the schedule (>= 40.8 dB, >= 68.0 deg at 100-110); 0.05: the
+    assert "beyond the fold" in refused[0]["reason"] and "92.2488" in refused[0]["reason"]
+    # measured on the shipped gtm (b8e2279): gain margin 26.49 dB, phase margin 67.10 deg at
+    # 95 ft/s, the worst of the schedule (>= 40.9 dB, >= 68.0 deg at 100-110); 0.05: the
     # crossovers are roots found numerically by python-control, this absorbs their round-off
     m95 = next(m for m in out["margins"] if m["w"] == 95.0)
-    assert m95["min_gain_margin_db"] == pytest.approx(26.58, abs=0.05)
-    assert m95["min_phase_margin_deg"] == pytest.approx(67.07, abs=0.05)
+    assert m95["min_gain_margin_db"] == pytest.approx(26.49, abs=0.05)
+    assert m95["min_phase_margin_deg"] == pytest.approx(67.10, abs=0.05)
     fig = figures.schedule_figure(reg, out["margins"])
     assert any(t.name == "refused" for t in fig.data)
     cl = out["closed_loop"]
@@ -274,13 +280,13 @@ def test_envelope_figure_from_a_small_envelope():
     thrust = [c for c in env["curves"] if c["kind"] == "actuator-limit"
               and c.get("effector") == "thrust" and c.get("bound") == "max"]  # fmt: skip
     assert thrust and rows
-    # thrust max at V = 73.2766 ft/s at gamma = 0: the level branch's limit (continue_trim,
-    # measured on the shipped gtm, 0b67737). 1e-3: the curve is a polyline of converged limit
-    # points 0.002 rad apart in gamma; its chord at gamma = 0 is off by 6e-6 ft/s (measured)
+    # thrust max at V = 73.2981 ft/s at gamma = 0: the level branch's limit (continue_trim,
+    # measured on the shipped gtm, b8e2279). 1e-3: the curve is a polyline of converged limit
+    # points 0.002 rad apart in gamma; its chord at gamma = 0 is off by 3e-5 ft/s (measured)
     pts = np.asarray(thrust[0]["points"])
     v0 = np.interp(0.0, pts[:, 1], pts[:, 0]) if pts[0, 1] < pts[-1, 1] else \
         np.interp(0.0, pts[::-1, 1], pts[::-1, 0])  # fmt: skip
-    assert v0 == pytest.approx(73.2766, abs=1e-3)
+    assert v0 == pytest.approx(73.2981, abs=1e-3)
     fig = figures.envelope_figure(env)
     grid = [t for t in fig.data if t.name and t.name.startswith("grid")]
     assert sum(len(t.x) for t in grid) == 5 * 3

@@ -187,7 +187,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         lib = trim(model, level(V_FROM))
         assert lib.converged
         # the identified pitch control is not gtm's: its level trim at 100 ft/s needs
-        # -2.141 deg of elevator (computed once with the library on the shipped gtm, 0b67737),
+        # -2.141 deg of elevator (computed once with the library on the shipped gtm, b8e2279),
         # this model -1.509 deg
         assert abs(math.degrees(lib.controls["elevator"]) - (-2.141)) > 0.3
         branch = continue_trim(model, level(V_FROM), "V", (V_TO, V_FROM), direction=-1,
