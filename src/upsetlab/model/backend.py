@@ -70,6 +70,9 @@ class CasadiBackend(Backend):
         import casadi as ca
 
         self.ca = ca
+        # compact blends as grouped coefficient lookups (aero/blended.py); False: as the
+        # weighted sum of their pieces (cheaper Jacobians)
+        self.blend_lookups = True
         self._interpolants: dict[tuple, Any] = {}
         self._members: dict[tuple, tuple[int, int]] = {}  # (id(values), modes) -> (group, j)
         self._groups: list[Any] = []

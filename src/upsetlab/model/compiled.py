@@ -353,6 +353,7 @@ class CompiledModel:
             return {n: ud[n] for n in DISTURBANCES} if disturbed else None
 
         ops = CasadiBackend()
+        ops.blend_lookups = BLEND_LOOKUPS_STEADY if steady else True
         ops.group_tables(eq.table_grids())
         der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux, dist=dist_of(ud))
         f = _cse(ca.vertcat(*[der[n] for n in states]))
@@ -412,6 +413,14 @@ class CompiledModel:
             "parameters": {q.name: q.nominal for q in self.steady.param_info},
             "outputs": list(OUTPUTS),
         }
+
+
+# Compact blends (aero/blended.py) as grouped coefficient lookups in the simulation system
+# only: there the lookup form cuts the RK4 step's instructions (17011 -> 6565 for the ramp
+# GTM), but in the steady system's f + A + B (trims, continuation, linearization) the
+# lookups' derivatives make the compiled Jacobians 6x slower than the weighted sum of the
+# pieces (ramp gtm: 144 against 24 us per call, equal to 1e-14; docs/shipped_models.md)
+BLEND_LOOKUPS_STEADY = False
 
 
 def compile_model(spec: AircraftSpec) -> CompiledModel:

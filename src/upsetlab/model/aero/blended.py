@@ -50,9 +50,11 @@ interpolated linearly between the piece indices, and ``u'`` the warped piece ind
 ``k`` the linear interpolation at ``k + sigma(t)`` is exactly ``(1 - sigma) A_k + sigma A_{k+1}``;
 it is smooth because ``sigma``'s derivatives vanish at the breakpoints, where the
 interpolation's slope jumps). All the coefficients of a model that share the centers are one
-interpolation lookup. The other backends sum the weighted pieces as written above; the tests
-check that the two forms agree. In floating point, ``phi`` is evaluated at ``max(t, 0.002)``
-(``phi(0.002) = 7e-218``; below 1/745 it underflows to 0 and its derivative to 0/0).
+interpolation lookup. The other backends, and the CasADi backend when its ``blend_lookups`` is
+False (the steady system, whose compiled Jacobians the lookups' derivatives make slow), sum
+the weighted pieces as written above; the tests check that the two forms agree. In floating
+point, ``phi`` is evaluated at ``max(t, 0.002)`` (``phi(0.002) = 7e-218``; below 1/745 it
+underflows to 0 and its derivative to 0/0).
 """
 
 from __future__ import annotations
@@ -245,7 +247,7 @@ class BlendedPolynomialComponent(_Strict):
 
     def evaluate(self, ops, env: dict[str, Any]):
         env = _held_env(ops, env, self.saturation, self.hold)
-        if self._lookup_form() and getattr(ops, "name", "") == "casadi":
+        if self._lookup_form() and getattr(ops, "blend_lookups", False):
             value = self._evaluate_lookup(ops, env)
         else:
             value = None
