@@ -131,13 +131,13 @@ def test_regulator_holds_airspeed_in_a_crosswind_and_the_track_drifts(regulated)
     run = simulate(loop, x0, refs, 60.0, dt=0.01, wind=CrossWindRamp())
     calm = simulate(loop, x0, refs, 60.0, dt=0.01)
     assert run.status == 0
-    # the ramp disturbs the loop (measured: V 99.96..100.04 ft/s, h within 0.03 ft), then
+    # the ramp disturbs the loop (measured: V 99.968..100.036 ft/s, h within 0.02 ft), then
     # the integrators bring V back: the regulated airspeed is the air-relative one
     assert np.max(np.abs(run["V"] - 100.0)) < 0.1
     assert abs(run["V"][-1] - 100.0) < 1e-6  # measured 0 (to rounding) after 55 s of wind
     assert abs(run["gamma"][-1]) < 1e-9 and abs(run["psi_dot"][-1]) < 1e-9  # measured 1e-16
     # relative to the air the loop settles where the calm loop settles (Galilean change of
-    # frame: the law feeds back the air-relative velocity); measured 8e-8 ft/s, 8e-10 rad
+    # frame: the law feeds back the air-relative velocity); measured 4e-8 ft/s, 4e-10 rad
     # after 60 s, the rest of the slowest closed-loop mode
     for n in ("u", "v", "w"):
         assert abs(run[f"{n}_air"][-1] - calm[n][-1]) < 1e-6, n
@@ -151,7 +151,7 @@ def test_regulator_holds_airspeed_in_a_crosswind_and_the_track_drifts(regulated)
     assert abs(run["track"][-1] - chi_air - drift) < 1e-9  # kinematics only (rounding)
     # and against the heading: drift = atan(20 / V_h) to first order in the air track's
     # offset from the heading (the loop's sideslip with the rudder held: the air track is
-    # 1.10e-3 rad off the heading; measured track - heading - atan(20/V_h) = 1.06e-3 rad)
+    # 1.19e-3 rad off the heading; measured track - heading - atan(20/V_h) = 1.14e-3 rad)
     vh = math.hypot(air[0], air[1])
     assert abs(drift - math.atan2(20.0 * math.cos(chi_air), vh + 20.0 * math.sin(chi_air))) < 1e-12
     assert abs((run["track"][-1] - run["psi"][-1]) - math.atan(20.0 / vh)) < 1.5e-3
@@ -172,12 +172,12 @@ def test_dryden_turbulence_with_the_regulator_is_reproducible_and_holds_airspeed
     sigma_u = float(np.std(a.channels["u_g"]))
     # moderate turbulence at 1000 ft: u_g rms 3.9 ft/s over these 30 s. The airspeed follows
     # a gust at once (the aircraft cannot), so the loop can only take out the slow part:
-    # measured |V - 100| <= 3.37 ft/s, rms 1.11 ft/s (open loop, trim controls held: 38.5
-    # and 18.2 ft/s)
+    # measured |V - 100| <= 3.44 ft/s, rms 1.13 ft/s (open loop, trim controls held: 27.1
+    # and 12.2 ft/s)
     assert 3.0 < sigma_u < 5.0
     assert np.max(np.abs(dV)) < 5.0
     assert np.std(dV) < 0.5 * sigma_u
-    assert np.ptp(a.channels["h"]) < 20.0  # measured 13 ft (open loop 236 ft)
+    assert np.ptp(a.channels["h"]) < 20.0  # measured 13 ft (open loop 160 ft)
 
 
 def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
@@ -205,13 +205,13 @@ def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
     w = np.array([np.broadcast_to(c, t.shape) for c in ref.wind.velocity(t, 0, 0, 0)])
     np.testing.assert_allclose(res.channels["wind_N"], w[0], rtol=0, atol=1e-12)
     np.testing.assert_allclose(res.channels["wind_E"], w[1], rtol=0, atol=1e-12)
-    assert np.max(np.abs(res.channels["V"] - 100.0)) < 2.0  # light gusts, 1 s (measured 0.6)
+    assert np.max(np.abs(res.channels["V"] - 100.0)) < 2.0  # light gusts, 1 s (measured 1.4)
 
 
 def _stronger_burst(file: str, max_outflow: str = "20 ft/s") -> Scenario:
     """An example microburst scenario with the burst's peak outflow raised from 15 to 20 ft/s.
 
-    At the examples' 15 ft/s the open-loop rebuilt gtm pulls out of the dive 15.3 ft above
+    At the examples' 15 ft/s the open-loop shipped gtm pulls out of the dive 15.1 ft above
     the ground (at 23.2 s) and reaches the end of the run, while the table model gtm-tables
     flown through the same scenario reaches the ground at 21.7 s: the polynomial's dive is
     milder than the tables' (a fidelity gap of the model). At 20 ft/s neither model survives
@@ -227,8 +227,12 @@ def test_microburst_with_the_regulator_engaged_against_open_loop():
     scs = [_stronger_burst(f) for f in ("gtm_microburst.yaml", "gtm_microburst_regulated.yaml")]
     open_ = _quiet(run_scenario, scs[0])
     reg = _quiet(run_scenario, scs[1])
-    # (seed 1, turbulence; the tables in the same scenario: ground contact at t = 20.7 s)
-    assert open_.stop_reason.startswith("ground contact at t=21.8")
+    # (seed 1, turbulence; the tables in the same scenario: ground contact at t = 20.71 s)
+    assert open_.stop_reason.startswith("ground contact at t=")
+    # measured 21.811 s (21.809 s with the trims before commit 4815806: the level trim moves
+    # by 1e-6 relative when its rounding changes, and this run with it by 3 ms); 0.05 s is
+    # over 10 times that and under a twentieth of the 1.1 s to the tables' contact
+    assert float(open_.time[-1]) == pytest.approx(21.81, abs=0.05)
     assert reg.stop_reason == "end time reached"
     lost = reg.metrics.to_dict()["altitude_lost"]
     # measured 14.2 ft (lowest 285.8 ft at 15.6 s; the tables 14.0 ft); the open loop loses
@@ -284,8 +288,10 @@ def test_bumpless_engagement_in_wind_starts_as_the_calm_engagement():
     k = int(np.searchsorted(calm.time, 1.0 - 1e-9)) + 1  # the first closed-loop sample
     assert windy.channels["engaged"][k] == 1.0 and windy.channels["engaged"][k - 2] == 0.0
     for n in ("thrust_cmd", "elevator_cmd", "aileron_cmd", "xi_V", "xi_gamma", "xi_psi_dot"):
-        # measured 1e-12 relative at the first sample. Later the runs part at second order
-        # (8e-6 relative after 0.1 s): the regulated gamma is over the ground, whose horizontal
-        # speed includes the wind, so it differs from the calm one while h changes
+        # measured up to 9e-12 relative at the first sample (xi_gamma, near zero: 2e-9
+        # relative, 2e-14 absolute, inside atol). Later the runs part at second order (after
+        # 0.1 s the commands by up to 2e-7 relative, xi_gamma by 6e-5): the regulated gamma is
+        # over the ground, whose horizontal speed includes the wind, so it differs from the
+        # calm one while h changes
         np.testing.assert_allclose(windy.channels[n][k], calm.channels[n][k], rtol=1e-9,
                                    atol=1e-11, err_msg=n)  # fmt: skip

@@ -62,10 +62,11 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     assert np.all(ch["engaged"][res.time < 3.0 - 1e-9] == 0.0)
     assert np.all(ch["engaged"][res.time > 3.0 + 1e-9] == 1.0)
     assert np.all(np.isnan(ch["xi_V"][res.time < 3.0 - 1e-9]))
-    # the roll-off of the second before engagement is real: bank beyond 30 deg
+    # the roll-off of the second before engagement is real: bank beyond 30 deg (measured
+    # -29.1 deg at the engagement, -37.7 deg at worst 0.3 s later)
     assert res.metrics.peak_bank > 30 * DEG
     # reference: `upsetlab trim` at the altitude the run ends at (gamma = 0 is held, so the
-    # aircraft flies level where the transient left it: 996 ft)
+    # aircraft flies level where the transient left it: 997.6 ft)
     h_end = float(ch["h"][-1])
     ref = _cli_trim(capsys, h_end)
     assert ref["converged"]
@@ -73,21 +74,22 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     want = {"phi": ref["state"]["phi"], "beta": ref["outputs"]["beta"],
             "rudder": ref["controls"]["rudder"]}  # fmt: skip
     for k in final:
-        # the issue's tolerance: within 2 % after 30 s (the slowest closed-loop mode,
-        # -0.67 1/s, has decayed by e^-20 in 30 s)
+        # the issue's tolerance: within 2 % after 30 s (the slowest closed-loop modes,
+        # -1.18 +- 1.73j 1/s at the impaired trim, rigid body, have decayed by e^-35 in 30 s;
+        # the run's deviations from the end values shrink at 1.1-1.3 1/s)
         assert final[k] == pytest.approx(want[k], rel=0.02), k
-        assert final[k] == pytest.approx(want[k], rel=1e-8), k  # what it achieves: 5e-13
+        assert final[k] == pytest.approx(want[k], rel=1e-8), k  # what it achieves: 6e-13
     # set points held: V 100 ft/s, gamma 0, psi_dot 0 (integral action: no offset)
     assert ch["V"][-1] == pytest.approx(100.0, abs=1e-6)
     assert abs(ch["gamma"][-1]) < 1e-8 and abs(ch["psi_dot"][-1]) < 1e-8
     # against the 1000 ft trim too: density 0.1 % higher, bank/sideslip/rudder move < 0.1 %
     ref0 = _cli_trim(capsys, 1000.0)
     assert final["phi"] == pytest.approx(ref0["state"]["phi"], rel=0.02)
-    # reported: altitude lost (measured 7.5 ft, default design) and time in effector
+    # reported: altitude lost (measured 6.2 ft, default design) and time in effector
     # saturation: the rudder command leaves the +-30 deg range right after engagement (to
-    # -164 deg) while the rate-limited surface follows at 300 deg/s without reaching its
-    # limit (0 s saturated by the metric: the back-calculation resets the integrators to what
-    # the actuator can follow)
+    # -137 deg) while the rate-limited surface follows at 300 deg/s without reaching its
+    # limit (at most 25.9 deg; 0 s saturated by the metric: the back-calculation resets the
+    # integrators to what the actuator can follow)
     m = res.metrics
     assert 1.0 < m.altitude_lost < 50.0
     assert np.nanmin(ch["rudder_cmd"]) < -30 * DEG
@@ -100,9 +102,9 @@ def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
 ):
     """The same run with the back-calculation on position saturation only (as before the
     rate-aware anti-windup): the rate-saturated rudder winds the integrators up and the loop
-    falls into a limit cycle (measured: psi_dot +-0.68 rad/s, rudder command -163..+112 deg,
-    bank -17..-10 deg in the last 5 s; not recovered). Reference: the default run above, which
-    recovers, and the scenario's own recovery criterion."""
+    falls into a limit cycle (measured: psi_dot -0.58..+0.51 rad/s, rudder command -135..+101
+    deg, bank -11..-7 deg in the last 5 s, the same after 60 s; not recovered). Reference: the
+    default run above, which recovers, and the scenario's own recovery criterion."""
     import functools
 
     import upsetlab.control as uc
@@ -123,8 +125,9 @@ def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
 
 def test_without_control_the_same_failure_reaches_the_ground():
     """The open-loop twin of the run above (examples/scenarios/gtm_aileron_stuck.yaml):
-    ground contact at t = 11.49 s (measured; the table model gtm-tables flown through the same
-    scenario: 11.32 s, the gtm of before the rebuild 11.36 s)."""
+    ground contact at t = 11.49 s (measured 11.4935 s; the table model gtm-tables flown through
+    the same scenario: 11.32 s; the gtm of 0b67737 11.4925 s, the one before that rebuild
+    11.36 s)."""
     res = _run(EXAMPLES / "gtm_aileron_stuck.yaml")
     assert res.stop_reason.startswith("ground contact at t=")
     # the contact is located within the step and the run is step-converged (dt 0.005 s gives
@@ -146,22 +149,24 @@ def test_upset_recoveries_with_the_regulator(file, V_end):
     m = res.metrics
     assert res.stop_reason == "end time reached" and not m.ground_contact
     assert m.recovered and m.passed
-    # measured 2.98 s (nose-high) and 3.10 s (high bank); the bound is the pass criterion
+    # measured 3.00 s (nose-high) and 2.39 s (high bank); the bound is the pass criterion
     assert m.time_to_recover < 20.0
-    # no altitude lost: the nose-high climbs through the upset, the regulated turn is level
+    # little altitude lost: the nose-high climbs through the upset (58 ft up, 0 lost), the
+    # high bank loses 3.1 ft in the roll-out
     assert m.altitude_lost < 50.0
     # the recovery ends on the set points (integral action)
     assert res["V"][-1] == pytest.approx(V_end, abs=1e-3)
     assert abs(res["phi"][-1]) < 1 * DEG and abs(res["gamma"][-1]) < 1e-6
     if "nose_high" in file:
         # the push-over leaves the identified range of the model (alpha below -5 deg, to
-        # -16 deg): the run reports it; its numbers there are extrapolations of the model
+        # -7.1 deg, for 0.46 s): the run reports it; its numbers there are extrapolations of
+        # the model
         assert m.outside_identified_range["alpha"] > 0.1
         assert m.saturation_time["thrust"] > 0.0
     else:
         # bank beyond 60 deg only at the start; holding gamma = 0 in the bank asks for
-        # n = 2 at 80 ft/s: alpha peaks at 34 deg (inside the rebuilt gtm's identified
-        # range, -5..85 deg) and thrust saturates (2.3 s)
+        # n = 2 at 80 ft/s: alpha peaks at 36 deg (inside the rebuilt gtm's identified
+        # range, -5..85 deg) and thrust saturates (4.0 s)
         assert 60 * DEG <= m.peak_bank < 65 * DEG
         assert m.outside_identified_range.get("alpha", 0.0) == 0.0
         assert m.saturation_time["thrust"] > 0.5
@@ -179,8 +184,8 @@ def test_sensor_noise_is_seeded_and_the_loop_still_settles(stuck_regulated):
     c = _run(Scenario.from_dict({**base, "seed": 7}))
     assert np.array_equal(a["phi"], b["phi"])  # the same seed: bit for bit
     assert not np.array_equal(a["phi"], c["phi"])
-    # 10 s after engagement the noiseless loop is at the trim bank (-2.52 deg) to 0.01 deg;
-    # the noisy one within a few noise standard deviations (0.2 deg; measured 0.14 deg)
+    # 10 s after engagement the noiseless loop is at the trim bank (-2.19 deg) to 0.01 deg;
+    # the noisy one within a few noise standard deviations (0.2 deg; measured 0.003 deg)
     ref = stuck_regulated
     k = int(np.searchsorted(ref.time, 13.0 - 1e-9))
     assert abs(a["phi"][-1] - ref["phi"][k]) < 1.0 * DEG
@@ -203,24 +208,25 @@ def _near_trim(delay: float, dt: float = 0.01):
 def test_transport_delay_margin_agrees_with_the_linear_margins():
     """A transport delay on the measurements: 0.015 s is tolerated, 0.025 s destabilizes the
     lateral loop. Independent reference: the loop-at-a-time margins of the design at 100 ft/s
-    (python-control, rigid body) are 76.1 deg at 35.6 rad/s on the rudder loop and 87.9 deg
-    at 38.2 rad/s on the elevator, delay margins of 0.037 and 0.040 s; with the simulated
+    (python-control, rigid body) are 76.3 deg at 36.9 rad/s on the rudder loop and 87.9 deg
+    at 38.2 rad/s on the elevator, delay margins of 0.036 and 0.040 s; with the simulated
     0.032 s first-order actuators in the loops (48 deg of lag at 35 rad/s) the linear delay
-    margin of a delay on all measurements is 0.0197 s (the rudder loop, at 27.4 rad/s; an
+    margin of a delay on all measurements is 0.0189 s (the rudder loop, at 28.1 rad/s; an
     8th-order Pade delay puts the closed-loop pair across the axis between 0.0175 and
-    0.020 s). Simulated at dt 0.001 s: 0.019 s still decays, 0.020 s grows. The cases sit
-    0.005 s either side of the margin (dt 0.005 s makes them whole steps): a quarter of it,
-    well clear of the 1 ms to which the simulation and the linear loop agree. (The gtm of
-    before the rebuild had 0.0209 s, so 0.02 s was tolerated there; the tables gtm-tables
-    have 0.0180 s and at 0.02 s a 25 deg rudder limit cycle.)"""
+    0.020 s). Simulated at dt 0.001 s: 0.018 s still decays, 0.019 s grows. The cases sit
+    0.004 s below and 0.006 s above the margin (dt 0.005 s makes them whole steps), a fifth
+    of it or more, well clear of the 1 ms to which the simulation and the linear loop agree.
+    (The gtm of 0b67737 had 0.0197 s, the one before it 0.0209 s, so 0.02 s was tolerated
+    there; the tables gtm-tables have 0.0180 s and at 0.02 s a 25 deg rudder limit cycle, as
+    this gtm now has at 0.02 s: 24 deg at dt 0.001 s.)"""
     ok, bad = _near_trim(0.015, dt=0.005), _near_trim(0.025, dt=0.005)
     assert ok["V"][-1] == pytest.approx(102.0, abs=0.05)  # the step is followed (101.999)
     assert np.max(np.abs(ok["phi"])) < 3 * DEG  # measured 1.68 deg
     # 0.025 s: the linear loop is unstable; the oscillation grows until the rudder's rate
     # limit (300 deg/s) binds and the rate-aware back-calculation holds it there, a rudder
-    # limit cycle of 31.4 deg peak to peak that does not decay (with position-only
-    # back-calculation the rudder swings over its full +-30 deg and the bank reaches 31 deg by
-    # 8 s); at 0.015 s the rudder's swing decays (2.60 deg over 1-3 s, 2e-4 deg over 6.5-8 s)
+    # limit cycle of 32.3 deg peak to peak that does not decay (with position-only
+    # back-calculation the rudder swings over its full +-30 deg and the bank reaches 33 deg by
+    # 8 s); at 0.015 s the rudder's swing decays (1.93 deg over 1-3 s, 2e-4 deg over 6.5-8 s)
     late_ok, late_bad = ok.time > 6.5, bad.time > 6.5
     assert np.ptp(ok["rudder_actuator"][late_ok]) < 3 * DEG
     assert np.ptp(bad["rudder_actuator"][late_bad]) > 20 * DEG

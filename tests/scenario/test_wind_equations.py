@@ -61,7 +61,7 @@ def test_steady_wind_changes_ground_track_not_air_relative_trim(name, V):
             scale = max(1.0, abs(float(tr.outputs[k])))
             np.testing.assert_allclose(run[k], calm[k], rtol=0, atol=1e-9 * scale, err_msg=k)
             # and stay at the trim: the trim residual (~1e-10) and RK4 at dt 0.01 keep the
-            # level trim to 1e-6 over 30 s (measured: gtm 2e-11 ft/s, f16-tables 1e-8 ft/s)
+            # level trim to 1e-6 over 30 s (measured: gtm below 1e-12 ft/s, f16-tables 1e-8 ft/s)
             np.testing.assert_allclose(run[k], tr.outputs[k], rtol=0, atol=1e-6 * scale,
                                        err_msg=k)  # fmt: skip
         # ground velocity = air velocity + wind, at every sample (round-off)
@@ -86,7 +86,7 @@ def test_steady_wind_changes_ground_track_not_air_relative_trim(name, V):
         assert abs(drift - math.atan2(cross, vh + along)) < 1e-10
         np.testing.assert_allclose(run["ground_speed"][-1], math.hypot(vh + along, cross),
                                    rtol=1e-12)  # fmt: skip
-        # the level trim's air track is within 3e-4 rad of north (gtm banks 0.06 deg to
+        # the level trim's air track is within 3e-4 rad of north (gtm banks 0.08 deg to
         # hold its asymmetric thrust), so the nominal cross and head winds differ from the
         # exact ones by at most 20 * 3e-4 = 0.006 ft/s: 1e-4 rad on the drift angle, 1e-4
         # relative on the ground speed
@@ -227,9 +227,10 @@ def check_wind_triangle(run, mb):
 def test_microburst_gtm_airspeed_gain_then_loss_then_ground(gtm):
     # a peak outflow of 20 ft/s: a burst that neither the shipped gtm nor its source tables
     # survive open loop. At the 15 ft/s of the other tests the tables reach the ground (22.0 s)
-    # but the rebuilt gtm pulls out of the dive 29.7 ft above it (at 23.5 s): the polynomial
-    # survives bursts up to 18 ft/s (5.6 ft left), the tables up to 13 ft/s (11.1 ft left;
-    # scanned in steps of 1 ft/s)
+    # but the shipped gtm pulls out of the dive 29.8 ft above it (at 23.5 s): the polynomial
+    # survives bursts up to 18 ft/s (5.7 ft left), the tables up to 13 ft/s (11.1 ft left;
+    # scanned in steps of 1 ft/s; the same on the gtm of 0b67737, 29.7 and 5.6 ft: the
+    # longitudinal fit is unchanged since)
     mb = Microburst(x_c=1500.0, y_c=0.0, radius=600.0, z_m=200.0).with_max_outflow(20.0)
     tr, run = microburst_run(gtm, 100.0, 300.0, mb, 30.0)
     check_wind_triangle(run, mb)
@@ -371,7 +372,7 @@ def test_adaptive_method_takes_the_wind_too(gtm):
     ad = simulate(gtm, x0, dict(tr.controls), 3.0, dt=0.01, wind=wind, method="RK45",
                   rtol=1e-10, atol=1e-10)  # fmt: skip
     # both hold the air-relative trim (to the trim residual and the solvers' tolerances) and
-    # drift east with the wind, 3 s x 20 ft/s (the calm trim itself drifts 0.06 ft in 3 s)
+    # drift east with the wind, 3 s x 20 ft/s (the calm trim itself drifts 0.07 ft in 3 s)
     for r in (rk, ad):
         assert np.max(np.abs(r["V"] - 100.0)) < 1e-6
         assert abs(r["y_E"][-1] - 60.0) < 0.1
@@ -393,5 +394,5 @@ def test_held_wind_is_first_order_in_the_step(gtm):
     # first order: successive differences halve (measured 1.998; RK4's own error is 1e-4 of
     # it, so 1.7..2.3 leaves room for the higher terms only)
     assert 1.7 < e1 / e2 < 2.3
-    # the dt = 0.01 run is within e2 (measured 0.0052 ft/s) of the converged airspeed
+    # the dt = 0.01 run is within e2 (measured 0.0046 ft/s) of the converged airspeed
     assert e2 < 0.01
