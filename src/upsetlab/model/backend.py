@@ -50,6 +50,9 @@ class Backend:
     """Interface every backend implements (documented here, implemented below)."""
 
     name = "abstract"
+    # compact blends as grouped coefficient lookups (aero/blended.py; CasADi only); False: as
+    # the weighted sum of their pieces
+    blend_lookups = False
 
     def const(self, value: float) -> Any:  # pragma: no cover - interface
         return value
@@ -70,9 +73,7 @@ class CasadiBackend(Backend):
         import casadi as ca
 
         self.ca = ca
-        # compact blends as grouped coefficient lookups (aero/blended.py); False: as the
-        # weighted sum of their pieces (cheaper Jacobians)
-        self.blend_lookups = True
+        self.blend_lookups = True  # the steady system turns it off (cheaper Jacobians)
         self._interpolants: dict[tuple, Any] = {}
         self._members: dict[tuple, tuple[int, int]] = {}  # (id(values), modes) -> (group, j)
         self._groups: list[Any] = []

@@ -354,7 +354,7 @@ class CompiledModel:
 
         ops = CasadiBackend()
         ops.blend_lookups = BLEND_LOOKUPS_STEADY if steady else True
-        ops.group_tables(eq.table_grids())
+        ops.group_tables(eq.table_grids(blend_lookups=ops.blend_lookups))
         der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux, dist=dist_of(ud))
         f = _cse(ca.vertcat(*[der[n] for n in states]))
         y = _cse(ca.vertcat(*[out[n] for n in outputs]))

@@ -315,9 +315,11 @@ class AircraftEquations:
         self.params_steady = parameters_of(spec, steady=True)
         self.coefficient_names = COEFFICIENTS[spec.aerodynamics.axes]
 
-    def table_grids(self) -> list[tuple[list[np.ndarray], np.ndarray, str, str]]:
+    def table_grids(
+        self, blend_lookups: bool = True
+    ) -> list[tuple[list[np.ndarray], np.ndarray, str, str]]:
         """``(breakpoints, values, interpolation, extrapolation[, group])`` of every aerodynamic
-        table, and of the coefficient tables of the compact blends.
+        table, and (``blend_lookups``) of the coefficient tables of the compact blends.
 
         (For grouped lookups: equal grids with equal modes and group share one interpolant.)
         """
@@ -329,7 +331,7 @@ class AircraftEquations:
                 for comp in comps:
                     if isinstance(comp, TableComponent):
                         grids.append(comp.lookup)
-                    elif isinstance(comp, BlendedPolynomialComponent):
+                    elif blend_lookups and isinstance(comp, BlendedPolynomialComponent):
                         grids.extend(comp.lookup_tables())
         return grids
 
