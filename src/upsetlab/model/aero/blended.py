@@ -247,7 +247,7 @@ class BlendedPolynomialComponent(_Strict):
 
     def evaluate(self, ops, env: dict[str, Any]):
         env = _held_env(ops, env, self.saturation, self.hold)
-        if self._lookup_form() and ops.blend_lookups:
+        if self._lookup_form() and getattr(ops, "blend_lookups", False):  # duck-typed ops too
             value = self._evaluate_lookup(ops, env)
         else:
             value = None
