@@ -148,12 +148,16 @@ class Plan:
     # symmetric saturation sat = r_+ + r_- is stored once instead of twice (_mirrored_ramp)
     ramp_mirror: tuple[str, ...] = ()
     ramp_piece_terms: int = 12
+    # the ramp corners' blend centres (rad; default blend_centers): the compact blend counts
+    # two pieces at any alpha, so denser centres cost the simulation nothing
+    ramp_centers: list[float] = field(default_factory=list)
     ramp_piece_caps: dict[str, int] = field(default_factory=dict)  # "Cn.rudder": cap per piece
     # the ramp corners' pieces centred at alpha <= ramp_trim_alpha (where trims and damaged
     # trims live) get ramp_trim_factors["C.surface"] times the corner's budget: the whole-box
     # budget is set by the large increments at high alpha, too loose for the trims
     ramp_trim_alpha: float = -math.inf
     ramp_trim_factors: dict[str, float] = field(default_factory=dict)  # "Cn.aileron": 0.4
+    ramp_trim_alphas: dict[str, float] = field(default_factory=dict)  # per part, rad
     trim_alpha_max: float = -math.inf  # set from the two above for ramp parts
     trim_budget_factor: float = 1.0
     ramp_beta_order: int = 6
@@ -368,18 +372,51 @@ PLANS["gtm_ramps"] = dataclasses.replace(
 # the model's piece coefficients one interpolation per centre set; docs/shipped_models.md), up
 # to 30 terms per damage increment (the left wingtip's Cl(alpha, beta) needs them: its damaged
 # trim's sideslip 1.14 -> 0.51 deg), and Cn's rudder corners blended in alpha (up to 20 terms
-# per piece, 0.7 of the corner budget below alpha 33 deg). As single polynomials over alpha
-# -5..85 deg those corners left Cn 0.002-0.003 low at alpha 13-17 deg and sideslip -7..-25 deg:
-# the stuck-aileron branch then ran into the rudder limit below its S (90 ft/s) where the
-# tables' returns to small sideslip and flies to the thrust limit (73.75 ft/s); blended, Cn
-# 6.4 -> 4.2 % rms and the branch as the tables': an S of two folds (92.25, 92.66 ft/s; tables
-# 92.30, 92.55), then the thrust limit (73.57 ft/s). At 0.5 of the budget (Cn 4.1 %) the S
-# has a second, tiny S inside it (folds 0.01-0.03 ft/s apart), at 0.35 as well.
+# per piece, 0.7 of the corner budget below alpha 33 deg: as single polynomials they left Cn
+# 0.002-0.003 low at alpha 13-17 deg, sideslip -7..-25 deg, and the stuck-aileron branch ran
+# into the rudder limit at 90 ft/s instead of flying on to the thrust limit as the tables').
+# Stop 22, for the <= 3 % rms of every coefficient over the whole box (CX 7.4, CY 4.4, Cl 5.6,
+# Cn 4.1 % before, the error at alpha 54-85 deg, three table segments per piece):
+# - ramp corners on denser centres at high alpha (_DENSE: compact weights, so the simulation
+#   still evaluates two pieces per alpha; the steady system's sum form pays for every term),
+#   aileron and rudder corners of CX, CY, Cl, Cn at 1.5 % with up to 14-22 terms per piece;
+# - CZ's and Cm's static parts on centres 2 deg apart through the stall (_STALL, as CX's;
+#   1-deg centres, tried, made Cm's slope positive within 12.8-13.2 deg (+0.16 per deg, the
+#   table's -0.008) and a spurious static instability at 92 ft/s);
+# - the trims (alpha to 60 deg) as the acceptance sets them, each defect found with hybrids
+#   (one coefficient part from the tables): climb at 60 ft/s (elevator 2.3 deg off) from Cl's
+#   aileron corner at alpha 44 deg (0.0007, aileron power there 0.0005 per deg): 0.25 of its
+#   budget up to 55 deg; level at 60 ft/s and turn at 84 ft/s from Cm's and CZ's elevator
+#   corners -20 and -30 deg (0.2 and 0.25 %, 22 terms); Cl's rate parts on _DENSE; the lateral
+#   static parts at 0.5 % (eigenvalue 90th percentile 15.0 -> 14.5 %);
+# - Cm's and CZ's rudder corners at 1.0 %: at 3 % Cm's rudder part was 0.017 low at alpha
+#   13-25 deg, sideslip -5..-25 deg, rudder -6..-22 deg, and the stuck-aileron branch ended at
+#   the elevator limit (80.7 ft/s, sideslip -22 deg) instead of the thrust limit.
+_DENSE = [d * D for d in (-5, 4, 11, 17, 24, 32, 42, 48, 54, 61, 68, 76, 85)]
+_STALL = [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
 PLANS["gtm"] = dataclasses.replace(
     PLANS["gtm_ramps"], name="gtm", blend="compact", damage_max_terms=30,
     force_blend=("Cn",),
-    ramp_piece_caps={**PLANS["gtm_ramps"].ramp_piece_caps, "Cn.rudder": 20},
-    ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.7},
+    ramp_centers=_DENSE,
+    part_centers={**PLANS["gtm_ramps"].part_centers, "CZ": _STALL, "Cm": _STALL,
+                  **{f"{c}_{r}": _DENSE for c in ("Cl", "Cn") for r in ("p_hat", "r_hat")}},
+    piece_terms={**PLANS["gtm_ramps"].piece_terms, "Cm.static": 22, "CZ.static": 22},
+    ramp_budgets={**PLANS["gtm_ramps"].ramp_budgets, "CX.elevator": 2.0,
+                  **{f"{c}.{e}": 1.5 for c in ("CX", "CY", "Cl") for e in ("aileron", "rudder")},
+                  "Cn.aileron": 1.5, "Cm.rudder": 1.0, "CZ.rudder": 1.0},
+    ramp_piece_caps={**PLANS["gtm_ramps"].ramp_piece_caps, "Cn.rudder": 20, "Cn.aileron": 16,
+                     "CX.elevator": 14, "CX.aileron": 16, "CX.rudder": 16,
+                     "CY.aileron": 14, "CY.rudder": 14, "Cl.rudder": 14,
+                     "Cl.aileron": 22, "Cm.elevator": 22, "CZ.elevator": 22, "Cm.rudder": 14,
+                     "CZ.rudder": 14},
+    budgets={**PLANS["gtm_ramps"].budgets, "Cl.aileron+-10": 1.0, "Cl.aileron+-20": 1.5,
+             "Cn.aileron+-10": 1.5, "Cn.aileron+-20": 1.5, "Cm.elevator-20": 0.2,
+             "Cm.elevator-30": 0.2, "CZ.elevator-20": 0.25, "CZ.elevator-30": 0.25,
+             "Cl.p_hat": 0.6, "CY.static": 0.5, "Cl.static": 0.5, "Cn.static": 0.5,
+             "Cm.rudder+-10": 0.8, "CZ.rudder+-10": 0.6},
+    ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.7,
+                       "Cl.aileron": 0.25},
+    ramp_trim_alphas={"Cl.aileron": 55 * D},
     description=PLANS["gtm_ramps"].description.replace("breakpoints)", "breakpoints, compact "
                                                        "blend weights)"),
 )  # fmt: skip
@@ -1012,7 +1049,10 @@ def build(
                         f"{c}.{ramp[0]}", plan.ramp_piece_terms
                     ),
                     part_centers={},
-                    trim_alpha_max=plan.ramp_trim_alpha,
+                    blend_centers=plan.ramp_centers or plan.blend_centers,
+                    trim_alpha_max=plan.ramp_trim_alphas.get(
+                        f"{c}.{ramp[0]}", plan.ramp_trim_alpha
+                    ),
                     trim_budget_factor=plan.ramp_trim_factors.get(f"{c}.{ramp[0]}", 1.0),
                 )
             )
