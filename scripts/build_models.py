@@ -391,7 +391,10 @@ PLANS["gtm_ramps"] = dataclasses.replace(
 #   static parts at 0.5 % (eigenvalue 90th percentile 15.0 -> 14.5 %);
 # - Cm's and CZ's rudder corners at 1.0 %: at 3 % Cm's rudder part was 0.017 low at alpha
 #   13-25 deg, sideslip -5..-25 deg, rudder -6..-22 deg, and the stuck-aileron branch ended at
-#   the elevator limit (80.7 ft/s, sideslip -22 deg) instead of the thrust limit.
+#   the elevator limit (80.7 ft/s, sideslip -22 deg) instead of the thrust limit;
+# - CZ's elevator corners -10 and +10 deg blended at 0.25 and 0.3 %: as plain polynomials
+#   (0.5 %) they put the level trim at 90 ft/s (alpha 15.6 deg, in the stall break) 4.9 % off
+#   in thrust and 1.35 deg in elevator.
 _DENSE = [d * D for d in (-5, 4, 11, 17, 24, 32, 42, 48, 54, 61, 68, 76, 85)]
 _STALL = [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
 PLANS["gtm"] = dataclasses.replace(
@@ -413,7 +416,8 @@ PLANS["gtm"] = dataclasses.replace(
              "Cn.aileron+-10": 1.5, "Cn.aileron+-20": 1.5, "Cm.elevator-20": 0.2,
              "Cm.elevator-30": 0.2, "CZ.elevator-20": 0.25, "CZ.elevator-30": 0.25,
              "Cl.p_hat": 0.6, "CY.static": 0.5, "Cl.static": 0.5, "Cn.static": 0.5,
-             "Cm.rudder+-10": 0.8, "CZ.rudder+-10": 0.6},
+             "Cm.rudder+-10": 0.8, "CZ.rudder+-10": 0.6, "CZ.elevator-10": 0.25,
+             "CZ.elevator+10": 0.3},
     ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.7,
                        "Cl.aileron": 0.25},
     ramp_trim_alphas={"Cl.aileron": 55 * D},

@@ -119,11 +119,10 @@ def test_header(name):
 
 # rms errors over the whole identified box, % of the tables' rms. F-16: measured (4,000 points
 # here) CX 0.55, CY 1.10, CZ 0.13, Cl 4.11, Cm 0.64, Cn 4.96, bounds ~10-40 % above. GTM: the
-# issue-9 target of 3 % is met by CZ and Cm only (docs/shipped_models.md: the surface
-# increments at high alpha and sideslip); measured CX 7.80, CY 4.24, CZ 1.20, Cl 5.73,
-# Cm 2.63, Cn 4.22; these bounds (~8 % above) only guard against a worse rebuild.
+# issue-9 target, 3 %, is the bound (measured CX 2.62, CY 2.21, CZ 0.91, Cl 1.97, Cm 1.10,
+# Cn 2.44).
 FIT_LIMITS = {
-    "gtm": {"CX": 8.4, "CY": 4.6, "CZ": 1.3, "Cl": 6.2, "Cm": 2.85, "Cn": 4.6},
+    "gtm": {"CX": 3.0, "CY": 3.0, "CZ": 3.0, "Cl": 3.0, "Cm": 3.0, "Cn": 3.0},
     "f16": {"CX": 0.7, "CY": 1.3, "CZ": 0.2, "Cl": 4.5, "Cm": 0.8, "Cn": 5.5},
 }
 
@@ -144,8 +143,8 @@ def test_fit_error_per_coefficient(name):
 def test_conditioning(name):
     """Rounding noise of each coefficient, u * sum|terms| (u = eps/2, the unit roundoff), is
     below 1e-10 of the coefficient's rms everywhere in the box (cancellation of at most about
-    5.5 of float64's 16 digits; measured max sum|terms| / rms: GTM Cn 2.8e5, the other GTM
-    coefficients 5.7e3-8.0e4, F-16 9.8e3 (Cn))."""
+    5.5 of float64's 16 digits, a ratio below 9.0e5; measured max sum|terms| / rms: GTM Cn
+    6.2e5, the other GTM coefficients 7.2e3-2.8e5, F-16 9.8e3 (Cn))."""
     spec = _spec(name)
     box = _box(spec)
     n = 5000

@@ -13,7 +13,7 @@
 # Plan: budget 2.5 % per part (ramp corners 1.8 %, caps 10 terms per piece),
 #   budgets (%): CX.static 0.8, CZ.static 0.15, Cm.static 0.12, CY.static 0.5, Cl.static 0.5,
 #   Cn.static 0.5, CX.q_hat 0.5, CZ.q_hat 0.3, Cm.q_hat 0.3, Cm.elevator-10 0.6, Cm.elevator+10
-#   0.6, CZ.elevator-10 0.5, CZ.elevator+10 0.6, CZ.elevator-20 0.25, CZ.elevator-30 0.25,
+#   0.6, CZ.elevator-10 0.25, CZ.elevator+10 0.3, CZ.elevator-20 0.25, CZ.elevator-30 0.25,
 #   Cm.elevator-20 0.2, Cm.elevator-30 0.2, CZ.aileron+-10 0.35, CZ.aileron+-20 0.8,
 #   Cm.aileron+-10 0.6, Cm.aileron+-20 1, Cl.aileron+-10 1, Cl.aileron+-20 1.5, CZ.rudder+-10 0.6,
 #   Cm.rudder+-10 0.8, Cn.rudder+-10 2.5, Cn.rudder+-30 2, Cn.aileron+-10 1.5, Cn.aileron+-20 1.5,
@@ -30,7 +30,7 @@
 # (max sum|terms| / rms coefficient):
 #   CX: 2.60 %, 1311 terms, cond 391  (static:b140, elevator-30:b126, elevator-20:b115, elevator-10:b59, elevator+10:b34, elevator+20:b40, aileron+-10:b211, aileron+-20:b229, rudder+-10:b128, rudder+-30:b148, q_hat:b81)
 #   CY: 2.19 %, 952 terms, cond 635  (static:b59, aileron+-10:b275, aileron+-20:b270, rudder+-10:b132, rudder+-30:b142, p_hat:b33, r_hat:b41)
-#   CZ: 0.88 %, 1363 terms, cond 3779  (static:b173, elevator-30:b254, elevator-20:b262, elevator-10:p22, elevator+10:p30, elevator+20:p9, aileron+-10:b206, aileron+-20:b151, rudder+-10:b124, rudder+-30:b74, q_hat:b58)
+#   CZ: 0.82 %, 1562 terms, cond 84  (static:b173, elevator-30:b254, elevator-20:b262, elevator-10:b127, elevator+10:b124, elevator+20:p9, aileron+-10:b206, aileron+-20:b151, rudder+-10:b124, rudder+-30:b74, q_hat:b58)
 #   Cl: 2.00 %, 1390 terms, cond 455  (static:b96, aileron+-10:b432, aileron+-20:b413, rudder+-10:b136, rudder+-30:b101, p_hat:b106, r_hat:b106)
 #   Cm: 1.10 %, 2167 terms, cond 118  (static:b316, elevator-30:b286, elevator-20:b286, elevator-10:b130, elevator+10:b152, elevator+20:b110, aileron+-10:b240, aileron+-20:b222, rudder+-10:b187, rudder+-30:b174, q_hat:b64)
 #   Cn: 2.38 %, 1333 terms, cond 1523  (static:b125, aileron+-10:b274, aileron+-20:b293, rudder+-10:b173, rudder+-30:b237, p_hat:b116, r_hat:b115)
@@ -43,10 +43,10 @@
 #   left_elevator: CX 14.92 (22.0), CY 1.09 (1.6), CZ 1.85 (5.7), Cl 1.42 (3.6), Cm 2.04 (37.7), Cn 1.29 (4.2)
 #   left_stabilizer: CX 4.47 (17.4), CY 1.17 (2.7), CZ 1.99 (9.0), Cl 1.46 (13.0), Cm 2.11 (57.9), Cn 1.55 (7.0)
 #   (842 terms in all damage increments)
-# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 56-120 ft/s): max |d alpha| 0.21 deg, thrust 2.3 %,
-#   elevator 0.98 deg; eigenvalue error |dl|/(|l|+0.05) median 2.9 %, 90th percentile 13.3 %.
-# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.15 ft/s; end 50.94 / 53.88 ft/s
-# Total 8516 terms. Mass, geometry, effectors and engines as in the reference
+# Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 56-120 ft/s): max |d alpha| 0.11 deg, thrust 1.9 %,
+#   elevator 0.84 deg; eigenvalue error |dl|/(|l|+0.05) median 2.8 %, 90th percentile 12.8 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.11 ft/s; end 50.94 / 53.81 ft/s
+# Total 8715 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -6732,53 +6732,268 @@ aerodynamics:
       scale: 1.0
       blend: compact
       hold: rational
-    - kind: polynomial
+    - kind: blended
       name: CZ_elevator-10
-      terms:
-      - coefficient: 45.858778850441624
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -9.55298891930933
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -14.358675742882548
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: 245.82462174706174
-        powers: {alpha: 6, beta: 4, elevator: 1}
-      - coefficient: 0.2759130335274273
-        powers: {alpha: 3, beta: 1, elevator: 1}
-      - coefficient: -49.3797792071166
-        powers: {alpha: 2, beta: 4, elevator: 1}
-      - coefficient: 131.206261823181
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: -0.09852483959961011
-        powers: {elevator: 1}
-      - coefficient: 53.96006471647206
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: -201.7513090020457
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: 1.527871674136468
-        powers: {alpha: 2, elevator: 1}
-      - coefficient: 0.16732400710686207
-        powers: {beta: 1, elevator: 1}
-      - coefficient: -0.348172308175389
-        powers: {alpha: 1, beta: 1, elevator: 1}
-      - coefficient: 0.3630673615639225
-        powers: {beta: 6, elevator: 1}
-      - coefficient: -0.029714706794044997
-        powers: {alpha: 7, beta: 3, elevator: 1}
-      - coefficient: 41.59523982376672
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: -65.28372237621018
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -65.21779016648608
-        powers: {alpha: 7, beta: 4, elevator: 1}
-      - coefficient: -267.11424780639635
-        powers: {alpha: 5, beta: 4, elevator: 1}
-      - coefficient: -110.58743017824911
-        powers: {alpha: 3, beta: 2, elevator: 1}
-      - coefficient: 217.37717509513567
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: 42.76832431093048
-        powers: {alpha: 2, beta: 2, elevator: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.8377580409572782, 0.9424777960769379, 1.064650843716541,
+        1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -0.032528951368798055
+          powers: {elevator: 1}
+        - coefficient: 0.9957854203822649
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 0.09545325759404358
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -1.0396374849457979
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 6.586702100564005
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -279.6027916980224
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: 11.988998205854182
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 89.03432456181874
+          powers: {alpha: 2, beta: 3, elevator: 1}
+      - - coefficient: -0.10551118318039039
+          powers: {elevator: 1}
+        - coefficient: -1.4466243064813755
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.20021749218722829
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.0480462896641995
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -10.299767066441564
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -205.10737401981575
+          powers: {alpha: 3, beta: 3, elevator: 1}
+        - coefficient: 0.26154592815031524
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 2.5497393280813254
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 3.281920637145409
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -3.9920700641094715
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.6332636568944051
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -9.696357870022643
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -328.95149713127654
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: -0.0959693290720458
+          powers: {elevator: 1}
+        - coefficient: 0.6906453588971327
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 9.060666630879595
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 0.24627410609238706
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -14.030825422821733
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -17.393392917992365
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -0.5201361666088999
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 7.777503420964045
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: -0.7011763111665588
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.7877537809281401
+          powers: {beta: 5, elevator: 1}
+      - - coefficient: 1.3450086234402614
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.09083234880811886
+          powers: {elevator: 1}
+        - coefficient: -1.2875699155184281
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.19260243716770323
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.2568991053903938
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.9388279895954992
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.8818304972650239
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.33906425696578296
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.3602504500635167
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -20.351065176624402
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -1.0973397987955917
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.1321609165531386
+          powers: {elevator: 1}
+        - coefficient: 1.263564724194159
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -3.2718491934462888
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 3.145036021613893
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -3.7239509393139123
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -14.89450785146975
+          powers: {alpha: 2, beta: 2, elevator: 1}
+      - - coefficient: -0.10141778771216768
+          powers: {elevator: 1}
+        - coefficient: 0.4423040881007174
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -2.510382336216868
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.1116631219085093
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1.4333075059314948
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.1867424261265294
+          powers: {alpha: 1, beta: 1, elevator: 1}
+      - - coefficient: -0.11918880759007958
+          powers: {elevator: 1}
+        - coefficient: 7.568926221874017
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -1.088877049760171
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -5.60032298822049
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 102.2657154200815
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.04342256427532398
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -14.900103693631774
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -160.29259010742572
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: -0.23336495640341004
+          powers: {elevator: 1}
+        - coefficient: -0.876389928701091
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 6.2315477923533225
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -16.10225745543112
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.9605795209732673
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.049354748681796186
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -2.0292301978705978
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: -0.2675015116299357
+          powers: {elevator: 1}
+        - coefficient: 0.2732781584092816
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -14.314542420743262
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: 1.104601530752676
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.05911752212950719
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -0.28134861068436623
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -3.0870668262385115
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: -0.312424190834419
+          powers: {elevator: 1}
+        - coefficient: -192.89740414990555
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -24.453929963825296
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 1.866331268278852
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -92.4023368291867
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -2.5033629093643195
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.10540501749842643
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -55.14610762639376
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -5.219227612117282
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.43353502785773723
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 7.2783196410727715
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -1.0088749393131713
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: 2.759167217706264
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -38.14000614132546
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.1744340784251083
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 10.62866019986593
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.13375385472888085
+          powers: {elevator: 1}
+        - coefficient: 57.29593503430089
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 2.608007844982987
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -143.057999415898
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.8397578213435505
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -8.717253211719074
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -16.077527347391648
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 7.806773673658269
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: -2.7406938780841443
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: 0.5282236131686302
+          powers: {elevator: 1}
+        - coefficient: 5.94571794695385
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -23.202198066585844
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -9.397745968203038
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.3618329834770425
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 26.553618734850115
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -68.27001488105383
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -7.515239698981974
+          powers: {alpha: 3, beta: 5, elevator: 1}
+        - coefficient: 0.5005522124322649
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.6262500882106036
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.3284807166070836
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 5.587415846489305
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 2072.0102799990213
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -3560.5670332224613
+          powers: {alpha: 3, beta: 4, elevator: 1}
+      - - coefficient: -50.71542278776056
+          powers: {alpha: 3, beta: 1, elevator: 1}
+        - coefficient: 1.7642994171004265
+          powers: {elevator: 1}
+        - coefficient: 8.375719252597332
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -10.759534453152677
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -119.11729651334518
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.39300889132228495
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -19.206209828772025
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -28.81524461111741
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -11.065325751438337
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -2.104119891011268
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.46738399744635734
+          powers: {beta: 5, elevator: 1}
+        - coefficient: 338.55579080795025
+          powers: {alpha: 2, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -6788,70 +7003,264 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [-0.16659961041764054, -0.007933314781792407]
       scale: 1.0
+      blend: compact
       hold: rational
-    - kind: polynomial
+    - kind: blended
       name: CZ_elevator+10
-      terms:
-      - coefficient: -23.946483230948505
-        powers: {alpha: 2, beta: 2, elevator: 1}
-      - coefficient: 2.802284300988566
-        powers: {alpha: 7, elevator: 1}
-      - coefficient: -2.7831406809194243
-        powers: {alpha: 2, elevator: 1}
-      - coefficient: -0.9274487490433845
-        powers: {alpha: 6, beta: 3, elevator: 1}
-      - coefficient: -0.384116464473208
-        powers: {beta: 2, elevator: 1}
-      - coefficient: -1.8722976913737104
-        powers: {beta: 5, elevator: 1}
-      - coefficient: -17.468636105721195
-        powers: {alpha: 6, elevator: 1}
-      - coefficient: -0.6375374835635748
-        powers: {alpha: 1, elevator: 1}
-      - coefficient: -15.06018556365441
-        powers: {alpha: 7, beta: 2, elevator: 1}
-      - coefficient: -3.133063991994114
-        powers: {alpha: 3, beta: 3, elevator: 1}
-      - coefficient: 41.24063113776636
-        powers: {alpha: 5, elevator: 1}
-      - coefficient: -0.20963456952341752
-        powers: {beta: 1, elevator: 1}
-      - coefficient: 1.4444931730144817
-        powers: {alpha: 2, beta: 1, elevator: 1}
-      - coefficient: 6.088302280651319
-        powers: {alpha: 1, beta: 2, elevator: 1}
-      - coefficient: 76.46569403622483
-        powers: {alpha: 6, beta: 2, elevator: 1}
-      - coefficient: 92.04065086550621
-        powers: {alpha: 4, beta: 2, elevator: 1}
-      - coefficient: 0.969253417029418
-        powers: {beta: 3, elevator: 1}
-      - coefficient: -0.8685828105649198
-        powers: {alpha: 3, beta: 1, elevator: 1}
-      - coefficient: -0.35971982859554946
-        powers: {alpha: 1, beta: 1, elevator: 1}
-      - coefficient: 24.443856683638455
-        powers: {alpha: 2, beta: 4, elevator: 1}
-      - coefficient: -0.16439970042774385
-        powers: {alpha: 7, beta: 5, elevator: 1}
-      - coefficient: -7.632639147380184
-        powers: {alpha: 1, beta: 4, elevator: 1}
-      - coefficient: 0.6147029669575672
-        powers: {beta: 4, elevator: 1}
-      - coefficient: -15.473701271462787
-        powers: {alpha: 3, beta: 4, elevator: 1}
-      - coefficient: 2.750068443819167
-        powers: {alpha: 5, beta: 3, elevator: 1}
-      - coefficient: 0.03520205719115637
-        powers: {elevator: 1}
-      - coefficient: 22.75182673399532
-        powers: {alpha: 3, elevator: 1}
-      - coefficient: -45.84360607545898
-        powers: {alpha: 4, elevator: 1}
-      - coefficient: -135.41280284933185
-        powers: {alpha: 5, beta: 2, elevator: 1}
-      - coefficient: 2.453778767970586
-        powers: {alpha: 1, beta: 5, elevator: 1}
+      blend_input: alpha
+      centers: [-0.08726646259971647, 0.06981317007977318, 0.19198621771937624, 0.29670597283903605, 0.4188790204786391,
+        0.5585053606381855, 0.7330382858376184, 0.8377580409572782, 0.9424777960769379, 1.064650843716541,
+        1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
+      centered: true
+      pieces:
+      - - coefficient: -3.345635295272614
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -10.332548609661206
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 0.07877813871987159
+          powers: {elevator: 1}
+        - coefficient: -1.3457614614534346
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 10.290872072198384
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.9982944664583013
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -17.531079149478934
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.3636833834500988
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 2.095464576867571
+          powers: {beta: 3, elevator: 1}
+      - - coefficient: -1.5453932034937374
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -1.4471414929261983
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 21.816832108610907
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -0.02063640355117597
+          powers: {elevator: 1}
+        - coefficient: 2.8604063525800076
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -3284.8894389010397
+          powers: {alpha: 3, beta: 3, elevator: 1}
+        - coefficient: -0.10700186288500686
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.5769975732958003
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 3358.9964159925976
+          powers: {alpha: 3, beta: 5, elevator: 1}
+        - coefficient: -12.185431106645657
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -3.1984408389998853
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -907.5808216955581
+          powers: {alpha: 3, beta: 4, elevator: 1}
+        - coefficient: -49.56233581804539
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 0.055222721887000024
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -18.243920785109275
+          powers: {alpha: 2, beta: 5, elevator: 1}
+        - coefficient: 633.7522586037936
+          powers: {alpha: 3, beta: 1, elevator: 1}
+      - - coefficient: -0.04026577879199582
+          powers: {elevator: 1}
+        - coefficient: -0.13498326722976242
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -6.6229431150932045
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.10061637579892273
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 9.997929235072851
+          powers: {alpha: 1, beta: 5, elevator: 1}
+        - coefficient: -1.9300711456297566
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -295.9539787133425
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -113.83622412899643
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.7073124693584137
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.04481543945699766
+          powers: {elevator: 1}
+        - coefficient: -0.7303204357702041
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.21661919865376886
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 2.5361292911851887
+          powers: {alpha: 1, beta: 3, elevator: 1}
+        - coefficient: 14.604611098244924
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 0.32760867482718103
+          powers: {beta: 3, elevator: 1}
+        - coefficient: -0.9048181227961611
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 31.815715808028138
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 0.7703775784269503
+          powers: {beta: 4, elevator: 1}
+      - - coefficient: -0.0476209698976118
+          powers: {elevator: 1}
+        - coefficient: 79.44025894128222
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -0.3023049312677736
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 2.891843487603735
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: 1.7048456759940511
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -661.6388849089275
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: 0.4127416398192552
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -2.29061032011352
+          powers: {alpha: 2, beta: 1, elevator: 1}
+        - coefficient: -2.3948504509595927
+          powers: {beta: 5, elevator: 1}
+        - coefficient: -0.36704229292736473
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 2.0891287623250276
+          powers: {beta: 3, elevator: 1}
+        - coefficient: 0.22908803945132944
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 26.881639185176752
+          powers: {alpha: 2, beta: 3, elevator: 1}
+        - coefficient: -58.737330350758334
+          powers: {alpha: 2, beta: 5, elevator: 1}
+      - - coefficient: 2.233335121359132
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 0.048161614271719326
+          powers: {elevator: 1}
+        - coefficient: 31.582411528223158
+          powers: {alpha: 1, beta: 6, elevator: 1}
+        - coefficient: -10.872978610242757
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -123.45896292656056
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: 673.5451046774039
+          powers: {alpha: 3, beta: 2, elevator: 1}
+        - coefficient: -0.43728655297414926
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.833367230570493
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -1908.2884776859503
+          powers: {alpha: 3, beta: 6, elevator: 1}
+        - coefficient: -8.020422872985478
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 137.81034209509664
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -197.84258096718972
+          powers: {alpha: 2, beta: 4, elevator: 1}
+      - - coefficient: 0.1992267811978106
+          powers: {elevator: 1}
+        - coefficient: 4.739020517462934
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: -0.5565377267672192
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1.4498831173203062
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 3.99167939527768
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -137.46742003347842
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 3.054309465453287
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 254.4819785860642
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 21.50198701935598
+          powers: {alpha: 3, elevator: 1}
+      - - coefficient: -0.42630562375002584
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.11339146691299545
+          powers: {elevator: 1}
+        - coefficient: 1.9537620737961565
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 4.850858950322525
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.80032375219206
+          powers: {alpha: 1, elevator: 1}
+      - - coefficient: -0.06495144674628005
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 0.04952004601294542
+          powers: {elevator: 1}
+        - coefficient: 1.8100814242022933
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 1.7353995774860007
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -0.033384762732856156
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 9.387268163876962
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: 6.132388452473877
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -0.04831801240213191
+          powers: {beta: 2, elevator: 1}
+        - coefficient: 0.10023178150156369
+          powers: {elevator: 1}
+        - coefficient: 1.650493197204584
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -2.63475712188226
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.0814774951064325
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -12.802284639979717
+          powers: {alpha: 2, elevator: 1}
+      - - coefficient: -40.41325601798323
+          powers: {alpha: 3, elevator: 1}
+        - coefficient: -1.1262911449684911
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -0.09152756288078924
+          powers: {beta: 1, elevator: 1}
+        - coefficient: 0.054634651620439734
+          powers: {elevator: 1}
+        - coefficient: 173.1322741249704
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -373.32063201570196
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: 2.481005191141004
+          powers: {alpha: 2, elevator: 1}
+        - coefficient: 1.0746496414286766
+          powers: {beta: 4, elevator: 1}
+        - coefficient: 0.02389230435192809
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: -1.305629877136415
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: -0.21349645693673386
+          powers: {alpha: 1, beta: 2, elevator: 1}
+      - - coefficient: 2.39354120824062
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.09977733077290718
+          powers: {elevator: 1}
+        - coefficient: -3.107333561439812
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.2018510452238827
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -1.4074541998066672
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: 27.04022077555069
+          powers: {alpha: 1, beta: 2, elevator: 1}
+        - coefficient: -42.45986801882226
+          powers: {alpha: 1, beta: 4, elevator: 1}
+        - coefficient: 0.04738229025484227
+          powers: {alpha: 1, beta: 1, elevator: 1}
+        - coefficient: 101.58671228160742
+          powers: {alpha: 2, beta: 4, elevator: 1}
+        - coefficient: -245.27819986389238
+          powers: {alpha: 3, beta: 2, elevator: 1}
+      - - coefficient: 4.800787919380481
+          powers: {beta: 2, elevator: 1}
+        - coefficient: -0.31972943538237836
+          powers: {elevator: 1}
+        - coefficient: -6.099777880635763
+          powers: {beta: 4, elevator: 1}
+        - coefficient: -0.27130203111945544
+          powers: {beta: 1, elevator: 1}
+        - coefficient: -128.57897248754009
+          powers: {alpha: 2, beta: 2, elevator: 1}
+        - coefficient: -1.2437741004110012
+          powers: {alpha: 1, elevator: 1}
+        - coefficient: -1144.7050051389588
+          powers: {alpha: 3, beta: 4, elevator: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
         beta: [-0.7853981633974483, 0.7853981633974483]
@@ -6861,6 +7270,7 @@ aerodynamics:
         beta: [-0.7853981633974483, 0.7853981633974483]
         elevator: [0.007933314781792407, 0.16659961041764054]
       scale: 1.0
+      blend: compact
       hold: rational
     - kind: polynomial
       name: CZ_elevator+20
