@@ -394,7 +394,11 @@ PLANS["gtm_ramps"] = dataclasses.replace(
 #   the elevator limit (80.7 ft/s, sideslip -22 deg) instead of the thrust limit;
 # - CZ's elevator corners -10 and +10 deg blended at 0.25 and 0.3 %: as plain polynomials
 #   (0.5 %) they put the level trim at 90 ft/s (alpha 15.6 deg, in the stall break) 4.9 % off
-#   in thrust and 1.35 deg in elevator.
+#   in thrust and 1.35 deg in elevator;
+# - Cn's rudder corners at 1.5 % (were 2.5 and 2.0): on the denser centres the stuck-aileron
+#   S had a second, tiny S inside it (folds 92.252 and 92.258 ft/s); at 1.5 % it is one S
+#   (folds 92.06 and 92.37 ft/s; tables 92.30 and 92.55), then the thrust limit (73.76 ft/s;
+#   tables 73.75).
 _DENSE = [d * D for d in (-5, 4, 11, 17, 24, 32, 42, 48, 54, 61, 68, 76, 85)]
 _STALL = [d * D for d in (-5, 2, 6, 8, 10, 12, 14, 16, 19, 24, 30, 40, 55, 70, 85)]
 PLANS["gtm"] = dataclasses.replace(
@@ -417,7 +421,7 @@ PLANS["gtm"] = dataclasses.replace(
              "Cm.elevator-30": 0.2, "CZ.elevator-20": 0.25, "CZ.elevator-30": 0.25,
              "Cl.p_hat": 0.6, "CY.static": 0.5, "Cl.static": 0.5, "Cn.static": 0.5,
              "Cm.rudder+-10": 0.8, "CZ.rudder+-10": 0.6, "CZ.elevator-10": 0.25,
-             "CZ.elevator+10": 0.3},
+             "CZ.elevator+10": 0.3, "Cn.rudder+-10": 1.5, "Cn.rudder+-30": 1.5},
     ramp_trim_factors={**PLANS["gtm_ramps"].ramp_trim_factors, "Cn.rudder": 0.7,
                        "Cl.aileron": 0.25},
     ramp_trim_alphas={"Cl.aileron": 55 * D},

@@ -1,6 +1,6 @@
 # NASA GTM T2 5.5% subscale, polynomial aerodynamics identified by MOF (surface increments as ramps between the table breakpoints, compact blend weights), alpha -5..85 deg, beta +-45 deg
 #
-# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 18 s)
+# GENERATED FILE - do not edit. Regenerate with: python scripts/build_models.py gtm   (about 24 s)
 # Identified from the reference table model 'gtm-tables' (data in ../shared/data,
 # not copied here) by multivariate orthogonal functions (upsetlab.ident.mof, forward
 # selection, fewest terms meeting an error budget per part); parts the stall makes too
@@ -16,8 +16,8 @@
 #   0.6, CZ.elevator-10 0.25, CZ.elevator+10 0.3, CZ.elevator-20 0.25, CZ.elevator-30 0.25,
 #   Cm.elevator-20 0.2, Cm.elevator-30 0.2, CZ.aileron+-10 0.35, CZ.aileron+-20 0.8,
 #   Cm.aileron+-10 0.6, Cm.aileron+-20 1, Cl.aileron+-10 1, Cl.aileron+-20 1.5, CZ.rudder+-10 0.6,
-#   Cm.rudder+-10 0.8, Cn.rudder+-10 2.5, Cn.rudder+-30 2, Cn.aileron+-10 1.5, Cn.aileron+-20 1.5,
-#   Cl.p_hat 0.6, Cl.r_hat 1, Cn.p_hat 1, Cn.r_hat 1, CY.p_hat 1, CY.r_hat 1, CX.elevator 2,
+#   Cm.rudder+-10 0.8, Cn.rudder+-10 1.5, Cn.rudder+-30 1.5, Cn.aileron+-10 1.5, Cn.aileron+-20
+#   1.5, Cl.p_hat 0.6, Cl.r_hat 1, Cn.p_hat 1, Cn.r_hat 1, CY.p_hat 1, CY.r_hat 1, CX.elevator 2,
 #   CZ.elevator 1, Cm.elevator 1.2, CX.aileron 1.5, CX.rudder 1.5, CY.aileron 1.5, CY.rudder 1.5,
 #   CZ.aileron 3, CZ.rudder 1, Cl.aileron 1.5, Cl.rudder 1.5, Cm.aileron 3, Cm.rudder 1,
 #   Cn.aileron 1.5, Cn.rudder 3.5; piece caps: Cn.aileron 16, Cn.rudder 20, CY.rudder 14,
@@ -33,7 +33,7 @@
 #   CZ: 0.82 %, 1562 terms, cond 84  (static:b173, elevator-30:b254, elevator-20:b262, elevator-10:b127, elevator+10:b124, elevator+20:p9, aileron+-10:b206, aileron+-20:b151, rudder+-10:b124, rudder+-30:b74, q_hat:b58)
 #   Cl: 2.00 %, 1390 terms, cond 455  (static:b96, aileron+-10:b432, aileron+-20:b413, rudder+-10:b136, rudder+-30:b101, p_hat:b106, r_hat:b106)
 #   Cm: 1.10 %, 2167 terms, cond 118  (static:b316, elevator-30:b286, elevator-20:b286, elevator-10:b130, elevator+10:b152, elevator+20:b110, aileron+-10:b240, aileron+-20:b222, rudder+-10:b187, rudder+-30:b174, q_hat:b64)
-#   Cn: 2.38 %, 1333 terms, cond 1523  (static:b125, aileron+-10:b274, aileron+-20:b293, rudder+-10:b173, rudder+-30:b237, p_hat:b116, r_hat:b115)
+#   Cn: 2.15 %, 1431 terms, cond 1523  (static:b125, aileron+-10:b274, aileron+-20:b293, rudder+-10:b234, rudder+-30:b274, p_hat:b116, r_hat:b115)
 # Damage increments (fraction parameter damage.<name>), identified over alpha -5..30 deg, beta +-15 deg (inputs held there); rms error of each
 # case's total increment there, % of the rms coefficient (its share):
 #   rudder: CX 2.95 (16.5), CY 5.58 (43.3), CZ 0.98 (1.0), Cl 2.60 (20.4), Cm 1.46 (4.5), Cn 3.07 (80.7)
@@ -44,9 +44,9 @@
 #   left_stabilizer: CX 4.47 (17.4), CY 1.17 (2.7), CZ 1.99 (9.0), Cl 1.46 (13.0), Cm 2.11 (57.9), Cn 1.55 (7.0)
 #   (842 terms in all damage increments)
 # Trims vs the tables (38 of 40 cases trimmed on both, level/climb/turn 56-120 ft/s): max |d alpha| 0.11 deg, thrust 1.9 %,
-#   elevator 0.84 deg; eigenvalue error |dl|/(|l|+0.05) median 2.8 %, 90th percentile 12.8 %.
-# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.11 ft/s; end 50.94 / 53.81 ft/s
-# Total 8715 terms. Mass, geometry, effectors and engines as in the reference
+#   elevator 0.84 deg; eigenvalue error |dl|/(|l|+0.05) median 2.7 %, 90th percentile 12.5 %.
+# Level branch in V from 100 ft/s (tables / model): thrust limit 73.08 / 73.11 ft/s; end 50.94 / 53.82 ft/s
+# Total 8813 terms. Mass, geometry, effectors and engines as in the reference
 # model; sign conventions and limits as there (see its provenance).
 schema: upsetlab.aircraft/1
 name: gtm
@@ -18095,119 +18095,165 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.06772853811237518
+      - - coefficient: -0.06695803233873839
           powers: {rudder: 1}
-        - coefficient: 0.37243488662323365
+        - coefficient: 0.3710547549774192
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.4226929712276189
+        - coefficient: -0.4242866560147781
           powers: {beta: 4, rudder: 1}
-      - - coefficient: -0.061206442716161505
+      - - coefficient: -0.0604013548659145
           powers: {rudder: 1}
-        - coefficient: 0.3112339926020798
+        - coefficient: 0.30426908117170914
           powers: {beta: 2, rudder: 1}
-        - coefficient: -0.3422883912178806
+        - coefficient: -0.3344947482063067
           powers: {beta: 4, rudder: 1}
-      - - coefficient: -0.05115112252157753
-          powers: {rudder: 1}
-        - coefficient: 0.25753616466725143
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -0.3045699906523197
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.022594673649754007
+        - coefficient: 0.05822670489446827
           powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.04036841926915593
-          powers: {rudder: 1}
-        - coefficient: 0.12792698930933688
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -0.1398956885258016
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.1519989258782427
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.5549657506221825
+        - coefficient: -0.1746147394180106
           powers: {alpha: 1, beta: 2, rudder: 1}
-      - - coefficient: -0.029974290473563425
+      - - coefficient: -0.05181036631668102
           powers: {rudder: 1}
-        - coefficient: 0.03298381459319092
+        - coefficient: 0.24942098586213146
           powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.021278551552995836
-          powers: {rudder: 1}
-        - coefficient: 0.0629995230651646
+        - coefficient: -0.28592029893576376
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 0.09488140584287048
           powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.012619893976212222
-          powers: {rudder: 1}
-      - - coefficient: -0.19749341347377714
-          powers: {beta: 6, rudder: 1}
-        - coefficient: -0.010675245861842198
-          powers: {rudder: 1}
-      - - coefficient: -0.6860655853438672
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.3752687506286316
-          powers: {beta: 6, rudder: 1}
-        - coefficient: 0.11590384268898185
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 21.966311997210912
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -18.463447342769793
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -0.015813015565149392
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: 302.96116113419663
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -606.6675925944021
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -0.24808157418303475
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -377.5557364162087
-          powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: -0.3240802618365111
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 12.490703596117347
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.012749338207634782
-          powers: {rudder: 1}
-        - coefficient: 10.585822190980553
+        - coefficient: -0.9351319267870427
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 0.8742193063638484
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -5.222591556159007
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 0.5183609539360173
+        - coefficient: 12.358985143563842
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 1.941887118194756
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -9.954523744152583
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: 1.0237475087942824
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -0.0414939831933067
+          powers: {rudder: 1}
+        - coefficient: 0.13634778214577206
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -0.14770682013151543
           powers: {beta: 4, rudder: 1}
-        - coefficient: -141.2946779867058
+        - coefficient: 0.206692721065979
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -1.2477679962435457
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 1.0312463880751734
+          powers: {alpha: 1, beta: 4, rudder: 1}
+      - - coefficient: -0.029850672901228937
+          powers: {rudder: 1}
+        - coefficient: 0.03134372586344486
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -0.2512445942871987
+          powers: {alpha: 3, rudder: 1}
+      - - coefficient: -0.023009972469878893
+          powers: {rudder: 1}
+        - coefficient: 0.07138932544610943
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 0.01917704028410184
+          powers: {beta: 2, rudder: 1}
+      - - coefficient: -0.012249273062560533
+          powers: {rudder: 1}
+        - coefficient: -0.2820672027398577
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -0.20487093328090938
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -0.010464841016871031
+          powers: {rudder: 1}
+        - coefficient: -0.8926663617541393
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: 0.022604223104453335
+          powers: {alpha: 1, rudder: 1}
+      - - coefficient: -93.32357240950805
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -0.361843036594665
+          powers: {beta: 6, rudder: 1}
+        - coefficient: 0.024554036031464582
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 27.3508633986997
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -8.56382044993369
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -51.47633524753111
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 0.009771390393792814
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 16.16446407443254
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.21377200129664148
+          powers: {beta: 6, rudder: 1}
+        - coefficient: -0.0013076278519317537
+          powers: {rudder: 1}
+        - coefficient: -699.3714627958932
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 7.592502999653948
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 85.92197798618731
           powers: {alpha: 2, beta: 6, rudder: 1}
-      - - coefficient: 5.387641962716425
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 30.386646798639084
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -13.778763096647591
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -132.43185688637206
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 0.07637266355184608
-          powers: {rudder: 1}
-        - coefficient: -0.2940508557571269
+        - coefficient: 0.04983469008079741
           powers: {beta: 2, rudder: 1}
-        - coefficient: 115.43957846478513
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -1.798115318333128
-          powers: {alpha: 1, beta: 4, rudder: 1}
-      - - coefficient: 1.1324557483483249
-          powers: {rudder: 1}
-        - coefficient: 6.59736301952466
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -4.0609817310653575
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -31.4527948849797
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 7.88132581536176
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 27.794884199081395
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: -111.29577445302732
+        - coefficient: 1256.0422822099918
+          powers: {alpha: 3, beta: 4, rudder: 1}
+      - - coefficient: 421.4883506710689
           powers: {alpha: 3, rudder: 1}
-        - coefficient: 2.1010333637623106
+        - coefficient: -1016.2743214841879
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -0.13535917073149775
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 67.60164997736837
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: -0.3038003294509158
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 4.914379558689047
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.011294614000600275
+          powers: {rudder: 1}
+        - coefficient: 12.694553733363039
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -6.4342488241814655
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 0.4794419465887969
           powers: {beta: 4, rudder: 1}
-        - coefficient: 101.7920133945412
+        - coefficient: -135.3535937995323
+          powers: {alpha: 2, beta: 6, rudder: 1}
+      - - coefficient: 5.462715222518642
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 28.999204195001177
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -14.548900324807827
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -103.80675677500608
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 0.07594605839472728
+          powers: {rudder: 1}
+        - coefficient: -0.29582115769578676
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 81.57816886870344
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -34.88387690744874
+        - coefficient: -0.5214857422452271
+          powers: {alpha: 1, beta: 4, rudder: 1}
+      - - coefficient: 1.1320593994461796
+          powers: {rudder: 1}
+        - coefficient: 6.5656288560306
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -4.050069662765802
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -30.467274093767635
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 75.27215367210044
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 26.143939304381124
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -107.20004663704651
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: 2.0832383091479834
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 97.01804460329417
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -34.51741372046113
           powers: {alpha: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -18228,121 +18274,159 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: 0.17654723914722228
+      - - coefficient: 0.1767679418519388
           powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.17817344624743298
+      - - coefficient: 0.17709413737455454
           powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.2044062935384236
+      - - coefficient: 0.37321471787547295
           powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.19480713971500113
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.17783195614443903
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.20182285781009626
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.3308248172237109
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 0.26300434232787445
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.17869834260159137
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.057019717362411515
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -22.662426960712086
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -348.0099115620378
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -575.5045579474873
+        - coefficient: 33.88690767527179
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -12.099845993663676
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 26.218884776680188
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 4.084043275244452
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 799.1409136698073
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 68.73678266256636
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: 40.41179398710719
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 9.33559121570285
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -45.04644951124006
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 2.947169496717728
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.7279760190634345
+        - coefficient: -0.033769001502048694
           powers: {beta: 1, rudder: 1}
-        - coefficient: -3.1403010222640404
+        - coefficient: -0.19835174713727474
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 11.454879931312021
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -15.36406239508914
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -1.691739255920863
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: 0.8120689087268215
           powers: {beta: 3, rudder: 1}
-        - coefficient: -54.76551762176654
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 10331.691379979256
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 468.72111301337844
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -6495.264618361561
+        - coefficient: -0.8969209486874549
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.0781503257441021
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.3700012847117962
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.2813704337911127
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.023126468438153157
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.6179558085267122
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.47890478125548736
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -0.5746327744686748
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.05745559569469555
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.4014044584829616
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -6.551032088724709
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -0.4060625048276648
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.271321784346067
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: 0.18076496978592527
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -1.1223084414620148
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 0.07811044241048923
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -21.372101404517274
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -366.6715517671672
           powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: 4.88956797949462
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 1.3878812628851451
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -6.043026173412783
+        - coefficient: -0.2138186736397487
           powers: {beta: 3, rudder: 1}
-        - coefficient: 99.72009585035643
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -0.31896393217538915
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 5.36214170384544
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -127.29707764590603
+        - coefficient: 0.33409686032587327
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 592.3890554820799
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -2.3977815251749446
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 66.25547745195328
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 121.09548360883532
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -17.19953430286874
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -149.23433034490932
+        - coefficient: 55.37422041066775
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -431.0069539519309
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 24.10845546084961
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 1971.5970369315799
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -2308.92910736144
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -324.24990705070724
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 3.447772153057121
+        - coefficient: 3.9780862809362714
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: 37.9171143199129
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 9.151071286525609
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -43.45868527794226
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 2.9664960461951546
           powers: {beta: 5, rudder: 1}
-        - coefficient: 1.3372115073574096
+        - coefficient: 0.7296716995412251
           powers: {beta: 1, rudder: 1}
-        - coefficient: -5.015674497551353
+        - coefficient: -3.1535688991489033
           powers: {beta: 3, rudder: 1}
-        - coefficient: -6429.908056748236
+        - coefficient: -46.49945971283479
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 9640.321021209193
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -1367.1944619882452
+        - coefficient: 410.15414120054766
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 6875.960761683171
+        - coefficient: -5931.826148692953
           powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: 40.00712967476579
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -392.6863594468331
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -5.98529561031888
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -48.68567859963726
+      - - coefficient: 4.8736828016184734
           powers: {beta: 5, rudder: 1}
-        - coefficient: 342.7247078922879
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -57.272093186827284
+        - coefficient: 1.3864636513853499
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -6.03120667643725
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 41.207413742349715
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -0.3232670951310514
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -749.6944570645435
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 2930.51131873472
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 467.3567906630743
+        - coefficient: 12.24399439333598
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -2702.7817197864215
+        - coefficient: -53.01632282144322
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -2.315686780222291
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 73.86331821719027
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 120.85791070428968
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -17.1660403069619
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -148.92532611006345
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 2009.2968515264051
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -2358.0307633055236
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -329.1532990153148
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 3.4618310406212607
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 1.338525151422431
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -5.02616857680905
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -6149.043272457005
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -1340.59143372241
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 6657.084700390565
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: 40.00449978633671
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -391.41432517141834
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -5.984993447929692
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -48.68180867119818
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 341.855636914677
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -57.16277657460214
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -711.7247668933863
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 2970.424269326281
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 470.91434361674874
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -2729.5562564045076
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -18363,121 +18447,159 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.17654723914722228
+      - - coefficient: -0.1767679418519388
           powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.17817344624743298
+      - - coefficient: -0.17709413737455454
           powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.2044062935384236
+      - - coefficient: -0.37321471787547295
           powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.19480713971500113
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.17783195614443903
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.20182285781009626
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.3308248172237109
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -0.26300434232787445
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.17869834260159137
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.057019717362411515
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 22.662426960712086
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 348.0099115620378
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 575.5045579474873
+        - coefficient: -33.88690767527179
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 12.099845993663676
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -26.218884776680188
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -4.084043275244452
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -799.1409136698073
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -68.73678266256636
-          powers: {alpha: 2, beta: 1, rudder: 1}
-      - - coefficient: -40.41179398710719
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -9.33559121570285
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 45.04644951124006
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -2.947169496717728
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.7279760190634345
+        - coefficient: 0.033769001502048694
           powers: {beta: 1, rudder: 1}
-        - coefficient: 3.1403010222640404
+        - coefficient: 0.19835174713727474
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -11.454879931312021
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 15.36406239508914
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 1.691739255920863
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: -0.8120689087268215
           powers: {beta: 3, rudder: 1}
-        - coefficient: 54.76551762176654
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -10331.691379979256
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -468.72111301337844
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 6495.264618361561
+        - coefficient: 0.8969209486874549
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.0781503257441021
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.3700012847117962
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.2813704337911127
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.023126468438153157
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.6179558085267122
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.47890478125548736
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 0.5746327744686748
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.05745559569469555
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.4014044584829616
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 6.551032088724709
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 0.4060625048276648
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.271321784346067
+          powers: {beta: 5, rudder: 1}
+      - - coefficient: -0.18076496978592527
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 1.1223084414620148
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -0.07811044241048923
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 21.372101404517274
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 366.6715517671672
           powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: -4.88956797949462
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -1.3878812628851451
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 6.043026173412783
+        - coefficient: 0.2138186736397487
           powers: {beta: 3, rudder: 1}
-        - coefficient: -99.72009585035643
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 0.31896393217538915
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -5.36214170384544
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 127.29707764590603
+        - coefficient: -0.33409686032587327
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -592.3890554820799
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 2.3977815251749446
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -66.25547745195328
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: -121.09548360883532
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 17.19953430286874
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 149.23433034490932
+        - coefficient: -55.37422041066775
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 431.0069539519309
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: -24.10845546084961
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -1971.5970369315799
-          powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 2308.92910736144
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 324.24990705070724
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -3.447772153057121
+        - coefficient: -3.9780862809362714
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: -37.9171143199129
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -9.151071286525609
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 43.45868527794226
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -2.9664960461951546
           powers: {beta: 5, rudder: 1}
-        - coefficient: -1.3372115073574096
+        - coefficient: -0.7296716995412251
           powers: {beta: 1, rudder: 1}
-        - coefficient: 5.015674497551353
+        - coefficient: 3.1535688991489033
           powers: {beta: 3, rudder: 1}
-        - coefficient: 6429.908056748236
+        - coefficient: 46.49945971283479
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -9640.321021209193
           powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 1367.1944619882452
+        - coefficient: -410.15414120054766
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -6875.960761683171
+        - coefficient: 5931.826148692953
           powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: -40.00712967476579
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 392.6863594468331
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 5.98529561031888
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 48.68567859963726
+      - - coefficient: -4.8736828016184734
           powers: {beta: 5, rudder: 1}
-        - coefficient: -342.7247078922879
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 57.272093186827284
+        - coefficient: -1.3864636513853499
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 6.03120667643725
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -41.207413742349715
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 0.3232670951310514
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 749.6944570645435
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -2930.51131873472
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -467.3567906630743
+        - coefficient: -12.24399439333598
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 2702.7817197864215
+        - coefficient: 53.01632282144322
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 2.315686780222291
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -73.86331821719027
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: -120.85791070428968
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 17.1660403069619
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 148.92532611006345
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -2009.2968515264051
+          powers: {alpha: 2, beta: 3, rudder: 1}
+        - coefficient: 2358.0307633055236
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 329.1532990153148
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -3.4618310406212607
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -1.338525151422431
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 5.02616857680905
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 6149.043272457005
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 1340.59143372241
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -6657.084700390565
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: -40.00449978633671
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 391.41432517141834
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 5.984993447929692
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 48.68180867119818
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -341.855636914677
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 57.16277657460214
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 711.7247668933863
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -2970.424269326281
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -470.91434361674874
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 2729.5562564045076
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -18498,187 +18620,205 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.10553703502787001
+      - - coefficient: -0.10530367085144475
           powers: {rudder: 1}
-        - coefficient: 0.09627824164723355
+        - coefficient: 0.09627844482868729
           powers: {beta: 2, rudder: 1}
-      - - coefficient: -0.10834591462409346
-          powers: {rudder: 1}
-        - coefficient: 0.09837187414569953
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -0.03002722295636988
-          powers: {alpha: 1, rudder: 1}
-      - - coefficient: -0.11272112650208613
-          powers: {rudder: 1}
-        - coefficient: 0.14510615982272992
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.040392633658538894
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 1.4160410822804697
+        - coefficient: -0.27166658374997027
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -4.661464909418523
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -0.07796295851851105
+      - - coefficient: -0.10887596619366102
+          powers: {rudder: 1}
+        - coefficient: 0.12015998895411358
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -0.04241267096663695
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.04437352020654178
           powers: {beta: 4, rudder: 1}
-        - coefficient: 8.77963108770858
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -48.024180723651185
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -0.09372703437839654
+      - - coefficient: -0.1126144402040977
           powers: {rudder: 1}
-        - coefficient: 0.3648096395114317
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 0.06441062138133634
+        - coefficient: 0.13921897728487373
           powers: {beta: 2, rudder: 1}
-        - coefficient: -1.8976527761464999
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 1.969070222119664
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 0.40819616266356695
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -8.334659772411573
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: 3.7738482943405263
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -1.1064987084126903
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -0.058469194466591295
-          powers: {rudder: 1}
-        - coefficient: 0.19408088784401276
+        - coefficient: 0.04194728725937383
           powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.32331450810629964
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -1.5776173295379687
+        - coefficient: 1.5147793542330004
           powers: {alpha: 2, rudder: 1}
-        - coefficient: -21.430534034717592
+        - coefficient: 6.110775324003661
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -0.06595825055651088
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -4.680570327276364
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -48.3064708667419
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: -0.09440850328586485
+          powers: {rudder: 1}
+        - coefficient: 0.34750161813369274
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 0.09415521200957962
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -1.3222369851204852
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 0.797593341536382
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 0.4250356628201748
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -3.0365207869322353
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -327.3260039428789
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -10.519515212853285
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 19.402500409012703
           powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -0.1184249269153145
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.2079399988870684
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 15.467485470238286
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -0.04439363572759327
-          powers: {rudder: 1}
-        - coefficient: 0.03511753321358993
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 0.28038326356005366
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -0.07284463689670415
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 0.12200632936488028
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 0.8294584066953863
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -1.3527774361516702
-          powers: {alpha: 1, beta: 4, rudder: 1}
-      - - coefficient: -0.03845502429869312
-          powers: {rudder: 1}
-        - coefficient: 0.09841058731447982
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -2.9195795893715055
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -0.6551493758021948
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -0.01975394577908431
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: -2.501011103076484
-          powers: {alpha: 2, beta: 2, rudder: 1}
-      - - coefficient: -0.02426729897816261
-          powers: {rudder: 1}
-        - coefficient: 0.14205582594430652
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.0747933249054879
-          powers: {beta: 4, rudder: 1}
-        - coefficient: -1.0602663654272206
-          powers: {alpha: 1, beta: 4, rudder: 1}
-      - - coefficient: -0.010310471226434694
-          powers: {rudder: 1}
-        - coefficient: 2.3861179527118326
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 0.20906991852126075
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.11768737853921915
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 32.6723590118375
-          powers: {alpha: 2, beta: 6, rudder: 1}
-      - - coefficient: 161.08221374210177
-          powers: {alpha: 3, rudder: 1}
-        - coefficient: -0.03895866356522966
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -52.88701459690846
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 0.06779932065623857
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: 4.934873896565673
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 1203.3565067776487
-          powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: 2.999332612908642
-          powers: {alpha: 1, beta: 6, rudder: 1}
-        - coefficient: -584.2959729187668
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 71.80234052226213
-          powers: {alpha: 2, beta: 4, rudder: 1}
-      - - coefficient: -1324.2146749281567
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: -5.408284146526875
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 33.51156269213347
-          powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: -0.1660979247516334
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 1764.8377241600772
+        - coefficient: 677.0555284096973
           powers: {alpha: 3, beta: 4, rudder: 1}
-        - coefficient: 4.170615924530268
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 0.2181681995657708
-          powers: {beta: 2, rudder: 1}
-        - coefficient: -28.688085755680696
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -0.006512030648886864
+        - coefficient: -0.06061951811817094
+          powers: {beta: 4, rudder: 1}
+      - - coefficient: -0.058658369852976705
           powers: {rudder: 1}
-        - coefficient: -13.987935234940533
-          powers: {alpha: 2, rudder: 1}
-      - - coefficient: -13.963697141454912
+        - coefficient: 0.19856102917850846
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.4444383074855641
           powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: -97.08112339855384
+        - coefficient: -1.1656202266982763
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -27.882094805670445
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -0.11428595346116918
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.19961308266099947
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 18.465230097408337
           powers: {alpha: 2, beta: 2, rudder: 1}
-        - coefficient: 17.32417777616176
+        - coefficient: 0.2512368322207511
           powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 112.05183549861638
-          powers: {alpha: 2, beta: 4, rudder: 1}
-        - coefficient: -0.5710477674510206
-          powers: {alpha: 1, rudder: 1}
-        - coefficient: -0.5043579850742946
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 6.493252942807505
-          powers: {alpha: 2, rudder: 1}
-        - coefficient: 0.6823558013427967
-          powers: {beta: 4, rudder: 1}
-        - coefficient: 110.3836152778445
-          powers: {alpha: 3, beta: 2, rudder: 1}
-      - - coefficient: -3.014449321150815
-          powers: {beta: 2, rudder: 1}
-        - coefficient: 22.01664229160263
-          powers: {alpha: 1, beta: 4, rudder: 1}
-        - coefficient: 27.39128033010993
-          powers: {alpha: 2, beta: 6, rudder: 1}
-        - coefficient: -0.08989494495418306
+      - - coefficient: -0.04427857883729653
           powers: {rudder: 1}
-        - coefficient: -0.6600217619469886
+        - coefficient: 0.03622315457804746
           powers: {alpha: 1, rudder: 1}
-        - coefficient: 1143.0192510453726
-          powers: {alpha: 3, beta: 6, rudder: 1}
-        - coefficient: -18.315028803669666
-          powers: {alpha: 1, beta: 2, rudder: 1}
-        - coefficient: 3.6351961899579175
+        - coefficient: 0.04397581174653531
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -0.07453270391082552
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.12548327515213728
           powers: {beta: 4, rudder: 1}
-        - coefficient: -528.0585431971707
-          powers: {alpha: 3, beta: 2, rudder: 1}
-        - coefficient: 3.808355087436168
+        - coefficient: 0.8591710018942177
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -1.428926000999283
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 3.571888880204646
           powers: {alpha: 3, rudder: 1}
-        - coefficient: -7.311005946520168
+      - - coefficient: -0.0384142866698039
+          powers: {rudder: 1}
+        - coefficient: 0.10789720971217723
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.4346675684978701
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: -0.0985530867248351
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: -3.1765320634154315
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -3.8941541840454046
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -10.441635610848516
+          powers: {alpha: 3, beta: 6, rudder: 1}
+      - - coefficient: -0.024290214183708303
+          powers: {rudder: 1}
+        - coefficient: 0.14078107520544395
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.07351227852521916
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -1.1072563418479764
+          powers: {alpha: 1, beta: 4, rudder: 1}
+      - - coefficient: -0.009813689568842345
+          powers: {rudder: 1}
+        - coefficient: -0.017255704139961366
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 0.20852221574765178
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.08486253477638171
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 30.935191467138026
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: 2.4592333803323116
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: 162.99321879416638
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -0.038993190320615496
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -52.31075316716262
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 0.06816312852295613
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 4.848604386799855
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 1383.8449825811965
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: 2.961945366339832
+          powers: {alpha: 1, beta: 6, rudder: 1}
+        - coefficient: -640.0476538103795
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 70.7255680156221
+          powers: {alpha: 2, beta: 4, rudder: 1}
+      - - coefficient: -1335.3357902406156
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: -5.306638171775138
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 36.27415462209682
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: -0.16596792236003663
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 1782.1717244444726
+          powers: {alpha: 3, beta: 4, rudder: 1}
+        - coefficient: 4.118537694488399
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 0.21801442050766734
+          powers: {beta: 2, rudder: 1}
+        - coefficient: -33.1399816543581
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -0.0065109742799067056
+          powers: {rudder: 1}
+        - coefficient: -14.03772998947834
+          powers: {alpha: 2, rudder: 1}
+      - - coefficient: -13.954091897150219
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: -97.93179822818523
+          powers: {alpha: 2, beta: 2, rudder: 1}
+        - coefficient: 17.303752357208865
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 113.34892969982768
+          powers: {alpha: 2, beta: 4, rudder: 1}
+        - coefficient: -0.571395069435639
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: -0.5042257929800125
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 6.5350953097781135
+          powers: {alpha: 2, rudder: 1}
+        - coefficient: 0.6821616248217196
+          powers: {beta: 4, rudder: 1}
+        - coefficient: 112.38464530857506
+          powers: {alpha: 3, beta: 2, rudder: 1}
+      - - coefficient: -3.0146022281863853
+          powers: {beta: 2, rudder: 1}
+        - coefficient: 22.03813897271669
+          powers: {alpha: 1, beta: 4, rudder: 1}
+        - coefficient: 26.851252835979295
+          powers: {alpha: 2, beta: 6, rudder: 1}
+        - coefficient: -0.08989185100074068
+          powers: {rudder: 1}
+        - coefficient: -0.6605238712291273
+          powers: {alpha: 1, rudder: 1}
+        - coefficient: 1147.1296248227425
+          powers: {alpha: 3, beta: 6, rudder: 1}
+        - coefficient: -18.32645503096367
+          powers: {alpha: 1, beta: 2, rudder: 1}
+        - coefficient: 3.6355240267088167
+          powers: {beta: 4, rudder: 1}
+        - coefficient: -531.408800502781
+          powers: {alpha: 3, beta: 2, rudder: 1}
+        - coefficient: 3.839398118112944
+          powers: {alpha: 3, rudder: 1}
+        - coefficient: -7.351221828821628
           powers: {alpha: 2, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -18699,151 +18839,179 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: -0.07325826232514379
+      - - coefficient: -0.07450164728851048
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.05462523386550844
+        - coefficient: 0.0540698551983223
           powers: {beta: 5, rudder: 1}
-      - - coefficient: -0.07471333560218449
+      - - coefficient: -0.07659202795615122
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.03410568277567368
+        - coefficient: 0.03682166720685381
           powers: {beta: 5, rudder: 1}
-      - - coefficient: -0.04207383861652187
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.7397499430277741
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -3.4981604994671556
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.12309624401066574
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.16439083662865683
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 3.856136599116889
-          powers: {alpha: 1, beta: 5, rudder: 1}
-      - - coefficient: -0.25398204321798923
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.26453180592756
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.0641331244045297
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.26518503237496466
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -0.2646400424125216
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.009649430325928172
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.230610144621326
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.020764133450175255
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: -0.289788780304406
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.11460029548237904
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.03830172559271992
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.26248051244912074
-          powers: {beta: 5, rudder: 1}
-      - - coefficient: -0.0658297120141684
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: -0.02595762889946015
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.02078400980338384
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.31891881392058896
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.7743016878646473
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: -0.07639656746344012
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.26042683129612293
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.3130891328860378
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 313.1167719930203
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -126.86314258740327
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: -0.05953939003736281
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.16839144316417026
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 3.055998086634174
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -1.6980541395511441
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.15705480873289238
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 2.380602067419349
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -29.650169177738658
+        - coefficient: 1.2019498093157108
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 133.09901665331972
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -1002.7342783714389
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -485.9802143249179
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 1605.2332539306717
-          powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: -0.18974211720687095
+      - - coefficient: -0.04331177006041742
           powers: {beta: 1, rudder: 1}
-        - coefficient: 0.03490202385794838
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -6098.725096070836
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 8629.599709589855
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 791.2157364046661
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 51.290180809439924
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 66.78469267469679
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -0.0016044696949232562
+        - coefficient: 0.9591001909695507
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.36000992859248687
+        - coefficient: -4.609639708945308
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -583.6670264903207
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 540.8214391195122
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -0.11796099757734388
           powers: {beta: 3, rudder: 1}
-        - coefficient: -171.97507901901366
+        - coefficient: 0.15889876733852398
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 5.089619958983878
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -98.54623406756778
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: -0.2728292070464821
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.2867467764311933
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.07886843040085148
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.3407933515425082
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 0.0033960763988916433
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.2657062041177441
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.03174085177862023
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.23038277156717946
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.02137575013962863
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: -0.27004314244435473
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.09600972928064434
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 0.03351764661398324
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.24488387619622592
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.5794957380725139
+          powers: {alpha: 2, beta: 1, rudder: 1}
+      - - coefficient: -0.06569126313244002
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 1.6824726646792578
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -1.5634348162662517
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -8.774576796972191
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 5.208010566364684
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -0.4198968558424738
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: -0.025551835404080837
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.021873005563081922
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.5153482840921143
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 1.1822959682566663
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -0.07672380158716938
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.2613481398722749
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.31275302951600453
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 254.11192004512
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -120.7492458487597
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -0.2696704213369863
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.5175174767227597
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 0.6671043325002904
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: -0.06046253830601566
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.16983801206770516
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 2.9816436981309042
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: -1.676580754267866
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.15598768230573298
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 2.332895891726489
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -27.653052696687027
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 128.68393014946693
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -1039.8564553986114
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -547.5758506333182
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 1766.4157388914302
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: -0.18978085613184467
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.03408693495435647
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -6065.827674578189
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 8567.354199910398
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 792.9258858833516
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 55.20890329475984
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 68.48208139066014
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -0.0013371921583250218
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.36077735473946126
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -179.31012667571446
           powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: -1.0158116069362697
+      - - coefficient: -1.0149600874788047
           powers: {beta: 3, rudder: 1}
-        - coefficient: 309.17775187851004
+        - coefficient: 264.58661702160174
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -47.36702135507457
+        - coefficient: -47.38825388807049
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 7.276016437888868
+        - coefficient: 7.2865792820369055
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 57.38721882924297
+        - coefficient: 57.378903142275874
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 1.6353185046957555
+        - coefficient: 1.6330786308346081
           powers: {beta: 5, rudder: 1}
-        - coefficient: 171.90026549422407
+        - coefficient: 182.26614766678725
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -92.05787456329895
+        - coefficient: -88.83916687870725
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -25.840518400784646
+        - coefficient: -26.745343268478408
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 72.09073853228402
+        - coefficient: 73.23336899943776
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: -1506.9465494572926
+        - coefficient: -1476.348038483301
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: -15.906760774346482
+      - - coefficient: -15.907647723514282
           powers: {beta: 3, rudder: 1}
-        - coefficient: 135.2898575105251
+        - coefficient: 135.29749066703772
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 2.5484384807954306
+        - coefficient: 2.5486095905135397
           powers: {beta: 1, rudder: 1}
-        - coefficient: 18.62367416613862
+        - coefficient: 18.62450249695013
           powers: {beta: 5, rudder: 1}
-        - coefficient: 21.748408132964563
+        - coefficient: 21.776798213344843
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -121.21819592003816
+        - coefficient: -121.30591377360007
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 109.22661539064552
+        - coefficient: 104.17395664138168
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 2.929462068520549
+        - coefficient: 3.245361188246446
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -19.920190706589825
+        - coefficient: -18.540227418605085
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
@@ -18864,151 +19032,179 @@ aerodynamics:
         1.1868238913561442, 1.3264502315156905, 1.4835298641951802]
       centered: true
       pieces:
-      - - coefficient: 0.07325826232514379
+      - - coefficient: 0.07450164728851048
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.05462523386550844
+        - coefficient: -0.0540698551983223
           powers: {beta: 5, rudder: 1}
-      - - coefficient: 0.07471333560218449
+      - - coefficient: 0.07659202795615122
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.03410568277567368
+        - coefficient: -0.03682166720685381
           powers: {beta: 5, rudder: 1}
-      - - coefficient: 0.04207383861652187
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.7397499430277741
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 3.4981604994671556
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 0.12309624401066574
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.16439083662865683
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -3.856136599116889
-          powers: {alpha: 1, beta: 5, rudder: 1}
-      - - coefficient: 0.25398204321798923
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.26453180592756
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.0641331244045297
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.26518503237496466
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 0.2646400424125216
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.009649430325928172
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.230610144621326
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -0.020764133450175255
-          powers: {beta: 1, rudder: 1}
-      - - coefficient: 0.289788780304406
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -0.11460029548237904
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -0.03830172559271992
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.26248051244912074
-          powers: {beta: 5, rudder: 1}
-      - - coefficient: 0.0658297120141684
-          powers: {beta: 3, rudder: 1}
-      - - coefficient: 0.02595762889946015
-          powers: {beta: 1, rudder: 1}
-        - coefficient: 0.02078400980338384
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 0.31891881392058896
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.7743016878646473
-          powers: {alpha: 1, beta: 3, rudder: 1}
-      - - coefficient: 0.07639656746344012
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.26042683129612293
-          powers: {beta: 3, rudder: 1}
-        - coefficient: 0.3130891328860378
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -313.1167719930203
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 126.86314258740327
-          powers: {alpha: 3, beta: 1, rudder: 1}
-      - - coefficient: 0.05953939003736281
-          powers: {beta: 1, rudder: 1}
-        - coefficient: -0.16839144316417026
-          powers: {beta: 3, rudder: 1}
-        - coefficient: -3.055998086634174
-          powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: 1.6980541395511441
-          powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 0.15705480873289238
-          powers: {beta: 5, rudder: 1}
-        - coefficient: -2.380602067419349
-          powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: 29.650169177738658
+        - coefficient: -1.2019498093157108
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -133.09901665331972
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 1002.7342783714389
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: 485.9802143249179
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -1605.2332539306717
-          powers: {alpha: 3, beta: 3, rudder: 1}
-      - - coefficient: 0.18974211720687095
+      - - coefficient: 0.04331177006041742
           powers: {beta: 1, rudder: 1}
-        - coefficient: -0.03490202385794838
-          powers: {beta: 5, rudder: 1}
-        - coefficient: 6098.725096070836
-          powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: -8629.599709589855
-          powers: {alpha: 3, beta: 5, rudder: 1}
-        - coefficient: -791.2157364046661
-          powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: -51.290180809439924
-          powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -66.78469267469679
-          powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 0.0016044696949232562
+        - coefficient: -0.9591001909695507
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -0.36000992859248687
+        - coefficient: 4.609639708945308
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 583.6670264903207
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -540.8214391195122
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 0.11796099757734388
           powers: {beta: 3, rudder: 1}
-        - coefficient: 171.97507901901366
+        - coefficient: -0.15889876733852398
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -5.089619958983878
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 98.54623406756778
+          powers: {alpha: 3, beta: 1, rudder: 1}
+      - - coefficient: 0.2728292070464821
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.2867467764311933
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.07886843040085148
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.3407933515425082
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -0.0033960763988916433
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.2657062041177441
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.03174085177862023
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.23038277156717946
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -0.02137575013962863
+          powers: {beta: 1, rudder: 1}
+      - - coefficient: 0.27004314244435473
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -0.09600972928064434
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: -0.03351764661398324
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.24488387619622592
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.5794957380725139
+          powers: {alpha: 2, beta: 1, rudder: 1}
+      - - coefficient: 0.06569126313244002
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -1.6824726646792578
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 1.5634348162662517
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 8.774576796972191
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -5.208010566364684
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 0.4198968558424738
+          powers: {alpha: 1, beta: 1, rudder: 1}
+      - - coefficient: 0.025551835404080837
+          powers: {beta: 1, rudder: 1}
+        - coefficient: 0.021873005563081922
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 0.5153482840921143
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -1.1822959682566663
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 0.07672380158716938
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.2613481398722749
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 0.31275302951600453
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -254.11192004512
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: 120.7492458487597
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: 0.2696704213369863
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.5175174767227597
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -0.6671043325002904
+          powers: {alpha: 1, beta: 3, rudder: 1}
+      - - coefficient: 0.06046253830601566
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.16983801206770516
+          powers: {beta: 3, rudder: 1}
+        - coefficient: -2.9816436981309042
+          powers: {alpha: 1, beta: 5, rudder: 1}
+        - coefficient: 1.676580754267866
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: 0.15598768230573298
+          powers: {beta: 5, rudder: 1}
+        - coefficient: -2.332895891726489
+          powers: {alpha: 1, beta: 3, rudder: 1}
+        - coefficient: 27.653052696687027
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: -128.68393014946693
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: 1039.8564553986114
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: 547.5758506333182
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -1766.4157388914302
+          powers: {alpha: 3, beta: 3, rudder: 1}
+      - - coefficient: 0.18978085613184467
+          powers: {beta: 1, rudder: 1}
+        - coefficient: -0.03408693495435647
+          powers: {beta: 5, rudder: 1}
+        - coefficient: 6065.827674578189
+          powers: {alpha: 3, beta: 3, rudder: 1}
+        - coefficient: -8567.354199910398
+          powers: {alpha: 3, beta: 5, rudder: 1}
+        - coefficient: -792.9258858833516
+          powers: {alpha: 3, beta: 1, rudder: 1}
+        - coefficient: -55.20890329475984
+          powers: {alpha: 2, beta: 5, rudder: 1}
+        - coefficient: -68.48208139066014
+          powers: {alpha: 2, beta: 1, rudder: 1}
+        - coefficient: 0.0013371921583250218
+          powers: {alpha: 1, beta: 1, rudder: 1}
+        - coefficient: -0.36077735473946126
+          powers: {beta: 3, rudder: 1}
+        - coefficient: 179.31012667571446
           powers: {alpha: 2, beta: 3, rudder: 1}
-      - - coefficient: 1.0158116069362697
+      - - coefficient: 1.0149600874788047
           powers: {beta: 3, rudder: 1}
-        - coefficient: -309.17775187851004
+        - coefficient: -264.58661702160174
           powers: {alpha: 3, beta: 3, rudder: 1}
-        - coefficient: 47.36702135507457
+        - coefficient: 47.38825388807049
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -7.276016437888868
+        - coefficient: -7.2865792820369055
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: -57.38721882924297
+        - coefficient: -57.378903142275874
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -1.6353185046957555
+        - coefficient: -1.6330786308346081
           powers: {beta: 5, rudder: 1}
-        - coefficient: -171.90026549422407
+        - coefficient: -182.26614766678725
           powers: {alpha: 3, beta: 1, rudder: 1}
-        - coefficient: 92.05787456329895
+        - coefficient: 88.83916687870725
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: 25.840518400784646
+        - coefficient: 26.745343268478408
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: -72.09073853228402
+        - coefficient: -73.23336899943776
           powers: {alpha: 2, beta: 3, rudder: 1}
-        - coefficient: 1506.9465494572926
+        - coefficient: 1476.348038483301
           powers: {alpha: 3, beta: 5, rudder: 1}
-      - - coefficient: 15.906760774346482
+      - - coefficient: 15.907647723514282
           powers: {beta: 3, rudder: 1}
-        - coefficient: -135.2898575105251
+        - coefficient: -135.29749066703772
           powers: {alpha: 1, beta: 5, rudder: 1}
-        - coefficient: -2.5484384807954306
+        - coefficient: -2.5486095905135397
           powers: {beta: 1, rudder: 1}
-        - coefficient: -18.62367416613862
+        - coefficient: -18.62450249695013
           powers: {beta: 5, rudder: 1}
-        - coefficient: -21.748408132964563
+        - coefficient: -21.776798213344843
           powers: {alpha: 1, beta: 1, rudder: 1}
-        - coefficient: 121.21819592003816
+        - coefficient: 121.30591377360007
           powers: {alpha: 1, beta: 3, rudder: 1}
-        - coefficient: -109.22661539064552
+        - coefficient: -104.17395664138168
           powers: {alpha: 2, beta: 5, rudder: 1}
-        - coefficient: -2.929462068520549
+        - coefficient: -3.245361188246446
           powers: {alpha: 2, beta: 1, rudder: 1}
-        - coefficient: 19.920190706589825
+        - coefficient: 18.540227418605085
           powers: {alpha: 2, beta: 3, rudder: 1}
       validity:
         alpha: [-0.08726646259971647, 1.4835298641951802]
