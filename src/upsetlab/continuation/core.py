@@ -509,6 +509,37 @@ class Tracker:
                 sp.data["eigenvalues"] = self._eigs(z, J)
             self.add_special(sp)
 
+    def _on_curve_crossing(
+        self, i: int, za: np.ndarray, zb: np.ndarray, wka: complex, wkb: complex
+    ) -> np.ndarray | None:
+        """The point on the curve between points i and i+1 where the complex pair that goes
+        from ``wka`` to ``wkb`` (real parts of opposite signs) has a zero real part: the
+        Illinois root of that real part along the curve (each trial point corrected onto
+        it), the pair followed by its frequency. None if not found."""
+        p = self.problem
+        if not (wka.real * wkb.real < 0):
+            return None
+
+        def test(Z: np.ndarray, dg: np.ndarray) -> float:
+            A = p.A(Z, dg)
+            s = float(np.clip((self.T[i] / self.wz**2) @ (Z - za), 0.0, None))
+            full = float((self.T[i] / self.wz**2) @ (zb - za)) or 1.0
+            om = abs(wka.imag) + min(s / full, 1.0) * (abs(wkb.imag) - abs(wka.imag))
+            if issparse(A):
+                lam, _ = eig_near(A, 1j * om)
+            else:
+                w = np.linalg.eigvals(A)
+                w = w[w.imag > 0]
+                if w.size == 0:
+                    return float("nan")
+                lam = w[int(np.argmin(np.abs(w - 1j * om)))]
+            return float(lam.real)
+
+        Z, ok = locate_on_curve(
+            self.problem.FJ, za, self.T[i], zb, wka.real, wkb.real, test, self.wz, self.opts
+        )
+        return Z if ok else None
+
     def _hopf(
         self,
         i: int,
@@ -549,10 +580,14 @@ class Tracker:
             "n_unstable_complex": [self.ncplx[i], self.ncplx[i + 1]],
         }
 
-        def attempt(fr: float, target: complex | None) -> tuple[Any, str]:
-            """Newton on the Hopf system from the point at fraction ``fr`` of the step and the
-            eigenpair nearest ``target`` (None: the upper pair nearest the axis)."""
-            z0 = za + fr * (zb - za)
+        def attempt(
+            fr: float, target: complex | None, z0: np.ndarray | None = None
+        ) -> tuple[Any, str]:
+            """Newton on the Hopf system from the point at fraction ``fr`` of the step (or
+            from ``z0``) and the eigenpair nearest ``target`` (None: the upper pair nearest
+            the axis)."""
+            if z0 is None:
+                z0 = za + fr * (zb - za)
             _, J = p.FJ(z0)
             A = p.A(z0, J)
             if issparse(A):
@@ -600,6 +635,17 @@ class Tracker:
                 sp, _ = attempt(f, wka + f * (wkb - wka))
                 if sp is not None:
                     return sp
+        # the starts above lie on the chord of the step, off the curve: far off on a long
+        # step where the curve bends (the GTM's level branch at the stall, 0.9 ft/s steps).
+        # Find on the curve where the crossing pair's real part vanishes and start there
+        for wka, wkb in _crossing_pairs(wa, wb):
+            zc = self._on_curve_crossing(i, za, zb, wka, wkb)
+            if zc is not None:
+                om = 0.5 * (abs(wka.imag) + abs(wkb.imag))
+                sp, reason = attempt(0.5, 1j * om, z0=zc)
+                if sp is not None:
+                    return sp
+                why = reason or why
         z0 = 0.5 * (za + zb)
         da, db = np.prod(wa).real, np.prod(wb).real
         if da * db < 0:
