@@ -66,15 +66,17 @@ class FastCall:
             self.buf.set_arg(i, memoryview(a))
         for i, r in enumerate(self.res):
             self.buf.set_res(i, memoryview(r))
+        # the outputs as the caller sees them (matrices: column-major views of the buffers)
+        self.views = [r if n2 == 1 else r.reshape((n1, n2), order="F")
+                      for r, (n1, n2) in zip(self.res, self.shapes, strict=True)]  # fmt: skip
 
     def __call__(self, *inputs) -> list[np.ndarray]:
         for a, v in zip(self.args, inputs, strict=True):
-            a[:] = np.ravel(v, order="F")  # CasADi stores matrices column-major
+            # a vector is copied as it is; anything else is flattened column-major first
+            # (CasADi stores matrices column-major)
+            a[:] = v if v.__class__ is np.ndarray and v.ndim == 1 else np.ravel(v, order="F")
         self.ev()
-        out = []
-        for r, (n1, n2) in zip(self.res, self.shapes, strict=True):
-            out.append(r.copy() if n2 == 1 else r.reshape((n1, n2), order="F").copy())
-        return out
+        return [v.copy() for v in self.views]
 
 
 @dataclass
