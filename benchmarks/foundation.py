@@ -12,7 +12,9 @@ of the shipped (``gtm``, ``f16``) and reference (``gtm-tables``, ``f16-tables``)
   the CasADi VM path (``jit=False``) and the plain expression on the VM as peers;
 * 1000 five-second runs, batched (:func:`upsetlab.sim.simulate_batch`) against a loop of
   :func:`upsetlab.sim.simulate`, with the speed-up;
-* per-call costs of ``f`` and ``f, A, B`` against CasADi's ordinary call.
+* per-call costs of ``f`` and ``f, A, B`` against CasADi's ordinary call (``f, A, B`` on the
+  default path: for the gtm the compiled alpha cell of the trim, :mod:`upsetlab.model.fastpath`;
+  the VM peer is the whole function).
 
 A table of table lookups compares, in one process, ``f, A, B`` of ``f16-tables`` (linear
 extrapolation beyond the edges, the book's Fortran) with the same tables clamped, and of
@@ -218,13 +220,14 @@ def bench_model(name: str, runs: int) -> list[tuple[str, str, str, str]]:
     with tempfile.TemporaryDirectory() as cache:  # a cold build, timed
         os.environ["UPSETLAB_CACHE_DIR"] = cache
         t = time.perf_counter()
-        status = fastpath.prepare(ss, wait=True)
+        status = fastpath.prepare(ss, wait=True, at=(x, u, p))  # (gtm: the trim's alpha cell)
         t_build = time.perf_counter() - t
         os.environ.pop("UPSETLAB_CACHE_DIR")
         t_fj = best_of(lambda: ss.jacobians(x, u, p), number=1000)
+    cells = f" (one cell of {len(ss.cells.breaks) + 1})" if "cells" in status else ""
     rows.append(("f + A + B per call (default: compiled C)", f"{t_fj * 1e6:.1f} us", "<= 50 us",
                  f"{t_vm / t_fj:.1f}x vs VM ({t_vm * 1e6:.1f} us), {t_fj_peer / t_fj:.1f}x vs "
-                 f"ca call; path {status['path']}, cold build {t_build:.1f} s"))  # fmt: skip
+                 f"ca call; path {status['path']}, cold build {t_build:.1f} s{cells}"))  # fmt: skip
     return rows
 
 

@@ -394,3 +394,91 @@ def test_jacobians_build_in_the_background_once_the_vm_time_is_spent(jit_cache):
     assert fastpath.native_status(ss)["path"] == "jit"
     for a, b in zip(ss.jacobians(x, u), ref, strict=True):
         assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, float(np.max(np.abs(b))))
+
+
+# -- alpha cells of the compact blends (model.fastpath.CellJacobians) ---------------------------
+def _gtm_point(ss, rng, alpha):
+    """A state of the steady gtm at ``alpha`` with random speed, sideslip, rates and bank."""
+    V, b = rng.uniform(40.0, 150.0), rng.uniform(-0.6, 0.6)
+    x = np.zeros(ss.nx)
+    for n, v in (("u", V * np.cos(alpha) * np.cos(b)), ("v", V * np.sin(b)),
+                 ("w", V * np.sin(alpha) * np.cos(b)), ("theta", alpha),
+                 ("phi", rng.uniform(-1.0, 1.0))):  # fmt: skip
+        x[ss.index_x[n]] = v
+    for n in ("p", "q", "r"):
+        x[ss.index_x[n]] = rng.uniform(-0.5, 0.5)
+    u = np.concatenate([[rng.uniform(0.0, 30.0)], rng.uniform(-0.45, 0.3, ss.nu - 1)])
+    return x, u
+
+
+def test_every_alpha_cell_equals_the_whole_jacobians():
+    """Each cell's f, A, B (the compact blends' pieces that are not zero there) against the
+    whole steady system's, at random points of every cell of the shipped gtm, beyond the
+    identified alpha range too (where the held input decides the pieces), and with damage."""
+    from upsetlab.catalog import load_model
+    from upsetlab.model.compiled import FastCall
+
+    model = load_model("gtm")
+    ss = model.steady
+    split = ss.cells
+    # the union of the blends' centres, -5..85 deg (the identified range) in 2-9 deg cells
+    assert split is not None and split.name == "alpha" and len(split.breaks) > 10
+    assert np.degrees(split.breaks[0]) == pytest.approx(-5.0)
+    assert np.degrees(split.breaks[-1]) == pytest.approx(85.0)
+    whole = ss._fast["fjac"]
+    rng = np.random.default_rng(7)
+    p = ss.nominal.copy()
+    p_dmg = ss.param_vector({"damage.left_wingtip": 0.6, "damage.vertical_tail": 0.3})
+    n_whole = ss._fun["fjac"].n_instructions()
+    for g in range(len(split.breaks) + 1):
+        lo, hi = split.window(g)
+        fn = model.cell_jacobians(split.name, (lo, hi))
+        # measured 16-31 k instructions against 114 k
+        assert fn.n_instructions() < 0.35 * n_whole
+        cell = FastCall(fn)
+        lo, hi = max(lo, -0.6), min(hi, 1.9)  # beyond the range: to -34 and 109 deg
+        for k in range(4):
+            x, u = _gtm_point(ss, rng, rng.uniform(lo, hi) if k else lo)
+            a = float(split.blend_input(x, u, p))  # on a break: either cell, to round-off
+            assert split.window(g)[0] - 1e-12 <= a <= split.window(g)[1] + 1e-12
+            for pv in (p, p_dmg):
+                for a, b in zip(cell(x, u, pv), whole(x, u, pv), strict=True):
+                    # the left-out weights are 0 or 2e-217: equal (measured bit for bit);
+                    # 1e-13 relative leaves room for a different order of the sums
+                    assert np.all(np.abs(a - b) <= 1e-13 * (np.abs(b) + 1e-12)), (g, k)
+
+
+def test_jacobians_go_to_the_alpha_cells_once_the_vm_time_is_spent(jit_cache, monkeypatch):
+    from upsetlab.catalog import load_spec
+    from upsetlab.model import fastpath
+    from upsetlab.model.compiled import compile_model
+
+    ss = compile_model(load_spec("gtm")).steady  # a fresh system (load_model's is shared)
+    rng = np.random.default_rng(11)
+    x, u = _gtm_point(ss, rng, 0.17)
+    ref = ss._fast["fjac"](x, u, ss.nominal)
+    for _ in range(fastpath.LOOKUP_AFTER + 1):  # short runs stay on the whole function
+        ss.jacobians(x, u)
+    st = fastpath.native_status(ss)
+    assert st["path"] == "vm" and "cells" not in st
+    nj = ss.__dict__["_native_fjac"]
+    assert nj._cache_key is None and nj.thread is None  # the whole one is never hashed or built
+    nj.vm_seconds = fastpath.CELLS_AFTER_SECONDS
+    for a, b in zip(ss.jacobians(x, u), ref, strict=True):
+        np.testing.assert_array_equal(a, b)  # measured: the same bits
+    x2, u2 = _gtm_point(ss, rng, 0.9)  # 52 deg: another cell, built on first use
+    ss.jacobians(x2, u2)
+    st = fastpath.native_status(ss)
+    assert st["path"] == "cells" and len(st["cells"]) == 2 and set(st["cells"].values()) == {"vm"}
+    # a cell prepared at a point is compiled (the cold build of one cell: seconds)
+    st = fastpath.prepare(ss, wait=True, at=(x, u, ss.nominal))
+    assert "jit" in st["cells"].values()
+    for a, b in zip(ss.jacobians(x, u), ref, strict=True):
+        assert np.max(np.abs(a - b)) <= 1e-12 * max(1.0, float(np.max(np.abs(b))))
+    # UPSETLAB_BLEND_CELLS=0 keeps the whole function
+    monkeypatch.setenv("UPSETLAB_BLEND_CELLS", "0")
+    ss2 = compile_model(load_spec("gtm")).steady
+    ss2.jacobians(x, u)
+    ss2.__dict__["_native_fjac"].vm_seconds = fastpath.CELLS_AFTER_SECONDS
+    ss2.jacobians(x, u)
+    assert fastpath.native_status(ss2)["path"] == "vm"

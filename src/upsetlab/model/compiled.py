@@ -16,6 +16,7 @@ Each system evaluates ``f(x, u, p)``, the outputs, the Jacobians ``A = df/dx``, 
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -104,6 +105,7 @@ class System:
     y_expr: ca.SX
     steady: bool
     numpy_equations: Any = field(default=None, repr=False)
+    cells: Any = field(default=None, repr=False)  # CellSplit of the steady system, or None
     _fun: dict[str, ca.Function] = field(default_factory=dict, repr=False)
     _maps: dict[tuple[str, int], ca.Function] = field(default_factory=dict, repr=False)
 
@@ -297,6 +299,35 @@ class System:
         return np.asarray(self._maps[key](X.T, U.T, P.T)).T
 
 
+def _symbols(states, controls, pinfo):
+    """``x, u, p`` (SX vectors) and their elements by name, in vector order."""
+    x = ca.SX.sym("x", len(states))
+    u = ca.SX.sym("u", len(controls))
+    p = ca.SX.sym("p", len(pinfo))
+    xd = {n: x[i] for i, n in enumerate(states)}
+    ud = {n: u[i] for i, n in enumerate(controls)}
+    pd = {q.name: p[i] for i, q in enumerate(pinfo)}
+    return x, u, p, xd, ud, pd
+
+
+@dataclass
+class CellSplit:
+    """The cells in one blend input (alpha) between the centers of the steady system's
+    compact blends: in each, every blend has at most two nonzero pieces, and the cell's own
+    Jacobians (:meth:`CompiledModel.cell_jacobians`) leave the others out."""
+
+    name: str
+    breaks: tuple[float, ...]
+    blend_input: ca.Function  # (x, u, p) -> the unheld blend input
+    model: Any = field(repr=False)
+
+    def window(self, g: int) -> tuple[float, float]:
+        """Cell ``g`` (0 .. len(breaks)): between breaks ``g - 1`` and ``g``."""
+        lo = self.breaks[g - 1] if g > 0 else -math.inf
+        hi = self.breaks[g] if g < len(self.breaks) else math.inf
+        return lo, hi
+
+
 class CompiledModel:
     """An aircraft specification compiled into numeric functions.
 
@@ -343,12 +374,7 @@ class CompiledModel:
         pinfo = eq.params_steady if steady else eq.params_sim
         controls = tuple(eq.controls) + (DISTURBANCES if disturbed else ())
         outputs = OUTPUTS + (DISTURBED_OUTPUTS if disturbed else ())
-        x = ca.SX.sym("x", len(states))
-        u = ca.SX.sym("u", len(controls))
-        p = ca.SX.sym("p", len(pinfo))
-        xd = {n: x[i] for i, n in enumerate(states)}
-        ud = {n: u[i] for i, n in enumerate(controls)}
-        pd = {q.name: p[i] for i, q in enumerate(pinfo)}
+        x, u, p, xd, ud, pd = _symbols(states, controls, pinfo)
         aux = {n: xd[n] for n in eq.aux_states} if not steady else None
 
         def dist_of(ud):
@@ -357,10 +383,15 @@ class CompiledModel:
         ops = CasadiBackend()
         ops.blend_lookups = BLEND_LOOKUPS_STEADY if steady else True
         ops.group_tables(eq.table_grids(blend_lookups=ops.blend_lookups))
+        if steady:
+            ops.blend_inputs_seen = []
         der, out = eq.evaluate(ops, xd, ud, pd, steady=steady, aux=aux, dist=dist_of(ud))
         f = _cse(ca.vertcat(*[der[n] for n in states]))
         y = _cse(ca.vertcat(*[out[n] for n in outputs]))
-        return System(
+        cells = None
+        if steady and not BLEND_LOOKUPS_STEADY:
+            cells = self._cells(ops.blend_inputs_seen, x, u, p)
+        system = System(
             states=tuple(states),
             controls=controls,
             params=tuple(q.name for q in pinfo),
@@ -378,6 +409,40 @@ class CompiledModel:
                 aux=None if steady else {n: xd[n] for n in eq.aux_states}, dist=dist_of(ud),
             ),
         )  # fmt: skip
+        system.cells = cells
+        return system
+
+    def _cells(self, seen, x, u, p) -> CellSplit | None:
+        """The alpha cells of the steady system's compact blends (:class:`CellSplit`), or None
+        when there are none worth it or their blend inputs differ."""
+        if not seen:
+            return None
+        name, a0, _ = seen[0]
+        if any(n != name or not ca.is_equal(a, a0, 0) for n, a, _ in seen):
+            return None
+        breaks = tuple(sorted({float(c) for _, _, cs in seen for c in cs}))
+        if len(breaks) < 3:
+            return None
+        return CellSplit(name, breaks, ca.Function("blend_input", [x, u, p], [a0]), self)
+
+    def cell_jacobians(self, name: str, window: tuple[float, float]) -> ca.Function:
+        """``fjac`` (f, A, B) of the steady system with the compact blends in ``name``
+        restricted to the pieces that are not zero for ``name`` in ``window``
+        (:meth:`~upsetlab.model.aero.blended.BlendedPolynomialComponent.window_pieces`): equal
+        to the whole system's inside the window, at a fraction of the cost."""
+        eq = self.equations
+        states = STATES_STEADY
+        x, u, p, xd, ud, pd = _symbols(states, tuple(eq.controls), eq.params_steady)
+        ops = CasadiBackend()
+        ops.blend_lookups = False
+        ops.blend_window = {name: window}
+        ops.group_tables(eq.table_grids(blend_lookups=False))
+        der, _ = eq.evaluate(ops, xd, ud, pd, steady=True, aux=None, dist=None)
+        f = _cse(ca.vertcat(*[der[n] for n in states]))
+        dense = ca.densify
+        return ca.Function("fjac_cell", [x, u, p],
+                           [f, dense(ca.jacobian(f, x)), dense(ca.jacobian(f, u))],
+                           ["x", "u", "p"], ["f", "A", "B"])  # fmt: skip
 
     # -- other backends ------------------------------------------------------------------------
     def evaluate_numpy(

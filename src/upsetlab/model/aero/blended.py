@@ -66,6 +66,7 @@ import numpy as np
 from pydantic import Field, PrivateAttr, model_validator
 
 from upsetlab.model.aero.components import (
+    SATURATION_MARGIN,
     FiniteFloat,
     Monomial,
     _check_boxes,
@@ -246,16 +247,48 @@ class BlendedPolynomialComponent(_Strict):
         return {**env, a: env[a] - ops.const(self.centers[i // n2])}
 
     def evaluate(self, ops, env: dict[str, Any]):
+        seen = getattr(ops, "blend_inputs_seen", None)
+        if seen is not None and self.blend == "compact" and self.blend_input_2 is None:
+            seen.append((self.blend_input, env[self.blend_input], tuple(self.centers)))
         env = _held_env(ops, env, self.saturation, self.hold)
         if self._lookup_form() and getattr(ops, "blend_lookups", False):  # duck-typed ops too
             value = self._evaluate_lookup(ops, env)
         else:
+            keep = self.window_pieces(getattr(ops, "blend_window", None))
             value = None
             for i, (w, piece) in enumerate(zip(self.piece_weights(ops, env), self.pieces,
                                                strict=True)):  # fmt: skip
+                if keep is not None and i not in keep:
+                    continue
                 term = w * eval_polynomial(ops, self.piece_env(ops, env, i), piece)
                 value = term if value is None else value + term
+            if value is None:
+                value = ops.const(0.0)
         return value if self.scale == 1.0 else self.scale * value
+
+    def window_pieces(self, window: dict[str, tuple[float, float]] | None) -> set[int] | None:
+        """The pieces whose compact weight is not zero anywhere in ``window`` (an interval of
+        the *unheld* blend input, by name), or None for all pieces.
+
+        Piece ``i`` of a compact blend is nonzero only between the centers ``c_(i-1)`` and
+        ``c_(i+1)`` (the end pieces beyond their end center too). Elsewhere its weight is
+        exactly 0, or ``s(0) = 2e-217`` for the far side's pieces (``COMPACT_FLOOR``), which
+        no sum of the other pieces' terms can see. The interval is widened to what the input
+        hold (``saturation``) can make of it, so the result is a superset.
+        """
+        if (window is None or self.blend != "compact" or self.blend_input_2 is not None
+                or self.blend_input not in window):  # fmt: skip
+            return None
+        a0, a1 = window[self.blend_input]
+        box = (self.saturation or {}).get(self.blend_input)
+        if box is not None:
+            lo, hi = box
+            m = SATURATION_MARGIN * (hi - lo)
+            a0 = max(a0, lo - m) if a0 < lo else (hi if a0 > hi else a0)
+            a1 = min(a1, hi + m) if a1 > hi else (lo if a1 < lo else a1)
+        c, n = self.centers, len(self.centers)
+        return {i for i in range(n)
+                if (i == 0 or c[i - 1] < a1) and (i == n - 1 or c[i + 1] > a0)}  # fmt: skip
 
     def _evaluate_lookup(self, ops, env: dict[str, Any]):
         """The compact blend as one grouped lookup of its coefficients (CasADi)."""
