@@ -84,9 +84,9 @@ def test_loads_and_is_polynomial(name):
     assert kinds <= {"polynomial", "blended"}  # identified model, not a copy of the tables
     nterms = sum(len(c.terms) if c.kind == "polynomial" else sum(len(p) for p in c.pieces)
                  for comps in spec.aerodynamics.coefficients.values() for c in comps)  # fmt: skip
-    # measured gtm 4312 (its compact blend has nonzero weight on two pieces at any alpha),
+    # measured gtm 8813 (its compact blend has nonzero weight on two pieces at any alpha),
     # f16 1704; bounds ~10-15 % above guard the model's size against a careless rebuild
-    assert nterms < {"gtm": 4800, "f16": 2000}[name]
+    assert nterms < {"gtm": 9800, "f16": 2000}[name]
     box = _box(spec)
     for k in ("alpha", "beta", "p_hat", "q_hat", "r_hat", "elevator", "aileron", "rudder"):
         assert k in box
@@ -244,7 +244,7 @@ def test_gtm_trims_vs_tables():
     s = tc.summary()
     assert s["converged"] == s["cases"] == 16
     # issue-9 targets alpha 0.5 deg, thrust 3 %, elevator 1 deg: all met on these 16 (shipped
-    # gtm, b8e2279: max 0.24 deg, 2.82 %, 0.97 deg; for alpha <= 31 deg 0.22 and 0.53 deg)
+    # gtm, stop 22: max 0.12 deg, 1.93 %, 0.76 deg; for alpha <= 31 deg 0.03 and 0.09 deg)
     low = [r for r in tc.rows if math.degrees(r["alpha_b"]) <= 31.0]
     assert len(low) >= 9
     assert max(abs(r["d_alpha_deg"]) for r in low) <= 0.5
@@ -253,18 +253,19 @@ def test_gtm_trims_vs_tables():
     assert s["max_d_power_percent"] <= GTM_TRIM["thrust_percent"], s
     assert s["max_d_elevator_deg"] <= GTM_TRIM["elevator_deg"], s
     # no target for the lateral controls: past the stall (level 54-57 ft/s, alpha 50-54 deg)
-    # the trims balance small lateral moments with large aileron and rudder; measured 3.93
-    # deg of aileron (54 ft/s) and 5.03 deg of rudder (57 ft/s), bounds ~10 % above
+    # the trims balance small lateral moments with large aileron and rudder; measured 3.35
+    # deg of aileron (54 ft/s) and 2.03 deg of rudder (57 ft/s), bounds ~10 % above
     assert s["max_d_aileron_deg"] <= GTM_TRIM["aileron_deg"], s
     assert s["max_d_rudder_deg"] <= GTM_TRIM["rudder_deg"], s
 
 
 # the issue-9 targets are the bounds of alpha, thrust and elevator (measured: see the test);
-# elevator up to alpha 31 deg measured 0.53 deg, bound ~20 % above
+# elevator up to alpha 31 deg measured 0.09 deg, bound 0.2 (a rebuild on another machine
+# picks slightly different terms)
 GTM_TRIM = {"alpha_deg": 0.5, "thrust_percent": 3.0, "elevator_deg": 1.0,
-            "elevator_low_deg": 0.65, "aileron_deg": 4.3, "rudder_deg": 5.5}  # fmt: skip
-# measured median 3.9 %, 90th percentile 14.8 % on these trims (40 trims, docs: 3.9 %,
-# 16.0 %); the targets 5 % and 15 % are the bounds
+            "elevator_low_deg": 0.2, "aileron_deg": 3.7, "rudder_deg": 2.3}  # fmt: skip
+# measured median 2.2 %, 90th percentile 9.8 % on these trims (40 trims, docs: 2.7 %,
+# 12.5 %); the targets 5 % and 15 % are the bounds
 GTM_EIG = {"median": 0.05, "p90": 0.15}
 
 
@@ -289,16 +290,16 @@ def test_gtm_level_branch_special_points():
     bc = branch_comparison("gtm", "gtm-tables")
     thrust = bc.pair("actuator-limit", "thrust max")
     assert thrust is not None and thrust["mu_b"] == pytest.approx(73.1, abs=0.3)
-    # measured 73.30 vs 73.08 ft/s
+    # measured 73.11 vs 73.08 ft/s
     assert thrust["mu_a"] is not None and abs(thrust["d_mu"]) <= 1.5, thrust
     rudder = bc.pair("actuator-limit", "rudder min")
     assert rudder is not None and rudder["mu_b"] == pytest.approx(53.86, abs=0.3)
-    # measured 53.80 vs 53.86 ft/s
+    # measured 53.95 vs 53.86 ft/s
     assert rudder["mu_a"] is not None and abs(rudder["d_mu"]) <= 1.5, rudder
     # the tables' end near 50.9 ft/s (alpha 57.6 deg) is where the rudder needed leaves its
     # table (-45 deg, an honest table stop), not a fold; the model's box holds the rudder to
     # its actuator range (+-30 deg), so its branch ends soon after the rudder limit, where the
-    # rudder needed lies beyond the box (measured 52.98 ft/s, a degenerate direction along
+    # rudder needed lies beyond the box (measured 53.82 ft/s, a degenerate direction along
     # the rudder); neither has a fold (docs/shipped_models.md)
     end = [p for p in bc.points_b if p["kind"] == "table-range"]
     assert end and end[0]["mu"] == pytest.approx(50.94, abs=0.3)
@@ -434,10 +435,48 @@ def test_gtm_damaged_trims_vs_tables():
             assert d <= DMG["surface_deg"], (case, sname, d)
 
 
-# measured on the shipped gtm (b8e2279): alpha <= 0.43 deg (left elevator), bank <= 0.33 deg
-# and sideslip <= 0.43 deg (left wingtip), surfaces <= 1.37 deg (the wingtip's rudder; the
-# others <= 0.83 deg); a margin of ~20-30 %
-DMG = {"alpha_deg": 0.55, "angle_deg": 0.55, "surface_deg": 1.7}
+# measured on the shipped gtm (stop 22): alpha <= 0.47 deg (left elevator), bank <= 0.53 deg
+# and sideslip <= 0.69 deg (left wingtip), surfaces <= 0.84 deg (the left wingtip's rudder);
+# a margin of ~20-30 %
+DMG = {"alpha_deg": 0.6, "angle_deg": 0.9, "surface_deg": 1.05}
+
+
+def test_gtm_vertical_tail_fraction_continuation_vs_tables():
+    """Continuation in the vertical-tail damage fraction 0..1 (rudder held at 0, V, gamma,
+    psi_dot regulated): the shipped gtm loses directional balance at a fold diagnosed as on
+    the tables (tests/reference/test_gtm_damage.py), then runs into the aileron's limit."""
+    import math
+
+    from upsetlab.analysis.motions import SteadyMotion
+    from upsetlab.bifurcation.trim_branch import continue_trim
+    from upsetlab.catalog import load_model
+    from upsetlab.reference import require_refdata
+
+    require_refdata()
+    motion = SteadyMotion(100.0, {"gamma": 0.0, "psi_dot": 0.0})
+    out = {}
+    for name in ("gtm", "gtm-tables"):
+        out[name] = continue_trim(load_model(name), motion, "damage.vertical_tail", (0.0, 1.0),
+                                  stuck={"rudder": 0.0})  # fmt: skip
+    folds = {n: [sp for sp in br.special_points if sp.kind == "fold"] for n, br in out.items()}
+    assert len(folds["gtm"]) == len(folds["gtm-tables"]) == 1
+    f, t = folds["gtm"][0], folds["gtm-tables"][0]
+    # measured f = 0.6160 against the tables' 0.6260; 0.02 is 2 % of the fraction's range
+    assert f.mu == pytest.approx(t.mu, abs=0.02)
+    assert f.diagnosis["primary"] == t.diagnosis["primary"] == "transmission-zero-at-origin"
+    # the sideslip and bank there are small on both (measured 1.6 / 1.1 deg against 3.5 / 2.7
+    # deg: near the fold the trims move fast with f, so the angles at it differ more)
+    assert 0.0 < math.degrees(f.outputs["beta"]) < 5.0
+    # past the fold the aileron needed reaches its limit (-20 deg; measured at f = 0.5927),
+    # then leaves the identified box, where the branch stops (a degenerate direction)
+    br = out["gtm"]
+    lim = [sp for sp in br.special_points if sp.kind == "actuator-limit"]
+    assert [(sp.info["effector"], sp.info["bound"]) for sp in lim] == [("aileron", "min")]
+    assert lim[0].mu < f.mu and br.stop_reason.startswith("degenerate direction")
+    # the complex pair that crosses next to the fold is located here (smooth model): Hopf
+    # points at f = 0.6139 and 0.6047 (the tables bracket a stability change near 0.626)
+    hopf = [sp.mu for sp in br.special_points if sp.kind == "hopf"]
+    assert len(hopf) == 2 and all(abs(h - f.mu) < 0.02 for h in hopf)
 
 
 def test_models_list_shows_shipped(capsys):

@@ -80,19 +80,19 @@ def check_hopf_properties(tb, model, motion):
 
 def test_gtm_level_branch_hopf_points(gtm, level_branch):
     hopf = check_hopf_properties(level_branch, gtm, _level)
-    # current shipped gtm (b8e2279, identified over alpha -5..85 deg): the phugoid-like pair
-    # crosses at 97.47 ft/s (omega 0.42, hard) and back at 91.75 ft/s (hard); below, near
-    # stall and past the thrust limit (73.30 ft/s), pairs cross at 75.62, 74.19 (omega 1.17),
-    # 72.37 (the one soft point, where the trim is briefly stable), 71.33, 65.17 and
-    # 61.03 ft/s; measured with ds_max 0.05 (arclength), 8 digits
+    # current shipped gtm (stop 22, identified over alpha -5..85 deg): the phugoid-like pair
+    # crosses at 97.49 ft/s (omega 0.42, soft) and back at 91.83 ft/s (hard); below, near
+    # stall and past the thrust limit (73.11 ft/s), pairs cross at 75.21, 73.28 (omega 1.31),
+    # 71.21 (omega 2.34, soft), 64.97 and 61.79 ft/s; measured with ds_max 0.05 (arclength),
+    # 8 digits
     mus = sorted(sp.mu for sp in hopf)
-    assert mus == pytest.approx([61.032944, 65.168557, 71.325479, 72.372838, 74.193177,
-                                 75.619936, 91.752966, 97.471867], abs=1e-5)  # fmt: skip
+    assert mus == pytest.approx([61.786411, 64.971862, 71.214909, 73.279617, 75.209275,
+                                 91.827323, 97.492691], abs=1e-5)  # fmt: skip
     by_mu = {round(sp.mu): sp for sp in hopf}
     # l1 from exact CasADi derivatives at the located point: 1e-3 relative covers the point's
     # Newton tolerance propagated through the third derivatives
-    l1s = {97: 3.8478e-4, 92: 4.4537e-3, 76: 8.9840e-3, 74: 1.39005e-2, 72: -2.5438e-3,
-           71: 4.9107e-2, 65: 4.6639e-2, 61: 2.3152e-2}  # fmt: skip
+    l1s = {97: -1.45806e-2, 92: 2.19141e-2, 75: 3.19429e-3, 73: 6.03481e-3, 71: -1.67227e-3,
+           65: 4.39122e-2, 62: 7.46907e-2}  # fmt: skip
     for key, l1 in l1s.items():
         assert by_mu[key].info["l1"] == pytest.approx(l1, rel=1e-3), key
     # brackets where the unstable complex count changes by two with the unstable count
@@ -116,10 +116,11 @@ def test_methods_agree_on_hopf_points(gtm, level_branch):
     """kwatny-chang and nrs locate the same Hopf points with the same l1 (all three
     methods use one detection, on their own points).
 
-    Compared above 73 ft/s (the four points 97.47, 91.75, 75.62, 74.19 ft/s): in the step
-    of 71.8-70.7 ft/s two pairs cross (unstable count 0 -> 4), each method locates one of them
-    on its own steps (arclength 71.3255, kwatny-chang 71.3419 ft/s), and near 77 ft/s each
-    leaves its own unlocated bracket (a stability-change, 77.07-77.62 ft/s).
+    Compared above 73 ft/s (the four points 97.49, 91.83, 75.21, 73.28 ft/s). kwatny-chang
+    steps 0.9 ft/s over the stall's bend at 91.8 ft/s: its chord starts fail there, and the
+    point is found from the curve point where the pair's real part vanishes. In the step of
+    71.5-70.3 ft/s two pairs cross (unstable count 2 -> 4 with one more pair), and near 77
+    ft/s a real root and a pair cross in one step: each method leaves its own brackets there.
     """
     ref = {
         round(sp.mu, 4): sp.info["l1"]
@@ -182,7 +183,7 @@ def test_gtm_tables_hopf_properties(gtm_tables):
 
 
 def test_subcritical_hopf_in_simulation(gtm):
-    """A subcritical Hopf point of a level turn (psi_dot = -0.1 rad/s, every other mode
+    """A subcritical Hopf point of a level turn (psi_dot = -0.05 rad/s, every other mode
     stable): at the Hopf speed, the sim at fixed controls from the trim perturbed along the
     critical eigenvector grows in amplitude (no small cycle: divergence), at the rate the
     normal form predicts, d ln r / dt = beta + omega l1 r^2 with beta = 0.
@@ -191,23 +192,23 @@ def test_subcritical_hopf_in_simulation(gtm):
     there, and it takes over within a minute. The sim has altitude as a state (the density
     gradient gives a small beta_eff the steady model does not have), so both beta_eff and
     the slope are fitted: the slope matches omega l1 to 25 % (higher-order terms at r of
-    1-3.6 and the altitude coupling; measured 1.7 %, beta_eff 1.5e-5 1/s).
+    0.3-0.7 and the altitude coupling; measured 7.4 % below, beta_eff 3.8e-5 1/s).
     """
     from upsetlab.analysis.trim import trim
     from upsetlab.sim.simulate import simulate
 
-    # shipped gtm (b8e2279): on this turn a pair crosses at 101.70 (soft) and 104.00 ft/s (hard:
-    # omega 0.358, l1 = +8.71e-4), with every other mode stable at both; between them the
-    # trim is stable. The turn's hard points below 98 ft/s have an unstable real
-    # (spiral-like) root, as level flight does, and the one at 116.88 ft/s is too weak
-    # (omega l1 = 7.8e-6) to grow measurably in a run of 600 s
-    tb = continue_trim(gtm, turn(103.0, -0.1), "V", (102.5, 110.0), options={"ds_max": 0.05})
-    (h,) = check_hopf_properties(tb, gtm, lambda mu: turn(mu, -0.1))
+    # shipped gtm (stop 22): on the turn at psi_dot = -0.05 rad/s a pair crosses at 100.52
+    # (hard: omega 0.387, l1 = +6.62e-3) and back at 102.55 ft/s, with every other mode stable
+    # at both; between them the trim is stable. (The turns' hard points below 98 ft/s have an
+    # unstable real, spiral-like root, as level flight does.)
+    tb = continue_trim(gtm, turn(101.0, -0.05), "V", (100.0, 101.8), direction=-1,
+                       options={"ds_max": 0.05})  # fmt: skip
+    (h,) = check_hopf_properties(tb, gtm, lambda mu: turn(mu, -0.05))
     assert h.info["criticality"] == "subcritical"
     om, l1 = h.info["omega"], h.info["l1"]
     s = gtm.steady
     keep = [s.index_x[n] for n in UNKNOWN_STATES]
-    tr = trim(gtm, turn(h.mu, -0.1))
+    tr = trim(gtm, turn(h.mu, -0.05))
     _, A, _ = s.jacobians(tr.x, tr.u, tr.p)
     w, Q = np.linalg.eig(A[np.ix_(keep, keep)])
     assert count_unstable(w) == (0, 0)  # at the Hopf point: the pair is neutral, rest stable
@@ -216,9 +217,9 @@ def test_subcritical_hopf_in_simulation(gtm):
     iu = UNKNOWN_STATES.index("u")
     period = 2 * np.pi / om
     rows = []
-    # measured: r 1.00 -> 1.27 and 1.50 -> 3.63 in 600 s; from r0 = 2 the run leaves the
-    # normal form's reach (its envelope falls to 0.57: higher-order terms take over)
-    for r0 in (1.0, 1.5):
+    # omega l1 = 2.6e-3: from r0 = 1 the normal form blows up within 200 s; from r0 = 0.3
+    # and 0.45 it predicts r 0.35 and 0.73 at 600 s
+    for r0 in (0.3, 0.45):
         x0 = tr.sim_state().copy()
         for i, n in enumerate(UNKNOWN_STATES):
             x0[gtm.sim.index_x[n]] += 2 * r0 * np.real(q)[i]  # x = z q + conj(z q), |z| = r0

@@ -206,7 +206,7 @@ def test_nrs_passes_the_smooth_gtm_fold():
 
     The shipped gtm (identified over alpha -5..85 deg) has no level-flight fold above its
     thrust limit; with the aileron stuck at +5 deg (regulating V, gamma, psi_dot with thrust,
-    elevator, rudder) its branch folds at 92.25 ft/s and turns back at 92.66 ft/s (a narrow S,
+    elevator, rudder) its branch folds at 92.06 ft/s and turns back at 92.37 ft/s (a narrow S,
     both smooth folds of the polynomial model, as the tables' 92.30/92.55; docs/bifurcation.md).
     """
     import math
@@ -224,6 +224,6 @@ def test_nrs_passes_the_smooth_gtm_fold():
     assert tb.success and tb.status == BranchStatus.REACHED_END, tb.stop_reason
     assert "not smooth" not in tb.stop_reason
     folds = [sp.mu for sp in tb.special_points if sp.kind == "fold"]
-    # the arclength values (measured 92.2487675215214, 92.65781528785857; nrs agrees to 5e-14):
+    # the arclength values (measured 92.06088741760264, 92.37362227833145; nrs agrees to 2e-14):
     # both located by the same fold Newton, so 1e-7 is the located points' tolerance
-    assert folds == pytest.approx([92.24876752, 92.65781529], abs=1e-7)
+    assert folds == pytest.approx([92.06088742, 92.37362228], abs=1e-7)

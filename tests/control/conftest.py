@@ -17,8 +17,8 @@ def gtm():
 
 @pytest.fixture(scope="session")
 def stuck_regulator(gtm):
-    # the schedule V = 60:120:13; below the fold (92.25 ft/s on the shipped gtm,
-    # b8e2279) the trims lie on the post-stall sheet of the branch and are refused
+    # the schedule V = 60:120:13; below the fold (92.06 ft/s on the shipped gtm,
+    # stop 22) the trims lie on the post-stall sheet of the branch and are refused
     with pytest.warns(UserWarning, match="refused"):
         return design_regulator(gtm, REG3, ("V", np.linspace(60.0, 120.0, 13)),
                                 failure=Failure(stuck=STUCK))  # fmt: skip

@@ -37,9 +37,9 @@ def test_design_and_analyze(tmp_path, capsys):
     a = json.loads(out)
     assert all(a["schedule"]["stable"])
     folds = [sp for sp in a["branch"]["special_points"] if sp["kind"] == "fold"]
-    # the closed loop's fold is the open loop's: measured 92.2488 on the shipped gtm (b8e2279);
+    # the closed loop's fold is the open loop's: measured 92.0609 on the shipped gtm (stop 22);
     # 1e-3: the fold is located by Newton to 1e-8, the tolerance only absorbs platform round-off
-    assert folds and folds[0]["mu"] == pytest.approx(92.2488, abs=1e-3)
+    assert folds and folds[0]["mu"] == pytest.approx(92.0609, abs=1e-3)
     assert (tmp_path / "p_schedule.png").is_file() and (tmp_path / "p_branch.png").is_file()
 
 

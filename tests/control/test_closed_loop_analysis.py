@@ -82,60 +82,43 @@ def test_closed_loop_branch_meets_saturation_where_the_trims_reach_the_limits(gt
           if sp.kind == "actuator-limit"}  # fmt: skip
     cl_sat = {(sp["info"]["effector"], sp["info"]["bound"]): sp["mu"]
               for sp in br.special_points if sp["kind"] == "saturation"}  # fmt: skip
-    # the level branch from 100 down to 70 reaches full thrust at 73.2981 ft/s and no other
-    # limit (measured on the shipped gtm, b8e2279; gtm-tables 73.08; continued further it meets
-    # no fold down to 53 ft/s, where the rudder reaches its minimum at 53.80)
+    # the level branch from 100 down to 70 reaches full thrust at 73.1092 ft/s and no other
+    # limit (measured on the shipped gtm, stop 22; gtm-tables 73.08; continued further it meets
+    # no fold down to 53 ft/s, where the rudder reaches its minimum at 53.95)
     assert set(cl_sat) == set(ol) == {("thrust", "max")}
     for k, mu in ol.items():
         assert cl_sat[k] == pytest.approx(mu, rel=1e-9)  # same point, located to 1e-12
         # 1e-3: the limit is located by Newton to 1e-12, the tolerance only absorbs round-off
-        assert mu == pytest.approx(73.2981, abs=1e-3)
+        assert mu == pytest.approx(73.1092, abs=1e-3)
     # no fold in this range, open or closed loop (same equations)
     assert not [sp for sp in ob.special_points if sp.kind == "fold"]
     assert not [sp for sp in br.special_points if sp["kind"] == "fold"]
     np.testing.assert_allclose(br.det_ratio, 1.0, rtol=1e-7)
     assert not br.within_limits.all() and br.within_limits[0]
     # within the limits above the thrust limit, beyond them below it
-    assert np.all(br.within_limits[br.mu > 73.30]) and not np.any(br.within_limits[br.mu < 73.29])
+    assert np.all(br.within_limits[br.mu > 73.12]) and not np.any(br.within_limits[br.mu < 73.10])
 
 
 def test_closed_loop_envelope_in_speed_and_flight_path(stuck_loop):
     V = np.array([88.0, 92.0, 94.0, 100.0, 110.0])
     gam = np.array([-0.05, 0.0, 0.05])
     env = closed_loop_envelope(stuck_loop, "V", V, "gamma", gam)
-    # open-loop folds of the impaired aircraft (the first of each S): V = 93.13, 92.25, 91.23
-    # ft/s at gamma = -0.05, 0, +0.05 (continue_trim on the shipped gtm, b8e2279). Above them
-    # the regulated aircraft is usable on the scheduled sheet: V >= 94 everywhere, and V = 92
-    # at gamma = +0.05
+    # open-loop folds of the impaired aircraft (the first of each S): V = 92.06 ft/s at
+    # gamma = 0 (continue_trim on the shipped gtm, stop 22), lower in climbs. Above them the
+    # regulated aircraft is usable on the scheduled sheet: V >= 94 everywhere, and V = 92 at
+    # gamma = +0.05
     assert np.all(env.status[:, 2:] == 0) and env.status[2, 1] == 0
     assert np.all(env.max_real[:, 2:] < 0)
-    # below the fold there is no equilibrium on the scheduled sheet: Newton from x*(w) fails ...
-    for Vb, gb in ((90.0, -0.05), (90.0, 0.0), (90.0, 0.05), (92.0, -0.05), (92.0, 0.0)):
+    # below the fold there is no equilibrium on the scheduled sheet: Newton from x*(w) fails
+    for Vb, gb in ((88.0, -0.05), (88.0, 0.0), (88.0, 0.05), (90.0, -0.05), (90.0, 0.0),
+                   (90.0, 0.05), (92.0, -0.05), (92.0, 0.0)):  # fmt: skip
         with pytest.raises(ConvergenceError, match="did not converge"):
             stuck_loop.equilibrium({"V": Vb, "gamma": gb})
-    # ... or, at 88 ft/s, lands on the post-stall sheet past the S: measured alpha 19.47, 18.14
-    # and 17.04 deg (11.83 on the scheduled sheet at 94, gamma = 0), with the rudder inside its
-    # -30 deg limit (-27.2, -27.0, -27.1 deg), as gtm-tables trims that sheet (-25.8, -25.4,
-    # -24.4 deg; the 0b67737 build needed -32.6 and -30.9 at gamma = 0, +0.05: its Cn fit error,
-    # mended in 110addf). -28 deg: the measured values with 0.7 deg room for a refit.
-    # Stable at gamma = +0.05 only: the closed loop of these gains has a Hopf point at 88.61 on
-    # that sheet (gamma = 0, continue_closed_loop), unstable below it (max Re 0.086 1/s at 88).
-    # 0.01 deg: the values are quoted to 0.01 deg, Newton converges them to 1e-10
-    for gb, alpha, stable in ((-0.05, 19.47, False), (0.0, 18.14, False), (0.05, 17.04, True)):
-        e = stuck_loop.equilibrium({"V": 88.0, "gamma": gb})
-        assert math.degrees(e.outputs["alpha"]) == pytest.approx(alpha, abs=0.01)
-        assert e.within_limits and e.commands["rudder"] > math.radians(-28.0)
-        assert e.stable == stable
-    # the grid, warm-started along each row, follows the branch past the fold onto that sheet:
-    # unstable (1) at 88 ft/s and gamma <= 0, usable (0) at 88, gamma = +0.05 and at 92,
-    # gamma = 0 (alpha 15.09 deg, rudder -25.8; gtm-tables 15.02 deg, -18.4), not reached (3)
-    # at 92, gamma = -0.05 (measured)
-    assert env.status[:, :2].tolist() == [[1, 3], [1, 0], [0, 0]]
-    assert env.usable_fraction == pytest.approx(12 / 15)
-    e94 = stuck_loop.equilibrium({"V": 94.0, "gamma": 0.0})
-    e92 = stuck_loop.equilibrium({"V": 92.0, "gamma": 0.0}, guess=e94.x)
-    assert math.degrees(e92.outputs["alpha"]) == pytest.approx(15.09, abs=0.01)
-    assert e92.stable and e92.within_limits
+    # the grid, warm-started along each row, does not reach the post-stall sheet past the S
+    # (3: not reached) at 88 ft/s nor at 92 ft/s, gamma <= 0 (measured; the model of b8e2279,
+    # whose S was 0.4 ft/s higher, reached it at 88 ft/s and at 92 ft/s, gamma = 0)
+    assert env.status[:, :2].tolist() == [[3, 3], [3, 3], [3, 0]]
+    assert env.usable_fraction == pytest.approx(10 / 15)
 
 
 def test_schedule_on_the_stuck_position(gtm):

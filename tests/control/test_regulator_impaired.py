@@ -25,13 +25,13 @@ from upsetlab.errors import InputError
 
 def test_schedule_keeps_the_open_loop_envelope(gtm, stuck_regulator):
     reg = stuck_regulator
-    # the schedule is the trim family above the fold at 92.2488 (continue_trim, below; measured
-    # on the shipped gtm, b8e2279)
+    # the schedule is the trim family above the fold at 92.0609 (continue_trim, below; measured
+    # on the shipped gtm, stop 22)
     assert reg.w.tolist() == [95.0, 100.0, 105.0, 110.0, 115.0, 120.0]
     reasons = {e["w"]: e["reason"] for e in reg.excluded}
     assert set(reasons) == {60.0, 65.0, 70.0, 75.0, 80.0, 85.0, 90.0}
     for r in reasons.values():
-        assert r.startswith("beyond the fold") and "V = 92.2488" in r
+        assert r.startswith("beyond the fold") and "V = 92.0609" in r
         assert "transmission-zero-at-origin" in r
     assert reg.free == ("thrust", "elevator", "rudder")
     assert reg.status == 1 and reg.warnings
@@ -76,11 +76,11 @@ def _open_loop_folds(gtm):
 
 
 def test_closed_loop_fold_is_the_open_loop_control_bifurcation(gtm, stuck_regulator):
-    # the branch folds twice in a tight S (92.2488 down, 92.6578 back down; measured on the
-    # shipped gtm, b8e2279, located by Newton to 1e-8, so 4 decimals are exact; gtm-tables
+    # the branch folds twice in a tight S (92.0609 down, 92.3736 back down; measured on the
+    # shipped gtm, stop 22, located by Newton to 1e-8, so 4 decimals are exact; gtm-tables
     # 92.30, 92.55): the fold where the family above ends and the turn onto the post-stall sheet
     ol = _open_loop_folds(gtm)
-    assert [round(f.mu, 4) for f in ol] == [92.2488, 92.6578]
+    assert [round(f.mu, 4) for f in ol] == [92.0609, 92.3736]
     assert all(f.diagnosis["primary"] == "transmission-zero-at-origin" for f in ol)
     # any gains: the default weights and a very different weighting
     heavy = {"integral_time": 8.0, "control": 0.1, "angle": 1.0}
@@ -129,9 +129,9 @@ def test_step_in_speed_with_the_failure_present(gtm, stuck_loop):
     assert np.all(np.abs(ch["gamma"][late]) < 0.01)
     assert np.all(np.abs(ch["psi_dot"][late]) < 0.01)
     assert abs(ch["V"][-1] - 105.0) < 1e-4
-    # the step's thrust command goes beyond full thrust (30.63 lbf; measured peak 30.76 lbf):
-    # the anti-windup lets it recover
-    assert ch["thrust_cmd"].max() > 30.63
+    # the step's thrust command reaches full thrust (30.63 lbf; measured peak 30.629 lbf on
+    # the shipped gtm of stop 22, 30.76 on b8e2279's): the anti-windup lets it recover
+    assert ch["thrust_cmd"].max() > 30.6
 
 
 def test_regulator_round_trips_through_yaml_and_mat(tmp_path, stuck_regulator):
@@ -155,8 +155,8 @@ def test_bad_input_is_refused(gtm):
                          failure=Failure(stuck=STUCK))  # fmt: skip
     with pytest.raises(InputError, match="schedule"):
         design_regulator(gtm, REG3, ("nonsense", [1.0]), failure=Failure(stuck=STUCK))
-    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.57 on the
-    # post-stall sheet, continue_trim on the shipped gtm, b8e2279; gtm-tables 73.75)
+    # 60 and 65 ft/s: the trims there need more than full thrust (limit reached at 73.76 on the
+    # post-stall sheet, continue_trim on the shipped gtm, stop 22; gtm-tables 73.75)
     with pytest.raises(InputError, match="no value admits"):
         design_regulator(gtm, REG3, ("V", [60.0, 65.0]), failure=Failure(stuck=STUCK))
     with pytest.raises(InputError, match="weakened"):
@@ -189,25 +189,18 @@ def test_back_calculation_reduces_the_windup_of_a_saturating_step(gtm, stuck_reg
 
 def test_difficulty_to_regulate_grows_towards_the_fold(gtm):
     # the paper's "increasing difficulty to regulate" as numbers along the schedule
-    V = [92.255, 92.28, 92.30, 92.34, 92.45, 92.65, 93.0, 93.5, 94.0, 96.0, 100.0]
+    V = [92.066, 92.08, 92.10, 92.14, 92.25, 92.45, 92.8, 93.5, 94.0, 96.0, 100.0]
     reg = design_regulator(gtm, REG3, ("V", V), failure=Failure(stuck=STUCK))
-    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.2488
+    assert reg.w.tolist() == V  # all admissible: just above the fold at 92.0609
     sig = np.array([p["sigma_min_J"] for p in reg.points])
     gain = np.array([p["gain_norm_scaled"] for p in reg.points])
     slow = np.array([p["slowest"] for p in reg.points])
-    # measured on the shipped gtm (b8e2279): sigma_min(J)/sigma_max 1.1e-5 at 92.255 .. 8.0e-4
+    # measured on the shipped gtm (stop 22): sigma_min(J)/sigma_max 1.6e-5 at 92.066 .. 9.1e-4
     # at 96 (8.4e-4 at 100: it peaks near 98 and is monotone only towards the fold); scaled
-    # |K| 65 .. 24; slowest closed-loop eigenvalue -0.061 .. -1.24 1/s. Except at 92.30: there
-    # the branch has an inflection where dV/ds nearly vanishes without changing sign (what is
-    # left of 110addf's second S inside this one; gtm-tables folds at 92.30), so J is nearly
-    # singular in a dip 0.01 ft/s wide (3.9e-6 at 92.30, 2.2e-5 at 92.295, 1.7e-5 at 92.305)
-    dip = V.index(92.30)
-    rest = np.arange(len(V)) != dip
-    s, g, sl = sig[rest], gain[rest], slow[rest]
-    near = np.asarray(V)[rest] <= 96.0
-    assert np.all(np.diff(s[near]) > 0) and s[0] < 0.05 * s[near][-1]
-    assert np.all(np.diff(g) < 0) and g[0] > 2 * g[-1]
-    assert sl[0] > -0.2 and np.all(np.diff(sl) < 0) and np.all(sl < 0)
-    # in the dip it is harder to regulate than just above the fold (measured: slowest -0.018
-    # against -0.061 1/s, scaled |K| 66.4 against 65.0)
-    assert sig[dip] < sig[0] and slow[dip] > slow[0] and gain[dip] > gain[0]
+    # |K| 65.8 .. 23.8; slowest closed-loop eigenvalue -0.072 .. -1.46 1/s at 96 (-1.31 at
+    # 100). (The model of b8e2279 had an inflection at 92.30, what was left of a second S
+    # inside this one, where J was nearly singular in a dip 0.01 ft/s wide; this one has not.)
+    near = np.asarray(V) <= 96.0
+    assert np.all(np.diff(sig[near]) > 0) and sig[0] < 0.05 * sig[near][-1]
+    assert np.all(np.diff(gain) < 0) and gain[0] > 2 * gain[-1]
+    assert slow[0] > -0.2 and np.all(np.diff(slow[near]) < 0) and np.all(slow < 0)

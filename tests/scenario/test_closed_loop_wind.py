@@ -211,11 +211,11 @@ def test_delayed_noisy_sensors_in_wind_see_the_wind_and_gusts_of_the_run():
 def _stronger_burst(file: str, max_outflow: str = "20 ft/s") -> Scenario:
     """An example microburst scenario with the burst's peak outflow raised from 15 to 20 ft/s.
 
-    At the examples' 15 ft/s the open-loop shipped gtm pulls out of the dive 15.1 ft above
-    the ground (at 23.2 s) and reaches the end of the run, while the table model gtm-tables
-    flown through the same scenario reaches the ground at 21.7 s: the polynomial's dive is
-    milder than the tables' (a fidelity gap of the model). At 20 ft/s neither model survives
-    it open loop (gtm 21.8 s, tables 20.7 s) and the regulated loop still does on both.
+    At the examples' 15 ft/s the open-loop shipped gtm reaches the ground at 22.1 s and the
+    table model gtm-tables flown through the same scenario at 21.7 s (the gtm identified over
+    alpha -5..30 deg pulled out 15 ft above it: its dive was milder than the tables'). At
+    20 ft/s (gtm 20.9 s, tables 20.7 s) the open loop reaches the ground sooner and the
+    regulated loop still survives on both.
     """
     d = Scenario.load(EXAMPLES / file).to_dict()
     (burst,) = [w for w in d["disturbances"]["wind"] if w["kind"] == "microburst"]
@@ -229,10 +229,10 @@ def test_microburst_with_the_regulator_engaged_against_open_loop():
     reg = _quiet(run_scenario, scs[1])
     # (seed 1, turbulence; the tables in the same scenario: ground contact at t = 20.71 s)
     assert open_.stop_reason.startswith("ground contact at t=")
-    # measured 21.811 s (21.809 s with the trims before commit 4815806: the level trim moves
-    # by 1e-6 relative when its rounding changes, and this run with it by 3 ms); 0.05 s is
-    # over 10 times that and under a twentieth of the 1.1 s to the tables' contact
-    assert float(open_.time[-1]) == pytest.approx(21.81, abs=0.05)
+    # measured 20.913 s (a change of the level trim's rounding by 1e-6 relative moved this
+    # run's contact by 3 ms); 0.05 s is over 10 times that and a quarter of the 0.20 s to the
+    # tables' contact (the gtm identified over alpha -5..30 deg: 21.81 s)
+    assert float(open_.time[-1]) == pytest.approx(20.91, abs=0.05)
     assert reg.stop_reason == "end time reached"
     lost = reg.metrics.to_dict()["altitude_lost"]
     # measured 14.2 ft (lowest 285.8 ft at 15.6 s; the tables 14.0 ft); the open loop loses
@@ -240,7 +240,7 @@ def test_microburst_with_the_regulator_engaged_against_open_loop():
     assert 5.0 < lost < 20.0
     assert reg.success  # the example's criterion: at most 50 ft lost
     V = reg.channels["V"]
-    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.3..103.2 (open loop 79.7 at worst)
+    assert 95.0 < V.min() and V.max() < 105.0  # measured 97.3..103.2 (open loop 80.6 at worst)
     # the batched runner flies the same disturbances: equal to the single runs
     b_open, b_reg = _quiet(run_scenarios, scs)
     for single, batched in ((open_, b_open), (reg, b_reg)):

@@ -97,14 +97,16 @@ def test_regulator_engaged_at_3s_settles_to_the_impaired_trim(stuck_regulated, c
     assert m.recovered and m.passed
 
 
-def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
+def test_position_only_back_calculation_recovers_late_and_fails_the_criterion(
     stuck_regulated, monkeypatch
 ):
     """The same run with the back-calculation on position saturation only (as before the
-    rate-aware anti-windup): the rate-saturated rudder winds the integrators up and the loop
-    falls into a limit cycle (measured: psi_dot -0.58..+0.51 rad/s, rudder command -135..+101
-    deg, bank -11..-7 deg in the last 5 s, the same after 60 s; not recovered). Reference: the
-    default run above, which recovers, and the scenario's own recovery criterion."""
+    rate-aware anti-windup): the rate-saturated rudder winds the integrators up, and the loop
+    recovers far later and lower (measured on the shipped gtm of stop 22: recovered after
+    23.1 s against 5.3 s, failing the scenario's 20 s criterion; 61.6 ft lost against 7.1 ft;
+    rudder saturated 6.3 s against 0 s, bank 77 deg against 45 deg; on the gtm identified over
+    alpha -5..30 deg it fell into a rudder limit cycle and never recovered). Reference: the
+    default run above and the scenario's own criterion."""
     import functools
 
     import upsetlab.control as uc
@@ -114,26 +116,31 @@ def test_position_only_back_calculation_falls_into_the_rudder_limit_cycle(
         uc.design_regulator, antiwindup_saturation="position"))  # fmt: skip
     monkeypatch.setattr(engage, "_REGULATORS", {})  # not the default design from the cache
     res = _run(EXAMPLES / "gtm_aileron_stuck_regulated.yaml")
-    assert not res.metrics.recovered and stuck_regulated.metrics.recovered
+    assert stuck_regulated.metrics.passed and not res.metrics.passed
+    assert res.metrics.failures == ["recovered after 23.1 s > 20 s"]
+    assert res.metrics.saturation_time["rudder"] > 5.0 > stuck_regulated.metrics.saturation_time[
+        "rudder"]  # fmt: skip
+    # the wound-up integrators cost over five times the altitude of the rate-aware design
+    assert res.metrics.altitude_lost > 5.0 * stuck_regulated.metrics.altitude_lost
+    assert res.metrics.altitude_lost == pytest.approx(61.6, abs=1.0)  # measured 61.56 ft
+    # and it does settle in the end, to the same impaired trim (integral action)
     last = res.time > res.time[-1] - 5.0
-    # a sustained oscillation, not a slow settling: psi_dot swings by more than 0.3 rad/s and
-    # the rudder command leaves its +-30 deg range on both sides in the last 5 s
-    assert np.ptp(res["psi_dot"][last]) > 0.6
-    assert res["rudder_cmd"][last].min() < -30 * DEG < 30 * DEG < res["rudder_cmd"][last].max()
-    assert np.max(np.abs(stuck_regulated["psi_dot"][stuck_regulated.time > 28.0])) < 1e-6
+    assert np.ptp(res["psi_dot"][last]) < 1e-3
+    assert res["phi"][-1] == pytest.approx(stuck_regulated["phi"][-1], abs=1e-3)
 
 
 def test_without_control_the_same_failure_reaches_the_ground():
     """The open-loop twin of the run above (examples/scenarios/gtm_aileron_stuck.yaml):
-    ground contact at t = 11.49 s (measured 11.4935 s; the table model gtm-tables flown through
-    the same scenario: 11.32 s; the gtm of 0b67737 11.4925 s, the one before that rebuild
-    11.36 s)."""
+    ground contact at t = 11.27 s (measured 11.2741 s on the gtm identified over alpha -5..85
+    deg; the table model gtm-tables flown through the same scenario: 11.32 s; the gtm
+    identified over -5..30 deg 11.49 s)."""
     res = _run(EXAMPLES / "gtm_aileron_stuck.yaml")
     assert res.stop_reason.startswith("ground contact at t=")
     # the contact is located within the step and the run is step-converged (dt 0.005 s gives
-    # the same time to 1e-7 s); 0.05 s is under a third of the 0.17 s between this model and
-    # the tables, so it still tells a change of the aerodynamics from rounding
-    assert float(res.time[-1]) == pytest.approx(11.49, abs=0.05)
+    # the same time to 1e-7 s); 0.01 s is three times the 3 ms a change of the trim's rounding
+    # moves such a contact (test_closed_loop_wind) and under a quarter of the 0.046 s between
+    # this model and the tables, so it still tells a change of the aerodynamics from rounding
+    assert float(res.time[-1]) == pytest.approx(11.274, abs=0.01)
     assert "engaged" not in res.channels
 
 

@@ -227,10 +227,8 @@ def check_wind_triangle(run, mb):
 def test_microburst_gtm_airspeed_gain_then_loss_then_ground(gtm):
     # a peak outflow of 20 ft/s: a burst that neither the shipped gtm nor its source tables
     # survive open loop. At the 15 ft/s of the other tests the tables reach the ground (22.0 s)
-    # but the shipped gtm pulls out of the dive 29.8 ft above it (at 23.5 s): the polynomial
-    # survives bursts up to 18 ft/s (5.7 ft left), the tables up to 13 ft/s (11.1 ft left;
-    # scanned in steps of 1 ft/s; the same on the gtm of 0b67737, 29.7 and 5.6 ft: the
-    # longitudinal fit is unchanged since)
+    # but the shipped gtm pulls out of the dive 6.1 ft above it (at 23.3 s; the gtm identified
+    # over alpha -5..30 deg: 29.8 ft, its dive was milder still)
     mb = Microburst(x_c=1500.0, y_c=0.0, radius=600.0, z_m=200.0).with_max_outflow(20.0)
     tr, run = microburst_run(gtm, 100.0, 300.0, mb, 30.0)
     check_wind_triangle(run, mb)
@@ -240,10 +238,10 @@ def test_microburst_gtm_airspeed_gain_then_loss_then_ground(gtm):
     assert head[k_head] - head[0] > 5.5  # the headwind grows by 7.0 ft/s into the outflow
     # gain: the airspeed rises while the headwind builds (measured +1.9 ft/s at 4.0 s)
     assert V[:k_head].max() - 100.0 > 1.0
-    # then the loss in the downdraft and the tailwind (measured 87.2 ft/s at 14.4 s) ...
+    # then the loss in the downdraft and the tailwind (measured 86.9 ft/s at 14.5 s) ...
     assert V.min() < 100.0 - 10.0 and t[np.argmin(V)] > t[k_head]
     assert run["wind_D"].max() > 10.0  # the downdraft at the centre (17.3 ft/s)
-    # ... and the open-loop GTM does not recover: it reaches the ground (at 22.5 s; the
+    # ... and the open-loop GTM does not recover: it reaches the ground (at 21.3 s; the
     # tables flown through the same burst at 20.8 s)
     assert run.status == 1 and "ground contact" in run.stop_reason
 

@@ -6,7 +6,7 @@ diagram drawn and the fold's diagnosis read from the page; a scenario run with i
 histories and the 3D view drawn (canvas pixels) and played back with its slider. Each test
 starts from its own page visit; screenshots go to the test's tmp dir (or
 ``$UPSETLAB_TEST_ARTIFACTS``). Numbers are checked against the library and values measured on
-the shipped gtm (b8e2279: stuck-aileron folds at 92.2488 and 92.6578 ft/s).
+the shipped gtm (stop 22: stuck-aileron folds at 92.0609 and 92.3736 ft/s).
 """
 
 from __future__ import annotations
@@ -157,16 +157,18 @@ def test_continuation_page_draws_the_diagram_and_diagnoses_the_fold(app_server, 
     assert "transmission zero at the origin" in hover
     page.screenshot(path=os.path.join(shots, "ui_continuation_hover.png"))
     folds = [r for r in rows if r[0] == "fold"]
-    # the narrow S of two folds at 92.2488 and 92.6578 ft/s (measured on the shipped gtm,
-    # b8e2279; the page prints 6 significant digits, so 3 decimals are exact)
-    assert [round(float(r[1]), 3) for r in folds] == [92.249, 92.658]
+    # the narrow S of two folds at 92.0609 and 92.3736 ft/s (measured on the shipped gtm,
+    # stop 22; the page prints 6 significant digits, so 3 decimals are exact)
+    assert [round(float(r[1]), 3) for r in folds] == [92.061, 92.374]
     assert folds[0][2] == "fold (transmission-zero-at-origin)"
     assert folds[0][5].startswith("a transmission zero at the origin: the remaining controls")
-    # the three Hopf points above the folds (tests/ui/test_analysis_tasks.py says which):
+    # the four Hopf points of the branch (tests/ui/test_analysis_tasks.py says which):
     # 1e-3 covers the page's 6 significant digits
     hopf = [r for r in rows if r[0] == "hopf"]
-    assert [float(r[1]) for r in hopf] == pytest.approx([98.2174, 93.1109, 92.3168], abs=1e-3)
-    assert [r[2] for r in hopf] == ["Hopf (supercritical)"] * 2 + ["Hopf (subcritical)"]
+    assert [float(r[1]) for r in hopf] == pytest.approx([97.3431, 92.2224, 92.0502, 90.7595],
+                                                        abs=1e-3)  # fmt: skip
+    assert [r[2] for r in hopf] == ["Hopf (subcritical)"] * 2 + [
+        "Hopf (supercritical)", "Hopf (subcritical)"]  # fmt: skip
     # the fold's hover text carries the diagnosis; unstable stretches are drawn dashed
     fold_marks = [t for t in traces if t["mode"] == "markers" and t["name"] == "fold"]
     assert fold_marks and "transmission zero at the origin" in fold_marks[0]["hovertext"][0]

@@ -1,7 +1,7 @@
 """The analysis pages' work without a browser: form values -> results -> plotly figures, tables.
 
 Numbers are checked against the library called directly and against values measured on the
-shipped gtm (b8e2279; the stuck-aileron GTM folds at 92.2488 ft/s).
+shipped gtm (stop 22; the stuck-aileron GTM folds at 92.0609 ft/s).
 """
 
 from __future__ import annotations
@@ -98,9 +98,11 @@ def test_held_effector_trim_is_a_level_trim_of_another_speed():
                        "regulate": "gamma=0,psi_dot=0,beta=0"})["trim"]  # fmt: skip
     assert held["converged"] and held["held"] == ["thrust"]
     V = held["outputs"]["V"]
-    # not the 100 ft/s trim: measured 106.6902 ft/s on the shipped gtm (b8e2279); 1e-3: Newton
-    # converges to 1e-10 scaled, the tolerance only absorbs platform round-off
-    assert V == pytest.approx(106.6902, abs=1e-3)
+    # not the 100 ft/s trim: measured 133.8617 ft/s on the shipped gtm (stop 22; 106.6902 on
+    # b8e2279's: level thrust is flat in V near its minimum, so the other speed of the same
+    # thrust moves far with small changes of drag); 1e-3: Newton converges to 1e-10 scaled,
+    # the tolerance only absorbs platform round-off
+    assert V == pytest.approx(133.8617, abs=1e-3)
     again = A.run_trim({"model": "gtm", "V": repr(V)})["trim"]
     assert again["controls"]["thrust"] == pytest.approx(t100, rel=1e-8)  # both to 1e-10 scaled
     assert again["controls"]["elevator"] == pytest.approx(held["controls"]["elevator"], abs=1e-8)
@@ -108,8 +110,17 @@ def test_held_effector_trim_is_a_level_trim_of_another_speed():
     out = A.run_continuation({"model": "gtm", "motion": "general", "held": f"thrust={t100!r}",
                               "regulate": "gamma=0,psi_dot=0,beta=0", "parameter": "thrust",
                               "from": repr(t100), "to": "6.5lbf", "max_steps": "40"})  # fmt: skip
-    pts = out["branch"]["points"]
-    assert pts[0]["mu"] == t100 and pts[-1]["mu"] == pytest.approx(6.5, abs=1e-9)
+    # the level thrust of the source tables is not monotone in V above 100 ft/s (gtm-tables:
+    # 5.78 lbf at 100, 5.98 at 102, 5.64 at 110, 6.10 at 122 ft/s), nor is the polynomial's:
+    # the held thrust folds at 6.0919 (V 121 ft/s), 5.6700 (108.8) and 6.0318 (102.8) lbf
+    # and the branch comes back to the held value on the 100 ft/s trim, the other
+    # equilibrium of that thrust (1e-3: folds located by Newton to 1e-8)
+    br = out["branch"]
+    pts = br["points"]
+    folds = [sp["mu"] for sp in br["special_points"] if sp["kind"] == "fold"]
+    assert folds == pytest.approx([6.0919, 5.6700, 6.0318], abs=1e-3)
+    assert pts[0]["mu"] == t100 and pts[-1]["mu"] == pytest.approx(t100, abs=1e-9)
+    assert pts[-1]["outputs"]["V"] == pytest.approx(100.0, abs=1e-6)
     with pytest.raises(InputError, match="not held"):
         A.run_continuation({"model": "gtm", "V": "100", "parameter": "thrust", "from": "5",
                             "to": "6"})  # fmt: skip
@@ -144,25 +155,22 @@ def test_continuation_finds_the_folds_with_their_diagnosis(stuck_branch):
     out, seen = stuck_branch
     rows = figures.special_point_rows(out["branch"])
     folds = [r for r in rows if r["kind"] == "fold"]
-    # measured on the shipped gtm (b8e2279): the narrow S of two folds at 92.2488 and 92.6578
+    # measured on the shipped gtm (stop 22): the narrow S of two folds at 92.0609 and 92.3736
     # (located by Newton to 1e-8, so 4 decimals are exact; gtm-tables 92.30, 92.55)
-    assert [round(r["mu"], 4) for r in folds] == [92.2488, 92.6578]
+    assert [round(r["mu"], 4) for r in folds] == [92.0609, 92.3736]
     assert all(r["label"] == "fold (transmission-zero-at-origin)" for r in folds)
     assert folds[0]["diagnosis"].startswith("a transmission zero at the origin")
-    # above the folds (measured): an oscillation of 0.42 rad/s goes unstable at 98.2174 and
-    # recovers at 93.1109 (0.66 rad/s), both supercritical, where the table model gtm-tables
-    # changes stability too (98.38, 93.37); then a 4.4 rad/s pair goes unstable at 92.53, not
-    # located (the Hopf Newton solve fails: a "stability change" row), and back at 92.3168
-    # (subcritical), just above the fold (gtm-tables has no such pair).
+    # Hopf points (measured, in the order of the branch): a pair crosses at 97.3431 and
+    # 92.2224 ft/s above the S (where the table model gtm-tables changes stability too, at
+    # 98.38 and 93.37, at table kinks), at 92.0502 on its middle sheet, and at 90.7595
+    # below it; every crossing is located (no "stability change" row).
     # 1e-3: each Hopf point is located by Newton to 1e-8, this only absorbs round-off
     hopf = [r for r in rows if r["kind"] == "hopf"]
-    assert [r["mu"] for r in hopf] == pytest.approx([98.2174, 93.1109, 92.3168], abs=1e-3)
-    assert [r["label"] for r in hopf] == ["Hopf (supercritical)"] * 2 + ["Hopf (subcritical)"]
-    # not located, it is reported at the midpoint of the step that brackets it: measured 92.5295;
-    # 0.01: quoted to two decimals (where the step falls is the step control's, not a root's)
-    changes = [r for r in rows if r["kind"] == "stability-change"]
-    assert [r["mu"] for r in changes] == pytest.approx([92.53], abs=0.01)
-    assert [r["located"] for r in changes] == [False]
+    assert [r["mu"] for r in hopf] == pytest.approx([97.3431, 92.2224, 92.0502, 90.7595],
+                                                    abs=1e-3)  # fmt: skip
+    assert [r["label"] for r in hopf] == ["Hopf (subcritical)"] * 2 + [
+        "Hopf (supercritical)", "Hopf (subcritical)"]  # fmt: skip
+    assert [r for r in rows if r["kind"] == "stability-change"] == []
     # progress is reported along the run, increasing, ending near 1
     assert len(seen) > 5 and seen == sorted(seen) and seen[-1] > 0.9
 
@@ -222,13 +230,15 @@ def test_control_design_refuses_beyond_the_fold_and_gives_margins():
     rows = figures.regulator_rows(reg, out["margins"])
     refused = [r for r in rows if r["status"] == "refused"]
     assert [r["w"] for r in refused] == ["90"]
-    assert "beyond the fold" in refused[0]["reason"] and "92.2488" in refused[0]["reason"]
-    # measured on the shipped gtm (b8e2279): gain margin 26.49 dB, phase margin 67.10 deg at
-    # 95 ft/s, the worst of the schedule (>= 40.9 dB, >= 68.0 deg at 100-110); 0.05: the
+    assert "beyond the fold" in refused[0]["reason"] and "92.0609" in refused[0]["reason"]
+    # measured on the shipped gtm (stop 22): gain margin 24.01 dB, phase margin 67.96 deg at
+    # 95 ft/s, the worst of the schedule (>= 40.7 dB, >= 68.0 deg at 100-110); 0.05: the
     # crossovers are roots found numerically by python-control, this absorbs their round-off
     m95 = next(m for m in out["margins"] if m["w"] == 95.0)
-    assert m95["min_gain_margin_db"] == pytest.approx(26.49, abs=0.05)
-    assert m95["min_phase_margin_deg"] == pytest.approx(67.10, abs=0.05)
+    assert m95["min_gain_margin_db"] == pytest.approx(24.01, abs=0.05)
+    assert m95["min_phase_margin_deg"] == pytest.approx(67.96, abs=0.05)
+    assert all(m["min_gain_margin_db"] > 40.0 and m["min_phase_margin_deg"] > 67.5
+               for m in out["margins"] if m["w"] >= 100.0)  # fmt: skip
     fig = figures.schedule_figure(reg, out["margins"])
     assert any(t.name == "refused" for t in fig.data)
     cl = out["closed_loop"]
@@ -280,13 +290,13 @@ def test_envelope_figure_from_a_small_envelope():
     thrust = [c for c in env["curves"] if c["kind"] == "actuator-limit"
               and c.get("effector") == "thrust" and c.get("bound") == "max"]  # fmt: skip
     assert thrust and rows
-    # thrust max at V = 73.2981 ft/s at gamma = 0: the level branch's limit (continue_trim,
-    # measured on the shipped gtm, b8e2279). 1e-3: the curve is a polyline of converged limit
+    # thrust max at V = 73.1092 ft/s at gamma = 0: the level branch's limit (continue_trim,
+    # measured on the shipped gtm, stop 22). 1e-3: the curve is a polyline of converged limit
     # points 0.002 rad apart in gamma; its chord at gamma = 0 is off by 3e-5 ft/s (measured)
     pts = np.asarray(thrust[0]["points"])
     v0 = np.interp(0.0, pts[:, 1], pts[:, 0]) if pts[0, 1] < pts[-1, 1] else \
         np.interp(0.0, pts[::-1, 1], pts[::-1, 0])  # fmt: skip
-    assert v0 == pytest.approx(73.2981, abs=1e-3)
+    assert v0 == pytest.approx(73.1092, abs=1e-3)
     fig = figures.envelope_figure(env)
     grid = [t for t in fig.data if t.name and t.name.startswith("grid")]
     assert sum(len(t.x) for t in grid) == 5 * 3

@@ -125,7 +125,7 @@ def test_model_from_data_saved_trimmed_and_continued(app_server, tmp_path, new_p
         page.get_by_test_id("component-Cm-1").get_by_text("Cm_aileron").wait_for()
         assert (
             page.get_by_test_id("component-Cm-0").inner_text()
-            == "Cm[0]: blended Cm_static, 10 pieces"
+            == "Cm[0]: blended Cm_static, 15 pieces"
         )
         # identified from the uploaded data: measured column and inputs from the CSV header
         page.get_by_test_id("tab-identify").click()

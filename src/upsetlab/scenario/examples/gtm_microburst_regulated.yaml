@@ -3,9 +3,9 @@
 # turbulence, seed 1; 5 ft/s from the west) with the regulator of upsetlab.control engaged
 # from t = 0: LQ with integral action holding the airspeed V (air-relative), the flight-path
 # angle gamma (over the ground) and psi_dot with thrust, elevator and aileron, scheduled in V.
-# Open loop the shipped gtm pulls out 15 ft above the ground (gtm-tables reaches it at
-# t = 21.7 s); regulated it loses 12.9 ft (lowest at 15.6 s; gtm-tables 12.7 ft), the
-# airspeed stays within 97.8-103.1 ft/s and the thrust is at its limits for 2.9 s
+# Open loop the shipped gtm reaches the ground at t = 22.1 s (gtm-tables at t = 21.7 s);
+# regulated it loses 12.9 ft (lowest at 15.6 s; gtm-tables 12.7 ft), the airspeed stays
+# within 97.8-103.1 ft/s and the thrust is at its limits for 3.0 s
 # (docs/scenarios.md).
 schema: upsetlab.scenario/1
 name: gtm-microburst-regulated
