@@ -192,14 +192,15 @@ def eigenvalue_errors(la, lb, floor: float = EIG_FLOOR) -> np.ndarray:
 def default_cases(model) -> list[dict[str, Any]]:
     """A family of steady motions suited to the aircraft (by its speed range).
 
-    GTM-like (trim speeds near 100 ft/s): level 52-120 ft/s, climb +3 deg and 30-deg-bank
-    turns 60-120 ft/s. Others (F-16-like): level 140-900 ft/s and eigenvalues at 200, 300,
-    502, 700 ft/s, climbs and turns 300-700 ft/s. Sea level; ``altitude`` in ft.
+    GTM-like (trim speeds near 100 ft/s): level 52-120 ft/s (21 speeds, 3.4 ft/s apart),
+    climb +3 deg and 30-deg-bank turns 60-120 ft/s (11 each). Others (F-16-like): level
+    140-900 ft/s and eigenvalues at 200, 300, 502, 700 ft/s, climbs and turns 300-700 ft/s.
+    Sea level; ``altitude`` in ft.
     """
     m = _model(model)
     cases: list[dict[str, Any]] = []
     if "thrust" in m.controls:  # the GTM's engines are commanded in lbf
-        for V in np.linspace(120.0, 52.0, 18):
+        for V in np.linspace(120.0, 52.0, 21):
             cases.append({"kind": "level", "V": float(V)})
         for V in np.linspace(120.0, 60.0, 11):
             cases.append({"kind": "climb", "V": float(V), "gamma": math.radians(3.0)})
