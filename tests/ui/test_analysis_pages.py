@@ -148,11 +148,17 @@ def test_continuation_page_draws_the_diagram_and_diagnoses_the_fold(app_server, 
     # hover the special points' markers with the mouse: one shows the fold's diagnosis
     hover = ""
     points = page.get_by_test_id("cont-plot").locator(".scatterlayer path.point")
-    for i in range(points.count()):
-        points.nth(i).hover(force=True)
-        label = page.get_by_test_id("cont-plot").locator(".hoverlayer .hovertext")
-        if label.count() and "fold" in label.first.text_content():
-            hover = label.first.text_content()
+    labels = page.get_by_test_id("cont-plot").locator(".hoverlayer .hovertext")
+    for attempt in range(3):  # on a loaded machine a hover label can come after the next hover
+        for i in range(points.count()):
+            points.nth(i).hover(force=True)
+            page.wait_for_timeout(100 * (attempt + 1))
+            # look at every label shown (the folds are 0.01-0.15 ft/s from Hopf points)
+            hit = [t for t in labels.all_text_contents() if "fold" in t]
+            if hit:
+                hover = hit[0]
+                break
+        if hover:
             break
     assert "transmission zero at the origin" in hover
     page.screenshot(path=os.path.join(shots, "ui_continuation_hover.png"))
