@@ -47,7 +47,6 @@ from typing import Any
 LOOKUP_AFTER = 20  # calls on the VM before the cache is looked up
 BUILD_AFTER_SECONDS = 2.0  # VM time in one system's Jacobians before a background build
 CELLS_AFTER_SECONDS = 0.2  # VM time in the whole Jacobians before the alpha cells take over
-_OFF = {"0", "never", "off", "false", "no"}
 
 
 class NativeJacobians:
@@ -66,6 +65,7 @@ class NativeJacobians:
         self._lock = threading.Lock()
         self.thread: threading.Thread | None = None  # the background build, if one started
         self.cellwise: CellJacobians | None = None  # the alpha cells, once they take over
+        self._cells = _cells_enabled(system)  # (read once: not on every call)
 
     def call(self):
         """The callable to use now (a :class:`~upsetlab.model.compiled.FastCall`)."""
@@ -75,12 +75,12 @@ class NativeJacobians:
         if self.path == "cells":
             return self.cellwise
         self.calls += 1
-        if self.vm_seconds >= CELLS_AFTER_SECONDS and _cells_enabled(self.system):
+        if self._cells and self.vm_seconds >= CELLS_AFTER_SECONDS:
             self.cellwise = CellJacobians(self.system)
             self.path = "cells"
             self.reason = "alpha cells (each: VM, then its compiled library)"
             return self.cellwise
-        if getattr(self.system, "cells", None) is not None and _cells_enabled(self.system):
+        if self._cells:
             return self._vm_call  # the cells take over before a whole build would pay
         if self.calls >= LOOKUP_AFTER and not self._looked_up:
             self._lookup()
@@ -134,6 +134,8 @@ class NativeJacobians:
 
 
 def _cells_enabled(system: Any) -> bool:
+    from upsetlab.model.native import _OFF
+
     return (getattr(system, "cells", None) is not None
             and os.environ.get("UPSETLAB_BLEND_CELLS", "").strip().lower() not in _OFF)  # fmt: skip
 
